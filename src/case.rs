@@ -1,0 +1,553 @@
+//! The case: what a user submits (CASES.md), parsed and validated at the edge.
+//!
+//! Parsing rejects unknown fields and names the offending path; validation
+//! checks every rule CASES.md states and names the field and the rule.
+//! Everything downstream may assume a [`Case`] that passed [`Case::validate`].
+
+use serde::{Deserialize, Serialize};
+
+/// Which thesis problem the case poses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Problem {
+    /// Chapter 5: one hypersonic glide phase, fixed payload, design = cone angle.
+    Glide,
+    /// Chapter 6: glide then parachute; design = cone angle, parachute diameter, switch time.
+    GlideParachute,
+}
+
+impl Problem {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Problem::Glide => "glide",
+            Problem::GlideParachute => "glide_parachute",
+        }
+    }
+}
+
+/// A boundary state in the 2-D frame of MODEL.md §1.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StateSpec {
+    pub x_m: f64,
+    pub y_m: f64,
+    pub vx_mps: f64,
+    pub vy_mps: f64,
+}
+
+impl StateSpec {
+    pub fn as_array(&self) -> [f64; 4] {
+        [self.x_m, self.y_m, self.vx_mps, self.vy_mps]
+    }
+}
+
+/// MODEL.md §5 constants.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VehicleSpec {
+    pub volume_m3: f64,
+    pub lander_mass_kg: f64,
+    pub payload_mass_kg: f64,
+    pub aeroshell_areal_mass_kg_m2: f64,
+}
+
+impl Default for VehicleSpec {
+    fn default() -> Self {
+        VehicleSpec {
+            volume_m3: 200.0,
+            lander_mass_kg: 950.0,
+            payload_mass_kg: 1000.0,
+            aeroshell_areal_mass_kg_m2: 10.0,
+        }
+    }
+}
+
+/// Names of the design parameters, as they appear in JSON.
+pub const CONE_HALF_ANGLE_DEG: &str = "cone_half_angle_deg";
+pub const PARACHUTE_DIAMETER_M: &str = "parachute_diameter_m";
+pub const SWITCH_TIME_S: &str = "switch_time_s";
+
+/// First design guess.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DesignSpec {
+    pub cone_half_angle_deg: f64,
+    pub parachute_diameter_m: f64,
+    pub switch_time_s: f64,
+    /// Design names held constant.
+    pub fixed: Vec<String>,
+}
+
+impl Default for DesignSpec {
+    fn default() -> Self {
+        DesignSpec {
+            cone_half_angle_deg: 23.0,
+            parachute_diameter_m: 17.0,
+            switch_time_s: -17.7,
+            fixed: Vec::new(),
+        }
+    }
+}
+
+impl DesignSpec {
+    pub fn is_fixed(&self, name: &str) -> bool {
+        self.fixed.iter().any(|f| f == name)
+    }
+}
+
+/// Optional initial control guess.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlSpec {
+    /// `[[t_s, alpha_deg], ...]`, `t_s <= 0`, piecewise linear, held beyond its ends.
+    pub alpha_deg: Vec<[f64; 2]>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum WindProfile {
+    #[default]
+    None,
+    LeastExtreme,
+    MedianOscillatory,
+    MostExtreme,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum WindDirection {
+    #[default]
+    Head,
+    Tail,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WindSpec {
+    pub profile: WindProfile,
+    pub scale: f64,
+    pub direction: WindDirection,
+}
+
+impl Default for WindSpec {
+    fn default() -> Self {
+        WindSpec {
+            profile: WindProfile::None,
+            scale: 1.0,
+            direction: WindDirection::Head,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ConstraintSpec {
+    pub q_max_pa: Option<f64>,
+    pub q_weight: Option<f64>,
+    pub q_max_parachute_pa: Option<f64>,
+    pub q_weight_parachute: Option<f64>,
+    pub alpha_max_deg: f64,
+}
+
+impl Default for ConstraintSpec {
+    fn default() -> Self {
+        ConstraintSpec {
+            q_max_pa: None,
+            q_weight: None,
+            q_max_parachute_pa: None,
+            q_weight_parachute: None,
+            alpha_max_deg: 90.0,
+        }
+    }
+}
+
+/// Which search direction the optimiser uses on the projected gradient.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Direction {
+    /// The thesis' plain steepest descent.
+    SteepestDescent,
+    /// L-BFGS on the projected gradient (the default).
+    #[default]
+    Lbfgs,
+}
+
+/// Solver settings; every one optional with working defaults.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct SolverSpec {
+    /// Integration step (s).
+    pub step_s: Option<f64>,
+    pub max_iterations: Option<u32>,
+    /// Constraint tolerances on |x - xf|, |y - yf| (m) and |vx - vxf| (m/s).
+    pub tolerance_x_m: Option<f64>,
+    pub tolerance_y_m: Option<f64>,
+    pub tolerance_vx_mps: Option<f64>,
+    /// Stop when the projected-gradient norm Gamma (scaled) falls below this.
+    pub gamma_tolerance: Option<f64>,
+    /// Equality-constraint emphasis c_psi in (0, 1].
+    pub constraint_gain: Option<f64>,
+    /// Search direction.
+    pub direction: Option<Direction>,
+    /// Stop as `stalled` when the cost changes less than this (kg) over `stall_iterations`.
+    pub stall_cost_kg: Option<f64>,
+    pub stall_iterations: Option<u32>,
+}
+
+/// Start from a finished job (service only).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WarmStartSpec {
+    pub job_id: String,
+}
+
+/// A case as submitted (CASES.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    #[serde(default)]
+    pub name: String,
+    pub problem: Problem,
+    pub landing: StateSpec,
+    pub entry: StateSpec,
+    #[serde(default)]
+    pub vehicle: VehicleSpec,
+    #[serde(default)]
+    pub design: DesignSpec,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control: Option<ControlSpec>,
+    #[serde(default)]
+    pub wind: WindSpec,
+    #[serde(default)]
+    pub constraints: ConstraintSpec,
+    #[serde(default)]
+    pub solver: SolverSpec,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub warm_start: Option<WarmStartSpec>,
+}
+
+/// A case that was refused: the field (a dotted path) and the rule it broke.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error, Serialize)]
+#[error("{field}: {rule}")]
+pub struct CaseError {
+    pub field: String,
+    pub rule: String,
+}
+
+impl CaseError {
+    pub fn new(field: impl Into<String>, rule: impl Into<String>) -> Self {
+        CaseError {
+            field: field.into(),
+            rule: rule.into(),
+        }
+    }
+}
+
+impl Case {
+    /// Parse JSON text and validate it; the error names the field and the rule.
+    pub fn from_json(text: &str) -> Result<Case, CaseError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let case: Case = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let field = if path == "." || path.is_empty() {
+                "(case)".to_string()
+            } else {
+                path
+            };
+            CaseError::new(field, e.into_inner().to_string())
+        })?;
+        case.validate()?;
+        Ok(case)
+    }
+
+    /// Every rule of CASES.md that types alone cannot express.
+    pub fn validate(&self) -> Result<(), CaseError> {
+        for (prefix, s) in [("landing", &self.landing), ("entry", &self.entry)] {
+            for (name, v) in [
+                ("x_m", s.x_m),
+                ("y_m", s.y_m),
+                ("vx_mps", s.vx_mps),
+                ("vy_mps", s.vy_mps),
+            ] {
+                finite(&format!("{prefix}.{name}"), v)?;
+            }
+            if !(0.0..=100_000.0).contains(&s.y_m) {
+                return Err(CaseError::new(
+                    format!("{prefix}.y_m"),
+                    "must lie in the atmosphere model's range 0..=100000 m",
+                ));
+            }
+        }
+        if self.landing.y_m >= self.entry.y_m {
+            return Err(CaseError::new(
+                "landing.y_m",
+                "the landing state must lie below the entry state",
+            ));
+        }
+        let g0 = crate::model::G0_MPS2;
+        let energy = |s: &StateSpec| s.vx_mps.powi(2) + s.vy_mps.powi(2) + 2.0 * g0 * s.y_m;
+        if energy(&self.landing) >= energy(&self.entry) {
+            return Err(CaseError::new(
+                "entry",
+                "the entry energy (v^2 + 2 g0 y) must exceed the landing energy: the energy cutoff is never reached",
+            ));
+        }
+
+        let v = &self.vehicle;
+        for (name, val) in [
+            ("vehicle.volume_m3", v.volume_m3),
+            ("vehicle.lander_mass_kg", v.lander_mass_kg),
+            ("vehicle.payload_mass_kg", v.payload_mass_kg),
+            ("vehicle.aeroshell_areal_mass_kg_m2", v.aeroshell_areal_mass_kg_m2),
+        ] {
+            positive(name, val)?;
+        }
+
+        let d = &self.design;
+        finite("design.cone_half_angle_deg", d.cone_half_angle_deg)?;
+        if !(d.cone_half_angle_deg > 0.0 && d.cone_half_angle_deg < 90.0) {
+            return Err(CaseError::new(
+                "design.cone_half_angle_deg",
+                "must lie in (0, 90) degrees",
+            ));
+        }
+        let allowed: &[&str] = match self.problem {
+            Problem::Glide => &[CONE_HALF_ANGLE_DEG],
+            Problem::GlideParachute => &[CONE_HALF_ANGLE_DEG, PARACHUTE_DIAMETER_M, SWITCH_TIME_S],
+        };
+        for (i, f) in d.fixed.iter().enumerate() {
+            if !allowed.contains(&f.as_str()) {
+                return Err(CaseError::new(
+                    format!("design.fixed[{i}]"),
+                    format!(
+                        "unknown design name {f:?} for problem {}; expected one of {allowed:?}",
+                        self.problem.as_str()
+                    ),
+                ));
+            }
+        }
+        if self.problem == Problem::GlideParachute {
+            positive("design.parachute_diameter_m", d.parachute_diameter_m)?;
+            finite("design.switch_time_s", d.switch_time_s)?;
+            if d.switch_time_s >= 0.0 {
+                return Err(CaseError::new(
+                    "design.switch_time_s",
+                    "must be negative (deployment happens before landing at t = 0)",
+                ));
+            }
+        }
+
+        if let Some(c) = &self.control {
+            if c.alpha_deg.is_empty() {
+                return Err(CaseError::new(
+                    "control.alpha_deg",
+                    "must hold at least one [t_s, alpha_deg] pair",
+                ));
+            }
+            let mut last_t = f64::NEG_INFINITY;
+            for (i, [t, a]) in c.alpha_deg.iter().copied().enumerate() {
+                let field = format!("control.alpha_deg[{i}]");
+                if !t.is_finite() || !a.is_finite() {
+                    return Err(CaseError::new(field, "must be finite numbers"));
+                }
+                if t > 0.0 {
+                    return Err(CaseError::new(field, "t_s must be <= 0"));
+                }
+                if a.abs() > 90.0 {
+                    return Err(CaseError::new(field, "alpha_deg must lie in [-90, 90]"));
+                }
+                if t <= last_t {
+                    return Err(CaseError::new(field, "t_s must increase strictly"));
+                }
+                last_t = t;
+            }
+        }
+
+        finite("wind.scale", self.wind.scale)?;
+        if self.wind.scale < 0.0 {
+            return Err(CaseError::new("wind.scale", "must be >= 0"));
+        }
+
+        let c = &self.constraints;
+        for (name, val) in [
+            ("constraints.q_max_pa", c.q_max_pa),
+            ("constraints.q_weight", c.q_weight),
+            ("constraints.q_max_parachute_pa", c.q_max_parachute_pa),
+            ("constraints.q_weight_parachute", c.q_weight_parachute),
+        ] {
+            if let Some(val) = val {
+                positive(name, val)?;
+            }
+        }
+        if self.problem == Problem::Glide
+            && (c.q_max_parachute_pa.is_some() || c.q_weight_parachute.is_some())
+        {
+            return Err(CaseError::new(
+                "constraints.q_max_parachute_pa",
+                "only a glide_parachute case has a parachute phase",
+            ));
+        }
+        finite("constraints.alpha_max_deg", c.alpha_max_deg)?;
+        if !(c.alpha_max_deg > 0.0 && c.alpha_max_deg <= 90.0) {
+            return Err(CaseError::new(
+                "constraints.alpha_max_deg",
+                "must lie in (0, 90] degrees",
+            ));
+        }
+
+        let s = &self.solver;
+        if let Some(h) = s.step_s {
+            finite("solver.step_s", h)?;
+            if !(0.001..=1.0).contains(&h) {
+                return Err(CaseError::new(
+                    "solver.step_s",
+                    "must lie in [0.001, 1] s",
+                ));
+            }
+        }
+        if s.max_iterations == Some(0) {
+            return Err(CaseError::new("solver.max_iterations", "must be >= 1"));
+        }
+        for (name, val) in [
+            ("solver.tolerance_x_m", s.tolerance_x_m),
+            ("solver.tolerance_y_m", s.tolerance_y_m),
+            ("solver.tolerance_vx_mps", s.tolerance_vx_mps),
+            ("solver.gamma_tolerance", s.gamma_tolerance),
+            ("solver.stall_cost_kg", s.stall_cost_kg),
+        ] {
+            if let Some(val) = val {
+                positive(name, val)?;
+            }
+        }
+        if let Some(g) = s.constraint_gain {
+            finite("solver.constraint_gain", g)?;
+            if !(g > 0.0 && g <= 1.0) {
+                return Err(CaseError::new("solver.constraint_gain", "must lie in (0, 1]"));
+            }
+        }
+        if let Some(w) = &self.warm_start
+            && w.job_id.trim().is_empty()
+        {
+            return Err(CaseError::new("warm_start.job_id", "must not be empty"));
+        }
+        Ok(())
+    }
+}
+
+fn finite(field: &str, v: f64) -> Result<(), CaseError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(CaseError::new(field, "must be a finite number"))
+    }
+}
+
+fn positive(field: &str, v: f64) -> Result<(), CaseError> {
+    finite(field, v)?;
+    if v > 0.0 {
+        Ok(())
+    } else {
+        Err(CaseError::new(field, "must be > 0"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BASE: &str = include_str!("../examples/glide_baseline.json");
+
+    fn with(edit: impl FnOnce(&mut serde_json::Value)) -> Result<Case, CaseError> {
+        let mut v: serde_json::Value = serde_json::from_str(BASE).unwrap();
+        edit(&mut v);
+        Case::from_json(&v.to_string())
+    }
+
+    #[test]
+    fn shipped_cases_parse_and_validate() {
+        for text in [
+            include_str!("../examples/glide_baseline.json"),
+            include_str!("../examples/glide_qmax400.json"),
+            include_str!("../examples/glide_head_least_100.json"),
+            include_str!("../examples/glide_parachute_baseline.json"),
+            include_str!("../examples/glide_parachute_qmax600.json"),
+            include_str!("../examples/glide_parachute_head_most_100.json"),
+        ] {
+            Case::from_json(text).unwrap();
+        }
+    }
+
+    #[test]
+    fn defaults_follow_cases_md() {
+        let c = Case::from_json(BASE).unwrap();
+        assert_eq!(c.wind.scale, 1.0);
+        assert_eq!(c.wind.direction, WindDirection::Head);
+        assert_eq!(c.constraints.alpha_max_deg, 90.0);
+        assert_eq!(c.vehicle.payload_mass_kg, 1000.0);
+        assert_eq!(c.design.parachute_diameter_m, 17.0);
+        assert_eq!(c.design.switch_time_s, -17.7);
+    }
+
+    #[test]
+    fn unknown_field_is_named() {
+        let e = with(|v| v["wind"]["scael"] = 1.0.into()).unwrap_err();
+        assert_eq!(e.field, "wind.scael");
+        assert!(e.rule.contains("unknown field"), "{e}");
+    }
+
+    #[test]
+    fn missing_and_mistyped_fields_are_named() {
+        let e = with(|v| {
+            v.as_object_mut().unwrap().remove("landing");
+        })
+        .unwrap_err();
+        assert!(e.rule.contains("landing"), "{e}");
+        let e = with(|v| v["entry"]["y_m"] = "high".into()).unwrap_err();
+        assert_eq!(e.field, "entry.y_m");
+        let e = with(|v| v["wind"]["profile"] = "hurricane".into()).unwrap_err();
+        assert_eq!(e.field, "wind.profile");
+    }
+
+    #[test]
+    fn rules_are_enforced() {
+        let cases: Vec<(fn(&mut serde_json::Value), &str)> = vec![
+            (|v| v["design"]["cone_half_angle_deg"] = 95.0.into(), "design.cone_half_angle_deg"),
+            (|v| v["design"]["cone_half_angle_deg"] = 0.0.into(), "design.cone_half_angle_deg"),
+            (|v| v["wind"]["scale"] = (-0.5).into(), "wind.scale"),
+            (|v| v["landing"]["y_m"] = 40000.0.into(), "landing.y_m"),
+            (|v| v["entry"]["y_m"] = 120000.0.into(), "entry.y_m"),
+            (|v| v["constraints"]["q_max_pa"] = (-1.0).into(), "constraints.q_max_pa"),
+            (|v| v["constraints"]["alpha_max_deg"] = 120.0.into(), "constraints.alpha_max_deg"),
+            (|v| v["solver"] = serde_json::json!({"step_s": 5.0}), "solver.step_s"),
+            (
+                |v| v["control"] = serde_json::json!({"alpha_deg": [[1.0, 0.0]]}),
+                "control.alpha_deg[0]",
+            ),
+            (
+                |v| v["control"] = serde_json::json!({"alpha_deg": [[-5.0, 0.0], [-10.0, 1.0]]}),
+                "control.alpha_deg[1]",
+            ),
+            (
+                |v| v["design"]["fixed"] = serde_json::json!(["switch_time_s"]),
+                "design.fixed[0]",
+            ),
+        ];
+        for (edit, field) in cases {
+            let e = with(edit).unwrap_err();
+            assert_eq!(e.field, field, "{e}");
+        }
+    }
+
+    #[test]
+    fn parachute_rules() {
+        let text = include_str!("../examples/glide_parachute_baseline.json");
+        let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
+        v["design"]["parachute_diameter_m"] = (-3.0).into();
+        let e = Case::from_json(&v.to_string()).unwrap_err();
+        assert_eq!(e.field, "design.parachute_diameter_m");
+        v["design"]["parachute_diameter_m"] = 17.0.into();
+        v["design"]["switch_time_s"] = 3.0.into();
+        let e = Case::from_json(&v.to_string()).unwrap_err();
+        assert_eq!(e.field, "design.switch_time_s");
+    }
+}

@@ -1,0 +1,64 @@
+//! The integrated design/control/trajectory optimiser (ALGORITHM.md).
+//!
+//! Interface for the service: a validated case in, one [`ProgressEvent`] per
+//! iteration out through an [`Observer`], a [`SolveResult`] at the end. No I/O.
+
+use std::sync::atomic::AtomicBool;
+
+use crate::case::Case;
+use crate::result::{ProgressEvent, SolveResult};
+
+/// How progress leaves the solver (argmin's `Observe`).
+pub trait Observer {
+    fn observe_iter(&mut self, event: &ProgressEvent);
+}
+
+/// An observer that drops every event.
+pub struct NoObserver;
+impl Observer for NoObserver {
+    fn observe_iter(&mut self, _event: &ProgressEvent) {}
+}
+
+impl<F: FnMut(&ProgressEvent)> Observer for F {
+    fn observe_iter(&mut self, event: &ProgressEvent) {
+        self(event)
+    }
+}
+
+/// A warm start: the design and pitch history of an earlier result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StartPoint {
+    pub cone_half_angle_deg: f64,
+    pub parachute_diameter_m: Option<f64>,
+    pub switch_time_s: Option<f64>,
+    /// `(t_s, theta_deg)` pairs, t_s <= 0, any order.
+    pub theta_deg: Vec<(f64, f64)>,
+}
+
+impl StartPoint {
+    pub fn from_result(r: &SolveResult) -> StartPoint {
+        StartPoint {
+            cone_half_angle_deg: r.design.cone_half_angle_deg,
+            parachute_diameter_m: r.design.parachute_diameter_m,
+            switch_time_s: r.design.switch_time_s,
+            theta_deg: r
+                .trajectory
+                .t_s
+                .iter()
+                .copied()
+                .zip(r.trajectory.theta_deg.iter().copied())
+                .collect(),
+        }
+    }
+}
+
+/// Solve a validated case. Never panics on user input: failure is a status.
+pub fn solve(
+    case: &Case,
+    start: Option<&StartPoint>,
+    observer: &mut dyn Observer,
+    cancel: &AtomicBool,
+) -> SolveResult {
+    let _ = (case, start, observer, cancel);
+    unimplemented!("optimizer lands with issue 3")
+}

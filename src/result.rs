@@ -1,0 +1,155 @@
+//! The result of a solve (CASES.md "Result"): the public contract a job returns.
+
+use serde::{Deserialize, Serialize};
+
+/// How a solve ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SolveStatus {
+    Converged,
+    Stalled,
+    Infeasible,
+    Diverged,
+    OutOfModel,
+    Cancelled,
+    Failed,
+}
+
+impl SolveStatus {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SolveStatus::Converged => "converged",
+            SolveStatus::Stalled => "stalled",
+            SolveStatus::Infeasible => "infeasible",
+            SolveStatus::Diverged => "diverged",
+            SolveStatus::OutOfModel => "out_of_model",
+            SolveStatus::Cancelled => "cancelled",
+            SolveStatus::Failed => "failed",
+        }
+    }
+}
+
+/// Design values; `None` where the problem has no such parameter.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DesignOut {
+    pub cone_half_angle_deg: f64,
+    pub parachute_diameter_m: Option<f64>,
+    pub switch_time_s: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MassBreakdown {
+    pub total: f64,
+    pub aeroshell: f64,
+    pub parachute: Option<f64>,
+    pub lander_or_payload: f64,
+}
+
+/// `psi`: the entry state reached minus the entry state asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ConstraintViolation {
+    pub x_m: f64,
+    pub y_m: f64,
+    pub vx_mps: f64,
+}
+
+/// Time histories on every integration grid point, landing (t = 0) first.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct TrajectoryOut {
+    pub t_s: Vec<f64>,
+    pub x_m: Vec<f64>,
+    pub y_m: Vec<f64>,
+    pub vx_mps: Vec<f64>,
+    pub vy_mps: Vec<f64>,
+    pub theta_deg: Vec<f64>,
+    pub alpha_deg: Vec<f64>,
+    pub gamma_deg: Vec<f64>,
+    pub q_pa: Vec<f64>,
+    pub mach: Vec<f64>,
+    pub wind_mps: Vec<f64>,
+    pub phase: Vec<String>,
+}
+
+impl TrajectoryOut {
+    /// The CSV column names, in order.
+    pub const CSV_HEADER: &'static str =
+        "t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,phase";
+
+    /// The histories as CSV (header line first).
+    pub fn to_csv(&self) -> String {
+        use std::fmt::Write;
+        let mut out = String::with_capacity(self.t_s.len() * 120);
+        out.push_str(Self::CSV_HEADER);
+        out.push('\n');
+        for i in 0..self.t_s.len() {
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{},{},{},{},{},{},{},{}",
+                self.t_s[i],
+                self.x_m[i],
+                self.y_m[i],
+                self.vx_mps[i],
+                self.vy_mps[i],
+                self.theta_deg[i],
+                self.alpha_deg[i],
+                self.gamma_deg[i],
+                self.q_pa[i],
+                self.mach[i],
+                self.wind_mps[i],
+                self.phase[i]
+            );
+        }
+        out
+    }
+}
+
+/// The solver settings a result was computed with.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SolverEcho {
+    pub step_s: f64,
+    pub direction: String,
+    pub max_iterations: u32,
+}
+
+/// Which bounds of the physical design were active when the solve stopped.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct ActiveBounds {
+    pub design: Vec<String>,
+}
+
+/// The result of a solve (CASES.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SolveResult {
+    pub status: SolveStatus,
+    pub stop_reason: String,
+    pub iterations: u32,
+    pub design: DesignOut,
+    pub mass_kg: MassBreakdown,
+    pub cost: f64,
+    pub penalty: f64,
+    pub gamma: f64,
+    pub constraint_violation: ConstraintViolation,
+    pub max_q_pa: f64,
+    pub flight_time_s: f64,
+    pub solver: SolverEcho,
+    #[serde(default)]
+    pub active_bounds: ActiveBounds,
+    pub trajectory: TrajectoryOut,
+}
+
+/// One iteration's progress, sent to an observer (and stored by the service).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ProgressEvent {
+    pub iteration: u32,
+    pub cost: f64,
+    pub mass_kg: f64,
+    pub penalty: f64,
+    /// Weighted root-sum-square of psi (each component over its tolerance).
+    pub psi_norm: f64,
+    pub gamma: f64,
+    pub step_scale: f64,
+    pub design: DesignOut,
+    pub max_q_pa: f64,
+    /// `constraint` (constraint-only steps) or `cost` (cost descent along the constraints).
+    pub phase: String,
+}
