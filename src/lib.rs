@@ -14,3 +14,5 @@ pub mod api;
 pub mod dashboard;
 pub mod jobs;
 pub mod store;
+pub mod dual;
+pub mod dynamics;

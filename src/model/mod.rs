@@ -1,4 +1,11 @@
-//! Physical models of MODEL.md, one small module each.
+//! Physical models of MODEL.md, one small module each. All are pure
+//! functions, generic over [`crate::dual::Scalar`] so that dual numbers give
+//! their exact partial derivatives.
+
+pub mod aero;
+pub mod atmosphere;
+pub mod vehicle;
+pub mod wind;
 
 /// Mars surface gravity (MODEL.md §1, Eq. 4.1).
 pub const G0_MPS2: f64 = 3.7176;

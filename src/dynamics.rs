@@ -1,0 +1,163 @@
+//! Equations of motion of both flight phases (MODEL.md §2, §7) and the running
+//! cost of the dynamic-pressure and angle-of-attack bounds (MODEL.md §8,
+//! ALGORITHM.md §6), in physical (forward) time.
+
+use crate::dual::Scalar;
+use crate::model::aero::{
+    LANDER_DRAG_COEFFICIENT, cone_coefficients, cone_zero_alpha_drag, line_length_correction,
+    parachute_drag_vs_mach,
+};
+use crate::model::atmosphere::{density_kg_m3, speed_of_sound_mps};
+use crate::model::vehicle::Vehicle;
+use crate::model::wind::Wind;
+use crate::model::G0_MPS2;
+
+/// Flight phase.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// Hypersonic glide of the aeroshell; pitch is the control.
+    Glide,
+    /// Parachute-aided descent of lander + parachute; no control (alpha = 0).
+    Parachute,
+}
+
+impl Phase {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Phase::Glide => "glide",
+            Phase::Parachute => "parachute",
+        }
+    }
+}
+
+/// State `[x, y, vx, vy]` (m, m, m/s, m/s), inertial velocities (MODEL.md §1).
+pub type State<S> = [S; 4];
+
+/// Air-relative quantities at a state (MODEL.md §2, 4.34–4.38).
+#[derive(Debug, Clone, Copy)]
+pub struct AirData<S> {
+    pub wind_mps: S,
+    /// Horizontal velocity relative to the air, vx - W(y).
+    pub vx_air_mps: S,
+    pub speed_mps: S,
+    pub flight_path_angle_rad: S,
+    pub density_kg_m3: S,
+    pub dynamic_pressure_pa: S,
+    pub mach: S,
+}
+
+#[inline]
+pub fn air_data<S: Scalar>(x: &State<S>, wind: &Wind) -> AirData<S> {
+    let w = wind.speed_mps(x[1]);
+    let vxl = x[2] - w;
+    let v = (vxl * vxl + x[3] * x[3]).sqrt();
+    let rho = density_kg_m3(x[1]);
+    AirData {
+        wind_mps: w,
+        vx_air_mps: vxl,
+        speed_mps: v,
+        flight_path_angle_rad: x[3].atan2(vxl),
+        density_kg_m3: rho,
+        dynamic_pressure_pa: rho * v * v * 0.5,
+        mach: v / speed_of_sound_mps(x[1]),
+    }
+}
+
+/// The bounds that enter the running cost, with their weights (SI, CASES.md).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    /// Glide-phase dynamic-pressure bound and weight KQ.
+    pub q_max_pa: Option<f64>,
+    pub q_weight: f64,
+    /// Parachute-phase bound and weight KQp.
+    pub q_max_parachute_pa: Option<f64>,
+    pub q_weight_parachute: f64,
+    /// Glide-phase |alpha| bound and the weight of its penalty (thesis Eq. 7.1).
+    pub alpha_max_rad: f64,
+    pub alpha_weight: f64,
+}
+
+/// Everything the right-hand side needs besides state and control.
+#[derive(Debug, Clone, Copy)]
+pub struct Environment<'a, S> {
+    pub vehicle: &'a Vehicle<S>,
+    /// Zero-alpha drag of the cone, C_Do(delta_c).
+    pub cone_cdo: S,
+    /// K_CD(l_e / D0) * parachute area and lander C_D * area: the parachute-phase drag areas.
+    pub parachute_drag_area_per_cd_m2: S,
+    pub lander_drag_area_m2: S,
+    pub wind: &'a Wind,
+    pub bounds: &'a Bounds,
+}
+
+impl<'a, S: Scalar> Environment<'a, S> {
+    pub fn new(vehicle: &'a Vehicle<S>, cone_half_angle_rad: S, wind: &'a Wind, bounds: &'a Bounds) -> Self {
+        let kcd = line_length_correction(vehicle.line_length_m / vehicle.parachute_diameter_m);
+        Environment {
+            vehicle,
+            cone_cdo: cone_zero_alpha_drag(cone_half_angle_rad),
+            parachute_drag_area_per_cd_m2: kcd * vehicle.parachute_area_m2,
+            lander_drag_area_m2: vehicle.lander_area_m2 * LANDER_DRAG_COEFFICIENT,
+            wind,
+            bounds,
+        }
+    }
+}
+
+/// Physical time derivative of the state and the running cost L at `x`.
+///
+/// `theta_rad` (pitch) is the control in the glide phase and ignored in the
+/// parachute phase. Returns `(f, L)`.
+#[inline]
+pub fn rates<S: Scalar>(phase: Phase, x: &State<S>, theta_rad: S, env: &Environment<S>) -> (State<S>, S) {
+    let air = air_data(x, env.wind);
+    let q = air.dynamic_pressure_pa;
+    let cos_g = air.vx_air_mps / air.speed_mps;
+    let sin_g = x[3] / air.speed_mps;
+    let (drag, lift, mass, penalty) = match phase {
+        Phase::Glide => {
+            let alpha = theta_rad - air.flight_path_angle_rad;
+            let (cd, cl) = cone_coefficients(env.cone_cdo, alpha);
+            let qa = q * env.vehicle.aeroshell_area_m2;
+            let b = env.bounds;
+            let mut penalty = S::cst(0.0);
+            if let Some(qmax) = b.q_max_pa {
+                let over = (q - qmax).pos();
+                penalty = penalty + over * over * b.q_weight;
+            }
+            let over_alpha = (alpha.abs() - b.alpha_max_rad).pos();
+            penalty = penalty + over_alpha * over_alpha * b.alpha_weight;
+            (qa * cd, qa * cl, env.vehicle.entry_mass_kg, penalty)
+        }
+        Phase::Parachute => {
+            let cdp = parachute_drag_vs_mach(air.mach);
+            let drag = q * (env.lander_drag_area_m2 + env.parachute_drag_area_per_cd_m2 * cdp);
+            let mut penalty = S::cst(0.0);
+            if let Some(qmax) = env.bounds.q_max_parachute_pa {
+                let over = (q - qmax).pos();
+                penalty = over * over * env.bounds.q_weight_parachute;
+            }
+            (drag, S::cst(0.0), env.vehicle.descent_mass_kg, penalty)
+        }
+    };
+    let f = [
+        x[2],
+        x[3],
+        (-(drag * cos_g) - lift * sin_g) / mass,
+        (lift * cos_g - drag * sin_g) / mass - G0_MPS2,
+    ];
+    (f, penalty)
+}
+
+/// Energy cutoff Omega = (v^2 + 2 g0 y) - (vf^2 + 2 g0 yf) (MODEL.md §8, 4.29).
+#[inline]
+pub fn energy_cutoff<S: Scalar>(x: &State<S>, entry: &[f64; 4]) -> S {
+    let e_entry = entry[2] * entry[2] + entry[3] * entry[3] + 2.0 * G0_MPS2 * entry[1];
+    x[2] * x[2] + x[3] * x[3] + x[1] * (2.0 * G0_MPS2) - e_entry
+}
+
+/// Terminal constraints psi = [x - xf, y - yf, vx - vxf] (MODEL.md §8, 4.30).
+#[inline]
+pub fn terminal_constraints<S: Scalar>(x: &State<S>, entry: &[f64; 4]) -> [S; 3] {
+    [x[0] - entry[0], x[1] - entry[1], x[2] - entry[2]]
+}

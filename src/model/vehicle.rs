@@ -1,0 +1,167 @@
+//! Vehicle geometry and masses (MODEL.md §5, Eq. 3.1–3.13).
+
+use crate::case::VehicleSpec;
+use crate::dual::Scalar;
+
+/// Disk-gap-band gores (N), canopy areal mass (kg/m^2), line mass per length (kg/m).
+pub const GORES: f64 = 72.0;
+pub const CANOPY_AREAL_MASS_KG_M2: f64 = 0.0983;
+pub const LINE_MASS_KG_M: f64 = 0.00397;
+/// 12.5 % geometric porosity: the cloth covers 0.875 of the nominal area (3.10).
+pub const CANOPY_CLOTH_FRACTION: f64 = 0.875;
+/// Whole system over canopy + lines: 1.435 * 1.32 (3.12–3.13).
+pub const PARACHUTE_SYSTEM_FACTOR: f64 = 1.8942;
+/// Lander diameter over aeroshell base diameter (3.6); trailing distance over lander diameter (3.7).
+pub const LANDER_DIAMETER_RATIO: f64 = 0.8;
+pub const TRAILING_DISTANCE_RATIO: f64 = 8.5;
+/// Inflated over nominal parachute diameter (3.8–3.9).
+pub const INFLATED_DIAMETER_RATIO: f64 = 0.72;
+
+/// The masses and areas that a design `(delta_c, D0)` implies.
+///
+/// Generic over the scalar so that a dual number carries the derivatives of
+/// every quantity with respect to the design parameters.
+#[derive(Debug, Clone, Copy)]
+pub struct Vehicle<S> {
+    /// Aeroshell cone base diameter d_a (3.5).
+    pub base_diameter_m: S,
+    /// Aeroshell reference (base) area A_po.
+    pub aeroshell_area_m2: S,
+    /// Aeroshell mass m_a, base plus lateral area (3.4).
+    pub aeroshell_mass_kg: S,
+    /// Lander diameter d_l (3.6) and area A_l.
+    pub lander_diameter_m: S,
+    pub lander_area_m2: S,
+    /// Suspension line length l_e (3.8–3.9).
+    pub line_length_m: S,
+    /// Parachute nominal diameter D0 and area A_p.
+    pub parachute_diameter_m: S,
+    pub parachute_area_m2: S,
+    /// Whole parachute system mass m_o (3.12–3.13).
+    pub parachute_mass_kg: S,
+    /// Lander (glide_parachute) or fixed payload (glide) mass.
+    pub lander_or_payload_kg: f64,
+    /// Mass in the glide phase m_v (3.1) and in the parachute phase m_p (3.3).
+    pub entry_mass_kg: S,
+    pub descent_mass_kg: S,
+}
+
+impl<S: Scalar> Vehicle<S> {
+    /// The coupled vehicle of Chapter 6: m_v = m_l + m_o + m_a.
+    pub fn glide_parachute(spec: &VehicleSpec, cone_half_angle_rad: S, parachute_diameter_m: S) -> Self {
+        let mut v = Self::geometry(spec, cone_half_angle_rad, parachute_diameter_m);
+        v.lander_or_payload_kg = spec.lander_mass_kg;
+        v.descent_mass_kg = v.parachute_mass_kg + spec.lander_mass_kg;
+        v.entry_mass_kg = v.descent_mass_kg + v.aeroshell_mass_kg;
+        v
+    }
+
+    /// The glide-only vehicle of Chapter 5: m_v = m_a + fixed payload.
+    /// The parachute quantities are those of a nominal 17 m canopy, unused.
+    pub fn glide(spec: &VehicleSpec, cone_half_angle_rad: S) -> Self {
+        let mut v = Self::geometry(spec, cone_half_angle_rad, S::cst(17.0));
+        v.lander_or_payload_kg = spec.payload_mass_kg;
+        v.entry_mass_kg = v.aeroshell_mass_kg + spec.payload_mass_kg;
+        v.descent_mass_kg = v.entry_mass_kg;
+        v
+    }
+
+    fn geometry(spec: &VehicleSpec, delta_c: S, d0: S) -> Self {
+        let pi = std::f64::consts::PI;
+        let d_a = (delta_c.tan() * (24.0 * spec.volume_m3 / pi)).cbrt();
+        let a_po = d_a * d_a * (pi / 4.0);
+        let m_a = a_po * (S::cst(1.0) / delta_c.sin() + 1.0) * spec.aeroshell_areal_mass_kg_m2;
+        let d_l = d_a * LANDER_DIAMETER_RATIO;
+        let a_l = d_l * d_l * (pi / 4.0);
+        let l_t = d_l * TRAILING_DISTANCE_RATIO;
+        let half_inflated = d0 * (INFLATED_DIAMETER_RATIO / 2.0);
+        let l_e = (half_inflated * half_inflated + l_t * l_t).sqrt();
+        let a_p = d0 * d0 * (pi / 4.0);
+        let m_c = a_p * (CANOPY_CLOTH_FRACTION * CANOPY_AREAL_MASS_KG_M2);
+        let m_le = l_e * (GORES * LINE_MASS_KG_M);
+        let m_o = (m_c + m_le) * PARACHUTE_SYSTEM_FACTOR;
+        Vehicle {
+            base_diameter_m: d_a,
+            aeroshell_area_m2: a_po,
+            aeroshell_mass_kg: m_a,
+            lander_diameter_m: d_l,
+            lander_area_m2: a_l,
+            line_length_m: l_e,
+            parachute_diameter_m: d0,
+            parachute_area_m2: a_p,
+            parachute_mass_kg: m_o,
+            lander_or_payload_kg: 0.0,
+            entry_mass_kg: S::cst(0.0),
+            descent_mass_kg: S::cst(0.0),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn deg(d: f64) -> f64 {
+        d.to_radians()
+    }
+
+    #[test]
+    fn aeroshell_mass_minimum() {
+        let spec = VehicleSpec::default();
+        let (mut best_d, mut best_m) = (0.0, f64::MAX);
+        for i in 0..=20_000 {
+            let d = 10.0 + 20.0 * i as f64 / 20_000.0;
+            let m = Vehicle::glide(&spec, deg(d)).aeroshell_mass_kg;
+            if m < best_m {
+                (best_d, best_m) = (d, m);
+            }
+        }
+        assert!((best_m - 2083.76).abs() < 0.01, "{best_m}");
+        assert!((best_d - 19.47).abs() < 0.01, "{best_d}");
+        let v = Vehicle::glide(&spec, deg(best_d));
+        assert!((v.base_diameter_m - 8.15).abs() < 0.01, "{}", v.base_diameter_m);
+        // Cone length from base radius and half angle.
+        let length = v.base_diameter_m / 2.0 / deg(best_d).tan();
+        assert!((length - 11.5).abs() < 0.05, "{length}");
+        // The cone holds the fixed volume.
+        let vol = std::f64::consts::PI / 3.0 * (v.base_diameter_m / 2.0).powi(2) * length;
+        assert!((vol - 200.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn coupled_masses_match_thesis_tables() {
+        let spec = VehicleSpec::default();
+        for (d, d0, expect) in [
+            (19.4, 13.7, 3087.8),
+            (19.4, 2.5, 3064.5),
+            (19.4, 16.5, 3098.7),
+            (19.5, 14.8, 3091.9),
+            (19.4, 8.8, 3073.7),
+        ] {
+            let m = Vehicle::glide_parachute(&spec, deg(d), d0).entry_mass_kg;
+            assert!((m - expect).abs() < 0.05, "{d} deg {d0} m: {m} vs {expect}");
+        }
+    }
+
+    #[test]
+    fn line_lengths_match_table_7_3() {
+        let spec = VehicleSpec::default();
+        // delta_c giving d_a = 8.15 m: tan(delta) = pi d^3 / (24 Vol).
+        let delta = (std::f64::consts::PI * 8.15f64.powi(3) / (24.0 * 200.0)).atan();
+        for (d0, expect) in [(2.0, 55.4), (10.0, 55.5), (18.0, 55.8)] {
+            let v = Vehicle::glide_parachute(&spec, delta, d0);
+            assert!((v.base_diameter_m - 8.15).abs() < 1e-9);
+            assert!((v.line_length_m - expect).abs() < 0.05, "{d0}: {}", v.line_length_m);
+        }
+    }
+
+    #[test]
+    fn phase_masses() {
+        let spec = VehicleSpec::default();
+        let v = Vehicle::glide_parachute(&spec, deg(20.0), 14.0);
+        assert!((v.descent_mass_kg - (950.0 + v.parachute_mass_kg)).abs() < 1e-9);
+        assert!((v.entry_mass_kg - v.descent_mass_kg - v.aeroshell_mass_kg).abs() < 1e-9);
+        let g = Vehicle::glide(&spec, deg(20.0));
+        assert!((g.entry_mass_kg - g.aeroshell_mass_kg - 1000.0).abs() < 1e-9);
+    }
+}
