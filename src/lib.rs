@@ -15,4 +15,6 @@ pub mod dashboard;
 pub mod jobs;
 pub mod store;
 pub mod dual;
+pub mod adjoint;
 pub mod dynamics;
+pub mod simulator;

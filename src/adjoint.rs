@@ -1,0 +1,254 @@
+//! The backward sweep (ALGORITHM.md §2–3): influence functions and the
+//! gradients of the cost J and the terminal constraints psi with respect to
+//! the pitch on every grid node and to the design parameters.
+//!
+//! This is the discrete adjoint of the RK4 simulation: each step's Jacobian
+//! comes from one dual-number RK4 step, so the gradients are those of the
+//! simulated J and psi themselves (up to round-off), the cutoff's free final
+//! time and the switch time included. It is the same recursion as the
+//! thesis' lambda / Lambda equations, with the same terminal conditions,
+//! applied step by step.
+
+use crate::case::Problem;
+use crate::dual::{Dual, Scalar};
+use crate::dynamics::{Environment, Phase, State, energy_cutoff, rates, terminal_constraints};
+use crate::simulator::{Design, SimConfig, Trajectory, linear_pitch, rk4_step};
+
+/// Dual slots: state 0..4, pitch at the interval's ends 4 and 5, cone angle 6,
+/// parachute diameter 7, switch time (as s1) 8, the step length of the final step 9.
+const N: usize = 10;
+type D = Dual<N>;
+const SLOT_THETA_LO: usize = 4;
+const SLOT_THETA_HI: usize = 5;
+const SLOT_CONE: usize = 6;
+const SLOT_DIAMETER: usize = 7;
+const SLOT_SWITCH: usize = 8;
+const SLOT_STEP: usize = 9;
+
+/// Number of design parameters: cone half-angle (rad), parachute diameter (m), switch time t_s1 (s).
+pub const NP: usize = 3;
+
+/// Gradients of J and psi. Parameters are `[delta_c (rad), D0 (m), t_s1 (s)]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Gradients {
+    /// dJ / d theta_n (per grid node, not per second).
+    pub cost_theta: Vec<f64>,
+    /// dJ / dp.
+    pub cost_design: [f64; NP],
+    /// d psi_i / d theta_n.
+    pub psi_theta: [Vec<f64>; 3],
+    /// d psi_i / dp.
+    pub psi_design: [[f64; NP]; 3],
+}
+
+/// Reusable buffers of the backward sweep.
+#[derive(Debug, Default)]
+pub struct Workspace {
+    grads: Option<Gradients>,
+}
+
+/// The backward sweep along `traj` (simulated from `design` with its own pitch).
+pub fn gradients(cfg: &SimConfig, design: &Design, traj: &Trajectory) -> Gradients {
+    let mut ws = Workspace::default();
+    gradients_into(cfg, design, traj, &mut ws);
+    ws.grads.take().expect("filled")
+}
+
+/// [`gradients`] reusing buffers.
+pub fn gradients_into<'w>(cfg: &SimConfig, design: &Design, traj: &Trajectory, ws: &'w mut Workspace) -> &'w Gradients {
+    let nodes = traj.pitch.theta_rad.len();
+    let g = ws.grads.get_or_insert_with(|| Gradients {
+        cost_theta: Vec::new(),
+        cost_design: [0.0; NP],
+        psi_theta: [Vec::new(), Vec::new(), Vec::new()],
+        psi_design: [[0.0; NP]; 3],
+    });
+    for v in std::iter::once(&mut g.cost_theta).chain(g.psi_theta.iter_mut()) {
+        v.clear();
+        v.resize(nodes, 0.0);
+    }
+    g.cost_design = [0.0; NP];
+    g.psi_design = [[0.0; NP]; 3];
+
+    let cone = D::var(design.cone_half_angle_rad, SLOT_CONE);
+    let diameter = D::var(design.parachute_diameter_m, SLOT_DIAMETER);
+    let vehicle = cfg.vehicle(cone, diameter);
+    let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
+
+    // Adjoints of [J, psi_x, psi_y, psi_vx] w.r.t. the state at the current node;
+    // each functional's sensitivity to z is constant (1 for J, 0 for psi).
+    let mut lam = [[0.0f64; 4]; 4];
+    for (i, l) in lam.iter_mut().enumerate().skip(1) {
+        l[i - 1] = 1.0;
+    }
+    let lam_z = [1.0, 0.0, 0.0, 0.0];
+    let mut design_grad = [[0.0f64; NP]; 4];
+    let h = cfg.step_s;
+
+    for (k, seg) in traj.segments.iter().enumerate().rev() {
+        let cols = step_jacobian(traj, k, seg, h, &env, &cfg.entry);
+        // cols[row][slot]: rows 0..4 state, row 4 z.
+        let n = seg.grid_index;
+        for f in 0..4 {
+            let mut grad = [0.0f64; N];
+            for (slot, gs) in grad.iter_mut().enumerate() {
+                let mut acc = lam_z[f] * cols[4][slot];
+                for row in 0..4 {
+                    acc += lam[f][row] * cols[row][slot];
+                }
+                *gs = acc;
+            }
+            lam[f] = [grad[0], grad[1], grad[2], grad[3]];
+            if seg.phase == Phase::Glide {
+                let theta = if f == 0 { &mut g.cost_theta } else { &mut g.psi_theta[f - 1] };
+                theta[n.min(nodes - 1)] += grad[SLOT_THETA_LO];
+                theta[(n + 1).min(nodes - 1)] += grad[SLOT_THETA_HI];
+            }
+            design_grad[f][0] += grad[SLOT_CONE];
+            design_grad[f][1] += grad[SLOT_DIAMETER];
+            // d/dt_s1 = -d/ds1.
+            design_grad[f][2] -= grad[SLOT_SWITCH];
+        }
+    }
+    g.cost_design = design_grad[0];
+    g.cost_design[0] += vehicle.entry_mass_kg.eps[SLOT_CONE];
+    g.cost_design[1] += vehicle.entry_mass_kg.eps[SLOT_DIAMETER];
+    for i in 0..3 {
+        g.psi_design[i] = design_grad[i + 1];
+    }
+    if cfg.problem == Problem::Glide {
+        g.cost_design[1] = 0.0;
+        g.cost_design[2] = 0.0;
+        for row in g.psi_design.iter_mut() {
+            row[1] = 0.0;
+            row[2] = 0.0;
+        }
+    }
+    g
+}
+
+/// Jacobian of one RK4 step: `[row][slot]`, rows = the four states then z.
+///
+/// For the final step, whose length is fixed by Omega(x_out) = 0, the length
+/// is eliminated: `dh = -(Omega_x Phi_in) / (Omega_x Phi_h)` (ALGORITHM.md §2's
+/// cutoff terminal conditions, in discrete form).
+fn step_jacobian(
+    traj: &Trajectory,
+    k: usize,
+    seg: &crate::simulator::Segment,
+    h: f64,
+    env: &Environment<D>,
+    entry: &[f64; 4],
+) -> [[f64; N]; 5] {
+    let xk = traj.x[k];
+    let x: State<D> = [
+        D::var(xk[0], 0),
+        D::var(xk[1], 1),
+        D::var(xk[2], 2),
+        D::var(xk[3], 3),
+    ];
+    let (lo, hi) = traj.pitch.interval(seg.grid_index);
+    let theta_lo = D::var(lo, SLOT_THETA_LO);
+    let theta_hi = D::var(hi, SLOT_THETA_HI);
+    let mut s_a = D::cst(seg.s_start);
+    let mut step = D::cst(seg.h);
+    if seg.starts_at_switch {
+        s_a.eps[SLOT_SWITCH] = 1.0;
+        if !seg.is_final {
+            step.eps[SLOT_SWITCH] = -1.0;
+        }
+    }
+    if seg.ends_at_switch {
+        step.eps[SLOT_SWITCH] = 1.0;
+    }
+    if seg.is_final {
+        step.eps[SLOT_STEP] = 1.0;
+    }
+    let grid_lo = seg.grid_index as f64 * h;
+    let pitch = linear_pitch(theta_lo, theta_hi, grid_lo, h);
+    let (xo, zo) = rk4_step(seg.phase, &x, D::cst(0.0), s_a, step, pitch, env);
+    let mut rows = [xo[0].eps, xo[1].eps, xo[2].eps, xo[3].eps, zo.eps];
+    if seg.is_final {
+        let omega = energy_cutoff(&xo, entry).eps;
+        let omega_h = omega[SLOT_STEP];
+        for row in rows.iter_mut() {
+            let r_h = row[SLOT_STEP];
+            for slot in 0..SLOT_STEP {
+                row[slot] -= r_h * omega[slot] / omega_h;
+            }
+            row[SLOT_STEP] = 0.0;
+        }
+    }
+    rows
+}
+
+/// The partial derivatives of the physical dynamics at one point (ALGORITHM.md §2–3):
+/// `f_x`, `f_u`, `f_p` with `p = [delta_c (rad), D0 (m)]`, and those of the running cost L.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointPartials {
+    pub f: [f64; 4],
+    pub f_x: [[f64; 4]; 4],
+    pub f_u: [f64; 4],
+    pub f_p: [[f64; 2]; 4],
+    pub l: f64,
+    pub l_x: [f64; 4],
+    pub l_u: f64,
+    pub l_p: [f64; 2],
+    /// Vehicle mass of the phase and its design derivatives.
+    pub mass_kg: f64,
+    pub mass_p: [f64; 2],
+}
+
+/// [`PointPartials`] at state `x`, pitch `theta_rad`, design `(cone, diameter)`.
+pub fn point_partials(
+    cfg: &SimConfig,
+    phase: Phase,
+    x: &State<f64>,
+    theta_rad: f64,
+    cone_half_angle_rad: f64,
+    parachute_diameter_m: f64,
+) -> PointPartials {
+    type P = Dual<7>;
+    let xd: State<P> = [P::var(x[0], 0), P::var(x[1], 1), P::var(x[2], 2), P::var(x[3], 3)];
+    let cone = P::var(cone_half_angle_rad, 5);
+    let vehicle = cfg.vehicle(cone, P::var(parachute_diameter_m, 6));
+    let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
+    let (f, l) = rates(phase, &xd, P::var(theta_rad, 4), &env);
+    let mass = match phase {
+        Phase::Glide => vehicle.entry_mass_kg,
+        Phase::Parachute => vehicle.descent_mass_kg,
+    };
+    let mut out = PointPartials {
+        f: [0.0; 4],
+        f_x: [[0.0; 4]; 4],
+        f_u: [0.0; 4],
+        f_p: [[0.0; 2]; 4],
+        l: l.re,
+        l_x: [l.eps[0], l.eps[1], l.eps[2], l.eps[3]],
+        l_u: l.eps[4],
+        l_p: [l.eps[5], l.eps[6]],
+        mass_kg: mass.re,
+        mass_p: [mass.eps[5], mass.eps[6]],
+    };
+    for i in 0..4 {
+        out.f[i] = f[i].re;
+        out.f_x[i] = [f[i].eps[0], f[i].eps[1], f[i].eps[2], f[i].eps[3]];
+        out.f_u[i] = f[i].eps[4];
+        out.f_p[i] = [f[i].eps[5], f[i].eps[6]];
+    }
+    out
+}
+
+/// `Omega_x` at `x` (MODEL.md §8).
+pub fn cutoff_partials(x: &State<f64>, entry: &[f64; 4]) -> [f64; 4] {
+    type P = Dual<4>;
+    let xd: State<P> = [P::var(x[0], 0), P::var(x[1], 1), P::var(x[2], 2), P::var(x[3], 3)];
+    energy_cutoff(&xd, entry).eps
+}
+
+/// `psi_x` at `x` (MODEL.md §8): rows x, y, vx.
+pub fn constraint_partials(x: &State<f64>, entry: &[f64; 4]) -> [[f64; 4]; 3] {
+    type P = Dual<4>;
+    let xd: State<P> = [P::var(x[0], 0), P::var(x[1], 1), P::var(x[2], 2), P::var(x[3], 3)];
+    terminal_constraints(&xd, entry).map(|p| p.eps)
+}

@@ -1,0 +1,540 @@
+//! The negative-time simulator (ALGORITHM.md §1).
+//!
+//! Time before landing `s = -t` runs from the known landing state at `s = 0`
+//! toward entry. RK4 on a uniform grid `s_n = n h`; in the coupled problem the
+//! parachute phase comes first and a partial step lands exactly on the switch
+//! `s1 = -t_s1`; the last step is shortened to land exactly on the energy
+//! cutoff `Omega = 0`. The state carries a fifth component, the running-cost
+//! integral `z = integral L ds`, so that the cost is `J = m_v + z(S)`.
+
+use crate::case::{Case, Problem, VehicleSpec};
+use crate::dual::Scalar;
+use crate::dynamics::{
+    AirData, Bounds, Environment, Phase, State, air_data, energy_cutoff, rates,
+    terminal_constraints,
+};
+use crate::model::aero::parachute_mach_in_range;
+use crate::model::atmosphere;
+use crate::model::vehicle::Vehicle;
+use crate::model::wind::Wind;
+
+/// Default weight KQ of a dynamic-pressure bound (SI: kg / (Pa^2 s)); CASES.md:
+/// 4.0 holds a glide bound to ~0.1 Pa.
+pub const DEFAULT_Q_WEIGHT: f64 = 4.0;
+/// Weight of the |alpha| bound penalty (kg / (rad^2 s)): 1 deg over for 10 s costs 30 kg.
+pub const DEFAULT_ALPHA_WEIGHT: f64 = 1.0e5;
+/// Longest trajectory simulated before giving up on the energy cutoff (s).
+pub const MAX_DURATION_S: f64 = 2_000.0;
+/// Default integration step (s) per problem (ALGORITHM.md §6: the coupled problem needs h <= 0.05 s).
+pub const DEFAULT_STEP_GLIDE_S: f64 = 0.1;
+pub const DEFAULT_STEP_GLIDE_PARACHUTE_S: f64 = 0.05;
+
+/// Everything about a case that stays fixed while the optimiser works.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimConfig {
+    pub problem: Problem,
+    pub landing: [f64; 4],
+    pub entry: [f64; 4],
+    pub vehicle: VehicleSpec,
+    pub wind: Wind,
+    pub bounds: Bounds,
+    pub step_s: f64,
+    pub max_duration_s: f64,
+}
+
+impl SimConfig {
+    pub fn from_case(case: &Case) -> SimConfig {
+        let c = &case.constraints;
+        let default_step = match case.problem {
+            Problem::Glide => DEFAULT_STEP_GLIDE_S,
+            Problem::GlideParachute => DEFAULT_STEP_GLIDE_PARACHUTE_S,
+        };
+        SimConfig {
+            problem: case.problem,
+            landing: case.landing.as_array(),
+            entry: case.entry.as_array(),
+            vehicle: case.vehicle,
+            wind: Wind::from_spec(&case.wind),
+            bounds: Bounds {
+                q_max_pa: c.q_max_pa,
+                q_weight: c.q_weight.unwrap_or(DEFAULT_Q_WEIGHT),
+                q_max_parachute_pa: c.q_max_parachute_pa,
+                q_weight_parachute: c.q_weight_parachute.unwrap_or(DEFAULT_Q_WEIGHT),
+                alpha_max_rad: c.alpha_max_deg.to_radians(),
+                alpha_weight: DEFAULT_ALPHA_WEIGHT,
+            },
+            step_s: case.solver.step_s.unwrap_or(default_step),
+            max_duration_s: MAX_DURATION_S,
+        }
+    }
+
+    /// The vehicle a design implies, for this problem.
+    pub fn vehicle<S: Scalar>(&self, cone_half_angle_rad: S, parachute_diameter_m: S) -> Vehicle<S> {
+        match self.problem {
+            Problem::Glide => Vehicle::glide(&self.vehicle, cone_half_angle_rad),
+            Problem::GlideParachute => {
+                Vehicle::glide_parachute(&self.vehicle, cone_half_angle_rad, parachute_diameter_m)
+            }
+        }
+    }
+}
+
+/// The design parameters in the optimiser's units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Design {
+    pub cone_half_angle_rad: f64,
+    /// Parachute nominal diameter (glide_parachute only).
+    pub parachute_diameter_m: f64,
+    /// Switch (deployment) time as time before landing, `s1 = -t_s1 > 0` (glide_parachute only).
+    pub switch_s: f64,
+}
+
+/// Pitch on the uniform grid `s_n = n * step_s`, piecewise linear, held beyond its end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PitchHistory {
+    pub step_s: f64,
+    pub theta_rad: Vec<f64>,
+}
+
+impl PitchHistory {
+    /// The node values bracketing grid interval `n` (between s_n and s_{n+1}).
+    #[inline]
+    pub fn interval(&self, n: usize) -> (f64, f64) {
+        let last = self.theta_rad.len() - 1;
+        (self.theta_rad[n.min(last)], self.theta_rad[(n + 1).min(last)])
+    }
+
+    /// Pitch at time-before-landing `s`.
+    pub fn at(&self, s: f64) -> f64 {
+        let n = (s / self.step_s).floor().max(0.0) as usize;
+        let (lo, hi) = self.interval(n);
+        let frac = (s / self.step_s - n as f64).clamp(0.0, 1.0);
+        lo + (hi - lo) * frac
+    }
+}
+
+/// A piecewise-linear angle-of-attack schedule over physical time (CASES.md `control.alpha_deg`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AlphaSchedule {
+    /// `(t_s, alpha_rad)`, t increasing.
+    pub points: Vec<(f64, f64)>,
+}
+
+impl AlphaSchedule {
+    pub fn at_time(&self, t_s: f64) -> f64 {
+        interpolate(&self.points, t_s)
+    }
+}
+
+/// Piecewise-linear interpolation in sorted `(x, y)` points, held beyond the ends.
+pub fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
+    let first = points[0];
+    let last = points[points.len() - 1];
+    if x <= first.0 {
+        return first.1;
+    }
+    if x >= last.0 {
+        return last.1;
+    }
+    let i = points.partition_point(|p| p.0 <= x);
+    let (a, b) = (points[i - 1], points[i]);
+    a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0)
+}
+
+/// How the glide-phase pitch is given to a simulation.
+#[derive(Debug, Clone, Copy)]
+pub enum ControlLaw<'a> {
+    /// Pitch on the grid: the optimiser's control.
+    Pitch(&'a PitchHistory),
+    /// theta = alpha(t) + gamma_f(x): turns an alpha guess into a pitch history.
+    Alpha(&'a AlphaSchedule),
+}
+
+/// One RK4 step of the trajectory, from node `k` to node `k + 1`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    pub phase: Phase,
+    pub s_start: f64,
+    pub h: f64,
+    /// Grid interval `[s_n, s_{n+1}]` that holds the step (for the pitch interpolation).
+    pub grid_index: usize,
+    /// A glide step that starts at the switch time (its start moves with s1).
+    pub starts_at_switch: bool,
+    /// A parachute step that ends at the switch time (its length moves with s1).
+    pub ends_at_switch: bool,
+    /// The shortened last step that ends on Omega = 0.
+    pub is_final: bool,
+}
+
+/// A simulated trajectory: nodes from landing (s = 0) to the cutoff (s = S).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    pub s: Vec<f64>,
+    pub x: Vec<State<f64>>,
+    /// Running-cost integral z at each node.
+    pub cost_integral: Vec<f64>,
+    /// Phase of each node (the switch node counts as parachute: the phase that ends there).
+    pub phase: Vec<Phase>,
+    /// `segments[k]` joins node k to node k + 1.
+    pub segments: Vec<Segment>,
+    pub switch_node: Option<usize>,
+    /// The pitch history the trajectory flew (for an alpha law: the one it implies).
+    pub pitch: PitchHistory,
+    /// Masses of the design.
+    pub entry_mass_kg: f64,
+    pub aeroshell_mass_kg: f64,
+    pub parachute_mass_kg: f64,
+    pub lander_or_payload_kg: f64,
+}
+
+impl Trajectory {
+    pub fn duration_s(&self) -> f64 {
+        *self.s.last().expect("a trajectory has nodes")
+    }
+    pub fn final_state(&self) -> &State<f64> {
+        self.x.last().expect("a trajectory has nodes")
+    }
+    /// The running-cost integral: the penalty part of the cost.
+    pub fn penalty(&self) -> f64 {
+        *self.cost_integral.last().expect("a trajectory has nodes")
+    }
+    /// J = m_v + penalty.
+    pub fn cost(&self) -> f64 {
+        self.entry_mass_kg + self.penalty()
+    }
+    /// psi at entry.
+    pub fn psi(&self, entry: &[f64; 4]) -> [f64; 3] {
+        terminal_constraints(self.final_state(), entry)
+    }
+    /// Pitch at node `k` (for the parachute phase: gamma_f, alpha = 0).
+    pub fn theta_at_node(&self, k: usize, wind: &Wind) -> f64 {
+        match self.phase[k] {
+            Phase::Parachute => air_data(&self.x[k], wind).flight_path_angle_rad,
+            Phase::Glide => self.pitch.at(self.s[k]),
+        }
+    }
+    /// Air data at every node.
+    pub fn air(&self, wind: &Wind) -> Vec<AirData<f64>> {
+        self.x.iter().map(|x| air_data(x, wind)).collect()
+    }
+    pub fn max_q_pa(&self, wind: &Wind) -> f64 {
+        self.x
+            .iter()
+            .map(|x| air_data(x, wind).dynamic_pressure_pa)
+            .fold(0.0, f64::max)
+    }
+    /// Largest |alpha| over the glide nodes (rad).
+    pub fn max_abs_alpha_rad(&self, wind: &Wind) -> f64 {
+        (0..self.s.len())
+            .filter(|&k| self.phase[k] == Phase::Glide)
+            .map(|k| {
+                (self.theta_at_node(k, wind) - air_data(&self.x[k], wind).flight_path_angle_rad).abs()
+            })
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Leaving the model's validity, or never reaching the cutoff.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    #[error("altitude {y_m:.0} m at t = {t_s:.2} s is outside the atmosphere model (0-100 km)")]
+    AltitudeOutOfModel { t_s: f64, y_m: f64 },
+    #[error("parachute Mach {mach:.3} at t = {t_s:.2} s is outside the drag fit (0.1-2.6)")]
+    MachOutOfModel { t_s: f64, mach: f64 },
+    #[error("the state became non-finite at t = {t_s:.2} s")]
+    NonFinite { t_s: f64 },
+    #[error("no energy cutoff within {duration_s:.0} s of flight")]
+    NoCutoff { duration_s: f64 },
+    #[error("the energy cutoff (t = {entry_time_s:.2} s) comes before the switch time {switch_time_s:.2} s")]
+    SwitchBeyondEntry { switch_time_s: f64, entry_time_s: f64 },
+}
+
+/// Right-hand side in time-before-landing: `dX/ds = -f`, `dz/ds = L`.
+#[inline]
+fn rhs_s<S: Scalar>(phase: Phase, x: &State<S>, theta: S, env: &Environment<S>) -> (State<S>, S) {
+    let (f, l) = rates(phase, x, theta, env);
+    ([-f[0], -f[1], -f[2], -f[3]], l)
+}
+
+#[inline]
+fn axpy<S: Scalar>(x: &State<S>, a: S, k: &State<S>) -> State<S> {
+    [x[0] + a * k[0], x[1] + a * k[1], x[2] + a * k[2], x[3] + a * k[3]]
+}
+
+/// One classical RK4 step of length `h` from `(x, z)` at `s_a`. `theta(s, x)` gives the pitch.
+#[inline]
+pub fn rk4_step<S: Scalar>(
+    phase: Phase,
+    x: &State<S>,
+    z: S,
+    s_a: S,
+    h: S,
+    theta: impl Fn(S, &State<S>) -> S,
+    env: &Environment<S>,
+) -> (State<S>, S) {
+    let half = h * 0.5;
+    let (k1, l1) = rhs_s(phase, x, theta(s_a, x), env);
+    let x2 = axpy(x, half, &k1);
+    let (k2, l2) = rhs_s(phase, &x2, theta(s_a + half, &x2), env);
+    let x3 = axpy(x, half, &k2);
+    let (k3, l3) = rhs_s(phase, &x3, theta(s_a + half, &x3), env);
+    let x4 = axpy(x, h, &k3);
+    let (k4, l4) = rhs_s(phase, &x4, theta(s_a + h, &x4), env);
+    let w = h / 6.0;
+    let mut out = *x;
+    for i in 0..4 {
+        out[i] = x[i] + w * (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]);
+    }
+    (out, z + w * (l1 + (l2 + l3) * 2.0 + l4))
+}
+
+/// The pitch on grid interval `[s_lo, s_lo + grid_h]` with end values `lo`, `hi`.
+#[inline]
+pub fn linear_pitch<S: Scalar>(lo: S, hi: S, s_lo: f64, grid_h: f64) -> impl Fn(S, &State<S>) -> S {
+    move |s: S, _x: &State<S>| lo + (hi - lo) * ((s - s_lo) / grid_h)
+}
+
+/// Simulate a design flown with a control law. Never panics on a bad design:
+/// leaving the model is a [`SimError`].
+pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Trajectory, SimError> {
+    let h = cfg.step_s;
+    let vehicle = cfg.vehicle(design.cone_half_angle_rad, design.parachute_diameter_m);
+    let env = Environment::new(&vehicle, design.cone_half_angle_rad, &cfg.wind, &cfg.bounds);
+    let coupled = cfg.problem == Problem::GlideParachute;
+    let s1 = if coupled { design.switch_s } else { 0.0 };
+
+    let x0 = cfg.landing;
+    let est_nodes = 2_048;
+    let mut traj = Trajectory {
+        s: Vec::with_capacity(est_nodes),
+        x: Vec::with_capacity(est_nodes),
+        cost_integral: Vec::with_capacity(est_nodes),
+        phase: Vec::with_capacity(est_nodes),
+        segments: Vec::with_capacity(est_nodes),
+        switch_node: None,
+        pitch: PitchHistory {
+            step_s: h,
+            theta_rad: Vec::new(),
+        },
+        entry_mass_kg: vehicle.entry_mass_kg,
+        aeroshell_mass_kg: vehicle.aeroshell_mass_kg,
+        parachute_mass_kg: vehicle.parachute_mass_kg,
+        lander_or_payload_kg: vehicle.lander_or_payload_kg,
+    };
+    let mut phase = if coupled { Phase::Parachute } else { Phase::Glide };
+    let mut x = x0;
+    let mut z = 0.0;
+    let mut s = 0.0;
+    let mut n = 0usize;
+    push_node(&mut traj, s, x, z, phase);
+    check_node(cfg, &x, s, phase)?;
+
+    // Snap a switch within a hair of a grid point onto it: no zero-length steps.
+    let snap = 1e-9 * h;
+    let mut starts_at_switch = false;
+    loop {
+        let grid_lo = n as f64 * h;
+        let grid_hi = grid_lo + h;
+        let (s_b, ends_at_switch) = if phase == Phase::Parachute && s1 <= grid_hi + snap {
+            (if (s1 - grid_hi).abs() <= snap { grid_hi } else { s1 }, true)
+        } else {
+            (grid_hi, false)
+        };
+        let h_seg = s_b - s;
+        let theta_fn = |s_q: f64, xq: &State<f64>| pitch_at(law, s_q, xq, n, grid_lo, h, &cfg.wind);
+        let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
+
+        let omega_new = energy_cutoff(&x_new, &cfg.entry);
+        if !omega_new.is_finite() {
+            return Err(SimError::NonFinite { t_s: -s_b });
+        }
+        if omega_new >= 0.0 {
+            if phase == Phase::Parachute {
+                return Err(SimError::SwitchBeyondEntry {
+                    switch_time_s: -s1,
+                    entry_time_s: -s_b,
+                });
+            }
+            let h_f = cutoff_step(cfg, &x, z, s, h_seg, &env, &theta_fn);
+            let (x_f, z_f) = rk4_step(phase, &x, z, s, h_f, theta_fn, &env);
+            traj.segments.push(Segment {
+                phase,
+                s_start: s,
+                h: h_f,
+                grid_index: n,
+                starts_at_switch,
+                ends_at_switch: false,
+                is_final: true,
+            });
+            push_node(&mut traj, s + h_f, x_f, z_f, phase);
+            check_node(cfg, &x_f, s + h_f, phase)?;
+            break;
+        }
+        traj.segments.push(Segment {
+            phase,
+            s_start: s,
+            h: h_seg,
+            grid_index: n,
+            starts_at_switch,
+            ends_at_switch,
+            is_final: false,
+        });
+        x = x_new;
+        z = z_new;
+        s = s_b;
+        push_node(&mut traj, s, x, z, phase);
+        check_node(cfg, &x, s, phase)?;
+        starts_at_switch = false;
+        if ends_at_switch {
+            traj.switch_node = Some(traj.s.len() - 1);
+            phase = Phase::Glide;
+            starts_at_switch = true;
+        }
+        if (s - grid_hi).abs() <= snap {
+            n += 1;
+            s = n as f64 * h;
+        }
+        if s > cfg.max_duration_s {
+            return Err(SimError::NoCutoff {
+                duration_s: cfg.max_duration_s,
+            });
+        }
+    }
+
+    traj.pitch = match law {
+        ControlLaw::Pitch(p) => {
+            let needed = n + 2;
+            let mut theta = p.theta_rad.clone();
+            let last = *theta.last().unwrap_or(&0.0);
+            theta.resize(needed.max(theta.len()), last);
+            PitchHistory {
+                step_s: h,
+                theta_rad: theta,
+            }
+        }
+        ControlLaw::Alpha(a) => implied_pitch(&traj, a, n + 2, h, &cfg.wind),
+    };
+    Ok(traj)
+}
+
+/// The pitch of a control law at `s_q` inside grid interval `n`.
+#[inline]
+fn pitch_at(law: ControlLaw, s_q: f64, x: &State<f64>, n: usize, grid_lo: f64, h: f64, wind: &Wind) -> f64 {
+    match law {
+        ControlLaw::Pitch(p) => {
+            let (lo, hi) = p.interval(n);
+            lo + (hi - lo) * ((s_q - grid_lo) / h)
+        }
+        ControlLaw::Alpha(a) => a.at_time(-s_q) + air_data(x, wind).flight_path_angle_rad,
+    }
+}
+
+/// Pitch on the grid implied by an alpha law along a simulated trajectory.
+fn implied_pitch(traj: &Trajectory, alpha: &AlphaSchedule, nodes: usize, h: f64, wind: &Wind) -> PitchHistory {
+    let theta = (0..nodes)
+        .map(|n| {
+            let s = n as f64 * h;
+            // The state at grid time s: nodes are increasing in s.
+            let k = traj.s.partition_point(|&sk| sk < s - 1e-9 * h).min(traj.s.len() - 1);
+            let gamma = air_data(&traj.x[k], wind).flight_path_angle_rad;
+            alpha.at_time(-s) + gamma
+        })
+        .collect();
+    PitchHistory {
+        step_s: h,
+        theta_rad: theta,
+    }
+}
+
+/// Step length in `(0, h_seg]` that lands on Omega = 0 (Illinois regula falsi, to 1e-9 relative).
+fn cutoff_step(
+    cfg: &SimConfig,
+    x: &State<f64>,
+    z: f64,
+    s: f64,
+    h_seg: f64,
+    env: &Environment<f64>,
+    theta_fn: &impl Fn(f64, &State<f64>) -> f64,
+) -> f64 {
+    let omega = |hq: f64| {
+        let (xq, _) = rk4_step(Phase::Glide, x, z, s, hq, theta_fn, env);
+        energy_cutoff(&xq, &cfg.entry)
+    };
+    let scale = energy_cutoff(&[0.0; 4], &cfg.entry).abs().max(1.0);
+    let (mut a, mut fa) = (0.0, energy_cutoff(x, &cfg.entry));
+    let (mut b, mut fb) = (h_seg, omega(h_seg));
+    let mut side = 0i8;
+    let mut c = b;
+    for _ in 0..100 {
+        c = (a * fb - b * fa) / (fb - fa);
+        let fc = omega(c);
+        if fc.abs() <= 1e-9 * scale || (b - a).abs() <= 1e-14 * h_seg {
+            return c;
+        }
+        if (fc > 0.0) == (fb > 0.0) {
+            b = c;
+            fb = fc;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        } else {
+            a = c;
+            fa = fc;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    c
+}
+
+fn push_node(traj: &mut Trajectory, s: f64, x: State<f64>, z: f64, phase: Phase) {
+    traj.s.push(s);
+    traj.x.push(x);
+    traj.cost_integral.push(z);
+    traj.phase.push(phase);
+}
+
+fn check_node(cfg: &SimConfig, x: &State<f64>, s: f64, phase: Phase) -> Result<(), SimError> {
+    if !x.iter().all(|v| v.is_finite()) {
+        return Err(SimError::NonFinite { t_s: -s });
+    }
+    if !atmosphere::in_range(x[1]) {
+        return Err(SimError::AltitudeOutOfModel { t_s: -s, y_m: x[1] });
+    }
+    if phase == Phase::Parachute {
+        let mach = air_data(x, &cfg.wind).mach;
+        if !parachute_mach_in_range(mach) {
+            return Err(SimError::MachOutOfModel { t_s: -s, mach });
+        }
+    }
+    Ok(())
+}
+
+impl Trajectory {
+    /// The CASES.md trajectory columns, landing (t = 0) first.
+    pub fn to_output(&self, wind: &Wind) -> crate::result::TrajectoryOut {
+        let n = self.s.len();
+        let mut out = crate::result::TrajectoryOut::default();
+        for k in 0..n {
+            let x = &self.x[k];
+            let air = air_data(x, wind);
+            let theta = self.theta_at_node(k, wind);
+            out.t_s.push(-self.s[k]);
+            out.x_m.push(x[0]);
+            out.y_m.push(x[1]);
+            out.vx_mps.push(x[2]);
+            out.vy_mps.push(x[3]);
+            out.theta_deg.push(theta.to_degrees());
+            out.alpha_deg.push((theta - air.flight_path_angle_rad).to_degrees());
+            out.gamma_deg.push(air.flight_path_angle_rad.to_degrees());
+            out.q_pa.push(air.dynamic_pressure_pa);
+            out.mach.push(air.mach);
+            out.wind_mps.push(air.wind_mps);
+            out.phase.push(self.phase[k].as_str().to_string());
+        }
+        out
+    }
+}
