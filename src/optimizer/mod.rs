@@ -3,10 +3,16 @@
 //! Interface for the service: a validated case in, one [`ProgressEvent`] per
 //! iteration out through an [`Observer`], a [`SolveResult`] at the end. No I/O.
 
+pub mod lbfgs;
+pub mod space;
+mod driver;
+
 use std::sync::atomic::AtomicBool;
 
 use crate::case::Case;
 use crate::result::{ProgressEvent, SolveResult};
+
+pub use driver::{Settings, solve_with};
 
 /// How progress leaves the solver (argmin's `Observe`).
 pub trait Observer {
@@ -59,6 +65,5 @@ pub fn solve(
     observer: &mut dyn Observer,
     cancel: &AtomicBool,
 ) -> SolveResult {
-    let _ = (case, start, observer, cancel);
-    unimplemented!("optimizer lands with issue 3")
+    solve_with(case, &Settings::from_case(case), start, observer, cancel)
 }

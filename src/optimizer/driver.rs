@@ -1,0 +1,658 @@
+//! The iteration: constraint-first phase, then cost descent along the
+//! constraint surface (ALGORITHM.md §4–5), with a step search and stopping
+//! rules that say which one fired.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use super::lbfgs::Lbfgs;
+use super::space::{FreeDesign, Linearisation, axpy, design_array, dot, norm};
+use super::{Observer, StartPoint};
+use crate::adjoint::{Workspace, gradients_into};
+use crate::case::{CONE_HALF_ANGLE_DEG, Case, Direction, PARACHUTE_DIAMETER_M, Problem, SWITCH_TIME_S};
+use crate::result::{
+    ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, ProgressEvent, SolveResult, SolveStatus,
+    SolverEcho, TrajectoryOut,
+};
+use crate::simulator::{
+    AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, SimError, Trajectory, interpolate, simulate,
+};
+
+/// Solver settings with their defaults filled in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    pub max_iterations: u32,
+    /// Constraint tolerances: x (m), y (m), vx (m/s).
+    pub tolerance: [f64; 3],
+    /// Converged when Gamma (projected-gradient norm squared, scaled metric) is below this.
+    pub gamma_tolerance: f64,
+    /// c_psi of the constraint-only phase.
+    pub constraint_gain: f64,
+    pub direction: Direction,
+    pub stall_cost_kg: f64,
+    pub stall_iterations: u32,
+}
+
+impl Settings {
+    pub fn from_case(case: &Case) -> Settings {
+        let s = &case.solver;
+        Settings {
+            max_iterations: s.max_iterations.unwrap_or(500),
+            tolerance: [
+                s.tolerance_x_m.unwrap_or(5.0),
+                s.tolerance_y_m.unwrap_or(5.0),
+                s.tolerance_vx_mps.unwrap_or(0.05),
+            ],
+            gamma_tolerance: s.gamma_tolerance.unwrap_or(1e-6),
+            constraint_gain: s.constraint_gain.unwrap_or(1.0),
+            direction: s.direction.unwrap_or_default(),
+            stall_cost_kg: s.stall_cost_kg.unwrap_or(1e-5),
+            stall_iterations: s.stall_iterations.unwrap_or(10),
+        }
+    }
+}
+
+/// |alpha| beyond which a trial counts as the runaway the thesis saw past 90 deg
+/// (inside it, the alpha-bound penalty in the cost keeps the optimum in range).
+const RUNAWAY_ALPHA_RAD: f64 = 100.0 * std::f64::consts::PI / 180.0;
+
+/// The built-in first guess: alpha linear in time from `alpha_landing` at
+/// t = 0 to `alpha_entry` at t = -GUESS_SPAN_S (held beyond), the pair picked
+/// from a coarse grid as the one whose trajectory misses the entry state least.
+const GUESS_SPAN_S: f64 = 200.0;
+const GUESS_ALPHAS_DEG: [f64; 17] = [
+    -60.0, -50.0, -40.0, -30.0, -20.0, -10.0, 0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0, 70.0,
+];
+
+fn default_alpha_guess(cfg: &SimConfig, design: &Design) -> AlphaSchedule {
+    let miss_scale = [1000.0, 1000.0, 10.0];
+    let mut best = (f64::INFINITY, 20.0, 20.0);
+    for &a0 in &GUESS_ALPHAS_DEG {
+        for &a1 in &GUESS_ALPHAS_DEG {
+            let alpha = linear_guess(a0, a1);
+            if let Ok(t) = simulate(cfg, design, ControlLaw::Alpha(&alpha)) {
+                let miss = scaled_norm(&t.psi(&cfg.entry), &miss_scale);
+                if miss < best.0 && t.max_abs_alpha_rad(&cfg.wind) < cfg.bounds.alpha_max_rad {
+                    best = (miss, a0, a1);
+                }
+            }
+        }
+    }
+    linear_guess(best.1, best.2)
+}
+
+fn linear_guess(alpha_landing_deg: f64, alpha_entry_deg: f64) -> AlphaSchedule {
+    AlphaSchedule {
+        points: vec![
+            (-GUESS_SPAN_S, alpha_entry_deg.to_radians()),
+            (0.0, alpha_landing_deg.to_radians()),
+        ],
+    }
+}
+
+/// The current iterate.
+struct Iterate {
+    design: Design,
+    traj: Trajectory,
+    cost: f64,
+    psi: [f64; 3],
+    psi_norm: f64,
+}
+
+impl Iterate {
+    fn new(cfg: &SimConfig, design: Design, traj: Trajectory, tol: &[f64; 3]) -> Iterate {
+        let psi = traj.psi(&cfg.entry);
+        let psi_norm = scaled_norm(&psi, tol);
+        Iterate {
+            design,
+            cost: traj.cost(),
+            traj,
+            psi,
+            psi_norm,
+        }
+    }
+}
+
+fn scaled_norm(psi: &[f64; 3], tol: &[f64; 3]) -> f64 {
+    ((psi[0] / tol[0]).powi(2) + (psi[1] / tol[1]).powi(2) + (psi[2] / tol[2]).powi(2)).sqrt()
+}
+
+/// Why a trial step was refused.
+enum Refusal {
+    Model(SimError),
+    Alpha,
+    NotBetter,
+}
+
+/// Solve with explicit settings (see [`super::solve`]).
+pub fn solve_with(
+    case: &Case,
+    settings: &Settings,
+    start: Option<&StartPoint>,
+    observer: &mut dyn Observer,
+    cancel: &AtomicBool,
+) -> SolveResult {
+    let cfg = SimConfig::from_case(case);
+    let tol = settings.tolerance;
+    let free = free_design(case);
+
+    let first = first_iterate(case, &cfg, start, &tol);
+    let mut cur = match first {
+        Ok(it) => it,
+        Err((design, e)) => return model_failure(case, &cfg, settings, &design, &e),
+    };
+    let mut ws = Workspace::default();
+    let mut lbfgs = Lbfgs::new(10);
+    let mut previous: Option<(Linearisation, Vec<f64>)> = None;
+    let mut step_length = 0.02;
+    let mut damping = 1e-3;
+    let mut cost_history: Vec<f64> = Vec::new();
+    let mut gamma = f64::NAN;
+    let mut iteration = 0u32;
+    let mut last_refusal: Option<Refusal> = None;
+
+    let (status, reason) = loop {
+        if cancel.load(Ordering::Relaxed) {
+            break (SolveStatus::Cancelled, "cancelled by request".to_string());
+        }
+        let grads = gradients_into(&cfg, &cur.design, &cur.traj, &mut ws);
+        let Some(lin) = Linearisation::new(&cur.traj, grads, &free, &tol, &cur.psi) else {
+            break (
+                SolveStatus::Failed,
+                "the constraint Jacobian is singular: the controls cannot move the entry state".into(),
+            );
+        };
+        let pg = lin.projected_gradient();
+        gamma = dot(&pg, &pg);
+        let constraint_phase = cur.psi_norm > 1.0;
+
+        // L-BFGS pair from the step just taken, on the Lagrangian gradient.
+        if let Some((prev, step)) = previous.take()
+            && !constraint_phase
+        {
+            let y_old = prev.lagrangian_gradient_with(&lin);
+            let mut y = pg.clone();
+            for (yi, oi) in y.iter_mut().zip(&y_old) {
+                *yi -= oi;
+            }
+            lbfgs.push(step, y);
+        }
+
+        observer.observe_iter(&progress(&cfg, &cur, iteration, gamma, step_length, constraint_phase));
+        if !constraint_phase && gamma <= settings.gamma_tolerance {
+            break (SolveStatus::Converged, "gamma and constraint tolerance met".into());
+        }
+        if iteration >= settings.max_iterations {
+            break if constraint_phase {
+                (SolveStatus::Infeasible, "iteration limit reached with the constraints not met".into())
+            } else {
+                (SolveStatus::Stalled, "iteration limit reached with the constraints met".into())
+            };
+        }
+        if !constraint_phase && stalled(&cost_history, settings) {
+            break (
+                SolveStatus::Stalled,
+                format!(
+                    "cost changed less than {} kg over {} iterations",
+                    settings.stall_cost_kg, settings.stall_iterations
+                ),
+            );
+        }
+        iteration += 1;
+
+        let accepted = if constraint_phase {
+            lbfgs.clear();
+            constraint_step(&cfg, &cur, &lin, &free, settings, &tol, &mut damping, &mut last_refusal)
+        } else {
+            let result = cost_step(
+                &cfg, &cur, &lin, &pg, &free, settings, &tol, &lbfgs, &mut step_length, &mut last_refusal,
+            );
+            if result.is_none() && !lbfgs.is_empty() {
+                // A quasi-Newton direction that fails is dropped once for steepest descent.
+                lbfgs.clear();
+                cost_step(
+                    &cfg, &cur, &lin, &pg, &free, settings, &tol, &lbfgs, &mut step_length, &mut last_refusal,
+                )
+            } else {
+                result
+            }
+        };
+        match accepted {
+            Some((next, step)) => {
+                if !constraint_phase {
+                    let mut s = step;
+                    lin.project(&mut s);
+                    previous = Some((lin, s));
+                }
+                cur = next;
+                cost_history.push(cur.cost);
+            }
+            None => {
+                let why = match &last_refusal {
+                    Some(Refusal::Model(e)) => format!("every trial step left the model: {e}"),
+                    Some(Refusal::Alpha) => "every trial step drove |alpha| beyond 100 deg".into(),
+                    _ => "no trial step improved".into(),
+                };
+                break if constraint_phase {
+                    match last_refusal {
+                        Some(Refusal::Alpha) => (SolveStatus::Diverged, why),
+                        Some(Refusal::Model(_)) => (SolveStatus::OutOfModel, why),
+                        _ => (SolveStatus::Infeasible, format!("constraint violation cannot be reduced: {why}")),
+                    }
+                } else {
+                    (SolveStatus::Stalled, format!("step search failed: {why}"))
+                };
+            }
+        }
+    };
+    let final_status = if status == SolveStatus::Stalled && cur.psi_norm > 1.0 {
+        SolveStatus::Infeasible
+    } else {
+        status
+    };
+    finish(case, &cfg, settings, &cur, final_status, reason, iteration, gamma)
+}
+
+/// Constraint-only step: Levenberg-Marquardt on |psi~|^2 in the metric.
+///
+/// Far from feasible the linearisation can be poor (a trajectory flown near
+/// the lift peak has small first-order sensitivities, so the plain least-norm
+/// step asks for radians of pitch change); the damping `mu` moves the step
+/// from Newton's (mu -> 0) toward steepest descent of the violation, and adapts.
+#[allow(clippy::too_many_arguments)]
+fn constraint_step(
+    cfg: &SimConfig,
+    cur: &Iterate,
+    lin: &Linearisation,
+    free: &FreeDesign,
+    settings: &Settings,
+    tol: &[f64; 3],
+    damping: &mut f64,
+    refusal: &mut Option<Refusal>,
+) -> Option<(Iterate, Vec<f64>)> {
+    for _ in 0..20 {
+        let full = lin.damped_constraint_step(settings.constraint_gain, *damping);
+        let scale = bound_fraction(lin, &full, &cur.design, free, cfg);
+        let step: Vec<f64> = full.iter().map(|v| v * scale).collect();
+        match trial(cfg, cur, lin, &step, free, tol) {
+            Ok(next) if next.psi_norm < cur.psi_norm => {
+                *damping = (*damping / 3.0).max(1e-9);
+                return Some((next, step));
+            }
+            Ok(_) => *refusal = Some(Refusal::NotBetter),
+            Err(r) => *refusal = Some(r),
+        }
+        *damping = (*damping * 4.0).max(1e-6);
+    }
+    None
+}
+
+/// Cost step along the constraint surface plus the constraint correction.
+#[allow(clippy::too_many_arguments)]
+fn cost_step(
+    cfg: &SimConfig,
+    cur: &Iterate,
+    lin: &Linearisation,
+    pg: &[f64],
+    free: &FreeDesign,
+    settings: &Settings,
+    tol: &[f64; 3],
+    lbfgs: &Lbfgs,
+    step_length: &mut f64,
+    refusal: &mut Option<Refusal>,
+) -> Option<(Iterate, Vec<f64>)> {
+    let correction = lin.constraint_step(1.0);
+    let pred_correction = dot(&lin.g, &correction);
+    let use_lbfgs = settings.direction == Direction::Lbfgs && !lbfgs.is_empty();
+    let (dir, candidates): (Vec<f64>, Vec<f64>) = if use_lbfgs {
+        let mut d = lbfgs.direction(pg);
+        lin.project(&mut d);
+        (d, vec![1.0, 0.3, 0.1, 0.03, 0.01, 3e-3, 1e-3])
+    } else {
+        let n = norm(pg).max(1e-300);
+        let d: Vec<f64> = pg.iter().map(|v| -v / n).collect();
+        let r = *step_length;
+        (d, vec![r / 4.0, r, 4.0 * r])
+    };
+    let slope = dot(&lin.g, &dir);
+    if slope >= 0.0 {
+        *refusal = Some(Refusal::NotBetter);
+        return None;
+    }
+    let mut best: Option<(Iterate, Vec<f64>, f64)> = None;
+    let mut tries = 0;
+    let mut scale_list = candidates;
+    loop {
+        for &a in &scale_list {
+            let mut step = correction.clone();
+            axpy(&mut step, a, &dir);
+            let frac = bound_fraction(lin, &step, &cur.design, free, cfg);
+            if frac < 1.0 {
+                for v in step.iter_mut() {
+                    *v *= frac;
+                }
+            }
+            match trial_with_correction(cfg, cur, lin, &mut step, free, tol) {
+                Ok(next) => {
+                    let armijo = cur.cost + pred_correction + 1e-4 * a * frac * slope;
+                    if next.psi_norm <= 1.0 && next.cost < armijo.min(cur.cost + pred_correction.max(0.0)) {
+                        let better = best.as_ref().is_none_or(|b| next.cost < b.0.cost);
+                        if better {
+                            best = Some((next, step, a));
+                        }
+                        if use_lbfgs {
+                            break;
+                        }
+                    } else {
+                        *refusal = Some(Refusal::NotBetter);
+                    }
+                }
+                Err(r) => *refusal = Some(r),
+            }
+        }
+        tries += 1;
+        if best.is_some() || use_lbfgs || tries >= 4 {
+            break;
+        }
+        // Steepest descent: all three failed, shrink the band tenfold.
+        scale_list = scale_list.iter().map(|a| a / 10.0).collect();
+    }
+    let (next, step, a) = best?;
+    if !use_lbfgs {
+        *step_length = a;
+    }
+    Some((next, step))
+}
+
+/// Largest fraction (<= 1) of a scaled step that keeps the design physical
+/// (MODEL.md §5: 0 < delta_c < 90 deg, D0 > 0, t_s1 < 0 and inside the trajectory).
+fn bound_fraction(lin: &Linearisation, step: &[f64], design: &Design, free: &FreeDesign, cfg: &SimConfig) -> f64 {
+    let d = lin.design_change(step, free);
+    let p = design_array(design);
+    let limits = physical_limits(cfg, p[2]);
+    let mut frac: f64 = 1.0;
+    for j in 0..3 {
+        let (lo, hi) = limits[j];
+        let target = p[j] + d[j];
+        if d[j] < 0.0 && target < lo {
+            frac = frac.min(0.9 * (p[j] - lo) / -d[j]);
+        }
+        if d[j] > 0.0 && target > hi {
+            frac = frac.min(0.9 * (hi - p[j]) / d[j]);
+        }
+    }
+    frac.max(0.0)
+}
+
+/// `(lower, upper)` of `[delta_c (rad), D0 (m), t_s1 (s)]`.
+fn physical_limits(cfg: &SimConfig, _t_s1: f64) -> [(f64, f64); 3] {
+    let _ = cfg;
+    [
+        (1f64.to_radians(), 89f64.to_radians()),
+        (0.1, 100.0),
+        (-cfg.max_duration_s, -cfg.step_s),
+    ]
+}
+
+/// A trial step followed by up to two second-order corrections: when the
+/// step leaves the constraint tolerance, re-apply the least-norm correction
+/// for the new psi with the same Jacobian (one more simulation each). This
+/// keeps iterates feasible while letting the cost steps be long.
+fn trial_with_correction(
+    cfg: &SimConfig,
+    cur: &Iterate,
+    lin: &Linearisation,
+    step: &mut Vec<f64>,
+    free: &FreeDesign,
+    tol: &[f64; 3],
+) -> Result<Iterate, Refusal> {
+    let mut next = trial(cfg, cur, lin, step, free, tol)?;
+    for _ in 0..2 {
+        if next.psi_norm <= 1.0 {
+            break;
+        }
+        let psi_scaled = [next.psi[0] / tol[0], next.psi[1] / tol[1], next.psi[2] / tol[2]];
+        let soc = lin.correction_for(&psi_scaled);
+        let mut corrected = step.clone();
+        axpy(&mut corrected, 1.0, &soc);
+        match trial(cfg, cur, lin, &corrected, free, tol) {
+            Ok(n) if n.psi_norm < next.psi_norm => {
+                next = n;
+                *step = corrected;
+            }
+            _ => break,
+        }
+    }
+    Ok(next)
+}
+
+fn trial(
+    cfg: &SimConfig,
+    cur: &Iterate,
+    lin: &Linearisation,
+    step: &[f64],
+    free: &FreeDesign,
+    tol: &[f64; 3],
+) -> Result<Iterate, Refusal> {
+    let (theta, design) = lin.apply(step, &cur.traj.pitch.theta_rad, &cur.design, free);
+    let pitch = PitchHistory {
+        step_s: cfg.step_s,
+        theta_rad: theta,
+    };
+    let traj = simulate(cfg, &design, ControlLaw::Pitch(&pitch)).map_err(Refusal::Model)?;
+    if !traj.cost().is_finite() {
+        return Err(Refusal::NotBetter);
+    }
+    if traj.max_abs_alpha_rad(&cfg.wind) > RUNAWAY_ALPHA_RAD {
+        return Err(Refusal::Alpha);
+    }
+    Ok(Iterate::new(cfg, design, traj, tol))
+}
+
+fn stalled(history: &[f64], settings: &Settings) -> bool {
+    let n = settings.stall_iterations as usize;
+    if history.len() <= n {
+        return false;
+    }
+    let last = history[history.len() - 1];
+    let before = history[history.len() - 1 - n];
+    (before - last).abs() < settings.stall_cost_kg
+}
+
+fn free_design(case: &Case) -> FreeDesign {
+    let mut index = Vec::new();
+    let names = [CONE_HALF_ANGLE_DEG, PARACHUTE_DIAMETER_M, SWITCH_TIME_S];
+    let count = match case.problem {
+        Problem::Glide => 1,
+        Problem::GlideParachute => 3,
+    };
+    for (j, name) in names.iter().enumerate().take(count) {
+        if !case.design.is_fixed(name) {
+            index.push(j);
+        }
+    }
+    FreeDesign {
+        index,
+        sigma: [0.05, 2.0, 5.0],
+        design_weight: 1.0,
+    }
+}
+
+/// The design and trajectory to start from.
+fn first_iterate(
+    case: &Case,
+    cfg: &SimConfig,
+    start: Option<&StartPoint>,
+    tol: &[f64; 3],
+) -> Result<Iterate, (Design, SimError)> {
+    let d = &case.design;
+    let mut design = Design {
+        cone_half_angle_rad: d.cone_half_angle_deg.to_radians(),
+        parachute_diameter_m: d.parachute_diameter_m,
+        switch_s: -d.switch_time_s,
+    };
+    let traj = if let Some(sp) = start {
+        design.cone_half_angle_rad = sp.cone_half_angle_deg.to_radians();
+        if let Some(d0) = sp.parachute_diameter_m {
+            design.parachute_diameter_m = d0;
+        }
+        if let Some(ts) = sp.switch_time_s {
+            design.switch_s = -ts;
+        }
+        let mut pts: Vec<(f64, f64)> = sp.theta_deg.iter().map(|&(t, th)| (t, th.to_radians())).collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        pts.dedup_by(|a, b| a.0 == b.0);
+        let nodes = (cfg.max_duration_s / cfg.step_s) as usize;
+        let last_t = pts.first().map_or(0.0, |p| p.0);
+        let n_used = ((-last_t / cfg.step_s).ceil() as usize + 2).min(nodes);
+        let theta = (0..n_used).map(|n| interpolate(&pts, -(n as f64) * cfg.step_s)).collect();
+        let pitch = PitchHistory {
+            step_s: cfg.step_s,
+            theta_rad: theta,
+        };
+        simulate(cfg, &design, ControlLaw::Pitch(&pitch))
+    } else {
+        let alpha = match &case.control {
+            Some(c) => AlphaSchedule {
+                points: c.alpha_deg.iter().map(|p| (p[0], p[1].to_radians())).collect(),
+            },
+            None => default_alpha_guess(cfg, &design),
+        };
+        simulate(cfg, &design, ControlLaw::Alpha(&alpha)).and_then(|t| {
+            let pitch = t.pitch.clone();
+            simulate(cfg, &design, ControlLaw::Pitch(&pitch))
+        })
+    };
+    match traj {
+        Ok(t) => Ok(Iterate::new(cfg, design, t, tol)),
+        Err(e) => Err((design, e)),
+    }
+}
+
+fn design_out(case: &Case, d: &Design) -> DesignOut {
+    let coupled = case.problem == Problem::GlideParachute;
+    DesignOut {
+        cone_half_angle_deg: d.cone_half_angle_rad.to_degrees(),
+        parachute_diameter_m: coupled.then_some(d.parachute_diameter_m),
+        switch_time_s: coupled.then_some(-d.switch_s),
+    }
+}
+
+fn progress(cfg: &SimConfig, cur: &Iterate, iteration: u32, gamma: f64, step: f64, constraint: bool) -> ProgressEvent {
+    let coupled = cfg.problem == Problem::GlideParachute;
+    ProgressEvent {
+        iteration,
+        cost: cur.cost,
+        mass_kg: cur.traj.entry_mass_kg,
+        penalty: cur.traj.penalty(),
+        psi_norm: cur.psi_norm,
+        gamma,
+        step_scale: step,
+        design: DesignOut {
+            cone_half_angle_deg: cur.design.cone_half_angle_rad.to_degrees(),
+            parachute_diameter_m: coupled.then_some(cur.design.parachute_diameter_m),
+            switch_time_s: coupled.then_some(-cur.design.switch_s),
+        },
+        max_q_pa: cur.traj.max_q_pa(&cfg.wind),
+        phase: if constraint { "constraint" } else { "cost" }.into(),
+    }
+}
+
+fn echo(cfg: &SimConfig, settings: &Settings) -> SolverEcho {
+    SolverEcho {
+        step_s: cfg.step_s,
+        direction: match settings.direction {
+            Direction::Lbfgs => "lbfgs",
+            Direction::SteepestDescent => "steepest_descent",
+        }
+        .into(),
+        max_iterations: settings.max_iterations,
+    }
+}
+
+fn active_bounds(cfg: &SimConfig, d: &Design) -> ActiveBounds {
+    let p = design_array(d);
+    let limits = physical_limits(cfg, p[2]);
+    let names = [CONE_HALF_ANGLE_DEG, PARACHUTE_DIAMETER_M, SWITCH_TIME_S];
+    let count = if cfg.problem == Problem::Glide { 1 } else { 3 };
+    let mut design = Vec::new();
+    for j in 0..count {
+        let (lo, hi) = limits[j];
+        let span = hi - lo;
+        if p[j] - lo < 1e-3 * span || hi - p[j] < 1e-3 * span {
+            design.push(names[j].to_string());
+        }
+    }
+    ActiveBounds { design }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    case: &Case,
+    cfg: &SimConfig,
+    settings: &Settings,
+    cur: &Iterate,
+    status: SolveStatus,
+    stop_reason: String,
+    iterations: u32,
+    gamma: f64,
+) -> SolveResult {
+    let t = &cur.traj;
+    let coupled = cfg.problem == Problem::GlideParachute;
+    SolveResult {
+        status,
+        stop_reason,
+        iterations,
+        design: design_out(case, &cur.design),
+        mass_kg: MassBreakdown {
+            total: t.entry_mass_kg,
+            aeroshell: t.aeroshell_mass_kg,
+            parachute: coupled.then_some(t.parachute_mass_kg),
+            lander_or_payload: t.lander_or_payload_kg,
+        },
+        cost: cur.cost,
+        penalty: t.penalty(),
+        gamma,
+        constraint_violation: ConstraintViolation {
+            x_m: cur.psi[0],
+            y_m: cur.psi[1],
+            vx_mps: cur.psi[2],
+        },
+        max_q_pa: t.max_q_pa(&cfg.wind),
+        flight_time_s: t.duration_s(),
+        solver: echo(cfg, settings),
+        active_bounds: active_bounds(cfg, &cur.design),
+        trajectory: t.to_output(&cfg.wind),
+    }
+}
+
+/// The first trajectory already leaves the model: report it, with the design's masses.
+fn model_failure(case: &Case, cfg: &SimConfig, settings: &Settings, design: &Design, e: &SimError) -> SolveResult {
+    let v = cfg.vehicle(design.cone_half_angle_rad, design.parachute_diameter_m);
+    let coupled = cfg.problem == Problem::GlideParachute;
+    SolveResult {
+        status: SolveStatus::OutOfModel,
+        stop_reason: format!("the initial guess leaves the model: {e}"),
+        iterations: 0,
+        design: design_out(case, design),
+        mass_kg: MassBreakdown {
+            total: v.entry_mass_kg,
+            aeroshell: v.aeroshell_mass_kg,
+            parachute: coupled.then_some(v.parachute_mass_kg),
+            lander_or_payload: v.lander_or_payload_kg,
+        },
+        cost: v.entry_mass_kg,
+        penalty: 0.0,
+        gamma: f64::NAN,
+        constraint_violation: ConstraintViolation {
+            x_m: f64::NAN,
+            y_m: f64::NAN,
+            vx_mps: f64::NAN,
+        },
+        max_q_pa: f64::NAN,
+        flight_time_s: f64::NAN,
+        solver: echo(cfg, settings),
+        active_bounds: ActiveBounds::default(),
+        trajectory: TrajectoryOut::default(),
+    }
+}
+
