@@ -522,7 +522,7 @@ impl Trajectory {
             let x = &self.x[k];
             let air = air_data(x, wind);
             let theta = self.theta_at_node(k, wind);
-            out.t_s.push(-self.s[k]);
+            out.t_s.push(0.0 - self.s[k]);
             out.x_m.push(x[0]);
             out.y_m.push(x[1]);
             out.vx_mps.push(x[2]);

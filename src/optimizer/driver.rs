@@ -656,3 +656,13 @@ fn model_failure(case: &Case, cfg: &SimConfig, settings: &Settings, design: &Des
     }
 }
 
+
+/// The first-guess trajectory of a case, as a result with zero iterations
+/// (what `edlopt simulate` prints). Leaving the model is an error.
+pub fn first_guess(case: &Case) -> Result<SolveResult, SimError> {
+    let cfg = SimConfig::from_case(case);
+    let settings = Settings::from_case(case);
+    let it = first_iterate(case, &cfg, None, &settings.tolerance).map_err(|(_, e)| e)?;
+    let status = if it.psi_norm <= 1.0 { SolveStatus::Converged } else { SolveStatus::Infeasible };
+    Ok(finish(case, &cfg, &settings, &it, status, "first guess, not optimised".into(), 0, f64::NAN))
+}

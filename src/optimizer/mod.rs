@@ -12,7 +12,7 @@ use std::sync::atomic::AtomicBool;
 use crate::case::Case;
 use crate::result::{ProgressEvent, SolveResult};
 
-pub use driver::{Settings, solve_with};
+pub use driver::{Settings, first_guess, solve_with};
 
 /// How progress leaves the solver (argmin's `Observe`).
 pub trait Observer {
