@@ -26,23 +26,40 @@ fn benches(c: &mut Criterion) {
             })
             .collect(),
     };
-    let design = Design { cone_half_angle_rad: 23f64.to_radians(), parachute_diameter_m: 17.0, switch_s: 17.7 };
+    let design = Design {
+        cone_half_angle_rad: 23f64.to_radians(),
+        parachute_diameter_m: 17.0,
+        switch_s: 17.7,
+    };
     let traj = simulate(&cfg, &design, ControlLaw::Pitch(&pitch)).expect("simulates");
-    eprintln!("glide baseline at h = {} s: {} RK4 steps", cfg.step_s, traj.segments.len());
+    eprintln!(
+        "glide baseline at h = {} s: {} RK4 steps",
+        cfg.step_s,
+        traj.segments.len()
+    );
     c.bench_function("simulate glide baseline h=0.1", |b| {
         b.iter(|| simulate(black_box(&cfg), &design, ControlLaw::Pitch(&pitch)).expect("simulates"))
     });
     let mut ws = Workspace::default();
     c.bench_function("forward+backward sweep glide baseline h=0.1", |b| {
         b.iter(|| {
-            let t = simulate(black_box(&cfg), &design, ControlLaw::Pitch(&pitch)).expect("simulates");
+            let t =
+                simulate(black_box(&cfg), &design, ControlLaw::Pitch(&pitch)).expect("simulates");
             gradients_into(&cfg, &design, &t, &mut ws).cost_design[0]
         })
     });
     let mut group = c.benchmark_group("solve");
     group.sample_size(10);
     group.bench_function("solve glide baseline (defaults)", |b| {
-        b.iter(|| solve(black_box(&case), None, &mut NoObserver, &AtomicBool::new(false)).iterations)
+        b.iter(|| {
+            solve(
+                black_box(&case),
+                None,
+                &mut NoObserver,
+                &AtomicBool::new(false),
+            )
+            .iterations
+        })
     });
     group.finish();
 }

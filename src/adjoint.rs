@@ -55,7 +55,12 @@ pub fn gradients(cfg: &SimConfig, design: &Design, traj: &Trajectory) -> Gradien
 }
 
 /// [`gradients`] reusing buffers.
-pub fn gradients_into<'w>(cfg: &SimConfig, design: &Design, traj: &Trajectory, ws: &'w mut Workspace) -> &'w Gradients {
+pub fn gradients_into<'w>(
+    cfg: &SimConfig,
+    design: &Design,
+    traj: &Trajectory,
+    ws: &'w mut Workspace,
+) -> &'w Gradients {
     let nodes = traj.pitch.theta_rad.len();
     let g = ws.grads.get_or_insert_with(|| Gradients {
         cost_theta: Vec::new(),
@@ -100,7 +105,11 @@ pub fn gradients_into<'w>(cfg: &SimConfig, design: &Design, traj: &Trajectory, w
             }
             lam[f] = [grad[0], grad[1], grad[2], grad[3]];
             if seg.phase == Phase::Glide {
-                let theta = if f == 0 { &mut g.cost_theta } else { &mut g.psi_theta[f - 1] };
+                let theta = if f == 0 {
+                    &mut g.cost_theta
+                } else {
+                    &mut g.psi_theta[f - 1]
+                };
                 theta[n.min(nodes - 1)] += grad[SLOT_THETA_LO];
                 theta[(n + 1).min(nodes - 1)] += grad[SLOT_THETA_HI];
             }
@@ -113,9 +122,7 @@ pub fn gradients_into<'w>(cfg: &SimConfig, design: &Design, traj: &Trajectory, w
     g.cost_design = design_grad[0];
     g.cost_design[0] += vehicle.entry_mass_kg.eps[SLOT_CONE];
     g.cost_design[1] += vehicle.entry_mass_kg.eps[SLOT_DIAMETER];
-    for i in 0..3 {
-        g.psi_design[i] = design_grad[i + 1];
-    }
+    g.psi_design.copy_from_slice(&design_grad[1..]);
     if cfg.problem == Problem::Glide {
         g.cost_design[1] = 0.0;
         g.cost_design[2] = 0.0;
@@ -209,7 +216,12 @@ pub fn point_partials(
     parachute_diameter_m: f64,
 ) -> PointPartials {
     type P = Dual<7>;
-    let xd: State<P> = [P::var(x[0], 0), P::var(x[1], 1), P::var(x[2], 2), P::var(x[3], 3)];
+    let xd: State<P> = [
+        P::var(x[0], 0),
+        P::var(x[1], 1),
+        P::var(x[2], 2),
+        P::var(x[3], 3),
+    ];
     let cone = P::var(cone_half_angle_rad, 5);
     let vehicle = cfg.vehicle(cone, P::var(parachute_diameter_m, 6));
     let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
@@ -242,13 +254,23 @@ pub fn point_partials(
 /// `Omega_x` at `x` (MODEL.md §8).
 pub fn cutoff_partials(x: &State<f64>, entry: &[f64; 4]) -> [f64; 4] {
     type P = Dual<4>;
-    let xd: State<P> = [P::var(x[0], 0), P::var(x[1], 1), P::var(x[2], 2), P::var(x[3], 3)];
+    let xd: State<P> = [
+        P::var(x[0], 0),
+        P::var(x[1], 1),
+        P::var(x[2], 2),
+        P::var(x[3], 3),
+    ];
     energy_cutoff(&xd, entry).eps
 }
 
 /// `psi_x` at `x` (MODEL.md §8): rows x, y, vx.
 pub fn constraint_partials(x: &State<f64>, entry: &[f64; 4]) -> [[f64; 4]; 3] {
     type P = Dual<4>;
-    let xd: State<P> = [P::var(x[0], 0), P::var(x[1], 1), P::var(x[2], 2), P::var(x[3], 3)];
+    let xd: State<P> = [
+        P::var(x[0], 0),
+        P::var(x[1], 1),
+        P::var(x[2], 2),
+        P::var(x[3], 3),
+    ];
     terminal_constraints(&xd, entry).map(|p| p.eps)
 }

@@ -298,7 +298,10 @@ impl Case {
             ("vehicle.volume_m3", v.volume_m3),
             ("vehicle.lander_mass_kg", v.lander_mass_kg),
             ("vehicle.payload_mass_kg", v.payload_mass_kg),
-            ("vehicle.aeroshell_areal_mass_kg_m2", v.aeroshell_areal_mass_kg_m2),
+            (
+                "vehicle.aeroshell_areal_mass_kg_m2",
+                v.aeroshell_areal_mass_kg_m2,
+            ),
         ] {
             positive(name, val)?;
         }
@@ -399,10 +402,7 @@ impl Case {
         if let Some(h) = s.step_s {
             finite("solver.step_s", h)?;
             if !(0.001..=1.0).contains(&h) {
-                return Err(CaseError::new(
-                    "solver.step_s",
-                    "must lie in [0.001, 1] s",
-                ));
+                return Err(CaseError::new("solver.step_s", "must lie in [0.001, 1] s"));
             }
         }
         if s.max_iterations == Some(0) {
@@ -422,7 +422,10 @@ impl Case {
         if let Some(g) = s.constraint_gain {
             finite("solver.constraint_gain", g)?;
             if !(g > 0.0 && g <= 1.0) {
-                return Err(CaseError::new("solver.constraint_gain", "must lie in (0, 1]"));
+                return Err(CaseError::new(
+                    "solver.constraint_gain",
+                    "must lie in (0, 1]",
+                ));
             }
         }
         if let Some(w) = &self.warm_start
@@ -510,15 +513,31 @@ mod tests {
 
     #[test]
     fn rules_are_enforced() {
-        let cases: Vec<(fn(&mut serde_json::Value), &str)> = vec![
-            (|v| v["design"]["cone_half_angle_deg"] = 95.0.into(), "design.cone_half_angle_deg"),
-            (|v| v["design"]["cone_half_angle_deg"] = 0.0.into(), "design.cone_half_angle_deg"),
+        type Edit = fn(&mut serde_json::Value);
+        let cases: Vec<(Edit, &str)> = vec![
+            (
+                |v| v["design"]["cone_half_angle_deg"] = 95.0.into(),
+                "design.cone_half_angle_deg",
+            ),
+            (
+                |v| v["design"]["cone_half_angle_deg"] = 0.0.into(),
+                "design.cone_half_angle_deg",
+            ),
             (|v| v["wind"]["scale"] = (-0.5).into(), "wind.scale"),
             (|v| v["landing"]["y_m"] = 40000.0.into(), "landing.y_m"),
             (|v| v["entry"]["y_m"] = 120000.0.into(), "entry.y_m"),
-            (|v| v["constraints"]["q_max_pa"] = (-1.0).into(), "constraints.q_max_pa"),
-            (|v| v["constraints"]["alpha_max_deg"] = 120.0.into(), "constraints.alpha_max_deg"),
-            (|v| v["solver"] = serde_json::json!({"step_s": 5.0}), "solver.step_s"),
+            (
+                |v| v["constraints"]["q_max_pa"] = (-1.0).into(),
+                "constraints.q_max_pa",
+            ),
+            (
+                |v| v["constraints"]["alpha_max_deg"] = 120.0.into(),
+                "constraints.alpha_max_deg",
+            ),
+            (
+                |v| v["solver"] = serde_json::json!({"step_s": 5.0}),
+                "solver.step_s",
+            ),
             (
                 |v| v["control"] = serde_json::json!({"alpha_deg": [[1.0, 0.0]]}),
                 "control.alpha_deg[0]",

@@ -35,7 +35,11 @@ pub trait Scalar:
     fn atan2(self, x: Self) -> Self;
     /// `max(self, 0)`, with derivative zero on the flat side.
     fn pos(self) -> Self {
-        if self.re() > 0.0 { self } else { Self::cst(0.0) }
+        if self.re() > 0.0 {
+            self
+        } else {
+            Self::cst(0.0)
+        }
     }
     fn abs(self) -> Self {
         if self.re() < 0.0 { -self } else { self }
@@ -124,7 +128,10 @@ impl<const N: usize> Add for Dual<N> {
         for (e, b) in eps.iter_mut().zip(o.eps) {
             *e += b;
         }
-        Dual { re: self.re + o.re, eps }
+        Dual {
+            re: self.re + o.re,
+            eps,
+        }
     }
 }
 
@@ -136,7 +143,10 @@ impl<const N: usize> Sub for Dual<N> {
         for (e, b) in eps.iter_mut().zip(o.eps) {
             *e -= b;
         }
-        Dual { re: self.re - o.re, eps }
+        Dual {
+            re: self.re - o.re,
+            eps,
+        }
     }
 }
 
@@ -148,7 +158,10 @@ impl<const N: usize> Mul for Dual<N> {
         for ((e, a), b) in eps.iter_mut().zip(self.eps).zip(o.eps) {
             *e = a * o.re + b * self.re;
         }
-        Dual { re: self.re * o.re, eps }
+        Dual {
+            re: self.re * o.re,
+            eps,
+        }
     }
 }
 
@@ -178,7 +191,10 @@ impl<const N: usize> Add<f64> for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn add(self, o: f64) -> Self {
-        Dual { re: self.re + o, eps: self.eps }
+        Dual {
+            re: self.re + o,
+            eps: self.eps,
+        }
     }
 }
 
@@ -186,7 +202,10 @@ impl<const N: usize> Sub<f64> for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: f64) -> Self {
-        Dual { re: self.re - o, eps: self.eps }
+        Dual {
+            re: self.re - o,
+            eps: self.eps,
+        }
     }
 }
 
@@ -209,7 +228,10 @@ impl<const N: usize> Div<f64> for Dual<N> {
 impl<const N: usize> Scalar for Dual<N> {
     #[inline(always)]
     fn cst(v: f64) -> Self {
-        Dual { re: v, eps: [0.0; N] }
+        Dual {
+            re: v,
+            eps: [0.0; N],
+        }
     }
     #[inline(always)]
     fn re(&self) -> f64 {
@@ -259,7 +281,10 @@ impl<const N: usize> Scalar for Dual<N> {
         for ((e, dy), dx) in eps.iter_mut().zip(y.eps).zip(x.eps) {
             *e = (x.re * dy - y.re * dx) / r2;
         }
-        Dual { re: y.re.atan2(x.re), eps }
+        Dual {
+            re: y.re.atan2(x.re),
+            eps,
+        }
     }
 }
 
@@ -274,7 +299,11 @@ mod tests {
         let h = 1e-6 * x.abs().max(1.0);
         let fd = (g(x + h) - g(x - h)) / (2.0 * h);
         assert!((d.re - g(x)).abs() < 1e-12 * g(x).abs().max(1.0));
-        assert!((d.eps[0] - fd).abs() < 1e-7 * fd.abs().max(1.0), "{} vs {fd}", d.eps[0]);
+        assert!(
+            (d.eps[0] - fd).abs() < 1e-7 * fd.abs().max(1.0),
+            "{} vs {fd}",
+            d.eps[0]
+        );
         assert_eq!(d.eps[1], 0.0);
     }
 
@@ -288,7 +317,11 @@ mod tests {
             check(|d| d.cbrt(), f64::cbrt, x);
             check(|d| d.powi(3), |v| v.powi(3), x);
             check(|d| (d * d + 1.0).sqrt(), |v| (v * v + 1.0).sqrt(), x);
-            check(|d| (d * 2.0 - 1.0) / (d * d + 3.0), |v| (2.0 * v - 1.0) / (v * v + 3.0), x);
+            check(
+                |d| (d * 2.0 - 1.0) / (d * d + 3.0),
+                |v| (2.0 * v - 1.0) / (v * v + 3.0),
+                x,
+            );
             check(|d| d.atan2(D::cst(0.7) - d), |v| v.atan2(0.7 - v), x);
             check(|d| D::cst(0.4).atan2(d), |v| 0.4f64.atan2(v), x);
         }

@@ -3,6 +3,7 @@
 //! ALGORITHM.md §6), in physical (forward) time.
 
 use crate::dual::Scalar;
+use crate::model::G0_MPS2;
 use crate::model::aero::{
     LANDER_DRAG_COEFFICIENT, cone_coefficients, cone_zero_alpha_drag, line_length_correction,
     parachute_drag_vs_mach,
@@ -10,7 +11,6 @@ use crate::model::aero::{
 use crate::model::atmosphere::{density_kg_m3, speed_of_sound_mps};
 use crate::model::vehicle::Vehicle;
 use crate::model::wind::Wind;
-use crate::model::G0_MPS2;
 
 /// Flight phase.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -91,7 +91,12 @@ pub struct Environment<'a, S> {
 }
 
 impl<'a, S: Scalar> Environment<'a, S> {
-    pub fn new(vehicle: &'a Vehicle<S>, cone_half_angle_rad: S, wind: &'a Wind, bounds: &'a Bounds) -> Self {
+    pub fn new(
+        vehicle: &'a Vehicle<S>,
+        cone_half_angle_rad: S,
+        wind: &'a Wind,
+        bounds: &'a Bounds,
+    ) -> Self {
         let kcd = line_length_correction(vehicle.line_length_m / vehicle.parachute_diameter_m);
         Environment {
             vehicle,
@@ -109,7 +114,12 @@ impl<'a, S: Scalar> Environment<'a, S> {
 /// `theta_rad` (pitch) is the control in the glide phase and ignored in the
 /// parachute phase. Returns `(f, L)`.
 #[inline]
-pub fn rates<S: Scalar>(phase: Phase, x: &State<S>, theta_rad: S, env: &Environment<S>) -> (State<S>, S) {
+pub fn rates<S: Scalar>(
+    phase: Phase,
+    x: &State<S>,
+    theta_rad: S,
+    env: &Environment<S>,
+) -> (State<S>, S) {
     let air = air_data(x, env.wind);
     let q = air.dynamic_pressure_pa;
     let cos_g = air.vx_air_mps / air.speed_mps;

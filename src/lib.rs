@@ -5,16 +5,19 @@
 //! Service: `api`, `jobs`, `store`. They meet at [`case::Case`] in,
 //! [`result::ProgressEvent`] out, [`result::SolveResult`] at the end.
 
+// Index loops over the 3- and 4-vectors of the numerics read as the equations do.
+#![allow(clippy::needless_range_loop)]
+
 pub mod case;
 pub mod model;
 pub mod optimizer;
 pub mod result;
 
+pub mod adjoint;
 pub mod api;
 pub mod dashboard;
-pub mod jobs;
-pub mod store;
 pub mod dual;
-pub mod adjoint;
 pub mod dynamics;
+pub mod jobs;
 pub mod simulator;
+pub mod store;

@@ -12,7 +12,11 @@ use edlopt::optimizer::{StartPoint, solve};
 use edlopt::result::{ProgressEvent, SolveResult};
 
 #[derive(Parser)]
-#[command(name = "edlopt", version, about = "Integrated design/control/trajectory optimisation of a Mars entry vehicle")]
+#[command(
+    name = "edlopt",
+    version,
+    about = "Integrated design/control/trajectory optimisation of a Mars entry vehicle"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -51,7 +55,8 @@ enum Command {
 }
 
 fn read_case(path: &PathBuf) -> Result<Case> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
     Case::from_json(&text).map_err(|e| anyhow::anyhow!("invalid case {}: {e}", path.display()))
 }
 
@@ -59,12 +64,19 @@ fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Serve(args) => edlopt::api::serve_blocking(args),
-        Command::Solve { case, output, history, warm_start } => {
+        Command::Solve {
+            case,
+            output,
+            history,
+            warm_start,
+        } => {
             let case = read_case(&case)?;
             let start = match warm_start {
                 Some(p) => {
-                    let text = std::fs::read_to_string(&p).with_context(|| format!("reading {}", p.display()))?;
-                    let r: SolveResult = serde_json::from_str(&text).with_context(|| format!("{} is not a result JSON", p.display()))?;
+                    let text = std::fs::read_to_string(&p)
+                        .with_context(|| format!("reading {}", p.display()))?;
+                    let r: SolveResult = serde_json::from_str(&text)
+                        .with_context(|| format!("{} is not a result JSON", p.display()))?;
                     Some(StartPoint::from_result(&r))
                 }
                 None => None,
@@ -72,7 +84,10 @@ fn main() -> Result<()> {
             let tty = std::io::stderr().is_terminal();
             let bar = tty.then(|| {
                 let b = indicatif::ProgressBar::new_spinner();
-                b.set_style(indicatif::ProgressStyle::with_template("{spinner} {elapsed} {msg}").expect("static template"));
+                b.set_style(
+                    indicatif::ProgressStyle::with_template("{spinner} {elapsed} {msg}")
+                        .expect("static template"),
+                );
                 b
             });
             let mut events: Vec<ProgressEvent> = Vec::new();
@@ -101,20 +116,35 @@ fn main() -> Result<()> {
             );
             if let Some(path) = history {
                 let mut f = std::fs::File::create(&path)?;
-                writeln!(f, "iteration,phase,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa")?;
+                writeln!(
+                    f,
+                    "iteration,phase,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa"
+                )?;
                 for e in &events {
                     let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
                     writeln!(
                         f,
                         "{},{},{},{},{},{},{},{},{},{},{},{}",
-                        e.iteration, e.phase, e.cost, e.mass_kg, e.penalty, e.psi_norm, e.gamma, e.step_scale,
-                        e.design.cone_half_angle_deg, opt(e.design.parachute_diameter_m), opt(e.design.switch_time_s), e.max_q_pa
+                        e.iteration,
+                        e.phase,
+                        e.cost,
+                        e.mass_kg,
+                        e.penalty,
+                        e.psi_norm,
+                        e.gamma,
+                        e.step_scale,
+                        e.design.cone_half_angle_deg,
+                        opt(e.design.parachute_diameter_m),
+                        opt(e.design.switch_time_s),
+                        e.max_q_pa
                     )?;
                 }
             }
             let json = serde_json::to_string_pretty(&result)?;
             match output {
-                Some(p) => std::fs::write(&p, json).with_context(|| format!("writing {}", p.display()))?,
+                Some(p) => {
+                    std::fs::write(&p, json).with_context(|| format!("writing {}", p.display()))?
+                }
                 None => println!("{json}"),
             }
             Ok(())
@@ -132,10 +162,16 @@ fn main() -> Result<()> {
                     println!("problem:         {}", case.problem.as_str());
                     println!("step:            {} s", r.solver.step_s);
                     println!("flight time:     {:.2} s", r.flight_time_s);
-                    println!("mass:            {:.2} kg (aeroshell {:.2} kg)", r.mass_kg.total, r.mass_kg.aeroshell);
+                    println!(
+                        "mass:            {:.2} kg (aeroshell {:.2} kg)",
+                        r.mass_kg.total, r.mass_kg.aeroshell
+                    );
                     println!("max Q:           {:.1} Pa", r.max_q_pa);
                     println!("penalty:         {:.4} kg", r.penalty);
-                    println!("psi (entry miss): x {:.1} m, y {:.1} m, vx {:.3} m/s", v.x_m, v.y_m, v.vx_mps);
+                    println!(
+                        "psi (entry miss): x {:.1} m, y {:.1} m, vx {:.3} m/s",
+                        v.x_m, v.y_m, v.vx_mps
+                    );
                 }
                 Format::Csv => print!("{}", r.trajectory.to_csv()),
                 Format::Json => println!("{}", serde_json::to_string_pretty(&r)?),

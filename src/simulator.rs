@@ -69,7 +69,11 @@ impl SimConfig {
     }
 
     /// The vehicle a design implies, for this problem.
-    pub fn vehicle<S: Scalar>(&self, cone_half_angle_rad: S, parachute_diameter_m: S) -> Vehicle<S> {
+    pub fn vehicle<S: Scalar>(
+        &self,
+        cone_half_angle_rad: S,
+        parachute_diameter_m: S,
+    ) -> Vehicle<S> {
         match self.problem {
             Problem::Glide => Vehicle::glide(&self.vehicle, cone_half_angle_rad),
             Problem::GlideParachute => {
@@ -101,7 +105,10 @@ impl PitchHistory {
     #[inline]
     pub fn interval(&self, n: usize) -> (f64, f64) {
         let last = self.theta_rad.len() - 1;
-        (self.theta_rad[n.min(last)], self.theta_rad[(n + 1).min(last)])
+        (
+            self.theta_rad[n.min(last)],
+            self.theta_rad[(n + 1).min(last)],
+        )
     }
 
     /// Pitch at time-before-landing `s`.
@@ -228,7 +235,8 @@ impl Trajectory {
         (0..self.s.len())
             .filter(|&k| self.phase[k] == Phase::Glide)
             .map(|k| {
-                (self.theta_at_node(k, wind) - air_data(&self.x[k], wind).flight_path_angle_rad).abs()
+                (self.theta_at_node(k, wind) - air_data(&self.x[k], wind).flight_path_angle_rad)
+                    .abs()
             })
             .fold(0.0, f64::max)
     }
@@ -245,8 +253,13 @@ pub enum SimError {
     NonFinite { t_s: f64 },
     #[error("no energy cutoff within {duration_s:.0} s of flight")]
     NoCutoff { duration_s: f64 },
-    #[error("the energy cutoff (t = {entry_time_s:.2} s) comes before the switch time {switch_time_s:.2} s")]
-    SwitchBeyondEntry { switch_time_s: f64, entry_time_s: f64 },
+    #[error(
+        "the energy cutoff (t = {entry_time_s:.2} s) comes before the switch time {switch_time_s:.2} s"
+    )]
+    SwitchBeyondEntry {
+        switch_time_s: f64,
+        entry_time_s: f64,
+    },
 }
 
 /// Right-hand side in time-before-landing: `dX/ds = -f`, `dz/ds = L`.
@@ -258,7 +271,12 @@ fn rhs_s<S: Scalar>(phase: Phase, x: &State<S>, theta: S, env: &Environment<S>) 
 
 #[inline]
 fn axpy<S: Scalar>(x: &State<S>, a: S, k: &State<S>) -> State<S> {
-    [x[0] + a * k[0], x[1] + a * k[1], x[2] + a * k[2], x[3] + a * k[3]]
+    [
+        x[0] + a * k[0],
+        x[1] + a * k[1],
+        x[2] + a * k[2],
+        x[3] + a * k[3],
+    ]
 }
 
 /// One classical RK4 step of length `h` from `(x, z)` at `s_a`. `theta(s, x)` gives the pitch.
@@ -321,7 +339,11 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
         parachute_mass_kg: vehicle.parachute_mass_kg,
         lander_or_payload_kg: vehicle.lander_or_payload_kg,
     };
-    let mut phase = if coupled { Phase::Parachute } else { Phase::Glide };
+    let mut phase = if coupled {
+        Phase::Parachute
+    } else {
+        Phase::Glide
+    };
     let mut x = x0;
     let mut z = 0.0;
     let mut s = 0.0;
@@ -336,7 +358,14 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
         let grid_lo = n as f64 * h;
         let grid_hi = grid_lo + h;
         let (s_b, ends_at_switch) = if phase == Phase::Parachute && s1 <= grid_hi + snap {
-            (if (s1 - grid_hi).abs() <= snap { grid_hi } else { s1 }, true)
+            (
+                if (s1 - grid_hi).abs() <= snap {
+                    grid_hi
+                } else {
+                    s1
+                },
+                true,
+            )
         } else {
             (grid_hi, false)
         };
@@ -419,7 +448,15 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
 
 /// The pitch of a control law at `s_q` inside grid interval `n`.
 #[inline]
-fn pitch_at(law: ControlLaw, s_q: f64, x: &State<f64>, n: usize, grid_lo: f64, h: f64, wind: &Wind) -> f64 {
+fn pitch_at(
+    law: ControlLaw,
+    s_q: f64,
+    x: &State<f64>,
+    n: usize,
+    grid_lo: f64,
+    h: f64,
+    wind: &Wind,
+) -> f64 {
     match law {
         ControlLaw::Pitch(p) => {
             let (lo, hi) = p.interval(n);
@@ -430,12 +467,21 @@ fn pitch_at(law: ControlLaw, s_q: f64, x: &State<f64>, n: usize, grid_lo: f64, h
 }
 
 /// Pitch on the grid implied by an alpha law along a simulated trajectory.
-fn implied_pitch(traj: &Trajectory, alpha: &AlphaSchedule, nodes: usize, h: f64, wind: &Wind) -> PitchHistory {
+fn implied_pitch(
+    traj: &Trajectory,
+    alpha: &AlphaSchedule,
+    nodes: usize,
+    h: f64,
+    wind: &Wind,
+) -> PitchHistory {
     let theta = (0..nodes)
         .map(|n| {
             let s = n as f64 * h;
             // The state at grid time s: nodes are increasing in s.
-            let k = traj.s.partition_point(|&sk| sk < s - 1e-9 * h).min(traj.s.len() - 1);
+            let k = traj
+                .s
+                .partition_point(|&sk| sk < s - 1e-9 * h)
+                .min(traj.s.len() - 1);
             let gamma = air_data(&traj.x[k], wind).flight_path_angle_rad;
             alpha.at_time(-s) + gamma
         })
@@ -528,7 +574,8 @@ impl Trajectory {
             out.vx_mps.push(x[2]);
             out.vy_mps.push(x[3]);
             out.theta_deg.push(theta.to_degrees());
-            out.alpha_deg.push((theta - air.flight_path_angle_rad).to_degrees());
+            out.alpha_deg
+                .push((theta - air.flight_path_angle_rad).to_degrees());
             out.gamma_deg.push(air.flight_path_angle_rad.to_degrees());
             out.q_pa.push(air.dynamic_pressure_pa);
             out.mach.push(air.mach);

@@ -27,14 +27,23 @@ fn case(name: &str) -> Case {
 
 /// Too close to a kink of a fit for a difference step to straddle it?
 fn near_kink(y: f64, mach: Option<f64>) -> bool {
-    let joins = [atmosphere::DENSITY_JOIN_LOW_M, atmosphere::DENSITY_JOIN_HIGH_M, 4_000.0, 70_000.0, 35_000.0];
+    let joins = [
+        atmosphere::DENSITY_JOIN_LOW_M,
+        atmosphere::DENSITY_JOIN_HIGH_M,
+        4_000.0,
+        70_000.0,
+        35_000.0,
+    ];
     joins.iter().any(|j| (y - j).abs() < 1.0)
         || mach.is_some_and(|m| [0.80563, 1.01123].iter().any(|j| (m - j).abs() < 1e-4))
 }
 
 fn assert_close(what: &str, analytic: f64, fd: f64, scale: f64) {
     let tol = 1e-6 * scale.max(analytic.abs()) + 1e-9;
-    assert!((analytic - fd).abs() <= tol, "{what}: analytic {analytic:e} vs fd {fd:e} (scale {scale:e})");
+    assert!(
+        (analytic - fd).abs() <= tol,
+        "{what}: analytic {analytic:e} vs fd {fd:e} (scale {scale:e})"
+    );
 }
 
 #[test]
@@ -55,18 +64,31 @@ fn point_partials_match_central_differences_across_the_envelope() {
         c.wind = WindSpec {
             profile: profiles[i % 4],
             scale: rng.uniform(0.0, 1.0),
-            direction: if i % 8 < 4 { WindDirection::Head } else { WindDirection::Tail },
+            direction: if i % 8 < 4 {
+                WindDirection::Head
+            } else {
+                WindDirection::Tail
+            },
         };
         c.constraints.alpha_max_deg = rng.uniform(20.0, 90.0);
         let cfg = SimConfig::from_case(&c);
-        let phase = if i % 2 == 0 { Phase::Glide } else { Phase::Parachute };
+        let phase = if i % 2 == 0 {
+            Phase::Glide
+        } else {
+            Phase::Parachute
+        };
         let y = rng.uniform(500.0, 99_000.0);
         let speed = match phase {
             Phase::Glide => rng.uniform(100.0, 900.0),
             Phase::Parachute => rng.uniform(25.0, 600.0),
         };
         let gamma = rng.uniform(-1.4, 0.3);
-        let x = [rng.uniform(0.0, 1e5), y, speed * gamma.cos(), speed * gamma.sin()];
+        let x = [
+            rng.uniform(0.0, 1e5),
+            y,
+            speed * gamma.cos(),
+            speed * gamma.sin(),
+        ];
         let air = edlopt::dynamics::air_data(&x, &cfg.wind);
         let alpha = rng.uniform(-90f64.to_radians(), 90f64.to_radians());
         let theta = alpha + air.flight_path_angle_rad;
@@ -76,14 +98,21 @@ fn point_partials_match_central_differences_across_the_envelope() {
             if !aero::parachute_mach_in_range(air.mach) || air.mach > 2.5 {
                 continue;
             }
-            mach_branches[if air.mach <= 0.80563 { 0 } else if air.mach <= 1.01123 { 1 } else { 2 }] += 1;
+            mach_branches[if air.mach <= 0.80563 {
+                0
+            } else if air.mach <= 1.01123 {
+                1
+            } else {
+                2
+            }] += 1;
         }
         if near_kink(y, (phase == Phase::Parachute).then_some(air.mach)) {
             continue;
         }
         checked[i % 2] += 1;
         let p = point_partials(&cfg, phase, &x, theta, cone, diameter);
-        let eval = |x: &[f64; 4], th: f64, d: f64, d0: f64| point_partials(&cfg, phase, x, th, d, d0);
+        let eval =
+            |x: &[f64; 4], th: f64, d: f64, d0: f64| point_partials(&cfg, phase, x, th, d, d0);
         let f_scale = p.f.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         // f_x and L_x
         for j in 0..4 {
@@ -91,36 +120,81 @@ fn point_partials_match_central_differences_across_the_envelope() {
             let (mut xp, mut xm) = (x, x);
             xp[j] += h;
             xm[j] -= h;
-            let (a, b) = (eval(&xp, theta, cone, diameter), eval(&xm, theta, cone, diameter));
+            let (a, b) = (
+                eval(&xp, theta, cone, diameter),
+                eval(&xm, theta, cone, diameter),
+            );
             for r in 0..4 {
                 let fd = (a.f[r] - b.f[r]) / (2.0 * h);
-                assert_close(&format!("f_x[{r}][{j}] {phase:?} case {i}"), p.f_x[r][j], fd, f_scale / x[j].abs().max(1.0));
+                assert_close(
+                    &format!("f_x[{r}][{j}] {phase:?} case {i}"),
+                    p.f_x[r][j],
+                    fd,
+                    f_scale / x[j].abs().max(1.0),
+                );
             }
             let fd = (a.l - b.l) / (2.0 * h);
-            assert_close(&format!("L_x[{j}] {phase:?} case {i}"), p.l_x[j], fd, p.l.abs().max(1.0) / x[j].abs().max(1.0));
+            assert_close(
+                &format!("L_x[{j}] {phase:?} case {i}"),
+                p.l_x[j],
+                fd,
+                p.l.abs().max(1.0) / x[j].abs().max(1.0),
+            );
         }
         // f_u, L_u
         let h = 1e-7;
-        let (a, b) = (eval(&x, theta + h, cone, diameter), eval(&x, theta - h, cone, diameter));
+        let (a, b) = (
+            eval(&x, theta + h, cone, diameter),
+            eval(&x, theta - h, cone, diameter),
+        );
         for r in 0..4 {
-            assert_close(&format!("f_u[{r}] case {i}"), p.f_u[r], (a.f[r] - b.f[r]) / (2.0 * h), f_scale);
+            assert_close(
+                &format!("f_u[{r}] case {i}"),
+                p.f_u[r],
+                (a.f[r] - b.f[r]) / (2.0 * h),
+                f_scale,
+            );
         }
-        assert_close(&format!("L_u case {i}"), p.l_u, (a.l - b.l) / (2.0 * h), p.l.abs().max(1.0));
+        assert_close(
+            &format!("L_u case {i}"),
+            p.l_u,
+            (a.l - b.l) / (2.0 * h),
+            p.l.abs().max(1.0),
+        );
         // f_p, mass_p (the derivatives of masses, areas and lander diameter ride along)
         for (j, h) in [(0usize, 1e-7), (1, 1e-6)] {
             let (a, b) = if j == 0 {
-                (eval(&x, theta, cone + h, diameter), eval(&x, theta, cone - h, diameter))
+                (
+                    eval(&x, theta, cone + h, diameter),
+                    eval(&x, theta, cone - h, diameter),
+                )
             } else {
-                (eval(&x, theta, cone, diameter + h), eval(&x, theta, cone, diameter - h))
+                (
+                    eval(&x, theta, cone, diameter + h),
+                    eval(&x, theta, cone, diameter - h),
+                )
             };
             for r in 0..4 {
-                assert_close(&format!("f_p[{r}][{j}] case {i}"), p.f_p[r][j], (a.f[r] - b.f[r]) / (2.0 * h), f_scale);
+                assert_close(
+                    &format!("f_p[{r}][{j}] case {i}"),
+                    p.f_p[r][j],
+                    (a.f[r] - b.f[r]) / (2.0 * h),
+                    f_scale,
+                );
             }
-            assert_close(&format!("mass_p[{j}]"), p.mass_p[j], (a.mass_kg - b.mass_kg) / (2.0 * h), p.mass_kg);
+            assert_close(
+                &format!("mass_p[{j}]"),
+                p.mass_p[j],
+                (a.mass_kg - b.mass_kg) / (2.0 * h),
+                p.mass_kg,
+            );
         }
     }
     assert!(checked[0] > 1000 && checked[1] > 300, "{checked:?}");
-    assert!(mach_branches.iter().all(|&n| n > 50), "Mach branches {mach_branches:?}");
+    assert!(
+        mach_branches.iter().all(|&n| n > 50),
+        "Mach branches {mach_branches:?}"
+    );
 }
 
 #[test]
@@ -136,7 +210,14 @@ fn cutoff_and_constraint_partials() {
         assert_close("Omega_x", o[j], (omega(&a) - omega(&b)) / 2e-3, 10.0);
     }
     let p = constraint_partials(&x, &entry);
-    assert_eq!(p, [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]]);
+    assert_eq!(
+        p,
+        [
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0]
+        ]
+    );
 }
 
 /// Simulate `design` with `pitch`; (J, psi).
@@ -165,14 +246,22 @@ fn check_trajectory_gradients(case_name: &str, q_bound: Option<f64>, wind: Optio
         switch_s: 23.3,
     };
     let alpha = AlphaSchedule {
-        points: vec![(-150.0, 35f64.to_radians()), (-60.0, 5f64.to_radians()), (0.0, 15f64.to_radians())],
+        points: vec![
+            (-150.0, 35f64.to_radians()),
+            (-60.0, 5f64.to_radians()),
+            (0.0, 15f64.to_radians()),
+        ],
     };
     let first = simulate(&cfg, &design, ControlLaw::Alpha(&alpha)).unwrap();
     let pitch = first.pitch.clone();
     let traj = simulate(&cfg, &design, ControlLaw::Pitch(&pitch)).unwrap();
     let g = gradients(&cfg, &design, &traj);
     let coupled = c.problem == edlopt::case::Problem::GlideParachute;
-    let params: &[(usize, f64)] = if coupled { &[(0, 1e-7), (1, 1e-6), (2, 1e-6)] } else { &[(0, 1e-7)] };
+    let params: &[(usize, f64)] = if coupled {
+        &[(0, 1e-7), (1, 1e-6), (2, 1e-6)]
+    } else {
+        &[(0, 1e-7)]
+    };
     for &(j, h) in params {
         let shift = |d: &Design, s: f64| {
             let mut d = *d;
@@ -186,40 +275,66 @@ fn check_trajectory_gradients(case_name: &str, q_bound: Option<f64>, wind: Optio
         let (jp, pp) = run(&cfg, &shift(&design, h), &pitch);
         let (jm, pm) = run(&cfg, &shift(&design, -h), &pitch);
         let fd_j = (jp - jm) / (2.0 * h);
-        assert!((g.cost_design[j] - fd_j).abs() <= 1e-5 * fd_j.abs().max(1.0), "{case_name} dJ/dp{j}: {} vs {fd_j}", g.cost_design[j]);
+        assert!(
+            (g.cost_design[j] - fd_j).abs() <= 1e-5 * fd_j.abs().max(1.0),
+            "{case_name} dJ/dp{j}: {} vs {fd_j}",
+            g.cost_design[j]
+        );
         for i in 0..3 {
             let fd = (pp[i] - pm[i]) / (2.0 * h);
             let scale = g.psi_design[i][j].abs().max(fd.abs()).max(1.0);
             let tol = if i == 2 { 2e-3 } else { 1e-4 };
-            assert!((g.psi_design[i][j] - fd).abs() <= tol * scale, "{case_name} dpsi{i}/dp{j}: {} vs {fd}", g.psi_design[i][j]);
+            assert!(
+                (g.psi_design[i][j] - fd).abs() <= tol * scale,
+                "{case_name} dpsi{i}/dp{j}: {} vs {fd}",
+                g.psi_design[i][j]
+            );
         }
     }
     // Smooth pitch bumps (a raised cosine over ~10 s) at several places in the glide.
     let nodes = pitch.theta_rad.len();
-    let (start, end) = (traj.switch_node.map_or(0.0, |k| traj.s[k]), traj.duration_s());
+    let (start, end) = (
+        traj.switch_node.map_or(0.0, |k| traj.s[k]),
+        traj.duration_s(),
+    );
     for frac in [0.05, 0.3, 0.6, 0.9] {
         let centre = start + frac * (end - start);
         let bump: Vec<f64> = (0..nodes)
             .map(|n| {
                 let u = (n as f64 * cfg.step_s - centre) / 5.0;
-                if u.abs() < 1.0 { 0.5 * (1.0 + (std::f64::consts::PI * u).cos()) } else { 0.0 }
+                if u.abs() < 1.0 {
+                    0.5 * (1.0 + (std::f64::consts::PI * u).cos())
+                } else {
+                    0.0
+                }
             })
             .collect();
         let e = 1e-6;
         let moved = |s: f64| PitchHistory {
             step_s: cfg.step_s,
-            theta_rad: pitch.theta_rad.iter().zip(&bump).map(|(t, b)| t + s * b).collect(),
+            theta_rad: pitch
+                .theta_rad
+                .iter()
+                .zip(&bump)
+                .map(|(t, b)| t + s * b)
+                .collect(),
         };
         let (jp, pp) = run(&cfg, &design, &moved(e));
         let (jm, pm) = run(&cfg, &design, &moved(-e));
         let pred_j: f64 = g.cost_theta.iter().zip(&bump).map(|(a, b)| a * b).sum();
         let fd_j = (jp - jm) / (2.0 * e);
-        assert!((pred_j - fd_j).abs() <= 1e-5 * fd_j.abs().max(1.0), "{case_name} bump {frac}: dJ {pred_j} vs {fd_j}");
+        assert!(
+            (pred_j - fd_j).abs() <= 1e-5 * fd_j.abs().max(1.0),
+            "{case_name} bump {frac}: dJ {pred_j} vs {fd_j}"
+        );
         for i in 0..3 {
             let pred: f64 = g.psi_theta[i].iter().zip(&bump).map(|(a, b)| a * b).sum();
             let fd = (pp[i] - pm[i]) / (2.0 * e);
             let tol = if i == 2 { 2e-3 } else { 1e-4 };
-            assert!((pred - fd).abs() <= tol * pred.abs().max(fd.abs()).max(1.0), "{case_name} bump {frac}: dpsi{i} {pred} vs {fd}");
+            assert!(
+                (pred - fd).abs() <= tol * pred.abs().max(fd.abs()).max(1.0),
+                "{case_name} bump {frac}: dpsi{i} {pred} vs {fd}"
+            );
         }
     }
 }
@@ -231,7 +346,11 @@ fn glide_gradients_match_differences() {
 
 #[test]
 fn glide_gradients_with_active_q_bound_and_wind() {
-    let wind = WindSpec { profile: WindProfile::LeastExtreme, scale: 1.0, direction: WindDirection::Head };
+    let wind = WindSpec {
+        profile: WindProfile::LeastExtreme,
+        scale: 1.0,
+        direction: WindDirection::Head,
+    };
     check_trajectory_gradients("glide_baseline", Some(300.0), Some(wind));
 }
 
@@ -242,12 +361,20 @@ fn coupled_gradients_match_differences_including_switch_time() {
 
 #[test]
 fn coupled_gradients_with_bound_and_head_wind() {
-    let wind = WindSpec { profile: WindProfile::LeastExtreme, scale: 0.2, direction: WindDirection::Head };
+    let wind = WindSpec {
+        profile: WindProfile::LeastExtreme,
+        scale: 0.2,
+        direction: WindDirection::Head,
+    };
     check_trajectory_gradients("glide_parachute_qmax600", None, Some(wind));
 }
 
 #[test]
 fn wind_is_seen_by_the_partials() {
-    let w = Wind::from_spec(&WindSpec { profile: WindProfile::MostExtreme, scale: 1.0, direction: WindDirection::Head });
+    let w = Wind::from_spec(&WindSpec {
+        profile: WindProfile::MostExtreme,
+        scale: 1.0,
+        direction: WindDirection::Head,
+    });
     assert!(w.speed_mps(3_000.0) < -80.0);
 }

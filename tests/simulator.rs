@@ -2,7 +2,9 @@
 
 use edlopt::case::Case;
 use edlopt::dynamics::energy_cutoff;
-use edlopt::simulator::{AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, SimError, simulate};
+use edlopt::simulator::{
+    AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, SimError, simulate,
+};
 
 fn case(name: &str) -> Case {
     let path = format!("{}/examples/{name}.json", env!("CARGO_MANIFEST_DIR"));
@@ -19,14 +21,28 @@ fn design() -> Design {
 
 /// Constant pitch: smooth in time, and the same function of s at every step size.
 fn constant_pitch(h: f64, theta_deg: f64) -> PitchHistory {
-    PitchHistory { step_s: h, theta_rad: vec![theta_deg.to_radians(); 4000] }
+    PitchHistory {
+        step_s: h,
+        theta_rad: vec![theta_deg.to_radians(); 4000],
+    }
 }
 
 /// State at a fixed time before landing, well inside one density fit (no kinks).
 fn state_at(cfg: &SimConfig, s_end: f64) -> [f64; 4] {
-    let t = simulate(cfg, &design(), ControlLaw::Pitch(&constant_pitch(cfg.step_s, -10.0))).unwrap();
-    let k = t.s.iter().position(|&s| (s - s_end).abs() < 1e-9).expect("grid node at s_end");
-    assert!(t.x[..=k].iter().all(|x| x[1] < 22_750.0 && x[1] > 4_000.0), "stays in one fit");
+    let t = simulate(
+        cfg,
+        &design(),
+        ControlLaw::Pitch(&constant_pitch(cfg.step_s, -10.0)),
+    )
+    .unwrap();
+    let k =
+        t.s.iter()
+            .position(|&s| (s - s_end).abs() < 1e-9)
+            .expect("grid node at s_end");
+    assert!(
+        t.x[..=k].iter().all(|x| x[1] < 22_750.0 && x[1] > 4_000.0),
+        "stays in one fit"
+    );
     t.x[k]
 }
 
@@ -46,7 +62,10 @@ fn rk4_is_fourth_order() {
     }
     for w in errs.windows(2) {
         let ratio = w[0] / w[1];
-        assert!((12.0..20.0).contains(&ratio), "halving h cut the error {ratio:.1}-fold: {errs:?}");
+        assert!(
+            (12.0..20.0).contains(&ratio),
+            "halving h cut the error {ratio:.1}-fold: {errs:?}"
+        );
     }
 }
 
@@ -54,7 +73,9 @@ fn rk4_is_fourth_order() {
 fn stops_exactly_on_the_energy_cutoff_and_the_switch() {
     let c = case("glide_parachute_baseline");
     let cfg = SimConfig::from_case(&c);
-    let alpha = AlphaSchedule { points: vec![(-100.0, 30f64.to_radians()), (0.0, 10f64.to_radians())] };
+    let alpha = AlphaSchedule {
+        points: vec![(-100.0, 30f64.to_radians()), (0.0, 10f64.to_radians())],
+    };
     let t = simulate(&cfg, &design(), ControlLaw::Alpha(&alpha)).unwrap();
     let omega = energy_cutoff(t.final_state(), &cfg.entry);
     let scale = energy_cutoff(&[0.0; 4], &cfg.entry).abs();
@@ -68,14 +89,19 @@ fn stops_exactly_on_the_energy_cutoff_and_the_switch() {
     let out = t.to_output(&cfg.wind);
     assert_eq!(out.t_s[0], 0.0);
     assert_eq!(out.t_s.len(), t.s.len());
-    assert!(out.alpha_deg[..k].iter().all(|a| a.abs() < 1e-9), "no alpha under the parachute");
+    assert!(
+        out.alpha_deg[..k].iter().all(|a| a.abs() < 1e-9),
+        "no alpha under the parachute"
+    );
 }
 
 #[test]
 fn leaving_the_model_is_a_typed_error() {
     let c = case("glide_baseline");
     let cfg = SimConfig::from_case(&c);
-    let dive = AlphaSchedule { points: vec![(0.0, (-20f64).to_radians())] };
+    let dive = AlphaSchedule {
+        points: vec![(0.0, (-20f64).to_radians())],
+    };
     match simulate(&cfg, &design(), ControlLaw::Alpha(&dive)) {
         Err(SimError::AltitudeOutOfModel { y_m, .. }) => assert!(y_m < 0.0),
         other => panic!("expected an altitude error, got {other:?}"),
@@ -85,17 +111,27 @@ fn leaving_the_model_is_a_typed_error() {
     c.wind.profile = edlopt::case::WindProfile::MostExtreme;
     c.wind.direction = edlopt::case::WindDirection::Head;
     let cfg = SimConfig::from_case(&c);
-    let d = Design { switch_s: 60.0, ..design() };
-    let alpha = AlphaSchedule { points: vec![(0.0, 10f64.to_radians())] };
+    let d = Design {
+        switch_s: 60.0,
+        ..design()
+    };
+    let alpha = AlphaSchedule {
+        points: vec![(0.0, 10f64.to_radians())],
+    };
     match simulate(&cfg, &d, ControlLaw::Alpha(&alpha)) {
         Err(SimError::MachOutOfModel { mach, .. }) => assert!(mach > 2.6),
         other => panic!("expected a Mach error, got {other:?}"),
     }
     // A switch beyond the entry.
-    let d = Design { switch_s: 1500.0, ..design() };
+    let d = Design {
+        switch_s: 1500.0,
+        ..design()
+    };
     let cfg = SimConfig::from_case(&case("glide_parachute_baseline"));
     assert!(matches!(
         simulate(&cfg, &d, ControlLaw::Alpha(&alpha)),
-        Err(SimError::SwitchBeyondEntry { .. } | SimError::MachOutOfModel { .. } | SimError::NoCutoff { .. })
+        Err(SimError::SwitchBeyondEntry { .. }
+            | SimError::MachOutOfModel { .. }
+            | SimError::NoCutoff { .. })
     ));
 }

@@ -81,7 +81,10 @@ mod tests {
     use crate::dual::Dual;
 
     fn coeffs(delta_deg: f64, alpha_deg: f64) -> (f64, f64) {
-        cone_coefficients(cone_zero_alpha_drag(delta_deg.to_radians()), alpha_deg.to_radians())
+        cone_coefficients(
+            cone_zero_alpha_drag(delta_deg.to_radians()),
+            alpha_deg.to_radians(),
+        )
     }
 
     #[test]
@@ -93,7 +96,11 @@ mod tests {
     #[test]
     fn cone_checks_at_19_5_deg() {
         assert!((coeffs(19.5, 0.0).0 - 0.23).abs() < 0.005);
-        assert!((coeffs(19.5, 45.0).0 - 1.02).abs() < 0.005, "{}", coeffs(19.5, 45.0).0);
+        assert!(
+            (coeffs(19.5, 45.0).0 - 1.02).abs() < 0.005,
+            "{}",
+            coeffs(19.5, 45.0).0
+        );
         let (mut best_a, mut best_cl) = (0.0, f64::MIN);
         for i in 0..=9000 {
             let a = i as f64 / 100.0;
@@ -115,7 +122,12 @@ mod tests {
         // C_D = C_N sin a + C_A cos a, C_L = C_N cos a - C_A sin a, with
         // C_A = k sin^2 d + (k/2) sin^2 a (1 - 3 sin^2 d), C_N = (k/2) cos^2 d sin 2a,
         // and C_Do written for k sin^2 d (so sin^2 d = C_Do / k) throughout.
-        for &(d, a) in &[(15.0f64, 10.0f64), (19.5, -35.0), (30.0, 70.0), (45.0, -120.0)] {
+        for &(d, a) in &[
+            (15.0f64, 10.0f64),
+            (19.5, -35.0),
+            (30.0, 70.0),
+            (45.0, -120.0),
+        ] {
             let (d, a) = (d.to_radians(), a.to_radians());
             let cdo = cone_zero_alpha_drag(d);
             let k = NEWTONIAN_K;
@@ -133,14 +145,27 @@ mod tests {
         assert!((parachute_drag_vs_mach(1.3) - 0.733).abs() < 0.0005);
         assert!((parachute_drag_vs_mach(1.5) - 0.730).abs() < 0.0005);
         // Continuous at both joins.
-        let j1 = horner(MACH_JOIN_1, &[-16.599, 174.51, -633.3, 1060.9, -837.26, 252.28]);
-        assert!((j1 - 0.6035).abs() < 1e-3 && (j1 - 0.60355).abs() < 1e-3, "{j1}");
+        let j1 = horner(
+            MACH_JOIN_1,
+            &[-16.599, 174.51, -633.3, 1060.9, -837.26, 252.28],
+        );
+        assert!(
+            (j1 - 0.6035).abs() < 1e-3 && (j1 - 0.60355).abs() < 1e-3,
+            "{j1}"
+        );
         let lo = parachute_drag_vs_mach(MACH_JOIN_2);
         let hi = parachute_drag_vs_mach(MACH_JOIN_2 + 1e-9);
-        assert!((lo - 0.5708).abs() < 1e-3 && (hi - 0.5708).abs() < 1e-3, "{lo} {hi}");
+        assert!(
+            (lo - 0.5708).abs() < 1e-3 && (hi - 0.5708).abs() < 1e-3,
+            "{lo} {hi}"
+        );
         // Slope continuous at the first join, not at the second.
         let slope = |m: f64| parachute_drag_vs_mach(Dual::<1>::var(m, 0)).eps[0];
-        assert!(slope(MACH_JOIN_1 + 1e-9).abs() < 0.05, "{}", slope(MACH_JOIN_1 + 1e-9));
+        assert!(
+            slope(MACH_JOIN_1 + 1e-9).abs() < 0.05,
+            "{}",
+            slope(MACH_JOIN_1 + 1e-9)
+        );
         assert!((slope(MACH_JOIN_2) - slope(MACH_JOIN_2 + 1e-9)).abs() > 0.5);
         assert!(parachute_mach_in_range(2.6) && !parachute_mach_in_range(2.61));
         assert!(!parachute_mach_in_range(0.1) && parachute_mach_in_range(0.11));

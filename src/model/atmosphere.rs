@@ -66,7 +66,10 @@ mod tests {
         for join in [DENSITY_JOIN_LOW_M, DENSITY_JOIN_HIGH_M] {
             let below = density_kg_m3(join - 1e-6);
             let above = density_kg_m3(join + 1e-6);
-            assert!(rel(below, above) < 1.1e-4, "join {join}: {below} vs {above}");
+            assert!(
+                rel(below, above) < 1.1e-4,
+                "join {join}: {below} vs {above}"
+            );
         }
     }
 

@@ -48,7 +48,11 @@ pub struct Vehicle<S> {
 
 impl<S: Scalar> Vehicle<S> {
     /// The coupled vehicle of Chapter 6: m_v = m_l + m_o + m_a.
-    pub fn glide_parachute(spec: &VehicleSpec, cone_half_angle_rad: S, parachute_diameter_m: S) -> Self {
+    pub fn glide_parachute(
+        spec: &VehicleSpec,
+        cone_half_angle_rad: S,
+        parachute_diameter_m: S,
+    ) -> Self {
         let mut v = Self::geometry(spec, cone_half_angle_rad, parachute_diameter_m);
         v.lander_or_payload_kg = spec.lander_mass_kg;
         v.descent_mass_kg = v.parachute_mass_kg + spec.lander_mass_kg;
@@ -119,7 +123,11 @@ mod tests {
         assert!((best_m - 2083.76).abs() < 0.01, "{best_m}");
         assert!((best_d - 19.47).abs() < 0.01, "{best_d}");
         let v = Vehicle::glide(&spec, deg(best_d));
-        assert!((v.base_diameter_m - 8.15).abs() < 0.01, "{}", v.base_diameter_m);
+        assert!(
+            (v.base_diameter_m - 8.15).abs() < 0.01,
+            "{}",
+            v.base_diameter_m
+        );
         // Cone length from base radius and half angle.
         let length = v.base_diameter_m / 2.0 / deg(best_d).tan();
         assert!((length - 11.5).abs() < 0.05, "{length}");
@@ -151,7 +159,11 @@ mod tests {
         for (d0, expect) in [(2.0, 55.4), (10.0, 55.5), (18.0, 55.8)] {
             let v = Vehicle::glide_parachute(&spec, delta, d0);
             assert!((v.base_diameter_m - 8.15).abs() < 1e-9);
-            assert!((v.line_length_m - expect).abs() < 0.05, "{d0}: {}", v.line_length_m);
+            assert!(
+                (v.line_length_m - expect).abs() < 0.05,
+                "{d0}: {}",
+                v.line_length_m
+            );
         }
     }
 

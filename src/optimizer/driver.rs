@@ -8,13 +8,16 @@ use super::lbfgs::Lbfgs;
 use super::space::{FreeDesign, Linearisation, axpy, design_array, dot, norm};
 use super::{Observer, StartPoint};
 use crate::adjoint::{Workspace, gradients_into};
-use crate::case::{CONE_HALF_ANGLE_DEG, Case, Direction, PARACHUTE_DIAMETER_M, Problem, SWITCH_TIME_S};
+use crate::case::{
+    CONE_HALF_ANGLE_DEG, Case, Direction, PARACHUTE_DIAMETER_M, Problem, SWITCH_TIME_S,
+};
 use crate::result::{
-    ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, ProgressEvent, SolveResult, SolveStatus,
-    SolverEcho, TrajectoryOut,
+    ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, ProgressEvent, SolveResult,
+    SolveStatus, SolverEcho, TrajectoryOut,
 };
 use crate::simulator::{
-    AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, SimError, Trajectory, interpolate, simulate,
+    AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, SimError, Trajectory, interpolate,
+    simulate,
 };
 
 /// Solver settings with their defaults filled in.
@@ -60,7 +63,8 @@ const RUNAWAY_ALPHA_RAD: f64 = 100.0 * std::f64::consts::PI / 180.0;
 /// from a coarse grid as the one whose trajectory misses the entry state least.
 const GUESS_SPAN_S: f64 = 200.0;
 const GUESS_ALPHAS_DEG: [f64; 17] = [
-    -60.0, -50.0, -40.0, -30.0, -20.0, -10.0, 0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0, 70.0,
+    -60.0, -50.0, -40.0, -30.0, -20.0, -10.0, 0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0,
+    60.0, 70.0,
 ];
 
 fn default_alpha_guess(cfg: &SimConfig, design: &Design) -> AlphaSchedule {
@@ -158,7 +162,8 @@ pub fn solve_with(
         let Some(lin) = Linearisation::new(&cur.traj, grads, &free, &tol, &cur.psi) else {
             break (
                 SolveStatus::Failed,
-                "the constraint Jacobian is singular: the controls cannot move the entry state".into(),
+                "the constraint Jacobian is singular: the controls cannot move the entry state"
+                    .into(),
             );
         };
         let pg = lin.projected_gradient();
@@ -177,15 +182,31 @@ pub fn solve_with(
             lbfgs.push(step, y);
         }
 
-        observer.observe_iter(&progress(&cfg, &cur, iteration, gamma, step_length, constraint_phase));
+        observer.observe_iter(&progress(
+            &cfg,
+            &cur,
+            iteration,
+            gamma,
+            step_length,
+            constraint_phase,
+        ));
         if !constraint_phase && gamma <= settings.gamma_tolerance {
-            break (SolveStatus::Converged, "gamma and constraint tolerance met".into());
+            break (
+                SolveStatus::Converged,
+                "gamma and constraint tolerance met".into(),
+            );
         }
         if iteration >= settings.max_iterations {
             break if constraint_phase {
-                (SolveStatus::Infeasible, "iteration limit reached with the constraints not met".into())
+                (
+                    SolveStatus::Infeasible,
+                    "iteration limit reached with the constraints not met".into(),
+                )
             } else {
-                (SolveStatus::Stalled, "iteration limit reached with the constraints met".into())
+                (
+                    SolveStatus::Stalled,
+                    "iteration limit reached with the constraints met".into(),
+                )
             };
         }
         if !constraint_phase && stalled(&cost_history, settings) {
@@ -201,16 +222,43 @@ pub fn solve_with(
 
         let accepted = if constraint_phase {
             lbfgs.clear();
-            constraint_step(&cfg, &cur, &lin, &free, settings, &tol, &mut damping, &mut last_refusal)
+            constraint_step(
+                &cfg,
+                &cur,
+                &lin,
+                &free,
+                settings,
+                &tol,
+                &mut damping,
+                &mut last_refusal,
+            )
         } else {
             let result = cost_step(
-                &cfg, &cur, &lin, &pg, &free, settings, &tol, &lbfgs, &mut step_length, &mut last_refusal,
+                &cfg,
+                &cur,
+                &lin,
+                &pg,
+                &free,
+                settings,
+                &tol,
+                &lbfgs,
+                &mut step_length,
+                &mut last_refusal,
             );
             if result.is_none() && !lbfgs.is_empty() {
                 // A quasi-Newton direction that fails is dropped once for steepest descent.
                 lbfgs.clear();
                 cost_step(
-                    &cfg, &cur, &lin, &pg, &free, settings, &tol, &lbfgs, &mut step_length, &mut last_refusal,
+                    &cfg,
+                    &cur,
+                    &lin,
+                    &pg,
+                    &free,
+                    settings,
+                    &tol,
+                    &lbfgs,
+                    &mut step_length,
+                    &mut last_refusal,
                 )
             } else {
                 result
@@ -236,7 +284,10 @@ pub fn solve_with(
                     match last_refusal {
                         Some(Refusal::Alpha) => (SolveStatus::Diverged, why),
                         Some(Refusal::Model(_)) => (SolveStatus::OutOfModel, why),
-                        _ => (SolveStatus::Infeasible, format!("constraint violation cannot be reduced: {why}")),
+                        _ => (
+                            SolveStatus::Infeasible,
+                            format!("constraint violation cannot be reduced: {why}"),
+                        ),
                     }
                 } else {
                     (SolveStatus::Stalled, format!("step search failed: {why}"))
@@ -249,7 +300,16 @@ pub fn solve_with(
     } else {
         status
     };
-    finish(case, &cfg, settings, &cur, final_status, reason, iteration, gamma)
+    finish(
+        case,
+        &cfg,
+        settings,
+        &cur,
+        final_status,
+        reason,
+        iteration,
+        gamma,
+    )
 }
 
 /// Constraint-only step: Levenberg-Marquardt on |psi~|^2 in the metric.
@@ -334,7 +394,9 @@ fn cost_step(
             match trial_with_correction(cfg, cur, lin, &mut step, free, tol) {
                 Ok(next) => {
                     let armijo = cur.cost + pred_correction + 1e-4 * a * frac * slope;
-                    if next.psi_norm <= 1.0 && next.cost < armijo.min(cur.cost + pred_correction.max(0.0)) {
+                    if next.psi_norm <= 1.0
+                        && next.cost < armijo.min(cur.cost + pred_correction.max(0.0))
+                    {
                         let better = best.as_ref().is_none_or(|b| next.cost < b.0.cost);
                         if better {
                             best = Some((next, step, a));
@@ -365,7 +427,13 @@ fn cost_step(
 
 /// Largest fraction (<= 1) of a scaled step that keeps the design physical
 /// (MODEL.md §5: 0 < delta_c < 90 deg, D0 > 0, t_s1 < 0 and inside the trajectory).
-fn bound_fraction(lin: &Linearisation, step: &[f64], design: &Design, free: &FreeDesign, cfg: &SimConfig) -> f64 {
+fn bound_fraction(
+    lin: &Linearisation,
+    step: &[f64],
+    design: &Design,
+    free: &FreeDesign,
+    cfg: &SimConfig,
+) -> f64 {
     let d = lin.design_change(step, free);
     let p = design_array(design);
     let limits = physical_limits(cfg, p[2]);
@@ -410,7 +478,11 @@ fn trial_with_correction(
         if next.psi_norm <= 1.0 {
             break;
         }
-        let psi_scaled = [next.psi[0] / tol[0], next.psi[1] / tol[1], next.psi[2] / tol[2]];
+        let psi_scaled = [
+            next.psi[0] / tol[0],
+            next.psi[1] / tol[1],
+            next.psi[2] / tol[2],
+        ];
         let soc = lin.correction_for(&psi_scaled);
         let mut corrected = step.clone();
         axpy(&mut corrected, 1.0, &soc);
@@ -498,13 +570,19 @@ fn first_iterate(
         if let Some(ts) = sp.switch_time_s {
             design.switch_s = -ts;
         }
-        let mut pts: Vec<(f64, f64)> = sp.theta_deg.iter().map(|&(t, th)| (t, th.to_radians())).collect();
+        let mut pts: Vec<(f64, f64)> = sp
+            .theta_deg
+            .iter()
+            .map(|&(t, th)| (t, th.to_radians()))
+            .collect();
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));
         pts.dedup_by(|a, b| a.0 == b.0);
         let nodes = (cfg.max_duration_s / cfg.step_s) as usize;
         let last_t = pts.first().map_or(0.0, |p| p.0);
         let n_used = ((-last_t / cfg.step_s).ceil() as usize + 2).min(nodes);
-        let theta = (0..n_used).map(|n| interpolate(&pts, -(n as f64) * cfg.step_s)).collect();
+        let theta = (0..n_used)
+            .map(|n| interpolate(&pts, -(n as f64) * cfg.step_s))
+            .collect();
         let pitch = PitchHistory {
             step_s: cfg.step_s,
             theta_rad: theta,
@@ -513,7 +591,11 @@ fn first_iterate(
     } else {
         let alpha = match &case.control {
             Some(c) => AlphaSchedule {
-                points: c.alpha_deg.iter().map(|p| (p[0], p[1].to_radians())).collect(),
+                points: c
+                    .alpha_deg
+                    .iter()
+                    .map(|p| (p[0], p[1].to_radians()))
+                    .collect(),
             },
             None => default_alpha_guess(cfg, &design),
         };
@@ -537,7 +619,14 @@ fn design_out(case: &Case, d: &Design) -> DesignOut {
     }
 }
 
-fn progress(cfg: &SimConfig, cur: &Iterate, iteration: u32, gamma: f64, step: f64, constraint: bool) -> ProgressEvent {
+fn progress(
+    cfg: &SimConfig,
+    cur: &Iterate,
+    iteration: u32,
+    gamma: f64,
+    step: f64,
+    constraint: bool,
+) -> ProgressEvent {
     let coupled = cfg.problem == Problem::GlideParachute;
     ProgressEvent {
         iteration,
@@ -626,7 +715,13 @@ fn finish(
 }
 
 /// The first trajectory already leaves the model: report it, with the design's masses.
-fn model_failure(case: &Case, cfg: &SimConfig, settings: &Settings, design: &Design, e: &SimError) -> SolveResult {
+fn model_failure(
+    case: &Case,
+    cfg: &SimConfig,
+    settings: &Settings,
+    design: &Design,
+    e: &SimError,
+) -> SolveResult {
     let v = cfg.vehicle(design.cone_half_angle_rad, design.parachute_diameter_m);
     let coupled = cfg.problem == Problem::GlideParachute;
     SolveResult {
@@ -656,13 +751,25 @@ fn model_failure(case: &Case, cfg: &SimConfig, settings: &Settings, design: &Des
     }
 }
 
-
 /// The first-guess trajectory of a case, as a result with zero iterations
 /// (what `edlopt simulate` prints). Leaving the model is an error.
 pub fn first_guess(case: &Case) -> Result<SolveResult, SimError> {
     let cfg = SimConfig::from_case(case);
     let settings = Settings::from_case(case);
     let it = first_iterate(case, &cfg, None, &settings.tolerance).map_err(|(_, e)| e)?;
-    let status = if it.psi_norm <= 1.0 { SolveStatus::Converged } else { SolveStatus::Infeasible };
-    Ok(finish(case, &cfg, &settings, &it, status, "first guess, not optimised".into(), 0, f64::NAN))
+    let status = if it.psi_norm <= 1.0 {
+        SolveStatus::Converged
+    } else {
+        SolveStatus::Infeasible
+    };
+    Ok(finish(
+        case,
+        &cfg,
+        &settings,
+        &it,
+        status,
+        "first guess, not optimised".into(),
+        0,
+        f64::NAN,
+    ))
 }

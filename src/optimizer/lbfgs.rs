@@ -33,7 +33,7 @@ impl Lbfgs {
     /// Store a pair `s` (step), `y` (gradient change); skipped unless `s.y > 0`.
     pub fn push(&mut self, s: Vec<f64>, y: Vec<f64>) -> bool {
         let sy = dot(&s, &y);
-        if !(sy > 1e-12 * dot(&s, &s).sqrt() * dot(&y, &y).sqrt()) || !sy.is_finite() {
+        if !sy.is_finite() || sy <= 1e-12 * dot(&s, &s).sqrt() * dot(&y, &y).sqrt() {
             return false;
         }
         if self.pairs.len() == self.memory {

@@ -3,9 +3,9 @@
 //! Interface for the service: a validated case in, one [`ProgressEvent`] per
 //! iteration out through an [`Observer`], a [`SolveResult`] at the end. No I/O.
 
+mod driver;
 pub mod lbfgs;
 pub mod space;
-mod driver;
 
 use std::sync::atomic::AtomicBool;
 

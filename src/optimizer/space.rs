@@ -47,7 +47,11 @@ pub fn hat_weight(s_n: f64, h: f64, a: f64, b: f64) -> f64 {
     let prim = |s: f64| {
         // antiderivative of the hat relative to s_n, valid on [s_n - h, s_n + h]
         let u = s - s_n;
-        if u <= 0.0 { u + u * u / (2.0 * h) } else { u - u * u / (2.0 * h) }
+        if u <= 0.0 {
+            u + u * u / (2.0 * h)
+        } else {
+            u - u * u / (2.0 * h)
+        }
     };
     let lo = a.max(s_n - h);
     let hi = b.min(s_n + h);
@@ -185,7 +189,11 @@ impl Linearisation {
     /// The Lagrangian gradient with given multipliers' constraint rows: g~ + A~^T nu,
     /// where nu are the multipliers of `other` (for L-BFGS pairs).
     pub fn lagrangian_gradient_with(&self, other: &Linearisation) -> Vec<f64> {
-        let r = Vector3::new(dot(&other.a[0], &other.g), dot(&other.a[1], &other.g), dot(&other.a[2], &other.g));
+        let r = Vector3::new(
+            dot(&other.a[0], &other.g),
+            dot(&other.a[1], &other.g),
+            dot(&other.a[2], &other.g),
+        );
         let nu = -(other.b * r);
         let mut out = self.g.clone();
         out.resize(self.len().max(other.len()), 0.0);
@@ -198,7 +206,13 @@ impl Linearisation {
     }
 
     /// Apply a scaled step: new pitch and design.
-    pub fn apply(&self, step: &[f64], theta: &[f64], design: &Design, free: &FreeDesign) -> (Vec<f64>, Design) {
+    pub fn apply(
+        &self,
+        step: &[f64],
+        theta: &[f64],
+        design: &Design,
+        free: &FreeDesign,
+    ) -> (Vec<f64>, Design) {
         let mut new_theta = theta.to_vec();
         new_theta.resize(self.n_theta.max(theta.len()), *theta.last().unwrap_or(&0.0));
         for n in 0..self.n_theta {
@@ -263,7 +277,9 @@ mod tests {
         let w = hat_weight(1.0, h, 0.0, 0.95);
         assert!((w - 0.0125).abs() < 1e-12, "{w}");
         // Weights of all nodes add up to the interval length.
-        let total: f64 = (0..=12).map(|n| hat_weight(n as f64 * h, h, 0.23, 1.07)).sum();
+        let total: f64 = (0..=12)
+            .map(|n| hat_weight(n as f64 * h, h, 0.23, 1.07))
+            .sum();
         assert!((total - 0.84).abs() < 1e-12, "{total}");
     }
 }
