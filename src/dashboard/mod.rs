@@ -1,1 +1,3 @@
-//! (in progress)
+//! The browser dashboard (issue 6).
+
+pub mod plots;
