@@ -1,1 +1,11 @@
-//! (in progress)
+//! Dashboard (placeholder: the dashboard branch replaces this file).
+//! It serves `/` and `/dashboard/...`; the service merges this router.
+
+use axum::Router;
+
+use crate::api::AppState;
+
+/// The dashboard's routes, merged into the service's router.
+pub fn router() -> Router<AppState> {
+    Router::new()
+}

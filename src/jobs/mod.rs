@@ -1,1 +1,316 @@
-//! (in progress)
+//! The job queue and the worker pool.
+//!
+//! The queue's durable form is the `jobs` table; in memory it is a FIFO of job
+//! ids, filled at start-up from the queued jobs (after re-queueing the ones a
+//! dead process left `running`) and by each committed submission. Solves are
+//! CPU-bound and blocking: they run on dedicated `std::thread` workers, never
+//! on the async runtime. Each running job has a cancel flag the solver checks
+//! every iteration.
+
+use std::collections::{HashMap, VecDeque};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use tracing::{error, info, info_span, warn};
+
+use crate::optimizer::{self, StartPoint};
+use crate::result::ProgressEvent;
+use crate::store::Store;
+
+/// Flags of one running job.
+#[derive(Debug, Default)]
+struct RunFlags {
+    /// Passed to the solver: set by a user cancel or by shutdown.
+    cancel: AtomicBool,
+    /// A user asked for the cancel (as opposed to a shutdown).
+    user_cancel: AtomicBool,
+}
+
+#[derive(Default)]
+struct QueueState {
+    pending: VecDeque<String>,
+    running: HashMap<String, Arc<RunFlags>>,
+    shutdown: bool,
+}
+
+struct QueueInner {
+    state: Mutex<QueueState>,
+    cv: Condvar,
+}
+
+/// What a cancel request found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CancelOutcome {
+    /// The job was waiting: it is out of the queue and must be marked cancelled.
+    WasQueued,
+    /// The job is running: its solver was told to stop.
+    Signalled,
+    /// The job is neither queued nor running in this process.
+    NotActive,
+}
+
+/// Handle on the in-memory queue. Cheap to clone.
+#[derive(Clone)]
+pub struct JobQueue {
+    inner: Arc<QueueInner>,
+}
+
+impl Default for JobQueue {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl JobQueue {
+    pub fn new() -> JobQueue {
+        JobQueue {
+            inner: Arc::new(QueueInner {
+                state: Mutex::new(QueueState::default()),
+                cv: Condvar::new(),
+            }),
+        }
+    }
+
+    fn lock(&self) -> MutexGuard<'_, QueueState> {
+        // A panic while holding this lock cannot leave the state inconsistent
+        // (every critical section is a single container operation).
+        self.inner.state.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// Append a committed job at the end of the queue.
+    pub fn push(&self, id: String) {
+        self.lock().pending.push_back(id);
+        self.inner.cv.notify_one();
+    }
+
+    /// Jobs waiting.
+    pub fn queued_len(&self) -> usize {
+        self.lock().pending.len()
+    }
+
+    /// Jobs running.
+    pub fn running_len(&self) -> usize {
+        self.lock().running.len()
+    }
+
+    /// Cancel a job: out of the queue if it waits, signalled if it runs.
+    pub fn cancel(&self, id: &str) -> CancelOutcome {
+        let mut st = self.lock();
+        if let Some(pos) = st.pending.iter().position(|p| p == id) {
+            st.pending.remove(pos);
+            return CancelOutcome::WasQueued;
+        }
+        if let Some(flags) = st.running.get(id) {
+            flags.user_cancel.store(true, Ordering::SeqCst);
+            flags.cancel.store(true, Ordering::SeqCst);
+            return CancelOutcome::Signalled;
+        }
+        CancelOutcome::NotActive
+    }
+
+    /// Wait for the next job; `None` once shut down.
+    fn pop(&self) -> Option<(String, Arc<RunFlags>)> {
+        let mut st = self.lock();
+        loop {
+            if st.shutdown {
+                return None;
+            }
+            if let Some(id) = st.pending.pop_front() {
+                let flags = Arc::new(RunFlags::default());
+                st.running.insert(id.clone(), flags.clone());
+                return Some((id, flags));
+            }
+            st = self.inner.cv.wait(st).unwrap_or_else(|p| p.into_inner());
+        }
+    }
+
+    fn done(&self, id: &str) {
+        self.lock().running.remove(id);
+    }
+
+    /// Stop handing out jobs and tell every running solver to stop.
+    fn shutdown(&self) {
+        let mut st = self.lock();
+        st.shutdown = true;
+        for flags in st.running.values() {
+            flags.cancel.store(true, Ordering::SeqCst);
+        }
+        drop(st);
+        self.inner.cv.notify_all();
+    }
+}
+
+/// The worker threads.
+pub struct WorkerPool {
+    queue: JobQueue,
+    handles: Vec<JoinHandle<()>>,
+}
+
+impl WorkerPool {
+    /// Start `n` worker threads taking jobs from `queue`. `rt` runs the
+    /// (short) database reads a worker needs.
+    pub fn start(
+        n: usize,
+        queue: JobQueue,
+        store: Store,
+        rt: tokio::runtime::Handle,
+    ) -> WorkerPool {
+        let handles = (0..n.max(1))
+            .map(|k| {
+                let queue = queue.clone();
+                let store = store.clone();
+                let rt = rt.clone();
+                std::thread::Builder::new()
+                    .name(format!("edlopt-worker-{k}"))
+                    .spawn(move || worker_loop(k, queue, store, rt))
+                    .expect("spawning a worker thread")
+            })
+            .collect();
+        WorkerPool { queue, handles }
+    }
+
+    /// Stop: running solves are cancelled (their jobs stay `running` in the
+    /// database, to be re-queued at the next start). Waits up to `timeout`
+    /// for the threads; returns whether all of them ended.
+    pub fn shutdown(self, timeout: Duration) -> bool {
+        self.queue.shutdown();
+        let deadline = Instant::now() + timeout;
+        let mut all = true;
+        for h in self.handles {
+            while !h.is_finished() && Instant::now() < deadline {
+                std::thread::sleep(Duration::from_millis(10));
+            }
+            if h.is_finished() {
+                let _ = h.join();
+            } else {
+                all = false;
+            }
+        }
+        all
+    }
+}
+
+fn worker_loop(k: usize, queue: JobQueue, store: Store, rt: tokio::runtime::Handle) {
+    info!(worker = k, "worker started");
+    while let Some((id, flags)) = queue.pop() {
+        let span = info_span!("job", job_id = %id);
+        let _enter = span.enter();
+        run_job(&id, &flags, &store, &rt);
+        queue.done(&id);
+    }
+    info!(worker = k, "worker stopped");
+}
+
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "solver panicked".to_string()
+    }
+}
+
+fn run_job(id: &str, flags: &RunFlags, store: &Store, rt: &tokio::runtime::Handle) {
+    let record = match rt.block_on(store.job(id)) {
+        Ok(Some(r)) => r,
+        Ok(None) => {
+            warn!("queued job vanished from the database");
+            return;
+        }
+        Err(e) => {
+            error!(error = %e, "cannot load job");
+            let _ =
+                store.finish_blocking(id, "failed", None, Some(format!("cannot load job: {e}")));
+            return;
+        }
+    };
+    if record.is_terminal() {
+        return;
+    }
+    if flags.user_cancel.load(Ordering::SeqCst) {
+        let _ = store.finish_blocking(id, "cancelled", None, None);
+        return;
+    }
+    let start = match &record.case.warm_start {
+        None => None,
+        Some(ws) => match rt.block_on(store.result(&ws.job_id)) {
+            Ok(Some(r)) => Some(StartPoint::from_result(&r)),
+            Ok(None) => {
+                let msg = format!("warm start job {} has no result", ws.job_id);
+                error!("{msg}");
+                let _ = store.finish_blocking(id, "failed", None, Some(msg));
+                return;
+            }
+            Err(e) => {
+                let msg = format!("warm start job {}: {e}", ws.job_id);
+                error!("{msg}");
+                let _ = store.finish_blocking(id, "failed", None, Some(msg));
+                return;
+            }
+        },
+    };
+    // A job re-run after a restart continues its iteration numbering.
+    let offset = match rt.block_on(store.next_iteration(id)) {
+        Ok(n) => n,
+        Err(e) => {
+            error!(error = %e, "cannot read iteration history");
+            return;
+        }
+    };
+    if store.job_started_blocking(id).is_err() {
+        return;
+    }
+    info!(
+        attempt = record.attempts + 1,
+        offset,
+        warm = start.is_some(),
+        "solve started"
+    );
+    let t0 = Instant::now();
+    let mut iterations = 0u32;
+    let mut observer = |ev: &ProgressEvent| {
+        let mut ev = ev.clone();
+        ev.iteration = ev.iteration.saturating_add(offset);
+        iterations += 1;
+        let _ = store.iteration_blocking(id, ev);
+    };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        optimizer::solve(&record.case, start.as_ref(), &mut observer, &flags.cancel)
+    }));
+    let elapsed = t0.elapsed();
+    let shutting_down =
+        flags.cancel.load(Ordering::SeqCst) && !flags.user_cancel.load(Ordering::SeqCst);
+    match outcome {
+        Ok(result) => {
+            if shutting_down && result.status == crate::result::SolveStatus::Cancelled {
+                info!(
+                    iterations,
+                    "solve interrupted by shutdown; left running for recovery"
+                );
+                return;
+            }
+            let status = result.status.as_str();
+            info!(
+                status,
+                iterations,
+                elapsed_s = elapsed.as_secs_f64(),
+                mass_kg = result.mass_kg.total,
+                "solve finished"
+            );
+            if let Err(e) = store.finish_blocking(id, status, Some(result), None) {
+                error!(error = %e, "cannot store the result");
+            }
+        }
+        Err(p) => {
+            let msg = format!("solver panicked: {}", panic_message(p.as_ref()));
+            error!(iterations, "{msg}");
+            if let Err(e) = store.finish_blocking(id, "failed", None, Some(msg)) {
+                error!(error = %e, "cannot store the failure");
+            }
+        }
+    }
+}

@@ -1,1 +1,964 @@
-//! (in progress)
+//! Durable job store (SQLite through sqlx).
+//!
+//! Reads go straight to the pool (WAL: readers never wait for the writer).
+//! Every write goes through one writer task fed by a channel: consecutive
+//! operations are applied in order, batched into one transaction, and only
+//! once that transaction has committed are they acknowledged and published
+//! on the [`Store::subscribe`] broadcast. So an event a subscriber sees is
+//! always already in the database, which is what makes SSE resume gap-free.
+//!
+//! SSE event ids are derived from the database, so they survive restarts:
+//! with `n` the number of the job's next iteration (one past the last stored),
+//! a `queued` transition gets `4n`, `running` `4n+1`, a final status `4n+2`,
+//! the `done` event `4n+3`, and the progress event of iteration `i` `4i+3`.
+
+use std::collections::HashMap;
+use std::path::Path;
+use std::sync::Arc;
+use std::time::Duration;
+
+use serde::Serialize;
+use serde_json::Value;
+use sqlx::sqlite::{
+    SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteRow,
+    SqliteSynchronous,
+};
+use sqlx::{Row, Sqlite, Transaction};
+use tokio::sync::{broadcast, mpsc, oneshot};
+use tokio::task::JoinHandle;
+
+use crate::case::Case;
+use crate::result::{DesignOut, ProgressEvent, SolveResult};
+
+/// Statuses a job may have.
+pub const STATUSES: [&str; 9] = [
+    "queued",
+    "running",
+    "converged",
+    "stalled",
+    "infeasible",
+    "diverged",
+    "out_of_model",
+    "cancelled",
+    "failed",
+];
+
+/// Whether a job in this status is finished for good.
+pub fn is_terminal(status: &str) -> bool {
+    !matches!(status, "queued" | "running")
+}
+
+/// SSE event id of the progress event of iteration `i`.
+pub fn progress_event_id(iteration: u32) -> u64 {
+    4 * iteration as u64 + 3
+}
+
+/// SSE event id of the `done` event of a job whose next iteration would be `next`.
+pub fn done_event_id(next: u32) -> u64 {
+    4 * next as u64 + 3
+}
+
+fn transition_event_id(next: u32, status: &str) -> u64 {
+    let k = match status {
+        "queued" => 0,
+        "running" => 1,
+        _ => 2,
+    };
+    4 * next as u64 + k
+}
+
+/// The smallest iteration whose progress event id exceeds `event_id`.
+pub fn first_iteration_after_event(event_id: u64) -> u32 {
+    if event_id < 3 {
+        0
+    } else {
+        u32::try_from((event_id - 3) / 4 + 1).unwrap_or(u32::MAX)
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum StoreError {
+    #[error("database: {0}")]
+    Db(#[from] sqlx::Error),
+    #[error("migration: {0}")]
+    Migrate(#[from] sqlx::migrate::MigrateError),
+    #[error("stored data could not be decoded: {0}")]
+    Decode(String),
+    #[error("the store's writer has stopped")]
+    WriterGone,
+}
+
+/// The latest progress of a job.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Progress {
+    pub iteration: u32,
+    pub cost: Option<f64>,
+    pub psi_norm: Option<f64>,
+    pub gamma: Option<f64>,
+}
+
+/// A job as stored.
+#[derive(Debug, Clone)]
+pub struct JobRecord {
+    pub id: String,
+    pub name: String,
+    pub problem: String,
+    pub status: String,
+    pub created_at: String,
+    pub started_at: Option<String>,
+    pub finished_at: Option<String>,
+    /// The case as submitted, normalised with defaults.
+    pub case: Case,
+    /// Latest stored iteration, if any.
+    pub progress: Option<Progress>,
+    /// Final total mass, once there is a result.
+    pub mass_kg: Option<f64>,
+    /// Final max dynamic pressure, once there is a result.
+    pub max_q_pa: Option<f64>,
+    /// Why a `failed` job failed without a result (e.g. a solver panic).
+    pub error: Option<String>,
+    /// How many times a worker started this job (> 1 after a restart).
+    pub attempts: u32,
+}
+
+impl JobRecord {
+    pub fn is_terminal(&self) -> bool {
+        is_terminal(&self.status)
+    }
+}
+
+/// One status transition, as stored.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transition {
+    pub event_id: u64,
+    pub status: String,
+    pub at: String,
+}
+
+/// What the writer publishes after a commit.
+#[derive(Debug, Clone)]
+pub enum EventKind {
+    Progress(Arc<ProgressEvent>),
+    Status {
+        status: String,
+        /// For a final status: the result without its trajectory (or null).
+        result_summary: Option<Arc<Value>>,
+        /// For a final status: the id of the `done` event.
+        done_id: Option<u64>,
+    },
+}
+
+#[derive(Debug, Clone)]
+pub struct StoreEvent {
+    pub job_id: Arc<str>,
+    pub event_id: u64,
+    pub kind: EventKind,
+}
+
+/// Filters of a job listing.
+#[derive(Debug, Clone, Default)]
+pub struct ListFilter {
+    pub status: Option<String>,
+    pub problem: Option<String>,
+    /// Case-insensitive substring of the name.
+    pub name: Option<String>,
+    pub limit: u32,
+    pub offset: u32,
+}
+
+type Ack = oneshot::Sender<Result<(), String>>;
+
+enum WriteOp {
+    Insert {
+        id: String,
+        case: Box<Case>,
+        case_json: String,
+        at: String,
+        ack: Ack,
+    },
+    Started {
+        job_id: String,
+        at: String,
+    },
+    Iteration {
+        job_id: String,
+        event: ProgressEvent,
+    },
+    Finish {
+        job_id: String,
+        status: String,
+        result: Option<Box<SolveResult>>,
+        error: Option<String>,
+        at: String,
+        ack: Option<Ack>,
+    },
+    Close,
+}
+
+impl WriteOp {
+    fn is_iteration(&self) -> bool {
+        matches!(self, WriteOp::Iteration { .. })
+    }
+}
+
+/// Iterations are flushed when this many are pending...
+const BATCH_MAX: usize = 512;
+/// ... or this long after the first one arrived.
+const BATCH_LINGER: Duration = Duration::from_millis(50);
+
+/// Handle on the database. Cheap to clone.
+#[derive(Clone)]
+pub struct Store {
+    pool: SqlitePool,
+    tx: mpsc::Sender<WriteOp>,
+    events: broadcast::Sender<StoreEvent>,
+}
+
+/// The writer task; [`Writer::close`] drains it and waits for it.
+pub struct Writer {
+    tx: mpsc::Sender<WriteOp>,
+    join: JoinHandle<()>,
+}
+
+impl Writer {
+    /// Apply everything sent so far, then stop the writer.
+    pub async fn close(self) {
+        let _ = self.tx.send(WriteOp::Close).await;
+        let _ = self.join.await;
+    }
+}
+
+impl Store {
+    /// Open (creating if needed) and migrate the database, start the writer.
+    /// Must be called inside a tokio runtime.
+    pub async fn open(path: &Path) -> Result<(Store, Writer), StoreError> {
+        let options = SqliteConnectOptions::new()
+            .filename(path)
+            .create_if_missing(true)
+            .journal_mode(SqliteJournalMode::Wal)
+            .synchronous(SqliteSynchronous::Normal)
+            .busy_timeout(Duration::from_secs(5))
+            .foreign_keys(true);
+        let pool = SqlitePoolOptions::new()
+            .max_connections(8)
+            .connect_with(options)
+            .await?;
+        sqlx::migrate!().run(&pool).await?;
+        let (tx, rx) = mpsc::channel(8192);
+        let (events, _) = broadcast::channel(4096);
+        let join = tokio::spawn(writer_loop(pool.clone(), rx, events.clone()));
+        let store = Store {
+            pool,
+            tx: tx.clone(),
+            events,
+        };
+        Ok((store, Writer { tx, join }))
+    }
+
+    /// Close the pool (after the writer has been closed).
+    pub async fn close(&self) {
+        self.pool.close().await;
+    }
+
+    /// Live events, published after they are committed.
+    pub fn subscribe(&self) -> broadcast::Receiver<StoreEvent> {
+        self.events.subscribe()
+    }
+
+    // ---------------------------------------------------------------- writes
+
+    /// Store a new `queued` job; returns once it is committed.
+    pub async fn insert_job(&self, id: &str, case: &Case) -> Result<(), StoreError> {
+        let case_json =
+            serde_json::to_string(case).map_err(|e| StoreError::Decode(e.to_string()))?;
+        let (ack, done) = oneshot::channel();
+        self.tx
+            .send(WriteOp::Insert {
+                id: id.to_string(),
+                case: Box::new(case.clone()),
+                case_json,
+                at: now_rfc3339(),
+                ack,
+            })
+            .await
+            .map_err(|_| StoreError::WriterGone)?;
+        wait_ack(done.await)
+    }
+
+    /// Mark a job `running` (from a worker thread; not waited for).
+    pub fn job_started_blocking(&self, job_id: &str) -> Result<(), StoreError> {
+        self.tx
+            .blocking_send(WriteOp::Started {
+                job_id: job_id.to_string(),
+                at: now_rfc3339(),
+            })
+            .map_err(|_| StoreError::WriterGone)
+    }
+
+    /// Queue one iteration row for the next batch (from a worker thread).
+    pub fn iteration_blocking(&self, job_id: &str, event: ProgressEvent) -> Result<(), StoreError> {
+        self.tx
+            .blocking_send(WriteOp::Iteration {
+                job_id: job_id.to_string(),
+                event,
+            })
+            .map_err(|_| StoreError::WriterGone)
+    }
+
+    /// Finish a job (from a worker thread); returns once committed.
+    pub fn finish_blocking(
+        &self,
+        job_id: &str,
+        status: &str,
+        result: Option<SolveResult>,
+        error: Option<String>,
+    ) -> Result<(), StoreError> {
+        let (ack, done) = oneshot::channel();
+        self.tx
+            .blocking_send(WriteOp::Finish {
+                job_id: job_id.to_string(),
+                status: status.to_string(),
+                result: result.map(Box::new),
+                error,
+                at: now_rfc3339(),
+                ack: Some(ack),
+            })
+            .map_err(|_| StoreError::WriterGone)?;
+        wait_ack(done.blocking_recv())
+    }
+
+    /// Finish a job from async code (a queued job cancelled); returns once committed.
+    pub async fn finish(
+        &self,
+        job_id: &str,
+        status: &str,
+        error: Option<String>,
+    ) -> Result<(), StoreError> {
+        let (ack, done) = oneshot::channel();
+        self.tx
+            .send(WriteOp::Finish {
+                job_id: job_id.to_string(),
+                status: status.to_string(),
+                result: None,
+                error,
+                at: now_rfc3339(),
+                ack: Some(ack),
+            })
+            .await
+            .map_err(|_| StoreError::WriterGone)?;
+        wait_ack(done.await)
+    }
+
+    /// Start-up recovery: jobs left `running` by a dead process go back to
+    /// `queued`. Returns the ids of every queued job, oldest first (FIFO).
+    /// Call before any worker starts.
+    pub async fn recover(&self) -> Result<(Vec<String>, usize), StoreError> {
+        let mut tx = self.pool.begin().await?;
+        let running: Vec<String> =
+            sqlx::query_scalar("SELECT id FROM jobs WHERE status = 'running' ORDER BY seq")
+                .fetch_all(&mut *tx)
+                .await?;
+        let at = now_rfc3339();
+        for id in &running {
+            let next = next_iteration_tx(&mut tx, id).await?;
+            sqlx::query("UPDATE jobs SET status = 'queued' WHERE id = ?")
+                .bind(id)
+                .execute(&mut *tx)
+                .await?;
+            sqlx::query(
+                "INSERT OR REPLACE INTO transitions (job_id, event_id, status, at) VALUES (?, ?, 'queued', ?)",
+            )
+            .bind(id)
+            .bind(transition_event_id(next, "queued") as i64)
+            .bind(&at)
+            .execute(&mut *tx)
+            .await?;
+        }
+        let queued: Vec<String> =
+            sqlx::query_scalar("SELECT id FROM jobs WHERE status = 'queued' ORDER BY seq")
+                .fetch_all(&mut *tx)
+                .await?;
+        tx.commit().await?;
+        Ok((queued, running.len()))
+    }
+
+    // ----------------------------------------------------------------- reads
+
+    /// A trivial query: is the database answering?
+    pub async fn ping(&self) -> Result<(), StoreError> {
+        sqlx::query("SELECT 1").execute(&self.pool).await?;
+        Ok(())
+    }
+
+    /// One job, or `None` if there is no such job.
+    pub async fn job(&self, id: &str) -> Result<Option<JobRecord>, StoreError> {
+        let row = sqlx::query(JOB_SELECT_BY_ID)
+            .bind(id)
+            .fetch_optional(&self.pool)
+            .await?;
+        row.map(|r| job_from_row(&r)).transpose()
+    }
+
+    /// A page of jobs, newest first, and the number matching the filter.
+    pub async fn list(&self, f: &ListFilter) -> Result<(Vec<JobRecord>, u64), StoreError> {
+        let rows = sqlx::query(JOB_LIST)
+            .bind(f.status.as_deref())
+            .bind(f.problem.as_deref())
+            .bind(f.name.as_deref())
+            .bind(i64::from(f.limit))
+            .bind(i64::from(f.offset))
+            .fetch_all(&self.pool)
+            .await?;
+        let total: i64 = sqlx::query_scalar(JOB_COUNT)
+            .bind(f.status.as_deref())
+            .bind(f.problem.as_deref())
+            .bind(f.name.as_deref())
+            .fetch_one(&self.pool)
+            .await?;
+        let jobs = rows
+            .iter()
+            .map(job_from_row)
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok((jobs, total.max(0) as u64))
+    }
+
+    /// The full result of a job, typed (`None`: no such job or no result yet).
+    pub async fn result(&self, id: &str) -> Result<Option<SolveResult>, StoreError> {
+        match self.result_json(id).await? {
+            None => Ok(None),
+            Some(text) => serde_json::from_str(&text)
+                .map(Some)
+                .map_err(|e| StoreError::Decode(format!("result of job {id}: {e}"))),
+        }
+    }
+
+    /// The full result of a job as the stored JSON text.
+    pub async fn result_json(&self, id: &str) -> Result<Option<String>, StoreError> {
+        Ok(
+            sqlx::query_scalar("SELECT json FROM results WHERE job_id = ?")
+                .bind(id)
+                .fetch_optional(&self.pool)
+                .await?,
+        )
+    }
+
+    /// The result without its trajectory, as JSON (`None` if there is none).
+    pub async fn result_summary(&self, id: &str) -> Result<Option<Value>, StoreError> {
+        match self.result_json(id).await? {
+            None => Ok(None),
+            Some(text) => summary_from_json(&text).map(Some),
+        }
+    }
+
+    /// Stored iterations with number `> after`, in order, at most `limit`.
+    pub async fn iterations(
+        &self,
+        id: &str,
+        after: Option<u32>,
+        limit: u32,
+    ) -> Result<Vec<ProgressEvent>, StoreError> {
+        let after = after.map_or(-1, i64::from);
+        let rows = sqlx::query(
+            "SELECT iteration, cost, mass_kg, penalty, psi_norm, gamma, step_scale,
+                    cone_half_angle_deg, parachute_diameter_m, switch_time_s, max_q_pa, phase
+             FROM iterations WHERE job_id = ? AND iteration > ? ORDER BY iteration LIMIT ?",
+        )
+        .bind(id)
+        .bind(after)
+        .bind(i64::from(limit))
+        .fetch_all(&self.pool)
+        .await?;
+        Ok(rows.iter().map(progress_from_row).collect())
+    }
+
+    /// The last stored iteration of a job.
+    pub async fn last_iteration(&self, id: &str) -> Result<Option<ProgressEvent>, StoreError> {
+        let row = sqlx::query(
+            "SELECT iteration, cost, mass_kg, penalty, psi_norm, gamma, step_scale,
+                    cone_half_angle_deg, parachute_diameter_m, switch_time_s, max_q_pa, phase
+             FROM iterations WHERE job_id = ? ORDER BY iteration DESC LIMIT 1",
+        )
+        .bind(id)
+        .fetch_optional(&self.pool)
+        .await?;
+        Ok(row.as_ref().map(progress_from_row))
+    }
+
+    /// One past the job's last stored iteration (0 if none).
+    pub async fn next_iteration(&self, id: &str) -> Result<u32, StoreError> {
+        let n: i64 = sqlx::query_scalar(
+            "SELECT COALESCE(MAX(iteration) + 1, 0) FROM iterations WHERE job_id = ?",
+        )
+        .bind(id)
+        .fetch_one(&self.pool)
+        .await?;
+        Ok(u32::try_from(n).unwrap_or(u32::MAX))
+    }
+
+    /// The job's status transitions with event id `> after`, in order.
+    pub async fn transitions(
+        &self,
+        id: &str,
+        after: Option<u64>,
+    ) -> Result<Vec<Transition>, StoreError> {
+        let after = after.map_or(-1, |a| i64::try_from(a).unwrap_or(i64::MAX));
+        let rows = sqlx::query(
+            "SELECT event_id, status, at FROM transitions WHERE job_id = ? AND event_id > ? ORDER BY event_id",
+        )
+        .bind(id)
+        .bind(after)
+        .fetch_all(&self.pool)
+        .await?;
+        Ok(rows
+            .iter()
+            .map(|r| Transition {
+                event_id: r.get::<i64, _>(0).max(0) as u64,
+                status: r.get(1),
+                at: r.get(2),
+            })
+            .collect())
+    }
+
+    /// The job's latest status transition.
+    pub async fn last_transition(&self, id: &str) -> Result<Option<Transition>, StoreError> {
+        let row = sqlx::query(
+            "SELECT event_id, status, at FROM transitions WHERE job_id = ? ORDER BY event_id DESC LIMIT 1",
+        )
+        .bind(id)
+        .fetch_optional(&self.pool)
+        .await?;
+        Ok(row.map(|r| Transition {
+            event_id: r.get::<i64, _>(0).max(0) as u64,
+            status: r.get(1),
+            at: r.get(2),
+        }))
+    }
+
+    /// Total database size in bytes (main file pages, excluding the WAL).
+    pub async fn database_bytes(&self) -> Result<u64, StoreError> {
+        let pages: i64 = sqlx::query_scalar("PRAGMA page_count")
+            .fetch_one(&self.pool)
+            .await?;
+        let size: i64 = sqlx::query_scalar("PRAGMA page_size")
+            .fetch_one(&self.pool)
+            .await?;
+        Ok((pages * size).max(0) as u64)
+    }
+
+    /// Number of stored iteration rows.
+    pub async fn iteration_count(&self) -> Result<u64, StoreError> {
+        let n: i64 = sqlx::query_scalar("SELECT COUNT(*) FROM iterations")
+            .fetch_one(&self.pool)
+            .await?;
+        Ok(n.max(0) as u64)
+    }
+}
+
+fn wait_ack<E>(r: Result<Result<(), String>, E>) -> Result<(), StoreError> {
+    match r {
+        Ok(Ok(())) => Ok(()),
+        Ok(Err(msg)) => Err(StoreError::Decode(msg)),
+        Err(_) => Err(StoreError::WriterGone),
+    }
+}
+
+/// The result JSON without `trajectory`.
+pub fn summary_from_json(text: &str) -> Result<Value, StoreError> {
+    let mut v: Value =
+        serde_json::from_str(text).map_err(|e| StoreError::Decode(format!("result: {e}")))?;
+    if let Some(o) = v.as_object_mut() {
+        o.remove("trajectory");
+    }
+    Ok(v)
+}
+
+const JOB_SELECT_BY_ID: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
+     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts
+     FROM jobs WHERE id = ?";
+
+const JOB_LIST: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
+     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts
+     FROM jobs
+     WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
+       AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
+     ORDER BY seq DESC LIMIT ?4 OFFSET ?5";
+
+const JOB_COUNT: &str = "SELECT COUNT(*) FROM jobs
+     WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
+       AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)";
+
+fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
+    let id: String = r.get(0);
+    let case_json: String = r.get(7);
+    let case: Case = serde_json::from_str(&case_json)
+        .map_err(|e| StoreError::Decode(format!("case of job {id}: {e}")))?;
+    let progress = r.get::<Option<i64>, _>(8).map(|it| Progress {
+        iteration: u32::try_from(it).unwrap_or(0),
+        cost: r.get(9),
+        psi_norm: r.get(10),
+        gamma: r.get(11),
+    });
+    Ok(JobRecord {
+        id,
+        name: r.get(1),
+        problem: r.get(2),
+        status: r.get(3),
+        created_at: r.get(4),
+        started_at: r.get(5),
+        finished_at: r.get(6),
+        case,
+        progress,
+        mass_kg: r.get(12),
+        max_q_pa: r.get(13),
+        error: r.get(14),
+        attempts: u32::try_from(r.get::<i64, _>(15)).unwrap_or(0),
+    })
+}
+
+fn nan_if_null(v: Option<f64>) -> f64 {
+    v.unwrap_or(f64::NAN)
+}
+
+fn progress_from_row(r: &SqliteRow) -> ProgressEvent {
+    ProgressEvent {
+        iteration: u32::try_from(r.get::<i64, _>(0)).unwrap_or(0),
+        cost: nan_if_null(r.get(1)),
+        mass_kg: nan_if_null(r.get(2)),
+        penalty: nan_if_null(r.get(3)),
+        psi_norm: nan_if_null(r.get(4)),
+        gamma: nan_if_null(r.get(5)),
+        step_scale: nan_if_null(r.get(6)),
+        design: DesignOut {
+            cone_half_angle_deg: nan_if_null(r.get(7)),
+            parachute_diameter_m: r.get(8),
+            switch_time_s: r.get(9),
+        },
+        max_q_pa: nan_if_null(r.get(10)),
+        phase: r.get(11),
+    }
+}
+
+async fn next_iteration_tx(tx: &mut Transaction<'_, Sqlite>, id: &str) -> Result<u32, sqlx::Error> {
+    let n: i64 = sqlx::query_scalar(
+        "SELECT COALESCE(MAX(iteration) + 1, 0) FROM iterations WHERE job_id = ?",
+    )
+    .bind(id)
+    .fetch_one(&mut **tx)
+    .await?;
+    Ok(u32::try_from(n).unwrap_or(u32::MAX))
+}
+
+/// Finite values only: SQLite turns NaN into NULL anyway; keep infinities as NULL too.
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+async fn writer_loop(
+    pool: SqlitePool,
+    mut rx: mpsc::Receiver<WriteOp>,
+    events: broadcast::Sender<StoreEvent>,
+) {
+    let mut buf: Vec<WriteOp> = Vec::with_capacity(BATCH_MAX);
+    let mut closing = false;
+    while !closing {
+        if rx.recv_many(&mut buf, BATCH_MAX).await == 0 {
+            break;
+        }
+        // Only iteration rows pending: linger a little to batch more of them.
+        if buf.iter().all(WriteOp::is_iteration) {
+            let deadline = tokio::time::Instant::now() + BATCH_LINGER;
+            while buf.len() < BATCH_MAX && buf.iter().all(WriteOp::is_iteration) {
+                let room = BATCH_MAX - buf.len();
+                tokio::select! {
+                    n = rx.recv_many(&mut buf, room) => if n == 0 { break },
+                    _ = tokio::time::sleep_until(deadline) => break,
+                }
+            }
+        }
+        if let Some(pos) = buf.iter().position(|op| matches!(op, WriteOp::Close)) {
+            closing = true;
+            buf.truncate(pos);
+        }
+        let ops = std::mem::take(&mut buf);
+        apply_batch(&pool, ops, &events).await;
+    }
+    // Drain whatever was sent after Close, if anything.
+    rx.close();
+    let mut rest = Vec::new();
+    while let Ok(op) = rx.try_recv() {
+        if !matches!(op, WriteOp::Close) {
+            rest.push(op);
+        }
+    }
+    if !rest.is_empty() {
+        apply_batch(&pool, rest, &events).await;
+    }
+}
+
+async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::Sender<StoreEvent>) {
+    if ops.is_empty() {
+        return;
+    }
+    let n_ops = ops.len();
+    let mut acks: Vec<Ack> = Vec::new();
+    let mut published: Vec<StoreEvent> = Vec::with_capacity(ops.len());
+    let outcome = async {
+        let mut tx = pool.begin().await?;
+        let mut last_progress: HashMap<String, ProgressEvent> = HashMap::new();
+        for op in ops {
+            match op {
+                WriteOp::Insert {
+                    id,
+                    case,
+                    case_json,
+                    at,
+                    ack,
+                } => {
+                    acks.push(ack);
+                    sqlx::query(
+                        "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at)
+                         VALUES (?, ?, ?, 'queued', ?, ?, ?)",
+                    )
+                    .bind(&id)
+                    .bind(&case.name)
+                    .bind(case.problem.as_str())
+                    .bind(&case_json)
+                    .bind(case.warm_start.as_ref().map(|w| w.job_id.clone()))
+                    .bind(&at)
+                    .execute(&mut *tx)
+                    .await?;
+                    sqlx::query(
+                        "INSERT INTO transitions (job_id, event_id, status, at) VALUES (?, 0, 'queued', ?)",
+                    )
+                    .bind(&id)
+                    .bind(&at)
+                    .execute(&mut *tx)
+                    .await?;
+                    published.push(StoreEvent {
+                        job_id: id.into(),
+                        event_id: 0,
+                        kind: EventKind::Status {
+                            status: "queued".into(),
+                            result_summary: None,
+                            done_id: None,
+                        },
+                    });
+                }
+                WriteOp::Started { job_id, at } => {
+                    let next = next_iteration_tx(&mut tx, &job_id).await?;
+                    sqlx::query(
+                        "UPDATE jobs SET status = 'running', started_at = ?, finished_at = NULL,
+                         attempts = attempts + 1 WHERE id = ?",
+                    )
+                    .bind(&at)
+                    .bind(&job_id)
+                    .execute(&mut *tx)
+                    .await?;
+                    let event_id = transition_event_id(next, "running");
+                    sqlx::query(
+                        "INSERT OR REPLACE INTO transitions (job_id, event_id, status, at) VALUES (?, ?, 'running', ?)",
+                    )
+                    .bind(&job_id)
+                    .bind(event_id as i64)
+                    .bind(&at)
+                    .execute(&mut *tx)
+                    .await?;
+                    published.push(StoreEvent {
+                        job_id: job_id.into(),
+                        event_id,
+                        kind: EventKind::Status {
+                            status: "running".into(),
+                            result_summary: None,
+                            done_id: None,
+                        },
+                    });
+                }
+                WriteOp::Iteration { job_id, event } => {
+                    let e = &event;
+                    sqlx::query(
+                        "INSERT OR REPLACE INTO iterations (job_id, iteration, cost, mass_kg, penalty, psi_norm,
+                           gamma, step_scale, cone_half_angle_deg, parachute_diameter_m, switch_time_s,
+                           max_q_pa, phase)
+                         VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    )
+                    .bind(&job_id)
+                    .bind(i64::from(e.iteration))
+                    .bind(finite(e.cost))
+                    .bind(finite(e.mass_kg))
+                    .bind(finite(e.penalty))
+                    .bind(finite(e.psi_norm))
+                    .bind(finite(e.gamma))
+                    .bind(finite(e.step_scale))
+                    .bind(finite(e.design.cone_half_angle_deg))
+                    .bind(e.design.parachute_diameter_m.and_then(finite))
+                    .bind(e.design.switch_time_s.and_then(finite))
+                    .bind(finite(e.max_q_pa))
+                    .bind(&e.phase)
+                    .execute(&mut *tx)
+                    .await?;
+                    published.push(StoreEvent {
+                        job_id: job_id.as_str().into(),
+                        event_id: progress_event_id(e.iteration),
+                        kind: EventKind::Progress(Arc::new(event.clone())),
+                    });
+                    last_progress.insert(job_id, event);
+                }
+                WriteOp::Finish {
+                    job_id,
+                    status,
+                    result,
+                    error,
+                    at,
+                    ack,
+                } => {
+                    if let Some(ack) = ack {
+                        acks.push(ack);
+                    }
+                    let next = next_iteration_tx(&mut tx, &job_id).await?;
+                    let (mass, max_q) = match &result {
+                        Some(r) => (finite(r.mass_kg.total), finite(r.max_q_pa)),
+                        None => (None, None),
+                    };
+                    sqlx::query(
+                        "UPDATE jobs SET status = ?, finished_at = ?, mass_kg = ?, max_q_pa = ?, error = ?
+                         WHERE id = ?",
+                    )
+                    .bind(&status)
+                    .bind(&at)
+                    .bind(mass)
+                    .bind(max_q)
+                    .bind(&error)
+                    .bind(&job_id)
+                    .execute(&mut *tx)
+                    .await?;
+                    let mut summary = None;
+                    if let Some(r) = &result {
+                        let json = serde_json::to_string(r)
+                            .map_err(|e| sqlx::Error::Encode(Box::new(e)))?;
+                        sqlx::query("INSERT OR REPLACE INTO results (job_id, json) VALUES (?, ?)")
+                            .bind(&job_id)
+                            .bind(&json)
+                            .execute(&mut *tx)
+                            .await?;
+                        summary = summary_from_json(&json).ok().map(Arc::new);
+                    }
+                    let event_id = transition_event_id(next, &status);
+                    sqlx::query(
+                        "INSERT OR REPLACE INTO transitions (job_id, event_id, status, at) VALUES (?, ?, ?, ?)",
+                    )
+                    .bind(&job_id)
+                    .bind(event_id as i64)
+                    .bind(&status)
+                    .bind(&at)
+                    .execute(&mut *tx)
+                    .await?;
+                    published.push(StoreEvent {
+                        job_id: job_id.into(),
+                        event_id,
+                        kind: EventKind::Status {
+                            status,
+                            result_summary: summary,
+                            done_id: Some(done_event_id(next)),
+                        },
+                    });
+                }
+                WriteOp::Close => {}
+            }
+        }
+        for (job_id, e) in &last_progress {
+            sqlx::query(
+                "UPDATE jobs SET progress_iteration = ?, progress_cost = ?, progress_psi_norm = ?,
+                 progress_gamma = ? WHERE id = ? AND (progress_iteration IS NULL OR progress_iteration <= ?)",
+            )
+            .bind(i64::from(e.iteration))
+            .bind(finite(e.cost))
+            .bind(finite(e.psi_norm))
+            .bind(finite(e.gamma))
+            .bind(job_id)
+            .bind(i64::from(e.iteration))
+            .execute(&mut *tx)
+            .await?;
+        }
+        tx.commit().await?;
+        Ok::<(), sqlx::Error>(())
+    }
+    .await;
+    match outcome {
+        Ok(()) => {
+            tracing::trace!(ops = n_ops, "batch committed");
+            for ev in published {
+                let _ = events.send(ev);
+            }
+            for ack in acks {
+                let _ = ack.send(Ok(()));
+            }
+        }
+        Err(e) => {
+            tracing::error!(ops = n_ops, error = %e, "write batch failed; rolled back");
+            for ack in acks {
+                let _ = ack.send(Err(e.to_string()));
+            }
+        }
+    }
+}
+
+/// The current UTC time as RFC 3339 with milliseconds, e.g. `2026-12-13T02:31:59.123Z`.
+pub fn now_rfc3339() -> String {
+    let now = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap_or_default();
+    format_rfc3339(now.as_secs() as i64, now.subsec_millis())
+}
+
+fn format_rfc3339(secs: i64, millis: u32) -> String {
+    let days = secs.div_euclid(86_400);
+    let sod = secs.rem_euclid(86_400);
+    // Howard Hinnant's civil_from_days.
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let y = yoe + era * 400;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = if m <= 2 { y + 1 } else { y };
+    format!(
+        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}.{millis:03}Z",
+        sod / 3600,
+        (sod / 60) % 60,
+        sod % 60
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rfc3339_formatting() {
+        assert_eq!(format_rfc3339(0, 0), "1970-01-01T00:00:00.000Z");
+        assert_eq!(format_rfc3339(951_782_400, 5), "2000-02-29T00:00:00.005Z");
+        assert_eq!(
+            format_rfc3339(1_796_960_000 + 3_661, 999),
+            "2026-12-11T04:34:21.999Z"
+        );
+    }
+
+    #[test]
+    fn event_ids_are_ordered() {
+        assert!(transition_event_id(0, "queued") < transition_event_id(0, "running"));
+        assert!(transition_event_id(0, "running") < progress_event_id(0));
+        assert!(progress_event_id(0) < transition_event_id(1, "converged"));
+        assert!(progress_event_id(4) < transition_event_id(5, "queued"));
+        assert!(transition_event_id(5, "cancelled") < done_event_id(5));
+        for k in 0..40u64 {
+            let first = first_iteration_after_event(k);
+            assert!(progress_event_id(first) > k);
+            if first > 0 {
+                assert!(progress_event_id(first - 1) <= k);
+            }
+        }
+    }
+}

@@ -1,0 +1,403 @@
+//! `/v1/jobs` handlers.
+
+use std::collections::HashMap;
+
+use axum::Json;
+use axum::body::Bytes;
+use axum::extract::rejection::BytesRejection;
+use axum::extract::{Path, Query, State};
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use serde::Serialize;
+use serde_json::{Value, json};
+use tracing::info;
+
+use super::AppState;
+use super::error::ApiError;
+use crate::case::{Case, CaseError};
+use crate::jobs::CancelOutcome;
+use crate::result::{ProgressEvent, TrajectoryOut};
+use crate::store::{JobRecord, ListFilter, Progress, STATUSES};
+
+/// Links of a job.
+#[derive(Debug, Serialize)]
+pub struct Links {
+    #[serde(rename = "self")]
+    pub self_: String,
+    pub events: String,
+    pub result: String,
+    pub iterations: String,
+    pub cancel: String,
+    pub trajectory: String,
+}
+
+pub fn links(id: &str) -> Links {
+    let base = format!("/v1/jobs/{id}");
+    Links {
+        events: format!("{base}/events"),
+        result: format!("{base}/result"),
+        iterations: format!("{base}/iterations"),
+        cancel: format!("{base}/cancel"),
+        trajectory: format!("{base}/trajectory"),
+        self_: base,
+    }
+}
+
+/// A job in a listing.
+#[derive(Debug, Serialize)]
+pub struct JobSummary<'a> {
+    pub id: &'a str,
+    pub name: &'a str,
+    pub problem: &'a str,
+    pub status: &'a str,
+    pub created_at: &'a str,
+    pub started_at: Option<&'a str>,
+    pub finished_at: Option<&'a str>,
+    pub progress: Option<&'a Progress>,
+    pub mass_kg: Option<f64>,
+    pub max_q_pa: Option<f64>,
+}
+
+impl<'a> From<&'a JobRecord> for JobSummary<'a> {
+    fn from(r: &'a JobRecord) -> Self {
+        JobSummary {
+            id: &r.id,
+            name: &r.name,
+            problem: &r.problem,
+            status: &r.status,
+            created_at: &r.created_at,
+            started_at: r.started_at.as_deref(),
+            finished_at: r.finished_at.as_deref(),
+            progress: r.progress.as_ref(),
+            mass_kg: r.mass_kg,
+            max_q_pa: r.max_q_pa,
+        }
+    }
+}
+
+/// A job in full.
+#[derive(Debug, Serialize)]
+pub struct JobDetail<'a> {
+    #[serde(flatten)]
+    pub summary: JobSummary<'a>,
+    pub case: &'a Case,
+    pub result_summary: Option<Value>,
+    pub error: Option<&'a str>,
+    pub attempts: u32,
+    pub links: Links,
+}
+
+async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
+    state
+        .store
+        .job(id)
+        .await?
+        .ok_or_else(|| ApiError::JobNotFound(id.to_string()))
+}
+
+/// `POST /v1/jobs`
+pub async fn submit(
+    State(state): State<AppState>,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Response, ApiError> {
+    let body = body.map_err(|r| {
+        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
+            ApiError::PayloadTooLarge
+        } else {
+            ApiError::InvalidCase(CaseError::new("(case)", r.body_text()))
+        }
+    })?;
+    let text = std::str::from_utf8(&body)
+        .map_err(|_| CaseError::new("(case)", "the body must be UTF-8 JSON"))?;
+    let case = Case::from_json(text)?;
+    if let Some(ws) = &case.warm_start {
+        let Some(src) = state.store.job(&ws.job_id).await? else {
+            return Err(CaseError::new("warm_start.job_id", "no job with this id").into());
+        };
+        if state.store.result_json(&ws.job_id).await?.is_none() {
+            return Err(CaseError::new(
+                "warm_start.job_id",
+                format!(
+                    "the job has no result to start from (status {})",
+                    src.status
+                ),
+            )
+            .into());
+        }
+        // The result must be usable as a start point.
+        if let Err(e) = state.store.result(&ws.job_id).await {
+            return Err(CaseError::new(
+                "warm_start.job_id",
+                format!("the job's result cannot serve as a start point: {e}"),
+            )
+            .into());
+        }
+    }
+    let id = uuid::Uuid::new_v4().to_string();
+    state.store.insert_job(&id, &case).await?;
+    state.queue.push(id.clone());
+    info!(job_id = %id, problem = case.problem.as_str(), name = %case.name, "job queued");
+    let links = links(&id);
+    let mut headers = HeaderMap::new();
+    if let Ok(v) = HeaderValue::from_str(&links.self_) {
+        headers.insert(header::LOCATION, v);
+    }
+    let body = json!({"id": id, "status": "queued", "links": links});
+    Ok((StatusCode::CREATED, headers, Json(body)).into_response())
+}
+
+fn param<'a>(q: &'a HashMap<String, String>, name: &str) -> Option<&'a str> {
+    q.get(name).map(String::as_str).filter(|s| !s.is_empty())
+}
+
+fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Option<u32>, ApiError> {
+    param(q, name)
+        .map(|s| {
+            s.parse::<u32>().map_err(|_| ApiError::BadQuery {
+                field: name.to_string(),
+                message: format!("{s:?} is not a non-negative integer"),
+            })
+        })
+        .transpose()
+}
+
+/// `GET /v1/jobs`
+pub async fn list(
+    State(state): State<AppState>,
+    Query(q): Query<HashMap<String, String>>,
+) -> Result<Json<Value>, ApiError> {
+    let status = param(&q, "status");
+    if let Some(s) = status
+        && !STATUSES.contains(&s)
+    {
+        return Err(ApiError::BadQuery {
+            field: "status".into(),
+            message: format!("unknown status {s:?}; expected one of {STATUSES:?}"),
+        });
+    }
+    let problem = param(&q, "problem");
+    if let Some(p) = problem
+        && !["glide", "glide_parachute"].contains(&p)
+    {
+        return Err(ApiError::BadQuery {
+            field: "problem".into(),
+            message: format!("unknown problem {p:?}; expected glide or glide_parachute"),
+        });
+    }
+    let limit = int_param(&q, "limit")?.unwrap_or(50).min(500);
+    let offset = int_param(&q, "offset")?.unwrap_or(0);
+    let filter = ListFilter {
+        status: status.map(str::to_string),
+        problem: problem.map(str::to_string),
+        name: param(&q, "name").map(str::to_string),
+        limit,
+        offset,
+    };
+    let (jobs, total) = state.store.list(&filter).await?;
+    let jobs: Vec<JobSummary<'_>> = jobs.iter().map(JobSummary::from).collect();
+    Ok(Json(
+        json!({"jobs": jobs, "total": total, "limit": limit, "offset": offset}),
+    ))
+}
+
+/// `GET /v1/jobs/{id}`
+pub async fn get(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Json<Value>, ApiError> {
+    let rec = load(&state, &id).await?;
+    let result_summary = state.store.result_summary(&id).await?;
+    let detail = JobDetail {
+        summary: JobSummary::from(&rec),
+        case: &rec.case,
+        result_summary,
+        error: rec.error.as_deref(),
+        attempts: rec.attempts,
+        links: links(&rec.id),
+    };
+    Ok(Json(serde_json::to_value(&detail).unwrap_or(Value::Null)))
+}
+
+/// `GET /v1/jobs/{id}/result`
+pub async fn result(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
+    let rec = load(&state, &id).await?;
+    match state.store.result_json(&id).await? {
+        Some(text) => Ok((
+            [(
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("application/json"),
+            )],
+            text,
+        )
+            .into_response()),
+        None => Err(ApiError::NoResult { status: rec.status }),
+    }
+}
+
+/// `GET /v1/jobs/{id}/trajectory`
+pub async fn trajectory(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
+    let rec = load(&state, &id).await?;
+    let Some(text) = state.store.result_json(&id).await? else {
+        return Err(ApiError::NoResult { status: rec.status });
+    };
+    let csv = match serde_json::from_str::<crate::result::SolveResult>(&text) {
+        Ok(r) => r.trajectory.to_csv(),
+        // Non-finite values are stored as JSON null: write them as NaN.
+        Err(_) => trajectory_csv_lenient(&text),
+    };
+    Ok(csv_response(csv, &format!("{id}-trajectory.csv")))
+}
+
+fn csv_response(csv: String, filename: &str) -> Response {
+    let disposition = HeaderValue::from_str(&format!("inline; filename=\"{filename}\""))
+        .unwrap_or_else(|_| HeaderValue::from_static("inline"));
+    (
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("text/csv; charset=utf-8"),
+            ),
+            (header::CONTENT_DISPOSITION, disposition),
+        ],
+        csv,
+    )
+        .into_response()
+}
+
+fn trajectory_csv_lenient(text: &str) -> String {
+    let v: Value = serde_json::from_str(text).unwrap_or(Value::Null);
+    let t = &v["trajectory"];
+    let cols: Vec<&str> = TrajectoryOut::CSV_HEADER.split(',').collect();
+    let n = t["t_s"].as_array().map_or(0, Vec::len);
+    let mut out = String::from(TrajectoryOut::CSV_HEADER);
+    out.push('\n');
+    for i in 0..n {
+        let cells: Vec<String> = cols
+            .iter()
+            .map(|c| match &t[*c][i] {
+                Value::Number(x) => x.to_string(),
+                Value::String(s) => s.clone(),
+                _ => "NaN".to_string(),
+            })
+            .collect();
+        out.push_str(&cells.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+/// Column order of the iterations CSV.
+pub const ITERATIONS_CSV_HEADER: &str = "iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase";
+
+fn opt(v: Option<f64>) -> String {
+    v.map(|x| x.to_string()).unwrap_or_default()
+}
+
+pub fn iterations_csv(rows: &[ProgressEvent]) -> String {
+    use std::fmt::Write;
+    let mut out = String::with_capacity(64 + rows.len() * 160);
+    out.push_str(ITERATIONS_CSV_HEADER);
+    out.push('\n');
+    for e in rows {
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{},{}",
+            e.iteration,
+            e.cost,
+            e.mass_kg,
+            e.penalty,
+            e.psi_norm,
+            e.gamma,
+            e.step_scale,
+            e.design.cone_half_angle_deg,
+            opt(e.design.parachute_diameter_m),
+            opt(e.design.switch_time_s),
+            e.max_q_pa,
+            e.phase
+        );
+    }
+    out
+}
+
+/// `GET /v1/jobs/{id}/iterations`
+pub async fn iterations(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+    Query(q): Query<HashMap<String, String>>,
+) -> Result<Response, ApiError> {
+    let after = int_param(&q, "after")?;
+    let limit = int_param(&q, "limit")?.unwrap_or(1000).clamp(1, 10_000);
+    let csv = match param(&q, "format") {
+        None | Some("json") => false,
+        Some("csv") => true,
+        Some(other) => {
+            return Err(ApiError::BadQuery {
+                field: "format".into(),
+                message: format!("unknown format {other:?}; expected json or csv"),
+            });
+        }
+    };
+    load(&state, &id).await?;
+    let rows = state.store.iterations(&id, after, limit).await?;
+    let next_after = if rows.len() as u32 == limit {
+        rows.last().map(|e| e.iteration)
+    } else {
+        None
+    };
+    if csv {
+        let mut resp = csv_response(iterations_csv(&rows), &format!("{id}-iterations.csv"));
+        if let Some(n) = next_after
+            && let Ok(v) = HeaderValue::from_str(&n.to_string())
+        {
+            resp.headers_mut().insert("x-next-after", v);
+        }
+        Ok(resp)
+    } else {
+        Ok(Json(json!({"iterations": rows, "next_after": next_after})).into_response())
+    }
+}
+
+/// `POST /v1/jobs/{id}/cancel`
+pub async fn cancel(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
+    let rec = load(&state, &id).await?;
+    if rec.is_terminal() {
+        return Err(ApiError::AlreadyFinished { status: rec.status });
+    }
+    match state.queue.cancel(&id) {
+        CancelOutcome::WasQueued => {
+            state.store.finish(&id, "cancelled", None).await?;
+            info!(job_id = %id, "queued job cancelled");
+        }
+        CancelOutcome::Signalled => {
+            info!(job_id = %id, "running job asked to stop");
+        }
+        CancelOutcome::NotActive => {
+            // Not in this process's queue: either it just finished, or it is
+            // not yet (or no longer) handed to the queue. Finish it if not.
+            let rec = load(&state, &id).await?;
+            if rec.is_terminal() {
+                return Err(ApiError::AlreadyFinished { status: rec.status });
+            }
+            state.store.finish(&id, "cancelled", None).await?;
+            info!(job_id = %id, "inactive job cancelled");
+        }
+    }
+    let rec = load(&state, &id).await?;
+    let mut body = serde_json::to_value(JobSummary::from(&rec)).unwrap_or(Value::Null);
+    if let Some(o) = body.as_object_mut() {
+        o.insert(
+            "links".into(),
+            serde_json::to_value(links(&id)).unwrap_or(Value::Null),
+        );
+    }
+    Ok((StatusCode::ACCEPTED, Json(body)).into_response())
+}
