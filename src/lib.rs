@@ -14,3 +14,7 @@ pub mod api;
 pub mod dashboard;
 pub mod jobs;
 pub mod store;
+pub mod dual;
+pub mod adjoint;
+pub mod dynamics;
+pub mod simulator;
