@@ -1,13 +1,457 @@
 //! The browser dashboard (issue 6). It serves `/` and `/dashboard/...`; the
 //! service merges this router.
-
-use axum::Router;
-
-use crate::api::AppState;
+//!
+//! Pages (one embedded HTML shell, routed by path in `app.js`):
+//! `/` jobs, `/jobs/{id}` one job, `/compare?jobs=a,b` overlay, `/submit` form.
+//! The page talks to the JSON API at `/v1` and gets its figures from here:
+//!
+//! - `GET /dashboard/plots/{id}/convergence.svg`: cost, |psi|, Gamma per iteration;
+//! - `GET /dashboard/plots/{id}/{figure}.svg`: one trajectory figure of a finished job;
+//! - `GET /dashboard/compare/{figure}.svg?jobs=a,b,...`: that figure overlaid;
+//! - `GET /dashboard/events`: one SSE stream for the whole job list
+//!   (`job` on every status change, `progress` coalesced per job, `resync`
+//!   when the client must reload the list);
+//! - `GET /dashboard/assets/{file}`, `GET /dashboard/examples.json`.
+//!
+//! Everything is embedded in the binary: no CDN, works offline.
 
 pub mod plots;
+
+use std::collections::HashMap;
+use std::convert::Infallible;
+use std::sync::Arc;
+use std::time::Duration;
+
+use axum::Router;
+use axum::extract::{Path, Query, State};
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::sse::{Event, KeepAlive, Sse};
+use axum::response::{IntoResponse, Response};
+use axum::routing::get;
+use futures::{Stream, StreamExt};
+use serde::Deserialize;
+use serde_json::json;
+use tokio::sync::broadcast::error::RecvError;
+use tokio::sync::mpsc;
+use tokio_stream::wrappers::ReceiverStream;
+
+use crate::api::AppState;
+use crate::result::{ProgressEvent, SolveResult};
+use crate::store::{EventKind, JobRecord};
+use plots::{Figure, Trace};
+
+const INDEX_HTML: &str = include_str!("assets/index.html");
+const APP_JS: &str = include_str!("assets/app.js");
+const APP_CSS: &str = include_str!("assets/app.css");
+const FAVICON_SVG: &str = include_str!("assets/favicon.svg");
+
+/// Example cases offered by the submit form.
+const EXAMPLES: [(&str, &str); 6] = [
+    (
+        "glide_baseline",
+        include_str!("../../examples/glide_baseline.json"),
+    ),
+    (
+        "glide_qmax400",
+        include_str!("../../examples/glide_qmax400.json"),
+    ),
+    (
+        "glide_head_least_100",
+        include_str!("../../examples/glide_head_least_100.json"),
+    ),
+    (
+        "glide_parachute_baseline",
+        include_str!("../../examples/glide_parachute_baseline.json"),
+    ),
+    (
+        "glide_parachute_qmax600",
+        include_str!("../../examples/glide_parachute_qmax600.json"),
+    ),
+    (
+        "glide_parachute_head_most_100",
+        include_str!("../../examples/glide_parachute_head_most_100.json"),
+    ),
+];
+
+/// Most jobs one compare figure overlays.
+pub const MAX_COMPARE: usize = 10;
+/// Most iterations the convergence figure reads.
+const MAX_ITERATIONS: u32 = 100_000;
+/// Period of the job list's coalesced progress events.
+const LIST_PROGRESS_PERIOD: Duration = Duration::from_millis(400);
 
 /// The dashboard's routes, merged into the service's router.
 pub fn router() -> Router<AppState> {
     Router::new()
+        .route("/", get(page))
+        .route("/jobs/{id}", get(page_with_id))
+        .route("/compare", get(page))
+        .route("/submit", get(page))
+        .route("/dashboard", get(page))
+        .route("/dashboard/", get(page))
+        .route("/dashboard/assets/{file}", get(asset))
+        .route("/dashboard/examples.json", get(examples))
+        .route("/dashboard/events", get(list_events))
+        .route("/dashboard/plots/{id}/{figure}", get(job_plot))
+        .route("/dashboard/compare/{figure}", get(compare_plot))
+}
+
+fn html_page() -> Response {
+    let palette = serde_json::to_string(&plots::PALETTE).unwrap_or_else(|_| "[]".into());
+    let body = INDEX_HTML.replace("__PALETTE__", &palette);
+    (
+        [
+            (header::CONTENT_TYPE, "text/html; charset=utf-8"),
+            (header::CACHE_CONTROL, "no-cache"),
+        ],
+        body,
+    )
+        .into_response()
+}
+
+async fn page() -> Response {
+    html_page()
+}
+
+async fn page_with_id(Path(_id): Path<String>) -> Response {
+    html_page()
+}
+
+async fn asset(Path(file): Path<String>) -> Response {
+    let (body, mime) = match file.as_str() {
+        "app.js" => (APP_JS, "text/javascript; charset=utf-8"),
+        "app.css" => (APP_CSS, "text/css; charset=utf-8"),
+        "favicon.svg" => (FAVICON_SVG, "image/svg+xml"),
+        _ => return (StatusCode::NOT_FOUND, "no such asset").into_response(),
+    };
+    (
+        [
+            (header::CONTENT_TYPE, mime),
+            (header::CACHE_CONTROL, "no-cache"),
+        ],
+        body,
+    )
+        .into_response()
+}
+
+async fn examples() -> Response {
+    let list: Vec<serde_json::Value> = EXAMPLES
+        .iter()
+        .map(|(name, text)| json!({"name": name, "case": text}))
+        .collect();
+    axum::Json(list).into_response()
+}
+
+/// An SVG response; `cache` for figures that cannot change any more.
+fn svg(status: StatusCode, body: String, cache: bool) -> Response {
+    let cache = if cache {
+        "private, max-age=3600"
+    } else {
+        "no-store"
+    };
+    let mut resp = (status, body).into_response();
+    let h = resp.headers_mut();
+    h.insert(header::CONTENT_TYPE, HeaderValue::from_static("image/svg+xml"));
+    h.insert(header::CACHE_CONTROL, HeaderValue::from_static(cache));
+    // The SVG is data: no scripts even when opened on its own.
+    h.insert(
+        header::CONTENT_SECURITY_POLICY,
+        HeaderValue::from_static("default-src 'none'; style-src 'unsafe-inline'"),
+    );
+    resp
+}
+
+fn svg_message(status: StatusCode, message: &str, height: u32) -> Response {
+    svg(status, plots::message_svg(message, height), false)
+}
+
+fn svg_error(e: impl std::fmt::Display) -> Response {
+    tracing::error!(error = %e, "dashboard figure failed");
+    svg_message(
+        StatusCode::INTERNAL_SERVER_ERROR,
+        "figure could not be drawn",
+        plots::HEIGHT,
+    )
+}
+
+/// `"altitude.svg"` -> `"altitude"`.
+fn figure_name(file: &str) -> &str {
+    file.strip_suffix(".svg").unwrap_or(file)
+}
+
+/// A job's legend label: its name, else its short id.
+fn label_of(job: &JobRecord) -> String {
+    let short: String = job.id.chars().take(8).collect();
+    if job.name.trim().is_empty() {
+        short
+    } else {
+        job.name.clone()
+    }
+}
+
+/// Thin a long iteration history for drawing (keeps the first and last).
+fn thin(events: Vec<ProgressEvent>, max: usize) -> Vec<ProgressEvent> {
+    if events.len() <= max {
+        return events;
+    }
+    let step = events.len().div_ceil(max);
+    let last = events.len() - 1;
+    events
+        .into_iter()
+        .enumerate()
+        .filter(|(i, _)| i % step == 0 || *i == last)
+        .map(|(_, e)| e)
+        .collect()
+}
+
+async fn job_plot(
+    State(state): State<AppState>,
+    Path((id, file)): Path<(String, String)>,
+) -> Response {
+    let name = figure_name(&file);
+    let job = match state.store.job(&id).await {
+        Ok(Some(j)) => j,
+        Ok(None) => return svg_message(StatusCode::NOT_FOUND, "no such job", plots::HEIGHT),
+        Err(e) => return svg_error(e),
+    };
+    if name == "convergence" {
+        let events = match state.store.iterations(&id, None, MAX_ITERATIONS).await {
+            Ok(ev) => thin(ev, 4000),
+            Err(e) => return svg_error(e),
+        };
+        return match plots::convergence_svg(&events) {
+            Ok(s) => svg(StatusCode::OK, s, false),
+            Err(e) => svg_error(e),
+        };
+    }
+    let Some(figure) = Figure::from_slug(name) else {
+        return svg_message(StatusCode::NOT_FOUND, "no such figure", plots::HEIGHT);
+    };
+    let result = match state.store.result(&id).await {
+        Ok(Some(r)) => r,
+        Ok(None) => {
+            return svg_message(
+                StatusCode::CONFLICT,
+                &format!("no result yet (job {})", job.status),
+                plots::HEIGHT,
+            );
+        }
+        Err(e) => return svg_error(e),
+    };
+    let trace = trace_of(&job, &result, 0);
+    match plots::figure_svg(figure, &[trace]) {
+        Ok(s) => svg(StatusCode::OK, s, job.is_terminal()),
+        Err(e) => svg_error(e),
+    }
+}
+
+fn trace_of<'a>(job: &JobRecord, result: &'a SolveResult, color: usize) -> Trace<'a> {
+    Trace {
+        label: label_of(job),
+        color,
+        result,
+        q_max_pa: job.case.constraints.q_max_pa,
+        q_max_parachute_pa: job.case.constraints.q_max_parachute_pa,
+    }
+}
+
+#[derive(Debug, Deserialize)]
+struct CompareQuery {
+    #[serde(default)]
+    jobs: String,
+}
+
+/// The ids of a `jobs=a,b,c` parameter, in order, without repeats.
+pub fn parse_job_ids(s: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for id in s.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        if !out.iter().any(|o| o == id) {
+            out.push(id.to_string());
+        }
+    }
+    out
+}
+
+async fn compare_plot(
+    State(state): State<AppState>,
+    Path(file): Path<String>,
+    Query(q): Query<CompareQuery>,
+) -> Response {
+    let Some(figure) = Figure::from_slug(figure_name(&file)) else {
+        return svg_message(StatusCode::NOT_FOUND, "no such figure", plots::HEIGHT);
+    };
+    let ids = parse_job_ids(&q.jobs);
+    if ids.is_empty() {
+        return svg_message(StatusCode::BAD_REQUEST, "no jobs selected", plots::HEIGHT);
+    }
+    if ids.len() > MAX_COMPARE {
+        return svg_message(
+            StatusCode::BAD_REQUEST,
+            &format!("at most {MAX_COMPARE} jobs at once"),
+            plots::HEIGHT,
+        );
+    }
+    // Colour = position in the selection, so every figure agrees.
+    let mut loaded: Vec<(usize, JobRecord, SolveResult)> = Vec::new();
+    let mut missing: Vec<String> = Vec::new();
+    for (i, id) in ids.iter().enumerate() {
+        let job = match state.store.job(id).await {
+            Ok(Some(j)) => j,
+            Ok(None) => {
+                missing.push(id.clone());
+                continue;
+            }
+            Err(e) => return svg_error(e),
+        };
+        match state.store.result(id).await {
+            Ok(Some(r)) => loaded.push((i, job, r)),
+            Ok(None) => missing.push(label_of(&job)),
+            Err(e) => return svg_error(e),
+        }
+    }
+    if loaded.is_empty() {
+        return svg_message(
+            StatusCode::CONFLICT,
+            "none of the selected jobs has a result",
+            plots::HEIGHT,
+        );
+    }
+    // Distinguish jobs that share a name.
+    let labels: Vec<String> = loaded
+        .iter()
+        .map(|(_, j, _)| {
+            let l = label_of(j);
+            let dup = loaded.iter().filter(|(_, k, _)| label_of(k) == l).count() > 1;
+            if dup {
+                format!("{l} ({})", j.id.chars().take(8).collect::<String>())
+            } else {
+                l
+            }
+        })
+        .collect();
+    let traces: Vec<Trace> = loaded
+        .iter()
+        .zip(labels)
+        .map(|((i, j, r), label)| Trace {
+            label,
+            ..trace_of(j, r, *i)
+        })
+        .collect();
+    let all_final = missing.is_empty() && loaded.iter().all(|(_, j, _)| j.is_terminal());
+    match plots::figure_svg(figure, &traces) {
+        Ok(s) => svg(StatusCode::OK, s, all_final),
+        Err(e) => svg_error(e),
+    }
+}
+
+/// `GET /dashboard/events`: the job list's live feed.
+async fn list_events(State(state): State<AppState>) -> Sse<impl Stream<Item = Result<Event, Infallible>>> {
+    let mut sub = state.store.subscribe();
+    let (tx, rx) = mpsc::channel::<Event>(256);
+    let token = state.shutdown.clone();
+    tokio::spawn(async move {
+        let mut pending: HashMap<Arc<str>, Arc<ProgressEvent>> = HashMap::new();
+        let mut tick = tokio::time::interval(LIST_PROGRESS_PERIOD);
+        tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        if tx.send(Event::default().event("hello").data("{}")).await.is_err() {
+            return;
+        }
+        loop {
+            tokio::select! {
+                _ = token.cancelled() => return,
+                _ = tick.tick() => {
+                    for (id, p) in pending.drain() {
+                        let data = json!({
+                            "id": &*id, "iteration": p.iteration, "cost": p.cost,
+                            "psi_norm": p.psi_norm, "gamma": p.gamma,
+                        });
+                        if tx.send(Event::default().event("progress").data(data.to_string())).await.is_err() {
+                            return;
+                        }
+                    }
+                }
+                ev = sub.recv() => match ev {
+                    Ok(ev) => match ev.kind {
+                        EventKind::Progress(p) => {
+                            pending.insert(ev.job_id.clone(), p);
+                        }
+                        EventKind::Status { status, .. } => {
+                            if crate::store::is_terminal(&status) {
+                                pending.remove(&ev.job_id);
+                            }
+                            let data = json!({"id": &*ev.job_id, "status": status});
+                            if tx.send(Event::default().event("job").data(data.to_string())).await.is_err() {
+                                return;
+                            }
+                        }
+                    },
+                    Err(RecvError::Lagged(_)) => {
+                        pending.clear();
+                        if tx.send(Event::default().event("resync").data("{}")).await.is_err() {
+                            return;
+                        }
+                    }
+                    Err(RecvError::Closed) => return,
+                },
+            }
+        }
+    });
+    let stream = ReceiverStream::new(rx)
+        .map(Ok::<_, Infallible>)
+        .take_until(state.shutdown.clone().cancelled_owned());
+    Sse::new(stream).keep_alive(KeepAlive::new().interval(state.config.keepalive))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn job_ids_are_split_trimmed_and_deduplicated() {
+        assert_eq!(parse_job_ids(" a, b,,a ,c"), vec!["a", "b", "c"]);
+        assert!(parse_job_ids("").is_empty());
+    }
+
+    #[test]
+    fn figure_names_drop_the_extension() {
+        assert_eq!(figure_name("altitude.svg"), "altitude");
+        assert_eq!(figure_name("q"), "q");
+    }
+
+    #[test]
+    fn thinning_keeps_ends() {
+        let ev: Vec<ProgressEvent> = (0..10_001)
+            .map(|i| ProgressEvent {
+                iteration: i,
+                cost: 1.0,
+                mass_kg: 1.0,
+                penalty: 0.0,
+                psi_norm: 1.0,
+                gamma: 1.0,
+                step_scale: 1.0,
+                design: crate::result::DesignOut {
+                    cone_half_angle_deg: 1.0,
+                    parachute_diameter_m: None,
+                    switch_time_s: None,
+                },
+                max_q_pa: 1.0,
+                phase: "cost".into(),
+            })
+            .collect();
+        let t = thin(ev, 4000);
+        assert!(t.len() <= 4001);
+        assert_eq!(t.first().unwrap().iteration, 0);
+        assert_eq!(t.last().unwrap().iteration, 10_000);
+    }
+
+    #[test]
+    fn the_shell_page_carries_the_palette_and_assets() {
+        let body = INDEX_HTML.replace("__PALETTE__", "[]");
+        assert!(body.contains("/dashboard/assets/app.js"));
+        assert!(body.contains("/dashboard/assets/app.css"));
+        assert!(INDEX_HTML.contains("__PALETTE__"));
+        for (_, text) in EXAMPLES {
+            assert!(serde_json::from_str::<serde_json::Value>(text).is_ok());
+        }
+    }
 }
