@@ -54,6 +54,10 @@ impl Settings {
     }
 }
 
+/// Restart period of the L-BFGS memory (iterations): curvature learnt while a
+/// large penalty dominated misleads once the bound is met.
+const LBFGS_RESTART: u32 = 25;
+
 /// |alpha| beyond which a trial counts as the runaway the thesis saw past 90 deg
 /// (inside it, the alpha-bound penalty in the cost keeps the optimum in range).
 const RUNAWAY_ALPHA_RAD: f64 = 100.0 * std::f64::consts::PI / 180.0;
@@ -180,6 +184,9 @@ pub fn solve_with(
                 *yi -= oi;
             }
             lbfgs.push(step, y);
+            if iteration % LBFGS_RESTART == 0 {
+                lbfgs.clear();
+            }
         }
 
         observer.observe_iter(&progress(
@@ -271,7 +278,7 @@ pub fn solve_with(
                     lin.project(&mut s);
                     previous = Some((lin, s));
                 }
-                cur = next;
+                cur = hold_beyond_cutoff(&cfg, next, &tol);
                 cost_history.push(cur.cost);
             }
             None => {
@@ -518,6 +525,29 @@ fn trial(
         return Err(Refusal::Alpha);
     }
     Ok(Iterate::new(cfg, design, traj, tol))
+}
+
+/// Hold the pitch beyond the cutoff at its value on the last grid node inside
+/// the trajectory (ALGORITHM.md §1: "when S grows, extend it by holding the
+/// last value"). The node just past the cutoff only shapes the final sliver of
+/// a step, so its gradient is tiny and a quasi-Newton step can drive it
+/// anywhere; left alone, that value would be flown as soon as S grows. The
+/// trajectory is re-simulated so the iterate stays exact.
+fn hold_beyond_cutoff(cfg: &SimConfig, it: Iterate, tol: &[f64; 3]) -> Iterate {
+    let last_inside = (it.traj.duration_s() / cfg.step_s).floor() as usize;
+    let theta = &it.traj.pitch.theta_rad;
+    if last_inside + 1 >= theta.len() || theta[last_inside + 1..].iter().all(|&t| t == theta[last_inside]) {
+        return it;
+    }
+    let mut pitch = it.traj.pitch.clone();
+    let hold = pitch.theta_rad[last_inside];
+    for t in pitch.theta_rad[last_inside + 1..].iter_mut() {
+        *t = hold;
+    }
+    match simulate(cfg, &it.design, ControlLaw::Pitch(&pitch)) {
+        Ok(traj) => Iterate::new(cfg, it.design, traj, tol),
+        Err(_) => it,
+    }
 }
 
 fn stalled(history: &[f64], settings: &Settings) -> bool {

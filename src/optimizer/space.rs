@@ -1,8 +1,10 @@
 //! The optimiser's variable space: pitch nodes and free design parameters,
 //! in the metric of ALGORITHM.md §4, transformed so the metric is Euclidean.
 //!
-//! A variable vector `v` holds the pitch at every glide-phase grid node
-//! (rad) and then the free design parameters. The metric
+//! A variable vector `v` holds the free design parameters first and then the
+//! pitch at every grid node (rad). Design first: the number of pitch nodes
+//! changes as the cutoff time moves, and L-BFGS pairs of different lengths
+//! must still line up component by component. The metric
 //! `(dP)^2 = sum_n (w_n / T) dtheta_n^2 + sum_j (dp_j / sigma_j)^2 * design_weight`
 //! (w_n the node's quadrature weight, T the glide duration) is applied by
 //! scaling: `v~ = sqrt(W) v`. In those coordinates the least-norm constraint
@@ -28,7 +30,9 @@ pub struct FreeDesign {
 pub struct Linearisation {
     /// sqrt of the metric weight of each variable.
     pub sqrt_w: Vec<f64>,
-    /// Number of pitch variables (the first ones).
+    /// Number of free design variables (the first ones).
+    pub n_design: usize,
+    /// Number of pitch variables (after the design ones).
     pub n_theta: usize,
     /// Cost gradient, scaled: g~ = W^-1/2 g.
     pub g: Vec<f64>,
@@ -77,6 +81,9 @@ impl Linearisation {
         let total = (b0 - a0).max(h);
         let nodes = traj.pitch.theta_rad.len();
         let mut sqrt_w = Vec::with_capacity(nodes + 3);
+        for &j in &free.index {
+            sqrt_w.push(free.design_weight.sqrt() / free.sigma[j]);
+        }
         for n in 0..nodes {
             let w = hat_weight(n as f64 * h, h, a0, b0);
             // Floor at half a step: a node that barely touches the glide (the one
@@ -84,14 +91,11 @@ impl Linearisation {
             // or the step piles onto it and the problem turns non-smooth as S moves.
             sqrt_w.push((w.max(0.5 * h) / total).sqrt());
         }
-        for &j in &free.index {
-            sqrt_w.push(free.design_weight.sqrt() / free.sigma[j]);
-        }
         let nv = sqrt_w.len();
         let pack = |theta: &[f64], design: &[f64; 3]| -> Vec<f64> {
             let mut out = Vec::with_capacity(nv);
-            out.extend_from_slice(&theta[..nodes]);
             out.extend(free.index.iter().map(|&j| design[j]));
+            out.extend_from_slice(&theta[..nodes]);
             for (o, s) in out.iter_mut().zip(&sqrt_w) {
                 *o /= s;
             }
@@ -115,6 +119,7 @@ impl Linearisation {
         let psi = [psi[0] / tol[0], psi[1] / tol[1], psi[2] / tol[2]];
         Some(Linearisation {
             sqrt_w,
+            n_design: free.index.len(),
             n_theta: nodes,
             g,
             a,
@@ -215,13 +220,13 @@ impl Linearisation {
     ) -> (Vec<f64>, Design) {
         let mut new_theta = theta.to_vec();
         new_theta.resize(self.n_theta.max(theta.len()), *theta.last().unwrap_or(&0.0));
+        let off = self.n_design;
         for n in 0..self.n_theta {
-            new_theta[n] += step[n] / self.sqrt_w[n];
+            new_theta[n] += step[off + n] / self.sqrt_w[off + n];
         }
         let mut p = design_array(design);
         for (k, &j) in free.index.iter().enumerate() {
-            let i = self.n_theta + k;
-            p[j] += step[i] / self.sqrt_w[i];
+            p[j] += step[k] / self.sqrt_w[k];
         }
         (new_theta, design_from_array(&p))
     }
@@ -230,8 +235,7 @@ impl Linearisation {
     pub fn design_change(&self, step: &[f64], free: &FreeDesign) -> [f64; 3] {
         let mut d = [0.0; 3];
         for (k, &j) in free.index.iter().enumerate() {
-            let i = self.n_theta + k;
-            d[j] = step[i] / self.sqrt_w[i];
+            d[j] = step[k] / self.sqrt_w[k];
         }
         d
     }
