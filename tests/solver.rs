@@ -1,0 +1,128 @@
+//! The glide optimiser end to end: thesis baseline, honest results, statuses.
+
+use std::sync::atomic::AtomicBool;
+
+use edlopt::case::Case;
+use edlopt::optimizer::{NoObserver, solve};
+use edlopt::result::{ProgressEvent, SolveResult, SolveStatus};
+use edlopt::simulator::{ControlLaw, Design, PitchHistory, SimConfig, interpolate, simulate};
+
+fn case(name: &str) -> Case {
+    let path = format!("{}/examples/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    Case::from_json(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn run(c: &Case) -> SolveResult {
+    solve(c, None, &mut NoObserver, &AtomicBool::new(false))
+}
+
+/// Re-simulate a result's design and pitch history at step `h`; psi.
+fn resimulate(c: &Case, r: &SolveResult, h: f64) -> [f64; 3] {
+    let mut c = c.clone();
+    c.solver.step_s = Some(h);
+    let cfg = SimConfig::from_case(&c);
+    let mut pts: Vec<(f64, f64)> = r
+        .trajectory
+        .t_s
+        .iter()
+        .zip(&r.trajectory.theta_deg)
+        .map(|(&t, &th)| (t, th.to_radians()))
+        .collect();
+    pts.reverse(); // increasing time: entry first
+    let nodes = (r.flight_time_s / h).ceil() as usize + 2;
+    let pitch = PitchHistory {
+        step_s: h,
+        theta_rad: (0..nodes).map(|n| interpolate(&pts, -(n as f64) * h)).collect(),
+    };
+    let design = Design {
+        cone_half_angle_rad: r.design.cone_half_angle_deg.to_radians(),
+        parachute_diameter_m: r.design.parachute_diameter_m.unwrap_or(17.0),
+        switch_s: -r.design.switch_time_s.unwrap_or(-17.7),
+    };
+    simulate(&cfg, &design, ControlLaw::Pitch(&pitch)).unwrap().psi(&cfg.entry)
+}
+
+#[test]
+fn glide_baseline_reaches_the_aeroshell_minimum() {
+    let c = case("glide_baseline");
+    let mut events: Vec<ProgressEvent> = Vec::new();
+    let mut observe = |e: &ProgressEvent| events.push(e.clone());
+    let r = solve(&c, None, &mut observe, &AtomicBool::new(false));
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    // Thesis Table 5-1: 19.5 deg; the aeroshell-mass minimum is 19.47 deg, 2083.76 kg.
+    assert!((r.design.cone_half_angle_deg - 19.47).abs() < 0.05, "{}", r.design.cone_half_angle_deg);
+    assert!((r.mass_kg.total - 3083.76).abs() < 0.01, "{}", r.mass_kg.total);
+    assert!(r.constraint_violation.x_m.abs() <= 5.0 && r.constraint_violation.vx_mps.abs() <= 0.05);
+    // One progress event per iteration, iteration 0 being the first guess.
+    assert_eq!(events.len() as u32, r.iterations + 1);
+    assert!(events.iter().enumerate().all(|(i, e)| e.iteration == i as u32));
+    assert_eq!(events[0].phase, "constraint");
+    assert_eq!(events.last().unwrap().phase, "cost");
+    assert_eq!(r.solver.step_s, 0.1);
+    assert_eq!(r.trajectory.t_s.len(), r.trajectory.phase.len());
+}
+
+#[test]
+fn results_re_simulate_at_a_finer_step() {
+    for name in ["glide_baseline", "glide_head_least_100", "glide_qmax400"] {
+        let c = case(name);
+        let r = run(&c);
+        assert!(
+            matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled),
+            "{name}: {:?} {}",
+            r.status,
+            r.stop_reason
+        );
+        let psi = resimulate(&c, &r, 0.02);
+        assert!(psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0, "{name}: psi at h = 0.02 s {psi:?}");
+    }
+}
+
+#[test]
+fn head_wind_keeps_the_aeroshell_minimum() {
+    // Thesis Table 5-2: 19.5 deg with the least-extreme head wind at 100 %.
+    let r = run(&case("glide_head_least_100"));
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    assert!((r.design.cone_half_angle_deg - 19.5).abs() < 0.3);
+}
+
+#[test]
+fn cancel_is_a_status() {
+    let r = solve(&case("glide_baseline"), None, &mut NoObserver, &AtomicBool::new(true));
+    assert_eq!(r.status, SolveStatus::Cancelled);
+    assert_eq!(r.iterations, 0);
+}
+
+#[test]
+fn a_first_guess_into_the_ground_is_out_of_model() {
+    let mut c = case("glide_baseline");
+    c.control = Some(edlopt::case::ControlSpec { alpha_deg: vec![[0.0, -20.0]] });
+    let r = run(&c);
+    assert_eq!(r.status, SolveStatus::OutOfModel, "{}", r.stop_reason);
+    assert!(r.stop_reason.contains("altitude"), "{}", r.stop_reason);
+    // The result still serialises (NaN fields become null) and reads back.
+    let json = serde_json::to_string(&r).unwrap();
+    assert!(json.contains("\"out_of_model\""));
+}
+
+#[test]
+fn an_unreachable_entry_ends_infeasible_with_its_best_iterate() {
+    let mut c = case("glide_baseline");
+    c.entry.x_m = -400_000.0; // 500 km of glide range: far beyond the vehicle's
+    c.solver.max_iterations = Some(60);
+    let r = run(&c);
+    assert!(matches!(r.status, SolveStatus::Infeasible), "{:?}: {}", r.status, r.stop_reason);
+    assert!(r.constraint_violation.x_m.abs() > 5.0);
+    assert!(!r.trajectory.t_s.is_empty());
+}
+
+#[test]
+fn warm_start_from_a_result_converges_at_once() {
+    let c = case("glide_baseline");
+    let first = run(&c);
+    let start = edlopt::optimizer::StartPoint::from_result(&first);
+    let again = solve(&c, Some(&start), &mut NoObserver, &AtomicBool::new(false));
+    assert!(matches!(again.status, SolveStatus::Converged | SolveStatus::Stalled), "{}", again.stop_reason);
+    assert!(again.iterations < first.iterations / 2, "{} vs {}", again.iterations, first.iterations);
+    assert!((again.mass_kg.total - first.mass_kg.total).abs() < 0.01);
+}
