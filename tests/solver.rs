@@ -126,3 +126,16 @@ fn warm_start_from_a_result_converges_at_once() {
     assert!(again.iterations < first.iterations / 2, "{} vs {}", again.iterations, first.iterations);
     assert!((again.mass_kg.total - first.mass_kg.total).abs() < 0.01);
 }
+
+#[test]
+fn the_alpha_bound_is_honoured() {
+    let mut c = case("glide_baseline");
+    c.constraints.alpha_max_deg = 45.0;
+    let r = run(&c);
+    assert!(matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled), "{}", r.stop_reason);
+    let max_alpha = r.trajectory.alpha_deg.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    // A penalty (thesis Eq. 7.1), weight 1e5 kg/(rad^2 s): a fraction of a degree over at most.
+    assert!(max_alpha < 45.5, "max |alpha| {max_alpha}");
+    // Cheaper than the 23 deg first guess (3094.5 kg), though the bounded valley is slow (docs/validation.md).
+    assert!(r.mass_kg.total < 3090.0, "{}", r.mass_kg.total);
+}
