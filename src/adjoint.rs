@@ -14,16 +14,31 @@ use crate::dual::{Dual, Scalar};
 use crate::dynamics::{Environment, Phase, State, energy_cutoff, rates, terminal_constraints};
 use crate::simulator::{Design, SimConfig, Trajectory, linear_pitch, rk4_step};
 
-/// Dual slots: state 0..4, pitch at the interval's ends 4 and 5, cone angle 6,
-/// parachute diameter 7, switch time (as s1) 8, the step length of the final step 9.
-const N: usize = 10;
-type D = Dual<N>;
+/// Dual slots: state 0..4, pitch at the interval's ends 4 and 5, cone angle 6;
+/// then, in the coupled problem, parachute diameter and switch time (as s1);
+/// last, the step length of the final step. The glide problem carries 8
+/// derivatives, the coupled one 10: the backward sweep is the hot loop.
 const SLOT_THETA_LO: usize = 4;
 const SLOT_THETA_HI: usize = 5;
 const SLOT_CONE: usize = 6;
-const SLOT_DIAMETER: usize = 7;
-const SLOT_SWITCH: usize = 8;
-const SLOT_STEP: usize = 9;
+
+#[derive(Debug, Clone, Copy)]
+struct Slots {
+    diameter: Option<usize>,
+    switch: Option<usize>,
+    step: usize,
+}
+
+const GLIDE_SLOTS: Slots = Slots {
+    diameter: None,
+    switch: None,
+    step: 7,
+};
+const COUPLED_SLOTS: Slots = Slots {
+    diameter: Some(7),
+    switch: Some(8),
+    step: 9,
+};
 
 /// Number of design parameters: cone half-angle (rad), parachute diameter (m), switch time t_s1 (s).
 pub const NP: usize = 3;
@@ -74,9 +89,26 @@ pub fn gradients_into<'w>(
     }
     g.cost_design = [0.0; NP];
     g.psi_design = [[0.0; NP]; 3];
+    match cfg.problem {
+        Problem::Glide => sweep::<8>(cfg, design, traj, g, GLIDE_SLOTS),
+        Problem::GlideParachute => sweep::<10>(cfg, design, traj, g, COUPLED_SLOTS),
+    }
+    g
+}
 
-    let cone = D::var(design.cone_half_angle_rad, SLOT_CONE);
-    let diameter = D::var(design.parachute_diameter_m, SLOT_DIAMETER);
+/// The backward recursion with `N` dual slots laid out as `slots`.
+fn sweep<const N: usize>(
+    cfg: &SimConfig,
+    design: &Design,
+    traj: &Trajectory,
+    g: &mut Gradients,
+    slots: Slots,
+) {
+    let nodes = traj.pitch.theta_rad.len();
+    let slot_value =
+        |v: f64, slot: Option<usize>| slot.map_or(Dual::<N>::cst(v), |i| Dual::var(v, i));
+    let cone = Dual::<N>::var(design.cone_half_angle_rad, SLOT_CONE);
+    let diameter = slot_value(design.parachute_diameter_m, slots.diameter);
     let vehicle = cfg.vehicle(cone, diameter);
     let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
 
@@ -91,7 +123,7 @@ pub fn gradients_into<'w>(
     let h = cfg.step_s;
 
     for (k, seg) in traj.segments.iter().enumerate().rev() {
-        let cols = step_jacobian(traj, k, seg, h, &env, &cfg.entry);
+        let cols = step_jacobian(traj, k, seg, h, &env, &cfg.entry, slots);
         // cols[row][slot]: rows 0..4 state, row 4 z.
         let n = seg.grid_index;
         for f in 0..4 {
@@ -114,24 +146,21 @@ pub fn gradients_into<'w>(
                 theta[(n + 1).min(nodes - 1)] += grad[SLOT_THETA_HI];
             }
             design_grad[f][0] += grad[SLOT_CONE];
-            design_grad[f][1] += grad[SLOT_DIAMETER];
-            // d/dt_s1 = -d/ds1.
-            design_grad[f][2] -= grad[SLOT_SWITCH];
+            if let Some(i) = slots.diameter {
+                design_grad[f][1] += grad[i];
+            }
+            if let Some(i) = slots.switch {
+                // d/dt_s1 = -d/ds1.
+                design_grad[f][2] -= grad[i];
+            }
         }
     }
     g.cost_design = design_grad[0];
     g.cost_design[0] += vehicle.entry_mass_kg.eps[SLOT_CONE];
-    g.cost_design[1] += vehicle.entry_mass_kg.eps[SLOT_DIAMETER];
-    g.psi_design.copy_from_slice(&design_grad[1..]);
-    if cfg.problem == Problem::Glide {
-        g.cost_design[1] = 0.0;
-        g.cost_design[2] = 0.0;
-        for row in g.psi_design.iter_mut() {
-            row[1] = 0.0;
-            row[2] = 0.0;
-        }
+    if let Some(i) = slots.diameter {
+        g.cost_design[1] += vehicle.entry_mass_kg.eps[i];
     }
-    g
+    g.psi_design.copy_from_slice(&design_grad[1..]);
 }
 
 /// Jacobian of one RK4 step: `[row][slot]`, rows = the four states then z.
@@ -139,16 +168,18 @@ pub fn gradients_into<'w>(
 /// For the final step, whose length is fixed by Omega(x_out) = 0, the length
 /// is eliminated: `dh = -(Omega_x Phi_in) / (Omega_x Phi_h)` (ALGORITHM.md §2's
 /// cutoff terminal conditions, in discrete form).
-fn step_jacobian(
+fn step_jacobian<const N: usize>(
     traj: &Trajectory,
     k: usize,
     seg: &crate::simulator::Segment,
     h: f64,
-    env: &Environment<D>,
+    env: &Environment<Dual<N>>,
     entry: &[f64; 4],
+    slots: Slots,
 ) -> [[f64; N]; 5] {
+    type D<const M: usize> = Dual<M>;
     let xk = traj.x[k];
-    let x: State<D> = [
+    let x: State<D<N>> = [
         D::var(xk[0], 0),
         D::var(xk[1], 1),
         D::var(xk[2], 2),
@@ -159,31 +190,34 @@ fn step_jacobian(
     let theta_hi = D::var(hi, SLOT_THETA_HI);
     let mut s_a = D::cst(seg.s_start);
     let mut step = D::cst(seg.h);
-    if seg.starts_at_switch {
-        s_a.eps[SLOT_SWITCH] = 1.0;
-        if !seg.is_final {
-            step.eps[SLOT_SWITCH] = -1.0;
+    if let Some(sw) = slots.switch {
+        if seg.starts_at_switch {
+            s_a.eps[sw] = 1.0;
+            if !seg.is_final {
+                step.eps[sw] = -1.0;
+            }
+        }
+        if seg.ends_at_switch {
+            step.eps[sw] = 1.0;
         }
     }
-    if seg.ends_at_switch {
-        step.eps[SLOT_SWITCH] = 1.0;
-    }
+    let step_slot = slots.step;
     if seg.is_final {
-        step.eps[SLOT_STEP] = 1.0;
+        step.eps[step_slot] = 1.0;
     }
     let grid_lo = seg.grid_index as f64 * h;
     let pitch = linear_pitch(theta_lo, theta_hi, grid_lo, h);
-    let (xo, zo) = rk4_step(seg.phase, &x, D::cst(0.0), s_a, step, pitch, env);
+    let (xo, zo) = rk4_step(seg.phase, &x, D::<N>::cst(0.0), s_a, step, pitch, env);
     let mut rows = [xo[0].eps, xo[1].eps, xo[2].eps, xo[3].eps, zo.eps];
     if seg.is_final {
         let omega = energy_cutoff(&xo, entry).eps;
-        let omega_h = omega[SLOT_STEP];
+        let omega_h = omega[step_slot];
         for row in rows.iter_mut() {
-            let r_h = row[SLOT_STEP];
-            for slot in 0..SLOT_STEP {
+            let r_h = row[step_slot];
+            for slot in 0..step_slot {
                 row[slot] -= r_h * omega[slot] / omega_h;
             }
-            row[SLOT_STEP] = 0.0;
+            row[step_slot] = 0.0;
         }
     }
     rows

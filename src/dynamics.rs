@@ -5,7 +5,7 @@
 use crate::dual::Scalar;
 use crate::model::G0_MPS2;
 use crate::model::aero::{
-    LANDER_DRAG_COEFFICIENT, cone_coefficients, cone_zero_alpha_drag, line_length_correction,
+    LANDER_DRAG_COEFFICIENT, cone_coefficients_cs, cone_zero_alpha_drag, line_length_correction,
     parachute_drag_vs_mach,
 };
 use crate::model::atmosphere::{density_kg_m3, speed_of_sound_mps};
@@ -120,14 +120,21 @@ pub fn rates<S: Scalar>(
     theta_rad: S,
     env: &Environment<S>,
 ) -> (State<S>, S) {
-    let air = air_data(x, env.wind);
-    let q = air.dynamic_pressure_pa;
-    let cos_g = air.vx_air_mps / air.speed_mps;
-    let sin_g = x[3] / air.speed_mps;
+    // Only what each phase needs: the glide needs no Mach number, the
+    // parachute no flight-path angle (this is the integration's inner loop).
+    let w = env.wind.speed_mps(x[1]);
+    let vxl = x[2] - w;
+    let v = (vxl * vxl + x[3] * x[3]).sqrt();
+    let q = density_kg_m3(x[1]) * v * v * 0.5;
+    let cos_g = vxl / v;
+    let sin_g = x[3] / v;
     let (drag, lift, mass, penalty) = match phase {
         Phase::Glide => {
-            let alpha = theta_rad - air.flight_path_angle_rad;
-            let (cd, cl) = cone_coefficients(env.cone_cdo, alpha);
+            // alpha = theta - gamma_f, through its sine and cosine.
+            let (st, ct) = (theta_rad.sin(), theta_rad.cos());
+            let cos_a = ct * cos_g + st * sin_g;
+            let sin_a = st * cos_g - ct * sin_g;
+            let (cd, cl) = cone_coefficients_cs(env.cone_cdo, cos_a, sin_a);
             let qa = q * env.vehicle.aeroshell_area_m2;
             let b = env.bounds;
             let mut penalty = S::cst(0.0);
@@ -135,12 +142,16 @@ pub fn rates<S: Scalar>(
                 let over = (q - qmax).pos();
                 penalty = penalty + over * over * b.q_weight;
             }
-            let over_alpha = (alpha.abs() - b.alpha_max_rad).pos();
-            penalty = penalty + over_alpha * over_alpha * b.alpha_weight;
+            // |alpha| > alpha_max (<= 90 deg) exactly when cos(alpha) < cos(alpha_max).
+            if cos_a.re() < b.alpha_max_rad.cos() {
+                let over = (sin_a.atan2(cos_a).abs() - b.alpha_max_rad).pos();
+                penalty = penalty + over * over * b.alpha_weight;
+            }
             (qa * cd, qa * cl, env.vehicle.entry_mass_kg, penalty)
         }
         Phase::Parachute => {
-            let cdp = parachute_drag_vs_mach(air.mach);
+            let mach = v / speed_of_sound_mps(x[1]);
+            let cdp = parachute_drag_vs_mach(mach);
             let drag = q * (env.lander_drag_area_m2 + env.parachute_drag_area_per_cd_m2 * cdp);
             let mut penalty = S::cst(0.0);
             if let Some(qmax) = env.bounds.q_max_parachute_pa {

@@ -32,14 +32,18 @@ fn resimulate(c: &Case, r: &SolveResult, h: f64) -> [f64; 3] {
     let nodes = (r.flight_time_s / h).ceil() as usize + 2;
     let pitch = PitchHistory {
         step_s: h,
-        theta_rad: (0..nodes).map(|n| interpolate(&pts, -(n as f64) * h)).collect(),
+        theta_rad: (0..nodes)
+            .map(|n| interpolate(&pts, -(n as f64) * h))
+            .collect(),
     };
     let design = Design {
         cone_half_angle_rad: r.design.cone_half_angle_deg.to_radians(),
         parachute_diameter_m: r.design.parachute_diameter_m.unwrap_or(17.0),
         switch_s: -r.design.switch_time_s.unwrap_or(-17.7),
     };
-    simulate(&cfg, &design, ControlLaw::Pitch(&pitch)).unwrap().psi(&cfg.entry)
+    simulate(&cfg, &design, ControlLaw::Pitch(&pitch))
+        .unwrap()
+        .psi(&cfg.entry)
 }
 
 #[test]
@@ -50,12 +54,25 @@ fn glide_baseline_reaches_the_aeroshell_minimum() {
     let r = solve(&c, None, &mut observe, &AtomicBool::new(false));
     assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
     // Thesis Table 5-1: 19.5 deg; the aeroshell-mass minimum is 19.47 deg, 2083.76 kg.
-    assert!((r.design.cone_half_angle_deg - 19.47).abs() < 0.05, "{}", r.design.cone_half_angle_deg);
-    assert!((r.mass_kg.total - 3083.76).abs() < 0.01, "{}", r.mass_kg.total);
+    assert!(
+        (r.design.cone_half_angle_deg - 19.47).abs() < 0.05,
+        "{}",
+        r.design.cone_half_angle_deg
+    );
+    assert!(
+        (r.mass_kg.total - 3083.76).abs() < 0.01,
+        "{}",
+        r.mass_kg.total
+    );
     assert!(r.constraint_violation.x_m.abs() <= 5.0 && r.constraint_violation.vx_mps.abs() <= 0.05);
     // One progress event per iteration, iteration 0 being the first guess.
     assert_eq!(events.len() as u32, r.iterations + 1);
-    assert!(events.iter().enumerate().all(|(i, e)| e.iteration == i as u32));
+    assert!(
+        events
+            .iter()
+            .enumerate()
+            .all(|(i, e)| e.iteration == i as u32)
+    );
     assert_eq!(events[0].phase, "constraint");
     assert_eq!(events.last().unwrap().phase, "cost");
     assert_eq!(r.solver.step_s, 0.1);
@@ -74,7 +91,10 @@ fn results_re_simulate_at_a_finer_step() {
             r.stop_reason
         );
         let psi = resimulate(&c, &r, 0.02);
-        assert!(psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0, "{name}: psi at h = 0.02 s {psi:?}");
+        assert!(
+            psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
+            "{name}: psi at h = 0.02 s {psi:?}"
+        );
     }
 }
 
@@ -88,7 +108,12 @@ fn head_wind_keeps_the_aeroshell_minimum() {
 
 #[test]
 fn cancel_is_a_status() {
-    let r = solve(&case("glide_baseline"), None, &mut NoObserver, &AtomicBool::new(true));
+    let r = solve(
+        &case("glide_baseline"),
+        None,
+        &mut NoObserver,
+        &AtomicBool::new(true),
+    );
     assert_eq!(r.status, SolveStatus::Cancelled);
     assert_eq!(r.iterations, 0);
 }
@@ -96,7 +121,9 @@ fn cancel_is_a_status() {
 #[test]
 fn a_first_guess_into_the_ground_is_out_of_model() {
     let mut c = case("glide_baseline");
-    c.control = Some(edlopt::case::ControlSpec { alpha_deg: vec![[0.0, -20.0]] });
+    c.control = Some(edlopt::case::ControlSpec {
+        alpha_deg: vec![[0.0, -20.0]],
+    });
     let r = run(&c);
     assert_eq!(r.status, SolveStatus::OutOfModel, "{}", r.stop_reason);
     assert!(r.stop_reason.contains("altitude"), "{}", r.stop_reason);
@@ -111,7 +138,12 @@ fn an_unreachable_entry_ends_infeasible_with_its_best_iterate() {
     c.entry.x_m = -400_000.0; // 500 km of glide range: far beyond the vehicle's
     c.solver.max_iterations = Some(60);
     let r = run(&c);
-    assert!(matches!(r.status, SolveStatus::Infeasible), "{:?}: {}", r.status, r.stop_reason);
+    assert!(
+        matches!(r.status, SolveStatus::Infeasible),
+        "{:?}: {}",
+        r.status,
+        r.stop_reason
+    );
     assert!(r.constraint_violation.x_m.abs() > 5.0);
     assert!(!r.trajectory.t_s.is_empty());
 }
@@ -122,8 +154,17 @@ fn warm_start_from_a_result_converges_at_once() {
     let first = run(&c);
     let start = edlopt::optimizer::StartPoint::from_result(&first);
     let again = solve(&c, Some(&start), &mut NoObserver, &AtomicBool::new(false));
-    assert!(matches!(again.status, SolveStatus::Converged | SolveStatus::Stalled), "{}", again.stop_reason);
-    assert!(again.iterations < first.iterations / 2, "{} vs {}", again.iterations, first.iterations);
+    assert!(
+        matches!(again.status, SolveStatus::Converged | SolveStatus::Stalled),
+        "{}",
+        again.stop_reason
+    );
+    assert!(
+        again.iterations < first.iterations / 2,
+        "{} vs {}",
+        again.iterations,
+        first.iterations
+    );
     assert!((again.mass_kg.total - first.mass_kg.total).abs() < 0.01);
 }
 
@@ -132,8 +173,16 @@ fn the_alpha_bound_is_honoured() {
     let mut c = case("glide_baseline");
     c.constraints.alpha_max_deg = 45.0;
     let r = run(&c);
-    assert!(matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled), "{}", r.stop_reason);
-    let max_alpha = r.trajectory.alpha_deg.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!(
+        matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled),
+        "{}",
+        r.stop_reason
+    );
+    let max_alpha = r
+        .trajectory
+        .alpha_deg
+        .iter()
+        .fold(0.0f64, |a, v| a.max(v.abs()));
     // A penalty (thesis Eq. 7.1), weight 1e5 kg/(rad^2 s): a fraction of a degree over at most.
     assert!(max_alpha < 45.5, "max |alpha| {max_alpha}");
     // Cheaper than the 23 deg first guess (3094.5 kg), though the bounded valley is slow (docs/validation.md).

@@ -27,9 +27,13 @@ pub fn cone_zero_alpha_drag<S: Scalar>(cone_half_angle_rad: S) -> S {
 /// Newtonian cone `(C_D, C_L)` at angle of attack `alpha_rad`, given `C_Do` (§6.1, 3.15–3.16).
 #[inline]
 pub fn cone_coefficients<S: Scalar>(cdo: S, alpha_rad: S) -> (S, S) {
+    cone_coefficients_cs(cdo, alpha_rad.cos(), alpha_rad.sin())
+}
+
+/// [`cone_coefficients`] from `cos(alpha)` and `sin(alpha)`.
+#[inline]
+pub fn cone_coefficients_cs<S: Scalar>(cdo: S, c: S, s: S) -> (S, S) {
     let k = NEWTONIAN_K;
-    let c = alpha_rad.cos();
-    let s = alpha_rad.sin();
     let c2 = c * c;
     let s2 = s * s;
     let cd = cdo * (c * (c2 * 2.5 - 1.5)) + c * s2 * (1.5 * k);

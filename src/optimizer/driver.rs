@@ -536,7 +536,11 @@ fn trial(
 fn hold_beyond_cutoff(cfg: &SimConfig, it: Iterate, tol: &[f64; 3]) -> Iterate {
     let last_inside = (it.traj.duration_s() / cfg.step_s).floor() as usize;
     let theta = &it.traj.pitch.theta_rad;
-    if last_inside + 1 >= theta.len() || theta[last_inside + 1..].iter().all(|&t| t == theta[last_inside]) {
+    if last_inside + 1 >= theta.len()
+        || theta[last_inside + 1..]
+            .iter()
+            .all(|&t| t == theta[last_inside])
+    {
         return it;
     }
     let mut pitch = it.traj.pitch.clone();
