@@ -184,7 +184,7 @@ pub fn solve_with(
                 *yi -= oi;
             }
             lbfgs.push(step, y);
-            if iteration % LBFGS_RESTART == 0 {
+            if iteration.is_multiple_of(LBFGS_RESTART) {
                 lbfgs.clear();
             }
         }
