@@ -1,6 +1,12 @@
 //! The result of a solve (CASES.md "Result"): the public contract a job returns.
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
+
+/// JSON has no NaN: serde_json writes a non-finite f64 as `null`. Read `null` back as NaN,
+/// so that a stored result (say, of a first guess that left the model) round-trips.
+fn nan_if_null<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
 
 /// How a solve ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -48,8 +54,11 @@ pub struct MassBreakdown {
 /// `psi`: the entry state reached minus the entry state asked for.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ConstraintViolation {
+    #[serde(deserialize_with = "nan_if_null")]
     pub x_m: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub y_m: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub vx_mps: f64,
 }
 
@@ -125,11 +134,16 @@ pub struct SolveResult {
     pub iterations: u32,
     pub design: DesignOut,
     pub mass_kg: MassBreakdown,
+    #[serde(deserialize_with = "nan_if_null")]
     pub cost: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub penalty: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub gamma: f64,
     pub constraint_violation: ConstraintViolation,
+    #[serde(deserialize_with = "nan_if_null")]
     pub max_q_pa: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub flight_time_s: f64,
     pub solver: SolverEcho,
     #[serde(default)]
@@ -141,15 +155,40 @@ pub struct SolveResult {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ProgressEvent {
     pub iteration: u32,
+    #[serde(deserialize_with = "nan_if_null")]
     pub cost: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub mass_kg: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub penalty: f64,
     /// Weighted root-sum-square of psi (each component over its tolerance).
+    #[serde(deserialize_with = "nan_if_null")]
     pub psi_norm: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub gamma: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub step_scale: f64,
     pub design: DesignOut,
+    #[serde(deserialize_with = "nan_if_null")]
     pub max_q_pa: f64,
     /// `constraint` (constraint-only steps) or `cost` (cost descent along the constraints).
     pub phase: String,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_numbers_round_trip_as_null() {
+        let v = ConstraintViolation {
+            x_m: f64::NAN,
+            y_m: 1.5,
+            vx_mps: f64::INFINITY,
+        };
+        let json = serde_json::to_string(&v).unwrap();
+        assert_eq!(json, r#"{"x_m":null,"y_m":1.5,"vx_mps":null}"#);
+        let back: ConstraintViolation = serde_json::from_str(&json).unwrap();
+        assert!(back.x_m.is_nan() && back.vx_mps.is_nan() && back.y_m == 1.5);
+    }
 }

@@ -188,3 +188,43 @@ fn the_alpha_bound_is_honoured() {
     // Cheaper than the 23 deg first guess (3094.5 kg), though the bounded valley is slow (docs/validation.md).
     assert!(r.mass_kg.total < 3090.0, "{}", r.mass_kg.total);
 }
+
+#[test]
+fn hostile_cases_end_in_a_status_not_a_panic() {
+    use edlopt::case::{WindDirection, WindProfile};
+    let profiles = [
+        WindProfile::LeastExtreme,
+        WindProfile::MedianOscillatory,
+        WindProfile::MostExtreme,
+    ];
+    for name in ["glide_baseline", "glide_parachute_baseline"] {
+        for (i, profile) in profiles.into_iter().enumerate() {
+            for direction in [WindDirection::Head, WindDirection::Tail] {
+                let mut c = case(name);
+                c.wind.profile = profile;
+                c.wind.direction = direction;
+                c.wind.scale = [0.5, 1.0, 2.0][i];
+                c.solver.max_iterations = Some(8);
+                let r = std::panic::catch_unwind(|| run(&c))
+                    .unwrap_or_else(|_| panic!("{name} {profile:?} {direction:?} panicked"));
+                assert!(r.iterations <= 8);
+                // Serialises, NaN and all, for the service to store.
+                serde_json::to_string(&r).unwrap();
+            }
+        }
+    }
+}
+
+#[test]
+fn results_round_trip_through_json() {
+    let mut c = case("glide_baseline");
+    c.control = Some(edlopt::case::ControlSpec {
+        alpha_deg: vec![[0.0, -20.0]],
+    });
+    for r in [run(&case("glide_head_least_100")), run(&c)] {
+        let back: SolveResult = serde_json::from_str(&serde_json::to_string(&r).unwrap()).unwrap();
+        assert_eq!(back.status, r.status);
+        assert_eq!(back.trajectory.t_s.len(), r.trajectory.t_s.len());
+        assert_eq!(back.gamma.is_nan(), r.gamma.is_nan());
+    }
+}
