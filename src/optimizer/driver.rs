@@ -64,7 +64,8 @@ const RUNAWAY_ALPHA_RAD: f64 = 100.0 * std::f64::consts::PI / 180.0;
 
 /// The built-in first guess: alpha linear in time from `alpha_landing` at
 /// t = 0 to `alpha_entry` at t = -GUESS_SPAN_S (held beyond), the pair picked
-/// from a coarse grid as the one whose trajectory misses the entry state least.
+/// from a coarse grid as the one whose trajectory misses the entry state least
+/// (counting the bound penalties as a miss too).
 const GUESS_SPAN_S: f64 = 200.0;
 const GUESS_ALPHAS_DEG: [f64; 17] = [
     -60.0, -50.0, -40.0, -30.0, -20.0, -10.0, 0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0,
@@ -78,7 +79,9 @@ fn default_alpha_guess(cfg: &SimConfig, design: &Design) -> AlphaSchedule {
         for &a1 in &GUESS_ALPHAS_DEG {
             let alpha = linear_guess(a0, a1);
             if let Ok(t) = simulate(cfg, design, ControlLaw::Alpha(&alpha)) {
-                let miss = scaled_norm(&t.psi(&cfg.entry), &miss_scale);
+                // The miss, plus the bound penalty in units of 10 kg: a guess that
+                // already respects the Q bound spares the cost phase a long descent.
+                let miss = scaled_norm(&t.psi(&cfg.entry), &miss_scale) + t.penalty() / 10.0;
                 if miss < best.0 && t.max_abs_alpha_rad(&cfg.wind) < cfg.bounds.alpha_max_rad {
                     best = (miss, a0, a1);
                 }
