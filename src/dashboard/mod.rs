@@ -151,7 +151,10 @@ fn svg(status: StatusCode, body: String, cache: bool) -> Response {
     };
     let mut resp = (status, body).into_response();
     let h = resp.headers_mut();
-    h.insert(header::CONTENT_TYPE, HeaderValue::from_static("image/svg+xml"));
+    h.insert(
+        header::CONTENT_TYPE,
+        HeaderValue::from_static("image/svg+xml"),
+    );
     h.insert(header::CACHE_CONTROL, HeaderValue::from_static(cache));
     // The SVG is data: no scripts even when opened on its own.
     h.insert(
@@ -345,7 +348,9 @@ async fn compare_plot(
 }
 
 /// `GET /dashboard/events`: the job list's live feed.
-async fn list_events(State(state): State<AppState>) -> Sse<impl Stream<Item = Result<Event, Infallible>>> {
+async fn list_events(
+    State(state): State<AppState>,
+) -> Sse<impl Stream<Item = Result<Event, Infallible>>> {
     let mut sub = state.store.subscribe();
     let (tx, rx) = mpsc::channel::<Event>(256);
     let token = state.shutdown.clone();
@@ -353,7 +358,11 @@ async fn list_events(State(state): State<AppState>) -> Sse<impl Stream<Item = Re
         let mut pending: HashMap<Arc<str>, Arc<ProgressEvent>> = HashMap::new();
         let mut tick = tokio::time::interval(LIST_PROGRESS_PERIOD);
         tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
-        if tx.send(Event::default().event("hello").data("{}")).await.is_err() {
+        if tx
+            .send(Event::default().event("hello").data("{}"))
+            .await
+            .is_err()
+        {
             return;
         }
         loop {

@@ -31,9 +31,17 @@ const AXIS_COLOR: RGBColor = RGBColor(0x55, 0x5B, 0x66);
 const FONT: &str = "sans-serif";
 
 /// Width of every figure (px); the page scales them with CSS.
-pub const WIDTH: u32 = 760;
+pub const WIDTH: u32 = 680;
 /// Height of a one-panel figure (px).
-pub const HEIGHT: u32 = 360;
+pub const HEIGHT: u32 = 370;
+/// Size of the convergence figure (px): wide, it spans the job view.
+pub const CONV_SIZE: (u32, u32) = (900, 470);
+/// Tick labels, axis descriptions and legend text (px).
+const LABEL_PX: u32 = 13;
+const DESC_PX: u32 = 14;
+const LEGEND_PX: u32 = 14;
+/// Longest legend label (characters) before it is cut with an ellipsis.
+const LEGEND_CHARS: usize = 60;
 
 /// The colour of palette entry `i` (wrapping).
 pub fn color(i: usize) -> RGBColor {
@@ -189,14 +197,18 @@ pub fn deployment_time(r: &SolveResult) -> Option<f64> {
 
 /// A blank figure with a centred message (no data yet, no such job, ...).
 pub fn message_svg(message: &str, height: u32) -> String {
+    message_svg_sized(message, (WIDTH, height))
+}
+
+fn message_svg_sized(message: &str, (width, height): (u32, u32)) -> String {
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, (WIDTH, height)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
         let _ = root.fill(&WHITE);
         let style = TextStyle::from((FONT, 16).into_font())
             .color(&AXIS_COLOR)
             .pos(Pos::new(HPos::Center, VPos::Center));
-        let _ = root.draw_text(message, &style, ((WIDTH / 2) as i32, (height / 2) as i32));
+        let _ = root.draw_text(message, &style, ((width / 2) as i32, (height / 2) as i32));
         let _ = root.present();
     }
     buf
@@ -220,8 +232,15 @@ struct LegendItem {
 
 impl LegendItem {
     fn new(label: impl Into<String>, color: RGBColor, sample: Sample) -> LegendItem {
+        let label: String = label.into();
+        let label = if label.chars().count() > LEGEND_CHARS {
+            let cut: String = label.chars().take(LEGEND_CHARS - 1).collect();
+            format!("{}…", cut.trim_end())
+        } else {
+            label
+        };
         LegendItem {
-            label: label.into(),
+            label,
             color,
             sample,
         }
@@ -236,7 +255,9 @@ fn legend_strip<'a>(area: &Area<'a>, items: &[LegendItem]) -> Result<Area<'a>> {
     if items.is_empty() {
         return Ok(area.clone());
     }
-    let font = (FONT, 13).into_font().color(&RGBColor(0x22, 0x26, 0x2E));
+    let font = (FONT, LEGEND_PX)
+        .into_font()
+        .color(&RGBColor(0x22, 0x26, 0x2E));
     let (w, _) = area.dim_in_pixel();
     let left = 78i32;
     let mut placed: Vec<(i32, i32, &LegendItem)> = Vec::new();
@@ -412,8 +433,8 @@ fn styled_chart<'a, 'b>(
     mesh.light_line_style(TRANSPARENT)
         .bold_line_style(GRID_COLOR)
         .axis_style(AXIS_COLOR)
-        .label_style((FONT, 13).into_font().color(&AXIS_COLOR))
-        .axis_desc_style((FONT, 14).into_font())
+        .label_style((FONT, LABEL_PX).into_font().color(&AXIS_COLOR))
+        .axis_desc_style((FONT, DESC_PX).into_font())
         .x_label_formatter(&xf)
         .y_label_formatter(&yf)
         .y_desc(y_desc)
@@ -615,13 +636,15 @@ pub fn figure_svg(figure: Figure, traces: &[Trace]) -> Result<String> {
 /// The convergence figure: cost per iteration (top, linear) and |psi| and
 /// Gamma per iteration (bottom, log scale).
 pub fn convergence_svg(events: &[ProgressEvent]) -> Result<String> {
-    let height = 540;
     if events.is_empty() {
-        return Ok(message_svg("waiting for the first iteration…", height));
+        return Ok(message_svg_sized(
+            "waiting for the first iteration…",
+            CONV_SIZE,
+        ));
     }
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, (WIDTH, height)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut buf, CONV_SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let cost_color = color(0);
         let mass_color = color(7);
@@ -650,37 +673,69 @@ pub fn convergence_svg(events: &[ProgressEvent]) -> Result<String> {
         let (i_lo, i_hi) = extent(&iters);
         let (x0, x1) = (i_lo.min(0.0), i_hi.max(i_lo + 1.0));
 
-        // Cost (kg), linear.
+        // Cost (kg): log scale when it spans more than a factor of 2
+        // (early penalties dwarf the converged mass), linear otherwise.
         let (mut c_lo, mut c_hi) = extent(events.iter().map(|e| &e.cost));
         if show_mass {
             let (m_lo, m_hi) = extent(events.iter().map(|e| &e.mass_kg));
             c_lo = c_lo.min(m_lo);
             c_hi = c_hi.max(m_hi);
         }
-        let (y0, y1) = padded(c_lo, c_hi, 0.06);
-        let mut chart = styled_chart(&top, (x0, x1), (y0, y1), None, "cost J (kg)")?;
-        chart
-            .draw_series(LineSeries::new(
-                events
-                    .iter()
-                    .filter(|e| e.cost.is_finite())
-                    .map(|e| (e.iteration as f64, e.cost)),
-                line_style(cost_color, 2),
-            ))
-            .map_err(err)?;
-        if show_mass {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    events
-                        .iter()
-                        .filter(|e| e.mass_kg.is_finite())
-                        .map(|e| (e.iteration as f64, e.mass_kg))
-                        .collect::<Vec<_>>(),
-                    6,
-                    4,
-                    line_style(mass_color, 1),
-                ))
+        let cost_pts: Vec<(f64, f64)> = events
+            .iter()
+            .filter(|e| e.cost.is_finite())
+            .map(|e| (e.iteration as f64, e.cost))
+            .collect();
+        let mass_pts: Vec<(f64, f64)> = events
+            .iter()
+            .filter(|e| e.mass_kg.is_finite())
+            .map(|e| (e.iteration as f64, e.mass_kg))
+            .collect();
+        let xf = tick_format(x0, x1);
+        macro_rules! cost_panel {
+            ($chart:expr) => {{
+                let mut chart = $chart;
+                chart
+                    .draw_series(LineSeries::new(cost_pts.clone(), line_style(cost_color, 2)))
+                    .map_err(err)?;
+                if show_mass {
+                    chart
+                        .draw_series(DashedLineSeries::new(
+                            mass_pts.clone(),
+                            6,
+                            4,
+                            line_style(mass_color, 1),
+                        ))
+                        .map_err(err)?;
+                }
+            }};
+        }
+        if c_lo > 0.0 && c_hi / c_lo > 2.0 {
+            let (y0, y1) = (c_lo * 0.9, c_hi * 1.1);
+            let mut chart = ChartBuilder::on(&top)
+                .margin_top(8)
+                .margin_right(22)
+                .margin_left(8)
+                .x_label_area_size(26)
+                .y_label_area_size(70)
+                .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
                 .map_err(err)?;
+            chart
+                .configure_mesh()
+                .light_line_style(TRANSPARENT)
+                .bold_line_style(GRID_COLOR)
+                .axis_style(AXIS_COLOR)
+                .label_style((FONT, LABEL_PX).into_font().color(&AXIS_COLOR))
+                .axis_desc_style((FONT, DESC_PX).into_font())
+                .x_label_formatter(&xf)
+                .y_label_formatter(&|v: &f64| format!("{v:.0}"))
+                .y_desc("cost J (kg)   [log]")
+                .draw()
+                .map_err(err)?;
+            cost_panel!(chart);
+        } else {
+            let (y0, y1) = padded(c_lo, c_hi, 0.06);
+            cost_panel!(styled_chart(&top, (x0, x1), (y0, y1), None, "cost J (kg)")?);
         }
 
         // |psi| and Gamma, log scale.
@@ -698,7 +753,6 @@ pub fn convergence_svg(events: &[ProgressEvent]) -> Result<String> {
         } else {
             (1e-3, 1.0)
         };
-        let xf = tick_format(x0, x1);
         let mut chart = ChartBuilder::on(&bottom)
             .margin_top(8)
             .margin_right(22)
@@ -712,8 +766,8 @@ pub fn convergence_svg(events: &[ProgressEvent]) -> Result<String> {
             .light_line_style(TRANSPARENT)
             .bold_line_style(GRID_COLOR)
             .axis_style(AXIS_COLOR)
-            .label_style((FONT, 13).into_font().color(&AXIS_COLOR))
-            .axis_desc_style((FONT, 14).into_font())
+            .label_style((FONT, LABEL_PX).into_font().color(&AXIS_COLOR))
+            .axis_desc_style((FONT, DESC_PX).into_font())
             .x_label_formatter(&xf)
             .y_label_formatter(&log_tick_format)
             .x_desc("iteration")

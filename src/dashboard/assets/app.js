@@ -63,6 +63,7 @@
   const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
   function fmt(v, digits = 1) {
     if (!isNum(v)) return '–';
+    if (Math.abs(v) < 0.5 * 10 ** -digits) v = 0;
     return v.toLocaleString('en-GB', { minimumFractionDigits: digits, maximumFractionDigits: digits });
   }
   function sci(v) {
@@ -95,6 +96,7 @@
   function setLive(state, text) {
     const el = $('#live');
     if (!el) return;
+    el.classList.remove('hidden');
     el.classList.toggle('on', state === 'on');
     el.classList.toggle('poll', state === 'poll');
     $('#live-text').textContent = text;
@@ -197,7 +199,7 @@
     const compareBtn = h('button', { class: 'primary', id: 'compare-selected', disabled: true,
       onclick: () => { location.href = `/compare?jobs=${[...selected].map(encodeURIComponent).join(',')}`; } }, 'Compare selected');
     app.append(h('div', { class: 'page-head' }, h('h1', null, 'Jobs'), count, h('span', { class: 'spacer' }),
-      compareBtn, h('a', { class: 'btn', href: '/submit' }, '+ New job')));
+      compareBtn));
 
     const statusSel = h('select', { id: 'filter-status', 'aria-label': 'status' },
       h('option', { value: '' }, 'all statuses'), STATUSES.map((s) => h('option', { value: s }, s.replace(/_/g, ' '))));
@@ -285,8 +287,16 @@
         for (const k of ['status', 'problem', 'name']) if (filter[k]) q.set(k, filter[k]);
         const data = await api(`/v1/jobs?${q}`);
         total = data.total;
+        // Reuse the rows already shown (keeps their nodes, checkboxes, focus).
+        const old = new Map(rows);
         rows.clear();
-        const trs = data.jobs.map((j) => { const tr = makeRow(j); rows.set(j.id, { tr, job: j }); return tr; });
+        const trs = data.jobs.map((j) => {
+          const prev = old.get(j.id);
+          const tr = prev ? prev.tr : makeRow(j);
+          if (prev) fillRow(tr, j);
+          rows.set(j.id, { tr, job: j });
+          return tr;
+        });
         if (!trs.length) {
           trs.push(h('tr', null, h('td', { colspan: 11, class: 'empty' },
             total ? 'No jobs on this page.' : (filter.status || filter.problem || filter.name
@@ -429,15 +439,16 @@
     return h('div', { class: 'panel', id: 'result-panel' },
       h('div', { class: 'page-head', style: { marginBottom: '6px' } }, h('h2', { style: { margin: 0 } }, 'Result'), badge(rs.status),
         h('span', { class: 'sub' }, rs.stop_reason || '')),
-      h('div', { class: 'figs', style: { gap: '18px' } },
+      h('div', { class: 'result-grid' },
         h('div', null,
           h('h3', null, 'Final design'),
           kvTable([
             ['cone half-angle δc (deg)', fmt(d.cone_half_angle_deg, 3), 'num'],
             chute && ['parachute diameter D0 (m)', fmt(d.parachute_diameter_m, 3), 'num'],
-            isNum(d.switch_time_s) && ['parachute deployment ts (s)', fmt(d.switch_time_s, 2), 'num'],
+            isNum(d.switch_time_s) && ['deployment time ts (s)', fmt(d.switch_time_s, 2), 'num'],
             active.length && ['active bounds', active.join(', ')],
-          ]),
+          ])),
+        h('div', null,
           h('h3', null, 'Mass breakdown'),
           bar, legend,
           kvTable([
@@ -452,11 +463,12 @@
             ['iterations', String(rs.iterations), 'num'],
             ['cost J (kg)', fmt(rs.cost, 3), 'num'],
             ['penalty (kg)', fmt(rs.penalty, 3), 'num'],
-            ['Γ (projected gradient)', sci(rs.gamma), 'num'],
-            ['max dynamic pressure (Pa)', fmt(rs.max_q_pa, 1), 'num'],
+            ['Γ', sci(rs.gamma), 'num'],
+            ['max Q (Pa)', fmt(rs.max_q_pa, 1), 'num'],
             ['flight time (s)', fmt(rs.flight_time_s, 2), 'num'],
-            rs.solver && ['integration step (s)', String(rs.solver.step_s), 'num'],
-          ]),
+            rs.solver && ['step (s)', String(rs.solver.step_s), 'num'],
+          ])),
+        h('div', null,
           h('h3', null, 'Entry-state error ψ'),
           kvTable([
             ['x (m)', fmt(cv.x_m, 3), 'num'],
@@ -481,7 +493,7 @@
       cancelBtn.disabled = true;
       try { await api(`/v1/jobs/${enc}/cancel`, { method: 'POST' }); } catch (e) { msgs.replaceChildren(notice(`Cancel failed: ${e.message}`, 'bad')); cancelBtn.disabled = false; }
     } }, '■ Cancel');
-    const dl = (href, text, name) => h('a', { class: 'btn', href, download: name }, '⭳ ', text);
+    const dl = (href, text, name) => h('a', { class: 'btn', href, download: name }, '↓ ', text);
     const downloads = h('div', { class: 'downloads', id: 'downloads' },
       dl(`/v1/jobs/${enc}/result`, 'result JSON', `edlopt-${shortId(id)}-result.json`),
       dl(`/v1/jobs/${enc}/trajectory`, 'trajectory CSV', `edlopt-${shortId(id)}-trajectory.csv`),
@@ -507,8 +519,9 @@
     const side = h('aside', { class: 'job-side' },
       h('div', { class: 'panel' }, h('h2', null, 'Case at a glance'), caseGlance(job.case)),
       h('div', { class: 'panel' }, h('h2', null, 'Run'), times, h('h3', null, 'Downloads'), downloads));
-    const mainCol = h('div', null, stats, msgs, h('div', { class: 'figs', style: { marginBottom: '14px' } }, conv.card, h('div', { id: 'result-slot' }, resultBox)), figs);
-    app.append(h('div', { class: 'job-layout' }, side, mainCol));
+    conv.card.classList.add('wide');
+    const mainCol = h('div', { class: 'job-main' }, stats, msgs, conv.card, resultBox);
+    app.append(h('div', { class: 'job-layout' }, side, mainCol), figs);
 
     function setStats(p) {
       if (!p) return;

@@ -1,0 +1,557 @@
+//! The dashboard in a real browser (issue 6): Debian's chromium driven by
+//! chromedriver through fantoccini, against the real `edlopt serve` binary.
+//!
+//! Ignored by a plain `cargo test` (it needs chromium and chromedriver);
+//! `.ci/browser-test.sh` installs them and runs
+//! `cargo test --test dashboard_browser -- --ignored --nocapture`.
+//!
+//! Story: the jobs view is open in one tab; in another tab a user submits an
+//! invalid case through the form (sees the field and rule), then a valid one
+//! from a file, and the form opens the new job; back in the first tab the job
+//! appears and reaches `converged` without a reload; a second job (100 % head
+//! wind) is submitted; the first job is opened and every figure is checked
+//! for drawn data; the two are compared. Screenshots go to `screenshots/`
+//! (or `$EDLOPT_SCREENSHOTS`).
+//!
+//! Environment: `CHROMIUM` (default `/usr/bin/chromium`), `CHROMEDRIVER`
+//! (default `chromedriver`), `EDLOPT_BROWSER_TIMEOUT_S` (default 180),
+//! `EDLOPT_BROWSER_CASE` (the case submitted through the form, default
+//! `examples/glide_baseline.json`; it must reach `converged`).
+
+use std::io::{BufRead, BufReader};
+use std::net::TcpListener;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use fantoccini::{Client, ClientBuilder, Locator};
+use futures::FutureExt;
+use serde_json::{Value, json};
+use std::panic::AssertUnwindSafe;
+
+/// A child process killed (by its own handle) when the test ends.
+struct Guard(Child);
+impl Drop for Guard {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn free_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .map(|a| a.port())
+        .expect("a free loopback port")
+}
+
+fn timeout() -> Duration {
+    let s = std::env::var("EDLOPT_BROWSER_TIMEOUT_S")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(180);
+    Duration::from_secs(s)
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Start `edlopt serve` on a free loopback port with a fresh database.
+fn start_server(dir: &Path) -> (Guard, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_edlopt"))
+        .args(["serve", "--bind", "127.0.0.1:0", "--workers", "2"])
+        .arg("--database")
+        .arg(dir.join("edlopt.db"))
+        .env("RUST_LOG", "warn")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .expect("start edlopt serve");
+    let stdout = child.stdout.take().expect("server stdout");
+    let guard = Guard(child);
+    let mut line = String::new();
+    let mut reader = BufReader::new(stdout);
+    loop {
+        line.clear();
+        let n = reader.read_line(&mut line).expect("read server stdout");
+        assert!(n > 0, "server exited before printing its address");
+        if let Some(url) = line.trim().strip_prefix("edlopt listening on ") {
+            let url = url.to_string();
+            // Keep draining stdout so the server never blocks on it.
+            std::thread::spawn(move || for _ in reader.lines() {});
+            return (guard, url);
+        }
+    }
+}
+
+async fn start_chromedriver() -> (Guard, String) {
+    let port = free_port();
+    let bin = std::env::var("CHROMEDRIVER").unwrap_or_else(|_| "chromedriver".into());
+    let child = Command::new(&bin)
+        .arg(format!("--port={port}"))
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap_or_else(|e| panic!("start {bin}: {e} (install chromium-driver)"));
+    let guard = Guard(child);
+    let url = format!("http://127.0.0.1:{port}");
+    let http = reqwest::Client::new();
+    let t0 = Instant::now();
+    while t0.elapsed() < Duration::from_secs(30) {
+        if let Ok(r) = http.get(format!("{url}/status")).send().await
+            && r.status().is_success()
+        {
+            return (guard, url);
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    panic!("chromedriver did not come up on {url}");
+}
+
+async fn connect(driver: &str, profile: &Path) -> Client {
+    let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
+    let mut caps = serde_json::Map::new();
+    caps.insert(
+        "goog:chromeOptions".into(),
+        json!({
+            "binary": chromium,
+            "args": [
+                "--headless", "--no-sandbox", "--disable-gpu",
+                "--disable-background-networking", "--disable-component-update",
+                "--disable-sync", "--no-first-run", "--disable-dev-shm-usage",
+                "--hide-scrollbars", "--window-size=1440,1000",
+                format!("--user-data-dir={}", profile.display()),
+            ],
+        }),
+    );
+    ClientBuilder::new(hyper_util::client::legacy::connect::HttpConnector::new())
+        .capabilities(caps)
+        .connect(driver)
+        .await
+        .expect("a chromium session through chromedriver")
+}
+
+/// Run `script` (a function body returning a value) until it returns
+/// something truthy; return that value.
+async fn wait_for(c: &Client, what: &str, script: &str) -> Value {
+    let t0 = Instant::now();
+    let limit = timeout();
+    let mut last = Value::Null;
+    while t0.elapsed() < limit {
+        match c.execute(script, vec![]).await {
+            Ok(v) => {
+                let truthy = match &v {
+                    Value::Null => false,
+                    Value::Bool(b) => *b,
+                    Value::String(s) => !s.is_empty(),
+                    Value::Array(a) => !a.is_empty(),
+                    _ => true,
+                };
+                if truthy {
+                    println!("  ok ({:.1} s): {what}", t0.elapsed().as_secs_f64());
+                    return v;
+                }
+                last = v;
+            }
+            Err(e) => last = Value::String(format!("script error: {e}")),
+        }
+        tokio::time::sleep(Duration::from_millis(150)).await;
+    }
+    panic!(
+        "timed out after {:?} waiting for: {what} (last: {last})",
+        limit
+    );
+}
+
+async fn screenshot(c: &Client, dir: &Path, name: &str) {
+    // Grow the window to the page so the shot shows all of it.
+    let h = c
+        .execute(
+            "return Math.max(document.documentElement.scrollHeight, document.body.scrollHeight);",
+            vec![],
+        )
+        .await
+        .ok()
+        .and_then(|v| v.as_u64())
+        .unwrap_or(1000)
+        .clamp(700, 4000) as u32;
+    let _ = c.set_window_size(1440, h + 90).await;
+    tokio::time::sleep(Duration::from_millis(400)).await;
+    let png = c.screenshot().await.expect("screenshot");
+    let path = dir.join(name);
+    std::fs::write(&path, png).expect("write screenshot");
+    println!("  screenshot: {}", path.display());
+    let _ = c.set_window_size(1440, 1000).await;
+}
+
+/// Every `.plot[data-figure]` on the page: figure, load state, data lines
+/// (polylines with > 10 points) and their distinct stroke colours.
+const PLOTS_JS: &str = r#"
+return Array.from(document.querySelectorAll('.plot[data-figure]')).map(b => {
+  const lines = Array.from(b.querySelectorAll('svg polyline')).filter(p =>
+    (p.getAttribute('points') || '').trim().split(/\s+/).length > 10);
+  const strokes = [...new Set(lines.map(p => (p.getAttribute('stroke') || '').toUpperCase()))];
+  return { figure: b.dataset.figure, state: b.dataset.state, lines: lines.length, strokes,
+           svg: !!b.querySelector('svg'), text: b.querySelectorAll('svg text').length };
+});
+"#;
+
+fn check_plots(plots: &Value, expect: &[&str], min_strokes: usize) {
+    let list = plots.as_array().expect("plot list");
+    for fig in expect {
+        let p = list
+            .iter()
+            .find(|p| p["figure"] == *fig)
+            .unwrap_or_else(|| panic!("figure {fig} missing from the page: {plots}"));
+        assert_eq!(p["state"], "ok", "figure {fig} not loaded: {p}");
+        assert_eq!(p["svg"], true, "figure {fig} has no inline SVG: {p}");
+        assert!(
+            p["text"].as_u64().unwrap_or(0) > 5,
+            "figure {fig} has no labels: {p}"
+        );
+        let lines = p["lines"].as_u64().unwrap_or(0);
+        let min_lines = match *fig {
+            "velocity" => 2 * min_strokes as u64,
+            "convergence" => 2,
+            _ => min_strokes as u64,
+        };
+        assert!(lines >= min_lines, "figure {fig}: {lines} data lines: {p}");
+        let strokes = p["strokes"].as_array().map_or(0, |a| a.len());
+        assert!(
+            strokes >= min_strokes,
+            "figure {fig}: {strokes} colours: {p}"
+        );
+    }
+}
+
+const FIGURES: [&str; 6] = ["altitude", "q", "velocity", "alpha", "mach", "pitch"];
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+#[ignore = "needs chromium and chromedriver: run .ci/browser-test.sh"]
+async fn dashboard_in_a_real_browser() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let shots = std::env::var("EDLOPT_SCREENSHOTS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| root().join("screenshots"));
+    std::fs::create_dir_all(&shots).expect("screenshot dir");
+    let (_server, base) = start_server(tmp.path());
+    println!("server at {base}");
+    let (_driver, driver_url) = start_chromedriver().await;
+    let c = connect(&driver_url, &tmp.path().join("profile")).await;
+    let outcome = AssertUnwindSafe(story(&c, &base, &shots, tmp.path()))
+        .catch_unwind()
+        .await;
+    if outcome.is_err()
+        && let Ok(png) = c.screenshot().await
+    {
+        let _ = std::fs::write(shots.join("failure.png"), png);
+    }
+    let _ = c.close().await;
+    if let Err(panic) = outcome {
+        std::panic::resume_unwind(panic);
+    }
+}
+
+async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
+    // 1. The jobs view, open in the first tab, stays open (a marker on
+    //    `window` would vanish on any reload).
+    println!("jobs view");
+    c.goto(&format!("{base}/")).await.expect("open /");
+    wait_for(
+        c,
+        "jobs table loaded",
+        "return document.getElementById('app').dataset.loaded === '1';",
+    )
+    .await;
+    wait_for(
+        c,
+        "live feed connected",
+        "return document.getElementById('live').classList.contains('on');",
+    )
+    .await;
+    c.execute("window.__edloptMarker = 'still-here'; return true;", vec![])
+        .await
+        .unwrap();
+    let jobs_tab = c.window().await.expect("window handle");
+
+    // 2. Submit form in a second tab: an invalid case first.
+    println!("submit form");
+    let tab = c.new_window(true).await.expect("new tab");
+    c.switch_to_window(tab.handle).await.expect("switch tab");
+    c.goto(&format!("{base}/submit"))
+        .await
+        .expect("open /submit");
+    wait_for(
+        c,
+        "submit form",
+        "return !!document.getElementById('case-json');",
+    )
+    .await;
+    let bad = std::fs::read_to_string(root().join("examples/glide_baseline.json"))
+        .unwrap()
+        .replace(
+            "\"cone_half_angle_deg\": 23.0",
+            "\"cone_half_angle_deg\": 95.0",
+        );
+    assert!(bad.contains("95.0"), "could not make the invalid case");
+    c.execute(
+        "const t = document.getElementById('case-json'); t.value = arguments[0]; \
+         t.dispatchEvent(new Event('input')); return true;",
+        vec![json!(bad)],
+    )
+    .await
+    .unwrap();
+    c.find(Locator::Css("#submit-case"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let err = wait_for(
+        c,
+        "422 field and rule shown next to the field",
+        "const f = document.getElementById('error-field'); \
+         const row = document.querySelector('#case-outline tr.err'); \
+         return f && row ? { field: f.textContent, row: row.dataset.field, text: row.textContent } : null;",
+    )
+    .await;
+    assert_eq!(err["field"], "design.cone_half_angle_deg", "{err}");
+    assert_eq!(err["row"], "design.cone_half_angle_deg", "{err}");
+    assert!(
+        err["text"].as_str().unwrap_or("").contains('✖'),
+        "no rule next to the field: {err}"
+    );
+    screenshot(c, shots, "submit-invalid.png").await;
+
+    // ... then a valid one from a file: the form opens the new job.
+    let case_path = std::env::var("EDLOPT_BROWSER_CASE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| root().join("examples/glide_baseline.json"));
+    let file = c.find(Locator::Css("#case-file")).await.unwrap();
+    file.send_keys(case_path.to_str().unwrap())
+        .await
+        .expect("choose file");
+    wait_for(
+        c,
+        "file loaded into the form",
+        "return document.getElementById('case-json').value.includes('glide') && \
+         !!document.querySelector('#case-outline tr[data-field=problem]');",
+    )
+    .await;
+    c.find(Locator::Css("#submit-case"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let url = wait_for(
+        c,
+        "the new job opens",
+        "return /\\/jobs\\/[^/]+$/.test(location.pathname) ? location.pathname : null;",
+    )
+    .await;
+    let job_a = url
+        .as_str()
+        .unwrap()
+        .rsplit('/')
+        .next()
+        .unwrap()
+        .to_string();
+    println!("job A = {job_a}");
+    wait_for(
+        c,
+        "job A converged on its page (live)",
+        "const b = document.querySelector('#job-status .badge'); \
+         return b && b.dataset.status !== 'queued' && b.dataset.status !== 'running' ? b.dataset.status : null;",
+    )
+    .await;
+    let status_a = c
+        .execute(
+            "return document.querySelector('#job-status .badge').dataset.status;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(
+        status_a, "converged",
+        "job A (glide_baseline) did not converge"
+    );
+
+    // 3. Back to the jobs view: the job appeared and converged, no reload.
+    println!("jobs view, live");
+    c.close_window().await.expect("close submit tab");
+    c.switch_to_window(jobs_tab)
+        .await
+        .expect("back to jobs tab");
+    let row = format!("#jobs-body tr[data-id='{job_a}']");
+    wait_for(
+        c,
+        "job A appears in the jobs view and reaches converged",
+        &format!("const r = document.querySelector(\"{row}\"); return r && r.dataset.status === 'converged';"),
+    )
+    .await;
+    let marker = c
+        .execute("return window.__edloptMarker || null;", vec![])
+        .await
+        .unwrap();
+    assert_eq!(marker, "still-here", "the jobs view reloaded");
+
+    // A second job (100 % head wind), submitted by someone else: it too
+    // appears live. (No Wind vs 100 % Wind, as in the thesis.)
+    let case_b =
+        std::fs::read_to_string(root().join("examples/glide_head_least_100.json")).unwrap();
+    let id_b = c
+        .execute_async(
+            "const done = arguments[arguments.length - 1]; \
+             fetch('/v1/jobs', {method: 'POST', headers: {'content-type': 'application/json'}, body: arguments[0]}) \
+               .then(r => r.json()).then(b => done(b.id)).catch(e => done(null));",
+            vec![json!(case_b)],
+        )
+        .await
+        .unwrap();
+    let job_b = id_b.as_str().expect("job B id").to_string();
+    println!("job B = {job_b}");
+    let row_b = format!("#jobs-body tr[data-id='{job_b}']");
+    let status_b = wait_for(
+        c,
+        "job B appears and finishes in the jobs view",
+        &format!(
+            "const r = document.querySelector(\"{row_b}\"); \
+             return r && r.dataset.status !== 'queued' && r.dataset.status !== 'running' \
+               && r.cells[8].textContent !== '–' ? r.dataset.status : null;"
+        ),
+    )
+    .await;
+    println!("  job B status: {status_b}");
+    let marker = c
+        .execute("return window.__edloptMarker || null;", vec![])
+        .await
+        .unwrap();
+    assert_eq!(marker, "still-here", "the jobs view reloaded");
+    let mass_a = c
+        .execute(
+            &format!("return document.querySelector(\"{row}\").cells[8].textContent;"),
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_ne!(mass_a, "–", "job A's mass not shown");
+    screenshot(c, shots, "jobs.png").await;
+
+    // 4. Open job A from the list: every figure drawn, downloads offered.
+    println!("job view");
+    c.find(Locator::Css(&format!("{row} td.name a")))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(
+        c,
+        "job page",
+        "return document.getElementById('app').dataset.final === '1';",
+    )
+    .await;
+    let mut expect: Vec<&str> = vec!["convergence"];
+    expect.extend(FIGURES);
+    let plots = wait_for(
+        c,
+        "every figure loaded",
+        &format!(
+            "const p = (function() {{ {PLOTS_JS} }})(); \
+             return p.length === {} && p.every(x => x.state === 'ok') ? p : null;",
+            expect.len()
+        ),
+    )
+    .await;
+    check_plots(&plots, &expect, 1);
+    let links = c
+        .execute(
+            "return Array.from(document.querySelectorAll('#downloads a:not(.hidden)')).map(a => a.getAttribute('href'));",
+            vec![],
+        )
+        .await
+        .unwrap();
+    for want in ["/result", "/trajectory", "/iterations?format=csv"] {
+        assert!(
+            links
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|l| l.as_str().unwrap_or("").ends_with(want)),
+            "download {want} missing: {links}"
+        );
+    }
+    let http = reqwest::Client::new();
+    for l in links.as_array().unwrap() {
+        let r = http
+            .get(format!("{base}{}", l.as_str().unwrap()))
+            .send()
+            .await
+            .unwrap();
+        assert!(r.status().is_success(), "download {l} -> {}", r.status());
+    }
+    let mass = c
+        .execute("return document.getElementById('result-panel') ? document.getElementById('result-panel').textContent : '';", vec![])
+        .await
+        .unwrap();
+    let mass = mass.as_str().unwrap_or("");
+    assert!(
+        mass.contains("Mass breakdown") && mass.contains("aeroshell"),
+        "no mass breakdown"
+    );
+    screenshot(c, shots, "job.png").await;
+
+    // 5. Compare the two, picked in the jobs view.
+    println!("compare view");
+    c.goto(&format!("{base}/")).await.unwrap();
+    wait_for(
+        c,
+        "jobs table loaded",
+        "return document.getElementById('app').dataset.loaded === '1';",
+    )
+    .await;
+    for id in [&job_a, &job_b] {
+        c.find(Locator::Css(&format!(
+            "#jobs-body tr[data-id='{id}'] input.pick"
+        )))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    }
+    c.find(Locator::Css("#compare-selected"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let plots = wait_for(
+        c,
+        "compare figures loaded",
+        &format!(
+            "if (location.pathname !== '/compare') return null; \
+             const p = (function() {{ {PLOTS_JS} }})(); \
+             return p.length === {} && p.every(x => x.state === 'ok') ? p : null;",
+            FIGURES.len()
+        ),
+    )
+    .await;
+    check_plots(&plots, &FIGURES, 2);
+    let cols = c
+        .execute(
+            "return document.querySelectorAll('#compare-table thead th').length;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(
+        cols, 3,
+        "design table should have a label column and two jobs"
+    );
+    screenshot(c, shots, "compare.png").await;
+    let _ = tmp;
+    println!("browser test passed; screenshots in {}", shots.display());
+}
