@@ -225,7 +225,9 @@ fn check_plots(plots: &Value, expect: &[&str], min_strokes: usize) {
     }
 }
 
-const FIGURES: [&str; 6] = ["altitude", "q", "velocity", "alpha", "mach", "pitch"];
+const FIGURES: [&str; 7] = [
+    "altitude", "q", "velocity", "alpha", "mach", "pitch", "gamma",
+];
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 #[ignore = "needs chromium and chromedriver: run .ci/browser-test.sh"]
@@ -322,6 +324,17 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
         err["text"].as_str().unwrap_or("").contains('✖'),
         "no rule next to the field: {err}"
     );
+    // Still shown a moment later (no late event clears it).
+    tokio::time::sleep(Duration::from_millis(800)).await;
+    let still = c
+        .execute(
+            "const b = document.getElementById('submit-error'); \
+             return !!b && !b.classList.contains('hidden') && !!document.querySelector('#case-outline tr.err');",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(still, true, "the 422 message vanished");
     screenshot(c, shots, "submit-invalid.png").await;
 
     // ... then a valid one from a file: the form opens the new job.

@@ -326,7 +326,12 @@ async fn compare_plot(
             let l = label_of(j);
             let dup = loaded.iter().filter(|(_, k, _)| label_of(k) == l).count() > 1;
             if dup {
-                format!("{l} ({})", j.id.chars().take(8).collect::<String>())
+                let name: String = if l.chars().count() > 44 {
+                    format!("{}…", l.chars().take(43).collect::<String>().trim_end())
+                } else {
+                    l
+                };
+                format!("{name} ({})", j.id.chars().take(8).collect::<String>())
             } else {
                 l
             }

@@ -73,16 +73,18 @@ pub enum Figure {
     DynamicPressure,
     Mach,
     Pitch,
+    FlightPath,
 }
 
 impl Figure {
-    pub const ALL: [Figure; 6] = [
+    pub const ALL: [Figure; 7] = [
         Figure::Altitude,
         Figure::Velocity,
         Figure::Alpha,
         Figure::DynamicPressure,
         Figure::Mach,
         Figure::Pitch,
+        Figure::FlightPath,
     ];
 
     /// The name used in URLs (`/dashboard/plots/{id}/{slug}.svg`).
@@ -94,6 +96,7 @@ impl Figure {
             Figure::DynamicPressure => "q",
             Figure::Mach => "mach",
             Figure::Pitch => "pitch",
+            Figure::FlightPath => "gamma",
         }
     }
 
@@ -109,6 +112,7 @@ impl Figure {
             Figure::DynamicPressure => "Dynamic pressure vs time",
             Figure::Mach => "Mach number vs time",
             Figure::Pitch => "Pitch angle vs time",
+            Figure::FlightPath => "Flight-path angle vs time",
         }
     }
 }
@@ -361,6 +365,9 @@ fn col_mach(t: &TrajectoryOut) -> &[f64] {
 fn col_theta(t: &TrajectoryOut) -> &[f64] {
     &t.theta_deg
 }
+fn col_gamma(t: &TrajectoryOut) -> &[f64] {
+    &t.gamma_deg
+}
 
 /// The time span `(lo, hi)` of one phase of a trajectory.
 fn phase_span(traj: &TrajectoryOut, phase: &str) -> Option<(f64, f64)> {
@@ -551,18 +558,23 @@ fn draw_altitude(area: &Area, traces: &[Trace]) -> Result<()> {
     Ok(())
 }
 
+/// The pixel size of a figure: vx and vy side by side make a wide one.
+pub fn figure_size(figure: Figure) -> (u32, u32) {
+    match figure {
+        Figure::Velocity => (2 * WIDTH, HEIGHT),
+        _ => (WIDTH, HEIGHT),
+    }
+}
+
 /// One trajectory figure for one or more results, overlaid.
 pub fn figure_svg(figure: Figure, traces: &[Trace]) -> Result<String> {
-    let height = match figure {
-        Figure::Velocity => 580,
-        _ => HEIGHT,
-    };
+    let size = figure_size(figure);
     if traces.iter().all(|t| t.result.trajectory.t_s.is_empty()) {
-        return Ok(message_svg("no trajectory to plot", height));
+        return Ok(message_svg_sized("no trajectory to plot", size));
     }
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, (WIDTH, height)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut buf, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let bounds = if figure == Figure::DynamicPressure {
             q_bound_segments(traces)
@@ -588,16 +600,16 @@ pub fn figure_svg(figure: Figure, traces: &[Trace]) -> Result<String> {
         match figure {
             Figure::Altitude => draw_altitude(&body, traces)?,
             Figure::Velocity => {
-                let (_, h) = body.dim_in_pixel();
-                let (top, bottom) = body.split_vertically(h / 2 - 10);
+                let (w, _) = body.dim_in_pixel();
+                let (left, right) = body.split_horizontally(w / 2);
                 draw_time_panel(
-                    &top,
+                    &left,
                     traces,
                     &panel("horizontal velocity vx (m/s)", col_vx, false),
-                    None,
+                    time,
                 )?;
                 draw_time_panel(
-                    &bottom,
+                    &right,
                     traces,
                     &panel("vertical velocity vy (m/s)", col_vy, false),
                     time,
@@ -625,6 +637,12 @@ pub fn figure_svg(figure: Figure, traces: &[Trace]) -> Result<String> {
                 &body,
                 traces,
                 &panel("pitch angle θ (deg)", col_theta, false),
+                time,
+            )?,
+            Figure::FlightPath => draw_time_panel(
+                &body,
+                traces,
+                &panel("flight-path angle γ (deg)", col_gamma, false),
                 time,
             )?,
         }
@@ -970,6 +988,7 @@ mod tests {
             ),
             (Figure::Mach, vec!["Mach number"]),
             (Figure::Pitch, vec!["pitch angle θ (deg)"]),
+            (Figure::FlightPath, vec!["flight-path angle γ (deg)"]),
         ];
         for (fig, labels) in expect {
             let svg = figure_svg(fig, &traces).unwrap();
@@ -1053,6 +1072,18 @@ mod tests {
         assert_eq!(data_lines(&svg, 0), 1, "cost line");
         assert_eq!(data_lines(&svg, 1), 1, "psi line");
         assert_eq!(data_lines(&svg, 2), 1, "gamma line");
+    }
+
+    #[test]
+    fn convergence_cost_goes_log_when_it_spans_decades() {
+        let mut ev = events(40);
+        ev[0].cost = 90_000.0;
+        ev[0].mass_kg = 3_500.0;
+        let svg = convergence_svg(&ev).unwrap();
+        check_svg(&svg);
+        assert!(svg.contains("cost J (kg)   [log]"));
+        let svg = convergence_svg(&events(40)).unwrap();
+        assert!(!svg.contains("cost J (kg)   [log]"));
     }
 
     #[test]

@@ -9,13 +9,15 @@
     : ['#1F77B4', '#FF7F0E', '#2CA02C', '#D62728', '#9467BD', '#8C564B', '#E377C2', '#7F7F7F', '#BCBD22', '#17BECF'];
   const STATUSES = ['queued', 'running', 'converged', 'stalled', 'infeasible', 'diverged', 'out_of_model', 'cancelled', 'failed'];
   const PROBLEMS = ['glide', 'glide_parachute'];
+  // The thesis' appendix set, in page order; velocity (vx | vy) spans the row.
   const FIGURES = [
     { slug: 'altitude', title: 'Altitude vs range' },
     { slug: 'q', title: 'Dynamic pressure vs time' },
-    { slug: 'velocity', title: 'Velocity components vx, vy vs time' },
+    { slug: 'velocity', title: 'Velocity components vs time: vx (left), vy (right)', wide: true },
     { slug: 'alpha', title: 'Angle of attack vs time' },
     { slug: 'mach', title: 'Mach number vs time' },
     { slug: 'pitch', title: 'Pitch angle vs time' },
+    { slug: 'gamma', title: 'Flight-path angle vs time' },
   ];
   const PAGE_SIZE = 50;
   const MAX_COMPARE = 10;
@@ -433,8 +435,7 @@
     const totalParts = parts.reduce((a, [, v]) => a + v, 0) || 1;
     const bar = h('div', { class: 'massbar', title: 'mass breakdown' },
       parts.map(([n, v, col]) => h('span', { title: `${n}: ${fmt(v, 1)} kg`, style: { width: `${(100 * v / totalParts).toFixed(2)}%`, background: col } })));
-    const legend = h('div', { class: 'small muted' }, parts.map(([n, v, col]) =>
-      h('span', { style: { marginRight: '14px' } }, h('span', { class: 'swatch', style: { background: col } }), `${n} ${fmt(v, 1)} kg`)));
+    const sw = (col) => h('span', { class: 'swatch', style: { background: col } });
     const active = (rs.active_bounds && rs.active_bounds.design) || [];
     return h('div', { class: 'panel', id: 'result-panel' },
       h('div', { class: 'page-head', style: { marginBottom: '6px' } }, h('h2', { style: { margin: 0 } }, 'Result'), badge(rs.status),
@@ -450,12 +451,12 @@
           ])),
         h('div', null,
           h('h3', null, 'Mass breakdown'),
-          bar, legend,
+          bar,
           kvTable([
             ['total (kg)', h('b', null, fmt(m.total, 2)), 'num'],
-            ['aeroshell (kg)', fmt(m.aeroshell, 2), 'num'],
-            chute && ['parachute (kg)', fmt(m.parachute, 2), 'num'],
-            [chute ? 'lander (kg)' : 'payload (kg)', fmt(m.lander_or_payload, 2), 'num'],
+            [h('span', null, sw(PALETTE[0]), 'aeroshell (kg)'), fmt(m.aeroshell, 2), 'num'],
+            chute && [h('span', null, sw(PALETTE[1]), 'parachute (kg)'), fmt(m.parachute, 2), 'num'],
+            [h('span', null, sw(PALETTE[7]), chute ? 'lander (kg)' : 'payload (kg)'), fmt(m.lander_or_payload, 2), 'num'],
           ])),
         h('div', null,
           h('h3', null, 'Solution'),
@@ -572,7 +573,7 @@
       setStats({ max_q_pa: rs.max_q_pa, cost: rs.cost, gamma: rs.gamma, iteration: rs.iterations });
       resultBox.replaceChildren(resultPanel(j, rs));
       figs.replaceChildren(...FIGURES.map((f) => {
-        const c = figureCard(f.title, `/dashboard/plots/${enc}/${f.slug}.svg`, { figure: f.slug, wide: false });
+        const c = figureCard(f.title, `/dashboard/plots/${enc}/${f.slug}.svg`, { figure: f.slug, wide: !!f.wide });
         loadPlot(c.box, `/dashboard/plots/${enc}/${f.slug}.svg`);
         return c.card;
       }));
@@ -653,7 +654,8 @@
     const chips = h('div', { class: 'chips', id: 'compare-chips' }, ids.map((id, i) => {
       const j = jobs[i];
       return h('span', { class: 'chip', 'data-id': id }, swatch(i),
-        j ? h('a', { href: `/jobs/${encodeURIComponent(id)}` }, jobLabel(j)) : h('span', { class: 'muted' }, `${shortId(id)} (not found)`),
+        j ? h('a', { href: `/jobs/${encodeURIComponent(id)}`, title: id }, jobLabel(j)) : h('span', { class: 'muted' }, `${shortId(id)} (not found)`),
+        j ? h('span', { class: 'mono small muted' }, `\u00a0${shortId(id)}`) : null,
         j && !j.result_summary ? h('span', { class: 'muted small' }, ` (${j.status}, no result)`) : null,
         h('button', { style: { marginLeft: '6px', padding: '0 6px' }, title: 'remove', onclick: () => go(ids.filter((x) => x !== id)) }, '×'));
     }));
@@ -716,7 +718,8 @@
       ['total mass (kg)', (j) => R(j, (r) => {
         const v = r.mass_kg.total;
         const t = fmt(v, 2);
-        return best !== null && v === best && masses.length > 1 ? h('b', { title: 'lightest' }, `${t} ★`) : t;
+        const unique = masses.filter((x) => x === best).length === 1;
+        return best !== null && v === best && unique && masses.length > 1 ? h('b', { title: 'lightest' }, `${t} ★`) : t;
       })],
       ['aeroshell (kg)', (j) => R(j, (r) => fmt(r.mass_kg.aeroshell, 2))],
       ['parachute (kg)', (j) => R(j, (r) => fmt(r.mass_kg.parachute, 2))],
@@ -728,7 +731,8 @@
     ];
     const table = h('table', { class: 'grid', id: 'compare-table' },
       h('thead', null, h('tr', null, h('th', null, ''), ids.map((id, i) => h('th', { class: 'num' }, swatch(i),
-        jobs[i] ? h('a', { href: `/jobs/${encodeURIComponent(id)}` }, jobLabel(jobs[i])) : shortId(id))))),
+        jobs[i] ? h('a', { href: `/jobs/${encodeURIComponent(id)}` }, jobLabel(jobs[i])) : shortId(id),
+        h('div', { class: 'mono small muted', style: { fontWeight: 400 } }, shortId(id)))))),
       h('tbody', null, rowsDef.map(([label, f]) => h('tr', null, h('th', null, label), ids.map((_, i) => cell(jobs[i], f))))));
     app.append(h('div', { class: 'panel', style: { overflowX: 'auto' } }, h('h2', null, 'Designs side by side'), table));
 
@@ -738,7 +742,7 @@
     const jobsParam = ids.map(encodeURIComponent).join(',');
     const figs = h('div', { class: 'figs', id: 'figures', style: { marginTop: '14px' } }, FIGURES.map((f) => {
       const url = `/dashboard/compare/${f.slug}.svg?jobs=${jobsParam}`;
-      const c = figureCard(f.title, url, { figure: f.slug });
+      const c = figureCard(f.title, url, { figure: f.slug, wide: !!f.wide });
       loadPlot(c.box, url);
       return c.card;
     }));
@@ -808,7 +812,7 @@
 
     function outline() {
       const text = ta.value;
-      ta.classList.remove('invalid');
+      ta.classList.toggle('invalid', !!lastError);
       if (!text.trim()) {
         outlineMsg.textContent = 'The fields of the case appear here as you type.';
         outlineBody.replaceChildren();
@@ -842,7 +846,15 @@
       return h('tr', { class: 'err', 'data-field': e.field }, h('th', null, e.field || '(case)'),
         h('td', { class: 'msg' }, `✖ ${e.rule || e.message}`));
     }
-    ta.addEventListener('input', debounce(() => { if (lastError) { lastError = null; errBox.classList.add('hidden'); } outline(); }, 300));
+    // An edit clears the refusal shown (not a late event for the text it was about).
+    ta.addEventListener('input', debounce(() => {
+      if (lastError && ta.value !== lastError.text) {
+        lastError = null;
+        errBox.classList.add('hidden');
+        ta.classList.remove('invalid');
+      }
+      outline();
+    }, 300));
 
     async function loadText(text, label) {
       ta.value = text;
@@ -890,7 +902,7 @@
     outline();
 
     function showError(e) {
-      lastError = e;
+      lastError = { ...e, text: ta.value };
       const field = e.field || '(case)';
       errBox.replaceChildren(h('b', null, 'The case was refused. '),
         'Field ', h('code', { id: 'error-field' }, field), ' — rule: ', h('span', { id: 'error-rule' }, e.rule || ''),
