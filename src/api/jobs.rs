@@ -109,7 +109,13 @@ pub async fn submit(
     })?;
     let text = std::str::from_utf8(&body)
         .map_err(|_| CaseError::new("(case)", "the body must be UTF-8 JSON"))?;
-    let case = Case::from_json(text)?;
+    let case = Case::from_json(text).map_err(|mut e| {
+        // serde_path_to_error names a syntax error outside any field "?".
+        if e.field == "?" {
+            e.field = "(case)".into();
+        }
+        e
+    })?;
     if let Some(ws) = &case.warm_start {
         let Some(src) = state.store.job(&ws.job_id).await? else {
             return Err(CaseError::new("warm_start.job_id", "no job with this id").into());
