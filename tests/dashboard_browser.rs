@@ -565,6 +565,80 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
         "design table should have a label column and two jobs"
     );
     screenshot(c, shots, "compare.png").await;
+
+    // 6. A long job: its page follows it live (convergence figure redrawn
+    //    as iterations arrive), then the cancel button stops it.
+    println!("running job, live convergence, cancel");
+    let mut long: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
+    )
+    .unwrap();
+    long["name"] = json!("long run (cancelled by the browser test)");
+    // A fine integration step makes every iteration slow: the job runs for
+    // many seconds, iteration by iteration.
+    long["solver"] = json!({
+        "step_s": 0.005, "max_iterations": 1_000_000, "gamma_tolerance": 1e-300,
+        "stall_cost_kg": 1e-300, "stall_iterations": 1_000_000
+    });
+    let r = http
+        .post(format!("{base}/v1/jobs"))
+        .json(&long)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 201);
+    let job_c = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    c.goto(&format!("{base}/jobs/{job_c}")).await.unwrap();
+    c.execute("window.__edloptMarker = 'job-page'; return true;", vec![])
+        .await
+        .unwrap();
+    let conv_points = "const b = document.querySelector('.plot[data-figure=convergence]'); \
+        if (!b || b.dataset.state !== 'ok') return null; \
+        const n = Array.from(b.querySelectorAll('svg polyline')) \
+          .map(p => (p.getAttribute('points') || '').trim().split(/\\s+/).length) \
+          .filter(n => n > 1); \
+        return n.length >= 2 ? Math.max(...n) : null;";
+    let n0 = wait_for(c, "live convergence figure drawn", conv_points).await;
+    let n0 = n0.as_u64().unwrap_or(0);
+    wait_for(
+        c,
+        "convergence figure redrawn with more iterations",
+        &format!(
+            "const n = (function() {{ {conv_points} }})(); return n !== null && n > {n0} + 2;"
+        ),
+    )
+    .await;
+    let it = wait_for(
+        c,
+        "iteration counter running",
+        "const v = document.querySelector('[data-stat=iteration]').textContent; \
+         return /^[0-9]+$/.test(v) && +v > 3 ? +v : null;",
+    )
+    .await;
+    println!("  iteration shown: {it}");
+    screenshot(c, shots, "job-running.png").await;
+    c.find(Locator::Css("#cancel-job"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(
+        c,
+        "job cancelled from its page",
+        "const b = document.querySelector('#job-status .badge'); \
+         return b && b.dataset.status === 'cancelled' \
+           && document.getElementById('cancel-job').classList.contains('hidden');",
+    )
+    .await;
+    let marker = c
+        .execute("return window.__edloptMarker || null;", vec![])
+        .await
+        .unwrap();
+    assert_eq!(marker, "job-page", "the job page reloaded");
     let _ = tmp;
     println!("browser test passed; screenshots in {}", shots.display());
 }
