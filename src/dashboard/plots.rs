@@ -267,10 +267,9 @@ fn legend_strip<'a>(area: &Area<'a>, items: &[LegendItem]) -> Result<Area<'a>> {
     let mut placed: Vec<(i32, i32, &LegendItem)> = Vec::new();
     let (mut x, mut row) = (left, 0i32);
     for it in items {
-        let tw = area
-            .estimate_text_size(&it.label, &font)
-            .map(|(tw, _)| tw as i32)
-            .unwrap_or(7 * it.label.chars().count() as i32);
+        // Without font files plotters cannot measure text; a sans-serif
+        // glyph averages about 0.55 em.
+        let tw = (it.label.chars().count() as f64 * LEGEND_PX as f64 * 0.55).ceil() as i32;
         let item_w = 30 + tw + 22;
         if x + item_w > w as i32 - 10 && x > left {
             x = left;

@@ -764,6 +764,28 @@
     }
     return out;
   }
+  /** A stored case in CASES.md's field order, without null (default) values. */
+  function tidyCase(c) {
+    const ORDER = ['name', 'problem', 'landing', 'entry', 'vehicle', 'design', 'control', 'wind', 'constraints', 'solver', 'warm_start'];
+    const clean = (v) => {
+      if (Array.isArray(v)) return v.map(clean);
+      if (v && typeof v === 'object') {
+        const o = {};
+        for (const [k, x] of Object.entries(v)) if (x !== null && x !== undefined) o[k] = clean(x);
+        return o;
+      }
+      return v;
+    };
+    const out = {};
+    const keys = [...ORDER.filter((k) => k in c), ...Object.keys(c).filter((k) => !ORDER.includes(k))];
+    for (const k of keys) {
+      const v = clean(c[k]);
+      if (v === null || v === undefined) continue;
+      if (typeof v === 'object' && !Array.isArray(v) && !Object.keys(v).length) continue;
+      out[k] = v;
+    }
+    return out;
+  }
   const normPath = (p) => String(p || '').replace(/\[(\d+)\]/g, '.$1').replace(/^\./, '');
 
   /** Character range of a field's key in the JSON text (best effort). */
@@ -891,7 +913,7 @@
     if (from) {
       try {
         const j = await api(`/v1/jobs/${encodeURIComponent(from)}`);
-        const c = j.case;
+        const c = tidyCase(j.case);
         c.name = `${c.name || ''} (edited)`.trim();
         loadText(JSON.stringify(c, null, 2), `from job ${shortId(from)}`);
       } catch (e) { state.textContent = `could not load job ${from}: ${e.message}`; }
