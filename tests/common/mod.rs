@@ -132,8 +132,11 @@ pub fn case(name: &str, max_iterations: u32) -> Value {
 
 /// A case that keeps a solver busy for a while: tolerances no solve meets,
 /// stall detection effectively off, many iterations allowed.
+/// (The two-phase problem: a few seconds of solving on this machine.)
 pub fn long_case(name: &str, max_iterations: u32) -> Value {
-    let mut v = case(name, max_iterations);
+    let mut v: Value =
+        serde_json::from_str(include_str!("../../examples/glide_parachute_baseline.json")).unwrap();
+    v["name"] = json!(name);
     v["solver"] = json!({
         "max_iterations": max_iterations,
         "gamma_tolerance": 1e-300,
