@@ -256,6 +256,7 @@ async fn dashboard_in_a_real_browser() {
 }
 
 async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
+    let http = reqwest::Client::new();
     // 1. The jobs view, open in the first tab, stays open (a marker on
     //    `window` would vanish on any reload).
     println!("jobs view");
@@ -432,11 +433,31 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
         &format!(
             "const r = document.querySelector(\"{row_b}\"); \
              return r && r.dataset.status !== 'queued' && r.dataset.status !== 'running' \
-               && r.cells[8].textContent !== '–' ? r.dataset.status : null;"
+               ? r.dataset.status : null;"
         ),
     )
     .await;
     println!("  job B status: {status_b}");
+    let (st, detail) = {
+        let r = http
+            .get(format!("{base}/v1/jobs/{job_b}"))
+            .send()
+            .await
+            .unwrap();
+        (r.status().as_u16(), r.json::<Value>().await.unwrap())
+    };
+    assert_eq!(st, 200);
+    assert!(
+        !detail["result_summary"].is_null(),
+        "job B ended {status_b} without a result: {}",
+        detail["error"]
+    );
+    wait_for(
+        c,
+        "job B's mass shown in the jobs view",
+        &format!("const r = document.querySelector(\"{row_b}\"); return r && r.cells[8].textContent !== '–';"),
+    )
+    .await;
     let marker = c
         .execute("return window.__edloptMarker || null;", vec![])
         .await
@@ -496,7 +517,6 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
             "download {want} missing: {links}"
         );
     }
-    let http = reqwest::Client::new();
     for l in links.as_array().unwrap() {
         let r = http
             .get(format!("{base}{}", l.as_str().unwrap()))
