@@ -202,7 +202,7 @@ fn thin(events: Vec<ProgressEvent>, max: usize) -> Vec<ProgressEvent> {
     events
         .into_iter()
         .enumerate()
-        .filter(|(i, _)| i % step == 0 || *i == last)
+        .filter(|(i, _)| i.is_multiple_of(step) || *i == last)
         .map(|(_, e)| e)
         .collect()
 }
