@@ -222,6 +222,19 @@ async fn job_plot(
             Ok(ev) => thin(ev, 4000),
             Err(e) => return svg_error(e),
         };
+        if events.is_empty() && job.is_terminal() {
+            return svg(
+                StatusCode::OK,
+                plots::message_svg_sized(
+                    &format!(
+                        "no iterations recorded: the job ended {} before its first iteration",
+                        job.status.replace('_', " ")
+                    ),
+                    plots::CONV_SIZE,
+                ),
+                true,
+            );
+        }
         return match plots::convergence_svg(&events) {
             Ok(s) => svg(StatusCode::OK, s, false),
             Err(e) => svg_error(e),

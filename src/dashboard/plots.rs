@@ -204,7 +204,8 @@ pub fn message_svg(message: &str, height: u32) -> String {
     message_svg_sized(message, (WIDTH, height))
 }
 
-fn message_svg_sized(message: &str, (width, height): (u32, u32)) -> String {
+/// A blank figure of the given size with a centred message.
+pub fn message_svg_sized(message: &str, (width, height): (u32, u32)) -> String {
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
