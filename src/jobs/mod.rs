@@ -16,9 +16,15 @@ use std::time::{Duration, Instant};
 
 use tracing::{error, info, info_span, warn};
 
-use crate::optimizer::{self, StartPoint};
-use crate::result::ProgressEvent;
+use crate::case::Case;
+use crate::optimizer::{self, Observer, StartPoint};
+use crate::result::{ProgressEvent, SolveResult};
 use crate::store::Store;
+
+/// The solve a worker runs (the optimiser's `solve`; tests inject others).
+pub type SolveFn = Arc<
+    dyn Fn(&Case, Option<&StartPoint>, &mut dyn Observer, &AtomicBool) -> SolveResult + Send + Sync,
+>;
 
 /// Flags of one running job.
 #[derive(Debug, Default)]
@@ -158,14 +164,26 @@ impl WorkerPool {
         store: Store,
         rt: tokio::runtime::Handle,
     ) -> WorkerPool {
+        Self::start_with(n, queue, store, rt, Arc::new(optimizer::solve))
+    }
+
+    /// As [`WorkerPool::start`], with another solve function.
+    pub fn start_with(
+        n: usize,
+        queue: JobQueue,
+        store: Store,
+        rt: tokio::runtime::Handle,
+        solve: SolveFn,
+    ) -> WorkerPool {
         let handles = (0..n.max(1))
             .map(|k| {
                 let queue = queue.clone();
                 let store = store.clone();
                 let rt = rt.clone();
+                let solve = solve.clone();
                 std::thread::Builder::new()
                     .name(format!("edlopt-worker-{k}"))
-                    .spawn(move || worker_loop(k, queue, store, rt))
+                    .spawn(move || worker_loop(k, queue, store, rt, solve))
                     .expect("spawning a worker thread")
             })
             .collect();
@@ -193,12 +211,18 @@ impl WorkerPool {
     }
 }
 
-fn worker_loop(k: usize, queue: JobQueue, store: Store, rt: tokio::runtime::Handle) {
+fn worker_loop(
+    k: usize,
+    queue: JobQueue,
+    store: Store,
+    rt: tokio::runtime::Handle,
+    solve: SolveFn,
+) {
     info!(worker = k, "worker started");
     while let Some((id, flags)) = queue.pop() {
         let span = info_span!("job", job_id = %id);
         let _enter = span.enter();
-        run_job(&id, &flags, &store, &rt);
+        run_job(&id, &flags, &store, &rt, &solve);
         queue.done(&id);
     }
     info!(worker = k, "worker stopped");
@@ -214,7 +238,13 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-fn run_job(id: &str, flags: &RunFlags, store: &Store, rt: &tokio::runtime::Handle) {
+fn run_job(
+    id: &str,
+    flags: &RunFlags,
+    store: &Store,
+    rt: &tokio::runtime::Handle,
+    solve: &SolveFn,
+) {
     let record = match rt.block_on(store.job(id)) {
         Ok(Some(r)) => r,
         Ok(None) => {
@@ -279,7 +309,7 @@ fn run_job(id: &str, flags: &RunFlags, store: &Store, rt: &tokio::runtime::Handl
         let _ = store.iteration_blocking(id, ev);
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        optimizer::solve(&record.case, start.as_ref(), &mut observer, &flags.cancel)
+        solve(&record.case, start.as_ref(), &mut observer, &flags.cancel)
     }));
     let elapsed = t0.elapsed();
     let shutting_down =
@@ -312,5 +342,98 @@ fn run_job(id: &str, flags: &RunFlags, store: &Store, rt: &tokio::runtime::Handl
                 error!(error = %e, "cannot store the failure");
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::result::DesignOut;
+
+    fn event(i: u32) -> ProgressEvent {
+        ProgressEvent {
+            iteration: i,
+            cost: 3000.0,
+            mass_kg: 3000.0,
+            penalty: 0.0,
+            psi_norm: f64::NAN,
+            gamma: 1.0,
+            step_scale: 1.0,
+            design: DesignOut {
+                cone_half_angle_deg: 20.0,
+                parachute_diameter_m: None,
+                switch_time_s: None,
+            },
+            max_q_pa: 500.0,
+            phase: "constraint".into(),
+        }
+    }
+
+    #[test]
+    fn a_panicking_solve_fails_the_job_keeps_its_history_and_the_worker() {
+        let rt = tokio::runtime::Runtime::new().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
+        let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+        let queue = JobQueue::new();
+        for id in ["a", "b"] {
+            rt.block_on(store.insert_job(id, &case)).unwrap();
+            queue.push(id.to_string());
+        }
+        let solve: SolveFn = Arc::new(|_c, _s, obs, _cancel| {
+            obs.observe_iter(&event(0));
+            obs.observe_iter(&event(1));
+            panic!("boom at iteration 2")
+        });
+        let pool =
+            WorkerPool::start_with(1, queue.clone(), store.clone(), rt.handle().clone(), solve);
+        let deadline = Instant::now() + Duration::from_secs(20);
+        let done = |id: &str| {
+            rt.block_on(store.job(id))
+                .unwrap()
+                .is_some_and(|j| j.is_terminal())
+        };
+        while !(done("a") && done("b")) {
+            assert!(Instant::now() < deadline, "jobs did not finish");
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        for id in ["a", "b"] {
+            let j = rt.block_on(store.job(id)).unwrap().unwrap();
+            assert_eq!(j.status, "failed");
+            assert!(
+                j.error
+                    .as_deref()
+                    .unwrap_or("")
+                    .contains("boom at iteration 2"),
+                "{:?}",
+                j.error
+            );
+            assert!(rt.block_on(store.result(id)).unwrap().is_none());
+            let it = rt.block_on(store.iterations(id, None, 100)).unwrap();
+            assert_eq!(it.iter().map(|e| e.iteration).collect::<Vec<_>>(), [0, 1]);
+            assert!(
+                it[0].psi_norm.is_nan(),
+                "non-finite values round-trip as NaN"
+            );
+            assert_eq!(j.progress.as_ref().map(|p| p.iteration), Some(1));
+        }
+        assert!(pool.shutdown(Duration::from_secs(5)));
+        rt.block_on(writer.close());
+    }
+
+    #[test]
+    fn cancel_finds_queued_then_nothing() {
+        let q = JobQueue::new();
+        q.push("x".into());
+        q.push("y".into());
+        assert_eq!(q.cancel("y"), CancelOutcome::WasQueued);
+        assert_eq!(q.cancel("y"), CancelOutcome::NotActive);
+        assert_eq!(q.queued_len(), 1);
+        let (id, flags) = q.pop().unwrap();
+        assert_eq!(id, "x");
+        assert_eq!(q.cancel("x"), CancelOutcome::Signalled);
+        assert!(flags.cancel.load(Ordering::SeqCst) && flags.user_cancel.load(Ordering::SeqCst));
+        q.done("x");
+        assert_eq!(q.running_len(), 0);
     }
 }
