@@ -315,7 +315,7 @@ async fn cancel_queued_and_running_jobs() {
     let dir = tempfile::tempdir().unwrap();
     let s = Server::start(&dir.path().join("jobs.db"), 1);
     let c = client();
-    let running = submit(&c, &s, &long_case("long", 1_000_000)).await["id"]
+    let running = submit(&c, &s, &very_long_case("long")).await["id"]
         .as_str()
         .unwrap()
         .to_string();
@@ -442,7 +442,7 @@ async fn invalid_inputs_are_refused() {
         (422, Some("warm_start.job_id")),
         "{e}"
     );
-    let busy = submit(&c, &s, &long_case("busy", 1_000_000)).await["id"]
+    let busy = submit(&c, &s, &very_long_case("busy")).await["id"]
         .as_str()
         .unwrap()
         .to_string();
@@ -631,7 +631,7 @@ async fn sse_sends_keep_alives_while_waiting() {
         &["--sse-keepalive-secs", "1"],
     );
     let c = client();
-    let blocker = submit(&c, &s, &long_case("blocker", 1_000_000)).await["id"]
+    let blocker = submit(&c, &s, &very_long_case("blocker")).await["id"]
         .as_str()
         .unwrap()
         .to_string();

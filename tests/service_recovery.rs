@@ -91,7 +91,7 @@ async fn sigterm_ends_streams_and_leaves_the_job_for_the_next_start() {
     let c = client();
 
     let s = Server::start(&db, 1);
-    let id = submit(&c, &s, &long_case("interrupted", 1_000_000)).await["id"]
+    let id = submit(&c, &s, &very_long_case("interrupted")).await["id"]
         .as_str()
         .unwrap()
         .to_string();

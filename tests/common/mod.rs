@@ -149,6 +149,14 @@ pub fn long_case(name: &str, max_iterations: u32) -> Value {
     v
 }
 
+/// A [`long_case`] with a 10x finer integration step: minutes of solving,
+/// for jobs a test only ever cancels or interrupts.
+pub fn very_long_case(name: &str) -> Value {
+    let mut v = long_case(name, 1_000_000);
+    v["solver"]["step_s"] = json!(0.01);
+    v
+}
+
 /// POST a case; asserts 201 and returns the created body.
 pub async fn submit(c: &reqwest::Client, s: &Server, case: &Value) -> Value {
     let r = c.post(s.url("/v1/jobs")).json(case).send().await.unwrap();
