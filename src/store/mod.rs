@@ -174,7 +174,7 @@ enum WriteOp {
         case: Box<Case>,
         case_json: String,
         at: String,
-        ack: Ack,
+        ack: Option<Ack>,
     },
     Started {
         job_id: String,
@@ -198,6 +198,23 @@ enum WriteOp {
 impl WriteOp {
     fn is_iteration(&self) -> bool {
         matches!(self, WriteOp::Iteration { .. })
+    }
+
+    fn take_ack(&mut self) -> Option<Ack> {
+        match self {
+            WriteOp::Insert { ack, .. } | WriteOp::Finish { ack, .. } => ack.take(),
+            _ => None,
+        }
+    }
+
+    fn job_id(&self) -> &str {
+        match self {
+            WriteOp::Insert { id, .. } => id,
+            WriteOp::Started { job_id, .. }
+            | WriteOp::Iteration { job_id, .. }
+            | WriteOp::Finish { job_id, .. } => job_id,
+            WriteOp::Close => "",
+        }
     }
 }
 
@@ -278,7 +295,7 @@ impl Store {
                 case: Box::new(case.clone()),
                 case_json,
                 at: now_rfc3339(),
-                ack,
+                ack: Some(ack),
             })
             .await
             .map_err(|_| StoreError::WriterGone)?;
@@ -695,14 +712,63 @@ async fn writer_loop(
     }
 }
 
-async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::Sender<StoreEvent>) {
+/// Apply `ops` in one transaction; if that fails, apply them one by one, so
+/// that one bad operation does not take the rest of its batch down with it.
+async fn apply_batch(
+    pool: &SqlitePool,
+    mut ops: Vec<WriteOp>,
+    events: &broadcast::Sender<StoreEvent>,
+) {
     if ops.is_empty() {
         return;
     }
-    let n_ops = ops.len();
-    let mut acks: Vec<Ack> = Vec::new();
+    let acks: Vec<Option<Ack>> = ops.iter_mut().map(WriteOp::take_ack).collect();
+    match try_apply(pool, &ops).await {
+        Ok(published) => {
+            tracing::trace!(ops = ops.len(), "batch committed");
+            publish(events, published, acks);
+        }
+        Err(e) if ops.len() == 1 => {
+            tracing::error!(job_id = ops[0].job_id(), error = %e, "write failed; rolled back");
+            nack(acks, &e);
+        }
+        Err(e) => {
+            tracing::warn!(ops = ops.len(), error = %e, "write batch failed; retrying its operations one by one");
+            for (op, ack) in ops.iter().zip(acks) {
+                match try_apply(pool, std::slice::from_ref(op)).await {
+                    Ok(published) => publish(events, published, vec![ack]),
+                    Err(e) => {
+                        tracing::error!(job_id = op.job_id(), error = %e, "write failed; rolled back");
+                        nack(vec![ack], &e);
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn publish(
+    events: &broadcast::Sender<StoreEvent>,
+    published: Vec<StoreEvent>,
+    acks: Vec<Option<Ack>>,
+) {
+    for ev in published {
+        let _ = events.send(ev);
+    }
+    for ack in acks.into_iter().flatten() {
+        let _ = ack.send(Ok(()));
+    }
+}
+
+fn nack(acks: Vec<Option<Ack>>, e: &sqlx::Error) {
+    for ack in acks.into_iter().flatten() {
+        let _ = ack.send(Err(e.to_string()));
+    }
+}
+
+async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>, sqlx::Error> {
     let mut published: Vec<StoreEvent> = Vec::with_capacity(ops.len());
-    let outcome = async {
+    {
         let mut tx = pool.begin().await?;
         let mut last_progress: HashMap<String, ProgressEvent> = HashMap::new();
         for op in ops {
@@ -712,9 +778,8 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
                     case,
                     case_json,
                     at,
-                    ack,
+                    ..
                 } => {
-                    acks.push(ack);
                     sqlx::query(
                         "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at)
                          VALUES (?, ?, ?, 'queued', ?, ?, ?)",
@@ -735,7 +800,7 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
                     .execute(&mut *tx)
                     .await?;
                     published.push(StoreEvent {
-                        job_id: id.into(),
+                        job_id: id.as_str().into(),
                         event_id: 0,
                         kind: EventKind::Status {
                             status: "queued".into(),
@@ -745,7 +810,7 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
                     });
                 }
                 WriteOp::Started { job_id, at } => {
-                    let next = next_iteration_tx(&mut tx, &job_id).await?;
+                    let next = next_iteration_tx(&mut tx, job_id).await?;
                     sqlx::query(
                         "UPDATE jobs SET status = 'running', started_at = ?, finished_at = NULL,
                          attempts = attempts + 1 WHERE id = ?",
@@ -764,7 +829,7 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
                     .execute(&mut *tx)
                     .await?;
                     published.push(StoreEvent {
-                        job_id: job_id.into(),
+                        job_id: job_id.as_str().into(),
                         event_id,
                         kind: EventKind::Status {
                             status: "running".into(),
@@ -774,7 +839,7 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
                     });
                 }
                 WriteOp::Iteration { job_id, event } => {
-                    let e = &event;
+                    let e = event;
                     sqlx::query(
                         "INSERT OR REPLACE INTO iterations (job_id, iteration, cost, mass_kg, penalty, psi_norm,
                            gamma, step_scale, cone_half_angle_deg, parachute_diameter_m, switch_time_s,
@@ -801,7 +866,7 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
                         event_id: progress_event_id(e.iteration),
                         kind: EventKind::Progress(Arc::new(event.clone())),
                     });
-                    last_progress.insert(job_id, event);
+                    last_progress.insert(job_id.clone(), event.clone());
                 }
                 WriteOp::Finish {
                     job_id,
@@ -809,12 +874,9 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
                     result,
                     error,
                     at,
-                    ack,
+                    ..
                 } => {
-                    if let Some(ack) = ack {
-                        acks.push(ack);
-                    }
-                    let next = next_iteration_tx(&mut tx, &job_id).await?;
+                    let next = next_iteration_tx(&mut tx, job_id).await?;
                     let (mass, max_q) = match &result {
                         Some(r) => (finite(r.mass_kg.total), finite(r.max_q_pa)),
                         None => (None, None),
@@ -842,7 +904,7 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
                             .await?;
                         summary = summary_from_json(&json).ok().map(Arc::new);
                     }
-                    let event_id = transition_event_id(next, &status);
+                    let event_id = transition_event_id(next, status);
                     sqlx::query(
                         "INSERT OR REPLACE INTO transitions (job_id, event_id, status, at) VALUES (?, ?, ?, ?)",
                     )
@@ -853,10 +915,10 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
                     .execute(&mut *tx)
                     .await?;
                     published.push(StoreEvent {
-                        job_id: job_id.into(),
+                        job_id: job_id.as_str().into(),
                         event_id,
                         kind: EventKind::Status {
-                            status,
+                            status: status.clone(),
                             result_summary: summary,
                             done_id: Some(done_event_id(next)),
                         },
@@ -880,26 +942,8 @@ async fn apply_batch(pool: &SqlitePool, ops: Vec<WriteOp>, events: &broadcast::S
             .await?;
         }
         tx.commit().await?;
-        Ok::<(), sqlx::Error>(())
     }
-    .await;
-    match outcome {
-        Ok(()) => {
-            tracing::trace!(ops = n_ops, "batch committed");
-            for ev in published {
-                let _ = events.send(ev);
-            }
-            for ack in acks {
-                let _ = ack.send(Ok(()));
-            }
-        }
-        Err(e) => {
-            tracing::error!(ops = n_ops, error = %e, "write batch failed; rolled back");
-            for ack in acks {
-                let _ = ack.send(Err(e.to_string()));
-            }
-        }
-    }
+    Ok(published)
 }
 
 /// The current UTC time as RFC 3339 with milliseconds, e.g. `2026-12-13T02:31:59.123Z`.
@@ -935,6 +979,67 @@ fn format_rfc3339(secs: i64, millis: u32) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn event(i: u32) -> ProgressEvent {
+        ProgressEvent {
+            iteration: i,
+            cost: 1.0,
+            mass_kg: 1.0,
+            penalty: 0.0,
+            psi_norm: 1.0,
+            gamma: 1.0,
+            step_scale: 1.0,
+            design: DesignOut {
+                cone_half_angle_deg: 20.0,
+                parachute_diameter_m: Some(17.0),
+                switch_time_s: Some(-17.7),
+            },
+            max_q_pa: f64::INFINITY,
+            phase: "cost".into(),
+        }
+    }
+
+    #[test]
+    fn a_bad_write_does_not_take_its_batch_down() {
+        let rt = tokio::runtime::Runtime::new().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
+        let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+        rt.block_on(store.insert_job("good", &case)).unwrap();
+        // Same batch (no ack in between): good, bad (no such job: foreign key), good.
+        store.iteration_blocking("good", event(0)).unwrap();
+        store.iteration_blocking("missing", event(0)).unwrap();
+        store.iteration_blocking("good", event(1)).unwrap();
+        store
+            .finish_blocking("good", "converged", None, None)
+            .unwrap();
+        let it = rt.block_on(store.iterations("good", None, 10)).unwrap();
+        assert_eq!(it.iter().map(|e| e.iteration).collect::<Vec<_>>(), [0, 1]);
+        assert_eq!(it[1].design.switch_time_s, Some(-17.7));
+        assert!(
+            it[1].max_q_pa.is_nan(),
+            "non-finite values are stored as NULL"
+        );
+        assert!(
+            rt.block_on(store.iterations("missing", None, 10))
+                .unwrap()
+                .is_empty()
+        );
+        let j = rt.block_on(store.job("good")).unwrap().unwrap();
+        assert_eq!(
+            (j.status.as_str(), j.progress.map(|p| p.iteration)),
+            ("converged", Some(1))
+        );
+        // Transitions got the documented event ids: queued 0, final 4n+2 with n = 2.
+        let t = rt.block_on(store.transitions("good", None)).unwrap();
+        assert_eq!(
+            t.iter()
+                .map(|t| (t.event_id, t.status.as_str()))
+                .collect::<Vec<_>>(),
+            [(0, "queued"), (10, "converged")]
+        );
+        rt.block_on(writer.close());
+    }
 
     #[test]
     fn rfc3339_formatting() {
