@@ -784,19 +784,19 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                         "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at)
                          VALUES (?, ?, ?, 'queued', ?, ?, ?)",
                     )
-                    .bind(&id)
+                    .bind(id)
                     .bind(&case.name)
                     .bind(case.problem.as_str())
-                    .bind(&case_json)
+                    .bind(case_json)
                     .bind(case.warm_start.as_ref().map(|w| w.job_id.clone()))
-                    .bind(&at)
+                    .bind(at)
                     .execute(&mut *tx)
                     .await?;
                     sqlx::query(
                         "INSERT INTO transitions (job_id, event_id, status, at) VALUES (?, 0, 'queued', ?)",
                     )
-                    .bind(&id)
-                    .bind(&at)
+                    .bind(id)
+                    .bind(at)
                     .execute(&mut *tx)
                     .await?;
                     published.push(StoreEvent {
@@ -815,17 +815,17 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                         "UPDATE jobs SET status = 'running', started_at = ?, finished_at = NULL,
                          attempts = attempts + 1 WHERE id = ?",
                     )
-                    .bind(&at)
-                    .bind(&job_id)
+                    .bind(at)
+                    .bind(job_id)
                     .execute(&mut *tx)
                     .await?;
                     let event_id = transition_event_id(next, "running");
                     sqlx::query(
                         "INSERT OR REPLACE INTO transitions (job_id, event_id, status, at) VALUES (?, ?, 'running', ?)",
                     )
-                    .bind(&job_id)
+                    .bind(job_id)
                     .bind(event_id as i64)
-                    .bind(&at)
+                    .bind(at)
                     .execute(&mut *tx)
                     .await?;
                     published.push(StoreEvent {
@@ -846,7 +846,7 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                            max_q_pa, phase)
                          VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                     )
-                    .bind(&job_id)
+                    .bind(job_id)
                     .bind(i64::from(e.iteration))
                     .bind(finite(e.cost))
                     .bind(finite(e.mass_kg))
@@ -885,12 +885,12 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                         "UPDATE jobs SET status = ?, finished_at = ?, mass_kg = ?, max_q_pa = ?, error = ?
                          WHERE id = ?",
                     )
-                    .bind(&status)
-                    .bind(&at)
+                    .bind(status)
+                    .bind(at)
                     .bind(mass)
                     .bind(max_q)
-                    .bind(&error)
-                    .bind(&job_id)
+                    .bind(error)
+                    .bind(job_id)
                     .execute(&mut *tx)
                     .await?;
                     let mut summary = None;
@@ -898,7 +898,7 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                         let json = serde_json::to_string(r)
                             .map_err(|e| sqlx::Error::Encode(Box::new(e)))?;
                         sqlx::query("INSERT OR REPLACE INTO results (job_id, json) VALUES (?, ?)")
-                            .bind(&job_id)
+                            .bind(job_id)
                             .bind(&json)
                             .execute(&mut *tx)
                             .await?;
@@ -908,10 +908,10 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     sqlx::query(
                         "INSERT OR REPLACE INTO transitions (job_id, event_id, status, at) VALUES (?, ?, ?, ?)",
                     )
-                    .bind(&job_id)
+                    .bind(job_id)
                     .bind(event_id as i64)
-                    .bind(&status)
-                    .bind(&at)
+                    .bind(status)
+                    .bind(at)
                     .execute(&mut *tx)
                     .await?;
                     published.push(StoreEvent {
