@@ -202,7 +202,7 @@ fn thin(events: Vec<ProgressEvent>, max: usize) -> Vec<ProgressEvent> {
     events
         .into_iter()
         .enumerate()
-        .filter(|(i, _)| i % step == 0 || *i == last)
+        .filter(|(i, _)| i.is_multiple_of(step) || *i == last)
         .map(|(_, e)| e)
         .collect()
 }
@@ -222,6 +222,19 @@ async fn job_plot(
             Ok(ev) => thin(ev, 4000),
             Err(e) => return svg_error(e),
         };
+        if events.is_empty() && job.is_terminal() {
+            return svg(
+                StatusCode::OK,
+                plots::message_svg_sized(
+                    &format!(
+                        "no iterations recorded: the job ended {} before its first iteration",
+                        job.status.replace('_', " ")
+                    ),
+                    plots::CONV_SIZE,
+                ),
+                true,
+            );
+        }
         return match plots::convergence_svg(&events) {
             Ok(s) => svg(StatusCode::OK, s, false),
             Err(e) => svg_error(e),
@@ -326,7 +339,12 @@ async fn compare_plot(
             let l = label_of(j);
             let dup = loaded.iter().filter(|(_, k, _)| label_of(k) == l).count() > 1;
             if dup {
-                format!("{l} ({})", j.id.chars().take(8).collect::<String>())
+                let name: String = if l.chars().count() > 44 {
+                    format!("{}…", l.chars().take(43).collect::<String>().trim_end())
+                } else {
+                    l
+                };
+                format!("{name} ({})", j.id.chars().take(8).collect::<String>())
             } else {
                 l
             }

@@ -9,13 +9,15 @@
     : ['#1F77B4', '#FF7F0E', '#2CA02C', '#D62728', '#9467BD', '#8C564B', '#E377C2', '#7F7F7F', '#BCBD22', '#17BECF'];
   const STATUSES = ['queued', 'running', 'converged', 'stalled', 'infeasible', 'diverged', 'out_of_model', 'cancelled', 'failed'];
   const PROBLEMS = ['glide', 'glide_parachute'];
+  // The thesis' appendix set, in page order; velocity (vx | vy) spans the row.
   const FIGURES = [
     { slug: 'altitude', title: 'Altitude vs range' },
     { slug: 'q', title: 'Dynamic pressure vs time' },
-    { slug: 'velocity', title: 'Velocity components vx, vy vs time' },
+    { slug: 'velocity', title: 'Velocity components vs time: vx (left), vy (right)', wide: true },
     { slug: 'alpha', title: 'Angle of attack vs time' },
     { slug: 'mach', title: 'Mach number vs time' },
     { slug: 'pitch', title: 'Pitch angle vs time' },
+    { slug: 'gamma', title: 'Flight-path angle vs time' },
   ];
   const PAGE_SIZE = 50;
   const MAX_COMPARE = 10;
@@ -63,6 +65,7 @@
   const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
   function fmt(v, digits = 1) {
     if (!isNum(v)) return '–';
+    if (Math.abs(v) < 0.5 * 10 ** -digits) v = 0;
     return v.toLocaleString('en-GB', { minimumFractionDigits: digits, maximumFractionDigits: digits });
   }
   function sci(v) {
@@ -95,6 +98,7 @@
   function setLive(state, text) {
     const el = $('#live');
     if (!el) return;
+    el.classList.remove('hidden');
     el.classList.toggle('on', state === 'on');
     el.classList.toggle('poll', state === 'poll');
     $('#live-text').textContent = text;
@@ -197,7 +201,7 @@
     const compareBtn = h('button', { class: 'primary', id: 'compare-selected', disabled: true,
       onclick: () => { location.href = `/compare?jobs=${[...selected].map(encodeURIComponent).join(',')}`; } }, 'Compare selected');
     app.append(h('div', { class: 'page-head' }, h('h1', null, 'Jobs'), count, h('span', { class: 'spacer' }),
-      compareBtn, h('a', { class: 'btn', href: '/submit' }, '+ New job')));
+      compareBtn));
 
     const statusSel = h('select', { id: 'filter-status', 'aria-label': 'status' },
       h('option', { value: '' }, 'all statuses'), STATUSES.map((s) => h('option', { value: s }, s.replace(/_/g, ' '))));
@@ -285,8 +289,16 @@
         for (const k of ['status', 'problem', 'name']) if (filter[k]) q.set(k, filter[k]);
         const data = await api(`/v1/jobs?${q}`);
         total = data.total;
+        // Reuse the rows already shown (keeps their nodes, checkboxes, focus).
+        const old = new Map(rows);
         rows.clear();
-        const trs = data.jobs.map((j) => { const tr = makeRow(j); rows.set(j.id, { tr, job: j }); return tr; });
+        const trs = data.jobs.map((j) => {
+          const prev = old.get(j.id);
+          const tr = prev ? prev.tr : makeRow(j);
+          if (prev) fillRow(tr, j);
+          rows.set(j.id, { tr, job: j });
+          return tr;
+        });
         if (!trs.length) {
           trs.push(h('tr', null, h('td', { colspan: 11, class: 'empty' },
             total ? 'No jobs on this page.' : (filter.status || filter.problem || filter.name
@@ -423,28 +435,28 @@
     const totalParts = parts.reduce((a, [, v]) => a + v, 0) || 1;
     const bar = h('div', { class: 'massbar', title: 'mass breakdown' },
       parts.map(([n, v, col]) => h('span', { title: `${n}: ${fmt(v, 1)} kg`, style: { width: `${(100 * v / totalParts).toFixed(2)}%`, background: col } })));
-    const legend = h('div', { class: 'small muted' }, parts.map(([n, v, col]) =>
-      h('span', { style: { marginRight: '14px' } }, h('span', { class: 'swatch', style: { background: col } }), `${n} ${fmt(v, 1)} kg`)));
+    const sw = (col) => h('span', { class: 'swatch', style: { background: col } });
     const active = (rs.active_bounds && rs.active_bounds.design) || [];
     return h('div', { class: 'panel', id: 'result-panel' },
       h('div', { class: 'page-head', style: { marginBottom: '6px' } }, h('h2', { style: { margin: 0 } }, 'Result'), badge(rs.status),
         h('span', { class: 'sub' }, rs.stop_reason || '')),
-      h('div', { class: 'figs', style: { gap: '18px' } },
+      h('div', { class: 'result-grid' },
         h('div', null,
           h('h3', null, 'Final design'),
           kvTable([
             ['cone half-angle δc (deg)', fmt(d.cone_half_angle_deg, 3), 'num'],
             chute && ['parachute diameter D0 (m)', fmt(d.parachute_diameter_m, 3), 'num'],
-            isNum(d.switch_time_s) && ['parachute deployment ts (s)', fmt(d.switch_time_s, 2), 'num'],
+            isNum(d.switch_time_s) && ['deployment time ts (s)', fmt(d.switch_time_s, 2), 'num'],
             active.length && ['active bounds', active.join(', ')],
-          ]),
+          ])),
+        h('div', null,
           h('h3', null, 'Mass breakdown'),
-          bar, legend,
+          bar,
           kvTable([
             ['total (kg)', h('b', null, fmt(m.total, 2)), 'num'],
-            ['aeroshell (kg)', fmt(m.aeroshell, 2), 'num'],
-            chute && ['parachute (kg)', fmt(m.parachute, 2), 'num'],
-            [chute ? 'lander (kg)' : 'payload (kg)', fmt(m.lander_or_payload, 2), 'num'],
+            [h('span', null, sw(PALETTE[0]), 'aeroshell (kg)'), fmt(m.aeroshell, 2), 'num'],
+            chute && [h('span', null, sw(PALETTE[1]), 'parachute (kg)'), fmt(m.parachute, 2), 'num'],
+            [h('span', null, sw(PALETTE[7]), chute ? 'lander (kg)' : 'payload (kg)'), fmt(m.lander_or_payload, 2), 'num'],
           ])),
         h('div', null,
           h('h3', null, 'Solution'),
@@ -452,11 +464,12 @@
             ['iterations', String(rs.iterations), 'num'],
             ['cost J (kg)', fmt(rs.cost, 3), 'num'],
             ['penalty (kg)', fmt(rs.penalty, 3), 'num'],
-            ['Γ (projected gradient)', sci(rs.gamma), 'num'],
-            ['max dynamic pressure (Pa)', fmt(rs.max_q_pa, 1), 'num'],
+            ['Γ', sci(rs.gamma), 'num'],
+            ['max Q (Pa)', fmt(rs.max_q_pa, 1), 'num'],
             ['flight time (s)', fmt(rs.flight_time_s, 2), 'num'],
-            rs.solver && ['integration step (s)', String(rs.solver.step_s), 'num'],
-          ]),
+            rs.solver && ['step (s)', String(rs.solver.step_s), 'num'],
+          ])),
+        h('div', null,
           h('h3', null, 'Entry-state error ψ'),
           kvTable([
             ['x (m)', fmt(cv.x_m, 3), 'num'],
@@ -481,7 +494,7 @@
       cancelBtn.disabled = true;
       try { await api(`/v1/jobs/${enc}/cancel`, { method: 'POST' }); } catch (e) { msgs.replaceChildren(notice(`Cancel failed: ${e.message}`, 'bad')); cancelBtn.disabled = false; }
     } }, '■ Cancel');
-    const dl = (href, text, name) => h('a', { class: 'btn', href, download: name }, '⭳ ', text);
+    const dl = (href, text, name) => h('a', { class: 'btn', href, download: name }, '↓ ', text);
     const downloads = h('div', { class: 'downloads', id: 'downloads' },
       dl(`/v1/jobs/${enc}/result`, 'result JSON', `edlopt-${shortId(id)}-result.json`),
       dl(`/v1/jobs/${enc}/trajectory`, 'trajectory CSV', `edlopt-${shortId(id)}-trajectory.csv`),
@@ -507,8 +520,9 @@
     const side = h('aside', { class: 'job-side' },
       h('div', { class: 'panel' }, h('h2', null, 'Case at a glance'), caseGlance(job.case)),
       h('div', { class: 'panel' }, h('h2', null, 'Run'), times, h('h3', null, 'Downloads'), downloads));
-    const mainCol = h('div', null, stats, msgs, h('div', { class: 'figs', style: { marginBottom: '14px' } }, conv.card, h('div', { id: 'result-slot' }, resultBox)), figs);
-    app.append(h('div', { class: 'job-layout' }, side, mainCol));
+    conv.card.classList.add('wide');
+    const mainCol = h('div', { class: 'job-main' }, stats, msgs, conv.card, resultBox);
+    app.append(h('div', { class: 'job-layout' }, side, mainCol), figs);
 
     function setStats(p) {
       if (!p) return;
@@ -559,7 +573,7 @@
       setStats({ max_q_pa: rs.max_q_pa, cost: rs.cost, gamma: rs.gamma, iteration: rs.iterations });
       resultBox.replaceChildren(resultPanel(j, rs));
       figs.replaceChildren(...FIGURES.map((f) => {
-        const c = figureCard(f.title, `/dashboard/plots/${enc}/${f.slug}.svg`, { figure: f.slug, wide: false });
+        const c = figureCard(f.title, `/dashboard/plots/${enc}/${f.slug}.svg`, { figure: f.slug, wide: !!f.wide });
         loadPlot(c.box, `/dashboard/plots/${enc}/${f.slug}.svg`);
         return c.card;
       }));
@@ -640,7 +654,8 @@
     const chips = h('div', { class: 'chips', id: 'compare-chips' }, ids.map((id, i) => {
       const j = jobs[i];
       return h('span', { class: 'chip', 'data-id': id }, swatch(i),
-        j ? h('a', { href: `/jobs/${encodeURIComponent(id)}` }, jobLabel(j)) : h('span', { class: 'muted' }, `${shortId(id)} (not found)`),
+        j ? h('a', { href: `/jobs/${encodeURIComponent(id)}`, title: id }, jobLabel(j)) : h('span', { class: 'muted' }, `${shortId(id)} (not found)`),
+        j ? h('span', { class: 'mono small muted' }, `\u00a0${shortId(id)}`) : null,
         j && !j.result_summary ? h('span', { class: 'muted small' }, ` (${j.status}, no result)`) : null,
         h('button', { style: { marginLeft: '6px', padding: '0 6px' }, title: 'remove', onclick: () => go(ids.filter((x) => x !== id)) }, '×'));
     }));
@@ -703,7 +718,8 @@
       ['total mass (kg)', (j) => R(j, (r) => {
         const v = r.mass_kg.total;
         const t = fmt(v, 2);
-        return best !== null && v === best && masses.length > 1 ? h('b', { title: 'lightest' }, `${t} ★`) : t;
+        const unique = masses.filter((x) => x === best).length === 1;
+        return best !== null && v === best && unique && masses.length > 1 ? h('b', { title: 'lightest' }, `${t} ★`) : t;
       })],
       ['aeroshell (kg)', (j) => R(j, (r) => fmt(r.mass_kg.aeroshell, 2))],
       ['parachute (kg)', (j) => R(j, (r) => fmt(r.mass_kg.parachute, 2))],
@@ -715,7 +731,8 @@
     ];
     const table = h('table', { class: 'grid', id: 'compare-table' },
       h('thead', null, h('tr', null, h('th', null, ''), ids.map((id, i) => h('th', { class: 'num' }, swatch(i),
-        jobs[i] ? h('a', { href: `/jobs/${encodeURIComponent(id)}` }, jobLabel(jobs[i])) : shortId(id))))),
+        jobs[i] ? h('a', { href: `/jobs/${encodeURIComponent(id)}` }, jobLabel(jobs[i])) : shortId(id),
+        h('div', { class: 'mono small muted', style: { fontWeight: 400 } }, shortId(id)))))),
       h('tbody', null, rowsDef.map(([label, f]) => h('tr', null, h('th', null, label), ids.map((_, i) => cell(jobs[i], f))))));
     app.append(h('div', { class: 'panel', style: { overflowX: 'auto' } }, h('h2', null, 'Designs side by side'), table));
 
@@ -725,7 +742,7 @@
     const jobsParam = ids.map(encodeURIComponent).join(',');
     const figs = h('div', { class: 'figs', id: 'figures', style: { marginTop: '14px' } }, FIGURES.map((f) => {
       const url = `/dashboard/compare/${f.slug}.svg?jobs=${jobsParam}`;
-      const c = figureCard(f.title, url, { figure: f.slug });
+      const c = figureCard(f.title, url, { figure: f.slug, wide: !!f.wide });
       loadPlot(c.box, url);
       return c.card;
     }));
@@ -744,6 +761,28 @@
       else v.forEach((x, i) => flatten(x, `${prefix}[${i}]`, out));
     } else {
       out.push([prefix, v === null ? 'null' : (typeof v === 'string' ? `"${v}"` : String(v))]);
+    }
+    return out;
+  }
+  /** A stored case in CASES.md's field order, without null (default) values. */
+  function tidyCase(c) {
+    const ORDER = ['name', 'problem', 'landing', 'entry', 'vehicle', 'design', 'control', 'wind', 'constraints', 'solver', 'warm_start'];
+    const clean = (v) => {
+      if (Array.isArray(v)) return v.map(clean);
+      if (v && typeof v === 'object') {
+        const o = {};
+        for (const [k, x] of Object.entries(v)) if (x !== null && x !== undefined) o[k] = clean(x);
+        return o;
+      }
+      return v;
+    };
+    const out = {};
+    const keys = [...ORDER.filter((k) => k in c), ...Object.keys(c).filter((k) => !ORDER.includes(k))];
+    for (const k of keys) {
+      const v = clean(c[k]);
+      if (v === null || v === undefined) continue;
+      if (typeof v === 'object' && !Array.isArray(v) && !Object.keys(v).length) continue;
+      out[k] = v;
     }
     return out;
   }
@@ -795,7 +834,7 @@
 
     function outline() {
       const text = ta.value;
-      ta.classList.remove('invalid');
+      ta.classList.toggle('invalid', !!lastError);
       if (!text.trim()) {
         outlineMsg.textContent = 'The fields of the case appear here as you type.';
         outlineBody.replaceChildren();
@@ -829,7 +868,15 @@
       return h('tr', { class: 'err', 'data-field': e.field }, h('th', null, e.field || '(case)'),
         h('td', { class: 'msg' }, `✖ ${e.rule || e.message}`));
     }
-    ta.addEventListener('input', debounce(() => { if (lastError) { lastError = null; errBox.classList.add('hidden'); } outline(); }, 300));
+    // An edit clears the refusal shown (not a late event for the text it was about).
+    ta.addEventListener('input', debounce(() => {
+      if (lastError && ta.value !== lastError.text) {
+        lastError = null;
+        errBox.classList.add('hidden');
+        ta.classList.remove('invalid');
+      }
+      outline();
+    }, 300));
 
     async function loadText(text, label) {
       ta.value = text;
@@ -866,7 +913,7 @@
     if (from) {
       try {
         const j = await api(`/v1/jobs/${encodeURIComponent(from)}`);
-        const c = j.case;
+        const c = tidyCase(j.case);
         c.name = `${c.name || ''} (edited)`.trim();
         loadText(JSON.stringify(c, null, 2), `from job ${shortId(from)}`);
       } catch (e) { state.textContent = `could not load job ${from}: ${e.message}`; }
@@ -877,7 +924,7 @@
     outline();
 
     function showError(e) {
-      lastError = e;
+      lastError = { ...e, text: ta.value };
       const field = e.field || '(case)';
       errBox.replaceChildren(h('b', null, 'The case was refused. '),
         'Field ', h('code', { id: 'error-field' }, field), ' — rule: ', h('span', { id: 'error-rule' }, e.rule || ''),
