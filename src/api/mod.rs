@@ -180,6 +180,10 @@ pub async fn serve(
         .await
         .with_context(|| format!("opening database {}", args.database.display()))?;
     let (queued, requeued) = store.recover().await.context("recovering the queue")?;
+    for id in &requeued {
+        info!(job_id = %id, "job was running when the service stopped: re-queued");
+    }
+    let requeued = requeued.len();
     info!(
         database = %args.database.display(),
         queued = queued.len(),
@@ -187,6 +191,11 @@ pub async fn serve(
         workers,
         "database ready"
     );
+    // Bind before any worker starts: a taken port fails fast and cleanly.
+    let listener = tokio::net::TcpListener::bind(&args.bind)
+        .await
+        .with_context(|| format!("binding {}", args.bind))?;
+    let addr = listener.local_addr()?;
     let queue = JobQueue::new();
     for id in queued {
         queue.push(id);
@@ -207,10 +216,6 @@ pub async fn serve(
             workers,
         }),
     };
-    let listener = tokio::net::TcpListener::bind(&args.bind)
-        .await
-        .with_context(|| format!("binding {}", args.bind))?;
-    let addr = listener.local_addr()?;
     info!(%addr, "listening");
     on_bound(addr);
     let served = axum::serve(listener, app(state))

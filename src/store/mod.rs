@@ -367,9 +367,9 @@ impl Store {
     }
 
     /// Start-up recovery: jobs left `running` by a dead process go back to
-    /// `queued`. Returns the ids of every queued job, oldest first (FIFO).
-    /// Call before any worker starts.
-    pub async fn recover(&self) -> Result<(Vec<String>, usize), StoreError> {
+    /// `queued`. Returns the ids of every queued job, oldest first (FIFO),
+    /// and the ids of the jobs re-queued. Call before any worker starts.
+    pub async fn recover(&self) -> Result<(Vec<String>, Vec<String>), StoreError> {
         let mut tx = self.pool.begin().await?;
         let running: Vec<String> =
             sqlx::query_scalar("SELECT id FROM jobs WHERE status = 'running' ORDER BY seq")
@@ -396,7 +396,7 @@ impl Store {
                 .fetch_all(&mut *tx)
                 .await?;
         tx.commit().await?;
-        Ok((queued, running.len()))
+        Ok((queued, running))
     }
 
     // ----------------------------------------------------------------- reads
