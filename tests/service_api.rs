@@ -639,7 +639,7 @@ async fn sse_sends_keep_alives_while_waiting() {
         .as_str()
         .unwrap()
         .to_string();
-    let resp = reqwest::Client::new()
+    let resp = stream_client()
         .get(s.url(&format!("/v1/jobs/{waiting}/events")))
         .send()
         .await

@@ -116,7 +116,16 @@ fn unique() -> u128 {
 
 pub fn client() -> reqwest::Client {
     reqwest::Client::builder()
+        .no_proxy()
         .timeout(Duration::from_secs(60))
+        .build()
+        .expect("client")
+}
+
+/// A client without a total timeout (for SSE streams), loopback only.
+pub fn stream_client() -> reqwest::Client {
+    reqwest::Client::builder()
+        .no_proxy()
         .build()
         .expect("client")
 }
@@ -232,7 +241,7 @@ pub async fn events(
     last_event_id: Option<u64>,
 ) -> impl Stream<Item = Event> + Unpin + use<> {
     // A client without a total timeout: the stream may outlive it.
-    let mut req = reqwest::Client::new().get(s.url(&format!("/v1/jobs/{id}/events")));
+    let mut req = stream_client().get(s.url(&format!("/v1/jobs/{id}/events")));
     if let Some(k) = last_event_id {
         req = req.header("Last-Event-ID", k.to_string());
     }
