@@ -249,7 +249,8 @@ impl Case {
         let de = &mut serde_json::Deserializer::from_str(text);
         let case: Case = serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();
-            let field = if path == "." || path.is_empty() {
+            // serde_path_to_error says "." for the root and "?" when the JSON itself is malformed.
+            let field = if path == "." || path == "?" || path.is_empty() {
                 "(case)".to_string()
             } else {
                 path
