@@ -90,14 +90,17 @@ pub fn gradients_into<'w>(
     g.cost_design = [0.0; NP];
     g.psi_design = [[0.0; NP]; 3];
     match cfg.problem {
-        Problem::Glide => sweep::<8>(cfg, design, traj, g, GLIDE_SLOTS),
-        Problem::GlideParachute => sweep::<10>(cfg, design, traj, g, COUPLED_SLOTS),
+        Problem::Glide => sweep::<7, 8>(cfg, design, traj, g, GLIDE_SLOTS),
+        Problem::GlideParachute => sweep::<8, 10>(cfg, design, traj, g, COUPLED_SLOTS),
     }
     g
 }
 
 /// The backward recursion with `N` dual slots laid out as `slots`.
-fn sweep<const N: usize>(
+///
+/// Ordinary steps carry `N` slots; the few steps at the switch and the cutoff,
+/// whose start or length moves, carry all `W` (the switch and step slots are last).
+fn sweep<const N: usize, const W: usize>(
     cfg: &SimConfig,
     design: &Design,
     traj: &Trajectory,
@@ -105,12 +108,22 @@ fn sweep<const N: usize>(
     slots: Slots,
 ) {
     let nodes = traj.pitch.theta_rad.len();
-    let slot_value =
-        |v: f64, slot: Option<usize>| slot.map_or(Dual::<N>::cst(v), |i| Dual::var(v, i));
     let cone = Dual::<N>::var(design.cone_half_angle_rad, SLOT_CONE);
-    let diameter = slot_value(design.parachute_diameter_m, slots.diameter);
+    let diameter = slots
+        .diameter
+        .map_or(Dual::<N>::cst(design.parachute_diameter_m), |i| {
+            Dual::var(design.parachute_diameter_m, i)
+        });
     let vehicle = cfg.vehicle(cone, diameter);
     let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
+    let cone_w = Dual::<W>::var(design.cone_half_angle_rad, SLOT_CONE);
+    let diameter_w = slots
+        .diameter
+        .map_or(Dual::<W>::cst(design.parachute_diameter_m), |i| {
+            Dual::var(design.parachute_diameter_m, i)
+        });
+    let vehicle_w = cfg.vehicle(cone_w, diameter_w);
+    let env_w = Environment::new(&vehicle_w, cone_w, &cfg.wind, &cfg.bounds);
 
     // Adjoints of [J, psi_x, psi_y, psi_vx] w.r.t. the state at the current node;
     // each functional's sensitivity to z is constant (1 for J, 0 for psi).
@@ -123,11 +136,19 @@ fn sweep<const N: usize>(
     let h = cfg.step_s;
 
     for (k, seg) in traj.segments.iter().enumerate().rev() {
-        let cols = step_jacobian(traj, k, seg, h, &env, &cfg.entry, slots);
-        // cols[row][slot]: rows 0..4 state, row 4 z.
+        // cols[row][slot]: rows 0..4 state, row 4 z; slots beyond the width are zero.
+        let mut cols = [[0.0f64; W]; 5];
+        if seg.is_final || seg.starts_at_switch || seg.ends_at_switch {
+            cols = step_jacobian(traj, k, seg, h, &env_w, &cfg.entry, slots);
+        } else {
+            let narrow = step_jacobian(traj, k, seg, h, &env, &cfg.entry, slots);
+            for (wide, row) in cols.iter_mut().zip(narrow) {
+                wide[..N].copy_from_slice(&row);
+            }
+        }
         let n = seg.grid_index;
         for f in 0..4 {
-            let mut grad = [0.0f64; N];
+            let mut grad = [0.0f64; W];
             for (slot, gs) in grad.iter_mut().enumerate() {
                 let mut acc = lam_z[f] * cols[4][slot];
                 for row in 0..4 {

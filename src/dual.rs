@@ -28,6 +28,8 @@ pub trait Scalar:
     fn sin(self) -> Self;
     fn cos(self) -> Self;
     fn tan(self) -> Self;
+    /// `(sin, cos)` in one evaluation.
+    fn sin_cos(self) -> (Self, Self);
     fn sqrt(self) -> Self;
     fn cbrt(self) -> Self;
     fn powi(self, n: i32) -> Self;
@@ -70,6 +72,10 @@ impl Scalar for f64 {
     #[inline(always)]
     fn tan(self) -> Self {
         f64::tan(self)
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f64::sin_cos(self)
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -258,6 +264,11 @@ impl<const N: usize> Scalar for Dual<N> {
         self.chain(t, 1.0 + t * t)
     }
     #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = self.re.sin_cos();
+        (self.chain(s, c), self.chain(c, -s))
+    }
+    #[inline(always)]
     fn sqrt(self) -> Self {
         let r = self.re.sqrt();
         self.chain(r, 0.5 / r)
@@ -313,6 +324,8 @@ mod tests {
             check(|d| d.sin(), f64::sin, x);
             check(|d| d.cos(), f64::cos, x);
             check(|d| d.tan(), f64::tan, x);
+            check(|d| d.sin_cos().0, f64::sin, x);
+            check(|d| d.sin_cos().1, f64::cos, x);
             check(|d| d.exp(), f64::exp, x);
             check(|d| d.cbrt(), f64::cbrt, x);
             check(|d| d.powi(3), |v| v.powi(3), x);

@@ -88,6 +88,8 @@ pub struct Environment<'a, S> {
     pub lander_drag_area_m2: S,
     pub wind: &'a Wind,
     pub bounds: &'a Bounds,
+    /// cos(alpha_max), for the inner loop's test of the alpha bound.
+    pub alpha_max_cos: f64,
 }
 
 impl<'a, S: Scalar> Environment<'a, S> {
@@ -105,6 +107,7 @@ impl<'a, S: Scalar> Environment<'a, S> {
             lander_drag_area_m2: vehicle.lander_area_m2 * LANDER_DRAG_COEFFICIENT,
             wind,
             bounds,
+            alpha_max_cos: bounds.alpha_max_rad.cos(),
         }
     }
 }
@@ -113,7 +116,7 @@ impl<'a, S: Scalar> Environment<'a, S> {
 ///
 /// `theta_rad` (pitch) is the control in the glide phase and ignored in the
 /// parachute phase. Returns `(f, L)`.
-#[inline]
+#[inline(always)]
 pub fn rates<S: Scalar>(
     phase: Phase,
     x: &State<S>,
@@ -131,7 +134,7 @@ pub fn rates<S: Scalar>(
     let (drag, lift, mass, penalty) = match phase {
         Phase::Glide => {
             // alpha = theta - gamma_f, through its sine and cosine.
-            let (st, ct) = (theta_rad.sin(), theta_rad.cos());
+            let (st, ct) = theta_rad.sin_cos();
             let cos_a = ct * cos_g + st * sin_g;
             let sin_a = st * cos_g - ct * sin_g;
             let (cd, cl) = cone_coefficients_cs(env.cone_cdo, cos_a, sin_a);
@@ -143,7 +146,7 @@ pub fn rates<S: Scalar>(
                 penalty = penalty + over * over * b.q_weight;
             }
             // |alpha| > alpha_max (<= 90 deg) exactly when cos(alpha) < cos(alpha_max).
-            if cos_a.re() < b.alpha_max_rad.cos() {
+            if cos_a.re() < env.alpha_max_cos {
                 let over = (sin_a.atan2(cos_a).abs() - b.alpha_max_rad).pos();
                 penalty = penalty + over * over * b.alpha_weight;
             }

@@ -263,13 +263,13 @@ pub enum SimError {
 }
 
 /// Right-hand side in time-before-landing: `dX/ds = -f`, `dz/ds = L`.
-#[inline]
+#[inline(always)]
 fn rhs_s<S: Scalar>(phase: Phase, x: &State<S>, theta: S, env: &Environment<S>) -> (State<S>, S) {
     let (f, l) = rates(phase, x, theta, env);
     ([-f[0], -f[1], -f[2], -f[3]], l)
 }
 
-#[inline]
+#[inline(always)]
 fn axpy<S: Scalar>(x: &State<S>, a: S, k: &State<S>) -> State<S> {
     [
         x[0] + a * k[0],
