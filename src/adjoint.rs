@@ -12,6 +12,7 @@
 use crate::case::Problem;
 use crate::dual::{Dual, Scalar};
 use crate::dynamics::{Environment, Phase, State, energy_cutoff, rates, terminal_constraints};
+use crate::model::vehicle::Vehicle;
 use crate::simulator::{Design, SimConfig, Trajectory, linear_pitch, rk4_step};
 
 /// Dual slots: state 0..4, pitch at the interval's ends 4 and 5, cone angle 6;
@@ -108,21 +109,9 @@ fn sweep<const N: usize, const W: usize>(
     slots: Slots,
 ) {
     let nodes = traj.pitch.theta_rad.len();
-    let cone = Dual::<N>::var(design.cone_half_angle_rad, SLOT_CONE);
-    let diameter = slots
-        .diameter
-        .map_or(Dual::<N>::cst(design.parachute_diameter_m), |i| {
-            Dual::var(design.parachute_diameter_m, i)
-        });
-    let vehicle = cfg.vehicle(cone, diameter);
+    let (cone, vehicle) = dual_vehicle::<N>(cfg, design, slots);
     let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
-    let cone_w = Dual::<W>::var(design.cone_half_angle_rad, SLOT_CONE);
-    let diameter_w = slots
-        .diameter
-        .map_or(Dual::<W>::cst(design.parachute_diameter_m), |i| {
-            Dual::var(design.parachute_diameter_m, i)
-        });
-    let vehicle_w = cfg.vehicle(cone_w, diameter_w);
+    let (cone_w, vehicle_w) = dual_vehicle::<W>(cfg, design, slots);
     let env_w = Environment::new(&vehicle_w, cone_w, &cfg.wind, &cfg.bounds);
 
     // Adjoints of [J, psi_x, psi_y, psi_vx] w.r.t. the state at the current node;
@@ -182,6 +171,20 @@ fn sweep<const N: usize, const W: usize>(
         g.cost_design[1] += vehicle.entry_mass_kg.eps[i];
     }
     g.psi_design.copy_from_slice(&design_grad[1..]);
+}
+
+/// The cone angle and the vehicle it implies, carrying design derivatives in `slots`.
+fn dual_vehicle<const M: usize>(
+    cfg: &SimConfig,
+    design: &Design,
+    slots: Slots,
+) -> (Dual<M>, Vehicle<Dual<M>>) {
+    let cone = Dual::<M>::var(design.cone_half_angle_rad, SLOT_CONE);
+    let d0 = design.parachute_diameter_m;
+    let diameter = slots
+        .diameter
+        .map_or(Dual::<M>::cst(d0), |i| Dual::var(d0, i));
+    (cone, cfg.vehicle(cone, diameter))
 }
 
 /// Jacobian of one RK4 step: `[row][slot]`, rows = the four states then z.

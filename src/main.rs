@@ -1,6 +1,6 @@
 //! The `edlopt` command line: `serve`, `solve`, `simulate`.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 
@@ -115,30 +115,8 @@ fn main() -> Result<()> {
                 result.max_q_pa
             );
             if let Some(path) = history {
-                let mut f = std::fs::File::create(&path)?;
-                writeln!(
-                    f,
-                    "iteration,phase,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa"
-                )?;
-                for e in &events {
-                    let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
-                    writeln!(
-                        f,
-                        "{},{},{},{},{},{},{},{},{},{},{},{}",
-                        e.iteration,
-                        e.phase,
-                        e.cost,
-                        e.mass_kg,
-                        e.penalty,
-                        e.psi_norm,
-                        e.gamma,
-                        e.step_scale,
-                        e.design.cone_half_angle_deg,
-                        opt(e.design.parachute_diameter_m),
-                        opt(e.design.switch_time_s),
-                        e.max_q_pa
-                    )?;
-                }
+                std::fs::write(&path, ProgressEvent::csv(&events))
+                    .with_context(|| format!("writing {}", path.display()))?;
             }
             let json = serde_json::to_string_pretty(&result)?;
             match output {

@@ -175,6 +175,39 @@ pub struct ProgressEvent {
     pub phase: String,
 }
 
+impl ProgressEvent {
+    /// Column order of the iteration-history CSV (the service's `?format=csv`, `edlopt solve --history`).
+    pub const CSV_HEADER: &'static str = "iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase";
+
+    /// Iteration history as CSV, header first.
+    pub fn csv(rows: &[ProgressEvent]) -> String {
+        use std::fmt::Write;
+        let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
+        let mut out = String::with_capacity(64 + rows.len() * 160);
+        out.push_str(Self::CSV_HEADER);
+        out.push('\n');
+        for e in rows {
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{},{},{},{},{},{},{},{}",
+                e.iteration,
+                e.cost,
+                e.mass_kg,
+                e.penalty,
+                e.psi_norm,
+                e.gamma,
+                e.step_scale,
+                e.design.cone_half_angle_deg,
+                opt(e.design.parachute_diameter_m),
+                opt(e.design.switch_time_s),
+                e.max_q_pa,
+                e.phase
+            );
+        }
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -298,39 +298,6 @@ fn trajectory_csv_lenient(text: &str) -> String {
     out
 }
 
-/// Column order of the iterations CSV.
-pub const ITERATIONS_CSV_HEADER: &str = "iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase";
-
-fn opt(v: Option<f64>) -> String {
-    v.map(|x| x.to_string()).unwrap_or_default()
-}
-
-pub fn iterations_csv(rows: &[ProgressEvent]) -> String {
-    use std::fmt::Write;
-    let mut out = String::with_capacity(64 + rows.len() * 160);
-    out.push_str(ITERATIONS_CSV_HEADER);
-    out.push('\n');
-    for e in rows {
-        let _ = writeln!(
-            out,
-            "{},{},{},{},{},{},{},{},{},{},{},{}",
-            e.iteration,
-            e.cost,
-            e.mass_kg,
-            e.penalty,
-            e.psi_norm,
-            e.gamma,
-            e.step_scale,
-            e.design.cone_half_angle_deg,
-            opt(e.design.parachute_diameter_m),
-            opt(e.design.switch_time_s),
-            e.max_q_pa,
-            e.phase
-        );
-    }
-    out
-}
-
 /// `GET /v1/jobs/{id}/iterations`
 pub async fn iterations(
     State(state): State<AppState>,
@@ -357,7 +324,7 @@ pub async fn iterations(
         None
     };
     if csv {
-        let mut resp = csv_response(iterations_csv(&rows), &format!("{id}-iterations.csv"));
+        let mut resp = csv_response(ProgressEvent::csv(&rows), &format!("{id}-iterations.csv"));
         if let Some(n) = next_after
             && let Ok(v) = HeaderValue::from_str(&n.to_string())
         {

@@ -243,21 +243,7 @@ pub fn solve_with(
                 &mut last_refusal,
             )
         } else {
-            let result = cost_step(
-                &cfg,
-                &cur,
-                &lin,
-                &pg,
-                &free,
-                settings,
-                &tol,
-                &lbfgs,
-                &mut step_length,
-                &mut last_refusal,
-            );
-            if result.is_none() && !lbfgs.is_empty() {
-                // A quasi-Newton direction that fails is dropped once for steepest descent.
-                lbfgs.clear();
+            let mut attempt = |lbfgs: &Lbfgs| {
                 cost_step(
                     &cfg,
                     &cur,
@@ -266,10 +252,16 @@ pub fn solve_with(
                     &free,
                     settings,
                     &tol,
-                    &lbfgs,
+                    lbfgs,
                     &mut step_length,
                     &mut last_refusal,
                 )
+            };
+            let result = attempt(&lbfgs);
+            if result.is_none() && !lbfgs.is_empty() {
+                // A quasi-Newton direction that fails is dropped once for steepest descent.
+                lbfgs.clear();
+                attempt(&lbfgs)
             } else {
                 result
             }
