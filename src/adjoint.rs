@@ -173,6 +173,11 @@ fn sweep<const N: usize, const W: usize>(
     g.psi_design.copy_from_slice(&design_grad[1..]);
 }
 
+/// A state whose four components are the first four independent variables.
+fn dual_state<const M: usize>(x: &State<f64>) -> State<Dual<M>> {
+    [0, 1, 2, 3].map(|i| Dual::var(x[i], i))
+}
+
 /// The cone angle and the vehicle it implies, carrying design derivatives in `slots`.
 fn dual_vehicle<const M: usize>(
     cfg: &SimConfig,
@@ -203,12 +208,7 @@ fn step_jacobian<const N: usize>(
 ) -> [[f64; N]; 5] {
     type D<const M: usize> = Dual<M>;
     let xk = traj.x[k];
-    let x: State<D<N>> = [
-        D::var(xk[0], 0),
-        D::var(xk[1], 1),
-        D::var(xk[2], 2),
-        D::var(xk[3], 3),
-    ];
+    let x: State<D<N>> = dual_state(&xk);
     let (lo, hi) = traj.pitch.interval(seg.grid_index);
     let theta_lo = D::var(lo, SLOT_THETA_LO);
     let theta_hi = D::var(hi, SLOT_THETA_HI);
@@ -274,12 +274,7 @@ pub fn point_partials(
     parachute_diameter_m: f64,
 ) -> PointPartials {
     type P = Dual<7>;
-    let xd: State<P> = [
-        P::var(x[0], 0),
-        P::var(x[1], 1),
-        P::var(x[2], 2),
-        P::var(x[3], 3),
-    ];
+    let xd: State<P> = dual_state(x);
     let cone = P::var(cone_half_angle_rad, 5);
     let vehicle = cfg.vehicle(cone, P::var(parachute_diameter_m, 6));
     let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
@@ -312,23 +307,13 @@ pub fn point_partials(
 /// `Omega_x` at `x` (MODEL.md §8).
 pub fn cutoff_partials(x: &State<f64>, entry: &[f64; 4]) -> [f64; 4] {
     type P = Dual<4>;
-    let xd: State<P> = [
-        P::var(x[0], 0),
-        P::var(x[1], 1),
-        P::var(x[2], 2),
-        P::var(x[3], 3),
-    ];
+    let xd: State<P> = dual_state(x);
     energy_cutoff(&xd, entry).eps
 }
 
 /// `psi_x` at `x` (MODEL.md §8): rows x, y, vx.
 pub fn constraint_partials(x: &State<f64>, entry: &[f64; 4]) -> [[f64; 4]; 3] {
     type P = Dual<4>;
-    let xd: State<P> = [
-        P::var(x[0], 0),
-        P::var(x[1], 1),
-        P::var(x[2], 2),
-        P::var(x[3], 3),
-    ];
+    let xd: State<P> = dual_state(x);
     terminal_constraints(&xd, entry).map(|p| p.eps)
 }
