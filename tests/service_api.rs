@@ -55,16 +55,7 @@ async fn submit_follow_sse_to_done_then_result_and_iterations() {
     let done = evs.last().unwrap();
     assert_eq!(done.event, "done");
     let done_data: Value = serde_json::from_str(&done.data).unwrap();
-    let statuses: Vec<String> = evs
-        .iter()
-        .filter(|e| e.event == "status")
-        .map(|e| {
-            serde_json::from_str::<Value>(&e.data).unwrap()["status"]
-                .as_str()
-                .unwrap()
-                .to_string()
-        })
-        .collect();
+    let statuses = statuses(&evs);
     let final_status = done_data["status"].as_str().unwrap().to_string();
     assert_eq!(statuses.last().unwrap(), &final_status);
     assert!(is_terminal(&final_status));
@@ -604,16 +595,7 @@ async fn sse_last_event_id_resumes_without_gaps() {
     // From the very start: every transition is there, in order.
     let mut from0 = events(&s, &id, Some(0)).await;
     let evs = collect_until_done(&mut from0, Duration::from_secs(10)).await;
-    let statuses: Vec<String> = evs
-        .iter()
-        .filter(|e| e.event == "status")
-        .map(|e| {
-            serde_json::from_str::<Value>(&e.data).unwrap()["status"]
-                .as_str()
-                .unwrap()
-                .to_string()
-        })
-        .collect();
+    let statuses = statuses(&evs);
     assert_eq!(statuses[0], "running");
     assert_eq!(statuses.len(), 2, "{statuses:?}");
     assert_eq!(

@@ -66,16 +66,7 @@ async fn killed_server_requeues_the_running_job_which_completes_with_its_history
     let mut replay = events(&s, &id, Some(0)).await;
     let evs = collect_until_done(&mut replay, Duration::from_secs(10)).await;
     assert_strictly_increasing(&ids(&evs));
-    let statuses: Vec<String> = evs
-        .iter()
-        .filter(|e| e.event == "status")
-        .map(|e| {
-            serde_json::from_str::<Value>(&e.data).unwrap()["status"]
-                .as_str()
-                .unwrap()
-                .to_string()
-        })
-        .collect();
+    let statuses = statuses(&evs);
     assert_eq!(
         &statuses[..3],
         ["running", "queued", "running"],

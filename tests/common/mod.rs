@@ -286,6 +286,20 @@ pub async fn collect_until_done(
     out
 }
 
+/// The `status` values of a stream's `status` events, in order.
+pub fn statuses(events: &[Event]) -> Vec<String> {
+    events
+        .iter()
+        .filter(|e| e.event == "status")
+        .map(|e| {
+            serde_json::from_str::<Value>(&e.data).expect("status JSON")["status"]
+                .as_str()
+                .expect("status string")
+                .to_string()
+        })
+        .collect()
+}
+
 pub fn ids(events: &[Event]) -> Vec<u64> {
     events
         .iter()
