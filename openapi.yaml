@@ -540,7 +540,7 @@ components:
             constraint_gain: {type: [number, 'null']}
             direction:
               type: [string, 'null']
-              enum: [steepest_descent, lbfgs, null]
+              enum: [newton_cg, lbfgs, steepest_descent, null]
             stall_cost_kg: {type: [number, 'null']}
             stall_iterations: {type: [integer, 'null']}
         warm_start:

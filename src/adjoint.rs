@@ -1,6 +1,7 @@
 //! The backward sweep (ALGORITHM.md §2–3): influence functions and the
 //! gradients of the cost J and the terminal constraints psi with respect to
-//! the pitch on every grid node and to the design parameters.
+//! the grid control (pitch or angle-of-attack nodes, whichever law the
+//! trajectory flew) and to the design parameters.
 //!
 //! This is the discrete adjoint of the RK4 simulation: each step's Jacobian
 //! comes from one dual-number RK4 step, so the gradients are those of the
@@ -15,12 +16,12 @@ use crate::dynamics::{Environment, Phase, State, energy_cutoff, rates, terminal_
 use crate::model::vehicle::Vehicle;
 use crate::simulator::{Design, SimConfig, Trajectory, linear_pitch, rk4_step};
 
-/// Dual slots: state 0..4, pitch at the interval's ends 4 and 5, cone angle 6;
+/// Dual slots: state 0..4, control at the interval's ends 4 and 5, cone angle 6;
 /// then, in the coupled problem, parachute diameter and switch time (as s1);
 /// last, the step length of the final step. The glide problem carries 8
 /// derivatives, the coupled one 10: the backward sweep is the hot loop.
-const SLOT_THETA_LO: usize = 4;
-const SLOT_THETA_HI: usize = 5;
+const SLOT_CONTROL_LO: usize = 4;
+const SLOT_CONTROL_HI: usize = 5;
 const SLOT_CONE: usize = 6;
 
 #[derive(Debug, Clone, Copy)]
@@ -47,12 +48,13 @@ pub const NP: usize = 3;
 /// Gradients of J and psi. Parameters are `[delta_c (rad), D0 (m), t_s1 (s)]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Gradients {
-    /// dJ / d theta_n (per grid node, not per second).
-    pub cost_theta: Vec<f64>,
+    /// dJ / du_n for the grid control u (theta or alpha nodes, as flown; per
+    /// node, not per second).
+    pub cost_control: Vec<f64>,
     /// dJ / dp.
     pub cost_design: [f64; NP],
-    /// d psi_i / d theta_n.
-    pub psi_theta: [Vec<f64>; 3],
+    /// d psi_i / du_n.
+    pub psi_control: [Vec<f64>; 3],
     /// d psi_i / dp.
     pub psi_design: [[f64; NP]; 3],
 }
@@ -77,14 +79,14 @@ pub fn gradients_into<'w>(
     traj: &Trajectory,
     ws: &'w mut Workspace,
 ) -> &'w Gradients {
-    let nodes = traj.pitch.theta_rad.len();
+    let nodes = traj.control_nodes().len();
     let g = ws.grads.get_or_insert_with(|| Gradients {
-        cost_theta: Vec::new(),
+        cost_control: Vec::new(),
         cost_design: [0.0; NP],
-        psi_theta: [Vec::new(), Vec::new(), Vec::new()],
+        psi_control: [Vec::new(), Vec::new(), Vec::new()],
         psi_design: [[0.0; NP]; 3],
     });
-    for v in std::iter::once(&mut g.cost_theta).chain(g.psi_theta.iter_mut()) {
+    for v in std::iter::once(&mut g.cost_control).chain(g.psi_control.iter_mut()) {
         v.clear();
         v.resize(nodes, 0.0);
     }
@@ -108,7 +110,7 @@ fn sweep<const N: usize, const W: usize>(
     g: &mut Gradients,
     slots: Slots,
 ) {
-    let nodes = traj.pitch.theta_rad.len();
+    let nodes = traj.control_nodes().len();
     let (cone, vehicle) = dual_vehicle::<N>(cfg, design, slots);
     let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
     let (cone_w, vehicle_w) = dual_vehicle::<W>(cfg, design, slots);
@@ -147,13 +149,13 @@ fn sweep<const N: usize, const W: usize>(
             }
             lam[f] = [grad[0], grad[1], grad[2], grad[3]];
             if seg.phase == Phase::Glide {
-                let theta = if f == 0 {
-                    &mut g.cost_theta
+                let control = if f == 0 {
+                    &mut g.cost_control
                 } else {
-                    &mut g.psi_theta[f - 1]
+                    &mut g.psi_control[f - 1]
                 };
-                theta[n.min(nodes - 1)] += grad[SLOT_THETA_LO];
-                theta[(n + 1).min(nodes - 1)] += grad[SLOT_THETA_HI];
+                control[n.min(nodes - 1)] += grad[SLOT_CONTROL_LO];
+                control[(n + 1).min(nodes - 1)] += grad[SLOT_CONTROL_HI];
             }
             design_grad[f][0] += grad[SLOT_CONE];
             if let Some(i) = slots.diameter {
@@ -209,9 +211,11 @@ fn step_jacobian<const N: usize>(
     type D<const M: usize> = Dual<M>;
     let xk = traj.x[k];
     let x: State<D<N>> = dual_state(&xk);
-    let (lo, hi) = traj.pitch.interval(seg.grid_index);
-    let theta_lo = D::var(lo, SLOT_THETA_LO);
-    let theta_hi = D::var(hi, SLOT_THETA_HI);
+    let nodes = traj.control_nodes();
+    let last = nodes.len() - 1;
+    let n = seg.grid_index;
+    let lo = D::var(nodes[n.min(last)], SLOT_CONTROL_LO);
+    let hi = D::var(nodes[(n + 1).min(last)], SLOT_CONTROL_HI);
     let mut s_a = D::cst(seg.s_start);
     let mut step = D::cst(seg.h);
     if let Some(sw) = slots.switch {
@@ -230,8 +234,16 @@ fn step_jacobian<const N: usize>(
         step.eps[step_slot] = 1.0;
     }
     let grid_lo = seg.grid_index as f64 * h;
-    let pitch = linear_pitch(theta_lo, theta_hi, grid_lo, h);
-    let (xo, zo) = rk4_step(seg.phase, &x, D::<N>::cst(0.0), s_a, step, pitch, env);
+    let control = linear_pitch(lo, hi, grid_lo, h);
+    let (xo, zo) = if traj.alpha_grid.is_some() {
+        // theta = alpha + gamma_f(x): the state dependence enters the Jacobian.
+        let wind = env.wind;
+        let pitch =
+            |s: D<N>, x: &State<D<N>>| control(s, x) + x[3].atan2(x[2] - wind.speed_mps(x[1]));
+        rk4_step(seg.phase, &x, D::<N>::cst(0.0), s_a, step, pitch, env)
+    } else {
+        rk4_step(seg.phase, &x, D::<N>::cst(0.0), s_a, step, control, env)
+    };
     let mut rows = [xo[0].eps, xo[1].eps, xo[2].eps, xo[3].eps, zo.eps];
     if seg.is_final {
         let omega = energy_cutoff(&xo, entry).eps;

@@ -167,9 +167,12 @@ impl Default for ConstraintSpec {
 pub enum Direction {
     /// The thesis' plain steepest descent.
     SteepestDescent,
-    /// L-BFGS on the projected gradient (the default).
-    #[default]
+    /// L-BFGS on the projected gradient.
     Lbfgs,
+    /// The default. Truncated Newton: trust-region conjugate gradient on the tangent space
+    /// with finite-difference Hessian-vector products of the Lagrangian.
+    #[default]
+    NewtonCg,
 }
 
 /// Solver settings; every one optional with working defaults.

@@ -43,6 +43,20 @@ pub trait Scalar:
             Self::cst(0.0)
         }
     }
+    /// A C2 version of `max(self, 0)^2`: zero below `-delta`, the cubic
+    /// `(u + delta)^3 / (6 delta)` across `(-delta, delta)`, `u^2 + delta^2 / 3`
+    /// above (value, slope and curvature continuous at both joins).
+    fn smooth_hinge_sq(self, delta: f64) -> Self {
+        let u = self.re();
+        if u <= -delta {
+            Self::cst(0.0)
+        } else if u < delta {
+            let a = self + delta;
+            a * a * a * (1.0 / (6.0 * delta))
+        } else {
+            self * self + delta * delta / 3.0
+        }
+    }
     fn abs(self) -> Self {
         if self.re() < 0.0 { -self } else { self }
     }
@@ -337,6 +351,33 @@ mod tests {
             );
             check(|d| d.atan2(D::cst(0.7) - d), |v| v.atan2(0.7 - v), x);
             check(|d| D::cst(0.4).atan2(d), |v| 0.4f64.atan2(v), x);
+        }
+    }
+
+    #[test]
+    fn smooth_hinge_is_c2_and_matches_the_hinge_away_from_it() {
+        let delta = 0.5;
+        let f = |u: f64| u.smooth_hinge_sq(delta);
+        for &u in &[-0.7, -0.2, 0.1, 0.45, 0.8, 3.0] {
+            check(|d| d.smooth_hinge_sq(delta), f, u);
+        }
+        // Value, slope and curvature continuous across both joins.
+        for join in [-delta, delta] {
+            let (lo, hi) = (join - 1e-9, join + 1e-9);
+            assert!((f(lo) - f(hi)).abs() < 1e-8);
+            let slope = |u: f64| D::var(u, 0).smooth_hinge_sq(delta).eps[0];
+            assert!((slope(lo) - slope(hi)).abs() < 1e-8);
+            let h = 1e-5;
+            let curv = |u: f64| (slope(u + h) - slope(u - h)) / (2.0 * h);
+            assert!((curv(join - 2.0 * h) - curv(join + 2.0 * h)).abs() < 1e-3);
+        }
+        assert_eq!(f(-0.6), 0.0);
+        // Beyond the rounding: the thesis' square plus delta^2 / 3.
+        assert!((f(2.0) - (4.0 + delta * delta / 3.0)).abs() < 1e-15);
+        // Never below the hinge it rounds.
+        for k in 0..100 {
+            let u = -1.0 + 0.02 * k as f64;
+            assert!(f(u) >= u.max(0.0).powi(2) - 1e-15, "{u}");
         }
     }
 

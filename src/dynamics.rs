@@ -64,6 +64,16 @@ pub fn air_data<S: Scalar>(x: &State<S>, wind: &Wind) -> AirData<S> {
 }
 
 /// The bounds that enter the running cost, with their weights (SI, CASES.md).
+/// Half-width of the C2 rounding of a dynamic-pressure bound's penalty (Pa).
+/// The thesis' `K (Q - Qmax)^2` for `Q > Qmax` (Eq. 7.1) has a jump in its
+/// second derivative at the bound, where the optimum of a bounded case sits; a
+/// Newton step cannot see a penalty that is not yet active, overshoots into it
+/// and crawls (ALGORITHM.md §7). Rounded over `Qmax +- 1 Pa` (see
+/// `Scalar::smooth_hinge_sq`) the curvature builds up before the bound is
+/// reached; beyond `Qmax + 1 Pa` the penalty is the thesis' plus a constant
+/// `K / 3 Pa^2`.
+pub const Q_BOUND_ROUNDING_PA: f64 = 1.0;
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bounds {
     /// Glide-phase dynamic-pressure bound and weight KQ.
@@ -142,10 +152,11 @@ pub fn rates<S: Scalar>(
             let b = env.bounds;
             let mut penalty = S::cst(0.0);
             if let Some(qmax) = b.q_max_pa {
-                let over = (q - qmax).pos();
-                penalty = penalty + over * over * b.q_weight;
+                penalty = penalty + (q - qmax).smooth_hinge_sq(Q_BOUND_ROUNDING_PA) * b.q_weight;
             }
             // |alpha| > alpha_max (<= 90 deg) exactly when cos(alpha) < cos(alpha_max).
+            // The optimiser keeps alpha inside the box, so this penalty only
+            // prices a pitch history flown as given (a re-simulation).
             if cos_a.re() < env.alpha_max_cos {
                 let over = (sin_a.atan2(cos_a).abs() - b.alpha_max_rad).pos();
                 penalty = penalty + over * over * b.alpha_weight;
@@ -158,8 +169,8 @@ pub fn rates<S: Scalar>(
             let drag = q * (env.lander_drag_area_m2 + env.parachute_drag_area_per_cd_m2 * cdp);
             let mut penalty = S::cst(0.0);
             if let Some(qmax) = env.bounds.q_max_parachute_pa {
-                let over = (q - qmax).pos();
-                penalty = over * over * env.bounds.q_weight_parachute;
+                penalty =
+                    (q - qmax).smooth_hinge_sq(Q_BOUND_ROUNDING_PA) * env.bounds.q_weight_parachute;
             }
             (drag, S::cst(0.0), env.vehicle.descent_mass_kg, penalty)
         }

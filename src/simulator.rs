@@ -104,20 +104,46 @@ impl PitchHistory {
     /// The node values bracketing grid interval `n` (between s_n and s_{n+1}).
     #[inline]
     pub fn interval(&self, n: usize) -> (f64, f64) {
-        let last = self.theta_rad.len() - 1;
-        (
-            self.theta_rad[n.min(last)],
-            self.theta_rad[(n + 1).min(last)],
-        )
+        grid_interval(&self.theta_rad, n)
     }
 
     /// Pitch at time-before-landing `s`.
     pub fn at(&self, s: f64) -> f64 {
-        let n = (s / self.step_s).floor().max(0.0) as usize;
-        let (lo, hi) = self.interval(n);
-        let frac = (s / self.step_s - n as f64).clamp(0.0, 1.0);
-        lo + (hi - lo) * frac
+        grid_at(&self.theta_rad, self.step_s, s)
     }
+}
+
+/// Angle of attack on the uniform grid, piecewise linear, held beyond its end:
+/// the optimiser's control, whose bound |alpha| <= alpha_max is then a box.
+/// The pitch flown is `theta = alpha + gamma_f(x)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AlphaGrid {
+    pub step_s: f64,
+    pub alpha_rad: Vec<f64>,
+}
+
+impl AlphaGrid {
+    #[inline]
+    pub fn interval(&self, n: usize) -> (f64, f64) {
+        grid_interval(&self.alpha_rad, n)
+    }
+
+    pub fn at(&self, s: f64) -> f64 {
+        grid_at(&self.alpha_rad, self.step_s, s)
+    }
+}
+
+#[inline]
+fn grid_interval(values: &[f64], n: usize) -> (f64, f64) {
+    let last = values.len() - 1;
+    (values[n.min(last)], values[(n + 1).min(last)])
+}
+
+fn grid_at(values: &[f64], step_s: f64, s: f64) -> f64 {
+    let n = (s / step_s).floor().max(0.0) as usize;
+    let (lo, hi) = grid_interval(values, n);
+    let frac = (s / step_s - n as f64).clamp(0.0, 1.0);
+    lo + (hi - lo) * frac
 }
 
 /// A piecewise-linear angle-of-attack schedule over physical time (CASES.md `control.alpha_deg`).
@@ -155,6 +181,8 @@ pub enum ControlLaw<'a> {
     Pitch(&'a PitchHistory),
     /// theta = alpha(t) + gamma_f(x): turns an alpha guess into a pitch history.
     Alpha(&'a AlphaSchedule),
+    /// theta = alpha + gamma_f(x), alpha on the grid: the optimiser's control.
+    AlphaGrid(&'a AlphaGrid),
 }
 
 /// One RK4 step of the trajectory, from node `k` to node `k + 1`.
@@ -185,8 +213,11 @@ pub struct Trajectory {
     /// `segments[k]` joins node k to node k + 1.
     pub segments: Vec<Segment>,
     pub switch_node: Option<usize>,
-    /// The pitch history the trajectory flew (for an alpha law: the one it implies).
+    /// The pitch history the trajectory flew (for an alpha law: the one it
+    /// implies at the grid nodes).
     pub pitch: PitchHistory,
+    /// The alpha grid it flew, when flown by [`ControlLaw::AlphaGrid`].
+    pub alpha_grid: Option<AlphaGrid>,
     /// Masses of the design.
     pub entry_mass_kg: f64,
     pub aeroshell_mass_kg: f64,
@@ -217,7 +248,18 @@ impl Trajectory {
     pub fn theta_at_node(&self, k: usize, wind: &Wind) -> f64 {
         match self.phase[k] {
             Phase::Parachute => air_data(&self.x[k], wind).flight_path_angle_rad,
-            Phase::Glide => self.pitch.at(self.s[k]),
+            Phase::Glide => match &self.alpha_grid {
+                Some(a) => a.at(self.s[k]) + air_data(&self.x[k], wind).flight_path_angle_rad,
+                None => self.pitch.at(self.s[k]),
+            },
+        }
+    }
+    /// The grid control the optimiser moves: the alpha nodes when flown by an
+    /// alpha grid, else the pitch nodes.
+    pub fn control_nodes(&self) -> &[f64] {
+        match &self.alpha_grid {
+            Some(a) => &a.alpha_rad,
+            None => &self.pitch.theta_rad,
         }
     }
     /// Air data at every node.
@@ -334,6 +376,7 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
             step_s: h,
             theta_rad: Vec::new(),
         },
+        alpha_grid: None,
         entry_mass_kg: vehicle.entry_mass_kg,
         aeroshell_mass_kg: vehicle.aeroshell_mass_kg,
         parachute_mass_kg: vehicle.parachute_mass_kg,
@@ -441,7 +484,19 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
                 theta_rad: theta,
             }
         }
-        ControlLaw::Alpha(a) => implied_pitch(&traj, a, n + 2, h, &cfg.wind),
+        ControlLaw::Alpha(a) => implied_pitch(&traj, |s| a.at_time(-s), n + 2, h, &cfg.wind),
+        ControlLaw::AlphaGrid(a) => {
+            let mut alpha = a.alpha_rad.clone();
+            let last = *alpha.last().unwrap_or(&0.0);
+            alpha.resize((n + 2).max(alpha.len()), last);
+            let grid = AlphaGrid {
+                step_s: h,
+                alpha_rad: alpha,
+            };
+            let pitch = implied_pitch(&traj, |s| grid.at(s), grid.alpha_rad.len(), h, &cfg.wind);
+            traj.alpha_grid = Some(grid);
+            pitch
+        }
     };
     Ok(traj)
 }
@@ -463,13 +518,17 @@ fn pitch_at(
             lo + (hi - lo) * ((s_q - grid_lo) / h)
         }
         ControlLaw::Alpha(a) => a.at_time(-s_q) + air_data(x, wind).flight_path_angle_rad,
+        ControlLaw::AlphaGrid(a) => {
+            let (lo, hi) = a.interval(n);
+            lo + (hi - lo) * ((s_q - grid_lo) / h) + air_data(x, wind).flight_path_angle_rad
+        }
     }
 }
 
 /// Pitch on the grid implied by an alpha law along a simulated trajectory.
 fn implied_pitch(
     traj: &Trajectory,
-    alpha: &AlphaSchedule,
+    alpha_at_s: impl Fn(f64) -> f64,
     nodes: usize,
     h: f64,
     wind: &Wind,
@@ -483,7 +542,7 @@ fn implied_pitch(
                 .partition_point(|&sk| sk < s - 1e-9 * h)
                 .min(traj.s.len() - 1);
             let gamma = air_data(&traj.x[k], wind).flight_path_angle_rad;
-            alpha.at_time(-s) + gamma
+            alpha_at_s(s) + gamma
         })
         .collect();
     PitchHistory {

@@ -6,7 +6,9 @@ use edlopt::case::{Case, WindDirection, WindProfile, WindSpec};
 use edlopt::dynamics::Phase;
 use edlopt::model::wind::Wind;
 use edlopt::model::{aero, atmosphere};
-use edlopt::simulator::{AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, simulate};
+use edlopt::simulator::{
+    AlphaGrid, AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, Trajectory, simulate,
+};
 
 /// A small deterministic generator (xorshift64*), so failures reproduce.
 struct Rng(u64);
@@ -133,7 +135,16 @@ fn point_partials_match_central_differences_across_the_envelope() {
                     f_scale / x[j].abs().max(1.0),
                 );
             }
-            let fd = (a.l - b.l) / (2.0 * h);
+            // Richardson on the running cost: the cubic rounding of a bound's
+            // penalty (dynamics::Q_BOUND_ROUNDING_PA) has a third derivative
+            // K / delta that a plain central difference at this step resolves
+            // only to ~1e-8; (4 D(h/2) - D(h)) / 3 removes the h^2 term.
+            let (mut xp2, mut xm2) = (x, x);
+            xp2[j] += h / 2.0;
+            xm2[j] -= h / 2.0;
+            let half =
+                (eval(&xp2, theta, cone, diameter).l - eval(&xm2, theta, cone, diameter).l) / h;
+            let fd = (4.0 * half - (a.l - b.l) / (2.0 * h)) / 3.0;
             assert_close(
                 &format!("L_x[{j}] {phase:?} case {i}"),
                 p.l_x[j],
@@ -220,9 +231,40 @@ fn cutoff_and_constraint_partials() {
     );
 }
 
-/// Simulate `design` with `pitch`; (J, psi).
-fn run(cfg: &SimConfig, design: &Design, pitch: &PitchHistory) -> (f64, [f64; 3]) {
-    let t = simulate(cfg, design, ControlLaw::Pitch(pitch)).unwrap();
+/// Which grid control the trajectory flies: the gradients are with respect to its nodes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Law {
+    Pitch,
+    /// The optimiser's: alpha nodes, theta = alpha + gamma_f(x).
+    AlphaGrid,
+}
+
+fn fly(cfg: &SimConfig, design: &Design, law: Law, nodes: &[f64]) -> Trajectory {
+    let step_s = cfg.step_s;
+    match law {
+        Law::Pitch => simulate(
+            cfg,
+            design,
+            ControlLaw::Pitch(&PitchHistory {
+                step_s,
+                theta_rad: nodes.to_vec(),
+            }),
+        ),
+        Law::AlphaGrid => simulate(
+            cfg,
+            design,
+            ControlLaw::AlphaGrid(&AlphaGrid {
+                step_s,
+                alpha_rad: nodes.to_vec(),
+            }),
+        ),
+    }
+    .unwrap()
+}
+
+/// Simulate `design` with the control nodes; (J, psi).
+fn run(cfg: &SimConfig, design: &Design, law: Law, nodes: &[f64]) -> (f64, [f64; 3]) {
+    let t = fly(cfg, design, law, nodes);
     (t.cost(), t.psi(&cfg.entry))
 }
 
@@ -231,7 +273,23 @@ fn run(cfg: &SimConfig, design: &Design, pitch: &PitchHistory) -> (f64, [f64; 3]
 /// of the discrete RK4 map, so agreement is limited by round-off in the
 /// differences only: with steps of 1e-6 relative it is ~1e-5 of each row's
 /// scale (psi values reach 1e5 m; their round-off is ~1e-10 m).
-fn check_trajectory_gradients(case_name: &str, q_bound: Option<f64>, wind: Option<WindSpec>) {
+fn check_trajectory_gradients(
+    case_name: &str,
+    q_bound: Option<f64>,
+    wind: Option<WindSpec>,
+    law: Law,
+) {
+    check_trajectory_gradients_at(case_name, q_bound, wind, law, 15.0);
+}
+
+/// The same with parachute diameter `d0` (m).
+fn check_trajectory_gradients_at(
+    case_name: &str,
+    q_bound: Option<f64>,
+    wind: Option<WindSpec>,
+    law: Law,
+    d0: f64,
+) {
     let mut c = case(case_name);
     if q_bound.is_some() {
         c.constraints.q_max_pa = q_bound;
@@ -242,7 +300,7 @@ fn check_trajectory_gradients(case_name: &str, q_bound: Option<f64>, wind: Optio
     let cfg = SimConfig::from_case(&c);
     let design = Design {
         cone_half_angle_rad: 21f64.to_radians(),
-        parachute_diameter_m: 15.0,
+        parachute_diameter_m: d0,
         switch_s: 23.3,
     };
     let alpha = AlphaSchedule {
@@ -253,8 +311,24 @@ fn check_trajectory_gradients(case_name: &str, q_bound: Option<f64>, wind: Optio
         ],
     };
     let first = simulate(&cfg, &design, ControlLaw::Alpha(&alpha)).unwrap();
-    let pitch = first.pitch.clone();
-    let traj = simulate(&cfg, &design, ControlLaw::Pitch(&pitch)).unwrap();
+    let control: Vec<f64> = match law {
+        Law::Pitch => first.pitch.theta_rad.clone(),
+        Law::AlphaGrid => (0..first.pitch.theta_rad.len())
+            .map(|n| alpha.at_time(-(n as f64) * cfg.step_s))
+            .collect(),
+    };
+    let traj = fly(&cfg, &design, law, &control);
+    // The parachute drag fit's slope jumps at M = 1.01123 (MODEL.md §6.2): an
+    // RK4 stage there has one-sided derivatives the differences average, so
+    // the trajectory must keep clear of it.
+    let kink = (0..traj.s.len())
+        .filter(|&k| traj.phase[k] == edlopt::dynamics::Phase::Parachute)
+        .map(|k| (edlopt::dynamics::air_data(&traj.x[k], &cfg.wind).mach - 1.01123).abs())
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        kink > 1e-3,
+        "{case_name}: a parachute node {kink:.1e} from the Mach kink"
+    );
     let g = gradients(&cfg, &design, &traj);
     let coupled = c.problem == edlopt::case::Problem::GlideParachute;
     let params: &[(usize, f64)] = if coupled {
@@ -272,8 +346,8 @@ fn check_trajectory_gradients(case_name: &str, q_bound: Option<f64>, wind: Optio
             }
             d
         };
-        let (jp, pp) = run(&cfg, &shift(&design, h), &pitch);
-        let (jm, pm) = run(&cfg, &shift(&design, -h), &pitch);
+        let (jp, pp) = run(&cfg, &shift(&design, h), law, &control);
+        let (jm, pm) = run(&cfg, &shift(&design, -h), law, &control);
         let fd_j = (jp - jm) / (2.0 * h);
         assert!(
             (g.cost_design[j] - fd_j).abs() <= 1e-5 * fd_j.abs().max(1.0),
@@ -291,8 +365,8 @@ fn check_trajectory_gradients(case_name: &str, q_bound: Option<f64>, wind: Optio
             );
         }
     }
-    // Smooth pitch bumps (a raised cosine over ~10 s) at several places in the glide.
-    let nodes = pitch.theta_rad.len();
+    // Smooth control bumps (a raised cosine over ~10 s) at several places in the glide.
+    let nodes = control.len();
     let (start, end) = (
         traj.switch_node.map_or(0.0, |k| traj.s[k]),
         traj.duration_s(),
@@ -310,25 +384,18 @@ fn check_trajectory_gradients(case_name: &str, q_bound: Option<f64>, wind: Optio
             })
             .collect();
         let e = 1e-6;
-        let moved = |s: f64| PitchHistory {
-            step_s: cfg.step_s,
-            theta_rad: pitch
-                .theta_rad
-                .iter()
-                .zip(&bump)
-                .map(|(t, b)| t + s * b)
-                .collect(),
-        };
-        let (jp, pp) = run(&cfg, &design, &moved(e));
-        let (jm, pm) = run(&cfg, &design, &moved(-e));
-        let pred_j: f64 = g.cost_theta.iter().zip(&bump).map(|(a, b)| a * b).sum();
+        let moved =
+            |s: f64| -> Vec<f64> { control.iter().zip(&bump).map(|(t, b)| t + s * b).collect() };
+        let (jp, pp) = run(&cfg, &design, law, &moved(e));
+        let (jm, pm) = run(&cfg, &design, law, &moved(-e));
+        let pred_j: f64 = g.cost_control.iter().zip(&bump).map(|(a, b)| a * b).sum();
         let fd_j = (jp - jm) / (2.0 * e);
         assert!(
             (pred_j - fd_j).abs() <= 1e-5 * fd_j.abs().max(1.0),
             "{case_name} bump {frac}: dJ {pred_j} vs {fd_j}"
         );
         for i in 0..3 {
-            let pred: f64 = g.psi_theta[i].iter().zip(&bump).map(|(a, b)| a * b).sum();
+            let pred: f64 = g.psi_control[i].iter().zip(&bump).map(|(a, b)| a * b).sum();
             let fd = (pp[i] - pm[i]) / (2.0 * e);
             let tol = if i == 2 { 2e-3 } else { 1e-4 };
             assert!(
@@ -341,7 +408,12 @@ fn check_trajectory_gradients(case_name: &str, q_bound: Option<f64>, wind: Optio
 
 #[test]
 fn glide_gradients_match_differences() {
-    check_trajectory_gradients("glide_baseline", None, None);
+    check_trajectory_gradients("glide_baseline", None, None, Law::Pitch);
+}
+
+#[test]
+fn glide_gradients_for_the_alpha_grid_match_differences() {
+    check_trajectory_gradients("glide_baseline", None, None, Law::AlphaGrid);
 }
 
 #[test]
@@ -351,12 +423,14 @@ fn glide_gradients_with_active_q_bound_and_wind() {
         scale: 1.0,
         direction: WindDirection::Head,
     };
-    check_trajectory_gradients("glide_baseline", Some(300.0), Some(wind));
+    check_trajectory_gradients("glide_baseline", Some(300.0), Some(wind), Law::Pitch);
+    check_trajectory_gradients("glide_baseline", Some(300.0), Some(wind), Law::AlphaGrid);
 }
 
 #[test]
 fn coupled_gradients_match_differences_including_switch_time() {
-    check_trajectory_gradients("glide_parachute_baseline", None, None);
+    check_trajectory_gradients("glide_parachute_baseline", None, None, Law::Pitch);
+    check_trajectory_gradients("glide_parachute_baseline", None, None, Law::AlphaGrid);
 }
 
 #[test]
@@ -366,7 +440,21 @@ fn coupled_gradients_with_bound_and_head_wind() {
         scale: 0.2,
         direction: WindDirection::Head,
     };
-    check_trajectory_gradients("glide_parachute_qmax600", None, Some(wind));
+    // D0 15 m would put a parachute node 5e-4 from the drag fit's kink at M 1.01123.
+    check_trajectory_gradients_at(
+        "glide_parachute_qmax600",
+        None,
+        Some(wind),
+        Law::Pitch,
+        14.7,
+    );
+    check_trajectory_gradients_at(
+        "glide_parachute_qmax600",
+        None,
+        Some(wind),
+        Law::AlphaGrid,
+        14.7,
+    );
 }
 
 #[test]

@@ -80,22 +80,39 @@ fn glide_baseline_reaches_the_aeroshell_minimum() {
 }
 
 #[test]
-fn results_re_simulate_at_a_finer_step() {
+fn every_shipped_glide_case_converges_and_re_simulates_at_a_finer_step() {
     for name in ["glide_baseline", "glide_head_least_100", "glide_qmax400"] {
         let c = case(name);
         let r = run(&c);
-        assert!(
-            matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled),
-            "{name}: {:?} {}",
+        assert_eq!(
             r.status,
+            SolveStatus::Converged,
+            "{name}: {}",
             r.stop_reason
         );
+        assert!(r.gamma <= 1e-6, "{name}: gamma {}", r.gamma);
         let psi = resimulate(&c, &r, 0.02);
         assert!(
             psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
             "{name}: psi at h = 0.02 s {psi:?}"
         );
     }
+}
+
+#[test]
+fn a_q_bound_of_400_pa_reproduces_table_5_1() {
+    let r = run(&case("glide_qmax400"));
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    // Thesis Table 5-1: 21.3 deg at Qmax 400 Pa.
+    assert!(
+        (r.design.cone_half_angle_deg - 21.3).abs() < 0.3,
+        "{}",
+        r.design.cone_half_angle_deg
+    );
+    // The rounded penalty (1 Pa) holds the bound: the peak sits at, not over, it.
+    assert!(r.max_q_pa <= 400.5 && r.max_q_pa > 395.0, "{}", r.max_q_pa);
+    // Dearer than the unbounded aeroshell minimum.
+    assert!(r.mass_kg.total > 3083.8, "{}", r.mass_kg.total);
 }
 
 #[test]

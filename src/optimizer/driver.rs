@@ -5,19 +5,21 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::lbfgs::Lbfgs;
+use super::newton::steihaug;
 use super::space::{FreeDesign, Linearisation, axpy, design_array, dot, norm};
 use super::{Observer, StartPoint};
 use crate::adjoint::{Workspace, gradients_into};
 use crate::case::{
     CONE_HALF_ANGLE_DEG, Case, Direction, PARACHUTE_DIAMETER_M, Problem, SWITCH_TIME_S,
 };
+use crate::dynamics::{Phase, air_data};
 use crate::result::{
     ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, ProgressEvent, SolveResult,
     SolveStatus, SolverEcho, TrajectoryOut,
 };
 use crate::simulator::{
-    AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, SimError, Trajectory, interpolate,
-    simulate,
+    AlphaGrid, AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, SimError, Trajectory,
+    interpolate, simulate,
 };
 
 /// Solver settings with their defaults filled in.
@@ -57,10 +59,6 @@ impl Settings {
 /// Restart period of the L-BFGS memory (iterations): curvature learnt while a
 /// large penalty dominated misleads once the bound is met.
 const LBFGS_RESTART: u32 = 25;
-
-/// |alpha| beyond which a trial counts as the runaway the thesis saw past 90 deg
-/// (inside it, the alpha-bound penalty in the cost keeps the optimum in range).
-const RUNAWAY_ALPHA_RAD: f64 = 100.0 * std::f64::consts::PI / 180.0;
 
 /// The built-in first guess: alpha linear in time from `alpha_landing` at
 /// t = 0 to `alpha_entry` at t = -GUESS_SPAN_S (held beyond), the pair picked
@@ -130,8 +128,18 @@ fn scaled_norm(psi: &[f64; 3], tol: &[f64; 3]) -> f64 {
 /// Why a trial step was refused.
 enum Refusal {
     Model(SimError),
-    Alpha,
     NotBetter,
+}
+
+/// The simulation setup the optimiser flies: the case's, with the alpha-bound
+/// penalty off, because the optimiser's control is alpha on the grid and its
+/// bound a box the iterates never leave. (A penalty would only see the
+/// finite-difference probes that cross the bound, one-sidedly, and wreck the
+/// Hessian-vector products.)
+fn optimiser_config(case: &Case) -> SimConfig {
+    let mut cfg = SimConfig::from_case(case);
+    cfg.bounds.alpha_weight = 0.0;
+    cfg
 }
 
 /// Solve with explicit settings (see [`super::solve`]).
@@ -142,7 +150,7 @@ pub fn solve_with(
     observer: &mut dyn Observer,
     cancel: &AtomicBool,
 ) -> SolveResult {
-    let cfg = SimConfig::from_case(case);
+    let cfg = optimiser_config(case);
     let tol = settings.tolerance;
     let free = free_design(case);
 
@@ -152,6 +160,8 @@ pub fn solve_with(
         Err((design, e)) => return model_failure(case, &cfg, settings, &design, &e),
     };
     let mut ws = Workspace::default();
+    let mut ws_product = Workspace::default();
+    let mut radius = INITIAL_RADIUS;
     let mut lbfgs = Lbfgs::new(10);
     let mut previous: Option<(Linearisation, Vec<f64>)> = None;
     let mut step_length = 0.02;
@@ -166,16 +176,25 @@ pub fn solve_with(
             break (SolveStatus::Cancelled, "cancelled by request".to_string());
         }
         let grads = gradients_into(&cfg, &cur.design, &cur.traj, &mut ws);
-        let Some(lin) = Linearisation::new(&cur.traj, grads, &free, &tol, &cur.psi) else {
+        let Some(mut lin) = Linearisation::new(&cur.traj, grads, &free, &tol, &cur.psi) else {
             break (
                 SolveStatus::Failed,
                 "the constraint Jacobian is singular: the controls cannot move the entry state"
                     .into(),
             );
         };
+        let constraint_phase = cur.psi_norm > 1.0;
+        let limit = cfg.bounds.alpha_max_rad;
+        let near = near_bound(&lin, cur.traj.control_nodes(), limit);
+        lin.hold_for_corrections(&near);
+        // How the Lagrangian pulls every variable, held ones included: the
+        // sign on a held node says whether the bound is really active.
+        let mut pull = lin.projected_gradient();
+        if !constraint_phase {
+            pull = hold_active_set(&mut lin, near, cur.traj.control_nodes());
+        }
         let pg = lin.projected_gradient();
         gamma = dot(&pg, &pg);
-        let constraint_phase = cur.psi_norm > 1.0;
 
         // L-BFGS pair from the step just taken, on the Lagrangian gradient.
         if let Some((prev, step)) = previous.take()
@@ -242,6 +261,37 @@ pub fn solve_with(
                 &mut damping,
                 &mut last_refusal,
             )
+        } else if settings.direction == Direction::NewtonCg {
+            let mut newton = NewtonContext {
+                cfg: &cfg,
+                cur: &cur,
+                lin: lin.clone(),
+                pg: pg.clone(),
+                pull: &pull,
+                free: &free,
+                tol: &tol,
+                ws: &mut ws_product,
+            };
+            match newton.step(&mut radius, &mut last_refusal) {
+                Some(accepted) => {
+                    step_length = radius;
+                    Some(accepted)
+                }
+                // Newton could not improve (bad curvature far from the optimum,
+                // or a model boundary): one steepest-descent step instead.
+                None => cost_step(
+                    &cfg,
+                    &cur,
+                    &lin,
+                    &pg,
+                    &free,
+                    settings,
+                    &tol,
+                    &Lbfgs::new(0),
+                    &mut step_length,
+                    &mut last_refusal,
+                ),
+            }
         } else {
             let mut attempt = |lbfgs: &Lbfgs| {
                 cost_step(
@@ -279,12 +329,13 @@ pub fn solve_with(
             None => {
                 let why = match &last_refusal {
                     Some(Refusal::Model(e)) => format!("every trial step left the model: {e}"),
-                    Some(Refusal::Alpha) => "every trial step drove |alpha| beyond 100 deg".into(),
                     _ => "no trial step improved".into(),
                 };
                 break if constraint_phase {
                     match last_refusal {
-                        Some(Refusal::Alpha) => (SolveStatus::Diverged, why),
+                        Some(Refusal::Model(SimError::NonFinite { .. })) => {
+                            (SolveStatus::Diverged, why)
+                        }
                         Some(Refusal::Model(_)) => (SolveStatus::OutOfModel, why),
                         _ => (
                             SolveStatus::Infeasible,
@@ -427,6 +478,186 @@ fn cost_step(
     Some((next, step))
 }
 
+/// Trust-region radius of the first Newton step (scaled metric: 1 is an RMS
+/// pitch change of 1 rad over the glide).
+const INITIAL_RADIUS: f64 = 0.05;
+const MAX_RADIUS: f64 = 2.0;
+const MIN_RADIUS: f64 = 1e-9;
+/// Step of the finite-difference Hessian-vector product (scaled metric). The
+/// gradient is exact for the discrete map to round-off (~1e-12 relative), so
+/// a forward difference this short is accurate to ~1e-5 relative.
+const HESSIAN_FD_STEP: f64 = 1e-6;
+/// Times a Newton step is recomputed with the nodes it pushed through the bound held.
+const ACTIVE_SET_PASSES: usize = 2;
+/// Most Hessian-vector products (one simulation + one sweep each) per Newton step.
+const MAX_PRODUCTS: usize = 60;
+
+/// What a Newton step needs: the iterate, its linearisation and a sweep workspace.
+struct NewtonContext<'a> {
+    cfg: &'a SimConfig,
+    cur: &'a Iterate,
+    /// The iteration's linearisation; the step may hold more nodes on the bound.
+    lin: Linearisation,
+    pg: Vec<f64>,
+    /// The Lagrangian gradient on every variable (see [`hold_active_set`]).
+    pull: &'a [f64],
+    free: &'a FreeDesign,
+    tol: &'a [f64; 3],
+    ws: &'a mut Workspace,
+}
+
+impl NewtonContext<'_> {
+    /// The scaled step that puts every held node on the alpha bound.
+    fn onto_bound(&self) -> Vec<f64> {
+        let limit = self.cfg.bounds.alpha_max_rad;
+        let alpha = self.cur.traj.control_nodes();
+        let mut out = vec![0.0; self.lin.len()];
+        for n in 0..self.lin.n_nodes {
+            let j = self.lin.n_design + n;
+            if self.lin.held[j] {
+                let a = alpha.get(n).copied().unwrap_or(0.0);
+                out[j] = (limit.copysign(a) - a) * self.lin.sqrt_w[j];
+            }
+        }
+        out
+    }
+
+    /// The held set grown by the nodes `step` would carry past the alpha
+    /// bound, or `None` if it carries none past.
+    fn held_after(&self, step: &[f64]) -> Option<Vec<bool>> {
+        let limit = self.cfg.bounds.alpha_max_rad;
+        let alpha = self.cur.traj.control_nodes();
+        let mut held = self.lin.held.clone();
+        let mut grown = false;
+        for n in 0..self.lin.n_nodes {
+            let j = self.lin.n_design + n;
+            let moved = alpha.get(n).copied().unwrap_or(0.0) + step[j] / self.lin.sqrt_w[j];
+            if !held[j] && moved.abs() > limit {
+                held[j] = true;
+                grown = true;
+            }
+        }
+        grown.then_some(held)
+    }
+
+    /// `P H P v` for the Lagrangian `J + nu.psi~` with the multipliers held: the
+    /// forward difference of its gradient along `v`.
+    fn hessian_product(&mut self, v: &[f64]) -> Option<Vec<f64>> {
+        let nv = norm(v);
+        if nv == 0.0 {
+            return Some(vec![0.0; v.len()]);
+        }
+        let eps = HESSIAN_FD_STEP / nv;
+        let mut v = v.to_vec();
+        self.lin.project(&mut v);
+        let step: Vec<f64> = v.iter().map(|x| x * eps).collect();
+        let (alpha, design) = self.lin.apply(
+            &step,
+            self.cur.traj.control_nodes(),
+            &self.cur.design,
+            self.free,
+        );
+        let grid = AlphaGrid {
+            step_s: self.cfg.step_s,
+            alpha_rad: alpha,
+        };
+        let traj = simulate(self.cfg, &design, ControlLaw::AlphaGrid(&grid)).ok()?;
+        let grads = gradients_into(self.cfg, &design, &traj, self.ws);
+        let mut hv = self.lin.lagrangian_gradient_of(grads, self.free, self.tol);
+        for (h, p) in hv.iter_mut().zip(&self.pg) {
+            *h = (*h - p) / eps;
+        }
+        self.lin.project(&mut hv);
+        hv.iter().all(|x| x.is_finite()).then_some(hv)
+    }
+
+    /// One trust-region Newton step on the tangent space plus the constraint
+    /// correction, judged on the Lagrangian merit `J + nu.psi~` (to first order
+    /// the correction leaves it unchanged, so the tangent model predicts it).
+    fn step(
+        &mut self,
+        radius: &mut f64,
+        refusal: &mut Option<Refusal>,
+    ) -> Option<(Iterate, Vec<f64>)> {
+        let g_norm = norm(&self.pg);
+        // CG stops at a residual of forcing * its start: tight enough that the
+        // step resolves the penalty's stiff directions (0.5 made it a scaled
+        // gradient step and crawled), tighter still near the optimum.
+        let forcing = (0.1 * g_norm.sqrt()).min(0.01);
+        let mut newton = steihaug(&self.pg.clone(), *radius, forcing, MAX_PRODUCTS, |v| {
+            self.hessian_product(v)
+        })?;
+        // Nodes the step would push through the alpha bound join the held set
+        // (on the bound) and the step is recomputed without them: a clipped
+        // step is not the step the model predicted.
+        for _ in 0..ACTIVE_SET_PASSES {
+            let Some(held) = self.held_after(&newton.step) else {
+                break;
+            };
+            if !self.lin.hold(&held) {
+                break;
+            }
+            self.pg = self.lin.projected_gradient();
+            newton = steihaug(&self.pg.clone(), *radius, forcing, MAX_PRODUCTS, |v| {
+                self.hessian_product(v)
+            })?;
+        }
+        let pg = self.pg.clone();
+        // Held nodes move onto the bound along the step (Bertsekas' projected
+        // Newton: the projection of a gradient step for them), so the step is
+        // continuous in its scale; to first order that lowers the merit by
+        // -P g . onto_bound.
+        let onto_bound = self.onto_bound();
+        let snap_slope = dot(self.pull, &onto_bound);
+        let (cfg, cur, free, tol) = (self.cfg, self.cur, self.free, self.tol);
+        let lin = &self.lin;
+        let merit =
+            |it: &Iterate| it.cost + (0..3).map(|i| lin.nu[i] * it.psi[i] / tol[i]).sum::<f64>();
+        let correction = lin.constraint_step(1.0);
+        let step_norm = norm(&newton.step);
+        let mut a = 1.0;
+        for _ in 0..8 {
+            // The whole composite step scales: a correction applied in full at
+            // every trial scale changes the merit at second order however
+            // short the Newton part, and would refuse every scale alike.
+            let mut step: Vec<f64> = correction.iter().map(|c| a * c).collect();
+            axpy(&mut step, a, &newton.step);
+            axpy(&mut step, a, &onto_bound);
+            let frac = bound_fraction(lin, &step, &cur.design, free, cfg);
+            if frac < 1.0 {
+                step.iter_mut().for_each(|v| *v *= frac);
+            }
+            let predicted = -newton.model_change(&pg, a * frac) - a * frac * snap_slope;
+            if predicted <= 0.0 {
+                *refusal = Some(Refusal::NotBetter);
+                return None;
+            }
+            match trial_with_correction(cfg, cur, lin, &mut step, free, tol) {
+                Ok(next) if next.psi_norm <= 1.0 => {
+                    let actual = merit(cur) - merit(&next);
+                    // Below ~1e-12 of the cost, differences are round-off.
+                    let noise = 1e-12 * cur.cost.abs();
+                    if actual >= 0.1 * predicted - noise {
+                        let rho = actual / predicted;
+                        if rho > 0.75 && newton.on_boundary && a == 1.0 {
+                            *radius = (2.0 * *radius).min(MAX_RADIUS);
+                        } else if rho < 0.25 {
+                            *radius = (0.5 * a * frac * step_norm).max(MIN_RADIUS);
+                        }
+                        return Some((next, step));
+                    }
+                    *refusal = Some(Refusal::NotBetter);
+                }
+                Ok(_) => *refusal = Some(Refusal::NotBetter),
+                Err(r) => *refusal = Some(r),
+            }
+            a *= 0.25;
+            *radius = (a * step_norm).max(MIN_RADIUS);
+        }
+        None
+    }
+}
+
 /// Largest fraction (<= 1) of a scaled step that keeps the design physical
 /// (MODEL.md §5: 0 < delta_c < 90 deg, D0 > 0, t_s1 < 0 and inside the trajectory).
 fn bound_fraction(
@@ -507,43 +738,101 @@ fn trial(
     free: &FreeDesign,
     tol: &[f64; 3],
 ) -> Result<Iterate, Refusal> {
-    let (theta, design) = lin.apply(step, &cur.traj.pitch.theta_rad, &cur.design, free);
-    let pitch = PitchHistory {
+    let (mut alpha, design) = lin.apply(step, cur.traj.control_nodes(), &cur.design, free);
+    // The alpha bound is a box on the nodes: project onto it.
+    let limit = cfg.bounds.alpha_max_rad;
+    for a in alpha.iter_mut() {
+        *a = a.clamp(-limit, limit);
+    }
+    let grid = AlphaGrid {
         step_s: cfg.step_s,
-        theta_rad: theta,
+        alpha_rad: alpha,
     };
-    let traj = simulate(cfg, &design, ControlLaw::Pitch(&pitch)).map_err(Refusal::Model)?;
+    let traj = simulate(cfg, &design, ControlLaw::AlphaGrid(&grid)).map_err(Refusal::Model)?;
     if !traj.cost().is_finite() {
         return Err(Refusal::NotBetter);
-    }
-    if traj.max_abs_alpha_rad(&cfg.wind) > RUNAWAY_ALPHA_RAD {
-        return Err(Refusal::Alpha);
     }
     Ok(Iterate::new(cfg, design, traj, tol))
 }
 
-/// Hold the pitch beyond the cutoff at its value on the last grid node inside
-/// the trajectory (ALGORITHM.md §1: "when S grows, extend it by holding the
-/// last value"). The node just past the cutoff only shapes the final sliver of
-/// a step, so its gradient is tiny and a quasi-Newton step can drive it
-/// anywhere; left alone, that value would be flown as soon as S grows. The
-/// trajectory is re-simulated so the iterate stays exact.
+/// How close to the alpha bound a node counts as on it (rad): Bertsekas'
+/// epsilon-active set. Without it, nodes a hair inside the bound take a full
+/// Newton step, are clipped, and the clipped step's poor model shrinks the
+/// trust region to nothing.
+const ALPHA_ACTIVE_BAND_RAD: f64 = 0.25 * std::f64::consts::PI / 180.0;
+
+/// Control nodes within the active band of the alpha bound.
+fn near_bound(lin: &Linearisation, alpha: &[f64], limit: f64) -> Vec<bool> {
+    let mut near = vec![false; lin.len()];
+    for n in 0..lin.n_nodes {
+        let a = alpha.get(n).copied().unwrap_or(0.0);
+        near[lin.n_design + n] = a.abs() >= limit - ALPHA_ACTIVE_BAND_RAD;
+    }
+    near
+}
+
+/// Hold the active set of the alpha box and return the Lagrangian gradient
+/// `g~ + A~^T nu` on every variable. Start from every node in the band of
+/// the bound; with the multipliers of that set, release the nodes the
+/// Lagrangian pulls inward (their bound is not active), and repeat until the
+/// set settles: then the held nodes all press outward (a KKT point of the
+/// box when the free part of the projected gradient vanishes).
+fn hold_active_set(lin: &mut Linearisation, near: Vec<bool>, alpha: &[f64]) -> Vec<f64> {
+    let unheld = lin.clone();
+    let mut held = near;
+    let mut pull = unheld.projected_gradient();
+    for _ in 0..ACTIVE_SET_PASSES + 2 {
+        let mut trial = unheld.clone();
+        if !held.iter().any(|&h| h) || !trial.hold(&held) {
+            break;
+        }
+        pull = unheld.g.clone();
+        for i in 0..3 {
+            axpy(&mut pull, trial.nu[i], &unheld.a[i]);
+        }
+        let mut changed = false;
+        for n in 0..lin.n_nodes {
+            let j = lin.n_design + n;
+            let a = alpha.get(n).copied().unwrap_or(0.0);
+            if held[j] && a.signum() * pull[j] > 0.0 {
+                held[j] = false;
+                changed = true;
+            }
+        }
+        *lin = trial;
+        if !changed {
+            break;
+        }
+    }
+    pull
+}
+
+/// Hold the control beyond the cutoff at its value on the last grid node
+/// inside the trajectory (ALGORITHM.md §1: "when S grows, extend it by
+/// holding the last value"). The node just past the cutoff only shapes the
+/// final sliver of a step, so its gradient is tiny and a quasi-Newton step
+/// can drive it anywhere; left alone, that value would be flown as soon as S
+/// grows. The trajectory is re-simulated so the iterate stays exact.
 fn hold_beyond_cutoff(cfg: &SimConfig, it: Iterate, tol: &[f64; 3]) -> Iterate {
     let last_inside = (it.traj.duration_s() / cfg.step_s).floor() as usize;
-    let theta = &it.traj.pitch.theta_rad;
-    if last_inside + 1 >= theta.len()
-        || theta[last_inside + 1..]
+    let nodes = it.traj.control_nodes();
+    if last_inside + 1 >= nodes.len()
+        || nodes[last_inside + 1..]
             .iter()
-            .all(|&t| t == theta[last_inside])
+            .all(|&t| t == nodes[last_inside])
     {
         return it;
     }
-    let mut pitch = it.traj.pitch.clone();
-    let hold = pitch.theta_rad[last_inside];
-    for t in pitch.theta_rad[last_inside + 1..].iter_mut() {
-        *t = hold;
+    let mut alpha = nodes.to_vec();
+    let hold = alpha[last_inside];
+    for a in alpha[last_inside + 1..].iter_mut() {
+        *a = hold;
     }
-    match simulate(cfg, &it.design, ControlLaw::Pitch(&pitch)) {
+    let grid = AlphaGrid {
+        step_s: cfg.step_s,
+        alpha_rad: alpha,
+    };
+    match simulate(cfg, &it.design, ControlLaw::AlphaGrid(&grid)) {
         Ok(traj) => Iterate::new(cfg, it.design, traj, tol),
         Err(_) => it,
     }
@@ -575,6 +864,55 @@ fn free_design(case: &Case) -> FreeDesign {
         index,
         sigma: [0.05, 2.0, 5.0],
         design_weight: 1.0,
+    }
+}
+
+/// Alpha at every grid node of a flown trajectory, clamped to the alpha box.
+/// Nodes the glide does not reach (the parachute phase, beyond the cutoff)
+/// take the nearest glide node's value, so moving the switch or the cutoff
+/// flies a continuation of the history.
+fn alpha_nodes(traj: &Trajectory, cfg: &SimConfig) -> Vec<f64> {
+    let h = cfg.step_s;
+    let limit = cfg.bounds.alpha_max_rad;
+    let theta = &traj.pitch.theta_rad;
+    let mut alpha: Vec<Option<f64>> = vec![None; theta.len()];
+    for (k, &s) in traj.s.iter().enumerate() {
+        let n = (s / h).round();
+        if traj.phase[k] != Phase::Glide || (s - n * h).abs() > 1e-6 * h {
+            continue;
+        }
+        if let Some(slot) = alpha.get_mut(n as usize) {
+            let gamma = air_data(&traj.x[k], &cfg.wind).flight_path_angle_rad;
+            *slot = Some((traj.theta_at_node(k, &cfg.wind) - gamma).clamp(-limit, limit));
+        }
+    }
+    let first = alpha.iter().flatten().next().copied().unwrap_or(0.0);
+    let mut last = first;
+    alpha
+        .into_iter()
+        .map(|a| {
+            last = a.unwrap_or(last);
+            last
+        })
+        .collect()
+}
+
+/// Shrink the first guess' parachute until its phase stays inside the drag
+/// fit's Mach range (MODEL.md §6.2). The parachute phase has no control, so
+/// only the design can mend it: integrated backward from landing, a large
+/// canopy's drag raises the speed fast, and a strong head wind raises the air
+/// speed further (the thesis' guess, D0 = 17 m, leaves the fit within 6 s of
+/// landing in the most extreme head wind, where the thesis' optimum is 2.5 m).
+/// Each try costs one parachute phase; at most 20 tries (a factor 0.8 each).
+fn fit_parachute_to_model(cfg: &SimConfig, design: &mut Design) {
+    let level = AlphaSchedule {
+        points: vec![(0.0, 0.0)],
+    };
+    for _ in 0..20 {
+        match simulate(cfg, design, ControlLaw::Alpha(&level)) {
+            Err(SimError::MachOutOfModel { .. }) => design.parachute_diameter_m *= 0.8,
+            _ => return,
+        }
     }
 }
 
@@ -618,6 +956,9 @@ fn first_iterate(
         };
         simulate(cfg, &design, ControlLaw::Pitch(&pitch))
     } else {
+        if !case.design.is_fixed(PARACHUTE_DIAMETER_M) {
+            fit_parachute_to_model(cfg, &mut design);
+        }
         let alpha = match &case.control {
             Some(c) => AlphaSchedule {
                 points: c
@@ -628,11 +969,16 @@ fn first_iterate(
             },
             None => default_alpha_guess(cfg, &design),
         };
-        simulate(cfg, &design, ControlLaw::Alpha(&alpha)).and_then(|t| {
-            let pitch = t.pitch.clone();
-            simulate(cfg, &design, ControlLaw::Pitch(&pitch))
-        })
+        simulate(cfg, &design, ControlLaw::Alpha(&alpha))
     };
+    // The optimiser's control: alpha on the grid, inside its box.
+    let traj = traj.and_then(|t| {
+        let grid = AlphaGrid {
+            step_s: cfg.step_s,
+            alpha_rad: alpha_nodes(&t, cfg),
+        };
+        simulate(cfg, &design, ControlLaw::AlphaGrid(&grid))
+    });
     match traj {
         Ok(t) => Ok(Iterate::new(cfg, design, t, tol)),
         Err(e) => Err((design, e)),
@@ -681,6 +1027,7 @@ fn echo(cfg: &SimConfig, settings: &Settings) -> SolverEcho {
         direction: match settings.direction {
             Direction::Lbfgs => "lbfgs",
             Direction::SteepestDescent => "steepest_descent",
+            Direction::NewtonCg => "newton_cg",
         }
         .into(),
         max_iterations: settings.max_iterations,
@@ -783,7 +1130,7 @@ fn model_failure(
 /// The first-guess trajectory of a case, as a result with zero iterations
 /// (what `edlopt simulate` prints). Leaving the model is an error.
 pub fn first_guess(case: &Case) -> Result<SolveResult, SimError> {
-    let cfg = SimConfig::from_case(case);
+    let cfg = optimiser_config(case);
     let settings = Settings::from_case(case);
     let it = first_iterate(case, &cfg, None, &settings.tolerance).map_err(|(_, e)| e)?;
     let status = if it.psi_norm <= 1.0 {

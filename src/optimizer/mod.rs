@@ -5,6 +5,7 @@
 
 mod driver;
 pub mod lbfgs;
+pub mod newton;
 pub mod space;
 
 use std::sync::atomic::AtomicBool;
