@@ -1,4 +1,5 @@
-//! One simulation, one forward+backward sweep, and a whole solve of the glide baseline.
+//! One simulation, one forward+backward sweep (pitch law and the optimiser's
+//! alpha grid), and whole solves: glide baseline, glide Qmax 400, coupled baseline.
 
 use std::hint::black_box;
 use std::sync::atomic::AtomicBool;
@@ -7,10 +8,14 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use edlopt::adjoint::{Workspace, gradients_into};
 use edlopt::case::Case;
 use edlopt::optimizer::{NoObserver, first_guess, solve};
-use edlopt::simulator::{ControlLaw, Design, PitchHistory, SimConfig, simulate};
+use edlopt::simulator::{AlphaGrid, ControlLaw, Design, PitchHistory, SimConfig, simulate};
 
 fn baseline() -> Case {
     Case::from_json(include_str!("../examples/glide_baseline.json")).expect("shipped case")
+}
+
+fn solve_case(c: &Case) -> u32 {
+    solve(black_box(c), None, &mut NoObserver, &AtomicBool::new(false)).iterations
 }
 
 fn benches(c: &mut Criterion) {
@@ -48,18 +53,39 @@ fn benches(c: &mut Criterion) {
             gradients_into(&cfg, &design, &t, &mut ws).cost_design[0]
         })
     });
+    let grid = AlphaGrid {
+        step_s: cfg.step_s,
+        alpha_rad: (0..pitch.theta_rad.len())
+            .map(|k| {
+                let k = k.min(guess.trajectory.alpha_deg.len() - 1);
+                guess.trajectory.alpha_deg[k].to_radians()
+            })
+            .collect(),
+    };
+    c.bench_function(
+        "forward+backward sweep glide baseline h=0.1, alpha grid",
+        |b| {
+            b.iter(|| {
+                let t = simulate(black_box(&cfg), &design, ControlLaw::AlphaGrid(&grid))
+                    .expect("simulates");
+                gradients_into(&cfg, &design, &t, &mut ws).cost_design[0]
+            })
+        },
+    );
+    let qmax400 =
+        Case::from_json(include_str!("../examples/glide_qmax400.json")).expect("shipped case");
+    let coupled = Case::from_json(include_str!("../examples/glide_parachute_baseline.json"))
+        .expect("shipped case");
     let mut group = c.benchmark_group("solve");
     group.sample_size(10);
     group.bench_function("solve glide baseline (defaults)", |b| {
-        b.iter(|| {
-            solve(
-                black_box(&case),
-                None,
-                &mut NoObserver,
-                &AtomicBool::new(false),
-            )
-            .iterations
-        })
+        b.iter(|| solve_case(&case))
+    });
+    group.bench_function("solve glide Qmax 400 (defaults)", |b| {
+        b.iter(|| solve_case(&qmax400))
+    });
+    group.bench_function("solve coupled baseline (defaults, h=0.025)", |b| {
+        b.iter(|| solve_case(&coupled))
     });
     group.finish();
 }

@@ -25,9 +25,14 @@ pub const DEFAULT_Q_WEIGHT: f64 = 4.0;
 pub const DEFAULT_ALPHA_WEIGHT: f64 = 1.0e5;
 /// Longest trajectory simulated before giving up on the energy cutoff (s).
 pub const MAX_DURATION_S: f64 = 2_000.0;
-/// Default integration step (s) per problem (ALGORITHM.md §6: the coupled problem needs h <= 0.05 s).
+/// Default integration step (s) per problem. The coupled problem is badly
+/// conditioned backward from landing (ALGORITHM.md §6): re-flying the coupled
+/// baseline's optimum at a finer step moves its entry state by 160 m in y and
+/// 1.35 m/s in vx when it was optimised at 0.05 s, and by 80 m and 0.69 m/s
+/// when optimised at 0.025 s — still beyond the 50 m / 1 m/s of an honest
+/// result (tests/solver.rs, ignored test; an open item of issue 4).
 pub const DEFAULT_STEP_GLIDE_S: f64 = 0.1;
-pub const DEFAULT_STEP_GLIDE_PARACHUTE_S: f64 = 0.05;
+pub const DEFAULT_STEP_GLIDE_PARACHUTE_S: f64 = 0.025;
 
 /// Everything about a case that stays fixed while the optimiser works.
 #[derive(Debug, Clone, PartialEq)]

@@ -279,18 +279,21 @@ fn check_trajectory_gradients(
     wind: Option<WindSpec>,
     law: Law,
 ) {
-    check_trajectory_gradients_at(case_name, q_bound, wind, law, 15.0);
+    check_trajectory_gradients_at(case_name, q_bound, wind, law, (15.0, None));
 }
 
-/// The same with parachute diameter `d0` (m).
+/// The same with parachute diameter (m) and integration step (s; the case's default if `None`).
 fn check_trajectory_gradients_at(
     case_name: &str,
     q_bound: Option<f64>,
     wind: Option<WindSpec>,
     law: Law,
-    d0: f64,
+    (d0, step_s): (f64, Option<f64>),
 ) {
     let mut c = case(case_name);
+    if step_s.is_some() {
+        c.solver.step_s = step_s;
+    }
     if q_bound.is_some() {
         c.constraints.q_max_pa = q_bound;
     }
@@ -440,20 +443,21 @@ fn coupled_gradients_with_bound_and_head_wind() {
         scale: 0.2,
         direction: WindDirection::Head,
     };
-    // D0 15 m would put a parachute node 5e-4 from the drag fit's kink at M 1.01123.
+    // D0 15 m would put a parachute node 5e-4 from the drag fit's kink at M
+    // 1.01123 (at h = 0.025 s, D0 14.7 m one 9e-4 from it): D0 14.7 m at 0.05 s keeps clear.
     check_trajectory_gradients_at(
         "glide_parachute_qmax600",
         None,
         Some(wind),
         Law::Pitch,
-        14.7,
+        (14.7, Some(0.05)),
     );
     check_trajectory_gradients_at(
         "glide_parachute_qmax600",
         None,
         Some(wind),
         Law::AlphaGrid,
-        14.7,
+        (14.7, Some(0.05)),
     );
 }
 

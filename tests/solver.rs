@@ -1,4 +1,5 @@
-//! The glide optimiser end to end: thesis baseline, honest results, statuses.
+//! The optimiser end to end: thesis baselines (glide and coupled), honest
+//! results, statuses.
 
 use std::sync::atomic::AtomicBool;
 
@@ -21,12 +22,11 @@ fn resimulate(c: &Case, r: &SolveResult, h: f64) -> [f64; 3] {
     let mut c = c.clone();
     c.solver.step_s = Some(h);
     let cfg = SimConfig::from_case(&c);
-    let mut pts: Vec<(f64, f64)> = r
-        .trajectory
-        .t_s
-        .iter()
-        .zip(&r.trajectory.theta_deg)
-        .map(|(&t, &th)| (t, th.to_radians()))
+    // The glide's pitch: the parachute phase has none (its theta column is gamma_f).
+    let tr = &r.trajectory;
+    let mut pts: Vec<(f64, f64)> = (0..tr.t_s.len())
+        .filter(|&k| tr.phase[k] == "glide")
+        .map(|k| (tr.t_s[k], tr.theta_deg[k].to_radians()))
         .collect();
     pts.reverse(); // increasing time: entry first
     let nodes = (r.flight_time_s / h).ceil() as usize + 2;
@@ -244,4 +244,52 @@ fn results_round_trip_through_json() {
         assert_eq!(back.trajectory.t_s.len(), r.trajectory.t_s.len());
         assert_eq!(back.gamma.is_nan(), r.gamma.is_nan());
     }
+}
+
+#[test]
+fn coupled_baseline_reproduces_table_6_1() {
+    let c = case("glide_parachute_baseline");
+    let r = run(&c);
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    // Thesis Table 6-1: 3087.7 kg, delta_c 19.4 deg, D0 13.7 m, t_s1 -34.2 s.
+    assert!(r.mass_kg.total < 3087.7 + 2.0, "{}", r.mass_kg.total);
+    let d0 = r.design.parachute_diameter_m.unwrap();
+    let ts = r.design.switch_time_s.unwrap();
+    assert!((d0 - 13.7).abs() < 1.0, "D0 {d0}");
+    assert!((ts + 34.2).abs() < 3.0, "t_s1 {ts}");
+    // The alpha box holds exactly in the glide.
+    let tr = &r.trajectory;
+    let max_alpha = (0..tr.t_s.len())
+        .filter(|&k| tr.phase[k] == "glide")
+        .map(|k| tr.alpha_deg[k].abs())
+        .fold(0.0, f64::max);
+    assert!(max_alpha <= 60.0 + 1e-9, "max |alpha| {max_alpha}");
+    // The default coupled step (0.025 s) is reported.
+    assert_eq!(r.solver.step_s, 0.025);
+}
+
+/// Issue 4 item 4, not met yet: halving the step moves the coupled optimum's
+/// entry state by 80 m in y and 0.69 m/s (measured), beyond 50 m / 1 m/s.
+#[test]
+#[ignore = "known gap: coupled results are not yet step-independent to 50 m (80 m measured)"]
+fn coupled_results_are_step_independent() {
+    let c = case("glide_parachute_baseline");
+    let r = run(&c);
+    let psi = resimulate(&c, &r, 0.0125);
+    assert!(
+        psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
+        "psi at h = 0.0125 s {psi:?}"
+    );
+}
+
+#[test]
+fn a_parachute_guess_beyond_the_drag_fit_is_shrunk_not_refused() {
+    // The thesis' guess (D0 17 m) leaves the Mach range within 6 s of landing
+    // in the most extreme head wind; the built-in guess shrinks the canopy.
+    let r = run(&case("glide_parachute_head_most_100"));
+    assert_ne!(r.status, SolveStatus::OutOfModel, "{}", r.stop_reason);
+    assert!(r.constraint_violation.x_m.abs() <= 5.0, "{}", r.stop_reason);
+    assert!(r.design.parachute_diameter_m.unwrap() < 17.0);
+    // Thesis Table 6-6: 3064.5 kg; a lower feasible mass is acceptable (MODEL.md §9).
+    assert!(r.mass_kg.total < 3064.5 + 2.0, "{}", r.mass_kg.total);
 }

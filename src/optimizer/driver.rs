@@ -65,6 +65,7 @@ const LBFGS_RESTART: u32 = 25;
 /// from a coarse grid as the one whose trajectory misses the entry state least
 /// (counting the bound penalties as a miss too).
 const GUESS_SPAN_S: f64 = 200.0;
+const GUESS_STEP_S: f64 = 0.1;
 const GUESS_ALPHAS_DEG: [f64; 17] = [
     -60.0, -50.0, -40.0, -30.0, -20.0, -10.0, 0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0,
     60.0, 70.0,
@@ -144,6 +145,59 @@ fn optimiser_config(case: &Case) -> SimConfig {
 
 /// Solve with explicit settings (see [`super::solve`]).
 pub fn solve_with(
+    case: &Case,
+    settings: &Settings,
+    start: Option<&StartPoint>,
+    observer: &mut dyn Observer,
+    cancel: &AtomicBool,
+) -> SolveResult {
+    if start.is_none()
+        && let Some(coarse) = coarse_start(case, settings, cancel)
+    {
+        return solve_from(case, settings, Some(&coarse), observer, cancel);
+    }
+    solve_from(case, settings, start, observer, cancel)
+}
+
+/// Step of the coarse pre-solve of a fine-stepped case without a warm start.
+const COARSE_STEP_S: f64 = 0.05;
+/// Its iteration budget.
+const COARSE_ITERATIONS: u32 = 200;
+
+/// Solve a fine-stepped case (the coupled default, 0.025 s) once at 0.05 s
+/// from the built-in guess and start the fine solve from that answer, when it
+/// meets the constraints. From the thesis' guess the constraint phase found
+/// the entry state at 0.05 s but not at 0.025 s (Qmax 600 coupled: infeasible
+/// after 500 iterations); re-flown at the fine step the coarse answer misses by
+/// ~160 m, which the fine constraint phase removes in a few iterations. The
+/// coarse solve reports no progress and counts no iterations.
+fn coarse_start(case: &Case, settings: &Settings, cancel: &AtomicBool) -> Option<StartPoint> {
+    let step = case.solver.step_s.unwrap_or(match case.problem {
+        Problem::Glide => crate::simulator::DEFAULT_STEP_GLIDE_S,
+        Problem::GlideParachute => crate::simulator::DEFAULT_STEP_GLIDE_PARACHUTE_S,
+    });
+    if step >= COARSE_STEP_S {
+        return None;
+    }
+    let mut coarse = case.clone();
+    coarse.solver.step_s = Some(COARSE_STEP_S);
+    let coarse_settings = Settings {
+        max_iterations: settings.max_iterations.min(COARSE_ITERATIONS),
+        ..settings.clone()
+    };
+    let r = solve_from(
+        &coarse,
+        &coarse_settings,
+        None,
+        &mut super::NoObserver,
+        cancel,
+    );
+    let feasible = matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled);
+    feasible.then(|| StartPoint::from_result(&r))
+}
+
+/// Solve from a given start (or the built-in guess).
+fn solve_from(
     case: &Case,
     settings: &Settings,
     start: Option<&StartPoint>,
@@ -967,7 +1021,14 @@ fn first_iterate(
                     .map(|p| (p[0], p[1].to_radians()))
                     .collect(),
             },
-            None => default_alpha_guess(cfg, &design),
+            None => {
+                // The guess search flies 289 trajectories: at the glide step it
+                // is 4x cheaper than at the coupled one, and its pick does not
+                // depend on the step the case is optimised at.
+                let mut coarse = cfg.clone();
+                coarse.step_s = cfg.step_s.max(GUESS_STEP_S);
+                default_alpha_guess(&coarse, &design)
+            }
         };
         simulate(cfg, &design, ControlLaw::Alpha(&alpha))
     };

@@ -100,6 +100,7 @@ class Case:
     wind_factor: float = 0.0  # signed: + tail, - head (MODEL.md §4)
     q_max_pa: float | None = None
     q_weight: float = DEFAULT_Q_WEIGHT
+    q_rounding_pa: float = 0.0  # 0: pos()^2 as in /tmp/edlopt-ref; > 0: C2 rounding as in src/dual.rs
     alpha_max_rad: float = math.pi / 2
     alpha_weight: float = DEFAULT_ALPHA_WEIGHT
     raw: dict = field(default_factory=dict)
@@ -192,28 +193,38 @@ def pos(v):
     return ca.fmax(v, 0.0)
 
 
+def hinge_sq(u, delta: float):
+    """pos(u)^2 (delta = 0), or its C2 rounding over (-delta, delta) (`Scalar::smooth_hinge_sq`
+    in src/dual.rs, 'C2-rounded Q-bound penalty': zero below -delta, (u + delta)^3 / (6 delta)
+    inside, u^2 + delta^2 / 3 above)."""
+    if delta <= 0.0:
+        return pos(u) ** 2
+    return ca.if_else(u <= -delta, 0.0,
+                      ca.if_else(u < delta, (u + delta) ** 3 / (6.0 * delta), u**2 + delta**2 / 3.0))
+
+
 def rates(case: Case, x, alpha, delta):
     """Physical-time derivative f(x) and running cost L (MODEL.md §2, §7, §8; src/dynamics.rs `rates`).
 
     x = [x, y, vx, vy] with inertial velocities; alpha = theta - gamma_f.
     """
     w = wind_speed(case, x[1])
-    vxl = x[2] - w  # air-relative horizontal velocity (4.34)
-    v = ca.sqrt(vxl**2 + x[3] ** 2)  # air-relative speed (4.35)
-    q = 0.5 * density(x[1]) * v**2  # dynamic pressure (4.37)
-    cos_g, sin_g = vxl / v, x[3] / v  # flight-path angle gamma_f = atan2(vy, vxl) (4.36)
+    vxl = x[2] - w  # air-relative horizontal velocity (§2)
+    v = ca.sqrt(vxl**2 + x[3] ** 2)  # air-relative speed (§2)
+    q = 0.5 * density(x[1]) * v**2  # dynamic pressure (§2)
+    cos_g, sin_g = vxl / v, x[3] / v  # gamma_f = atan2(vy, vxl) (§2)
     cd, cl = cone_coefficients(delta, ca.cos(alpha), ca.sin(alpha))
     area, mass = aeroshell(case, delta)
     drag, lift = q * area * cd, q * area * cl
     f = ca.vertcat(
         x[2],
         x[3],
-        (-drag * cos_g - lift * sin_g) / mass,  # (4.41)
-        (-drag * sin_g + lift * cos_g) / mass - G0,  # (4.42)
+        (-drag * cos_g - lift * sin_g) / mass,  # §7
+        (-drag * sin_g + lift * cos_g) / mass - G0,
     )
     penalty = 0.0 * q
-    if case.q_max_pa is not None:  # Q bound, pos()^2 penalty (MODEL.md §8, 4.10)
-        penalty += case.q_weight * pos(q - case.q_max_pa) ** 2
+    if case.q_max_pa is not None:  # Q bound, pos()^2 penalty (MODEL.md §8, 4.8–4.10)
+        penalty += case.q_weight * hinge_sq(q - case.q_max_pa, case.q_rounding_pa)
     # |alpha| bound penalty (ALGORITHM.md §6, thesis 7.1); inactive at the default 90 deg.
     penalty += case.alpha_weight * pos(ca.fabs(alpha) - case.alpha_max_rad) ** 2
     return f, penalty, q
@@ -584,6 +595,8 @@ def main(argv=None):
                    help="bound on |d alpha/dt| (deg/s); <= 0 for none")
     p.add_argument("--smooth-weight", type=float, default=DEFAULT_SMOOTH_WEIGHT,
                    help="weight (kg s/rad^2) of the regulariser integral (d alpha/ds)^2 ds")
+    p.add_argument("--q-rounding", type=float, default=0.0, metavar="PA",
+                   help="C2-round the Q-bound penalty over Qmax +- PA (0: the pos()^2 form of /tmp/edlopt-ref)")
     p.add_argument("--max-cpu", type=float, default=120.0, help="ipopt.max_cpu_time per solve (s)")
     p.add_argument("--print-level", type=int, default=0, help="ipopt.print_level (0 for timing)")
     p.add_argument("--edlopt", default=os.environ.get("EDLOPT", "/tmp/edlopt-ref"),
@@ -602,6 +615,7 @@ def main(argv=None):
     print(f"casadi {ca.__version__}; load average {os.getloadavg()}", flush=True)
     for path in args.cases:
         case = Case.load(path)
+        case.q_rounding_pa = args.q_rounding
         cname = os.path.basename(path)
         if args.rust_solve and have_rust:
             walls, res = [], None
@@ -621,6 +635,7 @@ def main(argv=None):
                 nlp = build_nlp(case, n, {"ipopt.print_level": args.print_level, "ipopt.max_cpu_time": args.max_cpu},
                                 smooth_weight=args.smooth_weight, alpha_rate_max_deg_s=rate)
                 x0 = initial_point(nlp, guess)
+                load_before = os.getloadavg()[0]
                 sols = [solve(nlp, x0) for _ in range(args.repeat)]
                 sol = sols[-1]
                 med = lambda f: statistics.median(f(v) for v in sols)
@@ -632,6 +647,7 @@ def main(argv=None):
                     "iterations": sol.iterations, "build_s": nlp.build_s,
                     "ipopt_wall_s": med(lambda v: v.wall_s), "ipopt_proc_s": med(lambda v: v.proc_s),
                     "ipopt_wall_runs_s": [v.wall_s for v in sols],
+                    "load_1min": [load_before, os.getloadavg()[0]],  # before / after the solves
                     "fun_eval_wall_s": med(evals), "split_s": {k: statistics.median(v.t_split[k] for v in sols)
                                                               for k in sol.t_split},
                     "delta_deg": sol.delta_deg, "mass_kg": sol.mass_kg, "penalty_kg": sol.penalty_kg,
@@ -644,7 +660,8 @@ def main(argv=None):
                 print(f"{cname:22s} {guess.name:32s} N={n:4d} {sol.status:26s} it={sol.iterations:4d} "
                       f"wall={row['ipopt_wall_s']:.3f}s proc={row['ipopt_proc_s']:.3f}s "
                       f"delta={sol.delta_deg:.4f} mass={sol.mass_kg:.3f} pen={sol.penalty_kg:.4f} "
-                      f"maxQ={sol.max_q_pa:.2f} S={sol.flight_time_s:.2f}", flush=True)
+                      f"maxQ={sol.max_q_pa:.2f} S={sol.flight_time_s:.2f} "
+                      f"load={row['load_1min'][0]:.2f}/{row['load_1min'][1]:.2f}", flush=True)
                 if args.write_case:
                     os.makedirs(args.write_case, exist_ok=True)
                     tag = gspec.replace(":", "")
