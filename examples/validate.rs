@@ -161,10 +161,10 @@ fn profile_name(p: WindProfile) -> &'static str {
 fn tail_winds() {
     println!("\n## Tail winds by continuation (thesis Tables 6-7 to 6-9)\n");
     println!(
-        "Each run warm-starts from the previous converged one at a 5 % smaller scale, from the no-wind optimum; the loop"
+        "Each run warm-starts from the previous converged one at a 5 % smaller scale, from the no-wind optimum (and, if that"
     );
     println!(
-        "stops at the first scale that does not converge (its status is shown). The same loop with the CLI is in"
+        "does not converge, solves from the built-in guess); the loop stops at the first scale that does not converge (its\nstatus is shown). The same loop with the CLI is in"
     );
     println!("`docs/cases.md` (`edlopt solve --warm-start`).\n");
     println!(
@@ -186,8 +186,16 @@ fn tail_winds() {
             let scale = 0.05 * step as f64;
             let mut c = case("glide_parachute_baseline");
             c.wind = wind(profile, scale, WindDirection::Tail);
-            let (r, _) = timed(&c, Some(&prev));
+            let (mut r, _) = timed(&c, Some(&prev));
             runs += 1;
+            if r.status != SolveStatus::Converged {
+                // The warm start may fail where the built-in guess does not.
+                let (fresh, _) = timed(&c, None);
+                runs += 1;
+                if fresh.status == SolveStatus::Converged || r.status == SolveStatus::OutOfModel {
+                    r = fresh;
+                }
+            }
             if r.status != SolveStatus::Converged {
                 next = format!(
                     "{:.0} %: {} ({})",

@@ -18,8 +18,7 @@ use crate::result::{
     SolveStatus, SolverEcho, TrajectoryOut,
 };
 use crate::simulator::{
-    AlphaGrid, AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, SimError, Trajectory,
-    interpolate, simulate,
+    AlphaGrid, AlphaSchedule, ControlLaw, Design, SimConfig, SimError, Trajectory, simulate,
 };
 
 /// Solver settings with their defaults filled in.
@@ -983,7 +982,10 @@ fn first_iterate(
         parachute_diameter_m: d.parachute_diameter_m,
         switch_s: -d.switch_time_s,
     };
-    let traj = if let Some(sp) = start {
+    // A warm start's history, flown with its design; if that leaves the model
+    // (backward from landing the coupled problem amplifies a small change of
+    // wind into kilometres of altitude), its design with the built-in guess.
+    let warm = start.map(|sp| {
         design.cone_half_angle_rad = sp.cone_half_angle_deg.to_radians();
         if let Some(d0) = sp.parachute_diameter_m {
             design.parachute_diameter_m = d0;
@@ -991,46 +993,43 @@ fn first_iterate(
         if let Some(ts) = sp.switch_time_s {
             design.switch_s = -ts;
         }
-        let mut pts: Vec<(f64, f64)> = sp
-            .theta_deg
+        let mut points: Vec<(f64, f64)> = sp
+            .alpha_deg
             .iter()
-            .map(|&(t, th)| (t, th.to_radians()))
+            .map(|&(t, a)| (t, a.to_radians()))
             .collect();
-        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-        pts.dedup_by(|a, b| a.0 == b.0);
-        let nodes = (cfg.max_duration_s / cfg.step_s) as usize;
-        let last_t = pts.first().map_or(0.0, |p| p.0);
-        let n_used = ((-last_t / cfg.step_s).ceil() as usize + 2).min(nodes);
-        let theta = (0..n_used)
-            .map(|n| interpolate(&pts, -(n as f64) * cfg.step_s))
-            .collect();
-        let pitch = PitchHistory {
-            step_s: cfg.step_s,
-            theta_rad: theta,
-        };
-        simulate(cfg, &design, ControlLaw::Pitch(&pitch))
-    } else {
-        if !case.design.is_fixed(PARACHUTE_DIAMETER_M) {
-            fit_parachute_to_model(cfg, &mut design);
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        points.dedup_by(|a, b| a.0 == b.0);
+        if points.is_empty() {
+            points.push((0.0, 0.0));
         }
-        let alpha = match &case.control {
-            Some(c) => AlphaSchedule {
-                points: c
-                    .alpha_deg
-                    .iter()
-                    .map(|p| (p[0], p[1].to_radians()))
-                    .collect(),
-            },
-            None => {
-                // The guess search flies 289 trajectories: at the glide step it
-                // is 4x cheaper than at the coupled one, and its pick does not
-                // depend on the step the case is optimised at.
-                let mut coarse = cfg.clone();
-                coarse.step_s = cfg.step_s.max(GUESS_STEP_S);
-                default_alpha_guess(&coarse, &design)
+        simulate(cfg, &design, ControlLaw::Alpha(&AlphaSchedule { points }))
+    });
+    let traj = match warm {
+        Some(Ok(t)) => Ok(t),
+        _ => {
+            if start.is_none() && !case.design.is_fixed(PARACHUTE_DIAMETER_M) {
+                fit_parachute_to_model(cfg, &mut design);
             }
-        };
-        simulate(cfg, &design, ControlLaw::Alpha(&alpha))
+            let alpha = match &case.control {
+                Some(c) if start.is_none() => AlphaSchedule {
+                    points: c
+                        .alpha_deg
+                        .iter()
+                        .map(|p| (p[0], p[1].to_radians()))
+                        .collect(),
+                },
+                _ => {
+                    // The guess search flies 289 trajectories: at the glide step it
+                    // is 4x cheaper than at the coupled one, and its pick does not
+                    // depend on the step the case is optimised at.
+                    let mut coarse = cfg.clone();
+                    coarse.step_s = cfg.step_s.max(GUESS_STEP_S);
+                    default_alpha_guess(&coarse, &design)
+                }
+            };
+            simulate(cfg, &design, ControlLaw::Alpha(&alpha))
+        }
     };
     // The optimiser's control: alpha on the grid, inside its box.
     let traj = traj.and_then(|t| {

@@ -32,28 +32,31 @@ impl<F: FnMut(&ProgressEvent)> Observer for F {
     }
 }
 
-/// A warm start: the design and pitch history of an earlier result.
+/// A warm start: the design and angle-of-attack history of an earlier result.
+///
+/// Alpha rather than pitch: it is the optimiser's control, and it is relative
+/// to the air, so a history carries over to a case with another wind (the
+/// thesis' continuation); the same pitch history flown in a stronger tail wind
+/// dives into the ground.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StartPoint {
     pub cone_half_angle_deg: f64,
     pub parachute_diameter_m: Option<f64>,
     pub switch_time_s: Option<f64>,
-    /// `(t_s, theta_deg)` pairs, t_s <= 0, any order.
-    pub theta_deg: Vec<(f64, f64)>,
+    /// `(t_s, alpha_deg)` pairs over the glide, t_s <= 0, any order.
+    pub alpha_deg: Vec<(f64, f64)>,
 }
 
 impl StartPoint {
     pub fn from_result(r: &SolveResult) -> StartPoint {
+        let t = &r.trajectory;
         StartPoint {
             cone_half_angle_deg: r.design.cone_half_angle_deg,
             parachute_diameter_m: r.design.parachute_diameter_m,
             switch_time_s: r.design.switch_time_s,
-            theta_deg: r
-                .trajectory
-                .t_s
-                .iter()
-                .copied()
-                .zip(r.trajectory.theta_deg.iter().copied())
+            alpha_deg: (0..t.t_s.len().min(t.alpha_deg.len()).min(t.phase.len()))
+                .filter(|&k| t.phase[k] == "glide")
+                .map(|k| (t.t_s[k], t.alpha_deg[k]))
                 .collect(),
         }
     }
