@@ -12,9 +12,11 @@
 
 use crate::case::Problem;
 use crate::dual::{Dual, Scalar};
-use crate::dynamics::{Environment, Phase, State, energy_cutoff, rates, terminal_constraints};
+use crate::dynamics::{
+    Attitude, Environment, Phase, State, energy_cutoff, rates, terminal_constraints,
+};
 use crate::model::vehicle::Vehicle;
-use crate::simulator::{Design, SimConfig, Trajectory, linear_pitch, rk4_step};
+use crate::simulator::{Design, SimConfig, Trajectory, linear_control, rk4_step};
 
 /// Dual slots: state 0..4, control at the interval's ends 4 and 5, cone angle 6;
 /// then, in the coupled problem, parachute diameter and switch time (as s1);
@@ -234,16 +236,8 @@ fn step_jacobian<const N: usize>(
         step.eps[step_slot] = 1.0;
     }
     let grid_lo = seg.grid_index as f64 * h;
-    let control = linear_pitch(lo, hi, grid_lo, h);
-    let (xo, zo) = if traj.alpha_grid.is_some() {
-        // theta = alpha + gamma_f(x): the state dependence enters the Jacobian.
-        let wind = env.wind;
-        let pitch =
-            |s: D<N>, x: &State<D<N>>| control(s, x) + x[3].atan2(x[2] - wind.speed_mps(x[1]));
-        rk4_step(seg.phase, &x, D::<N>::cst(0.0), s_a, step, pitch, env)
-    } else {
-        rk4_step(seg.phase, &x, D::<N>::cst(0.0), s_a, step, control, env)
-    };
+    let control = linear_control(lo, hi, grid_lo, h, traj.alpha_grid.is_some());
+    let (xo, zo) = rk4_step(seg.phase, &x, D::<N>::cst(0.0), s_a, step, control, env);
     let mut rows = [xo[0].eps, xo[1].eps, xo[2].eps, xo[3].eps, zo.eps];
     if seg.is_final {
         let omega = energy_cutoff(&xo, entry).eps;
@@ -290,7 +284,7 @@ pub fn point_partials(
     let cone = P::var(cone_half_angle_rad, 5);
     let vehicle = cfg.vehicle(cone, P::var(parachute_diameter_m, 6));
     let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
-    let (f, l) = rates(phase, &xd, P::var(theta_rad, 4), &env);
+    let (f, l) = rates(phase, &xd, Attitude::PitchRad(P::var(theta_rad, 4)), &env);
     let mass = match phase {
         Phase::Glide => vehicle.entry_mass_kg,
         Phase::Parachute => vehicle.descent_mass_kg,

@@ -122,15 +122,23 @@ impl<'a, S: Scalar> Environment<'a, S> {
     }
 }
 
+/// The glide's control at one instant: the pitch, or the angle of attack
+/// itself (`theta = alpha + gamma_f`; given alpha, no round trip through theta).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Attitude<S> {
+    PitchRad(S),
+    AlphaRad(S),
+}
+
 /// Physical time derivative of the state and the running cost L at `x`.
 ///
-/// `theta_rad` (pitch) is the control in the glide phase and ignored in the
+/// `attitude` is the control in the glide phase and ignored in the
 /// parachute phase. Returns `(f, L)`.
 #[inline(always)]
 pub fn rates<S: Scalar>(
     phase: Phase,
     x: &State<S>,
-    theta_rad: S,
+    attitude: Attitude<S>,
     env: &Environment<S>,
 ) -> (State<S>, S) {
     // Only what each phase needs: the glide needs no Mach number, the
@@ -143,10 +151,14 @@ pub fn rates<S: Scalar>(
     let sin_g = x[3] / v;
     let (drag, lift, mass, penalty) = match phase {
         Phase::Glide => {
-            // alpha = theta - gamma_f, through its sine and cosine.
-            let (st, ct) = theta_rad.sin_cos();
-            let cos_a = ct * cos_g + st * sin_g;
-            let sin_a = st * cos_g - ct * sin_g;
+            let (sin_a, cos_a) = match attitude {
+                // alpha = theta - gamma_f, through its sine and cosine.
+                Attitude::PitchRad(theta) => {
+                    let (st, ct) = theta.sin_cos();
+                    (st * cos_g - ct * sin_g, ct * cos_g + st * sin_g)
+                }
+                Attitude::AlphaRad(alpha) => alpha.sin_cos(),
+            };
             let (cd, cl) = cone_coefficients_cs(env.cone_cdo, cos_a, sin_a);
             let qa = q * env.vehicle.aeroshell_area_m2;
             let b = env.bounds;

@@ -10,7 +10,7 @@
 use crate::case::{Case, Problem, VehicleSpec};
 use crate::dual::Scalar;
 use crate::dynamics::{
-    AirData, Bounds, Environment, Phase, State, air_data, energy_cutoff, rates,
+    AirData, Attitude, Bounds, Environment, Phase, State, air_data, energy_cutoff, rates,
     terminal_constraints,
 };
 use crate::model::aero::parachute_mach_in_range;
@@ -311,8 +311,13 @@ pub enum SimError {
 
 /// Right-hand side in time-before-landing: `dX/ds = -f`, `dz/ds = L`.
 #[inline(always)]
-fn rhs_s<S: Scalar>(phase: Phase, x: &State<S>, theta: S, env: &Environment<S>) -> (State<S>, S) {
-    let (f, l) = rates(phase, x, theta, env);
+fn rhs_s<S: Scalar>(
+    phase: Phase,
+    x: &State<S>,
+    attitude: Attitude<S>,
+    env: &Environment<S>,
+) -> (State<S>, S) {
+    let (f, l) = rates(phase, x, attitude, env);
     ([-f[0], -f[1], -f[2], -f[3]], l)
 }
 
@@ -326,7 +331,7 @@ fn axpy<S: Scalar>(x: &State<S>, a: S, k: &State<S>) -> State<S> {
     ]
 }
 
-/// One classical RK4 step of length `h` from `(x, z)` at `s_a`. `theta(s, x)` gives the pitch.
+/// One classical RK4 step of length `h` from `(x, z)` at `s_a`. `theta(s, x)` gives the attitude.
 #[inline]
 pub fn rk4_step<S: Scalar>(
     phase: Phase,
@@ -334,7 +339,7 @@ pub fn rk4_step<S: Scalar>(
     z: S,
     s_a: S,
     h: S,
-    theta: impl Fn(S, &State<S>) -> S,
+    theta: impl Fn(S, &State<S>) -> Attitude<S>,
     env: &Environment<S>,
 ) -> (State<S>, S) {
     let half = h * 0.5;
@@ -353,10 +358,24 @@ pub fn rk4_step<S: Scalar>(
     (out, z + w * (l1 + (l2 + l3) * 2.0 + l4))
 }
 
-/// The pitch on grid interval `[s_lo, s_lo + grid_h]` with end values `lo`, `hi`.
+/// A grid control on interval `[s_lo, s_lo + grid_h]` with end values `lo`,
+/// `hi`: linear in s, read as a pitch or as an angle of attack.
 #[inline]
-pub fn linear_pitch<S: Scalar>(lo: S, hi: S, s_lo: f64, grid_h: f64) -> impl Fn(S, &State<S>) -> S {
-    move |s: S, _x: &State<S>| lo + (hi - lo) * ((s - s_lo) / grid_h)
+pub fn linear_control<S: Scalar>(
+    lo: S,
+    hi: S,
+    s_lo: f64,
+    grid_h: f64,
+    as_alpha: bool,
+) -> impl Fn(S, &State<S>) -> Attitude<S> {
+    move |s: S, _x: &State<S>| {
+        let u = lo + (hi - lo) * ((s - s_lo) / grid_h);
+        if as_alpha {
+            Attitude::AlphaRad(u)
+        } else {
+            Attitude::PitchRad(u)
+        }
+    }
 }
 
 /// Simulate a design flown with a control law. Never panics on a bad design:
@@ -418,7 +437,7 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
             (grid_hi, false)
         };
         let h_seg = s_b - s;
-        let theta_fn = |s_q: f64, xq: &State<f64>| pitch_at(law, s_q, xq, n, grid_lo, h, &cfg.wind);
+        let theta_fn = |s_q: f64, _: &State<f64>| pitch_at(law, s_q, n, grid_lo, h);
         let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
 
         let omega_new = energy_cutoff(&x_new, &cfg.entry);
@@ -506,26 +525,18 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
     Ok(traj)
 }
 
-/// The pitch of a control law at `s_q` inside grid interval `n`.
+/// The attitude a control law flies at `s_q` inside grid interval `n`.
 #[inline]
-fn pitch_at(
-    law: ControlLaw,
-    s_q: f64,
-    x: &State<f64>,
-    n: usize,
-    grid_lo: f64,
-    h: f64,
-    wind: &Wind,
-) -> f64 {
+fn pitch_at(law: ControlLaw, s_q: f64, n: usize, grid_lo: f64, h: f64) -> Attitude<f64> {
     match law {
         ControlLaw::Pitch(p) => {
             let (lo, hi) = p.interval(n);
-            lo + (hi - lo) * ((s_q - grid_lo) / h)
+            Attitude::PitchRad(lo + (hi - lo) * ((s_q - grid_lo) / h))
         }
-        ControlLaw::Alpha(a) => a.at_time(-s_q) + air_data(x, wind).flight_path_angle_rad,
+        ControlLaw::Alpha(a) => Attitude::AlphaRad(a.at_time(-s_q)),
         ControlLaw::AlphaGrid(a) => {
             let (lo, hi) = a.interval(n);
-            lo + (hi - lo) * ((s_q - grid_lo) / h) + air_data(x, wind).flight_path_angle_rad
+            Attitude::AlphaRad(lo + (hi - lo) * ((s_q - grid_lo) / h))
         }
     }
 }
@@ -564,7 +575,7 @@ fn cutoff_step(
     s: f64,
     h_seg: f64,
     env: &Environment<f64>,
-    theta_fn: &impl Fn(f64, &State<f64>) -> f64,
+    theta_fn: &impl Fn(f64, &State<f64>) -> Attitude<f64>,
 ) -> f64 {
     let omega = |hq: f64| {
         let (xq, _) = rk4_step(Phase::Glide, x, z, s, hq, theta_fn, env);
