@@ -547,7 +547,7 @@ components:
           type: object
           additionalProperties: false
           required: [job_id]
-          description: Start from that finished job's design and pitch history. 422 on `warm_start.job_id` if the job does not exist or has no result.
+          description: Start from that finished job's design and angle-of-attack history (wind-independent; the built-in guess with that design if it leaves the model). 422 on `warm_start.job_id` if the job does not exist or has no result.
           properties:
             job_id: {type: string}
     State:

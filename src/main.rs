@@ -42,7 +42,7 @@ enum Command {
         /// Write the iteration history as CSV.
         #[arg(long)]
         history: Option<PathBuf>,
-        /// Start from the design and pitch history of an earlier result JSON.
+        /// Start from the design and angle-of-attack history of an earlier result JSON.
         #[arg(long)]
         warm_start: Option<PathBuf>,
     },
