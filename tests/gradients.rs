@@ -240,26 +240,19 @@ enum Law {
 }
 
 fn fly(cfg: &SimConfig, design: &Design, law: Law, nodes: &[f64]) -> Trajectory {
-    let step_s = cfg.step_s;
-    match law {
-        Law::Pitch => simulate(
-            cfg,
-            design,
-            ControlLaw::Pitch(&PitchHistory {
-                step_s,
-                theta_rad: nodes.to_vec(),
-            }),
-        ),
-        Law::AlphaGrid => simulate(
-            cfg,
-            design,
-            ControlLaw::AlphaGrid(&AlphaGrid {
-                step_s,
-                alpha_rad: nodes.to_vec(),
-            }),
-        ),
-    }
-    .unwrap()
+    let pitch = PitchHistory {
+        step_s: cfg.step_s,
+        theta_rad: nodes.to_vec(),
+    };
+    let grid = AlphaGrid {
+        step_s: cfg.step_s,
+        alpha_rad: nodes.to_vec(),
+    };
+    let control = match law {
+        Law::Pitch => ControlLaw::Pitch(&pitch),
+        Law::AlphaGrid => ControlLaw::AlphaGrid(&grid),
+    };
+    simulate(cfg, design, control).unwrap()
 }
 
 /// Simulate `design` with the control nodes; (J, psi).

@@ -171,11 +171,7 @@ const COARSE_ITERATIONS: u32 = 200;
 /// ~160 m, which the fine constraint phase removes in a few iterations. The
 /// coarse solve reports no progress and counts no iterations.
 fn coarse_start(case: &Case, settings: &Settings, cancel: &AtomicBool) -> Option<StartPoint> {
-    let step = case.solver.step_s.unwrap_or(match case.problem {
-        Problem::Glide => crate::simulator::DEFAULT_STEP_GLIDE_S,
-        Problem::GlideParachute => crate::simulator::DEFAULT_STEP_GLIDE_PARACHUTE_S,
-    });
-    if step >= COARSE_STEP_S {
+    if SimConfig::from_case(case).step_s >= COARSE_STEP_S {
         return None;
     }
     let mut coarse = case.clone();
@@ -302,6 +298,22 @@ fn solve_from(
         }
         iteration += 1;
 
+        // A cost step along the given L-BFGS memory (empty: steepest descent).
+        let cost_step_with =
+            |lbfgs: &Lbfgs, step_length: &mut f64, refusal: &mut Option<Refusal>| {
+                cost_step(
+                    &cfg,
+                    &cur,
+                    &lin,
+                    &pg,
+                    &free,
+                    settings,
+                    &tol,
+                    lbfgs,
+                    step_length,
+                    refusal,
+                )
+            };
         let accepted = if constraint_phase {
             lbfgs.clear();
             constraint_step(
@@ -332,39 +344,14 @@ fn solve_from(
                 }
                 // Newton could not improve (bad curvature far from the optimum,
                 // or a model boundary): one steepest-descent step instead.
-                None => cost_step(
-                    &cfg,
-                    &cur,
-                    &lin,
-                    &pg,
-                    &free,
-                    settings,
-                    &tol,
-                    &Lbfgs::new(0),
-                    &mut step_length,
-                    &mut last_refusal,
-                ),
+                None => cost_step_with(&Lbfgs::new(0), &mut step_length, &mut last_refusal),
             }
         } else {
-            let mut attempt = |lbfgs: &Lbfgs| {
-                cost_step(
-                    &cfg,
-                    &cur,
-                    &lin,
-                    &pg,
-                    &free,
-                    settings,
-                    &tol,
-                    lbfgs,
-                    &mut step_length,
-                    &mut last_refusal,
-                )
-            };
-            let result = attempt(&lbfgs);
+            let result = cost_step_with(&lbfgs, &mut step_length, &mut last_refusal);
             if result.is_none() && !lbfgs.is_empty() {
                 // A quasi-Newton direction that fails is dropped once for steepest descent.
                 lbfgs.clear();
-                attempt(&lbfgs)
+                cost_step_with(&lbfgs, &mut step_length, &mut last_refusal)
             } else {
                 result
             }
