@@ -218,26 +218,34 @@ fn step_jacobian<const N: usize>(
     let n = seg.grid_index;
     let lo = D::var(nodes[n.min(last)], SLOT_CONTROL_LO);
     let hi = D::var(nodes[(n + 1).min(last)], SLOT_CONTROL_HI);
-    let mut s_a = D::cst(seg.s_start);
-    let mut step = D::cst(seg.h);
-    if let Some(sw) = slots.switch {
-        if seg.starts_at_switch {
-            s_a.eps[sw] = 1.0;
-            if !seg.is_final {
-                step.eps[sw] = -1.0;
+    let grid_lo = seg.grid_index as f64 * h;
+    let as_alpha = traj.alpha_grid.is_some();
+    let moves = seg.is_final || seg.starts_at_switch || seg.ends_at_switch;
+    let (xo, zo) = if !moves {
+        // The step's start and length are fixed: plain f64 time.
+        let control = linear_control(lo, hi, grid_lo, h, as_alpha);
+        rk4_step(seg.phase, &x, D::cst(0.0), seg.s_start, seg.h, control, env)
+    } else {
+        let mut s_a = D::cst(seg.s_start);
+        let mut step = D::cst(seg.h);
+        if let Some(sw) = slots.switch {
+            if seg.starts_at_switch {
+                s_a.eps[sw] = 1.0;
+                if !seg.is_final {
+                    step.eps[sw] = -1.0;
+                }
+            }
+            if seg.ends_at_switch {
+                step.eps[sw] = 1.0;
             }
         }
-        if seg.ends_at_switch {
-            step.eps[sw] = 1.0;
+        if seg.is_final {
+            step.eps[slots.step] = 1.0;
         }
-    }
+        let control = linear_control(lo, hi, grid_lo, h, as_alpha);
+        rk4_step(seg.phase, &x, D::cst(0.0), s_a, step, control, env)
+    };
     let step_slot = slots.step;
-    if seg.is_final {
-        step.eps[step_slot] = 1.0;
-    }
-    let grid_lo = seg.grid_index as f64 * h;
-    let control = linear_control(lo, hi, grid_lo, h, traj.alpha_grid.is_some());
-    let (xo, zo) = rk4_step(seg.phase, &x, D::<N>::cst(0.0), s_a, step, control, env);
     let mut rows = [xo[0].eps, xo[1].eps, xo[2].eps, xo[3].eps, zo.eps];
     if seg.is_final {
         let omega = energy_cutoff(&xo, entry).eps;

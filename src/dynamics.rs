@@ -46,6 +46,12 @@ pub struct AirData<S> {
     pub mach: S,
 }
 
+/// Flight-path angle relative to the air, atan2(vy, vx - W(y)) (MODEL.md §2).
+#[inline]
+pub fn flight_path_angle_rad<S: Scalar>(x: &State<S>, wind: &Wind) -> S {
+    x[3].atan2(x[2] - wind.speed_mps(x[1]))
+}
+
 #[inline]
 pub fn air_data<S: Scalar>(x: &State<S>, wind: &Wind) -> AirData<S> {
     let w = wind.speed_mps(x[1]);
@@ -100,6 +106,9 @@ pub struct Environment<'a, S> {
     pub bounds: &'a Bounds,
     /// cos(alpha_max), for the inner loop's test of the alpha bound.
     pub alpha_max_cos: f64,
+    /// 1 / mass of each phase: the inner loop multiplies.
+    pub inv_entry_mass: S,
+    pub inv_descent_mass: S,
 }
 
 impl<'a, S: Scalar> Environment<'a, S> {
@@ -118,6 +127,8 @@ impl<'a, S: Scalar> Environment<'a, S> {
             wind,
             bounds,
             alpha_max_cos: bounds.alpha_max_rad.cos(),
+            inv_entry_mass: S::cst(1.0) / vehicle.entry_mass_kg,
+            inv_descent_mass: S::cst(1.0) / vehicle.descent_mass_kg,
         }
     }
 }
@@ -128,6 +139,31 @@ impl<'a, S: Scalar> Environment<'a, S> {
 pub enum Attitude<S> {
     PitchRad(S),
     AlphaRad(S),
+}
+
+impl<S: Scalar> Attitude<S> {
+    /// The sine and cosine of the attitude angle, evaluated once: the two
+    /// middle RK4 stages fly the same control.
+    #[inline(always)]
+    pub fn trig(self) -> AttitudeTrig<S> {
+        match self {
+            Attitude::PitchRad(theta) => {
+                let (sin, cos) = theta.sin_cos();
+                AttitudeTrig::Pitch { sin, cos }
+            }
+            Attitude::AlphaRad(alpha) => {
+                let (sin, cos) = alpha.sin_cos();
+                AttitudeTrig::Alpha { sin, cos }
+            }
+        }
+    }
+}
+
+/// An [`Attitude`] by the sine and cosine of its angle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AttitudeTrig<S> {
+    Pitch { sin: S, cos: S },
+    Alpha { sin: S, cos: S },
 }
 
 /// Physical time derivative of the state and the running cost L at `x`.
@@ -141,6 +177,24 @@ pub fn rates<S: Scalar>(
     attitude: Attitude<S>,
     env: &Environment<S>,
 ) -> (State<S>, S) {
+    let trig = match phase {
+        Phase::Glide => attitude.trig(),
+        Phase::Parachute => AttitudeTrig::Alpha {
+            sin: S::cst(0.0),
+            cos: S::cst(1.0),
+        },
+    };
+    rates_trig(phase, x, trig, env)
+}
+
+/// [`rates`] given the attitude's sine and cosine.
+#[inline(always)]
+pub fn rates_trig<S: Scalar>(
+    phase: Phase,
+    x: &State<S>,
+    attitude: AttitudeTrig<S>,
+    env: &Environment<S>,
+) -> (State<S>, S) {
     // Only what each phase needs: the glide needs no Mach number, the
     // parachute no flight-path angle (this is the integration's inner loop).
     let w = env.wind.speed_mps(x[1]);
@@ -149,15 +203,14 @@ pub fn rates<S: Scalar>(
     let q = density_kg_m3(x[1]) * v * v * 0.5;
     let cos_g = vxl / v;
     let sin_g = x[3] / v;
-    let (drag, lift, mass, penalty) = match phase {
+    let (drag, lift, inv_mass, penalty) = match phase {
         Phase::Glide => {
             let (sin_a, cos_a) = match attitude {
                 // alpha = theta - gamma_f, through its sine and cosine.
-                Attitude::PitchRad(theta) => {
-                    let (st, ct) = theta.sin_cos();
+                AttitudeTrig::Pitch { sin: st, cos: ct } => {
                     (st * cos_g - ct * sin_g, ct * cos_g + st * sin_g)
                 }
-                Attitude::AlphaRad(alpha) => alpha.sin_cos(),
+                AttitudeTrig::Alpha { sin, cos } => (sin, cos),
             };
             let (cd, cl) = cone_coefficients_cs(env.cone_cdo, cos_a, sin_a);
             let qa = q * env.vehicle.aeroshell_area_m2;
@@ -173,7 +226,7 @@ pub fn rates<S: Scalar>(
                 let over = (sin_a.atan2(cos_a).abs() - b.alpha_max_rad).pos();
                 penalty = penalty + over * over * b.alpha_weight;
             }
-            (qa * cd, qa * cl, env.vehicle.entry_mass_kg, penalty)
+            (qa * cd, qa * cl, env.inv_entry_mass, penalty)
         }
         Phase::Parachute => {
             let mach = v / speed_of_sound_mps(x[1]);
@@ -184,14 +237,14 @@ pub fn rates<S: Scalar>(
                 penalty =
                     (q - qmax).smooth_hinge_sq(Q_BOUND_ROUNDING_PA) * env.bounds.q_weight_parachute;
             }
-            (drag, S::cst(0.0), env.vehicle.descent_mass_kg, penalty)
+            (drag, S::cst(0.0), env.inv_descent_mass, penalty)
         }
     };
     let f = [
         x[2],
         x[3],
-        (-(drag * cos_g) - lift * sin_g) / mass,
-        (lift * cos_g - drag * sin_g) / mass - G0_MPS2,
+        (-(drag * cos_g) - lift * sin_g) * inv_mass,
+        (lift * cos_g - drag * sin_g) * inv_mass - G0_MPS2,
     ];
     (f, penalty)
 }

@@ -8,10 +8,12 @@
 //! integral `z = integral L ds`, so that the cost is `J = m_v + z(S)`.
 
 use crate::case::{Case, Problem, VehicleSpec};
+use std::ops::{Add, Mul, Neg, Sub};
+
 use crate::dual::Scalar;
 use crate::dynamics::{
-    AirData, Attitude, Bounds, Environment, Phase, State, air_data, energy_cutoff, rates,
-    terminal_constraints,
+    AirData, Attitude, AttitudeTrig, Bounds, Environment, Phase, State, air_data, energy_cutoff,
+    flight_path_angle_rad, rates_trig, terminal_constraints,
 };
 use crate::model::aero::parachute_mach_in_range;
 use crate::model::atmosphere;
@@ -252,9 +254,9 @@ impl Trajectory {
     /// Pitch at node `k` (for the parachute phase: gamma_f, alpha = 0).
     pub fn theta_at_node(&self, k: usize, wind: &Wind) -> f64 {
         match self.phase[k] {
-            Phase::Parachute => air_data(&self.x[k], wind).flight_path_angle_rad,
+            Phase::Parachute => flight_path_angle_rad(&self.x[k], wind),
             Phase::Glide => match &self.alpha_grid {
-                Some(a) => a.at(self.s[k]) + air_data(&self.x[k], wind).flight_path_angle_rad,
+                Some(a) => a.at(self.s[k]) + flight_path_angle_rad(&self.x[k], wind),
                 None => self.pitch.at(self.s[k]),
             },
         }
@@ -281,10 +283,7 @@ impl Trajectory {
     pub fn max_abs_alpha_rad(&self, wind: &Wind) -> f64 {
         (0..self.s.len())
             .filter(|&k| self.phase[k] == Phase::Glide)
-            .map(|k| {
-                (self.theta_at_node(k, wind) - air_data(&self.x[k], wind).flight_path_angle_rad)
-                    .abs()
-            })
+            .map(|k| (self.theta_at_node(k, wind) - flight_path_angle_rad(&self.x[k], wind)).abs())
             .fold(0.0, f64::max)
     }
 }
@@ -309,67 +308,89 @@ pub enum SimError {
     },
 }
 
-/// Right-hand side in time-before-landing: `dX/ds = -f`, `dz/ds = L`.
 #[inline(always)]
-fn rhs_s<S: Scalar>(
-    phase: Phase,
-    x: &State<S>,
-    attitude: Attitude<S>,
-    env: &Environment<S>,
-) -> (State<S>, S) {
-    let (f, l) = rates(phase, x, attitude, env);
-    ([-f[0], -f[1], -f[2], -f[3]], l)
-}
-
-#[inline(always)]
-fn axpy<S: Scalar>(x: &State<S>, a: S, k: &State<S>) -> State<S> {
+fn axpy<S: Scalar + Mul<T, Output = S>, T: Copy>(x: &State<S>, a: T, k: &State<S>) -> State<S> {
     [
-        x[0] + a * k[0],
-        x[1] + a * k[1],
-        x[2] + a * k[2],
-        x[3] + a * k[3],
+        x[0] + k[0] * a,
+        x[1] + k[1] * a,
+        x[2] + k[2] * a,
+        x[3] + k[3] * a,
     ]
 }
 
-/// One classical RK4 step of length `h` from `(x, z)` at `s_a`. `theta(s, x)` gives the attitude.
+/// One classical RK4 step of length `h` from `(x, z)` at `s_a`, in
+/// time-before-landing (`dX/ds = -f`, `dz/ds = L`). `control(s)` gives the
+/// glide's attitude; it is evaluated once per distinct stage time.
+///
+/// Time has its own type `T`: plain `f64` on the sweep's ordinary steps,
+/// whose start and length carry no derivatives (half the multiplications of a
+/// dual-by-dual product), the state's scalar where they do.
 #[inline]
-pub fn rk4_step<S: Scalar>(
+pub fn rk4_step<S, T>(
     phase: Phase,
     x: &State<S>,
     z: S,
-    s_a: S,
-    h: S,
-    theta: impl Fn(S, &State<S>) -> Attitude<S>,
+    s_a: T,
+    h: T,
+    control: impl Fn(T) -> Attitude<S>,
     env: &Environment<S>,
-) -> (State<S>, S) {
+) -> (State<S>, S)
+where
+    S: Scalar + Mul<T, Output = S>,
+    T: StepTime,
+{
     let half = h * 0.5;
-    let (k1, l1) = rhs_s(phase, x, theta(s_a, x), env);
-    let x2 = axpy(x, half, &k1);
-    let (k2, l2) = rhs_s(phase, &x2, theta(s_a + half, &x2), env);
-    let x3 = axpy(x, half, &k2);
-    let (k3, l3) = rhs_s(phase, &x3, theta(s_a + half, &x3), env);
-    let x4 = axpy(x, h, &k3);
-    let (k4, l4) = rhs_s(phase, &x4, theta(s_a + h, &x4), env);
-    let w = h / 6.0;
+    let trig = |s: T| match phase {
+        Phase::Glide => control(s).trig(),
+        Phase::Parachute => AttitudeTrig::Alpha {
+            sin: S::cst(0.0),
+            cos: S::cst(1.0),
+        },
+    };
+    let (u1, u23, u4) = (trig(s_a), trig(s_a + half), trig(s_a + h));
+    let back_half = -half;
+    let (k1, l1) = rates_trig(phase, x, u1, env);
+    let x2 = axpy(x, back_half, &k1);
+    let (k2, l2) = rates_trig(phase, &x2, u23, env);
+    let x3 = axpy(x, back_half, &k2);
+    let (k3, l3) = rates_trig(phase, &x3, u23, env);
+    let x4 = axpy(x, -h, &k3);
+    let (k4, l4) = rates_trig(phase, &x4, u4, env);
+    let w = h * (1.0 / 6.0);
     let mut out = *x;
     for i in 0..4 {
-        out[i] = x[i] + w * (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]);
+        out[i] = x[i] - (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * w;
     }
-    (out, z + w * (l1 + (l2 + l3) * 2.0 + l4))
+    (out, z + (l1 + (l2 + l3) * 2.0 + l4) * w)
+}
+
+/// The arithmetic a step's start and length need (`f64`, or a dual when they move).
+pub trait StepTime:
+    Copy + Add<Output = Self> + Neg<Output = Self> + Mul<f64, Output = Self> + Sub<f64, Output = Self>
+{
+}
+impl<T> StepTime for T where
+    T: Copy + Add<Output = T> + Neg<Output = T> + Mul<f64, Output = T> + Sub<f64, Output = T>
+{
 }
 
 /// A grid control on interval `[s_lo, s_lo + grid_h]` with end values `lo`,
 /// `hi`: linear in s, read as a pitch or as an angle of attack.
 #[inline]
-pub fn linear_control<S: Scalar>(
+pub fn linear_control<S, T>(
     lo: S,
     hi: S,
     s_lo: f64,
     grid_h: f64,
     as_alpha: bool,
-) -> impl Fn(S, &State<S>) -> Attitude<S> {
-    move |s: S, _x: &State<S>| {
-        let u = lo + (hi - lo) * ((s - s_lo) / grid_h);
+) -> impl Fn(T) -> Attitude<S>
+where
+    S: Scalar + Mul<T, Output = S>,
+    T: StepTime,
+{
+    let inv_h = 1.0 / grid_h;
+    move |s: T| {
+        let u = lo + (hi - lo) * ((s - s_lo) * inv_h);
         if as_alpha {
             Attitude::AlphaRad(u)
         } else {
@@ -437,7 +458,7 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
             (grid_hi, false)
         };
         let h_seg = s_b - s;
-        let theta_fn = |s_q: f64, _: &State<f64>| pitch_at(law, s_q, n, grid_lo, h);
+        let theta_fn = |s_q: f64| pitch_at(law, s_q, n, grid_lo, h);
         let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
 
         let omega_new = energy_cutoff(&x_new, &cfg.entry);
@@ -557,7 +578,7 @@ fn implied_pitch(
                 .s
                 .partition_point(|&sk| sk < s - 1e-9 * h)
                 .min(traj.s.len() - 1);
-            let gamma = air_data(&traj.x[k], wind).flight_path_angle_rad;
+            let gamma = flight_path_angle_rad(&traj.x[k], wind);
             alpha_at_s(s) + gamma
         })
         .collect();
@@ -575,7 +596,7 @@ fn cutoff_step(
     s: f64,
     h_seg: f64,
     env: &Environment<f64>,
-    theta_fn: &impl Fn(f64, &State<f64>) -> Attitude<f64>,
+    theta_fn: &impl Fn(f64) -> Attitude<f64>,
 ) -> f64 {
     let omega = |hq: f64| {
         let (xq, _) = rk4_step(Phase::Glide, x, z, s, hq, theta_fn, env);

@@ -12,7 +12,7 @@ use crate::adjoint::{Workspace, gradients_into};
 use crate::case::{
     CONE_HALF_ANGLE_DEG, Case, Direction, PARACHUTE_DIAMETER_M, Problem, SWITCH_TIME_S,
 };
-use crate::dynamics::{Phase, air_data};
+use crate::dynamics::{Phase, flight_path_angle_rad};
 use crate::result::{
     ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, ProgressEvent, SolveResult,
     SolveStatus, SolverEcho, TrajectoryOut,
@@ -922,7 +922,7 @@ fn alpha_nodes(traj: &Trajectory, cfg: &SimConfig) -> Vec<f64> {
             continue;
         }
         if let Some(slot) = alpha.get_mut(n as usize) {
-            let gamma = air_data(&traj.x[k], &cfg.wind).flight_path_angle_rad;
+            let gamma = flight_path_angle_rad(&traj.x[k], &cfg.wind);
             *slot = Some((traj.theta_at_node(k, &cfg.wind) - gamma).clamp(-limit, limit));
         }
     }
