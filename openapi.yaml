@@ -543,6 +543,10 @@ components:
               enum: [newton_cg, lbfgs, steepest_descent, null]
             stall_cost_kg: {type: [number, 'null']}
             stall_iterations: {type: [integer, 'null']}
+            alpha_rate_weight:
+              type: [number, 'null']
+              minimum: 0
+              description: Weight w (kg s/rad^2) of the alpha-rate regulariser w * integral (d alpha/dt)^2 dt added to the optimiser's objective (not to the reported cost). Default 1e-3 for glide_parachute, 0 for glide; 0 switches it off.
         warm_start:
           type: object
           additionalProperties: false

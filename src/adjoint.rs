@@ -80,7 +80,7 @@ pub fn gradients_into<'w>(
     design: &Design,
     traj: &Trajectory,
     ws: &'w mut Workspace,
-) -> &'w Gradients {
+) -> &'w mut Gradients {
     let nodes = traj.control_nodes().len();
     let g = ws.grads.get_or_insert_with(|| Gradients {
         cost_control: Vec::new(),

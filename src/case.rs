@@ -195,6 +195,9 @@ pub struct SolverSpec {
     /// Stop as `stalled` when the cost changes less than this (kg) over `stall_iterations`.
     pub stall_cost_kg: Option<f64>,
     pub stall_iterations: Option<u32>,
+    /// Weight of the alpha-rate regulariser `w * integral (d alpha/dt)^2 dt`
+    /// (kg s / rad^2, >= 0; 0 switches it off).
+    pub alpha_rate_weight: Option<f64>,
 }
 
 /// Start from a finished job (service only).
@@ -421,6 +424,12 @@ impl Case {
         ] {
             if let Some(val) = val {
                 positive(name, val)?;
+            }
+        }
+        if let Some(w) = s.alpha_rate_weight {
+            finite("solver.alpha_rate_weight", w)?;
+            if w < 0.0 {
+                return Err(CaseError::new("solver.alpha_rate_weight", "must be >= 0"));
             }
         }
         if let Some(g) = s.constraint_gain {

@@ -246,10 +246,15 @@ fn results_round_trip_through_json() {
     }
 }
 
+/// The coupled baseline from the defaults, solved once for the tests that read it.
+fn coupled_baseline() -> &'static SolveResult {
+    static RESULT: std::sync::OnceLock<SolveResult> = std::sync::OnceLock::new();
+    RESULT.get_or_init(|| run(&case("glide_parachute_baseline")))
+}
+
 #[test]
 fn coupled_baseline_reproduces_table_6_1() {
-    let c = case("glide_parachute_baseline");
-    let r = run(&c);
+    let r = coupled_baseline();
     assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
     // Thesis Table 6-1: 3087.7 kg, delta_c 19.4 deg, D0 13.7 m, t_s1 -34.2 s.
     assert!(r.mass_kg.total < 3087.7 + 2.0, "{}", r.mass_kg.total);
@@ -268,17 +273,37 @@ fn coupled_baseline_reproduces_table_6_1() {
     assert_eq!(r.solver.step_s, 0.025);
 }
 
-/// Issue 4 item 4, not met yet: halving the step moves the coupled optimum's
-/// entry state by 80 m in y and 0.69 m/s (measured), beyond 50 m / 1 m/s.
+/// Issue 4 item 4: the returned theta history, re-flown at half the step,
+/// meets the entry state within 50 m / 1 m/s. Without the alpha-rate
+/// regulariser it missed by 80 m in y and 0.69 m/s (alpha jumped 97 deg
+/// between adjacent nodes before the switch); with it, by about 2 m.
 #[test]
-#[ignore = "known gap: coupled results are not yet step-independent to 50 m (80 m measured)"]
 fn coupled_results_are_step_independent() {
     let c = case("glide_parachute_baseline");
-    let r = run(&c);
-    let psi = resimulate(&c, &r, 0.0125);
+    let r = coupled_baseline();
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    for h in [0.0125, 0.00625] {
+        let psi = resimulate(&c, r, h);
+        assert!(
+            psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
+            "psi at h = {h} s {psi:?}"
+        );
+    }
+}
+
+#[test]
+fn the_coupled_pitch_program_is_smooth() {
+    // A history a vehicle can fly: no jumps between adjacent glide nodes
+    // (measured 0.013 deg at most per 0.025 s node with the regulariser; 97
+    // deg without it).
+    let tr = &coupled_baseline().trajectory;
+    let max_jump = (1..tr.t_s.len())
+        .filter(|&k| tr.phase[k] == "glide" && tr.phase[k - 1] == "glide")
+        .map(|k| (tr.alpha_deg[k] - tr.alpha_deg[k - 1]).abs())
+        .fold(0.0, f64::max);
     assert!(
-        psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
-        "psi at h = 0.0125 s {psi:?}"
+        max_jump < 1.0,
+        "largest alpha change between nodes {max_jump} deg"
     );
 }
 
@@ -292,4 +317,27 @@ fn a_parachute_guess_beyond_the_drag_fit_is_shrunk_not_refused() {
     assert!(r.design.parachute_diameter_m.unwrap() < 17.0);
     // Thesis Table 6-6: 3064.5 kg; a lower feasible mass is acceptable (MODEL.md §9).
     assert!(r.mass_kg.total < 3064.5 + 2.0, "{}", r.mass_kg.total);
+}
+
+#[test]
+fn a_design_driven_to_its_physical_limit_says_so() {
+    // Issue 4 item 3. In 130 % of the most extreme head wind the lander's own
+    // drag almost suffices: the optimiser shrinks the parachute until the
+    // cut-back holds it at its lower limit, and the result names the bound.
+    let mut c = case("glide_parachute_head_most_100");
+    c.wind.scale = 1.3;
+    let r = run(&c);
+    assert!(
+        matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled),
+        "{:?}: {}",
+        r.status,
+        r.stop_reason
+    );
+    assert!(r.constraint_violation.x_m.abs() <= 5.0 && r.constraint_violation.y_m.abs() <= 5.0);
+    let d0 = r.design.parachute_diameter_m.unwrap();
+    assert!(d0 > 0.0 && d0 < 0.2, "D0 {d0}");
+    assert_eq!(
+        r.active_bounds.design,
+        vec!["parachute_diameter_m".to_string()]
+    );
 }

@@ -6,9 +6,12 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::lbfgs::Lbfgs;
 use super::newton::steihaug;
-use super::space::{FreeDesign, Linearisation, axpy, design_array, dot, norm};
+use super::smoothing::RateSmoothing;
+use super::space::{
+    FreeDesign, Linearisation, axpy, design_array, dot, glide_interval, hat_weight, norm,
+};
 use super::{Observer, StartPoint};
-use crate::adjoint::{Workspace, gradients_into};
+use crate::adjoint::{Gradients, Workspace, gradients_into};
 use crate::case::{
     CONE_HALF_ANGLE_DEG, Case, Direction, PARACHUTE_DIAMETER_M, Problem, SWITCH_TIME_S,
 };
@@ -34,6 +37,8 @@ pub struct Settings {
     pub direction: Direction,
     pub stall_cost_kg: f64,
     pub stall_iterations: u32,
+    /// Weight of the alpha-rate regulariser (kg s / rad^2; see `smoothing`).
+    pub alpha_rate_weight: f64,
 }
 
 impl Settings {
@@ -51,9 +56,30 @@ impl Settings {
             direction: s.direction.unwrap_or_default(),
             stall_cost_kg: s.stall_cost_kg.unwrap_or(1e-5),
             stall_iterations: s.stall_iterations.unwrap_or(10),
+            alpha_rate_weight: s.alpha_rate_weight.unwrap_or(match case.problem {
+                Problem::Glide => 0.0,
+                Problem::GlideParachute => DEFAULT_ALPHA_RATE_WEIGHT_COUPLED,
+            }),
+        }
+    }
+
+    fn smoothing(&self, cfg: &SimConfig) -> RateSmoothing {
+        RateSmoothing {
+            weight: self.alpha_rate_weight,
+            step_s: cfg.step_s,
         }
     }
 }
+
+/// Default weight of the alpha-rate regulariser in the coupled problem
+/// (kg s / rad^2; see `smoothing`): a 10 deg/s rate held for 10 s costs
+/// 3e-4 kg, a 97 deg jump between 0.025 s nodes 0.11 kg. Measured on the
+/// coupled baseline: without it the theta history re-flown at half the step
+/// misses the entry state by 80 m; with it by 2 m, and the mass is 0.15 kg
+/// lower. The glide problem defaults to none: its answers are already
+/// step-independent (19 m at most, Qmax 400), and with the regulariser the
+/// alpha box's active set on Qmax 400 shrinks a node per iteration and stalls.
+pub const DEFAULT_ALPHA_RATE_WEIGHT_COUPLED: f64 = 1e-3;
 
 /// Restart period of the L-BFGS memory (iterations): curvature learnt while a
 /// large penalty dominated misleads once the bound is met.
@@ -102,23 +128,59 @@ fn linear_guess(alpha_landing_deg: f64, alpha_entry_deg: f64) -> AlphaSchedule {
 struct Iterate {
     design: Design,
     traj: Trajectory,
+    /// J = mass + penalty, as reported.
     cost: f64,
+    /// What the optimiser minimises: J plus the alpha-rate regulariser.
+    objective: f64,
     psi: [f64; 3],
     psi_norm: f64,
+    smoothing: RateSmoothing,
 }
 
 impl Iterate {
-    fn new(cfg: &SimConfig, design: Design, traj: Trajectory, tol: &[f64; 3]) -> Iterate {
+    fn new(
+        cfg: &SimConfig,
+        design: Design,
+        traj: Trajectory,
+        tol: &[f64; 3],
+        smoothing: RateSmoothing,
+    ) -> Iterate {
         let psi = traj.psi(&cfg.entry);
         let psi_norm = scaled_norm(&psi, tol);
+        let cost = traj.cost();
         Iterate {
             design,
-            cost: traj.cost(),
+            cost,
+            objective: cost + smoothing.value(traj.control_nodes()),
             traj,
             psi,
             psi_norm,
+            smoothing,
         }
     }
+
+    /// A trial iterate, with this one's regulariser.
+    fn next(&self, cfg: &SimConfig, design: Design, traj: Trajectory, tol: &[f64; 3]) -> Iterate {
+        Iterate::new(cfg, design, traj, tol, self.smoothing)
+    }
+
+    /// The sweep's gradients plus the regulariser's.
+    fn gradients<'w>(&self, cfg: &SimConfig, ws: &'w mut Workspace) -> &'w Gradients {
+        with_smoothing(cfg, &self.design, &self.traj, self.smoothing, ws)
+    }
+}
+
+/// [`gradients_into`] along `traj` with the regulariser's gradient added to the cost's.
+fn with_smoothing<'w>(
+    cfg: &SimConfig,
+    design: &Design,
+    traj: &Trajectory,
+    smoothing: RateSmoothing,
+    ws: &'w mut Workspace,
+) -> &'w Gradients {
+    let grads = gradients_into(cfg, design, traj, ws);
+    smoothing.add_gradient(traj.control_nodes(), &mut grads.cost_control);
+    grads
 }
 
 fn scaled_norm(psi: &[f64; 3], tol: &[f64; 3]) -> f64 {
@@ -203,7 +265,7 @@ fn solve_from(
     let tol = settings.tolerance;
     let free = free_design(case);
 
-    let first = first_iterate(case, &cfg, start, &tol);
+    let first = first_iterate(case, &cfg, start, &tol, settings.smoothing(&cfg));
     let mut cur = match first {
         Ok(it) => it,
         Err((design, e)) => return model_failure(case, &cfg, settings, &design, &e),
@@ -224,7 +286,7 @@ fn solve_from(
         if cancel.load(Ordering::Relaxed) {
             break (SolveStatus::Cancelled, "cancelled by request".to_string());
         }
-        let grads = gradients_into(&cfg, &cur.design, &cur.traj, &mut ws);
+        let grads = cur.gradients(&cfg, &mut ws);
         let Some(mut lin) = Linearisation::new(&cur.traj, grads, &free, &tol, &cur.psi) else {
             break (
                 SolveStatus::Failed,
@@ -234,7 +296,7 @@ fn solve_from(
         };
         let constraint_phase = cur.psi_norm > 1.0;
         let limit = cfg.bounds.alpha_max_rad;
-        let near = near_bound(&lin, cur.traj.control_nodes(), limit);
+        let near = near_bound(&lin, &cur.traj, limit);
         lin.hold_for_corrections(&near);
         // How the Lagrangian pulls every variable, held ones included: the
         // sign on a held node says whether the bound is really active.
@@ -243,7 +305,7 @@ fn solve_from(
             pull = hold_active_set(&mut lin, near, cur.traj.control_nodes());
         }
         let pg = lin.projected_gradient();
-        gamma = dot(&pg, &pg);
+        gamma = dot(&pg, &precondition(&lin, cur.smoothing, &pg));
 
         // L-BFGS pair from the step just taken, on the Lagrangian gradient.
         if let Some((prev, step)) = previous.take()
@@ -364,7 +426,7 @@ fn solve_from(
                     previous = Some((lin, s));
                 }
                 cur = hold_beyond_cutoff(&cfg, next, &tol);
-                cost_history.push(cur.cost);
+                cost_history.push(cur.objective);
             }
             None => {
                 let why = match &last_refusal {
@@ -486,11 +548,11 @@ fn cost_step(
             }
             match trial_with_correction(cfg, cur, lin, &mut step, free, tol) {
                 Ok(next) => {
-                    let armijo = cur.cost + pred_correction + 1e-4 * a * frac * slope;
+                    let armijo = cur.objective + pred_correction + 1e-4 * a * frac * slope;
                     if next.psi_norm <= 1.0
-                        && next.cost < armijo.min(cur.cost + pred_correction.max(0.0))
+                        && next.objective < armijo.min(cur.objective + pred_correction.max(0.0))
                     {
-                        let better = best.as_ref().is_none_or(|b| next.cost < b.0.cost);
+                        let better = best.as_ref().is_none_or(|b| next.objective < b.0.objective);
                         if better {
                             best = Some((next, step, a));
                         }
@@ -602,13 +664,20 @@ impl NewtonContext<'_> {
             alpha_rad: alpha,
         };
         let traj = simulate(self.cfg, &design, ControlLaw::AlphaGrid(&grid)).ok()?;
-        let grads = gradients_into(self.cfg, &design, &traj, self.ws);
+        let grads = with_smoothing(self.cfg, &design, &traj, self.cur.smoothing, self.ws);
         let mut hv = self.lin.lagrangian_gradient_of(grads, self.free, self.tol);
         for (h, p) in hv.iter_mut().zip(&self.pg) {
             *h = (*h - p) / eps;
         }
         self.lin.project(&mut hv);
         hv.iter().all(|x| x.is_finite()).then_some(hv)
+    }
+
+    /// [`precondition`] with this step's linearisation.
+    fn preconditioner(&self) -> impl Fn(&[f64]) -> Vec<f64> + use<> {
+        let lin = self.lin.clone();
+        let smoothing = self.cur.smoothing;
+        move |r: &[f64]| precondition(&lin, smoothing, r)
     }
 
     /// One trust-region Newton step on the tangent space plus the constraint
@@ -624,9 +693,15 @@ impl NewtonContext<'_> {
         // step resolves the penalty's stiff directions (0.5 made it a scaled
         // gradient step and crawled), tighter still near the optimum.
         let forcing = (0.1 * g_norm.sqrt()).min(0.01);
-        let mut newton = steihaug(&self.pg.clone(), *radius, forcing, MAX_PRODUCTS, |v| {
-            self.hessian_product(v)
-        })?;
+        let pre = self.preconditioner();
+        let mut newton = steihaug(
+            &self.pg.clone(),
+            *radius,
+            forcing,
+            MAX_PRODUCTS,
+            |v| self.hessian_product(v),
+            pre,
+        )?;
         // Nodes the step would push through the alpha bound join the held set
         // (on the bound) and the step is recomputed without them: a clipped
         // step is not the step the model predicted.
@@ -638,9 +713,15 @@ impl NewtonContext<'_> {
                 break;
             }
             self.pg = self.lin.projected_gradient();
-            newton = steihaug(&self.pg.clone(), *radius, forcing, MAX_PRODUCTS, |v| {
-                self.hessian_product(v)
-            })?;
+            let pre = self.preconditioner();
+            newton = steihaug(
+                &self.pg.clone(),
+                *radius,
+                forcing,
+                MAX_PRODUCTS,
+                |v| self.hessian_product(v),
+                pre,
+            )?;
         }
         let pg = self.pg.clone();
         // Held nodes move onto the bound along the step (Bertsekas' projected
@@ -651,10 +732,11 @@ impl NewtonContext<'_> {
         let snap_slope = dot(self.pull, &onto_bound);
         let (cfg, cur, free, tol) = (self.cfg, self.cur, self.free, self.tol);
         let lin = &self.lin;
-        let merit =
-            |it: &Iterate| it.cost + (0..3).map(|i| lin.nu[i] * it.psi[i] / tol[i]).sum::<f64>();
+        let merit = |it: &Iterate| {
+            it.objective + (0..3).map(|i| lin.nu[i] * it.psi[i] / tol[i]).sum::<f64>()
+        };
         let correction = lin.constraint_step(1.0);
-        let step_norm = norm(&newton.step);
+        let step_norm = newton.length;
         let mut a = 1.0;
         for _ in 0..8 {
             // The whole composite step scales: a correction applied in full at
@@ -676,7 +758,7 @@ impl NewtonContext<'_> {
                 Ok(next) if next.psi_norm <= 1.0 => {
                     let actual = merit(cur) - merit(&next);
                     // Below ~1e-12 of the cost, differences are round-off.
-                    let noise = 1e-12 * cur.cost.abs();
+                    let noise = 1e-12 * cur.objective.abs();
                     if actual >= 0.1 * predicted - noise {
                         let rho = actual / predicted;
                         if rho > 0.75 && newton.on_boundary && a == 1.0 {
@@ -696,6 +778,22 @@ impl NewtonContext<'_> {
         }
         None
     }
+}
+
+/// `P M^-1 P r` with `M` the identity plus the alpha-rate regulariser's
+/// (scaled) Hessian: the inverse of the metric the regulariser implies. CG
+/// preconditioned with it meets the regulariser's stiff, exactly known
+/// high-frequency curvature already inverted, its trust region is an
+/// ellipsoid that lets smooth changes go further than rough ones, and Gamma
+/// measured with it does not demand that round-off-sized node wiggles, which
+/// the regulariser's curvature makes expensive in gradient, be resolved.
+fn precondition(lin: &Linearisation, smoothing: RateSmoothing, r: &[f64]) -> Vec<f64> {
+    let mut x = r.to_vec();
+    lin.project(&mut x);
+    let nd = lin.n_design;
+    smoothing.precondition(&lin.sqrt_w[nd..], &lin.held[nd..], &mut x[nd..]);
+    lin.project(&mut x);
+    x
 }
 
 /// Largest fraction (<= 1) of a scaled step that keeps the design physical
@@ -792,7 +890,7 @@ fn trial(
     if !traj.cost().is_finite() {
         return Err(Refusal::NotBetter);
     }
-    Ok(Iterate::new(cfg, design, traj, tol))
+    Ok(cur.next(cfg, design, traj, tol))
 }
 
 /// How close to the alpha bound a node counts as on it (rad): Bertsekas'
@@ -802,11 +900,20 @@ fn trial(
 const ALPHA_ACTIVE_BAND_RAD: f64 = 0.25 * std::f64::consts::PI / 180.0;
 
 /// Control nodes within the active band of the alpha bound.
-fn near_bound(lin: &Linearisation, alpha: &[f64], limit: f64) -> Vec<bool> {
+///
+/// Only nodes that shape the glide count: one in the parachute phase or
+/// beyond the cutoff flies nowhere, so no bound is active on it. (With the
+/// alpha-rate regulariser such nodes follow their neighbours; held, a block
+/// of them on the bound was released one node per iteration from its edge.)
+fn near_bound(lin: &Linearisation, traj: &Trajectory, limit: f64) -> Vec<bool> {
+    let alpha = traj.control_nodes();
+    let h = traj.pitch.step_s;
+    let (start, end) = glide_interval(traj);
     let mut near = vec![false; lin.len()];
     for n in 0..lin.n_nodes {
         let a = alpha.get(n).copied().unwrap_or(0.0);
-        near[lin.n_design + n] = a.abs() >= limit - ALPHA_ACTIVE_BAND_RAD;
+        let flown = hat_weight(n as f64 * h, h, start, end) > 0.0;
+        near[lin.n_design + n] = flown && a.abs() >= limit - ALPHA_ACTIVE_BAND_RAD;
     }
     near
 }
@@ -873,7 +980,7 @@ fn hold_beyond_cutoff(cfg: &SimConfig, it: Iterate, tol: &[f64; 3]) -> Iterate {
         alpha_rad: alpha,
     };
     match simulate(cfg, &it.design, ControlLaw::AlphaGrid(&grid)) {
-        Ok(traj) => Iterate::new(cfg, it.design, traj, tol),
+        Ok(traj) => it.next(cfg, it.design, traj, tol),
         Err(_) => it,
     }
 }
@@ -962,6 +1069,7 @@ fn first_iterate(
     cfg: &SimConfig,
     start: Option<&StartPoint>,
     tol: &[f64; 3],
+    smoothing: RateSmoothing,
 ) -> Result<Iterate, (Design, SimError)> {
     let d = &case.design;
     let mut design = Design {
@@ -1027,7 +1135,7 @@ fn first_iterate(
         simulate(cfg, &design, ControlLaw::AlphaGrid(&grid))
     });
     match traj {
-        Ok(t) => Ok(Iterate::new(cfg, design, t, tol)),
+        Ok(t) => Ok(Iterate::new(cfg, design, t, tol, smoothing)),
         Err(e) => Err((design, e)),
     }
 }
@@ -1179,7 +1287,14 @@ fn model_failure(
 pub fn first_guess(case: &Case) -> Result<SolveResult, SimError> {
     let cfg = optimiser_config(case);
     let settings = Settings::from_case(case);
-    let it = first_iterate(case, &cfg, None, &settings.tolerance).map_err(|(_, e)| e)?;
+    let it = first_iterate(
+        case,
+        &cfg,
+        None,
+        &settings.tolerance,
+        settings.smoothing(&cfg),
+    )
+    .map_err(|(_, e)| e)?;
     let status = if it.psi_norm <= 1.0 {
         SolveStatus::Converged
     } else {

@@ -6,6 +6,7 @@
 mod driver;
 pub mod lbfgs;
 pub mod newton;
+pub mod smoothing;
 pub mod space;
 
 use std::sync::atomic::AtomicBool;
