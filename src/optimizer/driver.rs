@@ -673,11 +673,24 @@ impl NewtonContext<'_> {
         hv.iter().all(|x| x.is_finite()).then_some(hv)
     }
 
-    /// [`precondition`] with this step's linearisation.
-    fn preconditioner(&self) -> impl Fn(&[f64]) -> Vec<f64> + use<> {
+    /// [`precondition`] and its inverse, the trust region's metric, with
+    /// this step's linearisation.
+    #[allow(clippy::type_complexity)]
+    fn preconditioner(
+        &self,
+    ) -> (
+        impl Fn(&[f64]) -> Vec<f64> + use<>,
+        impl Fn(&[f64]) -> Vec<f64> + use<>,
+    ) {
         let lin = self.lin.clone();
+        let (sqrt_w, held, nd) = (lin.sqrt_w.clone(), lin.held.clone(), lin.n_design);
         let smoothing = self.cur.smoothing;
-        move |r: &[f64]| precondition(&lin, smoothing, r)
+        let metric = move |v: &[f64]| {
+            let mut x = v.to_vec();
+            smoothing.apply_metric(&sqrt_w[nd..], &held[nd..], &mut x[nd..]);
+            x
+        };
+        (move |r: &[f64]| precondition(&lin, smoothing, r), metric)
     }
 
     /// One trust-region Newton step on the tangent space plus the constraint
@@ -693,7 +706,7 @@ impl NewtonContext<'_> {
         // step resolves the penalty's stiff directions (0.5 made it a scaled
         // gradient step and crawled), tighter still near the optimum.
         let forcing = (0.1 * g_norm.sqrt()).min(0.01);
-        let pre = self.preconditioner();
+        let (pre, metric) = self.preconditioner();
         let mut newton = steihaug(
             &self.pg.clone(),
             *radius,
@@ -701,6 +714,7 @@ impl NewtonContext<'_> {
             MAX_PRODUCTS,
             |v| self.hessian_product(v),
             pre,
+            metric,
         )?;
         // Nodes the step would push through the alpha bound join the held set
         // (on the bound) and the step is recomputed without them: a clipped
@@ -713,7 +727,7 @@ impl NewtonContext<'_> {
                 break;
             }
             self.pg = self.lin.projected_gradient();
-            let pre = self.preconditioner();
+            let (pre, metric) = self.preconditioner();
             newton = steihaug(
                 &self.pg.clone(),
                 *radius,
@@ -721,6 +735,7 @@ impl NewtonContext<'_> {
                 MAX_PRODUCTS,
                 |v| self.hessian_product(v),
                 pre,
+                metric,
             )?;
         }
         let pg = self.pg.clone();

@@ -32,15 +32,16 @@ impl NewtonStep {
 
 /// Steihaug-Toint conjugate gradient, preconditioned.
 ///
-/// `precond(r)` applies `M^-1` (symmetric positive definite; the identity
-/// gives plain CG); the trust region is `|d|_M <= radius`, its norm carried
-/// by recurrences, so `M` itself is never applied (Conn, Gould & Toint,
-/// *Trust-Region Methods*, Alg. 7.5.1). Stops at the boundary, on negative
-/// curvature, when the preconditioned residual `sqrt(r.M^-1 r)` falls below
-/// `forcing` times its start, after `max_products` products, or when a
-/// product fails (`None` from `hess`: the caller could not evaluate it),
-/// returning the last complete iterate. `None` only if not even the first
-/// product worked.
+/// `precond(r)` applies `M^-1` and `metric(v)` applies `M` (symmetric
+/// positive definite; identities give plain CG); the trust region is
+/// `|d|_M <= radius` (Conn, Gould & Toint, *Trust-Region Methods*,
+/// Alg. 7.5.1). The norms are evaluated, not carried by CG's recurrences:
+/// the Hessian products are finite differences, not exactly symmetric, and
+/// the recurrences drift. Stops at the boundary, on negative curvature,
+/// when the preconditioned residual `sqrt(r.M^-1 r)` falls below `forcing`
+/// times its start, after `max_products` products, or when a product fails
+/// (`None` from `hess`: the caller could not evaluate it), returning the
+/// last complete iterate. `None` only if not even the first product worked.
 pub fn steihaug(
     g: &[f64],
     radius: f64,
@@ -48,6 +49,7 @@ pub fn steihaug(
     max_products: usize,
     mut hess: impl FnMut(&[f64]) -> Option<Vec<f64>>,
     precond: impl Fn(&[f64]) -> Vec<f64>,
+    metric: impl Fn(&[f64]) -> Vec<f64>,
 ) -> Option<NewtonStep> {
     let n = g.len();
     let mut z = vec![0.0; n];
@@ -56,60 +58,59 @@ pub fn steihaug(
     let mut y = precond(&r);
     let mut ry = dot(&r, &y);
     let mut d: Vec<f64> = y.iter().map(|v| -v).collect();
-    // |z|_M^2, z.M d and |d|_M^2.
-    let (mut zz, mut zd, mut dd) = (0.0, 0.0, ry);
     let start = ry.max(0.0).sqrt();
     let mut products = 0;
-    let done = |z: Vec<f64>, hz: Vec<f64>, zz: f64, on_boundary, products| {
+    let done = |z: Vec<f64>, hz: Vec<f64>, on_boundary, products| {
+        let length = dot(&z, &metric(&z)).max(0.0).sqrt();
         Some(NewtonStep {
             step: z,
             h_step: hz,
-            length: f64::sqrt(zz),
+            length,
             on_boundary,
             products,
         })
     };
     if start == 0.0 {
-        return done(z, hz, 0.0, false, 0);
+        return done(z, hz, false, 0);
     }
     while products < max_products {
         let Some(hd) = hess(&d) else {
             return if products == 0 {
                 None
             } else {
-                done(z, hz, zz, false, products)
+                done(z, hz, false, products)
             };
         };
         products += 1;
         let dhd = dot(&d, &hd);
         let alpha = ry / dhd;
-        let zz_next = zz + 2.0 * alpha * zd + alpha * alpha * dd;
-        if dhd <= 0.0 || zz_next >= radius * radius {
+        let mut z_next = z.clone();
+        axpy(&mut z_next, alpha, &d);
+        if dhd <= 0.0 || dot(&z_next, &metric(&z_next)) >= radius * radius {
             // The boundary along d: |z + tau d|_M = radius.
+            let (mz, md) = (metric(&z), metric(&d));
+            let (zz, zd, dd) = (dot(&z, &mz), dot(&z, &md), dot(&d, &md));
             let disc = (zd * zd + dd * (radius * radius - zz)).max(0.0);
             let tau = (-zd + disc.sqrt()) / dd;
             axpy(&mut z, tau, &d);
             axpy(&mut hz, tau, &hd);
-            return done(z, hz, radius * radius, true, products);
+            return done(z, hz, true, products);
         }
-        axpy(&mut z, alpha, &d);
+        z = z_next;
         axpy(&mut hz, alpha, &hd);
         axpy(&mut r, alpha, &hd);
-        zz = zz_next;
         y = precond(&r);
         let ry_next = dot(&r, &y);
         if ry_next.max(0.0).sqrt() <= forcing * start {
-            return done(z, hz, zz, false, products);
+            return done(z, hz, false, products);
         }
         let beta = ry_next / ry;
         ry = ry_next;
-        zd = beta * (zd + alpha * dd);
-        dd = ry + beta * beta * dd;
         for (di, yi) in d.iter_mut().zip(&y) {
             *di = -yi + beta * *di;
         }
     }
-    done(z, hz, zz, false, products)
+    done(z, hz, false, products)
 }
 
 #[cfg(test)]
@@ -135,7 +136,7 @@ mod tests {
     fn interior_solution_is_the_newton_step() {
         let g = [1.0, 1.0, 1.0, 1.0];
         // Residual 1e-9 |g| bounds the step error by 1e-9 |g| / lambda_min = 2e-9.
-        let s = steihaug(&g, 100.0, 1e-9, 50, diag_product, plain).unwrap();
+        let s = steihaug(&g, 100.0, 1e-9, 50, diag_product, plain, plain).unwrap();
         let exact = [-1.0, -0.1, -0.01, -0.001];
         for (a, b) in s.step.iter().zip(exact) {
             assert!((a - b).abs() < 2e-9, "{:?}", s.step);
@@ -151,7 +152,7 @@ mod tests {
     #[test]
     fn trust_region_bounds_the_step() {
         let g = [1.0, 1.0, 1.0, 1.0];
-        let s = steihaug(&g, 0.5, 1e-12, 50, diag_product, plain).unwrap();
+        let s = steihaug(&g, 0.5, 1e-12, 50, diag_product, plain, plain).unwrap();
         assert!((norm(&s.step) - 0.5).abs() < 1e-12);
         assert!(s.on_boundary);
         assert!(s.model_change(&g, 1.0) < 0.0);
@@ -167,6 +168,7 @@ mod tests {
             50,
             |v: &[f64]| Some(vec![-v[0], v[1]]),
             plain,
+            plain,
         )
         .unwrap();
         assert!(s.on_boundary);
@@ -178,7 +180,7 @@ mod tests {
     #[test]
     fn failed_product_keeps_last_iterate() {
         let g = [1.0, 1.0, 1.0, 1.0];
-        assert!(steihaug(&g, 10.0, 1e-12, 50, |_: &[f64]| None, plain).is_none());
+        assert!(steihaug(&g, 10.0, 1e-12, 50, |_: &[f64]| None, plain, plain).is_none());
         let mut calls = 0;
         let s = steihaug(
             &g,
@@ -189,6 +191,7 @@ mod tests {
                 calls += 1;
                 if calls > 2 { None } else { diag_product(v) }
             },
+            plain,
             plain,
         )
         .unwrap();
@@ -205,10 +208,23 @@ mod tests {
             .collect()
     }
 
+    fn diag_metric(v: &[f64]) -> Vec<f64> {
+        diag_product(v).unwrap()
+    }
+
     #[test]
     fn exact_preconditioner_needs_one_product() {
         let g = [1.0, 1.0, 1.0, 1.0];
-        let s = steihaug(&g, 100.0, 1e-12, 50, diag_product, inverse_diag).unwrap();
+        let s = steihaug(
+            &g,
+            100.0,
+            1e-12,
+            50,
+            diag_product,
+            inverse_diag,
+            diag_metric,
+        )
+        .unwrap();
         assert_eq!(s.products, 1);
         for (a, b) in s.step.iter().zip([-1.0, -0.1, -0.01, -0.001]) {
             assert!((a - b).abs() < 1e-14, "{:?}", s.step);
@@ -220,7 +236,7 @@ mod tests {
     #[test]
     fn preconditioned_trust_region_is_the_m_norm_ball() {
         let g = [1.0, 1.0, 1.0, 1.0];
-        let s = steihaug(&g, 0.5, 1e-12, 50, diag_product, inverse_diag).unwrap();
+        let s = steihaug(&g, 0.5, 1e-12, 50, diag_product, inverse_diag, diag_metric).unwrap();
         assert!(s.on_boundary);
         let m_norm = s
             .step

@@ -82,6 +82,27 @@ impl RateSmoothing {
     }
 }
 
+impl RateSmoothing {
+    /// `x + S^-1 R S^-1 x` in place: the metric [`Self::precondition`] inverts
+    /// (the same cut links at held nodes).
+    pub fn apply_metric(&self, scale: &[f64], held: &[bool], x: &mut [f64]) {
+        let n = x.len();
+        if n < 2 || self.weight == 0.0 {
+            return;
+        }
+        let c = 2.0 * self.weight / self.step_s;
+        let u: Vec<f64> = x.iter().zip(scale).map(|(xi, si)| xi / si).collect();
+        for i in 0..n - 1 {
+            if held[i] || held[i + 1] {
+                continue;
+            }
+            let f = c * (u[i] - u[i + 1]);
+            x[i] += f / scale[i];
+            x[i + 1] -= f / scale[i + 1];
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -144,6 +165,23 @@ mod tests {
             }
             let back = x[i] + rv / scale[i];
             assert!((back - r[i]).abs() < 1e-12, "{i}: {back} vs {}", r[i]);
+        }
+    }
+
+    #[test]
+    fn metric_is_the_preconditioners_inverse() {
+        let s = RateSmoothing {
+            weight: 2e-3,
+            step_s: 0.05,
+        };
+        let scale = [0.3, 0.5, 0.2, 0.4, 0.6];
+        let held = [false, true, false, false, false];
+        let r = [1.0, -2.0, 0.5, 3.0, 0.25];
+        let mut x = r;
+        s.precondition(&scale, &held, &mut x);
+        s.apply_metric(&scale, &held, &mut x);
+        for (a, b) in x.iter().zip(r) {
+            assert!((a - b).abs() < 1e-12, "{x:?}");
         }
     }
 }
