@@ -608,6 +608,7 @@ components:
             step_s: {type: number}
             direction: {type: string}
             max_iterations: {type: integer}
+            alpha_rate_weight: {type: number, description: 'the alpha-rate regulariser weight used (kg s/rad^2; 0: none)'}
         active_bounds:
           type: object
           properties:

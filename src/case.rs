@@ -552,6 +552,10 @@ mod tests {
                 "solver.step_s",
             ),
             (
+                |v| v["solver"] = serde_json::json!({"alpha_rate_weight": -1e-3}),
+                "solver.alpha_rate_weight",
+            ),
+            (
                 |v| v["control"] = serde_json::json!({"alpha_deg": [[1.0, 0.0]]}),
                 "control.alpha_deg[0]",
             ),

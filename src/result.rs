@@ -118,6 +118,10 @@ pub struct SolverEcho {
     pub step_s: f64,
     pub direction: String,
     pub max_iterations: u32,
+    /// The alpha-rate regulariser's weight (kg s / rad^2); absent in results
+    /// stored before it existed, which had none.
+    #[serde(default)]
+    pub alpha_rate_weight: f64,
 }
 
 /// Which bounds of the physical design were active when the solve stopped.

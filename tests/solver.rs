@@ -76,6 +76,7 @@ fn glide_baseline_reaches_the_aeroshell_minimum() {
     assert_eq!(events[0].phase, "constraint");
     assert_eq!(events.last().unwrap().phase, "cost");
     assert_eq!(r.solver.step_s, 0.1);
+    assert_eq!(r.solver.alpha_rate_weight, 0.0);
     assert_eq!(r.trajectory.t_s.len(), r.trajectory.phase.len());
 }
 
@@ -269,8 +270,9 @@ fn coupled_baseline_reproduces_table_6_1() {
         .map(|k| tr.alpha_deg[k].abs())
         .fold(0.0, f64::max);
     assert!(max_alpha <= 60.0 + 1e-9, "max |alpha| {max_alpha}");
-    // The default coupled step (0.025 s) is reported.
+    // The default coupled step (0.025 s) and regulariser weight are reported.
     assert_eq!(r.solver.step_s, 0.025);
+    assert_eq!(r.solver.alpha_rate_weight, 1e-3);
 }
 
 /// Issue 4 item 4: the returned theta history, re-flown at half the step,

@@ -876,6 +876,7 @@ mod tests {
                 step_s: 0.9,
                 direction: "lbfgs".into(),
                 max_iterations: 100,
+                alpha_rate_weight: 0.0,
             },
             active_bounds: ActiveBounds::default(),
             trajectory: tr,

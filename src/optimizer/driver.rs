@@ -75,8 +75,8 @@ impl Settings {
 /// (kg s / rad^2; see `smoothing`): a 10 deg/s rate held for 10 s costs
 /// 3e-4 kg, a 97 deg jump between 0.025 s nodes 0.11 kg. Measured on the
 /// coupled baseline: without it the theta history re-flown at half the step
-/// misses the entry state by 80 m; with it by 2 m, and the mass is 0.15 kg
-/// lower. The glide problem defaults to none: its answers are already
+/// misses the entry state by 80 m; with it by a few metres, and the mass is
+/// 0.15 kg lower. The glide problem defaults to none: its answers are already
 /// step-independent (19 m at most, Qmax 400), and with the regulariser the
 /// alpha box's active set on Qmax 400 shrinks a node per iteration and stalls.
 pub const DEFAULT_ALPHA_RATE_WEIGHT_COUPLED: f64 = 1e-3;
@@ -1201,6 +1201,7 @@ fn echo(cfg: &SimConfig, settings: &Settings) -> SolverEcho {
         }
         .into(),
         max_iterations: settings.max_iterations,
+        alpha_rate_weight: settings.alpha_rate_weight,
     }
 }
 
