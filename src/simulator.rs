@@ -28,11 +28,11 @@ pub const DEFAULT_ALPHA_WEIGHT: f64 = 1.0e5;
 /// Longest trajectory simulated before giving up on the energy cutoff (s).
 pub const MAX_DURATION_S: f64 = 2_000.0;
 /// Default integration step (s) per problem. The coupled problem is badly
-/// conditioned backward from landing (ALGORITHM.md §6): re-flying the coupled
-/// baseline's optimum at a finer step moves its entry state by 160 m in y and
-/// 1.35 m/s in vx when it was optimised at 0.05 s, and by 80 m and 0.69 m/s
-/// when optimised at 0.025 s — still beyond the 50 m / 1 m/s of an honest
-/// result (tests/solver.rs, ignored test; an open item of issue 4).
+/// conditioned backward from landing (ALGORITHM.md §6): at 0.025 s, with the
+/// optimiser's alpha-rate regulariser, the coupled baseline's theta history
+/// re-flown at half and a quarter of the step meets the entry state within a
+/// few metres (`tests/solver.rs`). Without the regulariser it missed by 160 m
+/// when optimised at 0.05 s and by 80 m at 0.025 s.
 pub const DEFAULT_STEP_GLIDE_S: f64 = 0.1;
 pub const DEFAULT_STEP_GLIDE_PARACHUTE_S: f64 = 0.025;
 
