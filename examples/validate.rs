@@ -158,13 +158,16 @@ fn profile_name(p: WindProfile) -> &'static str {
 }
 
 /// Tables 6-7 to 6-9: the largest tail wind reached by continuation in 5 % steps.
+/// Smallest continuation step of the tail-wind scale, in tenths of a percent.
+const MIN_CONTINUATION_STEP: u32 = 10;
+
 fn tail_winds() {
     println!("\n## Tail winds by continuation (thesis Tables 6-7 to 6-9)\n");
     println!(
-        "Each run warm-starts from the previous converged one at a 5 % smaller scale, from the no-wind optimum (and, if that"
+        "Each run warm-starts from the previous converged one, from the no-wind optimum. The scale steps by 5 %; when a run"
     );
     println!(
-        "does not converge, solves from the built-in guess); the loop stops at the first scale that does not converge (its\nstatus is shown). The same loop with the CLI is in"
+        "does not converge the step halves (1 % at least) and doubles back after a success; the loop stops when a 1 % step\nfails even from the built-in guess (that run's status is shown). The same loop with the CLI is in"
     );
     println!("`docs/cases.md` (`edlopt solve --warm-start`).\n");
     println!(
@@ -182,13 +185,15 @@ fn tail_winds() {
         let mut reached = (0.0, base.clone());
         let mut next = "—".to_string();
         let mut runs = 0;
-        for step in 1..=20 {
-            let scale = 0.05 * step as f64;
+        // Scale in tenths of a percent, so the steps add up exactly.
+        let (mut scale, mut step) = (0u32, 50u32);
+        while scale + step <= 1000 {
+            let target = scale + step;
             let mut c = case("glide_parachute_baseline");
-            c.wind = wind(profile, scale, WindDirection::Tail);
+            c.wind = wind(profile, target as f64 / 1000.0, WindDirection::Tail);
             let (mut r, _) = timed(&c, Some(&prev));
             runs += 1;
-            if r.status != SolveStatus::Converged {
+            if r.status != SolveStatus::Converged && step == MIN_CONTINUATION_STEP {
                 // The warm start may fail where the built-in guess does not.
                 let (fresh, _) = timed(&c, None);
                 runs += 1;
@@ -196,21 +201,26 @@ fn tail_winds() {
                     r = fresh;
                 }
             }
-            if r.status != SolveStatus::Converged {
+            if r.status == SolveStatus::Converged {
+                scale = target;
+                reached = (target as f64 / 1000.0, r.clone());
+                prev = r;
+                step = (2 * step).min(50);
+            } else if step > MIN_CONTINUATION_STEP {
+                step = (step / 2).max(MIN_CONTINUATION_STEP);
+            } else {
                 next = format!(
-                    "{:.0} %: {} ({})",
-                    scale * 100.0,
+                    "{:.1} %: {} ({})",
+                    target as f64 / 10.0,
                     r.status.as_str(),
                     r.stop_reason
                 );
                 break;
             }
-            reached = (scale, r.clone());
-            prev = r;
         }
         let r = &reached.1;
         println!(
-            "| {} | {thesis} | {:.0} % | {:.2} | {} | {} | {next} | {runs} | {:.1} |",
+            "| {} | {thesis} | {:.1} % | {:.2} | {} | {} | {next} | {runs} | {:.1} |",
             profile_name(profile),
             reached.0 * 100.0,
             r.mass_kg.total,
