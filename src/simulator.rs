@@ -7,9 +7,9 @@
 //! cutoff `Omega = 0`. The state carries a fifth component, the running-cost
 //! integral `z = integral L ds`, so that the cost is `J = m_v + z(S)`.
 
-use crate::case::{Case, Problem, VehicleSpec};
 use std::ops::{Add, Mul, Neg, Sub};
 
+use crate::case::{Case, Problem, VehicleSpec};
 use crate::dual::Scalar;
 use crate::dynamics::{
     AirData, Attitude, AttitudeTrig, Bounds, Environment, Phase, State, air_data, energy_cutoff,
