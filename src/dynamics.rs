@@ -166,6 +166,16 @@ pub enum AttitudeTrig<S> {
     Alpha { sin: S, cos: S },
 }
 
+impl<S: Scalar> AttitudeTrig<S> {
+    /// Zero angle of attack: what the parachute phase, which has no control, is handed.
+    pub fn level() -> Self {
+        AttitudeTrig::Alpha {
+            sin: S::cst(0.0),
+            cos: S::cst(1.0),
+        }
+    }
+}
+
 /// Physical time derivative of the state and the running cost L at `x`.
 ///
 /// `attitude` is the control in the glide phase and ignored in the
@@ -179,10 +189,7 @@ pub fn rates<S: Scalar>(
 ) -> (State<S>, S) {
     let trig = match phase {
         Phase::Glide => attitude.trig(),
-        Phase::Parachute => AttitudeTrig::Alpha {
-            sin: S::cst(0.0),
-            cos: S::cst(1.0),
-        },
+        Phase::Parachute => AttitudeTrig::level(),
     };
     rates_trig(phase, x, trig, env)
 }

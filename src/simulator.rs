@@ -342,10 +342,7 @@ where
     let half = h * 0.5;
     let trig = |s: T| match phase {
         Phase::Glide => control(s).trig(),
-        Phase::Parachute => AttitudeTrig::Alpha {
-            sin: S::cst(0.0),
-            cos: S::cst(1.0),
-        },
+        Phase::Parachute => AttitudeTrig::level(),
     };
     let (u1, u23, u4) = (trig(s_a), trig(s_a + half), trig(s_a + h));
     let back_half = -half;

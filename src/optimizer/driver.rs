@@ -5,7 +5,7 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::lbfgs::Lbfgs;
-use super::newton::steihaug;
+use super::newton::{NewtonStep, steihaug};
 use super::smoothing::RateSmoothing;
 use super::space::{
     FreeDesign, Linearisation, axpy, design_array, dot, glide_interval, hat_weight, norm,
@@ -673,6 +673,22 @@ impl NewtonContext<'_> {
         hv.iter().all(|x| x.is_finite()).then_some(hv)
     }
 
+    /// The trust-region subproblem on the current held set: preconditioned
+    /// Steihaug CG on the projected gradient.
+    fn solve_model(&mut self, radius: f64, forcing: f64) -> Option<NewtonStep> {
+        let (pre, metric) = self.preconditioner();
+        let g = self.pg.clone();
+        steihaug(
+            &g,
+            radius,
+            forcing,
+            MAX_PRODUCTS,
+            |v| self.hessian_product(v),
+            pre,
+            metric,
+        )
+    }
+
     /// [`precondition`] and its inverse, the trust region's metric, with
     /// this step's linearisation.
     #[allow(clippy::type_complexity)]
@@ -706,16 +722,7 @@ impl NewtonContext<'_> {
         // step resolves the penalty's stiff directions (0.5 made it a scaled
         // gradient step and crawled), tighter still near the optimum.
         let forcing = (0.1 * g_norm.sqrt()).min(0.01);
-        let (pre, metric) = self.preconditioner();
-        let mut newton = steihaug(
-            &self.pg.clone(),
-            *radius,
-            forcing,
-            MAX_PRODUCTS,
-            |v| self.hessian_product(v),
-            pre,
-            metric,
-        )?;
+        let mut newton = self.solve_model(*radius, forcing)?;
         // Nodes the step would push through the alpha bound join the held set
         // (on the bound) and the step is recomputed without them: a clipped
         // step is not the step the model predicted.
@@ -727,16 +734,7 @@ impl NewtonContext<'_> {
                 break;
             }
             self.pg = self.lin.projected_gradient();
-            let (pre, metric) = self.preconditioner();
-            newton = steihaug(
-                &self.pg.clone(),
-                *radius,
-                forcing,
-                MAX_PRODUCTS,
-                |v| self.hessian_product(v),
-                pre,
-                metric,
-            )?;
+            newton = self.solve_model(*radius, forcing)?;
         }
         let pg = self.pg.clone();
         // Held nodes move onto the bound along the step (Bertsekas' projected

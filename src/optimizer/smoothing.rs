@@ -36,9 +36,7 @@ impl RateSmoothing {
             grad[n + 1] += d;
         }
     }
-}
 
-impl RateSmoothing {
     /// Solve `(I + S^-1 R S^-1) x = r` in place, `R` the term's Hessian and
     /// `S = diag(scale)` the optimiser's metric on the nodes: the CG
     /// preconditioner that takes the term's stiffness (it grows as
@@ -52,7 +50,7 @@ impl RateSmoothing {
         }
         let c = 2.0 * self.weight / self.step_s;
         // Multiply through by S: (S^2 + R) y = S r, x = S y.
-        let link = |i: usize| !held[i] && !held[i + 1];
+        let link = |i: usize| linked(held, i);
         let mut diag: Vec<f64> = (0..n)
             .map(|i| {
                 let mut d = scale[i] * scale[i];
@@ -80,9 +78,7 @@ impl RateSmoothing {
             *ri = yi * si;
         }
     }
-}
 
-impl RateSmoothing {
     /// `x + S^-1 R S^-1 x` in place: the metric [`Self::precondition`] inverts
     /// (the same cut links at held nodes).
     pub fn apply_metric(&self, scale: &[f64], held: &[bool], x: &mut [f64]) {
@@ -92,15 +88,17 @@ impl RateSmoothing {
         }
         let c = 2.0 * self.weight / self.step_s;
         let u: Vec<f64> = x.iter().zip(scale).map(|(xi, si)| xi / si).collect();
-        for i in 0..n - 1 {
-            if held[i] || held[i + 1] {
-                continue;
-            }
+        for i in (0..n - 1).filter(|&i| linked(held, i)) {
             let f = c * (u[i] - u[i + 1]);
             x[i] += f / scale[i];
             x[i + 1] -= f / scale[i + 1];
         }
     }
+}
+
+/// Nodes `i` and `i + 1` are coupled by the term unless either is held.
+fn linked(held: &[bool], i: usize) -> bool {
+    !held[i] && !held[i + 1]
 }
 
 #[cfg(test)]
@@ -142,19 +140,22 @@ mod tests {
         }
     }
 
-    #[test]
-    fn preconditioner_inverts_identity_plus_scaled_hessian() {
+    /// A term, a metric scale and a right-hand side for the linear-algebra tests.
+    fn fixture() -> (RateSmoothing, [f64; 5], [f64; 5]) {
         let s = RateSmoothing {
             weight: 2e-3,
             step_s: 0.05,
         };
-        let scale = [0.3, 0.5, 0.2, 0.4, 0.6];
+        (s, [0.3, 0.5, 0.2, 0.4, 0.6], [1.0, -2.0, 0.5, 3.0, 0.25])
+    }
+
+    #[test]
+    fn preconditioner_inverts_identity_plus_scaled_hessian() {
+        let (s, scale, r) = fixture();
         let held = [false, false, true, false, false];
-        let mut x = [1.0, -2.0, 0.5, 3.0, 0.25];
-        let r = x;
+        let mut x = r;
         s.precondition(&scale, &held, &mut x);
-        // Apply (I + S^-1 R S^-1) with the held node's links cut: back to r.
-        // R v from the gradient's difference (the term is quadratic).
+        // Apply (I + S^-1 R S^-1) by hand, the held node's links cut: back to r.
         let c = 2.0 * s.weight / s.step_s;
         for i in 0..5usize {
             let mut rv = 0.0;
@@ -170,13 +171,8 @@ mod tests {
 
     #[test]
     fn metric_is_the_preconditioners_inverse() {
-        let s = RateSmoothing {
-            weight: 2e-3,
-            step_s: 0.05,
-        };
-        let scale = [0.3, 0.5, 0.2, 0.4, 0.6];
+        let (s, scale, r) = fixture();
         let held = [false, true, false, false, false];
-        let r = [1.0, -2.0, 0.5, 3.0, 0.25];
         let mut x = r;
         s.precondition(&scale, &held, &mut x);
         s.apply_metric(&scale, &held, &mut x);
