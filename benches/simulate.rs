@@ -7,7 +7,7 @@ use std::sync::atomic::AtomicBool;
 use criterion::{Criterion, criterion_group, criterion_main};
 use edlopt::adjoint::{Workspace, gradients_into};
 use edlopt::case::Case;
-use edlopt::optimizer::{NoObserver, first_guess, solve};
+use edlopt::optimizer::{Interrupt, NoObserver, first_guess, solve};
 use edlopt::simulator::{AlphaGrid, ControlLaw, Design, PitchHistory, SimConfig, simulate};
 
 fn baseline() -> Case {
@@ -15,7 +15,13 @@ fn baseline() -> Case {
 }
 
 fn solve_case(c: &Case) -> u32 {
-    solve(black_box(c), None, &mut NoObserver, &AtomicBool::new(false)).iterations
+    solve(
+        black_box(c),
+        None,
+        &mut NoObserver,
+        Interrupt::new(&AtomicBool::new(false)),
+    )
+    .iterations
 }
 
 fn benches(c: &mut Criterion) {

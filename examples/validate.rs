@@ -6,7 +6,7 @@ use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use edlopt::case::{Case, Direction, WindDirection, WindProfile, WindSpec};
-use edlopt::optimizer::{NoObserver, StartPoint, solve};
+use edlopt::optimizer::{Interrupt, NoObserver, StartPoint, solve};
 use edlopt::result::{SolveResult, SolveStatus};
 
 fn case(name: &str) -> Case {
@@ -18,7 +18,12 @@ fn case(name: &str) -> Case {
 fn timed(c: &Case, from: Option<&SolveResult>) -> (SolveResult, f64) {
     let start = from.map(StartPoint::from_result);
     let t = Instant::now();
-    let r = solve(c, start.as_ref(), &mut NoObserver, &AtomicBool::new(false));
+    let r = solve(
+        c,
+        start.as_ref(),
+        &mut NoObserver,
+        Interrupt::new(&AtomicBool::new(false)),
+    );
     (r, t.elapsed().as_secs_f64())
 }
 

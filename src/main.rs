@@ -8,7 +8,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 
 use edlopt::case::Case;
-use edlopt::optimizer::{StartPoint, solve};
+use edlopt::optimizer::{Interrupt, StartPoint, solve};
 use edlopt::result::{ProgressEvent, SolveResult};
 
 #[derive(Parser)]
@@ -101,7 +101,12 @@ fn main() -> Result<()> {
                 }
                 events.push(e.clone());
             };
-            let result = solve(&case, start.as_ref(), &mut observe, &AtomicBool::new(false));
+            let result = solve(
+                &case,
+                start.as_ref(),
+                &mut observe,
+                Interrupt::new(&AtomicBool::new(false)),
+            );
             if let Some(b) = bar {
                 b.finish_and_clear();
             }

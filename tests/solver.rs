@@ -4,7 +4,7 @@
 use std::sync::atomic::AtomicBool;
 
 use edlopt::case::Case;
-use edlopt::optimizer::{NoObserver, solve};
+use edlopt::optimizer::{Interrupt, NoObserver, solve};
 use edlopt::result::{ProgressEvent, SolveResult, SolveStatus};
 use edlopt::simulator::{ControlLaw, Design, PitchHistory, SimConfig, interpolate, simulate};
 
@@ -14,7 +14,12 @@ fn case(name: &str) -> Case {
 }
 
 fn run(c: &Case) -> SolveResult {
-    solve(c, None, &mut NoObserver, &AtomicBool::new(false))
+    solve(
+        c,
+        None,
+        &mut NoObserver,
+        Interrupt::new(&AtomicBool::new(false)),
+    )
 }
 
 /// Re-simulate a result's design and pitch history at step `h`; psi.
@@ -51,7 +56,12 @@ fn glide_baseline_reaches_the_aeroshell_minimum() {
     let c = case("glide_baseline");
     let mut events: Vec<ProgressEvent> = Vec::new();
     let mut observe = |e: &ProgressEvent| events.push(e.clone());
-    let r = solve(&c, None, &mut observe, &AtomicBool::new(false));
+    let r = solve(
+        &c,
+        None,
+        &mut observe,
+        Interrupt::new(&AtomicBool::new(false)),
+    );
     assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
     // Thesis Table 5-1: 19.5 deg; the aeroshell-mass minimum is 19.47 deg, 2083.76 kg.
     assert!(
@@ -130,10 +140,30 @@ fn cancel_is_a_status() {
         &case("glide_baseline"),
         None,
         &mut NoObserver,
-        &AtomicBool::new(true),
+        Interrupt::new(&AtomicBool::new(true)),
     );
     assert_eq!(r.status, SolveStatus::Cancelled);
     assert_eq!(r.iterations, 0);
+}
+
+#[test]
+fn a_time_limit_ends_with_the_status_the_constraints_earn() {
+    let flag = AtomicBool::new(false);
+    let r = solve(
+        &case("glide_baseline"),
+        None,
+        &mut NoObserver,
+        Interrupt::new(&flag).with_time_limit(std::time::Duration::ZERO),
+    );
+    // The first guess misses the entry state: the best iterate is infeasible.
+    assert_eq!(r.status, SolveStatus::Infeasible, "{}", r.stop_reason);
+    assert!(
+        r.stop_reason.contains("wall-clock limit"),
+        "{}",
+        r.stop_reason
+    );
+    assert_eq!(r.iterations, 0);
+    assert!(r.mass_kg.total.is_finite());
 }
 
 #[test]
@@ -171,7 +201,12 @@ fn warm_start_from_a_result_converges_at_once() {
     let c = case("glide_baseline");
     let first = run(&c);
     let start = edlopt::optimizer::StartPoint::from_result(&first);
-    let again = solve(&c, Some(&start), &mut NoObserver, &AtomicBool::new(false));
+    let again = solve(
+        &c,
+        Some(&start),
+        &mut NoObserver,
+        Interrupt::new(&AtomicBool::new(false)),
+    );
     assert!(
         matches!(again.status, SolveStatus::Converged | SolveStatus::Stalled),
         "{}",

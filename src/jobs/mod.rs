@@ -17,13 +17,15 @@ use std::time::{Duration, Instant};
 use tracing::{error, info, info_span, warn};
 
 use crate::case::Case;
-use crate::optimizer::{self, Observer, StartPoint};
+use crate::optimizer::{self, Interrupt, Observer, StartPoint};
 use crate::result::{ProgressEvent, SolveResult};
 use crate::store::Store;
 
 /// The solve a worker runs (the optimiser's `solve`; tests inject others).
 pub type SolveFn = Arc<
-    dyn Fn(&Case, Option<&StartPoint>, &mut dyn Observer, &AtomicBool) -> SolveResult + Send + Sync,
+    dyn Fn(&Case, Option<&StartPoint>, &mut dyn Observer, Interrupt<'_>) -> SolveResult
+        + Send
+        + Sync,
 >;
 
 /// Flags of one running job.
@@ -309,7 +311,12 @@ fn run_job(
         let _ = store.iteration_blocking(id, ev);
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        solve(&record.case, start.as_ref(), &mut observer, &flags.cancel)
+        solve(
+            &record.case,
+            start.as_ref(),
+            &mut observer,
+            Interrupt::new(&flags.cancel),
+        )
     }));
     let elapsed = t0.elapsed();
     let shutting_down =

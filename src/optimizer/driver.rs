@@ -2,15 +2,13 @@
 //! constraint surface (ALGORITHM.md §4–5), with a step search and stopping
 //! rules that say which one fired.
 
-use std::sync::atomic::{AtomicBool, Ordering};
-
 use super::lbfgs::Lbfgs;
 use super::newton::{NewtonStep, steihaug};
 use super::smoothing::RateSmoothing;
 use super::space::{
     FreeDesign, Linearisation, axpy, design_array, dot, glide_interval, hat_weight, norm,
 };
-use super::{Observer, StartPoint};
+use super::{External, Interrupt, Observer, StartPoint};
 use crate::adjoint::{Gradients, Workspace, gradients_into};
 use crate::case::{
     CONE_HALF_ANGLE_DEG, Case, Direction, PARACHUTE_DIAMETER_M, Problem, SWITCH_TIME_S,
@@ -210,14 +208,14 @@ pub fn solve_with(
     settings: &Settings,
     start: Option<&StartPoint>,
     observer: &mut dyn Observer,
-    cancel: &AtomicBool,
+    interrupt: Interrupt,
 ) -> SolveResult {
     if start.is_none()
-        && let Some(coarse) = coarse_start(case, settings, cancel)
+        && let Some(coarse) = coarse_start(case, settings, interrupt)
     {
-        return solve_from(case, settings, Some(&coarse), observer, cancel);
+        return solve_from(case, settings, Some(&coarse), observer, interrupt);
     }
-    solve_from(case, settings, start, observer, cancel)
+    solve_from(case, settings, start, observer, interrupt)
 }
 
 /// Step of the coarse pre-solve of a fine-stepped case without a warm start.
@@ -232,7 +230,7 @@ const COARSE_ITERATIONS: u32 = 200;
 /// after 500 iterations); re-flown at the fine step the coarse answer misses by
 /// ~160 m, which the fine constraint phase removes in a few iterations. The
 /// coarse solve reports no progress and counts no iterations.
-fn coarse_start(case: &Case, settings: &Settings, cancel: &AtomicBool) -> Option<StartPoint> {
+fn coarse_start(case: &Case, settings: &Settings, interrupt: Interrupt) -> Option<StartPoint> {
     if SimConfig::from_case(case).step_s >= COARSE_STEP_S {
         return None;
     }
@@ -247,7 +245,7 @@ fn coarse_start(case: &Case, settings: &Settings, cancel: &AtomicBool) -> Option
         &coarse_settings,
         None,
         &mut super::NoObserver,
-        cancel,
+        interrupt,
     );
     let feasible = matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled);
     feasible.then(|| StartPoint::from_result(&r))
@@ -259,7 +257,7 @@ fn solve_from(
     settings: &Settings,
     start: Option<&StartPoint>,
     observer: &mut dyn Observer,
-    cancel: &AtomicBool,
+    interrupt: Interrupt,
 ) -> SolveResult {
     let cfg = optimiser_config(case);
     let tol = settings.tolerance;
@@ -283,8 +281,23 @@ fn solve_from(
     let mut last_refusal: Option<Refusal> = None;
 
     let (status, reason) = loop {
-        if cancel.load(Ordering::Relaxed) {
-            break (SolveStatus::Cancelled, "cancelled by request".to_string());
+        match interrupt.fired() {
+            Some(External::Cancelled) => {
+                break (SolveStatus::Cancelled, "cancelled by request".to_string());
+            }
+            // The best iterate so far, with the status its constraints earn.
+            Some(External::TimeLimit(limit)) => {
+                let status = if cur.psi_norm > 1.0 {
+                    SolveStatus::Infeasible
+                } else {
+                    SolveStatus::Stalled
+                };
+                break (
+                    status,
+                    format!("wall-clock limit of {} s reached", limit.as_secs_f64()),
+                );
+            }
+            None => {}
         }
         let grads = cur.gradients(&cfg, &mut ws);
         let Some(mut lin) = Linearisation::new(&cur.traj, grads, &free, &tol, &cur.psi) else {

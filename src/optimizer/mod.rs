@@ -9,7 +9,8 @@ pub mod newton;
 pub mod smoothing;
 pub mod space;
 
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
 
 use crate::case::Case;
 use crate::result::{ProgressEvent, SolveResult};
@@ -63,12 +64,57 @@ impl StartPoint {
     }
 }
 
+/// What may stop a solve from outside: a cancel flag (a user's cancel or a
+/// shutdown) and a wall-clock limit. Checked once per iteration.
+#[derive(Debug, Clone, Copy)]
+pub struct Interrupt<'a> {
+    cancel: &'a AtomicBool,
+    deadline: Option<(Instant, Duration)>,
+}
+
+/// Which outside signal stopped a solve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum External {
+    Cancelled,
+    /// The wall-clock limit (its length) ran out.
+    TimeLimit(Duration),
+}
+
+impl<'a> Interrupt<'a> {
+    /// Stopped only by the flag.
+    pub fn new(cancel: &'a AtomicBool) -> Self {
+        Interrupt {
+            cancel,
+            deadline: None,
+        }
+    }
+
+    /// Also stopped `limit` after now.
+    pub fn with_time_limit(self, limit: Duration) -> Self {
+        Interrupt {
+            deadline: Some((Instant::now() + limit, limit)),
+            ..self
+        }
+    }
+
+    /// The signal that has fired, if any (a cancel wins over the clock).
+    pub fn fired(&self) -> Option<External> {
+        if self.cancel.load(Ordering::Relaxed) {
+            return Some(External::Cancelled);
+        }
+        match self.deadline {
+            Some((at, limit)) if Instant::now() >= at => Some(External::TimeLimit(limit)),
+            _ => None,
+        }
+    }
+}
+
 /// Solve a validated case. Never panics on user input: failure is a status.
 pub fn solve(
     case: &Case,
     start: Option<&StartPoint>,
     observer: &mut dyn Observer,
-    cancel: &AtomicBool,
+    interrupt: Interrupt,
 ) -> SolveResult {
-    solve_with(case, &Settings::from_case(case), start, observer, cancel)
+    solve_with(case, &Settings::from_case(case), start, observer, interrupt)
 }
