@@ -114,9 +114,9 @@ fn sweep<const N: usize, const W: usize>(
 ) {
     let nodes = traj.control_nodes().len();
     let (cone, vehicle) = dual_vehicle::<N>(cfg, design, slots);
-    let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
+    let mut env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
     let (cone_w, vehicle_w) = dual_vehicle::<W>(cfg, design, slots);
-    let env_w = Environment::new(&vehicle_w, cone_w, &cfg.wind, &cfg.bounds);
+    let mut env_w = Environment::new(&vehicle_w, cone_w, &cfg.wind, &cfg.bounds);
 
     // Adjoints of [J, psi_x, psi_y, psi_vx] w.r.t. the state at the current node;
     // each functional's sensitivity to z is constant (1 for J, 0 for psi).
@@ -132,8 +132,10 @@ fn sweep<const N: usize, const W: usize>(
         // cols[row][slot]: rows 0..4 state, row 4 z; slots beyond the width are zero.
         let mut cols = [[0.0f64; W]; 5];
         if seg.is_final || seg.starts_at_switch || seg.ends_at_switch {
+            cfg.set_q_terms(&mut env_w, seg.grid_index);
             cols = step_jacobian(traj, k, seg, h, &env_w, &cfg.entry, slots);
         } else {
+            cfg.set_q_terms(&mut env, seg.grid_index);
             let narrow = step_jacobian(traj, k, seg, h, &env, &cfg.entry, slots);
             for (wide, row) in cols.iter_mut().zip(narrow) {
                 wide[..N].copy_from_slice(&row);

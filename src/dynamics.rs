@@ -109,6 +109,66 @@ pub struct Environment<'a, S> {
     /// 1 / mass of each phase: the inner loop multiplies.
     pub inv_entry_mass: S,
     pub inv_descent_mass: S,
+    /// The dynamic-pressure running cost of each phase on the step being
+    /// flown (per grid interval under an augmented Lagrangian).
+    pub q_glide: Option<QTerm>,
+    pub q_parachute: Option<QTerm>,
+}
+
+/// One phase's dynamic-pressure running cost on one grid interval,
+/// `weight * hinge^2(Q - threshold) - offset`, the hinge's corner rounded
+/// (C2) over `+- rounding_pa` (docs/algorithm.md §9).
+///
+/// The thesis' penalty (Eq. 7.1) is `weight = KQ`, `threshold = Qmax`,
+/// `offset = 0`. Rockafellar's augmented-Lagrangian term for `Q <= Qmax` with
+/// multiplier `lambda >= 0` and penalty parameter `rho`,
+/// `(rho/2) max(0, g + lambda/rho)^2 - lambda^2/(2 rho)` with `g = Q - Qmax`,
+/// is `weight = rho/2`, `threshold = Qmax - lambda/rho`,
+/// `offset = lambda^2/(2 rho)`: the same shape, so one code path serves both.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QTerm {
+    pub threshold_pa: f64,
+    /// kg / (Pa^2 s).
+    pub weight: f64,
+    /// kg / s.
+    pub offset: f64,
+    pub rounding_pa: f64,
+}
+
+impl QTerm {
+    /// The thesis' penalty `KQ hinge^2(Q - Qmax)`.
+    pub fn penalty(q_max_pa: f64, weight: f64) -> QTerm {
+        QTerm {
+            threshold_pa: q_max_pa,
+            weight,
+            offset: 0.0,
+            rounding_pa: Q_BOUND_ROUNDING_PA,
+        }
+    }
+
+    /// The augmented-Lagrangian term of multiplier `lambda` (kg / (Pa s)) and
+    /// penalty parameter `rho` (kg / (Pa^2 s)).
+    pub fn augmented(q_max_pa: f64, rho: f64, lambda: f64, rounding_pa: f64) -> QTerm {
+        QTerm {
+            threshold_pa: q_max_pa - lambda / rho,
+            weight: 0.5 * rho,
+            offset: 0.5 * lambda * lambda / rho,
+            rounding_pa,
+        }
+    }
+
+    /// The running cost at dynamic pressure `q` (kg / s).
+    #[inline(always)]
+    pub fn cost<S: Scalar>(&self, q: S) -> S {
+        (q - self.threshold_pa).smooth_hinge_sq(self.rounding_pa) * self.weight - self.offset
+    }
+
+    /// Its derivative in `q`: the first-order multiplier estimate
+    /// `max(0, lambda + rho g)` of the augmented Lagrangian (kg / (Pa s)).
+    pub fn slope(&self, q: f64) -> f64 {
+        let d = crate::dual::Dual::<1>::var(q - self.threshold_pa, 0);
+        d.smooth_hinge_sq(self.rounding_pa).eps[0] * self.weight
+    }
 }
 
 impl<'a, S: Scalar> Environment<'a, S> {
@@ -129,6 +189,10 @@ impl<'a, S: Scalar> Environment<'a, S> {
             alpha_max_cos: bounds.alpha_max_rad.cos(),
             inv_entry_mass: S::cst(1.0) / vehicle.entry_mass_kg,
             inv_descent_mass: S::cst(1.0) / vehicle.descent_mass_kg,
+            q_glide: bounds.q_max_pa.map(|q| QTerm::penalty(q, bounds.q_weight)),
+            q_parachute: bounds
+                .q_max_parachute_pa
+                .map(|q| QTerm::penalty(q, bounds.q_weight_parachute)),
         }
     }
 }
@@ -223,8 +287,8 @@ pub fn rates_trig<S: Scalar>(
             let qa = q * env.vehicle.aeroshell_area_m2;
             let b = env.bounds;
             let mut penalty = S::cst(0.0);
-            if let Some(qmax) = b.q_max_pa {
-                penalty = penalty + (q - qmax).smooth_hinge_sq(Q_BOUND_ROUNDING_PA) * b.q_weight;
+            if let Some(term) = &env.q_glide {
+                penalty = term.cost(q);
             }
             // |alpha| > alpha_max (<= 90 deg) exactly when cos(alpha) < cos(alpha_max).
             // The optimiser keeps alpha inside the box, so this penalty only
@@ -240,9 +304,8 @@ pub fn rates_trig<S: Scalar>(
             let cdp = parachute_drag_vs_mach(mach);
             let drag = q * (env.lander_drag_area_m2 + env.parachute_drag_area_per_cd_m2 * cdp);
             let mut penalty = S::cst(0.0);
-            if let Some(qmax) = env.bounds.q_max_parachute_pa {
-                penalty =
-                    (q - qmax).smooth_hinge_sq(Q_BOUND_ROUNDING_PA) * env.bounds.q_weight_parachute;
+            if let Some(term) = &env.q_parachute {
+                penalty = term.cost(q);
             }
             (drag, S::cst(0.0), env.inv_descent_mass, penalty)
         }

@@ -12,8 +12,8 @@ use std::ops::{Add, Mul, Neg, Sub};
 use crate::case::{Case, Problem, VehicleSpec};
 use crate::dual::Scalar;
 use crate::dynamics::{
-    AirData, Attitude, AttitudeTrig, Bounds, Environment, Phase, State, air_data, energy_cutoff,
-    flight_path_angle_rad, rates_trig, terminal_constraints,
+    AirData, Attitude, AttitudeTrig, Bounds, Environment, Phase, QTerm, State, air_data,
+    energy_cutoff, flight_path_angle_rad, rates_trig, terminal_constraints,
 };
 use crate::model::aero::parachute_mach_in_range;
 use crate::model::atmosphere;
@@ -47,6 +47,22 @@ pub struct SimConfig {
     pub bounds: Bounds,
     pub step_s: f64,
     pub max_duration_s: f64,
+    /// Augmented-Lagrangian multipliers of the Q bounds; `None` flies the
+    /// thesis' penalty.
+    pub q_multipliers: Option<QMultipliers>,
+}
+
+/// Augmented-Lagrangian state of the dynamic-pressure bounds: the penalty
+/// parameter and one multiplier per grid interval `[s_n, s_n+1]` and phase
+/// (docs/algorithm.md §9). Intervals past the end of a vector have none.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QMultipliers {
+    /// kg / (Pa^2 s).
+    pub rho: f64,
+    pub rounding_pa: f64,
+    /// kg / (Pa s), per grid interval.
+    pub glide: Vec<f64>,
+    pub parachute: Vec<f64>,
 }
 
 impl SimConfig {
@@ -72,7 +88,26 @@ impl SimConfig {
             },
             step_s: case.solver.step_s.unwrap_or(default_step),
             max_duration_s: MAX_DURATION_S,
+            q_multipliers: None,
         }
+    }
+
+    /// Set the Q running costs of grid interval `n` on `env`: under an
+    /// augmented Lagrangian each interval has its own; the penalty's are
+    /// the same everywhere (set by [`Environment::new`]).
+    #[inline]
+    pub fn set_q_terms<S>(&self, env: &mut Environment<S>, n: usize) {
+        let Some(m) = &self.q_multipliers else {
+            return;
+        };
+        let term = |q_max: Option<f64>, lambdas: &[f64]| {
+            q_max.map(|q| {
+                let lambda = lambdas.get(n).copied().unwrap_or(0.0);
+                QTerm::augmented(q, m.rho, lambda, m.rounding_pa)
+            })
+        };
+        env.q_glide = term(self.bounds.q_max_pa, &m.glide);
+        env.q_parachute = term(self.bounds.q_max_parachute_pa, &m.parachute);
     }
 
     /// The vehicle a design implies, for this problem.
@@ -401,7 +436,7 @@ where
 pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Trajectory, SimError> {
     let h = cfg.step_s;
     let vehicle = cfg.vehicle(design.cone_half_angle_rad, design.parachute_diameter_m);
-    let env = Environment::new(&vehicle, design.cone_half_angle_rad, &cfg.wind, &cfg.bounds);
+    let mut env = Environment::new(&vehicle, design.cone_half_angle_rad, &cfg.wind, &cfg.bounds);
     let coupled = cfg.problem == Problem::GlideParachute;
     let s1 = if coupled { design.switch_s } else { 0.0 };
 
@@ -455,6 +490,7 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
             (grid_hi, false)
         };
         let h_seg = s_b - s;
+        cfg.set_q_terms(&mut env, n);
         let theta_fn = |s_q: f64| pitch_at(law, s_q, n, grid_lo, h);
         let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
 

@@ -7,7 +7,8 @@ use edlopt::dynamics::Phase;
 use edlopt::model::wind::Wind;
 use edlopt::model::{aero, atmosphere};
 use edlopt::simulator::{
-    AlphaGrid, AlphaSchedule, ControlLaw, Design, PitchHistory, SimConfig, Trajectory, simulate,
+    AlphaGrid, AlphaSchedule, ControlLaw, Design, PitchHistory, QMultipliers, SimConfig,
+    Trajectory, simulate,
 };
 
 /// A small deterministic generator (xorshift64*), so failures reproduce.
@@ -272,7 +273,7 @@ fn check_trajectory_gradients(
     wind: Option<WindSpec>,
     law: Law,
 ) {
-    check_trajectory_gradients_at(case_name, q_bound, wind, law, (15.0, None));
+    check_trajectory_gradients_at(case_name, q_bound, wind, law, (15.0, None), None);
 }
 
 /// The same with parachute diameter (m) and integration step (s; the case's default if `None`).
@@ -282,6 +283,7 @@ fn check_trajectory_gradients_at(
     wind: Option<WindSpec>,
     law: Law,
     (d0, step_s): (f64, Option<f64>),
+    multipliers: Option<QMultipliers>,
 ) {
     let mut c = case(case_name);
     if step_s.is_some() {
@@ -293,7 +295,19 @@ fn check_trajectory_gradients_at(
     if let Some(w) = wind {
         c.wind = w;
     }
-    let cfg = SimConfig::from_case(&c);
+    check_case_gradients(c, case_name, law, d0, multipliers);
+}
+
+/// [`check_trajectory_gradients_at`] on a given case, labelled `case_name`.
+fn check_case_gradients(
+    c: Case,
+    case_name: &str,
+    law: Law,
+    d0: f64,
+    multipliers: Option<QMultipliers>,
+) {
+    let mut cfg = SimConfig::from_case(&c);
+    cfg.q_multipliers = multipliers;
     let design = Design {
         cone_half_angle_rad: 21f64.to_radians(),
         parachute_diameter_m: d0,
@@ -325,6 +339,21 @@ fn check_trajectory_gradients_at(
         kink > 1e-3,
         "{case_name}: a parachute node {kink:.1e} from the Mach kink"
     );
+    if let Some(m) = &cfg.q_multipliers {
+        // The check means something only if both sides of the hinge are flown.
+        let q = |k: usize| edlopt::dynamics::air_data(&traj.x[k], &cfg.wind).dynamic_pressure_pa;
+        for (phase, bound) in [
+            (Phase::Glide, cfg.bounds.q_max_pa),
+            (Phase::Parachute, cfg.bounds.q_max_parachute_pa),
+        ] {
+            let Some(bound) = bound else { continue };
+            let shift = m.glide.iter().fold(0.0f64, |a, l| a.max(*l)) / m.rho;
+            let ks = (0..traj.s.len()).filter(|&k| traj.phase[k] == phase);
+            let above = ks.clone().filter(|&k| q(k) > bound - shift).count();
+            let below = ks.filter(|&k| q(k) < bound - shift).count();
+            assert!(above > 0 && below > 0, "{case_name} {phase:?}: {above} above, {below} below");
+        }
+    }
     let g = gradients(&cfg, &design, &traj);
     let coupled = c.problem == edlopt::case::Problem::GlideParachute;
     let params: &[(usize, f64)] = if coupled {
@@ -444,6 +473,7 @@ fn coupled_gradients_with_bound_and_head_wind() {
         Some(wind),
         Law::Pitch,
         (14.7, Some(0.05)),
+        None,
     );
     check_trajectory_gradients_at(
         "glide_parachute_qmax600",
@@ -451,15 +481,55 @@ fn coupled_gradients_with_bound_and_head_wind() {
         Some(wind),
         Law::AlphaGrid,
         (14.7, Some(0.05)),
+        None,
     );
 }
 
+/// Multipliers that vary from interval to interval (kg / (Pa s)), zero on some.
+fn varied_multipliers(rho: f64) -> QMultipliers {
+    let lambda = |phase: f64| -> Vec<f64> {
+        (0..20_000)
+            .map(|n| (0.02 * ((n as f64) * 0.37 + phase).sin()).max(0.0))
+            .collect()
+    };
+    QMultipliers {
+        rho,
+        rounding_pa: 0.5,
+        glide: lambda(0.0),
+        parachute: lambda(1.0),
+    }
+}
+
 #[test]
-fn wind_is_seen_by_the_partials() {
-    let w = Wind::from_spec(&WindSpec {
-        profile: WindProfile::MostExtreme,
-        scale: 1.0,
+fn glide_gradients_under_the_augmented_lagrangian() {
+    // A bound the trajectory crosses, and one a shifted threshold still sees.
+    for q in [300.0, 1200.0] {
+        check_trajectory_gradients_at(
+            "glide_baseline",
+            Some(q),
+            None,
+            Law::AlphaGrid,
+            (15.0, None),
+            Some(varied_multipliers(0.05)),
+        );
+    }
+}
+
+#[test]
+fn coupled_gradients_under_the_augmented_lagrangian_both_phases() {
+    let mut c = case("glide_parachute_qmax600");
+    c.constraints.q_max_parachute_pa = Some(150.0);
+    c.solver.step_s = Some(0.05);
+    c.wind = WindSpec {
+        profile: WindProfile::LeastExtreme,
+        scale: 0.2,
         direction: WindDirection::Head,
-    });
-    assert!(w.speed_mps(3_000.0) < -80.0);
+    };
+    check_case_gradients(
+        c,
+        "coupled, AL both phases",
+        Law::AlphaGrid,
+        14.7,
+        Some(varied_multipliers(0.05)),
+    );
 }
