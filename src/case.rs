@@ -146,7 +146,31 @@ pub struct ConstraintSpec {
     pub q_weight: Option<f64>,
     pub q_max_parachute_pa: Option<f64>,
     pub q_weight_parachute: Option<f64>,
+    /// How the dynamic-pressure bounds are enforced (default: augmented Lagrangian).
+    pub q_formulation: Option<QFormulation>,
     pub alpha_max_deg: f64,
+}
+
+/// How the optimiser enforces the dynamic-pressure bounds (docs/algorithm.md §9).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum QFormulation {
+    /// The bound held exactly (to a tolerance) by an augmented Lagrangian with
+    /// one multiplier per grid interval.
+    #[default]
+    AugmentedLagrangian,
+    /// The thesis' penalty `KQ (Q - Qmax)^2` for `Q > Qmax` (Eq. 7.1), weights
+    /// `q_weight` / `q_weight_parachute`: results comparable with the thesis.
+    Penalty,
+}
+
+impl QFormulation {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            QFormulation::AugmentedLagrangian => "augmented_lagrangian",
+            QFormulation::Penalty => "penalty",
+        }
+    }
 }
 
 impl Default for ConstraintSpec {
@@ -156,6 +180,7 @@ impl Default for ConstraintSpec {
             q_weight: None,
             q_max_parachute_pa: None,
             q_weight_parachute: None,
+            q_formulation: None,
             alpha_max_deg: 90.0,
         }
     }

@@ -124,6 +124,25 @@ pub struct SolverEcho {
     pub alpha_rate_weight: f64,
 }
 
+/// How the dynamic-pressure bounds were enforced, and what that found
+/// (absent in results stored before it existed, or without a Q bound).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct QBoundReport {
+    pub formulation: crate::case::QFormulation,
+    /// Largest augmented-Lagrangian multiplier of each phase's bound (kg / (Pa s));
+    /// `None` for the penalty formulation or a phase without a bound.
+    pub multiplier_max_glide: Option<f64>,
+    pub multiplier_max_parachute: Option<f64>,
+    /// The penalty parameter rho (kg / (Pa^2 s)) the solve ended with.
+    pub penalty_parameter: Option<f64>,
+    /// Largest excess of Q over its bound over both phases (Pa; <= 0 when met).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub max_excess_pa: f64,
+    /// For a bound found unreachable: the lowest peak Q any iterate reached (Pa).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lowest_peak_q_pa: Option<f64>,
+}
+
 /// Which bounds of the physical design were active when the solve stopped.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct ActiveBounds {
@@ -152,6 +171,8 @@ pub struct SolveResult {
     pub solver: SolverEcho,
     #[serde(default)]
     pub active_bounds: ActiveBounds,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q_bound: Option<QBoundReport>,
     pub trajectory: TrajectoryOut,
 }
 

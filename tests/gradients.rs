@@ -351,7 +351,10 @@ fn check_case_gradients(
             let ks = (0..traj.s.len()).filter(|&k| traj.phase[k] == phase);
             let above = ks.clone().filter(|&k| q(k) > bound - shift).count();
             let below = ks.filter(|&k| q(k) < bound - shift).count();
-            assert!(above > 0 && below > 0, "{case_name} {phase:?}: {above} above, {below} below");
+            assert!(
+                above > 0 && below > 0,
+                "{case_name} {phase:?}: {above} above, {below} below"
+            );
         }
     }
     let g = gradients(&cfg, &design, &traj);
@@ -532,4 +535,14 @@ fn coupled_gradients_under_the_augmented_lagrangian_both_phases() {
         14.7,
         Some(varied_multipliers(0.05)),
     );
+}
+
+#[test]
+fn wind_is_seen_by_the_partials() {
+    let w = Wind::from_spec(&WindSpec {
+        profile: WindProfile::MostExtreme,
+        scale: 1.0,
+        direction: WindDirection::Head,
+    });
+    assert!(w.speed_mps(3_000.0) < -80.0);
 }

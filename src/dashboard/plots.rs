@@ -848,6 +848,7 @@ mod tests {
             );
         }
         SolveResult {
+            q_bound: None,
             status: SolveStatus::Converged,
             stop_reason: "test".into(),
             iterations: 10,

@@ -3,19 +3,30 @@
 //! Interface for the service: a validated case in, one [`ProgressEvent`] per
 //! iteration out through an [`Observer`], a [`SolveResult`] at the end. No I/O.
 
+mod active_set;
 mod driver;
+mod guess;
 pub mod lbfgs;
 pub mod newton;
+pub mod path_bounds;
+mod problem;
+mod report;
+mod settings;
 pub mod smoothing;
 pub mod space;
+mod steps;
+mod stop;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use crate::case::Case;
 use crate::result::{ProgressEvent, SolveResult};
+use crate::simulator::QMultipliers;
 
-pub use driver::{Settings, first_guess, solve_with};
+pub use driver::solve_with;
+pub use report::first_guess;
+pub use settings::{DEFAULT_ALPHA_RATE_WEIGHT_COUPLED, DEFAULT_MAX_ITERATIONS, Settings};
 
 /// How progress leaves the solver (argmin's `Observe`).
 pub trait Observer {
@@ -47,6 +58,38 @@ pub struct StartPoint {
     pub switch_time_s: Option<f64>,
     /// `(t_s, alpha_deg)` pairs over the glide, t_s <= 0, any order.
     pub alpha_deg: Vec<(f64, f64)>,
+    /// Q-bound multipliers to start the augmented Lagrangian from (a
+    /// continuation step, or the coarse pre-solve of a fine-stepped case).
+    pub q_multipliers: Option<GridMultipliers>,
+}
+
+/// Augmented-Lagrangian multipliers on the grid of step `step_s`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridMultipliers {
+    pub step_s: f64,
+    pub multipliers: QMultipliers,
+}
+
+impl GridMultipliers {
+    /// The multipliers on a grid of step `step_s`: each interval takes the
+    /// value of the interval of this grid that holds its midpoint.
+    pub fn resampled(&self, step_s: f64) -> QMultipliers {
+        let m = &self.multipliers;
+        let map = |v: &[f64]| -> Vec<f64> {
+            let n = (v.len() as f64 * self.step_s / step_s).ceil() as usize;
+            (0..n)
+                .map(|k| {
+                    let i = ((k as f64 + 0.5) * step_s / self.step_s) as usize;
+                    v.get(i).copied().unwrap_or(0.0)
+                })
+                .collect()
+        };
+        QMultipliers {
+            glide: map(&m.glide),
+            parachute: map(&m.parachute),
+            ..m.clone()
+        }
+    }
 }
 
 impl StartPoint {
@@ -60,6 +103,7 @@ impl StartPoint {
                 .filter(|&k| t.phase[k] == "glide")
                 .map(|k| (t.t_s[k], t.alpha_deg[k]))
                 .collect(),
+            q_multipliers: None,
         }
     }
 }

@@ -1,0 +1,214 @@
+//! The dynamic-pressure bounds held exactly by an augmented Lagrangian
+//! (docs/algorithm.md §9): one multiplier per grid interval and phase, a
+//! moderate penalty parameter, the first-order multiplier update after each
+//! approximate inner minimisation, and a verdict when the bound cannot be met.
+//!
+//! The thesis' penalty `KQ (Q - Qmax)^2` holds a bound only as tightly as a
+//! large `KQ` makes the cost a stiff valley along it; here `rho` stays small
+//! (the valley is shallow) and the multipliers carry the bound. The running
+//! cost keeps its shape (`dynamics::QTerm`), so the gradient is still one
+//! backward sweep.
+
+use crate::dynamics::{Phase, QTerm, air_data};
+use crate::simulator::{QMultipliers, SimConfig, Trajectory};
+
+/// Initial penalty parameter rho (kg / (Pa^2 s)); the thesis' KQ = 4 is rho = 8.
+/// Multipliers of the bounded thesis cases are ~1e-3–1e-2 kg / (Pa s), so the
+/// first inner minimisation overshoots the bound by ~lambda / rho, a few Pa.
+pub const RHO_INITIAL: f64 = 2e-3;
+/// Growth of rho when an update did not cut the excess by this factor.
+const RHO_GROWTH: f64 = 4.0;
+const RHO_MAX: f64 = 8.0;
+/// Rounding of the AL term's hinge (Pa): C2 for the Newton steps, small
+/// against the bound tolerance.
+pub const AL_ROUNDING_PA: f64 = 0.25;
+/// The bound counts as met when no node exceeds it by more than this share of
+/// the bound (1e-3: 0.4 Pa at 400 Pa), or by `EXCESS_FLOOR_PA`.
+const EXCESS_TOLERANCE: f64 = 1e-3;
+const EXCESS_FLOOR_PA: f64 = 0.05;
+/// First stationarity tolerance (on Gamma) of an inner minimisation, and its
+/// tightening at each update (Conn, Gould & Toint's omega_k).
+const INNER_GAMMA_START: f64 = 1e-2;
+const INNER_GAMMA_FACTOR: f64 = 0.1;
+/// Updates in a row that cut the excess by less than `STALL_FRACTION` (with
+/// rho growing at each) before the bound is declared unreachable.
+const STALL_UPDATES: u32 = 3;
+const STALL_FRACTION: f64 = 0.02;
+
+/// What an update found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Verdict {
+    /// The bound is met to tolerance: the multipliers stand.
+    Met,
+    /// New multipliers installed: minimise again.
+    Updated,
+    /// The excess does not fall however the multipliers grow: the bound
+    /// cannot be met. The lowest peak Q any update saw (Pa).
+    Unreachable { lowest_peak_q_pa: f64 },
+}
+
+/// The augmented-Lagrangian loop's state.
+#[derive(Debug, Clone)]
+pub struct QBoundLoop {
+    /// Gamma below which the inner minimisation counts as done.
+    pub inner_gamma: f64,
+    final_gamma: f64,
+    last_excess_pa: f64,
+    stalled_updates: u32,
+    lowest_peak_q_pa: f64,
+    pub updates: u32,
+}
+
+impl QBoundLoop {
+    /// The loop for a case whose config has a Q bound; installs zero
+    /// multipliers (or keeps given ones) and returns `None` without a bound.
+    pub fn start(cfg: &mut SimConfig, gamma_tolerance: f64) -> Option<QBoundLoop> {
+        if cfg.bounds.q_max_pa.is_none() && cfg.bounds.q_max_parachute_pa.is_none() {
+            cfg.q_multipliers = None;
+            return None;
+        }
+        cfg.q_multipliers.get_or_insert_with(|| QMultipliers {
+            rho: RHO_INITIAL,
+            rounding_pa: AL_ROUNDING_PA,
+            glide: Vec::new(),
+            parachute: Vec::new(),
+        });
+        Some(QBoundLoop {
+            inner_gamma: INNER_GAMMA_START.max(gamma_tolerance),
+            final_gamma: gamma_tolerance,
+            last_excess_pa: f64::INFINITY,
+            stalled_updates: 0,
+            lowest_peak_q_pa: f64::INFINITY,
+            updates: 0,
+        })
+    }
+
+    /// Are the bound and its multipliers consistent along `traj` (a KKT
+    /// point of the bound)? The update would move no interval's shifted
+    /// threshold `Qmax - lambda/rho` by more than the tolerance: the
+    /// excess is within it on active intervals, and no multiplier is left
+    /// on an interval where the bound is inactive.
+    pub fn met(cfg: &SimConfig, traj: &Trajectory) -> bool {
+        let Some(m) = &cfg.q_multipliers else {
+            return true;
+        };
+        let (glide, parachute) = updated_multipliers(&cfg.bounds, m, traj, &cfg.wind);
+        let change = |new: &[f64], old: &[f64]| {
+            new.iter()
+                .enumerate()
+                .map(|(n, l)| (l - old.get(n).copied().unwrap_or(0.0)).abs())
+                .fold(0.0, f64::max)
+        };
+        let shift_change_pa =
+            change(&glide, &m.glide).max(change(&parachute, &m.parachute)) / m.rho;
+        shift_change_pa <= tolerance_pa(cfg) && excess_pa(cfg, traj) <= tolerance_pa(cfg)
+    }
+
+    /// Judge `traj` (the approximate minimiser for the current multipliers)
+    /// and, unless the bound is met, install the updated multipliers in `cfg`.
+    pub fn update(&mut self, cfg: &mut SimConfig, traj: &Trajectory) -> Verdict {
+        let excess = excess_pa(cfg, traj);
+        let tol = tolerance_pa(cfg);
+        self.lowest_peak_q_pa = self.lowest_peak_q_pa.min(peak_q_pa(cfg, traj));
+        if Self::met(cfg, traj) {
+            self.inner_gamma = self.final_gamma;
+            return Verdict::Met;
+        }
+        let Some(m) = cfg.q_multipliers.as_mut() else {
+            return Verdict::Met;
+        };
+        if excess > tol && excess > (1.0 - STALL_FRACTION) * self.last_excess_pa {
+            self.stalled_updates += 1;
+            if self.stalled_updates >= STALL_UPDATES {
+                return Verdict::Unreachable {
+                    lowest_peak_q_pa: self.lowest_peak_q_pa,
+                };
+            }
+        } else {
+            self.stalled_updates = 0;
+        }
+        let (glide, parachute) = updated_multipliers(&cfg.bounds, m, traj, &cfg.wind);
+        m.glide = glide;
+        m.parachute = parachute;
+        if excess > tol && excess > self.last_excess_pa / RHO_GROWTH {
+            m.rho = (m.rho * RHO_GROWTH).min(RHO_MAX);
+        }
+        self.last_excess_pa = excess;
+        self.inner_gamma = (self.inner_gamma * INNER_GAMMA_FACTOR).max(self.final_gamma);
+        self.updates += 1;
+        Verdict::Updated
+    }
+}
+
+/// The bound tolerance (Pa): the tighter of the two phases' bounds sets it.
+fn tolerance_pa(cfg: &SimConfig) -> f64 {
+    let b = &cfg.bounds;
+    let q = b
+        .q_max_pa
+        .into_iter()
+        .chain(b.q_max_parachute_pa)
+        .fold(f64::INFINITY, f64::min);
+    (EXCESS_TOLERANCE * q).max(EXCESS_FLOOR_PA)
+}
+
+/// Largest `Q - Qmax` over the nodes of each bounded phase (Pa; negative
+/// when every node is inside; `-inf` without a bound).
+pub fn excess_pa(cfg: &SimConfig, traj: &Trajectory) -> f64 {
+    let b = &cfg.bounds;
+    (0..traj.s.len())
+        .filter_map(|k| {
+            let bound = match traj.phase[k] {
+                Phase::Glide => b.q_max_pa,
+                Phase::Parachute => b.q_max_parachute_pa,
+            }?;
+            Some(air_data(&traj.x[k], &cfg.wind).dynamic_pressure_pa - bound)
+        })
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// Peak Q over the nodes of the bounded phases (Pa).
+fn peak_q_pa(cfg: &SimConfig, traj: &Trajectory) -> f64 {
+    let b = &cfg.bounds;
+    (0..traj.s.len())
+        .filter(|&k| match traj.phase[k] {
+            Phase::Glide => b.q_max_pa.is_some(),
+            Phase::Parachute => b.q_max_parachute_pa.is_some(),
+        })
+        .map(|k| air_data(&traj.x[k], &cfg.wind).dynamic_pressure_pa)
+        .fold(0.0, f64::max)
+}
+
+/// The first-order update `lambda <- max(0, lambda + rho g)` per grid
+/// interval, taken as the slope of the interval's own running cost averaged
+/// over the step's two end nodes (with the rounded hinge, the slope is the
+/// exact derivative of what was integrated). Intervals a phase did not fly
+/// get none.
+fn updated_multipliers(
+    bounds: &crate::dynamics::Bounds,
+    m: &QMultipliers,
+    traj: &Trajectory,
+    wind: &crate::model::wind::Wind,
+) -> (Vec<f64>, Vec<f64>) {
+    let intervals = traj.segments.last().map_or(0, |s| s.grid_index + 1);
+    let mut glide = vec![0.0; intervals];
+    let mut parachute = vec![0.0; intervals];
+    let q = |k: usize| air_data(&traj.x[k], wind).dynamic_pressure_pa;
+    for (k, seg) in traj.segments.iter().enumerate() {
+        let n = seg.grid_index;
+        let (bound, old, out) = match seg.phase {
+            Phase::Glide => (bounds.q_max_pa, &m.glide, &mut glide),
+            Phase::Parachute => (bounds.q_max_parachute_pa, &m.parachute, &mut parachute),
+        };
+        let Some(bound) = bound else { continue };
+        let lambda = old.get(n).copied().unwrap_or(0.0);
+        let term = QTerm::augmented(bound, m.rho, lambda, m.rounding_pa);
+        out[n] = 0.5 * (term.slope(q(k)) + term.slope(q(k + 1)));
+    }
+    (glide, parachute)
+}
+
+/// Largest multiplier of each phase (kg / (Pa s)).
+pub fn multiplier_max(m: &QMultipliers) -> (f64, f64) {
+    let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+    (max(&m.glide), max(&m.parachute))
+}

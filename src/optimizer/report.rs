@@ -1,0 +1,189 @@
+//! What leaves the solver: progress events and the result (docs/cases.md).
+
+use super::path_bounds::{excess_pa, multiplier_max};
+use super::problem::{DESIGN_NAMES, Iterate, Problem, design_count, physical_limits};
+use super::settings::Settings;
+use super::space::design_array;
+use super::stop::Stop;
+use crate::case::{Case, Direction, Problem as Kind, QFormulation};
+use crate::result::{
+    ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, ProgressEvent, QBoundReport,
+    SolveResult, SolveStatus, SolverEcho, TrajectoryOut,
+};
+use crate::simulator::{Design, SimConfig, SimError};
+
+pub fn design_out(kind: Kind, d: &Design) -> DesignOut {
+    let coupled = kind == Kind::GlideParachute;
+    DesignOut {
+        cone_half_angle_deg: d.cone_half_angle_rad.to_degrees(),
+        parachute_diameter_m: coupled.then_some(d.parachute_diameter_m),
+        switch_time_s: coupled.then_some(-d.switch_s),
+    }
+}
+
+/// One iteration's progress event.
+pub fn progress(
+    prob: &Problem,
+    cur: &Iterate,
+    iteration: u32,
+    gamma: f64,
+    step: f64,
+    constraint_phase: bool,
+) -> ProgressEvent {
+    ProgressEvent {
+        iteration,
+        cost: cur.cost,
+        mass_kg: cur.traj.entry_mass_kg,
+        penalty: cur.traj.penalty(),
+        psi_norm: cur.psi_norm,
+        gamma,
+        step_scale: step,
+        design: design_out(prob.cfg.problem, &cur.design),
+        max_q_pa: cur.traj.max_q_pa(&prob.cfg.wind),
+        phase: if constraint_phase {
+            "constraint"
+        } else {
+            "cost"
+        }
+        .into(),
+    }
+}
+
+fn echo(cfg: &SimConfig, settings: &Settings) -> SolverEcho {
+    SolverEcho {
+        step_s: cfg.step_s,
+        direction: match settings.direction {
+            Direction::Lbfgs => "lbfgs",
+            Direction::SteepestDescent => "steepest_descent",
+            Direction::NewtonCg => "newton_cg",
+        }
+        .into(),
+        max_iterations: settings.max_iterations,
+        alpha_rate_weight: settings.alpha_rate_weight,
+    }
+}
+
+/// The design parameters within 1e-3 of their range of a physical limit.
+fn active_bounds(cfg: &SimConfig, d: &Design) -> ActiveBounds {
+    let p = design_array(d);
+    let limits = physical_limits(cfg);
+    let design = (0..design_count(cfg.problem))
+        .filter(|&j| {
+            let (lo, hi) = limits[j];
+            let span = hi - lo;
+            p[j] - lo < 1e-3 * span || hi - p[j] < 1e-3 * span
+        })
+        .map(|j| DESIGN_NAMES[j].to_string())
+        .collect();
+    ActiveBounds { design }
+}
+
+/// How the Q bounds were held, for a case that has one.
+fn q_bound_report(prob: &Problem, cur: &Iterate, stop: &Stop) -> Option<QBoundReport> {
+    let b = &prob.cfg.bounds;
+    if b.q_max_pa.is_none() && b.q_max_parachute_pa.is_none() {
+        return None;
+    }
+    let m = prob.cfg.q_multipliers.as_ref();
+    let (glide, parachute) = m.map(multiplier_max).unzip();
+    Some(QBoundReport {
+        formulation: prob.settings.q_formulation,
+        multiplier_max_glide: glide.filter(|_| b.q_max_pa.is_some()),
+        multiplier_max_parachute: parachute.filter(|_| b.q_max_parachute_pa.is_some()),
+        penalty_parameter: m.map(|m| m.rho),
+        max_excess_pa: excess_pa(&prob.cfg, &cur.traj),
+        lowest_peak_q_pa: match stop {
+            Stop::QBoundUnreachable {
+                lowest_peak_q_pa, ..
+            } => Some(*lowest_peak_q_pa),
+            _ => None,
+        },
+    })
+}
+
+/// The result at the iterate a solve stopped on.
+pub fn finish(
+    prob: &Problem,
+    cur: &Iterate,
+    stop: &Stop,
+    iterations: u32,
+    gamma: f64,
+) -> SolveResult {
+    let (cfg, t) = (&prob.cfg, &cur.traj);
+    let coupled = cfg.problem == Kind::GlideParachute;
+    SolveResult {
+        status: stop.status(),
+        stop_reason: stop.reason(),
+        iterations,
+        design: design_out(cfg.problem, &cur.design),
+        mass_kg: MassBreakdown {
+            total: t.entry_mass_kg,
+            aeroshell: t.aeroshell_mass_kg,
+            parachute: coupled.then_some(t.parachute_mass_kg),
+            lander_or_payload: t.lander_or_payload_kg,
+        },
+        cost: cur.cost,
+        penalty: t.penalty(),
+        gamma,
+        constraint_violation: ConstraintViolation {
+            x_m: cur.psi[0],
+            y_m: cur.psi[1],
+            vx_mps: cur.psi[2],
+        },
+        max_q_pa: t.max_q_pa(&cfg.wind),
+        flight_time_s: t.duration_s(),
+        solver: echo(cfg, prob.settings),
+        active_bounds: active_bounds(cfg, &cur.design),
+        q_bound: q_bound_report(prob, cur, stop),
+        trajectory: t.to_output(&cfg.wind),
+    }
+}
+
+/// The first trajectory already leaves the model: report it, with the design's masses.
+pub fn model_failure(prob: &Problem, design: &Design, e: &SimError) -> SolveResult {
+    let cfg = &prob.cfg;
+    let v = cfg.vehicle(design.cone_half_angle_rad, design.parachute_diameter_m);
+    let coupled = cfg.problem == Kind::GlideParachute;
+    SolveResult {
+        status: SolveStatus::OutOfModel,
+        stop_reason: format!("the initial guess leaves the model: {e}"),
+        iterations: 0,
+        design: design_out(cfg.problem, design),
+        mass_kg: MassBreakdown {
+            total: v.entry_mass_kg,
+            aeroshell: v.aeroshell_mass_kg,
+            parachute: coupled.then_some(v.parachute_mass_kg),
+            lander_or_payload: v.lander_or_payload_kg,
+        },
+        cost: v.entry_mass_kg,
+        penalty: 0.0,
+        gamma: f64::NAN,
+        constraint_violation: ConstraintViolation {
+            x_m: f64::NAN,
+            y_m: f64::NAN,
+            vx_mps: f64::NAN,
+        },
+        max_q_pa: f64::NAN,
+        flight_time_s: f64::NAN,
+        solver: echo(cfg, prob.settings),
+        active_bounds: ActiveBounds::default(),
+        q_bound: None,
+        trajectory: TrajectoryOut::default(),
+    }
+}
+
+/// The first-guess trajectory of a case, as a result with zero iterations
+/// (what `edlopt simulate` prints), flown with the thesis' penalty so its
+/// cost prices any Q excess. Leaving the model is an error.
+pub fn first_guess(case: &Case) -> Result<SolveResult, SimError> {
+    let mut settings = Settings::from_case(case);
+    settings.q_formulation = QFormulation::Penalty;
+    let prob = Problem::new(case, &settings);
+    let it = super::guess::first_iterate(&prob, None).map_err(|(_, e)| e)?;
+    let mut r = finish(&prob, &it, &Stop::Converged, 0, f64::NAN);
+    if it.psi_norm > 1.0 {
+        r.status = SolveStatus::Infeasible;
+    }
+    r.stop_reason = "first guess, not optimised".into();
+    Ok(r)
+}

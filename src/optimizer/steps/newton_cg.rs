@@ -1,0 +1,231 @@
+//! The default cost step: truncated Newton in a trust region on the
+//! constraint tangent space (Steihaug CG on finite-difference Hessian-vector
+//! products of the Lagrangian), plus the constraint correction, judged on
+//! the Lagrangian merit.
+
+use super::descent::SteepestDescent;
+use super::{Accepted, CostStep, trial_with_correction};
+use crate::adjoint::Workspace;
+use crate::optimizer::active_set::{ACTIVE_SET_PASSES, held_after, onto_bound};
+use crate::optimizer::newton::{NewtonStep, steihaug};
+use crate::optimizer::problem::{Iterate, Problem, Refusal};
+use crate::optimizer::space::{Linearisation, axpy, dot, norm};
+
+/// Trust-region radius of the first Newton step (scaled metric: 1 is an RMS
+/// pitch change of 1 rad over the glide), its bounds, and the ratio-test
+/// thresholds that grow and shrink it.
+const INITIAL_RADIUS: f64 = 0.05;
+const MAX_RADIUS: f64 = 2.0;
+const MIN_RADIUS: f64 = 1e-9;
+const RATIO_GROW: f64 = 0.75;
+const RATIO_SHRINK: f64 = 0.25;
+const RATIO_ACCEPT: f64 = 0.1;
+/// Step of the finite-difference Hessian-vector product (scaled metric). The
+/// gradient is exact for the discrete map to round-off (~1e-12 relative), so
+/// a forward difference this short is accurate to ~1e-5 relative.
+const HESSIAN_FD_STEP: f64 = 1e-6;
+/// Most Hessian-vector products (one simulation + one sweep each) per Newton step.
+const MAX_PRODUCTS: usize = 60;
+/// Back-tracking of a refused step: tries and the factor each.
+const BACKTRACKS: usize = 8;
+const BACKTRACK: f64 = 0.25;
+/// Below this share of the objective, merit differences are round-off.
+const MERIT_NOISE: f64 = 1e-12;
+
+/// Truncated Newton: the trust radius carries over between iterations.
+pub struct NewtonCg {
+    radius: f64,
+    ws: Workspace,
+    /// When Newton cannot improve (bad curvature far from the optimum, or a
+    /// model boundary): one steepest-descent step instead.
+    fallback: SteepestDescent,
+}
+
+impl NewtonCg {
+    pub fn new() -> Self {
+        NewtonCg {
+            radius: INITIAL_RADIUS,
+            ws: Workspace::default(),
+            fallback: SteepestDescent::new(),
+        }
+    }
+}
+
+impl CostStep for NewtonCg {
+    fn step(
+        &mut self,
+        prob: &Problem,
+        cur: &Iterate,
+        lin: &Linearisation,
+        pg: &[f64],
+        pull: &[f64],
+        refusal: &mut Option<Refusal>,
+    ) -> Option<Accepted> {
+        let mut model = Model {
+            prob,
+            cur,
+            lin: lin.clone(),
+            pg: pg.to_vec(),
+            pull,
+            ws: &mut self.ws,
+        };
+        match model.step(&mut self.radius, refusal) {
+            Some(accepted) => Some(accepted),
+            None => self.fallback.step(prob, cur, lin, pg, pull, refusal),
+        }
+    }
+
+    fn scale(&self) -> f64 {
+        self.radius
+    }
+}
+
+/// One Newton step's context: the iterate, its linearisation (the step may
+/// hold more nodes on the bound) and a sweep workspace.
+struct Model<'a, 'p> {
+    prob: &'a Problem<'p>,
+    cur: &'a Iterate,
+    lin: Linearisation,
+    pg: Vec<f64>,
+    pull: &'a [f64],
+    ws: &'a mut Workspace,
+}
+
+impl Model<'_, '_> {
+    /// `P H P v` for the Lagrangian `J + nu.psi~` with the multipliers held: the
+    /// forward difference of its gradient along `v`.
+    fn hessian_product(&mut self, v: &[f64]) -> Option<Vec<f64>> {
+        let nv = norm(v);
+        if nv == 0.0 {
+            return Some(vec![0.0; v.len()]);
+        }
+        let eps = HESSIAN_FD_STEP / nv;
+        let mut v = v.to_vec();
+        self.lin.project(&mut v);
+        let step: Vec<f64> = v.iter().map(|x| x * eps).collect();
+        let prob = self.prob;
+        let (alpha, design) = self
+            .lin
+            .apply(&step, &self.cur.alpha, &self.cur.design, &prob.free);
+        let probe = prob.fly(design, alpha).ok()?;
+        let grads = prob.gradients(&probe.design, &probe.traj, self.ws);
+        let mut hv = self
+            .lin
+            .lagrangian_gradient_of(grads, &prob.free, &prob.tol);
+        for (h, p) in hv.iter_mut().zip(&self.pg) {
+            *h = (*h - p) / eps;
+        }
+        self.lin.project(&mut hv);
+        hv.iter().all(|x| x.is_finite()).then_some(hv)
+    }
+
+    /// The trust-region subproblem: preconditioned Steihaug CG on the
+    /// projected gradient. The preconditioner is `P M^-1 P` with `M` the
+    /// identity plus the alpha-rate regulariser's (scaled) Hessian: CG meets
+    /// the regulariser's stiff, exactly known high-frequency curvature
+    /// already inverted, its trust region is an ellipsoid that lets smooth
+    /// changes go further than rough ones, and Gamma measured with it does
+    /// not demand that round-off-sized node wiggles be resolved.
+    fn solve(&mut self, radius: f64, forcing: f64) -> Option<NewtonStep> {
+        let lin = self.lin.clone();
+        let smoothing = self.prob.smoothing;
+        let nd = lin.n_design;
+        let scale = lin.sqrt_w[nd..].to_vec();
+        let precondition = |r: &[f64]| {
+            let mut x = r.to_vec();
+            lin.project(&mut x);
+            smoothing.precondition(&scale, &lin.held[nd..], &mut x[nd..]);
+            lin.project(&mut x);
+            x
+        };
+        let metric = |v: &[f64]| {
+            let mut x = v.to_vec();
+            smoothing.apply_metric(&scale, &lin.held[nd..], &mut x[nd..]);
+            x
+        };
+        let g = self.pg.clone();
+        steihaug(
+            &g,
+            radius,
+            forcing,
+            MAX_PRODUCTS,
+            |v| self.hessian_product(v),
+            precondition,
+            metric,
+        )
+    }
+
+    /// One trust-region Newton step on the tangent space plus the constraint
+    /// correction, judged on the Lagrangian merit `J + nu.psi~` (to first order
+    /// the correction leaves it unchanged, so the tangent model predicts it).
+    fn step(&mut self, radius: &mut f64, refusal: &mut Option<Refusal>) -> Option<Accepted> {
+        let g_norm = norm(&self.pg);
+        // CG stops at a residual of forcing * its start: tight enough that the
+        // step resolves the stiff directions (0.5 made it a scaled gradient
+        // step and crawled), tighter still near the optimum.
+        let forcing = (0.1 * g_norm.sqrt()).min(0.01);
+        let mut newton = self.solve(*radius, forcing)?;
+        // Nodes the step would push through the alpha bound join the held set
+        // (on the bound) and the step is recomputed without them: a clipped
+        // step is not the step the model predicted.
+        let limit = self.prob.cfg.bounds.alpha_max_rad;
+        for _ in 0..ACTIVE_SET_PASSES {
+            let Some(held) = held_after(&self.lin, &self.cur.alpha, &newton.step, limit) else {
+                break;
+            };
+            if !self.lin.hold(&held) {
+                break;
+            }
+            self.pg = self.lin.projected_gradient();
+            newton = self.solve(*radius, forcing)?;
+        }
+        // Held nodes move onto the bound along the step (Bertsekas' projected
+        // Newton: the projection of a gradient step for them), so the step is
+        // continuous in its scale; to first order that lowers the merit by
+        // -P g . onto_bound.
+        let onto = onto_bound(&self.lin, &self.cur.alpha, limit);
+        let snap_slope = dot(self.pull, &onto);
+        let (prob, cur, lin, pg) = (self.prob, self.cur, &self.lin, &self.pg);
+        let tol = &prob.tol;
+        let merit = |it: &Iterate| {
+            it.objective + (0..3).map(|i| lin.nu[i] * it.psi[i] / tol[i]).sum::<f64>()
+        };
+        let correction = lin.constraint_step(1.0);
+        let step_norm = newton.length;
+        let mut a = 1.0;
+        for _ in 0..BACKTRACKS {
+            // The whole composite step scales: a correction applied in full at
+            // every trial scale changes the merit at second order however
+            // short the Newton part, and would refuse every scale alike.
+            let mut step: Vec<f64> = correction.iter().map(|c| a * c).collect();
+            axpy(&mut step, a, &newton.step);
+            axpy(&mut step, a, &onto);
+            let predicted = -newton.model_change(pg, a) - a * snap_slope;
+            if predicted <= 0.0 {
+                *refusal = Some(Refusal::NotBetter);
+                return None;
+            }
+            match trial_with_correction(prob, cur, lin, &mut step) {
+                Ok(next) if next.psi_norm <= 1.0 => {
+                    let actual = merit(cur) - merit(&next);
+                    let noise = MERIT_NOISE * cur.objective.abs();
+                    if actual >= RATIO_ACCEPT * predicted - noise {
+                        let rho = actual / predicted;
+                        if rho > RATIO_GROW && newton.on_boundary && a == 1.0 {
+                            *radius = (2.0 * *radius).min(MAX_RADIUS);
+                        } else if rho < RATIO_SHRINK {
+                            *radius = (0.5 * a * step_norm).max(MIN_RADIUS);
+                        }
+                        return Some((next, step));
+                    }
+                    *refusal = Some(Refusal::NotBetter);
+                }
+                Ok(_) => *refusal = Some(Refusal::NotBetter),
+                Err(r) => *refusal = Some(r),
+            }
+            a *= BACKTRACK;
+            *radius = (a * step_norm).max(MIN_RADIUS);
+        }
+        None
+    }
+}
