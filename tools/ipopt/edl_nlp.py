@@ -71,6 +71,12 @@ GAS_R, GAMMA_GAS = 189.0, 1.297  # MODEL.md §2
 # Alpha-rate regulariser weight (kg s / rad^2): the Rust coupled default
 # (src/optimizer/driver.rs DEFAULT_ALPHA_RATE_WEIGHT_COUPLED); used for both problems here.
 DEFAULT_RATE_WEIGHT = 1.0e-3
+# Bound on |d alpha/dt| (deg/s) in the first solve; when it ends active, solve() re-solves
+# without it from that answer. Measured (README.md): without it, from the straight-line
+# start, the coupled baseline ends on a branch that jumps alpha by ~73 deg to +60 deg inside
+# one interval (3088.05 kg, re-flight miss 68-110 m) and the glide baseline at 45 deg on one
+# that misses by 36 m (3083.818 kg); with it, 3087.656 and 3083.775 kg, re-flight within 2 m.
+DEFAULT_RATE_MAX_DEG_S = 10.0
 DEFAULT_Q_ROUNDING_PA = 1.0  # penalty form: C2 rounding as src/dynamics.rs Q_BOUND_ROUNDING_PA
 DEFAULT_STEP = {"glide": 0.1, "glide_parachute": 0.025}  # src/simulator.rs default steps
 T_SCALE = 100.0  # phase durations (s)
@@ -275,6 +281,7 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
         ubg.extend([hi] * n)
 
     penalty, smooth = 0.0, 0.0
+    rate_rows = []
     qmax, qmaxp = case.q_max_pa, case.q_max_parachute_pa
     q_glide, q_para, mach_para = [], [], []
 
@@ -355,10 +362,9 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
             add(omega(case, xb) / 1e5, -np.inf, 0.0)
             nxt = P[k_all + 1]
             add(ca.vertcat(*[nxt[i] - p[i] for i in free]), 0.0, 0.0)
-        if rate_max_deg_s is not None:
-            lim = math.radians(rate_max_deg_s) * h
-            add(U[k + 1] - U[k] - lim, -np.inf, 0.0)
-            add(U[k + 1] - U[k] + lim, 0.0, np.inf)
+        if rate_max_deg_s is not None:  # |d alpha/dt| <= rate: bounds of g, released by solve()
+            rate_rows.append(len(lbg))
+            add((U[k + 1] - U[k]) / h, -math.radians(rate_max_deg_s), math.radians(rate_max_deg_s))
         smooth += rate_weight * (U[k + 1] - U[k]) ** 2 / h
         k_all += 1
     xN = Xg[n_glide] * scale
@@ -417,6 +423,7 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
     nlp.nlpsol_setup_s = time.perf_counter() - t_ns
     nlp.case, nlp.n_glide, nlp.n_para = case, n_glide, npar
     nlp.subs, nlp.sub_of, nlp.width = subs, sub_of, width
+    nlp.rate_rows, nlp.rate_max_deg_s = np.array(rate_rows, int), rate_max_deg_s
     nlp.lbx, nlp.ubx = np.array(lbx, float), np.array(ubx, float)
     nlp.lbg, nlp.ubg = np.array(lbg, float), np.array(ubg, float)
     nlp.w = wv
@@ -561,11 +568,24 @@ def unpack(nlp: Nlp, w: np.ndarray) -> dict:
     return out
 
 
-def solve(nlp: Nlp, x0: np.ndarray) -> dict:
+def solve(nlp: Nlp, x0: np.ndarray, release_rate: bool = True) -> dict:
+    """One IPOPT solve; with a rate bound that ends active and release_rate, a second solve
+    from the first one's answer (x and multipliers) with the bound removed. Times: both."""
     t0 = time.perf_counter()
     r = nlp.solver(x0=x0, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg)
+    stages = [dict(nlp.solver.stats(), wall=time.perf_counter() - t0)]
+    if release_rate and nlp.rate_rows.size:
+        a = unpack(nlp, np.array(r["x"]).ravel())
+        rate = np.abs(np.diff(np.degrees(a["alpha_rad"]))).max() / (a["glide_time_s"] / nlp.n_glide)
+        if rate > 0.99 * nlp.rate_max_deg_s:
+            lbg, ubg = nlp.lbg.copy(), nlp.ubg.copy()
+            lbg[nlp.rate_rows], ubg[nlp.rate_rows] = -np.inf, np.inf
+            t1 = time.perf_counter()
+            r = nlp.solver(x0=r["x"], lam_x0=r["lam_x"], lam_g0=r["lam_g"], lbx=nlp.lbx, ubx=nlp.ubx,
+                           lbg=lbg, ubg=ubg)
+            stages.append(dict(nlp.solver.stats(), wall=time.perf_counter() - t1))
     solve_s = time.perf_counter() - t0
-    st = nlp.solver.stats()
+    st = stages[-1]
     w = np.array(r["x"]).ravel()
     a = unpack(nlp, w)
     mass, pen, smooth, qg, qp, mp = (np.array(v).ravel() for v in nlp.report(w))
@@ -574,9 +594,11 @@ def solve(nlp: Nlp, x0: np.ndarray) -> dict:
     g = np.array(r["g"]).ravel()
     viol = float(np.max(np.concatenate([nlp.lbg - g, g - nlp.ubg, [0.0]])))
     res = {
-        "status": st["return_status"], "success": bool(st["success"]), "iterations": int(st["iter_count"]),
-        "nlpsol_wall_s": solve_s, "ipopt_t_wall_total_s": st.get("t_wall_total"),
-        "ipopt_t_proc_total_s": st.get("t_proc_total"),
+        "status": st["return_status"], "success": bool(st["success"]),
+        "iterations": sum(int(v["iter_count"]) for v in stages),
+        "stages": [{"status": v["return_status"], "iterations": int(v["iter_count"]), "wall_s": v["wall"]}
+                   for v in stages],
+        "nlpsol_wall_s": solve_s, "ipopt_t_wall_total_s": sum(v.get("t_wall_total", 0.0) for v in stages),
         "mass_kg": float(mass[0]), "penalty_kg": float(pen[0]), "regulariser_kg": float(smooth[0]),
         "objective": float(r["f"]), "max_constraint_violation_scaled": viol,
         "delta_deg": a["delta_deg"], "D0_m": a["D0_m"],
@@ -643,7 +665,10 @@ def main(argv=None):
                    help="minmaxq: minimise the glide's peak Q (the floor of an unreachable bound)")
     p.add_argument("--rate-weight", type=float, default=DEFAULT_RATE_WEIGHT,
                    help="alpha-rate regulariser weight w (kg s/rad^2), w * integral (dalpha/dt)^2 dt")
-    p.add_argument("--alpha-rate-max", type=float, default=0.0, help="bound on |dalpha/dt| (deg/s); 0: none")
+    p.add_argument("--alpha-rate-max", type=float, default=None,
+                   help="bound on |dalpha/dt| (deg/s) for the first solve; 0: none (default 10)")
+    p.add_argument("--keep-rate-bound", action="store_true",
+                   help="do not re-solve without the rate bound when it ends active")
     p.add_argument("--start-alpha", type=float, default=40.0, help="the start's constant glide alpha (deg)")
     p.add_argument("--start-glide-time", type=float, default=None,
                    help="the start's glide duration (s); default 180 (glide) / 160 (coupled)")
@@ -670,12 +695,15 @@ def main(argv=None):
                 pass
         extra["ipopt." + k] = v
     opts = {"ipopt.print_level": args.print_level, "ipopt.max_cpu_time": args.max_cpu, **extra}
+    if args.alpha_rate_max is None:
+        args.alpha_rate_max = DEFAULT_RATE_MAX_DEG_S
+    rate_max = args.alpha_rate_max if args.alpha_rate_max > 0 else None
     pstart = parachute_start(case, args.N_para, args.N_para_fast) if case.coupled else None
     nlp = build(case, args.N_glide, pstart[4] if pstart else [], args.q_formulation, args.rate_weight,
-                args.alpha_rate_max if args.alpha_rate_max > 0 else None, args.objective, opts)
+                rate_max, args.objective, opts)
     gt = args.start_glide_time or (160.0 if case.coupled else 180.0)
     x0, start = initial_point(nlp, args.start_alpha, gt, pstart)
-    res = solve(nlp, x0)
+    res = solve(nlp, x0, not args.keep_rate_bound)
     res.update(case=args.case, problem=case.problem, N_glide=args.N_glide, N_para=nlp.n_para,
                q_formulation=args.q_formulation, objective=args.objective, rate_weight=args.rate_weight,
                alpha_rate_max_deg_s=args.alpha_rate_max or None, start=start,
@@ -685,7 +713,7 @@ def main(argv=None):
     if args.check and args.edlopt:
         steps = args.check_step or [DEFAULT_STEP[case.problem], DEFAULT_STEP[case.problem] / 2]
         res["reflight"] = reflight(args.edlopt, case, res, steps)
-    summary = {k: res[k] for k in ("status", "iterations", "mass_kg", "delta_deg", "D0_m", "switch_time_s",
+    summary = {k: res[k] for k in ("status", "iterations", "stages", "mass_kg", "delta_deg", "D0_m", "switch_time_s",
                                    "max_q_glide_pa", "max_q_parachute_pa", "mach_parachute_range",
                                    "max_alpha_rate_deg_s", "max_abs_alpha_deg", "regulariser_kg", "penalty_kg",
                                    "flight_time_s", "build_s", "nlpsol_wall_s", "qbar_pa")}
