@@ -116,7 +116,12 @@ def main(argv=None):
     p.add_argument("--ipopt-args", default="", help="extra edl_nlp.py arguments, one string")
     p.add_argument("--no-reflight", action="store_true")
     p.add_argument("--json", metavar="FILE")
+    p.add_argument("--table-from", metavar="FILE", help="only print the tables of an earlier --json FILE")
     args = p.parse_args(argv)
+    if args.table_from:
+        with open(args.table_from) as fh:
+            print_table(json.load(fh)["rows"])
+        return 0
     cases = args.cases or [os.path.join(HERE, "cases", c + ".json") for c in DEFAULT_CASES]
     extra = args.ipopt_args.split()
     if not os.path.exists(args.edlopt):
@@ -187,6 +192,30 @@ def print_table(rows):
               f"{ipst} | {q.get('iterations', '—')} | {fmt(q.get('mass_kg'))} | {fmt(q.get('max_q_pa'), '.1f')} | "
               f"{fmt(q.get('process_wall_s'), '.2f')} | {fmt(q.get('nlpsol_wall_s'), '.2f')} | {fmt(ratio, '.2f')} | "
               f"{fmt(dm, '+.3f')} | {' / '.join(miss)} |")
+    print()
+    print("IPOPT answers (medians of the wall times; re-flight = `edlopt simulate` of the answer, psi at h and h/2):")
+    print()
+    print("| case | IPOPT status | iter (per solve) | mass (kg) | delta_c (deg) | D0 (m) | t_s1 (s) | max Q glide (Pa) "
+          "| max Q parachute (Pa) | parachute Mach | max abs(dalpha/dt) (deg/s) | regulariser (kg) "
+          "| wall, process (s) | wall, nlpsol (s) | re-flight x, y (m), vx (m/s) at h | at h/2 |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        q = r["ipopt"]
+        if q.get("mass_kg") is None:
+            print(f"| {r['case']} | {q.get('error')} |" + " |" * 14)
+            continue
+        st = "+".join(str(v["iterations"]) for v in q.get("stages") or [])
+        mach = q.get("mach_parachute_range")
+        fl = []
+        for c in q.get("reflight", []):
+            fl.append("refused: " + c["error"] if "error" in c else
+                      f"{c['psi_x_m']:+.2f}, {c['psi_y_m']:+.2f}, {c['psi_vx_mps']:+.4f} (h {c['step_s']:g})")
+        fl += ["—"] * (2 - len(fl))
+        print(f"| {r['case']} | {q['status']} | {q['iterations']} ({st}) | {q['mass_kg']:.3f} | {q['delta_deg']:.4f} | "
+              f"{fmt(q.get('D0_m'), '.4f')} | {fmt(q.get('switch_time_s'), '.3f')} | {q['max_q_glide_pa']:.2f} | "
+              f"{fmt(q.get('max_q_parachute_pa'), '.1f')} | "
+              f"{'—' if not mach else f'{mach[0]:.3f}–{mach[1]:.3f}'} | {q['max_alpha_rate_deg_s']:.1f} | "
+              f"{q['regulariser_kg']:.1e} | {q['process_wall_s']:.2f} | {q['nlpsol_wall_s']:.2f} | {fl[0]} | {fl[1]} |")
 
 
 if __name__ == "__main__":
