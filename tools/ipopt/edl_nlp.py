@@ -514,7 +514,7 @@ def initial_point(nlp: Nlp, alpha_deg: float, glide_time_s: float, pstart=None) 
         x_start = xsim[:, -1]
         desc.append(f"parachute phase simulated (RK4 0.025 s) with delta_c {case.delta_guess_deg:g} deg, "
                     f"D0 {d0:g} m, t_s1 {-s1:g} s (drag-fit branches {[b for b, _ in subs]}, "
-                    f"durations {[round(d, 2) for d in durations]} s)")
+                    f"durations {[round(float(d), 2) for d in durations]} s)")
     else:
         x_start = case.landing
     ng = nlp.n_glide
