@@ -3,7 +3,7 @@
 
 use std::sync::atomic::AtomicBool;
 
-use edlopt::case::Case;
+use edlopt::case::{Case, QFormulation};
 use edlopt::optimizer::{Interrupt, NoObserver, solve};
 use edlopt::result::{ProgressEvent, SolveResult, SolveStatus};
 use edlopt::simulator::{ControlLaw, Design, PitchHistory, SimConfig, interpolate, simulate};
@@ -124,6 +124,90 @@ fn a_q_bound_of_400_pa_reproduces_table_5_1() {
     assert!(r.max_q_pa <= 400.5 && r.max_q_pa > 395.0, "{}", r.max_q_pa);
     // Dearer than the unbounded aeroshell minimum.
     assert!(r.mass_kg.total > 3083.8, "{}", r.mass_kg.total);
+}
+
+/// A glide case with another Q bound.
+fn glide_with_q_max(q_max_pa: f64) -> Case {
+    let mut c = case("glide_qmax400");
+    c.constraints.q_max_pa = Some(q_max_pa);
+    c
+}
+
+#[test]
+fn the_augmented_lagrangian_holds_the_bound_and_reports_it() {
+    let c = glide_with_q_max(400.0);
+    let r = run(&c);
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    let q = r.q_bound.as_ref().expect("a Q-bound report");
+    assert_eq!(q.formulation, QFormulation::AugmentedLagrangian);
+    // Active bound: a positive multiplier, the peak on the bound within 0.1 %.
+    assert!(q.multiplier_max_glide.unwrap() > 0.0, "{q:?}");
+    assert!(q.multiplier_max_parachute.is_none());
+    assert!(q.max_excess_pa <= 0.4 && q.max_excess_pa > -2.0, "{q:?}");
+    assert!((r.max_q_pa - 400.0).abs() <= 2.0, "{}", r.max_q_pa);
+    // The exact bound is lighter than the thesis' penalty answer (21.3 deg).
+    assert!(
+        r.design.cone_half_angle_deg < 21.3,
+        "{}",
+        r.design.cone_half_angle_deg
+    );
+    assert!(r.mass_kg.total < 3086.65, "{}", r.mass_kg.total);
+    // Re-flown at half the step, the answer still meets the entry tolerances.
+    let psi = resimulate(&c, &r, 0.05);
+    assert!(
+        psi[0].abs() <= 5.0 && psi[1].abs() <= 5.0 && psi[2].abs() <= 0.05,
+        "{psi:?}"
+    );
+    assert!(r.iterations < 100, "{}", r.iterations);
+}
+
+#[test]
+fn the_thesis_penalty_stays_selectable() {
+    let mut c = glide_with_q_max(400.0);
+    c.constraints.q_formulation = Some(QFormulation::Penalty);
+    let r = run(&c);
+    assert!(
+        matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled),
+        "{:?} {}",
+        r.status,
+        r.stop_reason
+    );
+    let q = r.q_bound.as_ref().expect("a Q-bound report");
+    assert_eq!(q.formulation, QFormulation::Penalty);
+    assert!(q.multiplier_max_glide.is_none() && q.penalty_parameter.is_none());
+    // The penalty's answer: Table 5-1's 21.3 deg.
+    assert!(
+        (r.design.cone_half_angle_deg - 21.3).abs() < 0.1,
+        "{}",
+        r.design.cone_half_angle_deg
+    );
+}
+
+#[test]
+fn an_unreachable_q_bound_ends_infeasible_with_its_floor() {
+    // Thesis Table 5-1: the peak floors at 377 Pa (Qmax 350) and 382 Pa (300).
+    for (q_max, floor) in [(350.0, 376.8), (300.0, 382.1)] {
+        let r = run(&glide_with_q_max(q_max));
+        assert_eq!(
+            r.status,
+            SolveStatus::Infeasible,
+            "{q_max}: {}",
+            r.stop_reason
+        );
+        assert!(r.stop_reason.contains("cannot be met"), "{}", r.stop_reason);
+        let lowest = r.q_bound.as_ref().and_then(|q| q.lowest_peak_q_pa).unwrap();
+        assert!(
+            (lowest - floor).abs() < 1.0,
+            "{q_max}: lowest peak {lowest}"
+        );
+        // The entry constraints still hold at the best iterate.
+        assert!(
+            r.constraint_violation.x_m.abs() <= 5.0,
+            "{}",
+            r.constraint_violation.x_m
+        );
+        assert!(r.iterations < 200, "{q_max}: {} iterations", r.iterations);
+    }
 }
 
 #[test]

@@ -197,7 +197,7 @@ fn next_iter(
     if let Some(q) = q_loop.as_mut()
         && !constraint_phase
         && !q_met
-        && (state.gamma <= q.inner_gamma || stalled(&state.objectives, prob.settings))
+        && q.inner_done(state.gamma, stalled(&state.objectives, prob.settings))
     {
         return match q.update(&mut prob.cfg, &state.cur.traj) {
             Verdict::Unreachable { lowest_peak_q_pa } => Err(Stop::QBoundUnreachable {
@@ -235,6 +235,9 @@ fn next_iter(
         });
     }
     state.iteration += 1;
+    if let Some(q) = q_loop.as_mut() {
+        q.inner_iterations += 1;
+    }
 
     let prob: &Problem = prob;
     let accepted = if constraint_phase {

@@ -30,6 +30,9 @@ const EXCESS_FLOOR_PA: f64 = 0.05;
 /// tightening at each update (Conn, Gould & Toint's omega_k).
 const INNER_GAMMA_START: f64 = 1e-2;
 const INNER_GAMMA_FACTOR: f64 = 0.1;
+/// Most iterations of one inner minimisation: under a bound that cannot be
+/// met the growing multipliers make it stiff, and it would crawl.
+pub const INNER_ITERATIONS: u32 = 25;
 /// Updates in a row that cut the excess by less than `STALL_FRACTION` (with
 /// rho growing at each) before the bound is declared unreachable.
 const STALL_UPDATES: u32 = 3;
@@ -57,6 +60,8 @@ pub struct QBoundLoop {
     stalled_updates: u32,
     lowest_peak_q_pa: f64,
     pub updates: u32,
+    /// Iterations since the last update.
+    pub inner_iterations: u32,
 }
 
 impl QBoundLoop {
@@ -80,6 +85,7 @@ impl QBoundLoop {
             stalled_updates: 0,
             lowest_peak_q_pa: f64::INFINITY,
             updates: 0,
+            inner_iterations: 0,
         })
     }
 
@@ -104,9 +110,16 @@ impl QBoundLoop {
         shift_change_pa <= tolerance_pa(cfg) && excess_pa(cfg, traj) <= tolerance_pa(cfg)
     }
 
+    /// Is the inner minimisation done enough for an update (Gamma below its
+    /// tolerance, or its iteration budget spent, or its objective stalled)?
+    pub fn inner_done(&self, gamma: f64, stalled: bool) -> bool {
+        gamma <= self.inner_gamma || stalled || self.inner_iterations >= INNER_ITERATIONS
+    }
+
     /// Judge `traj` (the approximate minimiser for the current multipliers)
     /// and, unless the bound is met, install the updated multipliers in `cfg`.
     pub fn update(&mut self, cfg: &mut SimConfig, traj: &Trajectory) -> Verdict {
+        self.inner_iterations = 0;
         let excess = excess_pa(cfg, traj);
         let tol = tolerance_pa(cfg);
         self.lowest_peak_q_pa = self.lowest_peak_q_pa.min(peak_q_pa(cfg, traj));
