@@ -186,6 +186,9 @@ fn the_thesis_penalty_stays_selectable() {
 #[test]
 fn an_unreachable_q_bound_ends_infeasible_with_its_floor() {
     // Thesis Table 5-1: the peak floors at 377 Pa (Qmax 350) and 382 Pa (300).
+    // The true floor is lower: minimising the peak itself with IPOPT gives
+    // 371.4 Pa at |alpha| <= 60 deg (tools/ipopt/README.md); the verdict
+    // reports the lowest peak its iterates reached, never below that.
     for (q_max, floor) in [(350.0, 376.8), (300.0, 382.1)] {
         let r = run(&glide_with_q_max(q_max));
         assert_eq!(
@@ -197,7 +200,7 @@ fn an_unreachable_q_bound_ends_infeasible_with_its_floor() {
         assert!(r.stop_reason.contains("cannot be met"), "{}", r.stop_reason);
         let lowest = r.q_bound.as_ref().and_then(|q| q.lowest_peak_q_pa).unwrap();
         assert!(
-            (lowest - floor).abs() < 1.0,
+            lowest > 371.0 && lowest < floor + 1.0,
             "{q_max}: lowest peak {lowest}"
         );
         // The entry constraints still hold at the best iterate.
