@@ -526,6 +526,10 @@ components:
             q_weight: {type: [number, 'null']}
             q_max_parachute_pa: {type: [number, 'null']}
             q_weight_parachute: {type: [number, 'null']}
+            q_formulation:
+              type: [string, 'null']
+              enum: [augmented_lagrangian, penalty, null]
+              description: How the dynamic-pressure bounds are enforced. augmented_lagrangian (default) holds them to 0.1 % of the bound with one multiplier per grid interval; penalty is the thesis' KQ (Q - Qmax)^2 with q_weight / q_weight_parachute (results comparable with the thesis).
             alpha_max_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
         solver:
           type: object
@@ -621,8 +625,21 @@ components:
         - type: object
           required: [trajectory]
           properties:
+            q_bound:
+              $ref: '#/components/schemas/QBoundReport'
             trajectory:
               $ref: '#/components/schemas/Trajectory'
+    QBoundReport:
+      type: object
+      description: Present when the case has a dynamic-pressure bound. How it was enforced and what that found.
+      required: [formulation, max_excess_pa]
+      properties:
+        formulation: {type: string, enum: [augmented_lagrangian, penalty]}
+        multiplier_max_glide: {type: [number, 'null'], description: 'largest augmented-Lagrangian multiplier of the glide bound (kg/(Pa s)); null for the penalty or without that bound'}
+        multiplier_max_parachute: {type: [number, 'null']}
+        penalty_parameter: {type: [number, 'null'], description: 'rho (kg/(Pa^2 s)) the solve ended with; null for the penalty'}
+        max_excess_pa: {type: [number, 'null'], description: 'largest Q - Qmax over the bounded phases (Pa; <= 0 when met)'}
+        lowest_peak_q_pa: {type: number, description: 'for a bound found unreachable (status infeasible): the lowest peak Q any iterate reached (Pa)'}
     Trajectory:
       type: object
       description: Every integration grid point from landing (t = 0) back to entry.
