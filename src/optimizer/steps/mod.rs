@@ -102,7 +102,7 @@ impl ConstraintStep {
 }
 
 /// Second-order corrections after a trial step that leaves the constraint tolerance.
-const CORRECTIONS: usize = 6;
+const CORRECTIONS: usize = 2;
 
 /// A trial step followed by up to two second-order corrections: when the
 /// step leaves the constraint tolerance, re-apply the least-norm correction
