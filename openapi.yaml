@@ -550,7 +550,7 @@ components:
             alpha_rate_weight:
               type: [number, 'null']
               minimum: 0
-              description: Weight w (kg s/rad^2) of the alpha-rate regulariser w * integral (d alpha/dt)^2 dt added to the optimiser's objective (not to the reported cost). Default 1e-3 for glide_parachute, 0 for glide; 0 switches it off.
+              description: Weight w (kg s/rad^2) of the alpha-rate regulariser w * integral (d alpha/dt)^2 dt added to the optimiser's objective (not to the reported cost). Default 1e-3 for both problems; 0 switches it off.
         warm_start:
           type: object
           additionalProperties: false

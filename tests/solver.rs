@@ -86,7 +86,7 @@ fn glide_baseline_reaches_the_aeroshell_minimum() {
     assert_eq!(events[0].phase, "constraint");
     assert_eq!(events.last().unwrap().phase, "cost");
     assert_eq!(r.solver.step_s, 0.1);
-    assert_eq!(r.solver.alpha_rate_weight, 0.0);
+    assert_eq!(r.solver.alpha_rate_weight, 1e-3);
     assert_eq!(r.trajectory.t_s.len(), r.trajectory.phase.len());
 }
 

@@ -26,7 +26,7 @@ use crate::simulator::QMultipliers;
 
 pub use driver::solve_with;
 pub use report::first_guess;
-pub use settings::{DEFAULT_ALPHA_RATE_WEIGHT_COUPLED, DEFAULT_MAX_ITERATIONS, Settings};
+pub use settings::{DEFAULT_ALPHA_RATE_WEIGHT, DEFAULT_MAX_ITERATIONS, Settings};
 
 /// How progress leaves the solver (argmin's `Observe`).
 pub trait Observer {

@@ -1,7 +1,7 @@
 //! The solver's settings with their defaults filled in (docs/cases.md, `solver`).
 
 use super::smoothing::RateSmoothing;
-use crate::case::{Case, Direction, Problem, QFormulation};
+use crate::case::{Case, Direction, QFormulation};
 use crate::simulator::SimConfig;
 
 /// Solver settings with their defaults filled in.
@@ -23,13 +23,17 @@ pub struct Settings {
     pub q_formulation: QFormulation,
 }
 
-/// Default weight of the alpha-rate regulariser in the coupled problem
-/// (kg s / rad^2; see `smoothing`): a 10 deg/s rate held for 10 s costs
-/// 3e-4 kg, a 97 deg jump between 0.025 s nodes 0.11 kg. Measured on the
-/// coupled baseline: without it the theta history re-flown at half the step
-/// misses the entry state by 80 m; with it by a few metres, and the mass is
-/// 0.15 kg lower.
-pub const DEFAULT_ALPHA_RATE_WEIGHT_COUPLED: f64 = 1e-3;
+/// Default weight of the alpha-rate regulariser (kg s / rad^2; see
+/// `smoothing`): a 10 deg/s rate held for 10 s costs 3e-4 kg, a 97 deg jump
+/// between 0.025 s nodes 0.11 kg. Measured on the coupled baseline: without
+/// it the theta history re-flown at half the step misses the entry state by
+/// 80 m; with it by a few metres, and the mass is 0.15 kg lower. On the
+/// glide problem (whose cost depends on delta_c alone, so its history is
+/// not unique) it removes the entry-end jumps (17.6 deg on the baseline,
+/// 71 deg at alpha_max 45) and leaves the optima as they were (baseline and
+/// Qmax 400 within 1e-4 kg; at alpha_max 45 it finds IPOPT's 3083.775 kg,
+/// 0.3 kg below the unregularised answer).
+pub const DEFAULT_ALPHA_RATE_WEIGHT: f64 = 1e-3;
 
 /// Default iteration limit.
 pub const DEFAULT_MAX_ITERATIONS: u32 = 500;
@@ -49,10 +53,7 @@ impl Settings {
             direction: s.direction.unwrap_or_default(),
             stall_cost_kg: s.stall_cost_kg.unwrap_or(1e-5),
             stall_iterations: s.stall_iterations.unwrap_or(10),
-            alpha_rate_weight: s.alpha_rate_weight.unwrap_or(match case.problem {
-                Problem::Glide => 0.0,
-                Problem::GlideParachute => DEFAULT_ALPHA_RATE_WEIGHT_COUPLED,
-            }),
+            alpha_rate_weight: s.alpha_rate_weight.unwrap_or(DEFAULT_ALPHA_RATE_WEIGHT),
             q_formulation: case.constraints.q_formulation.unwrap_or_default(),
         }
     }
