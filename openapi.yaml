@@ -11,6 +11,22 @@ info:
     Job statuses: `queued`, `running`, then the result's final status
     (`converged`, `stalled`, `infeasible`, `diverged`, `out_of_model`,
     `cancelled`, `failed`).
+
+    Every response carries `X-Content-Type-Options: nosniff`. A request whose
+    `Host` is not the bind address (for a loopback bind also `localhost`,
+    `127.0.0.1`, `[::1]`, with the port) or an `--allowed-host` answers 400
+    `invalid_host`. A client has `--header-read-timeout-secs` (30) to send a
+    request's headers, from the connection's opening or the end of the
+    previous response. While the storage fails (disk full, read-only) any
+    operation may answer 503 `storage_unavailable` with the cause.
+
+    Limits of a case (422 beyond, naming the field): `solver.max_iterations`
+    at most 5000, `solver.step_s` at least 0.005 s, and the ranges below.
+    Cross-field rules (landing below entry, entry energy above landing
+    energy, `design.fixed` names of the problem, increasing `control` times,
+    parachute constraints only for `glide_parachute`, `warm_start.job_id` of a
+    finished job) are not expressible here: a schema-valid case may still be
+    refused with 422.
   license:
     name: MIT
 servers:
@@ -20,6 +36,20 @@ paths:
     post:
       operationId: submitJob
       summary: Submit a case; it is queued (FIFO).
+      parameters:
+        - name: Idempotency-Key
+          in: header
+          required: false
+          description: |
+            A client-chosen key (1-255 visible ASCII characters), stored with
+            the job. A repeated key with the same case answers 200 with the job
+            it created (also after a restart); with another case 422
+            `idempotency_key_reused`.
+          schema:
+            type: string
+            minLength: 1
+            maxLength: 255
+            pattern: '^[!-~]([ -~]*[!-~])?$'
       requestBody:
         required: true
         description: A case (CASES.md); at most 1 MiB.
@@ -28,6 +58,17 @@ paths:
             schema:
               $ref: '#/components/schemas/Case'
       responses:
+        '200':
+          description: The `Idempotency-Key` was seen with this case; the job it created (its current status).
+          headers:
+            Location:
+              description: URL of the job.
+              schema:
+                type: string
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JobCreated'
         '201':
           description: The job is committed and queued.
           headers:
@@ -39,10 +80,18 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobCreated'
+        '400':
+          $ref: '#/components/responses/InvalidHeader'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/InvalidCase'
+        '429':
+          $ref: '#/components/responses/QueueFull'
+        '503':
+          $ref: '#/components/responses/StorageUnavailable'
     get:
       operationId: listJobs
       summary: List jobs, newest first.
@@ -63,17 +112,18 @@ paths:
             type: string
         - name: limit
           in: query
-          description: Page size (values above 500 are clamped to 500).
+          description: Page size; values above 500 are served as 500 (the response's `limit` says so).
           schema:
             type: integer
             minimum: 0
-            maximum: 500
+            maximum: 4294967295
             default: 50
         - name: offset
           in: query
           schema:
             type: integer
             minimum: 0
+            maximum: 4294967295
             default: 0
       responses:
         '200':
@@ -84,6 +134,8 @@ paths:
                 $ref: '#/components/schemas/JobList'
         '400':
           $ref: '#/components/responses/InvalidQuery'
+        '503':
+          $ref: '#/components/responses/StorageUnavailable'
   /v1/jobs/{id}:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -99,6 +151,8 @@ paths:
                 $ref: '#/components/schemas/JobDetail'
         '404':
           $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/StorageUnavailable'
   /v1/jobs/{id}/result:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -116,6 +170,8 @@ paths:
           $ref: '#/components/responses/NotFound'
         '409':
           $ref: '#/components/responses/NoResult'
+        '503':
+          $ref: '#/components/responses/StorageUnavailable'
   /v1/jobs/{id}/trajectory:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -133,6 +189,8 @@ paths:
           $ref: '#/components/responses/NotFound'
         '409':
           $ref: '#/components/responses/NoResult'
+        '503':
+          $ref: '#/components/responses/StorageUnavailable'
   /v1/jobs/{id}/iterations:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -149,13 +207,14 @@ paths:
           schema:
             type: integer
             minimum: 0
+            maximum: 4294967295
         - name: limit
           in: query
-          description: Page size (clamped to 1..10000).
+          description: Page size; 0 is served as 1 and values above 10000 as 10000.
           schema:
             type: integer
-            minimum: 1
-            maximum: 10000
+            minimum: 0
+            maximum: 4294967295
             default: 1000
         - name: format
           in: query
@@ -183,6 +242,8 @@ paths:
           $ref: '#/components/responses/InvalidQuery'
         '404':
           $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/StorageUnavailable'
   /v1/jobs/{id}/events:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -207,13 +268,13 @@ paths:
             minimum: 0
       responses:
         '200':
-          description: An event stream.
+          description: An event stream (`text/event-stream`; the events are described above).
           content:
-            text/event-stream:
-              schema:
-                type: string
+            text/event-stream: {}
         '404':
           $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/StorageUnavailable'
   /v1/jobs/{id}/cancel:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -241,10 +302,12 @@ paths:
           $ref: '#/components/responses/NotFound'
         '409':
           $ref: '#/components/responses/AlreadyFinished'
+        '503':
+          $ref: '#/components/responses/StorageUnavailable'
   /healthz:
     get:
       operationId: health
-      summary: Liveness (the database answers).
+      summary: Health (the database answers and accepts writes).
       responses:
         '200':
           description: Healthy.
@@ -258,6 +321,20 @@ paths:
                     const: ok
         '500':
           $ref: '#/components/responses/Internal'
+        '503':
+          description: Writes fail (disk full, read-only); the body names the cause. Recovers by itself.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status, error, cause, message]
+                properties:
+                  status:
+                    const: storage_unavailable
+                  error:
+                    const: storage_unavailable
+                  cause: {type: string}
+                  message: {type: string}
   /openapi.yaml:
     get:
       operationId: openapi
@@ -268,7 +345,8 @@ paths:
           content:
             application/yaml:
               schema:
-                type: string
+                type: object
+                required: [openapi, info, paths]
 components:
   parameters:
     JobId:
@@ -321,6 +399,48 @@ components:
         application/json:
           schema:
             $ref: '#/components/schemas/Error'
+    InvalidHeader:
+      description: A request header cannot be used (`Idempotency-Key`), or the `Host` is not served (`invalid_host`).
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    UnsupportedMediaType:
+      description: The body is not declared `application/json` (forms and text/plain are refused).
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    QueueFull:
+      description: The queue holds `--max-queued-jobs` jobs; retry after `Retry-After` seconds.
+      headers:
+        Retry-After:
+          description: Seconds to wait before retrying.
+          schema:
+            type: integer
+            minimum: 1
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    StorageUnavailable:
+      description: The storage fails (disk full, read-only); `cause` says how. Nothing was changed; retry after `Retry-After` seconds.
+      headers:
+        Retry-After:
+          description: Seconds to wait before retrying.
+          schema:
+            type: integer
+            minimum: 1
+      content:
+        application/json:
+          schema:
+            type: object
+            required: [error, cause, message]
+            properties:
+              error:
+                const: storage_unavailable
+              cause: {type: string}
+              message: {type: string}
   schemas:
     Error:
       type: object
@@ -328,23 +448,29 @@ components:
       properties:
         error:
           type: string
-          description: 'Machine-readable code: not_found, invalid_query, payload_too_large, internal, ...'
+          description: 'Machine-readable code: not_found, invalid_query, invalid_header, invalid_host, unsupported_media_type, payload_too_large, queue_full, internal, ...'
         message:
           type: string
         field:
           type: string
         limit_bytes:
           type: integer
+        retry_after_s:
+          type: integer
     InvalidCaseError:
       type: object
-      required: [error, field, rule, message]
+      required: [error, field, message]
+      description: '`invalid_case` (with `rule`), or `idempotency_key_reused` (field `Idempotency-Key`, with the `job_id` the key belongs to).'
       properties:
         error:
-          const: invalid_case
+          type: string
+          enum: [invalid_case, idempotency_key_reused]
         field:
           type: string
-          description: Dotted path of the offending field, e.g. `design.cone_half_angle_deg`, or `(case)`.
+          description: Dotted path of the offending field, e.g. `design.cone_half_angle_deg`, or `(case)` (malformed JSON, data after the case).
         rule:
+          type: string
+        job_id:
           type: string
         message:
           type: string
@@ -380,7 +506,7 @@ components:
           type: string
           format: uuid
         status:
-          const: queued
+          $ref: '#/components/schemas/JobStatus'
         links:
           $ref: '#/components/schemas/Links'
     Progress:
@@ -477,17 +603,17 @@ components:
           type: object
           additionalProperties: false
           properties:
-            volume_m3: {type: number}
-            lander_mass_kg: {type: number}
-            payload_mass_kg: {type: number}
-            aeroshell_areal_mass_kg_m2: {type: number}
+            volume_m3: {type: number, exclusiveMinimum: 0, maximum: 10000}
+            lander_mass_kg: {type: number, exclusiveMinimum: 0, maximum: 100000}
+            payload_mass_kg: {type: number, exclusiveMinimum: 0, maximum: 100000}
+            aeroshell_areal_mass_kg_m2: {type: number, exclusiveMinimum: 0, maximum: 1000}
         design:
           type: object
           additionalProperties: false
           properties:
             cone_half_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
-            parachute_diameter_m: {type: number, exclusiveMinimum: 0}
-            switch_time_s: {type: number, exclusiveMaximum: 0}
+            parachute_diameter_m: {type: number, exclusiveMinimum: 0, maximum: 200}
+            switch_time_s: {type: number, minimum: -10000, exclusiveMaximum: 0}
             fixed:
               type: array
               items:
@@ -500,10 +626,11 @@ components:
           properties:
             alpha_deg:
               type: array
+              minItems: 1
               items:
                 type: array
                 prefixItems:
-                  - {type: number, maximum: 0}
+                  - {type: number, minimum: -10000, maximum: 0}
                   - {type: number, minimum: -90, maximum: 90}
                 minItems: 2
                 maxItems: 2
@@ -514,7 +641,7 @@ components:
             profile:
               type: string
               enum: [none, least_extreme, median_oscillatory, most_extreme]
-            scale: {type: number, minimum: 0}
+            scale: {type: number, minimum: 0, maximum: 10}
             direction:
               type: string
               enum: [head, tail]
@@ -522,30 +649,31 @@ components:
           type: object
           additionalProperties: false
           properties:
-            q_max_pa: {type: [number, 'null']}
-            q_weight: {type: [number, 'null']}
-            q_max_parachute_pa: {type: [number, 'null']}
-            q_weight_parachute: {type: [number, 'null']}
+            q_max_pa: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            q_weight: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            q_max_parachute_pa: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            q_weight_parachute: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
             alpha_max_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
         solver:
           type: object
           additionalProperties: false
           properties:
-            step_s: {type: [number, 'null'], minimum: 0.001, maximum: 1}
-            max_iterations: {type: [integer, 'null'], minimum: 1}
-            tolerance_x_m: {type: [number, 'null']}
-            tolerance_y_m: {type: [number, 'null']}
-            tolerance_vx_mps: {type: [number, 'null']}
-            gamma_tolerance: {type: [number, 'null']}
-            constraint_gain: {type: [number, 'null']}
+            step_s: {type: [number, 'null'], minimum: 0.005, maximum: 1, description: 'integration step (s); the grid has flight time / step_s points'}
+            max_iterations: {type: [integer, 'null'], minimum: 1, maximum: 5000}
+            tolerance_x_m: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            tolerance_y_m: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            tolerance_vx_mps: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            gamma_tolerance: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            constraint_gain: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1}
             direction:
               type: [string, 'null']
               enum: [newton_cg, lbfgs, steepest_descent, null]
-            stall_cost_kg: {type: [number, 'null']}
-            stall_iterations: {type: [integer, 'null']}
+            stall_cost_kg: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            stall_iterations: {type: [integer, 'null'], minimum: 0, maximum: 4294967295}
             alpha_rate_weight:
               type: [number, 'null']
               minimum: 0
+              maximum: 1000000
               description: Weight w (kg s/rad^2) of the alpha-rate regulariser w * integral (d alpha/dt)^2 dt added to the optimiser's objective (not to the reported cost). Default 1e-3 for glide_parachute, 0 for glide; 0 switches it off.
         warm_start:
           type: object
@@ -553,21 +681,21 @@ components:
           required: [job_id]
           description: Start from that finished job's design and angle-of-attack history (wind-independent; the built-in guess with that design if it leaves the model). 422 on `warm_start.job_id` if the job does not exist or has no result.
           properties:
-            job_id: {type: string}
+            job_id: {type: string, pattern: '\S'}
     State:
       type: object
       additionalProperties: false
       required: [x_m, y_m, vx_mps, vy_mps]
       properties:
-        x_m: {type: number}
+        x_m: {type: number, minimum: -10000000, maximum: 10000000}
         y_m: {type: number, minimum: 0, maximum: 100000}
-        vx_mps: {type: number}
-        vy_mps: {type: number}
+        vx_mps: {type: number, minimum: -10000, maximum: 10000}
+        vy_mps: {type: number, minimum: -10000, maximum: 10000}
     Design:
       type: object
       required: [cone_half_angle_deg, parachute_diameter_m, switch_time_s]
       properties:
-        cone_half_angle_deg: {type: number}
+        cone_half_angle_deg: {type: [number, 'null']}
         parachute_diameter_m: {type: [number, 'null']}
         switch_time_s: {type: [number, 'null']}
     ResultSummary:
@@ -605,10 +733,10 @@ components:
           type: object
           required: [step_s, direction, max_iterations]
           properties:
-            step_s: {type: number}
+            step_s: {type: [number, 'null']}
             direction: {type: string}
             max_iterations: {type: integer}
-            alpha_rate_weight: {type: number, description: 'the alpha-rate regulariser weight used (kg s/rad^2; 0: none)'}
+            alpha_rate_weight: {type: [number, 'null'], description: 'the alpha-rate regulariser weight used (kg s/rad^2; 0: none)'}
         active_bounds:
           type: object
           properties:

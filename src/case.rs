@@ -6,6 +6,39 @@
 
 use serde::{Deserialize, Serialize};
 
+// Limits of the edge (docs/cases.md "Limits"). They are wide enough for every
+// thesis case and its variations and narrow enough that no finite input can
+// overflow the model into non-finite results, and that one job cannot hold a
+// worker or the database for long: max_iterations and step_s bound the work
+// and the size of the result (flight time / step_s grid points).
+
+/// Most solver iterations a case may ask for.
+pub const MAX_ITERATIONS: u32 = 5000;
+/// Finest integration step (s): at most ~1/MIN_STEP_S grid points per second of flight.
+pub const MIN_STEP_S: f64 = 0.005;
+/// |x| of a boundary state (m): 10,000 km, more than a Mars radius.
+pub const MAX_RANGE_M: f64 = 1.0e7;
+/// |vx|, |vy| of a boundary state (m/s): above any Mars entry speed (~7.5 km/s).
+pub const MAX_SPEED_MPS: f64 = 1.0e4;
+/// Vehicle volume (m^3).
+pub const MAX_VOLUME_M3: f64 = 1.0e4;
+/// Lander or payload mass (kg).
+pub const MAX_MASS_KG: f64 = 1.0e5;
+/// Aeroshell areal mass (kg/m^2).
+pub const MAX_AREAL_MASS_KG_M2: f64 = 1.0e3;
+/// Parachute diameter (m).
+pub const MAX_PARACHUTE_DIAMETER_M: f64 = 200.0;
+/// Earliest time (s before landing) of a control node or of the parachute switch.
+pub const MAX_DURATION_S: f64 = 1.0e4;
+/// Factor on a wind profile.
+pub const MAX_WIND_SCALE: f64 = 10.0;
+/// Q bounds (Pa) and penalty weights.
+pub const MAX_CONSTRAINT_VALUE: f64 = 1.0e9;
+/// Solver tolerances (m, m/s, kg, scaled Gamma).
+pub const MAX_TOLERANCE: f64 = 1.0e9;
+/// Alpha-rate regulariser weight (kg s / rad^2).
+pub const MAX_ALPHA_RATE_WEIGHT: f64 = 1.0e6;
+
 /// Which thesis problem the case poses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -253,7 +286,7 @@ impl Case {
     /// Parse JSON text and validate it; the error names the field and the rule.
     pub fn from_json(text: &str) -> Result<Case, CaseError> {
         let de = &mut serde_json::Deserializer::from_str(text);
-        let case: Case = serde_path_to_error::deserialize(de).map_err(|e| {
+        let case: Case = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
             let path = e.path().to_string();
             // serde_path_to_error says "." for the root and "?" when the JSON itself is malformed.
             let field = if path == "." || path == "?" || path.is_empty() {
@@ -263,6 +296,9 @@ impl Case {
             };
             CaseError::new(field, e.into_inner().to_string())
         })?;
+        // Only whitespace may follow the case: `{..} garbage` is not a case.
+        de.end()
+            .map_err(|e| CaseError::new("(case)", format!("data after the case: {e}")))?;
         case.validate()?;
         Ok(case)
     }
@@ -278,6 +314,9 @@ impl Case {
             ] {
                 finite(&format!("{prefix}.{name}"), v)?;
             }
+            within(&format!("{prefix}.x_m"), s.x_m, -MAX_RANGE_M, MAX_RANGE_M, "m")?;
+            within(&format!("{prefix}.vx_mps"), s.vx_mps, -MAX_SPEED_MPS, MAX_SPEED_MPS, "m/s")?;
+            within(&format!("{prefix}.vy_mps"), s.vy_mps, -MAX_SPEED_MPS, MAX_SPEED_MPS, "m/s")?;
             if !(0.0..=100_000.0).contains(&s.y_m) {
                 return Err(CaseError::new(
                     format!("{prefix}.y_m"),
@@ -301,16 +340,18 @@ impl Case {
         }
 
         let v = &self.vehicle;
-        for (name, val) in [
-            ("vehicle.volume_m3", v.volume_m3),
-            ("vehicle.lander_mass_kg", v.lander_mass_kg),
-            ("vehicle.payload_mass_kg", v.payload_mass_kg),
+        for (name, val, max, unit) in [
+            ("vehicle.volume_m3", v.volume_m3, MAX_VOLUME_M3, "m^3"),
+            ("vehicle.lander_mass_kg", v.lander_mass_kg, MAX_MASS_KG, "kg"),
+            ("vehicle.payload_mass_kg", v.payload_mass_kg, MAX_MASS_KG, "kg"),
             (
                 "vehicle.aeroshell_areal_mass_kg_m2",
                 v.aeroshell_areal_mass_kg_m2,
+                MAX_AREAL_MASS_KG_M2,
+                "kg/m^2",
             ),
         ] {
-            positive(name, val)?;
+            positive_at_most(name, val, max, unit)?;
         }
 
         let d = &self.design;
@@ -336,9 +377,22 @@ impl Case {
                 ));
             }
         }
-        if self.problem == Problem::GlideParachute {
-            positive("design.parachute_diameter_m", d.parachute_diameter_m)?;
+        // Checked for a glide case too (where they are unused): the defaults
+        // pass, and an out-of-range value is a mistake either way.
+        {
+            positive_at_most(
+                "design.parachute_diameter_m",
+                d.parachute_diameter_m,
+                MAX_PARACHUTE_DIAMETER_M,
+                "m",
+            )?;
             finite("design.switch_time_s", d.switch_time_s)?;
+            if d.switch_time_s < -MAX_DURATION_S {
+                return Err(CaseError::new(
+                    "design.switch_time_s",
+                    format!("must be >= -{MAX_DURATION_S} s"),
+                ));
+            }
             if d.switch_time_s >= 0.0 {
                 return Err(CaseError::new(
                     "design.switch_time_s",
@@ -363,6 +417,12 @@ impl Case {
                 if t > 0.0 {
                     return Err(CaseError::new(field, "t_s must be <= 0"));
                 }
+                if t < -MAX_DURATION_S {
+                    return Err(CaseError::new(
+                        field,
+                        format!("t_s must be >= -{MAX_DURATION_S}"),
+                    ));
+                }
                 if a.abs() > 90.0 {
                     return Err(CaseError::new(field, "alpha_deg must lie in [-90, 90]"));
                 }
@@ -374,8 +434,11 @@ impl Case {
         }
 
         finite("wind.scale", self.wind.scale)?;
-        if self.wind.scale < 0.0 {
-            return Err(CaseError::new("wind.scale", "must be >= 0"));
+        if !(0.0..=MAX_WIND_SCALE).contains(&self.wind.scale) {
+            return Err(CaseError::new(
+                "wind.scale",
+                format!("must lie in [0, {MAX_WIND_SCALE}]"),
+            ));
         }
 
         let c = &self.constraints;
@@ -386,7 +449,7 @@ impl Case {
             ("constraints.q_weight_parachute", c.q_weight_parachute),
         ] {
             if let Some(val) = val {
-                positive(name, val)?;
+                positive_at_most(name, val, MAX_CONSTRAINT_VALUE, "")?;
             }
         }
         if self.problem == Problem::Glide
@@ -408,12 +471,20 @@ impl Case {
         let s = &self.solver;
         if let Some(h) = s.step_s {
             finite("solver.step_s", h)?;
-            if !(0.001..=1.0).contains(&h) {
-                return Err(CaseError::new("solver.step_s", "must lie in [0.001, 1] s"));
+            if !(MIN_STEP_S..=1.0).contains(&h) {
+                return Err(CaseError::new(
+                    "solver.step_s",
+                    format!("must lie in [{MIN_STEP_S}, 1] s"),
+                ));
             }
         }
-        if s.max_iterations == Some(0) {
-            return Err(CaseError::new("solver.max_iterations", "must be >= 1"));
+        if let Some(n) = s.max_iterations
+            && !(1..=MAX_ITERATIONS).contains(&n)
+        {
+            return Err(CaseError::new(
+                "solver.max_iterations",
+                format!("must lie in [1, {MAX_ITERATIONS}]"),
+            ));
         }
         for (name, val) in [
             ("solver.tolerance_x_m", s.tolerance_x_m),
@@ -423,13 +494,16 @@ impl Case {
             ("solver.stall_cost_kg", s.stall_cost_kg),
         ] {
             if let Some(val) = val {
-                positive(name, val)?;
+                positive_at_most(name, val, MAX_TOLERANCE, "")?;
             }
         }
         if let Some(w) = s.alpha_rate_weight {
             finite("solver.alpha_rate_weight", w)?;
-            if w < 0.0 {
-                return Err(CaseError::new("solver.alpha_rate_weight", "must be >= 0"));
+            if !(0.0..=MAX_ALPHA_RATE_WEIGHT).contains(&w) {
+                return Err(CaseError::new(
+                    "solver.alpha_rate_weight",
+                    format!("must lie in [0, {MAX_ALPHA_RATE_WEIGHT}]"),
+                ));
             }
         }
         if let Some(g) = s.constraint_gain {
@@ -458,12 +532,23 @@ fn finite(field: &str, v: f64) -> Result<(), CaseError> {
     }
 }
 
-fn positive(field: &str, v: f64) -> Result<(), CaseError> {
+/// `v` in `(0, max]`.
+fn positive_at_most(field: &str, v: f64, max: f64, unit: &str) -> Result<(), CaseError> {
     finite(field, v)?;
-    if v > 0.0 {
+    if v > 0.0 && v <= max {
         Ok(())
     } else {
-        Err(CaseError::new(field, "must be > 0"))
+        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        Err(CaseError::new(field, format!("must lie in (0, {max:e}]{unit}")))
+    }
+}
+
+/// `v` in `[lo, hi]`.
+fn within(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), CaseError> {
+    if (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(CaseError::new(field, format!("must lie in [{lo}, {hi}] {unit}")))
     }
 }
 
@@ -572,6 +657,49 @@ mod tests {
             let e = with(edit).unwrap_err();
             assert_eq!(e.field, field, "{e}");
         }
+    }
+
+    #[test]
+    fn limits_are_enforced_and_named() {
+        type Edit = fn(&mut serde_json::Value);
+        let cases: Vec<(Edit, &str)> = vec![
+            (|v| v["vehicle"] = serde_json::json!({"volume_m3": 1e308}), "vehicle.volume_m3"),
+            (|v| v["vehicle"] = serde_json::json!({"lander_mass_kg": 1e6}), "vehicle.lander_mass_kg"),
+            (|v| v["vehicle"] = serde_json::json!({"payload_mass_kg": 0.0}), "vehicle.payload_mass_kg"),
+            (
+                |v| v["vehicle"] = serde_json::json!({"aeroshell_areal_mass_kg_m2": 1e4}),
+                "vehicle.aeroshell_areal_mass_kg_m2",
+            ),
+            (|v| v["entry"]["vx_mps"] = 2e4.into(), "entry.vx_mps"),
+            (|v| v["landing"]["vy_mps"] = (-1e5).into(), "landing.vy_mps"),
+            (|v| v["entry"]["x_m"] = 1e300.into(), "entry.x_m"),
+            (|v| v["wind"]["scale"] = 11.0.into(), "wind.scale"),
+            (|v| v["solver"] = serde_json::json!({"max_iterations": 5001}), "solver.max_iterations"),
+            (|v| v["solver"] = serde_json::json!({"max_iterations": 0}), "solver.max_iterations"),
+            (|v| v["solver"] = serde_json::json!({"step_s": 0.001}), "solver.step_s"),
+            (|v| v["constraints"]["q_max_pa"] = 1e300.into(), "constraints.q_max_pa"),
+            (
+                |v| v["control"] = serde_json::json!({"alpha_deg": [[-1e9, 0.0]]}),
+                "control.alpha_deg[0]",
+            ),
+        ];
+        for (edit, field) in cases {
+            let e = with(edit).unwrap_err();
+            assert_eq!(e.field, field, "{e}");
+        }
+        // The limits themselves are accepted.
+        with(|v| v["solver"] = serde_json::json!({"max_iterations": 5000, "step_s": 0.005})).unwrap();
+        with(|v| v["vehicle"] = serde_json::json!({"volume_m3": 1e4})).unwrap();
+    }
+
+    #[test]
+    fn trailing_data_is_refused_whitespace_is_not() {
+        let e = Case::from_json(&format!("{BASE} x")).unwrap_err();
+        assert_eq!(e.field, "(case)");
+        assert!(e.rule.contains("data after the case"), "{e}");
+        let e = Case::from_json(&format!("{BASE}{{}}")).unwrap_err();
+        assert_eq!(e.field, "(case)");
+        Case::from_json(&format!("{BASE} \n\t ")).unwrap();
     }
 
     #[test]

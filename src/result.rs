@@ -8,6 +8,14 @@ fn nan_if_null<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
+/// As [`nan_if_null`], for every element of a series.
+fn nan_if_null_vec<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    Ok(Vec::<Option<f64>>::deserialize(d)?
+        .into_iter()
+        .map(|v| v.unwrap_or(f64::NAN))
+        .collect())
+}
+
 /// How a solve ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -38,6 +46,7 @@ impl SolveStatus {
 /// Design values; `None` where the problem has no such parameter.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DesignOut {
+    #[serde(deserialize_with = "nan_if_null")]
     pub cone_half_angle_deg: f64,
     pub parachute_diameter_m: Option<f64>,
     pub switch_time_s: Option<f64>,
@@ -45,9 +54,12 @@ pub struct DesignOut {
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MassBreakdown {
+    #[serde(deserialize_with = "nan_if_null")]
     pub total: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub aeroshell: f64,
     pub parachute: Option<f64>,
+    #[serde(deserialize_with = "nan_if_null")]
     pub lander_or_payload: f64,
 }
 
@@ -65,16 +77,27 @@ pub struct ConstraintViolation {
 /// Time histories on every integration grid point, landing (t = 0) first.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct TrajectoryOut {
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub t_s: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub x_m: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub y_m: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub vx_mps: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub vy_mps: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub theta_deg: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub alpha_deg: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub gamma_deg: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub q_pa: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub mach: Vec<f64>,
+    #[serde(deserialize_with = "nan_if_null_vec")]
     pub wind_mps: Vec<f64>,
     pub phase: Vec<String>,
 }
@@ -115,12 +138,13 @@ impl TrajectoryOut {
 /// The solver settings a result was computed with.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SolverEcho {
+    #[serde(deserialize_with = "nan_if_null")]
     pub step_s: f64,
     pub direction: String,
     pub max_iterations: u32,
     /// The alpha-rate regulariser's weight (kg s / rad^2); absent in results
     /// stored before it existed, which had none.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "nan_if_null")]
     pub alpha_rate_weight: f64,
 }
 
@@ -227,5 +251,66 @@ mod tests {
         assert_eq!(json, r#"{"x_m":null,"y_m":1.5,"vx_mps":null}"#);
         let back: ConstraintViolation = serde_json::from_str(&json).unwrap();
         assert!(back.x_m.is_nan() && back.vx_mps.is_nan() && back.y_m == 1.5);
+    }
+
+    #[test]
+    fn every_float_of_a_result_round_trips_non_finite_as_nan() {
+        let t = TrajectoryOut {
+            t_s: vec![0.0, -0.1],
+            x_m: vec![f64::NAN, 1.0],
+            y_m: vec![f64::INFINITY, 2.0],
+            vx_mps: vec![1.0, 1.0],
+            vy_mps: vec![1.0, 1.0],
+            theta_deg: vec![1.0, 1.0],
+            alpha_deg: vec![1.0, 1.0],
+            gamma_deg: vec![1.0, 1.0],
+            q_pa: vec![f64::NEG_INFINITY, 1.0],
+            mach: vec![1.0, 1.0],
+            wind_mps: vec![1.0, 1.0],
+            phase: vec!["glide".into(), "glide".into()],
+        };
+        let r = SolveResult {
+            status: SolveStatus::OutOfModel,
+            stop_reason: "x".into(),
+            iterations: 0,
+            design: DesignOut {
+                cone_half_angle_deg: f64::NAN,
+                parachute_diameter_m: Some(f64::NAN),
+                switch_time_s: None,
+            },
+            mass_kg: MassBreakdown {
+                total: f64::NAN,
+                aeroshell: f64::INFINITY,
+                parachute: None,
+                lander_or_payload: 1.0,
+            },
+            cost: f64::NAN,
+            penalty: f64::NAN,
+            gamma: f64::NAN,
+            constraint_violation: ConstraintViolation {
+                x_m: f64::NAN,
+                y_m: f64::NAN,
+                vx_mps: f64::NAN,
+            },
+            max_q_pa: f64::NAN,
+            flight_time_s: f64::NAN,
+            solver: SolverEcho {
+                step_s: 0.1,
+                direction: "newton_cg".into(),
+                max_iterations: 1,
+                alpha_rate_weight: f64::NAN,
+            },
+            active_bounds: ActiveBounds::default(),
+            trajectory: t,
+        };
+        let json = serde_json::to_string(&r).unwrap();
+        let back: SolveResult = serde_json::from_str(&json).unwrap();
+        assert!(back.design.cone_half_angle_deg.is_nan() && back.mass_kg.total.is_nan());
+        assert!(back.mass_kg.aeroshell.is_nan() && back.solver.alpha_rate_weight.is_nan());
+        assert_eq!(back.design.parachute_diameter_m, None, "an optional NaN reads as absent");
+        assert!(back.trajectory.x_m[0].is_nan() && back.trajectory.y_m[0].is_nan());
+        assert!(back.trajectory.q_pa[0].is_nan() && back.trajectory.x_m[1] == 1.0);
+        // And once more: what was read writes the same JSON.
+        assert_eq!(serde_json::to_string(&back).unwrap(), json);
     }
 }

@@ -597,7 +597,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
     // A fine integration step makes every iteration slow: the job runs for
     // many seconds, iteration by iteration.
     long["solver"] = json!({
-        "step_s": 0.005, "max_iterations": 1_000_000, "gamma_tolerance": 1e-300,
+        "step_s": 0.005, "max_iterations": 5000, "gamma_tolerance": 1e-300,
         "stall_cost_kg": 1e-300, "stall_iterations": 1_000_000
     });
     let r = http

@@ -189,7 +189,7 @@ async fn figures_of_an_unfinished_job_say_so() {
     let dir = tempfile::tempdir().unwrap();
     let s = server(&dir, 1);
     let c = client();
-    let busy = submit(&c, &s, &common::long_case("busy", 1_000_000)).await;
+    let busy = submit(&c, &s, &common::long_case("busy", 5000)).await;
     let queued = submit(&c, &s, &common::case("queued", 50)).await;
     let id = queued["id"].as_str().unwrap();
     let (st, _, svg) = get(&c, &s.url(&format!("/dashboard/plots/{id}/altitude.svg"))).await;

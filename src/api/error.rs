@@ -2,7 +2,7 @@
 //! a JSON body `{"error": <code>, "message": .., ...}`.
 
 use axum::Json;
-use axum::http::StatusCode;
+use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde_json::json;
 
@@ -11,6 +11,9 @@ use crate::store::StoreError;
 
 /// Request body limit of `POST /v1/jobs`.
 pub const BODY_LIMIT_BYTES: usize = 1 << 20;
+
+/// `Retry-After` (s) of a 503 `storage_unavailable`.
+pub const STORAGE_RETRY_AFTER_S: u64 = 5;
 
 #[derive(Debug, thiserror::Error)]
 pub enum ApiError {
@@ -35,6 +38,25 @@ pub enum ApiError {
     /// 400: a query parameter that cannot be used.
     #[error("invalid query parameter {field}: {message}")]
     BadQuery { field: String, message: String },
+    /// 400: a request header that cannot be used.
+    #[error("invalid header {field}: {message}")]
+    BadHeader { field: String, message: String },
+    /// 400: the `Host` header names no host this server answers for.
+    #[error("host {0:?} is not served here (DNS rebinding protection; see --allowed-host)")]
+    BadHost(String),
+    /// 415: a body that is not declared as JSON.
+    #[error("the body must be sent as application/json (got {0:?})")]
+    UnsupportedMediaType(String),
+    /// 422: an idempotency key reused with another case.
+    #[error("the Idempotency-Key was used for job {job_id} with a different case")]
+    IdempotencyKeyReused { job_id: String },
+    /// 429: the queue is full.
+    #[error("the queue is full ({queued} jobs waiting, at most {max}); retry later")]
+    QueueFull {
+        queued: usize,
+        max: usize,
+        retry_after_s: u64,
+    },
     /// 500: the database failed.
     #[error("storage: {0}")]
     Store(#[from] StoreError),
@@ -47,7 +69,15 @@ impl ApiError {
             ApiError::JobNotFound(_) | ApiError::NoRoute => StatusCode::NOT_FOUND,
             ApiError::NoResult { .. } | ApiError::AlreadyFinished { .. } => StatusCode::CONFLICT,
             ApiError::PayloadTooLarge => StatusCode::PAYLOAD_TOO_LARGE,
-            ApiError::BadQuery { .. } => StatusCode::BAD_REQUEST,
+            ApiError::BadQuery { .. } | ApiError::BadHeader { .. } | ApiError::BadHost(_) => {
+                StatusCode::BAD_REQUEST
+            }
+            ApiError::UnsupportedMediaType(_) => StatusCode::UNSUPPORTED_MEDIA_TYPE,
+            ApiError::IdempotencyKeyReused { .. } => StatusCode::UNPROCESSABLE_ENTITY,
+            ApiError::QueueFull { .. } => StatusCode::TOO_MANY_REQUESTS,
+            ApiError::Store(e) if e.unavailable_cause().is_some() => {
+                StatusCode::SERVICE_UNAVAILABLE
+            }
             ApiError::Store(_) => StatusCode::INTERNAL_SERVER_ERROR,
         }
     }
@@ -75,11 +105,42 @@ impl IntoResponse for ApiError {
             ApiError::BadQuery { field, .. } => {
                 json!({"error": "invalid_query", "field": field, "message": message})
             }
-            ApiError::Store(e) => {
-                tracing::error!(error = %e, "storage error");
-                json!({"error": "internal", "message": message})
+            ApiError::BadHeader { field, .. } => {
+                json!({"error": "invalid_header", "field": field, "message": message})
             }
+            ApiError::BadHost(_) => json!({"error": "invalid_host", "message": message}),
+            ApiError::UnsupportedMediaType(_) => {
+                json!({"error": "unsupported_media_type", "message": message})
+            }
+            ApiError::IdempotencyKeyReused { job_id } => json!({
+                "error": "idempotency_key_reused", "field": "Idempotency-Key", "job_id": job_id,
+                "message": message,
+            }),
+            ApiError::QueueFull { retry_after_s, .. } => json!({
+                "error": "queue_full", "retry_after_s": retry_after_s, "message": message,
+            }),
+            ApiError::Store(e) => match e.unavailable_cause() {
+                Some(cause) => {
+                    tracing::error!(error = %e, "storage unavailable");
+                    json!({"error": "storage_unavailable", "cause": cause, "message": message})
+                }
+                None => {
+                    tracing::error!(error = %e, "storage error");
+                    json!({"error": "internal", "message": message})
+                }
+            },
         };
-        (self.status_code(), Json(body)).into_response()
+        let retry_after = match &self {
+            ApiError::QueueFull { retry_after_s, .. } => Some(*retry_after_s),
+            ApiError::Store(e) if e.unavailable_cause().is_some() => Some(STORAGE_RETRY_AFTER_S),
+            _ => None,
+        };
+        let mut resp = (self.status_code(), Json(body)).into_response();
+        if let Some(s) = retry_after
+            && let Ok(v) = HeaderValue::from_str(&s.to_string())
+        {
+            resp.headers_mut().insert(header::RETRY_AFTER, v);
+        }
+        resp
     }
 }

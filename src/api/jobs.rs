@@ -17,7 +17,7 @@ use super::error::ApiError;
 use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
 use crate::result::{ProgressEvent, TrajectoryOut};
-use crate::store::{JobRecord, ListFilter, Progress, STATUSES};
+use crate::store::{JobRecord, ListFilter, Progress, STATUSES, StoreError};
 
 /// Links of a job.
 #[derive(Debug, Serialize)]
@@ -95,9 +95,71 @@ async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
         .ok_or_else(|| ApiError::JobNotFound(id.to_string()))
 }
 
+/// Longest accepted `Idempotency-Key`.
+const MAX_IDEMPOTENCY_KEY_LEN: usize = 255;
+
+/// The body must be declared JSON: a form or `text/plain` post is what a
+/// cross-site page can send without a preflight, so it is refused (415).
+fn require_json(headers: &HeaderMap) -> Result<(), ApiError> {
+    let ct = headers
+        .get(header::CONTENT_TYPE)
+        .map(|v| String::from_utf8_lossy(v.as_bytes()).into_owned())
+        .unwrap_or_default();
+    let essence = ct.split(';').next().unwrap_or("").trim().to_ascii_lowercase();
+    if essence == "application/json" {
+        Ok(())
+    } else {
+        Err(ApiError::UnsupportedMediaType(ct))
+    }
+}
+
+/// The `Idempotency-Key` header, if any: 1..=255 visible ASCII characters.
+fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
+    let Some(v) = headers.get("idempotency-key") else {
+        return Ok(None);
+    };
+    let bad = |message: &str| ApiError::BadHeader {
+        field: "Idempotency-Key".into(),
+        message: message.into(),
+    };
+    let s = v
+        .to_str()
+        .map_err(|_| bad("must be visible ASCII characters"))?
+        .trim();
+    if s.is_empty() || s.len() > MAX_IDEMPOTENCY_KEY_LEN {
+        return Err(bad("must be 1 to 255 characters"));
+    }
+    if !s.bytes().all(|b| b.is_ascii_graphic() || b == b' ') {
+        return Err(bad("must be visible ASCII characters"));
+    }
+    Ok(Some(s.to_string()))
+}
+
+fn created_response(code: StatusCode, id: &str, status: &str) -> Response {
+    let links = links(id);
+    let mut headers = HeaderMap::new();
+    if let Ok(v) = HeaderValue::from_str(&links.self_) {
+        headers.insert(header::LOCATION, v);
+    }
+    let body = json!({"id": id, "status": status, "links": links});
+    (code, headers, Json(body)).into_response()
+}
+
+/// The answer to a repeated idempotency key: the job it created (200), or
+/// 422 if the key came with another case.
+fn replay(rec: &JobRecord, case: &Case) -> Result<Response, ApiError> {
+    if rec.case != *case {
+        return Err(ApiError::IdempotencyKeyReused {
+            job_id: rec.id.clone(),
+        });
+    }
+    Ok(created_response(StatusCode::OK, &rec.id, &rec.status))
+}
+
 /// `POST /v1/jobs`
 pub async fn submit(
     State(state): State<AppState>,
+    headers: HeaderMap,
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
     let body = body.map_err(|r| {
@@ -107,6 +169,8 @@ pub async fn submit(
             ApiError::InvalidCase(CaseError::new("(case)", r.body_text()))
         }
     })?;
+    require_json(&headers)?;
+    let key = idempotency_key(&headers)?;
     let text = std::str::from_utf8(&body)
         .map_err(|_| CaseError::new("(case)", "the body must be UTF-8 JSON"))?;
     let case = Case::from_json(text).map_err(|mut e| {
@@ -116,11 +180,17 @@ pub async fn submit(
         }
         e
     })?;
+    if let Some(k) = &key
+        && let Some(rec) = state.store.job_by_idempotency_key(k).await?
+    {
+        return replay(&rec, &case);
+    }
     if let Some(ws) = &case.warm_start {
         let Some(src) = state.store.job(&ws.job_id).await? else {
             return Err(CaseError::new("warm_start.job_id", "no job with this id").into());
         };
-        if state.store.result_json(&ws.job_id).await?.is_none() {
+        // The summary, not the result: this check must not cost a full decode.
+        let Some(summary) = state.store.result_summary(&ws.job_id).await? else {
             return Err(CaseError::new(
                 "warm_start.job_id",
                 format!(
@@ -129,27 +199,45 @@ pub async fn submit(
                 ),
             )
             .into());
-        }
-        // The result must be usable as a start point.
-        if let Err(e) = state.store.result(&ws.job_id).await {
+        };
+        if !summary["design"]["cone_half_angle_deg"].is_number() {
             return Err(CaseError::new(
                 "warm_start.job_id",
-                format!("the job's result cannot serve as a start point: {e}"),
+                "the job's result has no finite design to start from",
             )
             .into());
         }
     }
-    let id = uuid::Uuid::new_v4().to_string();
-    state.store.insert_job(&id, &case).await?;
-    state.queue.push(id.clone());
-    info!(job_id = %id, problem = case.problem.as_str(), name = %case.name, "job queued");
-    let links = links(&id);
-    let mut headers = HeaderMap::new();
-    if let Ok(v) = HeaderValue::from_str(&links.self_) {
-        headers.insert(header::LOCATION, v);
+    // Backpressure: the check and the push are not one atomic step, so
+    // concurrent submissions may overshoot the bound by their number.
+    let queued = state.queue.queued_len();
+    let max = state.config.max_queued_jobs;
+    if queued >= max {
+        // About the time the workers need to make room for a few jobs.
+        let retry_after_s = (queued / (state.config.workers.max(1) * 50)).clamp(1, 60) as u64;
+        return Err(ApiError::QueueFull {
+            queued,
+            max,
+            retry_after_s,
+        });
     }
-    let body = json!({"id": id, "status": "queued", "links": links});
-    Ok((StatusCode::CREATED, headers, Json(body)).into_response())
+    let id = uuid::Uuid::new_v4().to_string();
+    match state.store.insert_job_keyed(&id, &case, key.as_deref()).await {
+        Ok(()) => {}
+        // Another request with the same key won the race: answer as it did.
+        Err(StoreError::Conflict(_)) if key.is_some() => {
+            let k = key.as_deref().unwrap_or_default();
+            if let Some(rec) = state.store.job_by_idempotency_key(k).await? {
+                return replay(&rec, &case);
+            }
+            return Err(StoreError::Write("idempotency key conflict without a job".into()).into());
+        }
+        Err(e) => return Err(e.into()),
+    }
+    state.queue.push(id.clone());
+    // Debug formatting escapes control characters: a name cannot forge log lines.
+    info!(job_id = %id, problem = case.problem.as_str(), name = ?case.name, "job queued");
+    Ok(created_response(StatusCode::CREATED, &id, "queued"))
 }
 
 fn param<'a>(q: &'a HashMap<String, String>, name: &str) -> Option<&'a str> {
@@ -347,7 +435,12 @@ pub async fn cancel(
     }
     match state.queue.cancel(&id) {
         CancelOutcome::WasQueued => {
-            state.store.finish(&id, "cancelled", None).await?;
+            if let Err(e) = state.store.finish(&id, "cancelled", None).await {
+                // Not cancelled after all: back into the queue, or it would
+                // sit `queued` in the file with no worker to take it.
+                state.queue.push(id.clone());
+                return Err(e.into());
+            }
             info!(job_id = %id, "queued job cancelled");
         }
         CancelOutcome::Signalled => {

@@ -3,6 +3,7 @@
 //! `docs/service.md` for usage.
 
 pub mod error;
+pub mod http;
 pub mod jobs;
 pub mod sse;
 
@@ -13,11 +14,12 @@ use std::time::Duration;
 use anyhow::{Context, Result};
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
-use axum::http::{HeaderValue, header};
+use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::IntoResponse;
 use axum::routing::{get, post};
 use serde_json::json;
 use tokio_util::sync::CancellationToken;
+use tower_http::set_header::SetResponseHeaderLayer;
 use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
 use tracing::{Level, info, warn};
 
@@ -25,6 +27,8 @@ pub use error::ApiError;
 
 use crate::jobs::{JobQueue, WorkerPool};
 use crate::store::Store;
+use crate::store::lock::DbLock;
+pub use http::HostPolicy;
 
 /// The OpenAPI description served at `/openapi.yaml`.
 pub const OPENAPI_YAML: &str = include_str!("../../openapi.yaml");
@@ -44,6 +48,23 @@ pub struct ServeArgs {
     /// Seconds between SSE keep-alive comments.
     #[arg(long, env = "EDLOPT_SSE_KEEPALIVE_SECS", default_value_t = 15)]
     pub sse_keepalive_secs: u64,
+    /// Wall-clock limit of one run of a job (s): the job then ends with its
+    /// best iterate. A job re-run after a restart gets the full limit again.
+    #[arg(long, env = "EDLOPT_MAX_JOB_SECONDS", default_value_t = 3600)]
+    pub max_job_seconds: u64,
+    /// Most jobs waiting in the queue; a submission beyond answers 429.
+    #[arg(long, env = "EDLOPT_MAX_QUEUED_JOBS", default_value_t = 1000)]
+    pub max_queued_jobs: usize,
+    /// Another `Host` this server answers for (`name` or `name:port`;
+    /// repeatable), e.g. behind a reverse proxy. The bind address (and, for a
+    /// loopback bind, localhost / 127.0.0.1 / [::1]) with its port always is.
+    #[arg(long = "allowed-host", env = "EDLOPT_ALLOWED_HOSTS", value_delimiter = ',')]
+    pub allowed_hosts: Vec<String>,
+    /// Seconds a client has to send a request's headers, from the connection's
+    /// opening or from the end of the previous response (so also the
+    /// keep-alive idle timeout).
+    #[arg(long, env = "EDLOPT_HEADER_READ_TIMEOUT_SECS", default_value_t = 30)]
+    pub header_read_timeout_secs: u64,
 }
 
 /// Settings handlers need.
@@ -54,6 +75,10 @@ pub struct ServiceConfig {
     /// SSE progress coalescing period (at most one progress event per period).
     pub sse_coalesce: Duration,
     pub workers: usize,
+    /// Most jobs waiting before a submission answers 429.
+    pub max_queued_jobs: usize,
+    /// `Host` values served.
+    pub hosts: HostPolicy,
 }
 
 /// Shared state of every handler (the dashboard's too).
@@ -86,6 +111,15 @@ pub fn app(state: AppState) -> Router {
         .merge(crate::dashboard::router())
         .fallback(fallback)
         .layer(DefaultBodyLimit::max(error::BODY_LIMIT_BYTES))
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            http::check_host,
+        ))
+        // Outside the Host check, so its 400 carries it too.
+        .layer(SetResponseHeaderLayer::overriding(
+            header::X_CONTENT_TYPE_OPTIONS,
+            HeaderValue::from_static("nosniff"),
+        ))
         .layer(
             TraceLayer::new_for_http()
                 .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
@@ -94,11 +128,26 @@ pub fn app(state: AppState) -> Router {
         .with_state(state)
 }
 
+/// `/healthz`: 200 while the database answers and accepts writes; 503
+/// `storage_unavailable` with the cause while writes fail (a recent write's
+/// outcome, else a one-row probe write).
 async fn healthz(
     axum::extract::State(state): axum::extract::State<AppState>,
-) -> Result<axum::Json<serde_json::Value>, ApiError> {
+) -> Result<axum::response::Response, ApiError> {
     state.store.ping().await?;
-    Ok(axum::Json(json!({"status": "ok"})))
+    if let Err(e) = state.store.check_writable().await {
+        if let Some(cause) = e.unavailable_cause() {
+            let body = json!({
+                "status": "storage_unavailable",
+                "error": "storage_unavailable",
+                "cause": cause,
+                "message": format!("writes fail: {cause}"),
+            });
+            return Ok((StatusCode::SERVICE_UNAVAILABLE, axum::Json(body)).into_response());
+        }
+        return Err(e.into());
+    }
+    Ok(axum::Json(json!({"status": "ok"})).into_response())
 }
 
 async fn openapi() -> impl IntoResponse {
@@ -176,6 +225,10 @@ pub async fn serve(
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .max(1);
+    // Before anything touches the file: a second server must not re-queue
+    // the first one's running jobs.
+    let lock = DbLock::acquire(&args.database)?;
+    info!(lock = %lock.path().display(), "database locked for this process");
     let (store, writer) = Store::open(&args.database)
         .await
         .with_context(|| format!("opening database {}", args.database.display()))?;
@@ -205,6 +258,7 @@ pub async fn serve(
         queue.clone(),
         store.clone(),
         tokio::runtime::Handle::current(),
+        Duration::from_secs(args.max_job_seconds.max(1)),
     );
     let state = AppState {
         store: store.clone(),
@@ -214,13 +268,25 @@ pub async fn serve(
             keepalive: Duration::from_secs(args.sse_keepalive_secs.max(1)),
             sse_coalesce: Duration::from_millis(100),
             workers,
+            max_queued_jobs: args.max_queued_jobs.max(1),
+            hosts: HostPolicy::new(addr, &args.allowed_hosts),
         }),
     };
-    info!(%addr, "listening");
+    info!(
+        %addr,
+        max_job_seconds = args.max_job_seconds,
+        max_queued_jobs = args.max_queued_jobs,
+        "listening"
+    );
     on_bound(addr);
-    let served = axum::serve(listener, app(state))
-        .with_graceful_shutdown(shutdown.clone().cancelled_owned())
-        .await;
+    http::serve(
+        listener,
+        app(state),
+        shutdown.clone(),
+        Duration::from_secs(args.header_read_timeout_secs.max(1)),
+        Duration::from_secs(10),
+    )
+    .await;
     info!("HTTP server stopped; stopping workers");
     let stopped = tokio::task::spawn_blocking(move || pool.shutdown(Duration::from_secs(30)))
         .await
@@ -232,6 +298,7 @@ pub async fn serve(
     }
     writer.close().await;
     store.close().await;
+    drop(lock);
     info!("stopped");
-    served.context("serving HTTP")
+    Ok(())
 }

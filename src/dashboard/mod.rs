@@ -185,11 +185,10 @@ fn figure_name(file: &str) -> &str {
 /// A job's legend label: its name, else its short id.
 fn label_of(job: &JobRecord) -> String {
     let short: String = job.id.chars().take(8).collect();
-    if job.name.trim().is_empty() {
-        short
-    } else {
-        job.name.clone()
-    }
+    // Control characters are not allowed in XML text, escaped or not: a name
+    // with one would make the figure an invalid SVG. They are dropped.
+    let name: String = job.name.chars().filter(|c| !c.is_control()).collect();
+    if name.trim().is_empty() { short } else { name }
 }
 
 /// Thin a long iteration history for drawing (keeps the first and last).
@@ -322,7 +321,12 @@ async fn compare_plot(
         match state.store.result(id).await {
             Ok(Some(r)) => loaded.push((i, job, r)),
             Ok(None) => missing.push(label_of(&job)),
-            Err(e) => return svg_error(e),
+            // One job whose result cannot be read must not take the others
+            // down: it is left out like a job without a result.
+            Err(e) => {
+                tracing::warn!(job_id = ?id, error = %e, "result left out of a comparison");
+                missing.push(label_of(&job));
+            }
         }
     }
     if loaded.is_empty() {

@@ -19,7 +19,7 @@ use tracing::{error, info, info_span, warn};
 use crate::case::Case;
 use crate::optimizer::{self, Interrupt, Observer, StartPoint};
 use crate::result::{ProgressEvent, SolveResult};
-use crate::store::Store;
+use crate::store::{EncodedResult, Store, StoreError};
 
 /// The solve a worker runs (the optimiser's `solve`; tests inject others).
 pub type SolveFn = Arc<
@@ -139,6 +139,10 @@ impl JobQueue {
         self.lock().running.remove(id);
     }
 
+    fn is_shut_down(&self) -> bool {
+        self.lock().shutdown
+    }
+
     /// Stop handing out jobs and tell every running solver to stop.
     fn shutdown(&self) {
         let mut st = self.lock();
@@ -160,13 +164,15 @@ pub struct WorkerPool {
 impl WorkerPool {
     /// Start `n` worker threads taking jobs from `queue`. `rt` runs the
     /// (short) database reads a worker needs.
+    /// Each run of a job is stopped after `max_job` of wall-clock time.
     pub fn start(
         n: usize,
         queue: JobQueue,
         store: Store,
         rt: tokio::runtime::Handle,
+        max_job: Duration,
     ) -> WorkerPool {
-        Self::start_with(n, queue, store, rt, Arc::new(optimizer::solve))
+        Self::start_with(n, queue, store, rt, Arc::new(optimizer::solve), max_job)
     }
 
     /// As [`WorkerPool::start`], with another solve function.
@@ -176,16 +182,20 @@ impl WorkerPool {
         store: Store,
         rt: tokio::runtime::Handle,
         solve: SolveFn,
+        max_job: Duration,
     ) -> WorkerPool {
         let handles = (0..n.max(1))
             .map(|k| {
-                let queue = queue.clone();
-                let store = store.clone();
-                let rt = rt.clone();
-                let solve = solve.clone();
+                let ctx = Worker {
+                    queue: queue.clone(),
+                    store: store.clone(),
+                    rt: rt.clone(),
+                    solve: solve.clone(),
+                    max_job,
+                };
                 std::thread::Builder::new()
                     .name(format!("edlopt-worker-{k}"))
-                    .spawn(move || worker_loop(k, queue, store, rt, solve))
+                    .spawn(move || worker_loop(k, ctx))
                     .expect("spawning a worker thread")
             })
             .collect();
@@ -213,21 +223,102 @@ impl WorkerPool {
     }
 }
 
-fn worker_loop(
-    k: usize,
+/// What a worker thread needs.
+struct Worker {
     queue: JobQueue,
     store: Store,
     rt: tokio::runtime::Handle,
     solve: SolveFn,
-) {
+    max_job: Duration,
+}
+
+fn worker_loop(k: usize, w: Worker) {
     info!(worker = k, "worker started");
-    while let Some((id, flags)) = queue.pop() {
+    while let Some((id, flags)) = w.queue.pop() {
         let span = info_span!("job", job_id = %id);
         let _enter = span.enter();
-        run_job(&id, &flags, &store, &rt, &solve);
-        queue.done(&id);
+        match run_job(&id, &flags, &w) {
+            Ran::Done => w.queue.done(&id),
+            Ran::StorageFailed => {
+                // Nothing could be read or written for it: put it back (it is
+                // still `queued` or `running` in the file) after a pause, so
+                // it runs once the storage answers again instead of sitting
+                // in the file with no worker.
+                w.queue.done(&id);
+                std::thread::sleep(STORAGE_RETRY);
+                if !w.queue.is_shut_down() {
+                    w.queue.push(id);
+                }
+            }
+        }
     }
     info!(worker = k, "worker stopped");
+}
+
+/// Pause between attempts at a write the storage refused.
+const STORAGE_RETRY: Duration = Duration::from_secs(1);
+
+enum Ran {
+    Done,
+    /// The job could not start because the storage failed; run it again later.
+    StorageFailed,
+}
+
+/// Finish a job, retrying for as long as the storage is unavailable (disk
+/// full, read-only): the result is kept in memory meanwhile, and the job is
+/// finished as soon as space returns. Gives up only on shutdown (the job is
+/// then still `running` in the file and re-queued at the next start) or on a
+/// failure that is not the storage's.
+fn finish_retrying(
+    w: &Worker,
+    id: &str,
+    status: &str,
+    result: Option<EncodedResult>,
+    error: Option<String>,
+) {
+    let mut warned = false;
+    loop {
+        match w
+            .store
+            .finish_encoded_blocking(id, status, result.clone(), error.clone())
+        {
+            Ok(()) => {
+                if warned {
+                    info!(status, "result stored after the storage recovered");
+                }
+                return;
+            }
+            Err(e) if e.unavailable_cause().is_some() => {
+                if !warned {
+                    error!(error = %e, "cannot store the job's end; retrying until the storage recovers");
+                    warned = true;
+                }
+                if w.queue.is_shut_down() {
+                    warn!("shutting down with the job's end unstored; it is re-run at the next start");
+                    return;
+                }
+                std::thread::sleep(STORAGE_RETRY);
+            }
+            Err(e) => {
+                error!(error = %e, "cannot store the job's end");
+                if result.is_some() {
+                    // The result itself was refused: say so rather than
+                    // leaving the job running forever.
+                    let msg = format!("the result could not be stored: {e}");
+                    let _ = w.store.finish_blocking(id, "failed", None, Some(msg));
+                }
+                return;
+            }
+        }
+    }
+}
+
+fn finish_plain(w: &Worker, id: &str, status: &str, error: Option<String>) {
+    finish_retrying(w, id, status, None, error);
+}
+
+fn storage_failed(e: &StoreError) -> bool {
+    e.unavailable_cause().is_some()
 }
 
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
@@ -240,32 +331,30 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-fn run_job(
-    id: &str,
-    flags: &RunFlags,
-    store: &Store,
-    rt: &tokio::runtime::Handle,
-    solve: &SolveFn,
-) {
+fn run_job(id: &str, flags: &RunFlags, w: &Worker) -> Ran {
+    let (store, rt, solve) = (&w.store, &w.rt, &w.solve);
     let record = match rt.block_on(store.job(id)) {
         Ok(Some(r)) => r,
         Ok(None) => {
             warn!("queued job vanished from the database");
-            return;
+            return Ran::Done;
+        }
+        Err(e) if storage_failed(&e) => {
+            error!(error = %e, "cannot load job: storage unavailable; re-queued");
+            return Ran::StorageFailed;
         }
         Err(e) => {
             error!(error = %e, "cannot load job");
-            let _ =
-                store.finish_blocking(id, "failed", None, Some(format!("cannot load job: {e}")));
-            return;
+            finish_plain(w, id, "failed", Some(format!("cannot load job: {e}")));
+            return Ran::Done;
         }
     };
     if record.is_terminal() {
-        return;
+        return Ran::Done;
     }
     if flags.user_cancel.load(Ordering::SeqCst) {
-        let _ = store.finish_blocking(id, "cancelled", None, None);
-        return;
+        finish_plain(w, id, "cancelled", None);
+        return Ran::Done;
     }
     let start = match &record.case.warm_start {
         None => None,
@@ -274,14 +363,18 @@ fn run_job(
             Ok(None) => {
                 let msg = format!("warm start job {} has no result", ws.job_id);
                 error!("{msg}");
-                let _ = store.finish_blocking(id, "failed", None, Some(msg));
-                return;
+                finish_plain(w, id, "failed", Some(msg));
+                return Ran::Done;
+            }
+            Err(e) if storage_failed(&e) => {
+                error!(error = %e, "cannot load the warm start: storage unavailable; re-queued");
+                return Ran::StorageFailed;
             }
             Err(e) => {
                 let msg = format!("warm start job {}: {e}", ws.job_id);
                 error!("{msg}");
-                let _ = store.finish_blocking(id, "failed", None, Some(msg));
-                return;
+                finish_plain(w, id, "failed", Some(msg));
+                return Ran::Done;
             }
         },
     };
@@ -289,12 +382,12 @@ fn run_job(
     let offset = match rt.block_on(store.next_iteration(id)) {
         Ok(n) => n,
         Err(e) => {
-            error!(error = %e, "cannot read iteration history");
-            return;
+            error!(error = %e, "cannot read iteration history; re-queued");
+            return Ran::StorageFailed;
         }
     };
     if store.job_started_blocking(id).is_err() {
-        return;
+        return Ran::Done;
     }
     info!(
         attempt = record.attempts + 1,
@@ -310,12 +403,14 @@ fn run_job(
         iterations += 1;
         let _ = store.iteration_blocking(id, ev);
     };
+    // Each run gets the whole limit: a run cut short by a restart has
+    // produced nothing durable but its iterations, and re-runs start over.
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         solve(
             &record.case,
             start.as_ref(),
             &mut observer,
-            Interrupt::new(&flags.cancel),
+            Interrupt::new(&flags.cancel).with_time_limit(w.max_job),
         )
     }));
     let elapsed = t0.elapsed();
@@ -328,7 +423,7 @@ fn run_job(
                     iterations,
                     "solve interrupted by shutdown; left running for recovery"
                 );
-                return;
+                return Ran::Done;
             }
             let status = result.status.as_str();
             info!(
@@ -338,18 +433,28 @@ fn run_job(
                 mass_kg = result.mass_kg.total,
                 "solve finished"
             );
-            if let Err(e) = store.finish_blocking(id, status, Some(result), None) {
-                error!(error = %e, "cannot store the result");
+            // Serialised and compressed here, on the worker thread, once:
+            // retries after a storage failure reuse it.
+            match crate::store::blob::encode(&result) {
+                Ok(encoded) => finish_retrying(w, id, status, Some(encoded), None),
+                Err(e) => {
+                    error!(error = %e, "cannot encode the result");
+                    finish_plain(
+                        w,
+                        id,
+                        "failed",
+                        Some(format!("the result could not be encoded: {e}")),
+                    );
+                }
             }
         }
         Err(p) => {
             let msg = format!("solver panicked: {}", panic_message(p.as_ref()));
             error!(iterations, "{msg}");
-            if let Err(e) = store.finish_blocking(id, "failed", None, Some(msg)) {
-                error!(error = %e, "cannot store the failure");
-            }
+            finish_plain(w, id, "failed", Some(msg));
         }
     }
+    Ran::Done
 }
 
 #[cfg(test)]
@@ -393,7 +498,14 @@ mod tests {
             panic!("boom at iteration 2")
         });
         let pool =
-            WorkerPool::start_with(1, queue.clone(), store.clone(), rt.handle().clone(), solve);
+            WorkerPool::start_with(
+                1,
+                queue.clone(),
+                store.clone(),
+                rt.handle().clone(),
+                solve,
+                Duration::from_secs(60),
+            );
         let deadline = Instant::now() + Duration::from_secs(20);
         let done = |id: &str| {
             rt.block_on(store.job(id))

@@ -12,10 +12,13 @@
 //! a `queued` transition gets `4n`, `running` `4n+1`, a final status `4n+2`,
 //! the `done` event `4n+3`, and the progress event of iteration `i` `4i+3`.
 
+pub mod blob;
+pub mod lock;
+
 use std::collections::HashMap;
 use std::path::Path;
-use std::sync::Arc;
-use std::time::Duration;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
 
 use serde::Serialize;
 use serde_json::Value;
@@ -29,6 +32,7 @@ use tokio::task::JoinHandle;
 
 use crate::case::Case;
 use crate::result::{DesignOut, ProgressEvent, SolveResult};
+pub use blob::EncodedResult;
 
 /// Statuses a job may have.
 pub const STATUSES: [&str; 9] = [
@@ -84,8 +88,83 @@ pub enum StoreError {
     Migrate(#[from] sqlx::migrate::MigrateError),
     #[error("stored data could not be decoded: {0}")]
     Decode(String),
+    #[error("data could not be encoded for storage: {0}")]
+    Encode(String),
+    /// The storage itself fails (disk full, read-only, I/O error): nothing
+    /// wrong with the request, try again later.
+    #[error("storage unavailable: {cause}")]
+    Unavailable { cause: String },
+    /// A write was refused for another reason (rolled back).
+    #[error("write failed: {0}")]
+    Write(String),
+    /// An insert collided with a unique key (an idempotency key in use).
+    #[error("conflicting write: {0}")]
+    Conflict(String),
     #[error("the store's writer has stopped")]
     WriterGone,
+}
+
+impl StoreError {
+    /// Why the storage is unavailable, if that is what this error says.
+    pub fn unavailable_cause(&self) -> Option<String> {
+        match self {
+            StoreError::Unavailable { cause } => Some(cause.clone()),
+            StoreError::Db(e) => storage_cause(e),
+            _ => None,
+        }
+    }
+}
+
+/// The cause, if `e` says the storage (not the statement) failed. SQLite's
+/// primary result codes: 8 READONLY, 10 IOERR (a write past a file-size
+/// limit is IOERR_WRITE), 13 FULL, 14 CANTOPEN.
+fn storage_cause(e: &sqlx::Error) -> Option<String> {
+    match e {
+        sqlx::Error::Database(db) => {
+            let code: i64 = db.code().and_then(|c| c.parse().ok())?;
+            let cause = match code & 0xff {
+                8 => "the database is read-only",
+                10 => "disk I/O error (disk full or failing)",
+                13 => "disk full",
+                14 => "the database file cannot be opened",
+                _ => return None,
+            };
+            Some(format!("{cause} ({})", db.message()))
+        }
+        sqlx::Error::Io(e) => Some(format!("I/O error: {e}")),
+        sqlx::Error::PoolTimedOut => Some("the database did not answer in time".into()),
+        _ => None,
+    }
+}
+
+/// How a write failed, as the writer reports it to whoever waits for it.
+#[derive(Debug, Clone)]
+enum WriteFailure {
+    Unavailable(String),
+    Conflict(String),
+    Other(String),
+}
+
+impl WriteFailure {
+    fn of(e: &sqlx::Error) -> WriteFailure {
+        if let Some(cause) = storage_cause(e) {
+            return WriteFailure::Unavailable(cause);
+        }
+        match e {
+            sqlx::Error::Database(db) if db.is_unique_violation() => {
+                WriteFailure::Conflict(db.message().to_string())
+            }
+            _ => WriteFailure::Other(e.to_string()),
+        }
+    }
+}
+
+/// The outcome of the latest write, for `/healthz`.
+#[derive(Debug, Clone)]
+struct WriteHealth {
+    at: Instant,
+    /// `Some(cause)` while writes fail for lack of storage.
+    failing: Option<String>,
 }
 
 /// The latest progress of a job.
@@ -166,13 +245,14 @@ pub struct ListFilter {
     pub offset: u32,
 }
 
-type Ack = oneshot::Sender<Result<(), String>>;
+type Ack = oneshot::Sender<Result<(), WriteFailure>>;
 
 enum WriteOp {
     Insert {
         id: String,
         case: Box<Case>,
         case_json: String,
+        idempotency_key: Option<String>,
         at: String,
         ack: Option<Ack>,
     },
@@ -187,8 +267,13 @@ enum WriteOp {
     Finish {
         job_id: String,
         status: String,
-        result: Option<Box<SolveResult>>,
+        result: Option<Box<EncodedResult>>,
         error: Option<String>,
+        at: String,
+        ack: Option<Ack>,
+    },
+    /// A one-row write that tells whether writes succeed (`/healthz`).
+    Probe {
         at: String,
         ack: Option<Ack>,
     },
@@ -202,7 +287,9 @@ impl WriteOp {
 
     fn take_ack(&mut self) -> Option<Ack> {
         match self {
-            WriteOp::Insert { ack, .. } | WriteOp::Finish { ack, .. } => ack.take(),
+            WriteOp::Insert { ack, .. }
+            | WriteOp::Finish { ack, .. }
+            | WriteOp::Probe { ack, .. } => ack.take(),
             _ => None,
         }
     }
@@ -213,7 +300,7 @@ impl WriteOp {
             WriteOp::Started { job_id, .. }
             | WriteOp::Iteration { job_id, .. }
             | WriteOp::Finish { job_id, .. } => job_id,
-            WriteOp::Close => "",
+            WriteOp::Probe { .. } | WriteOp::Close => "",
         }
     }
 }
@@ -229,7 +316,12 @@ pub struct Store {
     pool: SqlitePool,
     tx: mpsc::Sender<WriteOp>,
     events: broadcast::Sender<StoreEvent>,
+    health: Arc<Mutex<WriteHealth>>,
 }
+
+/// How long a write outcome stands for the health of the storage before
+/// `/healthz` probes again.
+const HEALTH_FRESH: Duration = Duration::from_secs(1);
 
 /// The writer task; [`Writer::close`] drains it and waits for it.
 pub struct Writer {
@@ -261,15 +353,46 @@ impl Store {
             .connect_with(options)
             .await?;
         sqlx::migrate!().run(&pool).await?;
+        compress_legacy_results(&pool).await?;
         let (tx, rx) = mpsc::channel(8192);
         let (events, _) = broadcast::channel(4096);
-        let join = tokio::spawn(writer_loop(pool.clone(), rx, events.clone()));
+        let health = Arc::new(Mutex::new(WriteHealth {
+            at: Instant::now(),
+            failing: None,
+        }));
+        let join = tokio::spawn(writer_loop(pool.clone(), rx, events.clone(), health.clone()));
         let store = Store {
             pool,
             tx: tx.clone(),
             events,
+            health,
         };
         Ok((store, Writer { tx, join }))
+    }
+
+    fn health(&self) -> WriteHealth {
+        self.health.lock().unwrap_or_else(|p| p.into_inner()).clone()
+    }
+
+    /// Whether writes succeed: the outcome of the latest write if it is
+    /// recent, else a probe write. `Err` carries the cause.
+    pub async fn check_writable(&self) -> Result<(), StoreError> {
+        let h = self.health();
+        if h.at.elapsed() < HEALTH_FRESH {
+            return match h.failing {
+                None => Ok(()),
+                Some(cause) => Err(StoreError::Unavailable { cause }),
+            };
+        }
+        let (ack, done) = oneshot::channel();
+        self.tx
+            .send(WriteOp::Probe {
+                at: now_rfc3339(),
+                ack: Some(ack),
+            })
+            .await
+            .map_err(|_| StoreError::WriterGone)?;
+        wait_ack(done.await)
     }
 
     /// Close the pool (after the writer has been closed).
@@ -286,14 +409,26 @@ impl Store {
 
     /// Store a new `queued` job; returns once it is committed.
     pub async fn insert_job(&self, id: &str, case: &Case) -> Result<(), StoreError> {
+        self.insert_job_keyed(id, case, None).await
+    }
+
+    /// As [`Store::insert_job`], under an idempotency key
+    /// ([`StoreError::Conflict`] if a job already has it).
+    pub async fn insert_job_keyed(
+        &self,
+        id: &str,
+        case: &Case,
+        idempotency_key: Option<&str>,
+    ) -> Result<(), StoreError> {
         let case_json =
-            serde_json::to_string(case).map_err(|e| StoreError::Decode(e.to_string()))?;
+            serde_json::to_string(case).map_err(|e| StoreError::Encode(e.to_string()))?;
         let (ack, done) = oneshot::channel();
         self.tx
             .send(WriteOp::Insert {
                 id: id.to_string(),
                 case: Box::new(case.clone()),
                 case_json,
+                idempotency_key: idempotency_key.map(str::to_string),
                 at: now_rfc3339(),
                 ack: Some(ack),
             })
@@ -328,6 +463,19 @@ impl Store {
         job_id: &str,
         status: &str,
         result: Option<SolveResult>,
+        error: Option<String>,
+    ) -> Result<(), StoreError> {
+        let encoded = result.as_ref().map(blob::encode).transpose()?;
+        self.finish_encoded_blocking(job_id, status, encoded, error)
+    }
+
+    /// As [`Store::finish_blocking`], with the result already encoded (a
+    /// worker retrying a write keeps the encoded form).
+    pub fn finish_encoded_blocking(
+        &self,
+        job_id: &str,
+        status: &str,
+        result: Option<EncodedResult>,
         error: Option<String>,
     ) -> Result<(), StoreError> {
         let (ack, done) = oneshot::channel();
@@ -449,22 +597,54 @@ impl Store {
         }
     }
 
-    /// The full result of a job as the stored JSON text.
+    /// The full result of a job as JSON text (decompressed off the runtime).
     pub async fn result_json(&self, id: &str) -> Result<Option<String>, StoreError> {
-        Ok(
-            sqlx::query_scalar("SELECT json FROM results WHERE job_id = ?")
+        let row: Option<(String, Vec<u8>)> =
+            sqlx::query_as("SELECT encoding, data FROM results WHERE job_id = ?")
                 .bind(id)
                 .fetch_optional(&self.pool)
-                .await?,
-        )
+                .await?;
+        let Some((encoding, data)) = row else {
+            return Ok(None);
+        };
+        let id = id.to_string();
+        tokio::task::spawn_blocking(move || blob::decode(&id, &encoding, &data))
+            .await
+            .map_err(|e| StoreError::Decode(format!("decompressing a result: {e}")))?
+            .map(Some)
     }
 
-    /// The result without its trajectory, as JSON (`None` if there is none).
+    /// Whether the job has a stored result.
+    pub async fn has_result(&self, id: &str) -> Result<bool, StoreError> {
+        let n: i64 = sqlx::query_scalar("SELECT COUNT(*) FROM results WHERE job_id = ?")
+            .bind(id)
+            .fetch_one(&self.pool)
+            .await?;
+        Ok(n > 0)
+    }
+
+    /// The result without its trajectory, as JSON (`None` if there is none),
+    /// from its own column: the cost does not grow with the result.
     pub async fn result_summary(&self, id: &str) -> Result<Option<Value>, StoreError> {
-        match self.result_json(id).await? {
-            None => Ok(None),
-            Some(text) => summary_from_json(&text).map(Some),
-        }
+        let text: Option<String> =
+            sqlx::query_scalar("SELECT summary_json FROM results WHERE job_id = ?")
+                .bind(id)
+                .fetch_optional(&self.pool)
+                .await?;
+        text.map(|t| {
+            serde_json::from_str(&t)
+                .map_err(|e| StoreError::Decode(format!("result summary of job {id}: {e}")))
+        })
+        .transpose()
+    }
+
+    /// The job submitted under this idempotency key, if any.
+    pub async fn job_by_idempotency_key(&self, key: &str) -> Result<Option<JobRecord>, StoreError> {
+        let row = sqlx::query(JOB_SELECT_BY_KEY)
+            .bind(key)
+            .fetch_optional(&self.pool)
+            .await?;
+        row.map(|r| job_from_row(&r)).transpose()
     }
 
     /// Stored iterations with number `> after`, in order, at most `limit`.
@@ -571,27 +751,48 @@ impl Store {
     }
 }
 
-fn wait_ack<E>(r: Result<Result<(), String>, E>) -> Result<(), StoreError> {
+fn wait_ack<E>(r: Result<Result<(), WriteFailure>, E>) -> Result<(), StoreError> {
     match r {
         Ok(Ok(())) => Ok(()),
-        Ok(Err(msg)) => Err(StoreError::Decode(msg)),
+        Ok(Err(WriteFailure::Unavailable(cause))) => Err(StoreError::Unavailable { cause }),
+        Ok(Err(WriteFailure::Conflict(msg))) => Err(StoreError::Conflict(msg)),
+        Ok(Err(WriteFailure::Other(msg))) => Err(StoreError::Write(msg)),
         Err(_) => Err(StoreError::WriterGone),
     }
 }
 
-/// The result JSON without `trajectory`.
-pub fn summary_from_json(text: &str) -> Result<Value, StoreError> {
-    let mut v: Value =
-        serde_json::from_str(text).map_err(|e| StoreError::Decode(format!("result: {e}")))?;
-    if let Some(o) = v.as_object_mut() {
-        o.remove("trajectory");
+/// Compress the results a server before migration 0002 stored as plain JSON
+/// (their summaries were filled by the migration). Once, at start-up.
+async fn compress_legacy_results(pool: &SqlitePool) -> Result<(), StoreError> {
+    loop {
+        let rows: Vec<(String, Vec<u8>)> = sqlx::query_as(
+            "SELECT job_id, data FROM results WHERE encoding = 'json' LIMIT 32",
+        )
+        .fetch_all(pool)
+        .await?;
+        if rows.is_empty() {
+            return Ok(());
+        }
+        let mut tx = pool.begin().await?;
+        for (job_id, data) in rows {
+            let packed = blob::compress_json(&data)?;
+            sqlx::query("UPDATE results SET encoding = 'deflate', data = ? WHERE job_id = ?")
+                .bind(packed)
+                .bind(&job_id)
+                .execute(&mut *tx)
+                .await?;
+        }
+        tx.commit().await?;
     }
-    Ok(v)
 }
 
 const JOB_SELECT_BY_ID: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
      progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts
      FROM jobs WHERE id = ?";
+
+const JOB_SELECT_BY_KEY: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
+     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts
+     FROM jobs WHERE idempotency_key = ?";
 
 const JOB_LIST: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
      progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts
@@ -674,6 +875,7 @@ async fn writer_loop(
     pool: SqlitePool,
     mut rx: mpsc::Receiver<WriteOp>,
     events: broadcast::Sender<StoreEvent>,
+    health: Arc<Mutex<WriteHealth>>,
 ) {
     let mut buf: Vec<WriteOp> = Vec::with_capacity(BATCH_MAX);
     let mut closing = false;
@@ -697,7 +899,7 @@ async fn writer_loop(
             buf.truncate(pos);
         }
         let ops = std::mem::take(&mut buf);
-        apply_batch(&pool, ops, &events).await;
+        apply_batch(&pool, ops, &events, &health).await;
     }
     // Drain whatever was sent after Close, if anything.
     rx.close();
@@ -708,7 +910,7 @@ async fn writer_loop(
         }
     }
     if !rest.is_empty() {
-        apply_batch(&pool, rest, &events).await;
+        apply_batch(&pool, rest, &events, &health).await;
     }
 }
 
@@ -718,12 +920,34 @@ async fn apply_batch(
     pool: &SqlitePool,
     mut ops: Vec<WriteOp>,
     events: &broadcast::Sender<StoreEvent>,
+    health: &Mutex<WriteHealth>,
 ) {
     if ops.is_empty() {
         return;
     }
     let acks: Vec<Option<Ack>> = ops.iter_mut().map(WriteOp::take_ack).collect();
-    match try_apply(pool, &ops).await {
+    let note = |r: &Result<Vec<StoreEvent>, sqlx::Error>| {
+        // A commit proves the storage works; a storage-class failure proves
+        // it does not; any other failure (a bad row) says nothing about it.
+        let failing = match r {
+            Ok(_) => None,
+            Err(e) => match storage_cause(e) {
+                Some(cause) => Some(cause),
+                None => return,
+            },
+        };
+        let mut h = health.lock().unwrap_or_else(|p| p.into_inner());
+        if h.failing.is_some() && failing.is_none() {
+            tracing::info!("storage writable again");
+        }
+        *h = WriteHealth {
+            at: Instant::now(),
+            failing,
+        };
+    };
+    let first = try_apply(pool, &ops).await;
+    note(&first);
+    match first {
         Ok(published) => {
             tracing::trace!(ops = ops.len(), "batch committed");
             publish(events, published, acks);
@@ -732,10 +956,17 @@ async fn apply_batch(
             tracing::error!(job_id = ops[0].job_id(), error = %e, "write failed; rolled back");
             nack(acks, &e);
         }
+        Err(e) if storage_cause(&e).is_some() => {
+            // The storage, not an operation, failed: one by one would fail the same way.
+            tracing::error!(ops = ops.len(), error = %e, "write batch failed: storage unavailable; rolled back");
+            nack(acks, &e);
+        }
         Err(e) => {
             tracing::warn!(ops = ops.len(), error = %e, "write batch failed; retrying its operations one by one");
             for (op, ack) in ops.iter().zip(acks) {
-                match try_apply(pool, std::slice::from_ref(op)).await {
+                let r = try_apply(pool, std::slice::from_ref(op)).await;
+                note(&r);
+                match r {
                     Ok(published) => publish(events, published, vec![ack]),
                     Err(e) => {
                         tracing::error!(job_id = op.job_id(), error = %e, "write failed; rolled back");
@@ -761,8 +992,9 @@ fn publish(
 }
 
 fn nack(acks: Vec<Option<Ack>>, e: &sqlx::Error) {
+    let failure = WriteFailure::of(e);
     for ack in acks.into_iter().flatten() {
-        let _ = ack.send(Err(e.to_string()));
+        let _ = ack.send(Err(failure.clone()));
     }
 }
 
@@ -777,12 +1009,14 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     id,
                     case,
                     case_json,
+                    idempotency_key,
                     at,
                     ..
                 } => {
                     sqlx::query(
-                        "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at)
-                         VALUES (?, ?, ?, 'queued', ?, ?, ?)",
+                        "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at,
+                           idempotency_key)
+                         VALUES (?, ?, ?, 'queued', ?, ?, ?, ?)",
                     )
                     .bind(id)
                     .bind(&case.name)
@@ -790,6 +1024,7 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     .bind(case_json)
                     .bind(case.warm_start.as_ref().map(|w| w.job_id.clone()))
                     .bind(at)
+                    .bind(idempotency_key)
                     .execute(&mut *tx)
                     .await?;
                     sqlx::query(
@@ -878,7 +1113,7 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                 } => {
                     let next = next_iteration_tx(&mut tx, job_id).await?;
                     let (mass, max_q) = match &result {
-                        Some(r) => (finite(r.mass_kg.total), finite(r.max_q_pa)),
+                        Some(r) => (r.mass_kg, r.max_q_pa),
                         None => (None, None),
                     };
                     sqlx::query(
@@ -895,14 +1130,17 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     .await?;
                     let mut summary = None;
                     if let Some(r) = &result {
-                        let json = serde_json::to_string(r)
-                            .map_err(|e| sqlx::Error::Encode(Box::new(e)))?;
-                        sqlx::query("INSERT OR REPLACE INTO results (job_id, json) VALUES (?, ?)")
-                            .bind(job_id)
-                            .bind(&json)
-                            .execute(&mut *tx)
-                            .await?;
-                        summary = summary_from_json(&json).ok().map(Arc::new);
+                        sqlx::query(
+                            "INSERT OR REPLACE INTO results (job_id, encoding, data, summary_json)
+                             VALUES (?, ?, ?, ?)",
+                        )
+                        .bind(job_id)
+                        .bind(blob::DEFLATE)
+                        .bind(&r.data)
+                        .bind(&r.summary_json)
+                        .execute(&mut *tx)
+                        .await?;
+                        summary = Some(r.summary.clone());
                     }
                     let event_id = transition_event_id(next, status);
                     sqlx::query(
@@ -923,6 +1161,12 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                             done_id: Some(done_event_id(next)),
                         },
                     });
+                }
+                WriteOp::Probe { at, .. } => {
+                    sqlx::query("INSERT OR REPLACE INTO health (id, at) VALUES (1, ?)")
+                        .bind(at)
+                        .execute(&mut *tx)
+                        .await?;
                 }
                 WriteOp::Close => {}
             }

@@ -31,19 +31,30 @@ impl Server {
     /// As [`Server::start`], with extra `serve` arguments. The database is
     /// given through `EDLOPT_DATABASE` (the env form of `--database`).
     pub fn start_with(db: &Path, workers: usize, extra: &[&str]) -> Server {
+        Self::start_configured(db, workers, extra, |_| {})
+    }
+
+    /// As [`Server::start_with`]; `configure` may adjust the command (e.g.
+    /// resource limits through `pre_exec`) before it is spawned.
+    pub fn start_configured(
+        db: &Path,
+        workers: usize,
+        extra: &[&str],
+        configure: impl FnOnce(&mut Command),
+    ) -> Server {
         let log = db.with_extension(format!("log.{}", unique()));
         let log_file = std::fs::File::create(&log).expect("log file");
-        let mut child = Command::new(BIN)
-            .arg("serve")
+        let mut cmd = Command::new(BIN);
+        cmd.arg("serve")
             .args(["--bind", "127.0.0.1:0", "--workers", &workers.to_string()])
             .args(extra)
             .env("EDLOPT_DATABASE", db)
             .env("RUST_LOG", "info,edlopt=debug")
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
-            .stderr(Stdio::from(log_file))
-            .spawn()
-            .expect("spawning edlopt serve");
+            .stderr(Stdio::from(log_file));
+        configure(&mut cmd);
+        let mut child = cmd.spawn().expect("spawning edlopt serve");
         let stdout = child.stdout.take().expect("stdout");
         let (tx, rx) = std::sync::mpsc::channel();
         std::thread::spawn(move || {
@@ -159,9 +170,10 @@ pub fn long_case(name: &str, max_iterations: u32) -> Value {
 }
 
 /// A [`long_case`] with a 10x finer integration step: minutes of solving,
-/// for jobs a test only ever cancels or interrupts.
+/// for jobs a test only ever cancels or interrupts (the most iterations a
+/// case may ask for).
 pub fn very_long_case(name: &str) -> Value {
-    let mut v = long_case(name, 1_000_000);
+    let mut v = long_case(name, 5000);
     v["solver"]["step_s"] = json!(0.01);
     v
 }
