@@ -52,11 +52,17 @@ paths:
             pattern: '^[!-~]([ -~]*[!-~])?$'
       requestBody:
         required: true
-        description: A case (CASES.md); at most 1 MiB.
+        description: A case (CASES.md); at most 1 MiB, sent as `application/json` (415 otherwise), nothing after it but whitespace.
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/Case'
+            example:
+              name: glide baseline, two iterations
+              problem: glide
+              landing: {x_m: 100000, y_m: 5000, vx_mps: 160, vy_mps: -140}
+              entry: {x_m: 22622, y_m: 33428, vx_mps: 777.84, vy_mps: -181.95}
+              solver: {max_iterations: 2}
       responses:
         '200':
           description: The `Idempotency-Key` was seen with this case; the job it created (its current status).
@@ -80,6 +86,25 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobCreated'
+          links:
+            GetJob:
+              operationId: getJob
+              parameters: {id: '$response.body#/id'}
+            GetJobResult:
+              operationId: getJobResult
+              parameters: {id: '$response.body#/id'}
+            GetJobTrajectory:
+              operationId: getJobTrajectory
+              parameters: {id: '$response.body#/id'}
+            GetJobIterations:
+              operationId: getJobIterations
+              parameters: {id: '$response.body#/id'}
+            StreamJobEvents:
+              operationId: streamJobEvents
+              parameters: {id: '$response.body#/id'}
+            CancelJob:
+              operationId: cancelJob
+              parameters: {id: '$response.body#/id'}
         '400':
           $ref: '#/components/responses/InvalidHeader'
         '413':

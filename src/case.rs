@@ -285,6 +285,9 @@ impl CaseError {
 impl Case {
     /// Parse JSON text and validate it; the error names the field and the rule.
     pub fn from_json(text: &str) -> Result<Case, CaseError> {
+        if !text.trim_start().starts_with('{') {
+            return Err(CaseError::new("(case)", "a case is a JSON object"));
+        }
         let de = &mut serde_json::Deserializer::from_str(text);
         let case: Case = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
             let path = e.path().to_string();
@@ -299,6 +302,7 @@ impl Case {
         // Only whitespace may follow the case: `{..} garbage` is not a case.
         de.end()
             .map_err(|e| CaseError::new("(case)", format!("data after the case: {e}")))?;
+        check_objects(text)?;
         case.validate()?;
         Ok(case)
     }
@@ -524,6 +528,35 @@ impl Case {
     }
 }
 
+/// serde also reads a struct from a JSON array of its fields in order
+/// (`["name", "glide", ...]`): not what CASES.md or the OpenAPI schema
+/// describe, so the case and each of its sections must be JSON objects.
+fn check_objects(text: &str) -> Result<(), CaseError> {
+    let v: serde_json::Value = serde_json::from_str(text)
+        .map_err(|e| CaseError::new("(case)", e.to_string()))?;
+    let Some(root) = v.as_object() else {
+        return Err(CaseError::new("(case)", "a case is a JSON object"));
+    };
+    for key in [
+        "landing",
+        "entry",
+        "vehicle",
+        "design",
+        "control",
+        "wind",
+        "constraints",
+        "solver",
+        "warm_start",
+    ] {
+        match root.get(key) {
+            None | Some(serde_json::Value::Object(_)) => {}
+            Some(serde_json::Value::Null) if matches!(key, "control" | "warm_start") => {}
+            Some(_) => return Err(CaseError::new(key, "must be a JSON object")),
+        }
+    }
+    Ok(())
+}
+
 fn finite(field: &str, v: f64) -> Result<(), CaseError> {
     if v.is_finite() {
         Ok(())
@@ -690,6 +723,18 @@ mod tests {
         // The limits themselves are accepted.
         with(|v| v["solver"] = serde_json::json!({"max_iterations": 5000, "step_s": 0.005})).unwrap();
         with(|v| v["vehicle"] = serde_json::json!({"volume_m3": 1e4})).unwrap();
+    }
+
+    #[test]
+    fn a_case_and_its_sections_are_objects_not_arrays() {
+        let e = Case::from_json(r#"["x", "glide", {"x_m": 0, "y_m": 0, "vx_mps": 1, "vy_mps": 1}]"#)
+            .unwrap_err();
+        assert_eq!(e.field, "(case)");
+        let e = with(|v| v["landing"] = serde_json::json!([100000, 5000, 160, -140])).unwrap_err();
+        assert_eq!(e.field, "landing", "{e}");
+        let e = with(|v| v["solver"] = serde_json::json!([])).unwrap_err();
+        assert_eq!(e.field, "solver", "{e}");
+        with(|v| v["control"] = serde_json::Value::Null).unwrap();
     }
 
     #[test]

@@ -324,3 +324,5 @@ pub fn assert_strictly_increasing(ids: &[u64]) {
         assert!(w[0] < w[1], "event ids not increasing: {ids:?}");
     }
 }
+
+pub mod fuzzgen;
