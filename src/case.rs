@@ -318,9 +318,27 @@ impl Case {
             ] {
                 finite(&format!("{prefix}.{name}"), v)?;
             }
-            within(&format!("{prefix}.x_m"), s.x_m, -MAX_RANGE_M, MAX_RANGE_M, "m")?;
-            within(&format!("{prefix}.vx_mps"), s.vx_mps, -MAX_SPEED_MPS, MAX_SPEED_MPS, "m/s")?;
-            within(&format!("{prefix}.vy_mps"), s.vy_mps, -MAX_SPEED_MPS, MAX_SPEED_MPS, "m/s")?;
+            within(
+                &format!("{prefix}.x_m"),
+                s.x_m,
+                -MAX_RANGE_M,
+                MAX_RANGE_M,
+                "m",
+            )?;
+            within(
+                &format!("{prefix}.vx_mps"),
+                s.vx_mps,
+                -MAX_SPEED_MPS,
+                MAX_SPEED_MPS,
+                "m/s",
+            )?;
+            within(
+                &format!("{prefix}.vy_mps"),
+                s.vy_mps,
+                -MAX_SPEED_MPS,
+                MAX_SPEED_MPS,
+                "m/s",
+            )?;
             if !(0.0..=100_000.0).contains(&s.y_m) {
                 return Err(CaseError::new(
                     format!("{prefix}.y_m"),
@@ -346,8 +364,18 @@ impl Case {
         let v = &self.vehicle;
         for (name, val, max, unit) in [
             ("vehicle.volume_m3", v.volume_m3, MAX_VOLUME_M3, "m^3"),
-            ("vehicle.lander_mass_kg", v.lander_mass_kg, MAX_MASS_KG, "kg"),
-            ("vehicle.payload_mass_kg", v.payload_mass_kg, MAX_MASS_KG, "kg"),
+            (
+                "vehicle.lander_mass_kg",
+                v.lander_mass_kg,
+                MAX_MASS_KG,
+                "kg",
+            ),
+            (
+                "vehicle.payload_mass_kg",
+                v.payload_mass_kg,
+                MAX_MASS_KG,
+                "kg",
+            ),
             (
                 "vehicle.aeroshell_areal_mass_kg_m2",
                 v.aeroshell_areal_mass_kg_m2,
@@ -532,8 +560,8 @@ impl Case {
 /// (`["name", "glide", ...]`): not what CASES.md or the OpenAPI schema
 /// describe, so the case and each of its sections must be JSON objects.
 fn check_objects(text: &str) -> Result<(), CaseError> {
-    let v: serde_json::Value = serde_json::from_str(text)
-        .map_err(|e| CaseError::new("(case)", e.to_string()))?;
+    let v: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| CaseError::new("(case)", e.to_string()))?;
     let Some(root) = v.as_object() else {
         return Err(CaseError::new("(case)", "a case is a JSON object"));
     };
@@ -571,8 +599,15 @@ fn positive_at_most(field: &str, v: f64, max: f64, unit: &str) -> Result<(), Cas
     if v > 0.0 && v <= max {
         Ok(())
     } else {
-        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
-        Err(CaseError::new(field, format!("must lie in (0, {max:e}]{unit}")))
+        let unit = if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {unit}")
+        };
+        Err(CaseError::new(
+            field,
+            format!("must lie in (0, {max:e}]{unit}"),
+        ))
     }
 }
 
@@ -581,7 +616,10 @@ fn within(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), CaseE
     if (lo..=hi).contains(&v) {
         Ok(())
     } else {
-        Err(CaseError::new(field, format!("must lie in [{lo}, {hi}] {unit}")))
+        Err(CaseError::new(
+            field,
+            format!("must lie in [{lo}, {hi}] {unit}"),
+        ))
     }
 }
 
@@ -696,9 +734,18 @@ mod tests {
     fn limits_are_enforced_and_named() {
         type Edit = fn(&mut serde_json::Value);
         let cases: Vec<(Edit, &str)> = vec![
-            (|v| v["vehicle"] = serde_json::json!({"volume_m3": 1e308}), "vehicle.volume_m3"),
-            (|v| v["vehicle"] = serde_json::json!({"lander_mass_kg": 1e6}), "vehicle.lander_mass_kg"),
-            (|v| v["vehicle"] = serde_json::json!({"payload_mass_kg": 0.0}), "vehicle.payload_mass_kg"),
+            (
+                |v| v["vehicle"] = serde_json::json!({"volume_m3": 1e308}),
+                "vehicle.volume_m3",
+            ),
+            (
+                |v| v["vehicle"] = serde_json::json!({"lander_mass_kg": 1e6}),
+                "vehicle.lander_mass_kg",
+            ),
+            (
+                |v| v["vehicle"] = serde_json::json!({"payload_mass_kg": 0.0}),
+                "vehicle.payload_mass_kg",
+            ),
             (
                 |v| v["vehicle"] = serde_json::json!({"aeroshell_areal_mass_kg_m2": 1e4}),
                 "vehicle.aeroshell_areal_mass_kg_m2",
@@ -707,10 +754,22 @@ mod tests {
             (|v| v["landing"]["vy_mps"] = (-1e5).into(), "landing.vy_mps"),
             (|v| v["entry"]["x_m"] = 1e300.into(), "entry.x_m"),
             (|v| v["wind"]["scale"] = 11.0.into(), "wind.scale"),
-            (|v| v["solver"] = serde_json::json!({"max_iterations": 5001}), "solver.max_iterations"),
-            (|v| v["solver"] = serde_json::json!({"max_iterations": 0}), "solver.max_iterations"),
-            (|v| v["solver"] = serde_json::json!({"step_s": 0.001}), "solver.step_s"),
-            (|v| v["constraints"]["q_max_pa"] = 1e300.into(), "constraints.q_max_pa"),
+            (
+                |v| v["solver"] = serde_json::json!({"max_iterations": 5001}),
+                "solver.max_iterations",
+            ),
+            (
+                |v| v["solver"] = serde_json::json!({"max_iterations": 0}),
+                "solver.max_iterations",
+            ),
+            (
+                |v| v["solver"] = serde_json::json!({"step_s": 0.001}),
+                "solver.step_s",
+            ),
+            (
+                |v| v["constraints"]["q_max_pa"] = 1e300.into(),
+                "constraints.q_max_pa",
+            ),
             (
                 |v| v["control"] = serde_json::json!({"alpha_deg": [[-1e9, 0.0]]}),
                 "control.alpha_deg[0]",
@@ -721,14 +780,16 @@ mod tests {
             assert_eq!(e.field, field, "{e}");
         }
         // The limits themselves are accepted.
-        with(|v| v["solver"] = serde_json::json!({"max_iterations": 5000, "step_s": 0.005})).unwrap();
+        with(|v| v["solver"] = serde_json::json!({"max_iterations": 5000, "step_s": 0.005}))
+            .unwrap();
         with(|v| v["vehicle"] = serde_json::json!({"volume_m3": 1e4})).unwrap();
     }
 
     #[test]
     fn a_case_and_its_sections_are_objects_not_arrays() {
-        let e = Case::from_json(r#"["x", "glide", {"x_m": 0, "y_m": 0, "vx_mps": 1, "vy_mps": 1}]"#)
-            .unwrap_err();
+        let e =
+            Case::from_json(r#"["x", "glide", {"x_m": 0, "y_m": 0, "vx_mps": 1, "vy_mps": 1}]"#)
+                .unwrap_err();
         assert_eq!(e.field, "(case)");
         let e = with(|v| v["landing"] = serde_json::json!([100000, 5000, 160, -140])).unwrap_err();
         assert_eq!(e.field, "landing", "{e}");

@@ -307,7 +307,10 @@ mod tests {
         let back: SolveResult = serde_json::from_str(&json).unwrap();
         assert!(back.design.cone_half_angle_deg.is_nan() && back.mass_kg.total.is_nan());
         assert!(back.mass_kg.aeroshell.is_nan() && back.solver.alpha_rate_weight.is_nan());
-        assert_eq!(back.design.parachute_diameter_m, None, "an optional NaN reads as absent");
+        assert_eq!(
+            back.design.parachute_diameter_m, None,
+            "an optional NaN reads as absent"
+        );
         assert!(back.trajectory.x_m[0].is_nan() && back.trajectory.y_m[0].is_nan());
         assert!(back.trajectory.q_pa[0].is_nan() && back.trajectory.x_m[1] == 1.0);
         // And once more: what was read writes the same JSON.

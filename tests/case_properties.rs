@@ -16,8 +16,17 @@ use proptest::prelude::*;
 use serde_json::Value;
 
 const TOP_LEVEL: [&str; 11] = [
-    "name", "problem", "landing", "entry", "vehicle", "design", "control", "wind",
-    "constraints", "solver", "warm_start",
+    "name",
+    "problem",
+    "landing",
+    "entry",
+    "vehicle",
+    "design",
+    "control",
+    "wind",
+    "constraints",
+    "solver",
+    "warm_start",
 ];
 
 proptest! {

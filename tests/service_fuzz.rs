@@ -71,7 +71,11 @@ async fn generated_cases_never_get_a_5xx_and_no_job_is_left_unfinished() {
     for (st, text, retries, body) in results {
         retries_429 += retries;
         *codes.entry(st).or_default() += 1;
-        assert!(st < 500, "{st} for {}: {text}", String::from_utf8_lossy(&body));
+        assert!(
+            st < 500,
+            "{st} for {}: {text}",
+            String::from_utf8_lossy(&body)
+        );
         let v: Value = serde_json::from_str(&text).unwrap_or(Value::Null);
         match st {
             201 => accepted.push(v["id"].as_str().unwrap().to_string()),
@@ -95,7 +99,15 @@ async fn generated_cases_never_get_a_5xx_and_no_job_is_left_unfinished() {
         tokio::time::sleep(Duration::from_millis(500)).await;
     }
     let mut finals: BTreeMap<String, u64> = BTreeMap::new();
-    for st in ["converged", "stalled", "infeasible", "diverged", "out_of_model", "cancelled", "failed"] {
+    for st in [
+        "converged",
+        "stalled",
+        "infeasible",
+        "diverged",
+        "out_of_model",
+        "cancelled",
+        "failed",
+    ] {
         let (_, l) = get_json(&c, &s.url(&format!("/v1/jobs?status={st}&limit=1"))).await;
         finals.insert(st.into(), l["total"].as_u64().unwrap());
     }

@@ -23,7 +23,12 @@ fn endless_case(name: &str) -> Value {
     v
 }
 
-async fn post(c: &reqwest::Client, s: &Server, ct: Option<&str>, body: Vec<u8>) -> reqwest::Response {
+async fn post(
+    c: &reqwest::Client,
+    s: &Server,
+    ct: Option<&str>,
+    body: Vec<u8>,
+) -> reqwest::Response {
     let mut req = c.post(s.url("/v1/jobs")).body(body);
     if let Some(ct) = ct {
         req = req.header("content-type", ct);
@@ -44,16 +49,24 @@ async fn limits_and_http_hygiene_at_the_edge() {
 
     // Limits: 422 naming the field.
     for (edit, field) in [
-        (json!({"solver": {"max_iterations": 1_000_000_000u64}}), "solver.max_iterations"),
+        (
+            json!({"solver": {"max_iterations": 1_000_000_000u64}}),
+            "solver.max_iterations",
+        ),
         (json!({"solver": {"step_s": 0.001}}), "solver.step_s"),
-        (json!({"vehicle": {"volume_m3": 1e308}}), "vehicle.volume_m3"),
+        (
+            json!({"vehicle": {"volume_m3": 1e308}}),
+            "vehicle.volume_m3",
+        ),
         (json!({"wind": {"scale": 1e300}}), "wind.scale"),
     ] {
         let mut v = case("limit", 5);
         for (k, val) in edit.as_object().unwrap() {
             v[k] = val.clone();
         }
-        let (st, e) = status_and_json(post(&c, &s, Some("application/json"), v.to_string().into()).await).await;
+        let (st, e) =
+            status_and_json(post(&c, &s, Some("application/json"), v.to_string().into()).await)
+                .await;
         assert_eq!((st, e["field"].as_str()), (422, Some(field)), "{e}");
     }
 
@@ -72,16 +85,28 @@ async fn limits_and_http_hygiene_at_the_edge() {
         None,
     ] {
         let (st, e) = status_and_json(post(&c, &s, ct, body.clone()).await).await;
-        assert_eq!((st, e["error"].as_str()), (415, Some("unsupported_media_type")), "{ct:?}");
+        assert_eq!(
+            (st, e["error"].as_str()),
+            (415, Some("unsupported_media_type")),
+            "{ct:?}"
+        );
     }
-    let r = post(&c, &s, Some("Application/JSON; charset=utf-8"), body.clone()).await;
+    let r = post(
+        &c,
+        &s,
+        Some("Application/JSON; charset=utf-8"),
+        body.clone(),
+    )
+    .await;
     assert_eq!(r.status().as_u16(), 201);
 
     // nosniff on every response: success, 404, 422, the spec, a figure.
     for path in ["/healthz", "/v1/jobs", "/nope", "/openapi.yaml", "/"] {
         let r = c.get(s.url(path)).send().await.unwrap();
         assert_eq!(
-            r.headers().get("x-content-type-options").and_then(|v| v.to_str().ok()),
+            r.headers()
+                .get("x-content-type-options")
+                .and_then(|v| v.to_str().ok()),
             Some("nosniff"),
             "{path}"
         );
@@ -92,19 +117,34 @@ async fn limits_and_http_hygiene_at_the_edge() {
     let raw = |host: &str| {
         let mut t = TcpStream::connect(s.base.trim_start_matches("http://")).unwrap();
         t.set_read_timeout(Some(Duration::from_secs(10))).unwrap();
-        write!(t, "GET /healthz HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n").unwrap();
+        write!(
+            t,
+            "GET /healthz HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n"
+        )
+        .unwrap();
         let mut out = String::new();
         let _ = t.read_to_string(&mut out);
         out
     };
-    for ok in [format!("localhost:{port}"), format!("127.0.0.1:{port}"), format!("[::1]:{port}")] {
+    for ok in [
+        format!("localhost:{port}"),
+        format!("127.0.0.1:{port}"),
+        format!("[::1]:{port}"),
+    ] {
         assert!(raw(&ok).starts_with("HTTP/1.1 200"), "{ok}");
     }
-    for bad in [format!("evil.example:{port}"), "localhost:1".to_string(), "localhost".to_string()] {
+    for bad in [
+        format!("evil.example:{port}"),
+        "localhost:1".to_string(),
+        "localhost".to_string(),
+    ] {
         let resp = raw(&bad);
         assert!(resp.starts_with("HTTP/1.1 400"), "{bad}: {resp}");
         assert!(resp.contains("invalid_host"), "{resp}");
-        assert!(resp.to_ascii_lowercase().contains("x-content-type-options: nosniff"));
+        assert!(
+            resp.to_ascii_lowercase()
+                .contains("x-content-type-options: nosniff")
+        );
     }
 
     // A newline in a job name does not forge a log line.
@@ -128,16 +168,31 @@ async fn full_queue_answers_429_with_retry_after() {
     let dir = tempfile::tempdir().unwrap();
     let s = Server::start_with(&dir.path().join("jobs.db"), 1, &["--max-queued-jobs", "2"]);
     let c = client();
-    let running = submit(&c, &s, &endless_case("runs")).await["id"].as_str().unwrap().to_string();
+    let running = submit(&c, &s, &endless_case("runs")).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     poll(T, "the first job to run", || async {
         (job(&c, &s, &running).await["status"] == "running").then_some(())
     })
     .await;
-    let q1 = submit(&c, &s, &case("q1", 1)).await["id"].as_str().unwrap().to_string();
+    let q1 = submit(&c, &s, &case("q1", 1)).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     submit(&c, &s, &case("q2", 1)).await;
-    let r = c.post(s.url("/v1/jobs")).json(&case("q3", 1)).send().await.unwrap();
+    let r = c
+        .post(s.url("/v1/jobs"))
+        .json(&case("q3", 1))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 429);
-    let retry: u64 = r.headers()["retry-after"].to_str().unwrap().parse().unwrap();
+    let retry: u64 = r.headers()["retry-after"]
+        .to_str()
+        .unwrap()
+        .parse()
+        .unwrap();
     assert!((1..=60).contains(&retry), "{retry}");
     let e: Value = r.json().await.unwrap();
     assert_eq!(e["error"], "queue_full");
@@ -145,10 +200,18 @@ async fn full_queue_answers_429_with_retry_after() {
     let (_, l) = get_json(&c, &s.url("/v1/jobs")).await;
     assert_eq!(l["total"], 3);
     // Room again once a queued job leaves the queue.
-    let r = c.post(s.url(&format!("/v1/jobs/{q1}/cancel"))).send().await.unwrap();
+    let r = c
+        .post(s.url(&format!("/v1/jobs/{q1}/cancel")))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 202);
     submit(&c, &s, &case("q3", 1)).await;
-    let r = c.post(s.url(&format!("/v1/jobs/{running}/cancel"))).send().await.unwrap();
+    let r = c
+        .post(s.url(&format!("/v1/jobs/{running}/cancel")))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 202);
 }
 
@@ -157,7 +220,10 @@ async fn a_job_over_its_wall_clock_limit_ends_with_its_best_iterate() {
     let dir = tempfile::tempdir().unwrap();
     let s = Server::start_with(&dir.path().join("jobs.db"), 1, &["--max-job-seconds", "1"]);
     let c = client();
-    let id = submit(&c, &s, &endless_case("endless")).await["id"].as_str().unwrap().to_string();
+    let id = submit(&c, &s, &endless_case("endless")).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     let t0 = Instant::now();
     let j = wait_finished(&c, &s, &id, T).await;
     let took = t0.elapsed();
@@ -168,7 +234,10 @@ async fn a_job_over_its_wall_clock_limit_ends_with_its_best_iterate() {
     assert!(took < Duration::from_secs(60), "took {took:?}");
     let summary = &j["result_summary"];
     assert!(
-        summary["stop_reason"].as_str().unwrap().contains("wall-clock limit of 1 s"),
+        summary["stop_reason"]
+            .as_str()
+            .unwrap()
+            .contains("wall-clock limit of 1 s"),
         "{summary}"
     );
     let (st, r) = get_json(&c, &s.url(&format!("/v1/jobs/{id}/result"))).await;
@@ -194,7 +263,11 @@ async fn idempotency_key_returns_the_same_job_across_restarts() {
     let first: Value = r.json().await.unwrap();
     let id = first["id"].as_str().unwrap().to_string();
     let r = send(&s, "retry-me-1", &body).await.unwrap();
-    assert_eq!(r.status().as_u16(), 200, "a repeated key answers 200 with the same job");
+    assert_eq!(
+        r.status().as_u16(),
+        200,
+        "a repeated key answers 200 with the same job"
+    );
     assert_eq!(r.headers()["location"], format!("/v1/jobs/{id}").as_str());
     let again: Value = r.json().await.unwrap();
     assert_eq!(again["id"], id.as_str());
@@ -204,7 +277,10 @@ async fn idempotency_key_returns_the_same_job_across_restarts() {
     let r = send(&s, "retry-me-1", &other).await.unwrap();
     assert_eq!(r.status().as_u16(), 422);
     let e: Value = r.json().await.unwrap();
-    assert_eq!((e["error"].as_str(), e["field"].as_str()), (Some("idempotency_key_reused"), Some("Idempotency-Key")));
+    assert_eq!(
+        (e["error"].as_str(), e["field"].as_str()),
+        (Some("idempotency_key_reused"), Some("Idempotency-Key"))
+    );
     assert_eq!(e["job_id"], id.as_str());
     // A bad key is refused.
     let r = send(&s, "", &body).await.unwrap();
@@ -215,7 +291,12 @@ async fn idempotency_key_returns_the_same_job_across_restarts() {
     for r in futures::future::join_all(futs).await {
         let r = r.unwrap();
         assert!(matches!(r.status().as_u16(), 200 | 201), "{}", r.status());
-        ids.push(r.json::<Value>().await.unwrap()["id"].as_str().unwrap().to_string());
+        ids.push(
+            r.json::<Value>().await.unwrap()["id"]
+                .as_str()
+                .unwrap()
+                .to_string(),
+        );
     }
     ids.dedup();
     assert_eq!(ids.len(), 1, "one job for one key: {ids:?}");
@@ -235,7 +316,10 @@ async fn a_second_server_on_the_same_file_refuses_to_start() {
     let db = dir.path().join("jobs.db");
     let c = client();
     let first = Server::start(&db, 1);
-    let id = submit(&c, &first, &endless_case("owned")).await["id"].as_str().unwrap().to_string();
+    let id = submit(&c, &first, &endless_case("owned")).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     poll(T, "the job to run", || async {
         (job(&c, &first, &id).await["status"] == "running").then_some(())
     })
@@ -252,20 +336,34 @@ async fn a_second_server_on_the_same_file_refuses_to_start() {
     assert!(err.contains(&format!("pid {}", first.child.id())), "{err}");
     // The first one's running job was not touched.
     let j = job(&c, &first, &id).await;
-    assert_eq!((j["status"].as_str(), j["attempts"].as_u64()), (Some("running"), Some(1)));
+    assert_eq!(
+        (j["status"].as_str(), j["attempts"].as_u64()),
+        (Some("running"), Some(1))
+    );
     // Once the first is gone (even by SIGKILL), the file can be served again.
     first.kill();
     let second = Server::start(&db, 1);
     let j = job(&c, &second, &id).await;
-    assert!(j["attempts"].as_u64() <= Some(2), "re-run by the new owner only: {j}");
-    let r = c.post(second.url(&format!("/v1/jobs/{id}/cancel"))).send().await.unwrap();
+    assert!(
+        j["attempts"].as_u64() <= Some(2),
+        "re-run by the new owner only: {j}"
+    );
+    let r = c
+        .post(second.url(&format!("/v1/jobs/{id}/cancel")))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 202);
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn partial_headers_and_idle_connections_are_closed() {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start_with(&dir.path().join("jobs.db"), 1, &["--header-read-timeout-secs", "1"]);
+    let s = Server::start_with(
+        &dir.path().join("jobs.db"),
+        1,
+        &["--header-read-timeout-secs", "1"],
+    );
     let addr = s.base.trim_start_matches("http://").to_string();
     let closed_within = |mut t: TcpStream, limit: Duration| {
         t.set_read_timeout(Some(limit)).unwrap();
@@ -286,7 +384,10 @@ async fn partial_headers_and_idle_connections_are_closed() {
     assert!(took < Duration::from_secs(5), "{took:?}");
     // A connection that never sends anything.
     let t = TcpStream::connect(&addr).unwrap();
-    assert!(closed_within(t, Duration::from_secs(10)).is_some(), "silent connection held open");
+    assert!(
+        closed_within(t, Duration::from_secs(10)).is_some(),
+        "silent connection held open"
+    );
     // Keep-alive: served, then closed once idle.
     let mut t = TcpStream::connect(&addr).unwrap();
     write!(t, "GET /healthz HTTP/1.1\r\nHost: {addr}\r\n\r\n").unwrap();
@@ -294,10 +395,16 @@ async fn partial_headers_and_idle_connections_are_closed() {
     let mut buf = [0u8; 1024];
     let n = t.read(&mut buf).unwrap();
     assert!(String::from_utf8_lossy(&buf[..n]).starts_with("HTTP/1.1 200"));
-    assert!(closed_within(t, Duration::from_secs(10)).is_some(), "idle keep-alive held open");
+    assert!(
+        closed_within(t, Duration::from_secs(10)).is_some(),
+        "idle keep-alive held open"
+    );
     // A slow but complete SSE stream is not cut by the timeout.
     let c = client();
-    let id = submit(&c, &s, &case("sse", 30)).await["id"].as_str().unwrap().to_string();
+    let id = submit(&c, &s, &case("sse", 30)).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     let mut stream = events(&s, &id, None).await;
     let evs = collect_until_done(&mut stream, T).await;
     assert_eq!(evs.last().unwrap().event, "done");
@@ -313,7 +420,10 @@ async fn a_result_with_non_finite_values_reads_back_and_breaks_no_figure() {
     let c = client();
     // A good job first, from the real solver.
     let s = Server::start(&db, 1);
-    let good = submit(&c, &s, &case("good", 3)).await["id"].as_str().unwrap().to_string();
+    let good = submit(&c, &s, &case("good", 3)).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     wait_finished(&c, &s, &good, T).await;
     let (_, good_result) = get_json(&c, &s.url(&format!("/v1/jobs/{good}/result"))).await;
     assert!(s.terminate(Duration::from_secs(30)).is_some());
@@ -329,14 +439,21 @@ async fn a_result_with_non_finite_values_reads_back_and_breaks_no_figure() {
         bad.trajectory.y_m[k] = f64::INFINITY;
         bad.trajectory.mach[k] = f64::NAN;
     }
-    let case_v: edlopt::case::Case = edlopt::case::Case::from_json(&case("nan", 3).to_string()).unwrap();
+    let case_v: edlopt::case::Case =
+        edlopt::case::Case::from_json(&case("nan", 3).to_string()).unwrap();
     let db2 = db.clone();
     tokio::task::spawn_blocking(move || {
         let rt = tokio::runtime::Runtime::new().unwrap();
         let (store, writer) = rt.block_on(edlopt::store::Store::open(&db2)).unwrap();
-        rt.block_on(store.insert_job("00000000-0000-4000-8000-00000000bad0", &case_v)).unwrap();
+        rt.block_on(store.insert_job("00000000-0000-4000-8000-00000000bad0", &case_v))
+            .unwrap();
         store
-            .finish_blocking("00000000-0000-4000-8000-00000000bad0", "converged", Some(bad), None)
+            .finish_blocking(
+                "00000000-0000-4000-8000-00000000bad0",
+                "converged",
+                Some(bad),
+                None,
+            )
             .unwrap();
         rt.block_on(writer.close());
         rt.block_on(store.close());
@@ -347,29 +464,66 @@ async fn a_result_with_non_finite_values_reads_back_and_breaks_no_figure() {
     let s = Server::start(&db, 1);
     let (st, j) = get_json(&c, &s.url(&format!("/v1/jobs/{bad_id}"))).await;
     assert_eq!(st, 200, "{j}");
-    assert!(j["mass_kg"].is_null() && j["result_summary"]["cost"].is_null(), "{j}");
+    assert!(
+        j["mass_kg"].is_null() && j["result_summary"]["cost"].is_null(),
+        "{j}"
+    );
     let (st, r) = get_json(&c, &s.url(&format!("/v1/jobs/{bad_id}/result"))).await;
     assert_eq!(st, 200);
     assert!(r["trajectory"]["q_pa"][0].is_null());
-    let r = c.get(s.url(&format!("/v1/jobs/{bad_id}/trajectory"))).send().await.unwrap();
+    let r = c
+        .get(s.url(&format!("/v1/jobs/{bad_id}/trajectory")))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 200);
-    assert!(r.text().await.unwrap().lines().nth(1).unwrap().contains("NaN"));
-    for fig in ["altitude", "q", "velocity", "alpha", "mach", "pitch", "gamma", "convergence"] {
-        let r = c.get(s.url(&format!("/dashboard/plots/{bad_id}/{fig}.svg"))).send().await.unwrap();
-        assert_eq!(r.status().as_u16(), 200, "{fig}");
+    assert!(
+        r.text()
+            .await
+            .unwrap()
+            .lines()
+            .nth(1)
+            .unwrap()
+            .contains("NaN")
+    );
+    for fig in [
+        "altitude",
+        "q",
+        "velocity",
+        "alpha",
+        "mach",
+        "pitch",
+        "gamma",
+        "convergence",
+    ] {
         let r = c
-            .get(s.url(&format!("/dashboard/compare/{fig}.svg?jobs={good},{bad_id}")))
+            .get(s.url(&format!("/dashboard/plots/{bad_id}/{fig}.svg")))
             .send()
             .await
             .unwrap();
-        assert!(matches!(r.status().as_u16(), 200 | 404), "compare {fig}: {}", r.status());
+        assert_eq!(r.status().as_u16(), 200, "{fig}");
+        let r = c
+            .get(s.url(&format!(
+                "/dashboard/compare/{fig}.svg?jobs={good},{bad_id}"
+            )))
+            .send()
+            .await
+            .unwrap();
+        assert!(
+            matches!(r.status().as_u16(), 200 | 404),
+            "compare {fig}: {}",
+            r.status()
+        );
     }
     let (st, l) = get_json(&c, &s.url("/v1/jobs")).await;
     assert_eq!((st, l["total"].as_u64()), (200, Some(2)));
     // Warm start from it: accepted (its design is finite) and the job ends.
     let mut ws = case("warm from nan", 2);
     ws["warm_start"] = json!({"job_id": bad_id});
-    let id = submit(&c, &s, &ws).await["id"].as_str().unwrap().to_string();
+    let id = submit(&c, &s, &ws).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     let j = wait_finished(&c, &s, &id, T).await;
     assert!(is_terminal(j["status"].as_str().unwrap()), "{j}");
 }

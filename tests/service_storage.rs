@@ -68,9 +68,17 @@ async fn a_full_disk_answers_503_and_the_service_recovers_when_space_returns() {
             .await
             .unwrap();
         match r.status().as_u16() {
-            201 => accepted.push(r.json::<Value>().await.unwrap()["id"].as_str().unwrap().into()),
+            201 => accepted.push(
+                r.json::<Value>().await.unwrap()["id"]
+                    .as_str()
+                    .unwrap()
+                    .into(),
+            ),
             503 => refused = Some((r.headers().clone(), r.json().await.unwrap())),
-            other => panic!("submit answered {other}: {}", r.text().await.unwrap_or_default()),
+            other => panic!(
+                "submit answered {other}: {}",
+                r.text().await.unwrap_or_default()
+            ),
         }
         // Let the worker store results between submits, so the results fill the file too.
         tokio::time::sleep(Duration::from_millis(50)).await;
@@ -83,7 +91,11 @@ async fn a_full_disk_answers_503_and_the_service_recovers_when_space_returns() {
     assert!(!accepted.is_empty());
 
     let (st, h) = get_json(&c, &s.url("/healthz")).await;
-    assert_eq!((st, h["status"].as_str()), (503, Some("storage_unavailable")), "{h}");
+    assert_eq!(
+        (st, h["status"].as_str()),
+        (503, Some("storage_unavailable")),
+        "{h}"
+    );
     // Reads still work meanwhile.
     let (st, _) = get_json(&c, &s.url("/v1/jobs?limit=5")).await;
     assert_eq!(st, 200);

@@ -57,7 +57,9 @@ fn split_host(h: &str) -> Option<(String, Option<u16>)> {
         return Some((format!("[{ip}]"), port));
     }
     match h.rsplit_once(':') {
-        Some((name, port)) if !name.contains(':') => Some((name.to_string(), Some(port.parse().ok()?))),
+        Some((name, port)) if !name.contains(':') => {
+            Some((name.to_string(), Some(port.parse().ok()?)))
+        }
         Some(_) => None, // an IPv6 literal without brackets is not a valid Host
         None => Some((h, None)),
     }
@@ -173,7 +175,10 @@ pub async fn serve(
     }
     drop(listener);
     drop(close_rx);
-    if tokio::time::timeout(drain, close_tx.closed()).await.is_err() {
+    if tokio::time::timeout(drain, close_tx.closed())
+        .await
+        .is_err()
+    {
         warn!("connections still open after {drain:?}; closing them");
     }
 }
@@ -190,7 +195,12 @@ mod tests {
     #[test]
     fn loopback_bind_accepts_loopback_names_with_its_port_only() {
         let p = policy("127.0.0.1:8080", &[]);
-        for ok in ["127.0.0.1:8080", "localhost:8080", "LOCALHOST:8080", "[::1]:8080"] {
+        for ok in [
+            "127.0.0.1:8080",
+            "localhost:8080",
+            "LOCALHOST:8080",
+            "[::1]:8080",
+        ] {
             assert!(p.allows(ok), "{ok}");
         }
         for bad in [

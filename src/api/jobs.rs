@@ -105,7 +105,12 @@ fn require_json(headers: &HeaderMap) -> Result<(), ApiError> {
         .get(header::CONTENT_TYPE)
         .map(|v| String::from_utf8_lossy(v.as_bytes()).into_owned())
         .unwrap_or_default();
-    let essence = ct.split(';').next().unwrap_or("").trim().to_ascii_lowercase();
+    let essence = ct
+        .split(';')
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_ascii_lowercase();
     if essence == "application/json" {
         Ok(())
     } else {
@@ -222,7 +227,11 @@ pub async fn submit(
         });
     }
     let id = uuid::Uuid::new_v4().to_string();
-    match state.store.insert_job_keyed(&id, &case, key.as_deref()).await {
+    match state
+        .store
+        .insert_job_keyed(&id, &case, key.as_deref())
+        .await
+    {
         Ok(()) => {}
         // Another request with the same key won the race: answer as it did.
         Err(StoreError::Conflict(_)) if key.is_some() => {

@@ -58,7 +58,11 @@ pub struct ServeArgs {
     /// Another `Host` this server answers for (`name` or `name:port`;
     /// repeatable), e.g. behind a reverse proxy. The bind address (and, for a
     /// loopback bind, localhost / 127.0.0.1 / [::1]) with its port always is.
-    #[arg(long = "allowed-host", env = "EDLOPT_ALLOWED_HOSTS", value_delimiter = ',')]
+    #[arg(
+        long = "allowed-host",
+        env = "EDLOPT_ALLOWED_HOSTS",
+        value_delimiter = ','
+    )]
     pub allowed_hosts: Vec<String>,
     /// Seconds a client has to send a request's headers, from the connection's
     /// opening or from the end of the previous response (so also the

@@ -294,7 +294,9 @@ fn finish_retrying(
                     warned = true;
                 }
                 if w.queue.is_shut_down() {
-                    warn!("shutting down with the job's end unstored; it is re-run at the next start");
+                    warn!(
+                        "shutting down with the job's end unstored; it is re-run at the next start"
+                    );
                     return;
                 }
                 std::thread::sleep(STORAGE_RETRY);
@@ -497,15 +499,14 @@ mod tests {
             obs.observe_iter(&event(1));
             panic!("boom at iteration 2")
         });
-        let pool =
-            WorkerPool::start_with(
-                1,
-                queue.clone(),
-                store.clone(),
-                rt.handle().clone(),
-                solve,
-                Duration::from_secs(60),
-            );
+        let pool = WorkerPool::start_with(
+            1,
+            queue.clone(),
+            store.clone(),
+            rt.handle().clone(),
+            solve,
+            Duration::from_secs(60),
+        );
         let deadline = Instant::now() + Duration::from_secs(20);
         let done = |id: &str| {
             rt.block_on(store.job(id))

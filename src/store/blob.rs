@@ -45,7 +45,9 @@ pub fn encode(r: &SolveResult) -> Result<EncodedResult, StoreError> {
     let mut enc = DeflateEncoder::new(Vec::with_capacity(json.len() / 4), Compression::new(5));
     enc.write_all(&json)
         .map_err(|e| StoreError::Encode(e.to_string()))?;
-    let data = enc.finish().map_err(|e| StoreError::Encode(e.to_string()))?;
+    let data = enc
+        .finish()
+        .map_err(|e| StoreError::Encode(e.to_string()))?;
     let mut summary = serde_json::to_value(r).map_err(|e| StoreError::Encode(e.to_string()))?;
     if let Some(o) = summary.as_object_mut() {
         o.remove("trajectory");
@@ -83,8 +85,7 @@ pub fn decode(job_id: &str, encoding: &str, data: &[u8]) -> Result<String, Store
             )));
         }
     };
-    String::from_utf8(bytes)
-        .map_err(|e| StoreError::Decode(format!("result of job {job_id}: {e}")))
+    String::from_utf8(bytes).map_err(|e| StoreError::Decode(format!("result of job {job_id}: {e}")))
 }
 
 /// Compress a result stored as plain JSON (a row from before migration 0002).

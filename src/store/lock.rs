@@ -72,7 +72,11 @@ impl DbLock {
                 return Err(LockError::InUse {
                     db: db.display().to_string(),
                     lock: path.display().to_string(),
-                    pid: if pid.is_empty() { "unknown".into() } else { pid.into() },
+                    pid: if pid.is_empty() {
+                        "unknown".into()
+                    } else {
+                        pid.into()
+                    },
                 });
             }
             return Err(io(err));

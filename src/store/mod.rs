@@ -360,7 +360,12 @@ impl Store {
             at: Instant::now(),
             failing: None,
         }));
-        let join = tokio::spawn(writer_loop(pool.clone(), rx, events.clone(), health.clone()));
+        let join = tokio::spawn(writer_loop(
+            pool.clone(),
+            rx,
+            events.clone(),
+            health.clone(),
+        ));
         let store = Store {
             pool,
             tx: tx.clone(),
@@ -371,7 +376,10 @@ impl Store {
     }
 
     fn health(&self) -> WriteHealth {
-        self.health.lock().unwrap_or_else(|p| p.into_inner()).clone()
+        self.health
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .clone()
     }
 
     /// Whether writes succeed: the outcome of the latest write if it is
@@ -765,11 +773,10 @@ fn wait_ack<E>(r: Result<Result<(), WriteFailure>, E>) -> Result<(), StoreError>
 /// (their summaries were filled by the migration). Once, at start-up.
 async fn compress_legacy_results(pool: &SqlitePool) -> Result<(), StoreError> {
     loop {
-        let rows: Vec<(String, Vec<u8>)> = sqlx::query_as(
-            "SELECT job_id, data FROM results WHERE encoding = 'json' LIMIT 32",
-        )
-        .fetch_all(pool)
-        .await?;
+        let rows: Vec<(String, Vec<u8>)> =
+            sqlx::query_as("SELECT job_id, data FROM results WHERE encoding = 'json' LIMIT 32")
+                .fetch_all(pool)
+                .await?;
         if rows.is_empty() {
             return Ok(());
         }

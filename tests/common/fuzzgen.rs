@@ -73,8 +73,14 @@ fn hostile_value() -> impl Strategy<Value = Option<Value>> {
         }),
         (-1.0e5f64..1.0e5).prop_map(|v| Some(json!(v))),
         (-100.0f64..100.0).prop_map(|v| Some(json!(v))),
-        prop_oneof![Just(0i64), Just(-1), Just(1), Just(i64::MAX), Just(i64::MIN)]
-            .prop_map(|v| Some(json!(v))),
+        prop_oneof![
+            Just(0i64),
+            Just(-1),
+            Just(1),
+            Just(i64::MAX),
+            Just(i64::MIN)
+        ]
+        .prop_map(|v| Some(json!(v))),
         Just(Some(json!(u64::MAX))),
         Just(Some(json!(1e308))),
         Just(Some(json!(-1e308))),
@@ -118,7 +124,9 @@ fn set_path(root: &mut Value, path: &str, v: Option<Value>) {
             }
             return;
         }
-        cur = obj.entry(p.to_string()).or_insert_with(|| Value::Object(Map::new()));
+        cur = obj
+            .entry(p.to_string())
+            .or_insert_with(|| Value::Object(Map::new()));
     }
 }
 
@@ -169,17 +177,26 @@ pub fn body(max_iterations: u32) -> impl Strategy<Value = (Option<&'static str>,
         prop::collection::vec(any::<u8>(), 0..64).prop_map(|b| (Some("application/json"), b)),
         (0..EXAMPLES.len(), 1usize..200).prop_map(|(k, cut)| {
             let t = EXAMPLES[k].as_bytes();
-            (Some("application/json"), t[..t.len().saturating_sub(cut)].to_vec())
+            (
+                Some("application/json"),
+                t[..t.len().saturating_sub(cut)].to_vec(),
+            )
         }),
         (0..EXAMPLES.len(), "[ -~]{1,8}").prop_map(|(k, junk)| {
-            (Some("application/json"), format!("{}{junk}", EXAMPLES[k]).into_bytes())
+            (
+                Some("application/json"),
+                format!("{}{junk}", EXAMPLES[k]).into_bytes(),
+            )
         }),
-        (0..EXAMPLES.len(), prop_oneof![
-            Just(Some("text/plain")),
-            Just(Some("application/x-www-form-urlencoded")),
-            Just(None)
-        ])
-        .prop_map(|(k, ct)| (ct, EXAMPLES[k].as_bytes().to_vec())),
+        (
+            0..EXAMPLES.len(),
+            prop_oneof![
+                Just(Some("text/plain")),
+                Just(Some("application/x-www-form-urlencoded")),
+                Just(None)
+            ]
+        )
+            .prop_map(|(k, ct)| (ct, EXAMPLES[k].as_bytes().to_vec())),
     ];
     prop_oneof![8 => mutated, 2 => raw]
 }
