@@ -1293,6 +1293,73 @@ mod tests {
     }
 
     #[test]
+    fn a_database_from_before_0002_is_upgraded_in_place_and_its_results_still_read() {
+        let rt = tokio::runtime::Runtime::new().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let db = dir.path().join("old.db");
+        // The schema as the previous release left it: migration 0001 only.
+        let only_0001 = dir.path().join("migrations");
+        std::fs::create_dir(&only_0001).unwrap();
+        std::fs::write(
+            only_0001.join("0001_jobs.sql"),
+            include_str!("../../migrations/0001_jobs.sql"),
+        )
+        .unwrap();
+        let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+        let legacy = r#"{"status":"converged","stop_reason":"old","iterations":3,"design":{"cone_half_angle_deg":20.5,"parachute_diameter_m":null,"switch_time_s":null},"mass_kg":{"total":3000.25,"aeroshell":2000.25,"parachute":null,"lander_or_payload":1000.0},"cost":3000.25,"penalty":0.0,"gamma":null,"constraint_violation":{"x_m":0.5,"y_m":null,"vx_mps":0.01},"max_q_pa":512.0,"flight_time_s":150.0,"solver":{"step_s":0.1,"direction":"newton_cg","max_iterations":5},"trajectory":{"t_s":[0.0,-0.1],"x_m":[1.0,null],"y_m":[5000.0,5001.0],"vx_mps":[160.0,161.0],"vy_mps":[-140.0,-141.0],"theta_deg":[1.0,1.0],"alpha_deg":[2.0,2.0],"gamma_deg":[-40.0,-40.0],"q_pa":[100.0,null],"mach":[0.8,0.8],"wind_mps":[0.0,0.0],"phase":["glide","glide"]}}"#;
+        rt.block_on(async {
+            let pool = SqlitePoolOptions::new()
+                .max_connections(1)
+                .connect_with(
+                    SqliteConnectOptions::new()
+                        .filename(&db)
+                        .create_if_missing(true),
+                )
+                .await
+                .unwrap();
+            sqlx::migrate::Migrator::new(only_0001.as_path())
+                .await
+                .unwrap()
+                .run(&pool)
+                .await
+                .unwrap();
+            sqlx::query(
+                "INSERT INTO jobs (id, name, problem, status, case_json, created_at)
+                 VALUES ('old', 'old', 'glide', 'converged', ?, '2026-01-01T00:00:00.000Z')",
+            )
+            .bind(serde_json::to_string(&case).unwrap())
+            .execute(&pool)
+            .await
+            .unwrap();
+            sqlx::query("INSERT INTO results (job_id, json) VALUES ('old', ?)")
+                .bind(legacy)
+                .execute(&pool)
+                .await
+                .unwrap();
+            pool.close().await;
+        });
+        let (store, writer) = rt.block_on(Store::open(&db)).unwrap();
+        assert_eq!(
+            rt.block_on(store.result_json("old")).unwrap().as_deref(),
+            Some(legacy)
+        );
+        let r = rt.block_on(store.result("old")).unwrap().unwrap();
+        assert!(r.gamma.is_nan() && r.trajectory.q_pa[1].is_nan());
+        let summary = rt.block_on(store.result_summary("old")).unwrap().unwrap();
+        let mut expected: Value = serde_json::from_str(legacy).unwrap();
+        expected.as_object_mut().unwrap().remove("trajectory");
+        assert_eq!(summary, expected);
+        let encoding: String = rt
+            .block_on(
+                sqlx::query_scalar("SELECT encoding FROM results WHERE job_id = 'old'")
+                    .fetch_one(&store.pool),
+            )
+            .unwrap();
+        assert_eq!(encoding, "deflate", "compressed at the first start");
+        rt.block_on(writer.close());
+    }
+
+    #[test]
     fn rfc3339_formatting() {
         assert_eq!(format_rfc3339(0, 0), "1970-01-01T00:00:00.000Z");
         assert_eq!(format_rfc3339(951_782_400, 5), "2000-02-29T00:00:00.005Z");
