@@ -248,7 +248,7 @@ mod soak {
                 let mut ms = Vec::new();
                 let mut k = 0usize;
                 while Instant::now() < deadline {
-                    let id = if k % 2 == 0 {
+                    let id = if k.is_multiple_of(2) {
                         big_ids[k / 2 % big_ids.len()].clone()
                     } else {
                         let ids = ids.lock().await;

@@ -232,7 +232,27 @@ struct Worker {
     max_job: Duration,
 }
 
+/// Niceness of the solver threads: solves are batch work, the HTTP runtime
+/// is interactive. On a machine with fewer free cores than workers the
+/// scheduler then serves requests first and a solve takes a little longer,
+/// instead of every request waiting behind the solvers.
+const WORKER_NICE: libc::c_int = 10;
+
+fn lower_priority() {
+    // On Linux a thread is a task with its own nice value: this changes the
+    // calling worker thread only, not the process.
+    // SAFETY: plain syscalls on the calling thread; no memory is passed.
+    let rc = unsafe {
+        let tid = libc::syscall(libc::SYS_gettid) as libc::id_t;
+        libc::setpriority(libc::PRIO_PROCESS, tid, WORKER_NICE)
+    };
+    if rc != 0 {
+        warn!(error = %std::io::Error::last_os_error(), "cannot lower the worker's priority");
+    }
+}
+
 fn worker_loop(k: usize, w: Worker) {
+    lower_priority();
     info!(worker = k, "worker started");
     while let Some((id, flags)) = w.queue.pop() {
         let span = info_span!("job", job_id = %id);
