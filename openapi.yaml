@@ -287,15 +287,18 @@ paths:
         - name: Last-Event-ID
           in: header
           required: false
-          description: Resume after this event id.
+          description: Resume after this event id (400 `invalid_header` if it is not one).
           schema:
             type: integer
             minimum: 0
+            maximum: 18446744073709551615
       responses:
         '200':
           description: An event stream (`text/event-stream`; the events are described above).
           content:
             text/event-stream: {}
+        '400':
+          $ref: '#/components/responses/InvalidHeader'
         '404':
           $ref: '#/components/responses/NotFound'
         '503':

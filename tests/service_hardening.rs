@@ -147,6 +147,23 @@ async fn limits_and_http_hygiene_at_the_edge() {
         );
     }
 
+    // An SSE resume from an id this server never sent: 400, not a fresh stream.
+    let any = submit(&c, &s, &case("sse id", 1)).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    for bad in ["-1", "x", "18446744073709551616"] {
+        let r = c
+            .get(s.url(&format!("/v1/jobs/{any}/events")))
+            .header("last-event-id", bad)
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status().as_u16(), 400, "{bad}");
+        let e: Value = r.json().await.unwrap();
+        assert_eq!(e["field"], "Last-Event-ID");
+    }
+
     // A newline in a job name does not forge a log line.
     let mut evil = case("evil\nFORGED level=ERROR job_id=none", 1);
     evil["solver"] = json!({"max_iterations": 1});

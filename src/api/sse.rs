@@ -38,15 +38,24 @@ pub async fn events(
     Path(id): Path<String>,
     headers: HeaderMap,
 ) -> Result<Sse<impl Stream<Item = Result<Event, Infallible>>>, ApiError> {
+    // An id this server never sent is a client error, not "start afresh".
+    let last_event_id = match headers.get("last-event-id") {
+        None => None,
+        Some(v) => Some(
+            v.to_str()
+                .ok()
+                .and_then(|s| s.trim().parse::<u64>().ok())
+                .ok_or_else(|| ApiError::BadHeader {
+                    field: "Last-Event-ID".into(),
+                    message: "must be an event id (a non-negative integer)".into(),
+                })?,
+        ),
+    };
     // Subscribe before anything is read from the database.
     let sub = state.store.subscribe();
     if state.store.job(&id).await?.is_none() {
         return Err(ApiError::JobNotFound(id));
     }
-    let last_event_id = headers
-        .get("last-event-id")
-        .and_then(|v| v.to_str().ok())
-        .and_then(|s| s.trim().parse::<u64>().ok());
     let (tx, rx) = mpsc::channel::<Event>(256);
     let stream_state = StreamTask {
         store: state.store.clone(),
