@@ -38,7 +38,7 @@ proptest! {
 
     #[test]
     fn any_body_is_refused_naming_a_field_or_solves_to_a_final_status(
-        (_ct, body) in common::fuzzgen::body(2)
+        (_ct, body) in common::fuzzgen::body(serde_json::json!({"max_iterations": 2}))
     ) {
         let Ok(text) = std::str::from_utf8(&body) else {
             // The server answers 422 on `(case)` before parsing.

@@ -26,7 +26,9 @@ async fn generated_cases_never_get_a_5xx_and_no_job_is_left_unfinished() {
     let s = Server::start_with(
         &dir.path().join("fuzz.db"),
         2,
-        &["--max-job-seconds", "2", "--max-queued-jobs", "100"],
+        // A queue as long as the run: the no-5xx part does not wait on the
+        // solvers (the bounded queue has its own test).
+        &["--max-job-seconds", "2", "--max-queued-jobs", "20000"],
     );
     let c = client();
     // Deterministic: the same bodies on every run.
@@ -34,7 +36,9 @@ async fn generated_cases_never_get_a_5xx_and_no_job_is_left_unfinished() {
         Config::default(),
         TestRng::from_seed(proptest::test_runner::RngAlgorithm::ChaCha, &[7; 32]),
     );
-    let strategy = fuzzgen::body(1);
+    // One iteration on a 1 s grid: an accepted job costs milliseconds to
+    // a few tenths of a second, so thousands of them drain in minutes.
+    let strategy = fuzzgen::body(serde_json::json!({"max_iterations": 1, "step_s": 1.0}));
     let bodies: Vec<(Option<&'static str>, Vec<u8>)> = (0..n)
         .map(|_| strategy.new_tree(&mut runner).unwrap().current())
         .collect();

@@ -158,15 +158,16 @@ fn arbitrary_json() -> impl Strategy<Value = Value> {
 }
 
 /// A request body: `(content type, bytes)`. Mostly JSON; sometimes not.
-pub fn body(max_iterations: u32) -> impl Strategy<Value = (Option<&'static str>, Vec<u8>)> {
+/// `solver` replaces the examples' solver settings (keeps accepted jobs
+/// short; a mutation may still change it).
+pub fn body(solver: Value) -> impl Strategy<Value = (Option<&'static str>, Vec<u8>)> {
     let mutated = (
         0..EXAMPLES.len(),
         prop::collection::vec((0..PATHS.len(), hostile_value()), 0..4),
     )
         .prop_map(move |(k, edits)| {
             let mut v: Value = serde_json::from_str(EXAMPLES[k]).expect("example JSON");
-            // Keep accepted jobs short: a mutation may still change this.
-            v["solver"] = json!({ "max_iterations": max_iterations });
+            v["solver"] = solver.clone();
             for (p, val) in edits {
                 set_path(&mut v, PATHS[p], val);
             }
