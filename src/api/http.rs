@@ -105,7 +105,10 @@ impl HostPolicy {
         {
             return true;
         }
-        let port_ok = port.map_or(self.port == 80, |p| p == self.port);
+        // Behind a port mapping (a container on 0.0.0.0) clients see another
+        // port than the bound one; rebinding needs a name, never a port, so an
+        // unspecified bind accepts its names and literals with any port.
+        let port_ok = self.any_ip_literal || port.map_or(self.port == 80, |p| p == self.port);
         port_ok && (self.names.contains(&name) || (self.any_ip_literal && is_ip_literal(&name)))
     }
 }
@@ -231,6 +234,8 @@ mod tests {
         assert!(p.allows("10.1.2.3:8080"));
         assert!(p.allows("[fe80::1]:8080"));
         assert!(p.allows("localhost:8080"));
+        assert!(p.allows("localhost:9000"), "docker run -p 9000:8080");
         assert!(!p.allows("evil.example:8080"));
+        assert!(!p.allows("evil.example:9000"));
     }
 }
