@@ -1,4 +1,4 @@
-//! The `edlopt` command line: `serve`, `solve`, `simulate`.
+//! The `edlopt` command line: `serve`, `solve`, `simulate`, `token`, `gc`.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -33,6 +33,11 @@ enum Format {
 enum Command {
     /// Run the HTTP job service.
     Serve(edlopt::api::ServeArgs),
+    /// Manage API tokens (create prints the token once).
+    #[command(subcommand)]
+    Token(edlopt::team::cli::TokenCommand),
+    /// Purge deleted (and, for retention, old finished) jobs.
+    Gc(edlopt::team::cli::GcArgs),
     /// Optimise a case; the result JSON goes to stdout (or -o).
     Solve {
         case: PathBuf,
@@ -64,6 +69,8 @@ fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Serve(args) => edlopt::api::serve_blocking(args),
+        Command::Token(cmd) => edlopt::team::cli::token(cmd),
+        Command::Gc(args) => edlopt::team::cli::gc(args),
         Command::Solve {
             case,
             output,

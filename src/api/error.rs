@@ -38,6 +38,9 @@ pub enum ApiError {
     /// 500: the database failed.
     #[error("storage: {0}")]
     Store(#[from] StoreError),
+    /// 401 / 403 / 409 / 422 of team use (issue 13).
+    #[error(transparent)]
+    Team(#[from] super::auth::TeamError),
 }
 
 impl ApiError {
@@ -49,12 +52,16 @@ impl ApiError {
             ApiError::PayloadTooLarge => StatusCode::PAYLOAD_TOO_LARGE,
             ApiError::BadQuery { .. } => StatusCode::BAD_REQUEST,
             ApiError::Store(_) => StatusCode::INTERNAL_SERVER_ERROR,
+            ApiError::Team(e) => e.status_code(),
         }
     }
 }
 
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
+        if let ApiError::Team(e) = self {
+            return e.into_response();
+        }
         let message = self.to_string();
         let body = match &self {
             ApiError::InvalidCase(e) => json!({
@@ -79,6 +86,7 @@ impl IntoResponse for ApiError {
                 tracing::error!(error = %e, "storage error");
                 json!({"error": "internal", "message": message})
             }
+            ApiError::Team(_) => json!({"error": "internal", "message": message}),
         };
         (self.status_code(), Json(body)).into_response()
     }

@@ -18,6 +18,7 @@ use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
 use crate::result::{ProgressEvent, TrajectoryOut};
 use crate::store::{JobRecord, ListFilter, Progress, STATUSES};
+use crate::team::{Action, Identity, ResourceKind, Role};
 
 /// Links of a job.
 #[derive(Debug, Serialize)]
@@ -29,6 +30,8 @@ pub struct Links {
     pub iterations: String,
     pub cancel: String,
     pub trajectory: String,
+    pub history: String,
+    pub export: String,
 }
 
 pub fn links(id: &str) -> Links {
@@ -39,6 +42,8 @@ pub fn links(id: &str) -> Links {
         iterations: format!("{base}/iterations"),
         cancel: format!("{base}/cancel"),
         trajectory: format!("{base}/trajectory"),
+        history: format!("{base}/history"),
+        export: format!("{base}/export"),
         self_: base,
     }
 }
@@ -56,6 +61,9 @@ pub struct JobSummary<'a> {
     pub progress: Option<&'a Progress>,
     pub mass_kg: Option<f64>,
     pub max_q_pa: Option<f64>,
+    pub owner: &'a str,
+    pub tags: &'a [String],
+    pub annotation_version: u32,
 }
 
 impl<'a> From<&'a JobRecord> for JobSummary<'a> {
@@ -71,6 +79,9 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
             progress: r.progress.as_ref(),
             mass_kg: r.mass_kg,
             max_q_pa: r.max_q_pa,
+            owner: &r.owner,
+            tags: &r.tags,
+            annotation_version: r.annotation_version,
         }
     }
 }
@@ -84,6 +95,9 @@ pub struct JobDetail<'a> {
     pub result_summary: Option<Value>,
     pub error: Option<&'a str>,
     pub attempts: u32,
+    pub note: &'a str,
+    /// For an imported job: `{"server", "job_id"}` it came from.
+    pub source: Option<&'a Value>,
     pub links: Links,
 }
 
@@ -98,8 +112,10 @@ async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
 /// `POST /v1/jobs`
 pub async fn submit(
     State(state): State<AppState>,
+    who: Identity,
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
+    who.require(Role::Editor)?;
     let body = body.map_err(|r| {
         if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
             ApiError::PayloadTooLarge
@@ -140,7 +156,7 @@ pub async fn submit(
         }
     }
     let id = uuid::Uuid::new_v4().to_string();
-    state.store.insert_job(&id, &case).await?;
+    state.store.insert_job_as(&id, &case, &who.name).await?;
     state.queue.push(id.clone());
     info!(job_id = %id, problem = case.problem.as_str(), name = %case.name, "job queued");
     let links = links(&id);
@@ -148,7 +164,7 @@ pub async fn submit(
     if let Ok(v) = HeaderValue::from_str(&links.self_) {
         headers.insert(header::LOCATION, v);
     }
-    let body = json!({"id": id, "status": "queued", "links": links});
+    let body = json!({"id": id, "status": "queued", "owner": who.name, "links": links});
     Ok((StatusCode::CREATED, headers, Json(body)).into_response())
 }
 
@@ -170,8 +186,22 @@ fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Option<u32>, Api
 /// `GET /v1/jobs`
 pub async fn list(
     State(state): State<AppState>,
-    Query(q): Query<HashMap<String, String>>,
+    _who: Identity,
+    Query(pairs): Query<Vec<(String, String)>>,
 ) -> Result<Json<Value>, ApiError> {
+    // `tag` may repeat (jobs carrying every one); other parameters may not.
+    let tags: Vec<String> = pairs
+        .iter()
+        .filter(|(k, v)| k == "tag" && !v.is_empty())
+        .map(|(_, v)| v.clone())
+        .collect();
+    for t in &tags {
+        crate::team::check_tag(t).map_err(|message| ApiError::BadQuery {
+            field: "tag".into(),
+            message,
+        })?;
+    }
+    let q: HashMap<String, String> = pairs.into_iter().filter(|(k, _)| k != "tag").collect();
     let status = param(&q, "status");
     if let Some(s) = status
         && !STATUSES.contains(&s)
@@ -196,6 +226,8 @@ pub async fn list(
         status: status.map(str::to_string),
         problem: problem.map(str::to_string),
         name: param(&q, "name").map(str::to_string),
+        owner: param(&q, "owner").map(str::to_string),
+        tags,
         limit,
         offset,
     };
@@ -209,6 +241,7 @@ pub async fn list(
 /// `GET /v1/jobs/{id}`
 pub async fn get(
     State(state): State<AppState>,
+    _who: Identity,
     Path(id): Path<String>,
 ) -> Result<Json<Value>, ApiError> {
     let rec = load(&state, &id).await?;
@@ -219,6 +252,8 @@ pub async fn get(
         result_summary,
         error: rec.error.as_deref(),
         attempts: rec.attempts,
+        note: &rec.note,
+        source: rec.source.as_ref(),
         links: links(&rec.id),
     };
     Ok(Json(serde_json::to_value(&detail).unwrap_or(Value::Null)))
@@ -227,6 +262,7 @@ pub async fn get(
 /// `GET /v1/jobs/{id}/result`
 pub async fn result(
     State(state): State<AppState>,
+    _who: Identity,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
     let rec = load(&state, &id).await?;
@@ -246,6 +282,7 @@ pub async fn result(
 /// `GET /v1/jobs/{id}/trajectory`
 pub async fn trajectory(
     State(state): State<AppState>,
+    _who: Identity,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
     let rec = load(&state, &id).await?;
@@ -301,6 +338,7 @@ fn trajectory_csv_lenient(text: &str) -> String {
 /// `GET /v1/jobs/{id}/iterations`
 pub async fn iterations(
     State(state): State<AppState>,
+    _who: Identity,
     Path(id): Path<String>,
     Query(q): Query<HashMap<String, String>>,
 ) -> Result<Response, ApiError> {
@@ -339,12 +377,19 @@ pub async fn iterations(
 /// `POST /v1/jobs/{id}/cancel`
 pub async fn cancel(
     State(state): State<AppState>,
+    who: Identity,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
+    who.require(Role::Editor)?;
     let rec = load(&state, &id).await?;
+    who.require_modify(&rec.owner, "this job")?;
     if rec.is_terminal() {
         return Err(ApiError::AlreadyFinished { status: rec.status });
     }
+    state
+        .store
+        .record(ResourceKind::Job, &id, &who.name, Action::Cancel, None)
+        .await?;
     match state.queue.cancel(&id) {
         CancelOutcome::WasQueued => {
             state.store.finish(&id, "cancelled", None).await?;

@@ -2,9 +2,12 @@
 //! and graceful shutdown. See `openapi.yaml` for the contract and
 //! `docs/service.md` for usage.
 
+pub mod annotations;
+pub mod auth;
 pub mod error;
 pub mod jobs;
 pub mod sse;
+pub mod tokens;
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -15,6 +18,7 @@ use axum::Router;
 use axum::extract::DefaultBodyLimit;
 use axum::http::{HeaderValue, header};
 use axum::response::IntoResponse;
+use axum::routing::{delete, patch};
 use axum::routing::{get, post};
 use serde_json::json;
 use tokio_util::sync::CancellationToken;
@@ -44,6 +48,10 @@ pub struct ServeArgs {
     /// Seconds between SSE keep-alive comments.
     #[arg(long, env = "EDLOPT_SSE_KEEPALIVE_SECS", default_value_t = 15)]
     pub sse_keepalive_secs: u64,
+    /// `on`: every /v1 request needs a bearer token (see `edlopt token`).
+    /// `off`: one person on their own machine, every job owned by `local`.
+    #[arg(long, env = "EDLOPT_AUTH", value_enum, default_value = "on")]
+    pub auth: auth::AuthMode,
 }
 
 /// Settings handlers need.
@@ -64,6 +72,8 @@ pub struct AppState {
     /// Cancelled on shutdown: SSE streams end on it.
     pub shutdown: CancellationToken,
     pub config: Arc<ServiceConfig>,
+    /// Identity of requests (issue 13).
+    pub auth: Arc<auth::Auth>,
 }
 
 /// The service's own routes (without the dashboard, without state).
@@ -76,6 +86,20 @@ pub fn api_router() -> Router<AppState> {
         .route("/v1/jobs/{id}/iterations", get(jobs::iterations))
         .route("/v1/jobs/{id}/events", get(sse::events))
         .route("/v1/jobs/{id}/cancel", post(jobs::cancel))
+        .route(
+            "/v1/jobs/{id}",
+            patch(annotations::patch_job).delete(annotations::delete_job),
+        )
+        .route("/v1/jobs/{id}/history", get(annotations::history))
+        .route("/v1/jobs/{id}/export", get(annotations::export))
+        .route("/v1/jobs/import", post(annotations::import))
+        .route("/v1/tokens", post(tokens::create).get(tokens::list))
+        .route("/v1/tokens/{name}", delete(tokens::revoke))
+        .route("/v1/whoami", get(auth::whoami))
+        .route(
+            "/dashboard/session",
+            post(auth::sign_in).delete(auth::sign_out),
+        )
         .route("/healthz", get(healthz))
         .route("/openapi.yaml", get(openapi))
 }
@@ -85,6 +109,10 @@ pub fn app(state: AppState) -> Router {
     api_router()
         .merge(crate::dashboard::router())
         .fallback(fallback)
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            auth::authenticate,
+        ))
         .layer(DefaultBodyLimit::max(error::BODY_LIMIT_BYTES))
         .layer(
             TraceLayer::new_for_http()
@@ -142,6 +170,33 @@ pub fn serve_blocking(args: ServeArgs) -> Result<()> {
     })
 }
 
+/// With auth on and no token yet: create the admin token `admin` and print
+/// it, once, on stderr with the dashboard's sign-in URL.
+async fn first_admin_token(store: &Store, addr: std::net::SocketAddr) -> Result<()> {
+    if store.token_count().await? > 0 {
+        return Ok(());
+    }
+    let Some(token) = store
+        .create_token("admin", crate::team::Role::Admin)
+        .await?
+    else {
+        return Ok(());
+    };
+    let host = if addr.ip().is_unspecified() {
+        format!("127.0.0.1:{}", addr.port())
+    } else {
+        addr.to_string()
+    };
+    eprintln!(
+        "\nedlopt: no API token existed, so an admin token named `admin` was created.\n\
+         It is shown this once (the database keeps only its SHA-256):\n\n    {token}\n\n\
+         Dashboard sign-in: http://{host}/signin#token={token}\n\
+         API: curl -H \"Authorization: Bearer {token}\" http://{host}/v1/jobs\n\
+         More tokens: edlopt token create --name NAME --role viewer|editor|admin\n"
+    );
+    Ok(())
+}
+
 async fn shutdown_on_signal(token: CancellationToken) {
     let ctrl_c = tokio::signal::ctrl_c();
     #[cfg(unix)]
@@ -196,6 +251,11 @@ pub async fn serve(
         .await
         .with_context(|| format!("binding {}", args.bind))?;
     let addr = listener.local_addr()?;
+    if args.auth == auth::AuthMode::On {
+        first_admin_token(&store, addr).await?;
+    } else {
+        warn!("authentication is off (--auth off): every request acts as `local`, an admin");
+    }
     let queue = JobQueue::new();
     for id in queued {
         queue.push(id);
@@ -215,6 +275,7 @@ pub async fn serve(
             sse_coalesce: Duration::from_millis(100),
             workers,
         }),
+        auth: Arc::new(auth::Auth::new(args.auth)),
     };
     info!(%addr, "listening");
     on_bound(addr);

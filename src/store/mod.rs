@@ -29,6 +29,9 @@ use tokio::task::JoinHandle;
 
 use crate::case::Case;
 use crate::result::{DesignOut, ProgressEvent, SolveResult};
+use crate::team::{Action, ResourceKind};
+
+pub mod team;
 
 /// Statuses a job may have.
 pub const STATUSES: [&str; 9] = [
@@ -119,6 +122,16 @@ pub struct JobRecord {
     pub error: Option<String>,
     /// How many times a worker started this job (> 1 after a restart).
     pub attempts: u32,
+    /// The token name that submitted (or imported) it; `local` without auth.
+    pub owner: String,
+    /// Markdown note (issue 13).
+    pub note: String,
+    /// Bumped by every change of the tags or the note.
+    pub annotation_version: u32,
+    /// Sorted, without repeats.
+    pub tags: Vec<String>,
+    /// For an imported job: where it came from (`{"server", "job_id"}`).
+    pub source: Option<Value>,
 }
 
 impl JobRecord {
@@ -162,6 +175,10 @@ pub struct ListFilter {
     pub problem: Option<String>,
     /// Case-insensitive substring of the name.
     pub name: Option<String>,
+    /// Jobs of this owner only.
+    pub owner: Option<String>,
+    /// Jobs carrying every one of these tags.
+    pub tags: Vec<String>,
     pub limit: u32,
     pub offset: u32,
 }
@@ -173,6 +190,7 @@ enum WriteOp {
         id: String,
         case: Box<Case>,
         case_json: String,
+        owner: String,
         at: String,
         ack: Option<Ack>,
     },
@@ -284,8 +302,18 @@ impl Store {
 
     // ---------------------------------------------------------------- writes
 
-    /// Store a new `queued` job; returns once it is committed.
+    /// Store a new `queued` job owned by `local`; returns once it is committed.
     pub async fn insert_job(&self, id: &str, case: &Case) -> Result<(), StoreError> {
+        self.insert_job_as(id, case, crate::team::LOCAL_OWNER).await
+    }
+
+    /// Store a new `queued` job owned by `owner`; returns once it is committed.
+    pub async fn insert_job_as(
+        &self,
+        id: &str,
+        case: &Case,
+        owner: &str,
+    ) -> Result<(), StoreError> {
         let case_json =
             serde_json::to_string(case).map_err(|e| StoreError::Decode(e.to_string()))?;
         let (ack, done) = oneshot::channel();
@@ -294,6 +322,7 @@ impl Store {
                 id: id.to_string(),
                 case: Box::new(case.clone()),
                 case_json,
+                owner: owner.to_string(),
                 at: now_rfc3339(),
                 ack: Some(ack),
             })
@@ -413,29 +442,46 @@ impl Store {
             .bind(id)
             .fetch_optional(&self.pool)
             .await?;
-        row.map(|r| job_from_row(&r)).transpose()
+        let mut job = row.map(|r| job_from_row(&r)).transpose()?;
+        if let Some(j) = job.as_mut() {
+            self.fill_tags(std::slice::from_mut(j)).await?;
+        }
+        Ok(job)
     }
 
     /// A page of jobs, newest first, and the number matching the filter.
     pub async fn list(&self, f: &ListFilter) -> Result<(Vec<JobRecord>, u64), StoreError> {
+        let mut tags = f.tags.clone();
+        tags.sort();
+        tags.dedup();
+        let tags_json = serde_json::to_string(&tags).unwrap_or_else(|_| "[]".into());
         let rows = sqlx::query(JOB_LIST)
             .bind(f.status.as_deref())
             .bind(f.problem.as_deref())
             .bind(f.name.as_deref())
             .bind(i64::from(f.limit))
             .bind(i64::from(f.offset))
+            .bind(f.owner.as_deref())
+            .bind(tags.len() as i64)
+            .bind(&tags_json)
+            .bind(ResourceKind::Job)
             .fetch_all(&self.pool)
             .await?;
         let total: i64 = sqlx::query_scalar(JOB_COUNT)
             .bind(f.status.as_deref())
             .bind(f.problem.as_deref())
             .bind(f.name.as_deref())
+            .bind(f.owner.as_deref())
+            .bind(tags.len() as i64)
+            .bind(&tags_json)
+            .bind(ResourceKind::Job)
             .fetch_one(&self.pool)
             .await?;
-        let jobs = rows
+        let mut jobs = rows
             .iter()
             .map(job_from_row)
             .collect::<Result<Vec<_>, _>>()?;
+        self.fill_tags(&mut jobs).await?;
         Ok((jobs, total.max(0) as u64))
     }
 
@@ -589,20 +635,30 @@ pub fn summary_from_json(text: &str) -> Result<Value, StoreError> {
     Ok(v)
 }
 
+// Deleted jobs (issue 13) are invisible to every read until `edlopt gc`
+// purges them.
 const JOB_SELECT_BY_ID: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
-     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts
-     FROM jobs WHERE id = ?";
+     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
+     owner, note, annotation_version, source_json
+     FROM jobs WHERE id = ? AND deleted_at IS NULL";
 
 const JOB_LIST: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
-     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts
+     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
+     owner, note, annotation_version, source_json
      FROM jobs
      WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
        AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
+       AND deleted_at IS NULL AND (?6 IS NULL OR owner = ?6)
+       AND (?7 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?9 AND t.resource_id = jobs.id
+                        AND t.tag IN (SELECT value FROM json_each(?8))) = ?7)
      ORDER BY seq DESC LIMIT ?4 OFFSET ?5";
 
 const JOB_COUNT: &str = "SELECT COUNT(*) FROM jobs
      WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
-       AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)";
+       AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
+       AND deleted_at IS NULL AND (?4 IS NULL OR owner = ?4)
+       AND (?5 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?7 AND t.resource_id = jobs.id
+                        AND t.tag IN (SELECT value FROM json_each(?6))) = ?5)";
 
 fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
     let id: String = r.get(0);
@@ -629,6 +685,13 @@ fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
         max_q_pa: r.get(13),
         error: r.get(14),
         attempts: u32::try_from(r.get::<i64, _>(15)).unwrap_or(0),
+        owner: r.get(16),
+        note: r.get(17),
+        annotation_version: u32::try_from(r.get::<i64, _>(18)).unwrap_or(0),
+        tags: Vec::new(),
+        source: r
+            .get::<Option<String>, _>(19)
+            .and_then(|s| serde_json::from_str(&s).ok()),
     })
 }
 
@@ -777,12 +840,13 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     id,
                     case,
                     case_json,
+                    owner,
                     at,
                     ..
                 } => {
                     sqlx::query(
-                        "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at)
-                         VALUES (?, ?, ?, 'queued', ?, ?, ?)",
+                        "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at, owner)
+                         VALUES (?, ?, ?, 'queued', ?, ?, ?, ?)",
                     )
                     .bind(id)
                     .bind(&case.name)
@@ -790,7 +854,18 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     .bind(case_json)
                     .bind(case.warm_start.as_ref().map(|w| w.job_id.clone()))
                     .bind(at)
+                    .bind(owner)
                     .execute(&mut *tx)
+                    .await?;
+                    team::record_tx(
+                        &mut tx,
+                        ResourceKind::Job,
+                        id,
+                        at,
+                        owner,
+                        Action::Submit,
+                        None,
+                    )
                     .await?;
                     sqlx::query(
                         "INSERT INTO transitions (job_id, event_id, status, at) VALUES (?, 0, 'queued', ?)",
@@ -954,7 +1029,7 @@ pub fn now_rfc3339() -> String {
     format_rfc3339(now.as_secs() as i64, now.subsec_millis())
 }
 
-fn format_rfc3339(secs: i64, millis: u32) -> String {
+pub(crate) fn format_rfc3339(secs: i64, millis: u32) -> String {
     let days = secs.div_euclid(86_400);
     let sod = secs.rem_euclid(86_400);
     // Howard Hinnant's civil_from_days.

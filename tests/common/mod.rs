@@ -38,6 +38,9 @@ impl Server {
             .args(["--bind", "127.0.0.1:0", "--workers", &workers.to_string()])
             .args(extra)
             .env("EDLOPT_DATABASE", db)
+            // The older tests predate tokens (issue 13): they run in
+            // one-person mode unless they pass `--auth on`.
+            .env("EDLOPT_AUTH", "off")
             .env("RUST_LOG", "info,edlopt=debug")
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
@@ -311,4 +314,52 @@ pub fn assert_strictly_increasing(ids: &[u64]) {
     for w in ids.windows(2) {
         assert!(w[0] < w[1], "event ids not increasing: {ids:?}");
     }
+}
+
+/// `edlopt token create` on `db`: the real command; returns the token (its
+/// stdout's last line).
+pub fn create_token(db: &Path, name: &str, role: &str) -> String {
+    let out = Command::new(BIN)
+        .args(["token", "create", "--name", name, "--role", role])
+        .arg("--database")
+        .arg(db)
+        .output()
+        .expect("running edlopt token create");
+    assert!(
+        out.status.success(),
+        "token create failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8(out.stdout).expect("utf-8");
+    let token = stdout.lines().last().unwrap_or("").trim().to_string();
+    assert!(token.starts_with("edl_"), "token: {stdout:?}");
+    token
+}
+
+/// Run `edlopt ARGS…` to completion; returns (success, stdout, stderr).
+pub fn run_cli(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(BIN)
+        .args(args)
+        .output()
+        .expect("running edlopt");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A client sending `Authorization: Bearer TOKEN` on every request.
+pub fn client_as(token: &str) -> reqwest::Client {
+    let mut h = reqwest::header::HeaderMap::new();
+    h.insert(
+        reqwest::header::AUTHORIZATION,
+        reqwest::header::HeaderValue::from_str(&format!("Bearer {token}")).expect("header"),
+    );
+    reqwest::Client::builder()
+        .no_proxy()
+        .timeout(Duration::from_secs(60))
+        .default_headers(h)
+        .build()
+        .expect("client")
 }

@@ -1,0 +1,436 @@
+//! Team use of jobs (issue 13): annotations (`PATCH`), deletion, history,
+//! export and checked import of result bundles.
+
+use std::sync::atomic::AtomicBool;
+
+use axum::Json;
+use axum::body::Bytes;
+use axum::extract::rejection::BytesRejection;
+use axum::extract::{Path, State};
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use serde::Deserialize;
+use serde_json::{Value, json};
+use tracing::info;
+
+use super::AppState;
+use super::auth::TeamError;
+use super::error::ApiError;
+use super::jobs::links;
+use crate::case::{Case, CaseError};
+use crate::jobs::CancelOutcome;
+use crate::optimizer::{self, Interrupt, NoObserver, Settings, StartPoint};
+use crate::result::{ProgressEvent, SolveResult};
+use crate::store::team::{AnnotateOutcome, AnnotationPatch, Annotations, ImportedJob};
+use crate::store::{JobRecord, Transition};
+use crate::team::{self, Action, Identity, ResourceKind, Role};
+
+/// Format name of an exported bundle.
+pub const BUNDLE_FORMAT: &str = "edlopt-bundle/1";
+
+async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
+    state
+        .store
+        .job(id)
+        .await?
+        .ok_or_else(|| ApiError::JobNotFound(id.to_string()))
+}
+
+fn body_bytes(body: Result<Bytes, BytesRejection>) -> Result<Bytes, ApiError> {
+    body.map_err(|r| {
+        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
+            ApiError::PayloadTooLarge
+        } else {
+            TeamError::invalid("(body)", r.body_text()).into()
+        }
+    })
+}
+
+/// Parse a JSON body into `T`, naming the failing field.
+fn parse_body<T: serde::de::DeserializeOwned>(bytes: &[u8]) -> Result<T, TeamError> {
+    let mut de = serde_json::Deserializer::from_slice(bytes);
+    serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = if path == "." || path.is_empty() {
+            "(body)".to_string()
+        } else {
+            path
+        };
+        TeamError::invalid(field, e.inner().to_string())
+    })
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PatchBody {
+    tags: Option<Vec<String>>,
+    note: Option<String>,
+    version: Option<u32>,
+}
+
+fn annotations_json(a: &Annotations) -> Value {
+    json!({"owner": a.owner, "tags": a.tags, "note": a.note, "annotation_version": a.version})
+}
+
+/// Check a patch body: tags, note size, a version. Shared with studies.
+pub fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
+    let body: PatchBody = parse_body(bytes)?;
+    let Some(version) = body.version else {
+        return Err(TeamError::invalid(
+            "version",
+            "required: the annotation_version the change is based on (GET the job first)",
+        ));
+    };
+    let tags = body
+        .tags
+        .map(|t| team::normalise_tags(&t))
+        .transpose()
+        .map_err(|(f, m)| TeamError::invalid(f, m))?;
+    if let Some(n) = &body.note
+        && n.len() > team::MAX_NOTE_BYTES
+    {
+        return Err(TeamError::invalid(
+            "note",
+            format!(
+                "{} bytes; at most {} bytes of markdown",
+                n.len(),
+                team::MAX_NOTE_BYTES
+            ),
+        ));
+    }
+    Ok(AnnotationPatch {
+        tags,
+        note: body.note,
+        expected_version: version,
+    })
+}
+
+/// Apply a checked patch to a resource of any kind (jobs now, studies later).
+pub async fn annotate(
+    state: &AppState,
+    kind: ResourceKind,
+    id: &str,
+    who: &Identity,
+    patch: &AnnotationPatch,
+) -> Result<Annotations, ApiError> {
+    let Some(cur) = state.store.annotations(kind, id).await? else {
+        return Err(ApiError::JobNotFound(id.to_string()));
+    };
+    who.require_modify(&cur.owner, "this resource")?;
+    match state.store.annotate(kind, id, patch, &who.name).await? {
+        AnnotateOutcome::Updated(a) => Ok(a),
+        AnnotateOutcome::Conflict(a) => Err(TeamError::VersionConflict {
+            sent: patch.expected_version,
+            current: a.version,
+            annotations: annotations_json(&a),
+        }
+        .into()),
+        AnnotateOutcome::NotFound => Err(ApiError::JobNotFound(id.to_string())),
+    }
+}
+
+/// `PATCH /v1/jobs/{id}` `{"tags", "note", "version"}`.
+pub async fn patch_job(
+    State(state): State<AppState>,
+    who: Identity,
+    Path(id): Path<String>,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Json<Value>, ApiError> {
+    who.require(Role::Editor)?;
+    let bytes = body_bytes(body)?;
+    // 404 before 422: a missing job is the first thing wrong.
+    load(&state, &id).await?;
+    let patch = check_patch(&bytes)?;
+    let a = annotate(&state, ResourceKind::Job, &id, &who, &patch).await?;
+    info!(job_id = %id, by = %who.name, version = a.version, "job annotated");
+    let mut v = annotations_json(&a);
+    v["id"] = json!(id);
+    Ok(Json(v))
+}
+
+/// Cancel a job if it still runs or waits (for deletion).
+pub async fn stop_if_active(state: &AppState, rec: &JobRecord) -> Result<(), ApiError> {
+    if rec.is_terminal() {
+        return Ok(());
+    }
+    match state.queue.cancel(&rec.id) {
+        CancelOutcome::Signalled => {}
+        CancelOutcome::WasQueued | CancelOutcome::NotActive => {
+            state.store.finish(&rec.id, "cancelled", None).await?;
+        }
+    }
+    Ok(())
+}
+
+/// `DELETE /v1/jobs/{id}`: owner or admin; a running job is cancelled first.
+pub async fn delete_job(
+    State(state): State<AppState>,
+    who: Identity,
+    Path(id): Path<String>,
+) -> Result<StatusCode, ApiError> {
+    who.require(Role::Editor)?;
+    let rec = load(&state, &id).await?;
+    who.require_modify(&rec.owner, "this job")?;
+    if !rec.is_terminal() {
+        state
+            .store
+            .record(ResourceKind::Job, &id, &who.name, Action::Cancel, None)
+            .await?;
+        stop_if_active(&state, &rec).await?;
+    }
+    if !state
+        .store
+        .soft_delete(ResourceKind::Job, &id, &who.name)
+        .await?
+    {
+        return Err(ApiError::JobNotFound(id));
+    }
+    info!(job_id = %id, by = %who.name, "job deleted");
+    Ok(StatusCode::NO_CONTENT)
+}
+
+/// The actor of a status transition: the submitter for `queued` at
+/// submission, the canceller for `cancelled`, else the service itself.
+fn transition_actor(t: &Transition, rec: &JobRecord, canceller: Option<&str>) -> String {
+    match t.status.as_str() {
+        "queued" if t.event_id == 0 => rec.owner.clone(),
+        "cancelled" => canceller.unwrap_or("system").to_string(),
+        _ => "system".to_string(),
+    }
+}
+
+/// `GET /v1/jobs/{id}/history`: status changes and actions, with their actor.
+pub async fn history(
+    State(state): State<AppState>,
+    _who: Identity,
+    Path(id): Path<String>,
+) -> Result<Json<Value>, ApiError> {
+    let rec = load(&state, &id).await?;
+    let actions = state.store.history(ResourceKind::Job, &id).await?;
+    let transitions = state.store.transitions(&id, None).await?;
+    let canceller = actions
+        .iter()
+        .rev()
+        .find(|a| a.action == Action::Cancel)
+        .map(|a| a.actor.as_str());
+    let mut entries: Vec<(String, u8, Value)> = Vec::new();
+    for a in &actions {
+        let mut v = json!({"at": a.at, "actor": a.actor, "action": a.action});
+        if let Some(d) = &a.detail {
+            v["detail"] = d.clone();
+        }
+        entries.push((a.at.clone(), 0, v));
+    }
+    for t in &transitions {
+        entries.push((
+            t.at.clone(),
+            1,
+            json!({
+                "at": t.at, "actor": transition_actor(t, &rec, canceller),
+                "action": "status", "status": t.status, "event_id": t.event_id,
+            }),
+        ));
+    }
+    // Oldest first; at equal times an action precedes the status it caused.
+    entries.sort_by(|a, b| (&a.0, a.1).cmp(&(&b.0, b.1)));
+    let history: Vec<Value> = entries.into_iter().map(|(_, _, v)| v).collect();
+    Ok(Json(
+        json!({"id": id, "owner": rec.owner, "history": history}),
+    ))
+}
+
+fn server_name(headers: &HeaderMap) -> String {
+    headers
+        .get(header::HOST)
+        .and_then(|h| h.to_str().ok())
+        .map(|h| format!("http://{h}"))
+        .unwrap_or_else(|| "unknown".to_string())
+}
+
+/// `GET /v1/jobs/{id}/export`: the job as an `edlopt-bundle/1`.
+pub async fn export(
+    State(state): State<AppState>,
+    _who: Identity,
+    Path(id): Path<String>,
+    headers: HeaderMap,
+) -> Result<Response, ApiError> {
+    let rec = load(&state, &id).await?;
+    let Some(text) = state.store.result_json(&id).await? else {
+        return Err(ApiError::NoResult { status: rec.status });
+    };
+    let result: Value =
+        serde_json::from_str(&text).map_err(|e| crate::store::StoreError::Decode(e.to_string()))?;
+    let iterations = state.store.iterations(&id, None, u32::MAX).await?;
+    let source = rec
+        .source
+        .clone()
+        .unwrap_or_else(|| json!({"server": server_name(&headers), "job_id": rec.id}));
+    let bundle = json!({
+        "format": BUNDLE_FORMAT,
+        "case": rec.case,
+        "result": result,
+        "iterations": iterations,
+        "owner": rec.owner,
+        "tags": rec.tags,
+        "note": rec.note,
+        "created_at": rec.created_at,
+        "finished_at": rec.finished_at,
+        "source": source,
+    });
+    let disposition =
+        HeaderValue::from_str(&format!("attachment; filename=\"{id}.edlopt-bundle.json\""))
+            .unwrap_or_else(|_| HeaderValue::from_static("attachment"));
+    Ok(([(header::CONTENT_DISPOSITION, disposition)], Json(bundle)).into_response())
+}
+
+#[derive(Debug, Deserialize)]
+struct Bundle {
+    format: String,
+    case: Value,
+    result: SolveResult,
+    #[serde(default)]
+    iterations: Vec<ProgressEvent>,
+    #[serde(default)]
+    tags: Vec<String>,
+    #[serde(default)]
+    note: String,
+    created_at: Option<String>,
+    source: Option<BundleSource>,
+    // Informational; the importer becomes the owner.
+    #[serde(default, rename = "owner")]
+    _owner: Option<String>,
+    #[serde(default, rename = "finished_at")]
+    _finished_at: Option<String>,
+}
+
+#[derive(Debug, Deserialize, serde::Serialize)]
+struct BundleSource {
+    server: String,
+    job_id: String,
+}
+
+/// How far a re-flight's entry miss is from the bundle's, per component,
+/// against the case's tolerances; `Err` names the first component off.
+pub fn check_reflight(
+    case: &Case,
+    stated: &SolveResult,
+    reflown: &SolveResult,
+) -> Result<(), String> {
+    let tol = Settings::from_case(case).tolerance;
+    let s = &stated.constraint_violation;
+    let r = &reflown.constraint_violation;
+    for (name, a, b, t) in [
+        ("x_m", s.x_m, r.x_m, tol[0]),
+        ("y_m", s.y_m, r.y_m, tol[1]),
+        ("vx_mps", s.vx_mps, r.vx_mps, tol[2]),
+    ] {
+        let ok = (a.is_nan() && b.is_nan()) || (a - b).abs() <= t;
+        if !ok {
+            return Err(format!(
+                "the bundle states an entry miss {name} = {a} but its design and control history fly to {b} (tolerance {t})"
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Re-fly a result's design and angle-of-attack history on its case: a
+/// solve from that start point with no iterations.
+pub fn reflight(case: &Case, result: &SolveResult) -> SolveResult {
+    let mut c = case.clone();
+    c.solver.max_iterations = Some(0);
+    c.warm_start = None;
+    let start = StartPoint::from_result(result);
+    optimizer::solve(
+        &c,
+        Some(&start),
+        &mut NoObserver,
+        Interrupt::new(&AtomicBool::new(false)),
+    )
+}
+
+/// `POST /v1/jobs/import`: a bundle becomes a finished job of the importer,
+/// once its result re-flies to its own stated entry miss.
+pub async fn import(
+    State(state): State<AppState>,
+    who: Identity,
+    headers: HeaderMap,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Response, ApiError> {
+    who.require(Role::Editor)?;
+    let bytes = body_bytes(body)?;
+    let bundle: Bundle = parse_body(&bytes)?;
+    if bundle.format != BUNDLE_FORMAT {
+        return Err(TeamError::invalid(
+            "format",
+            format!("{:?} is not {BUNDLE_FORMAT:?}", bundle.format),
+        )
+        .into());
+    }
+    let case = Case::from_json(&bundle.case.to_string()).map_err(|e| CaseError {
+        field: format!("case.{}", e.field),
+        ..e
+    })?;
+    let tags = team::normalise_tags(&bundle.tags).map_err(|(f, m)| TeamError::invalid(f, m))?;
+    if bundle.note.len() > team::MAX_NOTE_BYTES {
+        return Err(
+            TeamError::invalid("note", format!("at most {} bytes", team::MAX_NOTE_BYTES)).into(),
+        );
+    }
+    if bundle.result.trajectory.t_s.is_empty() {
+        return Err(TeamError::invalid("result.trajectory", "empty: nothing to re-fly").into());
+    }
+    let stated = bundle.result;
+    let (case, stated, reflown) = tokio::task::spawn_blocking(move || {
+        let r = reflight(&case, &stated);
+        (case, stated, r)
+    })
+    .await
+    .map_err(|e| TeamError::invalid("result", format!("the re-flight failed: {e}")))?;
+    if let Err(msg) = check_reflight(&case, &stated, &reflown) {
+        return Err(TeamError::invalid("result.constraint_violation", msg).into());
+    }
+    let id = uuid::Uuid::new_v4().to_string();
+    let source = match &bundle.source {
+        Some(s) => json!(s),
+        None => json!({"server": server_name(&headers), "job_id": Value::Null}),
+    };
+    let created_at = bundle
+        .created_at
+        .clone()
+        .unwrap_or_else(crate::store::now_rfc3339);
+    state
+        .store
+        .import_job(&ImportedJob {
+            id: &id,
+            case: &case,
+            result: &stated,
+            iterations: &bundle.iterations,
+            owner: &who.name,
+            tags: &tags,
+            note: &bundle.note,
+            source: &source,
+            created_at: &created_at,
+        })
+        .await?;
+    info!(job_id = %id, by = %who.name, source = %source, "bundle imported");
+    let links = links(&id);
+    let mut h = HeaderMap::new();
+    if let Ok(v) = HeaderValue::from_str(&links.self_) {
+        h.insert(header::LOCATION, v);
+    }
+    Ok((
+        StatusCode::CREATED,
+        h,
+        Json(json!({
+            "id": id, "status": stated.status.as_str(), "owner": who.name,
+            "source": source, "links": links,
+            "check": {
+                "stated": stated.constraint_violation,
+                "reflown": reflown.constraint_violation,
+                "tolerance": Settings::from_case(&case).tolerance,
+            },
+        })),
+    )
+        .into_response())
+}
