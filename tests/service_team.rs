@@ -668,3 +668,130 @@ async fn auth_off_serves_one_person_as_local() {
         "no token is made with auth off"
     );
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn dashboard_session_cookie_csrf_and_security_headers() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("team.db");
+    let ann = create_token(&db, "ann", "editor");
+    let s = start_auth(&db, 1);
+    let c = client();
+    let origin = s.base.clone();
+
+    // The HTML shell: CSP without inline scripts, nosniff, Referrer-Policy.
+    for p in ["/", "/jobs/x", "/compare?jobs=a,b", "/signin"] {
+        let r = c.get(s.url(p)).send().await.unwrap();
+        assert_eq!(r.status().as_u16(), 200, "{p}");
+        let hd = r.headers();
+        let csp = hd["content-security-policy"].to_str().unwrap();
+        let script_src = csp
+            .split(';')
+            .map(str::trim)
+            .find(|d| d.starts_with("script-src"))
+            .unwrap_or_else(|| panic!("no script-src in {csp}"));
+        assert_eq!(script_src, "script-src 'self'", "{csp}");
+        assert!(!csp.contains("unsafe-eval"));
+        assert_eq!(hd["x-content-type-options"], "nosniff");
+        assert!(hd.contains_key("referrer-policy"));
+        let body = r.text().await.unwrap();
+        assert!(!body.contains("<script>"), "an inline script in {p}");
+    }
+
+    // Sign-in needs a same-origin request and a live token.
+    let signin = |origin: Option<&str>, token: &str| {
+        let mut r = c
+            .post(s.url("/dashboard/session"))
+            .json(&json!({ "token": token }));
+        if let Some(o) = origin {
+            r = r.header("Origin", o);
+        }
+        r
+    };
+    let (st, _) = status_of(signin(None, &ann)).await;
+    assert_eq!(st, 403, "sign-in without Origin");
+    let (st, _) = status_of(signin(Some("http://evil.example"), &ann)).await;
+    assert_eq!(st, 403);
+    let (st, _) = status_of(signin(Some(&origin), "edl_wrong")).await;
+    assert_eq!(st, 401);
+    let r = signin(Some(&origin), &ann).send().await.unwrap();
+    assert_eq!(r.status().as_u16(), 200);
+    let set = r.headers()["set-cookie"].to_str().unwrap().to_string();
+    assert!(set.starts_with("edlopt_session="), "{set}");
+    for attr in ["HttpOnly", "SameSite=Strict", "Path=/"] {
+        assert!(set.contains(attr), "{attr} missing: {set}");
+    }
+    assert!(!set.contains(&ann), "the cookie is not the token");
+    let cookie = set.split(';').next().unwrap().to_string();
+
+    // Reads with the cookie; the SSE stream too.
+    let (st, v) = status_of(c.get(s.url("/v1/whoami")).header("Cookie", &cookie)).await;
+    assert_eq!((st, v["name"].as_str()), (200, Some("ann")));
+    let r = c
+        .get(s.url("/dashboard/events"))
+        .header("Cookie", &cookie)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 200);
+    drop(r);
+    // A state change with the cookie: refused cross-site or without an
+    // origin check, accepted same-origin.
+    let post = |origin: Option<&str>| {
+        let mut r = c
+            .post(s.url("/v1/jobs"))
+            .header("Cookie", &cookie)
+            .json(&case("via cookie", 2));
+        if let Some(o) = origin {
+            r = r.header("Origin", o);
+        }
+        r
+    };
+    let (st, v) = status_of(post(None)).await;
+    assert_eq!((st, v["error"].as_str()), (403, Some("cross_site")), "{v}");
+    let (st, _) = status_of(post(Some("http://evil.example"))).await;
+    assert_eq!(st, 403);
+    let (st, _) = status_of(
+        c.post(s.url("/v1/jobs"))
+            .header("Cookie", &cookie)
+            .header("Sec-Fetch-Site", "cross-site")
+            .json(&case("x", 2)),
+    )
+    .await;
+    assert_eq!(st, 403);
+    let (st, v) = status_of(post(Some(&origin))).await;
+    assert_eq!((st, v["owner"].as_str()), (201, Some("ann")), "{v}");
+
+    // Sign-out ends the session server-side.
+    let r = c
+        .delete(s.url("/dashboard/session"))
+        .header("Cookie", &cookie)
+        .header("Origin", &origin)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 204);
+    assert!(
+        r.headers()["set-cookie"]
+            .to_str()
+            .unwrap()
+            .contains("Max-Age=0")
+    );
+    let (st, _) = status_of(c.get(s.url("/v1/whoami")).header("Cookie", &cookie)).await;
+    assert_eq!(st, 401);
+
+    // Revoking the token ends its sessions at once.
+    let r = signin(Some(&origin), &ann).send().await.unwrap();
+    let cookie = r.headers()["set-cookie"]
+        .to_str()
+        .unwrap()
+        .split(';')
+        .next()
+        .unwrap()
+        .to_string();
+    let (st, _) = status_of(c.get(s.url("/v1/jobs")).header("Cookie", &cookie)).await;
+    assert_eq!(st, 200);
+    let (ok, _, err) = run_cli(&["token", "revoke", "--database", db.to_str().unwrap(), "ann"]);
+    assert!(ok, "{err}");
+    let (st, _) = status_of(c.get(s.url("/v1/jobs")).header("Cookie", &cookie)).await;
+    assert_eq!(st, 401);
+}

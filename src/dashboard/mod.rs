@@ -87,6 +87,7 @@ pub fn router() -> Router<AppState> {
         .route("/jobs/{id}", get(page_with_id))
         .route("/compare", get(page))
         .route("/submit", get(page))
+        .route("/signin", get(page))
         .route("/dashboard", get(page))
         .route("/dashboard/", get(page))
         .route("/dashboard/assets/{file}", get(asset))
@@ -96,13 +97,27 @@ pub fn router() -> Router<AppState> {
         .route("/dashboard/compare/{figure}", get(compare_plot))
 }
 
+/// Content-Security-Policy of the HTML shell: scripts only from this
+/// origin's files (no inline script, no eval); inline styles are allowed for
+/// the server-drawn SVG figures. Notes are rendered by building DOM nodes,
+/// never as HTML, so user text cannot become markup either way.
+pub const HTML_CSP: &str = "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; \
+     img-src 'self' data:; connect-src 'self'; object-src 'none'; base-uri 'none'; \
+     frame-ancestors 'none'; form-action 'self'";
+
 fn html_page() -> Response {
     let palette = serde_json::to_string(&plots::PALETTE).unwrap_or_else(|_| "[]".into());
+    // The palette is a JSON list of "#RRGGBB" strings: nothing to escape in an attribute
+    // delimited by single quotes.
     let body = INDEX_HTML.replace("__PALETTE__", &palette);
     (
         [
             (header::CONTENT_TYPE, "text/html; charset=utf-8"),
             (header::CACHE_CONTROL, "no-cache"),
+            (header::CONTENT_SECURITY_POLICY, HTML_CSP),
+            (header::X_CONTENT_TYPE_OPTIONS, "nosniff"),
+            (header::REFERRER_POLICY, "same-origin"),
+            (header::X_FRAME_OPTIONS, "DENY"),
         ],
         body,
     )
@@ -128,6 +143,7 @@ async fn asset(Path(file): Path<String>) -> Response {
         [
             (header::CONTENT_TYPE, mime),
             (header::CACHE_CONTROL, "no-cache"),
+            (header::X_CONTENT_TYPE_OPTIONS, "nosniff"),
         ],
         body,
     )

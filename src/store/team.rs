@@ -321,17 +321,14 @@ impl Store {
         patch: &AnnotationPatch,
         actor: &str,
     ) -> Result<AnnotateOutcome, StoreError> {
-        let mut conn = self.pool.acquire().await?;
-        // BEGIN IMMEDIATE: the version check and the update see one state.
-        sqlx::query("BEGIN IMMEDIATE").execute(&mut *conn).await?;
-        let out = annotate_in(&mut conn, kind, id, patch, actor).await;
-        let end = if matches!(out, Ok(AnnotateOutcome::Updated(_))) {
-            "COMMIT"
-        } else {
-            "ROLLBACK"
-        };
-        sqlx::query(end).execute(&mut *conn).await?;
-        out
+        // BEGIN IMMEDIATE: the version check and the update see one state,
+        // and a concurrent writer makes us wait (busy timeout), not fail.
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let out = annotate_in(&mut tx, kind, id, patch, actor).await?;
+        if matches!(out, AnnotateOutcome::Updated(_)) {
+            tx.commit().await?;
+        }
+        Ok(out)
     }
 
     /// Record an action in a resource's history.
@@ -343,7 +340,7 @@ impl Store {
         action: Action,
         detail: Option<&Value>,
     ) -> Result<(), StoreError> {
-        let mut tx = self.pool.begin().await?;
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         record_tx(&mut tx, kind, id, &now_rfc3339(), actor, action, detail).await?;
         tx.commit().await?;
         Ok(())
@@ -386,7 +383,7 @@ impl Store {
         actor: &str,
     ) -> Result<bool, StoreError> {
         let at = now_rfc3339();
-        let mut tx = self.pool.begin().await?;
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         let sql = format!(
             "UPDATE {} SET deleted_at = ? WHERE id = ? AND deleted_at IS NULL",
             kind.table()
@@ -413,7 +410,7 @@ impl Store {
         finished_older_than: Option<Duration>,
     ) -> Result<GcReport, StoreError> {
         let mut report = GcReport::default();
-        let mut tx = self.pool.begin().await?;
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         if let Some(age) = deleted_older_than {
             let ids: Vec<String> = sqlx::query_scalar(
                 "SELECT id FROM jobs WHERE deleted_at IS NOT NULL AND deleted_at <= ?",
@@ -446,7 +443,7 @@ impl Store {
         let status = job.result.status.as_str();
         let at = now_rfc3339();
         let finite = |v: f64| v.is_finite().then_some(v);
-        let mut tx = self.pool.begin().await?;
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         sqlx::query(
             "INSERT INTO jobs (id, name, problem, status, case_json, created_at, started_at, finished_at,
                                mass_kg, max_q_pa, owner, note, source_json)

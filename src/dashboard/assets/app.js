@@ -4,8 +4,12 @@
 'use strict';
 
 (() => {
-  const PALETTE = window.EDLOPT_PALETTE && window.EDLOPT_PALETTE.length
-    ? window.EDLOPT_PALETTE
+  // The palette comes in a <meta> (the CSP allows no inline script).
+  const SERVER_PALETTE = (() => {
+    try { return JSON.parse(document.querySelector('meta[name="edlopt-palette"]').content); } catch (_) { return null; }
+  })();
+  const PALETTE = SERVER_PALETTE && SERVER_PALETTE.length
+    ? SERVER_PALETTE
     : ['#1F77B4', '#FF7F0E', '#2CA02C', '#D62728', '#9467BD', '#8C564B', '#E377C2', '#7F7F7F', '#BCBD22', '#17BECF'];
   const STATUSES = ['queued', 'running', 'converged', 'stalled', 'infeasible', 'diverged', 'out_of_model', 'cancelled', 'failed'];
   const PROBLEMS = ['glide', 'glide_parachute'];
@@ -49,10 +53,19 @@
     return el;
   }
 
+  /** Send the visitor to the sign-in page, coming back here afterwards. */
+  function toSignIn() {
+    if (location.pathname === '/signin') return;
+    location.href = `/signin?next=${encodeURIComponent(location.pathname + location.search)}`;
+  }
+
   async function api(path, opts = {}) {
-    const r = await fetch(path, { cache: 'no-store', ...opts });
+    // Same-origin fetches carry the HttpOnly session cookie; the browser adds
+    // the Origin header the server's CSRF check wants on POST/PATCH/DELETE.
+    const r = await fetch(path, { cache: 'no-store', credentials: 'same-origin', ...opts });
     const ct = r.headers.get('content-type') || '';
     const body = ct.includes('json') ? await r.json().catch(() => null) : await r.text();
+    if (r.status === 401 && !opts.noRedirect) toSignIn();
     if (!r.ok) {
       const e = new Error((body && body.message) || `${r.status} ${r.statusText}`);
       e.status = r.status;
@@ -168,6 +181,153 @@
       rows.filter(Boolean).map(([k, v, cls]) => h('tr', null, h('th', null, k), h('td', { class: cls || '' }, v)))));
   }
 
+  // ---------- identity (issue 13) ----------
+  /** {name, role, auth} of the signed-in token (or local/admin with auth off). */
+  let ME = { name: '', role: 'viewer', auth: 'on' };
+  const RANK = { viewer: 0, editor: 1, admin: 2 };
+  const canSubmit = () => RANK[ME.role] >= 1;
+  const mayEdit = (job) => ME.role === 'admin' || (ME.role === 'editor' && job.owner === ME.name);
+  async function loadMe() {
+    ME = await api('/v1/whoami');
+    const u = $('#user');
+    if (ME.auth === 'on') {
+      $('#whoami').replaceChildren(h('span', { class: 'who-name' }, ME.name), ' ', h('span', { class: 'muted small' }, `(${ME.role})`));
+      u.classList.remove('hidden');
+    }
+    $$('[data-nav=submit]').forEach((a) => a.classList.toggle('hidden', !canSubmit()));
+  }
+  async function signOut() {
+    try { await fetch('/dashboard/session', { method: 'DELETE', credentials: 'same-origin' }); } catch (_) { /* signed out anyway */ }
+    location.href = '/signin';
+  }
+
+  /** A "copy link" control for the current page (a permalink). */
+  function copyLink() {
+    const btn = h('button', { type: 'button', id: 'copy-link', class: 'copy-link', title: 'copy a link to this view' }, '🔗 Copy link');
+    btn.dataset.url = location.href;
+    btn.addEventListener('click', async () => {
+      const url = location.href;
+      btn.dataset.url = url;
+      try {
+        await navigator.clipboard.writeText(url);
+        btn.textContent = '✓ Link copied';
+      } catch (_) {
+        // No clipboard (permissions): show the link selected for Ctrl+C.
+        const inp = h('input', { class: 'copy-url', readonly: true, value: url, id: 'copy-url' });
+        btn.after(inp);
+        inp.select();
+        btn.textContent = 'Copy the link';
+      }
+      setTimeout(() => { btn.textContent = '🔗 Copy link'; }, 2500);
+    });
+    return btn;
+  }
+
+  /** Tag chips; a click lists the jobs with that tag. */
+  function tagChips(tags, { onRemove = null } = {}) {
+    return h('span', { class: 'tags' }, (tags || []).map((t) => h('span', { class: 'tag', 'data-tag': t },
+      h('a', { href: `/?tag=${encodeURIComponent(t)}`, title: `jobs tagged ${t}` }, t),
+      onRemove ? h('button', { type: 'button', class: 'tag-x', title: `remove ${t}`, onclick: () => onRemove(t) }, '×') : null)));
+  }
+
+  // ---------- sanitised markdown ----------
+  // Builds DOM nodes from a small markdown subset (headings, paragraphs,
+  // lists, code, emphasis, links). User text only ever becomes text nodes;
+  // links keep http(s), mailto and same-site targets only.
+  const SAFE_URL = /^(https?:\/\/|mailto:|\/(?!\/)|#)/i;
+  function mdInline(text) {
+    const out = [];
+    const re = /(`[^`]+`)|(\*\*[^*]+\*\*)|(\*[^*\s][^*]*\*|_[^_\s][^_]*_)|(\[[^\]]+\]\([^)\s]+\))/;
+    let rest = text;
+    while (rest) {
+      const m = rest.match(re);
+      if (!m) { out.push(rest); break; }
+      if (m.index) out.push(rest.slice(0, m.index));
+      const tok = m[0];
+      if (m[1]) out.push(h('code', null, tok.slice(1, -1)));
+      else if (m[2]) out.push(h('strong', null, mdInline(tok.slice(2, -2))));
+      else if (m[3]) out.push(h('em', null, mdInline(tok.slice(1, -1))));
+      else {
+        const lm = tok.match(/^\[([^\]]+)\]\(([^)\s]+)\)$/);
+        const url = lm[2];
+        if (SAFE_URL.test(url)) out.push(h('a', { href: url, rel: 'noopener noreferrer nofollow', target: '_blank' }, mdInline(lm[1])));
+        else out.push(tok);
+      }
+      rest = rest.slice(m.index + tok.length);
+    }
+    return out;
+  }
+  function renderMarkdown(src) {
+    const root = h('div', { class: 'md' });
+    const lines = String(src || '').replace(/\r\n?/g, '\n').split('\n');
+    let i = 0;
+    while (i < lines.length) {
+      const line = lines[i];
+      if (/^```/.test(line)) {
+        const code = [];
+        i += 1;
+        while (i < lines.length && !/^```/.test(lines[i])) { code.push(lines[i]); i += 1; }
+        i += 1;
+        root.append(h('pre', null, h('code', null, code.join('\n'))));
+        continue;
+      }
+      const hm = line.match(/^(#{1,4})\s+(.*)$/);
+      if (hm) { root.append(h(`h${Math.min(6, hm[1].length + 2)}`, null, mdInline(hm[2]))); i += 1; continue; }
+      if (/^\s*([-*+]|\d+[.)])\s+/.test(line)) {
+        const ordered = /^\s*\d/.test(line);
+        const list = h(ordered ? 'ol' : 'ul');
+        while (i < lines.length && /^\s*([-*+]|\d+[.)])\s+/.test(lines[i])) {
+          list.append(h('li', null, mdInline(lines[i].replace(/^\s*([-*+]|\d+[.)])\s+/, ''))));
+          i += 1;
+        }
+        root.append(list);
+        continue;
+      }
+      if (!line.trim()) { i += 1; continue; }
+      const para = [];
+      while (i < lines.length && lines[i].trim() && !/^(```|#{1,4}\s|\s*([-*+]|\d+[.)])\s+)/.test(lines[i])) { para.push(lines[i]); i += 1; }
+      const p = h('p');
+      para.forEach((l, k) => { if (k) p.append(h('br')); p.append(...mdInline(l).map((n) => (n instanceof Node ? n : document.createTextNode(n)))); });
+      root.append(p);
+    }
+    return root;
+  }
+
+  // ---------- sign-in ----------
+  function signInView() {
+    const app = $('#app');
+    const params = new URLSearchParams(location.search);
+    const next = params.get('next');
+    const safeNext = next && next.startsWith('/') && !next.startsWith('//') ? next : '/';
+    const input = h('input', { type: 'password', id: 'signin-token', placeholder: 'edl_…', autocomplete: 'off', 'aria-label': 'API token', size: 60 });
+    const msg = h('div', { id: 'signin-message' });
+    const go = async () => {
+      msg.replaceChildren();
+      try {
+        await api('/dashboard/session', { method: 'POST', noRedirect: true, headers: { 'content-type': 'application/json' }, body: JSON.stringify({ token: input.value.trim() }) });
+        location.href = safeNext;
+      } catch (e) {
+        msg.replaceChildren(notice(`Sign-in failed: ${e.message}`, 'bad'));
+      }
+    };
+    const form = h('form', { id: 'signin-form', class: 'panel' },
+      h('h1', null, 'Sign in'),
+      h('p', { class: 'muted' }, 'Paste an API token (edlopt token create … prints one; a new server prints the admin token and a sign-in link). The dashboard keeps an HttpOnly session cookie, never the token.'),
+      h('div', { class: 'filters' }, input, h('button', { class: 'primary', type: 'submit', id: 'signin-submit' }, 'Sign in')),
+      msg);
+    form.addEventListener('submit', (ev) => { ev.preventDefault(); go(); });
+    app.append(form);
+    // The sign-in URL carries the token in the fragment (never sent to a server).
+    const frag = new URLSearchParams(location.hash.slice(1));
+    if (frag.get('token')) {
+      input.value = frag.get('token');
+      history.replaceState(null, '', location.pathname + location.search);
+      go();
+    } else {
+      input.focus();
+    }
+  }
+
   // ---------- router ----------
   function route() {
     const p = location.pathname.replace(/\/+$/, '') || '/';
@@ -178,9 +338,15 @@
     else if ((m = p.match(/^\/jobs\/([^/]+)$/))) { nav = 'jobs'; view = () => jobView(decodeURIComponent(m[1])); }
     else if (p === '/compare') { nav = 'compare'; view = () => compareView(); }
     else if (p === '/submit') { nav = 'submit'; view = () => submitView(); }
+    else if (p === '/signin') { view = () => signInView(); }
     else view = () => { $('#app').append(notice('No such page.', 'bad')); };
     $$('.topbar nav a').forEach((a) => a.classList.toggle('active', a.dataset.nav === nav));
-    view();
+    const signOutBtn = $('#sign-out');
+    if (signOutBtn) signOutBtn.addEventListener('click', signOut);
+    if (p === '/signin') { view(); return; }
+    loadMe().then(view, (e) => {
+      if (e.status !== 401) $('#app').append(notice(`Could not reach the server: ${e.message}`, 'bad'));
+    });
   }
 
   // ---------- jobs view ----------
@@ -191,7 +357,16 @@
       status: params.get('status') || '',
       problem: params.get('problem') || '',
       name: params.get('name') || '',
+      owner: params.get('owner') || '',
+      tags: params.getAll('tag').filter(Boolean),
       offset: Math.max(0, parseInt(params.get('offset') || '0', 10) || 0),
+    };
+    /** The filters as query parameters (the address is the permalink). */
+    const filterQuery = () => {
+      const q = new URLSearchParams();
+      for (const k of ['status', 'problem', 'name', 'owner']) if (filter[k]) q.set(k, filter[k]);
+      for (const t of filter.tags) q.append('tag', t);
+      return q;
     };
     const selected = new Set();
     const rows = new Map(); // id -> { tr, job }
@@ -201,7 +376,7 @@
     const compareBtn = h('button', { class: 'primary', id: 'compare-selected', disabled: true,
       onclick: () => { location.href = `/compare?jobs=${[...selected].map(encodeURIComponent).join(',')}`; } }, 'Compare selected');
     app.append(h('div', { class: 'page-head' }, h('h1', null, 'Jobs'), count, h('span', { class: 'spacer' }),
-      compareBtn));
+      copyLink(), compareBtn));
 
     const statusSel = h('select', { id: 'filter-status', 'aria-label': 'status' },
       h('option', { value: '' }, 'all statuses'), STATUSES.map((s) => h('option', { value: s }, s.replace(/_/g, ' '))));
@@ -211,23 +386,40 @@
     statusSel.value = filter.status;
     problemSel.value = filter.problem;
     search.value = filter.name;
+    const mine = h('input', { type: 'checkbox', id: 'filter-mine' });
+    mine.checked = !!filter.owner && filter.owner === ME.name;
+    const ownerBox = h('span', { id: 'filter-owner' });
+    const tagBox = h('span', { id: 'filter-tags' });
+    const showFilterChips = () => {
+      ownerBox.replaceChildren(filter.owner && filter.owner !== ME.name
+        ? h('span', { class: 'tag' }, `owner: ${filter.owner}`, h('button', { type: 'button', class: 'tag-x', onclick: () => { filter.owner = ''; applyFilters(); } }, '×')) : '');
+      tagBox.replaceChildren(filter.tags.length ? tagChips(filter.tags, { onRemove: (t) => { filter.tags = filter.tags.filter((x) => x !== t); applyFilters(); } }) : '');
+    };
     const applyFilters = () => {
       filter.status = statusSel.value;
       filter.problem = problemSel.value;
       filter.name = search.value.trim();
+      if (mine.checked) filter.owner = ME.name;
+      else if (filter.owner === ME.name) filter.owner = '';
       filter.offset = 0;
-      const q = new URLSearchParams();
-      for (const k of ['status', 'problem', 'name']) if (filter[k]) q.set(k, filter[k]);
+      const q = filterQuery();
       history.replaceState(null, '', `/${q.toString() ? `?${q}` : ''}`);
+      const cl = $('#copy-link');
+      if (cl) cl.dataset.url = location.href;
+      showFilterChips();
       reload();
     };
+    mine.addEventListener('change', applyFilters);
+    showFilterChips();
     statusSel.addEventListener('change', applyFilters);
     problemSel.addEventListener('change', applyFilters);
     search.addEventListener('input', debounce(applyFilters, 250));
     app.append(h('div', { class: 'filters' },
       h('label', { class: 'inline' }, 'Status', statusSel),
       h('label', { class: 'inline' }, 'Problem', problemSel),
-      search));
+      search,
+      ME.auth === 'on' ? h('label', { class: 'inline' }, mine, 'mine') : null,
+      ownerBox, tagBox));
 
     const tbody = h('tbody', { id: 'jobs-body' });
     const table = h('table', { class: 'jobs', id: 'jobs-table' },
@@ -237,7 +429,7 @@
         h('th', { class: 'num' }, 'Iter.'), h('th', { class: 'num' }, 'Cost (kg)'),
         h('th', { class: 'num' }, '|ψ|'), h('th', { class: 'num' }, 'Γ'),
         h('th', { class: 'num' }, 'Mass (kg)'), h('th', { class: 'num' }, 'Max Q (Pa)'),
-        h('th', null, 'Created'))),
+        h('th', null, 'Created'), h('th', null, 'Owner'), h('th', null, 'Tags'))),
       tbody);
     const pager = h('div', { class: 'pager' });
     app.append(h('div', { class: 'panel', style: { padding: '0' } }, table), pager);
@@ -255,6 +447,8 @@
       progressCells(tr, job.progress);
       tr.cells[8].textContent = fmt(job.mass_kg, 1);
       tr.cells[9].textContent = fmt(job.max_q_pa, 1);
+      if (job.owner !== undefined) tr.cells[11].textContent = job.owner;
+      if (job.tags !== undefined) tr.cells[12].replaceChildren(tagChips(job.tags));
     }
     function makeRow(job) {
       const cb = h('input', { type: 'checkbox', 'aria-label': `select ${jobLabel(job)}`, class: 'pick' });
@@ -271,7 +465,8 @@
         h('td', null),
         h('td', { class: 'num' }), h('td', { class: 'num' }), h('td', { class: 'num' }), h('td', { class: 'num' }),
         h('td', { class: 'num' }), h('td', { class: 'num' }),
-        h('td', { title: job.created_at, class: 'small' }, when(job.created_at)));
+        h('td', { title: job.created_at, class: 'small' }, when(job.created_at)),
+        h('td', { class: 'owner small' }), h('td', { class: 'tags-cell' }));
       fillRow(tr, job);
       return tr;
     }
@@ -285,8 +480,9 @@
       if (loading) { loading.again = true; return; }
       loading = { again: false };
       try {
-        const q = new URLSearchParams({ limit: String(PAGE_SIZE), offset: String(filter.offset) });
-        for (const k of ['status', 'problem', 'name']) if (filter[k]) q.set(k, filter[k]);
+        const q = filterQuery();
+        q.set('limit', String(PAGE_SIZE));
+        q.set('offset', String(filter.offset));
         const data = await api(`/v1/jobs?${q}`);
         total = data.total;
         // Reuse the rows already shown (keeps their nodes, checkboxes, focus).
@@ -300,8 +496,8 @@
           return tr;
         });
         if (!trs.length) {
-          trs.push(h('tr', null, h('td', { colspan: 11, class: 'empty' },
-            total ? 'No jobs on this page.' : (filter.status || filter.problem || filter.name
+          trs.push(h('tr', null, h('td', { colspan: 13, class: 'empty' },
+            total ? 'No jobs on this page.' : (filter.status || filter.problem || filter.name || filter.owner || filter.tags.length
               ? 'No job matches these filters.' : 'No jobs yet. Submit a case with “New job”.'))));
         }
         tbody.replaceChildren(...trs);
@@ -315,7 +511,7 @@
             h('button', { disabled: to >= total, onclick: () => { filter.offset += PAGE_SIZE; reload(); } }, 'older →')));
         app.dataset.loaded = '1';
       } catch (e) {
-        tbody.replaceChildren(h('tr', null, h('td', { colspan: 11, class: 'empty' }, `Could not load jobs: ${e.message}`)));
+        tbody.replaceChildren(h('tr', null, h('td', { colspan: 13, class: 'empty' }, `Could not load jobs: ${e.message}`)));
       } finally {
         const again = loading.again;
         loading = null;
@@ -478,6 +674,66 @@
           ]))));
   }
 
+  /** Tags (chips) and the markdown note of a job, editable by whoever may. */
+  function annotationsPanel(job, editable, onSaved) {
+    const enc = encodeURIComponent(job.id);
+    const panel = h('div', { class: 'panel', id: 'annotations' });
+    const msg = h('div', { id: 'annotations-message' });
+    async function save(patch) {
+      try {
+        const a = await api(`/v1/jobs/${enc}`, { method: 'PATCH', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ ...patch, version: job.annotation_version }) });
+        onSaved(a);
+        msg.replaceChildren();
+        draw();
+        return true;
+      } catch (e) {
+        if (e.status === 409 && e.body && e.body.current) {
+          onSaved(e.body.current);
+          draw();
+          msg.replaceChildren(notice('Someone else changed these annotations meanwhile: this is their version; apply your change again.', 'bad'));
+        } else {
+          msg.replaceChildren(notice(`Not saved: ${e.body && e.body.field ? `${e.body.field}: ` : ''}${e.message}`, 'bad'));
+        }
+        return false;
+      }
+    }
+    function draw() {
+      const tags = tagChips(job.tags, editable ? { onRemove: (t) => save({ tags: job.tags.filter((x) => x !== t) }) } : {});
+      tags.id = 'job-tags';
+      const addTag = editable ? h('form', { id: 'tag-form', class: 'inline-form' },
+        h('input', { id: 'tag-input', placeholder: 'add tag…', size: 12, 'aria-label': 'add a tag', maxlength: 64 }),
+        h('button', { type: 'submit' }, '+')) : null;
+      if (addTag) {
+        addTag.addEventListener('submit', (ev) => {
+          ev.preventDefault();
+          const v = $('#tag-input', addTag).value.trim();
+          if (v) save({ tags: [...job.tags, v] });
+        });
+      }
+      const note = renderMarkdown(job.note);
+      note.id = 'job-note';
+      if (!job.note) note.append(h('p', { class: 'muted' }, 'No note.'));
+      const editBtn = editable ? h('button', { type: 'button', id: 'edit-note' }, '✎ Edit note') : null;
+      if (editBtn) {
+        editBtn.addEventListener('click', () => {
+          const ta = h('textarea', { id: 'note-input', rows: 8, class: 'mono small', 'aria-label': 'note (markdown)' });
+          ta.value = job.note;
+          const saveBtn = h('button', { type: 'button', class: 'primary', id: 'save-note' }, 'Save note');
+          saveBtn.addEventListener('click', () => save({ note: ta.value }));
+          const cancel = h('button', { type: 'button', onclick: draw }, 'Cancel');
+          note.replaceWith(h('div', { id: 'note-editor' }, ta, h('div', null, saveBtn, ' ', cancel, h('span', { class: 'muted small' }, ' markdown: # heading, **bold**, *italic*, `code`, - list, [link](address)'))));
+          editBtn.remove();
+          ta.focus();
+        });
+      }
+      panel.replaceChildren(h('h2', null, 'Tags and note'),
+        h('div', { class: 'tag-row' }, tags, addTag), note, editBtn, msg,
+        h('p', { class: 'small muted' }, h('a', { href: `/v1/jobs/${enc}/history`, target: '_blank', rel: 'noopener' }, 'history (who did what)')));
+    }
+    draw();
+    return panel;
+  }
+
   async function jobView(id) {
     const app = $('#app');
     const enc = encodeURIComponent(id);
@@ -490,7 +746,8 @@
     }
     document.title = `${jobLabel(job)} · edlopt`;
     const statusBox = h('span', { id: 'job-status' }, badge(job.status));
-    const cancelBtn = h('button', { class: 'danger', id: 'cancel-job', onclick: async () => {
+    const editable = mayEdit(job);
+    const cancelBtn = h('button', { class: `danger${editable ? '' : ' hidden'}`, id: 'cancel-job', onclick: async () => {
       cancelBtn.disabled = true;
       try { await api(`/v1/jobs/${enc}/cancel`, { method: 'POST' }); } catch (e) { msgs.replaceChildren(notice(`Cancel failed: ${e.message}`, 'bad')); cancelBtn.disabled = false; }
     } }, '■ Cancel');
@@ -498,12 +755,29 @@
     const downloads = h('div', { class: 'downloads', id: 'downloads' },
       dl(`/v1/jobs/${enc}/result`, 'result JSON', `edlopt-${shortId(id)}-result.json`),
       dl(`/v1/jobs/${enc}/trajectory`, 'trajectory CSV', `edlopt-${shortId(id)}-trajectory.csv`),
-      dl(`/v1/jobs/${enc}/iterations?format=csv`, 'iterations CSV', `edlopt-${shortId(id)}-iterations.csv`));
+      dl(`/v1/jobs/${enc}/iterations?format=csv`, 'iterations CSV', `edlopt-${shortId(id)}-iterations.csv`),
+      dl(`/v1/jobs/${enc}/export`, 'bundle (edlopt-bundle/1)', `edlopt-${shortId(id)}.edlopt-bundle.json`));
+    // Delete: a second click confirms.
+    const deleteBtn = h('button', { class: `danger${editable ? '' : ' hidden'}`, id: 'delete-job', onclick: async () => {
+      if (deleteBtn.dataset.armed !== '1') {
+        deleteBtn.dataset.armed = '1';
+        deleteBtn.textContent = 'Confirm delete';
+        setTimeout(() => { deleteBtn.dataset.armed = '0'; deleteBtn.textContent = '🗑 Delete'; }, 4000);
+        return;
+      }
+      try {
+        await api(`/v1/jobs/${enc}`, { method: 'DELETE' });
+        location.href = '/';
+      } catch (e) { msgs.replaceChildren(notice(`Delete failed: ${e.message}`, 'bad')); }
+    } }, '🗑 Delete');
     app.append(h('div', { class: 'page-head' },
       h('h1', { id: 'job-name' }, jobLabel(job)), statusBox,
       h('span', { class: 'sub mono', title: 'job id' }, id),
+      h('span', { class: 'sub', id: 'job-owner', title: 'owner' }, `owner ${job.owner}`),
       h('span', { class: 'spacer' }),
+      copyLink(),
       cancelBtn,
+      deleteBtn,
       h('a', { class: 'btn', href: `/compare?jobs=${enc}`, title: 'compare this job with others' }, 'Compare…'),
       h('a', { class: 'btn', href: `/submit?from=${enc}`, title: 'edit this case and submit it as a new job' }, 'Edit as new')));
 
@@ -517,7 +791,9 @@
     const resultBox = h('div', { id: 'result' });
     const figs = h('div', { class: 'figs', id: 'figures' });
     const times = h('div', { id: 'job-times' });
+    const notes = annotationsPanel(job, editable, (j) => { job.tags = j.tags; job.note = j.note; job.annotation_version = j.annotation_version; });
     const side = h('aside', { class: 'job-side' },
+      notes,
       h('div', { class: 'panel' }, h('h2', null, 'Case at a glance'), caseGlance(job.case)),
       h('div', { class: 'panel' }, h('h2', null, 'Run'), times, h('h3', null, 'Downloads'), downloads));
     conv.card.classList.add('wide');
@@ -545,12 +821,12 @@
     function setStatus(s) {
       job.status = s;
       statusBox.replaceChildren(badge(s));
-      cancelBtn.classList.toggle('hidden', isTerminal(s));
+      cancelBtn.classList.toggle('hidden', isTerminal(s) || !editable);
     }
     const hasResult = () => !!job.result_summary;
     function setDownloads() {
       $$('a', downloads).forEach((a, i) => {
-        const off = i < 2 && !hasResult();
+        const off = (i < 2 || i === 3) && !hasResult();
         a.classList.toggle('hidden', off);
       });
     }
@@ -648,7 +924,8 @@
     const go = (list) => { location.href = list.length ? `/compare?jobs=${list.map(encodeURIComponent).join(',')}` : '/compare'; };
 
     app.append(h('div', { class: 'page-head' }, h('h1', null, 'Compare runs'),
-      h('span', { class: 'sub' }, 'overlay the histories of two or more finished jobs; colours are the same in every figure')));
+      h('span', { class: 'sub' }, 'overlay the histories of two or more finished jobs; colours are the same in every figure'),
+      h('span', { class: 'spacer' }), copyLink()));
 
     const jobs = await Promise.all(ids.map((id) => api(`/v1/jobs/${encodeURIComponent(id)}`).catch(() => null)));
     const chips = h('div', { class: 'chips', id: 'compare-chips' }, ids.map((id, i) => {
