@@ -57,7 +57,33 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Start `edlopt serve` on a free loopback port with a fresh database.
+/// `edlopt token create` (the real command): the token on stdout's last line.
+fn create_token(db: &Path, name: &str, role: &str) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_edlopt"))
+        .args(["token", "create", "--name", name, "--role", role, "--database"])
+        .arg(db)
+        .output()
+        .expect("edlopt token create");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = String::from_utf8(out.stdout).unwrap();
+    out.lines().last().unwrap().trim().to_string()
+}
+
+/// A reqwest client sending `Authorization: Bearer TOKEN`.
+fn client_as(token: &str) -> reqwest::Client {
+    let mut h = reqwest::header::HeaderMap::new();
+    h.insert(
+        reqwest::header::AUTHORIZATION,
+        reqwest::header::HeaderValue::from_str(&format!("Bearer {token}")).unwrap(),
+    );
+    reqwest::Client::builder()
+        .default_headers(h)
+        .build()
+        .unwrap()
+}
+
+/// Start `edlopt serve` (auth on, the default) on a free loopback port with a
+/// fresh database.
 fn start_server(dir: &Path) -> (Guard, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_edlopt"))
         .args(["serve", "--bind", "127.0.0.1:0", "--workers", "2"])
@@ -237,11 +263,14 @@ async fn dashboard_in_a_real_browser() {
         .map(PathBuf::from)
         .unwrap_or_else(|_| root().join("screenshots"));
     std::fs::create_dir_all(&shots).expect("screenshot dir");
+    let db = tmp.path().join("edlopt.db");
+    let ann = create_token(&db, "ann", "editor");
+    let bob = create_token(&db, "bob", "editor");
     let (_server, base) = start_server(tmp.path());
     println!("server at {base}");
     let (_driver, driver_url) = start_chromedriver().await;
     let c = connect(&driver_url, &tmp.path().join("profile")).await;
-    let outcome = AssertUnwindSafe(story(&c, &base, &shots, tmp.path()))
+    let outcome = AssertUnwindSafe(story(&c, &base, &shots, tmp.path(), &ann, &bob))
         .catch_unwind()
         .await;
     if outcome.is_err()
@@ -255,8 +284,52 @@ async fn dashboard_in_a_real_browser() {
     }
 }
 
-async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
-    let http = reqwest::Client::new();
+async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob: &str) {
+    let http = client_as(ann);
+    // 0. Signed out, the dashboard sends you to the sign-in page; the
+    //    printed sign-in URL (token in the fragment) signs you in.
+    println!("sign in");
+    c.goto(&format!("{base}/jobs/nothing")).await.expect("open a job page");
+    wait_for(
+        c,
+        "redirected to the sign-in page",
+        "return location.pathname === '/signin' && !!document.getElementById('signin-token')            ? location.search : null;",
+    )
+    .await;
+    c.goto(&format!("{base}/signin#token=edl_not_a_token"))
+        .await
+        .unwrap();
+    wait_for(
+        c,
+        "a wrong token is refused",
+        "const m = document.getElementById('signin-message'); return m && m.textContent.includes('failed');",
+    )
+    .await;
+    c.goto(&format!("{base}/signin")).await.unwrap();
+    c.find(Locator::Css("#signin-token"))
+        .await
+        .unwrap()
+        .send_keys(ann)
+        .await
+        .unwrap();
+    c.find(Locator::Css("#signin-submit"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let who = wait_for(
+        c,
+        "signed in as ann",
+        "const w = document.getElementById('whoami');          return location.pathname === '/' && w && w.textContent.includes('ann') ? w.textContent : null;",
+    )
+    .await;
+    println!("  {who}");
+    let js_cookie = c.execute("return document.cookie;", vec![]).await.unwrap();
+    assert!(
+        !js_cookie.as_str().unwrap_or("").contains("edlopt_session"),
+        "the session cookie must be HttpOnly: {js_cookie}"
+    );
     // 1. The jobs view, open in the first tab, stays open (a marker on
     //    `window` would vanish on any reload).
     println!("jobs view");
@@ -659,6 +732,228 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
         .await
         .unwrap();
     assert_eq!(marker, "job-page", "the job page reloaded");
+    team_story(c, base, shots, &http, &job_a, bob).await;
     let _ = tmp;
     println!("browser test passed; screenshots in {}", shots.display());
+}
+
+/// Issue 13 in the browser: an inert hostile name, owner, tags as chips that
+/// filter, a sanitised markdown note, permalinks with a copy-link control,
+/// the "mine" filter and sign-out.
+async fn team_story(
+    c: &Client,
+    base: &str,
+    shots: &Path,
+    http: &reqwest::Client,
+    job_a: &str,
+    bob: &str,
+) {
+    println!("team: hostile name, owner, tags, note, permalinks, sign-out");
+    let hostile = "<img src=x onerror=alert(1)>";
+    let mut case: Value =
+        serde_json::from_str(&std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap())
+            .unwrap();
+    case["name"] = json!(hostile);
+    case["solver"] = json!({"max_iterations": 3});
+    let r = client_as(bob)
+        .post(format!("{base}/v1/jobs"))
+        .json(&case)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 201);
+    let job_x = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    // Bob's note tries markup too.
+    let r = client_as(bob)
+        .patch(format!("{base}/v1/jobs/{job_x}"))
+        .json(&json!({
+            "note": "<script>window.__xss = 1</script>\n<img src=x onerror=alert(2)>\n[click](javascript:alert(3)) **bold**",
+            "tags": ["hostile"], "version": 0
+        }))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 200);
+    c.goto(&format!("{base}/jobs/{job_x}")).await.unwrap();
+    let seen = wait_for(
+        c,
+        "the hostile job rendered as text",
+        "const n = document.getElementById('job-name'); const note = document.getElementById('job-note'); \
+         return n && note ? { name: n.textContent, imgs: document.querySelectorAll('#app img').length, \
+           scripts: document.querySelectorAll('#app script').length, \
+           jsLinks: document.querySelectorAll('#app a[href^=\"javascript\"]').length, \
+           strong: note.querySelectorAll('strong').length, note: note.textContent, \
+           xss: window.__xss || null, owner: document.getElementById('job-owner').textContent, \
+           canEdit: !!document.getElementById('edit-note'), \
+           canDelete: !document.getElementById('delete-job').classList.contains('hidden') } : null;",
+    )
+    .await;
+    assert_eq!(seen["name"], hostile, "{seen}");
+    assert_eq!(seen["imgs"], 0, "markup from user text: {seen}");
+    assert_eq!(seen["scripts"], 0, "{seen}");
+    assert_eq!(seen["jsLinks"], 0, "{seen}");
+    assert_eq!(seen["strong"], 1, "markdown is rendered: {seen}");
+    assert!(seen["note"].as_str().unwrap().contains("<script>"), "{seen}");
+    assert!(seen["xss"].is_null(), "{seen}");
+    assert_eq!(seen["owner"], "owner bob");
+    assert_eq!(seen["canEdit"], false, "ann may not edit bob's job");
+    assert_eq!(seen["canDelete"], false);
+    // Its figures carry the name as SVG text, escaped by the drawing library.
+    wait_for(
+        c,
+        "the hostile job finished",
+        "const b = document.querySelector('#job-status .badge'); \
+         return b && b.dataset.status !== 'queued' && b.dataset.status !== 'running';",
+    )
+    .await;
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    let imgs = c
+        .execute("return [document.querySelectorAll('#app img').length, window.__xss || null];", vec![])
+        .await
+        .unwrap();
+    assert_eq!(imgs, json!([0, null]), "an image from user text");
+    screenshot(c, shots, "job-hostile-name.png").await;
+
+    // Ann's own job: tag it and write a note from the page.
+    c.goto(&format!("{base}/jobs/{job_a}")).await.unwrap();
+    wait_for(c, "own job page editable", "return !!document.getElementById('tag-input');").await;
+    let copied = c
+        .execute(
+            "const b = document.getElementById('copy-link'); return b ? b.dataset.url : null;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(copied, format!("{base}/jobs/{job_a}"), "the job permalink");
+    c.find(Locator::Css("#tag-input"))
+        .await
+        .unwrap()
+        .send_keys("baseline")
+        .await
+        .unwrap();
+    c.find(Locator::Css("#tag-form button"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(
+        c,
+        "tag chip shown",
+        "return !!document.querySelector('#job-tags .tag[data-tag=baseline]');",
+    )
+    .await;
+    c.find(Locator::Css("#edit-note"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    c.execute(
+        "document.getElementById('note-input').value = arguments[0]; return true;",
+        vec![json!("# Design review\n\nThe **baseline** run, see [the thesis](https://example.org/thesis).\n\n- mass ok\n- `Qmax` none")],
+    )
+    .await
+    .unwrap();
+    c.find(Locator::Css("#save-note"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let note = wait_for(
+        c,
+        "note saved and rendered",
+        "const n = document.getElementById('job-note'); \
+         return n && n.querySelector('h3') ? { h: n.querySelector('h3').textContent, li: n.querySelectorAll('li').length, \
+           href: n.querySelector('a') && n.querySelector('a').getAttribute('href') } : null;",
+    )
+    .await;
+    assert_eq!(note, json!({"h": "Design review", "li": 2, "href": "https://example.org/thesis"}));
+    let detail: Value = http
+        .get(format!("{base}/v1/jobs/{job_a}"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(detail["tags"], json!(["baseline"]));
+    assert_eq!(detail["annotation_version"], 2);
+    screenshot(c, shots, "job-annotated.png").await;
+
+    // A tag chip is a link to the filtered list (a permalink too).
+    c.find(Locator::Css("#job-tags .tag[data-tag=baseline] a"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let rows = wait_for(
+        c,
+        "list filtered by tag",
+        "const rows = Array.from(document.querySelectorAll('#jobs-body tr[data-id]')).map(r => r.dataset.id); \
+         return location.search === '?tag=baseline' && document.getElementById('app').dataset.loaded === '1' \
+           && rows.length ? rows : null;",
+    )
+    .await;
+    assert_eq!(rows, json!([job_a]), "only the tagged job");
+    let copied = c
+        .execute("return document.getElementById('copy-link').dataset.url;", vec![])
+        .await
+        .unwrap();
+    assert_eq!(copied, format!("{base}/?tag=baseline"));
+    // "mine": ann's jobs only (bob's hostile one leaves the list).
+    c.goto(&format!("{base}/")).await.unwrap();
+    wait_for(c, "jobs list", "return document.getElementById('app').dataset.loaded === '1';").await;
+    let owners = c
+        .execute(
+            "return Array.from(document.querySelectorAll('#jobs-body tr[data-id] td.owner')).map(t => t.textContent);",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert!(owners.as_array().unwrap().iter().any(|o| o == "bob"), "{owners}");
+    c.find(Locator::Css("#filter-mine"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(
+        c,
+        "mine filter",
+        "const o = Array.from(document.querySelectorAll('#jobs-body tr[data-id] td.owner')).map(t => t.textContent); \
+         return location.search === '?owner=ann' && o.length && o.every(x => x === 'ann');",
+    )
+    .await;
+    let hostile_row = c
+        .execute(
+            "const r = document.querySelector('#jobs-body tr[data-id=\"' + arguments[0] + '\"]'); return !!r;",
+            vec![json!(job_x)],
+        )
+        .await
+        .unwrap();
+    assert_eq!(hostile_row, false);
+    screenshot(c, shots, "jobs-mine.png").await;
+
+    // Sign out: the session ends; the dashboard asks to sign in again.
+    c.find(Locator::Css("#sign-out"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(c, "signed out", "return location.pathname === '/signin';").await;
+    c.goto(&format!("{base}/")).await.unwrap();
+    wait_for(
+        c,
+        "sign-in asked again",
+        "return location.pathname === '/signin' && !!document.getElementById('signin-token');",
+    )
+    .await;
+    screenshot(c, shots, "signin.png").await;
 }

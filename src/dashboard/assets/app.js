@@ -203,7 +203,7 @@
 
   /** A "copy link" control for the current page (a permalink). */
   function copyLink() {
-    const btn = h('button', { type: 'button', id: 'copy-link', class: 'copy-link', title: 'copy a link to this view' }, '🔗 Copy link');
+    const btn = h('button', { type: 'button', id: 'copy-link', class: 'copy-link', title: 'copy a link to this view' }, 'Copy link');
     btn.dataset.url = location.href;
     btn.addEventListener('click', async () => {
       const url = location.href;
@@ -218,7 +218,7 @@
         inp.select();
         btn.textContent = 'Copy the link';
       }
-      setTimeout(() => { btn.textContent = '🔗 Copy link'; }, 2500);
+      setTimeout(() => { btn.textContent = 'Copy link'; }, 2500);
     });
     return btn;
   }
@@ -726,9 +726,9 @@
           ta.focus();
         });
       }
-      panel.replaceChildren(h('h2', null, 'Tags and note'),
+      panel.replaceChildren(...[h('h2', null, 'Tags and note'),
         h('div', { class: 'tag-row' }, tags, addTag), note, editBtn, msg,
-        h('p', { class: 'small muted' }, h('a', { href: `/v1/jobs/${enc}/history`, target: '_blank', rel: 'noopener' }, 'history (who did what)')));
+        h('p', { class: 'small muted' }, h('a', { href: `/v1/jobs/${enc}/history`, target: '_blank', rel: 'noopener' }, 'history (who did what)'))].filter(Boolean));
     }
     draw();
     return panel;
@@ -762,14 +762,14 @@
       if (deleteBtn.dataset.armed !== '1') {
         deleteBtn.dataset.armed = '1';
         deleteBtn.textContent = 'Confirm delete';
-        setTimeout(() => { deleteBtn.dataset.armed = '0'; deleteBtn.textContent = '🗑 Delete'; }, 4000);
+        setTimeout(() => { deleteBtn.dataset.armed = '0'; deleteBtn.textContent = 'Delete'; }, 4000);
         return;
       }
       try {
         await api(`/v1/jobs/${enc}`, { method: 'DELETE' });
         location.href = '/';
       } catch (e) { msgs.replaceChildren(notice(`Delete failed: ${e.message}`, 'bad')); }
-    } }, '🗑 Delete');
+    } }, 'Delete');
     app.append(h('div', { class: 'page-head' },
       h('h1', { id: 'job-name' }, jobLabel(job)), statusBox,
       h('span', { class: 'sub mono', title: 'job id' }, id),
