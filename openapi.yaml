@@ -11,10 +11,22 @@ info:
     Job statuses: `queued`, `running`, then the result's final status
     (`converged`, `stalled`, `infeasible`, `diverged`, `out_of_model`,
     `cancelled`, `failed`).
+
+    Identity (issue 13): every `/v1` request carries `Authorization: Bearer
+    TOKEN` (tokens come from `edlopt token create` or `POST /v1/tokens`);
+    a missing, unknown or revoked token is 401 with `WWW-Authenticate:
+    Bearer`, a role too low 403. Roles: `viewer` reads everything;
+    `editor` also submits and imports, and annotates, cancels and deletes
+    its own jobs; `admin` does so on anyone's and manages tokens. A server
+    started with `--auth off` needs no token and acts as `local`, an admin.
+    The dashboard's session cookie is accepted too (state-changing cookie
+    requests must be same-origin).
   license:
     name: MIT
 servers:
   - url: http://127.0.0.1:8080
+security:
+  - bearerAuth: []
 paths:
   /v1/jobs:
     post:
@@ -28,6 +40,8 @@ paths:
             schema:
               $ref: '#/components/schemas/Case'
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '201':
           description: The job is committed and queued.
           headers:
@@ -39,6 +53,8 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobCreated'
+        '403':
+          $ref: '#/components/responses/Forbidden'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '422':
@@ -61,6 +77,20 @@ paths:
           description: Case-insensitive substring of the job name.
           schema:
             type: string
+        - name: owner
+          in: query
+          description: Jobs of this owner (a token name, or `local`).
+          schema:
+            type: string
+        - name: tag
+          in: query
+          description: Jobs carrying every one of these tags (repeat the parameter).
+          style: form
+          explode: true
+          schema:
+            type: array
+            items:
+              $ref: '#/components/schemas/Tag'
         - name: limit
           in: query
           description: Page size (values above 500 are clamped to 500).
@@ -76,6 +106,8 @@ paths:
             minimum: 0
             default: 0
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '200':
           description: A page of jobs.
           content:
@@ -91,12 +123,63 @@ paths:
       operationId: getJob
       summary: A job with its case, progress, timings and result summary.
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '200':
           description: The job.
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobDetail'
+        '404':
+          $ref: '#/components/responses/NotFound'
+    patch:
+      operationId: annotateJob
+      summary: Change the job's tags and/or note (owner or admin).
+      description: |
+        `version` is the `annotation_version` the change is based on; if the
+        annotations changed since, the change is refused with 409 and the
+        current annotations, so two people editing never overwrite each
+        other silently. Each change increments `annotation_version` and is
+        recorded (actor) in the history.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/AnnotationPatch'
+      responses:
+        '200':
+          description: The annotations after the change.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Annotations'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/VersionConflict'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '422':
+          $ref: '#/components/responses/InvalidField'
+    delete:
+      operationId: deleteJob
+      summary: Delete the job (owner or admin); a running job is cancelled first.
+      description: |
+        The job leaves every list and its routes answer 404. Its rows stay
+        until `edlopt gc --deleted-older-than AGE` purges them.
+      responses:
+        '204':
+          description: Deleted.
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
         '404':
           $ref: '#/components/responses/NotFound'
   /v1/jobs/{id}/result:
@@ -106,6 +189,8 @@ paths:
       operationId: getJobResult
       summary: The full result (CASES.md), trajectory included.
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '200':
           description: The result.
           content:
@@ -123,6 +208,8 @@ paths:
       operationId: getJobTrajectory
       summary: The result's trajectory as CSV, one row per integration grid point, landing first.
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '200':
           description: 'Columns: t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,phase'
           content:
@@ -164,6 +251,8 @@ paths:
             enum: [json, csv]
             default: json
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '200':
           description: A page of iterations. For CSV, the next page's `after` is in the `X-Next-After` header when the page is full.
           headers:
@@ -206,6 +295,8 @@ paths:
             type: integer
             minimum: 0
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '200':
           description: An event stream.
           content:
@@ -225,6 +316,8 @@ paths:
         solver stops at the next iteration and the job ends `cancelled`, its
         history kept. The response shows the job at the time of the request.
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '202':
           description: Cancellation accepted.
           content:
@@ -237,14 +330,186 @@ paths:
                     properties:
                       links:
                         $ref: '#/components/schemas/Links'
+        '403':
+          $ref: '#/components/responses/Forbidden'
         '404':
           $ref: '#/components/responses/NotFound'
         '409':
           $ref: '#/components/responses/AlreadyFinished'
+  /v1/jobs/{id}/history:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      operationId: getJobHistory
+      summary: Who did what to the job, oldest first.
+      description: |
+        Actions (`submit`, `import`, `cancel`, `annotate`, `delete`) with
+        their actor, and every status transition (`action: status`): the
+        submitter for the first `queued`, whoever asked for a `cancelled`,
+        `system` for what the service did (running, final statuses, re-queues).
+      responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '200':
+          description: The history.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/History'
+        '404':
+          $ref: '#/components/responses/NotFound'
+  /v1/jobs/{id}/export:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      operationId: exportJob
+      summary: The job as a result bundle (`edlopt-bundle/1`) for another server.
+      responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '200':
+          description: The bundle (served as an attachment).
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Bundle'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/NoResult'
+  /v1/jobs/import:
+    post:
+      operationId: importJob
+      summary: Import a bundle as a finished job owned by the importer (editor).
+      description: |
+        The server re-flies the bundle's design and angle-of-attack history on
+        its case (no iterations) and refuses with 422
+        (`field: result.constraint_violation`) a result that does not
+        reproduce its own stated entry miss within the case's tolerances.
+        The imported job keeps `source`; its tags and note come along.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/Bundle'
+      responses:
+        '201':
+          description: Imported.
+          headers:
+            Location:
+              description: URL of the new job.
+              schema:
+                type: string
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Imported'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '422':
+          $ref: '#/components/responses/InvalidField'
+  /v1/tokens:
+    post:
+      operationId: createToken
+      summary: Create a token (admin); the token is in this response only.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [name, role]
+              properties:
+                name:
+                  $ref: '#/components/schemas/TokenName'
+                role:
+                  $ref: '#/components/schemas/Role'
+      responses:
+        '201':
+          description: Created.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [name, role, token]
+                properties:
+                  name: {type: string}
+                  role:
+                    $ref: '#/components/schemas/Role'
+                  token:
+                    type: string
+                    pattern: '^edl_[0-9a-f]{64}$'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '409':
+          $ref: '#/components/responses/Conflict'
+        '422':
+          $ref: '#/components/responses/InvalidField'
+    get:
+      operationId: listTokens
+      summary: Token names, roles, created and last used (admin); never the tokens.
+      responses:
+        '200':
+          description: The tokens.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [tokens]
+                properties:
+                  tokens:
+                    type: array
+                    items:
+                      $ref: '#/components/schemas/TokenInfo'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+  /v1/tokens/{name}:
+    parameters:
+      - name: name
+        in: path
+        required: true
+        schema:
+          $ref: '#/components/schemas/TokenName'
+    delete:
+      operationId: revokeToken
+      summary: Revoke a token at once (admin); its dashboard sessions end too.
+      responses:
+        '204':
+          description: Revoked.
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+  /v1/whoami:
+    get:
+      operationId: whoami
+      summary: The caller's identity.
+      responses:
+        '200':
+          description: Who the token is.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Identity'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
   /healthz:
     get:
       operationId: health
       summary: Liveness (the database answers).
+      security: []
       responses:
         '200':
           description: Healthy.
@@ -262,6 +527,7 @@ paths:
     get:
       operationId: openapi
       summary: This document.
+      security: []
       responses:
         '200':
           description: The OpenAPI description.
@@ -270,6 +536,11 @@ paths:
               schema:
                 type: string
 components:
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: An API token, `edl_` and 64 hex digits (256 random bits).
   parameters:
     JobId:
       name: id
@@ -279,6 +550,41 @@ components:
         type: string
         format: uuid
   responses:
+    Unauthorized:
+      description: No token, or not a live one (unknown or revoked).
+      headers:
+        WWW-Authenticate:
+          description: '`Bearer realm="edlopt"`'
+          schema:
+            type: string
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    Forbidden:
+      description: The token's role, or the resource's owner, does not allow it (`forbidden`); or a cookie request that changes state without a same-origin check (`cross_site`).
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    VersionConflict:
+      description: The annotations changed since `version`; nothing was changed. The body carries the current ones.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/VersionConflictError'
+    Conflict:
+      description: A token with this name exists.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    InvalidField:
+      description: A field of the body is invalid; `field` names it (e.g. `tags[2]`, `version`, `case.design.cone_half_angle_deg`, `result.constraint_violation`).
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
     InvalidCase:
       description: The case was refused; the body names the field and the rule. Malformed JSON is reported with field `(case)` or the JSON path.
       content:
@@ -364,7 +670,7 @@ components:
       enum: [queued, running, converged, stalled, infeasible, diverged, out_of_model, cancelled, failed]
     Links:
       type: object
-      required: [self, events, result, iterations, cancel, trajectory]
+      required: [self, events, result, iterations, cancel, trajectory, history, export]
       properties:
         self: {type: string}
         events: {type: string}
@@ -372,10 +678,167 @@ components:
         iterations: {type: string}
         cancel: {type: string}
         trajectory: {type: string}
+        history: {type: string}
+        export: {type: string}
+    Role:
+      type: string
+      enum: [viewer, editor, admin]
+    TokenName:
+      type: string
+      pattern: '^[A-Za-z0-9_.@-]{1,64}$'
+    TokenInfo:
+      type: object
+      required: [name, role, created_at, last_used_at]
+      properties:
+        name: {type: string}
+        role:
+          $ref: '#/components/schemas/Role'
+        created_at:
+          type: string
+          format: date-time
+        last_used_at:
+          type: [string, 'null']
+          format: date-time
+          description: Written at most once a minute per token.
+    Identity:
+      type: object
+      required: [name, role, auth]
+      properties:
+        name: {type: string}
+        role:
+          $ref: '#/components/schemas/Role'
+        auth:
+          type: string
+          enum: ['on', 'off']
+    Tag:
+      type: string
+      pattern: '^[A-Za-z0-9_.:/-]{1,64}$'
+    AnnotationPatch:
+      type: object
+      additionalProperties: false
+      required: [version]
+      properties:
+        tags:
+          type: array
+          maxItems: 32
+          items:
+            $ref: '#/components/schemas/Tag'
+          description: Replaces the tags (sorted, repeats dropped).
+        note:
+          type: string
+          maxLength: 65536
+          description: Markdown, at most 64 KiB.
+        version:
+          type: integer
+          minimum: 0
+    Annotations:
+      type: object
+      required: [owner, tags, note, annotation_version]
+      properties:
+        id: {type: string}
+        owner: {type: string}
+        tags:
+          type: array
+          items:
+            $ref: '#/components/schemas/Tag'
+        note: {type: string}
+        annotation_version: {type: integer}
+    VersionConflictError:
+      type: object
+      required: [error, message, version, current]
+      properties:
+        error:
+          const: version_conflict
+        message: {type: string}
+        version:
+          type: integer
+          description: The current annotation_version.
+        current:
+          $ref: '#/components/schemas/Annotations'
+    History:
+      type: object
+      required: [id, owner, history]
+      properties:
+        id: {type: string}
+        owner: {type: string}
+        history:
+          type: array
+          items:
+            type: object
+            required: [at, actor, action]
+            properties:
+              at:
+                type: string
+                format: date-time
+              actor:
+                type: string
+                description: A token name, `local`, or `system` for the service itself.
+              action:
+                type: string
+                enum: [submit, import, cancel, annotate, delete, status]
+              status:
+                $ref: '#/components/schemas/JobStatus'
+              event_id:
+                type: integer
+                description: The SSE event id of a status transition.
+              detail:
+                type: object
+    Source:
+      type: object
+      required: [server, job_id]
+      properties:
+        server: {type: string}
+        job_id: {type: [string, 'null']}
+    Bundle:
+      type: object
+      required: [format, case, result]
+      properties:
+        format:
+          const: edlopt-bundle/1
+        case:
+          $ref: '#/components/schemas/Case'
+        result:
+          $ref: '#/components/schemas/SolveResult'
+        iterations:
+          type: array
+          items:
+            $ref: '#/components/schemas/ProgressEvent'
+        owner: {type: string}
+        tags:
+          type: array
+          items:
+            $ref: '#/components/schemas/Tag'
+        note: {type: string}
+        created_at:
+          type: string
+          format: date-time
+        finished_at:
+          type: [string, 'null']
+          format: date-time
+        source:
+          $ref: '#/components/schemas/Source'
+    Imported:
+      type: object
+      required: [id, status, owner, source, links, check]
+      properties:
+        id: {type: string}
+        status:
+          $ref: '#/components/schemas/JobStatus'
+        owner: {type: string}
+        source:
+          $ref: '#/components/schemas/Source'
+        links:
+          $ref: '#/components/schemas/Links'
+        check:
+          type: object
+          description: The stated and re-flown entry miss, and the tolerances (x, y, vx).
     JobCreated:
       type: object
-      required: [id, status, links]
+      required: [id, status, owner, links]
       properties:
+        owner:
+          type: string
+          description: The submitting token's name (`local` with auth off).
         id:
           type: string
           format: uuid
@@ -393,8 +856,18 @@ components:
         gamma: {type: [number, 'null']}
     JobSummary:
       type: object
-      required: [id, name, problem, status, created_at, started_at, finished_at, progress, mass_kg, max_q_pa]
+      required: [id, name, problem, status, created_at, started_at, finished_at, progress, mass_kg, max_q_pa, owner, tags, annotation_version]
       properties:
+        owner:
+          type: string
+          description: Name of the token that submitted (or imported) it; `local` without auth.
+        tags:
+          type: array
+          items:
+            $ref: '#/components/schemas/Tag'
+        annotation_version:
+          type: integer
+          description: Incremented by every change of tags or note.
         id:
           type: string
           format: uuid
@@ -442,8 +915,16 @@ components:
       allOf:
         - $ref: '#/components/schemas/JobSummary'
         - type: object
-          required: [case, result_summary, error, attempts, links]
+          required: [case, result_summary, error, attempts, note, source, links]
           properties:
+            note:
+              type: string
+              description: Markdown note.
+            source:
+              description: For an imported job, where it came from.
+              oneOf:
+                - $ref: '#/components/schemas/Source'
+                - type: 'null'
             case:
               $ref: '#/components/schemas/Case'
             result_summary:

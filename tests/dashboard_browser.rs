@@ -60,11 +60,23 @@ fn root() -> PathBuf {
 /// `edlopt token create` (the real command): the token on stdout's last line.
 fn create_token(db: &Path, name: &str, role: &str) -> String {
     let out = Command::new(env!("CARGO_BIN_EXE_edlopt"))
-        .args(["token", "create", "--name", name, "--role", role, "--database"])
+        .args([
+            "token",
+            "create",
+            "--name",
+            name,
+            "--role",
+            role,
+            "--database",
+        ])
         .arg(db)
         .output()
         .expect("edlopt token create");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let out = String::from_utf8(out.stdout).unwrap();
     out.lines().last().unwrap().trim().to_string()
 }
@@ -289,7 +301,9 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     // 0. Signed out, the dashboard sends you to the sign-in page; the
     //    printed sign-in URL (token in the fragment) signs you in.
     println!("sign in");
-    c.goto(&format!("{base}/jobs/nothing")).await.expect("open a job page");
+    c.goto(&format!("{base}/jobs/nothing"))
+        .await
+        .expect("open a job page");
     wait_for(
         c,
         "redirected to the sign-in page",
@@ -750,9 +764,10 @@ async fn team_story(
 ) {
     println!("team: hostile name, owner, tags, note, permalinks, sign-out");
     let hostile = "<img src=x onerror=alert(1)>";
-    let mut case: Value =
-        serde_json::from_str(&std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap())
-            .unwrap();
+    let mut case: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
+    )
+    .unwrap();
     case["name"] = json!(hostile);
     case["solver"] = json!({"max_iterations": 3});
     let r = client_as(bob)
@@ -796,7 +811,10 @@ async fn team_story(
     assert_eq!(seen["scripts"], 0, "{seen}");
     assert_eq!(seen["jsLinks"], 0, "{seen}");
     assert_eq!(seen["strong"], 1, "markdown is rendered: {seen}");
-    assert!(seen["note"].as_str().unwrap().contains("<script>"), "{seen}");
+    assert!(
+        seen["note"].as_str().unwrap().contains("<script>"),
+        "{seen}"
+    );
     assert!(seen["xss"].is_null(), "{seen}");
     assert_eq!(seen["owner"], "owner bob");
     assert_eq!(seen["canEdit"], false, "ann may not edit bob's job");
@@ -811,7 +829,10 @@ async fn team_story(
     .await;
     tokio::time::sleep(Duration::from_millis(1500)).await;
     let imgs = c
-        .execute("return [document.querySelectorAll('#app img').length, window.__xss || null];", vec![])
+        .execute(
+            "return [document.querySelectorAll('#app img').length, window.__xss || null];",
+            vec![],
+        )
         .await
         .unwrap();
     assert_eq!(imgs, json!([0, null]), "an image from user text");
@@ -819,7 +840,12 @@ async fn team_story(
 
     // Ann's own job: tag it and write a note from the page.
     c.goto(&format!("{base}/jobs/{job_a}")).await.unwrap();
-    wait_for(c, "own job page editable", "return !!document.getElementById('tag-input');").await;
+    wait_for(
+        c,
+        "own job page editable",
+        "return !!document.getElementById('tag-input');",
+    )
+    .await;
     let copied = c
         .execute(
             "const b = document.getElementById('copy-link'); return b ? b.dataset.url : null;",
@@ -872,7 +898,10 @@ async fn team_story(
            href: n.querySelector('a') && n.querySelector('a').getAttribute('href') } : null;",
     )
     .await;
-    assert_eq!(note, json!({"h": "Design review", "li": 2, "href": "https://example.org/thesis"}));
+    assert_eq!(
+        note,
+        json!({"h": "Design review", "li": 2, "href": "https://example.org/thesis"})
+    );
     let detail: Value = http
         .get(format!("{base}/v1/jobs/{job_a}"))
         .send()
@@ -902,13 +931,21 @@ async fn team_story(
     .await;
     assert_eq!(rows, json!([job_a]), "only the tagged job");
     let copied = c
-        .execute("return document.getElementById('copy-link').dataset.url;", vec![])
+        .execute(
+            "return document.getElementById('copy-link').dataset.url;",
+            vec![],
+        )
         .await
         .unwrap();
     assert_eq!(copied, format!("{base}/?tag=baseline"));
     // "mine": ann's jobs only (bob's hostile one leaves the list).
     c.goto(&format!("{base}/")).await.unwrap();
-    wait_for(c, "jobs list", "return document.getElementById('app').dataset.loaded === '1';").await;
+    wait_for(
+        c,
+        "jobs list",
+        "return document.getElementById('app').dataset.loaded === '1';",
+    )
+    .await;
     let owners = c
         .execute(
             "return Array.from(document.querySelectorAll('#jobs-body tr[data-id] td.owner')).map(t => t.textContent);",
@@ -916,7 +953,10 @@ async fn team_story(
         )
         .await
         .unwrap();
-    assert!(owners.as_array().unwrap().iter().any(|o| o == "bob"), "{owners}");
+    assert!(
+        owners.as_array().unwrap().iter().any(|o| o == "bob"),
+        "{owners}"
+    );
     c.find(Locator::Css("#filter-mine"))
         .await
         .unwrap()

@@ -72,6 +72,11 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
         .unwrap()
         .to_string();
     wait_finished(&c, &s, &id, T).await;
+    // DELETE is aimed at another job, so the other routes still find theirs.
+    let doomed = submit(&c, &s, &case("openapi delete", 1)).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
 
     let paths = spec["paths"].as_object().unwrap();
     let mut checked = 0;
@@ -80,7 +85,7 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             path.starts_with("/v1/") || path == "/healthz" || path == "/openapi.yaml",
             "unexpected documented path {path}"
         );
-        let url = s.url(&path.replace("{id}", &id));
+        let url = s.url(&path.replace("{id}", &id).replace("{name}", "nobody"));
         for (method, op) in item.as_object().unwrap() {
             if method == "parameters" {
                 continue;
@@ -88,6 +93,10 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             let req = match method.as_str() {
                 "get" => c.get(&url),
                 "post" => c.post(&url),
+                "patch" => c.patch(&url),
+                "delete" => {
+                    c.delete(s.url(&path.replace("{id}", &doomed).replace("{name}", "nobody")))
+                }
                 m => panic!("unexpected method {m}"),
             };
             let req = if path == "/v1/jobs" && method == "post" {
@@ -112,8 +121,10 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
                 .as_object()
                 .map(|o| o.keys().collect())
                 .unwrap_or_default();
+            // A response documented without content (204) has none.
             assert!(
-                types.iter().any(|t| ct.starts_with(t.as_str())),
+                (types.is_empty() && ct.is_empty())
+                    || types.iter().any(|t| ct.starts_with(t.as_str())),
                 "{method} {path} -> {status} with content-type {ct:?}, documented {types:?}"
             );
             if ct.starts_with("application/json") {
@@ -133,7 +144,7 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             checked += 1;
         }
     }
-    assert_eq!(checked, 10, "documented operations");
+    assert_eq!(checked, 19, "documented operations");
 
     // Documented error responses that need a particular state.
     let unknown = "00000000-0000-4000-8000-000000000000";
@@ -196,7 +207,7 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
         assert_eq!(e["error"], "not_found");
     }
     for (path, item) in paths {
-        let url = s.url(&path.replace("{id}", &id));
+        let url = s.url(&path.replace("{id}", &id).replace("{name}", "nobody"));
         for m in ["get", "post", "put", "delete", "patch"] {
             if item.get(m).is_some() {
                 continue;
@@ -214,4 +225,49 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
     // The served document is the file.
     let r = c.get(s.url("/openapi.yaml")).send().await.unwrap();
     assert_eq!(r.text().await.unwrap(), edlopt::api::OPENAPI_YAML);
+}
+
+/// With auth on, every `/v1` operation documents and answers 401 without a
+/// token (with `WWW-Authenticate: Bearer`); the open routes need none.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn without_a_token_every_v1_operation_answers_the_documented_401() {
+    let spec = spec();
+    let dir = tempfile::tempdir().unwrap();
+    let s = Server::start_with(&dir.path().join("jobs.db"), 1, &["--auth", "on"]);
+    let c = client();
+    let global = &spec["security"][0]["bearerAuth"];
+    assert!(global.is_array(), "bearerAuth is the default security");
+    assert_eq!(
+        spec["components"]["securitySchemes"]["bearerAuth"]["scheme"],
+        "bearer"
+    );
+    let id = "00000000-0000-4000-8000-000000000000";
+    let mut n = 0;
+    for (path, item) in spec["paths"].as_object().unwrap() {
+        for (method, op) in item.as_object().unwrap() {
+            if method == "parameters" {
+                continue;
+            }
+            let open = op.get("security").is_some_and(|s| s == &json!([]));
+            let url = s.url(&path.replace("{id}", id).replace("{name}", "nobody"));
+            let m = reqwest::Method::from_bytes(method.to_uppercase().as_bytes()).unwrap();
+            let r = c.request(m, &url).send().await.unwrap();
+            if open {
+                assert_eq!(r.status().as_u16(), 200, "{method} {path} is open");
+                continue;
+            }
+            assert_eq!(r.status().as_u16(), 401, "{method} {path}");
+            assert!(
+                op["responses"].get("401").is_some(),
+                "{method} {path} does not document 401"
+            );
+            let www = r.headers()["www-authenticate"]
+                .to_str()
+                .unwrap()
+                .to_string();
+            assert!(www.starts_with("Bearer"), "{www}");
+            n += 1;
+        }
+    }
+    assert_eq!(n, 17, "protected operations");
 }
