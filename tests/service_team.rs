@@ -415,6 +415,15 @@ async fn first_start_admin_token_http_management_and_revocation() {
     )
     .await;
     assert_eq!((st, v["field"].as_str()), (422, Some("name")), "{v}");
+    // JSON whatever the Content-Type (as `curl -d` sends it).
+    let (st, v) = status_of(
+        cr.post(s.url("/v1/tokens"))
+            .body(r#"{"name":"gil","role":"viewer"}"#),
+    )
+    .await;
+    assert_eq!(st, 201, "{v}");
+    let (st, _) = status_of(cr.delete(s.url("/v1/tokens/gil"))).await;
+    assert_eq!(st, 204);
     let ce = client_as(&eve);
     let (st, _) = status_of(ce.get(s.url("/v1/tokens"))).await;
     assert_eq!(st, 403);

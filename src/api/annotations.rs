@@ -47,7 +47,7 @@ fn body_bytes(body: Result<Bytes, BytesRejection>) -> Result<Bytes, ApiError> {
 }
 
 /// Parse a JSON body into `T`, naming the failing field.
-fn parse_body<T: serde::de::DeserializeOwned>(bytes: &[u8]) -> Result<T, TeamError> {
+pub(crate) fn parse_body<T: serde::de::DeserializeOwned>(bytes: &[u8]) -> Result<T, TeamError> {
     let mut de = serde_json::Deserializer::from_slice(bytes);
     serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = e.path().to_string();

@@ -1,7 +1,8 @@
 //! `/v1/tokens`: token management over HTTP (admins only).
 
 use axum::Json;
-use axum::extract::rejection::JsonRejection;
+use axum::body::Bytes;
+use axum::extract::rejection::BytesRejection;
 use axum::extract::{Path, State};
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
@@ -24,15 +25,12 @@ pub struct NewToken {
 pub async fn create(
     State(state): State<AppState>,
     id: Identity,
-    body: Result<Json<Value>, JsonRejection>,
+    body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
     id.require(Role::Admin)?;
-    let Json(body) = body.map_err(|e| TeamError::invalid("(body)", e.body_text()))?;
-    let req: NewToken = serde_path_to_error::deserialize(body).map_err(|e| {
-        let path = e.path().to_string();
-        let field = if path == "." { "(body)".into() } else { path };
-        TeamError::invalid(field, e.inner().to_string())
-    })?;
+    // JSON whatever the Content-Type says (as `POST /v1/jobs`): `curl -d` works.
+    let body = body.map_err(|e| TeamError::invalid("(body)", e.body_text()))?;
+    let req: NewToken = super::annotations::parse_body(&body)?;
     team::check_token_name(&req.name).map_err(|m| TeamError::invalid("name", m))?;
     let Some(token) = state.store.create_token(&req.name, req.role).await? else {
         return Err(TeamError::TokenExists(req.name).into());
