@@ -20,7 +20,7 @@ use super::jobs::links;
 use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
 use crate::optimizer::{self, Interrupt, NoObserver, Settings, StartPoint};
-use crate::result::{ProgressEvent, SolveResult};
+use crate::result::{ProgressEvent, SolveResult, SolveStatus};
 use crate::store::team::{AnnotateOutcome, AnnotationPatch, Annotations, ImportedJob};
 use crate::store::{JobRecord, Transition};
 use crate::team::{self, Action, Identity, ResourceKind, Role};
@@ -156,7 +156,10 @@ pub async fn stop_if_active(state: &AppState, rec: &JobRecord) -> Result<(), Api
     match state.queue.cancel(&rec.id) {
         CancelOutcome::Signalled => {}
         CancelOutcome::WasQueued | CancelOutcome::NotActive => {
-            state.store.finish(&rec.id, "cancelled", None).await?;
+            state
+                .store
+                .finish(&rec.id, SolveStatus::Cancelled.as_str(), None)
+                .await?;
         }
     }
     Ok(())
@@ -192,12 +195,18 @@ pub async fn delete_job(
 /// The actor of a status transition: the submitter for `queued` at
 /// submission, the canceller for `cancelled`, else the service itself.
 fn transition_actor(t: &Transition, rec: &JobRecord, canceller: Option<&str>) -> String {
-    match t.status.as_str() {
-        "queued" if t.event_id == 0 => rec.owner.clone(),
-        "cancelled" => canceller.unwrap_or("system").to_string(),
-        _ => "system".to_string(),
+    if t.event_id == 0 {
+        // Event id 0 is the `queued` of the submission (store's id scheme).
+        rec.owner.clone()
+    } else if t.status == SolveStatus::Cancelled.as_str() {
+        canceller.unwrap_or(SYSTEM_ACTOR).to_string()
+    } else {
+        SYSTEM_ACTOR.to_string()
     }
 }
+
+/// The actor of what the service does by itself (runs, finishes, re-queues).
+pub const SYSTEM_ACTOR: &str = "system";
 
 /// `GET /v1/jobs/{id}/history`: status changes and actions, with their actor.
 pub async fn history(

@@ -11,7 +11,7 @@
 //! `Origin` (or, failing that, `Sec-Fetch-Site`) must name this server.
 
 use std::collections::HashMap;
-use std::sync::{Arc, Mutex};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use axum::Json;
@@ -378,9 +378,6 @@ pub async fn whoami(State(state): State<AppState>, id: Identity) -> Json<Value> 
     };
     Json(json!({"name": id.name, "role": id.role, "auth": auth}))
 }
-
-/// Shared handle type.
-pub type SharedAuth = Arc<Auth>;
 
 #[cfg(test)]
 mod tests {
