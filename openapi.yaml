@@ -389,6 +389,7 @@ paths:
         The imported job keeps `source`; its tags and note come along.
       requestBody:
         required: true
+        description: A bundle; at most 64 MiB (a coupled job's is a few MiB).
         content:
           application/json:
             schema:

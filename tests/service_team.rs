@@ -498,12 +498,18 @@ async fn export_and_checked_import() {
     let ann = create_token(&db, "ann", "editor");
     let s = start_auth(&db, 1);
     let ca = client_as(&ann);
-    let id = submit_as(&ca, &s, &case("to share", 30)).await["id"]
+    // A coupled (glide + parachute) job, a few iterations.
+    let mut coupled: Value =
+        serde_json::from_str(include_str!("../examples/glide_parachute_baseline.json")).unwrap();
+    coupled["name"] = json!("to share");
+    coupled["solver"] = json!({"max_iterations": 6});
+    let id = submit_as(&ca, &s, &coupled).await["id"]
         .as_str()
         .unwrap()
         .to_string();
     let done = wait_finished_as(&ca, &s, &id).await;
     assert!(done["result_summary"].is_object(), "{done}");
+    assert_eq!(done["problem"], "glide_parachute");
     let (st, _) = status_of(
         ca.patch(s.url(&format!("/v1/jobs/{id}")))
             .json(&json!({"tags": ["shared"], "note": "see *this*", "version": 0})),
@@ -578,7 +584,18 @@ async fn export_and_checked_import() {
     let d = lie["result"]["design"]["cone_half_angle_deg"]
         .as_f64()
         .unwrap();
-    lie["result"]["design"]["cone_half_angle_deg"] = json!(d + 3.0);
+    lie["result"]["design"]["cone_half_angle_deg"] = json!(d + 1.0);
+    let (st, v) = status_of(cb.post(s2.url("/v1/jobs/import")).json(&lie)).await;
+    assert_eq!(
+        (st, v["field"].as_str()),
+        (422, Some("result.constraint_violation")),
+        "{v}"
+    );
+    let mut lie = bundle.clone();
+    let dp = lie["result"]["design"]["parachute_diameter_m"]
+        .as_f64()
+        .unwrap();
+    lie["result"]["design"]["parachute_diameter_m"] = json!(dp * 1.1);
     let (st, v) = status_of(cb.post(s2.url("/v1/jobs/import")).json(&lie)).await;
     assert_eq!(
         (st, v["field"].as_str()),

@@ -27,6 +27,9 @@ use crate::team::{self, Action, Identity, ResourceKind, Role};
 
 /// Format name of an exported bundle.
 pub const BUNDLE_FORMAT: &str = "edlopt-bundle/1";
+/// Request body limit of `POST /v1/jobs/import` (a coupled job's bundle,
+/// trajectory at 0.025 s and every iteration, is a few MiB).
+pub const IMPORT_LIMIT_BYTES: usize = 64 << 20;
 
 async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
     state
@@ -367,7 +370,13 @@ pub async fn import(
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
     who.require(Role::Editor)?;
-    let bytes = body_bytes(body)?;
+    let bytes = body.map_err(|r| {
+        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
+            ApiError::from(TeamError::BundleTooLarge)
+        } else {
+            TeamError::invalid("(body)", r.body_text()).into()
+        }
+    })?;
     let bundle: Bundle = parse_body(&bytes)?;
     if bundle.format != BUNDLE_FORMAT {
         return Err(TeamError::invalid(

@@ -108,6 +108,9 @@ pub enum TeamError {
     /// 404: no token with this name.
     #[error("no token named {0:?}")]
     TokenNotFound(String),
+    /// 413: a bundle over the import limit.
+    #[error("bundle larger than {} bytes", super::annotations::IMPORT_LIMIT_BYTES)]
+    BundleTooLarge,
     /// 422: a field of the request body is invalid.
     #[error("invalid {field}: {message}")]
     InvalidField { field: String, message: String },
@@ -128,6 +131,7 @@ impl TeamError {
             TeamError::VersionConflict { .. } | TeamError::TokenExists(_) => StatusCode::CONFLICT,
             TeamError::TokenNotFound(_) => StatusCode::NOT_FOUND,
             TeamError::InvalidField { .. } => StatusCode::UNPROCESSABLE_ENTITY,
+            TeamError::BundleTooLarge => StatusCode::PAYLOAD_TOO_LARGE,
         }
     }
 }
@@ -149,6 +153,10 @@ impl IntoResponse for TeamError {
             }),
             TeamError::TokenExists(_) => json!({"error": "token_exists", "message": message}),
             TeamError::TokenNotFound(_) => json!({"error": "not_found", "message": message}),
+            TeamError::BundleTooLarge => json!({
+                "error": "payload_too_large", "message": message,
+                "limit_bytes": super::annotations::IMPORT_LIMIT_BYTES,
+            }),
             TeamError::InvalidField { field, .. } => {
                 json!({"error": "invalid_field", "field": field, "message": message})
             }
