@@ -746,7 +746,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         .await
         .unwrap();
     assert_eq!(marker, "job-page", "the job page reloaded");
-    team_story(c, base, shots, &http, &job_a, bob).await;
+    team_story(c, base, shots, &http, &job_a, ann, bob).await;
     let _ = tmp;
     println!("browser test passed; screenshots in {}", shots.display());
 }
@@ -760,6 +760,7 @@ async fn team_story(
     shots: &Path,
     http: &reqwest::Client,
     job_a: &str,
+    ann: &str,
     bob: &str,
 ) {
     println!("team: hostile name, owner, tags, note, permalinks, sign-out");
@@ -938,6 +939,7 @@ async fn team_story(
         .await
         .unwrap();
     assert_eq!(copied, format!("{base}/?tag=baseline"));
+    screenshot(c, shots, "jobs-tag-filter.png").await;
     // "mine": ann's jobs only (bob's hostile one leaves the list).
     c.goto(&format!("{base}/")).await.unwrap();
     wait_for(
@@ -996,4 +998,36 @@ async fn team_story(
     )
     .await;
     screenshot(c, shots, "signin.png").await;
+
+    // The copied permalink opens the same view in a fresh session, after sign-in.
+    c.goto(copied.as_str().unwrap()).await.unwrap();
+    wait_for(
+        c,
+        "the permalink asks to sign in first",
+        "return location.pathname === '/signin' \
+           && new URLSearchParams(location.search).get('next') === '/?tag=baseline';",
+    )
+    .await;
+    c.find(Locator::Css("#signin-token"))
+        .await
+        .unwrap()
+        .send_keys(ann)
+        .await
+        .unwrap();
+    c.find(Locator::Css("#signin-submit"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let rows = wait_for(
+        c,
+        "the permalink's view after sign-in",
+        "const rows = Array.from(document.querySelectorAll('#jobs-body tr[data-id]')).map(r => r.dataset.id); \
+         return location.pathname + location.search === '/?tag=baseline' \
+           && document.getElementById('app').dataset.loaded === '1' && rows.length ? rows : null;",
+    )
+    .await;
+    assert_eq!(rows, json!([job_a]));
+    screenshot(c, shots, "permalink-after-signin.png").await;
 }
