@@ -272,17 +272,43 @@ async fn annotations_versions_delete_and_gc() {
     assert_eq!(v["version"], 1);
     assert_eq!(v["current"]["note"], "first **edit**");
     assert_eq!(v["current"]["tags"], json!(["a"]));
+    // Two concurrent edits from the same version: exactly one wins.
+    let (r1, r2) = tokio::join!(
+        status_of(
+            ca.patch(s.url(&format!("/v1/jobs/{keep}")))
+                .json(&json!({"tags": ["x"], "version": 1})),
+        ),
+        status_of(
+            ca.patch(s.url(&format!("/v1/jobs/{keep}")))
+                .json(&json!({"tags": ["y"], "version": 1})),
+        ),
+    );
+    let mut codes = [r1.0, r2.0];
+    codes.sort();
+    assert_eq!(codes, [200, 409], "{r1:?} {r2:?}");
+    let winner = if r1.0 == 200 { &r1.1 } else { &r2.1 };
+    let loser = if r1.0 == 409 { &r1.1 } else { &r2.1 };
+    assert_eq!(
+        loser["current"]["tags"], winner["tags"],
+        "the loser sees the winner's"
+    );
+    let (st, _) = status_of(
+        ca.patch(s.url(&format!("/v1/jobs/{keep}")))
+            .json(&json!({"tags": ["a"], "version": 2})),
+    )
+    .await;
+    assert_eq!(st, 200);
     // Note only: tags stay.
     let (st, v) = status_of(
         ca.patch(s.url(&format!("/v1/jobs/{keep}")))
-            .json(&json!({"note": "second edit", "version": 1})),
+            .json(&json!({"note": "second edit", "version": 3})),
     )
     .await;
     assert_eq!((st, v["tags"].clone()), (200, json!(["a"])), "{v}");
     let j = get_as(&ca, &s, &format!("/v1/jobs/{keep}")).await;
     assert_eq!(
         (j["note"].as_str(), j["annotation_version"].as_u64()),
-        (Some("second edit"), Some(2))
+        (Some("second edit"), Some(4))
     );
 
     // Deleting a running job cancels it first; then it is gone.
@@ -440,8 +466,20 @@ async fn first_start_admin_token_http_management_and_revocation() {
         .map(|t| t["name"].as_str().unwrap())
         .collect();
     assert_eq!(names, ["admin", "eve"]);
-    // Used tokens get a last_used_at (written off the request path).
-    assert!(listed["tokens"][0]["last_used_at"].is_string(), "{listed}");
+    // Used tokens get a last_used_at (written off the request path), at
+    // most once a minute: more requests do not write it again.
+    let used = listed["tokens"][0]["last_used_at"].clone();
+    assert!(used.is_string(), "{listed}");
+    tokio::time::sleep(Duration::from_millis(20)).await;
+    for _ in 0..5 {
+        get_as(&cr, &s, "/v1/whoami").await;
+    }
+    tokio::time::sleep(Duration::from_millis(200)).await;
+    let again = get_as(&cr, &s, "/v1/tokens").await;
+    assert_eq!(
+        again["tokens"][0]["last_used_at"], used,
+        "a write per request"
+    );
 
     // The database keeps the SHA-256, never the token.
     let raw = std::fs::read(&db).unwrap();
