@@ -430,6 +430,11 @@ impl Store {
             .await?;
             report.finished_jobs_purged = purge_jobs_tx(&mut tx, &ids).await?;
         }
+        // Expired dashboard sessions go too.
+        sqlx::query("DELETE FROM sessions WHERE expires_at <= ?")
+            .bind(now_rfc3339())
+            .execute(&mut *tx)
+            .await?;
         tx.commit().await?;
         Ok(report)
     }
