@@ -60,6 +60,9 @@ pub enum ApiError {
     /// 500: the database failed.
     #[error("storage: {0}")]
     Store(#[from] StoreError),
+    /// 401 / 403 / 409 / 422 of team use (issue 13).
+    #[error(transparent)]
+    Team(#[from] super::auth::TeamError),
 }
 
 impl ApiError {
@@ -79,12 +82,16 @@ impl ApiError {
                 StatusCode::SERVICE_UNAVAILABLE
             }
             ApiError::Store(_) => StatusCode::INTERNAL_SERVER_ERROR,
+            ApiError::Team(e) => e.status_code(),
         }
     }
 }
 
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
+        if let ApiError::Team(e) = self {
+            return e.into_response();
+        }
         let message = self.to_string();
         let body = match &self {
             ApiError::InvalidCase(e) => json!({
@@ -129,6 +136,7 @@ impl IntoResponse for ApiError {
                     json!({"error": "internal", "message": message})
                 }
             },
+            ApiError::Team(_) => json!({"error": "internal", "message": message}),
         };
         let retry_after = match &self {
             ApiError::QueueFull { retry_after_s, .. } => Some(*retry_after_s),

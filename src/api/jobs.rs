@@ -18,6 +18,7 @@ use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
 use crate::result::{ProgressEvent, TrajectoryOut};
 use crate::store::{JobRecord, ListFilter, Progress, STATUSES, StoreError};
+use crate::team::{Action, Identity, ResourceKind, Role};
 
 /// Links of a job.
 #[derive(Debug, Serialize)]
@@ -29,6 +30,8 @@ pub struct Links {
     pub iterations: String,
     pub cancel: String,
     pub trajectory: String,
+    pub history: String,
+    pub export: String,
 }
 
 pub fn links(id: &str) -> Links {
@@ -39,6 +42,8 @@ pub fn links(id: &str) -> Links {
         iterations: format!("{base}/iterations"),
         cancel: format!("{base}/cancel"),
         trajectory: format!("{base}/trajectory"),
+        history: format!("{base}/history"),
+        export: format!("{base}/export"),
         self_: base,
     }
 }
@@ -56,6 +61,9 @@ pub struct JobSummary<'a> {
     pub progress: Option<&'a Progress>,
     pub mass_kg: Option<f64>,
     pub max_q_pa: Option<f64>,
+    pub owner: &'a str,
+    pub tags: &'a [String],
+    pub annotation_version: u32,
 }
 
 impl<'a> From<&'a JobRecord> for JobSummary<'a> {
@@ -71,6 +79,9 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
             progress: r.progress.as_ref(),
             mass_kg: r.mass_kg,
             max_q_pa: r.max_q_pa,
+            owner: &r.owner,
+            tags: &r.tags,
+            annotation_version: r.annotation_version,
         }
     }
 }
@@ -84,6 +95,9 @@ pub struct JobDetail<'a> {
     pub result_summary: Option<Value>,
     pub error: Option<&'a str>,
     pub attempts: u32,
+    pub note: &'a str,
+    /// For an imported job: `{"server", "job_id"}` it came from.
+    pub source: Option<&'a Value>,
     pub links: Links,
 }
 
@@ -140,13 +154,13 @@ fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
     Ok(Some(s.to_string()))
 }
 
-fn created_response(code: StatusCode, id: &str, status: &str) -> Response {
+fn created_response(code: StatusCode, id: &str, status: &str, owner: &str) -> Response {
     let links = links(id);
     let mut headers = HeaderMap::new();
     if let Ok(v) = HeaderValue::from_str(&links.self_) {
         headers.insert(header::LOCATION, v);
     }
-    let body = json!({"id": id, "status": status, "links": links});
+    let body = json!({"id": id, "status": status, "owner": owner, "links": links});
     (code, headers, Json(body)).into_response()
 }
 
@@ -158,15 +172,22 @@ fn replay(rec: &JobRecord, case: &Case) -> Result<Response, ApiError> {
             job_id: rec.id.clone(),
         });
     }
-    Ok(created_response(StatusCode::OK, &rec.id, &rec.status))
+    Ok(created_response(
+        StatusCode::OK,
+        &rec.id,
+        &rec.status,
+        &rec.owner,
+    ))
 }
 
 /// `POST /v1/jobs`
 pub async fn submit(
     State(state): State<AppState>,
+    who: Identity,
     headers: HeaderMap,
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
+    who.require(Role::Editor)?;
     let body = body.map_err(|r| {
         if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
             ApiError::PayloadTooLarge
@@ -229,7 +250,7 @@ pub async fn submit(
     let id = uuid::Uuid::new_v4().to_string();
     match state
         .store
-        .insert_job_keyed(&id, &case, key.as_deref())
+        .insert_job_as(&id, &case, &who.name, key.as_deref())
         .await
     {
         Ok(()) => {}
@@ -246,7 +267,12 @@ pub async fn submit(
     state.queue.push(id.clone());
     // Debug formatting escapes control characters: a name cannot forge log lines.
     info!(job_id = %id, problem = case.problem.as_str(), name = ?case.name, "job queued");
-    Ok(created_response(StatusCode::CREATED, &id, "queued"))
+    Ok(created_response(
+        StatusCode::CREATED,
+        &id,
+        "queued",
+        &who.name,
+    ))
 }
 
 fn param<'a>(q: &'a HashMap<String, String>, name: &str) -> Option<&'a str> {
@@ -267,8 +293,22 @@ fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Option<u32>, Api
 /// `GET /v1/jobs`
 pub async fn list(
     State(state): State<AppState>,
-    Query(q): Query<HashMap<String, String>>,
+    _who: Identity,
+    Query(pairs): Query<Vec<(String, String)>>,
 ) -> Result<Json<Value>, ApiError> {
+    // `tag` may repeat (jobs carrying every one); other parameters may not.
+    let tags: Vec<String> = pairs
+        .iter()
+        .filter(|(k, v)| k == "tag" && !v.is_empty())
+        .map(|(_, v)| v.clone())
+        .collect();
+    for t in &tags {
+        crate::team::check_tag(t).map_err(|message| ApiError::BadQuery {
+            field: "tag".into(),
+            message,
+        })?;
+    }
+    let q: HashMap<String, String> = pairs.into_iter().filter(|(k, _)| k != "tag").collect();
     let status = param(&q, "status");
     if let Some(s) = status
         && !STATUSES.contains(&s)
@@ -293,6 +333,8 @@ pub async fn list(
         status: status.map(str::to_string),
         problem: problem.map(str::to_string),
         name: param(&q, "name").map(str::to_string),
+        owner: param(&q, "owner").map(str::to_string),
+        tags,
         limit,
         offset,
     };
@@ -306,6 +348,7 @@ pub async fn list(
 /// `GET /v1/jobs/{id}`
 pub async fn get(
     State(state): State<AppState>,
+    _who: Identity,
     Path(id): Path<String>,
 ) -> Result<Json<Value>, ApiError> {
     let rec = load(&state, &id).await?;
@@ -316,6 +359,8 @@ pub async fn get(
         result_summary,
         error: rec.error.as_deref(),
         attempts: rec.attempts,
+        note: &rec.note,
+        source: rec.source.as_ref(),
         links: links(&rec.id),
     };
     Ok(Json(serde_json::to_value(&detail).unwrap_or(Value::Null)))
@@ -324,6 +369,7 @@ pub async fn get(
 /// `GET /v1/jobs/{id}/result`
 pub async fn result(
     State(state): State<AppState>,
+    _who: Identity,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
     let rec = load(&state, &id).await?;
@@ -343,6 +389,7 @@ pub async fn result(
 /// `GET /v1/jobs/{id}/trajectory`
 pub async fn trajectory(
     State(state): State<AppState>,
+    _who: Identity,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
     let rec = load(&state, &id).await?;
@@ -398,6 +445,7 @@ fn trajectory_csv_lenient(text: &str) -> String {
 /// `GET /v1/jobs/{id}/iterations`
 pub async fn iterations(
     State(state): State<AppState>,
+    _who: Identity,
     Path(id): Path<String>,
     Query(q): Query<HashMap<String, String>>,
 ) -> Result<Response, ApiError> {
@@ -436,12 +484,19 @@ pub async fn iterations(
 /// `POST /v1/jobs/{id}/cancel`
 pub async fn cancel(
     State(state): State<AppState>,
+    who: Identity,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
+    who.require(Role::Editor)?;
     let rec = load(&state, &id).await?;
+    who.require_modify(&rec.owner, "this job")?;
     if rec.is_terminal() {
         return Err(ApiError::AlreadyFinished { status: rec.status });
     }
+    state
+        .store
+        .record(ResourceKind::Job, &id, &who.name, Action::Cancel, None)
+        .await?;
     match state.queue.cancel(&id) {
         CancelOutcome::WasQueued => {
             if let Err(e) = state.store.finish(&id, "cancelled", None).await {
