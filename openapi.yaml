@@ -123,13 +123,17 @@ paths:
       parameters:
         - name: status
           in: query
+          description: Only jobs in this status (empty, no filter).
           schema:
-            $ref: '#/components/schemas/JobStatus'
+            anyOf:
+              - $ref: '#/components/schemas/JobStatus'
+              - const: ''
         - name: problem
           in: query
+          description: Only jobs of this problem (empty, no filter).
           schema:
             type: string
-            enum: [glide, glide_parachute]
+            enum: [glide, glide_parachute, '']
         - name: name
           in: query
           description: Case-insensitive substring of the job name.
@@ -243,9 +247,10 @@ paths:
             default: 1000
         - name: format
           in: query
+          description: json (also when empty) or csv.
           schema:
             type: string
-            enum: [json, csv]
+            enum: [json, csv, '']
             default: json
       responses:
         '200':

@@ -253,8 +253,10 @@ fn param<'a>(q: &'a HashMap<String, String>, name: &str) -> Option<&'a str> {
     q.get(name).map(String::as_str).filter(|s| !s.is_empty())
 }
 
+/// An integer parameter; empty (`limit=`) is an error, not "absent", as in
+/// the spec (an empty filter, by contrast, means no filter).
 fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Option<u32>, ApiError> {
-    param(q, name)
+    q.get(name)
         .map(|s| {
             s.parse::<u32>().map_err(|_| ApiError::BadQuery {
                 field: name.to_string(),
