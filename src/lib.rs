@@ -21,3 +21,4 @@ pub mod dynamics;
 pub mod jobs;
 pub mod simulator;
 pub mod store;
+pub mod study;

@@ -1,4 +1,6 @@
-//! The `edlopt` command line: `serve`, `solve`, `simulate`.
+//! The `edlopt` command line: `serve`, `solve`, `simulate`, `study`.
+
+mod cli;
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -46,6 +48,8 @@ enum Command {
         #[arg(long)]
         warm_start: Option<PathBuf>,
     },
+    /// Run a study (a grid sweep or a threshold search) in-process; prints the results table.
+    Study(cli::study::StudyArgs),
     /// Simulate a case's first guess (no optimisation).
     Simulate {
         case: PathBuf,
@@ -64,6 +68,7 @@ fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Serve(args) => edlopt::api::serve_blocking(args),
+        Command::Study(args) => cli::study::run(args),
         Command::Solve {
             case,
             output,

@@ -17,6 +17,12 @@ pub enum ApiError {
     /// 422: the case was refused (parse or validation), naming field and rule.
     #[error("invalid case: {0}")]
     InvalidCase(#[from] CaseError),
+    /// 422: a study was refused (STUDIES.md), naming the field and the rule.
+    #[error("invalid study: {0}")]
+    InvalidStudy(CaseError),
+    /// 404: no study with this id.
+    #[error("no study with id {0}")]
+    StudyNotFound(String),
     /// 404: no job with this id.
     #[error("no job with id {0}")]
     JobNotFound(String),
@@ -43,8 +49,12 @@ pub enum ApiError {
 impl ApiError {
     pub fn status_code(&self) -> StatusCode {
         match self {
-            ApiError::InvalidCase(_) => StatusCode::UNPROCESSABLE_ENTITY,
-            ApiError::JobNotFound(_) | ApiError::NoRoute => StatusCode::NOT_FOUND,
+            ApiError::InvalidCase(_) | ApiError::InvalidStudy(_) => {
+                StatusCode::UNPROCESSABLE_ENTITY
+            }
+            ApiError::JobNotFound(_) | ApiError::StudyNotFound(_) | ApiError::NoRoute => {
+                StatusCode::NOT_FOUND
+            }
             ApiError::NoResult { .. } | ApiError::AlreadyFinished { .. } => StatusCode::CONFLICT,
             ApiError::PayloadTooLarge => StatusCode::PAYLOAD_TOO_LARGE,
             ApiError::BadQuery { .. } => StatusCode::BAD_REQUEST,
@@ -60,7 +70,10 @@ impl IntoResponse for ApiError {
             ApiError::InvalidCase(e) => json!({
                 "error": "invalid_case", "field": e.field, "rule": e.rule, "message": message,
             }),
-            ApiError::JobNotFound(_) | ApiError::NoRoute => {
+            ApiError::InvalidStudy(e) => json!({
+                "error": "invalid_study", "field": e.field, "rule": e.rule, "message": message,
+            }),
+            ApiError::JobNotFound(_) | ApiError::StudyNotFound(_) | ApiError::NoRoute => {
                 json!({"error": "not_found", "message": message})
             }
             ApiError::NoResult { status } => {

@@ -56,6 +56,9 @@ pub struct JobSummary<'a> {
     pub progress: Option<&'a Progress>,
     pub mass_kg: Option<f64>,
     pub max_q_pa: Option<f64>,
+    /// The study this job is a point of (issue 14), and its index there.
+    pub study_id: Option<&'a str>,
+    pub study_index: Option<u32>,
 }
 
 impl<'a> From<&'a JobRecord> for JobSummary<'a> {
@@ -71,6 +74,8 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
             progress: r.progress.as_ref(),
             mass_kg: r.mass_kg,
             max_q_pa: r.max_q_pa,
+            study_id: r.study_id.as_deref(),
+            study_index: r.study_index,
         }
     }
 }
@@ -196,6 +201,7 @@ pub async fn list(
         status: status.map(str::to_string),
         problem: problem.map(str::to_string),
         name: param(&q, "name").map(str::to_string),
+        study_id: param(&q, "study_id").map(str::to_string),
         limit,
         offset,
     };

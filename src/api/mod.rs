@@ -5,6 +5,7 @@
 pub mod error;
 pub mod jobs;
 pub mod sse;
+pub mod studies;
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -64,6 +65,8 @@ pub struct AppState {
     /// Cancelled on shutdown: SSE streams end on it.
     pub shutdown: CancellationToken,
     pub config: Arc<ServiceConfig>,
+    /// The studies coordinator (issue 14).
+    pub studies: crate::jobs::studies::Studies,
 }
 
 /// The service's own routes (without the dashboard, without state).
@@ -78,6 +81,7 @@ pub fn api_router() -> Router<AppState> {
         .route("/v1/jobs/{id}/cancel", post(jobs::cancel))
         .route("/healthz", get(healthz))
         .route("/openapi.yaml", get(openapi))
+        .merge(studies::router())
 }
 
 /// The full application: API + dashboard, with state and layers.
@@ -206,8 +210,11 @@ pub async fn serve(
         store.clone(),
         tokio::runtime::Handle::current(),
     );
+    let studies = crate::jobs::studies::Studies::new(store.clone(), queue.clone());
+    let coordinator = studies.start(shutdown.clone());
     let state = AppState {
         store: store.clone(),
+        studies,
         queue,
         shutdown: shutdown.clone(),
         config: Arc::new(ServiceConfig {
@@ -222,6 +229,7 @@ pub async fn serve(
         .with_graceful_shutdown(shutdown.clone().cancelled_owned())
         .await;
     info!("HTTP server stopped; stopping workers");
+    let _ = coordinator.await;
     let stopped = tokio::task::spawn_blocking(move || pool.shutdown(Duration::from_secs(30)))
         .await
         .unwrap_or(false);

@@ -7,6 +7,8 @@
 //! on the async runtime. Each running job has a cancel flag the solver checks
 //! every iteration.
 
+pub mod studies;
+
 use std::collections::{HashMap, VecDeque};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, Ordering};

@@ -30,6 +30,8 @@ use tokio::task::JoinHandle;
 use crate::case::Case;
 use crate::result::{DesignOut, ProgressEvent, SolveResult};
 
+pub mod studies;
+
 /// Statuses a job may have.
 pub const STATUSES: [&str; 9] = [
     "queued",
@@ -119,6 +121,9 @@ pub struct JobRecord {
     pub error: Option<String>,
     /// How many times a worker started this job (> 1 after a restart).
     pub attempts: u32,
+    /// The study this job is a point of, and its index there.
+    pub study_id: Option<String>,
+    pub study_index: Option<u32>,
 }
 
 impl JobRecord {
@@ -162,6 +167,8 @@ pub struct ListFilter {
     pub problem: Option<String>,
     /// Case-insensitive substring of the name.
     pub name: Option<String>,
+    /// Only the points of this study.
+    pub study_id: Option<String>,
     pub limit: u32,
     pub offset: u32,
 }
@@ -174,6 +181,8 @@ enum WriteOp {
         case: Box<Case>,
         case_json: String,
         at: String,
+        /// `(study id, point index)` of a study's child job.
+        study: Option<(String, u32)>,
         ack: Option<Ack>,
     },
     Started {
@@ -286,6 +295,16 @@ impl Store {
 
     /// Store a new `queued` job; returns once it is committed.
     pub async fn insert_job(&self, id: &str, case: &Case) -> Result<(), StoreError> {
+        self.insert_job_in(id, case, None).await
+    }
+
+    /// Store a new `queued` job, a point of a study if `study` is set.
+    pub async fn insert_job_in(
+        &self,
+        id: &str,
+        case: &Case,
+        study: Option<(String, u32)>,
+    ) -> Result<(), StoreError> {
         let case_json =
             serde_json::to_string(case).map_err(|e| StoreError::Decode(e.to_string()))?;
         let (ack, done) = oneshot::channel();
@@ -295,6 +314,7 @@ impl Store {
                 case: Box::new(case.clone()),
                 case_json,
                 at: now_rfc3339(),
+                study,
                 ack: Some(ack),
             })
             .await
@@ -424,12 +444,14 @@ impl Store {
             .bind(f.name.as_deref())
             .bind(i64::from(f.limit))
             .bind(i64::from(f.offset))
+            .bind(f.study_id.as_deref())
             .fetch_all(&self.pool)
             .await?;
         let total: i64 = sqlx::query_scalar(JOB_COUNT)
             .bind(f.status.as_deref())
             .bind(f.problem.as_deref())
             .bind(f.name.as_deref())
+            .bind(f.study_id.as_deref())
             .fetch_one(&self.pool)
             .await?;
         let jobs = rows
@@ -590,19 +612,23 @@ pub fn summary_from_json(text: &str) -> Result<Value, StoreError> {
 }
 
 const JOB_SELECT_BY_ID: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
-     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts
+     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
+     study_id, study_index
      FROM jobs WHERE id = ?";
 
 const JOB_LIST: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
-     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts
+     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
+     study_id, study_index
      FROM jobs
      WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
        AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
+       AND (?6 IS NULL OR study_id = ?6)
      ORDER BY seq DESC LIMIT ?4 OFFSET ?5";
 
 const JOB_COUNT: &str = "SELECT COUNT(*) FROM jobs
      WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
-       AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)";
+       AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
+       AND (?4 IS NULL OR study_id = ?4)";
 
 fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
     let id: String = r.get(0);
@@ -629,6 +655,10 @@ fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
         max_q_pa: r.get(13),
         error: r.get(14),
         attempts: u32::try_from(r.get::<i64, _>(15)).unwrap_or(0),
+        study_id: r.get(16),
+        study_index: r
+            .get::<Option<i64>, _>(17)
+            .and_then(|i| u32::try_from(i).ok()),
     })
 }
 
@@ -778,11 +808,13 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     case,
                     case_json,
                     at,
+                    study,
                     ..
                 } => {
                     sqlx::query(
-                        "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at)
-                         VALUES (?, ?, ?, 'queued', ?, ?, ?)",
+                        "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at,
+                           study_id, study_index)
+                         VALUES (?, ?, ?, 'queued', ?, ?, ?, ?, ?)",
                     )
                     .bind(id)
                     .bind(&case.name)
@@ -790,6 +822,8 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     .bind(case_json)
                     .bind(case.warm_start.as_ref().map(|w| w.job_id.clone()))
                     .bind(at)
+                    .bind(study.as_ref().map(|s| s.0.clone()))
+                    .bind(study.as_ref().map(|s| i64::from(s.1)))
                     .execute(&mut *tx)
                     .await?;
                     sqlx::query(

@@ -1,0 +1,131 @@
+//! `edlopt study STUDY.json [-o OUT] [--format table|csv|json]`: a study run
+//! in-process (independent points on all cores), with a progress bar on a
+//! terminal; prints the results table.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+
+use anyhow::{Context, Result};
+use clap::ValueEnum;
+
+use edlopt::case::Case;
+use edlopt::optimizer::{Interrupt, NoObserver, StartPoint, solve};
+use edlopt::result::SolveResult;
+use edlopt::study::{self, PointRow, StudySpec, local};
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum StudyFormat {
+    /// A fixed-width text table.
+    Table,
+    /// The results table as CSV.
+    Csv,
+    /// The whole report as JSON.
+    Json,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct StudyArgs {
+    /// The study (STUDIES.md: name, base_case, sweep).
+    pub study: PathBuf,
+    /// Also write the report here: JSON, or CSV with `--format csv`.
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// What to print on stdout.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: StudyFormat,
+    /// Worker threads for independent points [default: number of cores].
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+fn solve_point(case: &Case, start: Option<&StartPoint>) -> SolveResult {
+    solve(
+        case,
+        start,
+        &mut NoObserver,
+        Interrupt::new(&AtomicBool::new(false)),
+    )
+}
+
+pub fn run(args: StudyArgs) -> Result<()> {
+    let text = std::fs::read_to_string(&args.study)
+        .with_context(|| format!("reading {}", args.study.display()))?;
+    let spec = StudySpec::from_json(&text)
+        .map_err(|e| anyhow::anyhow!("invalid study {}: {e}", args.study.display()))?;
+    let threads = args
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1);
+    let total = match &spec.sweep {
+        study::Sweep::Grid { .. } => spec.grid_points().len() as u64,
+        study::Sweep::Threshold(_) => 0,
+    };
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = if total > 0 {
+            indicatif::ProgressBar::new(total)
+        } else {
+            indicatif::ProgressBar::new_spinner()
+        };
+        let template = if total > 0 {
+            "{spinner} {elapsed} [{bar:30}] {pos}/{len} {msg}"
+        } else {
+            "{spinner} {elapsed} {pos} points {msg}"
+        };
+        b.set_style(
+            indicatif::ProgressStyle::with_template(template)
+                .expect("static template")
+                .progress_chars("=> "),
+        );
+        b.enable_steady_tick(std::time::Duration::from_millis(200));
+        b
+    });
+    let on_point = |row: &PointRow| {
+        let line = format!(
+            "point {} {}: {} mass {}",
+            row.index,
+            row.values,
+            row.status,
+            row.mass_kg.map_or("—".into(), |m| format!("{m:.2} kg"))
+        );
+        match &bar {
+            Some(b) => {
+                b.inc(1);
+                b.set_message(line);
+            }
+            None => eprintln!("{line}"),
+        }
+    };
+    let report = local::run(&spec, threads, &solve_point, &on_point);
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let paths = spec.paths();
+    if let Some(t) = &report.threshold {
+        eprintln!(
+            "threshold of {}: largest succeeded {}, first failed {}",
+            t["path"], t["largest_succeeded"], t["first_failed"]
+        );
+    }
+    eprintln!(
+        "{} points in {:.1} s: {}",
+        report.points.len(),
+        report.wall_s,
+        report.counts
+    );
+    let csv = study::results_csv(&paths, &report.points);
+    let json = serde_json::to_string_pretty(&report)?;
+    match args.format {
+        StudyFormat::Table => print!("{}", study::results_table(&paths, &report.points)),
+        StudyFormat::Csv => print!("{csv}"),
+        StudyFormat::Json => println!("{json}"),
+    }
+    if let Some(p) = args.output {
+        let body = match args.format {
+            StudyFormat::Csv => csv,
+            _ => json,
+        };
+        std::fs::write(&p, body).with_context(|| format!("writing {}", p.display()))?;
+    }
+    Ok(())
+}

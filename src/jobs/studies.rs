@@ -1,0 +1,429 @@
+//! The studies coordinator: turns a study into child jobs on the ordinary
+//! queue and advances it as they finish.
+//!
+//! One task follows the store's committed job events; whenever a job changes
+//! status (and every couple of seconds, and at start-up) it *reconciles* each
+//! active study from the database alone: a point whose job ended is taken in
+//! (row + `point` event), a point that has a job id but no job yet gets its
+//! job, a chained grid schedules its next point, a threshold search replays
+//! its stored attempts into [`ThresholdSearch`] and schedules the next one.
+//! Reconciling is idempotent, so a restart after a crash simply resumes: every
+//! point's job id is stored before its job is inserted, so no point runs twice.
+//! Submit, cancel and reconcile hold one lock, so they never interleave.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use serde_json::Value;
+use tokio::sync::{Mutex, Notify, broadcast};
+use tokio::task::JoinHandle;
+use tokio_util::sync::CancellationToken;
+use tracing::{error, info, warn};
+
+use super::{CancelOutcome, JobQueue};
+use crate::case::WarmStartSpec;
+use crate::store::studies::{NewPoint, PointRecord, StudyRecord, StudyStatus};
+use crate::store::{EventKind, Store, StoreError, is_terminal};
+use crate::study::local::threshold_json;
+use crate::study::threshold::{Attempt, Next, ThresholdSearch};
+use crate::study::{DesignRow, PointRow, Start, StudySpec, Sweep, point_case, succeeded_str};
+
+/// Safety net: reconcile at least this often.
+const RECONCILE_PERIOD: Duration = Duration::from_secs(2);
+
+struct Inner {
+    store: Store,
+    queue: JobQueue,
+    lock: Mutex<()>,
+    notify: Notify,
+    changed: broadcast::Sender<Arc<str>>,
+}
+
+/// What a study cancel found.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum StudyCancel {
+    NotFound,
+    AlreadyFinished(StudyStatus),
+    Cancelled,
+}
+
+/// Handle on the coordinator. Cheap to clone.
+#[derive(Clone)]
+pub struct Studies {
+    inner: Arc<Inner>,
+}
+
+fn new_id() -> String {
+    uuid::Uuid::new_v4().to_string()
+}
+
+impl Studies {
+    pub fn new(store: Store, queue: JobQueue) -> Studies {
+        let (changed, _) = broadcast::channel(1024);
+        Studies {
+            inner: Arc::new(Inner {
+                store,
+                queue,
+                lock: Mutex::new(()),
+                notify: Notify::new(),
+                changed,
+            }),
+        }
+    }
+
+    /// The ids of studies with new stored events (sent after they are committed).
+    pub fn subscribe(&self) -> broadcast::Receiver<Arc<str>> {
+        self.inner.changed.subscribe()
+    }
+
+    fn changed(&self, id: &str) {
+        let _ = self.inner.changed.send(id.into());
+    }
+
+    /// Start the coordinator task; it stops when `shutdown` is cancelled.
+    pub fn start(&self, shutdown: CancellationToken) -> JoinHandle<()> {
+        let me = self.clone();
+        tokio::spawn(async move { me.run(shutdown).await })
+    }
+
+    async fn run(self, shutdown: CancellationToken) {
+        let mut sub = self.inner.store.subscribe();
+        let mut tick = tokio::time::interval(RECONCILE_PERIOD);
+        tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        loop {
+            if let Err(e) = self.reconcile_all().await {
+                error!(error = %e, "study reconcile failed");
+            }
+            tokio::select! {
+                _ = shutdown.cancelled() => return,
+                _ = self.inner.notify.notified() => {}
+                _ = tick.tick() => {}
+                r = sub.recv() => match r {
+                    Ok(ev) => {
+                        if !matches!(ev.kind, EventKind::Status { .. }) {
+                            continue;
+                        }
+                        // Take in everything already waiting before reconciling.
+                        while let Ok(_ev) = sub.try_recv() {}
+                    }
+                    Err(broadcast::error::RecvError::Lagged(_)) => {}
+                    Err(broadcast::error::RecvError::Closed) => return,
+                },
+            }
+        }
+    }
+
+    /// Reconcile every active study.
+    pub async fn reconcile_all(&self) -> Result<(), StoreError> {
+        for id in self.inner.store.active_study_ids().await? {
+            let _g = self.inner.lock.lock().await;
+            if let Err(e) = self.reconcile(&id).await {
+                error!(study_id = %id, error = %e, "study reconcile failed");
+            }
+        }
+        Ok(())
+    }
+
+    /// Validate-free: `spec` has passed [`StudySpec::from_value`]. Stores the
+    /// study and queues its first points; returns its id.
+    pub async fn submit(&self, spec: &StudySpec) -> Result<String, StoreError> {
+        let _g = self.inner.lock.lock().await;
+        let id = new_id();
+        let points: Vec<NewPoint> = match &spec.sweep {
+            Sweep::Grid { .. } => {
+                let chained = spec.chained();
+                spec.grid_points()
+                    .into_iter()
+                    .map(|p| NewPoint {
+                        index: p.index as u32,
+                        job_id: (!chained || p.index == 0).then(new_id),
+                        values: p.values,
+                        warm_start_job_id: None,
+                        start: None,
+                    })
+                    .collect()
+            }
+            Sweep::Threshold(t) => vec![NewPoint {
+                index: 0,
+                values: vec![(t.path.clone(), t.start)],
+                job_id: Some(new_id()),
+                warm_start_job_id: None,
+                start: Some(Start::Guess),
+            }],
+        };
+        self.inner.store.insert_study(&id, spec, &points).await?;
+        info!(study_id = %id, kind = spec.kind().as_str(), points = points.len(), name = %spec.name, "study created");
+        self.reconcile(&id).await?;
+        Ok(id)
+    }
+
+    /// Cancel a study: queued points are cancelled, running ones told to stop,
+    /// finished ones stay.
+    pub async fn cancel(&self, id: &str) -> Result<StudyCancel, StoreError> {
+        let _g = self.inner.lock.lock().await;
+        let store = &self.inner.store;
+        let Some(st) = store.study(id).await? else {
+            return Ok(StudyCancel::NotFound);
+        };
+        if st.status.is_terminal() {
+            return Ok(StudyCancel::AlreadyFinished(st.status));
+        }
+        for p in store.study_points(id).await? {
+            if p.is_final() {
+                continue;
+            }
+            let Some(job_id) = &p.job_id else {
+                store.record_point(id, &cancelled_row(&p)).await?;
+                continue;
+            };
+            match p.job_status.as_deref() {
+                None => {
+                    store.record_point(id, &cancelled_row(&p)).await?;
+                }
+                Some(s) if is_terminal(s) => {}
+                Some(_) => match self.inner.queue.cancel(job_id) {
+                    CancelOutcome::Signalled => {}
+                    CancelOutcome::WasQueued | CancelOutcome::NotActive => {
+                        store.finish(job_id, "cancelled", None).await?;
+                    }
+                },
+            }
+        }
+        // Take in what ended now, then close the study.
+        self.take_in(&st).await?;
+        store.set_study_status(id, StudyStatus::Cancelled, None).await?;
+        info!(study_id = %id, "study cancelled");
+        self.changed(id);
+        Ok(StudyCancel::Cancelled)
+    }
+
+    /// Record every point whose job has ended; returns whether any was.
+    async fn take_in(&self, st: &StudyRecord) -> Result<bool, StoreError> {
+        let store = &self.inner.store;
+        let mut any = false;
+        for p in store.study_points(&st.id).await? {
+            if p.is_final() {
+                continue;
+            }
+            let (Some(job_id), Some(status)) = (&p.job_id, &p.job_status) else {
+                continue;
+            };
+            if !is_terminal(status) {
+                continue;
+            }
+            let row = self.finished_row(&p, job_id, status).await?;
+            store.record_point(&st.id, &row).await?;
+            any = true;
+        }
+        Ok(any)
+    }
+
+    async fn finished_row(
+        &self,
+        p: &PointRecord,
+        job_id: &str,
+        status: &str,
+    ) -> Result<PointRow, StoreError> {
+        let store = &self.inner.store;
+        let summary = store.result_summary(job_id).await?;
+        let wall_s = store.job_wall_s(job_id).await?;
+        let f = |v: &Value| v.as_f64().filter(|x| x.is_finite());
+        let mut row = PointRow {
+            status: status.to_string(),
+            wall_s,
+            ..p.row()
+        };
+        if let Some(s) = summary {
+            row.iterations = s["iterations"].as_u64().and_then(|i| u32::try_from(i).ok());
+            row.mass_kg = f(&s["mass_kg"]["total"]);
+            row.max_q_pa = f(&s["max_q_pa"]);
+            row.design = Some(DesignRow {
+                cone_half_angle_deg: f(&s["design"]["cone_half_angle_deg"]),
+                parachute_diameter_m: f(&s["design"]["parachute_diameter_m"]),
+                switch_time_s: f(&s["design"]["switch_time_s"]),
+            });
+        }
+        Ok(row)
+    }
+
+    /// Insert the job of a point that has a job id but no job.
+    async fn create_job(
+        &self,
+        st: &StudyRecord,
+        index: u32,
+        values: &[(String, f64)],
+        job_id: &str,
+        warm: Option<&str>,
+    ) -> Result<(), StoreError> {
+        let mut case = match point_case(&st.spec, values) {
+            Ok(c) => c,
+            Err(e) => {
+                // Validated at submission; a stored spec that no longer passes is a bug.
+                warn!(study_id = %st.id, index, error = %e, "point case invalid");
+                let row = PointRow {
+                    index,
+                    values: crate::study::values_json(values),
+                    job_id: None,
+                    status: "failed".into(),
+                    iterations: None,
+                    mass_kg: None,
+                    max_q_pa: None,
+                    design: None,
+                    wall_s: None,
+                    start: None,
+                };
+                self.inner.store.record_point(&st.id, &row).await?;
+                return Ok(());
+            }
+        };
+        case.warm_start = warm.map(|w| WarmStartSpec {
+            job_id: w.to_string(),
+        });
+        self.inner
+            .store
+            .insert_job_in(job_id, &case, Some((st.id.clone(), index)))
+            .await?;
+        self.inner.queue.push(job_id.to_string());
+        info!(study_id = %st.id, index, job_id, warm = warm.is_some(), "study point queued");
+        Ok(())
+    }
+
+    /// Advance one study from what is stored (idempotent). Call under the lock.
+    async fn reconcile(&self, id: &str) -> Result<(), StoreError> {
+        let store = &self.inner.store;
+        let Some(st) = store.study(id).await? else {
+            return Ok(());
+        };
+        let mut changed = self.take_in(&st).await?;
+        if st.status.is_terminal() {
+            if changed {
+                self.changed(id);
+            }
+            return Ok(());
+        }
+        let mut points = store.study_points(id).await?;
+        // Points scheduled but whose job is missing (a crash in between): create it.
+        for p in &points {
+            if let (Some(job_id), None, false) = (&p.job_id, &p.job_status, p.is_final()) {
+                self.create_job(&st, p.index, &p.values, job_id, p.warm_start_job_id.as_deref())
+                    .await?;
+                changed = true;
+            }
+        }
+        let started = points
+            .iter()
+            .any(|p| p.is_final() || p.job_status.as_deref().is_some_and(|s| s != "queued"));
+        if started && st.status == StudyStatus::Queued {
+            store.set_study_status(id, StudyStatus::Running, None).await?;
+            changed = true;
+        }
+        let finished = match &st.spec.sweep {
+            Sweep::Grid { .. } => {
+                if st.spec.chained()
+                    && let Some(pos) = points.iter().position(|p| p.job_id.is_none())
+                {
+                    let due = pos == 0 || points[pos - 1].is_final();
+                    if due {
+                        let prev = pos.checked_sub(1).map(|i| &points[i]);
+                        let warm = prev
+                            .filter(|p| succeeded_str(p.status()))
+                            .and_then(|p| p.job_id.clone());
+                        let job_id = new_id();
+                        store
+                            .assign_point(id, points[pos].index, &job_id, warm.as_deref())
+                            .await?;
+                        let (index, values) = (points[pos].index, points[pos].values.clone());
+                        self.create_job(&st, index, &values, &job_id, warm.as_deref())
+                            .await?;
+                        changed = true;
+                        points = store.study_points(id).await?;
+                    }
+                }
+                points.iter().all(PointRecord::is_final)
+            }
+            Sweep::Threshold(t) => {
+                if points.iter().all(PointRecord::is_final) {
+                    let mut search = ThresholdSearch::new(t.clone());
+                    for p in &points {
+                        let value = p.values.first().map_or(t.start, |v| v.1);
+                        let from = p.warm_start_job_id.as_ref().and_then(|w| {
+                            points
+                                .iter()
+                                .position(|q| q.job_id.as_deref() == Some(w.as_str()))
+                        });
+                        let a = Attempt {
+                            value,
+                            start: p.start.unwrap_or(Start::Guess),
+                            from,
+                        };
+                        search.record(a, succeeded_str(p.status()), p.status());
+                    }
+                    let job_of = |i: usize| points.get(i).and_then(|p| p.job_id.clone());
+                    match search.next() {
+                        Next::Done(o) => {
+                            let tj = threshold_json(&o, job_of);
+                            store
+                                .set_study_status(id, StudyStatus::Finished, Some(&tj))
+                                .await?;
+                            info!(study_id = %id, threshold = %tj, "threshold search ended");
+                            self.changed(id);
+                            return Ok(());
+                        }
+                        Next::Run(a) => {
+                            let tj = threshold_json(&search.outcome(), job_of);
+                            store.set_threshold(id, &tj).await?;
+                            let warm = match a.start {
+                                Start::Warm => a.from.and_then(&job_of),
+                                Start::Guess => None,
+                            };
+                            let index = points.len() as u32;
+                            let job_id = new_id();
+                            let values = vec![(t.path.clone(), a.value)];
+                            store
+                                .insert_point(
+                                    id,
+                                    &NewPoint {
+                                        index,
+                                        values: values.clone(),
+                                        job_id: Some(job_id.clone()),
+                                        warm_start_job_id: warm.clone(),
+                                        start: Some(if warm.is_some() {
+                                            Start::Warm
+                                        } else {
+                                            Start::Guess
+                                        }),
+                                    },
+                                )
+                                .await?;
+                            self.create_job(&st, index, &values, &job_id, warm.as_deref())
+                                .await?;
+                            changed = true;
+                        }
+                    }
+                }
+                false
+            }
+        };
+        if finished {
+            store.set_study_status(id, StudyStatus::Finished, None).await?;
+            info!(study_id = %id, "study finished");
+            changed = true;
+        }
+        if changed {
+            self.changed(id);
+        }
+        Ok(())
+    }
+
+    /// Ask the coordinator to reconcile soon.
+    pub fn kick(&self) {
+        self.inner.notify.notify_one();
+    }
+}
+
+fn cancelled_row(p: &PointRecord) -> PointRow {
+    PointRow {
+        status: "cancelled".into(),
+        ..p.row()
+    }
+}

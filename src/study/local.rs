@@ -1,0 +1,277 @@
+//! A study run in-process (`edlopt study`): independent grid points on all
+//! cores (std threads), chained points and threshold searches in order.
+
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use serde::Serialize;
+use serde_json::{Value, json};
+
+use super::threshold::{Attempt, Start, ThresholdOutcome, ThresholdSearch};
+use super::{PointRow, StudySpec, Sweep, counts, point_case, succeeded};
+use crate::case::Case;
+use crate::optimizer::StartPoint;
+use crate::result::SolveResult;
+
+/// The report of a study run in-process (the service's study detail without ids).
+#[derive(Debug, Clone, Serialize)]
+pub struct StudyReport {
+    pub name: String,
+    pub kind: &'static str,
+    pub status: &'static str,
+    pub sweep: Sweep,
+    pub counts: Value,
+    pub points: Vec<PointRow>,
+    pub threshold: Option<Value>,
+    pub wall_s: f64,
+}
+
+/// The `threshold` object of a study (STUDIES.md); `job_of` maps a point
+/// index to its job id (the service's) if any.
+pub fn threshold_json(o: &ThresholdOutcome, job_of: impl Fn(usize) -> Option<String>) -> Value {
+    json!({
+        "path": o.path,
+        "largest_succeeded": o.largest_succeeded,
+        "largest_succeeded_index": o.largest_succeeded_index,
+        "largest_succeeded_job_id": o.largest_succeeded_index.and_then(&job_of),
+        "first_failed": o.first_failed,
+        "finished": o.finished,
+        "reached_max": o.reached_max,
+    })
+}
+
+/// Runs one solve; the optimiser's in production, stubs in tests.
+pub trait Solver: Sync {
+    fn solve(&self, case: &Case, start: Option<&StartPoint>) -> SolveResult;
+}
+
+impl<F: Fn(&Case, Option<&StartPoint>) -> SolveResult + Sync> Solver for F {
+    fn solve(&self, case: &Case, start: Option<&StartPoint>) -> SolveResult {
+        self(case, start)
+    }
+}
+
+fn timed(
+    solver: &dyn Solver,
+    case: &Case,
+    start: Option<&SolveResult>,
+) -> (SolveResult, f64) {
+    let start = start.map(StartPoint::from_result);
+    let t = Instant::now();
+    let r = solver.solve(case, start.as_ref());
+    (r, t.elapsed().as_secs_f64())
+}
+
+/// Run `spec`: `threads` workers for independent points; `on_point` sees
+/// every finished point (from any thread).
+pub fn run(
+    spec: &StudySpec,
+    threads: usize,
+    solver: &dyn Solver,
+    on_point: &(dyn Fn(&PointRow) + Sync),
+) -> StudyReport {
+    let t0 = Instant::now();
+    let (points, threshold) = match &spec.sweep {
+        Sweep::Grid { .. } if !spec.chained() => (run_parallel(spec, threads, solver, on_point), None),
+        Sweep::Grid { .. } => (run_chain(spec, solver, on_point), None),
+        Sweep::Threshold(_) => {
+            let (rows, o) = run_threshold(spec, solver, on_point);
+            (rows, Some(threshold_json(&o, |_| None)))
+        }
+    };
+    StudyReport {
+        name: spec.name.clone(),
+        kind: spec.kind().as_str(),
+        status: "finished",
+        sweep: spec.sweep.clone(),
+        counts: counts(&points),
+        points,
+        threshold,
+        wall_s: t0.elapsed().as_secs_f64(),
+    }
+}
+
+fn failed_row(index: usize, values: &[(String, f64)], msg: &str) -> PointRow {
+    let row = PointRow {
+        index: index as u32,
+        values: super::values_json(values),
+        job_id: None,
+        status: "failed".into(),
+        iterations: None,
+        mass_kg: None,
+        max_q_pa: None,
+        design: None,
+        wall_s: None,
+        start: None,
+    };
+    tracing::error!(index, "point not run: {msg}");
+    row
+}
+
+fn run_parallel(
+    spec: &StudySpec,
+    threads: usize,
+    solver: &dyn Solver,
+    on_point: &(dyn Fn(&PointRow) + Sync),
+) -> Vec<PointRow> {
+    let pts = spec.grid_points();
+    let next = AtomicUsize::new(0);
+    let rows: Mutex<Vec<Option<PointRow>>> = Mutex::new(vec![None; pts.len()]);
+    std::thread::scope(|s| {
+        for _ in 0..threads.clamp(1, pts.len().max(1)) {
+            s.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(p) = pts.get(i) else { break };
+                    let row = match point_case(spec, &p.values) {
+                        Ok(c) => {
+                            let (r, wall) = timed(solver, &c, None);
+                            PointRow::from_result(i as u32, &p.values, &r, wall, None)
+                        }
+                        Err(e) => failed_row(i, &p.values, &e.to_string()),
+                    };
+                    on_point(&row);
+                    if let Ok(mut g) = rows.lock() {
+                        g[i] = Some(row);
+                    }
+                }
+            });
+        }
+    });
+    rows.into_inner()
+        .unwrap_or_default()
+        .into_iter()
+        .flatten()
+        .collect()
+}
+
+fn run_chain(
+    spec: &StudySpec,
+    solver: &dyn Solver,
+    on_point: &(dyn Fn(&PointRow) + Sync),
+) -> Vec<PointRow> {
+    let mut prev: Option<SolveResult> = None;
+    let mut rows = Vec::new();
+    for p in spec.grid_points() {
+        let row = match point_case(spec, &p.values) {
+            Ok(c) => {
+                let (r, wall) = timed(solver, &c, prev.as_ref());
+                let row = PointRow::from_result(p.index as u32, &p.values, &r, wall, None);
+                prev = succeeded(r.status).then_some(r);
+                row
+            }
+            Err(e) => {
+                prev = None;
+                failed_row(p.index, &p.values, &e.to_string())
+            }
+        };
+        on_point(&row);
+        rows.push(row);
+    }
+    rows
+}
+
+fn run_threshold(
+    spec: &StudySpec,
+    solver: &dyn Solver,
+    on_point: &(dyn Fn(&PointRow) + Sync),
+) -> (Vec<PointRow>, ThresholdOutcome) {
+    let Sweep::Threshold(t) = &spec.sweep else {
+        unreachable!("run_threshold on a grid")
+    };
+    let mut results: Vec<Option<SolveResult>> = Vec::new();
+    let mut rows: Vec<PointRow> = Vec::new();
+    let outcome = ThresholdSearch::new(t.clone()).run(|a: &Attempt| {
+        let values = vec![(t.path.clone(), a.value)];
+        let index = rows.len();
+        let from = a.from.and_then(|i| results.get(i)).and_then(Option::as_ref);
+        let (row, kept) = match point_case(spec, &values) {
+            Ok(c) => {
+                let start = if a.start == Start::Warm { from } else { None };
+                let (r, wall) = timed(solver, &c, start);
+                let row = PointRow::from_result(index as u32, &values, &r, wall, None);
+                (row, succeeded(r.status).then_some(r))
+            }
+            Err(e) => (failed_row(index, &values, &e.to_string()), None),
+        };
+        let row = PointRow {
+            start: Some(a.start),
+            ..row
+        };
+        on_point(&row);
+        let status = row.status.clone();
+        let ok = kept.is_some();
+        results.push(kept);
+        rows.push(row);
+        (ok, status)
+    });
+    (rows, outcome)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::result::SolveStatus;
+
+    fn fake() -> impl Fn(&Case, Option<&StartPoint>) -> SolveResult + Sync {
+        let base: SolveResult = {
+            let c = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+            crate::optimizer::first_guess(&c).expect("first guess flies")
+        };
+        move |c: &Case, start: Option<&StartPoint>| {
+            let mut r = base.clone();
+            r.mass_kg.total = 1000.0 + c.wind.scale * 100.0;
+            // Succeeds up to 0.3 from a warm start, 0.1 from the guess.
+            let limit = if start.is_some() { 0.3 } else { 0.1 };
+            r.status = if c.wind.scale <= limit + 1e-12 {
+                SolveStatus::Converged
+            } else {
+                SolveStatus::Infeasible
+            };
+            r
+        }
+    }
+
+    fn spec(sweep: Value) -> StudySpec {
+        let base: Value =
+            serde_json::from_str(include_str!("../../examples/glide_baseline.json")).unwrap();
+        StudySpec::from_value(&json!({"name": "s", "base_case": base, "sweep": sweep})).unwrap()
+    }
+
+    #[test]
+    fn grid_points_all_run_in_order_on_several_threads() {
+        let s = spec(json!({"kind": "grid", "parameters": [
+            {"path": "wind.scale", "values": [0.0, 0.05, 0.1, 0.2, 0.25]}]}));
+        let seen = AtomicUsize::new(0);
+        let rep = run(&s, 3, &fake(), &|_| {
+            seen.fetch_add(1, Ordering::SeqCst);
+        });
+        assert_eq!(seen.load(Ordering::SeqCst), 5);
+        let idx: Vec<u32> = rep.points.iter().map(|p| p.index).collect();
+        assert_eq!(idx, [0, 1, 2, 3, 4]);
+        assert_eq!(rep.counts, json!({"converged": 3, "infeasible": 2}));
+    }
+
+    #[test]
+    fn a_chain_warm_starts_after_successes() {
+        let s = spec(json!({"kind": "grid", "warm_start": "chain", "parameters": [
+            {"path": "wind.scale", "values": [0.0, 0.2, 0.3, 0.5, 0.2]}]}));
+        let rep = run(&s, 1, &fake(), &|_| {});
+        let st: Vec<&str> = rep.points.iter().map(|p| p.status.as_str()).collect();
+        // 0.2 and 0.3 only succeed warm; after the 0.5 failure, 0.2 starts from the guess.
+        assert_eq!(st, ["converged", "converged", "converged", "infeasible", "infeasible"]);
+    }
+
+    #[test]
+    fn a_threshold_runs_the_continuation() {
+        let s = spec(json!({"kind": "threshold", "path": "wind.scale",
+            "start": 0.0, "step": 0.1, "min_step": 0.05, "max": 1.0}));
+        let rep = run(&s, 1, &fake(), &|_| {});
+        let t = rep.threshold.unwrap();
+        assert_eq!(t["largest_succeeded"], json!(0.3));
+        assert_eq!(t["first_failed"]["value"], json!(0.35));
+        assert_eq!(rep.points[0].start, Some(Start::Guess));
+        assert_eq!(rep.points.last().unwrap().start, Some(Start::Guess));
+    }
+}
