@@ -8,6 +8,7 @@ use std::time::Instant;
 use edlopt::case::{Case, Direction, WindDirection, WindProfile, WindSpec};
 use edlopt::optimizer::{Interrupt, NoObserver, StartPoint, solve};
 use edlopt::result::{SolveResult, SolveStatus};
+use edlopt::study::threshold::{Attempt, Start, ThresholdSearch, ThresholdSpec};
 
 fn case(name: &str) -> Case {
     let path = format!("{}/examples/{name}.json", env!("CARGO_MANIFEST_DIR"));
@@ -162,19 +163,18 @@ fn profile_name(p: WindProfile) -> &'static str {
     }
 }
 
-/// Tables 6-7 to 6-9: the largest tail wind reached by continuation in 5 % steps.
-/// Smallest continuation step of the tail-wind scale, in tenths of a percent.
-const MIN_CONTINUATION_STEP: u32 = 10;
-
+/// Tables 6-7 to 6-9: the largest tail wind reached by continuation (the
+/// library's threshold search, `edlopt::study::threshold`, as a threshold
+/// study runs it): 5 % steps, halved on failure down to 1 %.
 fn tail_winds() {
     println!("\n## Tail winds by continuation (thesis Tables 6-7 to 6-9)\n");
     println!(
         "Each run warm-starts from the previous converged one, from the no-wind optimum. The scale steps by 5 %; when a run"
     );
     println!(
-        "does not converge the step halves (1 % at least) and doubles back after a success; the loop stops when a 1 % step\nfails even from the built-in guess (that run's status is shown). The same loop with the CLI is in"
+        "does not converge the step halves (1 % at least) and doubles back after a success; the loop stops when a 1 % step\nfails even from the built-in guess (that run's status is shown). This is `edlopt::study::threshold`, the search a\nthreshold study runs (`docs/studies.md`, `examples/study_tail_*.json`)."
     );
-    println!("`docs/cases.md` (`edlopt solve --warm-start`).\n");
+    println!();
     println!(
         "| profile | thesis largest | largest converged | its mass (kg) | D0 (m) | t_s1 (s) | next scale: status | runs | wall (s) |"
     );
@@ -186,51 +186,57 @@ fn tail_winds() {
         (WindProfile::MostExtreme, "19 %"),
     ] {
         let t0 = Instant::now();
-        let mut prev = base.clone();
-        let mut reached = (0.0, base.clone());
-        let mut next = "—".to_string();
-        let mut runs = 0;
-        // Scale in tenths of a percent, so the steps add up exactly.
-        let (mut scale, mut step) = (0u32, 50u32);
-        while scale + step <= 1000 {
-            let target = scale + step;
+        let spec = ThresholdSpec {
+            path: "wind.scale".into(),
+            start: 0.0,
+            step: 0.05,
+            min_step: 0.01,
+            max: 1.0,
+        };
+        // Successful results by attempt index (the warm starts), stop reasons of every attempt.
+        let mut kept: Vec<Option<SolveResult>> = Vec::new();
+        let mut reasons: Vec<String> = Vec::new();
+        let outcome = ThresholdSearch::new(spec).run(|a: &Attempt| {
+            if kept.is_empty() {
+                // The start (no wind) is the baseline already solved.
+                kept.push(Some(base.clone()));
+                reasons.push(base.stop_reason.clone());
+                return (base.status == SolveStatus::Converged, base.status.as_str().into());
+            }
             let mut c = case("glide_parachute_baseline");
-            c.wind = wind(profile, target as f64 / 1000.0, WindDirection::Tail);
-            let (mut r, _) = timed(&c, Some(&prev));
-            runs += 1;
-            if r.status != SolveStatus::Converged && step == MIN_CONTINUATION_STEP {
-                // The warm start may fail where the built-in guess does not.
-                let (fresh, _) = timed(&c, None);
-                runs += 1;
-                if fresh.status == SolveStatus::Converged || r.status == SolveStatus::OutOfModel {
-                    r = fresh;
-                }
-            }
-            if r.status == SolveStatus::Converged {
-                scale = target;
-                reached = (target as f64 / 1000.0, r.clone());
-                prev = r;
-                step = (2 * step).min(50);
-            } else if step > MIN_CONTINUATION_STEP {
-                step = (step / 2).max(MIN_CONTINUATION_STEP);
-            } else {
-                next = format!(
-                    "{:.1} %: {} ({})",
-                    target as f64 / 10.0,
-                    r.status.as_str(),
-                    r.stop_reason
-                );
-                break;
-            }
-        }
-        let r = &reached.1;
+            c.wind = wind(profile, a.value, WindDirection::Tail);
+            let from = match a.start {
+                Start::Warm => a.from.and_then(|i| kept[i].as_ref()),
+                Start::Guess => None,
+            };
+            let (r, _) = timed(&c, from);
+            let ok = r.status == SolveStatus::Converged;
+            reasons.push(r.stop_reason.clone());
+            let status = r.status.as_str().to_string();
+            kept.push(ok.then_some(r));
+            (ok, status)
+        });
+        let reached = outcome.largest_succeeded.unwrap_or(0.0);
+        let r = outcome
+            .largest_succeeded_index
+            .and_then(|i| kept[i].as_ref())
+            .unwrap_or(&base);
+        let next = outcome.first_failed.as_ref().map_or("—".to_string(), |f| {
+            format!(
+                "{:.1} %: {} ({})",
+                f.value * 100.0,
+                f.status,
+                reasons.last().map_or("", String::as_str)
+            )
+        });
         println!(
-            "| {} | {thesis} | {:.1} % | {:.2} | {} | {} | {next} | {runs} | {:.1} |",
+            "| {} | {thesis} | {:.1} % | {:.2} | {} | {} | {next} | {} | {:.1} |",
             profile_name(profile),
-            reached.0 * 100.0,
+            reached * 100.0,
             r.mass_kg.total,
             opt(r.design.parachute_diameter_m, 2),
             opt(r.design.switch_time_s, 2),
+            reasons.len() - 1,
             t0.elapsed().as_secs_f64()
         );
     }

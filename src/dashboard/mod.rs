@@ -16,6 +16,7 @@
 //! Everything is embedded in the binary: no CDN, works offline.
 
 pub mod plots;
+pub mod studies;
 
 use std::collections::HashMap;
 use std::convert::Infallible;
@@ -44,6 +45,7 @@ const INDEX_HTML: &str = include_str!("assets/index.html");
 const APP_JS: &str = include_str!("assets/app.js");
 const APP_CSS: &str = include_str!("assets/app.css");
 const FAVICON_SVG: &str = include_str!("assets/favicon.svg");
+const STUDIES_JS: &str = include_str!("assets/studies.js");
 
 /// Example cases offered by the submit form.
 const EXAMPLES: [(&str, &str); 6] = [
@@ -94,9 +96,10 @@ pub fn router() -> Router<AppState> {
         .route("/dashboard/events", get(list_events))
         .route("/dashboard/plots/{id}/{figure}", get(job_plot))
         .route("/dashboard/compare/{figure}", get(compare_plot))
+        .merge(studies::router())
 }
 
-fn html_page() -> Response {
+pub(crate) fn html_page() -> Response {
     let palette = serde_json::to_string(&plots::PALETTE).unwrap_or_else(|_| "[]".into());
     let body = INDEX_HTML.replace("__PALETTE__", &palette);
     (
@@ -120,6 +123,7 @@ async fn page_with_id(Path(_id): Path<String>) -> Response {
 async fn asset(Path(file): Path<String>) -> Response {
     let (body, mime) = match file.as_str() {
         "app.js" => (APP_JS, "text/javascript; charset=utf-8"),
+        "studies.js" => (STUDIES_JS, "text/javascript; charset=utf-8"),
         "app.css" => (APP_CSS, "text/css; charset=utf-8"),
         "favicon.svg" => (FAVICON_SVG, "image/svg+xml"),
         _ => return (StatusCode::NOT_FOUND, "no such asset").into_response(),
@@ -143,7 +147,7 @@ async fn examples() -> Response {
 }
 
 /// An SVG response; `cache` for figures that cannot change any more.
-fn svg(status: StatusCode, body: String, cache: bool) -> Response {
+pub(crate) fn svg(status: StatusCode, body: String, cache: bool) -> Response {
     let cache = if cache {
         "private, max-age=3600"
     } else {
@@ -164,11 +168,11 @@ fn svg(status: StatusCode, body: String, cache: bool) -> Response {
     resp
 }
 
-fn svg_message(status: StatusCode, message: &str, height: u32) -> Response {
+pub(crate) fn svg_message(status: StatusCode, message: &str, height: u32) -> Response {
     svg(status, plots::message_svg(message, height), false)
 }
 
-fn svg_error(e: impl std::fmt::Display) -> Response {
+pub(crate) fn svg_error(e: impl std::fmt::Display) -> Response {
     tracing::error!(error = %e, "dashboard figure failed");
     svg_message(
         StatusCode::INTERNAL_SERVER_ERROR,
@@ -178,7 +182,7 @@ fn svg_error(e: impl std::fmt::Display) -> Response {
 }
 
 /// `"altitude.svg"` -> `"altitude"`.
-fn figure_name(file: &str) -> &str {
+pub(crate) fn figure_name(file: &str) -> &str {
     file.strip_suffix(".svg").unwrap_or(file)
 }
 

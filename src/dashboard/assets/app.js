@@ -178,6 +178,10 @@
     else if ((m = p.match(/^\/jobs\/([^/]+)$/))) { nav = 'jobs'; view = () => jobView(decodeURIComponent(m[1])); }
     else if (p === '/compare') { nav = 'compare'; view = () => compareView(); }
     else if (p === '/submit') { nav = 'submit'; view = () => submitView(); }
+    else if (window.EDLOPT_STUDIES && (p === '/studies' || p.startsWith('/studies/'))) {
+      nav = 'studies';
+      view = () => window.EDLOPT_STUDIES.view(p, { h, api, fmt, notice, loadPlot, figureCard, kvTable, badge, when, setLive, isTerminal, $ });
+    }
     else view = () => { $('#app').append(notice('No such page.', 'bad')); };
     $$('.topbar nav a').forEach((a) => a.classList.toggle('active', a.dataset.nav === nav));
     view();
@@ -502,6 +506,8 @@
     app.append(h('div', { class: 'page-head' },
       h('h1', { id: 'job-name' }, jobLabel(job)), statusBox,
       h('span', { class: 'sub mono', title: 'job id' }, id),
+      job.study_id ? h('a', { class: 'study-link', id: 'job-study', href: `/studies/${encodeURIComponent(job.study_id)}` },
+        `point ${job.study_index} of study ${shortId(job.study_id)}`) : null,
       h('span', { class: 'spacer' }),
       cancelBtn,
       h('a', { class: 'btn', href: `/compare?jobs=${enc}`, title: 'compare this job with others' }, 'Compare…'),

@@ -1,0 +1,144 @@
+// edlopt dashboard: studies (issue 14). Plain JS, loaded before app.js,
+// which routes /studies and /studies/{id} here with its UI helpers. Figures
+// are SVG drawn by the server at /dashboard/studies/{id}/{figure}.svg.
+'use strict';
+
+window.EDLOPT_STUDIES = (() => {
+  const FIGURES = [
+    { slug: 'mass', title: 'Total mass' },
+    { slug: 'cone_half_angle_deg', title: 'Cone half-angle δc' },
+    { slug: 'parachute_diameter_m', title: 'Parachute diameter D0', parachute: true },
+    { slug: 'switch_time_s', title: 'Deployment time t_s1', parachute: true },
+    { slug: 'max_q_pa', title: 'Max dynamic pressure' },
+  ];
+  const num = (v, d) => (typeof v === 'number' && Number.isFinite(v) ? v.toFixed(d) : '–');
+  const countsText = (c) => Object.entries(c || {}).map(([k, n]) => `${n} ${k.replace(/_/g, ' ')}`).join(', ') || '–';
+  const thresholdText = (t) => {
+    if (!t) return '–';
+    const ok = t.largest_succeeded === null || t.largest_succeeded === undefined ? 'none yet' : String(t.largest_succeeded);
+    const ff = t.first_failed ? `; first failed ${t.first_failed.value} (${t.first_failed.status.replace(/_/g, ' ')})` : '';
+    return `largest succeeded ${ok}${ff}${t.finished ? '' : ' (searching…)'}`;
+  };
+
+  async function listView(ui) {
+    const { h, api, notice, badge, when } = ui;
+    const app = ui.$('#app');
+    document.title = 'Studies · edlopt';
+    const body = h('tbody', { id: 'studies-body' });
+    app.append(h('div', { class: 'page-head' }, h('h1', null, 'Studies'),
+      h('span', { class: 'sub' }, 'sweeps and thresholds; submit with POST /v1/studies or edlopt study (docs/studies.md)')));
+    app.append(h('div', { class: 'panel' }, h('table', { class: 'jobs', id: 'studies' },
+      h('thead', null, h('tr', null, ['name', 'kind', 'status', 'points', 'counts', 'threshold', 'created'].map((c) => h('th', null, c)))),
+      body)));
+    async function reload() {
+      let v;
+      try { v = await api('/v1/studies?limit=200'); } catch (e) { body.replaceChildren(h('tr', null, h('td', { colspan: 7 }, `Could not load studies: ${e.message}`))); return; }
+      if (!v.studies.length) { body.replaceChildren(h('tr', null, h('td', { colspan: 7 }, 'No studies yet.'))); return; }
+      body.replaceChildren(...v.studies.map((s) => h('tr', { 'data-id': s.id },
+        h('td', { class: 'name' }, h('a', { href: `/studies/${encodeURIComponent(s.id)}` }, s.name || s.id.slice(0, 8)), h('span', { class: 'id' }, s.id)),
+        h('td', null, s.kind), h('td', null, badge(s.status)), h('td', { class: 'num' }, String(s.total_points)),
+        h('td', null, countsText(s.counts)), h('td', null, s.kind === 'threshold' ? thresholdText(s.threshold) : '–'),
+        h('td', { title: s.created_at }, when(s.created_at)))));
+    }
+    await reload();
+    const timer = setInterval(() => { if (!document.hidden) reload(); }, 3000);
+    window.addEventListener('pagehide', () => clearInterval(timer), { once: true });
+    void notice;
+  }
+
+  async function studyView(id, ui) {
+    const { h, api, notice, badge, when, loadPlot, figureCard, kvTable, setLive } = ui;
+    const app = ui.$('#app');
+    const enc = encodeURIComponent(id);
+    let st;
+    try { st = await api(`/v1/studies/${enc}`); } catch (e) {
+      app.append(notice(e.status === 404 ? `No study with id ${id}.` : `Could not load the study: ${e.message}`, 'bad'));
+      return;
+    }
+    document.title = `${st.name || id.slice(0, 8)} · edlopt`;
+    const statusBox = h('span', { id: 'study-status' }, badge(st.status));
+    const msgs = h('div');
+    const cancelBtn = h('button', { class: 'danger', id: 'cancel-study', onclick: async () => {
+      cancelBtn.disabled = true;
+      try { await api(`/v1/studies/${enc}/cancel`, { method: 'POST' }); refresh(); } catch (e) { msgs.replaceChildren(notice(`Cancel failed: ${e.message}`, 'bad')); cancelBtn.disabled = false; }
+    } }, '■ Cancel');
+    app.append(h('div', { class: 'page-head' }, h('h1', { id: 'study-name' }, st.name || id), statusBox,
+      h('span', { class: 'sub mono' }, id), h('span', { class: 'spacer' }), cancelBtn,
+      h('a', { class: 'btn', href: `/v1/studies/${enc}/results?format=csv`, download: `edlopt-study-${id.slice(0, 8)}.csv` }, '↓ results CSV'),
+      h('a', { class: 'btn', href: `/v1/studies/${enc}/results`, target: '_blank' }, 'results JSON')));
+    const summary = h('div', { id: 'study-summary' });
+    const head = h('thead');
+    const body = h('tbody');
+    const table = h('table', { class: 'grid', id: 'study-results' }, head, body);
+    const figs = h('div', { class: 'figs', id: 'study-figures' });
+    app.append(msgs, h('div', { class: 'panel' }, summary), h('div', { class: 'panel', style: { overflowX: 'auto' } }, h('h2', null, 'Results'), table), figs);
+    const parachute = st.base_case && st.base_case.problem === 'glide_parachute';
+    const boxes = [];
+    for (const f of FIGURES) {
+      if (f.parachute && !parachute) continue;
+      const url = `/dashboard/studies/${enc}/${f.slug}.svg`;
+      const sweptBy = (st.paths || [])[0] || '';
+      const { card, box } = figureCard(`${f.title} vs ${sweptBy}`, url, { figure: f.slug });
+      box.dataset.url = url;
+      figs.append(card);
+      boxes.push(box);
+    }
+
+    function render(s) {
+      st = s;
+      statusBox.replaceChildren(badge(s.status));
+      cancelBtn.classList.toggle('hidden', s.status === 'finished' || s.status === 'cancelled');
+      const sweep = s.sweep || {};
+      summary.replaceChildren(h('h2', null, 'Study'), kvTable([
+        ['kind', s.kind + (sweep.kind === 'grid' && sweep.warm_start === 'chain' ? ' (chained warm starts)' : '')],
+        ['swept', (s.paths || []).join(' × ')],
+        ['base case', s.base_case ? `${s.base_case.name} (${s.base_case.problem})` : '–'],
+        ['points', `${s.total_points}: ${countsText(s.counts)}`],
+        s.kind === 'threshold' && ['threshold', h('span', { id: 'study-threshold' }, thresholdText(s.threshold))],
+        ['created', h('span', { title: s.created_at }, when(s.created_at))],
+        ['finished', h('span', { title: s.finished_at || '' }, when(s.finished_at))],
+      ]));
+      const paths = s.paths || [];
+      head.replaceChildren(h('tr', null, h('th', null, '#'), paths.map((p) => h('th', { class: 'num mono' }, p)),
+        ['status', 'mass (kg)', 'δc (deg)', 'D0 (m)', 't_s1 (s)', 'max Q (Pa)', 'iterations', 'wall (s)', 'job'].map((c) => h('th', null, c))));
+      body.replaceChildren(...(s.points || []).map((p) => {
+        const d = p.design || {};
+        const best = s.threshold && s.threshold.largest_succeeded_job_id && s.threshold.largest_succeeded_job_id === p.job_id;
+        return h('tr', { 'data-index': String(p.index), class: best ? 'best' : '' }, h('td', { class: 'num' }, String(p.index)),
+          paths.map((q) => h('td', { class: 'num' }, String(p.values[q]))),
+          h('td', null, badge(p.status), p.start ? h('span', { class: 'sub' }, ` ${p.start}`) : null),
+          h('td', { class: 'num' }, num(p.mass_kg, 2)), h('td', { class: 'num' }, num(d.cone_half_angle_deg, 3)),
+          h('td', { class: 'num' }, num(d.parachute_diameter_m, 2)), h('td', { class: 'num' }, num(d.switch_time_s, 2)),
+          h('td', { class: 'num' }, num(p.max_q_pa, 1)), h('td', { class: 'num' }, p.iterations === null || p.iterations === undefined ? '–' : String(p.iterations)),
+          h('td', { class: 'num' }, num(p.wall_s, 1)),
+          h('td', null, p.job_id ? h('a', { class: 'mono', href: `/jobs/${encodeURIComponent(p.job_id)}` }, p.job_id.slice(0, 8)) : '–'));
+      }));
+    }
+    let busy = false;
+    async function refresh() {
+      if (busy) return;
+      busy = true;
+      try { render(await api(`/v1/studies/${enc}`)); boxes.forEach((b) => loadPlot(b, b.dataset.url)); } catch (e) { msgs.replaceChildren(notice(`Refresh failed: ${e.message}`, 'bad')); } finally { busy = false; }
+    }
+    render(st);
+    boxes.forEach((b) => loadPlot(b, b.dataset.url));
+    if (st.status === 'finished' || st.status === 'cancelled') return;
+    const es = new EventSource(`/v1/studies/${enc}/events`);
+    es.onopen = () => setLive('on', 'live');
+    let pending = null;
+    const soon = () => { if (!pending) pending = setTimeout(() => { pending = null; refresh(); }, 300); };
+    es.addEventListener('point', soon);
+    es.addEventListener('status', soon);
+    es.addEventListener('done', () => { es.close(); setLive('on', 'live'); refresh(); });
+    es.onerror = () => { setLive('poll', 'polling'); };
+    window.addEventListener('pagehide', () => es.close(), { once: true });
+  }
+
+  return {
+    view(p, ui) {
+      const m = p.match(/^\/studies\/([^/]+)$/);
+      if (m) studyView(decodeURIComponent(m[1]), ui);
+      else listView(ui);
+    },
+  };
+})();
