@@ -61,6 +61,11 @@ paths:
           description: Case-insensitive substring of the job name.
           schema:
             type: string
+        - name: study_id
+          in: query
+          description: Only the child jobs of this study.
+          schema:
+            type: string
         - name: limit
           in: query
           description: Page size (values above 500 are clamped to 500).
@@ -241,6 +246,166 @@ paths:
           $ref: '#/components/responses/NotFound'
         '409':
           $ref: '#/components/responses/AlreadyFinished'
+  /v1/studies:
+    post:
+      operationId: submitStudy
+      summary: Submit a study (STUDIES.md) - a grid sweep or a threshold search; its points run as child jobs.
+      description: |
+        Validated before anything is queued: an unknown or non-numeric path, a
+        non-numeric value, an empty `values`, more than 1000 points, or a point
+        whose case fails validation is refused with 422 naming the field
+        (`sweep.parameters[0].path`, `sweep.parameters[1].values[3]`, ...).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/StudyRequest'
+      responses:
+        '201':
+          description: The study is committed; its first points are queued.
+          headers:
+            Location:
+              description: URL of the study.
+              schema:
+                type: string
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/StudyDetail'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '422':
+          $ref: '#/components/responses/InvalidStudy'
+    get:
+      operationId: listStudies
+      summary: List studies, newest first.
+      parameters:
+        - name: status
+          in: query
+          schema:
+            $ref: '#/components/schemas/StudyStatus'
+        - name: owner
+          in: query
+          description: Only this owner's studies (every study is `local` until issue 13's owners land).
+          schema:
+            type: string
+        - name: tag
+          in: query
+          description: Only studies with this tag (studies carry no tags until issue 13; a tag matches none).
+          schema:
+            type: string
+        - name: limit
+          in: query
+          schema:
+            type: integer
+            minimum: 0
+            maximum: 500
+            default: 50
+        - name: offset
+          in: query
+          schema:
+            type: integer
+            minimum: 0
+            default: 0
+      responses:
+        '200':
+          description: A page of studies.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/StudyList'
+        '400':
+          $ref: '#/components/responses/InvalidQuery'
+  /v1/studies/{id}:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    get:
+      operationId: getStudy
+      summary: A study with its points, counts and (threshold studies) threshold.
+      responses:
+        '200':
+          description: The study.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/StudyDetail'
+        '404':
+          $ref: '#/components/responses/NotFound'
+  /v1/studies/{id}/results:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    get:
+      operationId: getStudyResults
+      summary: One row per point, JSON or CSV.
+      description: |
+        CSV columns: `index`, one column per swept path, `status`, `mass_kg`,
+        `cone_half_angle_deg`, `parachute_diameter_m`, `switch_time_s`,
+        `max_q_pa`, `iterations`, `wall_s`, `job_id`.
+      parameters:
+        - name: format
+          in: query
+          schema:
+            type: string
+            enum: [json, csv]
+            default: json
+      responses:
+        '200':
+          description: The results table.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/StudyResults'
+            text/csv:
+              schema:
+                type: string
+        '400':
+          $ref: '#/components/responses/InvalidQuery'
+        '404':
+          $ref: '#/components/responses/NotFound'
+  /v1/studies/{id}/events:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    get:
+      operationId: studyEvents
+      summary: Server-sent events of a study.
+      description: |
+        Every stored event (ids 1, 2, ... per study), then live ones, ending
+        after `done`. Events: `status` (`{"status": ...}`), `point` (a point's
+        job finished; data is its results row, a `StudyPoint`), `done`
+        (`{"status": ..., "threshold": ...}`). Send `Last-Event-ID` to resume
+        after that event.
+      parameters:
+        - name: Last-Event-ID
+          in: header
+          schema:
+            type: integer
+      responses:
+        '200':
+          description: An SSE stream.
+          content:
+            text/event-stream:
+              schema:
+                type: string
+        '404':
+          $ref: '#/components/responses/NotFound'
+  /v1/studies/{id}/cancel:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    post:
+      operationId: cancelStudy
+      summary: Cancel queued and running points; finished points stay.
+      responses:
+        '202':
+          description: The study is cancelled (running points stop shortly).
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/StudyDetail'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/AlreadyFinished'
   /healthz:
     get:
       operationId: health
@@ -271,6 +436,13 @@ paths:
                 type: string
 components:
   parameters:
+    StudyId:
+      name: id
+      in: path
+      required: true
+      schema:
+        type: string
+        format: uuid
     JobId:
       name: id
       in: path
@@ -279,6 +451,12 @@ components:
         type: string
         format: uuid
   responses:
+    InvalidStudy:
+      description: The study was refused before anything was queued; the body names the field (a dotted path into the request) and the rule.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/InvalidStudyError'
     InvalidCase:
       description: The case was refused; the body names the field and the rule. Malformed JSON is reported with field `(case)` or the JSON path.
       content:
@@ -425,6 +603,12 @@ components:
         max_q_pa:
           type: [number, 'null']
           description: Final maximum dynamic pressure (Pa).
+        study_id:
+          type: [string, 'null']
+          description: The study this job is a point of (issue 14), else null.
+        study_index:
+          type: [integer, 'null']
+          description: Its point index in that study.
     JobList:
       type: object
       required: [jobs, total, limit, offset]
@@ -677,3 +861,200 @@ components:
         next_after:
           type: [integer, 'null']
           description: '`after` of the next page when this page is full, else null.'
+    InvalidStudyError:
+      type: object
+      required: [error, field, rule, message]
+      properties:
+        error:
+          const: invalid_study
+        field:
+          type: string
+          description: e.g. `sweep.parameters[0].path`, `sweep.parameters[1].values[3]`, `base_case.design.cone_half_angle_deg`, `sweep.step`.
+        rule:
+          type: string
+        message:
+          type: string
+    StudyStatus:
+      type: string
+      enum: [queued, running, finished, cancelled]
+    StudyRequest:
+      type: object
+      required: [base_case, sweep]
+      properties:
+        name:
+          type: string
+        base_case:
+          $ref: '#/components/schemas/Case'
+        sweep:
+          oneOf:
+            - $ref: '#/components/schemas/GridSweep'
+            - $ref: '#/components/schemas/ThresholdSweep'
+    GridSweep:
+      type: object
+      required: [kind, parameters]
+      properties:
+        kind:
+          const: grid
+        parameters:
+          type: array
+          minItems: 1
+          description: The points are the cartesian product of the values, first parameter outermost (at most 1000).
+          items:
+            type: object
+            required: [path, values]
+            properties:
+              path:
+                type: string
+                description: Dotted path to a numeric field of the case, e.g. `constraints.q_max_pa`, `wind.scale`.
+              values:
+                type: array
+                minItems: 1
+                items:
+                  type: number
+        warm_start:
+          type: string
+          enum: [none, chain]
+          default: none
+          description: '`none`: independent points, in parallel on the workers. `chain`: each point starts from the previous result (from the built-in guess if that did not end converged or stalled).'
+    ThresholdSweep:
+      type: object
+      required: [kind, path, start, step, max]
+      description: The largest value of `path` at which the solve succeeds (converged or stalled), by continuation with warm starts and step halving down to `min_step`.
+      properties:
+        kind:
+          const: threshold
+        path:
+          type: string
+        start:
+          type: number
+        step:
+          type: number
+          exclusiveMinimum: 0
+        min_step:
+          type: number
+          description: Defaults to `step`.
+        max:
+          type: number
+    StudyPoint:
+      type: object
+      required: [index, values, job_id, status, iterations, mass_kg, max_q_pa, design, wall_s]
+      properties:
+        index: {type: integer}
+        values:
+          type: object
+          description: Swept path -> value.
+          additionalProperties:
+            type: number
+        job_id:
+          type: [string, 'null']
+          description: The child job (null for a chained point not yet due).
+        status:
+          $ref: '#/components/schemas/JobStatus'
+        iterations: {type: [integer, 'null']}
+        mass_kg: {type: [number, 'null']}
+        max_q_pa: {type: [number, 'null']}
+        design:
+          type: [object, 'null']
+          properties:
+            cone_half_angle_deg: {type: [number, 'null']}
+            parachute_diameter_m: {type: [number, 'null']}
+            switch_time_s: {type: [number, 'null']}
+        wall_s: {type: [number, 'null']}
+        start:
+          type: string
+          enum: [guess, warm]
+          description: Threshold studies only.
+    Threshold:
+      type: [object, 'null']
+      description: Threshold studies only; the outcome so far, final once `finished` is true.
+      properties:
+        path: {type: string}
+        largest_succeeded: {type: [number, 'null']}
+        largest_succeeded_index: {type: [integer, 'null']}
+        largest_succeeded_job_id: {type: [string, 'null']}
+        first_failed:
+          type: [object, 'null']
+          properties:
+            value: {type: number}
+            status: {type: string}
+        finished: {type: boolean}
+        reached_max: {type: boolean}
+    StudySummary:
+      type: object
+      required: [id, name, owner, kind, status, created_at, finished_at, paths, total_points, counts, threshold, links]
+      properties:
+        id: {type: string, format: uuid}
+        name: {type: string}
+        owner:
+          type: string
+          description: '`local` until issue 13 (owners) lands.'
+        kind:
+          type: string
+          enum: [grid, threshold]
+        status:
+          $ref: '#/components/schemas/StudyStatus'
+        created_at: {type: string, format: date-time}
+        finished_at: {type: [string, 'null'], format: date-time}
+        paths:
+          type: array
+          items: {type: string}
+        total_points: {type: integer}
+        counts:
+          type: object
+          description: Points by status.
+          additionalProperties: {type: integer}
+        threshold:
+          $ref: '#/components/schemas/Threshold'
+        links:
+          type: object
+          properties:
+            self: {type: string}
+            results: {type: string}
+            events: {type: string}
+            cancel: {type: string}
+            jobs: {type: string}
+            dashboard: {type: string}
+    StudyDetail:
+      allOf:
+        - $ref: '#/components/schemas/StudySummary'
+        - type: object
+          required: [sweep, base_case, points]
+          properties:
+            sweep:
+              oneOf:
+                - $ref: '#/components/schemas/GridSweep'
+                - $ref: '#/components/schemas/ThresholdSweep'
+            base_case:
+              $ref: '#/components/schemas/Case'
+            points:
+              type: array
+              items:
+                $ref: '#/components/schemas/StudyPoint'
+      required: [id, name, owner, kind, status, created_at, finished_at, counts, points, threshold, sweep]
+    StudyList:
+      type: object
+      required: [studies, total, limit, offset]
+      properties:
+        studies:
+          type: array
+          items:
+            $ref: '#/components/schemas/StudySummary'
+        total: {type: integer}
+        limit: {type: integer}
+        offset: {type: integer}
+    StudyResults:
+      type: object
+      required: [id, status, paths, points, threshold]
+      properties:
+        id: {type: string}
+        status:
+          $ref: '#/components/schemas/StudyStatus'
+        paths:
+          type: array
+          items: {type: string}
+        points:
+          type: array
+          items:
+            $ref: '#/components/schemas/StudyPoint'
+        threshold:
+          $ref: '#/components/schemas/Threshold'

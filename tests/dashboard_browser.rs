@@ -659,6 +659,117 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path) {
         .await
         .unwrap();
     assert_eq!(marker, "job-page", "the job page reloaded");
+    study_pages(c, base, shots).await;
     let _ = tmp;
     println!("browser test passed; screenshots in {}", shots.display());
+}
+
+/// Study figures on the page: figure, state, number of data lines (polylines
+/// with at least 2 points), and whether a threshold is marked.
+const STUDY_PLOTS_JS: &str = r#"
+return Array.from(document.querySelectorAll('#study-figures .plot[data-figure]')).map(b => {
+  const palette = (window.EDLOPT_PALETTE || []).map(c => c.toUpperCase());
+  const lines = Array.from(b.querySelectorAll('svg polyline')).filter(p =>
+    (p.getAttribute('points') || '').trim().split(/\s+/).length >= 2
+    && palette.includes((p.getAttribute('stroke') || '').toUpperCase()));
+  const strokes = new Set(lines.map(p => p.getAttribute('stroke').toUpperCase()));
+  const text = Array.from(b.querySelectorAll('svg text')).map(t => t.textContent).join(' | ');
+  return { figure: b.dataset.figure, state: b.dataset.state, lines: strokes.size,
+           threshold: text.includes('threshold') };
+});
+"#;
+
+/// Issue 14: a grid study's page fills in live (table and figures, one line
+/// per value of the second parameter); a threshold study's figures mark the
+/// threshold; a point's job page links back to its study.
+async fn study_pages(c: &Client, base: &str, shots: &Path) {
+    println!("study page");
+    let http = reqwest::Client::new();
+    let mut case: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
+    )
+    .unwrap();
+    case["solver"] = json!({"max_iterations": 30, "step_s": 0.1});
+    case["wind"] = json!({"profile": "least_extreme", "scale": 1.0, "direction": "head"});
+    let grid = json!({
+        "name": "Qmax x head wind (browser test)",
+        "base_case": case,
+        "sweep": {"kind": "grid", "parameters": [
+            {"path": "constraints.q_max_pa", "values": [550, 500, 450, 400]},
+            {"path": "wind.scale", "values": [0, 0.5]}
+        ]}
+    });
+    let r = http.post(format!("{base}/v1/studies")).json(&grid).send().await.unwrap();
+    assert_eq!(r.status().as_u16(), 201);
+    let id = r.json::<Value>().await.unwrap()["id"].as_str().unwrap().to_string();
+    c.goto(&format!("{base}/studies/{id}")).await.unwrap();
+    c.execute("window.__edloptMarker = 'study-page'; return true;", vec![])
+        .await
+        .unwrap();
+    wait_for(c, "study results table", "return document.querySelectorAll('#study-results tbody tr').length === 8;").await;
+    wait_for(
+        c,
+        "study finished, shown live",
+        "const b = document.querySelector('#study-status .badge'); return b && b.dataset.status === 'finished';",
+    )
+    .await;
+    let marker = c.execute("return window.__edloptMarker || null;", vec![]).await.unwrap();
+    assert_eq!(marker, "study-page", "the study page reloaded");
+    wait_for(
+        c,
+        "every row final with a mass",
+        "return Array.from(document.querySelectorAll('#study-results tbody tr')).every(tr =>            !['queued', 'running'].includes(tr.querySelector('.badge').dataset.status)            && /[0-9]/.test(tr.cells[4].textContent));",
+    )
+    .await;
+    let plots = wait_for(
+        c,
+        "study figures: one line per wind scale",
+        &format!("const p = (function() {{ {STUDY_PLOTS_JS} }})();                   return p.length === 3 && p.every(f => f.state === 'ok' && f.lines >= 2) ? p : null;"),
+    )
+    .await;
+    println!("  figures: {plots}");
+    screenshot(c, shots, "study.png").await;
+
+    // A threshold study: the threshold is marked on its figures.
+    let mut tail = case.clone();
+    tail["solver"] = json!({"max_iterations": 40, "step_s": 0.1});
+    tail["wind"] = json!({"profile": "most_extreme", "scale": 0.0, "direction": "tail"});
+    let threshold = json!({
+        "name": "most extreme tail wind (browser test)",
+        "base_case": tail,
+        "sweep": {"kind": "threshold", "path": "wind.scale",
+                  "start": 0.0, "step": 0.05, "min_step": 0.025, "max": 0.5}
+    });
+    let r = http.post(format!("{base}/v1/studies")).json(&threshold).send().await.unwrap();
+    assert_eq!(r.status().as_u16(), 201);
+    let tid = r.json::<Value>().await.unwrap()["id"].as_str().unwrap().to_string();
+    c.goto(&format!("{base}/studies/{tid}")).await.unwrap();
+    wait_for(
+        c,
+        "threshold study finished",
+        "const b = document.querySelector('#study-status .badge'); return b && b.dataset.status === 'finished';",
+    )
+    .await;
+    wait_for(
+        c,
+        "threshold marked on the figures and named in the summary",
+        &format!("const p = (function() {{ {STUDY_PLOTS_JS} }})();                   const t = document.getElementById('study-threshold');                   return p.length === 3 && p.every(f => f.state === 'ok' && f.threshold)                     && t && /largest succeeded 0\\.[0-9]/.test(t.textContent);"),
+    )
+    .await;
+    screenshot(c, shots, "study-threshold.png").await;
+
+    // The list shows both; a point's job page links back to its study.
+    c.goto(&format!("{base}/studies")).await.unwrap();
+    wait_for(c, "studies list", "return document.querySelectorAll('#studies-body tr[data-id]').length === 2;").await;
+    screenshot(c, shots, "studies.png").await;
+    c.goto(&format!("{base}/studies/{id}")).await.unwrap();
+    wait_for(c, "study page again", "return document.querySelectorAll('#study-results tbody tr a').length === 8;").await;
+    c.find(Locator::Css("#study-results tbody tr a")).await.unwrap().click().await.unwrap();
+    let href = wait_for(
+        c,
+        "job page links to its study",
+        "const a = document.getElementById('job-study'); return a ? a.getAttribute('href') : null;",
+    )
+    .await;
+    assert_eq!(href, format!("/studies/{id}"));
 }

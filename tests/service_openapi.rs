@@ -13,7 +13,20 @@ use serde_json::{Value, json};
 const T: Duration = Duration::from_secs(120);
 
 /// Paths served by the dashboard router, not described by openapi.yaml.
-const DASHBOARD_PREFIXES: [&str; 5] = ["/dashboard", "/jobs/", "/compare", "/submit", "/favicon"];
+const DASHBOARD_PREFIXES: [&str; 6] = [
+    "/dashboard",
+    "/jobs/",
+    "/compare",
+    "/submit",
+    "/favicon",
+    "/studies",
+];
+
+/// A one-point study of the glide baseline (3 iterations).
+fn study_body(name: &str) -> Value {
+    json!({"name": name, "base_case": case(name, 3), "sweep": {"kind": "grid",
+           "parameters": [{"path": "constraints.q_max_pa", "values": [500]}]}})
+}
 
 fn spec() -> Value {
     let text =
@@ -72,6 +85,15 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
         .unwrap()
         .to_string();
     wait_finished(&c, &s, &id, T).await;
+    // A finished study for the per-study routes.
+    let r = c.post(s.url("/v1/studies")).json(&study_body("openapi study")).send().await.unwrap();
+    assert_eq!(r.status().as_u16(), 201);
+    let study_id = r.json::<Value>().await.unwrap()["id"].as_str().unwrap().to_string();
+    poll(T, "study to finish", || async {
+        let (_, v) = get_json(&c, &s.url(&format!("/v1/studies/{study_id}"))).await;
+        (v["status"] == "finished").then_some(())
+    })
+    .await;
 
     let paths = spec["paths"].as_object().unwrap();
     let mut checked = 0;
@@ -80,7 +102,8 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             path.starts_with("/v1/") || path == "/healthz" || path == "/openapi.yaml",
             "unexpected documented path {path}"
         );
-        let url = s.url(&path.replace("{id}", &id));
+        let target = if path.starts_with("/v1/studies/") { &study_id } else { &id };
+        let url = s.url(&path.replace("{id}", target));
         for (method, op) in item.as_object().unwrap() {
             if method == "parameters" {
                 continue;
@@ -92,6 +115,8 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             };
             let req = if path == "/v1/jobs" && method == "post" {
                 req.json(&case("openapi submit", 1))
+            } else if path == "/v1/studies" && method == "post" {
+                req.json(&study_body("openapi submit study"))
             } else {
                 req
             };
@@ -133,7 +158,7 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             checked += 1;
         }
     }
-    assert_eq!(checked, 10, "documented operations");
+    assert_eq!(checked, 16, "documented operations");
 
     // Documented error responses that need a particular state.
     let unknown = "00000000-0000-4000-8000-000000000000";
@@ -142,6 +167,8 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
         ("get", format!("/v1/jobs/{unknown}/result"), "404"),
         ("post", format!("/v1/jobs/{id}/cancel"), "409"),
         ("get", "/v1/jobs?status=nope".to_string(), "400"),
+        ("get", format!("/v1/studies/{unknown}"), "404"),
+        ("get", "/v1/studies?status=nope".to_string(), "400"),
     ] {
         let templ = path
             .split('?')
@@ -176,6 +203,13 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             .get("422")
             .is_some()
     );
+    let r = c
+        .post(s.url("/v1/studies"))
+        .json(&json!({"base_case": case("x", 1), "sweep": {"kind": "grid", "parameters": []}}))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 422);
 
     // Undocumented paths do not exist; documented paths refuse other methods.
     for p in [
@@ -188,6 +222,8 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
         "/health".to_string(),
         "/openapi.json".to_string(),
         "/metrics".to_string(),
+        "/v1/study".to_string(),
+        format!("/v1/studies/{study_id}/nope"),
     ] {
         assert!(!DASHBOARD_PREFIXES.iter().any(|d| p.starts_with(d)));
         let r = c.get(s.url(&p)).send().await.unwrap();
@@ -196,7 +232,8 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
         assert_eq!(e["error"], "not_found");
     }
     for (path, item) in paths {
-        let url = s.url(&path.replace("{id}", &id));
+        let target = if path.starts_with("/v1/studies/") { &study_id } else { &id };
+        let url = s.url(&path.replace("{id}", target));
         for m in ["get", "post", "put", "delete", "patch"] {
             if item.get(m).is_some() {
                 continue;

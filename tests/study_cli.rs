@@ -84,6 +84,9 @@ fn the_shipped_study_files_are_valid() {
         "study_tail_median.json",
         "study_tail_most.json",
         "study_glide_qmax_wind.json",
+        "study_glide_tail_least.json",
+        "study_glide_tail_median.json",
+        "study_glide_tail_most.json",
     ] {
         let text = std::fs::read_to_string(root().join("examples").join(f)).unwrap();
         edlopt::study::StudySpec::from_json(&text).unwrap_or_else(|e| panic!("{f}: {e}"));
