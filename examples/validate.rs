@@ -201,7 +201,10 @@ fn tail_winds() {
                 // The start (no wind) is the baseline already solved.
                 kept.push(Some(base.clone()));
                 reasons.push(base.stop_reason.clone());
-                return (base.status == SolveStatus::Converged, base.status.as_str().into());
+                return (
+                    base.status == SolveStatus::Converged,
+                    base.status.as_str().into(),
+                );
             }
             let mut c = case("glide_parachute_baseline");
             c.wind = wind(profile, a.value, WindDirection::Tail);

@@ -699,21 +699,37 @@ async fn study_pages(c: &Client, base: &str, shots: &Path) {
             {"path": "wind.scale", "values": [0, 0.5]}
         ]}
     });
-    let r = http.post(format!("{base}/v1/studies")).json(&grid).send().await.unwrap();
+    let r = http
+        .post(format!("{base}/v1/studies"))
+        .json(&grid)
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 201);
-    let id = r.json::<Value>().await.unwrap()["id"].as_str().unwrap().to_string();
+    let id = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     c.goto(&format!("{base}/studies/{id}")).await.unwrap();
     c.execute("window.__edloptMarker = 'study-page'; return true;", vec![])
         .await
         .unwrap();
-    wait_for(c, "study results table", "return document.querySelectorAll('#study-results tbody tr').length === 8;").await;
+    wait_for(
+        c,
+        "study results table",
+        "return document.querySelectorAll('#study-results tbody tr').length === 8;",
+    )
+    .await;
     wait_for(
         c,
         "study finished, shown live",
         "const b = document.querySelector('#study-status .badge'); return b && b.dataset.status === 'finished';",
     )
     .await;
-    let marker = c.execute("return window.__edloptMarker || null;", vec![]).await.unwrap();
+    let marker = c
+        .execute("return window.__edloptMarker || null;", vec![])
+        .await
+        .unwrap();
     assert_eq!(marker, "study-page", "the study page reloaded");
     wait_for(
         c,
@@ -740,9 +756,17 @@ async fn study_pages(c: &Client, base: &str, shots: &Path) {
         "sweep": {"kind": "threshold", "path": "wind.scale",
                   "start": 0.0, "step": 0.05, "min_step": 0.025, "max": 0.5}
     });
-    let r = http.post(format!("{base}/v1/studies")).json(&threshold).send().await.unwrap();
+    let r = http
+        .post(format!("{base}/v1/studies"))
+        .json(&threshold)
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 201);
-    let tid = r.json::<Value>().await.unwrap()["id"].as_str().unwrap().to_string();
+    let tid = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     c.goto(&format!("{base}/studies/{tid}")).await.unwrap();
     wait_for(
         c,
@@ -760,11 +784,26 @@ async fn study_pages(c: &Client, base: &str, shots: &Path) {
 
     // The list shows both; a point's job page links back to its study.
     c.goto(&format!("{base}/studies")).await.unwrap();
-    wait_for(c, "studies list", "return document.querySelectorAll('#studies-body tr[data-id]').length === 2;").await;
+    wait_for(
+        c,
+        "studies list",
+        "return document.querySelectorAll('#studies-body tr[data-id]').length === 2;",
+    )
+    .await;
     screenshot(c, shots, "studies.png").await;
     c.goto(&format!("{base}/studies/{id}")).await.unwrap();
-    wait_for(c, "study page again", "return document.querySelectorAll('#study-results tbody tr a').length === 8;").await;
-    c.find(Locator::Css("#study-results tbody tr a")).await.unwrap().click().await.unwrap();
+    wait_for(
+        c,
+        "study page again",
+        "return document.querySelectorAll('#study-results tbody tr a').length === 8;",
+    )
+    .await;
+    c.find(Locator::Css("#study-results tbody tr a"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
     let href = wait_for(
         c,
         "job page links to its study",

@@ -86,9 +86,17 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
         .to_string();
     wait_finished(&c, &s, &id, T).await;
     // A finished study for the per-study routes.
-    let r = c.post(s.url("/v1/studies")).json(&study_body("openapi study")).send().await.unwrap();
+    let r = c
+        .post(s.url("/v1/studies"))
+        .json(&study_body("openapi study"))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 201);
-    let study_id = r.json::<Value>().await.unwrap()["id"].as_str().unwrap().to_string();
+    let study_id = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     poll(T, "study to finish", || async {
         let (_, v) = get_json(&c, &s.url(&format!("/v1/studies/{study_id}"))).await;
         (v["status"] == "finished").then_some(())
@@ -102,7 +110,11 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             path.starts_with("/v1/") || path == "/healthz" || path == "/openapi.yaml",
             "unexpected documented path {path}"
         );
-        let target = if path.starts_with("/v1/studies/") { &study_id } else { &id };
+        let target = if path.starts_with("/v1/studies/") {
+            &study_id
+        } else {
+            &id
+        };
         let url = s.url(&path.replace("{id}", target));
         for (method, op) in item.as_object().unwrap() {
             if method == "parameters" {
@@ -232,7 +244,11 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
         assert_eq!(e["error"], "not_found");
     }
     for (path, item) in paths {
-        let target = if path.starts_with("/v1/studies/") { &study_id } else { &id };
+        let target = if path.starts_with("/v1/studies/") {
+            &study_id
+        } else {
+            &id
+        };
         let url = s.url(&path.replace("{id}", target));
         for m in ["get", "post", "put", "delete", "patch"] {
             if item.get(m).is_some() {

@@ -28,7 +28,12 @@ fn tail_glide() -> Value {
 }
 
 async fn post_study(c: &reqwest::Client, s: &Server, body: &Value) -> (u16, Value) {
-    let r = c.post(s.url("/v1/studies")).json(body).send().await.unwrap();
+    let r = c
+        .post(s.url("/v1/studies"))
+        .json(body)
+        .send()
+        .await
+        .unwrap();
     let st = r.status().as_u16();
     (st, r.json().await.unwrap())
 }
@@ -53,11 +58,7 @@ async fn wait_study(c: &reqwest::Client, s: &Server, id: &str) -> Value {
     .await
 }
 
-async fn study_events(
-    s: &Server,
-    id: &str,
-    last: Option<u64>,
-) -> Vec<eventsource_stream::Event> {
+async fn study_events(s: &Server, id: &str, last: Option<u64>) -> Vec<eventsource_stream::Event> {
     use eventsource_stream::Eventsource;
     use futures::StreamExt;
     let mut req = stream_client().get(s.url(&format!("/v1/studies/{id}/events")));
@@ -178,8 +179,16 @@ async fn a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one() {
     let points = v["points"].as_array().unwrap();
     assert_eq!(points.len(), 12);
     // First parameter outermost.
-    assert_eq!(points[5]["values"], json!({"constraints.q_max_pa": 500, "wind.scale": 0.25}));
-    let total: u64 = v["counts"].as_object().unwrap().values().map(|n| n.as_u64().unwrap()).sum();
+    assert_eq!(
+        points[5]["values"],
+        json!({"constraints.q_max_pa": 500, "wind.scale": 0.25})
+    );
+    let total: u64 = v["counts"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|n| n.as_u64().unwrap())
+        .sum();
     assert_eq!(total, 12);
     for p in points {
         assert!(is_terminal(p["status"].as_str().unwrap()), "{p}");
@@ -210,8 +219,14 @@ async fn a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one() {
         .enumerate()
         .any(|(i, x)| intervals[i + 1..].iter().any(|y| x.0 < y.1 && y.0 < x.1));
     assert!(overlap, "no two points ran at once: {intervals:?}");
-    println!("2-D grid: wall {wall:.1} s, sum of solve times {solve_sum:.1} s, ratio {:.2}", wall / solve_sum);
-    assert!(wall <= 0.6 * solve_sum + 1.0, "wall {wall:.1} s vs solves {solve_sum:.1} s");
+    println!(
+        "2-D grid: wall {wall:.1} s, sum of solve times {solve_sum:.1} s, ratio {:.2}",
+        wall / solve_sum
+    );
+    assert!(
+        wall <= 0.6 * solve_sum + 1.0,
+        "wall {wall:.1} s vs solves {solve_sum:.1} s"
+    );
 
     // Results: JSON and CSV, one row per point, one column per path.
     let (_, res) = get_json(&c, &s.url(&format!("/v1/studies/{id}/results"))).await;
@@ -221,7 +236,12 @@ async fn a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one() {
         .send()
         .await
         .unwrap();
-    assert!(csv.headers()["content-type"].to_str().unwrap().starts_with("text/csv"));
+    assert!(
+        csv.headers()["content-type"]
+            .to_str()
+            .unwrap()
+            .starts_with("text/csv")
+    );
     let csv = csv.text().await.unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
@@ -235,15 +255,23 @@ async fn a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one() {
     // resumed after the 5th event it gives the rest, nothing twice.
     let evs = study_events(&s, &id, None).await;
     let names: Vec<&str> = evs.iter().map(|e| e.event.as_str()).collect();
-    assert_eq!(names.iter().filter(|n| **n == "point").count(), 12, "{names:?}");
+    assert_eq!(
+        names.iter().filter(|n| **n == "point").count(),
+        12,
+        "{names:?}"
+    );
     assert_eq!(names.last(), Some(&"done"));
     assert_eq!(names[0], "status");
     let ids = ids(&evs);
     assert_strictly_increasing(&ids);
     let rest = study_events(&s, &id, Some(ids[4])).await;
     assert_eq!(common::ids(&rest), ids[5..].to_vec());
-    let point: Value = serde_json::from_str(&evs.iter().find(|e| e.event == "point").unwrap().data).unwrap();
-    assert!(point["job_id"].is_string() && point["values"].is_object(), "{point}");
+    let point: Value =
+        serde_json::from_str(&evs.iter().find(|e| e.event == "point").unwrap().data).unwrap();
+    assert!(
+        point["job_id"].is_string() && point["values"].is_object(),
+        "{point}"
+    );
 
     // Listing.
     let (_, list) = get_json(&c, &s.url("/v1/studies?limit=5")).await;
@@ -277,9 +305,15 @@ async fn a_chained_grid_warm_starts_each_point_from_its_predecessor() {
         if matches!(prev, "converged" | "stalled") {
             assert_eq!(warm, &points[k - 1]["job_id"], "point {k}: {j}");
         } else {
-            assert!(warm.is_null(), "point {k} after a failure starts from the guess: {j}");
+            assert!(
+                warm.is_null(),
+                "point {k} after a failure starts from the guess: {j}"
+            );
         }
-        assert_eq!(j["case"]["constraints"]["q_max_pa"].as_f64(), points[k]["values"]["constraints.q_max_pa"].as_f64());
+        assert_eq!(
+            j["case"]["constraints"]["q_max_pa"].as_f64(),
+            points[k]["values"]["constraints.q_max_pa"].as_f64()
+        );
         assert_eq!(j["study_index"], k as u64);
     }
     // Starts were strictly one after the other.
@@ -287,7 +321,10 @@ async fn a_chained_grid_warm_starts_each_point_from_its_predecessor() {
     for p in points {
         let j = job(&c, &s, p["job_id"].as_str().unwrap()).await;
         let a = rfc3339_s(j["started_at"].as_str().unwrap());
-        assert!(a >= last_end, "a chained point started before its predecessor ended");
+        assert!(
+            a >= last_end,
+            "a chained point started before its predecessor ended"
+        );
         last_end = rfc3339_s(j["finished_at"].as_str().unwrap());
     }
 }
@@ -308,7 +345,9 @@ async fn a_threshold_study_finds_the_largest_tail_wind_by_continuation() {
     assert_eq!(v["status"], "finished", "{v}");
     let t = &v["threshold"];
     let largest = t["largest_succeeded"].as_f64().expect("a largest success");
-    let failed = t["first_failed"]["value"].as_f64().expect("a first failure");
+    let failed = t["first_failed"]["value"]
+        .as_f64()
+        .expect("a first failure");
     assert!((0.05..0.15).contains(&largest), "{t}");
     assert!(failed > largest && failed <= largest + 0.05 + 1e-9, "{t}");
     let points = v["points"].as_array().unwrap();
@@ -318,7 +357,10 @@ async fn a_threshold_study_finds_the_largest_tail_wind_by_continuation() {
         .find(|p| p["job_id"] == t["largest_succeeded_job_id"])
         .expect("largest_succeeded_job_id names a point");
     assert_eq!(best["values"]["wind.scale"].as_f64(), Some(largest));
-    assert!(matches!(best["status"].as_str(), Some("converged" | "stalled")));
+    assert!(matches!(
+        best["status"].as_str(),
+        Some("converged" | "stalled")
+    ));
     // The first point starts from the guess at `start`; later ones warm, the last from the guess.
     assert_eq!(points[0]["values"]["wind.scale"].as_f64(), Some(0.0));
     assert_eq!(points[0]["start"], "guess");
@@ -328,7 +370,10 @@ async fn a_threshold_study_finds_the_largest_tail_wind_by_continuation() {
     assert_eq!(j1["case"]["warm_start"]["job_id"], points[0]["job_id"]);
     let evs = study_events(&s, &id, None).await;
     let done: Value = serde_json::from_str(&evs.last().unwrap().data).unwrap();
-    assert_eq!(done["threshold"]["largest_succeeded"].as_f64(), Some(largest));
+    assert_eq!(
+        done["threshold"]["largest_succeeded"].as_f64(),
+        Some(largest)
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -355,7 +400,11 @@ async fn cancel_stops_queued_and_running_points_and_keeps_finished_ones() {
     })
     .await;
     assert_eq!(study(&c, &s, &id).await["status"], "running");
-    let r = c.post(s.url(&format!("/v1/studies/{id}/cancel"))).send().await.unwrap();
+    let r = c
+        .post(s.url(&format!("/v1/studies/{id}/cancel")))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 202);
     let v = wait_study(&c, &s, &id).await;
     assert_eq!(v["status"], "cancelled");
@@ -372,10 +421,17 @@ async fn cancel_stops_queued_and_running_points_and_keeps_finished_ones() {
     })
     .await;
     assert_eq!(statuses, ["cancelled", "cancelled", "cancelled"]);
-    let r = c.post(s.url(&format!("/v1/studies/{id}/cancel"))).send().await.unwrap();
+    let r = c
+        .post(s.url(&format!("/v1/studies/{id}/cancel")))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 409);
     // A job submitted afterwards still runs: the workers are free.
-    let j = submit(&c, &s, &first).await["id"].as_str().unwrap().to_string();
+    let j = submit(&c, &s, &first).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
     let j = wait_finished(&c, &s, &j, T).await;
     assert_ne!(j["status"], "cancelled");
 }

@@ -27,7 +27,12 @@ async fn wait_study(c: &reqwest::Client, s: &Server, id: &str) -> Value {
 }
 
 async fn create(c: &reqwest::Client, s: &Server, body: &Value) -> String {
-    let r = c.post(s.url("/v1/studies")).json(body).send().await.unwrap();
+    let r = c
+        .post(s.url("/v1/studies"))
+        .json(body)
+        .send()
+        .await
+        .unwrap();
     let st = r.status().as_u16();
     let v: Value = r.json().await.unwrap();
     assert_eq!(st, 201, "{v}");

@@ -58,9 +58,16 @@ fn a_grid_study_runs_in_process_and_writes_csv_and_json() {
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["status"], "finished");
     assert_eq!(v["points"].as_array().unwrap().len(), 4);
-    let o = Command::new(BIN).args(["study"]).arg(&study).output().unwrap();
+    let o = Command::new(BIN)
+        .args(["study"])
+        .arg(&study)
+        .output()
+        .unwrap();
     let table = String::from_utf8(o.stdout).unwrap();
-    assert!(table.contains("constraints.q_max_pa") && table.lines().count() == 5, "{table}");
+    assert!(
+        table.contains("constraints.q_max_pa") && table.lines().count() == 5,
+        "{table}"
+    );
 }
 
 #[test]
@@ -70,7 +77,11 @@ fn an_invalid_study_names_its_field() {
         dir.path(),
         json!({"kind": "grid", "parameters": [{"path": "wind.nope", "values": [1]}]}),
     );
-    let o = Command::new(BIN).args(["study"]).arg(&study).output().unwrap();
+    let o = Command::new(BIN)
+        .args(["study"])
+        .arg(&study)
+        .output()
+        .unwrap();
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("sweep.parameters[0].path"), "{err}");
@@ -110,14 +121,21 @@ fn table_6_3_as_one_chained_study() {
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
     let pts = v["points"].as_array().unwrap();
     assert_eq!(pts.len(), 5);
-    for (p, (q, thesis)) in pts[1..]
-        .iter()
-        .zip([(1000, 3088.2), (800, 3088.8), (600, 3089.7), (400, 3091.9)])
+    for (p, (q, thesis)) in
+        pts[1..]
+            .iter()
+            .zip([(1000, 3088.2), (800, 3088.8), (600, 3089.7), (400, 3091.9)])
     {
         assert_eq!(p["values"]["constraints.q_max_pa"], q);
         let m = p["mass_kg"].as_f64().unwrap();
         println!("Qmax {q}: {} {m:.2} kg (thesis {thesis})", p["status"]);
-        assert!(matches!(p["status"].as_str(), Some("converged" | "stalled")), "{p}");
-        assert!((m - thesis).abs() <= 0.5, "Qmax {q}: {m:.2} kg vs thesis {thesis}");
+        assert!(
+            matches!(p["status"].as_str(), Some("converged" | "stalled")),
+            "{p}"
+        );
+        assert!(
+            (m - thesis).abs() <= 0.5,
+            "Qmax {q}: {m:.2} kg vs thesis {thesis}"
+        );
     }
 }

@@ -157,7 +157,9 @@ async fn list(
         None => None,
         Some(s) => Some(StudyStatus::parse(s).ok_or_else(|| ApiError::BadQuery {
             field: "status".into(),
-            message: format!("unknown status {s:?}; expected queued, running, finished or cancelled"),
+            message: format!(
+                "unknown status {s:?}; expected queued, running, finished or cancelled"
+            ),
         })?),
     };
     let limit = int_param(&q, "limit")?.unwrap_or(50).min(500);

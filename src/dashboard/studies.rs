@@ -78,7 +78,12 @@ pub fn lines(paths: &[String], rows: &[PointRow], figure: &str) -> Vec<Line> {
         };
         let key: Vec<String> = paths[1..]
             .iter()
-            .map(|p| format!("{p} = {}", r.value(p).map_or(serde_json::Value::Null, number)))
+            .map(|p| {
+                format!(
+                    "{p} = {}",
+                    r.value(p).map_or(serde_json::Value::Null, number)
+                )
+            })
             .collect();
         let key = key.join(", ");
         let n = out.len();
@@ -149,8 +154,8 @@ pub fn study_svg(
     );
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, (plots::WIDTH, plots::HEIGHT))
-            .into_drawing_area();
+        let root =
+            SVGBackend::with_string(&mut buf, (plots::WIDTH, plots::HEIGHT)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let mut chart = ChartBuilder::on(&root)
             .margin_top(12)
@@ -176,12 +181,7 @@ pub fn study_svg(
         if let Some(t) = threshold {
             let style = ShapeStyle::from(&RGBColor(0x33, 0x33, 0x33)).stroke_width(2);
             chart
-                .draw_series(DashedLineSeries::new(
-                    vec![(t, y.0), (t, y.1)],
-                    6,
-                    4,
-                    style,
-                ))
+                .draw_series(DashedLineSeries::new(vec![(t, y.0), (t, y.1)], 6, 4, style))
                 .map_err(err)?
                 .label(format!("threshold {}", number(t)))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
@@ -228,7 +228,9 @@ async fn study_plot(
     };
     let st = match state.store.study(&id).await {
         Ok(Some(s)) => s,
-        Ok(None) => return super::svg_message(StatusCode::NOT_FOUND, "no such study", plots::HEIGHT),
+        Ok(None) => {
+            return super::svg_message(StatusCode::NOT_FOUND, "no such study", plots::HEIGHT);
+        }
         Err(e) => return super::svg_error(e),
     };
     if st.spec.base_case.problem == Problem::Glide
@@ -296,7 +298,10 @@ mod tests {
         assert_eq!(ls[0].label, "wind.scale = 0");
         assert_eq!(ls[0].points, vec![(400.0, 5.0, false), (500.0, 3.0, true)]);
         let svg = study_svg("constraints.q_max_pa", "mass", &ls, Some(450.0)).unwrap();
-        assert!(svg.starts_with("<svg") && svg.contains("threshold 450"), "{svg}");
+        assert!(
+            svg.starts_with("<svg") && svg.contains("threshold 450"),
+            "{svg}"
+        );
         assert!(svg.contains("wind.scale = 0.5"));
     }
 }

@@ -191,7 +191,9 @@ impl Studies {
         }
         // Take in what ended now, then close the study.
         self.take_in(&st).await?;
-        store.set_study_status(id, StudyStatus::Cancelled, None).await?;
+        store
+            .set_study_status(id, StudyStatus::Cancelled, None)
+            .await?;
         info!(study_id = %id, "study cancelled");
         self.changed(id);
         Ok(StudyCancel::Cancelled)
@@ -305,8 +307,14 @@ impl Studies {
         // Points scheduled but whose job is missing (a crash in between): create it.
         for p in &points {
             if let (Some(job_id), None, false) = (&p.job_id, &p.job_status, p.is_final()) {
-                self.create_job(&st, p.index, &p.values, job_id, p.warm_start_job_id.as_deref())
-                    .await?;
+                self.create_job(
+                    &st,
+                    p.index,
+                    &p.values,
+                    job_id,
+                    p.warm_start_job_id.as_deref(),
+                )
+                .await?;
                 changed = true;
             }
         }
@@ -314,7 +322,9 @@ impl Studies {
             .iter()
             .any(|p| p.is_final() || p.job_status.as_deref().is_some_and(|s| s != "queued"));
         if started && st.status == StudyStatus::Queued {
-            store.set_study_status(id, StudyStatus::Running, None).await?;
+            store
+                .set_study_status(id, StudyStatus::Running, None)
+                .await?;
             changed = true;
         }
         let finished = match &st.spec.sweep {
@@ -405,7 +415,9 @@ impl Studies {
             }
         };
         if finished {
-            store.set_study_status(id, StudyStatus::Finished, None).await?;
+            store
+                .set_study_status(id, StudyStatus::Finished, None)
+                .await?;
             info!(study_id = %id, "study finished");
             changed = true;
         }

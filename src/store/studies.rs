@@ -142,10 +142,12 @@ pub struct StudyFilter {
     pub offset: u32,
 }
 
-const STUDY_BY_ID: &str = "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
+const STUDY_BY_ID: &str =
+    "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
      FROM studies WHERE id = ?";
 
-const STUDY_LIST: &str = "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
+const STUDY_LIST: &str =
+    "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
      FROM studies WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR owner = ?2)
      ORDER BY seq DESC LIMIT ?3 OFFSET ?4";
 
@@ -186,7 +188,10 @@ fn point_from_row(r: &SqliteRow) -> Result<PointRecord, StoreError> {
         values,
         job_id: r.get(2),
         warm_start_job_id: r.get(3),
-        start: r.get::<Option<String>, _>(4).as_deref().and_then(Start::parse),
+        start: r
+            .get::<Option<String>, _>(4)
+            .as_deref()
+            .and_then(Start::parse),
         recorded,
         iterations: r
             .get::<Option<i64>, _>(6)
@@ -288,11 +293,7 @@ impl Store {
     }
 
     /// Take a finished point in: its row, and a `point` event. Returns the event id.
-    pub async fn record_point(
-        &self,
-        study_id: &str,
-        row: &PointRow,
-    ) -> Result<u64, StoreError> {
+    pub async fn record_point(&self, study_id: &str, row: &PointRow) -> Result<u64, StoreError> {
         let mut tx = self.pool.begin().await?;
         let d = row.design;
         let changed = sqlx::query(
@@ -346,8 +347,13 @@ impl Store {
         .await?
         .rows_affected();
         if changed > 0 {
-            append_event_tx(&mut tx, study_id, "status", &serde_json::json!({"status": status}))
-                .await?;
+            append_event_tx(
+                &mut tx,
+                study_id,
+                "status",
+                &serde_json::json!({"status": status}),
+            )
+            .await?;
             if status.is_terminal() {
                 let t: Option<String> =
                     sqlx::query_scalar("SELECT threshold_json FROM studies WHERE id = ?")
@@ -389,17 +395,14 @@ impl Store {
     }
 
     /// A page of studies, newest first, and the number matching.
-    pub async fn studies(
-        &self,
-        f: &StudyFilter,
-    ) -> Result<(Vec<StudyRecord>, u64), StoreError> {
+    pub async fn studies(&self, f: &StudyFilter) -> Result<(Vec<StudyRecord>, u64), StoreError> {
         let rows = sqlx::query(STUDY_LIST)
-        .bind(f.status)
-        .bind(f.owner.as_deref())
-        .bind(i64::from(f.limit))
-        .bind(i64::from(f.offset))
-        .fetch_all(&self.pool)
-        .await?;
+            .bind(f.status)
+            .bind(f.owner.as_deref())
+            .bind(i64::from(f.limit))
+            .bind(i64::from(f.offset))
+            .fetch_all(&self.pool)
+            .await?;
         let total: i64 = sqlx::query_scalar(
             "SELECT COUNT(*) FROM studies WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR owner = ?2)",
         )

@@ -52,11 +52,7 @@ impl<F: Fn(&Case, Option<&StartPoint>) -> SolveResult + Sync> Solver for F {
     }
 }
 
-fn timed(
-    solver: &dyn Solver,
-    case: &Case,
-    start: Option<&SolveResult>,
-) -> (SolveResult, f64) {
+fn timed(solver: &dyn Solver, case: &Case, start: Option<&SolveResult>) -> (SolveResult, f64) {
     let start = start.map(StartPoint::from_result);
     let t = Instant::now();
     let r = solver.solve(case, start.as_ref());
@@ -73,7 +69,9 @@ pub fn run(
 ) -> StudyReport {
     let t0 = Instant::now();
     let (points, threshold) = match &spec.sweep {
-        Sweep::Grid { .. } if !spec.chained() => (run_parallel(spec, threads, solver, on_point), None),
+        Sweep::Grid { .. } if !spec.chained() => {
+            (run_parallel(spec, threads, solver, on_point), None)
+        }
         Sweep::Grid { .. } => (run_chain(spec, solver, on_point), None),
         Sweep::Threshold(_) => {
             let (rows, o) = run_threshold(spec, solver, on_point);
@@ -255,12 +253,23 @@ mod tests {
 
     #[test]
     fn a_chain_warm_starts_after_successes() {
-        let s = spec(json!({"kind": "grid", "warm_start": "chain", "parameters": [
-            {"path": "wind.scale", "values": [0.0, 0.2, 0.3, 0.5, 0.2]}]}));
+        let s = spec(
+            json!({"kind": "grid", "warm_start": "chain", "parameters": [
+            {"path": "wind.scale", "values": [0.0, 0.2, 0.3, 0.5, 0.2]}]}),
+        );
         let rep = run(&s, 1, &fake(), &|_| {});
         let st: Vec<&str> = rep.points.iter().map(|p| p.status.as_str()).collect();
         // 0.2 and 0.3 only succeed warm; after the 0.5 failure, 0.2 starts from the guess.
-        assert_eq!(st, ["converged", "converged", "converged", "infeasible", "infeasible"]);
+        assert_eq!(
+            st,
+            [
+                "converged",
+                "converged",
+                "converged",
+                "infeasible",
+                "infeasible"
+            ]
+        );
     }
 
     #[test]

@@ -164,15 +164,15 @@ pub fn check_path(base: &Case, path: &str, probe: f64) -> Result<(), String> {
 /// The base case with every `(path, value)` applied, parsed and validated.
 /// The error's field is the case field that broke a rule.
 pub fn patch(base: &Case, values: &[(String, f64)]) -> Result<Case, CaseError> {
-    let mut v =
-        serde_json::to_value(base).map_err(|e| CaseError::new("(case)", e.to_string()))?;
+    let mut v = serde_json::to_value(base).map_err(|e| CaseError::new("(case)", e.to_string()))?;
     for (path, x) in values {
         if !x.is_finite() {
             return Err(CaseError::new(path.clone(), "must be a finite number"));
         }
         set_path(&mut v, path, number(*x)).map_err(|e| CaseError::new(path.clone(), e))?;
     }
-    let case: Case = serde_json::from_value(v).map_err(|e| CaseError::new("(case)", e.to_string()))?;
+    let case: Case =
+        serde_json::from_value(v).map_err(|e| CaseError::new("(case)", e.to_string()))?;
     case.validate()?;
     Ok(case)
 }
@@ -256,7 +256,10 @@ impl StudySpec {
             Some(_) => return Err(CaseError::new("name", "must be a string")),
         };
         let Some(base) = obj.get("base_case") else {
-            return Err(CaseError::new("base_case", "missing: the case every point varies"));
+            return Err(CaseError::new(
+                "base_case",
+                "missing: the case every point varies",
+            ));
         };
         let base_text = base.to_string();
         let base_case = Case::from_json(&base_text).map_err(|e| {
@@ -420,7 +423,10 @@ fn parse_grid(base: &Case, sweep: &Map<String, Value>) -> Result<Sweep, StudyErr
         // Each value alone on the base case must give a valid case.
         for (k, v) in values.iter().enumerate() {
             patch(base, &[(path.clone(), *v)]).map_err(|e| {
-                CaseError::new(format!("{at}.values[{k}]"), format!("{}: {}", e.field, e.rule))
+                CaseError::new(
+                    format!("{at}.values[{k}]"),
+                    format!("{}: {}", e.field, e.rule),
+                )
             })?;
         }
         total = total.saturating_mul(values.len());
@@ -688,7 +694,16 @@ mod tests {
         let c = patch(&base, &[("solver.max_iterations".into(), 7.0)]).unwrap();
         assert_eq!(c.solver.max_iterations, Some(7));
         assert!(check_path(&base, "solver.max_iterations", 7.5).is_err());
-        for p in ["problem", "wind.profile", "landing", "nope.x", "wind.nope", "name", "", "design.fixed"] {
+        for p in [
+            "problem",
+            "wind.profile",
+            "landing",
+            "nope.x",
+            "wind.nope",
+            "name",
+            "",
+            "design.fixed",
+        ] {
             assert!(check_path(&base, p, 1.0).is_err(), "{p} must be refused");
         }
     }
@@ -732,7 +747,8 @@ mod tests {
         assert_eq!(e.field, "sweep.parameters");
         let e = refused(study(json!({"kind": "spiral"})));
         assert_eq!(e.field, "sweep.kind");
-        let mut bad = study(json!({"kind": "grid", "parameters": [{"path": "wind.scale", "values": [1]}]}));
+        let mut bad =
+            study(json!({"kind": "grid", "parameters": [{"path": "wind.scale", "values": [1]}]}));
         bad["base_case"]["design"]["cone_half_angle_deg"] = json!(95);
         assert_eq!(refused(bad).field, "base_case.design.cone_half_angle_deg");
         let e = refused(study(json!({"kind": "grid", "warm_start": "sideways",
@@ -777,7 +793,10 @@ mod tests {
             lines[0],
             "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id"
         );
-        assert_eq!(lines[1], "0,1000,0.5,converged,3088.2,19.2,13.8,-33.3,999,41,1.5,j");
+        assert_eq!(
+            lines[1],
+            "0,1000,0.5,converged,3088.2,19.2,13.8,-33.3,999,41,1.5,j"
+        );
         assert_eq!(counts(&rows), json!({"converged": 1}));
     }
 }

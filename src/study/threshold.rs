@@ -327,7 +327,11 @@ mod tests {
     }
 
     /// Run against a problem that succeeds up to `limit` (warm) and records the trail.
-    fn trail(s: ThresholdSpec, limit: f64, guess_limit: f64) -> (ThresholdOutcome, Vec<(f64, Start)>) {
+    fn trail(
+        s: ThresholdSpec,
+        limit: f64,
+        guess_limit: f64,
+    ) -> (ThresholdOutcome, Vec<(f64, Start)>) {
         let mut seen = Vec::new();
         let o = ThresholdSearch::new(s).run(|a| {
             seen.push((a.value, a.start));
@@ -335,7 +339,14 @@ mod tests {
                 Start::Warm => a.value <= limit,
                 Start::Guess => a.value <= guess_limit,
             };
-            (ok, if ok { "converged".into() } else { "infeasible".into() })
+            (
+                ok,
+                if ok {
+                    "converged".into()
+                } else {
+                    "infeasible".into()
+                },
+            )
         });
         (o, seen)
     }
@@ -346,7 +357,10 @@ mod tests {
         assert_eq!(o.largest_succeeded, Some(0.125));
         assert_eq!(
             o.first_failed,
-            Some(FirstFailed { value: 0.135, status: "infeasible".into() })
+            Some(FirstFailed {
+                value: 0.135,
+                status: "infeasible".into()
+            })
         );
         assert!(o.finished && !o.reached_max);
         let values: Vec<f64> = seen.iter().map(|s| s.0).collect();
@@ -354,7 +368,9 @@ mod tests {
         // 0.15 fails (0.025), 0.1375 fails (0.0125), 0.135 fails (0.01), guess 0.135 fails.
         assert_eq!(
             values,
-            [0.0, 0.05, 0.1, 0.15, 0.125, 0.175, 0.15, 0.1375, 0.135, 0.135]
+            [
+                0.0, 0.05, 0.1, 0.15, 0.125, 0.175, 0.15, 0.1375, 0.135, 0.135
+            ]
         );
         assert_eq!(seen[0].1, Start::Guess);
         assert_eq!(seen.last().unwrap().1, Start::Guess);
@@ -374,7 +390,10 @@ mod tests {
         let (o, seen) = trail(spec(0.3, 0.1, 1.0), 5.0, 5.0);
         assert!(o.reached_max && o.finished);
         assert_eq!(o.largest_succeeded, Some(1.0));
-        assert_eq!(seen.iter().map(|s| s.0).collect::<Vec<_>>(), [0.0, 0.3, 0.6, 0.9, 1.0]);
+        assert_eq!(
+            seen.iter().map(|s| s.0).collect::<Vec<_>>(),
+            [0.0, 0.3, 0.6, 0.9, 1.0]
+        );
         let (o, seen) = trail(spec(0.3, 0.1, 1.0), -1.0, -1.0);
         assert_eq!(seen.len(), 1);
         assert_eq!(o.largest_succeeded, None);
