@@ -799,7 +799,11 @@ fn nack(acks: Vec<Option<Ack>>, e: &sqlx::Error) {
 async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>, sqlx::Error> {
     let mut published: Vec<StoreEvent> = Vec::with_capacity(ops.len());
     {
-        let mut tx = pool.begin().await?;
+        // IMMEDIATE: take the write lock first (waiting up to the busy
+        // timeout), so that a commit by another connection (the studies
+        // coordinator) between this batch's first read and first write
+        // cannot fail it with SQLITE_BUSY_SNAPSHOT.
+        let mut tx = pool.begin_with("BEGIN IMMEDIATE").await?;
         let mut last_progress: HashMap<String, ProgressEvent> = HashMap::new();
         for op in ops {
             match op {

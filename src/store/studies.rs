@@ -142,6 +142,9 @@ pub struct StudyFilter {
     pub offset: u32,
 }
 
+/// Study transactions read, then write: take the write lock up front.
+const IMMEDIATE: &str = "BEGIN IMMEDIATE";
+
 const STUDY_BY_ID: &str =
     "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
      FROM studies WHERE id = ?";
@@ -238,7 +241,7 @@ impl Store {
     ) -> Result<(), StoreError> {
         let spec_json =
             serde_json::to_string(spec).map_err(|e| StoreError::Decode(e.to_string()))?;
-        let mut tx = self.pool.begin().await?;
+        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
         sqlx::query(
             "INSERT INTO studies (id, name, kind, status, spec_json, created_at) VALUES (?, ?, ?, ?, ?, ?)",
         )
@@ -266,7 +269,7 @@ impl Store {
 
     /// Add a point to a study (a threshold attempt).
     pub async fn insert_point(&self, study_id: &str, p: &NewPoint) -> Result<(), StoreError> {
-        let mut tx = self.pool.begin().await?;
+        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
         insert_point_tx(&mut tx, study_id, p).await?;
         tx.commit().await?;
         Ok(())
@@ -294,7 +297,7 @@ impl Store {
 
     /// Take a finished point in: its row, and a `point` event. Returns the event id.
     pub async fn record_point(&self, study_id: &str, row: &PointRow) -> Result<u64, StoreError> {
-        let mut tx = self.pool.begin().await?;
+        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
         let d = row.design;
         let changed = sqlx::query(
             "UPDATE study_points SET status = ?, iterations = ?, mass_kg = ?, max_q_pa = ?,
@@ -331,7 +334,7 @@ impl Store {
         status: StudyStatus,
         threshold: Option<&Value>,
     ) -> Result<(), StoreError> {
-        let mut tx = self.pool.begin().await?;
+        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
         let finished_at = status.is_terminal().then(now_rfc3339);
         let changed = sqlx::query(
             "UPDATE studies SET status = ?, finished_at = COALESCE(?, finished_at),
