@@ -50,13 +50,23 @@ fn links(id: &str) -> Value {
     })
 }
 
+/// The stored status, except that a queued study whose first point has
+/// started reads `running` at once (the coordinator records it shortly).
+fn status_of(st: &StudyRecord, rows: &[PointRow]) -> StudyStatus {
+    if st.status == StudyStatus::Queued && rows.iter().any(|r| r.status != "queued") {
+        StudyStatus::Running
+    } else {
+        st.status
+    }
+}
+
 fn summary(st: &StudyRecord, rows: &[PointRow]) -> Value {
     json!({
         "id": st.id,
         "name": st.name,
         "owner": st.owner,
         "kind": st.spec.kind().as_str(),
-        "status": st.status,
+        "status": status_of(st, rows),
         "created_at": st.created_at,
         "finished_at": st.finished_at,
         "paths": st.spec.paths(),

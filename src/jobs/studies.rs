@@ -94,21 +94,23 @@ impl Studies {
             if let Err(e) = self.reconcile_all().await {
                 error!(error = %e, "study reconcile failed");
             }
-            tokio::select! {
-                _ = shutdown.cancelled() => return,
-                _ = self.inner.notify.notified() => {}
-                _ = tick.tick() => {}
-                r = sub.recv() => match r {
-                    Ok(ev) => {
-                        if !matches!(ev.kind, EventKind::Status { .. }) {
-                            continue;
+            // Wait for a job status change (progress events do not count).
+            loop {
+                tokio::select! {
+                    _ = shutdown.cancelled() => return,
+                    _ = self.inner.notify.notified() => break,
+                    _ = tick.tick() => break,
+                    r = sub.recv() => match r {
+                        Ok(ev) if matches!(ev.kind, EventKind::Status { .. }) => {
+                            // Take in everything already waiting before reconciling.
+                            while sub.try_recv().is_ok() {}
+                            break;
                         }
-                        // Take in everything already waiting before reconciling.
-                        while let Ok(_ev) = sub.try_recv() {}
-                    }
-                    Err(broadcast::error::RecvError::Lagged(_)) => {}
-                    Err(broadcast::error::RecvError::Closed) => return,
-                },
+                        Ok(_) => continue,
+                        Err(broadcast::error::RecvError::Lagged(_)) => break,
+                        Err(broadcast::error::RecvError::Closed) => return,
+                    },
+                }
             }
         }
     }
