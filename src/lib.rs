@@ -21,4 +21,5 @@ pub mod dynamics;
 pub mod jobs;
 pub mod simulator;
 pub mod store;
+pub mod study;
 pub mod team;

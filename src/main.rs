@@ -1,4 +1,6 @@
-//! The `edlopt` command line: `serve`, `solve`, `simulate`, `token`, `gc`.
+//! The `edlopt` command line: `serve`, `solve`, `simulate`, `study`, `token`, `gc`.
+
+mod cli;
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -51,6 +53,8 @@ enum Command {
         #[arg(long)]
         warm_start: Option<PathBuf>,
     },
+    /// Run a study (a grid sweep or a threshold search) in-process; prints the results table.
+    Study(cli::study::StudyArgs),
     /// Simulate a case's first guess (no optimisation).
     Simulate {
         case: PathBuf,
@@ -71,6 +75,7 @@ fn main() -> Result<()> {
         Command::Serve(args) => edlopt::api::serve_blocking(args),
         Command::Token(cmd) => edlopt::team::cli::token(cmd),
         Command::Gc(args) => edlopt::team::cli::gc(args),
+        Command::Study(args) => cli::study::run(args),
         Command::Solve {
             case,
             output,

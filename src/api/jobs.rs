@@ -64,6 +64,9 @@ pub struct JobSummary<'a> {
     pub owner: &'a str,
     pub tags: &'a [String],
     pub annotation_version: u32,
+    /// The study this job is a point of (issue 14), and its index there.
+    pub study_id: Option<&'a str>,
+    pub study_index: Option<u32>,
 }
 
 impl<'a> From<&'a JobRecord> for JobSummary<'a> {
@@ -82,6 +85,8 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
             owner: &r.owner,
             tags: &r.tags,
             annotation_version: r.annotation_version,
+            study_id: r.study_id.as_deref(),
+            study_index: r.study_index,
         }
     }
 }
@@ -337,6 +342,7 @@ pub async fn list(
         name: param(&q, "name").map(str::to_string),
         owner: param(&q, "owner").map(str::to_string),
         tags,
+        study_id: param(&q, "study_id").map(str::to_string),
         limit,
         offset,
     };

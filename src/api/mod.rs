@@ -8,6 +8,7 @@ pub mod error;
 pub mod http;
 pub mod jobs;
 pub mod sse;
+pub mod studies;
 pub mod tokens;
 
 use std::path::PathBuf;
@@ -103,6 +104,8 @@ pub struct AppState {
     pub config: Arc<ServiceConfig>,
     /// Identity of requests (issue 13).
     pub auth: Arc<auth::Auth>,
+    /// The studies coordinator (issue 14).
+    pub studies: crate::jobs::studies::Studies,
 }
 
 /// The service's own routes (without the dashboard, without state).
@@ -134,6 +137,7 @@ pub fn api_router() -> Router<AppState> {
         )
         .route("/healthz", get(healthz))
         .route("/openapi.yaml", get(openapi))
+        .merge(studies::router())
 }
 
 /// The full application: API + dashboard, with state and layers.
@@ -327,8 +331,11 @@ pub async fn serve(
         tokio::runtime::Handle::current(),
         Duration::from_secs(args.max_job_seconds.max(1)),
     );
+    let studies = crate::jobs::studies::Studies::new(store.clone(), queue.clone());
+    let coordinator = studies.start(shutdown.clone());
     let state = AppState {
         store: store.clone(),
+        studies,
         queue,
         shutdown: shutdown.clone(),
         config: Arc::new(ServiceConfig {
@@ -356,6 +363,7 @@ pub async fn serve(
     )
     .await;
     info!("HTTP server stopped; stopping workers");
+    let _ = coordinator.await;
     let stopped = tokio::task::spawn_blocking(move || pool.shutdown(Duration::from_secs(30)))
         .await
         .unwrap_or(false);

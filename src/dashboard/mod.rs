@@ -16,6 +16,7 @@
 //! Everything is embedded in the binary: no CDN, works offline.
 
 pub mod plots;
+pub mod studies;
 
 use std::collections::HashMap;
 use std::convert::Infallible;
@@ -44,6 +45,7 @@ const INDEX_HTML: &str = include_str!("assets/index.html");
 const APP_JS: &str = include_str!("assets/app.js");
 const APP_CSS: &str = include_str!("assets/app.css");
 const FAVICON_SVG: &str = include_str!("assets/favicon.svg");
+const STUDIES_JS: &str = include_str!("assets/studies.js");
 
 /// Example cases offered by the submit form.
 const EXAMPLES: [(&str, &str); 6] = [
@@ -95,6 +97,7 @@ pub fn router() -> Router<AppState> {
         .route("/dashboard/events", get(list_events))
         .route("/dashboard/plots/{id}/{figure}", get(job_plot))
         .route("/dashboard/compare/{figure}", get(compare_plot))
+        .merge(studies::router())
 }
 
 /// Content-Security-Policy of the HTML shell: scripts only from this
@@ -105,7 +108,7 @@ pub const HTML_CSP: &str = "default-src 'self'; script-src 'self'; style-src 'se
      img-src 'self' data:; connect-src 'self'; object-src 'none'; base-uri 'none'; \
      frame-ancestors 'none'; form-action 'self'";
 
-fn html_page() -> Response {
+pub(crate) fn html_page() -> Response {
     let palette = serde_json::to_string(&plots::PALETTE).unwrap_or_else(|_| "[]".into());
     // The palette is a JSON list of "#RRGGBB" strings: nothing to escape in an attribute
     // delimited by single quotes.
@@ -135,6 +138,7 @@ async fn page_with_id(Path(_id): Path<String>) -> Response {
 async fn asset(Path(file): Path<String>) -> Response {
     let (body, mime) = match file.as_str() {
         "app.js" => (APP_JS, "text/javascript; charset=utf-8"),
+        "studies.js" => (STUDIES_JS, "text/javascript; charset=utf-8"),
         "app.css" => (APP_CSS, "text/css; charset=utf-8"),
         "favicon.svg" => (FAVICON_SVG, "image/svg+xml"),
         _ => return (StatusCode::NOT_FOUND, "no such asset").into_response(),
@@ -159,7 +163,7 @@ async fn examples() -> Response {
 }
 
 /// An SVG response; `cache` for figures that cannot change any more.
-fn svg(status: StatusCode, body: String, cache: bool) -> Response {
+pub(crate) fn svg(status: StatusCode, body: String, cache: bool) -> Response {
     let cache = if cache {
         "private, max-age=3600"
     } else {
@@ -180,11 +184,11 @@ fn svg(status: StatusCode, body: String, cache: bool) -> Response {
     resp
 }
 
-fn svg_message(status: StatusCode, message: &str, height: u32) -> Response {
+pub(crate) fn svg_message(status: StatusCode, message: &str, height: u32) -> Response {
     svg(status, plots::message_svg(message, height), false)
 }
 
-fn svg_error(e: impl std::fmt::Display) -> Response {
+pub(crate) fn svg_error(e: impl std::fmt::Display) -> Response {
     tracing::error!(error = %e, "dashboard figure failed");
     svg_message(
         StatusCode::INTERNAL_SERVER_ERROR,
@@ -194,7 +198,7 @@ fn svg_error(e: impl std::fmt::Display) -> Response {
 }
 
 /// `"altitude.svg"` -> `"altitude"`.
-fn figure_name(file: &str) -> &str {
+pub(crate) fn figure_name(file: &str) -> &str {
     file.strip_suffix(".svg").unwrap_or(file)
 }
 

@@ -38,6 +38,8 @@ use crate::team::{Action, ResourceKind};
 
 pub mod team;
 
+pub mod studies;
+
 /// Statuses a job may have.
 pub const STATUSES: [&str; 9] = [
     "queued",
@@ -212,6 +214,9 @@ pub struct JobRecord {
     pub tags: Vec<String>,
     /// For an imported job: where it came from (`{"server", "job_id"}`).
     pub source: Option<Value>,
+    /// The study this job is a point of, and its index there.
+    pub study_id: Option<String>,
+    pub study_index: Option<u32>,
 }
 
 impl JobRecord {
@@ -259,6 +264,8 @@ pub struct ListFilter {
     pub owner: Option<String>,
     /// Jobs carrying every one of these tags.
     pub tags: Vec<String>,
+    /// Only the points of this study.
+    pub study_id: Option<String>,
     pub limit: u32,
     pub offset: u32,
 }
@@ -273,6 +280,8 @@ enum WriteOp {
         idempotency_key: Option<String>,
         owner: String,
         at: String,
+        /// `(study id, point index)` of a study's child job.
+        study: Option<(String, u32)>,
         ack: Option<Ack>,
     },
     Started {
@@ -440,6 +449,18 @@ impl Store {
             .await
     }
 
+    /// Store a new `queued` job that is point `study.1` of study `study.0`
+    /// (owned by `local` until studies carry owners).
+    pub async fn insert_job_in(
+        &self,
+        id: &str,
+        case: &Case,
+        study: Option<(String, u32)>,
+    ) -> Result<(), StoreError> {
+        self.insert_job_full(id, case, crate::team::LOCAL_OWNER, None, study)
+            .await
+    }
+
     /// Store a new `queued` job owned by `owner`, under an idempotency key
     /// if given ([`StoreError::Conflict`] if a job already has it); returns
     /// once it is committed.
@@ -449,6 +470,18 @@ impl Store {
         case: &Case,
         owner: &str,
         idempotency_key: Option<&str>,
+    ) -> Result<(), StoreError> {
+        self.insert_job_full(id, case, owner, idempotency_key, None)
+            .await
+    }
+
+    async fn insert_job_full(
+        &self,
+        id: &str,
+        case: &Case,
+        owner: &str,
+        idempotency_key: Option<&str>,
+        study: Option<(String, u32)>,
     ) -> Result<(), StoreError> {
         let case_json =
             serde_json::to_string(case).map_err(|e| StoreError::Encode(e.to_string()))?;
@@ -461,6 +494,7 @@ impl Store {
                 idempotency_key: idempotency_key.map(str::to_string),
                 owner: owner.to_string(),
                 at: now_rfc3339(),
+                study,
                 ack: Some(ack),
             })
             .await
@@ -615,6 +649,7 @@ impl Store {
             .bind(tags.len() as i64)
             .bind(&tags_json)
             .bind(ResourceKind::Job)
+            .bind(f.study_id.as_deref())
             .fetch_all(&self.pool)
             .await?;
         let total: i64 = sqlx::query_scalar(JOB_COUNT)
@@ -625,6 +660,7 @@ impl Store {
             .bind(tags.len() as i64)
             .bind(&tags_json)
             .bind(ResourceKind::Job)
+            .bind(f.study_id.as_deref())
             .fetch_one(&self.pool)
             .await?;
         let mut jobs = rows
@@ -837,23 +873,24 @@ async fn compress_legacy_results(pool: &SqlitePool) -> Result<(), StoreError> {
 // purges them.
 const JOB_SELECT_BY_ID: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
      progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
-     owner, note, annotation_version, source_json
+     owner, note, annotation_version, source_json, study_id, study_index
      FROM jobs WHERE id = ? AND deleted_at IS NULL";
 
 const JOB_SELECT_BY_KEY: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
      progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
-     owner, note, annotation_version, source_json
+     owner, note, annotation_version, source_json, study_id, study_index
      FROM jobs WHERE idempotency_key = ?";
 
 const JOB_LIST: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
      progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
-     owner, note, annotation_version, source_json
+     owner, note, annotation_version, source_json, study_id, study_index
      FROM jobs
      WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
        AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
        AND deleted_at IS NULL AND (?6 IS NULL OR owner = ?6)
        AND (?7 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?9 AND t.resource_id = jobs.id
                         AND t.tag IN (SELECT value FROM json_each(?8))) = ?7)
+       AND (?10 IS NULL OR study_id = ?10)
      ORDER BY seq DESC LIMIT ?4 OFFSET ?5";
 
 const JOB_COUNT: &str = "SELECT COUNT(*) FROM jobs
@@ -861,7 +898,8 @@ const JOB_COUNT: &str = "SELECT COUNT(*) FROM jobs
        AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
        AND deleted_at IS NULL AND (?4 IS NULL OR owner = ?4)
        AND (?5 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?7 AND t.resource_id = jobs.id
-                        AND t.tag IN (SELECT value FROM json_each(?6))) = ?5)";
+                        AND t.tag IN (SELECT value FROM json_each(?6))) = ?5)
+       AND (?8 IS NULL OR study_id = ?8)";
 
 fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
     let id: String = r.get(0);
@@ -895,6 +933,10 @@ fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
         source: r
             .get::<Option<String>, _>(19)
             .and_then(|s| serde_json::from_str(&s).ok()),
+        study_id: r.get(20),
+        study_index: r
+            .get::<Option<i64>, _>(21)
+            .and_then(|i| u32::try_from(i).ok()),
     })
 }
 
@@ -1066,7 +1108,11 @@ fn nack(acks: Vec<Option<Ack>>, e: &sqlx::Error) {
 async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>, sqlx::Error> {
     let mut published: Vec<StoreEvent> = Vec::with_capacity(ops.len());
     {
-        let mut tx = pool.begin().await?;
+        // IMMEDIATE: take the write lock first (waiting up to the busy
+        // timeout), so that a commit by another connection (the studies
+        // coordinator) between this batch's first read and first write
+        // cannot fail it with SQLITE_BUSY_SNAPSHOT.
+        let mut tx = pool.begin_with("BEGIN IMMEDIATE").await?;
         let mut last_progress: HashMap<String, ProgressEvent> = HashMap::new();
         for op in ops {
             match op {
@@ -1077,12 +1123,13 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     idempotency_key,
                     owner,
                     at,
+                    study,
                     ..
                 } => {
                     sqlx::query(
                         "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at,
-                           idempotency_key, owner)
-                         VALUES (?, ?, ?, 'queued', ?, ?, ?, ?, ?)",
+                           idempotency_key, owner, study_id, study_index)
+                         VALUES (?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?, ?)",
                     )
                     .bind(id)
                     .bind(&case.name)
@@ -1092,6 +1139,8 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     .bind(at)
                     .bind(idempotency_key)
                     .bind(owner)
+                    .bind(study.as_ref().map(|s| s.0.clone()))
+                    .bind(study.as_ref().map(|s| i64::from(s.1)))
                     .execute(&mut *tx)
                     .await?;
                     team::record_tx(

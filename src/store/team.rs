@@ -443,8 +443,7 @@ impl Store {
     pub async fn import_job(&self, job: &ImportedJob<'_>) -> Result<(), StoreError> {
         let case_json =
             serde_json::to_string(job.case).map_err(|e| StoreError::Decode(e.to_string()))?;
-        let result_json =
-            serde_json::to_string(job.result).map_err(|e| StoreError::Decode(e.to_string()))?;
+        let encoded = super::blob::encode(job.result)?;
         let status = job.result.status.as_str();
         let at = now_rfc3339();
         let finite = |v: f64| v.is_finite().then_some(v);
@@ -507,11 +506,15 @@ impl Store {
             .execute(&mut *tx)
             .await?;
         }
-        sqlx::query("INSERT INTO results (job_id, json) VALUES (?, ?)")
-            .bind(job.id)
-            .bind(&result_json)
-            .execute(&mut *tx)
-            .await?;
+        sqlx::query(
+            "INSERT INTO results (job_id, encoding, data, summary_json) VALUES (?, ?, ?, ?)",
+        )
+        .bind(job.id)
+        .bind(super::blob::DEFLATE)
+        .bind(&encoded.data)
+        .bind(&encoded.summary_json)
+        .execute(&mut *tx)
+        .await?;
         // The documented event ids: queued 4n (n = 0 at submission), final 4n+2.
         for (event_id, st) in [(0u64, "queued"), (4 * u64::from(next) + 2, status)] {
             sqlx::query(

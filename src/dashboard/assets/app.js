@@ -339,6 +339,10 @@
     else if (p === '/compare') { nav = 'compare'; view = () => compareView(); }
     else if (p === '/submit') { nav = 'submit'; view = () => submitView(); }
     else if (p === '/signin') { view = () => signInView(); }
+    else if (window.EDLOPT_STUDIES && (p === '/studies' || p.startsWith('/studies/'))) {
+      nav = 'studies';
+      view = () => window.EDLOPT_STUDIES.view(p, { h, api, fmt, notice, loadPlot, figureCard, kvTable, badge, when, setLive, isTerminal, $ });
+    }
     else view = () => { $('#app').append(notice('No such page.', 'bad')); };
     $$('.topbar nav a').forEach((a) => a.classList.toggle('active', a.dataset.nav === nav));
     const signOutBtn = $('#sign-out');
@@ -774,6 +778,8 @@
       h('h1', { id: 'job-name' }, jobLabel(job)), statusBox,
       h('span', { class: 'sub mono', title: 'job id' }, id),
       h('span', { class: 'sub', id: 'job-owner', title: 'owner' }, `owner ${job.owner}`),
+      job.study_id ? h('a', { class: 'study-link', id: 'job-study', href: `/studies/${encodeURIComponent(job.study_id)}` },
+        `point ${job.study_index} of study ${shortId(job.study_id)}`) : null,
       h('span', { class: 'spacer' }),
       copyLink(),
       cancelBtn,
