@@ -17,8 +17,11 @@ cleanup() {
 }
 trap cleanup EXIT
 # Short jobs: schemathesis submits many valid cases, each solved for real.
+# Without identity (`--auth off`): a token schemathesis could revoke or demote
+# mid-run would turn every later check into a 401. The 401/403 rules are
+# tested on their own (tests/service_team.rs, tests/service_openapi.rs).
 target/debug/edlopt serve --bind 127.0.0.1:0 --database "$WORK/st.db" --workers 1 \
-  --max-job-seconds 1 --max-queued-jobs 50 >"$WORK/out" 2>"$WORK/log" &
+  --auth off --max-job-seconds 1 --max-queued-jobs 50 >"$WORK/out" 2>"$WORK/log" &
 PID=$!
 for _ in $(seq 1 300); do
   ADDR=$(sed -n 's/^edlopt listening on //p' "$WORK/out")
