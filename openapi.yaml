@@ -647,8 +647,11 @@ paths:
       parameters:
         - name: status
           in: query
+          description: Only studies in this status (empty, no filter).
           schema:
-            $ref: '#/components/schemas/StudyStatus'
+            anyOf:
+              - $ref: '#/components/schemas/StudyStatus'
+              - const: ''
         - name: owner
           in: query
           description: Only this owner's studies (every study is `local` until issue 13's owners land).
@@ -661,10 +664,11 @@ paths:
             type: string
         - name: limit
           in: query
+          description: Page size; values above 500 are served as 500 (the response's `limit` says so).
           schema:
             type: integer
             minimum: 0
-            maximum: 500
+            maximum: 4294967295
             default: 50
         - name: offset
           in: query
@@ -1072,18 +1076,19 @@ components:
       required: [version]
       properties:
         tags:
-          type: array
+          type: [array, 'null']
           maxItems: 32
           items:
             $ref: '#/components/schemas/Tag'
-          description: Replaces the tags (sorted, repeats dropped).
+          description: Replaces the tags (sorted, repeats dropped); absent or null leaves them.
         note:
-          type: string
+          type: [string, 'null']
           maxLength: 65536
-          description: Markdown, at most 64 KiB.
+          description: Markdown, at most 64 KiB; absent or null leaves it.
         version:
           type: integer
           minimum: 0
+          maximum: 4294967295
     Annotations:
       type: object
       required: [owner, tags, note, annotation_version]

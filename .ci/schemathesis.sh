@@ -17,11 +17,13 @@ cleanup() {
 }
 trap cleanup EXIT
 # Short jobs: schemathesis submits many valid cases, each solved for real.
-# Without identity (`--auth off`): a token schemathesis could revoke or demote
-# mid-run would turn every later check into a 401. The 401/403 rules are
-# tested on their own (tests/service_team.rs, tests/service_openapi.rs).
+# With identity, as served by default: every request carries an admin token
+# made by the real `edlopt token create` (its name is one schemathesis will
+# not generate, so it is never revoked mid-run); schemathesis' own
+# authentication checks send none or a bad one and expect the 401.
+TOKEN=$(target/debug/edlopt token create --database "$WORK/st.db" --name schemathesis-ci-admin --role admin | tail -n 1)
 target/debug/edlopt serve --bind 127.0.0.1:0 --database "$WORK/st.db" --workers 1 \
-  --auth off --max-job-seconds 1 --max-queued-jobs 50 >"$WORK/out" 2>"$WORK/log" &
+  --max-job-seconds 1 --max-queued-jobs 50 >"$WORK/out" 2>"$WORK/log" &
 PID=$!
 for _ in $(seq 1 300); do
   ADDR=$(sed -n 's/^edlopt listening on //p' "$WORK/out")
@@ -31,7 +33,7 @@ done
 [ -n "$ADDR" ] || { cat "$WORK/log"; exit 1; }
 set +e
 "$VENV/bin/st" --config-file .ci/schemathesis.toml run openapi.yaml --url "$ADDR" \
-  --checks all --workers 1 \
+  --checks all --workers 1 -H "Authorization: Bearer $TOKEN" \
   --max-examples "${EDLOPT_ST_MAX_EXAMPLES:-25}" --seed 12 "$@"
 RC=$?
 set -e

@@ -68,7 +68,8 @@ pub(crate) fn parse_body<T: serde::de::DeserializeOwned>(bytes: &[u8]) -> Result
 struct PatchBody {
     tags: Option<Vec<String>>,
     note: Option<String>,
-    version: Option<u32>,
+    /// A JSON number: `3` and `3.0` are the same integer to JSON Schema.
+    version: Option<f64>,
 }
 
 fn annotations_json(a: &Annotations) -> Value {
@@ -84,6 +85,13 @@ pub fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
             "required: the annotation_version the change is based on (GET the job first)",
         ));
     };
+    if !(version >= 0.0 && version.fract() == 0.0 && version <= f64::from(u32::MAX)) {
+        return Err(TeamError::invalid(
+            "version",
+            "must be a whole number from 0 to 4294967295",
+        ));
+    }
+    let version = version as u32;
     let tags = body
         .tags
         .map(|t| team::normalise_tags(&t))

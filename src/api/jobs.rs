@@ -280,13 +280,14 @@ pub async fn submit(
     ))
 }
 
-fn param<'a>(q: &'a HashMap<String, String>, name: &str) -> Option<&'a str> {
+/// A query parameter; empty counts as absent (an empty filter is no filter).
+pub(super) fn param<'a>(q: &'a HashMap<String, String>, name: &str) -> Option<&'a str> {
     q.get(name).map(String::as_str).filter(|s| !s.is_empty())
 }
 
 /// An integer parameter; empty (`limit=`) is an error, not "absent", as in
 /// the spec (an empty filter, by contrast, means no filter).
-fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Option<u32>, ApiError> {
+pub(super) fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Option<u32>, ApiError> {
     q.get(name)
         .map(|s| {
             s.parse::<u32>().map_err(|_| ApiError::BadQuery {

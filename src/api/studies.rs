@@ -23,6 +23,7 @@ use tokio_stream::wrappers::ReceiverStream;
 
 use super::AppState;
 use super::error::ApiError;
+use super::jobs::{int_param, param};
 use crate::case::CaseError;
 use crate::jobs::studies::StudyCancel;
 use crate::store::studies::{PointRecord, StudyFilter, StudyRecord, StudyStatus};
@@ -144,21 +145,6 @@ async fn submit(
         Json(detail_json(&st, &points)),
     )
         .into_response())
-}
-
-fn param<'a>(q: &'a HashMap<String, String>, name: &str) -> Option<&'a str> {
-    q.get(name).map(String::as_str).filter(|s| !s.is_empty())
-}
-
-fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Option<u32>, ApiError> {
-    param(q, name)
-        .map(|s| {
-            s.parse::<u32>().map_err(|_| ApiError::BadQuery {
-                field: name.to_string(),
-                message: format!("{s:?} is not a non-negative integer"),
-            })
-        })
-        .transpose()
 }
 
 /// `GET /v1/studies`
