@@ -15,7 +15,7 @@ use tracing::info;
 
 use super::AppState;
 use super::auth::TeamError;
-use super::error::ApiError;
+use super::error::{ApiError, body_or};
 use super::jobs::links;
 use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
@@ -40,13 +40,11 @@ async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
 }
 
 fn body_bytes(body: Result<Bytes, BytesRejection>) -> Result<Bytes, ApiError> {
-    body.map_err(|r| {
-        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
-            ApiError::PayloadTooLarge
-        } else {
-            TeamError::invalid("(body)", r.body_text()).into()
-        }
-    })
+    body_or(body, ApiError::PayloadTooLarge, invalid_body)
+}
+
+fn invalid_body(why: String) -> ApiError {
+    TeamError::invalid("(body)", why).into()
 }
 
 /// Parse a JSON body into `T`, naming the failing field.
@@ -378,13 +376,7 @@ pub async fn import(
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
     who.require(Role::Editor)?;
-    let bytes = body.map_err(|r| {
-        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
-            ApiError::from(TeamError::BundleTooLarge)
-        } else {
-            TeamError::invalid("(body)", r.body_text()).into()
-        }
-    })?;
+    let bytes = body_or(body, TeamError::BundleTooLarge.into(), invalid_body)?;
     let bundle: Bundle = parse_body(&bytes)?;
     if bundle.format != BUNDLE_FORMAT {
         return Err(TeamError::invalid(

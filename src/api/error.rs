@@ -71,6 +71,23 @@ pub enum ApiError {
     Team(#[from] super::auth::TeamError),
 }
 
+/// A request body, or the error its rejection earns: `too_large` past the
+/// route's body limit, `invalid(reason)` for any other (each route names
+/// its own field and error kind).
+pub fn body_or(
+    body: Result<axum::body::Bytes, axum::extract::rejection::BytesRejection>,
+    too_large: ApiError,
+    invalid: impl FnOnce(String) -> ApiError,
+) -> Result<axum::body::Bytes, ApiError> {
+    body.map_err(|r| {
+        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
+            too_large
+        } else {
+            invalid(r.body_text())
+        }
+    })
+}
+
 impl ApiError {
     pub fn status_code(&self) -> StatusCode {
         match self {

@@ -13,7 +13,7 @@ use serde_json::{Value, json};
 use tracing::info;
 
 use super::AppState;
-use super::error::ApiError;
+use super::error::{ApiError, body_or};
 use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
 use crate::result::{ProgressEvent, TrajectoryOut};
@@ -193,12 +193,8 @@ pub async fn submit(
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
     who.require(Role::Editor)?;
-    let body = body.map_err(|r| {
-        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
-            ApiError::PayloadTooLarge
-        } else {
-            ApiError::InvalidCase(CaseError::new("(case)", r.body_text()))
-        }
+    let body = body_or(body, ApiError::PayloadTooLarge, |why| {
+        CaseError::new("(case)", why).into()
     })?;
     require_json(&headers)?;
     let key = idempotency_key(&headers)?;

@@ -22,7 +22,7 @@ use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
 use super::AppState;
-use super::error::ApiError;
+use super::error::{ApiError, body_or};
 use super::jobs::{int_param, param};
 use crate::case::CaseError;
 use crate::jobs::studies::StudyCancel;
@@ -122,12 +122,8 @@ async fn submit(
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
     who.require(Role::Editor)?;
-    let body = body.map_err(|r| {
-        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
-            ApiError::PayloadTooLarge
-        } else {
-            ApiError::InvalidStudy(CaseError::new("(study)", r.body_text()))
-        }
+    let body = body_or(body, ApiError::PayloadTooLarge, |why| {
+        ApiError::InvalidStudy(CaseError::new("(study)", why))
     })?;
     let text = std::str::from_utf8(&body).map_err(|_| {
         ApiError::InvalidStudy(CaseError::new("(study)", "the body must be UTF-8 JSON"))
