@@ -32,7 +32,8 @@ info:
     a missing, unknown or revoked token is 401 with `WWW-Authenticate:
     Bearer`, a role too low 403. Roles: `viewer` reads everything;
     `editor` also submits and imports, and annotates, cancels and deletes
-    its own jobs; `admin` does so on anyone's and manages tokens. A server
+    its own jobs and studies; `admin` does so on anyone's and manages
+    tokens. A server
     started with `--auth off` needs no token and acts as `local`, an admin.
     The dashboard's session cookie is accepted too (state-changing cookie
     requests must be same-origin).
@@ -654,14 +655,18 @@ paths:
               - const: ''
         - name: owner
           in: query
-          description: Only this owner's studies (every study is `local` until issue 13's owners land).
+          description: Only this owner's studies (a token name, or `local`).
           schema:
             type: string
         - name: tag
           in: query
-          description: Only studies with this tag (studies carry no tags until issue 13; a tag matches none).
+          description: Studies carrying every one of these tags (repeat the parameter).
+          style: form
+          explode: true
           schema:
-            type: string
+            type: array
+            items:
+              $ref: '#/components/schemas/Tag'
         - name: limit
           in: query
           description: Page size; values above 500 are served as 500 (the response's `limit` says so).
@@ -702,6 +707,77 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/StudyDetail'
+        '404':
+          $ref: '#/components/responses/NotFound'
+    patch:
+      operationId: annotateStudy
+      summary: Change the study's tags and/or note (owner or admin).
+      description: |
+        As `PATCH /v1/jobs/{id}`: `version` is the `annotation_version` the
+        change is based on; a stale one is refused with 409 and the current
+        annotations. Each change increments `annotation_version` and is
+        recorded (actor) in the study's history.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/AnnotationPatch'
+      responses:
+        '200':
+          description: The annotations after the change.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Annotations'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/VersionConflict'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '422':
+          $ref: '#/components/responses/InvalidField'
+    delete:
+      operationId: deleteStudy
+      summary: Delete the study and its child jobs (owner or admin); a running study is cancelled first.
+      description: |
+        A study still queued or running is cancelled first (its queued and
+        running points with it). Then the study and its child jobs leave
+        every list (`GET /v1/jobs` too) and their routes answer 404. Their
+        rows stay until `edlopt gc --deleted-older-than AGE` purges the study
+        with its children, points and events.
+      responses:
+        '204':
+          description: Deleted.
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+  /v1/studies/{id}/history:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    get:
+      operationId: getStudyHistory
+      summary: Who did what to the study (submit, cancel, annotate), oldest first.
+      description: |
+        The study's actions with their actor. Its points' status changes are
+        in their jobs' histories (`GET /v1/jobs/{id}/history`).
+      responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '200':
+          description: The history.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/History'
         '404':
           $ref: '#/components/responses/NotFound'
   /v1/studies/{id}/results:
@@ -770,7 +846,7 @@ paths:
       - $ref: '#/components/parameters/StudyId'
     post:
       operationId: cancelStudy
-      summary: Cancel queued and running points; finished points stay.
+      summary: Cancel queued and running points (owner or admin); finished points stay.
       responses:
         '401':
           $ref: '#/components/responses/Unauthorized'
@@ -1661,13 +1737,23 @@ components:
         reached_max: {type: boolean}
     StudySummary:
       type: object
-      required: [id, name, owner, kind, status, created_at, finished_at, paths, total_points, counts, threshold, links]
+      required: [id, name, owner, tags, note, annotation_version, kind, status, created_at, finished_at, paths, total_points, counts, threshold, links]
       properties:
         id: {type: string, format: uuid}
         name: {type: string}
         owner:
           type: string
-          description: '`local` until issue 13 (owners) lands.'
+          description: The submitting token's name (`local` with `--auth off`); the study's child jobs have the same owner.
+        tags:
+          type: array
+          items:
+            $ref: '#/components/schemas/Tag'
+        note:
+          type: string
+          description: Markdown, at most 64 KiB.
+        annotation_version:
+          type: integer
+          minimum: 0
         kind:
           type: string
           enum: [grid, threshold]
@@ -1692,6 +1778,7 @@ components:
             results: {type: string}
             events: {type: string}
             cancel: {type: string}
+            history: {type: string}
             jobs: {type: string}
             dashboard: {type: string}
     StudyDetail:

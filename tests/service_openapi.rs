@@ -181,7 +181,7 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             checked += 1;
         }
     }
-    assert_eq!(checked, 25, "documented operations");
+    assert_eq!(checked, 28, "documented operations");
 
     // Documented error responses that need a particular state.
     let unknown = "00000000-0000-4000-8000-000000000000";
@@ -191,7 +191,10 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
         ("post", format!("/v1/jobs/{id}/cancel"), "409"),
         ("get", "/v1/jobs?status=nope".to_string(), "400"),
         ("get", format!("/v1/studies/{unknown}"), "404"),
+        ("get", format!("/v1/studies/{unknown}/history"), "404"),
+        ("delete", format!("/v1/studies/{unknown}"), "404"),
         ("get", "/v1/studies?status=nope".to_string(), "400"),
+        ("get", "/v1/studies?tag=no%20space".to_string(), "400"),
     ] {
         let templ = path
             .split('?')
@@ -204,10 +207,10 @@ async fn every_documented_operation_answers_as_documented_and_nothing_else_does(
             op["responses"].get(status).is_some(),
             "{method} {templ} does not document {status}"
         );
-        let r = if method == "get" {
-            c.get(s.url(&path))
-        } else {
-            c.post(s.url(&path))
+        let r = match method {
+            "get" => c.get(s.url(&path)),
+            "delete" => c.delete(s.url(&path)),
+            _ => c.post(s.url(&path)),
         }
         .send()
         .await
@@ -322,5 +325,5 @@ async fn without_a_token_every_v1_operation_answers_the_documented_401() {
             n += 1;
         }
     }
-    assert_eq!(n, 23, "protected operations");
+    assert_eq!(n, 26, "protected operations");
 }

@@ -315,7 +315,10 @@ async fn a_chained_grid_warm_starts_each_point_from_its_predecessor() {
             points[k]["values"]["constraints.q_max_pa"].as_f64()
         );
         assert_eq!(j["study_index"], k as u64);
+        // With `--auth off` (the harness default) the study and its points are `local`'s.
+        assert_eq!(j["owner"], "local");
     }
+    assert_eq!(v["owner"], "local");
     // Starts were strictly one after the other.
     let mut last_end = 0.0;
     for p in points {

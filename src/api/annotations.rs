@@ -1,5 +1,6 @@
 //! Team use of jobs (issue 13): annotations (`PATCH`), deletion, history,
-//! export and checked import of result bundles.
+//! export and checked import of result bundles. The annotation checks and
+//! [`annotate`] serve studies too (`api::studies`).
 
 use std::sync::atomic::AtomicBool;
 
@@ -70,7 +71,7 @@ struct PatchBody {
     version: Option<f64>,
 }
 
-fn annotations_json(a: &Annotations) -> Value {
+pub(crate) fn annotations_json(a: &Annotations) -> Value {
     json!({"owner": a.owner, "tags": a.tags, "note": a.note, "annotation_version": a.version})
 }
 
@@ -80,7 +81,7 @@ pub fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
     let Some(version) = body.version else {
         return Err(TeamError::invalid(
             "version",
-            "required: the annotation_version the change is based on (GET the job first)",
+            "required: the annotation_version the change is based on (GET the job or study first)",
         ));
     };
     if !(version >= 0.0 && version.fract() == 0.0 && version <= f64::from(u32::MAX)) {
@@ -114,7 +115,15 @@ pub fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
     })
 }
 
-/// Apply a checked patch to a resource of any kind (jobs now, studies later).
+/// The 404 of a missing resource of `kind`.
+pub(crate) fn not_found(kind: ResourceKind, id: &str) -> ApiError {
+    match kind {
+        ResourceKind::Job => ApiError::JobNotFound(id.to_string()),
+        ResourceKind::Study => ApiError::StudyNotFound(id.to_string()),
+    }
+}
+
+/// Apply a checked patch to a resource of any kind (a job or a study).
 pub async fn annotate(
     state: &AppState,
     kind: ResourceKind,
@@ -123,7 +132,7 @@ pub async fn annotate(
     patch: &AnnotationPatch,
 ) -> Result<Annotations, ApiError> {
     let Some(cur) = state.store.annotations(kind, id).await? else {
-        return Err(ApiError::JobNotFound(id.to_string()));
+        return Err(not_found(kind, id));
     };
     who.require_modify(&cur.owner, "this resource")?;
     match state.store.annotate(kind, id, patch, &who.name).await? {
@@ -134,7 +143,7 @@ pub async fn annotate(
             annotations: annotations_json(&a),
         }
         .into()),
-        AnnotateOutcome::NotFound => Err(ApiError::JobNotFound(id.to_string())),
+        AnnotateOutcome::NotFound => Err(not_found(kind, id)),
     }
 }
 

@@ -1,7 +1,8 @@
 //! `/v1/studies`: trade sweeps and feasibility thresholds as one resource
 //! (issue 14, STUDIES.md). The coordinator (`jobs::studies`) runs them; this
 //! router validates at the edge (422 naming the field, nothing queued) and
-//! reads them back.
+//! reads them back. Team use (issue 13) is the jobs' own code path with
+//! `ResourceKind::Study`: owner, tags, note, `PATCH`, `DELETE`, history.
 
 use std::collections::HashMap;
 use std::convert::Infallible;
@@ -20,21 +21,27 @@ use serde_json::{Value, json};
 use tokio::sync::broadcast::error::RecvError;
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
+use tracing::info;
 
 use super::AppState;
+use super::annotations::{annotate, annotations_json, check_patch};
 use super::error::{ApiError, body_or};
 use super::jobs::{int_param, param};
 use crate::case::CaseError;
 use crate::jobs::studies::StudyCancel;
 use crate::store::studies::{PointRecord, StudyFilter, StudyRecord, StudyStatus};
 use crate::study::{self, PointRow, StudySpec};
-use crate::team::{Identity, Role};
+use crate::team::{Identity, ResourceKind, Role};
 
 /// The studies resource.
 pub fn router() -> Router<AppState> {
     Router::new()
         .route("/v1/studies", post(submit).get(list))
-        .route("/v1/studies/{id}", get(detail))
+        .route(
+            "/v1/studies/{id}",
+            get(detail).patch(patch_study).delete(delete_study),
+        )
+        .route("/v1/studies/{id}/history", get(history))
         .route("/v1/studies/{id}/results", get(results))
         .route("/v1/studies/{id}/events", get(events))
         .route("/v1/studies/{id}/cancel", post(cancel))
@@ -47,6 +54,7 @@ fn links(id: &str) -> Value {
         "results": format!("{base}/results"),
         "events": format!("{base}/events"),
         "cancel": format!("{base}/cancel"),
+        "history": format!("{base}/history"),
         "jobs": format!("/v1/jobs?study_id={id}"),
         "dashboard": format!("/studies/{id}"),
     })
@@ -67,6 +75,9 @@ fn summary(st: &StudyRecord, rows: &[PointRow]) -> Value {
         "id": st.id,
         "name": st.name,
         "owner": st.owner,
+        "tags": st.tags,
+        "note": st.note,
+        "annotation_version": st.annotation_version,
         "kind": st.spec.kind().as_str(),
         "status": status_of(st, rows),
         "created_at": st.created_at,
@@ -129,7 +140,7 @@ async fn submit(
         ApiError::InvalidStudy(CaseError::new("(study)", "the body must be UTF-8 JSON"))
     })?;
     let spec = StudySpec::from_json(text).map_err(ApiError::InvalidStudy)?;
-    let id = state.studies.submit(&spec).await?;
+    let id = state.studies.submit(&spec, &who.name).await?;
     let (st, points) = load(&state, &id).await?;
     let mut headers = HeaderMap::new();
     if let Ok(v) = HeaderValue::from_str(&format!("/v1/studies/{id}")) {
@@ -146,8 +157,21 @@ async fn submit(
 /// `GET /v1/studies`
 async fn list(
     State(state): State<AppState>,
-    Query(q): Query<HashMap<String, String>>,
+    Query(pairs): Query<Vec<(String, String)>>,
 ) -> Result<Json<Value>, ApiError> {
+    // `tag` may repeat (studies carrying every one), as for jobs.
+    let tags: Vec<String> = pairs
+        .iter()
+        .filter(|(k, v)| k == "tag" && !v.is_empty())
+        .map(|(_, v)| v.clone())
+        .collect();
+    for t in &tags {
+        crate::team::check_tag(t).map_err(|message| ApiError::BadQuery {
+            field: "tag".into(),
+            message,
+        })?;
+    }
+    let q: HashMap<String, String> = pairs.into_iter().filter(|(k, _)| k != "tag").collect();
     let status = match param(&q, "status") {
         None => None,
         Some(s) => Some(StudyStatus::parse(s).ok_or_else(|| ApiError::BadQuery {
@@ -159,15 +183,10 @@ async fn list(
     };
     let limit = int_param(&q, "limit")?.unwrap_or(50).min(500);
     let offset = int_param(&q, "offset")?.unwrap_or(0);
-    // Team hook (issue 13): studies carry no tags yet, so a tag matches none.
-    if param(&q, "tag").is_some() {
-        return Ok(Json(
-            json!({"studies": [], "total": 0, "limit": limit, "offset": offset}),
-        ));
-    }
     let filter = StudyFilter {
         status,
         owner: param(&q, "owner").map(str::to_string),
+        tags,
         limit,
         offset,
     };
@@ -242,15 +261,16 @@ async fn results(
     .into_response())
 }
 
-/// `POST /v1/studies/{id}/cancel`
+/// `POST /v1/studies/{id}/cancel`: owner or admin.
 async fn cancel(
     State(state): State<AppState>,
     who: Identity,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
-    // Studies have no owner yet (`local`): any editor may cancel one.
     who.require(Role::Editor)?;
-    match state.studies.cancel(&id).await? {
+    let (st, _) = load(&state, &id).await?;
+    who.require_modify(&st.owner, "this study")?;
+    match state.studies.cancel(&id, &who.name).await? {
         StudyCancel::NotFound => Err(ApiError::StudyNotFound(id)),
         StudyCancel::AlreadyFinished(s) => Err(ApiError::AlreadyFinished {
             status: s.as_str().to_string(),
@@ -260,6 +280,68 @@ async fn cancel(
             Ok((StatusCode::ACCEPTED, Json(detail_json(&st, &points))).into_response())
         }
     }
+}
+
+/// `PATCH /v1/studies/{id}` `{"tags", "note", "version"}`: as for a job.
+async fn patch_study(
+    State(state): State<AppState>,
+    who: Identity,
+    Path(id): Path<String>,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Json<Value>, ApiError> {
+    who.require(Role::Editor)?;
+    let bytes = body_or(body, ApiError::PayloadTooLarge, |why| {
+        crate::api::auth::TeamError::invalid("(body)", why).into()
+    })?;
+    // 404 before 422: a missing study is the first thing wrong.
+    load(&state, &id).await?;
+    let patch = check_patch(&bytes)?;
+    let a = annotate(&state, ResourceKind::Study, &id, &who, &patch).await?;
+    info!(study_id = %id, by = %who.name, version = a.version, "study annotated");
+    let mut v = annotations_json(&a);
+    v["id"] = json!(id);
+    Ok(Json(v))
+}
+
+/// `DELETE /v1/studies/{id}`: owner or admin. A study still running is
+/// cancelled first (its queued and running points with it); then the study
+/// and its child jobs are soft-deleted together, and `edlopt gc` purges
+/// them together.
+async fn delete_study(
+    State(state): State<AppState>,
+    who: Identity,
+    Path(id): Path<String>,
+) -> Result<StatusCode, ApiError> {
+    who.require(Role::Editor)?;
+    let (st, _) = load(&state, &id).await?;
+    who.require_modify(&st.owner, "this study")?;
+    if !st.status.is_terminal() {
+        // Already finished in between is as good as cancelled here.
+        if state.studies.cancel(&id, &who.name).await? == StudyCancel::NotFound {
+            return Err(ApiError::StudyNotFound(id));
+        }
+    }
+    if !state
+        .store
+        .soft_delete(ResourceKind::Study, &id, &who.name)
+        .await?
+    {
+        return Err(ApiError::StudyNotFound(id));
+    }
+    info!(study_id = %id, by = %who.name, "study deleted");
+    Ok(StatusCode::NO_CONTENT)
+}
+
+/// `GET /v1/studies/{id}/history`: who submitted, annotated, cancelled it.
+async fn history(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Json<Value>, ApiError> {
+    let (st, _) = load(&state, &id).await?;
+    let actions = state.store.history(ResourceKind::Study, &id).await?;
+    Ok(Json(
+        json!({"id": id, "owner": st.owner, "history": actions}),
+    ))
 }
 
 /// Safety net of a study stream: re-read the database at least this often.

@@ -27,6 +27,7 @@ use crate::store::{EventKind, Store, StoreError, is_terminal};
 use crate::study::local::threshold_json;
 use crate::study::threshold::{Attempt, Next, ThresholdSearch};
 use crate::study::{DesignRow, PointRow, Start, StudySpec, Sweep, point_case, succeeded_str};
+use crate::team::{Action, ResourceKind};
 
 /// Safety net: reconcile at least this often.
 const RECONCILE_PERIOD: Duration = Duration::from_secs(2);
@@ -127,8 +128,9 @@ impl Studies {
     }
 
     /// Validate-free: `spec` has passed [`StudySpec::from_value`]. Stores the
-    /// study and queues its first points; returns its id.
-    pub async fn submit(&self, spec: &StudySpec) -> Result<String, StoreError> {
+    /// study, owned by `owner` (as its child jobs will be), and queues its
+    /// first points; returns its id.
+    pub async fn submit(&self, spec: &StudySpec, owner: &str) -> Result<String, StoreError> {
         let _g = self.inner.lock.lock().await;
         let id = new_id();
         let points: Vec<NewPoint> = match &spec.sweep {
@@ -153,15 +155,19 @@ impl Studies {
                 start: Some(Start::Guess),
             }],
         };
-        self.inner.store.insert_study(&id, spec, &points).await?;
+        self.inner
+            .store
+            .insert_study(&id, spec, owner, &points)
+            .await?;
         info!(study_id = %id, kind = spec.kind().as_str(), points = points.len(), name = %spec.name, "study created");
         self.reconcile(&id).await?;
         Ok(id)
     }
 
-    /// Cancel a study: queued points are cancelled, running ones told to stop,
-    /// finished ones stay.
-    pub async fn cancel(&self, id: &str) -> Result<StudyCancel, StoreError> {
+    /// Cancel a study on behalf of `actor` (recorded in the study's history
+    /// and in that of each child job it stops): queued points are cancelled,
+    /// running ones told to stop, finished ones stay.
+    pub async fn cancel(&self, id: &str, actor: &str) -> Result<StudyCancel, StoreError> {
         let _g = self.inner.lock.lock().await;
         let store = &self.inner.store;
         let Some(st) = store.study(id).await? else {
@@ -170,6 +176,9 @@ impl Studies {
         if st.status.is_terminal() {
             return Ok(StudyCancel::AlreadyFinished(st.status));
         }
+        store
+            .record(ResourceKind::Study, id, actor, Action::Cancel, None)
+            .await?;
         for p in store.study_points(id).await? {
             if p.is_final() {
                 continue;
@@ -183,12 +192,17 @@ impl Studies {
                     store.record_point(id, &cancelled_row(&p)).await?;
                 }
                 Some(s) if is_terminal(s) => {}
-                Some(_) => match self.inner.queue.cancel(job_id) {
-                    CancelOutcome::Signalled => {}
-                    CancelOutcome::WasQueued | CancelOutcome::NotActive => {
-                        store.finish(job_id, "cancelled", None).await?;
+                Some(_) => {
+                    store
+                        .record(ResourceKind::Job, job_id, actor, Action::Cancel, None)
+                        .await?;
+                    match self.inner.queue.cancel(job_id) {
+                        CancelOutcome::Signalled => {}
+                        CancelOutcome::WasQueued | CancelOutcome::NotActive => {
+                            store.finish(job_id, "cancelled", None).await?;
+                        }
                     }
-                },
+                }
             }
         }
         // Take in what ended now, then close the study.
@@ -285,7 +299,7 @@ impl Studies {
         });
         self.inner
             .store
-            .insert_job_in(job_id, &case, Some((st.id.clone(), index)))
+            .insert_job_in(job_id, &case, &st.owner, Some((st.id.clone(), index)))
             .await?;
         self.inner.queue.push(job_id.to_string());
         info!(study_id = %st.id, index, job_id, warm = warm.is_some(), "study point queued");

@@ -449,16 +449,16 @@ impl Store {
             .await
     }
 
-    /// Store a new `queued` job that is point `study.1` of study `study.0`
-    /// (owned by `local` until studies carry owners).
+    /// Store a new `queued` job that is point `study.1` of study `study.0`,
+    /// owned by `owner` (the study's owner).
     pub async fn insert_job_in(
         &self,
         id: &str,
         case: &Case,
+        owner: &str,
         study: Option<(String, u32)>,
     ) -> Result<(), StoreError> {
-        self.insert_job_full(id, case, crate::team::LOCAL_OWNER, None, study)
-            .await
+        self.insert_job_full(id, case, owner, None, study).await
     }
 
     /// Store a new `queued` job owned by `owner`, under an idempotency key

@@ -11,6 +11,7 @@ use sqlx::sqlite::SqliteRow;
 
 use super::{Store, StoreError, now_rfc3339};
 use crate::study::{DesignRow, PointRow, Start, StudySpec};
+use crate::team::{Action, ResourceKind};
 
 /// A study's status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
@@ -62,6 +63,10 @@ pub struct StudyRecord {
     pub created_at: String,
     pub finished_at: Option<String>,
     pub threshold: Option<Value>,
+    /// Team use (issue 13): the same annotations as a job's.
+    pub note: String,
+    pub annotation_version: u32,
+    pub tags: Vec<String>,
 }
 
 /// A point as stored, with its job's current state.
@@ -138,6 +143,8 @@ pub struct StudyEvent {
 pub struct StudyFilter {
     pub status: Option<StudyStatus>,
     pub owner: Option<String>,
+    /// Studies carrying every one of these tags.
+    pub tags: Vec<String>,
     pub limit: u32,
     pub offset: u32,
 }
@@ -145,14 +152,18 @@ pub struct StudyFilter {
 /// Study transactions read, then write: take the write lock up front.
 const IMMEDIATE: &str = "BEGIN IMMEDIATE";
 
+// Deleted studies (issue 13) are invisible to every read until `edlopt gc`
+// purges them, as deleted jobs are.
 const STUDY_BY_ID: &str =
-    "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
-     FROM studies WHERE id = ?";
+    "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json,
+            note, annotation_version
+     FROM studies WHERE id = ? AND deleted_at IS NULL";
 
-const STUDY_LIST: &str =
-    "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
-     FROM studies WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR owner = ?2)
-     ORDER BY seq DESC LIMIT ?3 OFFSET ?4";
+/// ?1 status, ?2 owner, ?3 number of tags, ?4 the tags (JSON), ?5 the kind.
+const STUDY_WHERE: &str = "WHERE deleted_at IS NULL AND (?1 IS NULL OR status = ?1)
+       AND (?2 IS NULL OR owner = ?2)
+       AND (?3 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?5 AND t.resource_id = studies.id
+                        AND t.tag IN (SELECT value FROM json_each(?4))) = ?3)";
 
 fn study_from_row(r: &SqliteRow) -> Result<StudyRecord, StoreError> {
     let id: String = r.get(0);
@@ -173,6 +184,9 @@ fn study_from_row(r: &SqliteRow) -> Result<StudyRecord, StoreError> {
         created_at: r.get(5),
         finished_at: r.get(6),
         threshold,
+        note: r.get(8),
+        annotation_version: u32::try_from(r.get::<i64, _>(9)).unwrap_or(0),
+        tags: Vec::new(),
     })
 }
 
@@ -237,21 +251,34 @@ impl Store {
         &self,
         id: &str,
         spec: &StudySpec,
+        owner: &str,
         points: &[NewPoint],
     ) -> Result<(), StoreError> {
         let spec_json =
             serde_json::to_string(spec).map_err(|e| StoreError::Decode(e.to_string()))?;
+        let at = now_rfc3339();
         let mut tx = self.pool.begin_with(IMMEDIATE).await?;
         sqlx::query(
-            "INSERT INTO studies (id, name, kind, status, spec_json, created_at) VALUES (?, ?, ?, ?, ?, ?)",
+            "INSERT INTO studies (id, name, owner, kind, status, spec_json, created_at) VALUES (?, ?, ?, ?, ?, ?, ?)",
         )
         .bind(id)
         .bind(&spec.name)
+        .bind(owner)
         .bind(spec.kind().as_str())
         .bind(StudyStatus::Queued)
         .bind(&spec_json)
-        .bind(now_rfc3339())
+        .bind(&at)
         .execute(&mut *tx)
+        .await?;
+        super::team::record_tx(
+            &mut tx,
+            ResourceKind::Study,
+            id,
+            &at,
+            owner,
+            Action::Submit,
+            None,
+        )
         .await?;
         for p in points {
             insert_point_tx(&mut tx, id, p).await?;
@@ -394,29 +421,61 @@ impl Store {
             .bind(id)
             .fetch_optional(&self.pool)
             .await?;
-        row.map(|r| study_from_row(&r)).transpose()
+        let mut st = row.map(|r| study_from_row(&r)).transpose()?;
+        if let Some(s) = st.as_mut() {
+            self.fill_study_tags(std::slice::from_mut(s)).await?;
+        }
+        Ok(st)
+    }
+
+    async fn fill_study_tags(&self, studies: &mut [StudyRecord]) -> Result<(), StoreError> {
+        if studies.is_empty() {
+            return Ok(());
+        }
+        let ids: Vec<&str> = studies.iter().map(|s| s.id.as_str()).collect();
+        let mut by_id = self.tags_of(ResourceKind::Study, &ids).await?;
+        for s in studies {
+            s.tags = by_id.remove(&s.id).unwrap_or_default();
+        }
+        Ok(())
     }
 
     /// A page of studies, newest first, and the number matching.
     pub async fn studies(&self, f: &StudyFilter) -> Result<(Vec<StudyRecord>, u64), StoreError> {
-        let rows = sqlx::query(STUDY_LIST)
+        let mut tags = f.tags.clone();
+        tags.sort();
+        tags.dedup();
+        let tags_json = serde_json::to_string(&tags).unwrap_or_else(|_| "[]".into());
+        // Only the fixed STUDY_WHERE text is interpolated (no user input).
+        let list_sql = format!(
+            "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json,
+                    note, annotation_version
+             FROM studies {STUDY_WHERE} ORDER BY seq DESC LIMIT ?6 OFFSET ?7"
+        );
+        let rows = sqlx::query(sqlx::AssertSqlSafe(list_sql))
             .bind(f.status)
             .bind(f.owner.as_deref())
+            .bind(tags.len() as i64)
+            .bind(&tags_json)
+            .bind(ResourceKind::Study)
             .bind(i64::from(f.limit))
             .bind(i64::from(f.offset))
             .fetch_all(&self.pool)
             .await?;
-        let total: i64 = sqlx::query_scalar(
-            "SELECT COUNT(*) FROM studies WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR owner = ?2)",
-        )
-        .bind(f.status)
-        .bind(f.owner.as_deref())
-        .fetch_one(&self.pool)
-        .await?;
-        let list = rows
+        let count_sql = format!("SELECT COUNT(*) FROM studies {STUDY_WHERE}");
+        let total: i64 = sqlx::query_scalar(sqlx::AssertSqlSafe(count_sql))
+            .bind(f.status)
+            .bind(f.owner.as_deref())
+            .bind(tags.len() as i64)
+            .bind(&tags_json)
+            .bind(ResourceKind::Study)
+            .fetch_one(&self.pool)
+            .await?;
+        let mut list = rows
             .iter()
             .map(study_from_row)
             .collect::<Result<Vec<_>, _>>()?;
+        self.fill_study_tags(&mut list).await?;
         Ok((list, total.max(0) as u64))
     }
 
@@ -440,9 +499,10 @@ impl Store {
     /// whose jobs ended but were not yet taken in.
     pub async fn active_study_ids(&self) -> Result<Vec<String>, StoreError> {
         Ok(sqlx::query_scalar(
-            "SELECT id FROM studies s WHERE s.status IN ('queued', 'running')
-               OR EXISTS (SELECT 1 FROM study_points p WHERE p.study_id = s.id
-                          AND p.status IS NULL AND p.job_id IS NOT NULL)
+            "SELECT id FROM studies s WHERE s.deleted_at IS NULL
+               AND (s.status IN ('queued', 'running')
+                    OR EXISTS (SELECT 1 FROM study_points p WHERE p.study_id = s.id
+                               AND p.status IS NULL AND p.job_id IS NOT NULL))
              ORDER BY seq",
         )
         .fetch_all(&self.pool)

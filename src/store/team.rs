@@ -72,8 +72,10 @@ pub struct HistoryEntry {
 /// What `edlopt gc` removed.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct GcReport {
+    /// Deleted jobs, a deleted study's child jobs included.
     pub deleted_jobs_purged: u64,
     pub finished_jobs_purged: u64,
+    pub deleted_studies_purged: u64,
 }
 
 /// A job to import: finished, with its result and iteration history.
@@ -375,7 +377,8 @@ impl Store {
             .map_err(Into::into)
     }
 
-    /// Mark a live resource deleted; whether it was live.
+    /// Mark a live resource deleted; whether it was live. A study's child
+    /// jobs go with it (each with its own `delete` entry naming the study).
     pub async fn soft_delete(
         &self,
         kind: ResourceKind,
@@ -397,13 +400,18 @@ impl Store {
             return Ok(false);
         }
         record_tx(&mut tx, kind, id, &at, actor, Action::Delete, None).await?;
+        if kind == ResourceKind::Study {
+            delete_children_tx(&mut tx, id, &at, actor).await?;
+        }
         tx.commit().await?;
         Ok(true)
     }
 
-    /// Purge deleted jobs older than `deleted_older_than` and finished jobs
-    /// older than `finished_older_than` (their iterations, transitions,
-    /// results, tags and history with them). Nothing else is touched.
+    /// Purge deleted studies (with their child jobs, points and events) and
+    /// deleted jobs older than `deleted_older_than`, and finished jobs older
+    /// than `finished_older_than` (their iterations, transitions, results,
+    /// tags and history with them). Retention leaves a live study's child
+    /// jobs alone: a study goes whole, by deletion. Nothing else is touched.
     pub async fn gc(
         &self,
         deleted_older_than: Option<Duration>,
@@ -412,18 +420,29 @@ impl Store {
         let mut report = GcReport::default();
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         if let Some(age) = deleted_older_than {
+            let studies: Vec<String> = sqlx::query_scalar(
+                "SELECT id FROM studies WHERE deleted_at IS NOT NULL AND deleted_at <= ?",
+            )
+            .bind(rfc3339_ago(age))
+            .fetch_all(&mut *tx)
+            .await?;
+            for id in &studies {
+                report.deleted_jobs_purged += purge_study_tx(&mut tx, id).await?;
+                report.deleted_studies_purged += 1;
+            }
             let ids: Vec<String> = sqlx::query_scalar(
                 "SELECT id FROM jobs WHERE deleted_at IS NOT NULL AND deleted_at <= ?",
             )
             .bind(rfc3339_ago(age))
             .fetch_all(&mut *tx)
             .await?;
-            report.deleted_jobs_purged = purge_jobs_tx(&mut tx, &ids).await?;
+            report.deleted_jobs_purged += purge_jobs_tx(&mut tx, &ids).await?;
         }
         if let Some(age) = finished_older_than {
             let ids: Vec<String> = sqlx::query_scalar(
                 "SELECT id FROM jobs WHERE status NOT IN ('queued', 'running')
-                 AND finished_at IS NOT NULL AND finished_at <= ?",
+                 AND finished_at IS NOT NULL AND finished_at <= ?
+                 AND (study_id IS NULL OR study_id NOT IN (SELECT id FROM studies))",
             )
             .bind(rfc3339_ago(age))
             .fetch_all(&mut *tx)
@@ -672,5 +691,63 @@ async fn purge_jobs_tx(
             .await?;
         n += res.rows_affected();
     }
+    Ok(n)
+}
+
+/// Mark a deleted study's live child jobs deleted too.
+async fn delete_children_tx(
+    tx: &mut Transaction<'_, Sqlite>,
+    study_id: &str,
+    at: &str,
+    actor: &str,
+) -> Result<(), StoreError> {
+    let children: Vec<String> =
+        sqlx::query_scalar("SELECT id FROM jobs WHERE study_id = ? AND deleted_at IS NULL")
+            .bind(study_id)
+            .fetch_all(&mut **tx)
+            .await?;
+    let detail = serde_json::json!({"study_id": study_id});
+    for job in &children {
+        sqlx::query("UPDATE jobs SET deleted_at = ? WHERE id = ?")
+            .bind(at)
+            .bind(job)
+            .execute(&mut **tx)
+            .await?;
+        record_tx(
+            tx,
+            ResourceKind::Job,
+            job,
+            at,
+            actor,
+            Action::Delete,
+            Some(&detail),
+        )
+        .await?;
+    }
+    Ok(())
+}
+
+/// Purge one study, its child jobs (returns how many), tags and history;
+/// its points and events go by cascade.
+async fn purge_study_tx(tx: &mut Transaction<'_, Sqlite>, id: &str) -> Result<u64, StoreError> {
+    let children: Vec<String> = sqlx::query_scalar("SELECT id FROM jobs WHERE study_id = ?")
+        .bind(id)
+        .fetch_all(&mut **tx)
+        .await?;
+    let n = purge_jobs_tx(tx, &children).await?;
+    sqlx::query("DELETE FROM tags WHERE kind = ? AND resource_id = ?")
+        .bind(ResourceKind::Study)
+        .bind(id)
+        .execute(&mut **tx)
+        .await?;
+    sqlx::query("DELETE FROM history WHERE kind = ? AND resource_id = ?")
+        .bind(ResourceKind::Study)
+        .bind(id)
+        .execute(&mut **tx)
+        .await?;
+    sqlx::query("DELETE FROM studies WHERE id = ?")
+        .bind(id)
+        .execute(&mut **tx)
+        .await?;
     Ok(n)
 }

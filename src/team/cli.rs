@@ -138,9 +138,10 @@ pub fn gc(args: GcArgs) -> Result<()> {
     }
     runtime()?.block_on(with_store(&args.database, async |s| {
         let r = s.gc(deleted, finished).await?;
+        // A deleted study's child jobs count among the deleted jobs.
         println!(
-            "purged {} deleted job(s) and {} finished job(s)",
-            r.deleted_jobs_purged, r.finished_jobs_purged
+            "purged {} deleted job(s) and {} finished job(s); {} deleted study(ies)",
+            r.deleted_jobs_purged, r.finished_jobs_purged, r.deleted_studies_purged
         );
         Ok(())
     }))

@@ -223,10 +223,11 @@
     return btn;
   }
 
-  /** Tag chips; a click lists the jobs with that tag. */
-  function tagChips(tags, { onRemove = null } = {}) {
+  /** Tag chips; a click lists the jobs (or, with `list: '/studies'`, the studies) with that tag. */
+  function tagChips(tags, { onRemove = null, list = '/' } = {}) {
+    const what = list === '/studies' ? 'studies' : 'jobs';
     return h('span', { class: 'tags' }, (tags || []).map((t) => h('span', { class: 'tag', 'data-tag': t },
-      h('a', { href: `/?tag=${encodeURIComponent(t)}`, title: `jobs tagged ${t}` }, t),
+      h('a', { href: `${list}?tag=${encodeURIComponent(t)}`, title: `${what} tagged ${t}` }, t),
       onRemove ? h('button', { type: 'button', class: 'tag-x', title: `remove ${t}`, onclick: () => onRemove(t) }, '×') : null)));
   }
 
@@ -341,7 +342,8 @@
     else if (p === '/signin') { view = () => signInView(); }
     else if (window.EDLOPT_STUDIES && (p === '/studies' || p.startsWith('/studies/'))) {
       nav = 'studies';
-      view = () => window.EDLOPT_STUDIES.view(p, { h, api, fmt, notice, loadPlot, figureCard, kvTable, badge, when, setLive, isTerminal, $ });
+      view = () => window.EDLOPT_STUDIES.view(p, { h, api, fmt, notice, loadPlot, figureCard, kvTable, badge, when, setLive, isTerminal, $,
+        me: () => ME, mayEdit, copyLink, tagChips, annotationsPanel });
     }
     else view = () => { $('#app').append(notice('No such page.', 'bad')); };
     $$('.topbar nav a').forEach((a) => a.classList.toggle('active', a.dataset.nav === nav));
@@ -678,14 +680,19 @@
           ]))));
   }
 
-  /** Tags (chips) and the markdown note of a job, editable by whoever may. */
-  function annotationsPanel(job, editable, onSaved) {
+  /**
+   * Tags (chips) and the markdown note of a job or (`kind: 'study'`) a
+   * study, editable by whoever may. One panel for both resources.
+   */
+  function annotationsPanel(job, editable, onSaved, kind = 'job') {
     const enc = encodeURIComponent(job.id);
+    const base = kind === 'study' ? `/v1/studies/${enc}` : `/v1/jobs/${enc}`;
+    const list = kind === 'study' ? '/studies' : '/';
     const panel = h('div', { class: 'panel', id: 'annotations' });
     const msg = h('div', { id: 'annotations-message' });
     async function save(patch) {
       try {
-        const a = await api(`/v1/jobs/${enc}`, { method: 'PATCH', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ ...patch, version: job.annotation_version }) });
+        const a = await api(base, { method: 'PATCH', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ ...patch, version: job.annotation_version }) });
         onSaved(a);
         msg.replaceChildren();
         draw();
@@ -702,8 +709,8 @@
       }
     }
     function draw() {
-      const tags = tagChips(job.tags, editable ? { onRemove: (t) => save({ tags: job.tags.filter((x) => x !== t) }) } : {});
-      tags.id = 'job-tags';
+      const tags = tagChips(job.tags, editable ? { list, onRemove: (t) => save({ tags: job.tags.filter((x) => x !== t) }) } : { list });
+      tags.id = `${kind}-tags`;
       const addTag = editable ? h('form', { id: 'tag-form', class: 'inline-form' },
         h('input', { id: 'tag-input', placeholder: 'add tag…', size: 12, 'aria-label': 'add a tag', maxlength: 64 }),
         h('button', { type: 'submit' }, '+')) : null;
@@ -715,7 +722,7 @@
         });
       }
       const note = renderMarkdown(job.note);
-      note.id = 'job-note';
+      note.id = `${kind}-note`;
       if (!job.note) note.append(h('p', { class: 'muted' }, 'No note.'));
       const editBtn = editable ? h('button', { type: 'button', id: 'edit-note' }, '✎ Edit note') : null;
       if (editBtn) {
@@ -732,7 +739,7 @@
       }
       panel.replaceChildren(...[h('h2', null, 'Tags and note'),
         h('div', { class: 'tag-row' }, tags, addTag), note, editBtn, msg,
-        h('p', { class: 'small muted' }, h('a', { href: `/v1/jobs/${enc}/history`, target: '_blank', rel: 'noopener' }, 'history (who did what)'))].filter(Boolean));
+        h('p', { class: 'small muted' }, h('a', { href: `${base}/history`, target: '_blank', rel: 'noopener' }, 'history (who did what)'))].filter(Boolean));
     }
     draw();
     return panel;

@@ -21,33 +21,81 @@ window.EDLOPT_STUDIES = (() => {
   };
 
   async function listView(ui) {
-    const { h, api, notice, badge, when } = ui;
+    const { h, api, badge, when, copyLink, tagChips } = ui;
+    const me = ui.me();
     const app = ui.$('#app');
     document.title = 'Studies · edlopt';
+    // The filters live in the address: it is the list's permalink.
+    const params = new URLSearchParams(location.search);
+    const filter = { owner: params.get('owner') || '', tags: params.getAll('tag').filter(Boolean) };
+    const filterQuery = () => {
+      const q = new URLSearchParams();
+      if (filter.owner) q.set('owner', filter.owner);
+      for (const t of filter.tags) q.append('tag', t);
+      return q;
+    };
     const body = h('tbody', { id: 'studies-body' });
-    app.append(h('div', { class: 'page-head' }, h('h1', null, 'Studies'),
-      h('span', { class: 'sub' }, 'sweeps and thresholds; submit with POST /v1/studies or edlopt study (docs/studies.md)')));
+    const count = h('span', { class: 'sub', id: 'studies-count' }, '');
+    app.append(h('div', { class: 'page-head' }, h('h1', null, 'Studies'), count,
+      h('span', { class: 'sub' }, 'sweeps and thresholds; submit with POST /v1/studies or edlopt study (docs/studies.md)'),
+      h('span', { class: 'spacer' }), copyLink()));
+    const mine = h('input', { type: 'checkbox', id: 'filter-mine' });
+    mine.checked = !!filter.owner && filter.owner === me.name;
+    const ownerBox = h('span', { id: 'filter-owner' });
+    const tagBox = h('span', { id: 'filter-tags' });
+    const apply = () => {
+      if (mine.checked) filter.owner = me.name;
+      else if (filter.owner === me.name) filter.owner = '';
+      const q = filterQuery();
+      history.replaceState(null, '', `/studies${q.toString() ? `?${q}` : ''}`);
+      const cl = ui.$('#copy-link');
+      if (cl) cl.dataset.url = location.href;
+      showFilters();
+      reload();
+    };
+    const showFilters = () => {
+      ownerBox.replaceChildren(filter.owner && filter.owner !== me.name
+        ? h('span', { class: 'tag' }, `owner: ${filter.owner}`, h('button', { type: 'button', class: 'tag-x', onclick: () => { filter.owner = ''; apply(); } }, '×')) : '');
+      tagBox.replaceChildren(filter.tags.length ? tagChips(filter.tags, { list: '/studies', onRemove: (t) => { filter.tags = filter.tags.filter((x) => x !== t); apply(); } }) : '');
+    };
+    mine.addEventListener('change', apply);
+    showFilters();
+    app.append(h('div', { class: 'filters', id: 'studies-filters' },
+      me.auth === 'on' ? h('label', { class: 'inline' }, mine, 'mine') : null, ownerBox, tagBox));
+    const cols = ['name', 'kind', 'status', 'points', 'counts', 'threshold', 'created', 'owner', 'tags'];
     app.append(h('div', { class: 'panel' }, h('table', { class: 'jobs', id: 'studies' },
-      h('thead', null, h('tr', null, ['name', 'kind', 'status', 'points', 'counts', 'threshold', 'created'].map((c) => h('th', null, c)))),
+      h('thead', null, h('tr', null, cols.map((c) => h('th', null, c)))),
       body)));
+    const row = (s) => h('tr', { 'data-id': s.id },
+      h('td', { class: 'name' }, h('a', { href: `/studies/${encodeURIComponent(s.id)}` }, s.name || s.id.slice(0, 8)), h('span', { class: 'id' }, s.id)),
+      h('td', null, s.kind), h('td', null, badge(s.status)), h('td', { class: 'num' }, String(s.total_points)),
+      h('td', null, countsText(s.counts)), h('td', null, s.kind === 'threshold' ? thresholdText(s.threshold) : '–'),
+      h('td', { title: s.created_at }, when(s.created_at)),
+      h('td', { class: 'owner' }, h('a', { href: `/studies?owner=${encodeURIComponent(s.owner)}`, title: `studies of ${s.owner}` }, s.owner)),
+      // A chip adds its tag to the filter (click to filter, as on the jobs list).
+      h('td', null, tagChips(s.tags, { list: '/studies' })));
+    body.addEventListener('click', (ev) => {
+      const a = ev.target.closest('.tag a');
+      if (!a) return;
+      ev.preventDefault();
+      const t = a.closest('.tag').dataset.tag;
+      if (!filter.tags.includes(t)) filter.tags.push(t);
+      apply();
+    });
     async function reload() {
       let v;
-      try { v = await api('/v1/studies?limit=200'); } catch (e) { body.replaceChildren(h('tr', null, h('td', { colspan: 7 }, `Could not load studies: ${e.message}`))); return; }
-      if (!v.studies.length) { body.replaceChildren(h('tr', null, h('td', { colspan: 7 }, 'No studies yet.'))); return; }
-      body.replaceChildren(...v.studies.map((s) => h('tr', { 'data-id': s.id },
-        h('td', { class: 'name' }, h('a', { href: `/studies/${encodeURIComponent(s.id)}` }, s.name || s.id.slice(0, 8)), h('span', { class: 'id' }, s.id)),
-        h('td', null, s.kind), h('td', null, badge(s.status)), h('td', { class: 'num' }, String(s.total_points)),
-        h('td', null, countsText(s.counts)), h('td', null, s.kind === 'threshold' ? thresholdText(s.threshold) : '–'),
-        h('td', { title: s.created_at }, when(s.created_at)))));
+      try { v = await api(`/v1/studies?limit=200${filterQuery().toString() ? `&${filterQuery()}` : ''}`); } catch (e) { body.replaceChildren(h('tr', null, h('td', { colspan: cols.length }, `Could not load studies: ${e.message}`))); return; }
+      count.textContent = `${v.total} stud${v.total === 1 ? 'y' : 'ies'}`;
+      if (!v.studies.length) { body.replaceChildren(h('tr', null, h('td', { colspan: cols.length }, filterQuery().toString() ? 'No study matches these filters.' : 'No studies yet.'))); return; }
+      body.replaceChildren(...v.studies.map(row));
     }
     await reload();
     const timer = setInterval(() => { if (!document.hidden) reload(); }, 3000);
     window.addEventListener('pagehide', () => clearInterval(timer), { once: true });
-    void notice;
   }
 
   async function studyView(id, ui) {
-    const { h, api, notice, badge, when, loadPlot, figureCard, kvTable, setLive } = ui;
+    const { h, api, notice, badge, when, loadPlot, figureCard, kvTable, setLive, copyLink } = ui;
     const app = ui.$('#app');
     const enc = encodeURIComponent(id);
     let st;
@@ -58,12 +106,25 @@ window.EDLOPT_STUDIES = (() => {
     document.title = `${st.name || id.slice(0, 8)} · edlopt`;
     const statusBox = h('span', { id: 'study-status' }, badge(st.status));
     const msgs = h('div');
-    const cancelBtn = h('button', { class: 'danger', id: 'cancel-study', onclick: async () => {
+    const editable = ui.mayEdit(st);
+    const cancelBtn = h('button', { class: `danger${editable ? '' : ' hidden'}`, id: 'cancel-study', onclick: async () => {
       cancelBtn.disabled = true;
       try { await api(`/v1/studies/${enc}/cancel`, { method: 'POST' }); refresh(); } catch (e) { msgs.replaceChildren(notice(`Cancel failed: ${e.message}`, 'bad')); cancelBtn.disabled = false; }
     } }, '■ Cancel');
+    // Delete (the study and its child jobs): a second click confirms.
+    const deleteBtn = h('button', { class: `danger${editable ? '' : ' hidden'}`, id: 'delete-study', onclick: async () => {
+      if (deleteBtn.dataset.armed !== '1') {
+        deleteBtn.dataset.armed = '1';
+        deleteBtn.textContent = 'Confirm delete';
+        setTimeout(() => { deleteBtn.dataset.armed = '0'; deleteBtn.textContent = 'Delete'; }, 4000);
+        return;
+      }
+      try { await api(`/v1/studies/${enc}`, { method: 'DELETE' }); location.href = '/studies'; } catch (e) { msgs.replaceChildren(notice(`Delete failed: ${e.message}`, 'bad')); }
+    } }, 'Delete');
     app.append(h('div', { class: 'page-head' }, h('h1', { id: 'study-name' }, st.name || id), statusBox,
-      h('span', { class: 'sub mono' }, id), h('span', { class: 'spacer' }), cancelBtn,
+      h('span', { class: 'sub mono' }, id),
+      h('span', { class: 'sub', id: 'study-owner', title: 'owner' }, `owner ${st.owner}`),
+      h('span', { class: 'spacer' }), copyLink(), cancelBtn, deleteBtn,
       h('a', { class: 'btn', href: `/v1/studies/${enc}/results?format=csv`, download: `edlopt-study-${id.slice(0, 8)}.csv` }, '↓ results CSV'),
       h('a', { class: 'btn', href: `/v1/studies/${enc}/results`, target: '_blank' }, 'results JSON')));
     const summary = h('div', { id: 'study-summary' });
@@ -71,7 +132,9 @@ window.EDLOPT_STUDIES = (() => {
     const body = h('tbody');
     const table = h('table', { class: 'grid', id: 'study-results' }, head, body);
     const figs = h('div', { class: 'figs', id: 'study-figures' });
-    app.append(msgs, h('div', { class: 'panel' }, summary), h('div', { class: 'panel', style: { overflowX: 'auto' } }, h('h2', null, 'Results'), table), figs);
+    // Tags and the sanitised-markdown note: the job page's panel, for a study.
+    const notes = ui.annotationsPanel(st, editable, (a) => { st.tags = a.tags; st.note = a.note; st.annotation_version = a.annotation_version; }, 'study');
+    app.append(msgs, h('div', { class: 'panel' }, summary), notes, h('div', { class: 'panel', style: { overflowX: 'auto' } }, h('h2', null, 'Results'), table), figs);
     const parachute = st.base_case && st.base_case.problem === 'glide_parachute';
     const boxes = [];
     for (const f of FIGURES) {
@@ -85,9 +148,11 @@ window.EDLOPT_STUDIES = (() => {
     }
 
     function render(s) {
-      st = s;
+      // The annotations panel owns tags, note and version (a refresh must not
+      // undo an edit made meanwhile): keep them on the one study object.
+      Object.assign(st, { ...s, tags: st.tags, note: st.note, annotation_version: st.annotation_version });
       statusBox.replaceChildren(badge(s.status));
-      cancelBtn.classList.toggle('hidden', s.status === 'finished' || s.status === 'cancelled');
+      cancelBtn.classList.toggle('hidden', !editable || s.status === 'finished' || s.status === 'cancelled');
       const sweep = s.sweep || {};
       summary.replaceChildren(h('h2', null, 'Study'), kvTable([
         ['kind', s.kind + (sweep.kind === 'grid' && sweep.warm_start === 'chain' ? ' (chained warm starts)' : '')],
