@@ -746,7 +746,8 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         .await
         .unwrap();
     assert_eq!(marker, "job-page", "the job page reloaded");
-    study_pages(c, base, shots, &http).await;
+    let study_id = study_pages(c, base, shots, &http).await;
+    study_team(c, base, shots, &http, &study_id, bob).await;
     team_story(c, base, shots, &http, &job_a, ann, bob).await;
     let _ = tmp;
     println!("browser test passed; screenshots in {}", shots.display());
@@ -1052,7 +1053,7 @@ return Array.from(document.querySelectorAll('#study-figures .plot[data-figure]')
 /// Issue 14: a grid study's page fills in live (table and figures, one line
 /// per value of the second parameter); a threshold study's figures mark the
 /// threshold; a point's job page links back to its study.
-async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Client) {
+async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Client) -> String {
     println!("study page");
     let mut case: Value = serde_json::from_str(
         &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
@@ -1180,4 +1181,181 @@ async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Clien
     )
     .await;
     assert_eq!(href, format!("/studies/{id}"));
+    id
+}
+
+/// Issue 13 for studies in the browser (signed in as ann): the study page's
+/// owner, tags and sanitised markdown note, edited in place; a copy-link
+/// permalink; another's study read-only; the list's owner column, tag chips
+/// that filter, and "mine".
+async fn study_team(
+    c: &Client,
+    base: &str,
+    shots: &Path,
+    http: &reqwest::Client,
+    id: &str,
+    bob: &str,
+) {
+    println!("team: study owner, tags, note, permalink, filters");
+    let mut case: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
+    )
+    .unwrap();
+    case["solver"] = json!({"max_iterations": 3, "step_s": 0.1});
+    let r = client_as(bob)
+        .post(format!("{base}/v1/studies"))
+        .json(&json!({
+            "name": "bob's sweep", "base_case": case,
+            "sweep": {"kind": "grid", "parameters": [{"path": "constraints.q_max_pa", "values": [900]}]}
+        }))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 201);
+    let bobs = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+
+    c.goto(&format!("{base}/studies/{id}")).await.unwrap();
+    let head = wait_for(
+        c,
+        "study page with owner and an editable annotations panel",
+        "const o = document.getElementById('study-owner');          return o && document.getElementById('tag-input') && document.getElementById('edit-note')            ? { owner: o.textContent, del: !document.getElementById('delete-study').classList.contains('hidden') } : null;",
+    )
+    .await;
+    assert_eq!(head, json!({"owner": "owner ann", "del": true}));
+    c.find(Locator::Css("#tag-input"))
+        .await
+        .unwrap()
+        .send_keys("qmax")
+        .await
+        .unwrap();
+    c.find(Locator::Css("#tag-form button"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(
+        c,
+        "study tag chip shown",
+        "return !!document.querySelector('#study-tags .tag[data-tag=qmax]');",
+    )
+    .await;
+    c.find(Locator::Css("#edit-note"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    c.execute(
+        "document.getElementById('note-input').value = arguments[0]; return true;",
+        vec![json!("# Sweep review\n\nHead wind costs **mass** <img src=x onerror=\"window.__xss=1\">.\n\n- 550 Pa ok\n- [javascript](javascript:alert(1))")],
+    )
+    .await
+    .unwrap();
+    c.find(Locator::Css("#save-note"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let note = wait_for(
+        c,
+        "study note saved and rendered as sanitised markdown",
+        "const n = document.getElementById('study-note');          return n && n.querySelector('h3') ? { h: n.querySelector('h3').textContent, li: n.querySelectorAll('li').length,            strong: n.querySelector('strong') && n.querySelector('strong').textContent, img: n.querySelectorAll('img').length,            js: Array.from(n.querySelectorAll('a')).filter(a => /^javascript:/i.test(a.getAttribute('href') || '')).length,            xss: window.__xss || 0 } : null;",
+    )
+    .await;
+    assert_eq!(
+        note,
+        json!({"h": "Sweep review", "li": 2, "strong": "mass", "img": 0, "js": 0, "xss": 0})
+    );
+    let detail: Value = http
+        .get(format!("{base}/v1/studies/{id}"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(detail["tags"], json!(["qmax"]));
+    assert_eq!(detail["annotation_version"], 2);
+    let copied = c
+        .execute(
+            "return document.getElementById('copy-link').dataset.url;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(copied, format!("{base}/studies/{id}"));
+    screenshot(c, shots, "study-annotated.png").await;
+
+    // Bob's study: readable, not editable by ann.
+    c.goto(&format!("{base}/studies/{bobs}")).await.unwrap();
+    let ro = wait_for(
+        c,
+        "another's study is read-only",
+        "const o = document.getElementById('study-owner'); const n = document.getElementById('study-note');          return o && n ? { owner: o.textContent, tag_input: !!document.getElementById('tag-input'),            edit: !!document.getElementById('edit-note'),            del: !document.getElementById('delete-study').classList.contains('hidden'),            cancel: !document.getElementById('cancel-study').classList.contains('hidden') } : null;",
+    )
+    .await;
+    assert_eq!(
+        ro,
+        json!({"owner": "owner bob", "tag_input": false, "edit": false, "del": false, "cancel": false})
+    );
+
+    // The list: owners, tag chips that filter, "mine".
+    c.goto(&format!("{base}/studies")).await.unwrap();
+    let owners = wait_for(
+        c,
+        "studies list with owners",
+        "const o = Array.from(document.querySelectorAll('#studies-body tr[data-id] td.owner')).map(t => t.textContent);          return o.length === 3 ? o : null;",
+    )
+    .await;
+    assert_eq!(owners, json!(["bob", "ann", "ann"]));
+    c.find(Locator::Css(&format!(
+        "#studies-body tr[data-id=\"{id}\"] .tag[data-tag=qmax] a"
+    )))
+    .await
+    .unwrap()
+    .click()
+    .await
+    .unwrap();
+    let rows = wait_for(
+        c,
+        "studies filtered by tag",
+        "const rows = Array.from(document.querySelectorAll('#studies-body tr[data-id]')).map(r => r.dataset.id);          return location.search === '?tag=qmax' && rows.length === 1 ? rows : null;",
+    )
+    .await;
+    assert_eq!(rows, json!([id]));
+    let copied = c
+        .execute(
+            "return document.getElementById('copy-link').dataset.url;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(copied, format!("{base}/studies?tag=qmax"));
+    screenshot(c, shots, "studies-tag-filter.png").await;
+    c.goto(&format!("{base}/studies")).await.unwrap();
+    wait_for(
+        c,
+        "studies list",
+        "return document.querySelectorAll('#studies-body tr[data-id]').length === 3;",
+    )
+    .await;
+    c.find(Locator::Css("#filter-mine"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let mine = wait_for(
+        c,
+        "mine: ann's studies only",
+        "const o = Array.from(document.querySelectorAll('#studies-body tr[data-id] td.owner')).map(t => t.textContent);          return location.search === '?owner=ann' && o.length === 2 && o.every(x => x === 'ann') ? o : null;",
+    )
+    .await;
+    assert_eq!(mine, json!(["ann", "ann"]));
+    screenshot(c, shots, "studies-mine.png").await;
 }

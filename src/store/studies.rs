@@ -564,3 +564,70 @@ async fn insert_point_tx(
     .await?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use std::time::Duration;
+
+    use super::*;
+    use crate::case::Case;
+
+    /// A deleted study whose running point has not stopped yet stays for the
+    /// next `gc`: its worker still writes that job's end.
+    #[test]
+    fn gc_waits_for_a_deleted_studys_running_point_to_stop() {
+        let rt = tokio::runtime::Runtime::new().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
+        let base = include_str!("../../examples/glide_baseline.json");
+        let spec = StudySpec::from_json(&format!(
+            r#"{{"name": "s", "base_case": {base}, "sweep": {{"kind": "grid",
+                 "parameters": [{{"path": "constraints.q_max_pa", "values": [900]}}]}}}}"#
+        ))
+        .unwrap();
+        let point = NewPoint {
+            index: 0,
+            values: vec![("constraints.q_max_pa".into(), 900.0)],
+            job_id: Some("j0".into()),
+            warm_start_job_id: None,
+            start: None,
+        };
+        rt.block_on(store.insert_study("s1", &spec, "ann", &[point]))
+            .unwrap();
+        let case = Case::from_json(base).unwrap();
+        rt.block_on(store.insert_job_in("j0", &case, "ann", Some(("s1".into(), 0))))
+            .unwrap();
+        store.job_started_blocking("j0").unwrap();
+        rt.block_on(async {
+            while store.job("j0").await.unwrap().unwrap().status != "running" {
+                tokio::time::sleep(Duration::from_millis(10)).await;
+            }
+            assert_eq!(store.job("j0").await.unwrap().unwrap().owner, "ann");
+            assert!(
+                store
+                    .soft_delete(ResourceKind::Study, "s1", "ann")
+                    .await
+                    .unwrap()
+            );
+            assert!(
+                store.job("j0").await.unwrap().is_none(),
+                "the child went with it"
+            );
+            let r = store.gc(Some(Duration::ZERO), None).await.unwrap();
+            assert_eq!((r.deleted_studies_purged, r.deleted_jobs_purged), (0, 0));
+            // The worker stops it: now both go.
+            store.finish("j0", "cancelled", None).await.unwrap();
+            let r = store.gc(Some(Duration::ZERO), None).await.unwrap();
+            assert_eq!((r.deleted_studies_purged, r.deleted_jobs_purged), (1, 1));
+            let left: i64 = sqlx::query_scalar(
+                "SELECT (SELECT COUNT(*) FROM studies) + (SELECT COUNT(*) FROM jobs)
+                      + (SELECT COUNT(*) FROM study_points) + (SELECT COUNT(*) FROM history)",
+            )
+            .fetch_one(&store.pool)
+            .await
+            .unwrap();
+            assert_eq!(left, 0);
+            writer.close().await;
+        });
+    }
+}

@@ -411,7 +411,9 @@ impl Store {
     /// deleted jobs older than `deleted_older_than`, and finished jobs older
     /// than `finished_older_than` (their iterations, transitions, results,
     /// tags and history with them). Retention leaves a live study's child
-    /// jobs alone: a study goes whole, by deletion. Nothing else is touched.
+    /// jobs alone: a study goes whole, by deletion. A deleted job still
+    /// stopping (its worker writes its end yet) waits for a later run, as
+    /// does its study. Nothing else is touched.
     pub async fn gc(
         &self,
         deleted_older_than: Option<Duration>,
@@ -421,7 +423,9 @@ impl Store {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         if let Some(age) = deleted_older_than {
             let studies: Vec<String> = sqlx::query_scalar(
-                "SELECT id FROM studies WHERE deleted_at IS NOT NULL AND deleted_at <= ?",
+                "SELECT id FROM studies s WHERE deleted_at IS NOT NULL AND deleted_at <= ?
+                 AND NOT EXISTS (SELECT 1 FROM jobs j WHERE j.study_id = s.id
+                                 AND j.status IN ('queued', 'running'))",
             )
             .bind(rfc3339_ago(age))
             .fetch_all(&mut *tx)
@@ -431,7 +435,8 @@ impl Store {
                 report.deleted_studies_purged += 1;
             }
             let ids: Vec<String> = sqlx::query_scalar(
-                "SELECT id FROM jobs WHERE deleted_at IS NOT NULL AND deleted_at <= ?",
+                "SELECT id FROM jobs WHERE deleted_at IS NOT NULL AND deleted_at <= ?
+                 AND status NOT IN ('queued', 'running')",
             )
             .bind(rfc3339_ago(age))
             .fetch_all(&mut *tx)
