@@ -339,6 +339,13 @@ async fn annotations_versions_delete_and_gc() {
     assert!(ok, "{err}");
     assert!(out.contains("purged 0 deleted"), "{out}");
     assert_eq!(count(&db, "SELECT COUNT(*) FROM jobs").await, 2);
+    // gc leaves a deleted job that is still stopping for its next run
+    // (`store::studies` tests that); here it has stopped first.
+    poll(T, "the deleted job to stop", || async {
+        let q = format!("SELECT COUNT(*) FROM jobs WHERE id = '{gone}' AND status = 'cancelled'");
+        (count(&db, &q).await == 1).then_some(())
+    })
+    .await;
     let (ok, out, err) = run_cli(&["gc", "--database", dbs, "--deleted-older-than", "0s"]);
     assert!(ok, "{err}");
     assert!(

@@ -71,12 +71,12 @@ struct PatchBody {
     version: Option<f64>,
 }
 
-pub(crate) fn annotations_json(a: &Annotations) -> Value {
+fn annotations_json(a: &Annotations) -> Value {
     json!({"owner": a.owner, "tags": a.tags, "note": a.note, "annotation_version": a.version})
 }
 
-/// Check a patch body: tags, note size, a version. Shared with studies.
-pub fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
+/// Check a patch body: tags, note size, a version.
+fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
     let body: PatchBody = parse_body(bytes)?;
     let Some(version) = body.version else {
         return Err(TeamError::invalid(
@@ -116,7 +116,7 @@ pub fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
 }
 
 /// The 404 of a missing resource of `kind`.
-pub(crate) fn not_found(kind: ResourceKind, id: &str) -> ApiError {
+fn not_found(kind: ResourceKind, id: &str) -> ApiError {
     match kind {
         ResourceKind::Job => ApiError::JobNotFound(id.to_string()),
         ResourceKind::Study => ApiError::StudyNotFound(id.to_string()),
@@ -124,7 +124,7 @@ pub(crate) fn not_found(kind: ResourceKind, id: &str) -> ApiError {
 }
 
 /// Apply a checked patch to a resource of any kind (a job or a study).
-pub async fn annotate(
+async fn annotate(
     state: &AppState,
     kind: ResourceKind,
     id: &str,
@@ -147,6 +147,28 @@ pub async fn annotate(
     }
 }
 
+/// `PATCH` of a job or a study: `{"tags", "note", "version"}`.
+pub async fn patch_resource(
+    state: &AppState,
+    kind: ResourceKind,
+    id: &str,
+    who: &Identity,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Json<Value>, ApiError> {
+    who.require(Role::Editor)?;
+    let bytes = body_bytes(body)?;
+    // 404 before 422: a missing resource is the first thing wrong.
+    if state.store.annotations(kind, id).await?.is_none() {
+        return Err(not_found(kind, id));
+    }
+    let patch = check_patch(&bytes)?;
+    let a = annotate(state, kind, id, who, &patch).await?;
+    info!(?kind, id, by = %who.name, version = a.version, "annotated");
+    let mut v = annotations_json(&a);
+    v["id"] = json!(id);
+    Ok(Json(v))
+}
+
 /// `PATCH /v1/jobs/{id}` `{"tags", "note", "version"}`.
 pub async fn patch_job(
     State(state): State<AppState>,
@@ -154,16 +176,7 @@ pub async fn patch_job(
     Path(id): Path<String>,
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Json<Value>, ApiError> {
-    who.require(Role::Editor)?;
-    let bytes = body_bytes(body)?;
-    // 404 before 422: a missing job is the first thing wrong.
-    load(&state, &id).await?;
-    let patch = check_patch(&bytes)?;
-    let a = annotate(&state, ResourceKind::Job, &id, &who, &patch).await?;
-    info!(job_id = %id, by = %who.name, version = a.version, "job annotated");
-    let mut v = annotations_json(&a);
-    v["id"] = json!(id);
-    Ok(Json(v))
+    patch_resource(&state, ResourceKind::Job, &id, &who, body).await
 }
 
 /// Cancel a job if it still runs or waits (for deletion).

@@ -294,13 +294,12 @@ pub(super) fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Optio
         .transpose()
 }
 
-/// `GET /v1/jobs`
-pub async fn list(
-    State(state): State<AppState>,
-    _who: Identity,
-    Query(pairs): Query<Vec<(String, String)>>,
-) -> Result<Json<Value>, ApiError> {
-    // `tag` may repeat (jobs carrying every one); other parameters may not.
+/// Split a list's query into its checked `tag`s, which may repeat
+/// (resources carrying every one), and the other parameters, which may not.
+/// Jobs and studies alike.
+pub fn tag_params(
+    pairs: Vec<(String, String)>,
+) -> Result<(Vec<String>, HashMap<String, String>), ApiError> {
     let tags: Vec<String> = pairs
         .iter()
         .filter(|(k, v)| k == "tag" && !v.is_empty())
@@ -312,7 +311,17 @@ pub async fn list(
             message,
         })?;
     }
-    let q: HashMap<String, String> = pairs.into_iter().filter(|(k, _)| k != "tag").collect();
+    let rest = pairs.into_iter().filter(|(k, _)| k != "tag").collect();
+    Ok((tags, rest))
+}
+
+/// `GET /v1/jobs`
+pub async fn list(
+    State(state): State<AppState>,
+    _who: Identity,
+    Query(pairs): Query<Vec<(String, String)>>,
+) -> Result<Json<Value>, ApiError> {
+    let (tags, q) = tag_params(pairs)?;
     let status = param(&q, "status");
     if let Some(s) = status
         && !STATUSES.contains(&s)

@@ -24,9 +24,9 @@ use tokio_stream::wrappers::ReceiverStream;
 use tracing::info;
 
 use super::AppState;
-use super::annotations::{annotate, annotations_json, check_patch};
+use super::annotations::patch_resource;
 use super::error::{ApiError, body_or};
-use super::jobs::{int_param, param};
+use super::jobs::{int_param, param, tag_params};
 use crate::case::CaseError;
 use crate::jobs::studies::StudyCancel;
 use crate::store::studies::{PointRecord, StudyFilter, StudyRecord, StudyStatus};
@@ -159,19 +159,7 @@ async fn list(
     State(state): State<AppState>,
     Query(pairs): Query<Vec<(String, String)>>,
 ) -> Result<Json<Value>, ApiError> {
-    // `tag` may repeat (studies carrying every one), as for jobs.
-    let tags: Vec<String> = pairs
-        .iter()
-        .filter(|(k, v)| k == "tag" && !v.is_empty())
-        .map(|(_, v)| v.clone())
-        .collect();
-    for t in &tags {
-        crate::team::check_tag(t).map_err(|message| ApiError::BadQuery {
-            field: "tag".into(),
-            message,
-        })?;
-    }
-    let q: HashMap<String, String> = pairs.into_iter().filter(|(k, _)| k != "tag").collect();
+    let (tags, q) = tag_params(pairs)?;
     let status = match param(&q, "status") {
         None => None,
         Some(s) => Some(StudyStatus::parse(s).ok_or_else(|| ApiError::BadQuery {
@@ -289,18 +277,7 @@ async fn patch_study(
     Path(id): Path<String>,
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Json<Value>, ApiError> {
-    who.require(Role::Editor)?;
-    let bytes = body_or(body, ApiError::PayloadTooLarge, |why| {
-        crate::api::auth::TeamError::invalid("(body)", why).into()
-    })?;
-    // 404 before 422: a missing study is the first thing wrong.
-    load(&state, &id).await?;
-    let patch = check_patch(&bytes)?;
-    let a = annotate(&state, ResourceKind::Study, &id, &who, &patch).await?;
-    info!(study_id = %id, by = %who.name, version = a.version, "study annotated");
-    let mut v = annotations_json(&a);
-    v["id"] = json!(id);
-    Ok(Json(v))
+    patch_resource(&state, ResourceKind::Study, &id, &who, body).await
 }
 
 /// `DELETE /v1/studies/{id}`: owner or admin. A study still running is
