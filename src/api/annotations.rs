@@ -1,5 +1,6 @@
 //! Team use of jobs (issue 13): annotations (`PATCH`), deletion, history,
-//! export and checked import of result bundles.
+//! export and checked import of result bundles. The annotation checks and
+//! [`annotate`] serve studies too (`api::studies`).
 
 use std::sync::atomic::AtomicBool;
 
@@ -74,13 +75,13 @@ fn annotations_json(a: &Annotations) -> Value {
     json!({"owner": a.owner, "tags": a.tags, "note": a.note, "annotation_version": a.version})
 }
 
-/// Check a patch body: tags, note size, a version. Shared with studies.
-pub fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
+/// Check a patch body: tags, note size, a version.
+fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
     let body: PatchBody = parse_body(bytes)?;
     let Some(version) = body.version else {
         return Err(TeamError::invalid(
             "version",
-            "required: the annotation_version the change is based on (GET the job first)",
+            "required: the annotation_version the change is based on (GET the job or study first)",
         ));
     };
     if !(version >= 0.0 && version.fract() == 0.0 && version <= f64::from(u32::MAX)) {
@@ -114,8 +115,16 @@ pub fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
     })
 }
 
-/// Apply a checked patch to a resource of any kind (jobs now, studies later).
-pub async fn annotate(
+/// The 404 of a missing resource of `kind`.
+fn not_found(kind: ResourceKind, id: &str) -> ApiError {
+    match kind {
+        ResourceKind::Job => ApiError::JobNotFound(id.to_string()),
+        ResourceKind::Study => ApiError::StudyNotFound(id.to_string()),
+    }
+}
+
+/// Apply a checked patch to a resource of any kind (a job or a study).
+async fn annotate(
     state: &AppState,
     kind: ResourceKind,
     id: &str,
@@ -123,7 +132,7 @@ pub async fn annotate(
     patch: &AnnotationPatch,
 ) -> Result<Annotations, ApiError> {
     let Some(cur) = state.store.annotations(kind, id).await? else {
-        return Err(ApiError::JobNotFound(id.to_string()));
+        return Err(not_found(kind, id));
     };
     who.require_modify(&cur.owner, "this resource")?;
     match state.store.annotate(kind, id, patch, &who.name).await? {
@@ -134,8 +143,30 @@ pub async fn annotate(
             annotations: annotations_json(&a),
         }
         .into()),
-        AnnotateOutcome::NotFound => Err(ApiError::JobNotFound(id.to_string())),
+        AnnotateOutcome::NotFound => Err(not_found(kind, id)),
     }
+}
+
+/// `PATCH` of a job or a study: `{"tags", "note", "version"}`.
+pub async fn patch_resource(
+    state: &AppState,
+    kind: ResourceKind,
+    id: &str,
+    who: &Identity,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Json<Value>, ApiError> {
+    who.require(Role::Editor)?;
+    let bytes = body_bytes(body)?;
+    // 404 before 422: a missing resource is the first thing wrong.
+    if state.store.annotations(kind, id).await?.is_none() {
+        return Err(not_found(kind, id));
+    }
+    let patch = check_patch(&bytes)?;
+    let a = annotate(state, kind, id, who, &patch).await?;
+    info!(?kind, id, by = %who.name, version = a.version, "annotated");
+    let mut v = annotations_json(&a);
+    v["id"] = json!(id);
+    Ok(Json(v))
 }
 
 /// `PATCH /v1/jobs/{id}` `{"tags", "note", "version"}`.
@@ -145,16 +176,7 @@ pub async fn patch_job(
     Path(id): Path<String>,
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Json<Value>, ApiError> {
-    who.require(Role::Editor)?;
-    let bytes = body_bytes(body)?;
-    // 404 before 422: a missing job is the first thing wrong.
-    load(&state, &id).await?;
-    let patch = check_patch(&bytes)?;
-    let a = annotate(&state, ResourceKind::Job, &id, &who, &patch).await?;
-    info!(job_id = %id, by = %who.name, version = a.version, "job annotated");
-    let mut v = annotations_json(&a);
-    v["id"] = json!(id);
-    Ok(Json(v))
+    patch_resource(&state, ResourceKind::Job, &id, &who, body).await
 }
 
 /// Cancel a job if it still runs or waits (for deletion).
