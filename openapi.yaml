@@ -1473,7 +1473,7 @@ components:
               type: [number, 'null']
               minimum: 0
               maximum: 1000000
-              description: Weight w (kg s/rad^2) of the alpha-rate regulariser w * integral (d alpha/dt)^2 dt added to the optimiser's objective (not to the reported cost). Default 1e-3 for both problems; 0 switches it off.
+              description: Weight w (kg s/rad^2) of the alpha-rate regulariser w * integral (d alpha/dt)^2 dt added to the optimiser's objective (not to the reported cost). Default 0.1 for both problems; 0 switches it off.
         warm_start:
           type: object
           additionalProperties: false

@@ -4,7 +4,7 @@
 use std::sync::atomic::AtomicBool;
 
 use edlopt::case::{Case, QFormulation};
-use edlopt::optimizer::{Interrupt, NoObserver, solve};
+use edlopt::optimizer::{DEFAULT_ALPHA_RATE_WEIGHT, Interrupt, NoObserver, solve};
 use edlopt::result::{ProgressEvent, SolveResult, SolveStatus};
 use edlopt::simulator::{ControlLaw, Design, PitchHistory, SimConfig, interpolate, simulate};
 
@@ -86,7 +86,7 @@ fn glide_baseline_reaches_the_aeroshell_minimum() {
     assert_eq!(events[0].phase, "constraint");
     assert_eq!(events.last().unwrap().phase, "cost");
     assert_eq!(r.solver.step_s, 0.1);
-    assert_eq!(r.solver.alpha_rate_weight, 1e-3);
+    assert_eq!(r.solver.alpha_rate_weight, DEFAULT_ALPHA_RATE_WEIGHT);
     assert_eq!(r.trajectory.t_s.len(), r.trajectory.phase.len());
 }
 
@@ -394,7 +394,7 @@ fn coupled_baseline_reproduces_table_6_1() {
     assert!(max_alpha <= 60.0 + 1e-9, "max |alpha| {max_alpha}");
     // The default coupled step (0.025 s) and regulariser weight are reported.
     assert_eq!(r.solver.step_s, 0.025);
-    assert_eq!(r.solver.alpha_rate_weight, 1e-3);
+    assert_eq!(r.solver.alpha_rate_weight, DEFAULT_ALPHA_RATE_WEIGHT);
 }
 
 /// Issue 4 item 4: the returned theta history, re-flown at half the step,

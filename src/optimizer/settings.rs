@@ -24,16 +24,20 @@ pub struct Settings {
 }
 
 /// Default weight of the alpha-rate regulariser (kg s / rad^2; see
-/// `smoothing`): a 10 deg/s rate held for 10 s costs 3e-4 kg, a 97 deg jump
-/// between 0.025 s nodes 0.11 kg. Measured on the coupled baseline: without
-/// it the theta history re-flown at half the step misses the entry state by
-/// 80 m; with it by a few metres, and the mass is 0.15 kg lower. On the
-/// glide problem (whose cost depends on delta_c alone, so its history is
-/// not unique) it removes the entry-end jumps (17.6 deg on the baseline,
-/// 71 deg at alpha_max 45) and leaves the optima as they were (baseline and
-/// Qmax 400 within 1e-4 kg; at alpha_max 45 it finds IPOPT's 3083.775 kg,
-/// 0.3 kg below the unregularised answer).
-pub const DEFAULT_ALPHA_RATE_WEIGHT: f64 = 1e-3;
+/// `smoothing`): a 10 deg/s rate held for 10 s costs 0.03 kg, a 73 deg ramp
+/// over 0.4 s 0.4 kg. Without a rate price the coupled theta history re-flown
+/// at half the step missed the entry state by 80 m (1e-3 brought that to a few
+/// metres). 1e-3 still left the coupled baseline's entry end ramping from -13
+/// to +60 deg over its last 0.4 s, the leftover of a block of nodes thrown
+/// onto the bound early in the solve and released one node per iteration
+/// (150 of the 218 iterations of the 0.05 s pre-solve). At 0.1 the entry end
+/// is flat (-16 deg, as IPOPT's), the pre-solve takes 161 iterations and the
+/// fine solve none, and the optima stay where they were (measured, same
+/// start, 1e-3 against 0.1: coupled baseline +7e-5 kg, glide Qmax 400 -8e-5,
+/// glide alpha_max 45 +1e-4; coupled Qmax 600 / 1000 0.02 / 0.03 kg lighter,
+/// in 39 / 234 instead of 91 / 500 iterations). 1 over-smooths where the box
+/// binds (coupled alpha_max 45: 0.33 kg heavy).
+pub const DEFAULT_ALPHA_RATE_WEIGHT: f64 = 0.1;
 
 /// Default iteration limit.
 pub const DEFAULT_MAX_ITERATIONS: u32 = 500;

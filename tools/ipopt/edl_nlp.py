@@ -69,8 +69,8 @@ LANDER_CD = 1.18  # MODEL.md §6.2
 MACH_MIN, MACH_MAX = 0.1, 2.6  # drag-fit range (MODEL.md §6.2)
 GAS_R, GAMMA_GAS = 189.0, 1.297  # MODEL.md §2
 # Alpha-rate regulariser weight (kg s / rad^2): the Rust coupled default
-# (src/optimizer/driver.rs DEFAULT_ALPHA_RATE_WEIGHT_COUPLED); used for both problems here.
-DEFAULT_RATE_WEIGHT = 1.0e-3
+# (src/optimizer/settings.rs DEFAULT_ALPHA_RATE_WEIGHT); used for both problems here.
+DEFAULT_RATE_WEIGHT = 0.1
 # Bound on |d alpha/dt| (deg/s) in the first solve; when it ends active, solve() re-solves
 # without it from that answer. Measured (README.md): without it, from the straight-line
 # start, the coupled baseline ends on a branch that jumps alpha by ~73 deg to +60 deg inside
