@@ -134,7 +134,7 @@ paths:
           $ref: '#/components/responses/StorageUnavailable'
     get:
       operationId: listJobs
-      summary: List jobs, newest first.
+      summary: List jobs, newest first (or as `sort` says).
       parameters:
         - name: status
           in: query
@@ -173,6 +173,25 @@ paths:
           description: Only the child jobs of this study.
           schema:
             type: string
+        - name: q
+          in: query
+          description: |
+            Search: whitespace-separated terms (at most 8, else 400), every one
+            of which must match, case-insensitively, a substring of the name,
+            a prefix of the id, a substring of the problem or of the wind
+            profile or direction, or (as a number, e.g. `400`) a Q bound in Pa.
+          schema:
+            type: string
+        - name: sort
+          in: query
+          description: |
+            Order by this column, `-` in front for descending; jobs without
+            the value come last, ties newest first. Default `-created`
+            (newest first). `mass_kg` and `max_q_pa` use a running job's
+            latest iterate.
+          schema:
+            type: string
+            enum: [created, -created, name, -name, problem, -problem, status, -status, iteration, -iteration, mass_kg, -mass_kg, max_q_pa, -max_q_pa, '']
         - name: limit
           in: query
           description: Page size; values above 500 are served as 500 (the response's `limit` says so).
@@ -1206,15 +1225,35 @@ components:
           $ref: '#/components/schemas/Links'
     Progress:
       type: object
-      required: [iteration, cost, psi_norm, gamma]
+      description: The latest stored iteration.
+      required: [iteration, cost, psi_norm, gamma, phase, mass_kg, max_q_pa]
       properties:
         iteration: {type: integer}
         cost: {type: [number, 'null']}
         psi_norm: {type: [number, 'null']}
         gamma: {type: [number, 'null']}
+        phase:
+          description: That iteration's phase (null for one stored before this field existed).
+          oneOf:
+            - $ref: '#/components/schemas/SolvePhase'
+            - type: 'null'
+        mass_kg:
+          type: [number, 'null']
+          description: Entry mass of that iterate (kg).
+        max_q_pa:
+          type: [number, 'null']
+          description: Its maximum dynamic pressure (Pa).
+    SolvePhase:
+      type: string
+      enum: [first_guess, constraint, cost]
+      description: |
+        Where a solve is: `first_guess` (before the first iteration: the
+        first-guess search, and for a fine-stepped case its coarse
+        pre-solve), `constraint` (constraint-only steps), `cost` (cost
+        descent along the constraints).
     JobSummary:
       type: object
-      required: [id, name, problem, status, created_at, started_at, finished_at, progress, mass_kg, max_q_pa, owner, tags, annotation_version]
+      required: [id, name, problem, status, created_at, started_at, finished_at, progress, phase, mass_kg, max_q_pa, owner, tags, annotation_version]
       properties:
         owner:
           type: string
@@ -1249,6 +1288,11 @@ components:
         progress:
           oneOf:
             - $ref: '#/components/schemas/Progress'
+            - type: 'null'
+        phase:
+          description: Where a running job's solve is; null unless the job is running.
+          oneOf:
+            - $ref: '#/components/schemas/SolvePhase'
             - type: 'null'
         mass_kg:
           type: [number, 'null']

@@ -200,6 +200,51 @@ pub struct SolveResult {
     pub trajectory: TrajectoryOut,
 }
 
+/// Where a solve is: the first-guess search before the first iteration, then
+/// constraint-only steps, then cost descent along the constraints. Progress
+/// events carry `Constraint` or `Cost`; `FirstGuess` is what the service
+/// reports for a running job with no iteration yet (docs/service.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SolvePhase {
+    FirstGuess,
+    Constraint,
+    Cost,
+}
+
+impl SolvePhase {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SolvePhase::FirstGuess => "first_guess",
+            SolvePhase::Constraint => "constraint",
+            SolvePhase::Cost => "cost",
+        }
+    }
+}
+
+impl std::fmt::Display for SolvePhase {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// A phase name that is none of [`SolvePhase`]'s.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown solve phase `{0}`")]
+pub struct UnknownPhase(pub String);
+
+impl std::str::FromStr for SolvePhase {
+    type Err = UnknownPhase;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "first_guess" => Ok(SolvePhase::FirstGuess),
+            "constraint" => Ok(SolvePhase::Constraint),
+            "cost" => Ok(SolvePhase::Cost),
+            other => Err(UnknownPhase(other.to_string())),
+        }
+    }
+}
+
 /// One iteration's progress, sent to an observer (and stored by the service).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ProgressEvent {
@@ -221,7 +266,7 @@ pub struct ProgressEvent {
     #[serde(deserialize_with = "nan_if_null")]
     pub max_q_pa: f64,
     /// `constraint` (constraint-only steps) or `cost` (cost descent along the constraints).
-    pub phase: String,
+    pub phase: SolvePhase,
 }
 
 impl ProgressEvent {

@@ -5,7 +5,7 @@ use std::sync::atomic::AtomicBool;
 
 use edlopt::case::{Case, QFormulation};
 use edlopt::optimizer::{Interrupt, NoObserver, solve};
-use edlopt::result::{ProgressEvent, SolveResult, SolveStatus};
+use edlopt::result::{ProgressEvent, SolvePhase, SolveResult, SolveStatus};
 use edlopt::simulator::{ControlLaw, Design, PitchHistory, SimConfig, interpolate, simulate};
 
 fn case(name: &str) -> Case {
@@ -83,8 +83,8 @@ fn glide_baseline_reaches_the_aeroshell_minimum() {
             .enumerate()
             .all(|(i, e)| e.iteration == i as u32)
     );
-    assert_eq!(events[0].phase, "constraint");
-    assert_eq!(events.last().unwrap().phase, "cost");
+    assert_eq!(events[0].phase, SolvePhase::Constraint);
+    assert_eq!(events.last().unwrap().phase, SolvePhase::Cost);
     assert_eq!(r.solver.step_s, 0.1);
     assert_eq!(r.solver.alpha_rate_weight, 1e-3);
     assert_eq!(r.trajectory.t_s.len(), r.trajectory.phase.len());

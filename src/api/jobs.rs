@@ -16,8 +16,8 @@ use super::AppState;
 use super::error::{ApiError, body_or};
 use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
-use crate::result::{ProgressEvent, TrajectoryOut};
-use crate::store::{JobRecord, ListFilter, Progress, STATUSES, StoreError};
+use crate::result::{ProgressEvent, SolvePhase, TrajectoryOut};
+use crate::store::{JobRecord, JobSort, ListFilter, Progress, STATUSES, SortKey, StoreError};
 use crate::team::{Action, Identity, ResourceKind, Role};
 
 /// Links of a job.
@@ -59,6 +59,9 @@ pub struct JobSummary<'a> {
     pub started_at: Option<&'a str>,
     pub finished_at: Option<&'a str>,
     pub progress: Option<&'a Progress>,
+    /// Where a running job's solve is (null unless running): `first_guess`
+    /// until its first iteration is stored, then that iteration's phase.
+    pub phase: Option<SolvePhase>,
     pub mass_kg: Option<f64>,
     pub max_q_pa: Option<f64>,
     pub owner: &'a str,
@@ -80,6 +83,7 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
             started_at: r.started_at.as_deref(),
             finished_at: r.finished_at.as_deref(),
             progress: r.progress.as_ref(),
+            phase: running_phase(r),
             mass_kg: r.mass_kg,
             max_q_pa: r.max_q_pa,
             owner: &r.owner,
@@ -89,6 +93,18 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
             study_index: r.study_index,
         }
     }
+}
+
+/// The phase of a running job. The optimiser reports a phase with each
+/// iteration; before the first one it is searching for its first guess.
+fn running_phase(r: &JobRecord) -> Option<SolvePhase> {
+    if r.status != "running" {
+        return None;
+    }
+    Some(match &r.progress {
+        None => SolvePhase::FirstGuess,
+        Some(p) => p.phase.unwrap_or(SolvePhase::FirstGuess),
+    })
 }
 
 /// A job in full.
@@ -333,6 +349,8 @@ pub async fn list(
     }
     let limit = int_param(&q, "limit")?.unwrap_or(50).min(500);
     let offset = int_param(&q, "offset")?.unwrap_or(0);
+    let sort = sort_param(&q)?;
+    let search = search_terms(param(&q, "q").unwrap_or(""))?;
     let filter = ListFilter {
         status: status.map(str::to_string),
         problem: problem.map(str::to_string),
@@ -340,6 +358,8 @@ pub async fn list(
         owner: param(&q, "owner").map(str::to_string),
         tags,
         study_id: param(&q, "study_id").map(str::to_string),
+        search,
+        sort,
         limit,
         offset,
     };
@@ -348,6 +368,40 @@ pub async fn list(
     Ok(Json(
         json!({"jobs": jobs, "total": total, "limit": limit, "offset": offset}),
     ))
+}
+
+/// Most search terms in one `q`.
+const MAX_SEARCH_TERMS: usize = 8;
+
+/// `q`: whitespace-separated terms, each of which must match.
+fn search_terms(q: &str) -> Result<Vec<String>, ApiError> {
+    let terms: Vec<String> = q.split_whitespace().map(str::to_string).collect();
+    if terms.len() > MAX_SEARCH_TERMS {
+        return Err(ApiError::BadQuery {
+            field: "q".into(),
+            message: format!("at most {MAX_SEARCH_TERMS} search terms"),
+        });
+    }
+    Ok(terms)
+}
+
+/// `sort`: a column name, `-` in front for descending.
+fn sort_param(q: &HashMap<String, String>) -> Result<JobSort, ApiError> {
+    let Some(s) = param(q, "sort") else {
+        return Ok(JobSort::default());
+    };
+    let (descending, name) = match s.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, s),
+    };
+    let key = SortKey::parse(name).ok_or_else(|| ApiError::BadQuery {
+        field: "sort".into(),
+        message: format!(
+            "unknown sort column {name:?}; expected one of {:?}, `-` in front for descending",
+            SortKey::ALL
+        ),
+    })?;
+    Ok(JobSort { key, descending })
 }
 
 /// `GET /v1/jobs/{id}`

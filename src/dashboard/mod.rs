@@ -2,7 +2,8 @@
 //! service merges this router.
 //!
 //! Pages (one embedded HTML shell, routed by path in `app.js`):
-//! `/` jobs, `/jobs/{id}` one job, `/compare?jobs=a,b` overlay, `/submit` form.
+//! `/` jobs, `/jobs/{id}` one job, `/compare?jobs=a,b` overlay, `/submit` form,
+//! `/docs/cases` the case format.
 //! The page talks to the JSON API at `/v1` and gets its figures from here:
 //!
 //! - `GET /dashboard/plots/{id}/convergence.svg`: cost, |psi|, Gamma per iteration;
@@ -11,7 +12,12 @@
 //! - `GET /dashboard/events`: one SSE stream for the whole job list
 //!   (`job` on every status change, `progress` coalesced per job, `resync`
 //!   when the client must reload the list);
-//! - `GET /dashboard/assets/{file}`, `GET /dashboard/examples.json`.
+//! - `GET /dashboard/assets/{file}` (app, the vendored uPlot and its
+//!   licence, `cases.md`), `GET /dashboard/examples.json`.
+//!
+//! The job and compare pages draw their figures in the browser (uPlot, from
+//! the result and iteration JSON); the SVGs stay for permalinks, exports and
+//! pages without JavaScript.
 //!
 //! Everything is embedded in the binary: no CDN, works offline.
 
@@ -46,6 +52,14 @@ const APP_JS: &str = include_str!("assets/app.js");
 const APP_CSS: &str = include_str!("assets/app.css");
 const FAVICON_SVG: &str = include_str!("assets/favicon.svg");
 const STUDIES_JS: &str = include_str!("assets/studies.js");
+const CHARTS_JS: &str = include_str!("assets/charts.js");
+const FIGURES_JS: &str = include_str!("assets/figures.js");
+/// uPlot, vendored unchanged from its npm package (assets/vendor/uplot/VERSION).
+const UPLOT_JS: &str = include_str!("assets/vendor/uplot/uPlot.iife.min.js");
+const UPLOT_CSS: &str = include_str!("assets/vendor/uplot/uPlot.min.css");
+const UPLOT_LICENSE: &str = include_str!("assets/vendor/uplot/LICENSE");
+/// The case format, linked from the submit form.
+const CASES_MD: &str = include_str!("../../docs/cases.md");
 
 /// Example cases offered by the submit form.
 const EXAMPLES: [(&str, &str); 6] = [
@@ -90,6 +104,7 @@ pub fn router() -> Router<AppState> {
         .route("/compare", get(page))
         .route("/submit", get(page))
         .route("/signin", get(page))
+        .route("/docs/cases", get(page))
         .route("/dashboard", get(page))
         .route("/dashboard/", get(page))
         .route("/dashboard/assets/{file}", get(asset))
@@ -102,8 +117,11 @@ pub fn router() -> Router<AppState> {
 
 /// Content-Security-Policy of the HTML shell: scripts only from this
 /// origin's files (no inline script, no eval); inline styles are allowed for
-/// the server-drawn SVG figures. Notes are rendered by building DOM nodes,
-/// never as HTML, so user text cannot become markup either way.
+/// the server-drawn SVG figures the study pages put inline. The uPlot
+/// figures need nothing more: uPlot styles its nodes through the CSSOM
+/// (`el.style.x = ...`), which `style-src` does not govern, draws on a
+/// canvas, and its stylesheet is a file from this origin. Notes are rendered
+/// by building DOM nodes, never as HTML, so user text cannot become markup.
 pub const HTML_CSP: &str = "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; \
      img-src 'self' data:; connect-src 'self'; object-src 'none'; base-uri 'none'; \
      frame-ancestors 'none'; form-action 'self'";
@@ -140,6 +158,12 @@ async fn asset(Path(file): Path<String>) -> Response {
         "app.js" => (APP_JS, "text/javascript; charset=utf-8"),
         "studies.js" => (STUDIES_JS, "text/javascript; charset=utf-8"),
         "app.css" => (APP_CSS, "text/css; charset=utf-8"),
+        "charts.js" => (CHARTS_JS, "text/javascript; charset=utf-8"),
+        "figures.js" => (FIGURES_JS, "text/javascript; charset=utf-8"),
+        "uPlot.iife.min.js" => (UPLOT_JS, "text/javascript; charset=utf-8"),
+        "uPlot.min.css" => (UPLOT_CSS, "text/css; charset=utf-8"),
+        "uPlot.LICENSE.txt" => (UPLOT_LICENSE, "text/plain; charset=utf-8"),
+        "cases.md" => (CASES_MD, "text/markdown; charset=utf-8"),
         "favicon.svg" => (FAVICON_SVG, "image/svg+xml"),
         _ => return (StatusCode::NOT_FOUND, "no such asset").into_response(),
     };
@@ -415,6 +439,7 @@ async fn list_events(
                         let data = json!({
                             "id": &*id, "iteration": p.iteration, "cost": p.cost,
                             "psi_norm": p.psi_norm, "gamma": p.gamma,
+                            "mass_kg": p.mass_kg, "max_q_pa": p.max_q_pa, "phase": p.phase,
                         });
                         if tx.send(Event::default().event("progress").data(data.to_string())).await.is_err() {
                             return;
@@ -486,7 +511,7 @@ mod tests {
                     switch_time_s: None,
                 },
                 max_q_pa: 1.0,
-                phase: "cost".into(),
+                phase: crate::result::SolvePhase::Cost,
             })
             .collect();
         let t = thin(ev, 4000);

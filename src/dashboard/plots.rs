@@ -904,7 +904,7 @@ mod tests {
                     switch_time_s: None,
                 },
                 max_q_pa: 500.0,
-                phase: "cost".into(),
+                phase: crate::result::SolvePhase::Cost,
             })
             .collect()
     }
@@ -1162,7 +1162,7 @@ mod dump {
                 step_scale: 1.0,
                 design: a.design,
                 max_q_pa: 500.0,
-                phase: "cost".into(),
+                phase: crate::result::SolvePhase::Cost,
             })
             .collect();
         std::fs::write(

@@ -501,7 +501,7 @@ mod tests {
                 switch_time_s: None,
             },
             max_q_pa: 500.0,
-            phase: "constraint".into(),
+            phase: crate::result::SolvePhase::Constraint,
         }
     }
 

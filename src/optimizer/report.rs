@@ -8,7 +8,7 @@ use super::stop::Stop;
 use crate::case::{Case, Direction, Problem as Kind, QFormulation};
 use crate::result::{
     ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, ProgressEvent, QBoundReport,
-    SolveResult, SolveStatus, SolverEcho, TrajectoryOut,
+    SolvePhase, SolveResult, SolveStatus, SolverEcho, TrajectoryOut,
 };
 use crate::simulator::{Design, SimConfig, SimError};
 
@@ -41,11 +41,10 @@ pub fn progress(
         design: design_out(prob.cfg.problem, &cur.design),
         max_q_pa: cur.traj.max_q_pa(&prob.cfg.wind),
         phase: if constraint_phase {
-            "constraint"
+            SolvePhase::Constraint
         } else {
-            "cost"
-        }
-        .into(),
+            SolvePhase::Cost
+        },
     }
 }
 

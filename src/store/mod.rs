@@ -20,7 +20,7 @@ use std::path::Path;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sqlx::sqlite::{
     SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteRow,
@@ -31,7 +31,7 @@ use tokio::sync::{broadcast, mpsc, oneshot};
 use tokio::task::JoinHandle;
 
 use crate::case::Case;
-use crate::result::{DesignOut, ProgressEvent, SolveResult};
+use crate::result::{DesignOut, ProgressEvent, SolvePhase, SolveResult};
 pub use blob::EncodedResult;
 
 use crate::team::{Action, ResourceKind};
@@ -180,6 +180,9 @@ pub struct Progress {
     pub cost: Option<f64>,
     pub psi_norm: Option<f64>,
     pub gamma: Option<f64>,
+    pub phase: Option<SolvePhase>,
+    pub mass_kg: Option<f64>,
+    pub max_q_pa: Option<f64>,
 }
 
 /// A job as stored.
@@ -266,8 +269,84 @@ pub struct ListFilter {
     pub tags: Vec<String>,
     /// Only the points of this study.
     pub study_id: Option<String>,
+    /// Search terms, all of which must match (see [`SEARCH_TERM_MATCHES`]).
+    pub search: Vec<String>,
+    pub sort: JobSort,
     pub limit: u32,
     pub offset: u32,
+}
+
+/// Column the job list is ordered by; `descending` reverses it. Ties (and
+/// jobs without the value, last either way) keep newest first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct JobSort {
+    pub key: SortKey,
+    pub descending: bool,
+}
+
+impl Default for JobSort {
+    /// Newest first.
+    fn default() -> Self {
+        JobSort {
+            key: SortKey::Created,
+            descending: true,
+        }
+    }
+}
+
+/// The sortable columns of the job list (`?sort=`, `-` prefix for descending).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SortKey {
+    #[default]
+    Created,
+    Name,
+    Problem,
+    Status,
+    Iteration,
+    MassKg,
+    MaxQPa,
+}
+
+impl SortKey {
+    pub const ALL: [&'static str; 7] = [
+        "created",
+        "name",
+        "problem",
+        "status",
+        "iteration",
+        "mass_kg",
+        "max_q_pa",
+    ];
+
+    pub fn parse(s: &str) -> Option<SortKey> {
+        serde_json::from_value(Value::String(s.to_string())).ok()
+    }
+
+    /// The SQL expression; a final mass or max Q falls back to the running
+    /// job's latest iterate, as the list shows it.
+    fn column(self) -> &'static str {
+        match self {
+            SortKey::Created => "seq",
+            SortKey::Name => "lower(name)",
+            SortKey::Problem => "problem",
+            SortKey::Status => "status",
+            SortKey::Iteration => "progress_iteration",
+            SortKey::MassKg => "COALESCE(mass_kg, progress_mass_kg)",
+            SortKey::MaxQPa => "COALESCE(max_q_pa, progress_max_q_pa)",
+        }
+    }
+}
+
+impl JobSort {
+    /// `ORDER BY` clause: only fixed column expressions, never user text.
+    fn order_by(self) -> String {
+        let dir = if self.descending { "DESC" } else { "ASC" };
+        match self.key {
+            SortKey::Created => format!("seq {dir}"),
+            k => format!("({c}) IS NULL, {c} {dir}, seq DESC", c = k.column()),
+        }
+    }
 }
 
 type Ack = oneshot::Sender<Result<(), WriteFailure>>;
@@ -639,7 +718,14 @@ impl Store {
         tags.sort();
         tags.dedup();
         let tags_json = serde_json::to_string(&tags).unwrap_or_else(|_| "[]".into());
-        let rows = sqlx::query(JOB_LIST)
+        let search_json = serde_json::to_string(&f.search).unwrap_or_else(|_| "[]".into());
+        let list_sql = format!(
+            "{} ORDER BY {} LIMIT ?4 OFFSET ?5",
+            JOB_LIST.replace("TERM_MATCHES", SEARCH_TERM_MATCHES),
+            f.sort.order_by()
+        );
+        // Built from fixed fragments only; user values are bound.
+        let rows = sqlx::query(sqlx::AssertSqlSafe(list_sql))
             .bind(f.status.as_deref())
             .bind(f.problem.as_deref())
             .bind(f.name.as_deref())
@@ -650,9 +736,11 @@ impl Store {
             .bind(&tags_json)
             .bind(ResourceKind::Job)
             .bind(f.study_id.as_deref())
+            .bind(&search_json)
             .fetch_all(&self.pool)
             .await?;
-        let total: i64 = sqlx::query_scalar(JOB_COUNT)
+        let count_sql = JOB_COUNT.replace("TERM_MATCHES", SEARCH_TERM_MATCHES);
+        let total: i64 = sqlx::query_scalar(sqlx::AssertSqlSafe(count_sql))
             .bind(f.status.as_deref())
             .bind(f.problem.as_deref())
             .bind(f.name.as_deref())
@@ -661,6 +749,7 @@ impl Store {
             .bind(&tags_json)
             .bind(ResourceKind::Job)
             .bind(f.study_id.as_deref())
+            .bind(&search_json)
             .fetch_one(&self.pool)
             .await?;
         let mut jobs = rows
@@ -749,7 +838,7 @@ impl Store {
         .bind(i64::from(limit))
         .fetch_all(&self.pool)
         .await?;
-        Ok(rows.iter().map(progress_from_row).collect())
+        rows.iter().map(progress_from_row).collect()
     }
 
     /// The last stored iteration of a job.
@@ -762,7 +851,7 @@ impl Store {
         .bind(id)
         .fetch_optional(&self.pool)
         .await?;
-        Ok(row.as_ref().map(progress_from_row))
+        row.as_ref().map(progress_from_row).transpose()
     }
 
     /// One past the job's last stored iteration (0 if none).
@@ -873,17 +962,20 @@ async fn compress_legacy_results(pool: &SqlitePool) -> Result<(), StoreError> {
 // purges them.
 const JOB_SELECT_BY_ID: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
      progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
-     owner, note, annotation_version, source_json, study_id, study_index
+     owner, note, annotation_version, source_json, study_id, study_index,
+     progress_phase, progress_mass_kg, progress_max_q_pa
      FROM jobs WHERE id = ? AND deleted_at IS NULL";
 
 const JOB_SELECT_BY_KEY: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
      progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
-     owner, note, annotation_version, source_json, study_id, study_index
+     owner, note, annotation_version, source_json, study_id, study_index,
+     progress_phase, progress_mass_kg, progress_max_q_pa
      FROM jobs WHERE idempotency_key = ?";
 
 const JOB_LIST: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
      progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
-     owner, note, annotation_version, source_json, study_id, study_index
+     owner, note, annotation_version, source_json, study_id, study_index,
+     progress_phase, progress_mass_kg, progress_max_q_pa
      FROM jobs
      WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
        AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
@@ -891,7 +983,7 @@ const JOB_LIST: &str = "SELECT id, name, problem, status, created_at, started_at
        AND (?7 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?9 AND t.resource_id = jobs.id
                         AND t.tag IN (SELECT value FROM json_each(?8))) = ?7)
        AND (?10 IS NULL OR study_id = ?10)
-     ORDER BY seq DESC LIMIT ?4 OFFSET ?5";
+       AND NOT EXISTS (SELECT 1 FROM json_each(?11) term WHERE NOT (TERM_MATCHES))";
 
 const JOB_COUNT: &str = "SELECT COUNT(*) FROM jobs
      WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
@@ -899,7 +991,20 @@ const JOB_COUNT: &str = "SELECT COUNT(*) FROM jobs
        AND deleted_at IS NULL AND (?4 IS NULL OR owner = ?4)
        AND (?5 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?7 AND t.resource_id = jobs.id
                         AND t.tag IN (SELECT value FROM json_each(?6))) = ?5)
-       AND (?8 IS NULL OR study_id = ?8)";
+       AND (?8 IS NULL OR study_id = ?8)
+       AND NOT EXISTS (SELECT 1 FROM json_each(?9) term WHERE NOT (TERM_MATCHES))";
+
+/// What one search term of the job list matches (case-insensitive): a
+/// substring of the name, a prefix of the id, a substring of the problem or
+/// of the wind profile or direction, or, as a number, a Q bound (Pa) of
+/// either phase.
+pub const SEARCH_TERM_MATCHES: &str = "instr(lower(name), lower(term.value)) > 0
+       OR substr(id, 1, length(term.value)) = lower(term.value)
+       OR instr(problem, lower(term.value)) > 0
+       OR instr(lower(COALESCE(json_extract(case_json, '$.wind.profile'), '')), lower(term.value)) > 0
+       OR instr(lower(COALESCE(json_extract(case_json, '$.wind.direction'), '')), lower(term.value)) > 0
+       OR printf('%g', json_extract(case_json, '$.constraints.q_max_pa')) = term.value
+       OR printf('%g', json_extract(case_json, '$.constraints.q_max_parachute_pa')) = term.value";
 
 fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
     let id: String = r.get(0);
@@ -911,6 +1016,10 @@ fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
         cost: r.get(9),
         psi_norm: r.get(10),
         gamma: r.get(11),
+        // Rows from before migration 0005 have no phase: shown as unknown.
+        phase: r.get::<Option<String>, _>(22).and_then(|p| p.parse().ok()),
+        mass_kg: r.get(23),
+        max_q_pa: r.get(24),
     });
     Ok(JobRecord {
         id,
@@ -944,8 +1053,12 @@ fn nan_if_null(v: Option<f64>) -> f64 {
     v.unwrap_or(f64::NAN)
 }
 
-fn progress_from_row(r: &SqliteRow) -> ProgressEvent {
-    ProgressEvent {
+fn progress_from_row(r: &SqliteRow) -> Result<ProgressEvent, StoreError> {
+    let phase: String = r.get(11);
+    let phase = phase
+        .parse()
+        .map_err(|e: crate::result::UnknownPhase| StoreError::Decode(e.to_string()))?;
+    Ok(ProgressEvent {
         iteration: u32::try_from(r.get::<i64, _>(0)).unwrap_or(0),
         cost: nan_if_null(r.get(1)),
         mass_kg: nan_if_null(r.get(2)),
@@ -959,8 +1072,8 @@ fn progress_from_row(r: &SqliteRow) -> ProgressEvent {
             switch_time_s: r.get(9),
         },
         max_q_pa: nan_if_null(r.get(10)),
-        phase: r.get(11),
-    }
+        phase,
+    })
 }
 
 async fn next_iteration_tx(tx: &mut Transaction<'_, Sqlite>, id: &str) -> Result<u32, sqlx::Error> {
@@ -1219,7 +1332,7 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
                     .bind(e.design.parachute_diameter_m.and_then(finite))
                     .bind(e.design.switch_time_s.and_then(finite))
                     .bind(finite(e.max_q_pa))
-                    .bind(&e.phase)
+                    .bind(e.phase.as_str())
                     .execute(&mut *tx)
                     .await?;
                     published.push(StoreEvent {
@@ -1300,12 +1413,16 @@ async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>
         for (job_id, e) in &last_progress {
             sqlx::query(
                 "UPDATE jobs SET progress_iteration = ?, progress_cost = ?, progress_psi_norm = ?,
-                 progress_gamma = ? WHERE id = ? AND (progress_iteration IS NULL OR progress_iteration <= ?)",
+                 progress_gamma = ?, progress_phase = ?, progress_mass_kg = ?, progress_max_q_pa = ?
+                 WHERE id = ? AND (progress_iteration IS NULL OR progress_iteration <= ?)",
             )
             .bind(i64::from(e.iteration))
             .bind(finite(e.cost))
             .bind(finite(e.psi_norm))
             .bind(finite(e.gamma))
+            .bind(e.phase.as_str())
+            .bind(finite(e.mass_kg))
+            .bind(finite(e.max_q_pa))
             .bind(job_id)
             .bind(i64::from(e.iteration))
             .execute(&mut *tx)
@@ -1365,7 +1482,7 @@ mod tests {
                 switch_time_s: Some(-17.7),
             },
             max_q_pa: f64::INFINITY,
-            phase: "cost".into(),
+            phase: crate::result::SolvePhase::Cost,
         }
     }
 

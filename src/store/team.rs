@@ -488,7 +488,7 @@ impl Store {
             .bind(e.design.parachute_diameter_m.and_then(finite))
             .bind(e.design.switch_time_s.and_then(finite))
             .bind(finite(e.max_q_pa))
-            .bind(&e.phase)
+            .bind(e.phase.as_str())
             .execute(&mut *tx)
             .await?;
             next = next.max(e.iteration.saturating_add(1));
@@ -496,12 +496,16 @@ impl Store {
         if let Some(last) = job.iterations.iter().max_by_key(|e| e.iteration) {
             sqlx::query(
                 "UPDATE jobs SET progress_iteration = ?, progress_cost = ?, progress_psi_norm = ?,
-                 progress_gamma = ? WHERE id = ?",
+                 progress_gamma = ?, progress_phase = ?, progress_mass_kg = ?, progress_max_q_pa = ?
+                 WHERE id = ?",
             )
             .bind(i64::from(last.iteration))
             .bind(finite(last.cost))
             .bind(finite(last.psi_norm))
             .bind(finite(last.gamma))
+            .bind(last.phase.as_str())
+            .bind(finite(last.mass_kg))
+            .bind(finite(last.max_q_pa))
             .bind(job.id)
             .execute(&mut *tx)
             .await?;

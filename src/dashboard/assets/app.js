@@ -1,6 +1,8 @@
-// edlopt dashboard. Plain JS, no build step; talks to the JSON API at /v1 and
-// draws no charts itself: every figure is an SVG drawn by the server
-// (plotters) at /dashboard/plots/... and /dashboard/compare/...
+// edlopt dashboard. Plain JS, no build step; talks to the JSON API at /v1.
+// The job and compare pages draw their figures in the browser from the stored
+// series (figures.js on charts.js on the vendored uPlot); the server-drawn
+// SVGs at /dashboard/plots/... stay as permalinks and exports, and the study
+// pages (studies.js) show them inline.
 'use strict';
 
 (() => {
@@ -13,16 +15,10 @@
     : ['#1F77B4', '#FF7F0E', '#2CA02C', '#D62728', '#9467BD', '#8C564B', '#E377C2', '#7F7F7F', '#BCBD22', '#17BECF'];
   const STATUSES = ['queued', 'running', 'converged', 'stalled', 'infeasible', 'diverged', 'out_of_model', 'cancelled', 'failed'];
   const PROBLEMS = ['glide', 'glide_parachute'];
-  // The thesis' appendix set, in page order; velocity (vx | vy) spans the row.
-  const FIGURES = [
-    { slug: 'altitude', title: 'Altitude vs range' },
-    { slug: 'q', title: 'Dynamic pressure vs time' },
-    { slug: 'velocity', title: 'Velocity components vs time: vx (left), vy (right)', wide: true },
-    { slug: 'alpha', title: 'Angle of attack vs time' },
-    { slug: 'mach', title: 'Mach number vs time' },
-    { slug: 'pitch', title: 'Pitch angle vs time' },
-    { slug: 'gamma', title: 'Flight-path angle vs time' },
-  ];
+  const FIG = window.EDLOPT_FIGURES;
+  const PHASE_TEXT = { first_guess: 'first guess', constraint: 'constraint phase', cost: 'cost phase' };
+  // Statuses whose result carries a flown trajectory worth plotting.
+  const NO_TRAJECTORY = ['out_of_model', 'failed'];
   const PAGE_SIZE = 50;
   const MAX_COMPARE = 10;
   const isTerminal = (s) => s !== 'queued' && s !== 'running';
@@ -87,21 +83,24 @@
     const a = Math.abs(v);
     return (a >= 0.01 && a < 10000) ? v.toPrecision(3) : v.toExponential(2);
   }
+  /** A time in the browser's zone, with the zone named (the ISO time is the title). */
   function when(iso) {
     if (!iso) return '–';
     const d = new Date(iso);
     if (Number.isNaN(d.getTime())) return iso;
     const today = new Date();
-    const time = d.toLocaleTimeString('en-GB', { hour12: false });
+    const time = d.toLocaleTimeString('en-GB', { hour12: false, timeZoneName: 'short' });
     if (d.toDateString() === today.toDateString()) return time;
     return `${d.toLocaleDateString('en-GB', { day: '2-digit', month: 'short' })} ${time}`;
   }
+  function seconds(s) {
+    if (!Number.isFinite(s) || s < 0) return '–';
+    if (s < 60) return `${s.toFixed(1)} s`;
+    return `${Math.floor(s / 60)} min ${String(Math.floor(s % 60)).padStart(2, '0')} s`;
+  }
   function duration(a, b) {
     if (!a || !b) return '–';
-    const s = (new Date(b) - new Date(a)) / 1000;
-    if (!Number.isFinite(s)) return '–';
-    if (s < 60) return `${s.toFixed(1)} s`;
-    return `${Math.floor(s / 60)} min ${Math.round(s % 60)} s`;
+    return seconds((new Date(b) - new Date(a)) / 1000);
   }
   const shortId = (id) => String(id).slice(0, 8);
   const jobLabel = (j) => (j.name && j.name.trim()) ? j.name : shortId(j.id);
@@ -284,8 +283,21 @@
         continue;
       }
       if (!line.trim()) { i += 1; continue; }
+      if (/^\|.*\|\s*$/.test(line)) {
+        // A pipe table: header row, separator row, body rows.
+        const cells = (l) => l.trim().replace(/^\||\|$/g, '').split(/(?<!\\)\|/).map((c) => c.trim().replace(/\\\|/g, '|'));
+        const head = cells(line);
+        i += 1;
+        if (i < lines.length && /^\|[\s:|-]+\|\s*$/.test(lines[i])) i += 1;
+        const body = [];
+        while (i < lines.length && /^\|.*\|\s*$/.test(lines[i])) { body.push(cells(lines[i])); i += 1; }
+        root.append(h('table', { class: 'grid md-table' },
+          h('thead', null, h('tr', null, head.map((c) => h('th', null, mdInline(c))))),
+          h('tbody', null, body.map((r) => h('tr', null, r.map((c) => h('td', null, mdInline(c))))))));
+        continue;
+      }
       const para = [];
-      while (i < lines.length && lines[i].trim() && !/^(```|#{1,4}\s|\s*([-*+]|\d+[.)])\s+)/.test(lines[i])) { para.push(lines[i]); i += 1; }
+      while (i < lines.length && lines[i].trim() && !/^(```|#{1,4}\s|\s*([-*+]|\d+[.)])\s+|\|)/.test(lines[i])) { para.push(lines[i]); i += 1; }
       const p = h('p');
       para.forEach((l, k) => { if (k) p.append(h('br')); p.append(...mdInline(l).map((n) => (n instanceof Node ? n : document.createTextNode(n)))); });
       root.append(p);
@@ -328,6 +340,20 @@
     }
   }
 
+  // ---------- the case format (docs/cases.md, embedded) ----------
+  async function casesDocView() {
+    const app = $('#app');
+    document.title = 'Case format · edlopt';
+    try {
+      const text = await api('/dashboard/assets/cases.md');
+      const doc = renderMarkdown(text);
+      doc.id = 'cases-doc';
+      app.append(h('div', { class: 'panel doc' }, doc));
+    } catch (e) {
+      app.append(notice(`Could not load the case format: ${e.message}`, 'bad'));
+    }
+  }
+
   // ---------- router ----------
   function route() {
     const p = location.pathname.replace(/\/+$/, '') || '/';
@@ -339,6 +365,7 @@
     else if (p === '/compare') { nav = 'compare'; view = () => compareView(); }
     else if (p === '/submit') { nav = 'submit'; view = () => submitView(); }
     else if (p === '/signin') { view = () => signInView(); }
+    else if (p === '/docs/cases') { view = () => casesDocView(); }
     else if (window.EDLOPT_STUDIES && (p === '/studies' || p.startsWith('/studies/'))) {
       nav = 'studies';
       view = () => window.EDLOPT_STUDIES.view(p, { h, api, fmt, notice, loadPlot, figureCard, kvTable, badge, when, setLive, isTerminal, $ });
@@ -361,6 +388,8 @@
       status: params.get('status') || '',
       problem: params.get('problem') || '',
       name: params.get('name') || '',
+      q: params.get('q') || '',
+      sort: params.get('sort') || '',
       owner: params.get('owner') || '',
       tags: params.getAll('tag').filter(Boolean),
       offset: Math.max(0, parseInt(params.get('offset') || '0', 10) || 0),
@@ -368,7 +397,7 @@
     /** The filters as query parameters (the address is the permalink). */
     const filterQuery = () => {
       const q = new URLSearchParams();
-      for (const k of ['status', 'problem', 'name', 'owner']) if (filter[k]) q.set(k, filter[k]);
+      for (const k of ['status', 'problem', 'name', 'q', 'sort', 'owner']) if (filter[k]) q.set(k, filter[k]);
       for (const t of filter.tags) q.append('tag', t);
       return q;
     };
@@ -386,10 +415,12 @@
       h('option', { value: '' }, 'all statuses'), STATUSES.map((s) => h('option', { value: s }, s.replace(/_/g, ' '))));
     const problemSel = h('select', { id: 'filter-problem', 'aria-label': 'problem' },
       h('option', { value: '' }, 'all problems'), PROBLEMS.map((s) => h('option', { value: s }, s)));
-    const search = h('input', { type: 'search', id: 'filter-name', placeholder: 'search name…', 'aria-label': 'search by name' });
+    const search = h('input', { type: 'search', id: 'filter-name', placeholder: 'search name, id, wind, Q bound…',
+      'aria-label': 'search by name, id prefix, problem, wind profile or direction, Q bound',
+      title: 'terms that must all match: a name substring, an id prefix, the problem, the wind profile or direction, or a Q bound such as 400' });
     statusSel.value = filter.status;
     problemSel.value = filter.problem;
-    search.value = filter.name;
+    search.value = filter.q || filter.name;
     const mine = h('input', { type: 'checkbox', id: 'filter-mine' });
     mine.checked = !!filter.owner && filter.owner === ME.name;
     const ownerBox = h('span', { id: 'filter-owner' });
@@ -402,7 +433,8 @@
     const applyFilters = () => {
       filter.status = statusSel.value;
       filter.problem = problemSel.value;
-      filter.name = search.value.trim();
+      filter.q = search.value.trim();
+      filter.name = '';
       if (mine.checked) filter.owner = ME.name;
       else if (filter.owner === ME.name) filter.owner = '';
       filter.offset = 0;
@@ -426,31 +458,60 @@
       ownerBox, tagBox));
 
     const tbody = h('tbody', { id: 'jobs-body' });
-    const table = h('table', { class: 'jobs', id: 'jobs-table' },
-      h('thead', null, h('tr', null,
-        h('th', { title: 'select to compare' }, ''),
-        h('th', null, 'Name'), h('th', null, 'Problem'), h('th', null, 'Status'),
-        h('th', { class: 'num' }, 'Iter.'), h('th', { class: 'num' }, 'Cost (kg)'),
-        h('th', { class: 'num' }, '|ψ|'), h('th', { class: 'num' }, 'Γ'),
-        h('th', { class: 'num' }, 'Mass (kg)'), h('th', { class: 'num' }, 'Max Q (Pa)'),
-        h('th', null, 'Created'), h('th', null, 'Owner'), h('th', null, 'Tags'))),
-      tbody);
+    // Sortable headers (server-side, so the order spans every page): a click
+    // sorts ascending, a second click descending; the order is in the address.
+    const sortKey = () => filter.sort.replace(/^-/, '') || 'created';
+    const sortDesc = () => (filter.sort ? filter.sort.startsWith('-') : true);
+    const th = (label, key, cls = '') => {
+      if (!key) return h('th', { class: cls }, label);
+      const btn = h('button', { type: 'button', class: 'sort', 'data-sort': key, title: `sort by ${label}` }, label, h('span', { class: 'arrow' }));
+      btn.addEventListener('click', () => {
+        const same = sortKey() === key;
+        const desc = same ? !sortDesc() : key === 'created';
+        filter.sort = key === 'created' && desc ? '' : `${desc ? '-' : ''}${key}`;
+        applyFilters();
+      });
+      return h('th', { class: cls, 'data-sort-key': key }, btn);
+    };
+    const headRow = h('tr', null,
+      h('th', { title: 'select to compare' }, ''),
+      th('Name', 'name'), th('Problem', 'problem', 'col-opt'), th('Status', 'status'),
+      th('Iter.', 'iteration', 'num'), th('Cost (kg)', null, 'num col-opt'),
+      th('|ψ|', null, 'num col-opt'), th('Γ', null, 'num col-opt'),
+      th('Mass (kg)', 'mass_kg', 'num'), th('Max Q (Pa)', 'max_q_pa', 'num'),
+      th('Created', 'created'), th('Owner', null), th('Tags', null));
+    const showSort = () => {
+      $$('th[data-sort-key]', headRow).forEach((c) => {
+        const on = c.dataset.sortKey === sortKey();
+        c.setAttribute('aria-sort', on ? (sortDesc() ? 'descending' : 'ascending') : 'none');
+        $('.arrow', c).textContent = on ? (sortDesc() ? ' ▼' : ' ▲') : '';
+      });
+    };
+    const table = h('table', { class: 'jobs', id: 'jobs-table' }, h('thead', null, headRow), tbody);
     const pager = h('div', { class: 'pager' });
-    app.append(h('div', { class: 'panel', style: { padding: '0' } }, table), pager);
+    app.append(h('div', { class: 'panel table-scroll', style: { padding: '0' } }, table), pager);
 
-    function progressCells(tr, p) {
+    /** Live columns; a running job's mass and max Q are its latest iterate's. */
+    function progressCells(tr, p, job) {
       const c = tr.cells;
       c[4].textContent = p && isNum(p.iteration) ? String(p.iteration) : '–';
       c[5].textContent = p ? fmt(p.cost, 1) : '–';
       c[6].textContent = p ? sci(p.psi_norm) : '–';
       c[7].textContent = p ? sci(p.gamma) : '–';
+      const live = !isNum(job.mass_kg) && !isTerminal(job.status) && p;
+      c[8].textContent = fmt(isNum(job.mass_kg) ? job.mass_kg : (live ? p.mass_kg : null), 1);
+      c[9].textContent = fmt(isNum(job.max_q_pa) ? job.max_q_pa : (live ? p.max_q_pa : null), 1);
+      c[8].classList.toggle('live-val', !!live);
+      c[9].classList.toggle('live-val', !!live);
+      if (live) { c[8].title = 'latest iterate (running)'; c[9].title = 'latest iterate (running)'; }
+      const phase = job.status === 'running' ? ((p && p.phase) || job.phase || 'first_guess') : null;
+      const ph = $('.phase', c[3]);
+      if (ph) ph.textContent = phase ? PHASE_TEXT[phase] || phase : '';
     }
     function fillRow(tr, job) {
       tr.dataset.status = job.status;
-      tr.cells[3].replaceChildren(badge(job.status));
-      progressCells(tr, job.progress);
-      tr.cells[8].textContent = fmt(job.mass_kg, 1);
-      tr.cells[9].textContent = fmt(job.max_q_pa, 1);
+      tr.cells[3].replaceChildren(badge(job.status), h('span', { class: 'phase small muted' }));
+      progressCells(tr, job.progress, job);
       if (job.owner !== undefined) tr.cells[11].textContent = job.owner;
       if (job.tags !== undefined) tr.cells[12].replaceChildren(tagChips(job.tags));
     }
@@ -465,11 +526,11 @@
         h('td', null, cb),
         h('td', { class: 'name' }, h('a', { href: `/jobs/${encodeURIComponent(job.id)}` }, jobLabel(job)),
           h('span', { class: 'id' }, shortId(job.id))),
-        h('td', null, job.problem),
-        h('td', null),
-        h('td', { class: 'num' }), h('td', { class: 'num' }), h('td', { class: 'num' }), h('td', { class: 'num' }),
+        h('td', { class: 'col-opt' }, job.problem),
+        h('td', { class: 'status-cell' }),
+        h('td', { class: 'num' }), h('td', { class: 'num col-opt' }), h('td', { class: 'num col-opt' }), h('td', { class: 'num col-opt' }),
         h('td', { class: 'num' }), h('td', { class: 'num' }),
-        h('td', { title: job.created_at, class: 'small' }, when(job.created_at)),
+        h('td', { title: job.created_at, class: 'small when' }, when(job.created_at)),
         h('td', { class: 'owner small' }), h('td', { class: 'tags-cell' }));
       fillRow(tr, job);
       return tr;
@@ -501,10 +562,11 @@
         });
         if (!trs.length) {
           trs.push(h('tr', null, h('td', { colspan: 13, class: 'empty' },
-            total ? 'No jobs on this page.' : (filter.status || filter.problem || filter.name || filter.owner || filter.tags.length
+            total ? 'No jobs on this page.' : (filter.status || filter.problem || filter.name || filter.q || filter.owner || filter.tags.length
               ? 'No job matches these filters.' : 'No jobs yet. Submit a case with “New job”.'))));
         }
         tbody.replaceChildren(...trs);
+        showSort();
         count.textContent = `${total} job${total === 1 ? '' : 's'}`;
         const from = total ? filter.offset + 1 : 0;
         const to = Math.min(filter.offset + PAGE_SIZE, total);
@@ -561,7 +623,7 @@
         if (!r) return;
         r.job.progress = d;
         if (r.job.status === 'queued') { r.job.status = 'running'; fillRow(r.tr, r.job); }
-        progressCells(r.tr, d);
+        progressCells(r.tr, d, r.job);
       });
       es.addEventListener('resync', reloadSoon);
       es.onerror = () => {
@@ -637,12 +699,15 @@
       parts.map(([n, v, col]) => h('span', { title: `${n}: ${fmt(v, 1)} kg`, style: { width: `${(100 * v / totalParts).toFixed(2)}%`, background: col } })));
     const sw = (col) => h('span', { class: 'swatch', style: { background: col } });
     const active = (rs.active_bounds && rs.active_bounds.design) || [];
-    return h('div', { class: 'panel', id: 'result-panel' },
+    // No iteration ran (e.g. the first guess left the model): what there is
+    // is the initial guess, not an answer.
+    const guess = rs.iterations === 0;
+    return h('div', { class: `panel${guess ? ' guess' : ''}`, id: 'result-panel' },
       h('div', { class: 'page-head', style: { marginBottom: '6px' } }, h('h2', { style: { margin: 0 } }, 'Result'), badge(rs.status),
         h('span', { class: 'sub' }, rs.stop_reason || '')),
       h('div', { class: 'result-grid' },
         h('div', null,
-          h('h3', null, 'Final design'),
+          h('h3', { id: 'design-heading' }, guess ? 'Initial guess (no iteration ran)' : 'Final design'),
           kvTable([
             ['cone half-angle δc (deg)', fmt(d.cone_half_angle_deg, 3), 'num'],
             chute && ['parachute diameter D0 (m)', fmt(d.parachute_diameter_m, 3), 'num'],
@@ -650,7 +715,7 @@
             active.length && ['active bounds', active.join(', ')],
           ])),
         h('div', null,
-          h('h3', null, 'Mass breakdown'),
+          h('h3', null, guess ? 'Mass of the initial guess' : 'Mass breakdown'),
           bar,
           kvTable([
             ['total (kg)', h('b', null, fmt(m.total, 2)), 'num'],
@@ -738,6 +803,42 @@
     return panel;
   }
 
+  /** Every page of a job's iteration history after `after` (all when null). */
+  async function iterationsAfter(id, after) {
+    const out = [];
+    let next = after;
+    for (;;) {
+      const q = new URLSearchParams({ limit: '10000' });
+      if (next !== null && next !== undefined) q.set('after', String(next));
+      const page = await api(`/v1/jobs/${encodeURIComponent(id)}/iterations?${q}`);
+      out.push(...page.iterations);
+      if (page.next_after === null || page.next_after === undefined || !page.iterations.length) return out;
+      next = page.next_after;
+    }
+  }
+
+  /** Does this result carry a flown trajectory to plot? */
+  const plottable = (rs) => !!rs && rs.trajectory && rs.trajectory.t_s && rs.trajectory.t_s.filter(isNum).length > 1;
+
+  /** The notice that says why a job ended without a usable answer. */
+  function endNotice(j, rs) {
+    const reason = j.error || (rs && rs.stop_reason) || '';
+    const text = {
+      out_of_model: ['Out of the model', 'the trajectory left the range the vehicle and atmosphere models are valid for'],
+      failed: ['Failed', 'the job could not be run'],
+      cancelled: ['Cancelled', 'stopped before it converged; what is shown is the last iterate'],
+      diverged: ['Diverged', 'the iteration diverged; what is shown is the last iterate'],
+      infeasible: ['Infeasible', 'the entry constraints were not met; what is shown is the last iterate'],
+      stalled: ['Stalled', 'the cost stopped improving before Γ met its tolerance'],
+    }[j.status];
+    if (!text) return null;
+    const kind = j.status === 'stalled' || j.status === 'cancelled' ? '' : 'bad';
+    return h('div', { class: `notice end-notice ${kind}`, id: 'end-notice', role: 'status' },
+      h('div', { class: 'end-title' }, badge(j.status), ' ', h('b', null, text[0])),
+      h('div', null, reason ? h('span', { id: 'end-reason' }, reason) : text[1]),
+      rs && rs.iterations === 0 ? h('div', { class: 'small' }, 'No iteration ran: the design shown is the initial guess.') : null);
+  }
+
   async function jobView(id) {
     const app = $('#app');
     const enc = encodeURIComponent(id);
@@ -751,6 +852,7 @@
     document.title = `${jobLabel(job)} · edlopt`;
     const statusBox = h('span', { id: 'job-status' }, badge(job.status));
     const editable = mayEdit(job);
+    const msgs = h('div', { id: 'job-messages' });
     const cancelBtn = h('button', { class: `danger${editable ? '' : ' hidden'}`, id: 'cancel-job', onclick: async () => {
       cancelBtn.disabled = true;
       try { await api(`/v1/jobs/${enc}/cancel`, { method: 'POST' }); } catch (e) { msgs.replaceChildren(notice(`Cancel failed: ${e.message}`, 'bad')); cancelBtn.disabled = false; }
@@ -774,6 +876,8 @@
         location.href = '/';
       } catch (e) { msgs.replaceChildren(notice(`Delete failed: ${e.message}`, 'bad')); }
     } }, 'Delete');
+    const warmBtn = h('a', { class: 'btn hidden', id: 'warm-start', href: `/submit?from=${enc}&warm=1`,
+      title: 'a new job with this case that starts from this job’s design and control history' }, 'Warm start from this job');
     app.append(h('div', { class: 'page-head' },
       h('h1', { id: 'job-name' }, jobLabel(job)), statusBox,
       h('span', { class: 'sub mono', title: 'job id' }, id),
@@ -781,19 +885,23 @@
       job.study_id ? h('a', { class: 'study-link', id: 'job-study', href: `/studies/${encodeURIComponent(job.study_id)}` },
         `point ${job.study_index} of study ${shortId(job.study_id)}`) : null,
       h('span', { class: 'spacer' }),
-      copyLink(),
-      cancelBtn,
-      deleteBtn,
-      h('a', { class: 'btn', href: `/compare?jobs=${enc}`, title: 'compare this job with others' }, 'Compare…'),
-      h('a', { class: 'btn', href: `/submit?from=${enc}`, title: 'edit this case and submit it as a new job' }, 'Edit as new')));
+      h('span', { class: 'head-actions' },
+        copyLink(), cancelBtn, deleteBtn,
+        h('a', { class: 'btn', href: `/compare?jobs=${enc}`, title: 'compare this job with others' }, 'Compare…'),
+        canSubmit() ? warmBtn : null,
+        canSubmit() ? h('a', { class: 'btn', href: `/submit?from=${enc}`, title: 'edit this case and submit it as a new job' }, 'Edit as new') : null)));
 
-    const stat = (key, label, unit) => h('div', { class: 'stat' }, h('div', { class: 'k' }, label),
+    const stat = (key, label, unit) => h('div', { class: 'stat', 'data-stat-box': key }, h('div', { class: 'k' }, label),
       h('div', { class: 'v' }, h('span', { 'data-stat': key }, '–'), unit ? h('span', { class: 'u' }, unit) : null));
     const stats = h('div', { class: 'stats' },
+      stat('phase', 'phase'), stat('elapsed', 'elapsed'),
       stat('iteration', 'iteration'), stat('cost', 'cost J', 'kg'), stat('psi_norm', '|ψ| (scaled)'),
       stat('gamma', 'Γ'), stat('max_q_pa', 'max Q', 'Pa'));
-    const msgs = h('div', { id: 'job-messages' });
-    const conv = figureCard('Convergence: cost, |ψ| and Γ per iteration', `/dashboard/plots/${enc}/convergence.svg`, { figure: 'convergence' });
+    const convBox = h('div', { class: 'figs', id: 'convergence' });
+    const convPanel = h('section', { class: 'panel conv-panel', id: 'convergence-panel' },
+      h('div', { class: 'fig-head' }, h('h2', null, 'Convergence'),
+        h('span', { class: 'sub' }, 'cost, |ψ|, Γ, design variables and step scale per iteration')),
+      convBox);
     const resultBox = h('div', { id: 'result' });
     const figs = h('div', { class: 'figs', id: 'figures' });
     const times = h('div', { id: 'job-times' });
@@ -802,18 +910,32 @@
       notes,
       h('div', { class: 'panel' }, h('h2', null, 'Case at a glance'), caseGlance(job.case)),
       h('div', { class: 'panel' }, h('h2', null, 'Run'), times, h('h3', null, 'Downloads'), downloads));
-    conv.card.classList.add('wide');
-    const mainCol = h('div', { class: 'job-main' }, stats, msgs, conv.card, resultBox);
-    app.append(h('div', { class: 'job-layout' }, side, mainCol), figs);
+    const mainCol = h('div', { class: 'job-main' }, msgs, stats, resultBox);
+    app.append(h('div', { class: 'job-layout' }, side, mainCol), convPanel, figs);
 
+    const set = (k, v) => { const el = $(`[data-stat=${k}]`); if (el) el.textContent = v; };
     function setStats(p) {
       if (!p) return;
-      const set = (k, v) => { const el = $(`[data-stat=${k}]`); if (el) el.textContent = v; };
       if (isNum(p.iteration)) set('iteration', String(p.iteration));
       if ('cost' in p) set('cost', fmt(p.cost, 1));
       if ('psi_norm' in p) set('psi_norm', sci(p.psi_norm));
       if ('gamma' in p) set('gamma', sci(p.gamma));
       if (isNum(p.max_q_pa)) set('max_q_pa', fmt(p.max_q_pa, 1));
+      if (p.phase && job.status === 'running') setPhase(p.phase);
+    }
+    function setPhase(ph) { set('phase', ph ? PHASE_TEXT[ph] || ph : '–'); }
+    // Elapsed: ticks while the job runs, the solve time once it is over.
+    let tick = null;
+    function setElapsed() {
+      const started = job.started_at ? new Date(job.started_at) : null;
+      if (!started) { set('elapsed', job.status === 'queued' ? 'queued' : '–'); return; }
+      const end = job.finished_at ? new Date(job.finished_at) : new Date();
+      set('elapsed', seconds((end - started) / 1000));
+    }
+    function startTick() {
+      if (tick) return;
+      tick = setInterval(() => { if (isTerminal(job.status)) { clearInterval(tick); tick = null; } setElapsed(); }, 1000);
+      window.addEventListener('pagehide', () => clearInterval(tick), { once: true });
     }
     function setTimes(j) {
       times.replaceChildren(kvTable([
@@ -828,6 +950,7 @@
       job.status = s;
       statusBox.replaceChildren(badge(s));
       cancelBtn.classList.toggle('hidden', isTerminal(s) || !editable);
+      if (isTerminal(s)) setPhase(null);
     }
     const hasResult = () => !!job.result_summary;
     function setDownloads() {
@@ -835,50 +958,98 @@
         const off = (i < 2 || i === 3) && !hasResult();
         a.classList.toggle('hidden', off);
       });
+      warmBtn.classList.toggle('hidden', !(hasResult() && isTerminal(job.status) && !NO_TRAJECTORY.includes(job.status)));
     }
-    const refreshConv = throttle(() => loadPlot(conv.box, conv.box.dataset.url), 1500);
-    conv.box.dataset.url = `/dashboard/plots/${enc}/convergence.svg`;
 
-    function renderFinal(j) {
+    // Convergence: the iteration history, fetched incrementally while running.
+    const iters = [];
+    let convFigs = null;
+    const runOf = () => ({ label: jobLabel(job), color: PALETTE[0], colors: PALETTE, iterations: iters, case: job.case });
+    const convOpts = { svg: (slug) => `/dashboard/plots/${enc}/${slug}.svg`, base: `edlopt-${shortId(id)}` };
+    let convBusy = false;
+    async function refreshIterations() {
+      if (convBusy) return;
+      convBusy = true;
+      try {
+        const more = await iterationsAfter(id, iters.length ? iters[iters.length - 1].iteration : null);
+        iters.push(...more);
+        drawConvergence();
+      } catch (_) { /* the next progress event tries again */ } finally { convBusy = false; }
+    }
+    function drawConvergence() {
+      if (!iters.length) {
+        convPanel.classList.toggle('hidden', isTerminal(job.status));
+        convBox.replaceChildren(h('p', { class: 'muted', id: 'conv-waiting' },
+          job.status === 'queued' ? 'Queued: waiting for a free worker…' : 'Searching for the first guess… the first iteration appears here.'));
+        convFigs = null;
+        return;
+      }
+      convPanel.classList.remove('hidden');
+      const specs = FIG.convergence([runOf()], convOpts);
+      if (convFigs && convFigs.length === specs.length) {
+        specs.forEach((sp, i) => convFigs[i].update(sp.data, { bands: sp.bands }));
+      } else {
+        convFigs = specs.map((sp) => window.EDLOPT_CHARTS.figure(sp));
+        convBox.replaceChildren(...convFigs.map((f) => f.card));
+      }
+      convBox.dataset.iterations = String(iters.length);
+    }
+    const refreshConv = throttle(refreshIterations, 1000);
+
+    async function renderFinal(j) {
       job = j;
       setStatus(j.status);
       setTimes(j);
+      setElapsed();
       setDownloads();
-      loadPlot(conv.box, conv.box.dataset.url);
       const rs = j.result_summary;
-      if (j.error) msgs.replaceChildren(notice(`Error: ${j.error}`, 'bad'));
+      const end = endNotice(j, rs);
+      msgs.replaceChildren(...[end, j.error && !end ? notice(`Error: ${j.error}`, 'bad') : null].filter(Boolean));
+      await refreshIterations();
       if (!rs) {
-        resultBox.replaceChildren(h('div', { class: 'panel' }, h('h2', null, 'Result'),
-          h('p', { class: 'muted' }, `No result: the job ended as ${j.status}.`)));
+        resultBox.replaceChildren();
+        figs.replaceChildren();
+        app.dataset.final = '1';
         return;
       }
       setStats({ max_q_pa: rs.max_q_pa, cost: rs.cost, gamma: rs.gamma, iteration: rs.iterations });
       resultBox.replaceChildren(resultPanel(j, rs));
-      figs.replaceChildren(...FIGURES.map((f) => {
-        const c = figureCard(f.title, `/dashboard/plots/${enc}/${f.slug}.svg`, { figure: f.slug, wide: !!f.wide });
-        loadPlot(c.box, `/dashboard/plots/${enc}/${f.slug}.svg`);
-        return c.card;
-      }));
+      let full = null;
+      if (!NO_TRAJECTORY.includes(j.status)) {
+        try { full = await api(`/v1/jobs/${enc}/result`); } catch (e) { msgs.append(notice(`Could not load the trajectory: ${e.message}`, 'bad')); }
+      }
+      if (plottable(full)) {
+        const run = { label: jobLabel(j), color: PALETTE[0], colors: PALETTE, result: full, case: j.case };
+        const specs = FIG.trajectory([run], { svg: (slug) => `/dashboard/plots/${enc}/${slug}.svg`, base: `edlopt-${shortId(id)}` });
+        figs.replaceChildren(h('h2', { class: 'section-title' }, 'Trajectory'),
+          h('p', { class: 'sub fig-help' }, 'Hover to read values · drag to zoom (Shift+drag: both axes) · wheel zooms · Alt+drag pans · double-click or Reset restores · PNG / CSV / SVG export each figure.'),
+          ...specs.map((sp) => window.EDLOPT_CHARTS.figure(sp).card));
+      } else {
+        figs.replaceChildren();
+      }
       app.dataset.final = '1';
     }
 
     setStatus(job.status);
     setTimes(job);
+    setElapsed();
     setDownloads();
     setStats(job.progress);
-    loadPlot(conv.box, conv.box.dataset.url);
+    setPhase(job.phase);
     if (isTerminal(job.status)) {
       renderFinal(job);
       return;
     }
+    startTick();
+    refreshIterations();
     resultBox.replaceChildren(h('div', { class: 'panel' }, h('h2', null, 'Result'),
-      h('p', { class: 'muted', id: 'waiting' }, job.status === 'queued' ? 'Queued: waiting for a free worker…' : 'Solving… the figures appear when the job finishes.')));
+      h('p', { class: 'muted', id: 'waiting' }, job.status === 'queued' ? 'Queued: waiting for a free worker…' : 'Solving… the result and the trajectory figures appear when the job finishes.')));
 
     let done = false;
     const finish = async () => {
       if (done) return;
       done = true;
-      try { renderFinal(await api(`/v1/jobs/${enc}`)); } catch (e) { msgs.replaceChildren(notice(`Could not load the result: ${e.message}`, 'bad')); }
+      try { await renderFinal(await api(`/v1/jobs/${enc}`)); } catch (e) { msgs.replaceChildren(notice(`Could not load the result: ${e.message}`, 'bad')); }
     };
     let pollTimer = null;
     const poll = () => {
@@ -887,8 +1058,10 @@
       pollTimer = setInterval(async () => {
         try {
           const j = await api(`/v1/jobs/${enc}`);
+          job.started_at = j.started_at;
           setStatus(j.status);
           setStats(j.progress);
+          setPhase(j.phase);
           refreshConv();
           if (isTerminal(j.status)) { clearInterval(pollTimer); finish(); }
         } catch (_) { /* keep polling */ }
@@ -909,8 +1082,9 @@
       setStatus(s);
       if (s === 'running') {
         const w = $('#waiting');
-        if (w) w.textContent = 'Solving… the figures appear when the job finishes.';
-        api(`/v1/jobs/${enc}`).then(setTimes).catch(() => {});
+        if (w) w.textContent = 'Solving… the result and the trajectory figures appear when the job finishes.';
+        if (!iters.length) { setPhase('first_guess'); drawConvergence(); }
+        api(`/v1/jobs/${enc}`).then((j) => { job.started_at = j.started_at; setTimes(j); setElapsed(); setPhase(j.phase); }).catch(() => {});
       }
     });
     es.addEventListener('done', () => { es.close(); setLive('on', 'finished'); finish(); });
@@ -922,12 +1096,20 @@
   }
 
   // ---------- compare view ----------
+  /** A job the comparison can plot: it has a result with a flown trajectory. */
+  const comparable = (j) => !!j && !!j.result_summary && isTerminal(j.status) && !NO_TRAJECTORY.includes(j.status) && j.result_summary.iterations > 0;
+
   async function compareView() {
     const app = $('#app');
     const params = new URLSearchParams(location.search);
     let ids = (params.get('jobs') || '').split(',').map((s) => s.trim()).filter(Boolean);
     ids = ids.filter((v, i) => ids.indexOf(v) === i).slice(0, MAX_COMPARE);
-    const go = (list) => { location.href = list.length ? `/compare?jobs=${list.map(encodeURIComponent).join(',')}` : '/compare'; };
+    const go = (list, ref) => {
+      const q = new URLSearchParams();
+      if (list.length) q.set('jobs', list.join(','));
+      if (ref && list.includes(ref) && ref !== list[0]) q.set('ref', ref);
+      location.href = `/compare${q.toString() ? `?${q.toString().replace(/%2C/g, ',')}` : ''}`;
+    };
 
     app.append(h('div', { class: 'page-head' }, h('h1', null, 'Compare runs'),
       h('span', { class: 'sub' }, 'overlay the histories of two or more finished jobs; colours are the same in every figure'),
@@ -936,39 +1118,40 @@
     const jobs = await Promise.all(ids.map((id) => api(`/v1/jobs/${encodeURIComponent(id)}`).catch(() => null)));
     const chips = h('div', { class: 'chips', id: 'compare-chips' }, ids.map((id, i) => {
       const j = jobs[i];
-      return h('span', { class: 'chip', 'data-id': id }, swatch(i),
+      return h('span', { class: `chip${comparable(j) ? '' : ' chip-off'}`, 'data-id': id }, swatch(i),
         j ? h('a', { href: `/jobs/${encodeURIComponent(id)}`, title: id }, jobLabel(j)) : h('span', { class: 'muted' }, `${shortId(id)} (not found)`),
         j ? h('span', { class: 'mono small muted' }, `\u00a0${shortId(id)}`) : null,
-        j && !j.result_summary ? h('span', { class: 'muted small' }, ` (${j.status}, no result)`) : null,
+        j && !comparable(j) ? h('span', { class: 'small excluded' }, ` (${j.status.replace(/_/g, ' ')}, no trajectory: left out)`) : null,
         h('button', { style: { marginLeft: '6px', padding: '0 6px' }, title: 'remove', onclick: () => go(ids.filter((x) => x !== id)) }, '×'));
     }));
 
-    // Picker: finished jobs to add.
+    // Picker: finished jobs with a trajectory to add.
     const pickerBody = h('tbody');
     const picked = new Set(ids);
     const applyBtn = h('button', { class: 'primary', id: 'compare-apply', onclick: () => go([...picked]) }, 'Show comparison');
-    const pickerFilter = h('input', { type: 'search', placeholder: 'search name…' });
+    const pickerFilter = h('input', { type: 'search', placeholder: 'search name, id, wind…', 'aria-label': 'search jobs to compare' });
     const picker = h('details', { class: 'panel', open: ids.length < 2, id: 'compare-picker' },
       h('summary', null, h('b', null, ids.length < 2 ? 'Pick at least two jobs' : 'Change selection')),
       h('div', { class: 'filters', style: { marginTop: '10px' } }, pickerFilter, applyBtn),
-      h('div', { class: 'picker' }, h('table', { class: 'jobs' },
+      h('div', { class: 'picker table-scroll' }, h('table', { class: 'jobs' },
         h('thead', null, h('tr', null, h('th', null, ''), h('th', null, 'Name'), h('th', null, 'Problem'), h('th', null, 'Status'),
           h('th', { class: 'num' }, 'Mass (kg)'), h('th', { class: 'num' }, 'Max Q (Pa)'), h('th', null, 'Created'))),
         pickerBody)));
     async function loadPicker() {
       const q = new URLSearchParams({ limit: '200' });
-      if (pickerFilter.value.trim()) q.set('name', pickerFilter.value.trim());
+      if (pickerFilter.value.trim()) q.set('q', pickerFilter.value.trim());
       try {
         const data = await api(`/v1/jobs?${q}`);
-        const list = data.jobs.filter((j) => isTerminal(j.status) && isNum(j.mass_kg));
+        // Only jobs with a flown trajectory: not out of model, not failed.
+        const list = data.jobs.filter((j) => isTerminal(j.status) && isNum(j.mass_kg) && !NO_TRAJECTORY.includes(j.status) && j.progress);
         pickerBody.replaceChildren(...(list.length ? list.map((j) => {
           const cb = h('input', { type: 'checkbox', class: 'pick', 'data-id': j.id });
           cb.checked = picked.has(j.id);
           cb.addEventListener('change', () => { if (cb.checked) picked.add(j.id); else picked.delete(j.id); applyBtn.disabled = picked.size < 2; });
-          return h('tr', null, h('td', null, cb), h('td', { class: 'name' }, jobLabel(j), h('span', { class: 'id mono small muted' }, ` ${shortId(j.id)}`)),
+          return h('tr', { 'data-id': j.id }, h('td', null, cb), h('td', { class: 'name' }, jobLabel(j), h('span', { class: 'id mono small muted' }, ` ${shortId(j.id)}`)),
             h('td', null, j.problem), h('td', null, badge(j.status)), h('td', { class: 'num' }, fmt(j.mass_kg, 1)),
             h('td', { class: 'num' }, fmt(j.max_q_pa, 1)), h('td', { class: 'small', title: j.created_at }, when(j.created_at)));
-        }) : [h('tr', null, h('td', { colspan: 7, class: 'empty' }, 'No finished job with a result yet.'))]));
+        }) : [h('tr', null, h('td', { colspan: 7, class: 'empty' }, 'No finished job with a trajectory yet.'))]));
         applyBtn.disabled = picked.size < 2;
       } catch (e) {
         pickerBody.replaceChildren(h('tr', null, h('td', { colspan: 7, class: 'empty' }, `Could not load jobs: ${e.message}`)));
@@ -979,57 +1162,106 @@
     loadPicker();
     if (ids.length < 2) return;
 
-    // Designs side by side.
-    const withRes = jobs.map((j, i) => ({ j, i })).filter(({ j }) => j && j.result_summary);
-    const masses = withRes.map(({ j }) => j.result_summary.mass_kg.total).filter(isNum);
-    const best = masses.length ? Math.min(...masses) : null;
-    const cell = (j, f) => {
-      if (!j) return h('td', { class: 'muted' }, '–');
-      try { const v = f(j, j.result_summary || null, j.case || {}); return v instanceof Node ? h('td', { class: 'num' }, v) : h('td', { class: 'num' }, v); } catch (_) { return h('td', { class: 'num muted' }, '–'); }
-    };
-    const R = (j, f) => (j.result_summary ? f(j.result_summary) : '–');
+    const usable = ids.map((id, i) => ({ id, i, j: jobs[i] })).filter(({ j }) => comparable(j));
+    // The reference: `?ref=`, else the first comparable job.
+    const refId = (usable.find((u) => u.id === params.get('ref')) || usable[0] || {}).id;
+    const ref = jobs[ids.indexOf(refId)];
+    // ★ lightest only among converged jobs: a mass that met no constraint is no answer.
+    const converged = usable.filter(({ j }) => j.status === 'converged').map(({ j }) => j.result_summary.mass_kg.total).filter(isNum);
+    const best = converged.length > 1 ? Math.min(...converged) : null;
     const windText = (c) => { const w = c.wind || {}; return !w.profile || w.profile === 'none' ? 'none' : `${w.profile.replace(/_/g, ' ')} × ${w.scale} ${w.direction}`; };
+    const R = (f) => (j) => (j.result_summary ? f(j.result_summary) : null);
+    const K = (f) => (j) => f(j.case || {});
+    // [label, value(job) -> number|string|Node|null, digits for numbers and the difference]
     const rowsDef = [
       ['status', (j) => badge(j.status)],
       ['problem', (j) => j.problem],
-      ['wind', (j, r, c) => windText(c)],
-      ['Q bound glide (Pa)', (j, r, c) => (isNum(c.constraints && c.constraints.q_max_pa) ? fmt(c.constraints.q_max_pa, 0) : 'none')],
-      ['Q bound parachute (Pa)', (j, r, c) => (isNum(c.constraints && c.constraints.q_max_parachute_pa) ? fmt(c.constraints.q_max_parachute_pa, 0) : '–')],
-      ['cone half-angle δc (deg)', (j) => R(j, (r) => fmt(r.design.cone_half_angle_deg, 3))],
-      ['parachute diameter D0 (m)', (j) => R(j, (r) => fmt(r.design.parachute_diameter_m, 3))],
-      ['deployment ts (s)', (j) => R(j, (r) => fmt(r.design.switch_time_s, 2))],
-      ['total mass (kg)', (j) => R(j, (r) => {
-        const v = r.mass_kg.total;
-        const t = fmt(v, 2);
-        const unique = masses.filter((x) => x === best).length === 1;
-        return best !== null && v === best && unique && masses.length > 1 ? h('b', { title: 'lightest' }, `${t} ★`) : t;
-      })],
-      ['aeroshell (kg)', (j) => R(j, (r) => fmt(r.mass_kg.aeroshell, 2))],
-      ['parachute (kg)', (j) => R(j, (r) => fmt(r.mass_kg.parachute, 2))],
-      ['lander / payload (kg)', (j) => R(j, (r) => fmt(r.mass_kg.lander_or_payload, 2))],
-      ['max Q (Pa)', (j) => R(j, (r) => fmt(r.max_q_pa, 1))],
-      ['flight time (s)', (j) => R(j, (r) => fmt(r.flight_time_s, 2))],
-      ['iterations', (j) => R(j, (r) => String(r.iterations))],
-      ['Γ', (j) => R(j, (r) => sci(r.gamma))],
+      ['wind', K(windText)],
+      ['Q bound glide (Pa)', K((c) => (c.constraints && isNum(c.constraints.q_max_pa) ? c.constraints.q_max_pa : 'none')), 0],
+      ['Q bound parachute (Pa)', K((c) => (c.constraints && isNum(c.constraints.q_max_parachute_pa) ? c.constraints.q_max_parachute_pa : '–')), 0],
+      ['cone half-angle δc (deg)', R((r) => r.design.cone_half_angle_deg), 3],
+      ['parachute diameter D0 (m)', R((r) => r.design.parachute_diameter_m), 3],
+      ['deployment ts (s)', R((r) => r.design.switch_time_s), 2],
+      ['total mass (kg)', R((r) => r.mass_kg.total), 2, 'mass'],
+      ['aeroshell (kg)', R((r) => r.mass_kg.aeroshell), 2],
+      ['parachute (kg)', R((r) => r.mass_kg.parachute), 2],
+      ['lander / payload (kg)', R((r) => r.mass_kg.lander_or_payload), 2],
+      ['max Q (Pa)', R((r) => r.max_q_pa), 1],
+      ['flight time (s)', R((r) => r.flight_time_s), 2],
+      ['entry error ψx (m)', R((r) => r.constraint_violation && r.constraint_violation.x_m), 3],
+      ['entry error ψy (m)', R((r) => r.constraint_violation && r.constraint_violation.y_m), 3],
+      ['entry error ψvx (m/s)', R((r) => r.constraint_violation && r.constraint_violation.vx_mps), 4],
+      ['iterations', R((r) => r.iterations), 0],
+      ['Γ', R((r) => r.gamma), 'sci'],
+      // The settings the result was computed with (its echo), else the case's.
+      ['solver direction', (j) => ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).direction || 'newton_cg (default)'],
+      ['integration step (s)', (j) => ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).step_s, 3],
+      ['max iterations', (j) => ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).max_iterations, 0],
+      ['Q formulation', K((c) => ((c.constraints && c.constraints.q_formulation) || '–').replace(/_/g, ' '))],
+      ['warm start', K((c) => (c.warm_start && c.warm_start.job_id ? shortId(c.warm_start.job_id) : 'none'))],
     ];
+    const show = (v, digits) => {
+      if (v instanceof Node) return v;
+      if (isNum(v)) return digits === 'sci' ? sci(v) : fmt(v, digits || 0);
+      return v === null || v === undefined ? '–' : String(v);
+    };
+    const diff = (v, r, digits) => {
+      if (!isNum(v) || !isNum(r) || digits === 'sci' || digits === undefined) return null;
+      const d = v - r;
+      const t = fmt(Math.abs(d), digits);
+      if (Number(t.replace(/,/g, '')) === 0) return h('span', { class: 'delta zero' }, '±0');
+      return h('span', { class: `delta ${d > 0 ? 'up' : 'down'}` }, `${d > 0 ? '+' : '−'}${t}`);
+    };
+    const refCol = ids.indexOf(refId);
     const table = h('table', { class: 'grid', id: 'compare-table' },
-      h('thead', null, h('tr', null, h('th', null, ''), ids.map((id, i) => h('th', { class: 'num' }, swatch(i),
-        jobs[i] ? h('a', { href: `/jobs/${encodeURIComponent(id)}` }, jobLabel(jobs[i])) : shortId(id),
-        h('div', { class: 'mono small muted', style: { fontWeight: 400 } }, shortId(id)))))),
-      h('tbody', null, rowsDef.map(([label, f]) => h('tr', null, h('th', null, label), ids.map((_, i) => cell(jobs[i], f))))));
-    app.append(h('div', { class: 'panel', style: { overflowX: 'auto' } }, h('h2', null, 'Designs side by side'), table));
+      h('thead', null, h('tr', null, h('th', null, ''), ids.map((id, i) => {
+        const j = jobs[i];
+        const isRef = id === refId;
+        return h('th', { class: `num${isRef ? ' ref' : ''}${comparable(j) ? '' : ' excluded'}`, 'data-id': id }, swatch(i),
+          j ? h('a', { href: `/jobs/${encodeURIComponent(id)}` }, jobLabel(j)) : shortId(id),
+          h('div', { class: 'mono small muted', style: { fontWeight: 400 } }, shortId(id)),
+          isRef ? h('div', { class: 'small ref-label' }, 'reference') : (comparable(j)
+            ? h('button', { type: 'button', class: 'small set-ref', onclick: () => go(ids, id) }, 'use as reference') : h('div', { class: 'small excluded' }, 'no trajectory')));
+      }))),
+      h('tbody', null, rowsDef.map(([label, f, digits, kind]) => h('tr', { 'data-row': label }, h('th', null, label), ids.map((id, i) => {
+        const j = jobs[i];
+        if (!j) return h('td', { class: 'muted' }, '–');
+        let v = null;
+        try { v = f(j); } catch (_) { v = null; }
+        let r = null;
+        try { r = ref && i !== refCol ? f(ref) : null; } catch (_) { r = null; }
+        const cell = h('td', { class: 'num' }, show(v, digits));
+        if (kind === 'mass' && best !== null && v === best && j.status === 'converged') cell.append(' ', h('b', { title: 'lightest converged job', class: 'best' }, '★'));
+        const dd = comparable(j) || kind === undefined ? diff(v, r, digits) : null;
+        if (dd) cell.append(h('br'), dd);
+        return cell;
+      })))));
+    app.append(h('div', { class: 'panel table-scroll' }, h('h2', null, 'Designs side by side'),
+      h('p', { class: 'sub' }, ref ? `Below each value: the difference from the reference, ${jobLabel(ref)}.` : ''), table));
 
-    if (withRes.length < 2) {
-      app.append(notice('Fewer than two of these jobs have a result: the figures show what there is.'));
+    const left = ids.filter((id, i) => !comparable(jobs[i]));
+    if (left.length) {
+      app.append(notice(`Left out of the figures (no trajectory to plot): ${left.map((id) => { const j = jobs[ids.indexOf(id)]; return j ? `${jobLabel(j)} (${j.status.replace(/_/g, ' ')})` : shortId(id); }).join(', ')}.`));
     }
-    const jobsParam = ids.map(encodeURIComponent).join(',');
-    const figs = h('div', { class: 'figs', id: 'figures', style: { marginTop: '14px' } }, FIGURES.map((f) => {
-      const url = `/dashboard/compare/${f.slug}.svg?jobs=${jobsParam}`;
-      const c = figureCard(f.title, url, { figure: f.slug, wide: !!f.wide });
-      loadPlot(c.box, url);
-      return c.card;
-    }));
-    app.append(figs);
+    if (usable.length < 1) return;
+    const figs = h('div', { class: 'figs', id: 'figures' });
+    const convBox = h('div', { class: 'figs', id: 'convergence' });
+    app.append(h('h2', { class: 'section-title' }, 'Trajectories'),
+      h('p', { class: 'sub fig-help' }, 'Hover to read every job’s value · drag to zoom · wheel zooms · Alt+drag pans · double-click or Reset restores · click a legend entry to hide a job.'),
+      figs, h('h2', { class: 'section-title' }, 'Convergence'), convBox);
+    const jobsParam = usable.map(({ id }) => encodeURIComponent(id)).join(',');
+    const opts = { svg: (slug) => `/dashboard/compare/${slug}.svg?jobs=${jobsParam}`, base: 'edlopt-compare' };
+    const results = await Promise.all(usable.map(({ id }) => api(`/v1/jobs/${encodeURIComponent(id)}/result`).catch(() => null)));
+    const runs = usable.map(({ j, i }, k) => ({ label: jobLabel(j), color: PALETTE[i % PALETTE.length], result: results[k], case: j.case }))
+      .filter((r) => plottable(r.result));
+    if (runs.length) figs.append(...FIG.trajectory(runs, opts).map((sp) => window.EDLOPT_CHARTS.figure(sp).card));
+    const histories = await Promise.all(usable.map(({ id }) => iterationsAfter(id, null).catch(() => [])));
+    const convRuns = usable.map(({ j, i }, k) => ({ label: jobLabel(j), color: PALETTE[i % PALETTE.length], iterations: histories[k], case: j.case }))
+      .filter((r) => r.iterations.length);
+    if (convRuns.length) {
+      convBox.append(...FIG.convergence(convRuns, { svg: () => null, base: 'edlopt-compare' }).map((sp) => window.EDLOPT_CHARTS.figure(sp).card));
+    }
+    app.dataset.final = '1';
   }
 
   // ---------- submit view ----------
@@ -1089,7 +1321,8 @@
     const app = $('#app');
     const params = new URLSearchParams(location.search);
     app.append(h('div', { class: 'page-head' }, h('h1', null, 'New job'),
-      h('span', { class: 'sub' }, 'paste a case JSON, open a file, or start from an example; see CASES.md for the fields')));
+      h('span', { class: 'sub' }, 'set the common parameters, or paste a case JSON, open a file, or start from an example; every field is described in ',
+        h('a', { href: '/docs/cases', target: '_blank', rel: 'noopener', id: 'cases-doc-link' }, 'the case format'))));
     const ta = h('textarea', { id: 'case-json', name: 'case', spellcheck: 'false', 'aria-label': 'case JSON',
       placeholder: '{\n  "name": "my case",\n  "problem": "glide",\n  "landing": { … },\n  "entry": { … }\n}' });
     const fileInput = h('input', { type: 'file', id: 'case-file', accept: '.json,application/json', class: 'hidden' });
@@ -1101,26 +1334,36 @@
     const errBox = h('div', { id: 'submit-error', class: 'hidden', role: 'alert' });
     const submitBtn = h('button', { type: 'submit', class: 'primary', id: 'submit-case' }, 'Submit job');
     const state = h('span', { class: 'sub', id: 'submit-state' });
+    const jsonState = h('span', { class: 'json-state', id: 'json-state', role: 'status' });
     const fileName = h('span', { class: 'sub', id: 'file-name' });
     const form = h('form', { id: 'submit-form', class: 'panel', novalidate: true },
       h('div', { class: 'editor-tools' }, fileBtn, fileInput, fileName, exampleSel, formatBtn),
       ta,
       errBox,
-      h('div', { class: 'editor-tools', style: { marginTop: '10px' } }, submitBtn, state));
+      h('div', { class: 'editor-tools', style: { marginTop: '10px' } }, submitBtn, jsonState, state));
     const outlineBody = h('tbody');
     const outlineMsg = h('div', { class: 'small muted', id: 'outline-msg' });
     const side = h('div', { class: 'panel' }, h('h2', null, 'Case outline'), outlineMsg,
       h('table', { class: 'outline', id: 'case-outline' }, outlineBody));
-    app.append(h('div', { class: 'submit-layout' }, form, side));
+    const fields = caseFields(ta, () => outline());
+    app.append(h('div', { class: 'submit-layout' }, h('div', { class: 'submit-fields' }, fields.panel), form, side));
 
     let lastError = null; // { field, rule, message }
 
+    // Invalid JSON is blocked here: the button is off and says why.
+    function gate(ok, why) {
+      submitBtn.disabled = !ok;
+      jsonState.textContent = ok ? '' : why;
+      jsonState.classList.toggle('bad', !ok);
+    }
     function outline() {
       const text = ta.value;
       ta.classList.toggle('invalid', !!lastError);
       if (!text.trim()) {
         outlineMsg.textContent = 'The fields of the case appear here as you type.';
         outlineBody.replaceChildren();
+        gate(false, 'Write or load a case first.');
+        fields.sync(null);
         return;
       }
       let parsed;
@@ -1131,8 +1374,14 @@
         outlineMsg.replaceChildren(h('span', { style: { color: 'var(--bad)' } }, `Not valid JSON yet: ${e.message}`));
         outlineBody.replaceChildren();
         if (lastError) outlineBody.append(errorRow(lastError));
+        ta.classList.add('invalid');
+        gate(false, `Not valid JSON (${e.message}): fix it to submit.`);
+        fields.sync(null);
         return;
       }
+      const isObj = parsed !== null && typeof parsed === 'object' && !Array.isArray(parsed);
+      gate(isObj, 'A case is a JSON object { … }.');
+      fields.sync(isObj ? parsed : null);
       const rows = flatten(parsed, '', []);
       const errField = lastError ? normPath(lastError.field) : null;
       let hit = false;
@@ -1197,8 +1446,11 @@
       try {
         const j = await api(`/v1/jobs/${encodeURIComponent(from)}`);
         const c = tidyCase(j.case);
-        c.name = `${c.name || ''} (edited)`.trim();
-        loadText(JSON.stringify(c, null, 2), `from job ${shortId(from)}`);
+        const warm = params.get('warm') === '1';
+        c.name = `${c.name || ''} (${warm ? 'warm start' : 'edited'})`.trim();
+        if (warm) c.warm_start = { job_id: from };
+        else delete c.warm_start;
+        loadText(JSON.stringify(c, null, 2), warm ? `warm start from job ${shortId(from)}` : `from job ${shortId(from)}`);
       } catch (e) { state.textContent = `could not load job ${from}: ${e.message}`; }
     } else if (params.get('example')) {
       const ex = examples.find((x) => x.name === params.get('example'));
@@ -1228,6 +1480,7 @@
 
     form.addEventListener('submit', async (ev) => {
       ev.preventDefault();
+      try { JSON.parse(ta.value); } catch (e) { outline(); return; }
       submitBtn.disabled = true;
       state.textContent = 'submitting…';
       try {
@@ -1246,9 +1499,73 @@
         showError({ field: '(case)', rule: 'request failed', message: e.message });
         state.textContent = '';
       } finally {
-        submitBtn.disabled = false;
+        outline();
       }
     });
+  }
+
+  /** The common case parameters as form fields, kept in step with the JSON. */
+  function caseFields(ta, changed) {
+    const F = [
+      ['name', 'name', 'text'],
+      ['problem', 'problem', ['glide', 'glide_parachute']],
+      ['wind.profile', 'wind profile', ['none', 'least_extreme', 'median_oscillatory', 'most_extreme']],
+      ['wind.scale', 'wind scale (× profile)', 'number'],
+      ['wind.direction', 'wind direction', ['head', 'tail']],
+      ['constraints.q_max_pa', 'Q bound, glide (Pa; empty: none)', 'number'],
+      ['constraints.q_max_parachute_pa', 'Q bound, parachute (Pa)', 'number'],
+      ['constraints.alpha_max_deg', '|α| bound (deg)', 'number'],
+      ['solver.step_s', 'integration step (s)', 'number'],
+      ['solver.max_iterations', 'max iterations', 'number'],
+      ['solver.direction', 'cost-step direction', ['', 'newton_cg', 'lbfgs', 'steepest_descent']],
+      ['warm_start.job_id', 'warm start from job id', 'text'],
+    ];
+    const get = (o, path) => path.split('.').reduce((a, k) => (a && typeof a === 'object' ? a[k] : undefined), o);
+    const put = (o, path, v) => {
+      const keys = path.split('.');
+      let cur = o;
+      keys.slice(0, -1).forEach((k) => { if (!cur[k] || typeof cur[k] !== 'object') cur[k] = {}; cur = cur[k]; });
+      const last = keys[keys.length - 1];
+      if (v === undefined) delete cur[last]; else cur[last] = v;
+      // An emptied optional section goes away (warm_start: {} is not a case).
+      if (keys.length > 1 && !Object.keys(cur).length && keys[0] !== 'constraints') delete o[keys[0]];
+    };
+    const inputs = F.map(([path, label, kind]) => {
+      const input = Array.isArray(kind)
+        ? h('select', { 'data-field': path }, kind.map((o) => h('option', { value: o }, o ? o.replace(/_/g, ' ') : '(default)')))
+        : h('input', { type: kind === 'number' ? 'number' : 'text', step: 'any', 'data-field': path });
+      input.addEventListener('change', () => {
+        let o;
+        try { o = JSON.parse(ta.value || '{}'); } catch (_) { return; }
+        if (!o || typeof o !== 'object' || Array.isArray(o)) return;
+        const raw = input.value.trim();
+        let v;
+        if (kind === 'number') {
+          // An empty bound is `null` (no bound); another empty number takes the default.
+          v = raw === '' ? (path.startsWith('constraints.q_max') ? null : undefined) : Number(raw);
+        } else {
+          v = raw === '' ? undefined : raw;
+        }
+        put(o, path, v);
+        ta.value = JSON.stringify(o, null, 2);
+        changed();
+      });
+      return { path, input, row: h('label', { class: 'field' }, h('span', null, label), input) };
+    });
+    const msg = h('div', { class: 'small muted', id: 'fields-msg' });
+    const panel = h('div', { class: 'panel', id: 'case-fields' }, h('h2', null, 'Common parameters'), msg, inputs.map((x) => x.row),
+      h('p', { class: 'small muted' }, 'Everything else: the JSON editor (', h('a', { href: '/docs/cases', target: '_blank', rel: 'noopener' }, 'case format'), ').'));
+    function sync(o) {
+      const off = !o;
+      msg.textContent = off ? 'Fix the JSON (or load a case) to use these fields.' : '';
+      for (const { path, input } of inputs) {
+        input.disabled = off;
+        if (off || document.activeElement === input) continue;
+        const v = get(o, path);
+        input.value = v === null || v === undefined ? '' : String(v);
+      }
+    }
+    return { panel, sync };
   }
 
   route();

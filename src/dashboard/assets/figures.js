@@ -1,0 +1,180 @@
+// edlopt dashboard: which figures a job (or a comparison) shows, built on
+// charts.js. A "run" is {label, color, result?, iterations?, case}: one for a
+// job page, several overlaid for compare. Loaded after charts.js.
+'use strict';
+
+window.EDLOPT_FIGURES = (() => {
+  const C = window.EDLOPT_CHARTS;
+  const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
+  const BOUND = '#c5221f';
+
+  /** Constraint-phase stretches of an iteration history, as background bands. */
+  function phaseBands(iters) {
+    const bands = [];
+    let start = null;
+    iters.forEach((e, i) => {
+      const c = e.phase === 'constraint';
+      if (c && start === null) start = e.iteration;
+      const next = iters[i + 1];
+      if (start !== null && (!next || next.phase !== 'constraint')) {
+        bands.push({ x0: start - 0.5, x1: e.iteration + 0.5, fill: C.SHADE.constraint, label: bands.length ? '' : 'constraint phase' });
+        start = null;
+      }
+    });
+    return bands;
+  }
+
+  /** The entry target with its tolerance box (km), and the entry reached. */
+  function entryMarks(run, tr, color) {
+    const c = run.case || {};
+    const e = c.entry || {};
+    const s = c.solver || {};
+    if (!isNum(e.x_m) || !isNum(e.y_m)) return { boxes: [], points: [] };
+    const tx = (isNum(s.tolerance_x_m) ? s.tolerance_x_m : 5) / 1000;
+    const ty = (isNum(s.tolerance_y_m) ? s.tolerance_y_m : 5) / 1000;
+    const cv = (run.result && run.result.constraint_violation) || {};
+    const miss = isNum(cv.x_m) && isNum(cv.y_m) ? ` (miss ${C.num(Math.hypot(cv.x_m, cv.y_m), 3)} m)` : '';
+    const first = tr.t.length ? { x: tr.xkm[0], y: tr.ykm[0], color } : null;
+    return {
+      boxes: [{ x0: e.x_m / 1000 - tx, x1: e.x_m / 1000 + tx, y0: e.y_m / 1000 - ty, y1: e.y_m / 1000 + ty, color, label: `entry target ±${C.num(tx * 1000)} m${miss}` }],
+      points: first ? [first] : [],
+    };
+  }
+
+  /**
+   * Trajectory figures of one or more results. `svg(slug)` gives the
+   * server-drawn twin's address; `base` names the downloaded files.
+   */
+  function trajectory(runs, { svg, base }) {
+    const single = runs.length === 1;
+    const trs = runs.map((r) => C.ascending(r.result.trajectory));
+    const tAll = trs.flatMap((t) => t.t.filter(isNum));
+    const tMin = tAll.length ? Math.min(...tAll) : 0;
+    // One spec per quantity; `pick(tr)` gives its y series.
+    const timeFig = (id, title, yLabel, picks, extra = {}) => {
+      let data;
+      let series;
+      if (single) {
+        const tr = trs[0];
+        data = [tr.t, ...picks.map((p) => p.pick(tr))];
+        series = picks.map((p, i) => ({ label: p.label, color: p.color || runs[0].colors[i], dash: p.dash, scale: p.scale }));
+      } else {
+        const p = picks[0];
+        data = C.joined(trs.map((tr) => [tr.t, p.pick(tr)]));
+        series = runs.map((r) => ({ label: r.label, color: r.color }));
+      }
+      return { id, title, xLabel: 'time t (s), landing at 0', yLabel, data, series, svgUrl: svg(extra.slug || id), fileBase: `${base}-${id}`, ...extra };
+    };
+    const deployBand = single && trs[0].deploy ? [{ x0: trs[0].deploy.t, x1: 0, fill: C.SHADE.parachute, label: 'parachute' }] : [];
+    const deployLines = single ? [] : trs.map((tr, i) => (tr.deploy ? { x: tr.deploy.t, color: runs[i].color, label: '' } : null)).filter(Boolean);
+    const phaseMarks = { bands: deployBand, vlines: deployLines };
+
+    // Q bounds: over the glide (to deployment) and over the parachute phase.
+    const qLines = [];
+    runs.forEach((r, i) => {
+      const k = (r.case && r.case.constraints) || {};
+      const dep = trs[i].deploy ? trs[i].deploy.t : 0;
+      const color = single ? BOUND : r.color;
+      if (isNum(k.q_max_pa)) qLines.push({ y: k.q_max_pa, label: `Q bound ${k.q_max_pa} Pa`, color, from: tMin, to: dep });
+      if (isNum(k.q_max_parachute_pa) && trs[i].deploy) qLines.push({ y: k.q_max_parachute_pa, label: `parachute Q bound ${k.q_max_parachute_pa} Pa`, color, from: dep, to: 0 });
+    });
+    const aLines = [];
+    runs.forEach((r, i) => {
+      const a = r.case && r.case.constraints && r.case.constraints.alpha_max_deg;
+      if (isNum(a) && (single || !aLines.some((l) => l.y === a))) {
+        const color = single ? BOUND : runs[i].color;
+        aLines.push({ y: a, label: `|α| bound ${a}°`, color }, { y: -a, label: '', color });
+      }
+    });
+
+    // Altitude vs range: x is range (ascending along the flight).
+    let alt;
+    const marks = runs.map((r, i) => entryMarks(r, trs[i], single ? BOUND : r.color));
+    // Overlaid jobs with one target: label it once.
+    marks.forEach((m, i) => { if (i > 0 && m.boxes[0] && marks[0].boxes[0] && m.boxes[0].x0 === marks[0].boxes[0].x0 && m.boxes[0].y0 === marks[0].boxes[0].y0) m.boxes[0].label = ''; });
+    if (!single && marks[0] && marks[0].boxes[0]) marks[0].boxes[0].label = marks[0].boxes[0].label.replace(/ \(miss.*\)$/, '');
+    if (single) {
+      const tr = trs[0];
+      alt = { data: [tr.xkm, tr.ykm], series: [{ label: 'altitude y (km)', color: runs[0].color }] };
+    } else {
+      alt = { data: C.joined(trs.map((tr) => [tr.xkm, tr.ykm])), series: runs.map((r) => ({ label: r.label, color: r.color })) };
+    }
+    const altBands = single && trs[0].deploy ? [{ x0: trs[0].deploy.x, x1: Math.max(...trs[0].xkm.filter(isNum)), fill: C.SHADE.parachute, label: 'parachute' }] : [];
+    const altitude = {
+      id: 'altitude', title: 'Altitude vs range', xLabel: 'range x (km)', yLabel: 'altitude y (km)', ...alt,
+      boxes: marks.flatMap((m) => m.boxes), points: marks.flatMap((m) => m.points), bands: altBands,
+      svgUrl: svg('altitude'), fileBase: `${base}-altitude`,
+      note: 'The square marks the entry target and its tolerance box; zoom in (drag) to see the miss.',
+    };
+
+    const figs = [
+      altitude,
+      timeFig('q', 'Dynamic pressure vs time', 'Q (Pa)', [{ label: 'Q (Pa)', pick: (t) => t.q_pa }], { hlines: qLines, ...phaseMarks }),
+      timeFig('vx', 'Horizontal velocity vx vs time', 'vx (m/s)', [{ label: 'vx (m/s)', pick: (t) => t.vx_mps }], { slug: 'velocity', ...phaseMarks }),
+      timeFig('vy', 'Vertical velocity vy vs time', 'vy (m/s)', [{ label: 'vy (m/s)', pick: (t) => t.vy_mps }], { slug: 'velocity', ...phaseMarks }),
+      timeFig('airspeed', single ? 'Airspeed and ground speed vs time' : 'Airspeed vs time', 'speed (m/s)', [
+        { label: 'airspeed |v − w| (m/s)', pick: (t) => t.airspeed },
+        { label: 'ground speed |v| (m/s)', pick: (t) => t.speed, dash: [5, 4] },
+      ], { slug: 'velocity', svgUrl: null, ...phaseMarks }),
+      timeFig('wind', single ? 'Wind and altitude vs time' : 'Wind vs time', 'wind w (m/s, + along x)', [
+        { label: 'wind w (m/s)', pick: (t) => t.wind_mps },
+        { label: 'altitude y (km)', pick: (t) => t.ykm, dash: [5, 4], scale: 'y2' },
+      ], { svgUrl: null, y2Label: single ? 'altitude y (km)' : undefined, ...phaseMarks }),
+      timeFig('alpha', 'Angle of attack vs time', 'α (deg)', [{ label: 'α (deg)', pick: (t) => t.alpha_deg }], { hlines: aLines, ...phaseMarks }),
+      timeFig('mach', 'Mach number vs time', 'Mach', [{ label: 'Mach', pick: (t) => t.mach }], phaseMarks),
+      timeFig('pitch', 'Pitch angle vs time', 'θ (deg)', [{ label: 'θ (deg)', pick: (t) => t.theta_deg }], { slug: 'pitch', ...phaseMarks }),
+      timeFig('gamma', 'Flight-path angle vs time', 'γ (deg)', [{ label: 'γ (deg)', pick: (t) => t.gamma_deg }], phaseMarks),
+    ];
+    return figs;
+  }
+
+  /** Convergence figures of one or more iteration histories. */
+  function convergence(runs, { svg, base }) {
+    const single = runs.length === 1;
+    const chute = runs.some((r) => r.iterations.some((e) => e.design && isNum(e.design.parachute_diameter_m)));
+    const it = (r) => r.iterations.map((e) => e.iteration);
+    const get = (f) => (r) => r.iterations.map((e) => { const v = f(e); return isNum(v) ? v : null; });
+    const bands = single ? phaseBands(runs[0].iterations) : [];
+    const fig = (id, title, yLabel, picks, extra = {}) => {
+      let data;
+      let series;
+      if (single) {
+        const r = runs[0];
+        data = [it(r), ...picks.map((p) => (p.positive ? C.positive(p.pick(r)) : p.pick(r)))];
+        series = picks.map((p, i) => ({ label: p.label, color: p.color || r.colors[i], dash: p.dash, scale: p.scale }));
+      } else {
+        const p = picks[0];
+        data = C.joined(runs.map((r) => [it(r), p.positive ? C.positive(p.pick(r)) : p.pick(r)]));
+        series = runs.map((r) => ({ label: r.label, color: r.color }));
+      }
+      return { id, title, xLabel: 'iteration', yLabel, data, series, intX: true, bands, fileBase: `${base}-${id}`, svgUrl: null, ...extra };
+    };
+    const figs = [
+      fig('cost', 'Cost J per iteration', 'cost J (kg)', [{ label: 'cost J (kg)', pick: get((e) => e.cost) }],
+        { svgUrl: svg('convergence'), note: single ? 'Shaded: constraint-only steps; then cost descent along the constraints.' : '' }),
+    ];
+    if (single) {
+      figs.push(fig('psi', '|ψ| and Γ per iteration (log)', '|ψ| (scaled), Γ', [
+        { label: '|ψ| (scaled)', pick: get((e) => e.psi_norm), positive: true },
+        { label: 'Γ', pick: get((e) => e.gamma), positive: true },
+      ], { logY: true }));
+    } else {
+      figs.push(fig('psi', '|ψ| per iteration (log)', '|ψ| (scaled)', [{ label: '|ψ|', pick: get((e) => e.psi_norm), positive: true }], { logY: true }));
+      figs.push(fig('gamma-conv', 'Γ per iteration (log)', 'Γ', [{ label: 'Γ', pick: get((e) => e.gamma), positive: true }], { logY: true }));
+    }
+    figs.push(fig('cone', 'Cone half-angle δc per iteration', 'δc (deg)', [{ label: 'δc (deg)', pick: get((e) => e.design && e.design.cone_half_angle_deg) }]));
+    if (chute && single) {
+      figs.push(fig('chute', 'Parachute diameter D0 and deployment time t_s1 per iteration', 'D0 (m)', [
+        { label: 'D0 (m)', pick: get((e) => e.design && e.design.parachute_diameter_m) },
+        { label: 't_s1 (s)', pick: get((e) => e.design && e.design.switch_time_s), scale: 'y2', dash: [5, 4] },
+      ], { y2Label: 't_s1 (s)' }));
+    } else if (chute) {
+      figs.push(fig('d0', 'Parachute diameter D0 per iteration', 'D0 (m)', [{ label: 'D0', pick: get((e) => e.design && e.design.parachute_diameter_m) }]));
+      figs.push(fig('ts', 'Deployment time t_s1 per iteration', 't_s1 (s)', [{ label: 't_s1', pick: get((e) => e.design && e.design.switch_time_s) }]));
+    }
+    figs.push(fig('step', 'Step scale per iteration (log)', 'step scale', [{ label: 'step scale', pick: get((e) => e.step_scale), positive: true }], { logY: true }));
+    return figs;
+  }
+
+  return { trajectory, convergence, phaseBands };
+})();
