@@ -202,70 +202,126 @@ async fn wait_for(c: &Client, what: &str, script: &str) -> Value {
     );
 }
 
+/// The widths every page is shot at (issue 16: usable at 800 px and wide).
+const SHOT_WIDTHS: [u32; 2] = [1400, 800];
+
+/// Elements wider than the page (outside the tables that scroll on their
+/// own): what makes a page overflow sideways.
+const OVERFLOW_JS: &str = r#"
+const w = document.documentElement.clientWidth;
+if (document.documentElement.scrollWidth <= w + 1) return [];
+return Array.from(document.querySelectorAll('body *'))
+  .filter(e => !e.closest('.table-scroll') && e.getBoundingClientRect().right > w + 1)
+  .slice(0, 5).map(e => e.tagName + '.' + e.className + ' ' + Math.round(e.getBoundingClientRect().right));
+"#;
+
+/// Screenshot the whole page as `{name}-1400.png` and `{name}-800.png`; at
+/// each width the page must not overflow sideways.
 async fn screenshot(c: &Client, dir: &Path, name: &str) {
-    // Grow the window to the page so the shot shows all of it.
-    let h = c
-        .execute(
-            "return Math.max(document.documentElement.scrollHeight, document.body.scrollHeight);",
-            vec![],
-        )
-        .await
-        .ok()
-        .and_then(|v| v.as_u64())
-        .unwrap_or(1000)
-        .clamp(700, 4000) as u32;
-    let _ = c.set_window_size(1440, h + 90).await;
-    tokio::time::sleep(Duration::from_millis(400)).await;
-    let png = c.screenshot().await.expect("screenshot");
-    let path = dir.join(name);
-    std::fs::write(&path, png).expect("write screenshot");
-    println!("  screenshot: {}", path.display());
+    for width in SHOT_WIDTHS {
+        let _ = c.set_window_size(width, 1000).await;
+        // Figures re-lay themselves out on resize.
+        tokio::time::sleep(Duration::from_millis(500)).await;
+        let wide = c
+            .execute(OVERFLOW_JS, vec![])
+            .await
+            .expect("overflow check");
+        assert_eq!(
+            wide,
+            json!([]),
+            "{name} at {width} px overflows sideways: {wide}"
+        );
+        // Grow the window to the page so the shot shows all of it.
+        let h = c
+            .execute(
+                "return Math.max(document.documentElement.scrollHeight, document.body.scrollHeight);",
+                vec![],
+            )
+            .await
+            .ok()
+            .and_then(|v| v.as_u64())
+            .unwrap_or(1000)
+            .clamp(700, 6000) as u32;
+        let _ = c.set_window_size(width, h + 90).await;
+        tokio::time::sleep(Duration::from_millis(400)).await;
+        let png = c.screenshot().await.expect("screenshot");
+        let path = dir.join(format!("{name}-{width}.png"));
+        std::fs::write(&path, png).expect("write screenshot");
+        println!("  screenshot: {}", path.display());
+    }
     let _ = c.set_window_size(1440, 1000).await;
+    tokio::time::sleep(Duration::from_millis(300)).await;
 }
 
-/// Every `.plot[data-figure]` on the page: figure, load state, data lines
-/// (polylines with > 10 points) and their distinct stroke colours.
-const PLOTS_JS: &str = r#"
-return Array.from(document.querySelectorAll('.plot[data-figure]')).map(b => {
-  const lines = Array.from(b.querySelectorAll('svg polyline')).filter(p =>
-    (p.getAttribute('points') || '').trim().split(/\s+/).length > 10);
-  const strokes = [...new Set(lines.map(p => (p.getAttribute('stroke') || '').toUpperCase()))];
-  return { figure: b.dataset.figure, state: b.dataset.state, lines: lines.length, strokes,
-           svg: !!b.querySelector('svg'), text: b.querySelectorAll('svg text').length };
+/// Every interactive figure (`.chart[data-figure]`, uPlot): what it holds
+/// (points, series, marks), how many canvas pixels carry each series'
+/// colour (drawn data, not an empty frame), legend rows and whether uPlot's
+/// CSSOM styles took (a legend marker with its series colour).
+const CHARTS_JS: &str = r#"
+return Array.from(document.querySelectorAll('.chart[data-figure]')).map(b => {
+  const cv = b.querySelector('canvas');
+  const colors = JSON.parse(b.dataset.colors || '[]');
+  let hits = [];
+  if (cv && cv.width) {
+    const d = cv.getContext('2d').getImageData(0, 0, cv.width, cv.height).data;
+    hits = colors.map(hex => {
+      const r = parseInt(hex.slice(1, 3), 16), g = parseInt(hex.slice(3, 5), 16), bl = parseInt(hex.slice(5, 7), 16);
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4)
+        if (d[i + 3] > 200 && Math.abs(d[i] - r) < 40 && Math.abs(d[i + 1] - g) < 40 && Math.abs(d[i + 2] - bl) < 40) n++;
+      return n;
+    });
+  }
+  const marker = b.querySelector('.u-legend .u-series:nth-child(2) .u-marker');
+  return { figure: b.dataset.figure, points: +b.dataset.points || 0, series: +b.dataset.series || 0, hits,
+           marks: JSON.parse(b.dataset.marks || '{}'),
+           legend: b.querySelectorAll('.u-legend .u-series').length,
+           styled: !!marker && getComputedStyle(marker).borderColor !== 'rgba(0, 0, 0, 0)' && getComputedStyle(marker).borderColor !== '',
+           svg: (b.closest('.fig').querySelector('a[data-export=svg]') || {}).href || null };
 });
 "#;
 
-fn check_plots(plots: &Value, expect: &[&str], min_strokes: usize) {
-    let list = plots.as_array().expect("plot list");
+/// Every figure in `expect` is on the page, holds data, and each of its
+/// series (at least `min_series`) is drawn in its colour.
+fn check_charts(charts: &Value, expect: &[&str], min_series: usize) {
+    let list = charts.as_array().expect("chart list");
     for fig in expect {
         let p = list
             .iter()
             .find(|p| p["figure"] == *fig)
-            .unwrap_or_else(|| panic!("figure {fig} missing from the page: {plots}"));
-        assert_eq!(p["state"], "ok", "figure {fig} not loaded: {p}");
-        assert_eq!(p["svg"], true, "figure {fig} has no inline SVG: {p}");
+            .unwrap_or_else(|| panic!("figure {fig} missing from the page: {charts}"));
         assert!(
-            p["text"].as_u64().unwrap_or(0) > 5,
-            "figure {fig} has no labels: {p}"
+            p["points"].as_u64().unwrap_or(0) > 3,
+            "figure {fig} has no data: {p}"
         );
-        let lines = p["lines"].as_u64().unwrap_or(0);
-        let min_lines = match *fig {
-            "velocity" => 2 * min_strokes as u64,
-            "convergence" => 2,
-            _ => min_strokes as u64,
-        };
-        assert!(lines >= min_lines, "figure {fig}: {lines} data lines: {p}");
-        let strokes = p["strokes"].as_array().map_or(0, |a| a.len());
-        assert!(
-            strokes >= min_strokes,
-            "figure {fig}: {strokes} colours: {p}"
+        let series = p["series"].as_u64().unwrap_or(0) as usize;
+        assert!(series >= min_series, "figure {fig}: {series} series: {p}");
+        let hits = p["hits"].as_array().expect("hits");
+        assert_eq!(hits.len(), series, "{fig}: {p}");
+        for (k, n) in hits.iter().enumerate() {
+            assert!(
+                n.as_u64().unwrap_or(0) > 15,
+                "figure {fig}: series {k} is not drawn (pixels in its colour: {n}): {p}"
+            );
+        }
+        assert_eq!(
+            p["legend"].as_u64(),
+            Some(series as u64 + 1),
+            "{fig} legend: {p}"
+        );
+        assert_eq!(
+            p["styled"], true,
+            "{fig}: uPlot's styles did not apply: {p}"
         );
     }
 }
 
-const FIGURES: [&str; 7] = [
-    "altitude", "q", "velocity", "alpha", "mach", "pitch", "gamma",
+/// The trajectory figures of a job page (glide) and of a comparison.
+const TRAJECTORY: [&str; 10] = [
+    "altitude", "q", "vx", "vy", "airspeed", "wind", "alpha", "mach", "pitch", "gamma",
 ];
+/// The convergence figures of a glide job page.
+const CONVERGENCE: [&str; 4] = ["cost", "psi", "cone", "step"];
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 #[ignore = "needs chromium and chromedriver: run .ci/browser-test.sh"]
@@ -423,7 +479,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         .await
         .unwrap();
     assert_eq!(still, true, "the 422 message vanished");
-    screenshot(c, shots, "submit-invalid.png").await;
+    screenshot(c, shots, "submit-invalid").await;
 
     // ... then a valid one from a file: the form opens the new job.
     let case_path = std::env::var("EDLOPT_BROWSER_CASE")
@@ -558,9 +614,10 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         .await
         .unwrap();
     assert_ne!(mass_a, "–", "job A's mass not shown");
-    screenshot(c, shots, "jobs.png").await;
+    screenshot(c, shots, "jobs").await;
 
-    // 4. Open job A from the list: every figure drawn, downloads offered.
+    // 4. Open job A from the list: every figure drawn in the browser, with
+    //    hover read-out, zoom, reset and exports; downloads offered.
     println!("job view");
     c.find(Locator::Css(&format!("{row} td.name a")))
         .await
@@ -574,19 +631,46 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         "return document.getElementById('app').dataset.final === '1';",
     )
     .await;
-    let mut expect: Vec<&str> = vec!["convergence"];
-    expect.extend(FIGURES);
-    let plots = wait_for(
+    let mut expect: Vec<&str> = CONVERGENCE.to_vec();
+    expect.extend(TRAJECTORY);
+    let charts = wait_for(
         c,
-        "every figure loaded",
+        "every figure drawn",
         &format!(
-            "const p = (function() {{ {PLOTS_JS} }})(); \
-             return p.length === {} && p.every(x => x.state === 'ok') ? p : null;",
+            "const p = (function() {{ {CHARTS_JS} }})(); \
+             return p.length === {} && p.every(x => x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
             expect.len()
         ),
     )
     .await;
-    check_plots(&plots, &expect, 1);
+    check_charts(&charts, &expect, 1);
+    let by_id = |id: &str| {
+        charts
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["figure"] == id)
+            .cloned()
+            .unwrap()
+    };
+    // The entry target's box on altitude vs range; the airspeed figure has
+    // airspeed and ground speed; wind is drawn with the altitude beside it.
+    assert_eq!(
+        by_id("altitude")["marks"]["boxes"],
+        1,
+        "no entry target box"
+    );
+    assert_eq!(by_id("airspeed")["series"], 2);
+    assert_eq!(by_id("wind")["series"], 2);
+    // Every trajectory figure with a server twin links its SVG, which loads.
+    let svg = by_id("q")["svg"]
+        .as_str()
+        .expect("q links its SVG")
+        .to_string();
+    let r = http.get(&svg).send().await.unwrap();
+    assert_eq!(r.status().as_u16(), 200, "{svg}");
+    assert!(r.text().await.unwrap().starts_with("<svg"), "{svg}");
+    interact_with_a_figure(c).await;
     let links = c
         .execute(
             "return Array.from(document.querySelectorAll('#downloads a:not(.hidden)')).map(a => a.getAttribute('href'));",
@@ -621,9 +705,109 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         mass.contains("Mass breakdown") && mass.contains("aeroshell"),
         "no mass breakdown"
     );
-    screenshot(c, shots, "job.png").await;
+    let warm = c
+        .execute(
+            "const a = document.getElementById('warm-start'); return a && !a.classList.contains('hidden') ? a.getAttribute('href') : null;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(
+        warm,
+        json!(format!("/submit?from={job_a}&warm=1")),
+        "a converged job offers a warm start"
+    );
+    screenshot(c, shots, "job").await;
 
-    // 5. Compare the two, picked in the jobs view.
+    // 4b. A coupled job (coarse step, 30 iterations): the parachute phase
+    //     shaded, D0 and t_s1 per iteration.
+    let mut coupled: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("examples/glide_parachute_baseline.json")).unwrap(),
+    )
+    .unwrap();
+    coupled["name"] = json!("coupled, coarse step");
+    coupled["solver"] = json!({"max_iterations": 30, "step_s": 0.1});
+    let job_d = submit(&http, base, &coupled).await;
+    wait_terminal(&http, base, &job_d).await;
+    c.goto(&format!("{base}/jobs/{job_d}")).await.unwrap();
+    let charts = wait_for(
+        c,
+        "coupled job figures drawn",
+        &format!(
+            "if (document.getElementById('app').dataset.final !== '1') return null; \
+             const p = (function() {{ {CHARTS_JS} }})(); \
+             return p.some(x => x.figure === 'chute') && p.some(x => x.figure === 'q') \
+               && p.every(x => x.points > 0 && x.hits.length && x.hits.every(n => n > 15)) ? p : null;"
+        ),
+    )
+    .await;
+    check_charts(&charts, &["chute", "q", "alpha", "altitude"], 1);
+    let q = charts
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["figure"] == "q")
+        .unwrap();
+    assert_eq!(q["marks"]["bands"], 1, "parachute phase not shaded: {q}");
+    assert_eq!(
+        charts
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["figure"] == "chute")
+            .unwrap()["series"],
+        2,
+        "D0 and t_s1 per iteration"
+    );
+    screenshot(c, shots, "job-coupled").await;
+
+    // 4c. An out-of-model job (its first guess flies into the ground): the
+    //     reason as a notice, the design called the initial guess, no empty
+    //     figure panels.
+    let mut oom: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
+    )
+    .unwrap();
+    oom["name"] = json!("into the ground (out of model)");
+    oom["control"] = json!({"alpha_deg": [[0.0, -20.0]]});
+    let job_oom = submit(&http, base, &oom).await;
+    let st = wait_terminal(&http, base, &job_oom).await;
+    assert_eq!(st, "out_of_model");
+    c.goto(&format!("{base}/jobs/{job_oom}")).await.unwrap();
+    let page = wait_for(
+        c,
+        "out-of-model page",
+        "if (document.getElementById('app').dataset.final !== '1') return null; \
+         const n = document.getElementById('end-notice'); const d = document.getElementById('design-heading'); \
+         return n && d ? { notice: n.textContent, design: d.textContent, charts: document.querySelectorAll('.chart').length, \
+           figs: document.querySelectorAll('#figures .fig').length, \
+           conv: document.getElementById('convergence-panel').classList.contains('hidden'), \
+           warm: document.getElementById('warm-start').classList.contains('hidden') } : null;",
+    )
+    .await;
+    assert!(
+        page["notice"]
+            .as_str()
+            .unwrap()
+            .contains("Out of the model")
+            && page["notice"].as_str().unwrap().contains("altitude"),
+        "{page}"
+    );
+    assert_eq!(page["design"], "Initial guess (no iteration ran)", "{page}");
+    assert_eq!(
+        page["charts"], 0,
+        "empty panels on an out-of-model page: {page}"
+    );
+    assert_eq!(page["figs"], 0, "{page}");
+    assert_eq!(page["conv"], true, "{page}");
+    assert_eq!(
+        page["warm"], true,
+        "no warm start from an out-of-model job: {page}"
+    );
+    screenshot(c, shots, "job-out-of-model").await;
+
+    // 5. Compare A and B, picked in the jobs view, then with the
+    //    out-of-model job added: it is flagged and left out, never lightest.
     println!("compare view");
     c.goto(&format!("{base}/")).await.unwrap();
     wait_for(
@@ -648,33 +832,70 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         .click()
         .await
         .unwrap();
-    let plots = wait_for(
+    wait_for(
         c,
-        "compare figures loaded",
+        "compare page",
+        "return location.pathname === '/compare' && document.getElementById('app').dataset.final === '1';",
+    )
+    .await;
+    c.goto(&format!("{base}/compare?jobs={job_a},{job_b},{job_oom}"))
+        .await
+        .unwrap();
+    let charts = wait_for(
+        c,
+        "compare figures drawn",
         &format!(
-            "if (location.pathname !== '/compare') return null; \
-             const p = (function() {{ {PLOTS_JS} }})(); \
-             return p.length === {} && p.every(x => x.state === 'ok') ? p : null;",
-            FIGURES.len()
+            "if (document.getElementById('app').dataset.final !== '1') return null; \
+             const p = (function() {{ {CHARTS_JS} }})(); \
+             return p.length >= {} && p.every(x => x.points > 0 && x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
+            TRAJECTORY.len() + 5
         ),
     )
     .await;
-    check_plots(&plots, &FIGURES, 2);
-    let cols = c
+    check_charts(&charts, &TRAJECTORY, 2);
+    check_charts(&charts, &["cost", "psi", "gamma-conv", "cone", "step"], 2);
+    for p in charts.as_array().unwrap() {
+        assert_eq!(p["series"], 2, "the out-of-model job is in a figure: {p}");
+    }
+    let table = c
         .execute(
-            "return document.querySelectorAll('#compare-table thead th').length;",
-            vec![],
+            "const t = document.getElementById('compare-table'); \
+             const row = (l) => Array.from(t.querySelectorAll(`tr[data-row=\"${l}\"] td`)); \
+             return { cols: t.querySelectorAll('thead th').length, \
+               excluded: t.querySelector(`thead th[data-id=\"${arguments[0]}\"]`).classList.contains('excluded'), \
+               stars: row('total mass (kg)').map(td => !!td.querySelector('.best')), \
+               delta: row('total mass (kg)')[1].querySelector('.delta') ? row('total mass (kg)')[1].querySelector('.delta').textContent : null, \
+               entry: row('entry error ψx (m)').length, solver: row('integration step (s)').map(td => td.textContent), \
+               picker: Array.from(document.querySelectorAll('#compare-picker tr[data-id]')).map(tr => tr.dataset.id) };",
+            vec![json!(job_oom)],
         )
         .await
         .unwrap();
+    assert_eq!(table["cols"], 4, "{table}");
+    assert_eq!(table["excluded"], true, "{table}");
     assert_eq!(
-        cols, 3,
-        "design table should have a label column and two jobs"
+        table["stars"][2], false,
+        "an out-of-model job is never lightest: {table}"
     );
-    screenshot(c, shots, "compare.png").await;
+    assert!(
+        table["delta"].is_string(),
+        "no difference from the reference: {table}"
+    );
+    assert_eq!(table["entry"], 3, "{table}");
+    assert_eq!(table["solver"][0], "0.100", "{table}");
+    assert!(
+        !table["picker"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|v| v == &json!(job_oom)),
+        "the picker offers a job without a trajectory: {table}"
+    );
+    screenshot(c, shots, "compare").await;
 
-    // 6. A long job: its page follows it live (convergence figure redrawn
-    //    as iterations arrive), then the cancel button stops it.
+    // 6. A long job: the jobs list shows its live mass and max Q, its page
+    //    its phase and elapsed time and the convergence figures growing as
+    //    iterations arrive; then the cancel button stops it.
     println!("running job, live convergence, cancel");
     let mut long: Value = serde_json::from_str(
         &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
@@ -682,42 +903,86 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     .unwrap();
     long["name"] = json!("long run (cancelled by the browser test)");
     // A fine integration step makes every iteration slow: the job runs for
-    // many seconds, iteration by iteration.
+    // many seconds, iteration by iteration (after a coarse first-guess solve).
     long["solver"] = json!({
         "step_s": 0.005, "max_iterations": 5000, "gamma_tolerance": 1e-300,
         "stall_cost_kg": 1e-300, "stall_iterations": 1_000_000
     });
-    let r = http
-        .post(format!("{base}/v1/jobs"))
-        .json(&long)
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 201);
-    let job_c = r.json::<Value>().await.unwrap()["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
+    let job_c = submit(&http, base, &long).await;
     c.goto(&format!("{base}/jobs/{job_c}")).await.unwrap();
     c.execute("window.__edloptMarker = 'job-page'; return true;", vec![])
         .await
         .unwrap();
-    let conv_points = "const b = document.querySelector('.plot[data-figure=convergence]'); \
-        if (!b || b.dataset.state !== 'ok') return null; \
-        const n = Array.from(b.querySelectorAll('svg polyline')) \
-          .map(p => (p.getAttribute('points') || '').trim().split(/\\s+/).length) \
-          .filter(n => n > 1); \
-        return n.length >= 2 ? Math.max(...n) : null;";
-    let n0 = wait_for(c, "live convergence figure drawn", conv_points).await;
+    // Every phase shown is one of the three; watch until the cost phase.
+    let mut phases: Vec<String> = Vec::new();
+    let t0 = Instant::now();
+    while t0.elapsed() < timeout() {
+        let p = c
+            .execute(
+                "const e = document.querySelector('[data-stat=phase]'); return e ? e.textContent : '';",
+                vec![],
+            )
+            .await
+            .unwrap();
+        let p = p.as_str().unwrap_or("").to_string();
+        if !p.is_empty() && p != "–" && phases.last() != Some(&p) {
+            phases.push(p.clone());
+        }
+        if p == "cost phase" {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    println!("  phases shown: {phases:?}");
+    assert!(
+        phases
+            .iter()
+            .all(|p| ["first guess", "constraint phase", "cost phase"].contains(&p.as_str())),
+        "{phases:?}"
+    );
+    assert_eq!(
+        phases.last().map(String::as_str),
+        Some("cost phase"),
+        "{phases:?}"
+    );
+    let conv = "const b = document.getElementById('convergence'); \
+        return b && b.querySelector('.chart') ? +b.dataset.iterations : null;";
+    let n0 = wait_for(c, "live convergence figures drawn", conv).await;
     let n0 = n0.as_u64().unwrap_or(0);
     wait_for(
         c,
-        "convergence figure redrawn with more iterations",
-        &format!(
-            "const n = (function() {{ {conv_points} }})(); return n !== null && n > {n0} + 2;"
-        ),
+        "convergence figures redrawn with more iterations",
+        &format!("const n = (function() {{ {conv} }})(); return n !== null && n > {n0} + 2;"),
     )
     .await;
+    let points = c
+        .execute(
+            "return +document.querySelector('.chart[data-figure=cost]').dataset.points;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert!(
+        points.as_u64().unwrap_or(0) > n0,
+        "the cost figure did not grow: {points}"
+    );
+    let e1 = c
+        .execute(
+            "return document.querySelector('[data-stat=elapsed]').textContent;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    tokio::time::sleep(Duration::from_millis(1300)).await;
+    let e2 = c
+        .execute(
+            "return document.querySelector('[data-stat=elapsed]').textContent;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_ne!(e1, e2, "elapsed time does not tick");
+    assert!(e2.as_str().unwrap_or("").ends_with(" s"), "{e2}");
     let it = wait_for(
         c,
         "iteration counter running",
@@ -725,8 +990,35 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
          return /^[0-9]+$/.test(v) && +v > 3 ? +v : null;",
     )
     .await;
-    println!("  iteration shown: {it}");
-    screenshot(c, shots, "job-running.png").await;
+    println!("  iteration shown: {it}, elapsed {e2}");
+    screenshot(c, shots, "job-running").await;
+    // The jobs list meanwhile: live mass and max Q of the running job, and
+    // its phase under the status.
+    c.goto(&format!("{base}/")).await.unwrap();
+    let live = wait_for(
+        c,
+        "live mass and max Q in the jobs list",
+        &format!(
+            "const r = document.querySelector(\"#jobs-body tr[data-id='{job_c}']\"); \
+             return r && r.dataset.status === 'running' && r.cells[8].classList.contains('live-val') \
+               && r.cells[8].textContent !== '–' && r.cells[9].textContent !== '–' \
+               ? {{ mass: r.cells[8].textContent, q: r.cells[9].textContent, phase: r.querySelector('.phase').textContent }} : null;"
+        ),
+    )
+    .await;
+    assert_eq!(live["phase"], "cost phase", "{live}");
+    check_jobs_list(c, &job_a, &job_b).await;
+    screenshot(c, shots, "jobs-live").await;
+    c.goto(&format!("{base}/jobs/{job_c}")).await.unwrap();
+    wait_for(
+        c,
+        "the running job's page again",
+        "const b = document.getElementById('cancel-job'); return b && !b.classList.contains('hidden');",
+    )
+    .await;
+    c.execute("window.__edloptMarker = 'job-page'; return true;", vec![])
+        .await
+        .unwrap();
     c.find(Locator::Css("#cancel-job"))
         .await
         .unwrap()
@@ -746,6 +1038,18 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         .await
         .unwrap();
     assert_eq!(marker, "job-page", "the job page reloaded");
+    let cancelled = wait_for(
+        c,
+        "the cancelled job says so",
+        "const n = document.getElementById('end-notice'); return n ? n.textContent : null;",
+    )
+    .await;
+    assert!(
+        cancelled.as_str().unwrap().contains("Cancelled"),
+        "{cancelled}"
+    );
+    screenshot(c, shots, "job-cancelled").await;
+    submit_form_story(c, base, shots, &http, &job_a).await;
     study_pages(c, base, shots, &http).await;
     team_story(c, base, shots, &http, &job_a, ann, bob).await;
     let _ = tmp;
@@ -838,7 +1142,7 @@ async fn team_story(
         .await
         .unwrap();
     assert_eq!(imgs, json!([0, null]), "an image from user text");
-    screenshot(c, shots, "job-hostile-name.png").await;
+    screenshot(c, shots, "job-hostile-name").await;
 
     // Ann's own job: tag it and write a note from the page.
     c.goto(&format!("{base}/jobs/{job_a}")).await.unwrap();
@@ -914,7 +1218,7 @@ async fn team_story(
         .unwrap();
     assert_eq!(detail["tags"], json!(["baseline"]));
     assert_eq!(detail["annotation_version"], 2);
-    screenshot(c, shots, "job-annotated.png").await;
+    screenshot(c, shots, "job-annotated").await;
 
     // A tag chip is a link to the filtered list (a permalink too).
     c.find(Locator::Css("#job-tags .tag[data-tag=baseline] a"))
@@ -940,7 +1244,7 @@ async fn team_story(
         .await
         .unwrap();
     assert_eq!(copied, format!("{base}/?tag=baseline"));
-    screenshot(c, shots, "jobs-tag-filter.png").await;
+    screenshot(c, shots, "jobs-tag-filter").await;
     // "mine": ann's jobs only (bob's hostile one leaves the list).
     c.goto(&format!("{base}/")).await.unwrap();
     wait_for(
@@ -981,7 +1285,7 @@ async fn team_story(
         .await
         .unwrap();
     assert_eq!(hostile_row, false);
-    screenshot(c, shots, "jobs-mine.png").await;
+    screenshot(c, shots, "jobs-mine").await;
 
     // Sign out: the session ends; the dashboard asks to sign in again.
     c.find(Locator::Css("#sign-out"))
@@ -998,7 +1302,7 @@ async fn team_story(
         "return location.pathname === '/signin' && !!document.getElementById('signin-token');",
     )
     .await;
-    screenshot(c, shots, "signin.png").await;
+    screenshot(c, shots, "signin").await;
 
     // The copied permalink opens the same view in a fresh session, after sign-in.
     c.goto(copied.as_str().unwrap()).await.unwrap();
@@ -1030,7 +1334,7 @@ async fn team_story(
     )
     .await;
     assert_eq!(rows, json!([job_a]));
-    screenshot(c, shots, "permalink-after-signin.png").await;
+    screenshot(c, shots, "permalink-after-signin").await;
 }
 
 /// Study figures on the page: figure, state, number of data lines (polylines
@@ -1113,7 +1417,7 @@ async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Clien
     )
     .await;
     println!("  figures: {plots}");
-    screenshot(c, shots, "study.png").await;
+    screenshot(c, shots, "study").await;
 
     // A threshold study: the threshold is marked on its figures.
     let mut tail = case.clone();
@@ -1149,7 +1453,7 @@ async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Clien
         &format!("const p = (function() {{ {STUDY_PLOTS_JS} }})();                   const t = document.getElementById('study-threshold');                   return p.length === 3 && p.every(f => f.state === 'ok' && f.threshold)                     && t && /largest succeeded 0\\.[0-9]/.test(t.textContent);"),
     )
     .await;
-    screenshot(c, shots, "study-threshold.png").await;
+    screenshot(c, shots, "study-threshold").await;
 
     // The list shows both; a point's job page links back to its study.
     c.goto(&format!("{base}/studies")).await.unwrap();
@@ -1159,7 +1463,7 @@ async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Clien
         "return document.querySelectorAll('#studies-body tr[data-id]').length === 2;",
     )
     .await;
-    screenshot(c, shots, "studies.png").await;
+    screenshot(c, shots, "studies").await;
     c.goto(&format!("{base}/studies/{id}")).await.unwrap();
     wait_for(
         c,
@@ -1180,4 +1484,457 @@ async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Clien
     )
     .await;
     assert_eq!(href, format!("/studies/{id}"));
+}
+
+/// `POST /v1/jobs` as the test's editor; the new job's id.
+async fn submit(http: &reqwest::Client, base: &str, case: &Value) -> String {
+    let r = http
+        .post(format!("{base}/v1/jobs"))
+        .json(case)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 201);
+    r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string()
+}
+
+/// Wait (over the API) for a job to end; its status.
+async fn wait_terminal(http: &reqwest::Client, base: &str, id: &str) -> String {
+    let t0 = Instant::now();
+    while t0.elapsed() < timeout() {
+        let j: Value = http
+            .get(format!("{base}/v1/jobs/{id}"))
+            .send()
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap();
+        let st = j["status"].as_str().unwrap_or("").to_string();
+        if st != "queued" && st != "running" {
+            return st;
+        }
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+    panic!("job {id} did not finish");
+}
+
+/// Hover, drag-zoom, wheel-zoom, reset and the PNG and CSV exports of the
+/// dynamic-pressure figure, as a mouse would do them.
+async fn interact_with_a_figure(c: &Client) {
+    // uPlot ignores a mousemove without movement while dragging: the events carry some.
+    const FIG: &str = "const b = document.querySelector('.chart[data-figure=q]'); \
+        const over = b.querySelector('.u-over'); const r = over.getBoundingClientRect(); \
+        const ev = (type, fx, fy, tgt, extra) => (tgt || over).dispatchEvent(new MouseEvent(type, \
+          Object.assign({ clientX: r.left + fx * r.width, clientY: r.top + fy * r.height, movementX: 5, bubbles: true, cancelable: true, view: window, button: 0 }, extra || {}))); \
+        const span = () => +b.dataset.xMax - +b.dataset.xMin;";
+    c.execute(
+        "document.querySelector('.chart[data-figure=q]').scrollIntoView({block: 'center'}); return true;",
+        vec![],
+    )
+    .await
+    .unwrap();
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    c.execute(
+        &format!("{FIG} ev('mouseenter', .5, .5); ev('mousemove', .5, .5); return true;"),
+        vec![],
+    )
+    .await
+    .unwrap();
+    let hover = wait_for(
+        c,
+        "hover shows the values under the cursor",
+        &format!(
+            "{FIG} const v = Array.from(b.querySelectorAll('.u-legend .u-value')).map(e => e.textContent); \
+             return v.length === 2 && v.every(t => /[0-9]/.test(t)) ? v : null;"
+        ),
+    )
+    .await;
+    println!("  hover read-out: {hover}");
+    // A frame between the events: uPlot updates its cursor on animation frames.
+    let zoom = c
+        .execute_async(
+            &format!(
+                "{FIG} const done = arguments[arguments.length - 1]; const before = span(); \
+                 const steps = [() => ev('mousedown', .3, .5), () => ev('mousemove', .45, .5), () => ev('mousemove', .6, .5), \
+                   () => ev('mouseup', .6, .5, document), () => done({{ before, after: span() }})]; \
+                 const next = () => {{ steps.shift()(); if (steps.length) setTimeout(next, 60); }}; next();"
+            ),
+            vec![],
+        )
+        .await
+        .unwrap();
+    let (before, after) = (
+        zoom["before"].as_f64().unwrap(),
+        zoom["after"].as_f64().unwrap(),
+    );
+    assert!(
+        after < 0.5 * before && after > 0.0,
+        "a drag did not zoom: {zoom}"
+    );
+    let wheel = c
+        .execute_async(
+            &format!(
+                "{FIG} const done = arguments[arguments.length - 1]; const s0 = span(); ev('mousemove', .5, .5); \
+                 setTimeout(() => {{ over.dispatchEvent(new WheelEvent('wheel', {{ deltaY: -100, clientX: r.left + r.width / 2, clientY: r.top + r.height / 2, bubbles: true, cancelable: true }})); \
+                 setTimeout(() => done({{ s0, s1: span() }}), 60); }}, 60);"
+            ),
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert!(
+        wheel["s1"].as_f64().unwrap() < wheel["s0"].as_f64().unwrap(),
+        "the wheel did not zoom: {wheel}"
+    );
+    // The rebuilt plot sets its scales a moment later (uPlot commits in a microtask).
+    let reset = c
+        .execute_async(
+            &format!("{FIG} const done = arguments[arguments.length - 1]; \
+                      b.closest('.fig').querySelector('.fig-btn').click(); setTimeout(() => done(span()), 100);"),
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert!(
+        (reset.as_f64().unwrap() - before).abs() < 1e-6 * before.abs().max(1.0),
+        "Reset did not restore the full range: {reset} vs {before}"
+    );
+    // Exports: catch the download link the button makes and read its blob
+    // (the blob itself: the page's CSP rightly allows no fetch of blob: URLs).
+    let exports = c
+        .execute_async(
+            "const done = arguments[arguments.length - 1]; \
+             const got = []; const blobs = new Map(); const click = HTMLAnchorElement.prototype.click; const mk = URL.createObjectURL; \
+             URL.createObjectURL = (b) => { const u = mk(b); blobs.set(u, b); return u; }; \
+             HTMLAnchorElement.prototype.click = function () { if (this.download) got.push({ name: this.download, blob: blobs.get(this.href) }); else click.call(this); }; \
+             const card = document.querySelector('.chart[data-figure=q]').closest('.fig'); \
+             card.querySelector('[data-export=csv]').click(); \
+             card.querySelector('[data-export=png]').click(); \
+             setTimeout(async () => { try { \
+               HTMLAnchorElement.prototype.click = click; URL.createObjectURL = mk; \
+               const out = []; \
+               for (const g of got) { const b = await g.blob.arrayBuffer(); \
+                 const u8 = new Uint8Array(b); \
+                 out.push({ name: g.name, bytes: u8.length, png: u8[1] === 0x50 && u8[2] === 0x4e && u8[3] === 0x47, \
+                   head: new TextDecoder().decode(u8.slice(0, 60)), lines: new TextDecoder().decode(u8).split('\\n').length }); } \
+               done(out); } catch (e) { done({ error: String(e), got }); } }, 400);",
+            vec![],
+        )
+        .await
+        .unwrap();
+    let list = exports
+        .as_array()
+        .unwrap_or_else(|| panic!("exports: {exports}"));
+    let csv = list
+        .iter()
+        .find(|e| e["name"].as_str().unwrap_or("").ends_with("-q.csv"))
+        .unwrap_or_else(|| panic!("no CSV export: {exports}"));
+    assert!(
+        csv["head"]
+            .as_str()
+            .unwrap()
+            .starts_with("\"time t (s), landing at 0\",\"Q (Pa)\""),
+        "{csv}"
+    );
+    assert!(csv["lines"].as_u64().unwrap() > 100, "{csv}");
+    let png = list
+        .iter()
+        .find(|e| e["name"].as_str().unwrap_or("").ends_with("-q.png"))
+        .unwrap_or_else(|| panic!("no PNG export: {exports}"));
+    assert_eq!(png["png"], true, "{png}");
+    assert!(png["bytes"].as_u64().unwrap() > 5000, "{png}");
+}
+
+/// The jobs list: sortable columns (server-side), search by id prefix and
+/// by case parameters, times with their zone.
+async fn check_jobs_list(c: &Client, job_a: &str, job_b: &str) {
+    wait_for(
+        c,
+        "jobs table loaded",
+        "return document.getElementById('app').dataset.loaded === '1';",
+    )
+    .await;
+    // Running jobs' live masses move while this reads: finished ones only.
+    let masses = "return Array.from(document.querySelectorAll('#jobs-body tr[data-id]')) \
+        .filter(r => r.dataset.status !== 'running').map(r => r.cells[8].textContent).filter(t => t !== '–').map(t => +t.replace(/,/g, ''));";
+    for (click, want) in [("ascending", true), ("descending", false)] {
+        c.find(Locator::Css("th[data-sort-key=mass_kg] button"))
+            .await
+            .unwrap()
+            .click()
+            .await
+            .unwrap();
+        let m = wait_for(
+            c,
+            &format!("sorted by mass, {click}"),
+            &format!(
+                "if (!location.search.includes('sort={}mass_kg')) return null; \
+                 const th = document.querySelector('th[data-sort-key=mass_kg]'); \
+                 if (th.getAttribute('aria-sort') !== '{click}') return null; \
+                 const m = (function() {{ {masses} }})(); return m.length >= 3 ? m : null;",
+                if want { "" } else { "-" }
+            ),
+        )
+        .await;
+        let m: Vec<f64> = m
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let sorted = m
+            .windows(2)
+            .all(|w| if want { w[0] <= w[1] } else { w[0] >= w[1] });
+        assert!(sorted, "not sorted {click}: {m:?}");
+    }
+    let rows = "return Array.from(document.querySelectorAll('#jobs-body tr[data-id]')).map(r => r.dataset.id);";
+    let search = |text: &str| {
+        format!(
+            "const s = document.getElementById('filter-name'); s.value = {}; s.dispatchEvent(new Event('input')); return true;",
+            json!(text)
+        )
+    };
+    c.execute(&search(&job_b[..8]), vec![]).await.unwrap();
+    let by_id = wait_for(
+        c,
+        "search by id prefix",
+        &format!(
+            "const r = (function() {{ {rows} }})(); return location.search.includes('q=') && r.length === 1 ? r : null;"
+        ),
+    )
+    .await;
+    assert_eq!(by_id, json!([job_b]));
+    // Job B is the 100 % head-wind case (least extreme profile).
+    c.execute(&search("least_extreme head"), vec![])
+        .await
+        .unwrap();
+    let by_wind = wait_for(
+        c,
+        "search by wind profile and direction",
+        &format!(
+            "const r = (function() {{ {rows} }})(); return location.search.includes('least_extreme') && r.length >= 1 ? r : null;"
+        ),
+    )
+    .await;
+    assert!(
+        by_wind.as_array().unwrap().contains(&json!(job_b)),
+        "{by_wind}"
+    );
+    assert!(
+        !by_wind.as_array().unwrap().contains(&json!(job_a)),
+        "{by_wind}"
+    );
+    c.execute(&search(""), vec![]).await.unwrap();
+    wait_for(
+        c,
+        "search cleared",
+        &format!("const r = (function() {{ {rows} }})(); return r.length >= 4;"),
+    )
+    .await;
+    let when = c
+        .execute(
+            "return document.querySelector('#jobs-body tr[data-id] td.when').textContent;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    let when = when.as_str().unwrap_or("");
+    assert!(
+        when.contains("UTC")
+            || when.contains("GMT")
+            || when.chars().filter(|c| c.is_ascii_uppercase()).count() >= 2,
+        "the time has no zone: {when}"
+    );
+}
+
+/// The submit form: fields beside the JSON, invalid JSON blocked, a warm
+/// start from a finished job, the case format linked.
+async fn submit_form_story(
+    c: &Client,
+    base: &str,
+    shots: &Path,
+    http: &reqwest::Client,
+    job_a: &str,
+) {
+    println!("submit form: fields, invalid JSON, warm start");
+    let count = |v: Value| v["total"].as_u64().unwrap();
+    let before = count(
+        http.get(format!("{base}/v1/jobs?limit=1"))
+            .send()
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap(),
+    );
+    c.goto(&format!("{base}/jobs/{job_a}")).await.unwrap();
+    wait_for(
+        c,
+        "the job offers a warm start",
+        "const a = document.getElementById('warm-start'); return !!a && !a.classList.contains('hidden');",
+    )
+    .await;
+    c.find(Locator::Css("#warm-start:not(.hidden)"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let warm = wait_for(
+        c,
+        "the form holds the case with a warm start",
+        "const t = document.getElementById('case-json'); \
+         const f = document.querySelector('[data-field=\"warm_start.job_id\"]'); \
+         if (!t || !f || !t.value) return null; \
+         const c = JSON.parse(t.value); return c.warm_start ? { ws: c.warm_start.job_id, field: f.value } : null;",
+    )
+    .await;
+    assert_eq!(warm, json!({"ws": job_a, "field": job_a}));
+    // Fields write into the JSON.
+    let set_field = |path: &str, value: &str| {
+        format!(
+            "const f = document.querySelector('[data-field=\"{path}\"]'); f.value = {}; f.dispatchEvent(new Event('change')); \
+             return JSON.parse(document.getElementById('case-json').value);",
+            json!(value)
+        )
+    };
+    c.execute(&set_field("wind.profile", "least_extreme"), vec![])
+        .await
+        .unwrap();
+    c.execute(&set_field("solver.max_iterations", "5"), vec![])
+        .await
+        .unwrap();
+    let case = c
+        .execute(&set_field("constraints.q_max_pa", "900"), vec![])
+        .await
+        .unwrap();
+    assert_eq!(case["wind"]["profile"], "least_extreme", "{case}");
+    assert_eq!(case["solver"]["max_iterations"], 5, "{case}");
+    assert_eq!(case["constraints"]["q_max_pa"], 900, "{case}");
+    // The JSON writes into the fields.
+    c.execute(
+        "const t = document.getElementById('case-json'); const c = JSON.parse(t.value); c.name = 'typed in the editor'; \
+         t.value = JSON.stringify(c, null, 2); t.dispatchEvent(new Event('input')); return true;",
+        vec![],
+    )
+    .await
+    .unwrap();
+    wait_for(
+        c,
+        "the name field follows the JSON",
+        "return document.querySelector('[data-field=name]').value === 'typed in the editor';",
+    )
+    .await;
+    // Invalid JSON: blocked in the browser, nothing sent.
+    let good = c
+        .execute("return document.getElementById('case-json').value;", vec![])
+        .await
+        .unwrap();
+    c.execute(
+        "const t = document.getElementById('case-json'); t.value = t.value.replace(/}\\s*$/, ''); \
+         t.dispatchEvent(new Event('input')); return true;",
+        vec![],
+    )
+    .await
+    .unwrap();
+    let blocked = wait_for(
+        c,
+        "invalid JSON blocks the submit button",
+        "const b = document.getElementById('submit-case'); const s = document.getElementById('json-state'); \
+         return b.disabled && s.textContent.includes('Not valid JSON') ? s.textContent : null;",
+    )
+    .await;
+    println!("  {blocked}");
+    c.execute(
+        "document.getElementById('submit-form').requestSubmit(); return true;",
+        vec![],
+    )
+    .await
+    .unwrap();
+    tokio::time::sleep(Duration::from_millis(600)).await;
+    let after = count(
+        http.get(format!("{base}/v1/jobs?limit=1"))
+            .send()
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap(),
+    );
+    assert_eq!(after, before, "invalid JSON was sent");
+    let fields_off = c
+        .execute(
+            "return document.querySelector('[data-field=name]').disabled;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(fields_off, true, "fields stay editable over invalid JSON");
+    screenshot(c, shots, "submit-blocked").await;
+    c.execute(
+        "const t = document.getElementById('case-json'); t.value = arguments[0]; t.dispatchEvent(new Event('input')); return true;",
+        vec![good],
+    )
+    .await
+    .unwrap();
+    wait_for(
+        c,
+        "valid again",
+        "return !document.getElementById('submit-case').disabled;",
+    )
+    .await;
+    screenshot(c, shots, "submit-warm-start").await;
+    c.find(Locator::Css("#submit-case"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let url = wait_for(
+        c,
+        "the warm-started job opens",
+        "return /\\/jobs\\/[^/]+$/.test(location.pathname) ? location.pathname : null;",
+    )
+    .await;
+    let id = url
+        .as_str()
+        .unwrap()
+        .rsplit('/')
+        .next()
+        .unwrap()
+        .to_string();
+    let j: Value = http
+        .get(format!("{base}/v1/jobs/{id}"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(j["case"]["warm_start"]["job_id"], job_a, "{j}");
+    assert_eq!(j["name"], "typed in the editor");
+    // The case format, linked from the form, renders with its tables.
+    c.goto(&format!("{base}/submit")).await.unwrap();
+    let href = wait_for(
+        c,
+        "the form links the case format",
+        "const a = document.getElementById('cases-doc-link'); return a ? a.getAttribute('href') : null;",
+    )
+    .await;
+    c.goto(&format!("{base}{}", href.as_str().unwrap()))
+        .await
+        .unwrap();
+    wait_for(
+        c,
+        "the case format page",
+        "const d = document.getElementById('cases-doc'); \
+         return d && d.textContent.includes('Case and result formats') && d.querySelectorAll('table.md-table tr').length > 10;",
+    )
+    .await;
+    screenshot(c, shots, "cases-doc").await;
+    wait_terminal(http, base, &id).await;
 }

@@ -68,21 +68,40 @@ async fn pages_and_assets_are_embedded_and_offline() {
         ("app.js", "text/javascript"),
         ("app.css", "text/css"),
         ("favicon.svg", "image/svg+xml"),
+        ("charts.js", "text/javascript"),
+        ("figures.js", "text/javascript"),
+        ("uPlot.iife.min.js", "text/javascript"),
+        ("uPlot.min.css", "text/css"),
+        ("uPlot.LICENSE.txt", "text/plain"),
+        ("cases.md", "text/markdown"),
     ] {
         let (st, ct, body) = get(&c, &s.url(&format!("/dashboard/assets/{asset}"))).await;
         assert_eq!(st, 200, "{asset}");
         assert!(ct.starts_with(mime), "{asset}: {ct}");
         assert!(body.len() > 100, "{asset} is empty");
-        // Nothing is fetched from elsewhere: no absolute URLs to other hosts.
+        // Nothing is fetched from elsewhere: no absolute URLs to other hosts
+        // (uPlot's banner comment names its home page; the case format's
+        // text cites the thesis and crates).
+        let body = body.replace("/*! https://github.com/leeoniya/uPlot (v1.6.32) */", "");
         for scheme in ["http://", "https://", "//cdn"] {
             assert!(
-                !body.contains(scheme) || asset == "favicon.svg",
+                !body.contains(scheme)
+                    || ["favicon.svg", "cases.md", "uPlot.LICENSE.txt"].contains(&asset),
                 "{asset} refers to {scheme}"
             );
         }
     }
     let (_, _, index) = get(&c, &s.url("/")).await;
     assert!(!index.contains("https://") && !index.contains("http://"));
+    // The figures are drawn by the vendored uPlot, loaded before the app.
+    let at = |s: &str| {
+        index
+            .find(s)
+            .unwrap_or_else(|| panic!("{s} not in the page"))
+    };
+    assert!(at("uPlot.iife.min.js") < at("charts.js") && at("charts.js") < at("app.js"));
+    let (st, _, _) = get(&c, &s.url("/docs/cases")).await;
+    assert_eq!(st, 200);
     let (st, _, _) = get(&c, &s.url("/dashboard/assets/nope.js")).await;
     assert_eq!(st, 404);
     let (st, ex) = get_json(&c, &s.url("/dashboard/examples.json")).await;
@@ -254,6 +273,9 @@ async fn the_list_feed_reports_new_jobs_progress_and_the_end() {
                 }
                 "progress" => {
                     assert!(d["iteration"].is_u64() && d["cost"].is_number(), "{d}");
+                    // Live mass, max Q and phase for the list (issue 16).
+                    assert!(d["mass_kg"].is_number() && d["max_q_pa"].is_number(), "{d}");
+                    assert!(d["phase"] == "constraint" || d["phase"] == "cost", "{d}");
                     progress += 1;
                 }
                 _ => {}
@@ -273,4 +295,88 @@ async fn the_list_feed_reports_new_jobs_progress_and_the_end() {
         "{statuses:?}"
     );
     println!("list feed: statuses {statuses:?}, {progress} progress events");
+}
+
+#[tokio::test]
+async fn the_job_list_sorts_searches_and_reports_live_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = server(&dir, 2);
+    let c = client();
+    let mut head = common::case("head wind", 30);
+    head["wind"] = json!({"profile": "least_extreme", "scale": 1.0, "direction": "head"});
+    head["constraints"] = json!({"q_max_pa": 700});
+    let mut calm = common::case("calm", 30);
+    calm["wind"] = json!({"profile": "none"});
+    let a = submit(&c, &s, &head).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let b = submit(&c, &s, &calm).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    for id in [&a, &b] {
+        wait_finished(&c, &s, id, Duration::from_secs(120)).await;
+    }
+    let ids = |v: &Value| -> Vec<String> {
+        v["jobs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|j| j["id"].as_str().unwrap().to_string())
+            .collect()
+    };
+    let list = |q: &str| {
+        let c = c.clone();
+        let url = s.url(&format!("/v1/jobs?{q}"));
+        async move { get_json(&c, &url).await }
+    };
+    // Search: id prefix, wind profile and direction, a Q bound; all terms must match.
+    let (st, v) = list(&format!("q={}", &a[..6])).await;
+    assert_eq!(st, 200);
+    assert_eq!(ids(&v), vec![a.clone()]);
+    assert_eq!(
+        ids(&list("q=least_extreme%20head").await.1),
+        vec![a.clone()]
+    );
+    assert_eq!(ids(&list("q=700").await.1), vec![a.clone()]);
+    assert_eq!(ids(&list("q=calm").await.1), vec![b.clone()]);
+    assert!(ids(&list("q=calm%20700").await.1).is_empty());
+    assert_eq!(list("q=calm%20700").await.1["total"], 0);
+    // Sort by final mass both ways; the default is newest first.
+    let mass = |v: &Value| -> Vec<f64> {
+        v["jobs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|j| j["mass_kg"].as_f64().unwrap())
+            .collect()
+    };
+    let up = mass(&list("sort=mass_kg").await.1);
+    let down = mass(&list("sort=-mass_kg").await.1);
+    assert!(up.len() == 2 && up[0] <= up[1], "{up:?}");
+    assert_eq!(down, up.iter().rev().copied().collect::<Vec<_>>());
+    assert_eq!(ids(&list("").await.1), vec![b.clone(), a.clone()]);
+    assert_eq!(
+        ids(&list("sort=created").await.1),
+        vec![a.clone(), b.clone()]
+    );
+    let (st, e) = list("sort=colour").await;
+    assert_eq!(st, 400, "{e}");
+    assert_eq!(e["field"], "sort", "{e}");
+    let (st, e) = list("q=a%20b%20c%20d%20e%20f%20g%20h%20i").await;
+    assert_eq!(st, 400, "{e}");
+    assert_eq!(e["field"], "q", "{e}");
+    // The latest iterate's phase, mass and max Q ride on the list; a
+    // finished job has no current phase.
+    let j = &list("").await.1["jobs"][0];
+    assert!(
+        j["progress"]["phase"] == "cost" || j["progress"]["phase"] == "constraint",
+        "{j}"
+    );
+    assert!(
+        j["progress"]["mass_kg"].is_number() && j["progress"]["max_q_pa"].is_number(),
+        "{j}"
+    );
+    assert!(j["phase"].is_null(), "{j}");
 }

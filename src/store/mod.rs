@@ -994,17 +994,20 @@ const JOB_COUNT: &str = "SELECT COUNT(*) FROM jobs
        AND (?8 IS NULL OR study_id = ?8)
        AND NOT EXISTS (SELECT 1 FROM json_each(?9) term WHERE NOT (TERM_MATCHES))";
 
-/// What one search term of the job list matches (case-insensitive): a
+/// What one search term of the job list matches (case-insensitive; columns
+/// qualified, as `json_each` has an `id` of its own): a
 /// substring of the name, a prefix of the id, a substring of the problem or
 /// of the wind profile or direction, or, as a number, a Q bound (Pa) of
 /// either phase.
-pub const SEARCH_TERM_MATCHES: &str = "instr(lower(name), lower(term.value)) > 0
-       OR substr(id, 1, length(term.value)) = lower(term.value)
-       OR instr(problem, lower(term.value)) > 0
-       OR instr(lower(COALESCE(json_extract(case_json, '$.wind.profile'), '')), lower(term.value)) > 0
-       OR instr(lower(COALESCE(json_extract(case_json, '$.wind.direction'), '')), lower(term.value)) > 0
-       OR printf('%g', json_extract(case_json, '$.constraints.q_max_pa')) = term.value
-       OR printf('%g', json_extract(case_json, '$.constraints.q_max_parachute_pa')) = term.value";
+pub const SEARCH_TERM_MATCHES: &str = "instr(lower(jobs.name), lower(term.value)) > 0
+       OR substr(jobs.id, 1, length(term.value)) = lower(term.value)
+       OR instr(jobs.problem, lower(term.value)) > 0
+       OR instr(lower(COALESCE(json_extract(jobs.case_json, '$.wind.profile'), '')), lower(term.value)) > 0
+       OR instr(lower(COALESCE(json_extract(jobs.case_json, '$.wind.direction'), '')), lower(term.value)) > 0
+       OR (json_extract(jobs.case_json, '$.constraints.q_max_pa') IS NOT NULL
+           AND printf('%g', json_extract(jobs.case_json, '$.constraints.q_max_pa')) = term.value)
+       OR (json_extract(jobs.case_json, '$.constraints.q_max_parachute_pa') IS NOT NULL
+           AND printf('%g', json_extract(jobs.case_json, '$.constraints.q_max_parachute_pa')) = term.value)";
 
 fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
     let id: String = r.get(0);

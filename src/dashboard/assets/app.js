@@ -1400,6 +1400,16 @@
       return h('tr', { class: 'err', 'data-field': e.field }, h('th', null, e.field || '(case)'),
         h('td', { class: 'msg' }, `✖ ${e.rule || e.message}`));
     }
+    // The button follows every keystroke (parsing a case is cheap); the
+    // outline and the fields follow after a pause.
+    ta.addEventListener('input', () => {
+      const text = ta.value;
+      if (!text.trim()) { gate(false, 'Write or load a case first.'); return; }
+      try {
+        const v = JSON.parse(text);
+        gate(v !== null && typeof v === 'object' && !Array.isArray(v), 'A case is a JSON object { … }.');
+      } catch (e) { gate(false, `Not valid JSON (${e.message}): fix it to submit.`); }
+    });
     // An edit clears the refusal shown (not a late event for the text it was about).
     ta.addEventListener('input', debounce(() => {
       if (lastError && ta.value !== lastError.text) {

@@ -45,7 +45,7 @@ window.EDLOPT_CHARTS = (() => {
    * ({y, label, color, scale, from, to}), vertical markers ({x, label, color}),
    * a box ({x0, x1, y0, y1, label}) and background bands ({x0, x1, fill, label}).
    */
-  function overlayPlugin(spec) {
+  function overlayPlugin(getSpec) {
     const drawText = (ctx, text, x, y, color, align = 'left') => {
       ctx.font = AXIS_FONT;
       ctx.fillStyle = color;
@@ -55,6 +55,7 @@ window.EDLOPT_CHARTS = (() => {
     return {
       hooks: {
         drawClear: [(u) => {
+          const spec = getSpec();
           const { ctx } = u;
           const { left, top, width, height } = u.bbox;
           ctx.save();
@@ -68,6 +69,7 @@ window.EDLOPT_CHARTS = (() => {
           ctx.restore();
         }],
         draw: [(u) => {
+          const spec = getSpec();
           const { ctx } = u;
           const { left, top, width, height } = u.bbox;
           const pr = devicePixelRatio || 1;
@@ -256,7 +258,9 @@ window.EDLOPT_CHARTS = (() => {
             value: (self, v) => num(v),
           })),
         ],
-        plugins: [overlayPlugin(current), wheelPanPlugin()],
+        plugins: [overlayPlugin(() => current), wheelPanPlugin()],
+        // The x range shown, on the node: what a zoom changed, readable by a test.
+        hooks: { setScale: [(self, key) => { if (key === 'x') { plotBox.dataset.xMin = String(self.scales.x.min); plotBox.dataset.xMax = String(self.scales.x.max); } }] },
       };
     };
 
@@ -264,8 +268,18 @@ window.EDLOPT_CHARTS = (() => {
       if (u) u.destroy();
       plotBox.replaceChildren();
       u = new window.uPlot(opts(), current.data, plotBox);
+      plotBox.dataset.xMin = String(u.scales.x.min);
+      plotBox.dataset.xMax = String(u.scales.x.max);
+      describe();
+    }
+    // What is drawn, for a reader of the DOM (the browser test): point and
+    // series counts, series colours, and the marks drawn over the data.
+    function describe() {
       plotBox.dataset.points = String(current.data[0].length);
       plotBox.dataset.series = String(current.series.length);
+      plotBox.dataset.colors = JSON.stringify(current.series.map((x) => x.color));
+      const n = (k) => (current[k] || []).length;
+      plotBox.dataset.marks = JSON.stringify({ hlines: n('hlines'), vlines: n('vlines'), boxes: n('boxes'), bands: n('bands') });
     }
     // Shift+drag zooms both axes.
     plotBox.addEventListener('mousedown', (e) => { if (u) u.cursor.drag.y = e.shiftKey; }, true);
@@ -293,9 +307,8 @@ window.EDLOPT_CHARTS = (() => {
       const keepZoom = u && !extra.rebuild && data.length === current.data.length;
       current = { ...current, ...extra, data };
       spec = current;
-      if (keepZoom) u.setData(data);
-      else if (plotBox.clientWidth) build();
-      plotBox.dataset.points = String(data[0].length);
+      if (keepZoom) { u.setData(data); u.redraw(); } else if (plotBox.clientWidth) build();
+      describe();
     }
     if (!current.data[0].length) plotBox.dataset.state = 'empty';
     requestAnimationFrame(() => { if (!u && plotBox.clientWidth && current.data[0].length) build(); });
