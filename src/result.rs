@@ -383,4 +383,18 @@ mod tests {
         // And once more: what was read writes the same JSON.
         assert_eq!(serde_json::to_string(&back).unwrap(), json);
     }
+
+    #[test]
+    fn solve_phases_round_trip_as_snake_case() {
+        for p in [
+            SolvePhase::FirstGuess,
+            SolvePhase::Constraint,
+            SolvePhase::Cost,
+        ] {
+            let json = serde_json::to_string(&p).unwrap();
+            assert_eq!(json, format!("\"{}\"", p.as_str()));
+            assert_eq!(p.as_str().parse::<SolvePhase>(), Ok(p));
+        }
+        assert!("descent".parse::<SolvePhase>().is_err());
+    }
 }

@@ -966,6 +966,20 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         points.as_u64().unwrap_or(0) > n0,
         "the cost figure did not grow: {points}"
     );
+    // ... and its axes followed: the x range ends at the last iteration.
+    let range = c
+        .execute(
+            "const b = document.querySelector('.chart[data-figure=cost]'); \
+             return { max: +b.dataset.xMax, n: +b.dataset.points };",
+            vec![],
+        )
+        .await
+        .unwrap();
+    let (xmax, n) = (range["max"].as_f64().unwrap(), range["n"].as_f64().unwrap());
+    assert!(
+        xmax >= n - 1.0 && xmax <= n + 1.0,
+        "the live figure's x range did not follow the data: {range}"
+    );
     let e1 = c
         .execute(
             "return document.querySelector('[data-stat=elapsed]').textContent;",

@@ -590,3 +590,86 @@ pub async fn cancel(
     }
     Ok((StatusCode::ACCEPTED, Json(body)).into_response())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(status: &str, progress: Option<Progress>) -> JobRecord {
+        JobRecord {
+            id: "j".into(),
+            name: String::new(),
+            problem: "glide".into(),
+            status: status.into(),
+            created_at: String::new(),
+            started_at: None,
+            finished_at: None,
+            case: Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap(),
+            progress,
+            mass_kg: None,
+            max_q_pa: None,
+            error: None,
+            attempts: 1,
+            owner: "local".into(),
+            note: String::new(),
+            annotation_version: 0,
+            tags: Vec::new(),
+            source: None,
+            study_id: None,
+            study_index: None,
+        }
+    }
+
+    fn progress(phase: Option<SolvePhase>) -> Progress {
+        Progress {
+            iteration: 3,
+            cost: Some(3000.0),
+            psi_norm: Some(0.5),
+            gamma: Some(1.0),
+            phase,
+            mass_kg: Some(3000.0),
+            max_q_pa: Some(500.0),
+        }
+    }
+
+    #[test]
+    fn a_running_job_without_iterations_is_in_its_first_guess() {
+        assert_eq!(
+            running_phase(&record("running", None)),
+            Some(SolvePhase::FirstGuess)
+        );
+        assert_eq!(
+            running_phase(&record("running", Some(progress(Some(SolvePhase::Cost))))),
+            Some(SolvePhase::Cost)
+        );
+        assert_eq!(
+            running_phase(&record(
+                "running",
+                Some(progress(Some(SolvePhase::Constraint)))
+            )),
+            Some(SolvePhase::Constraint)
+        );
+        // Only a running job has a current phase.
+        assert_eq!(running_phase(&record("queued", None)), None);
+        assert_eq!(
+            running_phase(&record("converged", Some(progress(Some(SolvePhase::Cost))))),
+            None
+        );
+    }
+
+    #[test]
+    fn sort_and_search_parameters_are_checked() {
+        let q = |k: &str, v: &str| HashMap::from([(k.to_string(), v.to_string())]);
+        assert_eq!(
+            sort_param(&q("sort", "-mass_kg")).unwrap(),
+            JobSort {
+                key: SortKey::MassKg,
+                descending: true
+            }
+        );
+        assert_eq!(sort_param(&HashMap::new()).unwrap(), JobSort::default());
+        assert!(sort_param(&q("sort", "colour")).is_err());
+        assert_eq!(search_terms(" a  b ").unwrap(), vec!["a", "b"]);
+        assert!(search_terms("1 2 3 4 5 6 7 8 9").is_err());
+    }
+}

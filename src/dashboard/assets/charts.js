@@ -32,6 +32,36 @@ window.EDLOPT_CHARTS = (() => {
     return String(Number(v.toPrecision(digits + 2)));
   }
 
+  /** Log-axis labels at the powers of ten only (the minor lines stay unlabelled). */
+  function logValues(u, splits) {
+    return splits.map((v) => {
+      if (!isNum(v) || v <= 0) return '';
+      const e = Math.log10(v);
+      if (Math.abs(e - Math.round(e)) > 1e-9) return '';
+      return e >= -2 && e <= 4 ? String(10 ** Math.round(e)) : `1e${Math.round(e)}`;
+    });
+  }
+
+  /**
+   * A linear y range hugging the data (5 % padding): uPlot's default pads a
+   * nearly constant series out to zero, which hides a cost that moves by
+   * grams on a 3 t vehicle.
+   */
+  function tightRange(u, min, max) {
+    if (!isNum(min) || !isNum(max)) return [0, 1];
+    const span = max - min;
+    const pad = span > 0 ? 0.05 * span : Math.max(Math.abs(min) * 1e-3, 1e-9);
+    return [min - pad, max + pad];
+  }
+
+  /** A y axis as wide as its longest tick label, so labels never run into the title. */
+  function axisSize(self, values, axisIdx, cycleNum) {
+    const axis = self.axes[axisIdx];
+    if (cycleNum > 1) return axis._size;
+    const longest = (values || []).reduce((n, v) => Math.max(n, String(v || '').length), 0);
+    return Math.max(36, Math.ceil(longest * 6.6) + 16);
+  }
+
   /** Integer-only ticks for iteration axes (no half iterations on short runs). */
   function intSplits(u, axisIdx, min, max, incr) {
     const step = Math.max(1, Math.ceil(incr));
@@ -230,13 +260,26 @@ window.EDLOPT_CHARTS = (() => {
     let current = spec;
 
     const opts = () => {
-      const scales = { x: { time: false }, y: spec.logY ? { distr: 3 } : {} };
-      if (spec.y2Label) scales.y2 = spec.logY2 ? { distr: 3 } : {};
+      // A bound near the data is brought into view; a far one (|α| ≤ 90°
+      // on a 20° history) would squash the data and stays off-range.
+      const withBounds = (key) => (u, min, max) => {
+        let lo = min;
+        let hi = max;
+        const span = isNum(min) && isNum(max) ? Math.max(max - min, Math.abs(max) * 0.05) : 0;
+        for (const l of current.hlines || []) {
+          if ((l.scale || 'y') !== key || !isNum(l.y) || !(l.y >= min - span && l.y <= max + span)) continue;
+          lo = Math.min(lo, l.y);
+          hi = Math.max(hi, l.y);
+        }
+        return tightRange(u, lo, hi);
+      };
+      const scales = { x: { time: false }, y: spec.logY ? { distr: 3 } : { range: withBounds('y') } };
+      if (spec.y2Label) scales.y2 = spec.logY2 ? { distr: 3 } : { range: withBounds('y2') };
       const axes = [
         { label: spec.xLabel, labelSize: 18, font: AXIS_FONT, labelFont: AXIS_FONT, size: 34, splits: spec.intX ? intSplits : undefined },
-        { label: spec.yLabel, labelSize: 18, font: AXIS_FONT, labelFont: AXIS_FONT, size: 58 },
+        { label: spec.yLabel, labelSize: 18, font: AXIS_FONT, labelFont: AXIS_FONT, size: axisSize, values: spec.logY ? logValues : undefined },
       ];
-      if (spec.y2Label) axes.push({ scale: 'y2', side: 1, label: spec.y2Label, labelSize: 18, font: AXIS_FONT, labelFont: AXIS_FONT, size: 58, grid: { show: false } });
+      if (spec.y2Label) axes.push({ scale: 'y2', side: 1, label: spec.y2Label, labelSize: 18, font: AXIS_FONT, labelFont: AXIS_FONT, size: axisSize, grid: { show: false }, values: spec.logY2 ? logValues : undefined });
       return {
         width: Math.max(200, plotBox.clientWidth || 600),
         height: spec.height || HEIGHT,
@@ -307,7 +350,8 @@ window.EDLOPT_CHARTS = (() => {
       const keepZoom = u && !extra.rebuild && data.length === current.data.length;
       current = { ...current, ...extra, data };
       spec = current;
-      if (keepZoom) { u.setData(data); u.redraw(); } else if (plotBox.clientWidth) build();
+      if (keepZoom) u.setData(data);
+      else if (plotBox.clientWidth) build();
       describe();
     }
     if (!current.data[0].length) plotBox.dataset.state = 'empty';
