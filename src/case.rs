@@ -316,13 +316,26 @@ impl Case {
         let de = &mut serde_json::Deserializer::from_str(text);
         let case: Case = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
             let path = e.path().to_string();
-            // serde_path_to_error says "." for the root and "?" when the JSON itself is malformed.
+            let inner = e.into_inner();
+            // Text that is not JSON names no field (serde_path_to_error would
+            // say `landing.?` for a case cut off inside `landing`): the case
+            // is refused as a whole, with where the parser stopped.
+            if inner.is_syntax() || inner.is_eof() {
+                let inside = path.trim_end_matches('?').trim_end_matches('.');
+                let context = if inside.is_empty() || inside == "." {
+                    String::new()
+                } else {
+                    format!(" (inside {inside})")
+                };
+                return CaseError::new("(case)", format!("not valid JSON{context}: {inner}"));
+            }
+            // serde_path_to_error says "." for the root.
             let field = if path == "." || path == "?" || path.is_empty() {
                 "(case)".to_string()
             } else {
                 path
             };
-            CaseError::new(field, e.into_inner().to_string())
+            CaseError::new(field, inner.to_string())
         })?;
         // Only whitespace may follow the case: `{..} garbage` is not a case.
         de.end()
@@ -844,5 +857,14 @@ mod tests {
         v["design"]["switch_time_s"] = 3.0.into();
         let e = Case::from_json(&v.to_string()).unwrap_err();
         assert_eq!(e.field, "design.switch_time_s");
+    }
+
+    #[test]
+    fn malformed_json_names_no_field() {
+        let text = r#"{"name": "x", "problem": "glide", "landing": {"x_m": 1"#;
+        let e = Case::from_json(text).unwrap_err();
+        assert_eq!(e.field, "(case)", "{e:?}");
+        assert!(e.rule.contains("not valid JSON (inside landing"), "{e:?}");
+        assert!(e.rule.contains("line 1"), "{e:?}");
     }
 }

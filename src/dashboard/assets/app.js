@@ -1197,7 +1197,7 @@
       ['solver direction', (j) => ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).direction || 'newton_cg (default)'],
       ['integration step (s)', (j) => ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).step_s, 3],
       ['max iterations', (j) => ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).max_iterations, 0],
-      ['Q formulation', K((c) => ((c.constraints && c.constraints.q_formulation) || '–').replace(/_/g, ' '))],
+      ['Q formulation', K((c) => ((c.constraints && c.constraints.q_formulation) || 'augmented_lagrangian').replace(/_/g, ' '))],
       ['warm start', K((c) => (c.warm_start && c.warm_start.job_id ? shortId(c.warm_start.job_id) : 'none'))],
     ];
     const show = (v, digits) => {
@@ -1232,7 +1232,8 @@
         try { r = ref && i !== refCol ? f(ref) : null; } catch (_) { r = null; }
         const cell = h('td', { class: 'num' }, show(v, digits));
         if (kind === 'mass' && best !== null && v === best && j.status === 'converged') cell.append(' ', h('b', { title: 'lightest converged job', class: 'best' }, '★'));
-        const dd = comparable(j) || kind === undefined ? diff(v, r, digits) : null;
+        // A job without a trajectory gets no difference: it has no answer to compare.
+        const dd = comparable(j) ? diff(v, r, digits) : null;
         if (dd) cell.append(h('br'), dd);
         return cell;
       })))));

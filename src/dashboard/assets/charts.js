@@ -297,7 +297,9 @@ window.EDLOPT_CHARTS = (() => {
             dash: s.dash,
             scale: s.scale || 'y',
             spanGaps: true,
-            points: { show: false },
+            // uPlot's default: grid nodes appear as points once zoomed in far
+            // enough to tell them apart (single-node spikes become visible).
+            points: { size: 5 },
             value: (self, v) => num(v),
           })),
         ],
