@@ -241,8 +241,12 @@ async fn screenshot(c: &Client, dir: &Path, name: &str) {
             .ok()
             .and_then(|v| v.as_u64())
             .unwrap_or(1000)
-            .clamp(700, 6000) as u32;
+            .clamp(700, 9000) as u32;
         let _ = c.set_window_size(width, h + 90).await;
+        // From the top: an earlier step may have scrolled a figure into view.
+        let _ = c
+            .execute("window.scrollTo(0, 0); return true;", vec![])
+            .await;
         tokio::time::sleep(Duration::from_millis(400)).await;
         let png = c.screenshot().await.expect("screenshot");
         let path = dir.join(format!("{name}-{width}.png"));
