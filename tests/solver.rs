@@ -415,20 +415,45 @@ fn coupled_results_are_step_independent() {
     }
 }
 
+/// The largest change of alpha (deg) between adjacent glide nodes.
+fn largest_glide_jump_deg(tr: &edlopt::result::TrajectoryOut) -> f64 {
+    (1..tr.t_s.len())
+        .filter(|&k| tr.phase[k] == "glide" && tr.phase[k - 1] == "glide")
+        .map(|k| (tr.alpha_deg[k] - tr.alpha_deg[k - 1]).abs())
+        .fold(0.0, f64::max)
+}
+
 #[test]
 fn the_coupled_pitch_program_is_smooth() {
     // A history a vehicle can fly: no jumps between adjacent glide nodes
-    // (measured 0.013 deg at most per 0.025 s node with the regulariser; 97
+    // (measured 0.01 deg at most per 0.025 s node with the regulariser; 97
     // deg without it).
-    let tr = &coupled_baseline().trajectory;
-    let max_jump = (1..tr.t_s.len())
-        .filter(|&k| tr.phase[k] == "glide" && tr.phase[k - 1] == "glide")
-        .map(|k| (tr.alpha_deg[k] - tr.alpha_deg[k - 1]).abs())
-        .fold(0.0, f64::max);
+    let max_jump = largest_glide_jump_deg(&coupled_baseline().trajectory);
     assert!(
         max_jump < 1.0,
         "largest alpha change between nodes {max_jump} deg"
     );
+}
+
+#[test]
+fn the_glide_pitch_program_is_smooth_to_the_entry_end() {
+    // Issue 11 item 5: the low-sensitivity nodes just before entry jumped by
+    // up to 105 deg at a regulariser weight of 1e-3; at the default 0.1 the
+    // largest change is 0.08 deg (baseline) and 0.3 deg (Qmax 400).
+    for name in ["glide_baseline", "glide_qmax400"] {
+        let r = run(&case(name));
+        assert_eq!(
+            r.status,
+            SolveStatus::Converged,
+            "{name}: {}",
+            r.stop_reason
+        );
+        let max_jump = largest_glide_jump_deg(&r.trajectory);
+        assert!(
+            max_jump < 1.0,
+            "{name}: largest alpha change between nodes {max_jump} deg"
+        );
+    }
 }
 
 #[test]
