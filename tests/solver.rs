@@ -437,9 +437,9 @@ fn the_coupled_pitch_program_is_smooth() {
 
 #[test]
 fn the_glide_pitch_program_is_smooth_to_the_entry_end() {
-    // Issue 11 item 5: the low-sensitivity nodes just before entry jumped by
-    // up to 105 deg at a regulariser weight of 1e-3; at the default 0.1 the
-    // largest change is 0.08 deg (baseline) and 0.3 deg (Qmax 400).
+    // Issue 11 item 5: without a price on the rate the low-sensitivity nodes
+    // just before entry jump (glide baseline: 17.6 deg at weight 0); with
+    // it the largest change is 0.08 deg (baseline) and 0.3 deg (Qmax 400).
     for name in ["glide_baseline", "glide_qmax400"] {
         let r = run(&case(name));
         assert_eq!(
