@@ -201,10 +201,7 @@ fn tail_winds() {
                 // The start (no wind) is the baseline already solved.
                 kept.push(Some(base.clone()));
                 reasons.push(base.stop_reason.clone());
-                return (
-                    base.status == SolveStatus::Converged,
-                    base.status.as_str().into(),
-                );
+                return (base.status == SolveStatus::Converged, base.status.into());
             }
             let mut c = case("glide_parachute_baseline");
             c.wind = wind(profile, a.value, WindDirection::Tail);
@@ -215,7 +212,7 @@ fn tail_winds() {
             let (r, _) = timed(&c, from);
             let ok = r.status == SolveStatus::Converged;
             reasons.push(r.stop_reason.clone());
-            let status = r.status.as_str().to_string();
+            let status = r.status.into();
             kept.push(ok.then_some(r));
             (ok, status)
         });

@@ -20,6 +20,7 @@ pub mod dual;
 pub mod dynamics;
 pub mod jobs;
 pub mod simulator;
+pub mod status;
 pub mod store;
 pub mod study;
 pub mod team;

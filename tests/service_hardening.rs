@@ -467,7 +467,7 @@ async fn a_result_with_non_finite_values_reads_back_and_breaks_no_figure() {
         store
             .finish_blocking(
                 "00000000-0000-4000-8000-00000000bad0",
-                "converged",
+                edlopt::store::JobStatus::Converged,
                 Some(bad),
                 None,
             )

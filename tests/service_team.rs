@@ -662,7 +662,7 @@ async fn a_single_user_database_is_upgraded_in_place() {
     let old = dir.path().join("old-migrations");
     std::fs::create_dir(&old).unwrap();
     std::fs::copy(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("migrations/0001_jobs.sql"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("migrations/sqlite/0001_jobs.sql"),
         old.join("0001_jobs.sql"),
     )
     .unwrap();

@@ -20,9 +20,9 @@ use super::jobs::links;
 use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
 use crate::optimizer::{self, Interrupt, NoObserver, Settings, StartPoint};
-use crate::result::{ProgressEvent, SolveResult, SolveStatus};
+use crate::result::{ProgressEvent, SolveResult};
 use crate::store::team::{AnnotateOutcome, AnnotationPatch, Annotations, ImportedJob};
-use crate::store::{JobRecord, Transition};
+use crate::store::{JobRecord, JobStatus, Transition};
 use crate::team::{self, Action, Identity, ResourceKind, Role};
 
 /// Format name of an exported bundle.
@@ -167,7 +167,7 @@ pub async fn stop_if_active(state: &AppState, rec: &JobRecord) -> Result<(), Api
         CancelOutcome::WasQueued | CancelOutcome::NotActive => {
             state
                 .store
-                .finish(&rec.id, SolveStatus::Cancelled.as_str(), None)
+                .finish(&rec.id, JobStatus::Cancelled, None)
                 .await?;
         }
     }
@@ -207,7 +207,7 @@ fn transition_actor(t: &Transition, rec: &JobRecord, canceller: Option<&str>) ->
     if t.event_id == 0 {
         // Event id 0 is the `queued` of the submission (store's id scheme).
         rec.owner.clone()
-    } else if t.status == SolveStatus::Cancelled.as_str() {
+    } else if t.status == JobStatus::Cancelled {
         canceller.unwrap_or(SYSTEM_ACTOR).to_string()
     } else {
         SYSTEM_ACTOR.to_string()

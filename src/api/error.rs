@@ -7,7 +7,7 @@ use axum::response::{IntoResponse, Response};
 use serde_json::json;
 
 use crate::case::CaseError;
-use crate::store::StoreError;
+use crate::store::{JobStatus, StoreError};
 
 /// Request body limit of `POST /v1/jobs`.
 pub const BODY_LIMIT_BYTES: usize = 1 << 20;
@@ -34,10 +34,11 @@ pub enum ApiError {
     NoRoute,
     /// 409: the job has no result (yet, or ever).
     #[error("job has no result (status {status})")]
-    NoResult { status: String },
+    NoResult { status: JobStatus },
     /// 409: cancel of a finished job.
     #[error("job already finished (status {status})")]
-    AlreadyFinished { status: String },
+    /// `status` is the job's or the study's.
+    AlreadyFinished { status: &'static str },
     /// 413: request body over [`BODY_LIMIT_BYTES`].
     #[error("request body larger than {BODY_LIMIT_BYTES} bytes")]
     PayloadTooLarge,

@@ -17,7 +17,7 @@ use super::error::{ApiError, body_or};
 use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
 use crate::result::{ProgressEvent, TrajectoryOut};
-use crate::store::{JobRecord, ListFilter, Progress, STATUSES, StoreError};
+use crate::store::{JobRecord, JobStatus, ListFilter, Progress, StoreError};
 use crate::team::{Action, Identity, ResourceKind, Role};
 
 /// Links of a job.
@@ -54,7 +54,7 @@ pub struct JobSummary<'a> {
     pub id: &'a str,
     pub name: &'a str,
     pub problem: &'a str,
-    pub status: &'a str,
+    pub status: JobStatus,
     pub created_at: &'a str,
     pub started_at: Option<&'a str>,
     pub finished_at: Option<&'a str>,
@@ -75,7 +75,7 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
             id: &r.id,
             name: &r.name,
             problem: &r.problem,
-            status: &r.status,
+            status: r.status,
             created_at: &r.created_at,
             started_at: r.started_at.as_deref(),
             finished_at: r.finished_at.as_deref(),
@@ -159,7 +159,7 @@ fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
     Ok(Some(s.to_string()))
 }
 
-fn created_response(code: StatusCode, id: &str, status: &str, owner: &str) -> Response {
+fn created_response(code: StatusCode, id: &str, status: JobStatus, owner: &str) -> Response {
     let links = links(id);
     let mut headers = HeaderMap::new();
     if let Ok(v) = HeaderValue::from_str(&links.self_) {
@@ -180,7 +180,7 @@ fn replay(rec: &JobRecord, case: &Case) -> Result<Response, ApiError> {
     Ok(created_response(
         StatusCode::OK,
         &rec.id,
-        &rec.status,
+        rec.status,
         &rec.owner,
     ))
 }
@@ -271,7 +271,7 @@ pub async fn submit(
     Ok(created_response(
         StatusCode::CREATED,
         &id,
-        "queued",
+        JobStatus::Queued,
         &who.name,
     ))
 }
@@ -313,15 +313,17 @@ pub async fn list(
         })?;
     }
     let q: HashMap<String, String> = pairs.into_iter().filter(|(k, _)| k != "tag").collect();
-    let status = param(&q, "status");
-    if let Some(s) = status
-        && !STATUSES.contains(&s)
-    {
-        return Err(ApiError::BadQuery {
-            field: "status".into(),
-            message: format!("unknown status {s:?}; expected one of {STATUSES:?}"),
-        });
-    }
+    let status = param(&q, "status")
+        .map(|s| {
+            JobStatus::parse(s).ok_or_else(|| ApiError::BadQuery {
+                field: "status".into(),
+                message: format!(
+                    "unknown status {s:?}; expected one of {:?}",
+                    JobStatus::ALL.map(JobStatus::as_str)
+                ),
+            })
+        })
+        .transpose()?;
     let problem = param(&q, "problem");
     if let Some(p) = problem
         && !["glide", "glide_parachute"].contains(&p)
@@ -334,7 +336,7 @@ pub async fn list(
     let limit = int_param(&q, "limit")?.unwrap_or(50).min(500);
     let offset = int_param(&q, "offset")?.unwrap_or(0);
     let filter = ListFilter {
-        status: status.map(str::to_string),
+        status,
         problem: problem.map(str::to_string),
         name: param(&q, "name").map(str::to_string),
         owner: param(&q, "owner").map(str::to_string),
@@ -496,7 +498,9 @@ pub async fn cancel(
     let rec = load(&state, &id).await?;
     who.require_modify(&rec.owner, "this job")?;
     if rec.is_terminal() {
-        return Err(ApiError::AlreadyFinished { status: rec.status });
+        return Err(ApiError::AlreadyFinished {
+            status: rec.status.as_str(),
+        });
     }
     state
         .store
@@ -504,7 +508,7 @@ pub async fn cancel(
         .await?;
     match state.queue.cancel(&id) {
         CancelOutcome::WasQueued => {
-            if let Err(e) = state.store.finish(&id, "cancelled", None).await {
+            if let Err(e) = state.store.finish(&id, JobStatus::Cancelled, None).await {
                 // Not cancelled after all: back into the queue, or it would
                 // sit `queued` in the file with no worker to take it.
                 state.queue.push(id.clone());
@@ -520,9 +524,11 @@ pub async fn cancel(
             // not yet (or no longer) handed to the queue. Finish it if not.
             let rec = load(&state, &id).await?;
             if rec.is_terminal() {
-                return Err(ApiError::AlreadyFinished { status: rec.status });
+                return Err(ApiError::AlreadyFinished {
+                    status: rec.status.as_str(),
+                });
             }
-            state.store.finish(&id, "cancelled", None).await?;
+            state.store.finish(&id, JobStatus::Cancelled, None).await?;
             info!(job_id = %id, "inactive job cancelled");
         }
     }

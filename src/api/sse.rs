@@ -26,7 +26,7 @@ use super::AppState;
 use super::error::ApiError;
 use crate::result::ProgressEvent;
 use crate::store::{
-    EventKind, Store, StoreError, StoreEvent, first_iteration_after_event, is_terminal,
+    EventKind, JobStatus, Store, StoreError, StoreEvent, first_iteration_after_event,
     progress_event_id,
 };
 
@@ -115,7 +115,7 @@ impl StreamTask {
         self.send(id, "progress", data).await
     }
 
-    async fn send_status(&mut self, id: u64, status: &str) -> Result<(), Gone> {
+    async fn send_status(&mut self, id: u64, status: JobStatus) -> Result<(), Gone> {
         self.send(id, "status", json!({ "status": status }).to_string())
             .await
     }
@@ -123,7 +123,7 @@ impl StreamTask {
     async fn send_done(
         &mut self,
         id: u64,
-        status: &str,
+        status: JobStatus,
         summary: Option<&Value>,
     ) -> Result<(), Gone> {
         let data = json!({"status": status, "result_summary": summary}).to_string();
@@ -139,7 +139,7 @@ impl StreamTask {
         Ok(())
     }
 
-    async fn done_from_db(&mut self, final_id: u64, status: &str) -> Result<(), StoreError> {
+    async fn done_from_db(&mut self, final_id: u64, status: JobStatus) -> Result<(), StoreError> {
         let summary = self.store.result_summary(&self.id).await?;
         let _ = self.send_done(final_id + 1, status, summary.as_ref()).await;
         Ok(())
@@ -149,9 +149,9 @@ impl StreamTask {
     async fn snapshot(&mut self) -> Result<Flow, StoreError> {
         let last_t = self.store.last_transition(&self.id).await?;
         let last_p = self.store.last_iteration(&self.id).await?;
-        let mut items: Vec<(u64, Option<String>, Option<ProgressEvent>)> = Vec::new();
+        let mut items: Vec<(u64, Option<JobStatus>, Option<ProgressEvent>)> = Vec::new();
         if let Some(t) = &last_t {
-            items.push((t.event_id, Some(t.status.clone()), None));
+            items.push((t.event_id, Some(t.status), None));
         }
         if let Some(p) = last_p {
             items.push((progress_event_id(p.iteration), None, Some(p)));
@@ -159,7 +159,7 @@ impl StreamTask {
         items.sort_by_key(|i| i.0);
         for (id, status, progress) in items {
             let r = match (status, progress) {
-                (Some(s), _) => self.send_status(id, &s).await,
+                (Some(s), _) => self.send_status(id, s).await,
                 (None, Some(p)) => self.send_progress(id, &p).await,
                 _ => Ok(()),
             };
@@ -168,8 +168,8 @@ impl StreamTask {
             }
         }
         match last_t {
-            Some(t) if is_terminal(&t.status) => {
-                self.done_from_db(t.event_id, &t.status).await?;
+            Some(t) if t.status.is_terminal() => {
+                self.done_from_db(t.event_id, t.status).await?;
                 Ok(Flow::Finished)
             }
             _ => Ok(Flow::Continue),
@@ -191,9 +191,9 @@ impl StreamTask {
             for p in &page {
                 let pid = progress_event_id(p.iteration);
                 while let Some(t) = pending_t.front().filter(|t| t.event_id < pid) {
-                    let (tid, ts) = (t.event_id, t.status.clone());
+                    let (tid, ts) = (t.event_id, t.status);
                     pending_t.pop_front();
-                    if self.send_status(tid, &ts).await.is_err() {
+                    if self.send_status(tid, ts).await.is_err() {
                         return Ok(Flow::Finished);
                     }
                 }
@@ -207,14 +207,14 @@ impl StreamTask {
             cursor = page.last().map(|p| p.iteration);
         }
         while let Some(t) = pending_t.pop_front() {
-            if !self.seen(t.event_id) && self.send_status(t.event_id, &t.status).await.is_err() {
+            if !self.seen(t.event_id) && self.send_status(t.event_id, t.status).await.is_err() {
                 return Ok(Flow::Finished);
             }
         }
         match transitions.last() {
-            Some(t) if is_terminal(&t.status) => {
-                let (tid, ts) = (t.event_id, t.status.clone());
-                self.done_from_db(tid, &ts).await?;
+            Some(t) if t.status.is_terminal() => {
+                let (tid, ts) = (t.event_id, t.status);
+                self.done_from_db(tid, ts).await?;
                 Ok(Flow::Finished)
             }
             _ => Ok(Flow::Continue),
@@ -254,13 +254,13 @@ impl StreamTask {
                             EventKind::Progress(p) => self.pending = Some((ev.event_id, p)),
                             EventKind::Status { status, result_summary, done_id } => {
                                 if self.flush().await.is_err()
-                                    || self.send_status(ev.event_id, &status).await.is_err()
+                                    || self.send_status(ev.event_id, status).await.is_err()
                                 {
                                     return Ok(());
                                 }
-                                if is_terminal(&status) {
+                                if status.is_terminal() {
                                     let done = done_id.unwrap_or(ev.event_id + 1);
-                                    let _ = self.send_done(done, &status, result_summary.as_deref()).await;
+                                    let _ = self.send_done(done, status, result_summary.as_deref()).await;
                                     return Ok(());
                                 }
                             }

@@ -26,6 +26,7 @@ use super::error::{ApiError, body_or};
 use super::jobs::{int_param, param};
 use crate::case::CaseError;
 use crate::jobs::studies::StudyCancel;
+use crate::store::JobStatus;
 use crate::store::studies::{PointRecord, StudyFilter, StudyRecord, StudyStatus};
 use crate::study::{self, PointRow, StudySpec};
 use crate::team::{Identity, Role};
@@ -55,7 +56,7 @@ fn links(id: &str) -> Value {
 /// The stored status, except that a queued study whose first point has
 /// started reads `running` at once (the coordinator records it shortly).
 fn status_of(st: &StudyRecord, rows: &[PointRow]) -> StudyStatus {
-    if st.status == StudyStatus::Queued && rows.iter().any(|r| r.status != "queued") {
+    if st.status == StudyStatus::Queued && rows.iter().any(|r| r.status != JobStatus::Queued) {
         StudyStatus::Running
     } else {
         st.status
@@ -252,9 +253,7 @@ async fn cancel(
     who.require(Role::Editor)?;
     match state.studies.cancel(&id).await? {
         StudyCancel::NotFound => Err(ApiError::StudyNotFound(id)),
-        StudyCancel::AlreadyFinished(s) => Err(ApiError::AlreadyFinished {
-            status: s.as_str().to_string(),
-        }),
+        StudyCancel::AlreadyFinished(s) => Err(ApiError::AlreadyFinished { status: s.as_str() }),
         StudyCancel::Cancelled => {
             let (st, points) = load(&state, &id).await?;
             Ok((StatusCode::ACCEPTED, Json(detail_json(&st, &points))).into_response())

@@ -247,7 +247,7 @@ async fn job_plot(
                 plots::message_svg_sized(
                     &format!(
                         "no iterations recorded: the job ended {} before its first iteration",
-                        job.status.replace('_', " ")
+                        job.status.as_str().replace('_', " ")
                     ),
                     plots::CONV_SIZE,
                 ),
@@ -427,7 +427,7 @@ async fn list_events(
                             pending.insert(ev.job_id.clone(), p);
                         }
                         EventKind::Status { status, .. } => {
-                            if crate::store::is_terminal(&status) {
+                            if status.is_terminal() {
                                 pending.remove(&ev.job_id);
                             }
                             let data = json!({"id": &*ev.job_id, "status": status});

@@ -18,7 +18,7 @@ use super::plots::{self, color};
 use crate::api::AppState;
 use crate::case::Problem;
 use crate::store::studies::PointRecord;
-use crate::study::{PointRow, number, succeeded_str};
+use crate::study::{PointRow, number};
 
 /// Slugs of the study figures, with their axis titles.
 pub const STUDY_FIGURES: [(&str, &str); 5] = [
@@ -101,7 +101,7 @@ pub fn lines(paths: &[String], rows: &[PointRow], figure: &str) -> Vec<Line> {
                 &mut out[n].1
             }
         };
-        line.points.push((x, y, succeeded_str(&r.status)));
+        line.points.push((x, y, r.status.is_success()));
     }
     for (_, l) in &mut out {
         l.points.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -267,14 +267,15 @@ async fn study_plot(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::status::JobStatus;
     use serde_json::json;
 
-    fn row(q: f64, w: f64, mass: f64, status: &str) -> PointRow {
+    fn row(q: f64, w: f64, mass: f64, status: JobStatus) -> PointRow {
         PointRow {
             index: 0,
             values: json!({"constraints.q_max_pa": q, "wind.scale": w}),
             job_id: None,
-            status: status.into(),
+            status,
             iterations: Some(1),
             mass_kg: Some(mass),
             max_q_pa: Some(q),
@@ -288,10 +289,10 @@ mod tests {
     fn one_line_per_value_of_the_second_parameter() {
         let paths = vec!["constraints.q_max_pa".to_string(), "wind.scale".to_string()];
         let rows = vec![
-            row(500.0, 0.0, 3.0, "converged"),
-            row(500.0, 0.5, 4.0, "stalled"),
-            row(400.0, 0.0, 5.0, "infeasible"),
-            row(400.0, 0.5, 6.0, "converged"),
+            row(500.0, 0.0, 3.0, JobStatus::Converged),
+            row(500.0, 0.5, 4.0, JobStatus::Stalled),
+            row(400.0, 0.0, 5.0, JobStatus::Infeasible),
+            row(400.0, 0.5, 6.0, JobStatus::Converged),
         ];
         let ls = lines(&paths, &rows, "mass");
         assert_eq!(ls.len(), 2);

@@ -21,7 +21,7 @@ use tracing::{error, info, info_span, warn};
 use crate::case::Case;
 use crate::optimizer::{self, Interrupt, Observer, StartPoint};
 use crate::result::{ProgressEvent, SolveResult};
-use crate::store::{EncodedResult, Store, StoreError};
+use crate::store::{EncodedResult, JobStatus, Store, StoreError};
 
 /// The solve a worker runs (the optimiser's `solve`; tests inject others).
 pub type SolveFn = Arc<
@@ -294,7 +294,7 @@ enum Ran {
 fn finish_retrying(
     w: &Worker,
     id: &str,
-    status: &str,
+    status: JobStatus,
     result: Option<EncodedResult>,
     error: Option<String>,
 ) {
@@ -306,7 +306,7 @@ fn finish_retrying(
         {
             Ok(()) => {
                 if warned {
-                    info!(status, "result stored after the storage recovered");
+                    info!(%status, "result stored after the storage recovered");
                 }
                 return;
             }
@@ -329,7 +329,9 @@ fn finish_retrying(
                     // The result itself was refused: say so rather than
                     // leaving the job running forever.
                     let msg = format!("the result could not be stored: {e}");
-                    let _ = w.store.finish_blocking(id, "failed", None, Some(msg));
+                    let _ = w
+                        .store
+                        .finish_blocking(id, JobStatus::Failed, None, Some(msg));
                 }
                 return;
             }
@@ -337,7 +339,7 @@ fn finish_retrying(
     }
 }
 
-fn finish_plain(w: &Worker, id: &str, status: &str, error: Option<String>) {
+fn finish_plain(w: &Worker, id: &str, status: JobStatus, error: Option<String>) {
     finish_retrying(w, id, status, None, error);
 }
 
@@ -369,7 +371,12 @@ fn run_job(id: &str, flags: &RunFlags, w: &Worker) -> Ran {
         }
         Err(e) => {
             error!(error = %e, "cannot load job");
-            finish_plain(w, id, "failed", Some(format!("cannot load job: {e}")));
+            finish_plain(
+                w,
+                id,
+                JobStatus::Failed,
+                Some(format!("cannot load job: {e}")),
+            );
             return Ran::Done;
         }
     };
@@ -377,7 +384,7 @@ fn run_job(id: &str, flags: &RunFlags, w: &Worker) -> Ran {
         return Ran::Done;
     }
     if flags.user_cancel.load(Ordering::SeqCst) {
-        finish_plain(w, id, "cancelled", None);
+        finish_plain(w, id, JobStatus::Cancelled, None);
         return Ran::Done;
     }
     let start = match &record.case.warm_start {
@@ -387,7 +394,7 @@ fn run_job(id: &str, flags: &RunFlags, w: &Worker) -> Ran {
             Ok(None) => {
                 let msg = format!("warm start job {} has no result", ws.job_id);
                 error!("{msg}");
-                finish_plain(w, id, "failed", Some(msg));
+                finish_plain(w, id, JobStatus::Failed, Some(msg));
                 return Ran::Done;
             }
             Err(e) if storage_failed(&e) => {
@@ -397,7 +404,7 @@ fn run_job(id: &str, flags: &RunFlags, w: &Worker) -> Ran {
             Err(e) => {
                 let msg = format!("warm start job {}: {e}", ws.job_id);
                 error!("{msg}");
-                finish_plain(w, id, "failed", Some(msg));
+                finish_plain(w, id, JobStatus::Failed, Some(msg));
                 return Ran::Done;
             }
         },
@@ -449,9 +456,9 @@ fn run_job(id: &str, flags: &RunFlags, w: &Worker) -> Ran {
                 );
                 return Ran::Done;
             }
-            let status = result.status.as_str();
+            let status = JobStatus::from(result.status);
             info!(
-                status,
+                %status,
                 iterations,
                 elapsed_s = elapsed.as_secs_f64(),
                 mass_kg = result.mass_kg.total,
@@ -466,7 +473,7 @@ fn run_job(id: &str, flags: &RunFlags, w: &Worker) -> Ran {
                     finish_plain(
                         w,
                         id,
-                        "failed",
+                        JobStatus::Failed,
                         Some(format!("the result could not be encoded: {e}")),
                     );
                 }
@@ -475,7 +482,7 @@ fn run_job(id: &str, flags: &RunFlags, w: &Worker) -> Ran {
         Err(p) => {
             let msg = format!("solver panicked: {}", panic_message(p.as_ref()));
             error!(iterations, "{msg}");
-            finish_plain(w, id, "failed", Some(msg));
+            finish_plain(w, id, JobStatus::Failed, Some(msg));
         }
     }
     Ran::Done
@@ -541,7 +548,7 @@ mod tests {
         }
         for id in ["a", "b"] {
             let j = rt.block_on(store.job(id)).unwrap().unwrap();
-            assert_eq!(j.status, "failed");
+            assert_eq!(j.status, JobStatus::Failed);
             assert!(
                 j.error
                     .as_deref()

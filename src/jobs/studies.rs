@@ -23,10 +23,10 @@ use tracing::{error, info, warn};
 use super::{CancelOutcome, JobQueue};
 use crate::case::WarmStartSpec;
 use crate::store::studies::{NewPoint, PointRecord, StudyRecord, StudyStatus};
-use crate::store::{EventKind, Store, StoreError, is_terminal};
+use crate::store::{EventKind, JobStatus, Store, StoreError};
 use crate::study::local::threshold_json;
 use crate::study::threshold::{Attempt, Next, ThresholdSearch};
-use crate::study::{DesignRow, PointRow, Start, StudySpec, Sweep, point_case, succeeded_str};
+use crate::study::{DesignRow, PointRow, Start, StudySpec, Sweep, point_case};
 
 /// Safety net: reconcile at least this often.
 const RECONCILE_PERIOD: Duration = Duration::from_secs(2);
@@ -178,15 +178,15 @@ impl Studies {
                 store.record_point(id, &cancelled_row(&p)).await?;
                 continue;
             };
-            match p.job_status.as_deref() {
+            match p.job_status {
                 None => {
                     store.record_point(id, &cancelled_row(&p)).await?;
                 }
-                Some(s) if is_terminal(s) => {}
+                Some(s) if s.is_terminal() => {}
                 Some(_) => match self.inner.queue.cancel(job_id) {
                     CancelOutcome::Signalled => {}
                     CancelOutcome::WasQueued | CancelOutcome::NotActive => {
-                        store.finish(job_id, "cancelled", None).await?;
+                        store.finish(job_id, JobStatus::Cancelled, None).await?;
                     }
                 },
             }
@@ -209,10 +209,10 @@ impl Studies {
             if p.is_final() {
                 continue;
             }
-            let (Some(job_id), Some(status)) = (&p.job_id, &p.job_status) else {
+            let (Some(job_id), Some(status)) = (&p.job_id, p.job_status) else {
                 continue;
             };
-            if !is_terminal(status) {
+            if !status.is_terminal() {
                 continue;
             }
             let row = self.finished_row(&p, job_id, status).await?;
@@ -226,14 +226,14 @@ impl Studies {
         &self,
         p: &PointRecord,
         job_id: &str,
-        status: &str,
+        status: JobStatus,
     ) -> Result<PointRow, StoreError> {
         let store = &self.inner.store;
         let summary = store.result_summary(job_id).await?;
         let wall_s = store.job_wall_s(job_id).await?;
         let f = |v: &Value| v.as_f64().filter(|x| x.is_finite());
         let mut row = PointRow {
-            status: status.to_string(),
+            status,
             wall_s,
             ..p.row()
         };
@@ -268,7 +268,7 @@ impl Studies {
                     index,
                     values: crate::study::values_json(values),
                     job_id: None,
-                    status: "failed".into(),
+                    status: JobStatus::Failed,
                     iterations: None,
                     mass_kg: None,
                     max_q_pa: None,
@@ -322,7 +322,7 @@ impl Studies {
         }
         let started = points
             .iter()
-            .any(|p| p.is_final() || p.job_status.as_deref().is_some_and(|s| s != "queued"));
+            .any(|p| p.is_final() || p.job_status.is_some_and(|s| s != JobStatus::Queued));
         if started && st.status == StudyStatus::Queued {
             store
                 .set_study_status(id, StudyStatus::Running, None)
@@ -338,7 +338,7 @@ impl Studies {
                     if due {
                         let prev = pos.checked_sub(1).map(|i| &points[i]);
                         let warm = prev
-                            .filter(|p| succeeded_str(p.status()))
+                            .filter(|p| p.status().is_success())
                             .and_then(|p| p.job_id.clone());
                         let job_id = new_id();
                         store
@@ -368,7 +368,7 @@ impl Studies {
                             start: p.start.unwrap_or(Start::Guess),
                             from,
                         };
-                        search.record(a, succeeded_str(p.status()), p.status());
+                        search.record(a, p.status().is_success(), p.status());
                     }
                     let job_of = |i: usize| points.get(i).and_then(|p| p.job_id.clone());
                     match search.next() {
@@ -437,7 +437,7 @@ impl Studies {
 
 fn cancelled_row(p: &PointRecord) -> PointRow {
     PointRow {
-        status: "cancelled".into(),
+        status: JobStatus::Cancelled,
         ..p.row()
     }
 }

@@ -1,21 +1,29 @@
-//! Durable job store (SQLite through sqlx).
+//! Durable job store: one interface over SQLite (embedded, the default) and,
+//! from stage two of issue 15, PostgreSQL (many nodes).
 //!
-//! Reads go straight to the pool (WAL: readers never wait for the writer).
-//! Every write goes through one writer task fed by a channel: consecutive
-//! operations are applied in order, batched into one transaction, and only
-//! once that transaction has committed are they acknowledged and published
-//! on the [`Store::subscribe`] broadcast. So an event a subscriber sees is
-//! always already in the database, which is what makes SSE resume gap-free.
+//! Reads go straight to the pool (SQLite in WAL mode: readers never wait for
+//! the writer). Job writes go through one writer task ([`writer`]) that
+//! batches them into transactions and publishes each event on the
+//! [`Store::subscribe`] broadcast only once it is committed. Event ids are
+//! derived from the stored rows ([`events`]).
 //!
-//! SSE event ids are derived from the database, so they survive restarts:
-//! with `n` the number of the job's next iteration (one past the last stored),
-//! a `queued` transition gets `4n`, `running` `4n+1`, a final status `4n+2`,
-//! the `done` event `4n+3`, and the progress event of iteration `i` `4i+3`.
+//! Modules: [`db`] (the pools and the dispatch macros), [`rows`] (rows as
+//! read), [`jobs`] (job reads, recovery, the transition insert), [`writer`],
+//! [`studies`], [`team`], [`blob`] (result encoding), [`lock`] (one server
+//! per SQLite file), [`time`], [`events`], [`error`].
 
 pub mod blob;
+pub(crate) mod db;
+pub mod error;
+pub mod events;
+mod jobs;
 pub mod lock;
+mod rows;
+pub mod studies;
+pub mod team;
+pub mod time;
+mod writer;
 
-use std::collections::HashMap;
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -23,155 +31,22 @@ use std::time::{Duration, Instant};
 use serde::Serialize;
 use serde_json::Value;
 use sqlx::sqlite::{
-    SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteRow,
-    SqliteSynchronous,
+    SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteSynchronous,
 };
-use sqlx::{Row, Sqlite, Transaction};
 use tokio::sync::{broadcast, mpsc, oneshot};
 use tokio::task::JoinHandle;
 
 use crate::case::Case;
-use crate::result::{DesignOut, ProgressEvent, SolveResult};
+use crate::result::{ProgressEvent, SolveResult};
+pub use crate::status::JobStatus;
 pub use blob::EncodedResult;
-
-use crate::team::{Action, ResourceKind};
-
-pub mod team;
-
-pub mod studies;
-
-/// Statuses a job may have.
-pub const STATUSES: [&str; 9] = [
-    "queued",
-    "running",
-    "converged",
-    "stalled",
-    "infeasible",
-    "diverged",
-    "out_of_model",
-    "cancelled",
-    "failed",
-];
-
-/// Whether a job in this status is finished for good.
-pub fn is_terminal(status: &str) -> bool {
-    !matches!(status, "queued" | "running")
-}
-
-/// SSE event id of the progress event of iteration `i`.
-pub fn progress_event_id(iteration: u32) -> u64 {
-    4 * iteration as u64 + 3
-}
-
-/// SSE event id of the `done` event of a job whose next iteration would be `next`.
-pub fn done_event_id(next: u32) -> u64 {
-    4 * next as u64 + 3
-}
-
-fn transition_event_id(next: u32, status: &str) -> u64 {
-    let k = match status {
-        "queued" => 0,
-        "running" => 1,
-        _ => 2,
-    };
-    4 * next as u64 + k
-}
-
-/// The smallest iteration whose progress event id exceeds `event_id`.
-pub fn first_iteration_after_event(event_id: u64) -> u32 {
-    if event_id < 3 {
-        0
-    } else {
-        u32::try_from((event_id - 3) / 4 + 1).unwrap_or(u32::MAX)
-    }
-}
-
-#[derive(Debug, thiserror::Error)]
-pub enum StoreError {
-    #[error("database: {0}")]
-    Db(#[from] sqlx::Error),
-    #[error("migration: {0}")]
-    Migrate(#[from] sqlx::migrate::MigrateError),
-    #[error("stored data could not be decoded: {0}")]
-    Decode(String),
-    #[error("data could not be encoded for storage: {0}")]
-    Encode(String),
-    /// The storage itself fails (disk full, read-only, I/O error): nothing
-    /// wrong with the request, try again later.
-    #[error("storage unavailable: {cause}")]
-    Unavailable { cause: String },
-    /// A write was refused for another reason (rolled back).
-    #[error("write failed: {0}")]
-    Write(String),
-    /// An insert collided with a unique key (an idempotency key in use).
-    #[error("conflicting write: {0}")]
-    Conflict(String),
-    #[error("the store's writer has stopped")]
-    WriterGone,
-}
-
-impl StoreError {
-    /// Why the storage is unavailable, if that is what this error says.
-    pub fn unavailable_cause(&self) -> Option<String> {
-        match self {
-            StoreError::Unavailable { cause } => Some(cause.clone()),
-            StoreError::Db(e) => storage_cause(e),
-            _ => None,
-        }
-    }
-}
-
-/// The cause, if `e` says the storage (not the statement) failed. SQLite's
-/// primary result codes: 8 READONLY, 10 IOERR (a write past a file-size
-/// limit is IOERR_WRITE), 13 FULL, 14 CANTOPEN.
-fn storage_cause(e: &sqlx::Error) -> Option<String> {
-    match e {
-        sqlx::Error::Database(db) => {
-            let code: i64 = db.code().and_then(|c| c.parse().ok())?;
-            let cause = match code & 0xff {
-                8 => "the database is read-only",
-                10 => "disk I/O error (disk full or failing)",
-                13 => "disk full",
-                14 => "the database file cannot be opened",
-                _ => return None,
-            };
-            Some(format!("{cause} ({})", db.message()))
-        }
-        sqlx::Error::Io(e) => Some(format!("I/O error: {e}")),
-        sqlx::Error::PoolTimedOut => Some("the database did not answer in time".into()),
-        _ => None,
-    }
-}
-
-/// How a write failed, as the writer reports it to whoever waits for it.
-#[derive(Debug, Clone)]
-enum WriteFailure {
-    Unavailable(String),
-    Conflict(String),
-    Other(String),
-}
-
-impl WriteFailure {
-    fn of(e: &sqlx::Error) -> WriteFailure {
-        if let Some(cause) = storage_cause(e) {
-            return WriteFailure::Unavailable(cause);
-        }
-        match e {
-            sqlx::Error::Database(db) if db.is_unique_violation() => {
-                WriteFailure::Conflict(db.message().to_string())
-            }
-            _ => WriteFailure::Other(e.to_string()),
-        }
-    }
-}
-
-/// The outcome of the latest write, for `/healthz`.
-#[derive(Debug, Clone)]
-struct WriteHealth {
-    at: Instant,
-    /// `Some(cause)` while writes fail for lack of storage.
-    failing: Option<String>,
-}
+use db::Pool;
+pub use error::StoreError;
+pub use events::{
+    EventKind, StoreEvent, done_event_id, first_iteration_after_event, progress_event_id,
+};
+pub use time::{now_rfc3339, rfc3339_ago};
+use writer::{WriteHealth, WriteOp, wait_ack, writer_loop};
 
 /// The latest progress of a job.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -188,7 +63,7 @@ pub struct JobRecord {
     pub id: String,
     pub name: String,
     pub problem: String,
-    pub status: String,
+    pub status: JobStatus,
     pub created_at: String,
     pub started_at: Option<String>,
     pub finished_at: Option<String>,
@@ -221,7 +96,7 @@ pub struct JobRecord {
 
 impl JobRecord {
     pub fn is_terminal(&self) -> bool {
-        is_terminal(&self.status)
+        self.status.is_terminal()
     }
 }
 
@@ -229,34 +104,14 @@ impl JobRecord {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Transition {
     pub event_id: u64,
-    pub status: String,
+    pub status: JobStatus,
     pub at: String,
-}
-
-/// What the writer publishes after a commit.
-#[derive(Debug, Clone)]
-pub enum EventKind {
-    Progress(Arc<ProgressEvent>),
-    Status {
-        status: String,
-        /// For a final status: the result without its trajectory (or null).
-        result_summary: Option<Arc<Value>>,
-        /// For a final status: the id of the `done` event.
-        done_id: Option<u64>,
-    },
-}
-
-#[derive(Debug, Clone)]
-pub struct StoreEvent {
-    pub job_id: Arc<str>,
-    pub event_id: u64,
-    pub kind: EventKind,
 }
 
 /// Filters of a job listing.
 #[derive(Debug, Clone, Default)]
 pub struct ListFilter {
-    pub status: Option<String>,
+    pub status: Option<JobStatus>,
     pub problem: Option<String>,
     /// Case-insensitive substring of the name.
     pub name: Option<String>,
@@ -270,78 +125,10 @@ pub struct ListFilter {
     pub offset: u32,
 }
 
-type Ack = oneshot::Sender<Result<(), WriteFailure>>;
-
-enum WriteOp {
-    Insert {
-        id: String,
-        case: Box<Case>,
-        case_json: String,
-        idempotency_key: Option<String>,
-        owner: String,
-        at: String,
-        /// `(study id, point index)` of a study's child job.
-        study: Option<(String, u32)>,
-        ack: Option<Ack>,
-    },
-    Started {
-        job_id: String,
-        at: String,
-    },
-    Iteration {
-        job_id: String,
-        event: ProgressEvent,
-    },
-    Finish {
-        job_id: String,
-        status: String,
-        result: Option<Box<EncodedResult>>,
-        error: Option<String>,
-        at: String,
-        ack: Option<Ack>,
-    },
-    /// A one-row write that tells whether writes succeed (`/healthz`).
-    Probe {
-        at: String,
-        ack: Option<Ack>,
-    },
-    Close,
-}
-
-impl WriteOp {
-    fn is_iteration(&self) -> bool {
-        matches!(self, WriteOp::Iteration { .. })
-    }
-
-    fn take_ack(&mut self) -> Option<Ack> {
-        match self {
-            WriteOp::Insert { ack, .. }
-            | WriteOp::Finish { ack, .. }
-            | WriteOp::Probe { ack, .. } => ack.take(),
-            _ => None,
-        }
-    }
-
-    fn job_id(&self) -> &str {
-        match self {
-            WriteOp::Insert { id, .. } => id,
-            WriteOp::Started { job_id, .. }
-            | WriteOp::Iteration { job_id, .. }
-            | WriteOp::Finish { job_id, .. } => job_id,
-            WriteOp::Probe { .. } | WriteOp::Close => "",
-        }
-    }
-}
-
-/// Iterations are flushed when this many are pending...
-const BATCH_MAX: usize = 512;
-/// ... or this long after the first one arrived.
-const BATCH_LINGER: Duration = Duration::from_millis(50);
-
 /// Handle on the database. Cheap to clone.
 #[derive(Clone)]
 pub struct Store {
-    pool: SqlitePool,
+    pool: Pool,
     tx: mpsc::Sender<WriteOp>,
     events: broadcast::Sender<StoreEvent>,
     health: Arc<Mutex<WriteHealth>>,
@@ -365,23 +152,32 @@ impl Writer {
     }
 }
 
+async fn open_sqlite(path: &Path) -> Result<Pool, StoreError> {
+    let options = SqliteConnectOptions::new()
+        .filename(path)
+        .create_if_missing(true)
+        .journal_mode(SqliteJournalMode::Wal)
+        .synchronous(SqliteSynchronous::Normal)
+        .busy_timeout(Duration::from_secs(5))
+        .foreign_keys(true);
+    let pool = SqlitePoolOptions::new()
+        .max_connections(8)
+        .connect_with(options)
+        .await?;
+    sqlx::migrate!("migrations/sqlite").run(&pool).await?;
+    compress_legacy_results(&pool).await?;
+    Ok(Pool::Sqlite(pool))
+}
+
 impl Store {
     /// Open (creating if needed) and migrate the database, start the writer.
     /// Must be called inside a tokio runtime.
     pub async fn open(path: &Path) -> Result<(Store, Writer), StoreError> {
-        let options = SqliteConnectOptions::new()
-            .filename(path)
-            .create_if_missing(true)
-            .journal_mode(SqliteJournalMode::Wal)
-            .synchronous(SqliteSynchronous::Normal)
-            .busy_timeout(Duration::from_secs(5))
-            .foreign_keys(true);
-        let pool = SqlitePoolOptions::new()
-            .max_connections(8)
-            .connect_with(options)
-            .await?;
-        sqlx::migrate!().run(&pool).await?;
-        compress_legacy_results(&pool).await?;
+        let pool = open_sqlite(path).await?;
+        Ok(Self::start(pool))
+    }
+
+    fn start(pool: Pool) -> (Store, Writer) {
         let (tx, rx) = mpsc::channel(8192);
         let (events, _) = broadcast::channel(4096);
         let health = Arc::new(Mutex::new(WriteHealth {
@@ -400,7 +196,14 @@ impl Store {
             events,
             health,
         };
-        Ok((store, Writer { tx, join }))
+        (store, Writer { tx, join })
+    }
+
+    #[cfg(test)]
+    fn sqlite_pool(&self) -> &SqlitePool {
+        match &self.pool {
+            Pool::Sqlite(p) => p,
+        }
     }
 
     fn health(&self) -> WriteHealth {
@@ -421,13 +224,11 @@ impl Store {
             };
         }
         let (ack, done) = oneshot::channel();
-        self.tx
-            .send(WriteOp::Probe {
-                at: now_rfc3339(),
-                ack: Some(ack),
-            })
-            .await
-            .map_err(|_| StoreError::WriterGone)?;
+        self.send(WriteOp::Probe {
+            at: now_rfc3339(),
+            ack: Some(ack),
+        })
+        .await?;
         wait_ack(done.await)
     }
 
@@ -439,6 +240,16 @@ impl Store {
     /// Live events, published after they are committed.
     pub fn subscribe(&self) -> broadcast::Receiver<StoreEvent> {
         self.events.subscribe()
+    }
+
+    async fn send(&self, op: WriteOp) -> Result<(), StoreError> {
+        self.tx.send(op).await.map_err(|_| StoreError::WriterGone)
+    }
+
+    fn send_blocking(&self, op: WriteOp) -> Result<(), StoreError> {
+        self.tx
+            .blocking_send(op)
+            .map_err(|_| StoreError::WriterGone)
     }
 
     // ---------------------------------------------------------------- writes
@@ -486,47 +297,41 @@ impl Store {
         let case_json =
             serde_json::to_string(case).map_err(|e| StoreError::Encode(e.to_string()))?;
         let (ack, done) = oneshot::channel();
-        self.tx
-            .send(WriteOp::Insert {
-                id: id.to_string(),
-                case: Box::new(case.clone()),
-                case_json,
-                idempotency_key: idempotency_key.map(str::to_string),
-                owner: owner.to_string(),
-                at: now_rfc3339(),
-                study,
-                ack: Some(ack),
-            })
-            .await
-            .map_err(|_| StoreError::WriterGone)?;
+        self.send(WriteOp::Insert {
+            id: id.to_string(),
+            case: Box::new(case.clone()),
+            case_json,
+            idempotency_key: idempotency_key.map(str::to_string),
+            owner: owner.to_string(),
+            at: now_rfc3339(),
+            study,
+            ack: Some(ack),
+        })
+        .await?;
         wait_ack(done.await)
     }
 
     /// Mark a job `running` (from a worker thread; not waited for).
     pub fn job_started_blocking(&self, job_id: &str) -> Result<(), StoreError> {
-        self.tx
-            .blocking_send(WriteOp::Started {
-                job_id: job_id.to_string(),
-                at: now_rfc3339(),
-            })
-            .map_err(|_| StoreError::WriterGone)
+        self.send_blocking(WriteOp::Started {
+            job_id: job_id.to_string(),
+            at: now_rfc3339(),
+        })
     }
 
     /// Queue one iteration row for the next batch (from a worker thread).
     pub fn iteration_blocking(&self, job_id: &str, event: ProgressEvent) -> Result<(), StoreError> {
-        self.tx
-            .blocking_send(WriteOp::Iteration {
-                job_id: job_id.to_string(),
-                event,
-            })
-            .map_err(|_| StoreError::WriterGone)
+        self.send_blocking(WriteOp::Iteration {
+            job_id: job_id.to_string(),
+            event,
+        })
     }
 
     /// Finish a job (from a worker thread); returns once committed.
     pub fn finish_blocking(
         &self,
         job_id: &str,
-        status: &str,
+        status: JobStatus,
         result: Option<SolveResult>,
         error: Option<String>,
     ) -> Result<(), StoreError> {
@@ -539,21 +344,19 @@ impl Store {
     pub fn finish_encoded_blocking(
         &self,
         job_id: &str,
-        status: &str,
+        status: JobStatus,
         result: Option<EncodedResult>,
         error: Option<String>,
     ) -> Result<(), StoreError> {
         let (ack, done) = oneshot::channel();
-        self.tx
-            .blocking_send(WriteOp::Finish {
-                job_id: job_id.to_string(),
-                status: status.to_string(),
-                result: result.map(Box::new),
-                error,
-                at: now_rfc3339(),
-                ack: Some(ack),
-            })
-            .map_err(|_| StoreError::WriterGone)?;
+        self.send_blocking(WriteOp::Finish {
+            job_id: job_id.to_string(),
+            status,
+            result: result.map(Box::new),
+            error,
+            at: now_rfc3339(),
+            ack: Some(ack),
+        })?;
         wait_ack(done.blocking_recv())
     }
 
@@ -561,287 +364,20 @@ impl Store {
     pub async fn finish(
         &self,
         job_id: &str,
-        status: &str,
+        status: JobStatus,
         error: Option<String>,
     ) -> Result<(), StoreError> {
         let (ack, done) = oneshot::channel();
-        self.tx
-            .send(WriteOp::Finish {
-                job_id: job_id.to_string(),
-                status: status.to_string(),
-                result: None,
-                error,
-                at: now_rfc3339(),
-                ack: Some(ack),
-            })
-            .await
-            .map_err(|_| StoreError::WriterGone)?;
-        wait_ack(done.await)
-    }
-
-    /// Start-up recovery: jobs left `running` by a dead process go back to
-    /// `queued`. Returns the ids of every queued job, oldest first (FIFO),
-    /// and the ids of the jobs re-queued. Call before any worker starts.
-    pub async fn recover(&self) -> Result<(Vec<String>, Vec<String>), StoreError> {
-        let mut tx = self.pool.begin().await?;
-        let running: Vec<String> =
-            sqlx::query_scalar("SELECT id FROM jobs WHERE status = 'running' ORDER BY seq")
-                .fetch_all(&mut *tx)
-                .await?;
-        let at = now_rfc3339();
-        for id in &running {
-            let next = next_iteration_tx(&mut tx, id).await?;
-            sqlx::query("UPDATE jobs SET status = 'queued' WHERE id = ?")
-                .bind(id)
-                .execute(&mut *tx)
-                .await?;
-            sqlx::query(
-                "INSERT OR REPLACE INTO transitions (job_id, event_id, status, at) VALUES (?, ?, 'queued', ?)",
-            )
-            .bind(id)
-            .bind(transition_event_id(next, "queued") as i64)
-            .bind(&at)
-            .execute(&mut *tx)
-            .await?;
-        }
-        let queued: Vec<String> =
-            sqlx::query_scalar("SELECT id FROM jobs WHERE status = 'queued' ORDER BY seq")
-                .fetch_all(&mut *tx)
-                .await?;
-        tx.commit().await?;
-        Ok((queued, running))
-    }
-
-    // ----------------------------------------------------------------- reads
-
-    /// A trivial query: is the database answering?
-    pub async fn ping(&self) -> Result<(), StoreError> {
-        sqlx::query("SELECT 1").execute(&self.pool).await?;
-        Ok(())
-    }
-
-    /// One job, or `None` if there is no such job.
-    pub async fn job(&self, id: &str) -> Result<Option<JobRecord>, StoreError> {
-        let row = sqlx::query(JOB_SELECT_BY_ID)
-            .bind(id)
-            .fetch_optional(&self.pool)
-            .await?;
-        let mut job = row.map(|r| job_from_row(&r)).transpose()?;
-        if let Some(j) = job.as_mut() {
-            self.fill_tags(std::slice::from_mut(j)).await?;
-        }
-        Ok(job)
-    }
-
-    /// A page of jobs, newest first, and the number matching the filter.
-    pub async fn list(&self, f: &ListFilter) -> Result<(Vec<JobRecord>, u64), StoreError> {
-        let mut tags = f.tags.clone();
-        tags.sort();
-        tags.dedup();
-        let tags_json = serde_json::to_string(&tags).unwrap_or_else(|_| "[]".into());
-        let rows = sqlx::query(JOB_LIST)
-            .bind(f.status.as_deref())
-            .bind(f.problem.as_deref())
-            .bind(f.name.as_deref())
-            .bind(i64::from(f.limit))
-            .bind(i64::from(f.offset))
-            .bind(f.owner.as_deref())
-            .bind(tags.len() as i64)
-            .bind(&tags_json)
-            .bind(ResourceKind::Job)
-            .bind(f.study_id.as_deref())
-            .fetch_all(&self.pool)
-            .await?;
-        let total: i64 = sqlx::query_scalar(JOB_COUNT)
-            .bind(f.status.as_deref())
-            .bind(f.problem.as_deref())
-            .bind(f.name.as_deref())
-            .bind(f.owner.as_deref())
-            .bind(tags.len() as i64)
-            .bind(&tags_json)
-            .bind(ResourceKind::Job)
-            .bind(f.study_id.as_deref())
-            .fetch_one(&self.pool)
-            .await?;
-        let mut jobs = rows
-            .iter()
-            .map(job_from_row)
-            .collect::<Result<Vec<_>, _>>()?;
-        self.fill_tags(&mut jobs).await?;
-        Ok((jobs, total.max(0) as u64))
-    }
-
-    /// The full result of a job, typed (`None`: no such job or no result yet).
-    pub async fn result(&self, id: &str) -> Result<Option<SolveResult>, StoreError> {
-        match self.result_json(id).await? {
-            None => Ok(None),
-            Some(text) => serde_json::from_str(&text)
-                .map(Some)
-                .map_err(|e| StoreError::Decode(format!("result of job {id}: {e}"))),
-        }
-    }
-
-    /// The full result of a job as JSON text (decompressed off the runtime).
-    pub async fn result_json(&self, id: &str) -> Result<Option<String>, StoreError> {
-        let row: Option<(String, Vec<u8>)> =
-            sqlx::query_as("SELECT encoding, data FROM results WHERE job_id = ?")
-                .bind(id)
-                .fetch_optional(&self.pool)
-                .await?;
-        let Some((encoding, data)) = row else {
-            return Ok(None);
-        };
-        let id = id.to_string();
-        tokio::task::spawn_blocking(move || blob::decode(&id, &encoding, &data))
-            .await
-            .map_err(|e| StoreError::Decode(format!("decompressing a result: {e}")))?
-            .map(Some)
-    }
-
-    /// Whether the job has a stored result.
-    pub async fn has_result(&self, id: &str) -> Result<bool, StoreError> {
-        let n: i64 = sqlx::query_scalar("SELECT COUNT(*) FROM results WHERE job_id = ?")
-            .bind(id)
-            .fetch_one(&self.pool)
-            .await?;
-        Ok(n > 0)
-    }
-
-    /// The result without its trajectory, as JSON (`None` if there is none),
-    /// from its own column: the cost does not grow with the result.
-    pub async fn result_summary(&self, id: &str) -> Result<Option<Value>, StoreError> {
-        let text: Option<String> =
-            sqlx::query_scalar("SELECT summary_json FROM results WHERE job_id = ?")
-                .bind(id)
-                .fetch_optional(&self.pool)
-                .await?;
-        text.map(|t| {
-            serde_json::from_str(&t)
-                .map_err(|e| StoreError::Decode(format!("result summary of job {id}: {e}")))
+        self.send(WriteOp::Finish {
+            job_id: job_id.to_string(),
+            status,
+            result: None,
+            error,
+            at: now_rfc3339(),
+            ack: Some(ack),
         })
-        .transpose()
-    }
-
-    /// The job submitted under this idempotency key, if any.
-    pub async fn job_by_idempotency_key(&self, key: &str) -> Result<Option<JobRecord>, StoreError> {
-        let row = sqlx::query(JOB_SELECT_BY_KEY)
-            .bind(key)
-            .fetch_optional(&self.pool)
-            .await?;
-        row.map(|r| job_from_row(&r)).transpose()
-    }
-
-    /// Stored iterations with number `> after`, in order, at most `limit`.
-    pub async fn iterations(
-        &self,
-        id: &str,
-        after: Option<u32>,
-        limit: u32,
-    ) -> Result<Vec<ProgressEvent>, StoreError> {
-        let after = after.map_or(-1, i64::from);
-        let rows = sqlx::query(
-            "SELECT iteration, cost, mass_kg, penalty, psi_norm, gamma, step_scale,
-                    cone_half_angle_deg, parachute_diameter_m, switch_time_s, max_q_pa, phase
-             FROM iterations WHERE job_id = ? AND iteration > ? ORDER BY iteration LIMIT ?",
-        )
-        .bind(id)
-        .bind(after)
-        .bind(i64::from(limit))
-        .fetch_all(&self.pool)
         .await?;
-        Ok(rows.iter().map(progress_from_row).collect())
-    }
-
-    /// The last stored iteration of a job.
-    pub async fn last_iteration(&self, id: &str) -> Result<Option<ProgressEvent>, StoreError> {
-        let row = sqlx::query(
-            "SELECT iteration, cost, mass_kg, penalty, psi_norm, gamma, step_scale,
-                    cone_half_angle_deg, parachute_diameter_m, switch_time_s, max_q_pa, phase
-             FROM iterations WHERE job_id = ? ORDER BY iteration DESC LIMIT 1",
-        )
-        .bind(id)
-        .fetch_optional(&self.pool)
-        .await?;
-        Ok(row.as_ref().map(progress_from_row))
-    }
-
-    /// One past the job's last stored iteration (0 if none).
-    pub async fn next_iteration(&self, id: &str) -> Result<u32, StoreError> {
-        let n: i64 = sqlx::query_scalar(
-            "SELECT COALESCE(MAX(iteration) + 1, 0) FROM iterations WHERE job_id = ?",
-        )
-        .bind(id)
-        .fetch_one(&self.pool)
-        .await?;
-        Ok(u32::try_from(n).unwrap_or(u32::MAX))
-    }
-
-    /// The job's status transitions with event id `> after`, in order.
-    pub async fn transitions(
-        &self,
-        id: &str,
-        after: Option<u64>,
-    ) -> Result<Vec<Transition>, StoreError> {
-        let after = after.map_or(-1, |a| i64::try_from(a).unwrap_or(i64::MAX));
-        let rows = sqlx::query(
-            "SELECT event_id, status, at FROM transitions WHERE job_id = ? AND event_id > ? ORDER BY event_id",
-        )
-        .bind(id)
-        .bind(after)
-        .fetch_all(&self.pool)
-        .await?;
-        Ok(rows
-            .iter()
-            .map(|r| Transition {
-                event_id: r.get::<i64, _>(0).max(0) as u64,
-                status: r.get(1),
-                at: r.get(2),
-            })
-            .collect())
-    }
-
-    /// The job's latest status transition.
-    pub async fn last_transition(&self, id: &str) -> Result<Option<Transition>, StoreError> {
-        let row = sqlx::query(
-            "SELECT event_id, status, at FROM transitions WHERE job_id = ? ORDER BY event_id DESC LIMIT 1",
-        )
-        .bind(id)
-        .fetch_optional(&self.pool)
-        .await?;
-        Ok(row.map(|r| Transition {
-            event_id: r.get::<i64, _>(0).max(0) as u64,
-            status: r.get(1),
-            at: r.get(2),
-        }))
-    }
-
-    /// Total database size in bytes (main file pages, excluding the WAL).
-    pub async fn database_bytes(&self) -> Result<u64, StoreError> {
-        let pages: i64 = sqlx::query_scalar("PRAGMA page_count")
-            .fetch_one(&self.pool)
-            .await?;
-        let size: i64 = sqlx::query_scalar("PRAGMA page_size")
-            .fetch_one(&self.pool)
-            .await?;
-        Ok((pages * size).max(0) as u64)
-    }
-
-    /// Number of stored iteration rows.
-    pub async fn iteration_count(&self) -> Result<u64, StoreError> {
-        let n: i64 = sqlx::query_scalar("SELECT COUNT(*) FROM iterations")
-            .fetch_one(&self.pool)
-            .await?;
-        Ok(n.max(0) as u64)
-    }
-}
-
-fn wait_ack<E>(r: Result<Result<(), WriteFailure>, E>) -> Result<(), StoreError> {
-    match r {
-        Ok(Ok(())) => Ok(()),
-        Ok(Err(WriteFailure::Unavailable(cause))) => Err(StoreError::Unavailable { cause }),
-        Ok(Err(WriteFailure::Conflict(msg))) => Err(StoreError::Conflict(msg)),
-        Ok(Err(WriteFailure::Other(msg))) => Err(StoreError::Write(msg)),
-        Err(_) => Err(StoreError::WriterGone),
+        wait_ack(done.await)
     }
 }
 
@@ -869,486 +405,11 @@ async fn compress_legacy_results(pool: &SqlitePool) -> Result<(), StoreError> {
     }
 }
 
-// Deleted jobs (issue 13) are invisible to every read until `edlopt gc`
-// purges them.
-const JOB_SELECT_BY_ID: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
-     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
-     owner, note, annotation_version, source_json, study_id, study_index
-     FROM jobs WHERE id = ? AND deleted_at IS NULL";
-
-const JOB_SELECT_BY_KEY: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
-     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
-     owner, note, annotation_version, source_json, study_id, study_index
-     FROM jobs WHERE idempotency_key = ?";
-
-const JOB_LIST: &str = "SELECT id, name, problem, status, created_at, started_at, finished_at, case_json,
-     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
-     owner, note, annotation_version, source_json, study_id, study_index
-     FROM jobs
-     WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
-       AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
-       AND deleted_at IS NULL AND (?6 IS NULL OR owner = ?6)
-       AND (?7 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?9 AND t.resource_id = jobs.id
-                        AND t.tag IN (SELECT value FROM json_each(?8))) = ?7)
-       AND (?10 IS NULL OR study_id = ?10)
-     ORDER BY seq DESC LIMIT ?4 OFFSET ?5";
-
-const JOB_COUNT: &str = "SELECT COUNT(*) FROM jobs
-     WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR problem = ?2)
-       AND (?3 IS NULL OR instr(lower(name), lower(?3)) > 0)
-       AND deleted_at IS NULL AND (?4 IS NULL OR owner = ?4)
-       AND (?5 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?7 AND t.resource_id = jobs.id
-                        AND t.tag IN (SELECT value FROM json_each(?6))) = ?5)
-       AND (?8 IS NULL OR study_id = ?8)";
-
-fn job_from_row(r: &SqliteRow) -> Result<JobRecord, StoreError> {
-    let id: String = r.get(0);
-    let case_json: String = r.get(7);
-    let case: Case = serde_json::from_str(&case_json)
-        .map_err(|e| StoreError::Decode(format!("case of job {id}: {e}")))?;
-    let progress = r.get::<Option<i64>, _>(8).map(|it| Progress {
-        iteration: u32::try_from(it).unwrap_or(0),
-        cost: r.get(9),
-        psi_norm: r.get(10),
-        gamma: r.get(11),
-    });
-    Ok(JobRecord {
-        id,
-        name: r.get(1),
-        problem: r.get(2),
-        status: r.get(3),
-        created_at: r.get(4),
-        started_at: r.get(5),
-        finished_at: r.get(6),
-        case,
-        progress,
-        mass_kg: r.get(12),
-        max_q_pa: r.get(13),
-        error: r.get(14),
-        attempts: u32::try_from(r.get::<i64, _>(15)).unwrap_or(0),
-        owner: r.get(16),
-        note: r.get(17),
-        annotation_version: u32::try_from(r.get::<i64, _>(18)).unwrap_or(0),
-        tags: Vec::new(),
-        source: r
-            .get::<Option<String>, _>(19)
-            .and_then(|s| serde_json::from_str(&s).ok()),
-        study_id: r.get(20),
-        study_index: r
-            .get::<Option<i64>, _>(21)
-            .and_then(|i| u32::try_from(i).ok()),
-    })
-}
-
-fn nan_if_null(v: Option<f64>) -> f64 {
-    v.unwrap_or(f64::NAN)
-}
-
-fn progress_from_row(r: &SqliteRow) -> ProgressEvent {
-    ProgressEvent {
-        iteration: u32::try_from(r.get::<i64, _>(0)).unwrap_or(0),
-        cost: nan_if_null(r.get(1)),
-        mass_kg: nan_if_null(r.get(2)),
-        penalty: nan_if_null(r.get(3)),
-        psi_norm: nan_if_null(r.get(4)),
-        gamma: nan_if_null(r.get(5)),
-        step_scale: nan_if_null(r.get(6)),
-        design: DesignOut {
-            cone_half_angle_deg: nan_if_null(r.get(7)),
-            parachute_diameter_m: r.get(8),
-            switch_time_s: r.get(9),
-        },
-        max_q_pa: nan_if_null(r.get(10)),
-        phase: r.get(11),
-    }
-}
-
-async fn next_iteration_tx(tx: &mut Transaction<'_, Sqlite>, id: &str) -> Result<u32, sqlx::Error> {
-    let n: i64 = sqlx::query_scalar(
-        "SELECT COALESCE(MAX(iteration) + 1, 0) FROM iterations WHERE job_id = ?",
-    )
-    .bind(id)
-    .fetch_one(&mut **tx)
-    .await?;
-    Ok(u32::try_from(n).unwrap_or(u32::MAX))
-}
-
-/// Finite values only: SQLite turns NaN into NULL anyway; keep infinities as NULL too.
-fn finite(v: f64) -> Option<f64> {
-    v.is_finite().then_some(v)
-}
-
-async fn writer_loop(
-    pool: SqlitePool,
-    mut rx: mpsc::Receiver<WriteOp>,
-    events: broadcast::Sender<StoreEvent>,
-    health: Arc<Mutex<WriteHealth>>,
-) {
-    let mut buf: Vec<WriteOp> = Vec::with_capacity(BATCH_MAX);
-    let mut closing = false;
-    while !closing {
-        if rx.recv_many(&mut buf, BATCH_MAX).await == 0 {
-            break;
-        }
-        // Only iteration rows pending: linger a little to batch more of them.
-        if buf.iter().all(WriteOp::is_iteration) {
-            let deadline = tokio::time::Instant::now() + BATCH_LINGER;
-            while buf.len() < BATCH_MAX && buf.iter().all(WriteOp::is_iteration) {
-                let room = BATCH_MAX - buf.len();
-                tokio::select! {
-                    n = rx.recv_many(&mut buf, room) => if n == 0 { break },
-                    _ = tokio::time::sleep_until(deadline) => break,
-                }
-            }
-        }
-        if let Some(pos) = buf.iter().position(|op| matches!(op, WriteOp::Close)) {
-            closing = true;
-            buf.truncate(pos);
-        }
-        let ops = std::mem::take(&mut buf);
-        apply_batch(&pool, ops, &events, &health).await;
-    }
-    // Drain whatever was sent after Close, if anything.
-    rx.close();
-    let mut rest = Vec::new();
-    while let Ok(op) = rx.try_recv() {
-        if !matches!(op, WriteOp::Close) {
-            rest.push(op);
-        }
-    }
-    if !rest.is_empty() {
-        apply_batch(&pool, rest, &events, &health).await;
-    }
-}
-
-/// Apply `ops` in one transaction; if that fails, apply them one by one, so
-/// that one bad operation does not take the rest of its batch down with it.
-async fn apply_batch(
-    pool: &SqlitePool,
-    mut ops: Vec<WriteOp>,
-    events: &broadcast::Sender<StoreEvent>,
-    health: &Mutex<WriteHealth>,
-) {
-    if ops.is_empty() {
-        return;
-    }
-    let acks: Vec<Option<Ack>> = ops.iter_mut().map(WriteOp::take_ack).collect();
-    let note = |r: &Result<Vec<StoreEvent>, sqlx::Error>| {
-        // A commit proves the storage works; a storage-class failure proves
-        // it does not; any other failure (a bad row) says nothing about it.
-        let failing = match r {
-            Ok(_) => None,
-            Err(e) => match storage_cause(e) {
-                Some(cause) => Some(cause),
-                None => return,
-            },
-        };
-        let mut h = health.lock().unwrap_or_else(|p| p.into_inner());
-        if h.failing.is_some() && failing.is_none() {
-            tracing::info!("storage writable again");
-        }
-        *h = WriteHealth {
-            at: Instant::now(),
-            failing,
-        };
-    };
-    let first = try_apply(pool, &ops).await;
-    note(&first);
-    match first {
-        Ok(published) => {
-            tracing::trace!(ops = ops.len(), "batch committed");
-            publish(events, published, acks);
-        }
-        Err(e) if ops.len() == 1 => {
-            tracing::error!(job_id = ops[0].job_id(), error = %e, "write failed; rolled back");
-            nack(acks, &e);
-        }
-        Err(e) if storage_cause(&e).is_some() => {
-            // The storage, not an operation, failed: one by one would fail the same way.
-            tracing::error!(ops = ops.len(), error = %e, "write batch failed: storage unavailable; rolled back");
-            nack(acks, &e);
-        }
-        Err(e) => {
-            tracing::warn!(ops = ops.len(), error = %e, "write batch failed; retrying its operations one by one");
-            for (op, ack) in ops.iter().zip(acks) {
-                let r = try_apply(pool, std::slice::from_ref(op)).await;
-                note(&r);
-                match r {
-                    Ok(published) => publish(events, published, vec![ack]),
-                    Err(e) => {
-                        tracing::error!(job_id = op.job_id(), error = %e, "write failed; rolled back");
-                        nack(vec![ack], &e);
-                    }
-                }
-            }
-        }
-    }
-}
-
-fn publish(
-    events: &broadcast::Sender<StoreEvent>,
-    published: Vec<StoreEvent>,
-    acks: Vec<Option<Ack>>,
-) {
-    for ev in published {
-        let _ = events.send(ev);
-    }
-    for ack in acks.into_iter().flatten() {
-        let _ = ack.send(Ok(()));
-    }
-}
-
-fn nack(acks: Vec<Option<Ack>>, e: &sqlx::Error) {
-    let failure = WriteFailure::of(e);
-    for ack in acks.into_iter().flatten() {
-        let _ = ack.send(Err(failure.clone()));
-    }
-}
-
-async fn try_apply(pool: &SqlitePool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>, sqlx::Error> {
-    let mut published: Vec<StoreEvent> = Vec::with_capacity(ops.len());
-    {
-        // IMMEDIATE: take the write lock first (waiting up to the busy
-        // timeout), so that a commit by another connection (the studies
-        // coordinator) between this batch's first read and first write
-        // cannot fail it with SQLITE_BUSY_SNAPSHOT.
-        let mut tx = pool.begin_with("BEGIN IMMEDIATE").await?;
-        let mut last_progress: HashMap<String, ProgressEvent> = HashMap::new();
-        for op in ops {
-            match op {
-                WriteOp::Insert {
-                    id,
-                    case,
-                    case_json,
-                    idempotency_key,
-                    owner,
-                    at,
-                    study,
-                    ..
-                } => {
-                    sqlx::query(
-                        "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at,
-                           idempotency_key, owner, study_id, study_index)
-                         VALUES (?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?, ?)",
-                    )
-                    .bind(id)
-                    .bind(&case.name)
-                    .bind(case.problem.as_str())
-                    .bind(case_json)
-                    .bind(case.warm_start.as_ref().map(|w| w.job_id.clone()))
-                    .bind(at)
-                    .bind(idempotency_key)
-                    .bind(owner)
-                    .bind(study.as_ref().map(|s| s.0.clone()))
-                    .bind(study.as_ref().map(|s| i64::from(s.1)))
-                    .execute(&mut *tx)
-                    .await?;
-                    team::record_tx(
-                        &mut tx,
-                        ResourceKind::Job,
-                        id,
-                        at,
-                        owner,
-                        Action::Submit,
-                        None,
-                    )
-                    .await?;
-                    sqlx::query(
-                        "INSERT INTO transitions (job_id, event_id, status, at) VALUES (?, 0, 'queued', ?)",
-                    )
-                    .bind(id)
-                    .bind(at)
-                    .execute(&mut *tx)
-                    .await?;
-                    published.push(StoreEvent {
-                        job_id: id.as_str().into(),
-                        event_id: 0,
-                        kind: EventKind::Status {
-                            status: "queued".into(),
-                            result_summary: None,
-                            done_id: None,
-                        },
-                    });
-                }
-                WriteOp::Started { job_id, at } => {
-                    let next = next_iteration_tx(&mut tx, job_id).await?;
-                    sqlx::query(
-                        "UPDATE jobs SET status = 'running', started_at = ?, finished_at = NULL,
-                         attempts = attempts + 1 WHERE id = ?",
-                    )
-                    .bind(at)
-                    .bind(job_id)
-                    .execute(&mut *tx)
-                    .await?;
-                    let event_id = transition_event_id(next, "running");
-                    sqlx::query(
-                        "INSERT OR REPLACE INTO transitions (job_id, event_id, status, at) VALUES (?, ?, 'running', ?)",
-                    )
-                    .bind(job_id)
-                    .bind(event_id as i64)
-                    .bind(at)
-                    .execute(&mut *tx)
-                    .await?;
-                    published.push(StoreEvent {
-                        job_id: job_id.as_str().into(),
-                        event_id,
-                        kind: EventKind::Status {
-                            status: "running".into(),
-                            result_summary: None,
-                            done_id: None,
-                        },
-                    });
-                }
-                WriteOp::Iteration { job_id, event } => {
-                    let e = event;
-                    sqlx::query(
-                        "INSERT OR REPLACE INTO iterations (job_id, iteration, cost, mass_kg, penalty, psi_norm,
-                           gamma, step_scale, cone_half_angle_deg, parachute_diameter_m, switch_time_s,
-                           max_q_pa, phase)
-                         VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                    )
-                    .bind(job_id)
-                    .bind(i64::from(e.iteration))
-                    .bind(finite(e.cost))
-                    .bind(finite(e.mass_kg))
-                    .bind(finite(e.penalty))
-                    .bind(finite(e.psi_norm))
-                    .bind(finite(e.gamma))
-                    .bind(finite(e.step_scale))
-                    .bind(finite(e.design.cone_half_angle_deg))
-                    .bind(e.design.parachute_diameter_m.and_then(finite))
-                    .bind(e.design.switch_time_s.and_then(finite))
-                    .bind(finite(e.max_q_pa))
-                    .bind(&e.phase)
-                    .execute(&mut *tx)
-                    .await?;
-                    published.push(StoreEvent {
-                        job_id: job_id.as_str().into(),
-                        event_id: progress_event_id(e.iteration),
-                        kind: EventKind::Progress(Arc::new(event.clone())),
-                    });
-                    last_progress.insert(job_id.clone(), event.clone());
-                }
-                WriteOp::Finish {
-                    job_id,
-                    status,
-                    result,
-                    error,
-                    at,
-                    ..
-                } => {
-                    let next = next_iteration_tx(&mut tx, job_id).await?;
-                    let (mass, max_q) = match &result {
-                        Some(r) => (r.mass_kg, r.max_q_pa),
-                        None => (None, None),
-                    };
-                    sqlx::query(
-                        "UPDATE jobs SET status = ?, finished_at = ?, mass_kg = ?, max_q_pa = ?, error = ?
-                         WHERE id = ?",
-                    )
-                    .bind(status)
-                    .bind(at)
-                    .bind(mass)
-                    .bind(max_q)
-                    .bind(error)
-                    .bind(job_id)
-                    .execute(&mut *tx)
-                    .await?;
-                    let mut summary = None;
-                    if let Some(r) = &result {
-                        sqlx::query(
-                            "INSERT OR REPLACE INTO results (job_id, encoding, data, summary_json)
-                             VALUES (?, ?, ?, ?)",
-                        )
-                        .bind(job_id)
-                        .bind(blob::DEFLATE)
-                        .bind(&r.data)
-                        .bind(&r.summary_json)
-                        .execute(&mut *tx)
-                        .await?;
-                        summary = Some(r.summary.clone());
-                    }
-                    let event_id = transition_event_id(next, status);
-                    sqlx::query(
-                        "INSERT OR REPLACE INTO transitions (job_id, event_id, status, at) VALUES (?, ?, ?, ?)",
-                    )
-                    .bind(job_id)
-                    .bind(event_id as i64)
-                    .bind(status)
-                    .bind(at)
-                    .execute(&mut *tx)
-                    .await?;
-                    published.push(StoreEvent {
-                        job_id: job_id.as_str().into(),
-                        event_id,
-                        kind: EventKind::Status {
-                            status: status.clone(),
-                            result_summary: summary,
-                            done_id: Some(done_event_id(next)),
-                        },
-                    });
-                }
-                WriteOp::Probe { at, .. } => {
-                    sqlx::query("INSERT OR REPLACE INTO health (id, at) VALUES (1, ?)")
-                        .bind(at)
-                        .execute(&mut *tx)
-                        .await?;
-                }
-                WriteOp::Close => {}
-            }
-        }
-        for (job_id, e) in &last_progress {
-            sqlx::query(
-                "UPDATE jobs SET progress_iteration = ?, progress_cost = ?, progress_psi_norm = ?,
-                 progress_gamma = ? WHERE id = ? AND (progress_iteration IS NULL OR progress_iteration <= ?)",
-            )
-            .bind(i64::from(e.iteration))
-            .bind(finite(e.cost))
-            .bind(finite(e.psi_norm))
-            .bind(finite(e.gamma))
-            .bind(job_id)
-            .bind(i64::from(e.iteration))
-            .execute(&mut *tx)
-            .await?;
-        }
-        tx.commit().await?;
-    }
-    Ok(published)
-}
-
-/// The current UTC time as RFC 3339 with milliseconds, e.g. `2026-12-13T02:31:59.123Z`.
-pub fn now_rfc3339() -> String {
-    let now = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .unwrap_or_default();
-    format_rfc3339(now.as_secs() as i64, now.subsec_millis())
-}
-
-pub(crate) fn format_rfc3339(secs: i64, millis: u32) -> String {
-    let days = secs.div_euclid(86_400);
-    let sod = secs.rem_euclid(86_400);
-    // Howard Hinnant's civil_from_days.
-    let z = days + 719_468;
-    let era = z.div_euclid(146_097);
-    let doe = z.rem_euclid(146_097);
-    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-    let y = yoe + era * 400;
-    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    let mp = (5 * doy + 2) / 153;
-    let d = doy - (153 * mp + 2) / 5 + 1;
-    let m = if mp < 10 { mp + 3 } else { mp - 9 };
-    let y = if m <= 2 { y + 1 } else { y };
-    format!(
-        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}.{millis:03}Z",
-        sod / 3600,
-        (sod / 60) % 60,
-        sod % 60
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::result::DesignOut;
+    use sqlx::sqlite::SqliteConnectOptions;
 
     fn event(i: u32) -> ProgressEvent {
         ProgressEvent {
@@ -1381,7 +442,7 @@ mod tests {
         store.iteration_blocking("missing", event(0)).unwrap();
         store.iteration_blocking("good", event(1)).unwrap();
         store
-            .finish_blocking("good", "converged", None, None)
+            .finish_blocking("good", JobStatus::Converged, None, None)
             .unwrap();
         let it = rt.block_on(store.iterations("good", None, 10)).unwrap();
         assert_eq!(it.iter().map(|e| e.iteration).collect::<Vec<_>>(), [0, 1]);
@@ -1397,16 +458,14 @@ mod tests {
         );
         let j = rt.block_on(store.job("good")).unwrap().unwrap();
         assert_eq!(
-            (j.status.as_str(), j.progress.map(|p| p.iteration)),
-            ("converged", Some(1))
+            (j.status, j.progress.map(|p| p.iteration)),
+            (JobStatus::Converged, Some(1))
         );
         // Transitions got the documented event ids: queued 0, final 4n+2 with n = 2.
         let t = rt.block_on(store.transitions("good", None)).unwrap();
         assert_eq!(
-            t.iter()
-                .map(|t| (t.event_id, t.status.as_str()))
-                .collect::<Vec<_>>(),
-            [(0, "queued"), (10, "converged")]
+            t.iter().map(|t| (t.event_id, t.status)).collect::<Vec<_>>(),
+            [(0, JobStatus::Queued), (10, JobStatus::Converged)]
         );
         rt.block_on(writer.close());
     }
@@ -1421,7 +480,7 @@ mod tests {
         std::fs::create_dir(&only_0001).unwrap();
         std::fs::write(
             only_0001.join("0001_jobs.sql"),
-            include_str!("../../migrations/0001_jobs.sql"),
+            include_str!("../../migrations/sqlite/0001_jobs.sql"),
         )
         .unwrap();
         let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
@@ -1471,36 +530,10 @@ mod tests {
         let encoding: String = rt
             .block_on(
                 sqlx::query_scalar("SELECT encoding FROM results WHERE job_id = 'old'")
-                    .fetch_one(&store.pool),
+                    .fetch_one(store.sqlite_pool()),
             )
             .unwrap();
         assert_eq!(encoding, "deflate", "compressed at the first start");
         rt.block_on(writer.close());
-    }
-
-    #[test]
-    fn rfc3339_formatting() {
-        assert_eq!(format_rfc3339(0, 0), "1970-01-01T00:00:00.000Z");
-        assert_eq!(format_rfc3339(951_782_400, 5), "2000-02-29T00:00:00.005Z");
-        assert_eq!(
-            format_rfc3339(1_796_960_000 + 3_661, 999),
-            "2026-12-11T04:34:21.999Z"
-        );
-    }
-
-    #[test]
-    fn event_ids_are_ordered() {
-        assert!(transition_event_id(0, "queued") < transition_event_id(0, "running"));
-        assert!(transition_event_id(0, "running") < progress_event_id(0));
-        assert!(progress_event_id(0) < transition_event_id(1, "converged"));
-        assert!(progress_event_id(4) < transition_event_id(5, "queued"));
-        assert!(transition_event_id(5, "cancelled") < done_event_id(5));
-        for k in 0..40u64 {
-            let first = first_iteration_after_event(k);
-            assert!(progress_event_id(first) > k);
-            if first > 0 {
-                assert!(progress_event_id(first - 1) <= k);
-            }
-        }
     }
 }

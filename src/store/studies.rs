@@ -4,13 +4,12 @@
 //! short transactions, by the studies coordinator (one task) and the
 //! submit/cancel handlers (under the coordinator's lock).
 
+use super::db::{Tx, on_pool, on_tx};
+use super::{Store, StoreError, now_rfc3339};
+use crate::status::JobStatus;
+use crate::study::{DesignRow, PointRow, Start, StudySpec};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
-use sqlx::Row;
-use sqlx::sqlite::SqliteRow;
-
-use super::{Store, StoreError, now_rfc3339};
-use crate::study::{DesignRow, PointRow, Start, StudySpec};
 
 /// A study's status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
@@ -73,25 +72,24 @@ pub struct PointRecord {
     pub warm_start_job_id: Option<String>,
     pub start: Option<Start>,
     /// The point's final status, once the study has taken it in.
-    pub recorded: Option<String>,
+    pub recorded: Option<JobStatus>,
     pub iterations: Option<u32>,
     pub mass_kg: Option<f64>,
     pub max_q_pa: Option<f64>,
     pub design: Option<DesignRow>,
     pub wall_s: Option<f64>,
     /// The job's status (None: no job yet).
-    pub job_status: Option<String>,
+    pub job_status: Option<JobStatus>,
     pub job_mass_kg: Option<f64>,
     pub job_max_q_pa: Option<f64>,
 }
 
 impl PointRecord {
     /// The point's status: recorded, else its job's, else `queued` (not yet due).
-    pub fn status(&self) -> &str {
+    pub fn status(&self) -> JobStatus {
         self.recorded
-            .as_deref()
-            .or(self.job_status.as_deref())
-            .unwrap_or("queued")
+            .or(self.job_status)
+            .unwrap_or(JobStatus::Queued)
     }
 
     pub fn is_final(&self) -> bool {
@@ -104,7 +102,7 @@ impl PointRecord {
             index: self.index,
             values: crate::study::values_json(&self.values),
             job_id: self.job_id.clone(),
-            status: self.status().to_string(),
+            status: self.status(),
             iterations: self.iterations,
             mass_kg: self.mass_kg.or(self.job_mass_kg),
             max_q_pa: self.max_q_pa.or(self.job_max_q_pa),
@@ -142,92 +140,123 @@ pub struct StudyFilter {
     pub offset: u32,
 }
 
-/// Study transactions read, then write: take the write lock up front.
-const IMMEDIATE: &str = "BEGIN IMMEDIATE";
-
 const STUDY_BY_ID: &str =
     "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
-     FROM studies WHERE id = ?";
+     FROM studies WHERE id = $1";
 
 const STUDY_LIST: &str =
     "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
-     FROM studies WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR owner = ?2)
-     ORDER BY seq DESC LIMIT ?3 OFFSET ?4";
+     FROM studies WHERE ($1 IS NULL OR status = $1) AND ($2 IS NULL OR owner = $2)
+     ORDER BY seq DESC LIMIT $3 OFFSET $4";
 
-fn study_from_row(r: &SqliteRow) -> Result<StudyRecord, StoreError> {
-    let id: String = r.get(0);
-    let spec_json: String = r.get(4);
-    let spec: StudySpec = serde_json::from_str(&spec_json)
-        .map_err(|e| StoreError::Decode(format!("spec of study {id}: {e}")))?;
-    let threshold = r
-        .get::<Option<String>, _>(7)
-        .and_then(|t| serde_json::from_str(&t).ok());
-    Ok(StudyRecord {
-        id,
-        name: r.get(1),
-        owner: r.get(2),
-        status: r
-            .try_get::<StudyStatus, _>(3)
-            .map_err(|e| StoreError::Decode(format!("study status: {e}")))?,
-        spec,
-        created_at: r.get(5),
-        finished_at: r.get(6),
-        threshold,
-    })
+#[derive(sqlx::FromRow)]
+struct StudyRow {
+    id: String,
+    name: String,
+    owner: String,
+    status: StudyStatus,
+    spec_json: String,
+    created_at: String,
+    finished_at: Option<String>,
+    threshold_json: Option<String>,
 }
 
-fn point_from_row(r: &SqliteRow) -> Result<PointRecord, StoreError> {
-    let values_json: String = r.get(1);
-    let values: Vec<(String, f64)> = serde_json::from_str(&values_json)
-        .map_err(|e| StoreError::Decode(format!("point values: {e}")))?;
-    let recorded: Option<String> = r.get(5);
-    let design = recorded.as_ref().map(|_| DesignRow {
-        cone_half_angle_deg: r.get(9),
-        parachute_diameter_m: r.get(10),
-        switch_time_s: r.get(11),
-    });
-    Ok(PointRecord {
-        index: u32::try_from(r.get::<i64, _>(0)).unwrap_or(0),
-        values,
-        job_id: r.get(2),
-        warm_start_job_id: r.get(3),
-        start: r
-            .get::<Option<String>, _>(4)
-            .as_deref()
-            .and_then(Start::parse),
-        recorded,
-        iterations: r
-            .get::<Option<i64>, _>(6)
-            .and_then(|i| u32::try_from(i).ok()),
-        mass_kg: r.get(7),
-        max_q_pa: r.get(8),
-        design,
-        wall_s: r.get(12),
-        job_status: r.get(13),
-        job_mass_kg: r.get(14),
-        job_max_q_pa: r.get(15),
-    })
+impl TryFrom<StudyRow> for StudyRecord {
+    type Error = StoreError;
+
+    fn try_from(r: StudyRow) -> Result<StudyRecord, StoreError> {
+        let spec: StudySpec = serde_json::from_str(&r.spec_json)
+            .map_err(|e| StoreError::Decode(format!("spec of study {}: {e}", r.id)))?;
+        Ok(StudyRecord {
+            id: r.id,
+            name: r.name,
+            owner: r.owner,
+            status: r.status,
+            spec,
+            created_at: r.created_at,
+            finished_at: r.finished_at,
+            threshold: r.threshold_json.and_then(|t| serde_json::from_str(&t).ok()),
+        })
+    }
+}
+
+/// A point joined with its job (`job_*` columns).
+#[derive(sqlx::FromRow)]
+struct PointRowDb {
+    idx: i64,
+    values_json: String,
+    job_id: Option<String>,
+    warm_start_job_id: Option<String>,
+    start: Option<String>,
+    status: Option<JobStatus>,
+    iterations: Option<i64>,
+    mass_kg: Option<f64>,
+    max_q_pa: Option<f64>,
+    cone_half_angle_deg: Option<f64>,
+    parachute_diameter_m: Option<f64>,
+    switch_time_s: Option<f64>,
+    wall_s: Option<f64>,
+    job_status: Option<JobStatus>,
+    job_mass_kg: Option<f64>,
+    job_max_q_pa: Option<f64>,
+}
+
+impl TryFrom<PointRowDb> for PointRecord {
+    type Error = StoreError;
+
+    fn try_from(r: PointRowDb) -> Result<PointRecord, StoreError> {
+        let values: Vec<(String, f64)> = serde_json::from_str(&r.values_json)
+            .map_err(|e| StoreError::Decode(format!("point values: {e}")))?;
+        let design = r.status.map(|_| DesignRow {
+            cone_half_angle_deg: r.cone_half_angle_deg,
+            parachute_diameter_m: r.parachute_diameter_m,
+            switch_time_s: r.switch_time_s,
+        });
+        Ok(PointRecord {
+            index: u32::try_from(r.idx).unwrap_or(0),
+            values,
+            job_id: r.job_id,
+            warm_start_job_id: r.warm_start_job_id,
+            start: r.start.as_deref().and_then(Start::parse),
+            recorded: r.status,
+            iterations: r.iterations.and_then(|i| u32::try_from(i).ok()),
+            mass_kg: r.mass_kg,
+            max_q_pa: r.max_q_pa,
+            design,
+            wall_s: r.wall_s,
+            job_status: r.job_status,
+            job_mass_kg: r.job_mass_kg,
+            job_max_q_pa: r.job_max_q_pa,
+        })
+    }
+}
+
+#[derive(sqlx::FromRow)]
+struct StudyEventRow {
+    event_id: i64,
+    event: String,
+    data: String,
 }
 
 async fn append_event_tx(
-    tx: &mut sqlx::Transaction<'_, sqlx::Sqlite>,
+    tx: &mut Tx,
     study_id: &str,
     event: &str,
     data: &Value,
 ) -> Result<u64, sqlx::Error> {
-    let next: i64 = sqlx::query_scalar(
-        "SELECT COALESCE(MAX(event_id), 0) + 1 FROM study_events WHERE study_id = ?",
+    let next: i64 = on_tx!(&mut *tx, c => sqlx::query_scalar(
+        "SELECT COALESCE(MAX(event_id), 0) + 1 FROM study_events WHERE study_id = $1",
     )
     .bind(study_id)
-    .fetch_one(&mut **tx)
-    .await?;
-    sqlx::query("INSERT INTO study_events (study_id, event_id, event, data) VALUES (?, ?, ?, ?)")
+    .fetch_one(&mut *c)
+    .await)?;
+    on_tx!(&mut *tx, c => sqlx::query("INSERT INTO study_events (study_id, event_id, event, data) VALUES ($1, $2, $3, $4)")
         .bind(study_id)
         .bind(next)
         .bind(event)
         .bind(data.to_string())
-        .execute(&mut **tx)
-        .await?;
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
     Ok(next.max(0) as u64)
 }
 
@@ -241,9 +270,9 @@ impl Store {
     ) -> Result<(), StoreError> {
         let spec_json =
             serde_json::to_string(spec).map_err(|e| StoreError::Decode(e.to_string()))?;
-        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
-        sqlx::query(
-            "INSERT INTO studies (id, name, kind, status, spec_json, created_at) VALUES (?, ?, ?, ?, ?, ?)",
+        let mut tx = self.pool.begin_write().await?;
+        on_tx!(&mut tx, c => sqlx::query(
+            "INSERT INTO studies (id, name, kind, status, spec_json, created_at) VALUES ($1, $2, $3, $4, $5, $6)",
         )
         .bind(id)
         .bind(&spec.name)
@@ -251,8 +280,8 @@ impl Store {
         .bind(StudyStatus::Queued)
         .bind(&spec_json)
         .bind(now_rfc3339())
-        .execute(&mut *tx)
-        .await?;
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
         for p in points {
             insert_point_tx(&mut tx, id, p).await?;
         }
@@ -269,7 +298,7 @@ impl Store {
 
     /// Add a point to a study (a threshold attempt).
     pub async fn insert_point(&self, study_id: &str, p: &NewPoint) -> Result<(), StoreError> {
-        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
+        let mut tx = self.pool.begin_write().await?;
         insert_point_tx(&mut tx, study_id, p).await?;
         tx.commit().await?;
         Ok(())
@@ -283,28 +312,28 @@ impl Store {
         job_id: &str,
         warm_start_job_id: Option<&str>,
     ) -> Result<(), StoreError> {
-        sqlx::query(
-            "UPDATE study_points SET job_id = ?, warm_start_job_id = ? WHERE study_id = ? AND idx = ? AND job_id IS NULL",
+        on_pool!(&self.pool, p => sqlx::query(
+            "UPDATE study_points SET job_id = $1, warm_start_job_id = $2 WHERE study_id = $3 AND idx = $4 AND job_id IS NULL",
         )
         .bind(job_id)
         .bind(warm_start_job_id)
         .bind(study_id)
         .bind(i64::from(index))
-        .execute(&self.pool)
-        .await?;
+        .execute(p)
+        .await.map(|r| r.rows_affected()))?;
         Ok(())
     }
 
     /// Take a finished point in: its row, and a `point` event. Returns the event id.
     pub async fn record_point(&self, study_id: &str, row: &PointRow) -> Result<u64, StoreError> {
-        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
+        let mut tx = self.pool.begin_write().await?;
         let d = row.design;
-        let changed = sqlx::query(
-            "UPDATE study_points SET status = ?, iterations = ?, mass_kg = ?, max_q_pa = ?,
-               cone_half_angle_deg = ?, parachute_diameter_m = ?, switch_time_s = ?, wall_s = ?
-             WHERE study_id = ? AND idx = ? AND status IS NULL",
+        let changed = on_tx!(&mut tx, c => sqlx::query(
+            "UPDATE study_points SET status = $1, iterations = $2, mass_kg = $3, max_q_pa = $4,
+               cone_half_angle_deg = $5, parachute_diameter_m = $6, switch_time_s = $7, wall_s = $8
+             WHERE study_id = $9 AND idx = $10 AND status IS NULL",
         )
-        .bind(&row.status)
+        .bind(row.status)
         .bind(row.iterations.map(i64::from))
         .bind(row.mass_kg)
         .bind(row.max_q_pa)
@@ -314,9 +343,8 @@ impl Store {
         .bind(row.wall_s)
         .bind(study_id)
         .bind(i64::from(row.index))
-        .execute(&mut *tx)
-        .await?
-        .rows_affected();
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
         let id = if changed > 0 {
             let data = serde_json::to_value(row).map_err(|e| StoreError::Decode(e.to_string()))?;
             append_event_tx(&mut tx, study_id, "point", &data).await?
@@ -334,21 +362,22 @@ impl Store {
         status: StudyStatus,
         threshold: Option<&Value>,
     ) -> Result<(), StoreError> {
-        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
+        let mut tx = self.pool.begin_write().await?;
         let finished_at = status.is_terminal().then(now_rfc3339);
-        let changed = sqlx::query(
-            "UPDATE studies SET status = ?, finished_at = COALESCE(?, finished_at),
-               threshold_json = COALESCE(?, threshold_json)
-             WHERE id = ? AND status NOT IN ('finished', 'cancelled') AND status <> ?",
+        let changed = on_tx!(&mut tx, c => sqlx::query(
+            "UPDATE studies SET status = $1, finished_at = COALESCE($2, finished_at),
+               threshold_json = COALESCE($3, threshold_json)
+             WHERE id = $4 AND status NOT IN ($6, $7) AND status <> $5",
         )
         .bind(status)
         .bind(finished_at)
         .bind(threshold.map(Value::to_string))
         .bind(study_id)
         .bind(status)
-        .execute(&mut *tx)
-        .await?
-        .rows_affected();
+        .bind(StudyStatus::Finished)
+        .bind(StudyStatus::Cancelled)
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
         if changed > 0 {
             append_event_tx(
                 &mut tx,
@@ -358,11 +387,10 @@ impl Store {
             )
             .await?;
             if status.is_terminal() {
-                let t: Option<String> =
-                    sqlx::query_scalar("SELECT threshold_json FROM studies WHERE id = ?")
+                let t: Option<String> = on_tx!(&mut tx, c => sqlx::query_scalar("SELECT threshold_json FROM studies WHERE id = $1")
                         .bind(study_id)
-                        .fetch_one(&mut *tx)
-                        .await?;
+                        .fetch_one(&mut *c)
+                        .await)?;
                 let t: Value = t
                     .and_then(|t| serde_json::from_str(&t).ok())
                     .unwrap_or(Value::Null);
@@ -381,72 +409,74 @@ impl Store {
 
     /// Store a threshold search's outcome so far.
     pub async fn set_threshold(&self, study_id: &str, t: &Value) -> Result<(), StoreError> {
-        sqlx::query("UPDATE studies SET threshold_json = ? WHERE id = ?")
+        on_pool!(&self.pool, p => sqlx::query("UPDATE studies SET threshold_json = $1 WHERE id = $2")
             .bind(t.to_string())
             .bind(study_id)
-            .execute(&self.pool)
-            .await?;
+            .execute(p)
+            .await.map(|r| r.rows_affected()))?;
         Ok(())
     }
 
     pub async fn study(&self, id: &str) -> Result<Option<StudyRecord>, StoreError> {
-        let row = sqlx::query(STUDY_BY_ID)
+        let row: Option<StudyRow> = on_pool!(&self.pool, p => sqlx::query_as(STUDY_BY_ID)
             .bind(id)
-            .fetch_optional(&self.pool)
-            .await?;
-        row.map(|r| study_from_row(&r)).transpose()
+            .fetch_optional(p)
+            .await)?;
+        row.map(StudyRecord::try_from).transpose()
     }
 
     /// A page of studies, newest first, and the number matching.
     pub async fn studies(&self, f: &StudyFilter) -> Result<(Vec<StudyRecord>, u64), StoreError> {
-        let rows = sqlx::query(STUDY_LIST)
+        let rows: Vec<StudyRow> = on_pool!(&self.pool, p => sqlx::query_as(STUDY_LIST)
             .bind(f.status)
             .bind(f.owner.as_deref())
             .bind(i64::from(f.limit))
             .bind(i64::from(f.offset))
-            .fetch_all(&self.pool)
-            .await?;
-        let total: i64 = sqlx::query_scalar(
-            "SELECT COUNT(*) FROM studies WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR owner = ?2)",
+            .fetch_all(p)
+            .await)?;
+        let total: i64 = on_pool!(&self.pool, p => sqlx::query_scalar(
+            "SELECT COUNT(*) FROM studies WHERE ($1 IS NULL OR status = $1) AND ($2 IS NULL OR owner = $2)",
         )
         .bind(f.status)
         .bind(f.owner.as_deref())
-        .fetch_one(&self.pool)
-        .await?;
+        .fetch_one(p)
+        .await)?;
         let list = rows
-            .iter()
-            .map(study_from_row)
+            .into_iter()
+            .map(StudyRecord::try_from)
             .collect::<Result<Vec<_>, _>>()?;
         Ok((list, total.max(0) as u64))
     }
 
     /// A study's points in index order, with their jobs' state.
     pub async fn study_points(&self, study_id: &str) -> Result<Vec<PointRecord>, StoreError> {
-        let rows = sqlx::query(
+        let rows: Vec<PointRowDb> = on_pool!(&self.pool, p => sqlx::query_as(
             "SELECT p.idx, p.values_json, p.job_id, p.warm_start_job_id, p.start, p.status,
                     p.iterations, p.mass_kg, p.max_q_pa, p.cone_half_angle_deg,
                     p.parachute_diameter_m, p.switch_time_s, p.wall_s,
-                    j.status, j.mass_kg, j.max_q_pa
+                    j.status AS job_status, j.mass_kg AS job_mass_kg, j.max_q_pa AS job_max_q_pa
              FROM study_points p LEFT JOIN jobs j ON j.id = p.job_id
-             WHERE p.study_id = ? ORDER BY p.idx",
+             WHERE p.study_id = $1 ORDER BY p.idx",
         )
         .bind(study_id)
-        .fetch_all(&self.pool)
-        .await?;
-        rows.iter().map(point_from_row).collect()
+        .fetch_all(p)
+        .await)?;
+        rows.into_iter().map(PointRecord::try_from).collect()
     }
 
     /// Studies the coordinator must look at: not finished, or with points
     /// whose jobs ended but were not yet taken in.
     pub async fn active_study_ids(&self) -> Result<Vec<String>, StoreError> {
-        Ok(sqlx::query_scalar(
-            "SELECT id FROM studies s WHERE s.status IN ('queued', 'running')
+        Ok(on_pool!(&self.pool, p => sqlx::query_scalar(
+            "SELECT id FROM studies s WHERE s.status IN ($1, $2)
                OR EXISTS (SELECT 1 FROM study_points p WHERE p.study_id = s.id
                           AND p.status IS NULL AND p.job_id IS NOT NULL)
              ORDER BY seq",
         )
-        .fetch_all(&self.pool)
-        .await?)
+        .bind(StudyStatus::Queued)
+        .bind(StudyStatus::Running)
+        .fetch_all(p)
+        .await)?)
     }
 
     /// Stored events of a study with id `> after`, in order.
@@ -455,44 +485,41 @@ impl Store {
         study_id: &str,
         after: u64,
     ) -> Result<Vec<StudyEvent>, StoreError> {
-        let rows = sqlx::query(
-            "SELECT event_id, event, data FROM study_events WHERE study_id = ? AND event_id > ? ORDER BY event_id",
+        let rows: Vec<StudyEventRow> = on_pool!(&self.pool, p => sqlx::query_as(
+            "SELECT event_id, event, data FROM study_events WHERE study_id = $1 AND event_id > $2 ORDER BY event_id",
         )
         .bind(study_id)
         .bind(i64::try_from(after).unwrap_or(i64::MAX))
-        .fetch_all(&self.pool)
-        .await?;
+        .fetch_all(p)
+        .await)?;
         Ok(rows
-            .iter()
+            .into_iter()
             .map(|r| StudyEvent {
-                event_id: r.get::<i64, _>(0).max(0) as u64,
-                event: r.get(1),
-                data: r.get(2),
+                event_id: r.event_id.max(0) as u64,
+                event: r.event,
+                data: r.data,
             })
             .collect())
     }
 
     /// Wall time of a finished job (from its start to its end), if known.
     pub async fn job_wall_s(&self, job_id: &str) -> Result<Option<f64>, StoreError> {
-        let row: Option<(Option<f64>,)> = sqlx::query_as(
-            "SELECT (julianday(finished_at) - julianday(started_at)) * 86400.0 FROM jobs WHERE id = ?",
-        )
+        let sql = self.pool.dialect().pick(
+            "SELECT (julianday(finished_at) - julianday(started_at)) * 86400.0 FROM jobs WHERE id = $1",
+        );
+        let row: Option<(Option<f64>,)> = on_pool!(&self.pool, p => sqlx::query_as(sql)
         .bind(job_id)
-        .fetch_optional(&self.pool)
-        .await?;
+        .fetch_optional(p)
+        .await)?;
         Ok(row.and_then(|r| r.0))
     }
 }
 
-async fn insert_point_tx(
-    tx: &mut sqlx::Transaction<'_, sqlx::Sqlite>,
-    study_id: &str,
-    p: &NewPoint,
-) -> Result<(), StoreError> {
+async fn insert_point_tx(tx: &mut Tx, study_id: &str, p: &NewPoint) -> Result<(), StoreError> {
     let values = serde_json::to_string(&p.values).map_err(|e| StoreError::Decode(e.to_string()))?;
-    sqlx::query(
+    on_tx!(&mut *tx, c => sqlx::query(
         "INSERT INTO study_points (study_id, idx, values_json, job_id, warm_start_job_id, start)
-         VALUES (?, ?, ?, ?, ?, ?)",
+         VALUES ($1, $2, $3, $4, $5, $6)",
     )
     .bind(study_id)
     .bind(i64::from(p.index))
@@ -500,7 +527,7 @@ async fn insert_point_tx(
     .bind(p.job_id.as_deref())
     .bind(p.warm_start_job_id.as_deref())
     .bind(p.start.map(Start::as_str))
-    .execute(&mut **tx)
-    .await?;
+    .execute(&mut *c)
+    .await.map(|r| r.rows_affected()))?;
     Ok(())
 }

@@ -11,20 +11,25 @@
 //! `annotation_version` and `deleted_at` columns.
 
 use std::collections::HashMap;
-use std::time::{Duration, SystemTime, UNIX_EPOCH};
+use std::time::Duration;
 
 use serde::Serialize;
 use serde_json::Value;
 // Dynamic SQL here only ever interpolates `ResourceKind::table()`, a fixed
 // table name per enum variant (audited: no user input reaches it).
-use sqlx::{AssertSqlSafe, Row, Sqlite, Transaction};
+use sqlx::AssertSqlSafe;
 
-use super::{JobRecord, Store, StoreError, format_rfc3339, now_rfc3339};
+use super::db::{Tx, on_pool, on_tx};
+use super::jobs::{insert_iteration_tx, insert_transition};
+use super::time::{rfc3339_ago, rfc3339_in};
+use super::writer::finite;
+use super::{JobRecord, Store, StoreError, now_rfc3339};
 use crate::result::{ProgressEvent, SolveResult};
+use crate::status::JobStatus;
 use crate::team::{self, Action, Identity, ResourceKind, Role};
 
 /// A token as listed (never the token itself).
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, sqlx::FromRow)]
 pub struct TokenInfo {
     pub name: String,
     pub role: Role,
@@ -89,18 +94,35 @@ pub struct ImportedJob<'a> {
     pub created_at: &'a str,
 }
 
-/// RFC 3339 of `now - age` (for age cut-offs; the stored format sorts as text).
-pub fn rfc3339_ago(age: Duration) -> String {
-    let now = SystemTime::now()
-        .duration_since(UNIX_EPOCH)
-        .unwrap_or_default()
-        .saturating_sub(age);
-    format_rfc3339(now.as_secs() as i64, now.subsec_millis())
+/// A token or session joined with its token: who it is, and the stored hash.
+#[derive(sqlx::FromRow)]
+struct IdentityRow {
+    name: String,
+    role: Role,
+    hash: Vec<u8>,
+}
+
+impl IdentityRow {
+    /// The identity, if the stored hash is the presented one (compared in constant time).
+    fn identity_if(self, digest: &[u8]) -> Option<Identity> {
+        team::digest_eq(&self.hash, digest).then_some(Identity {
+            name: self.name,
+            role: self.role,
+        })
+    }
+}
+
+#[derive(sqlx::FromRow)]
+struct HistoryRow {
+    at: String,
+    actor: String,
+    action: Action,
+    detail_json: Option<String>,
 }
 
 /// Record an action in the history (inside a transaction).
 pub(super) async fn record_tx(
-    tx: &mut Transaction<'_, Sqlite>,
+    tx: &mut Tx,
     kind: ResourceKind,
     id: &str,
     at: &str,
@@ -108,8 +130,8 @@ pub(super) async fn record_tx(
     action: Action,
     detail: Option<&Value>,
 ) -> Result<(), sqlx::Error> {
-    sqlx::query(
-        "INSERT INTO history (kind, resource_id, at, actor, action, detail_json) VALUES (?, ?, ?, ?, ?, ?)",
+    on_tx!(&mut *tx, c => sqlx::query(
+        "INSERT INTO history (kind, resource_id, at, actor, action, detail_json) VALUES ($1, $2, $3, $4, $5, $6)",
     )
     .bind(kind)
     .bind(id)
@@ -117,8 +139,8 @@ pub(super) async fn record_tx(
     .bind(actor)
     .bind(action)
     .bind(detail.map(Value::to_string))
-    .execute(&mut **tx)
-    .await?;
+    .execute(&mut *c)
+    .await.map(|r| r.rows_affected()))?;
     Ok(())
 }
 
@@ -129,79 +151,60 @@ impl Store {
     /// (the only time it exists outside its holder's hands).
     pub async fn create_token(&self, name: &str, role: Role) -> Result<Option<String>, StoreError> {
         let token = team::new_token().map_err(|e| StoreError::Decode(format!("OS RNG: {e}")))?;
-        let res = sqlx::query(
-            "INSERT INTO tokens (name, role, hash, created_at) VALUES (?, ?, ?, ?)
+        let res = on_pool!(&self.pool, p => sqlx::query(
+            "INSERT INTO tokens (name, role, hash, created_at) VALUES ($1, $2, $3, $4)
              ON CONFLICT (name) DO NOTHING",
         )
         .bind(name)
         .bind(role)
         .bind(&team::digest(&token)[..])
         .bind(now_rfc3339())
-        .execute(&self.pool)
-        .await?;
-        Ok((res.rows_affected() == 1).then_some(token))
+        .execute(p)
+        .await.map(|r| r.rows_affected()))?;
+        Ok((res == 1).then_some(token))
     }
 
     pub async fn list_tokens(&self) -> Result<Vec<TokenInfo>, StoreError> {
-        let rows = sqlx::query(
+        Ok(on_pool!(&self.pool, p => sqlx::query_as(
             "SELECT name, role, created_at, last_used_at FROM tokens ORDER BY created_at, name",
         )
-        .fetch_all(&self.pool)
-        .await?;
-        rows.iter()
-            .map(|r| {
-                Ok(TokenInfo {
-                    name: r.try_get(0)?,
-                    role: r.try_get(1)?,
-                    created_at: r.try_get(2)?,
-                    last_used_at: r.try_get(3)?,
-                })
-            })
-            .collect::<Result<_, sqlx::Error>>()
-            .map_err(Into::into)
+        .fetch_all(p)
+        .await)?)
     }
 
     pub async fn token_count(&self) -> Result<u64, StoreError> {
-        let n: i64 = sqlx::query_scalar("SELECT COUNT(*) FROM tokens")
-            .fetch_one(&self.pool)
-            .await?;
+        let n: i64 = on_pool!(&self.pool, p => sqlx::query_scalar("SELECT COUNT(*) FROM tokens")
+            .fetch_one(p)
+            .await)?;
         Ok(n.max(0) as u64)
     }
 
     /// Revoke (delete) a token and its dashboard sessions; whether it existed.
     pub async fn revoke_token(&self, name: &str) -> Result<bool, StoreError> {
-        let res = sqlx::query("DELETE FROM tokens WHERE name = ?")
+        let res = on_pool!(&self.pool, p => sqlx::query("DELETE FROM tokens WHERE name = $1")
             .bind(name)
-            .execute(&self.pool)
-            .await?;
-        Ok(res.rows_affected() == 1)
+            .execute(p)
+            .await.map(|r| r.rows_affected()))?;
+        Ok(res == 1)
     }
 
     /// The identity of a presented token, if it is a live one.
     pub async fn identify_token(&self, token: &str) -> Result<Option<Identity>, StoreError> {
         let d = team::digest(token);
-        let row = sqlx::query("SELECT name, role, hash FROM tokens WHERE hash = ?")
+        let row: Option<IdentityRow> = on_pool!(&self.pool, p => sqlx::query_as("SELECT name, role, hash FROM tokens WHERE hash = $1")
             .bind(&d[..])
-            .fetch_optional(&self.pool)
-            .await?;
-        let Some(r) = row else { return Ok(None) };
-        let stored: Vec<u8> = r.try_get(2)?;
-        if !team::digest_eq(&stored, &d) {
-            return Ok(None);
-        }
-        Ok(Some(Identity {
-            name: r.try_get(0)?,
-            role: r.try_get(1)?,
-        }))
+            .fetch_optional(p)
+            .await)?;
+        Ok(row.and_then(|r| r.identity_if(&d)))
     }
 
     /// Set a token's `last_used_at` (callers rate-limit this).
     pub async fn touch_token(&self, name: &str, at: &str) -> Result<(), StoreError> {
-        sqlx::query("UPDATE tokens SET last_used_at = ? WHERE name = ?")
+        on_pool!(&self.pool, p => sqlx::query("UPDATE tokens SET last_used_at = $1 WHERE name = $2")
             .bind(at)
             .bind(name)
-            .execute(&self.pool)
-            .await?;
+            .execute(p)
+            .await.map(|r| r.rows_affected()))?;
         Ok(())
     }
 
@@ -215,53 +218,39 @@ impl Store {
     ) -> Result<String, StoreError> {
         let secret =
             team::random_secret("").map_err(|e| StoreError::Decode(format!("OS RNG: {e}")))?;
-        let expires = {
-            let t = SystemTime::now()
-                .duration_since(UNIX_EPOCH)
-                .unwrap_or_default()
-                + lifetime;
-            format_rfc3339(t.as_secs() as i64, t.subsec_millis())
-        };
-        sqlx::query(
-            "INSERT INTO sessions (hash, token_name, created_at, expires_at) VALUES (?, ?, ?, ?)",
+        let expires = rfc3339_in(lifetime);
+        on_pool!(&self.pool, p => sqlx::query(
+            "INSERT INTO sessions (hash, token_name, created_at, expires_at) VALUES ($1, $2, $3, $4)",
         )
         .bind(&team::digest(&secret)[..])
         .bind(token_name)
         .bind(now_rfc3339())
         .bind(expires)
-        .execute(&self.pool)
-        .await?;
+        .execute(p)
+        .await.map(|r| r.rows_affected()))?;
         Ok(secret)
     }
 
     /// The identity behind a session cookie, if the session (and its token) lives.
     pub async fn identify_session(&self, secret: &str) -> Result<Option<Identity>, StoreError> {
         let d = team::digest(secret);
-        let row = sqlx::query(
+        let row: Option<IdentityRow> = on_pool!(&self.pool, p => sqlx::query_as(
             "SELECT t.name, t.role, s.hash FROM sessions s JOIN tokens t ON t.name = s.token_name
-             WHERE s.hash = ? AND s.expires_at > ?",
+             WHERE s.hash = $1 AND s.expires_at > $2",
         )
         .bind(&d[..])
         .bind(now_rfc3339())
-        .fetch_optional(&self.pool)
-        .await?;
-        let Some(r) = row else { return Ok(None) };
-        let stored: Vec<u8> = r.try_get(2)?;
-        if !team::digest_eq(&stored, &d) {
-            return Ok(None);
-        }
-        Ok(Some(Identity {
-            name: r.try_get(0)?,
-            role: r.try_get(1)?,
-        }))
+        .fetch_optional(p)
+        .await)?;
+        Ok(row.and_then(|r| r.identity_if(&d)))
     }
 
     pub async fn delete_session(&self, secret: &str) -> Result<(), StoreError> {
-        sqlx::query("DELETE FROM sessions WHERE hash = ? OR expires_at <= ?")
+        on_pool!(&self.pool, p => sqlx::query("DELETE FROM sessions WHERE hash = $1 OR expires_at <= $2")
             .bind(&team::digest(secret)[..])
             .bind(now_rfc3339())
-            .execute(&self.pool)
-            .await?;
+            .execute(p)
+            .await.map(|r| r.rows_affected()))?;
         Ok(())
     }
 
@@ -287,17 +276,18 @@ impl Store {
         ids: &[&str],
     ) -> Result<HashMap<String, Vec<String>>, StoreError> {
         let ids_json = serde_json::to_string(ids).unwrap_or_else(|_| "[]".into());
-        let rows = sqlx::query(
+        let sql = self.pool.dialect().pick(
             "SELECT resource_id, tag FROM tags
-             WHERE kind = ? AND resource_id IN (SELECT value FROM json_each(?)) ORDER BY tag",
-        )
+             WHERE kind = $1 AND resource_id IN (SELECT value FROM json_each($2)) ORDER BY tag",
+        );
+        let rows: Vec<(String, String)> = on_pool!(&self.pool, p => sqlx::query_as(sql)
         .bind(kind)
         .bind(ids_json)
-        .fetch_all(&self.pool)
-        .await?;
+        .fetch_all(p)
+        .await)?;
         let mut out: HashMap<String, Vec<String>> = HashMap::new();
-        for r in rows {
-            out.entry(r.try_get(0)?).or_default().push(r.try_get(1)?);
+        for (id, tag) in rows {
+            out.entry(id).or_default().push(tag);
         }
         Ok(out)
     }
@@ -308,8 +298,8 @@ impl Store {
         kind: ResourceKind,
         id: &str,
     ) -> Result<Option<Annotations>, StoreError> {
-        let mut conn = self.pool.acquire().await?;
-        annotations_tx(&mut conn, kind, id).await
+        let mut tx = self.pool.begin_read().await?;
+        annotations_tx(&mut tx, kind, id).await
     }
 
     /// Change tags and/or note if `expected_version` is current; bumps the
@@ -323,7 +313,7 @@ impl Store {
     ) -> Result<AnnotateOutcome, StoreError> {
         // BEGIN IMMEDIATE: the version check and the update see one state,
         // and a concurrent writer makes us wait (busy timeout), not fail.
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let mut tx = self.pool.begin_write().await?;
         let out = annotate_in(&mut tx, kind, id, patch, actor).await?;
         if matches!(out, AnnotateOutcome::Updated(_)) {
             tx.commit().await?;
@@ -340,7 +330,7 @@ impl Store {
         action: Action,
         detail: Option<&Value>,
     ) -> Result<(), StoreError> {
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let mut tx = self.pool.begin_write().await?;
         record_tx(&mut tx, kind, id, &now_rfc3339(), actor, action, detail).await?;
         tx.commit().await?;
         Ok(())
@@ -352,27 +342,23 @@ impl Store {
         kind: ResourceKind,
         id: &str,
     ) -> Result<Vec<HistoryEntry>, StoreError> {
-        let rows = sqlx::query(
+        let rows: Vec<HistoryRow> = on_pool!(&self.pool, p => sqlx::query_as(
             "SELECT at, actor, action, detail_json FROM history
-             WHERE kind = ? AND resource_id = ? ORDER BY seq",
+             WHERE kind = $1 AND resource_id = $2 ORDER BY seq",
         )
         .bind(kind)
         .bind(id)
-        .fetch_all(&self.pool)
-        .await?;
-        rows.iter()
-            .map(|r| {
-                Ok(HistoryEntry {
-                    at: r.try_get(0)?,
-                    actor: r.try_get(1)?,
-                    action: r.try_get(2)?,
-                    detail: r
-                        .try_get::<Option<String>, _>(3)?
-                        .and_then(|s| serde_json::from_str(&s).ok()),
-                })
+        .fetch_all(p)
+        .await)?;
+        Ok(rows
+            .into_iter()
+            .map(|r| HistoryEntry {
+                at: r.at,
+                actor: r.actor,
+                action: r.action,
+                detail: r.detail_json.and_then(|s| serde_json::from_str(&s).ok()),
             })
-            .collect::<Result<_, sqlx::Error>>()
-            .map_err(Into::into)
+            .collect())
     }
 
     /// Mark a live resource deleted; whether it was live.
@@ -383,17 +369,17 @@ impl Store {
         actor: &str,
     ) -> Result<bool, StoreError> {
         let at = now_rfc3339();
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let mut tx = self.pool.begin_write().await?;
         let sql = format!(
-            "UPDATE {} SET deleted_at = ? WHERE id = ? AND deleted_at IS NULL",
+            "UPDATE {} SET deleted_at = $1 WHERE id = $2 AND deleted_at IS NULL",
             kind.table()
         );
-        let res = sqlx::query(AssertSqlSafe(sql))
+        let res = on_tx!(&mut tx, c => sqlx::query(AssertSqlSafe(sql))
             .bind(&at)
             .bind(id)
-            .execute(&mut *tx)
-            .await?;
-        if res.rows_affected() != 1 {
+            .execute(&mut *c)
+            .await.map(|r| r.rows_affected()))?;
+        if res != 1 {
             return Ok(false);
         }
         record_tx(&mut tx, kind, id, &at, actor, Action::Delete, None).await?;
@@ -410,31 +396,33 @@ impl Store {
         finished_older_than: Option<Duration>,
     ) -> Result<GcReport, StoreError> {
         let mut report = GcReport::default();
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let mut tx = self.pool.begin_write().await?;
         if let Some(age) = deleted_older_than {
-            let ids: Vec<String> = sqlx::query_scalar(
-                "SELECT id FROM jobs WHERE deleted_at IS NOT NULL AND deleted_at <= ?",
+            let ids: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(
+                "SELECT id FROM jobs WHERE deleted_at IS NOT NULL AND deleted_at <= $1",
             )
             .bind(rfc3339_ago(age))
-            .fetch_all(&mut *tx)
-            .await?;
+            .fetch_all(&mut *c)
+            .await)?;
             report.deleted_jobs_purged = purge_jobs_tx(&mut tx, &ids).await?;
         }
         if let Some(age) = finished_older_than {
-            let ids: Vec<String> = sqlx::query_scalar(
-                "SELECT id FROM jobs WHERE status NOT IN ('queued', 'running')
-                 AND finished_at IS NOT NULL AND finished_at <= ?",
+            let ids: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(
+                "SELECT id FROM jobs WHERE status NOT IN ($2, $3)
+                 AND finished_at IS NOT NULL AND finished_at <= $1",
             )
             .bind(rfc3339_ago(age))
-            .fetch_all(&mut *tx)
-            .await?;
+            .bind(JobStatus::Queued)
+            .bind(JobStatus::Running)
+            .fetch_all(&mut *c)
+            .await)?;
             report.finished_jobs_purged = purge_jobs_tx(&mut tx, &ids).await?;
         }
         // Expired dashboard sessions go too.
-        sqlx::query("DELETE FROM sessions WHERE expires_at <= ?")
+        on_tx!(&mut tx, c => sqlx::query("DELETE FROM sessions WHERE expires_at <= $1")
             .bind(now_rfc3339())
-            .execute(&mut *tx)
-            .await?;
+            .execute(&mut *c)
+            .await.map(|r| r.rows_affected()))?;
         tx.commit().await?;
         Ok(report)
     }
@@ -444,14 +432,13 @@ impl Store {
         let case_json =
             serde_json::to_string(job.case).map_err(|e| StoreError::Decode(e.to_string()))?;
         let encoded = super::blob::encode(job.result)?;
-        let status = job.result.status.as_str();
+        let status = JobStatus::from(job.result.status);
         let at = now_rfc3339();
-        let finite = |v: f64| v.is_finite().then_some(v);
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        sqlx::query(
+        let mut tx = self.pool.begin_write().await?;
+        on_tx!(&mut tx, c => sqlx::query(
             "INSERT INTO jobs (id, name, problem, status, case_json, created_at, started_at, finished_at,
                                mass_kg, max_q_pa, owner, note, source_json)
-             VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+             VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13)",
         )
         .bind(job.id)
         .bind(&job.case.name)
@@ -466,74 +453,45 @@ impl Store {
         .bind(job.owner)
         .bind(job.note)
         .bind(job.source.to_string())
-        .execute(&mut *tx)
-        .await?;
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
         let mut next = 0u32;
         for e in job.iterations {
-            sqlx::query(
-                "INSERT OR REPLACE INTO iterations (job_id, iteration, cost, mass_kg, penalty, psi_norm,
-                   gamma, step_scale, cone_half_angle_deg, parachute_diameter_m, switch_time_s,
-                   max_q_pa, phase)
-                 VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-            )
-            .bind(job.id)
-            .bind(i64::from(e.iteration))
-            .bind(finite(e.cost))
-            .bind(finite(e.mass_kg))
-            .bind(finite(e.penalty))
-            .bind(finite(e.psi_norm))
-            .bind(finite(e.gamma))
-            .bind(finite(e.step_scale))
-            .bind(finite(e.design.cone_half_angle_deg))
-            .bind(e.design.parachute_diameter_m.and_then(finite))
-            .bind(e.design.switch_time_s.and_then(finite))
-            .bind(finite(e.max_q_pa))
-            .bind(&e.phase)
-            .execute(&mut *tx)
-            .await?;
+            insert_iteration_tx(&mut tx, job.id, e).await?;
             next = next.max(e.iteration.saturating_add(1));
         }
         if let Some(last) = job.iterations.iter().max_by_key(|e| e.iteration) {
-            sqlx::query(
-                "UPDATE jobs SET progress_iteration = ?, progress_cost = ?, progress_psi_norm = ?,
-                 progress_gamma = ? WHERE id = ?",
+            on_tx!(&mut tx, c => sqlx::query(
+                "UPDATE jobs SET progress_iteration = $1, progress_cost = $2, progress_psi_norm = $3,
+                 progress_gamma = $4 WHERE id = $5",
             )
             .bind(i64::from(last.iteration))
             .bind(finite(last.cost))
             .bind(finite(last.psi_norm))
             .bind(finite(last.gamma))
             .bind(job.id)
-            .execute(&mut *tx)
-            .await?;
+            .execute(&mut *c)
+            .await.map(|r| r.rows_affected()))?;
         }
-        sqlx::query(
-            "INSERT INTO results (job_id, encoding, data, summary_json) VALUES (?, ?, ?, ?)",
+        on_tx!(&mut tx, c => sqlx::query(
+            "INSERT INTO results (job_id, encoding, data, summary_json) VALUES ($1, $2, $3, $4)",
         )
         .bind(job.id)
         .bind(super::blob::DEFLATE)
         .bind(&encoded.data)
         .bind(&encoded.summary_json)
-        .execute(&mut *tx)
-        .await?;
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
         // The documented event ids: queued 4n (n = 0 at submission), final 4n+2.
-        for (event_id, st) in [(0u64, "queued"), (4 * u64::from(next) + 2, status)] {
-            sqlx::query(
-                "INSERT INTO transitions (job_id, event_id, status, at) VALUES (?, ?, ?, ?)",
-            )
-            .bind(job.id)
-            .bind(event_id as i64)
-            .bind(st)
-            .bind(&at)
-            .execute(&mut *tx)
-            .await?;
-        }
+        insert_transition(&mut tx, job.id, 0, JobStatus::Queued, &at).await?;
+        insert_transition(&mut tx, job.id, next, status, &at).await?;
         for tag in job.tags {
-            sqlx::query("INSERT OR IGNORE INTO tags (kind, resource_id, tag) VALUES (?, ?, ?)")
+            on_tx!(&mut tx, c => sqlx::query("INSERT INTO tags (kind, resource_id, tag) VALUES ($1, $2, $3) ON CONFLICT DO NOTHING")
                 .bind(ResourceKind::Job)
                 .bind(job.id)
                 .bind(tag)
-                .execute(&mut *tx)
-                .await?;
+                .execute(&mut *c)
+                .await.map(|r| r.rows_affected()))?;
         }
         record_tx(
             &mut tx,
@@ -551,43 +509,42 @@ impl Store {
 }
 
 async fn annotations_tx(
-    tx: &mut sqlx::SqliteConnection,
+    tx: &mut Tx,
     kind: ResourceKind,
     id: &str,
 ) -> Result<Option<Annotations>, StoreError> {
     let sql = format!(
-        "SELECT owner, note, annotation_version FROM {} WHERE id = ? AND deleted_at IS NULL",
+        "SELECT owner, note, annotation_version FROM {} WHERE id = $1 AND deleted_at IS NULL",
         kind.table()
     );
-    let Some(row) = sqlx::query(AssertSqlSafe(sql))
+    let Some((owner, note, version)): Option<(String, String, i64)> = on_tx!(&mut *tx, c => sqlx::query_as(AssertSqlSafe(sql))
         .bind(id)
-        .fetch_optional(&mut *tx)
-        .await?
+        .fetch_optional(&mut *c)
+        .await)?
     else {
         return Ok(None);
     };
-    let tags: Vec<String> =
-        sqlx::query_scalar("SELECT tag FROM tags WHERE kind = ? AND resource_id = ? ORDER BY tag")
+    let tags: Vec<String> = on_tx!(&mut *tx, c => sqlx::query_scalar("SELECT tag FROM tags WHERE kind = $1 AND resource_id = $2 ORDER BY tag")
             .bind(kind)
             .bind(id)
-            .fetch_all(&mut *tx)
-            .await?;
+            .fetch_all(&mut *c)
+            .await)?;
     Ok(Some(Annotations {
-        owner: row.try_get(0)?,
-        note: row.try_get(1)?,
-        version: u32::try_from(row.try_get::<i64, _>(2)?).unwrap_or(0),
+        owner,
+        note,
+        version: u32::try_from(version).unwrap_or(0),
         tags,
     }))
 }
 
 async fn annotate_in(
-    conn: &mut sqlx::SqliteConnection,
+    tx: &mut Tx,
     kind: ResourceKind,
     id: &str,
     patch: &AnnotationPatch,
     actor: &str,
 ) -> Result<AnnotateOutcome, StoreError> {
-    let Some(cur) = annotations_tx(conn, kind, id).await? else {
+    let Some(cur) = annotations_tx(tx, kind, id).await? else {
         return Ok(AnnotateOutcome::NotFound);
     };
     if cur.version != patch.expected_version {
@@ -595,41 +552,41 @@ async fn annotate_in(
     }
     let mut detail = serde_json::Map::new();
     if let Some(tags) = &patch.tags {
-        sqlx::query("DELETE FROM tags WHERE kind = ? AND resource_id = ?")
+        on_tx!(&mut *tx, c => sqlx::query("DELETE FROM tags WHERE kind = $1 AND resource_id = $2")
             .bind(kind)
             .bind(id)
-            .execute(&mut *conn)
-            .await?;
+            .execute(&mut *c)
+            .await.map(|r| r.rows_affected()))?;
         for tag in tags {
-            sqlx::query("INSERT OR IGNORE INTO tags (kind, resource_id, tag) VALUES (?, ?, ?)")
+            on_tx!(&mut *tx, c => sqlx::query("INSERT INTO tags (kind, resource_id, tag) VALUES ($1, $2, $3) ON CONFLICT DO NOTHING")
                 .bind(kind)
                 .bind(id)
                 .bind(tag)
-                .execute(&mut *conn)
-                .await?;
+                .execute(&mut *c)
+                .await.map(|r| r.rows_affected()))?;
         }
         detail.insert("tags".into(), serde_json::json!(tags));
     }
     if let Some(note) = &patch.note {
-        let sql = format!("UPDATE {} SET note = ? WHERE id = ?", kind.table());
-        sqlx::query(AssertSqlSafe(sql))
+        let sql = format!("UPDATE {} SET note = $1 WHERE id = $2", kind.table());
+        on_tx!(&mut *tx, c => sqlx::query(AssertSqlSafe(sql))
             .bind(note)
             .bind(id)
-            .execute(&mut *conn)
-            .await?;
+            .execute(&mut *c)
+            .await.map(|r| r.rows_affected()))?;
         detail.insert("note_bytes".into(), serde_json::json!(note.len()));
     }
     let sql = format!(
-        "UPDATE {} SET annotation_version = annotation_version + 1 WHERE id = ?",
+        "UPDATE {} SET annotation_version = annotation_version + 1 WHERE id = $1",
         kind.table()
     );
-    sqlx::query(AssertSqlSafe(sql))
+    on_tx!(&mut *tx, c => sqlx::query(AssertSqlSafe(sql))
         .bind(id)
-        .execute(&mut *conn)
-        .await?;
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
     detail.insert("version".into(), serde_json::json!(cur.version + 1));
-    sqlx::query(
-        "INSERT INTO history (kind, resource_id, at, actor, action, detail_json) VALUES (?, ?, ?, ?, ?, ?)",
+    on_tx!(&mut *tx, c => sqlx::query(
+        "INSERT INTO history (kind, resource_id, at, actor, action, detail_json) VALUES ($1, $2, $3, $4, $5, $6)",
     )
     .bind(kind)
     .bind(id)
@@ -637,40 +594,37 @@ async fn annotate_in(
     .bind(actor)
     .bind(Action::Annotate)
     .bind(Value::Object(detail).to_string())
-    .execute(&mut *conn)
-    .await?;
-    Ok(match annotations_tx(conn, kind, id).await? {
+    .execute(&mut *c)
+    .await.map(|r| r.rows_affected()))?;
+    Ok(match annotations_tx(tx, kind, id).await? {
         Some(a) => AnnotateOutcome::Updated(a),
         None => AnnotateOutcome::NotFound,
     })
 }
 
-async fn purge_jobs_tx(
-    tx: &mut Transaction<'_, Sqlite>,
-    ids: &[String],
-) -> Result<u64, StoreError> {
+async fn purge_jobs_tx(tx: &mut Tx, ids: &[String]) -> Result<u64, StoreError> {
     let mut n = 0;
     for id in ids {
         // A warm start's source may go; the case JSON keeps its id as text.
-        sqlx::query("UPDATE jobs SET warm_start_job_id = NULL WHERE warm_start_job_id = ?")
+        on_tx!(&mut *tx, c => sqlx::query("UPDATE jobs SET warm_start_job_id = NULL WHERE warm_start_job_id = $1")
             .bind(id)
-            .execute(&mut **tx)
-            .await?;
-        sqlx::query("DELETE FROM tags WHERE kind = ? AND resource_id = ?")
+            .execute(&mut *c)
+            .await.map(|r| r.rows_affected()))?;
+        on_tx!(&mut *tx, c => sqlx::query("DELETE FROM tags WHERE kind = $1 AND resource_id = $2")
             .bind(ResourceKind::Job)
             .bind(id)
-            .execute(&mut **tx)
-            .await?;
-        sqlx::query("DELETE FROM history WHERE kind = ? AND resource_id = ?")
+            .execute(&mut *c)
+            .await.map(|r| r.rows_affected()))?;
+        on_tx!(&mut *tx, c => sqlx::query("DELETE FROM history WHERE kind = $1 AND resource_id = $2")
             .bind(ResourceKind::Job)
             .bind(id)
-            .execute(&mut **tx)
-            .await?;
-        let res = sqlx::query("DELETE FROM jobs WHERE id = ?")
+            .execute(&mut *c)
+            .await.map(|r| r.rows_affected()))?;
+        let res = on_tx!(&mut *tx, c => sqlx::query("DELETE FROM jobs WHERE id = $1")
             .bind(id)
-            .execute(&mut **tx)
-            .await?;
-        n += res.rows_affected();
+            .execute(&mut *c)
+            .await.map(|r| r.rows_affected()))?;
+        n += res;
     }
     Ok(n)
 }

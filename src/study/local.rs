@@ -13,13 +13,15 @@ use super::{PointRow, StudySpec, Sweep, counts, point_case, succeeded};
 use crate::case::Case;
 use crate::optimizer::StartPoint;
 use crate::result::SolveResult;
+use crate::status::JobStatus;
+use crate::store::studies::StudyStatus;
 
 /// The report of a study run in-process (the service's study detail without ids).
 #[derive(Debug, Clone, Serialize)]
 pub struct StudyReport {
     pub name: String,
     pub kind: &'static str,
-    pub status: &'static str,
+    pub status: StudyStatus,
     pub sweep: Sweep,
     pub counts: Value,
     pub points: Vec<PointRow>,
@@ -81,7 +83,7 @@ pub fn run(
     StudyReport {
         name: spec.name.clone(),
         kind: spec.kind().as_str(),
-        status: "finished",
+        status: StudyStatus::Finished,
         sweep: spec.sweep.clone(),
         counts: counts(&points),
         points,
@@ -95,7 +97,7 @@ fn failed_row(index: usize, values: &[(String, f64)], msg: &str) -> PointRow {
         index: index as u32,
         values: super::values_json(values),
         job_id: None,
-        status: "failed".into(),
+        status: JobStatus::Failed,
         iterations: None,
         mass_kg: None,
         max_q_pa: None,
@@ -198,7 +200,7 @@ fn run_threshold(
             ..row
         };
         on_point(&row);
-        let status = row.status.clone();
+        let status = row.status;
         let ok = kept.is_some();
         results.push(kept);
         rows.push(row);

@@ -17,6 +17,7 @@ use serde_json::{Map, Number, Value};
 
 use crate::case::{Case, CaseError};
 use crate::result::{SolveResult, SolveStatus};
+use crate::status::JobStatus;
 
 pub use threshold::{Attempt, Start, ThresholdOutcome, ThresholdSearch, ThresholdSpec};
 
@@ -464,11 +465,6 @@ pub fn succeeded(status: SolveStatus) -> bool {
     matches!(status, SolveStatus::Converged | SolveStatus::Stalled)
 }
 
-/// Whether a job status (as the service stores it) is a study success.
-pub fn succeeded_str(status: &str) -> bool {
-    matches!(status, "converged" | "stalled")
-}
-
 /// One row of a study's results table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PointRow {
@@ -476,7 +472,7 @@ pub struct PointRow {
     /// Swept path -> value, in the sweep's order.
     pub values: Value,
     pub job_id: Option<String>,
-    pub status: String,
+    pub status: JobStatus,
     pub iterations: Option<u32>,
     pub mass_kg: Option<f64>,
     pub max_q_pa: Option<f64>,
@@ -512,7 +508,7 @@ impl PointRow {
             index,
             values: values_json(values),
             job_id,
-            status: r.status.as_str().to_string(),
+            status: r.status.into(),
             iterations: Some(r.iterations),
             mass_kg: finite(r.mass_kg.total),
             max_q_pa: finite(r.max_q_pa),
@@ -623,8 +619,9 @@ pub fn results_table(paths: &[String], rows: &[PointRow]) -> String {
 pub fn counts(rows: &[PointRow]) -> Value {
     let mut m = Map::new();
     for r in rows {
-        let n = m.get(&r.status).and_then(Value::as_u64).unwrap_or(0);
-        m.insert(r.status.clone(), Value::from(n + 1));
+        let key = r.status.as_str();
+        let n = m.get(key).and_then(Value::as_u64).unwrap_or(0);
+        m.insert(key.to_string(), Value::from(n + 1));
     }
     Value::Object(m)
 }
@@ -774,7 +771,7 @@ mod tests {
             index: 0,
             values: json!({"constraints.q_max_pa": 1000, "wind.scale": 0.5}),
             job_id: Some("j".into()),
-            status: "converged".into(),
+            status: JobStatus::Converged,
             iterations: Some(41),
             mass_kg: Some(3088.2),
             max_q_pa: Some(999.0),

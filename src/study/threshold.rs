@@ -19,6 +19,7 @@ use serde_json::{Map, Value};
 
 use super::{StudyError, check_path, num_field, patch, unknown_keys};
 use crate::case::{Case, CaseError};
+use crate::status::JobStatus;
 
 /// Most attempts one search makes.
 pub const MAX_ATTEMPTS: usize = 1000;
@@ -73,7 +74,7 @@ pub struct Attempt {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FirstFailed {
     pub value: f64,
-    pub status: String,
+    pub status: JobStatus,
 }
 
 /// Where the search ended (or stands, while it runs).
@@ -105,9 +106,9 @@ pub struct ThresholdSearch {
     last: Option<(f64, usize)>,
     step: f64,
     /// Attempts recorded so far, with whether each succeeded and its status.
-    history: Vec<(Attempt, bool, String)>,
+    history: Vec<(Attempt, bool, JobStatus)>,
     /// The status of the warm attempt a guess retry follows.
-    warm_failure: Option<String>,
+    warm_failure: Option<JobStatus>,
     done: Option<ThresholdOutcome>,
 }
 
@@ -200,12 +201,12 @@ impl ThresholdSearch {
     }
 
     /// Record the outcome of the attempt [`ThresholdSearch::next`] asked for.
-    pub fn record(&mut self, attempt: Attempt, success: bool, status: &str) {
+    pub fn record(&mut self, attempt: Attempt, success: bool, status: JobStatus) {
         if self.done.is_some() {
             return;
         }
         let index = self.history.len();
-        self.history.push((attempt, success, status.to_string()));
+        self.history.push((attempt, success, status));
         let min_step = self.spec.min_step;
         if success {
             self.last = Some((attempt.value, index));
@@ -221,17 +222,16 @@ impl ThresholdSearch {
             self.finish(
                 Some(FirstFailed {
                     value: attempt.value,
-                    status: status.to_string(),
+                    status,
                 }),
                 false,
             );
         } else if attempt.start == Start::Guess {
             // The min_step value failed from the last success and from the guess.
-            let warm = self.warm_failure.take().unwrap_or_default();
-            let status = if warm == "out_of_model" || warm.is_empty() {
-                status.to_string()
-            } else {
-                warm
+            // The warm attempt's failure says more, unless it only left the model.
+            let status = match self.warm_failure.take() {
+                Some(warm) if warm != JobStatus::OutOfModel => warm,
+                _ => status,
             };
             self.finish(
                 Some(FirstFailed {
@@ -243,7 +243,7 @@ impl ThresholdSearch {
         } else if self.step > min_step + 1e-12 {
             self.step = snap((self.step / 2.0).max(min_step));
         } else {
-            self.warm_failure = Some(status.to_string());
+            self.warm_failure = Some(status);
         }
         if self.done.is_none() && self.history.len() >= MAX_ATTEMPTS {
             self.finish(None, false);
@@ -251,13 +251,13 @@ impl ThresholdSearch {
     }
 
     /// Run the whole search with `solve(attempt) -> (success, status)`.
-    pub fn run(mut self, mut solve: impl FnMut(&Attempt) -> (bool, String)) -> ThresholdOutcome {
+    pub fn run(mut self, mut solve: impl FnMut(&Attempt) -> (bool, JobStatus)) -> ThresholdOutcome {
         loop {
             match self.next() {
                 Next::Done(o) => return o,
                 Next::Run(a) => {
                     let (ok, status) = solve(&a);
-                    self.record(a, ok, &status);
+                    self.record(a, ok, status);
                 }
             }
         }
@@ -342,9 +342,9 @@ mod tests {
             (
                 ok,
                 if ok {
-                    "converged".into()
+                    JobStatus::Converged
                 } else {
-                    "infeasible".into()
+                    JobStatus::Infeasible
                 },
             )
         });
@@ -359,7 +359,7 @@ mod tests {
             o.first_failed,
             Some(FirstFailed {
                 value: 0.135,
-                status: "infeasible".into()
+                status: JobStatus::Infeasible
             })
         );
         assert!(o.finished && !o.reached_max);
@@ -400,6 +400,14 @@ mod tests {
         assert_eq!(o.first_failed.unwrap().value, 0.0);
     }
 
+    fn outcome(ok: bool) -> JobStatus {
+        if ok {
+            JobStatus::Converged
+        } else {
+            JobStatus::Infeasible
+        }
+    }
+
     #[test]
     fn replaying_recorded_outcomes_resumes_the_search() {
         let s = spec(0.05, 0.01, 2.0);
@@ -408,13 +416,13 @@ mod tests {
         for _ in 0..6 {
             let Next::Run(a) = full.next() else { panic!() };
             let ok = a.value <= 0.13;
-            full.record(a, ok, if ok { "converged" } else { "infeasible" });
+            full.record(a, ok, outcome(ok));
             log.push((a, ok));
         }
         let mut replay = ThresholdSearch::new(s);
         for (a, ok) in &log {
             assert_eq!(replay.next(), Next::Run(*a));
-            replay.record(*a, *ok, if *ok { "converged" } else { "infeasible" });
+            replay.record(*a, *ok, outcome(*ok));
         }
         assert_eq!(replay.next(), full.next());
         assert_eq!(replay.step(), full.step());

@@ -1,0 +1,346 @@
+//! Job reads, start-up recovery, and the statements every job write shares
+//! (the next iteration number, the status-transition insert).
+
+use serde_json::Value;
+use sqlx::AssertSqlSafe;
+
+use super::db::{Dialect, Tx, on_pool, on_tx};
+use super::events::transition_event_id;
+use super::rows::{ITERATION_COLUMNS, IterationRow, JOB_COLUMNS, JobRow, TransitionRow};
+use super::writer::finite;
+use super::{JobRecord, ListFilter, Store, StoreError, Transition, blob, now_rfc3339};
+use crate::result::{ProgressEvent, SolveResult};
+use crate::status::JobStatus;
+use crate::team::ResourceKind;
+
+/// One past the job's last stored iteration (0 if none), inside a transaction.
+pub(crate) async fn next_iteration_tx(tx: &mut Tx, id: &str) -> Result<u32, sqlx::Error> {
+    let n: i64 = on_tx!(tx, c => sqlx::query_scalar(
+        "SELECT COALESCE(MAX(iteration) + 1, 0) FROM iterations WHERE job_id = $1",
+    )
+    .bind(id)
+    .fetch_one(&mut *c)
+    .await)?;
+    Ok(u32::try_from(n).unwrap_or(u32::MAX))
+}
+
+/// Record that job `id` entered `status` (its next iteration being `next`)
+/// under the documented event id, which it returns. The jobs row itself is
+/// the caller's to update.
+pub(crate) async fn insert_transition(
+    tx: &mut Tx,
+    id: &str,
+    next: u32,
+    status: JobStatus,
+    at: &str,
+) -> Result<u64, sqlx::Error> {
+    let event_id = transition_event_id(next, status);
+    on_tx!(tx, c => sqlx::query(
+        "INSERT INTO transitions (job_id, event_id, status, at) VALUES ($1, $2, $3, $4)
+         ON CONFLICT (job_id, event_id) DO UPDATE SET status = excluded.status, at = excluded.at",
+    )
+    .bind(id)
+    .bind(event_id as i64)
+    .bind(status)
+    .bind(at)
+    .execute(&mut *c)
+    .await.map(|r| r.rows_affected()))?;
+    Ok(event_id)
+}
+
+/// Store one iteration row (a re-sent iteration replaces its row).
+pub(crate) async fn insert_iteration_tx(
+    tx: &mut Tx,
+    job_id: &str,
+    e: &ProgressEvent,
+) -> Result<(), sqlx::Error> {
+    on_tx!(tx, c => sqlx::query(
+        "INSERT INTO iterations (job_id, iteration, cost, mass_kg, penalty, psi_norm,
+           gamma, step_scale, cone_half_angle_deg, parachute_diameter_m, switch_time_s,
+           max_q_pa, phase)
+         VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13)
+         ON CONFLICT (job_id, iteration) DO UPDATE SET cost = excluded.cost,
+           mass_kg = excluded.mass_kg, penalty = excluded.penalty,
+           psi_norm = excluded.psi_norm, gamma = excluded.gamma,
+           step_scale = excluded.step_scale,
+           cone_half_angle_deg = excluded.cone_half_angle_deg,
+           parachute_diameter_m = excluded.parachute_diameter_m,
+           switch_time_s = excluded.switch_time_s, max_q_pa = excluded.max_q_pa,
+           phase = excluded.phase",
+    )
+    .bind(job_id)
+    .bind(i64::from(e.iteration))
+    .bind(finite(e.cost))
+    .bind(finite(e.mass_kg))
+    .bind(finite(e.penalty))
+    .bind(finite(e.psi_norm))
+    .bind(finite(e.gamma))
+    .bind(finite(e.step_scale))
+    .bind(finite(e.design.cone_half_angle_deg))
+    .bind(e.design.parachute_diameter_m.and_then(finite))
+    .bind(e.design.switch_time_s.and_then(finite))
+    .bind(finite(e.max_q_pa))
+    .bind(&e.phase)
+    .execute(&mut *c)
+    .await)?;
+    Ok(())
+}
+
+/// `WHERE` of a job listing; `$1`…`$8` as bound by [`Store::list`].
+fn list_where(d: Dialect) -> String {
+    let name = d.pick("instr(lower(name), lower($3)) > 0");
+    let tags = d.pick("SELECT value FROM json_each($6)");
+    format!(
+        "WHERE ($1 IS NULL OR status = $1) AND ($2 IS NULL OR problem = $2)
+           AND ($3 IS NULL OR {name})
+           AND deleted_at IS NULL AND ($4 IS NULL OR owner = $4)
+           AND ($5 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = $7 AND t.resource_id = jobs.id
+                            AND t.tag IN ({tags})) = $5)
+           AND ($8 IS NULL OR study_id = $8)"
+    )
+}
+
+impl Store {
+    /// Start-up recovery: jobs left `running` by a dead process go back to
+    /// `queued`. Returns the ids of every queued job, oldest first (FIFO),
+    /// and the ids of the jobs re-queued. Call before any worker starts.
+    pub async fn recover(&self) -> Result<(Vec<String>, Vec<String>), StoreError> {
+        let mut tx = self.pool.begin_write().await?;
+        let by_status = "SELECT id FROM jobs WHERE status = $1 ORDER BY seq";
+        let running: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(by_status)
+            .bind(JobStatus::Running)
+            .fetch_all(&mut *c)
+            .await)?;
+        let at = now_rfc3339();
+        for id in &running {
+            let next = next_iteration_tx(&mut tx, id).await?;
+            on_tx!(&mut tx, c => sqlx::query("UPDATE jobs SET status = $1 WHERE id = $2")
+                .bind(JobStatus::Queued)
+                .bind(id)
+                .execute(&mut *c)
+                .await.map(|r| r.rows_affected()))?;
+            insert_transition(&mut tx, id, next, JobStatus::Queued, &at).await?;
+        }
+        let queued: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(by_status)
+            .bind(JobStatus::Queued)
+            .fetch_all(&mut *c)
+            .await)?;
+        tx.commit().await?;
+        Ok((queued, running))
+    }
+
+    /// A trivial query: is the database answering?
+    pub async fn ping(&self) -> Result<(), StoreError> {
+        on_pool!(&self.pool, p => sqlx::query("SELECT 1").execute(p).await.map(|_| ()))?;
+        Ok(())
+    }
+
+    async fn job_where(&self, cond: &str, key: &str) -> Result<Option<JobRecord>, StoreError> {
+        let sql = format!("SELECT {JOB_COLUMNS} FROM jobs WHERE {cond}");
+        let row: Option<JobRow> = on_pool!(&self.pool, p => sqlx::query_as(AssertSqlSafe(sql))
+            .bind(key)
+            .fetch_optional(p)
+            .await)?;
+        row.map(JobRecord::try_from).transpose()
+    }
+
+    /// One job, or `None` if there is no such job.
+    pub async fn job(&self, id: &str) -> Result<Option<JobRecord>, StoreError> {
+        // Deleted jobs (issue 13) are invisible to every read until `edlopt
+        // gc` purges them.
+        let mut job = self.job_where("id = $1 AND deleted_at IS NULL", id).await?;
+        if let Some(j) = job.as_mut() {
+            self.fill_tags(std::slice::from_mut(j)).await?;
+        }
+        Ok(job)
+    }
+
+    /// The job submitted under this idempotency key, if any.
+    pub async fn job_by_idempotency_key(&self, key: &str) -> Result<Option<JobRecord>, StoreError> {
+        self.job_where("idempotency_key = $1", key).await
+    }
+
+    /// A page of jobs, newest first, and the number matching the filter.
+    pub async fn list(&self, f: &ListFilter) -> Result<(Vec<JobRecord>, u64), StoreError> {
+        let mut tags = f.tags.clone();
+        tags.sort();
+        tags.dedup();
+        let tags_json = serde_json::to_string(&tags).unwrap_or_else(|_| "[]".into());
+        let filter = list_where(self.pool.dialect());
+        let rows_sql = format!(
+            "SELECT {JOB_COLUMNS} FROM jobs {filter} ORDER BY seq DESC LIMIT $9 OFFSET $10"
+        );
+        let count_sql = format!("SELECT COUNT(*) FROM jobs {filter}");
+        macro_rules! bind_filter {
+            ($q:expr) => {
+                $q.bind(f.status)
+                    .bind(f.problem.as_deref())
+                    .bind(f.name.as_deref())
+                    .bind(f.owner.as_deref())
+                    .bind(tags.len() as i64)
+                    .bind(&tags_json)
+                    .bind(ResourceKind::Job)
+                    .bind(f.study_id.as_deref())
+            };
+        }
+        let rows: Vec<JobRow> = on_pool!(&self.pool, p => bind_filter!(sqlx::query_as(AssertSqlSafe(rows_sql)))
+            .bind(i64::from(f.limit))
+            .bind(i64::from(f.offset))
+            .fetch_all(p)
+            .await)?;
+        let total: i64 = on_pool!(&self.pool, p => bind_filter!(sqlx::query_scalar(AssertSqlSafe(count_sql)))
+            .fetch_one(p)
+            .await)?;
+        let mut jobs = rows
+            .into_iter()
+            .map(JobRecord::try_from)
+            .collect::<Result<Vec<_>, _>>()?;
+        self.fill_tags(&mut jobs).await?;
+        Ok((jobs, total.max(0) as u64))
+    }
+
+    /// The full result of a job, typed (`None`: no such job or no result yet).
+    pub async fn result(&self, id: &str) -> Result<Option<SolveResult>, StoreError> {
+        match self.result_json(id).await? {
+            None => Ok(None),
+            Some(text) => serde_json::from_str(&text)
+                .map(Some)
+                .map_err(|e| StoreError::Decode(format!("result of job {id}: {e}"))),
+        }
+    }
+
+    /// The full result of a job as JSON text (decompressed off the runtime).
+    pub async fn result_json(&self, id: &str) -> Result<Option<String>, StoreError> {
+        let row: Option<(String, Vec<u8>)> = on_pool!(&self.pool, p => sqlx::query_as(
+            "SELECT encoding, data FROM results WHERE job_id = $1",
+        )
+        .bind(id)
+        .fetch_optional(p)
+        .await)?;
+        let Some((encoding, data)) = row else {
+            return Ok(None);
+        };
+        let id = id.to_string();
+        tokio::task::spawn_blocking(move || blob::decode(&id, &encoding, &data))
+            .await
+            .map_err(|e| StoreError::Decode(format!("decompressing a result: {e}")))?
+            .map(Some)
+    }
+
+    /// Whether the job has a stored result.
+    pub async fn has_result(&self, id: &str) -> Result<bool, StoreError> {
+        let n: i64 = on_pool!(&self.pool, p => sqlx::query_scalar(
+            "SELECT COUNT(*) FROM results WHERE job_id = $1",
+        )
+        .bind(id)
+        .fetch_one(p)
+        .await)?;
+        Ok(n > 0)
+    }
+
+    /// The result without its trajectory, as JSON (`None` if there is none),
+    /// from its own column: the cost does not grow with the result.
+    pub async fn result_summary(&self, id: &str) -> Result<Option<Value>, StoreError> {
+        let text: Option<String> = on_pool!(&self.pool, p => sqlx::query_scalar(
+            "SELECT summary_json FROM results WHERE job_id = $1",
+        )
+        .bind(id)
+        .fetch_optional(p)
+        .await)?;
+        text.map(|t| {
+            serde_json::from_str(&t)
+                .map_err(|e| StoreError::Decode(format!("result summary of job {id}: {e}")))
+        })
+        .transpose()
+    }
+
+    /// Stored iterations with number `> after`, in order, at most `limit`.
+    pub async fn iterations(
+        &self,
+        id: &str,
+        after: Option<u32>,
+        limit: u32,
+    ) -> Result<Vec<ProgressEvent>, StoreError> {
+        let after = after.map_or(-1, i64::from);
+        let sql = format!(
+            "SELECT {ITERATION_COLUMNS} FROM iterations
+             WHERE job_id = $1 AND iteration > $2 ORDER BY iteration LIMIT $3"
+        );
+        let rows: Vec<IterationRow> = on_pool!(&self.pool, p => sqlx::query_as(AssertSqlSafe(sql))
+            .bind(id)
+            .bind(after)
+            .bind(i64::from(limit))
+            .fetch_all(p)
+            .await)?;
+        Ok(rows.into_iter().map(ProgressEvent::from).collect())
+    }
+
+    /// The last stored iteration of a job.
+    pub async fn last_iteration(&self, id: &str) -> Result<Option<ProgressEvent>, StoreError> {
+        let sql = format!(
+            "SELECT {ITERATION_COLUMNS} FROM iterations WHERE job_id = $1 ORDER BY iteration DESC LIMIT 1"
+        );
+        let row: Option<IterationRow> = on_pool!(&self.pool, p => sqlx::query_as(AssertSqlSafe(sql))
+            .bind(id)
+            .fetch_optional(p)
+            .await)?;
+        Ok(row.map(ProgressEvent::from))
+    }
+
+    /// One past the job's last stored iteration (0 if none).
+    pub async fn next_iteration(&self, id: &str) -> Result<u32, StoreError> {
+        let n: i64 = on_pool!(&self.pool, p => sqlx::query_scalar(
+            "SELECT COALESCE(MAX(iteration) + 1, 0) FROM iterations WHERE job_id = $1",
+        )
+        .bind(id)
+        .fetch_one(p)
+        .await)?;
+        Ok(u32::try_from(n).unwrap_or(u32::MAX))
+    }
+
+    /// The job's status transitions with event id `> after`, in order.
+    pub async fn transitions(
+        &self,
+        id: &str,
+        after: Option<u64>,
+    ) -> Result<Vec<Transition>, StoreError> {
+        let after = after.map_or(-1, |a| i64::try_from(a).unwrap_or(i64::MAX));
+        let rows: Vec<TransitionRow> = on_pool!(&self.pool, p => sqlx::query_as(
+            "SELECT event_id, status, at FROM transitions WHERE job_id = $1 AND event_id > $2 ORDER BY event_id",
+        )
+        .bind(id)
+        .bind(after)
+        .fetch_all(p)
+        .await)?;
+        Ok(rows.into_iter().map(Transition::from).collect())
+    }
+
+    /// The job's latest status transition.
+    pub async fn last_transition(&self, id: &str) -> Result<Option<Transition>, StoreError> {
+        let row: Option<TransitionRow> = on_pool!(&self.pool, p => sqlx::query_as(
+            "SELECT event_id, status, at FROM transitions WHERE job_id = $1 ORDER BY event_id DESC LIMIT 1",
+        )
+        .bind(id)
+        .fetch_optional(p)
+        .await)?;
+        Ok(row.map(Transition::from))
+    }
+
+    /// Total database size in bytes (SQLite: the main file's pages, excluding the WAL).
+    pub async fn database_bytes(&self) -> Result<u64, StoreError> {
+        let bytes: i64 = on_pool!(&self.pool, p => sqlx::query_scalar(self.pool.dialect().pick(
+            "SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()",
+        ))
+        .fetch_one(p)
+        .await)?;
+        Ok(bytes.max(0) as u64)
+    }
+
+    /// Number of stored iteration rows.
+    pub async fn iteration_count(&self) -> Result<u64, StoreError> {
+        let n: i64 = on_pool!(&self.pool, p => sqlx::query_scalar("SELECT COUNT(*) FROM iterations")
+            .fetch_one(p)
+            .await)?;
+        Ok(n.max(0) as u64)
+    }
+}

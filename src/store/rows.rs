@@ -1,0 +1,148 @@
+//! Rows as the database returns them (`FromRow`, by column name), and their
+//! conversion to the records the rest of the service uses. Integers are
+//! `i64` and reals `f64` on both backends (INTEGER/REAL in SQLite,
+//! BIGINT/DOUBLE PRECISION in PostgreSQL).
+
+use serde_json::Value;
+
+use super::{JobRecord, Progress, StoreError, Transition};
+use crate::case::Case;
+use crate::result::{DesignOut, ProgressEvent};
+use crate::status::JobStatus;
+
+fn to_u32(v: i64) -> u32 {
+    u32::try_from(v).unwrap_or(0)
+}
+
+/// The columns every job read selects.
+pub(crate) const JOB_COLUMNS: &str = "id, name, problem, status, created_at, started_at, finished_at, case_json,
+     progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
+     owner, note, annotation_version, source_json, study_id, study_index";
+
+#[derive(sqlx::FromRow)]
+pub(crate) struct JobRow {
+    id: String,
+    name: String,
+    problem: String,
+    status: JobStatus,
+    created_at: String,
+    started_at: Option<String>,
+    finished_at: Option<String>,
+    case_json: String,
+    progress_iteration: Option<i64>,
+    progress_cost: Option<f64>,
+    progress_psi_norm: Option<f64>,
+    progress_gamma: Option<f64>,
+    mass_kg: Option<f64>,
+    max_q_pa: Option<f64>,
+    error: Option<String>,
+    attempts: i64,
+    owner: String,
+    note: String,
+    annotation_version: i64,
+    source_json: Option<String>,
+    study_id: Option<String>,
+    study_index: Option<i64>,
+}
+
+impl TryFrom<JobRow> for JobRecord {
+    type Error = StoreError;
+
+    fn try_from(r: JobRow) -> Result<JobRecord, StoreError> {
+        let case: Case = serde_json::from_str(&r.case_json)
+            .map_err(|e| StoreError::Decode(format!("case of job {}: {e}", r.id)))?;
+        let progress = r.progress_iteration.map(|it| Progress {
+            iteration: to_u32(it),
+            cost: r.progress_cost,
+            psi_norm: r.progress_psi_norm,
+            gamma: r.progress_gamma,
+        });
+        Ok(JobRecord {
+            id: r.id,
+            name: r.name,
+            problem: r.problem,
+            status: r.status,
+            created_at: r.created_at,
+            started_at: r.started_at,
+            finished_at: r.finished_at,
+            case,
+            progress,
+            mass_kg: r.mass_kg,
+            max_q_pa: r.max_q_pa,
+            error: r.error,
+            attempts: to_u32(r.attempts),
+            owner: r.owner,
+            note: r.note,
+            annotation_version: to_u32(r.annotation_version),
+            tags: Vec::new(),
+            source: r
+                .source_json
+                .and_then(|s| serde_json::from_str::<Value>(&s).ok()),
+            study_id: r.study_id,
+            study_index: r.study_index.and_then(|i| u32::try_from(i).ok()),
+        })
+    }
+}
+
+/// The columns every iteration read selects.
+pub(crate) const ITERATION_COLUMNS: &str =
+    "iteration, cost, mass_kg, penalty, psi_norm, gamma, step_scale,
+     cone_half_angle_deg, parachute_diameter_m, switch_time_s, max_q_pa, phase";
+
+#[derive(sqlx::FromRow)]
+pub(crate) struct IterationRow {
+    iteration: i64,
+    cost: Option<f64>,
+    mass_kg: Option<f64>,
+    penalty: Option<f64>,
+    psi_norm: Option<f64>,
+    gamma: Option<f64>,
+    step_scale: Option<f64>,
+    cone_half_angle_deg: Option<f64>,
+    parachute_diameter_m: Option<f64>,
+    switch_time_s: Option<f64>,
+    max_q_pa: Option<f64>,
+    phase: String,
+}
+
+fn nan_if_null(v: Option<f64>) -> f64 {
+    v.unwrap_or(f64::NAN)
+}
+
+impl From<IterationRow> for ProgressEvent {
+    fn from(r: IterationRow) -> ProgressEvent {
+        ProgressEvent {
+            iteration: to_u32(r.iteration),
+            cost: nan_if_null(r.cost),
+            mass_kg: nan_if_null(r.mass_kg),
+            penalty: nan_if_null(r.penalty),
+            psi_norm: nan_if_null(r.psi_norm),
+            gamma: nan_if_null(r.gamma),
+            step_scale: nan_if_null(r.step_scale),
+            design: DesignOut {
+                cone_half_angle_deg: nan_if_null(r.cone_half_angle_deg),
+                parachute_diameter_m: r.parachute_diameter_m,
+                switch_time_s: r.switch_time_s,
+            },
+            max_q_pa: nan_if_null(r.max_q_pa),
+            phase: r.phase,
+        }
+    }
+}
+
+#[derive(sqlx::FromRow)]
+pub(crate) struct TransitionRow {
+    event_id: i64,
+    status: JobStatus,
+    at: String,
+}
+
+impl From<TransitionRow> for Transition {
+    fn from(r: TransitionRow) -> Transition {
+        Transition {
+            event_id: r.event_id.max(0) as u64,
+            status: r.status,
+            at: r.at,
+        }
+    }
+}

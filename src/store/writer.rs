@@ -1,0 +1,403 @@
+//! The writer task. Every job write goes through it, fed by a channel:
+//! consecutive operations are applied in order, batched into one
+//! transaction, and only once that transaction has committed are they
+//! acknowledged and published on the store's broadcast. So an event a
+//! subscriber sees is always already in the database, which is what makes
+//! SSE resume gap-free.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use tokio::sync::{broadcast, mpsc, oneshot};
+
+use super::db::{Pool, on_tx};
+use super::error::{WriteFailure, storage_cause};
+use super::events::{EventKind, StoreEvent, done_event_id, progress_event_id};
+use super::jobs::{insert_iteration_tx, insert_transition, next_iteration_tx};
+use super::{EncodedResult, StoreError, blob, team};
+use crate::case::Case;
+use crate::result::ProgressEvent;
+use crate::status::JobStatus;
+use crate::team::{Action, ResourceKind};
+
+pub(crate) type Ack = oneshot::Sender<Result<(), WriteFailure>>;
+
+pub(crate) enum WriteOp {
+    Insert {
+        id: String,
+        case: Box<Case>,
+        case_json: String,
+        idempotency_key: Option<String>,
+        owner: String,
+        at: String,
+        /// `(study id, point index)` of a study's child job.
+        study: Option<(String, u32)>,
+        ack: Option<Ack>,
+    },
+    Started {
+        job_id: String,
+        at: String,
+    },
+    Iteration {
+        job_id: String,
+        event: ProgressEvent,
+    },
+    Finish {
+        job_id: String,
+        status: JobStatus,
+        result: Option<Box<EncodedResult>>,
+        error: Option<String>,
+        at: String,
+        ack: Option<Ack>,
+    },
+    /// A one-row write that tells whether writes succeed (`/healthz`).
+    Probe {
+        at: String,
+        ack: Option<Ack>,
+    },
+    Close,
+}
+
+impl WriteOp {
+    fn is_iteration(&self) -> bool {
+        matches!(self, WriteOp::Iteration { .. })
+    }
+
+    fn take_ack(&mut self) -> Option<Ack> {
+        match self {
+            WriteOp::Insert { ack, .. }
+            | WriteOp::Finish { ack, .. }
+            | WriteOp::Probe { ack, .. } => ack.take(),
+            _ => None,
+        }
+    }
+
+    fn job_id(&self) -> &str {
+        match self {
+            WriteOp::Insert { id, .. } => id,
+            WriteOp::Started { job_id, .. }
+            | WriteOp::Iteration { job_id, .. }
+            | WriteOp::Finish { job_id, .. } => job_id,
+            WriteOp::Probe { .. } | WriteOp::Close => "",
+        }
+    }
+}
+
+/// The outcome of the latest write, for `/healthz`.
+#[derive(Debug, Clone)]
+pub(crate) struct WriteHealth {
+    pub(crate) at: Instant,
+    /// `Some(cause)` while writes fail for lack of storage.
+    pub(crate) failing: Option<String>,
+}
+
+/// Iterations are flushed when this many are pending...
+const BATCH_MAX: usize = 512;
+/// ... or this long after the first one arrived.
+const BATCH_LINGER: Duration = Duration::from_millis(50);
+
+/// What a waiting caller gets from its ack.
+pub(crate) fn wait_ack<E>(r: Result<Result<(), WriteFailure>, E>) -> Result<(), StoreError> {
+    match r {
+        Ok(Ok(())) => Ok(()),
+        Ok(Err(f)) => Err(f.into()),
+        Err(_) => Err(StoreError::WriterGone),
+    }
+}
+
+pub(crate) async fn writer_loop(
+    pool: Pool,
+    mut rx: mpsc::Receiver<WriteOp>,
+    events: broadcast::Sender<StoreEvent>,
+    health: Arc<Mutex<WriteHealth>>,
+) {
+    let mut buf: Vec<WriteOp> = Vec::with_capacity(BATCH_MAX);
+    let mut closing = false;
+    while !closing {
+        if rx.recv_many(&mut buf, BATCH_MAX).await == 0 {
+            break;
+        }
+        // Only iteration rows pending: linger a little to batch more of them.
+        if buf.iter().all(WriteOp::is_iteration) {
+            let deadline = tokio::time::Instant::now() + BATCH_LINGER;
+            while buf.len() < BATCH_MAX && buf.iter().all(WriteOp::is_iteration) {
+                let room = BATCH_MAX - buf.len();
+                tokio::select! {
+                    n = rx.recv_many(&mut buf, room) => if n == 0 { break },
+                    _ = tokio::time::sleep_until(deadline) => break,
+                }
+            }
+        }
+        if let Some(pos) = buf.iter().position(|op| matches!(op, WriteOp::Close)) {
+            closing = true;
+            buf.truncate(pos);
+        }
+        let ops = std::mem::take(&mut buf);
+        apply_batch(&pool, ops, &events, &health).await;
+    }
+    // Drain whatever was sent after Close, if anything.
+    rx.close();
+    let mut rest = Vec::new();
+    while let Ok(op) = rx.try_recv() {
+        if !matches!(op, WriteOp::Close) {
+            rest.push(op);
+        }
+    }
+    if !rest.is_empty() {
+        apply_batch(&pool, rest, &events, &health).await;
+    }
+}
+
+/// Apply `ops` in one transaction; if that fails, apply them one by one, so
+/// that one bad operation does not take the rest of its batch down with it.
+async fn apply_batch(
+    pool: &Pool,
+    mut ops: Vec<WriteOp>,
+    events: &broadcast::Sender<StoreEvent>,
+    health: &Mutex<WriteHealth>,
+) {
+    if ops.is_empty() {
+        return;
+    }
+    let acks: Vec<Option<Ack>> = ops.iter_mut().map(WriteOp::take_ack).collect();
+    let note = |r: &Result<Vec<StoreEvent>, sqlx::Error>| {
+        // A commit proves the storage works; a storage-class failure proves
+        // it does not; any other failure (a bad row) says nothing about it.
+        let failing = match r {
+            Ok(_) => None,
+            Err(e) => match storage_cause(e) {
+                Some(cause) => Some(cause),
+                None => return,
+            },
+        };
+        let mut h = health.lock().unwrap_or_else(|p| p.into_inner());
+        if h.failing.is_some() && failing.is_none() {
+            tracing::info!("storage writable again");
+        }
+        *h = WriteHealth {
+            at: Instant::now(),
+            failing,
+        };
+    };
+    let first = try_apply(pool, &ops).await;
+    note(&first);
+    match first {
+        Ok(published) => {
+            tracing::trace!(ops = ops.len(), "batch committed");
+            publish(events, published, acks);
+        }
+        Err(e) if ops.len() == 1 => {
+            tracing::error!(job_id = ops[0].job_id(), error = %e, "write failed; rolled back");
+            nack(acks, &e);
+        }
+        Err(e) if storage_cause(&e).is_some() => {
+            // The storage, not an operation, failed: one by one would fail the same way.
+            tracing::error!(ops = ops.len(), error = %e, "write batch failed: storage unavailable; rolled back");
+            nack(acks, &e);
+        }
+        Err(e) => {
+            tracing::warn!(ops = ops.len(), error = %e, "write batch failed; retrying its operations one by one");
+            for (op, ack) in ops.iter().zip(acks) {
+                let r = try_apply(pool, std::slice::from_ref(op)).await;
+                note(&r);
+                match r {
+                    Ok(published) => publish(events, published, vec![ack]),
+                    Err(e) => {
+                        tracing::error!(job_id = op.job_id(), error = %e, "write failed; rolled back");
+                        nack(vec![ack], &e);
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn publish(
+    events: &broadcast::Sender<StoreEvent>,
+    published: Vec<StoreEvent>,
+    acks: Vec<Option<Ack>>,
+) {
+    for ev in published {
+        let _ = events.send(ev);
+    }
+    for ack in acks.into_iter().flatten() {
+        let _ = ack.send(Ok(()));
+    }
+}
+
+fn nack(acks: Vec<Option<Ack>>, e: &sqlx::Error) {
+    let failure = WriteFailure::of(e);
+    for ack in acks.into_iter().flatten() {
+        let _ = ack.send(Err(failure.clone()));
+    }
+}
+
+fn status_event(job_id: &str, event_id: u64, status: JobStatus) -> StoreEvent {
+    StoreEvent {
+        job_id: job_id.into(),
+        event_id,
+        kind: EventKind::Status {
+            status,
+            result_summary: None,
+            done_id: None,
+        },
+    }
+}
+
+/// Finite values only: SQLite turns NaN into NULL anyway; keep infinities as NULL too.
+pub(crate) fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>, sqlx::Error> {
+    let mut published: Vec<StoreEvent> = Vec::with_capacity(ops.len());
+    let mut tx = pool.begin_write().await?;
+    let mut last_progress: HashMap<&str, &ProgressEvent> = HashMap::new();
+    for op in ops {
+        match op {
+            WriteOp::Insert {
+                id,
+                case,
+                case_json,
+                idempotency_key,
+                owner,
+                at,
+                study,
+                ..
+            } => {
+                on_tx!(&mut tx, c => sqlx::query(
+                    "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at,
+                       idempotency_key, owner, study_id, study_index)
+                     VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11)",
+                )
+                .bind(id)
+                .bind(&case.name)
+                .bind(case.problem.as_str())
+                .bind(JobStatus::Queued)
+                .bind(case_json)
+                .bind(case.warm_start.as_ref().map(|w| w.job_id.clone()))
+                .bind(at)
+                .bind(idempotency_key)
+                .bind(owner)
+                .bind(study.as_ref().map(|s| s.0.clone()))
+                .bind(study.as_ref().map(|s| i64::from(s.1)))
+                .execute(&mut *c)
+                .await.map(|r| r.rows_affected()))?;
+                team::record_tx(
+                    &mut tx,
+                    ResourceKind::Job,
+                    id,
+                    at,
+                    owner,
+                    Action::Submit,
+                    None,
+                )
+                .await?;
+                let event_id = insert_transition(&mut tx, id, 0, JobStatus::Queued, at).await?;
+                published.push(status_event(id, event_id, JobStatus::Queued));
+            }
+            WriteOp::Started { job_id, at } => {
+                let next = next_iteration_tx(&mut tx, job_id).await?;
+                on_tx!(&mut tx, c => sqlx::query(
+                    "UPDATE jobs SET status = $1, started_at = $2, finished_at = NULL,
+                     attempts = attempts + 1 WHERE id = $3",
+                )
+                .bind(JobStatus::Running)
+                .bind(at)
+                .bind(job_id)
+                .execute(&mut *c)
+                .await.map(|r| r.rows_affected()))?;
+                let event_id =
+                    insert_transition(&mut tx, job_id, next, JobStatus::Running, at).await?;
+                published.push(status_event(job_id, event_id, JobStatus::Running));
+            }
+            WriteOp::Iteration { job_id, event: e } => {
+                insert_iteration_tx(&mut tx, job_id, e).await?;
+                published.push(StoreEvent {
+                    job_id: job_id.as_str().into(),
+                    event_id: progress_event_id(e.iteration),
+                    kind: EventKind::Progress(Arc::new(e.clone())),
+                });
+                last_progress.insert(job_id, e);
+            }
+            WriteOp::Finish {
+                job_id,
+                status,
+                result,
+                error,
+                at,
+                ..
+            } => {
+                let next = next_iteration_tx(&mut tx, job_id).await?;
+                let (mass, max_q) = match &result {
+                    Some(r) => (r.mass_kg, r.max_q_pa),
+                    None => (None, None),
+                };
+                on_tx!(&mut tx, c => sqlx::query(
+                    "UPDATE jobs SET status = $1, finished_at = $2, mass_kg = $3, max_q_pa = $4, error = $5
+                     WHERE id = $6",
+                )
+                .bind(status)
+                .bind(at)
+                .bind(mass)
+                .bind(max_q)
+                .bind(error)
+                .bind(job_id)
+                .execute(&mut *c)
+                .await.map(|r| r.rows_affected()))?;
+                let mut summary = None;
+                if let Some(r) = &result {
+                    on_tx!(&mut tx, c => sqlx::query(
+                        "INSERT INTO results (job_id, encoding, data, summary_json)
+                         VALUES ($1, $2, $3, $4)
+                         ON CONFLICT (job_id) DO UPDATE SET encoding = excluded.encoding,
+                           data = excluded.data, summary_json = excluded.summary_json",
+                    )
+                    .bind(job_id)
+                    .bind(blob::DEFLATE)
+                    .bind(&r.data)
+                    .bind(&r.summary_json)
+                    .execute(&mut *c)
+                    .await.map(|r| r.rows_affected()))?;
+                    summary = Some(r.summary.clone());
+                }
+                let event_id = insert_transition(&mut tx, job_id, next, *status, at).await?;
+                published.push(StoreEvent {
+                    job_id: job_id.as_str().into(),
+                    event_id,
+                    kind: EventKind::Status {
+                        status: *status,
+                        result_summary: summary,
+                        done_id: Some(done_event_id(next)),
+                    },
+                });
+            }
+            WriteOp::Probe { at, .. } => {
+                on_tx!(&mut tx, c => sqlx::query(
+                    "INSERT INTO health (id, at) VALUES (1, $1)
+                     ON CONFLICT (id) DO UPDATE SET at = excluded.at",
+                )
+                .bind(at)
+                .execute(&mut *c)
+                .await.map(|r| r.rows_affected()))?;
+            }
+            WriteOp::Close => {}
+        }
+    }
+    for (job_id, e) in &last_progress {
+        on_tx!(&mut tx, c => sqlx::query(
+            "UPDATE jobs SET progress_iteration = $1, progress_cost = $2, progress_psi_norm = $3,
+             progress_gamma = $4 WHERE id = $5 AND (progress_iteration IS NULL OR progress_iteration <= $1)",
+        )
+        .bind(i64::from(e.iteration))
+        .bind(finite(e.cost))
+        .bind(finite(e.psi_norm))
+        .bind(finite(e.gamma))
+        .bind(*job_id)
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
+    }
+    tx.commit().await?;
+    Ok(published)
+}
