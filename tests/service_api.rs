@@ -10,10 +10,9 @@ use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(120);
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn submit_follow_sse_to_done_then_result_and_iterations() {
+async fn submit_follow_sse_to_done_then_result_and_iterations(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("jobs.db"), 1);
+    let s = Server::start(&backend.db(dir.path(), "jobs.db").await, 1);
     let c = client();
 
     let (st, health) = get_json(&c, &s.url("/healthz")).await;
@@ -188,10 +187,9 @@ async fn submit_follow_sse_to_done_then_result_and_iterations() {
     assert_eq!(late_evs.last().unwrap().id, done.id);
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn list_filters_and_pagination() {
+async fn list_filters_and_pagination(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("jobs.db"), 1);
+    let s = Server::start(&backend.db(dir.path(), "jobs.db").await, 1);
     let c = client();
     let mut ids = Vec::new();
     for i in 0..5 {
@@ -301,10 +299,9 @@ async fn list_filters_and_pagination() {
     assert_eq!((st, e["field"].as_str()), (400, Some("limit")));
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn cancel_queued_and_running_jobs() {
+async fn cancel_queued_and_running_jobs(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("jobs.db"), 1);
+    let s = Server::start(&backend.db(dir.path(), "jobs.db").await, 1);
     let c = client();
     let running = submit(&c, &s, &very_long_case("long")).await["id"]
         .as_str()
@@ -384,10 +381,9 @@ async fn cancel_queued_and_running_jobs() {
     assert_eq!(q["total"], 2);
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn invalid_inputs_are_refused() {
+async fn invalid_inputs_are_refused(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("jobs.db"), 1);
+    let s = Server::start(&backend.db(dir.path(), "jobs.db").await, 1);
     let c = client();
 
     let post_raw = |body: Vec<u8>| {
@@ -493,10 +489,9 @@ async fn invalid_inputs_are_refused() {
     assert_eq!(r.status().as_u16(), 202);
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn warm_start_from_a_finished_job() {
+async fn warm_start_from_a_finished_job(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("jobs.db"), 1);
+    let s = Server::start(&backend.db(dir.path(), "jobs.db").await, 1);
     let c = client();
     let first = submit(&c, &s, &case("cold", 30)).await["id"]
         .as_str()
@@ -533,11 +528,10 @@ async fn warm_start_from_a_finished_job() {
     );
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn sse_last_event_id_resumes_without_gaps() {
+async fn sse_last_event_id_resumes_without_gaps(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
     let s = Server::start_with(
-        &dir.path().join("jobs.db"),
+        &backend.db(dir.path(), "jobs.db").await,
         1,
         &["--sse-keepalive-secs", "1"],
     );
@@ -604,11 +598,10 @@ async fn sse_last_event_id_resumes_without_gaps() {
     );
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn sse_sends_keep_alives_while_waiting() {
+async fn sse_sends_keep_alives_while_waiting(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
     let s = Server::start_with(
-        &dir.path().join("jobs.db"),
+        &backend.db(dir.path(), "jobs.db").await,
         1,
         &["--sse-keepalive-secs", "1"],
     );
@@ -650,3 +643,13 @@ async fn sse_sends_keep_alives_while_waiting() {
         .unwrap();
     assert_eq!(r.status().as_u16(), 202);
 }
+
+both_backends!(
+    submit_follow_sse_to_done_then_result_and_iterations,
+    list_filters_and_pagination,
+    cancel_queued_and_running_jobs,
+    invalid_inputs_are_refused,
+    warm_start_from_a_finished_job,
+    sse_last_event_id_resumes_without_gaps,
+    sse_sends_keep_alives_while_waiting,
+);

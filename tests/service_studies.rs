@@ -85,10 +85,9 @@ fn rfc3339_s(t: &str) -> f64 {
     h * 3600.0 + m * 60.0 + s
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn bad_studies_are_refused_naming_the_field_and_nothing_is_queued() {
+async fn bad_studies_are_refused_naming_the_field_and_nothing_is_queued(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("s.db"), 1);
+    let s = Server::start(&backend.db(dir.path(), "s.db").await, 1);
     let c = client();
     let grid = |params: Value| {
         json!({"name": "bad", "base_case": glide(3),
@@ -153,10 +152,9 @@ async fn bad_studies_are_refused_naming_the_field_and_nothing_is_queued() {
     assert_eq!(st, 404);
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one() {
+async fn a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("s.db"), 2);
+    let s = Server::start(&backend.db(dir.path(), "s.db").await, 2);
     let c = client();
     let mut base = glide(30);
     base["wind"] = json!({"profile": "least_extreme", "scale": 1.0, "direction": "head"});
@@ -282,10 +280,9 @@ async fn a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one() {
     assert_eq!(none["total"], 0);
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_chained_grid_warm_starts_each_point_from_its_predecessor() {
+async fn a_chained_grid_warm_starts_each_point_from_its_predecessor(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("s.db"), 2);
+    let s = Server::start(&backend.db(dir.path(), "s.db").await, 2);
     let c = client();
     let body = json!({
         "name": "glide Qmax chain",
@@ -329,10 +326,9 @@ async fn a_chained_grid_warm_starts_each_point_from_its_predecessor() {
     }
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_threshold_study_finds_the_largest_tail_wind_by_continuation() {
+async fn a_threshold_study_finds_the_largest_tail_wind_by_continuation(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("s.db"), 2);
+    let s = Server::start(&backend.db(dir.path(), "s.db").await, 2);
     let c = client();
     let body = json!({
         "name": "glide most extreme tail wind",
@@ -376,10 +372,9 @@ async fn a_threshold_study_finds_the_largest_tail_wind_by_continuation() {
     );
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn cancel_stops_queued_and_running_points_and_keeps_finished_ones() {
+async fn cancel_stops_queued_and_running_points_and_keeps_finished_ones(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = Server::start(&dir.path().join("s.db"), 1);
+    let s = Server::start(&backend.db(dir.path(), "s.db").await, 1);
     let c = client();
     let mut base = very_long_case("cancel me");
     base["solver"]["step_s"] = json!(0.01);
@@ -435,3 +430,11 @@ async fn cancel_stops_queued_and_running_points_and_keeps_finished_ones() {
     let j = wait_finished(&c, &s, &j, T).await;
     assert_ne!(j["status"], "cancelled");
 }
+
+both_backends!(
+    bad_studies_are_refused_naming_the_field_and_nothing_is_queued,
+    a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one,
+    a_chained_grid_warm_starts_each_point_from_its_predecessor,
+    a_threshold_study_finds_the_largest_tail_wind_by_continuation,
+    cancel_stops_queued_and_running_points_and_keeps_finished_ones,
+);

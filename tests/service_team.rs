@@ -1,5 +1,5 @@
 //! Team use (issue 13) end to end: the real binary with `--auth on`, a real
-//! SQLite file, tokens made by the real `edlopt token create`, real HTTP.
+//! SQLite file or PostgreSQL database, tokens made by the real `edlopt token create`, real HTTP.
 
 mod common;
 
@@ -11,7 +11,7 @@ use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(120);
 
-fn start_auth(db: &Path, workers: usize) -> Server {
+fn start_auth(db: impl Into<Db>, workers: usize) -> Server {
     Server::start_with(db, workers, &["--auth", "on"])
 }
 
@@ -46,10 +46,9 @@ fn list_ids(v: &Value) -> Vec<String> {
         .collect()
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn tokens_roles_and_ownership() {
+async fn tokens_roles_and_ownership(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("team.db");
+    let db = backend.db(dir.path(), "team.db").await;
     // The token commands work on a database no server has opened yet.
     let viewer = create_token(&db, "vera", "viewer");
     let ann = create_token(&db, "ann", "editor");
@@ -219,10 +218,9 @@ async fn wait_finished_as(c: &reqwest::Client, s: &Server, id: &str) -> Value {
     .await
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn annotations_versions_delete_and_gc() {
+async fn annotations_versions_delete_and_gc(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("team.db");
+    let db = backend.db(dir.path(), "team.db").await;
     let ann = create_token(&db, "ann", "editor");
     let s = start_auth(&db, 1);
     let ca = client_as(&ann);
@@ -334,18 +332,18 @@ async fn annotations_versions_delete_and_gc() {
 
     // The solver was stopped: the row says cancelled (read the file directly later).
     // `edlopt gc` beside the running server purges the deleted job and nothing else.
-    let dbs = db.to_str().unwrap();
+    let dbs = db.as_str();
     let (ok, out, err) = run_cli(&["gc", "--database", dbs, "--deleted-older-than", "30d"]);
     assert!(ok, "{err}");
     assert!(out.contains("purged 0 deleted"), "{out}");
-    assert_eq!(count(&db, "SELECT COUNT(*) FROM jobs").await, 2);
+    assert_eq!(db.scalar("SELECT COUNT(*) FROM jobs").await, 2);
     let (ok, out, err) = run_cli(&["gc", "--database", dbs, "--deleted-older-than", "0s"]);
     assert!(ok, "{err}");
     assert!(
         out.contains("purged 1 deleted job(s) and 0 finished"),
         "{out}"
     );
-    assert_eq!(count(&db, "SELECT COUNT(*) FROM jobs").await, 1);
+    assert_eq!(db.scalar("SELECT COUNT(*) FROM jobs").await, 1);
     for table in ["iterations", "transitions", "results", "history", "tags"] {
         let col = if matches!(table, "history" | "tags") {
             "resource_id"
@@ -353,9 +351,9 @@ async fn annotations_versions_delete_and_gc() {
             "job_id"
         };
         let q = format!("SELECT COUNT(*) FROM {table} WHERE {col} = '{gone}'");
-        assert_eq!(count(&db, &q).await, 0, "{table}");
+        assert_eq!(db.scalar(&q).await, 0, "{table}");
         let q = format!("SELECT COUNT(*) FROM {table} WHERE {col} = '{keep}'");
-        assert!(count(&db, &q).await > 0, "{table} of the kept job");
+        assert!(db.scalar(&q).await > 0, "{table} of the kept job");
     }
     let j = get_as(&ca, &s, &format!("/v1/jobs/{keep}")).await;
     assert_eq!(j["note"], "second edit");
@@ -372,25 +370,9 @@ async fn wait_iterations_as(c: &reqwest::Client, s: &Server, id: &str) {
     .await
 }
 
-/// A scalar query on the database file (read-only, beside the server).
-async fn count(db: &Path, sql: &str) -> i64 {
-    use sqlx::Connection;
-    let opts = sqlx::sqlite::SqliteConnectOptions::new()
-        .filename(db)
-        .read_only(true);
-    let mut conn = sqlx::SqliteConnection::connect_with(&opts).await.unwrap();
-    let n: i64 = sqlx::query_scalar(sqlx::AssertSqlSafe(sql.to_string()))
-        .fetch_one(&mut conn)
-        .await
-        .unwrap();
-    conn.close().await.unwrap();
-    n
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn first_start_admin_token_http_management_and_revocation() {
+async fn first_start_admin_token_http_management_and_revocation(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("team.db");
+    let db = backend.db(dir.path(), "team.db").await;
     let s = start_auth(&db, 1);
     // No token in the database: `serve` made `admin` and printed it once on stderr.
     let log = poll(Duration::from_secs(10), "the admin token", || async {
@@ -482,14 +464,7 @@ async fn first_start_admin_token_http_management_and_revocation() {
     );
 
     // The database keeps the SHA-256, never the token.
-    let raw = std::fs::read(&db).unwrap();
-    let wal = std::fs::read(db.with_extension("db-wal")).unwrap_or_default();
-    for bytes in [&raw, &wal] {
-        assert!(
-            !bytes.windows(eve.len()).any(|w| w == eve.as_bytes()),
-            "token stored in clear"
-        );
-    }
+    assert!(!db.stores_secret(&eve).await, "token stored in clear");
 
     // A revoked token: 401 at once, over HTTP ...
     assert_eq!(get_as(&ce, &s, "/v1/jobs").await["total"], 0);
@@ -500,7 +475,7 @@ async fn first_start_admin_token_http_management_and_revocation() {
     let (st, _) = status_of(cr.delete(s.url("/v1/tokens/eve"))).await;
     assert_eq!(st, 404);
     // ... and by the CLI beside the running server.
-    let dbs = db.to_str().unwrap();
+    let dbs = db.as_str();
     let fred = create_token(&db, "fred", "viewer");
     let cf = client_as(&fred);
     assert_eq!(get_as(&cf, &s, "/v1/jobs").await["total"], 0);
@@ -529,10 +504,9 @@ async fn first_start_admin_token_http_management_and_revocation() {
     assert!(!ok && err.contains("exists"), "{err}");
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn export_and_checked_import() {
+async fn export_and_checked_import(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("a.db");
+    let db = backend.db(dir.path(), "a.db").await;
     let ann = create_token(&db, "ann", "editor");
     let s = start_auth(&db, 1);
     let ca = client_as(&ann);
@@ -568,7 +542,7 @@ async fn export_and_checked_import() {
     }
 
     // Another server, another team: a viewer may not import, an editor may.
-    let db2 = dir.path().join("b.db");
+    let db2 = backend.db(dir.path(), "b.db").await;
     let viewer = create_token(&db2, "vic", "viewer");
     let bea = create_token(&db2, "bea", "editor");
     let s2 = start_auth(&db2, 1);
@@ -714,11 +688,10 @@ async fn a_single_user_database_is_upgraded_in_place() {
     );
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn auth_off_serves_one_person_as_local() {
+async fn auth_off_serves_one_person_as_local(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
     // The harness default is `EDLOPT_AUTH=off`.
-    let s = Server::start(&dir.path().join("solo.db"), 1);
+    let s = Server::start(&backend.db(dir.path(), "solo.db").await, 1);
     let c = client();
     let created = submit(&c, &s, &case("solo", 2)).await;
     assert_eq!(created["owner"], "local");
@@ -733,10 +706,9 @@ async fn auth_off_serves_one_person_as_local() {
     );
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn dashboard_session_cookie_csrf_and_security_headers() {
+async fn dashboard_session_cookie_csrf_and_security_headers(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("team.db");
+    let db = backend.db(dir.path(), "team.db").await;
     let ann = create_token(&db, "ann", "editor");
     let s = start_auth(&db, 1);
     let c = client();
@@ -854,8 +826,17 @@ async fn dashboard_session_cookie_csrf_and_security_headers() {
         .to_string();
     let (st, _) = status_of(c.get(s.url("/v1/jobs")).header("Cookie", &cookie)).await;
     assert_eq!(st, 200);
-    let (ok, _, err) = run_cli(&["token", "revoke", "--database", db.to_str().unwrap(), "ann"]);
+    let (ok, _, err) = run_cli(&["token", "revoke", "--database", db.as_str(), "ann"]);
     assert!(ok, "{err}");
     let (st, _) = status_of(c.get(s.url("/v1/jobs")).header("Cookie", &cookie)).await;
     assert_eq!(st, 401);
 }
+
+both_backends!(
+    tokens_roles_and_ownership,
+    annotations_versions_delete_and_gc,
+    first_start_admin_token_http_management_and_revocation,
+    export_and_checked_import,
+    auth_off_serves_one_person_as_local,
+    dashboard_session_cookie_csrf_and_security_headers,
+);

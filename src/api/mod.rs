@@ -11,7 +11,6 @@ pub mod sse;
 pub mod studies;
 pub mod tokens;
 
-use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Duration;
 
@@ -31,8 +30,8 @@ use tracing::{Level, info, warn};
 pub use error::ApiError;
 
 use crate::jobs::{JobQueue, WorkerPool};
-use crate::store::Store;
 use crate::store::lock::DbLock;
+use crate::store::{DatabaseUrl, Store};
 pub use http::HostPolicy;
 
 /// The OpenAPI description served at `/openapi.yaml`.
@@ -44,9 +43,14 @@ pub struct ServeArgs {
     /// Address to bind (port 0 picks a free port; the bound address is printed).
     #[arg(long, env = "EDLOPT_BIND", default_value = "127.0.0.1:8080")]
     pub bind: String,
-    /// SQLite database file (created and migrated if needed).
+    /// The database: a SQLite file (a path or `sqlite:PATH`; created if
+    /// needed, one server per file) or `postgres://USER@HOST:PORT/DB` (many
+    /// nodes, docs/scale.md). Migrated at start.
     #[arg(long, env = "EDLOPT_DATABASE", default_value = "./edlopt.db")]
-    pub database: PathBuf,
+    pub database: DatabaseUrl,
+    /// Connections this node opens to PostgreSQL (unused with SQLite).
+    #[arg(long, env = "EDLOPT_DB_POOL_SIZE", default_value_t = crate::store::DEFAULT_PG_POOL_SIZE)]
+    pub db_pool_size: u32,
     /// Worker threads solving jobs [default: number of cores].
     #[arg(long, env = "EDLOPT_WORKERS")]
     pub workers: Option<usize>,
@@ -291,20 +295,26 @@ pub async fn serve(
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .max(1);
-    // Before anything touches the file: a second server must not re-queue
-    // the first one's running jobs.
-    let lock = DbLock::acquire(&args.database)?;
-    info!(lock = %lock.path().display(), "database locked for this process");
-    let (store, writer) = Store::open(&args.database)
+    // SQLite: before anything touches the file, a second server must not
+    // re-queue the first one's running jobs.
+    let lock = match &args.database {
+        DatabaseUrl::Sqlite(path) => {
+            let lock = DbLock::acquire(path)?;
+            info!(lock = %lock.path().display(), "database locked for this process");
+            Some(lock)
+        }
+        DatabaseUrl::Postgres(_) => None,
+    };
+    let (store, writer) = Store::connect_with(&args.database, args.db_pool_size)
         .await
-        .with_context(|| format!("opening database {}", args.database.display()))?;
+        .with_context(|| format!("opening database {}", args.database))?;
     let (queued, requeued) = store.recover().await.context("recovering the queue")?;
     for id in &requeued {
         info!(job_id = %id, "job was running when the service stopped: re-queued");
     }
     let requeued = requeued.len();
     info!(
-        database = %args.database.display(),
+        database = %args.database,
         queued = queued.len(),
         requeued,
         workers,

@@ -82,14 +82,21 @@ pub(crate) async fn insert_iteration_tx(
     .bind(finite(e.max_q_pa))
     .bind(&e.phase)
     .execute(&mut *c)
-    .await)?;
+    .await
+    .map(|_| ()))?;
     Ok(())
 }
 
 /// `WHERE` of a job listing; `$1`…`$8` as bound by [`Store::list`].
 fn list_where(d: Dialect) -> String {
-    let name = d.pick("instr(lower(name), lower($3)) > 0");
-    let tags = d.pick("SELECT value FROM json_each($6)");
+    let name = d.pick(
+        "instr(lower(name), lower($3)) > 0",
+        "strpos(lower(name), lower($3)) > 0",
+    );
+    let tags = d.pick(
+        "SELECT value FROM json_each($6)",
+        "SELECT jsonb_array_elements_text($6::jsonb)",
+    );
     format!(
         "WHERE ($1 IS NULL OR status = $1) AND ($2 IS NULL OR problem = $2)
            AND ($3 IS NULL OR {name})
@@ -326,10 +333,12 @@ impl Store {
         Ok(row.map(Transition::from))
     }
 
-    /// Total database size in bytes (SQLite: the main file's pages, excluding the WAL).
+    /// Total database size in bytes (SQLite: the main file's pages, excluding the WAL;
+    /// PostgreSQL: the whole database).
     pub async fn database_bytes(&self) -> Result<u64, StoreError> {
         let bytes: i64 = on_pool!(&self.pool, p => sqlx::query_scalar(self.pool.dialect().pick(
             "SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()",
+            "SELECT pg_database_size(current_database())",
         ))
         .fetch_one(p)
         .await)?;

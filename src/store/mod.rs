@@ -22,6 +22,7 @@ mod rows;
 pub mod studies;
 pub mod team;
 pub mod time;
+pub mod url;
 mod writer;
 
 use std::path::Path;
@@ -30,6 +31,7 @@ use std::time::{Duration, Instant};
 
 use serde::Serialize;
 use serde_json::Value;
+use sqlx::postgres::PgPoolOptions;
 use sqlx::sqlite::{
     SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteSynchronous,
 };
@@ -46,6 +48,7 @@ pub use events::{
     EventKind, StoreEvent, done_event_id, first_iteration_after_event, progress_event_id,
 };
 pub use time::{now_rfc3339, rfc3339_ago};
+pub use url::DatabaseUrl;
 use writer::{WriteHealth, WriteOp, wait_ack, writer_loop};
 
 /// The latest progress of a job.
@@ -169,12 +172,49 @@ async fn open_sqlite(path: &Path) -> Result<Pool, StoreError> {
     Ok(Pool::Sqlite(pool))
 }
 
+/// Connections per node to PostgreSQL unless told otherwise (docs/scale.md).
+pub const DEFAULT_PG_POOL_SIZE: u32 = 8;
+
+async fn open_postgres(url: &str, pool_size: u32) -> Result<Pool, StoreError> {
+    let pool = PgPoolOptions::new()
+        .max_connections(pool_size.max(2))
+        .acquire_timeout(Duration::from_secs(5))
+        .connect(url)
+        .await?;
+    // sqlx holds an advisory lock while migrating: nodes starting together
+    // migrate once.
+    sqlx::migrate!("migrations/postgres").run(&pool).await?;
+    Ok(Pool::Postgres(pool))
+}
+
 impl Store {
-    /// Open (creating if needed) and migrate the database, start the writer.
+    /// Open (creating if needed) and migrate a SQLite file, start the writer.
     /// Must be called inside a tokio runtime.
     pub async fn open(path: &Path) -> Result<(Store, Writer), StoreError> {
         let pool = open_sqlite(path).await?;
         Ok(Self::start(pool))
+    }
+
+    /// Open and migrate the database `url` names, start the writer.
+    pub async fn connect(url: &DatabaseUrl) -> Result<(Store, Writer), StoreError> {
+        Self::connect_with(url, DEFAULT_PG_POOL_SIZE).await
+    }
+
+    /// As [`Store::connect`], with `pg_pool_size` connections to PostgreSQL.
+    pub async fn connect_with(
+        url: &DatabaseUrl,
+        pg_pool_size: u32,
+    ) -> Result<(Store, Writer), StoreError> {
+        let pool = match url {
+            DatabaseUrl::Sqlite(path) => open_sqlite(path).await?,
+            DatabaseUrl::Postgres(url) => open_postgres(url, pg_pool_size).await?,
+        };
+        Ok(Self::start(pool))
+    }
+
+    /// Whether this store can serve many nodes (PostgreSQL).
+    pub fn is_shared(&self) -> bool {
+        matches!(self.pool, Pool::Postgres(_))
     }
 
     fn start(pool: Pool) -> (Store, Writer) {
@@ -203,6 +243,7 @@ impl Store {
     fn sqlite_pool(&self) -> &SqlitePool {
         match &self.pool {
             Pool::Sqlite(p) => p,
+            Pool::Postgres(_) => panic!("not a SQLite store"),
         }
     }
 

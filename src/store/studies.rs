@@ -14,7 +14,7 @@ use serde_json::Value;
 /// A study's status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
 #[serde(rename_all = "snake_case")]
-#[sqlx(rename_all = "snake_case")]
+#[sqlx(type_name = "TEXT", rename_all = "snake_case")]
 pub enum StudyStatus {
     /// No point has started yet.
     Queued,
@@ -506,6 +506,8 @@ impl Store {
     pub async fn job_wall_s(&self, job_id: &str) -> Result<Option<f64>, StoreError> {
         let sql = self.pool.dialect().pick(
             "SELECT (julianday(finished_at) - julianday(started_at)) * 86400.0 FROM jobs WHERE id = $1",
+            "SELECT EXTRACT(EPOCH FROM finished_at::timestamptz - started_at::timestamptz)::float8
+             FROM jobs WHERE id = $1",
         );
         let row: Option<(Option<f64>,)> = on_pool!(&self.pool, p => sqlx::query_as(sql)
         .bind(job_id)

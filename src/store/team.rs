@@ -19,7 +19,7 @@ use serde_json::Value;
 // table name per enum variant (audited: no user input reaches it).
 use sqlx::AssertSqlSafe;
 
-use super::db::{Tx, on_pool, on_tx};
+use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::jobs::{insert_iteration_tx, insert_transition};
 use super::time::{rfc3339_ago, rfc3339_in};
 use super::writer::finite;
@@ -279,6 +279,9 @@ impl Store {
         let sql = self.pool.dialect().pick(
             "SELECT resource_id, tag FROM tags
              WHERE kind = $1 AND resource_id IN (SELECT value FROM json_each($2)) ORDER BY tag",
+            "SELECT resource_id, tag FROM tags
+             WHERE kind = $1 AND resource_id IN (SELECT jsonb_array_elements_text($2::jsonb))
+             ORDER BY tag",
         );
         let rows: Vec<(String, String)> = on_pool!(&self.pool, p => sqlx::query_as(sql)
         .bind(kind)
@@ -311,9 +314,18 @@ impl Store {
         patch: &AnnotationPatch,
         actor: &str,
     ) -> Result<AnnotateOutcome, StoreError> {
-        // BEGIN IMMEDIATE: the version check and the update see one state,
-        // and a concurrent writer makes us wait (busy timeout), not fail.
+        // The version check and the update see one state: SQLite's BEGIN
+        // IMMEDIATE makes a concurrent writer wait (busy timeout); on
+        // PostgreSQL the row lock does.
         let mut tx = self.pool.begin_write().await?;
+        if self.pool.dialect() == Dialect::Postgres {
+            let sql = format!("SELECT id FROM {} WHERE id = $1 FOR UPDATE", kind.table());
+            on_tx!(&mut tx, c => sqlx::query(AssertSqlSafe(sql))
+                .bind(id)
+                .execute(&mut *c)
+                .await
+    .map(|_| ()))?;
+        }
         let out = annotate_in(&mut tx, kind, id, patch, actor).await?;
         if matches!(out, AnnotateOutcome::Updated(_)) {
             tx.commit().await?;

@@ -1,12 +1,10 @@
-//! `edlopt token …` and `edlopt gc`: work on the database file directly,
+//! `edlopt token …` and `edlopt gc`: work on the database directly,
 //! migrating it if needed, beside a running server or without one.
-
-use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 
 use super::{Role, check_token_name, parse_age};
-use crate::store::Store;
+use crate::store::{DatabaseUrl, Store};
 
 /// `edlopt token` subcommands.
 #[derive(Debug, clap::Subcommand)]
@@ -14,7 +12,7 @@ pub enum TokenCommand {
     /// Create a token; prints it (once) on stdout's last line.
     Create {
         #[arg(long, env = "EDLOPT_DATABASE", default_value = "./edlopt.db")]
-        database: PathBuf,
+        database: DatabaseUrl,
         /// The token's name: jobs it submits are owned by this name.
         #[arg(long)]
         name: String,
@@ -24,12 +22,12 @@ pub enum TokenCommand {
     /// List tokens: name, role, created, last used (never the tokens).
     List {
         #[arg(long, env = "EDLOPT_DATABASE", default_value = "./edlopt.db")]
-        database: PathBuf,
+        database: DatabaseUrl,
     },
     /// Revoke a token at once (its dashboard sessions end too).
     Revoke {
         #[arg(long, env = "EDLOPT_DATABASE", default_value = "./edlopt.db")]
-        database: PathBuf,
+        database: DatabaseUrl,
         name: String,
     },
 }
@@ -38,7 +36,7 @@ pub enum TokenCommand {
 #[derive(Debug, clap::Args)]
 pub struct GcArgs {
     #[arg(long, env = "EDLOPT_DATABASE", default_value = "./edlopt.db")]
-    pub database: PathBuf,
+    pub database: DatabaseUrl,
     /// Purge deleted jobs deleted at least this long ago (e.g. 30d, 12h, 0s).
     #[arg(long)]
     pub deleted_older_than: Option<String>,
@@ -54,10 +52,10 @@ fn runtime() -> Result<tokio::runtime::Runtime> {
         .context("building the tokio runtime")
 }
 
-async fn with_store<T>(path: &Path, f: impl AsyncFnOnce(&Store) -> Result<T>) -> Result<T> {
-    let (store, writer) = Store::open(path)
+async fn with_store<T>(db: &DatabaseUrl, f: impl AsyncFnOnce(&Store) -> Result<T>) -> Result<T> {
+    let (store, writer) = Store::connect(db)
         .await
-        .with_context(|| format!("opening database {}", path.display()))?;
+        .with_context(|| format!("opening database {db}"))?;
     let out = f(&store).await;
     writer.close().await;
     store.close().await;

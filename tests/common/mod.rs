@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use std::io::{BufRead, BufReader};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -14,41 +14,46 @@ use serde_json::{Value, json};
 
 pub const BIN: &str = env!("CARGO_BIN_EXE_edlopt");
 
+pub mod backend;
+#[allow(unused_imports)]
+pub use backend::{Backend, Db};
+
 /// A running `edlopt serve`.
 pub struct Server {
     pub child: Child,
     pub base: String,
-    pub db: PathBuf,
+    pub db: Db,
     pub log: PathBuf,
 }
 
 impl Server {
     /// Start on `db` with `workers` worker threads; waits for the bound address.
-    pub fn start(db: &Path, workers: usize) -> Server {
+    pub fn start(db: impl Into<Db>, workers: usize) -> Server {
         Self::start_with(db, workers, &[])
     }
 
     /// As [`Server::start`], with extra `serve` arguments. The database is
     /// given through `EDLOPT_DATABASE` (the env form of `--database`).
-    pub fn start_with(db: &Path, workers: usize, extra: &[&str]) -> Server {
+    pub fn start_with(db: impl Into<Db>, workers: usize, extra: &[&str]) -> Server {
         Self::start_configured(db, workers, extra, |_| {})
     }
 
     /// As [`Server::start_with`]; `configure` may adjust the command (e.g.
     /// resource limits through `pre_exec`) before it is spawned.
     pub fn start_configured(
-        db: &Path,
+        db: impl Into<Db>,
         workers: usize,
         extra: &[&str],
         configure: impl FnOnce(&mut Command),
     ) -> Server {
-        let log = db.with_extension(format!("log.{}", unique()));
+        let db: Db = db.into();
+        let log = db.log_path(unique());
         let log_file = std::fs::File::create(&log).expect("log file");
         let mut cmd = Command::new(BIN);
         cmd.arg("serve")
             .args(["--bind", "127.0.0.1:0", "--workers", &workers.to_string()])
             .args(extra)
-            .env("EDLOPT_DATABASE", db)
+            .env("EDLOPT_DATABASE", &db)
             // The older tests predate tokens (issue 13): they run in
             // one-person mode unless they pass `--auth on`.
             .env("EDLOPT_AUTH", "off")
@@ -80,7 +85,7 @@ impl Server {
         Server {
             child,
             base,
-            db: db.to_path_buf(),
+            db,
             log,
         }
     }
@@ -331,7 +336,7 @@ pub fn assert_strictly_increasing(ids: &[u64]) {
 pub mod fuzzgen;
 /// `edlopt token create` on `db`: the real command; returns the token (its
 /// stdout's last line).
-pub fn create_token(db: &Path, name: &str, role: &str) -> String {
+pub fn create_token(db: impl AsRef<std::ffi::OsStr>, name: &str, role: &str) -> String {
     let out = Command::new(BIN)
         .args(["token", "create", "--name", name, "--role", role])
         .arg("--database")
