@@ -327,10 +327,9 @@ async fn idempotency_key_returns_the_same_job_across_restarts() {
     assert_eq!(r.json::<Value>().await.unwrap()["id"], id.as_str());
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_second_server_on_the_same_file_refuses_to_start() {
+async fn a_second_server_on_the_same_database_refuses_to_start(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("jobs.db");
+    let db = backend.db(dir.path(), "jobs.db").await;
     let c = client();
     let first = Server::start(&db, 1);
     let id = submit(&c, &first, &endless_case("owned")).await["id"]
@@ -544,3 +543,5 @@ async fn a_result_with_non_finite_values_reads_back_and_breaks_no_figure() {
     let j = wait_finished(&c, &s, &id, T).await;
     assert!(is_terminal(j["status"].as_str().unwrap()), "{j}");
 }
+
+both_backends!(a_second_server_on_the_same_database_refuses_to_start);

@@ -31,6 +31,7 @@ pub use error::ApiError;
 
 use crate::jobs::{JobQueue, WorkerPool};
 use crate::store::lock::DbLock;
+use crate::store::pg_lock::PgServerLock;
 use crate::store::{DatabaseUrl, Store};
 pub use http::HostPolicy;
 
@@ -295,16 +296,21 @@ pub async fn serve(
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .max(1);
-    // SQLite: before anything touches the file, a second server must not
+    // Before anything touches the database, a second server must not
     // re-queue the first one's running jobs.
-    let lock = match &args.database {
+    // Held until the server stops.
+    let (mut file_lock, mut pg_lock) = (None, None);
+    match &args.database {
         DatabaseUrl::Sqlite(path) => {
             let lock = DbLock::acquire(path)?;
             info!(lock = %lock.path().display(), "database locked for this process");
-            Some(lock)
+            file_lock = Some(lock);
         }
-        DatabaseUrl::Postgres(_) => None,
-    };
+        DatabaseUrl::Postgres(url) => {
+            pg_lock = Some(PgServerLock::acquire(url, &args.database.to_string()).await?);
+            info!("database locked for this process (advisory lock)");
+        }
+    }
     let (store, writer) = Store::connect_with(&args.database, args.db_pool_size)
         .await
         .with_context(|| format!("opening database {}", args.database))?;
@@ -384,7 +390,8 @@ pub async fn serve(
     }
     writer.close().await;
     store.close().await;
-    drop(lock);
+    drop(file_lock);
+    drop(pg_lock);
     info!("stopped");
     Ok(())
 }

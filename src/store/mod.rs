@@ -18,6 +18,7 @@ pub mod error;
 pub mod events;
 mod jobs;
 pub mod lock;
+pub mod pg_lock;
 mod rows;
 pub mod studies;
 pub mod team;
