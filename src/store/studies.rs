@@ -4,10 +4,13 @@
 //! short transactions, by the studies coordinator (one task) and the
 //! submit/cancel handlers (under the coordinator's lock).
 
-use super::db::{Tx, on_pool, on_tx};
+use sqlx::AssertSqlSafe;
+
+use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::{Store, StoreError, now_rfc3339};
 use crate::status::JobStatus;
 use crate::study::{DesignRow, PointRow, Start, StudySpec};
+use crate::team::{Action, ResourceKind};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
@@ -61,6 +64,10 @@ pub struct StudyRecord {
     pub created_at: String,
     pub finished_at: Option<String>,
     pub threshold: Option<Value>,
+    /// Team use (issue 13): the same annotations as a job's.
+    pub note: String,
+    pub annotation_version: u32,
+    pub tags: Vec<String>,
 }
 
 /// A point as stored, with its job's current state.
@@ -136,18 +143,31 @@ pub struct StudyEvent {
 pub struct StudyFilter {
     pub status: Option<StudyStatus>,
     pub owner: Option<String>,
+    /// Studies carrying every one of these tags.
+    pub tags: Vec<String>,
     pub limit: u32,
     pub offset: u32,
 }
 
-const STUDY_BY_ID: &str =
-    "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
-     FROM studies WHERE id = $1";
+const STUDY_COLUMNS: &str =
+    "id, name, owner, status, spec_json, created_at, finished_at, threshold_json,
+     note, annotation_version";
 
-const STUDY_LIST: &str =
-    "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json
-     FROM studies WHERE ($1 IS NULL OR status = $1) AND ($2 IS NULL OR owner = $2)
-     ORDER BY seq DESC LIMIT $3 OFFSET $4";
+/// `WHERE` of a study listing: $1 status, $2 owner, $3 number of tags, $4
+/// the tags (JSON), $5 the kind. Deleted studies (issue 13) are invisible to
+/// every read until `edlopt gc` purges them, as deleted jobs are.
+fn study_where(d: Dialect) -> String {
+    let tags = d.pick(
+        "SELECT value FROM json_each($4)",
+        "SELECT jsonb_array_elements_text($4::jsonb)",
+    );
+    format!(
+        "WHERE deleted_at IS NULL AND ($1 IS NULL OR status = $1)
+           AND ($2 IS NULL OR owner = $2)
+           AND ($3 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = $5 AND t.resource_id = studies.id
+                            AND t.tag IN ({tags})) = $3)"
+    )
+}
 
 #[derive(sqlx::FromRow)]
 struct StudyRow {
@@ -159,6 +179,8 @@ struct StudyRow {
     created_at: String,
     finished_at: Option<String>,
     threshold_json: Option<String>,
+    note: String,
+    annotation_version: i64,
 }
 
 impl TryFrom<StudyRow> for StudyRecord {
@@ -176,6 +198,9 @@ impl TryFrom<StudyRow> for StudyRecord {
             created_at: r.created_at,
             finished_at: r.finished_at,
             threshold: r.threshold_json.and_then(|t| serde_json::from_str(&t).ok()),
+            note: r.note,
+            annotation_version: u32::try_from(r.annotation_version).unwrap_or(0),
+            tags: Vec::new(),
         })
     }
 }
@@ -266,22 +291,36 @@ impl Store {
         &self,
         id: &str,
         spec: &StudySpec,
+        owner: &str,
         points: &[NewPoint],
     ) -> Result<(), StoreError> {
         let spec_json =
             serde_json::to_string(spec).map_err(|e| StoreError::Decode(e.to_string()))?;
+        let at = now_rfc3339();
         let mut tx = self.pool.begin_write().await?;
         on_tx!(&mut tx, c => sqlx::query(
-            "INSERT INTO studies (id, name, kind, status, spec_json, created_at) VALUES ($1, $2, $3, $4, $5, $6)",
+            "INSERT INTO studies (id, name, owner, kind, status, spec_json, created_at)
+             VALUES ($1, $2, $3, $4, $5, $6, $7)",
         )
         .bind(id)
         .bind(&spec.name)
+        .bind(owner)
         .bind(spec.kind().as_str())
         .bind(StudyStatus::Queued)
         .bind(&spec_json)
-        .bind(now_rfc3339())
+        .bind(&at)
         .execute(&mut *c)
         .await.map(|r| r.rows_affected()))?;
+        super::team::record_tx(
+            &mut tx,
+            ResourceKind::Study,
+            id,
+            &at,
+            owner,
+            Action::Submit,
+            None,
+        )
+        .await?;
         for p in points {
             insert_point_tx(&mut tx, id, p).await?;
         }
@@ -418,33 +457,64 @@ impl Store {
     }
 
     pub async fn study(&self, id: &str) -> Result<Option<StudyRecord>, StoreError> {
-        let row: Option<StudyRow> = on_pool!(&self.pool, p => sqlx::query_as(STUDY_BY_ID)
+        let sql =
+            format!("SELECT {STUDY_COLUMNS} FROM studies WHERE id = $1 AND deleted_at IS NULL");
+        let row: Option<StudyRow> = on_pool!(&self.pool, p => sqlx::query_as(AssertSqlSafe(sql))
             .bind(id)
             .fetch_optional(p)
             .await)?;
-        row.map(StudyRecord::try_from).transpose()
+        let mut st = row.map(StudyRecord::try_from).transpose()?;
+        if let Some(s) = st.as_mut() {
+            self.fill_study_tags(std::slice::from_mut(s)).await?;
+        }
+        Ok(st)
+    }
+
+    async fn fill_study_tags(&self, studies: &mut [StudyRecord]) -> Result<(), StoreError> {
+        if studies.is_empty() {
+            return Ok(());
+        }
+        let ids: Vec<&str> = studies.iter().map(|s| s.id.as_str()).collect();
+        let mut by_id = self.tags_of(ResourceKind::Study, &ids).await?;
+        for s in studies {
+            s.tags = by_id.remove(&s.id).unwrap_or_default();
+        }
+        Ok(())
     }
 
     /// A page of studies, newest first, and the number matching.
     pub async fn studies(&self, f: &StudyFilter) -> Result<(Vec<StudyRecord>, u64), StoreError> {
-        let rows: Vec<StudyRow> = on_pool!(&self.pool, p => sqlx::query_as(STUDY_LIST)
-            .bind(f.status)
-            .bind(f.owner.as_deref())
+        let mut tags = f.tags.clone();
+        tags.sort();
+        tags.dedup();
+        let tags_json = serde_json::to_string(&tags).unwrap_or_else(|_| "[]".into());
+        let filter = study_where(self.pool.dialect());
+        let list_sql = format!(
+            "SELECT {STUDY_COLUMNS} FROM studies {filter} ORDER BY seq DESC LIMIT $6 OFFSET $7"
+        );
+        let count_sql = format!("SELECT COUNT(*) FROM studies {filter}");
+        macro_rules! bind_filter {
+            ($q:expr) => {
+                $q.bind(f.status)
+                    .bind(f.owner.as_deref())
+                    .bind(tags.len() as i64)
+                    .bind(&tags_json)
+                    .bind(ResourceKind::Study)
+            };
+        }
+        let rows: Vec<StudyRow> = on_pool!(&self.pool, p => bind_filter!(sqlx::query_as(AssertSqlSafe(list_sql)))
             .bind(i64::from(f.limit))
             .bind(i64::from(f.offset))
             .fetch_all(p)
             .await)?;
-        let total: i64 = on_pool!(&self.pool, p => sqlx::query_scalar(
-            "SELECT COUNT(*) FROM studies WHERE ($1 IS NULL OR status = $1) AND ($2 IS NULL OR owner = $2)",
-        )
-        .bind(f.status)
-        .bind(f.owner.as_deref())
-        .fetch_one(p)
-        .await)?;
-        let list = rows
+        let total: i64 = on_pool!(&self.pool, p => bind_filter!(sqlx::query_scalar(AssertSqlSafe(count_sql)))
+            .fetch_one(p)
+            .await)?;
+        let mut list = rows
             .into_iter()
             .map(StudyRecord::try_from)
             .collect::<Result<Vec<_>, _>>()?;
+        self.fill_study_tags(&mut list).await?;
         Ok((list, total.max(0) as u64))
     }
 
@@ -468,9 +538,10 @@ impl Store {
     /// whose jobs ended but were not yet taken in.
     pub async fn active_study_ids(&self) -> Result<Vec<String>, StoreError> {
         Ok(on_pool!(&self.pool, p => sqlx::query_scalar(
-            "SELECT id FROM studies s WHERE s.status IN ($1, $2)
-               OR EXISTS (SELECT 1 FROM study_points p WHERE p.study_id = s.id
-                          AND p.status IS NULL AND p.job_id IS NOT NULL)
+            "SELECT id FROM studies s WHERE s.deleted_at IS NULL
+               AND (s.status IN ($1, $2)
+                    OR EXISTS (SELECT 1 FROM study_points p WHERE p.study_id = s.id
+                               AND p.status IS NULL AND p.job_id IS NOT NULL))
              ORDER BY seq",
         )
         .bind(StudyStatus::Queued)
@@ -532,4 +603,74 @@ async fn insert_point_tx(tx: &mut Tx, study_id: &str, p: &NewPoint) -> Result<()
     .execute(&mut *c)
     .await.map(|r| r.rows_affected()))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use std::time::Duration;
+
+    use super::*;
+    use crate::case::Case;
+
+    /// A deleted study whose running point has not stopped yet stays for the
+    /// next `gc`: its worker still writes that job's end.
+    #[test]
+    fn gc_waits_for_a_deleted_studys_running_point_to_stop() {
+        let rt = tokio::runtime::Runtime::new().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
+        let base = include_str!("../../examples/glide_baseline.json");
+        let spec = StudySpec::from_json(&format!(
+            r#"{{"name": "s", "base_case": {base}, "sweep": {{"kind": "grid",
+                 "parameters": [{{"path": "constraints.q_max_pa", "values": [900]}}]}}}}"#
+        ))
+        .unwrap();
+        let point = NewPoint {
+            index: 0,
+            values: vec![("constraints.q_max_pa".into(), 900.0)],
+            job_id: Some("j0".into()),
+            warm_start_job_id: None,
+            start: None,
+        };
+        rt.block_on(store.insert_study("s1", &spec, "ann", &[point]))
+            .unwrap();
+        let case = Case::from_json(base).unwrap();
+        rt.block_on(store.insert_job_in("j0", &case, "ann", Some(("s1".into(), 0))))
+            .unwrap();
+        store.job_started_blocking("j0").unwrap();
+        rt.block_on(async {
+            while store.job("j0").await.unwrap().unwrap().status != JobStatus::Running {
+                tokio::time::sleep(Duration::from_millis(10)).await;
+            }
+            assert_eq!(store.job("j0").await.unwrap().unwrap().owner, "ann");
+            assert!(
+                store
+                    .soft_delete(ResourceKind::Study, "s1", "ann")
+                    .await
+                    .unwrap()
+            );
+            assert!(
+                store.job("j0").await.unwrap().is_none(),
+                "the child went with it"
+            );
+            let r = store.gc(Some(Duration::ZERO), None).await.unwrap();
+            assert_eq!((r.deleted_studies_purged, r.deleted_jobs_purged), (0, 0));
+            // The worker stops it: now both go.
+            store
+                .finish("j0", JobStatus::Cancelled, None)
+                .await
+                .unwrap();
+            let r = store.gc(Some(Duration::ZERO), None).await.unwrap();
+            assert_eq!((r.deleted_studies_purged, r.deleted_jobs_purged), (1, 1));
+            let left: i64 = sqlx::query_scalar(
+                "SELECT (SELECT COUNT(*) FROM studies) + (SELECT COUNT(*) FROM jobs)
+                      + (SELECT COUNT(*) FROM study_points) + (SELECT COUNT(*) FROM history)",
+            )
+            .fetch_one(store.sqlite_pool())
+            .await
+            .unwrap();
+            assert_eq!(left, 0);
+            writer.close().await;
+        });
+    }
 }

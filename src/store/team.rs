@@ -77,8 +77,10 @@ pub struct HistoryEntry {
 /// What `edlopt gc` removed.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct GcReport {
+    /// Deleted jobs, a deleted study's child jobs included.
     pub deleted_jobs_purged: u64,
     pub finished_jobs_purged: u64,
+    pub deleted_studies_purged: u64,
 }
 
 /// A job to import: finished, with its result and iteration history.
@@ -373,7 +375,8 @@ impl Store {
             .collect())
     }
 
-    /// Mark a live resource deleted; whether it was live.
+    /// Mark a live resource deleted; whether it was live. A study's child
+    /// jobs go with it (each with its own `delete` entry naming the study).
     pub async fn soft_delete(
         &self,
         kind: ResourceKind,
@@ -395,13 +398,20 @@ impl Store {
             return Ok(false);
         }
         record_tx(&mut tx, kind, id, &at, actor, Action::Delete, None).await?;
+        if kind == ResourceKind::Study {
+            delete_children_tx(&mut tx, id, &at, actor).await?;
+        }
         tx.commit().await?;
         Ok(true)
     }
 
-    /// Purge deleted jobs older than `deleted_older_than` and finished jobs
-    /// older than `finished_older_than` (their iterations, transitions,
-    /// results, tags and history with them). Nothing else is touched.
+    /// Purge deleted studies (with their child jobs, points and events) and
+    /// deleted jobs older than `deleted_older_than`, and finished jobs older
+    /// than `finished_older_than` (their iterations, transitions, results,
+    /// tags and history with them). Retention leaves a live study's child
+    /// jobs alone: a study goes whole, by deletion. A deleted job still
+    /// stopping (its worker writes its end yet) waits for a later run, as
+    /// does its study. Nothing else is touched.
     pub async fn gc(
         &self,
         deleted_older_than: Option<Duration>,
@@ -410,18 +420,38 @@ impl Store {
         let mut report = GcReport::default();
         let mut tx = self.pool.begin_write().await?;
         if let Some(age) = deleted_older_than {
-            let ids: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(
-                "SELECT id FROM jobs WHERE deleted_at IS NOT NULL AND deleted_at <= $1",
+            // $2, $3: queued and running (a deleted job still stopping waits
+            // for a later run, as does its study).
+            let studies: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(
+                "SELECT id FROM studies s WHERE deleted_at IS NOT NULL AND deleted_at <= $1
+                 AND NOT EXISTS (SELECT 1 FROM jobs j WHERE j.study_id = s.id
+                                 AND j.status IN ($2, $3))",
             )
             .bind(rfc3339_ago(age))
+            .bind(JobStatus::Queued)
+            .bind(JobStatus::Running)
             .fetch_all(&mut *c)
             .await)?;
-            report.deleted_jobs_purged = purge_jobs_tx(&mut tx, &ids).await?;
+            for id in &studies {
+                report.deleted_jobs_purged += purge_study_tx(&mut tx, id).await?;
+                report.deleted_studies_purged += 1;
+            }
+            let ids: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(
+                "SELECT id FROM jobs WHERE deleted_at IS NOT NULL AND deleted_at <= $1
+                 AND status NOT IN ($2, $3)",
+            )
+            .bind(rfc3339_ago(age))
+            .bind(JobStatus::Queued)
+            .bind(JobStatus::Running)
+            .fetch_all(&mut *c)
+            .await)?;
+            report.deleted_jobs_purged += purge_jobs_tx(&mut tx, &ids).await?;
         }
         if let Some(age) = finished_older_than {
             let ids: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(
                 "SELECT id FROM jobs WHERE status NOT IN ($2, $3)
-                 AND finished_at IS NOT NULL AND finished_at <= $1",
+                 AND finished_at IS NOT NULL AND finished_at <= $1
+                 AND (study_id IS NULL OR study_id NOT IN (SELECT id FROM studies))",
             )
             .bind(rfc3339_ago(age))
             .bind(JobStatus::Queued)
@@ -638,5 +668,69 @@ async fn purge_jobs_tx(tx: &mut Tx, ids: &[String]) -> Result<u64, StoreError> {
             .await.map(|r| r.rows_affected()))?;
         n += res;
     }
+    Ok(n)
+}
+
+/// Mark a deleted study's live child jobs deleted too.
+async fn delete_children_tx(
+    tx: &mut Tx,
+    study_id: &str,
+    at: &str,
+    actor: &str,
+) -> Result<(), StoreError> {
+    let children: Vec<String> = on_tx!(&mut *tx, c => sqlx::query_scalar(
+        "SELECT id FROM jobs WHERE study_id = $1 AND deleted_at IS NULL",
+    )
+    .bind(study_id)
+    .fetch_all(&mut *c)
+    .await)?;
+    let detail = serde_json::json!({"study_id": study_id});
+    for job in &children {
+        on_tx!(&mut *tx, c => sqlx::query("UPDATE jobs SET deleted_at = $1 WHERE id = $2")
+            .bind(at)
+            .bind(job)
+            .execute(&mut *c)
+            .await
+            .map(|_| ()))?;
+        record_tx(
+            tx,
+            ResourceKind::Job,
+            job,
+            at,
+            actor,
+            Action::Delete,
+            Some(&detail),
+        )
+        .await?;
+    }
+    Ok(())
+}
+
+/// Purge one study, its child jobs (returns how many), tags and history;
+/// its points and events go by cascade.
+async fn purge_study_tx(tx: &mut Tx, id: &str) -> Result<u64, StoreError> {
+    let children: Vec<String> = on_tx!(&mut *tx, c => sqlx::query_scalar(
+        "SELECT id FROM jobs WHERE study_id = $1",
+    )
+    .bind(id)
+    .fetch_all(&mut *c)
+    .await)?;
+    let n = purge_jobs_tx(tx, &children).await?;
+    for sql in [
+        "DELETE FROM tags WHERE kind = $1 AND resource_id = $2",
+        "DELETE FROM history WHERE kind = $1 AND resource_id = $2",
+    ] {
+        on_tx!(&mut *tx, c => sqlx::query(sql)
+            .bind(ResourceKind::Study)
+            .bind(id)
+            .execute(&mut *c)
+            .await
+            .map(|_| ()))?;
+    }
+    on_tx!(&mut *tx, c => sqlx::query("DELETE FROM studies WHERE id = $1")
+        .bind(id)
+        .execute(&mut *c)
+        .await
+        .map(|_| ()))?;
     Ok(n)
 }
