@@ -204,8 +204,10 @@ pub struct SolveResult {
 /// constraint-only steps, then cost descent along the constraints. Progress
 /// events carry `Constraint` or `Cost`; `FirstGuess` is what the service
 /// reports for a running job with no iteration yet (docs/service.md).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+/// Stored as text (its snake_case name), as [`crate::status::JobStatus`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
 #[serde(rename_all = "snake_case")]
+#[sqlx(type_name = "TEXT", rename_all = "snake_case")]
 pub enum SolvePhase {
     FirstGuess,
     Constraint,
@@ -225,23 +227,6 @@ impl SolvePhase {
 impl std::fmt::Display for SolvePhase {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.as_str())
-    }
-}
-
-/// A phase name that is none of [`SolvePhase`]'s.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown solve phase `{0}`")]
-pub struct UnknownPhase(pub String);
-
-impl std::str::FromStr for SolvePhase {
-    type Err = UnknownPhase;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "first_guess" => Ok(SolvePhase::FirstGuess),
-            "constraint" => Ok(SolvePhase::Constraint),
-            "cost" => Ok(SolvePhase::Cost),
-            other => Err(UnknownPhase(other.to_string())),
-        }
     }
 }
 
@@ -393,8 +378,8 @@ mod tests {
         ] {
             let json = serde_json::to_string(&p).unwrap();
             assert_eq!(json, format!("\"{}\"", p.as_str()));
-            assert_eq!(p.as_str().parse::<SolvePhase>(), Ok(p));
+            assert_eq!(serde_json::from_str::<SolvePhase>(&json).unwrap(), p);
         }
-        assert!("descent".parse::<SolvePhase>().is_err());
+        assert!(serde_json::from_str::<SolvePhase>("\"descent\"").is_err());
     }
 }

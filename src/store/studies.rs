@@ -4,19 +4,20 @@
 //! short transactions, by the studies coordinator (one task) and the
 //! submit/cancel handlers (under the coordinator's lock).
 
-use serde::{Deserialize, Serialize};
-use serde_json::Value;
-use sqlx::Row;
-use sqlx::sqlite::SqliteRow;
+use sqlx::AssertSqlSafe;
 
+use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::{Store, StoreError, now_rfc3339};
+use crate::status::JobStatus;
 use crate::study::{DesignRow, PointRow, Start, StudySpec};
 use crate::team::{Action, ResourceKind};
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
 
 /// A study's status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
 #[serde(rename_all = "snake_case")]
-#[sqlx(rename_all = "snake_case")]
+#[sqlx(type_name = "TEXT", rename_all = "snake_case")]
 pub enum StudyStatus {
     /// No point has started yet.
     Queued,
@@ -78,25 +79,24 @@ pub struct PointRecord {
     pub warm_start_job_id: Option<String>,
     pub start: Option<Start>,
     /// The point's final status, once the study has taken it in.
-    pub recorded: Option<String>,
+    pub recorded: Option<JobStatus>,
     pub iterations: Option<u32>,
     pub mass_kg: Option<f64>,
     pub max_q_pa: Option<f64>,
     pub design: Option<DesignRow>,
     pub wall_s: Option<f64>,
     /// The job's status (None: no job yet).
-    pub job_status: Option<String>,
+    pub job_status: Option<JobStatus>,
     pub job_mass_kg: Option<f64>,
     pub job_max_q_pa: Option<f64>,
 }
 
 impl PointRecord {
     /// The point's status: recorded, else its job's, else `queued` (not yet due).
-    pub fn status(&self) -> &str {
+    pub fn status(&self) -> JobStatus {
         self.recorded
-            .as_deref()
-            .or(self.job_status.as_deref())
-            .unwrap_or("queued")
+            .or(self.job_status)
+            .unwrap_or(JobStatus::Queued)
     }
 
     pub fn is_final(&self) -> bool {
@@ -109,7 +109,7 @@ impl PointRecord {
             index: self.index,
             values: crate::study::values_json(&self.values),
             job_id: self.job_id.clone(),
-            status: self.status().to_string(),
+            status: self.status(),
             iterations: self.iterations,
             mass_kg: self.mass_kg.or(self.job_mass_kg),
             max_q_pa: self.max_q_pa.or(self.job_max_q_pa),
@@ -149,99 +149,139 @@ pub struct StudyFilter {
     pub offset: u32,
 }
 
-/// Study transactions read, then write: take the write lock up front.
-const IMMEDIATE: &str = "BEGIN IMMEDIATE";
+const STUDY_COLUMNS: &str =
+    "id, name, owner, status, spec_json, created_at, finished_at, threshold_json,
+     note, annotation_version";
 
-// Deleted studies (issue 13) are invisible to every read until `edlopt gc`
-// purges them, as deleted jobs are.
-const STUDY_BY_ID: &str =
-    "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json,
-            note, annotation_version
-     FROM studies WHERE id = ? AND deleted_at IS NULL";
-
-/// ?1 status, ?2 owner, ?3 number of tags, ?4 the tags (JSON), ?5 the kind.
-const STUDY_WHERE: &str = "WHERE deleted_at IS NULL AND (?1 IS NULL OR status = ?1)
-       AND (?2 IS NULL OR owner = ?2)
-       AND (?3 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = ?5 AND t.resource_id = studies.id
-                        AND t.tag IN (SELECT value FROM json_each(?4))) = ?3)";
-
-fn study_from_row(r: &SqliteRow) -> Result<StudyRecord, StoreError> {
-    let id: String = r.get(0);
-    let spec_json: String = r.get(4);
-    let spec: StudySpec = serde_json::from_str(&spec_json)
-        .map_err(|e| StoreError::Decode(format!("spec of study {id}: {e}")))?;
-    let threshold = r
-        .get::<Option<String>, _>(7)
-        .and_then(|t| serde_json::from_str(&t).ok());
-    Ok(StudyRecord {
-        id,
-        name: r.get(1),
-        owner: r.get(2),
-        status: r
-            .try_get::<StudyStatus, _>(3)
-            .map_err(|e| StoreError::Decode(format!("study status: {e}")))?,
-        spec,
-        created_at: r.get(5),
-        finished_at: r.get(6),
-        threshold,
-        note: r.get(8),
-        annotation_version: u32::try_from(r.get::<i64, _>(9)).unwrap_or(0),
-        tags: Vec::new(),
-    })
+/// `WHERE` of a study listing: $1 status, $2 owner, $3 number of tags, $4
+/// the tags (JSON), $5 the kind. Deleted studies (issue 13) are invisible to
+/// every read until `edlopt gc` purges them, as deleted jobs are.
+fn study_where(d: Dialect) -> String {
+    let tags = d.pick(
+        "SELECT value FROM json_each($4)",
+        "SELECT jsonb_array_elements_text($4::jsonb)",
+    );
+    format!(
+        "WHERE deleted_at IS NULL AND ($1 IS NULL OR status = $1)
+           AND ($2 IS NULL OR owner = $2)
+           AND ($3 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = $5 AND t.resource_id = studies.id
+                            AND t.tag IN ({tags})) = $3)"
+    )
 }
 
-fn point_from_row(r: &SqliteRow) -> Result<PointRecord, StoreError> {
-    let values_json: String = r.get(1);
-    let values: Vec<(String, f64)> = serde_json::from_str(&values_json)
-        .map_err(|e| StoreError::Decode(format!("point values: {e}")))?;
-    let recorded: Option<String> = r.get(5);
-    let design = recorded.as_ref().map(|_| DesignRow {
-        cone_half_angle_deg: r.get(9),
-        parachute_diameter_m: r.get(10),
-        switch_time_s: r.get(11),
-    });
-    Ok(PointRecord {
-        index: u32::try_from(r.get::<i64, _>(0)).unwrap_or(0),
-        values,
-        job_id: r.get(2),
-        warm_start_job_id: r.get(3),
-        start: r
-            .get::<Option<String>, _>(4)
-            .as_deref()
-            .and_then(Start::parse),
-        recorded,
-        iterations: r
-            .get::<Option<i64>, _>(6)
-            .and_then(|i| u32::try_from(i).ok()),
-        mass_kg: r.get(7),
-        max_q_pa: r.get(8),
-        design,
-        wall_s: r.get(12),
-        job_status: r.get(13),
-        job_mass_kg: r.get(14),
-        job_max_q_pa: r.get(15),
-    })
+#[derive(sqlx::FromRow)]
+struct StudyRow {
+    id: String,
+    name: String,
+    owner: String,
+    status: StudyStatus,
+    spec_json: String,
+    created_at: String,
+    finished_at: Option<String>,
+    threshold_json: Option<String>,
+    note: String,
+    annotation_version: i64,
+}
+
+impl TryFrom<StudyRow> for StudyRecord {
+    type Error = StoreError;
+
+    fn try_from(r: StudyRow) -> Result<StudyRecord, StoreError> {
+        let spec: StudySpec = serde_json::from_str(&r.spec_json)
+            .map_err(|e| StoreError::Decode(format!("spec of study {}: {e}", r.id)))?;
+        Ok(StudyRecord {
+            id: r.id,
+            name: r.name,
+            owner: r.owner,
+            status: r.status,
+            spec,
+            created_at: r.created_at,
+            finished_at: r.finished_at,
+            threshold: r.threshold_json.and_then(|t| serde_json::from_str(&t).ok()),
+            note: r.note,
+            annotation_version: u32::try_from(r.annotation_version).unwrap_or(0),
+            tags: Vec::new(),
+        })
+    }
+}
+
+/// A point joined with its job (`job_*` columns).
+#[derive(sqlx::FromRow)]
+struct PointRowDb {
+    idx: i64,
+    values_json: String,
+    job_id: Option<String>,
+    warm_start_job_id: Option<String>,
+    start: Option<String>,
+    status: Option<JobStatus>,
+    iterations: Option<i64>,
+    mass_kg: Option<f64>,
+    max_q_pa: Option<f64>,
+    cone_half_angle_deg: Option<f64>,
+    parachute_diameter_m: Option<f64>,
+    switch_time_s: Option<f64>,
+    wall_s: Option<f64>,
+    job_status: Option<JobStatus>,
+    job_mass_kg: Option<f64>,
+    job_max_q_pa: Option<f64>,
+}
+
+impl TryFrom<PointRowDb> for PointRecord {
+    type Error = StoreError;
+
+    fn try_from(r: PointRowDb) -> Result<PointRecord, StoreError> {
+        let values: Vec<(String, f64)> = serde_json::from_str(&r.values_json)
+            .map_err(|e| StoreError::Decode(format!("point values: {e}")))?;
+        let design = r.status.map(|_| DesignRow {
+            cone_half_angle_deg: r.cone_half_angle_deg,
+            parachute_diameter_m: r.parachute_diameter_m,
+            switch_time_s: r.switch_time_s,
+        });
+        Ok(PointRecord {
+            index: u32::try_from(r.idx).unwrap_or(0),
+            values,
+            job_id: r.job_id,
+            warm_start_job_id: r.warm_start_job_id,
+            start: r.start.as_deref().and_then(Start::parse),
+            recorded: r.status,
+            iterations: r.iterations.and_then(|i| u32::try_from(i).ok()),
+            mass_kg: r.mass_kg,
+            max_q_pa: r.max_q_pa,
+            design,
+            wall_s: r.wall_s,
+            job_status: r.job_status,
+            job_mass_kg: r.job_mass_kg,
+            job_max_q_pa: r.job_max_q_pa,
+        })
+    }
+}
+
+#[derive(sqlx::FromRow)]
+struct StudyEventRow {
+    event_id: i64,
+    event: String,
+    data: String,
 }
 
 async fn append_event_tx(
-    tx: &mut sqlx::Transaction<'_, sqlx::Sqlite>,
+    tx: &mut Tx,
     study_id: &str,
     event: &str,
     data: &Value,
 ) -> Result<u64, sqlx::Error> {
-    let next: i64 = sqlx::query_scalar(
-        "SELECT COALESCE(MAX(event_id), 0) + 1 FROM study_events WHERE study_id = ?",
+    let next: i64 = on_tx!(&mut *tx, c => sqlx::query_scalar(
+        "SELECT COALESCE(MAX(event_id), 0) + 1 FROM study_events WHERE study_id = $1",
     )
     .bind(study_id)
-    .fetch_one(&mut **tx)
-    .await?;
-    sqlx::query("INSERT INTO study_events (study_id, event_id, event, data) VALUES (?, ?, ?, ?)")
+    .fetch_one(&mut *c)
+    .await)?;
+    on_tx!(&mut *tx, c => sqlx::query("INSERT INTO study_events (study_id, event_id, event, data) VALUES ($1, $2, $3, $4)")
         .bind(study_id)
         .bind(next)
         .bind(event)
         .bind(data.to_string())
-        .execute(&mut **tx)
-        .await?;
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
     Ok(next.max(0) as u64)
 }
 
@@ -257,9 +297,10 @@ impl Store {
         let spec_json =
             serde_json::to_string(spec).map_err(|e| StoreError::Decode(e.to_string()))?;
         let at = now_rfc3339();
-        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
-        sqlx::query(
-            "INSERT INTO studies (id, name, owner, kind, status, spec_json, created_at) VALUES (?, ?, ?, ?, ?, ?, ?)",
+        let mut tx = self.pool.begin_write().await?;
+        on_tx!(&mut tx, c => sqlx::query(
+            "INSERT INTO studies (id, name, owner, kind, status, spec_json, created_at)
+             VALUES ($1, $2, $3, $4, $5, $6, $7)",
         )
         .bind(id)
         .bind(&spec.name)
@@ -268,8 +309,8 @@ impl Store {
         .bind(StudyStatus::Queued)
         .bind(&spec_json)
         .bind(&at)
-        .execute(&mut *tx)
-        .await?;
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
         super::team::record_tx(
             &mut tx,
             ResourceKind::Study,
@@ -296,7 +337,7 @@ impl Store {
 
     /// Add a point to a study (a threshold attempt).
     pub async fn insert_point(&self, study_id: &str, p: &NewPoint) -> Result<(), StoreError> {
-        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
+        let mut tx = self.pool.begin_write().await?;
         insert_point_tx(&mut tx, study_id, p).await?;
         tx.commit().await?;
         Ok(())
@@ -310,28 +351,28 @@ impl Store {
         job_id: &str,
         warm_start_job_id: Option<&str>,
     ) -> Result<(), StoreError> {
-        sqlx::query(
-            "UPDATE study_points SET job_id = ?, warm_start_job_id = ? WHERE study_id = ? AND idx = ? AND job_id IS NULL",
+        on_pool!(&self.pool, p => sqlx::query(
+            "UPDATE study_points SET job_id = $1, warm_start_job_id = $2 WHERE study_id = $3 AND idx = $4 AND job_id IS NULL",
         )
         .bind(job_id)
         .bind(warm_start_job_id)
         .bind(study_id)
         .bind(i64::from(index))
-        .execute(&self.pool)
-        .await?;
+        .execute(p)
+        .await.map(|r| r.rows_affected()))?;
         Ok(())
     }
 
     /// Take a finished point in: its row, and a `point` event. Returns the event id.
     pub async fn record_point(&self, study_id: &str, row: &PointRow) -> Result<u64, StoreError> {
-        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
+        let mut tx = self.pool.begin_write().await?;
         let d = row.design;
-        let changed = sqlx::query(
-            "UPDATE study_points SET status = ?, iterations = ?, mass_kg = ?, max_q_pa = ?,
-               cone_half_angle_deg = ?, parachute_diameter_m = ?, switch_time_s = ?, wall_s = ?
-             WHERE study_id = ? AND idx = ? AND status IS NULL",
+        let changed = on_tx!(&mut tx, c => sqlx::query(
+            "UPDATE study_points SET status = $1, iterations = $2, mass_kg = $3, max_q_pa = $4,
+               cone_half_angle_deg = $5, parachute_diameter_m = $6, switch_time_s = $7, wall_s = $8
+             WHERE study_id = $9 AND idx = $10 AND status IS NULL",
         )
-        .bind(&row.status)
+        .bind(row.status)
         .bind(row.iterations.map(i64::from))
         .bind(row.mass_kg)
         .bind(row.max_q_pa)
@@ -341,9 +382,8 @@ impl Store {
         .bind(row.wall_s)
         .bind(study_id)
         .bind(i64::from(row.index))
-        .execute(&mut *tx)
-        .await?
-        .rows_affected();
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
         let id = if changed > 0 {
             let data = serde_json::to_value(row).map_err(|e| StoreError::Decode(e.to_string()))?;
             append_event_tx(&mut tx, study_id, "point", &data).await?
@@ -361,21 +401,22 @@ impl Store {
         status: StudyStatus,
         threshold: Option<&Value>,
     ) -> Result<(), StoreError> {
-        let mut tx = self.pool.begin_with(IMMEDIATE).await?;
+        let mut tx = self.pool.begin_write().await?;
         let finished_at = status.is_terminal().then(now_rfc3339);
-        let changed = sqlx::query(
-            "UPDATE studies SET status = ?, finished_at = COALESCE(?, finished_at),
-               threshold_json = COALESCE(?, threshold_json)
-             WHERE id = ? AND status NOT IN ('finished', 'cancelled') AND status <> ?",
+        let changed = on_tx!(&mut tx, c => sqlx::query(
+            "UPDATE studies SET status = $1, finished_at = COALESCE($2, finished_at),
+               threshold_json = COALESCE($3, threshold_json)
+             WHERE id = $4 AND status NOT IN ($6, $7) AND status <> $5",
         )
         .bind(status)
         .bind(finished_at)
         .bind(threshold.map(Value::to_string))
         .bind(study_id)
         .bind(status)
-        .execute(&mut *tx)
-        .await?
-        .rows_affected();
+        .bind(StudyStatus::Finished)
+        .bind(StudyStatus::Cancelled)
+        .execute(&mut *c)
+        .await.map(|r| r.rows_affected()))?;
         if changed > 0 {
             append_event_tx(
                 &mut tx,
@@ -385,11 +426,10 @@ impl Store {
             )
             .await?;
             if status.is_terminal() {
-                let t: Option<String> =
-                    sqlx::query_scalar("SELECT threshold_json FROM studies WHERE id = ?")
+                let t: Option<String> = on_tx!(&mut tx, c => sqlx::query_scalar("SELECT threshold_json FROM studies WHERE id = $1")
                         .bind(study_id)
-                        .fetch_one(&mut *tx)
-                        .await?;
+                        .fetch_one(&mut *c)
+                        .await)?;
                 let t: Value = t
                     .and_then(|t| serde_json::from_str(&t).ok())
                     .unwrap_or(Value::Null);
@@ -408,20 +448,22 @@ impl Store {
 
     /// Store a threshold search's outcome so far.
     pub async fn set_threshold(&self, study_id: &str, t: &Value) -> Result<(), StoreError> {
-        sqlx::query("UPDATE studies SET threshold_json = ? WHERE id = ?")
+        on_pool!(&self.pool, p => sqlx::query("UPDATE studies SET threshold_json = $1 WHERE id = $2")
             .bind(t.to_string())
             .bind(study_id)
-            .execute(&self.pool)
-            .await?;
+            .execute(p)
+            .await.map(|r| r.rows_affected()))?;
         Ok(())
     }
 
     pub async fn study(&self, id: &str) -> Result<Option<StudyRecord>, StoreError> {
-        let row = sqlx::query(STUDY_BY_ID)
+        let sql =
+            format!("SELECT {STUDY_COLUMNS} FROM studies WHERE id = $1 AND deleted_at IS NULL");
+        let row: Option<StudyRow> = on_pool!(&self.pool, p => sqlx::query_as(AssertSqlSafe(sql))
             .bind(id)
-            .fetch_optional(&self.pool)
-            .await?;
-        let mut st = row.map(|r| study_from_row(&r)).transpose()?;
+            .fetch_optional(p)
+            .await)?;
+        let mut st = row.map(StudyRecord::try_from).transpose()?;
         if let Some(s) = st.as_mut() {
             self.fill_study_tags(std::slice::from_mut(s)).await?;
         }
@@ -446,34 +488,31 @@ impl Store {
         tags.sort();
         tags.dedup();
         let tags_json = serde_json::to_string(&tags).unwrap_or_else(|_| "[]".into());
-        // Only the fixed STUDY_WHERE text is interpolated (no user input).
+        let filter = study_where(self.pool.dialect());
         let list_sql = format!(
-            "SELECT id, name, owner, status, spec_json, created_at, finished_at, threshold_json,
-                    note, annotation_version
-             FROM studies {STUDY_WHERE} ORDER BY seq DESC LIMIT ?6 OFFSET ?7"
+            "SELECT {STUDY_COLUMNS} FROM studies {filter} ORDER BY seq DESC LIMIT $6 OFFSET $7"
         );
-        let rows = sqlx::query(sqlx::AssertSqlSafe(list_sql))
-            .bind(f.status)
-            .bind(f.owner.as_deref())
-            .bind(tags.len() as i64)
-            .bind(&tags_json)
-            .bind(ResourceKind::Study)
+        let count_sql = format!("SELECT COUNT(*) FROM studies {filter}");
+        macro_rules! bind_filter {
+            ($q:expr) => {
+                $q.bind(f.status)
+                    .bind(f.owner.as_deref())
+                    .bind(tags.len() as i64)
+                    .bind(&tags_json)
+                    .bind(ResourceKind::Study)
+            };
+        }
+        let rows: Vec<StudyRow> = on_pool!(&self.pool, p => bind_filter!(sqlx::query_as(AssertSqlSafe(list_sql)))
             .bind(i64::from(f.limit))
             .bind(i64::from(f.offset))
-            .fetch_all(&self.pool)
-            .await?;
-        let count_sql = format!("SELECT COUNT(*) FROM studies {STUDY_WHERE}");
-        let total: i64 = sqlx::query_scalar(sqlx::AssertSqlSafe(count_sql))
-            .bind(f.status)
-            .bind(f.owner.as_deref())
-            .bind(tags.len() as i64)
-            .bind(&tags_json)
-            .bind(ResourceKind::Study)
-            .fetch_one(&self.pool)
-            .await?;
+            .fetch_all(p)
+            .await)?;
+        let total: i64 = on_pool!(&self.pool, p => bind_filter!(sqlx::query_scalar(AssertSqlSafe(count_sql)))
+            .fetch_one(p)
+            .await)?;
         let mut list = rows
-            .iter()
-            .map(study_from_row)
+            .into_iter()
+            .map(StudyRecord::try_from)
             .collect::<Result<Vec<_>, _>>()?;
         self.fill_study_tags(&mut list).await?;
         Ok((list, total.max(0) as u64))
@@ -481,32 +520,34 @@ impl Store {
 
     /// A study's points in index order, with their jobs' state.
     pub async fn study_points(&self, study_id: &str) -> Result<Vec<PointRecord>, StoreError> {
-        let rows = sqlx::query(
+        let rows: Vec<PointRowDb> = on_pool!(&self.pool, p => sqlx::query_as(
             "SELECT p.idx, p.values_json, p.job_id, p.warm_start_job_id, p.start, p.status,
                     p.iterations, p.mass_kg, p.max_q_pa, p.cone_half_angle_deg,
                     p.parachute_diameter_m, p.switch_time_s, p.wall_s,
-                    j.status, j.mass_kg, j.max_q_pa
+                    j.status AS job_status, j.mass_kg AS job_mass_kg, j.max_q_pa AS job_max_q_pa
              FROM study_points p LEFT JOIN jobs j ON j.id = p.job_id
-             WHERE p.study_id = ? ORDER BY p.idx",
+             WHERE p.study_id = $1 ORDER BY p.idx",
         )
         .bind(study_id)
-        .fetch_all(&self.pool)
-        .await?;
-        rows.iter().map(point_from_row).collect()
+        .fetch_all(p)
+        .await)?;
+        rows.into_iter().map(PointRecord::try_from).collect()
     }
 
     /// Studies the coordinator must look at: not finished, or with points
     /// whose jobs ended but were not yet taken in.
     pub async fn active_study_ids(&self) -> Result<Vec<String>, StoreError> {
-        Ok(sqlx::query_scalar(
+        Ok(on_pool!(&self.pool, p => sqlx::query_scalar(
             "SELECT id FROM studies s WHERE s.deleted_at IS NULL
-               AND (s.status IN ('queued', 'running')
+               AND (s.status IN ($1, $2)
                     OR EXISTS (SELECT 1 FROM study_points p WHERE p.study_id = s.id
                                AND p.status IS NULL AND p.job_id IS NOT NULL))
              ORDER BY seq",
         )
-        .fetch_all(&self.pool)
-        .await?)
+        .bind(StudyStatus::Queued)
+        .bind(StudyStatus::Running)
+        .fetch_all(p)
+        .await)?)
     }
 
     /// Stored events of a study with id `> after`, in order.
@@ -515,44 +556,43 @@ impl Store {
         study_id: &str,
         after: u64,
     ) -> Result<Vec<StudyEvent>, StoreError> {
-        let rows = sqlx::query(
-            "SELECT event_id, event, data FROM study_events WHERE study_id = ? AND event_id > ? ORDER BY event_id",
+        let rows: Vec<StudyEventRow> = on_pool!(&self.pool, p => sqlx::query_as(
+            "SELECT event_id, event, data FROM study_events WHERE study_id = $1 AND event_id > $2 ORDER BY event_id",
         )
         .bind(study_id)
         .bind(i64::try_from(after).unwrap_or(i64::MAX))
-        .fetch_all(&self.pool)
-        .await?;
+        .fetch_all(p)
+        .await)?;
         Ok(rows
-            .iter()
+            .into_iter()
             .map(|r| StudyEvent {
-                event_id: r.get::<i64, _>(0).max(0) as u64,
-                event: r.get(1),
-                data: r.get(2),
+                event_id: r.event_id.max(0) as u64,
+                event: r.event,
+                data: r.data,
             })
             .collect())
     }
 
     /// Wall time of a finished job (from its start to its end), if known.
     pub async fn job_wall_s(&self, job_id: &str) -> Result<Option<f64>, StoreError> {
-        let row: Option<(Option<f64>,)> = sqlx::query_as(
-            "SELECT (julianday(finished_at) - julianday(started_at)) * 86400.0 FROM jobs WHERE id = ?",
-        )
+        let sql = self.pool.dialect().pick(
+            "SELECT (julianday(finished_at) - julianday(started_at)) * 86400.0 FROM jobs WHERE id = $1",
+            "SELECT EXTRACT(EPOCH FROM finished_at::timestamptz - started_at::timestamptz)::float8
+             FROM jobs WHERE id = $1",
+        );
+        let row: Option<(Option<f64>,)> = on_pool!(&self.pool, p => sqlx::query_as(sql)
         .bind(job_id)
-        .fetch_optional(&self.pool)
-        .await?;
+        .fetch_optional(p)
+        .await)?;
         Ok(row.and_then(|r| r.0))
     }
 }
 
-async fn insert_point_tx(
-    tx: &mut sqlx::Transaction<'_, sqlx::Sqlite>,
-    study_id: &str,
-    p: &NewPoint,
-) -> Result<(), StoreError> {
+async fn insert_point_tx(tx: &mut Tx, study_id: &str, p: &NewPoint) -> Result<(), StoreError> {
     let values = serde_json::to_string(&p.values).map_err(|e| StoreError::Decode(e.to_string()))?;
-    sqlx::query(
+    on_tx!(&mut *tx, c => sqlx::query(
         "INSERT INTO study_points (study_id, idx, values_json, job_id, warm_start_job_id, start)
-         VALUES (?, ?, ?, ?, ?, ?)",
+         VALUES ($1, $2, $3, $4, $5, $6)",
     )
     .bind(study_id)
     .bind(i64::from(p.index))
@@ -560,8 +600,8 @@ async fn insert_point_tx(
     .bind(p.job_id.as_deref())
     .bind(p.warm_start_job_id.as_deref())
     .bind(p.start.map(Start::as_str))
-    .execute(&mut **tx)
-    .await?;
+    .execute(&mut *c)
+    .await.map(|r| r.rows_affected()))?;
     Ok(())
 }
 
@@ -599,7 +639,7 @@ mod tests {
             .unwrap();
         store.job_started_blocking("j0").unwrap();
         rt.block_on(async {
-            while store.job("j0").await.unwrap().unwrap().status != "running" {
+            while store.job("j0").await.unwrap().unwrap().status != JobStatus::Running {
                 tokio::time::sleep(Duration::from_millis(10)).await;
             }
             assert_eq!(store.job("j0").await.unwrap().unwrap().owner, "ann");
@@ -616,14 +656,17 @@ mod tests {
             let r = store.gc(Some(Duration::ZERO), None).await.unwrap();
             assert_eq!((r.deleted_studies_purged, r.deleted_jobs_purged), (0, 0));
             // The worker stops it: now both go.
-            store.finish("j0", "cancelled", None).await.unwrap();
+            store
+                .finish("j0", JobStatus::Cancelled, None)
+                .await
+                .unwrap();
             let r = store.gc(Some(Duration::ZERO), None).await.unwrap();
             assert_eq!((r.deleted_studies_purged, r.deleted_jobs_purged), (1, 1));
             let left: i64 = sqlx::query_scalar(
                 "SELECT (SELECT COUNT(*) FROM studies) + (SELECT COUNT(*) FROM jobs)
                       + (SELECT COUNT(*) FROM study_points) + (SELECT COUNT(*) FROM history)",
             )
-            .fetch_one(&store.pool)
+            .fetch_one(store.sqlite_pool())
             .await
             .unwrap();
             assert_eq!(left, 0);
