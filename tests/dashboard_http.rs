@@ -6,6 +6,7 @@ mod common;
 
 use std::time::Duration;
 
+use common::backend::Backend;
 use common::{Server, client, get_json, submit, wait_finished};
 use eventsource_stream::Eventsource;
 use futures::StreamExt;
@@ -297,10 +298,11 @@ async fn the_list_feed_reports_new_jobs_progress_and_the_end() {
     println!("list feed: statuses {statuses:?}, {progress} progress events");
 }
 
-#[tokio::test]
-async fn the_job_list_sorts_searches_and_reports_live_values() {
+/// The list's search and sort are SQL of each backend's own (the store's
+/// `list.rs`), so this runs on both.
+async fn the_job_list_sorts_searches_and_reports_live_values(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let s = server(&dir, 2);
+    let s = Server::start(&backend.db(dir.path(), "dash.db").await, 2);
     let c = client();
     let mut head = common::case("head wind", 30);
     head["wind"] = json!({"profile": "least_extreme", "scale": 1.0, "direction": "head"});
@@ -340,7 +342,13 @@ async fn the_job_list_sorts_searches_and_reports_live_values() {
         vec![a.clone()]
     );
     assert_eq!(ids(&list("q=700").await.1), vec![a.clone()]);
+    // Case-insensitive; a Q bound compared as a number, not as text.
+    assert_eq!(ids(&list("q=HEAD%20Least").await.1), vec![a.clone()]);
+    assert_eq!(ids(&list("q=700.0").await.1), vec![a.clone()]);
+    assert_eq!(ids(&list("q=7.0e2").await.1), vec![a.clone()]);
+    assert!(ids(&list("q=700.5").await.1).is_empty());
     assert_eq!(ids(&list("q=calm").await.1), vec![b.clone()]);
+    assert_eq!(ids(&list("q=CALM").await.1), vec![b.clone()]);
     assert!(ids(&list("q=calm%20700").await.1).is_empty());
     assert_eq!(list("q=calm%20700").await.1["total"], 0);
     // Sort by final mass both ways; the default is newest first.
@@ -361,6 +369,8 @@ async fn the_job_list_sorts_searches_and_reports_live_values() {
         ids(&list("sort=created").await.1),
         vec![a.clone(), b.clone()]
     );
+    assert_eq!(ids(&list("sort=name").await.1), vec![b.clone(), a.clone()]);
+    assert_eq!(ids(&list("sort=-name").await.1), vec![a.clone(), b.clone()]);
     let (st, e) = list("sort=colour").await;
     assert_eq!(st, 400, "{e}");
     assert_eq!(e["field"], "sort", "{e}");
@@ -380,3 +390,5 @@ async fn the_job_list_sorts_searches_and_reports_live_values() {
     );
     assert!(j["phase"].is_null(), "{j}");
 }
+
+both_backends!(the_job_list_sorts_searches_and_reports_live_values);

@@ -1,10 +1,9 @@
 //! Team use of studies (issues 13 and 14 together) end to end: the real
-//! binary with `--auth on`, a real SQLite file, tokens from the real
+//! binary with `--auth on`, a real SQLite file or PostgreSQL database, tokens from the real
 //! `edlopt token create`, real HTTP, and the real `edlopt gc` beside it.
 
 mod common;
 
-use std::path::Path;
 use std::time::Duration;
 
 use common::*;
@@ -83,21 +82,6 @@ async fn wait_study(c: &reqwest::Client, s: &Server, id: &str) -> Value {
     .await
 }
 
-/// A scalar query on the database file (read-only, beside the server).
-async fn scalar(db: &Path, sql: &str) -> i64 {
-    use sqlx::Connection;
-    let opts = sqlx::sqlite::SqliteConnectOptions::new()
-        .filename(db)
-        .read_only(true);
-    let mut conn = sqlx::SqliteConnection::connect_with(&opts).await.unwrap();
-    let n: i64 = sqlx::query_scalar(sqlx::AssertSqlSafe(sql.to_string()))
-        .fetch_one(&mut conn)
-        .await
-        .unwrap();
-    conn.close().await.unwrap();
-    n
-}
-
 fn sql_list(ids: &[String]) -> String {
     ids.iter()
         .map(|i| format!("'{i}'"))
@@ -105,10 +89,9 @@ fn sql_list(ids: &[String]) -> String {
         .join(",")
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn studies_have_owners_tags_notes_deletion_and_gc() {
+async fn studies_have_owners_tags_notes_deletion_and_gc(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("team-studies.db");
+    let db = backend.db(dir.path(), "team-studies.db").await;
     let vera = client_as(&create_token(&db, "vera", "viewer"));
     let ann = client_as(&create_token(&db, "ann", "editor"));
     let bob = client_as(&create_token(&db, "bob", "editor"));
@@ -325,23 +308,23 @@ async fn studies_have_owners_tags_notes_deletion_and_gc() {
     let a3h = get_as(&vera, &s, &format!("/v1/studies/{a3}/history")).await;
     assert_eq!(a3h["history"][1]["action"], "cancel");
     assert_eq!(a3h["history"][1]["actor"], "ann");
-    let dbs = db.to_str().unwrap();
+    let dbs = db.as_str();
     let list = sql_list(&a2_children);
     assert_eq!(
-        scalar(&db, &format!("SELECT COUNT(*) FROM history WHERE kind = 'study' AND resource_id = '{a2}' AND actor = 'ann' AND action IN ('cancel', 'delete')")).await,
+        db.scalar(&format!("SELECT COUNT(*) FROM history WHERE kind = 'study' AND resource_id = '{a2}' AND actor = 'ann' AND action IN ('cancel', 'delete')")).await,
         2
     );
     assert_eq!(
-        scalar(&db, &format!("SELECT COUNT(*) FROM history WHERE kind = 'job' AND resource_id IN ({list}) AND actor = 'ann' AND action = 'delete'")).await,
+        db.scalar(&format!("SELECT COUNT(*) FROM history WHERE kind = 'job' AND resource_id IN ({list}) AND actor = 'ann' AND action = 'delete'")).await,
         2
     );
     // The running child was stopped, the queued one cancelled.
     poll(T, "a2's children to stop", || async {
-        let n = scalar(
-            &db,
-            &format!("SELECT COUNT(*) FROM jobs WHERE id IN ({list}) AND status = 'cancelled'"),
-        )
-        .await;
+        let n = db
+            .scalar(&format!(
+                "SELECT COUNT(*) FROM jobs WHERE id IN ({list}) AND status = 'cancelled'"
+            ))
+            .await;
         (n == 2).then_some(())
     })
     .await;
@@ -350,7 +333,7 @@ async fn studies_have_owners_tags_notes_deletion_and_gc() {
     let (ok, out, err) = run_cli(&["gc", "--database", dbs, "--deleted-older-than", "30d"]);
     assert!(ok, "{err}");
     assert!(out.contains("purged 0 deleted job(s)"), "{out}");
-    assert_eq!(scalar(&db, "SELECT COUNT(*) FROM studies").await, 4);
+    assert_eq!(db.scalar("SELECT COUNT(*) FROM studies").await, 4);
     // ... then the two deleted studies and their three children go, and nothing else.
     let counts_before = counts(&db, &[&a1, &a3], &a1_children, &keep_job).await;
     let (ok, out, err) = run_cli(&["gc", "--database", dbs, "--deleted-older-than", "0s"]);
@@ -359,8 +342,8 @@ async fn studies_have_owners_tags_notes_deletion_and_gc() {
         out.contains("purged 3 deleted job(s) and 0 finished job(s); 2 deleted study(ies)"),
         "{out}"
     );
-    assert_eq!(scalar(&db, "SELECT COUNT(*) FROM studies").await, 2);
-    assert_eq!(scalar(&db, "SELECT COUNT(*) FROM jobs").await, 4);
+    assert_eq!(db.scalar("SELECT COUNT(*) FROM studies").await, 2);
+    assert_eq!(db.scalar("SELECT COUNT(*) FROM jobs").await, 4);
     let purged = sql_list(&[gone.clone(), vec![a2.clone(), b1.clone()]].concat());
     for (table, col) in [
         ("studies", "id"),
@@ -374,7 +357,7 @@ async fn studies_have_owners_tags_notes_deletion_and_gc() {
         ("tags", "resource_id"),
     ] {
         let q = format!("SELECT COUNT(*) FROM {table} WHERE {col} IN ({purged})");
-        assert_eq!(scalar(&db, &q).await, 0, "{table}");
+        assert_eq!(db.scalar(&q).await, 0, "{table}");
     }
     assert_eq!(
         counts(&db, &[&a1, &a3], &a1_children, &keep_job).await,
@@ -389,7 +372,7 @@ async fn studies_have_owners_tags_notes_deletion_and_gc() {
 }
 
 /// Row counts of the kept studies' and jobs' data, table by table.
-async fn counts(db: &Path, studies: &[&String], children: &[String], job: &str) -> Vec<i64> {
+async fn counts(db: &Db, studies: &[&String], children: &[String], job: &str) -> Vec<i64> {
     let st = sql_list(&studies.iter().map(|s| s.to_string()).collect::<Vec<_>>());
     let jobs = sql_list(&[children.to_vec(), vec![job.to_string()]].concat());
     let mut out = Vec::new();
@@ -403,8 +386,10 @@ async fn counts(db: &Path, studies: &[&String], children: &[String], job: &str) 
         format!("SELECT COUNT(*) FROM results WHERE job_id IN ({jobs})"),
         format!("SELECT COUNT(*) FROM history WHERE resource_id IN ({jobs})"),
     ] {
-        out.push(scalar(db, &q).await);
+        out.push(db.scalar(&q).await);
     }
     assert!(out.iter().all(|&n| n > 0), "kept data exists: {out:?}");
     out
 }
+
+both_backends!(studies_have_owners_tags_notes_deletion_and_gc,);

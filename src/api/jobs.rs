@@ -17,7 +17,7 @@ use super::error::{ApiError, body_or};
 use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
 use crate::result::{ProgressEvent, SolvePhase, TrajectoryOut};
-use crate::store::{JobRecord, JobSort, ListFilter, Progress, STATUSES, SortKey, StoreError};
+use crate::store::{JobRecord, JobSort, JobStatus, ListFilter, Progress, SortKey, StoreError};
 use crate::team::{Action, Identity, ResourceKind, Role};
 
 /// Links of a job.
@@ -54,7 +54,7 @@ pub struct JobSummary<'a> {
     pub id: &'a str,
     pub name: &'a str,
     pub problem: &'a str,
-    pub status: &'a str,
+    pub status: JobStatus,
     pub created_at: &'a str,
     pub started_at: Option<&'a str>,
     pub finished_at: Option<&'a str>,
@@ -78,7 +78,7 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
             id: &r.id,
             name: &r.name,
             problem: &r.problem,
-            status: &r.status,
+            status: r.status,
             created_at: &r.created_at,
             started_at: r.started_at.as_deref(),
             finished_at: r.finished_at.as_deref(),
@@ -98,7 +98,7 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
 /// The phase of a running job. The optimiser reports a phase with each
 /// iteration; before the first one it is searching for its first guess.
 fn running_phase(r: &JobRecord) -> Option<SolvePhase> {
-    if r.status != "running" {
+    if r.status != JobStatus::Running {
         return None;
     }
     Some(match &r.progress {
@@ -175,7 +175,7 @@ fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
     Ok(Some(s.to_string()))
 }
 
-fn created_response(code: StatusCode, id: &str, status: &str, owner: &str) -> Response {
+fn created_response(code: StatusCode, id: &str, status: JobStatus, owner: &str) -> Response {
     let links = links(id);
     let mut headers = HeaderMap::new();
     if let Ok(v) = HeaderValue::from_str(&links.self_) {
@@ -196,7 +196,7 @@ fn replay(rec: &JobRecord, case: &Case) -> Result<Response, ApiError> {
     Ok(created_response(
         StatusCode::OK,
         &rec.id,
-        &rec.status,
+        rec.status,
         &rec.owner,
     ))
 }
@@ -287,7 +287,7 @@ pub async fn submit(
     Ok(created_response(
         StatusCode::CREATED,
         &id,
-        "queued",
+        JobStatus::Queued,
         &who.name,
     ))
 }
@@ -338,15 +338,17 @@ pub async fn list(
     Query(pairs): Query<Vec<(String, String)>>,
 ) -> Result<Json<Value>, ApiError> {
     let (tags, q) = tag_params(pairs)?;
-    let status = param(&q, "status");
-    if let Some(s) = status
-        && !STATUSES.contains(&s)
-    {
-        return Err(ApiError::BadQuery {
-            field: "status".into(),
-            message: format!("unknown status {s:?}; expected one of {STATUSES:?}"),
-        });
-    }
+    let status = param(&q, "status")
+        .map(|s| {
+            JobStatus::parse(s).ok_or_else(|| ApiError::BadQuery {
+                field: "status".into(),
+                message: format!(
+                    "unknown status {s:?}; expected one of {:?}",
+                    JobStatus::ALL.map(JobStatus::as_str)
+                ),
+            })
+        })
+        .transpose()?;
     let problem = param(&q, "problem");
     if let Some(p) = problem
         && !["glide", "glide_parachute"].contains(&p)
@@ -361,7 +363,7 @@ pub async fn list(
     let sort = sort_param(&q)?;
     let search = search_terms(param(&q, "q").unwrap_or(""))?;
     let filter = ListFilter {
-        status: status.map(str::to_string),
+        status,
         problem: problem.map(str::to_string),
         name: param(&q, "name").map(str::to_string),
         owner: param(&q, "owner").map(str::to_string),
@@ -559,7 +561,9 @@ pub async fn cancel(
     let rec = load(&state, &id).await?;
     who.require_modify(&rec.owner, "this job")?;
     if rec.is_terminal() {
-        return Err(ApiError::AlreadyFinished { status: rec.status });
+        return Err(ApiError::AlreadyFinished {
+            status: rec.status.as_str(),
+        });
     }
     state
         .store
@@ -567,7 +571,7 @@ pub async fn cancel(
         .await?;
     match state.queue.cancel(&id) {
         CancelOutcome::WasQueued => {
-            if let Err(e) = state.store.finish(&id, "cancelled", None).await {
+            if let Err(e) = state.store.finish(&id, JobStatus::Cancelled, None).await {
                 // Not cancelled after all: back into the queue, or it would
                 // sit `queued` in the file with no worker to take it.
                 state.queue.push(id.clone());
@@ -583,9 +587,11 @@ pub async fn cancel(
             // not yet (or no longer) handed to the queue. Finish it if not.
             let rec = load(&state, &id).await?;
             if rec.is_terminal() {
-                return Err(ApiError::AlreadyFinished { status: rec.status });
+                return Err(ApiError::AlreadyFinished {
+                    status: rec.status.as_str(),
+                });
             }
-            state.store.finish(&id, "cancelled", None).await?;
+            state.store.finish(&id, JobStatus::Cancelled, None).await?;
             info!(job_id = %id, "inactive job cancelled");
         }
     }
@@ -604,12 +610,12 @@ pub async fn cancel(
 mod tests {
     use super::*;
 
-    fn record(status: &str, progress: Option<Progress>) -> JobRecord {
+    fn record(status: JobStatus, progress: Option<Progress>) -> JobRecord {
         JobRecord {
             id: "j".into(),
             name: String::new(),
             problem: "glide".into(),
-            status: status.into(),
+            status,
             created_at: String::new(),
             started_at: None,
             finished_at: None,
@@ -644,24 +650,30 @@ mod tests {
     #[test]
     fn a_running_job_without_iterations_is_in_its_first_guess() {
         assert_eq!(
-            running_phase(&record("running", None)),
+            running_phase(&record(JobStatus::Running, None)),
             Some(SolvePhase::FirstGuess)
         );
         assert_eq!(
-            running_phase(&record("running", Some(progress(Some(SolvePhase::Cost))))),
+            running_phase(&record(
+                JobStatus::Running,
+                Some(progress(Some(SolvePhase::Cost)))
+            )),
             Some(SolvePhase::Cost)
         );
         assert_eq!(
             running_phase(&record(
-                "running",
+                JobStatus::Running,
                 Some(progress(Some(SolvePhase::Constraint)))
             )),
             Some(SolvePhase::Constraint)
         );
         // Only a running job has a current phase.
-        assert_eq!(running_phase(&record("queued", None)), None);
+        assert_eq!(running_phase(&record(JobStatus::Queued, None)), None);
         assert_eq!(
-            running_phase(&record("converged", Some(progress(Some(SolvePhase::Cost))))),
+            running_phase(&record(
+                JobStatus::Converged,
+                Some(progress(Some(SolvePhase::Cost)))
+            )),
             None
         );
     }
