@@ -17,7 +17,7 @@ use tracing::info;
 use super::AppState;
 use super::auth::TeamError;
 use super::error::{ApiError, body_or};
-use super::jobs::links;
+use super::jobs::{links, load, load_modifiable};
 use crate::case::{Case, CaseError};
 use crate::jobs::CancelOutcome;
 use crate::optimizer::{self, Interrupt, NoObserver, Settings, StartPoint};
@@ -31,14 +31,6 @@ pub const BUNDLE_FORMAT: &str = "edlopt-bundle/1";
 /// Request body limit of `POST /v1/jobs/import` (a coupled job's bundle,
 /// trajectory at 0.025 s and every iteration, is a few MiB).
 pub const IMPORT_LIMIT_BYTES: usize = 64 << 20;
-
-async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
-    state
-        .store
-        .job(id)
-        .await?
-        .ok_or_else(|| ApiError::JobNotFound(id.to_string()))
-}
 
 fn body_bytes(body: Result<Bytes, BytesRejection>) -> Result<Bytes, ApiError> {
     body_or(body, ApiError::PayloadTooLarge, invalid_body)
@@ -202,9 +194,7 @@ pub async fn delete_job(
     who: Identity,
     Path(id): Path<String>,
 ) -> Result<StatusCode, ApiError> {
-    who.require(Role::Editor)?;
-    let rec = load(&state, &id).await?;
-    who.require_modify(&rec.owner, "this job")?;
+    let rec = load_modifiable(&state, &who, &id).await?;
     if !rec.is_terminal() {
         state
             .store

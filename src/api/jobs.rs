@@ -122,12 +122,24 @@ pub struct JobDetail<'a> {
     pub links: Links,
 }
 
-async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
+pub(super) async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
     state
         .store
         .job(id)
         .await?
         .ok_or_else(|| ApiError::JobNotFound(id.to_string()))
+}
+
+/// The job, if `who` may change it: an editor who owns it, or an admin.
+pub(super) async fn load_modifiable(
+    state: &AppState,
+    who: &Identity,
+    id: &str,
+) -> Result<JobRecord, ApiError> {
+    who.require(Role::Editor)?;
+    let rec = load(state, id).await?;
+    who.require_modify(&rec.owner, "this job")?;
+    Ok(rec)
 }
 
 /// Longest accepted `Idempotency-Key`.
@@ -557,9 +569,7 @@ pub async fn cancel(
     who: Identity,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
-    who.require(Role::Editor)?;
-    let rec = load(&state, &id).await?;
-    who.require_modify(&rec.owner, "this job")?;
+    let rec = load_modifiable(&state, &who, &id).await?;
     if rec.is_terminal() {
         return Err(ApiError::AlreadyFinished {
             status: rec.status.as_str(),
