@@ -1518,6 +1518,10 @@ components:
               minimum: 0
               maximum: 1000000
               description: Weight w (kg s/rad^2) of the alpha-rate regulariser w * integral (d alpha/dt)^2 dt added to the optimiser's objective (not to the reported cost). Default 0.1 for both problems; 0 switches it off.
+            alpha_box:
+              type: [string, 'null']
+              enum: [substitution, active_set, null]
+              description: 'How the optimiser keeps |alpha| <= alpha_max: `substitution` (default; the control is u with alpha = alpha_max sin(u / alpha_max)) or `active_set` (nodes on the bound held by a projected active set). docs/algorithm.md §10.'
         warm_start:
           type: object
           additionalProperties: false
@@ -1580,6 +1584,7 @@ components:
             direction: {type: string}
             max_iterations: {type: integer}
             alpha_rate_weight: {type: [number, 'null'], description: 'the alpha-rate regulariser weight used (kg s/rad^2; 0: none)'}
+            alpha_box: {type: string, enum: [substitution, active_set], description: 'how the alpha box was kept (results stored before it existed: active_set)'}
         active_bounds:
           type: object
           properties:

@@ -233,6 +233,29 @@ pub enum Direction {
     NewtonCg,
 }
 
+/// How the optimiser keeps the angle of attack inside `|alpha| <= alpha_max`
+/// (docs/algorithm.md §10).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum AlphaBox {
+    /// The optimiser's control variable is `u` with `alpha = alpha_max sin(u / alpha_max)`:
+    /// every `u` flies inside the box, and no node is ever held on it.
+    #[default]
+    Substitution,
+    /// The control is alpha itself, nodes on the bound held by a projected
+    /// active set (Bertsekas' epsilon-active set).
+    ActiveSet,
+}
+
+impl AlphaBox {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            AlphaBox::Substitution => "substitution",
+            AlphaBox::ActiveSet => "active_set",
+        }
+    }
+}
+
 /// Solver settings; every one optional with working defaults.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
@@ -256,6 +279,8 @@ pub struct SolverSpec {
     /// Weight of the alpha-rate regulariser `w * integral (d alpha/dt)^2 dt`
     /// (kg s / rad^2, >= 0; 0 switches it off).
     pub alpha_rate_weight: Option<f64>,
+    /// How the alpha box is kept (default: the sine substitution).
+    pub alpha_box: Option<AlphaBox>,
 }
 
 /// Start from a finished job (service only).

@@ -1,5 +1,6 @@
 //! The result of a solve (CASES.md "Result"): the public contract a job returns.
 
+use crate::case::AlphaBox;
 use serde::{Deserialize, Deserializer, Serialize};
 
 /// JSON has no NaN: serde_json writes a non-finite f64 as `null`. Read `null` back as NaN,
@@ -146,6 +147,14 @@ pub struct SolverEcho {
     /// stored before it existed, which had none.
     #[serde(default, deserialize_with = "nan_if_null")]
     pub alpha_rate_weight: f64,
+    /// How the alpha box was kept; results stored before the substitution
+    /// existed used the active set.
+    #[serde(default = "active_set")]
+    pub alpha_box: AlphaBox,
+}
+
+fn active_set() -> AlphaBox {
+    AlphaBox::ActiveSet
 }
 
 /// How the dynamic-pressure bounds were enforced, and what that found
@@ -350,6 +359,7 @@ mod tests {
                 step_s: 0.1,
                 direction: "newton_cg".into(),
                 max_iterations: 1,
+                alpha_box: AlphaBox::ActiveSet,
                 alpha_rate_weight: f64::NAN,
             },
             active_bounds: ActiveBounds::default(),

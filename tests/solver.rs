@@ -323,8 +323,8 @@ fn the_alpha_bound_is_honoured() {
         .alpha_deg
         .iter()
         .fold(0.0f64, |a, v| a.max(v.abs()));
-    // A penalty (thesis Eq. 7.1), weight 1e5 kg/(rad^2 s): a fraction of a degree over at most.
-    assert!(max_alpha < 45.5, "max |alpha| {max_alpha}");
+    // The sine substitution (docs/algorithm.md §10) flies every control inside the box.
+    assert!(max_alpha <= 45.0 + 1e-9, "max |alpha| {max_alpha}");
     // Cheaper than the 23 deg first guess (3094.5 kg), though the bounded valley is slow (docs/validation.md).
     assert!(r.mass_kg.total < 3090.0, "{}", r.mass_kg.total);
 }

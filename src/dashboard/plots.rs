@@ -878,6 +878,7 @@ mod tests {
                 direction: "lbfgs".into(),
                 max_iterations: 100,
                 alpha_rate_weight: 0.0,
+                alpha_box: crate::case::AlphaBox::Substitution,
             },
             active_bounds: ActiveBounds::default(),
             trajectory: tr,

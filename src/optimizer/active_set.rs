@@ -63,7 +63,7 @@ fn on_bound(
         .map(|n| {
             (
                 lin.n_design + n,
-                cur.alpha.get(n).copied().unwrap_or(0.0).signum(),
+                cur.control.get(n).copied().unwrap_or(0.0).signum(),
             )
         });
     design.chain(nodes).collect()

@@ -174,14 +174,18 @@ fn next_iter(
         return Err(Stop::SingularJacobian);
     };
     let constraint_phase = !feasible;
-    let near = near_bound(&lin, &state.cur.traj, prob.cfg.bounds.alpha_max_rad);
+    let near = if prob.alpha_map.holds_nodes() {
+        near_bound(&lin, &state.cur.traj, prob.cfg.bounds.alpha_max_rad)
+    } else {
+        vec![false; lin.len()]
+    };
     lin.hold_for_corrections(&near);
     let mut pull = lin.projected_gradient();
     if !constraint_phase {
         pull = hold_active_set(prob, &state.cur, &mut lin, &near);
     }
     let pg = lin.projected_gradient();
-    state.gamma = gamma(prob, &lin, &pg);
+    state.gamma = gamma(prob, &state.cur, &lin, &pg);
 
     if let Some((prev, step)) = state.previous.take()
         && !constraint_phase
@@ -263,12 +267,13 @@ fn next_iter(
 }
 
 /// Gamma: the projected gradient's norm squared in the preconditioner's metric.
-fn gamma(prob: &Problem, lin: &Linearisation, pg: &[f64]) -> f64 {
+fn gamma(prob: &Problem, cur: &Iterate, lin: &Linearisation, pg: &[f64]) -> f64 {
     let mut x = pg.to_vec();
     lin.project(&mut x);
     let nd = lin.n_design;
+    let scale = prob.smoothing_scale(lin, cur);
     prob.smoothing
-        .precondition(&lin.sqrt_w[nd..], &lin.held[nd..], &mut x[nd..]);
+        .precondition(&scale, &lin.held[nd..], &mut x[nd..]);
     lin.project(&mut x);
     dot(pg, &x)
 }
@@ -281,15 +286,15 @@ fn gamma(prob: &Problem, lin: &Linearisation, pg: &[f64]) -> f64 {
 /// grows. The trajectory is re-simulated so the iterate stays exact.
 fn hold_beyond_cutoff(prob: &Problem, it: Iterate) -> Iterate {
     let last_inside = (it.traj.duration_s() / prob.cfg.step_s).floor() as usize;
-    let alpha = &it.alpha;
-    if last_inside + 1 >= alpha.len()
-        || alpha[last_inside + 1..]
+    let control = &it.control;
+    if last_inside + 1 >= control.len()
+        || control[last_inside + 1..]
             .iter()
-            .all(|&a| a == alpha[last_inside])
+            .all(|&a| a == control[last_inside])
     {
         return it;
     }
-    let mut held = alpha.clone();
+    let mut held = control.clone();
     let hold = held[last_inside];
     held[last_inside + 1..].iter_mut().for_each(|a| *a = hold);
     let design = it.design;

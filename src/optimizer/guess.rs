@@ -165,7 +165,7 @@ pub fn first_iterate(
     let alpha = traj
         .map(|t| alpha_nodes(&t, cfg))
         .map_err(|e| (design, e))?;
-    prob.fly(design, alpha).map_err(|r| match r {
+    prob.fly_alpha(design, &alpha).map_err(|r| match r {
         Refusal::Model(e) => (design, e),
         Refusal::NotBetter => (design, SimError::NonFinite { t_s: 0.0 }),
     })

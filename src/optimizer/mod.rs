@@ -4,6 +4,7 @@
 //! iteration out through an [`Observer`], a [`SolveResult`] at the end. No I/O.
 
 mod active_set;
+mod alpha_map;
 mod driver;
 mod guess;
 pub mod lbfgs;

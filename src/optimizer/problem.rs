@@ -1,10 +1,12 @@
 //! The problem context every step works in, and the iterate.
 //!
-//! The optimiser's variables are the free design parameters and the angle
-//! of attack at every grid node, in the scaled metric of `space`. A
-//! [`Problem`] flies them, differentiates them, and projects them into
-//! their boxes (`|alpha| <= alpha_max`, the physical design limits).
+//! The optimiser's variables are the free design parameters and the control
+//! at every grid node (the angle of attack, or the variable it is a sine of:
+//! `alpha_map`), in the scaled metric of `space`. A [`Problem`] flies them,
+//! differentiates them, and projects them into their boxes (`|alpha| <=
+//! alpha_max`, the physical design limits).
 
+use super::alpha_map::AlphaMap;
 use super::settings::Settings;
 use super::smoothing::RateSmoothing;
 use super::space::{FreeDesign, Linearisation, design_array, design_from_array};
@@ -24,14 +26,16 @@ pub struct Problem<'a> {
     pub free: FreeDesign,
     pub tol: [f64; 3],
     pub smoothing: RateSmoothing,
+    pub alpha_map: AlphaMap,
 }
 
 /// The current (or a trial) iterate.
 #[derive(Debug, Clone)]
 pub struct Iterate {
     pub design: Design,
-    /// The angle of attack at every grid node (rad), inside its box.
-    pub alpha: Vec<f64>,
+    /// The control at every grid node (rad): what `alpha_map` maps to the
+    /// angle of attack flown (`traj.control_nodes()`).
+    pub control: Vec<f64>,
     pub traj: Trajectory,
     /// J = mass + Q running cost, as reported.
     pub cost: f64,
@@ -91,6 +95,7 @@ impl<'a> Problem<'a> {
             case,
             settings,
             smoothing: settings.smoothing(&cfg),
+            alpha_map: AlphaMap::new(settings.alpha_box, cfg.bounds.alpha_max_rad),
             cfg,
             free: FreeDesign {
                 index,
@@ -103,10 +108,10 @@ impl<'a> Problem<'a> {
 
     /// Fly a design and control as given (a Hessian probe may cross the
     /// alpha bound by its tiny step: clamped, its difference would be one-sided).
-    pub fn fly(&self, design: Design, alpha: Vec<f64>) -> Result<Iterate, Refusal> {
+    pub fn fly(&self, design: Design, mut control: Vec<f64>) -> Result<Iterate, Refusal> {
         let grid = AlphaGrid {
             step_s: self.cfg.step_s,
-            alpha_rad: alpha,
+            alpha_rad: control.iter().map(|&u| self.alpha_map.alpha(u)).collect(),
         };
         let traj =
             simulate(&self.cfg, &design, ControlLaw::AlphaGrid(&grid)).map_err(Refusal::Model)?;
@@ -114,17 +119,25 @@ impl<'a> Problem<'a> {
             return Err(Refusal::NotBetter);
         }
         // The simulator extends a short grid by holding its last value.
-        let alpha = traj.control_nodes().to_vec();
-        Ok(self.iterate(design, alpha, traj))
+        let nodes = traj.control_nodes().len();
+        let last = control.last().copied().unwrap_or(0.0);
+        control.resize(nodes, last);
+        Ok(self.iterate(design, control, traj))
+    }
+
+    /// Fly a design and an angle of attack per grid node (rad, inside the box).
+    pub fn fly_alpha(&self, design: Design, alpha: &[f64]) -> Result<Iterate, Refusal> {
+        let control = alpha.iter().map(|&a| self.alpha_map.control(a)).collect();
+        self.fly(design, control)
     }
 
     /// The same point flown again (after the multipliers changed).
     pub fn refly(&self, it: Iterate) -> Iterate {
-        let (design, alpha) = (it.design, it.alpha.clone());
-        self.fly(design, alpha).unwrap_or(it)
+        let (design, control) = (it.design, it.control.clone());
+        self.fly(design, control).unwrap_or(it)
     }
 
-    fn iterate(&self, design: Design, alpha: Vec<f64>, traj: Trajectory) -> Iterate {
+    fn iterate(&self, design: Design, control: Vec<f64>, traj: Trajectory) -> Iterate {
         let psi = traj.psi(&self.cfg.entry);
         let cost = traj.cost();
         Iterate {
@@ -133,7 +146,7 @@ impl<'a> Problem<'a> {
             objective: cost + self.smoothing.value(traj.control_nodes()),
             psi_norm: scaled_norm(&psi, &self.tol),
             psi,
-            alpha,
+            control,
             traj,
         }
     }
@@ -147,23 +160,52 @@ impl<'a> Problem<'a> {
         design_from_array(&p)
     }
 
-    /// The gradients of the objective and psi: the backward sweep's plus the regulariser's.
-    pub fn gradients<'w>(
-        &self,
-        design: &Design,
-        traj: &Trajectory,
-        ws: &'w mut Workspace,
-    ) -> &'w Gradients {
-        let g = gradients_into(&self.cfg, design, traj, ws);
+    /// The gradients of the objective and psi with respect to the variables:
+    /// the backward sweep's plus the regulariser's, in alpha, times
+    /// `d alpha / d u` at each node.
+    pub fn gradients<'w>(&self, it: &Iterate, ws: &'w mut Workspace) -> &'w Gradients {
+        let g = gradients_into(&self.cfg, &it.design, &it.traj, ws);
         self.smoothing
-            .add_gradient(traj.control_nodes(), &mut g.cost_control);
+            .add_gradient(it.traj.control_nodes(), &mut g.cost_control);
+        if self.alpha_map.holds_nodes() {
+            return g;
+        }
+        for (n, &u) in it.control.iter().enumerate() {
+            let slope = self.alpha_map.slope(u);
+            let rows = std::iter::once(&mut g.cost_control).chain(g.psi_control.iter_mut());
+            for row in rows {
+                if let Some(x) = row.get_mut(n) {
+                    *x *= slope;
+                }
+            }
+        }
         g
     }
 
     /// The linearisation at an iterate (`None`: the constraint Jacobian is singular).
     pub fn linearise(&self, it: &Iterate, ws: &mut Workspace) -> Option<Linearisation> {
-        let grads = self.gradients(&it.design, &it.traj, ws);
+        let grads = self.gradients(it, ws);
         Linearisation::new(&it.traj, grads, &self.free, &self.tol, &it.psi)
+    }
+
+    /// The scale of each node variable in which the regulariser's Hessian
+    /// is expressed for the preconditioner: the metric's `sqrt_w` divided by
+    /// `d alpha / d u` (a change `du` moves alpha by `slope du`). The slope
+    /// is floored so that a node on the map's fold decouples instead of
+    /// dividing by zero.
+    pub fn smoothing_scale(&self, lin: &Linearisation, it: &Iterate) -> Vec<f64> {
+        let nd = lin.n_design;
+        (0..lin.n_nodes)
+            .map(|n| {
+                let slope = it.control.get(n).map_or(1.0, |&u| self.alpha_map.slope(u));
+                let floored = if slope.abs() < SLOPE_FLOOR {
+                    SLOPE_FLOOR.copysign(slope)
+                } else {
+                    slope
+                };
+                lin.sqrt_w[nd + n] / floored
+            })
+            .collect()
     }
 
     /// A scaled step applied to an iterate, projected into the boxes and flown.
@@ -173,13 +215,105 @@ impl<'a> Problem<'a> {
         lin: &Linearisation,
         step: &[f64],
     ) -> Result<Iterate, Refusal> {
-        let (mut alpha, design) = lin.apply(step, &cur.alpha, &cur.design, &self.free);
-        let limit = self.cfg.bounds.alpha_max_rad;
-        alpha.iter_mut().for_each(|a| *a = a.clamp(-limit, limit));
-        self.fly(self.project(design), alpha)
+        let (mut control, design) = lin.apply(step, &cur.control, &cur.design, &self.free);
+        if self.alpha_map.holds_nodes() {
+            let limit = self.cfg.bounds.alpha_max_rad;
+            control.iter_mut().for_each(|a| *a = a.clamp(-limit, limit));
+        }
+        self.fly(self.project(design), control)
     }
 }
 
+/// Smallest `|d alpha / d u|` the preconditioner divides by.
+const SLOPE_FLOOR: f64 = 1e-3;
+
 pub fn scaled_norm(psi: &[f64; 3], tol: &[f64; 3]) -> f64 {
     ((psi[0] / tol[0]).powi(2) + (psi[1] / tol[1]).powi(2) + (psi[2] / tol[2]).powi(2)).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::AlphaBox;
+
+    fn coupled_case() -> Case {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/examples/glide_parachute_qmax600.json"
+        );
+        let text = std::fs::read_to_string(path).expect("shipped example");
+        let mut case = Case::from_json(&text).expect("valid example");
+        case.solver.step_s = Some(0.1);
+        case.solver.alpha_box = Some(AlphaBox::Substitution);
+        case
+    }
+
+    /// The chain rule through `alpha = L sin(u / L)`: the gradients in the
+    /// control against central differences of the flown objective and psi,
+    /// at nodes in the middle of the glide, near the fold and past it.
+    #[test]
+    fn substituted_gradients_match_central_differences() {
+        let case = coupled_case();
+        let settings = Settings::from_case(&case);
+        let prob = Problem::new(&case, &settings);
+        let first = super::super::guess::first_iterate(&prob, None).expect("first guess flies");
+        let (start, end) = super::super::space::glide_interval(&first.traj);
+        let h = prob.cfg.step_s;
+        let glide: Vec<usize> = (0..first.control.len())
+            .filter(|&n| n as f64 * h > start + 2.0 && (n as f64 * h) < end - 2.0)
+            .collect();
+        assert!(glide.len() > 100, "{} glide nodes", glide.len());
+        // Some nodes near the fold (u/L = 0.97 pi/2) and past it (1.1 pi/2).
+        let limit = prob.alpha_map.limit;
+        let mut control = first.control.clone();
+        let third = glide.len() / 3;
+        for &n in &glide[third..third + 20] {
+            control[n] = 0.97 * limit * std::f64::consts::FRAC_PI_2;
+        }
+        for &n in &glide[2 * third..2 * third + 20] {
+            control[n] = 1.1 * limit * std::f64::consts::FRAC_PI_2;
+        }
+        let it = prob.fly(first.design, control).expect("flies");
+        let mut ws = Workspace::default();
+        let g = prob.gradients(&it, &mut ws).clone();
+        let mut checked = 0;
+        for &n in [
+            glide[10],
+            glide[third + 5],
+            glide[2 * third + 5],
+            glide[glide.len() - 10],
+        ]
+        .iter()
+        {
+            let eps = 1e-5;
+            let mut up = it.control.clone();
+            up[n] += eps;
+            let mut down = it.control.clone();
+            down[n] -= eps;
+            let a = prob.fly(it.design, up).expect("flies");
+            let b = prob.fly(it.design, down).expect("flies");
+            let fd = (a.objective - b.objective) / (2.0 * eps);
+            let scale = g.cost_control.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!(
+                (g.cost_control[n] - fd).abs() <= 1e-5 * scale,
+                "node {n}: analytic {} vs fd {fd}",
+                g.cost_control[n]
+            );
+            for i in 0..3 {
+                let fd = (a.psi[i] - b.psi[i]) / (2.0 * eps);
+                let scale = g.psi_control[i].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                assert!(
+                    (g.psi_control[i][n] - fd).abs() <= 1e-5 * scale,
+                    "psi {i} node {n}: analytic {} vs fd {fd}",
+                    g.psi_control[i][n]
+                );
+            }
+            checked += 1;
+        }
+        assert_eq!(checked, 4);
+        // Past the fold the slope is negative: the gradient changes sign
+        // against alpha's.
+        let n = glide[2 * third + 5];
+        assert!(prob.alpha_map.slope(it.control[n]) < 0.0);
+    }
 }

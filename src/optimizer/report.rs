@@ -58,6 +58,7 @@ fn echo(cfg: &SimConfig, settings: &Settings) -> SolverEcho {
         }
         .into(),
         max_iterations: settings.max_iterations,
+        alpha_box: settings.alpha_box,
         alpha_rate_weight: settings.alpha_rate_weight,
     }
 }

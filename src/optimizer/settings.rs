@@ -1,7 +1,7 @@
 //! The solver's settings with their defaults filled in (docs/cases.md, `solver`).
 
 use super::smoothing::RateSmoothing;
-use crate::case::{Case, Direction, QFormulation};
+use crate::case::{AlphaBox, Case, Direction, QFormulation};
 use crate::simulator::SimConfig;
 
 /// Solver settings with their defaults filled in.
@@ -21,6 +21,8 @@ pub struct Settings {
     pub alpha_rate_weight: f64,
     /// How the dynamic-pressure bounds are enforced.
     pub q_formulation: QFormulation,
+    /// How the alpha box is kept.
+    pub alpha_box: AlphaBox,
 }
 
 /// Default weight of the alpha-rate regulariser (kg s / rad^2; see
@@ -60,6 +62,7 @@ impl Settings {
             stall_iterations: s.stall_iterations.unwrap_or(10),
             alpha_rate_weight: s.alpha_rate_weight.unwrap_or(DEFAULT_ALPHA_RATE_WEIGHT),
             q_formulation: case.constraints.q_formulation.unwrap_or_default(),
+            alpha_box: s.alpha_box.unwrap_or_default(),
         }
     }
 

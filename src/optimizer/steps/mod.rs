@@ -101,10 +101,14 @@ impl ConstraintStep {
     }
 }
 
-/// Second-order corrections after a trial step that leaves the constraint tolerance.
-const CORRECTIONS: usize = 2;
+/// Most second-order corrections after a trial step that leaves the
+/// constraint tolerance. Each costs one simulation (a Hessian product costs
+/// a simulation and a sweep). With two, glide `alpha_max` 45 refused most
+/// steps longer than 0.05 as infeasible (miss up to 100 m) and glide Qmax
+/// 400 / 500 took 37 / 46 iterations; with six, 25 / 34.
+const CORRECTIONS: usize = 6;
 
-/// A trial step followed by up to two second-order corrections: when the
+/// A trial step followed by second-order corrections while they help: when the
 /// step leaves the constraint tolerance, re-apply the least-norm correction
 /// for the new psi with the same Jacobian (one more simulation each). This
 /// keeps iterates feasible while letting the cost steps be long.

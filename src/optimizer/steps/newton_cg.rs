@@ -104,11 +104,11 @@ impl Model<'_, '_> {
         self.lin.project(&mut v);
         let step: Vec<f64> = v.iter().map(|x| x * eps).collect();
         let prob = self.prob;
-        let (alpha, design) = self
-            .lin
-            .apply(&step, &self.cur.alpha, &self.cur.design, &prob.free);
-        let probe = prob.fly(design, alpha).ok()?;
-        let grads = prob.gradients(&probe.design, &probe.traj, self.ws);
+        let (control, design) =
+            self.lin
+                .apply(&step, &self.cur.control, &self.cur.design, &prob.free);
+        let probe = prob.fly(design, control).ok()?;
+        let grads = prob.gradients(&probe, self.ws);
         let mut hv = self
             .lin
             .lagrangian_gradient_of(grads, &prob.free, &prob.tol);
@@ -130,7 +130,7 @@ impl Model<'_, '_> {
         let lin = self.lin.clone();
         let smoothing = self.prob.smoothing;
         let nd = lin.n_design;
-        let scale = lin.sqrt_w[nd..].to_vec();
+        let scale = self.prob.smoothing_scale(&lin, self.cur);
         let precondition = |r: &[f64]| {
             let mut x = r.to_vec();
             lin.project(&mut x);
@@ -169,8 +169,13 @@ impl Model<'_, '_> {
         // (on the bound) and the step is recomputed without them: a clipped
         // step is not the step the model predicted.
         let limit = self.prob.cfg.bounds.alpha_max_rad;
-        for _ in 0..ACTIVE_SET_PASSES {
-            let Some(held) = held_after(&self.lin, &self.cur.alpha, &newton.step, limit) else {
+        let passes = if self.prob.alpha_map.holds_nodes() {
+            ACTIVE_SET_PASSES
+        } else {
+            0
+        };
+        for _ in 0..passes {
+            let Some(held) = held_after(&self.lin, &self.cur.control, &newton.step, limit) else {
                 break;
             };
             if !self.lin.hold(&held) {
@@ -183,7 +188,7 @@ impl Model<'_, '_> {
         // Newton: the projection of a gradient step for them), so the step is
         // continuous in its scale; to first order that lowers the merit by
         // -P g . onto_bound.
-        let onto = onto_bound(&self.lin, &self.cur.alpha, limit);
+        let onto = onto_bound(&self.lin, &self.cur.control, limit);
         let snap_slope = dot(self.pull, &onto);
         let (prob, cur, lin, pg) = (self.prob, self.cur, &self.lin, &self.pg);
         let tol = &prob.tol;
