@@ -215,8 +215,24 @@ return Array.from(document.querySelectorAll('body *'))
   .slice(0, 5).map(e => e.tagName + '.' + e.className + ' ' + Math.round(e.getBoundingClientRect().right));
 "#;
 
+/// The jobs table against its panel (null on pages without one): the table
+/// must fit, with no scrolling inside the panel either (issue 16: at 800 px
+/// the Tags column used to scroll out of view).
+const JOBS_TABLE_FIT_JS: &str = r#"
+const t = document.getElementById('jobs-table');
+if (!t) return null;
+const box = t.parentElement;
+const right = box.getBoundingClientRect().right;
+const out = Array.from(t.querySelectorAll('th, td'))
+  .filter(e => e.getBoundingClientRect().right > right + 1)
+  .slice(0, 3).map(e => e.tagName + '.' + e.className + ' ' + Math.round(e.getBoundingClientRect().right));
+return { table: t.scrollWidth, box: box.clientWidth, box_scroll: box.scrollWidth, out,
+         rows: t.querySelectorAll('tbody tr[data-id]').length };
+"#;
+
 /// Screenshot the whole page as `{name}-1400.png` and `{name}-800.png`; at
-/// each width the page must not overflow sideways.
+/// each width the page must not overflow sideways, and a jobs table must
+/// fit its panel.
 async fn screenshot(c: &Client, dir: &Path, name: &str) {
     for width in SHOT_WIDTHS {
         let _ = c.set_window_size(width, 1000).await;
@@ -231,6 +247,18 @@ async fn screenshot(c: &Client, dir: &Path, name: &str) {
             json!([]),
             "{name} at {width} px overflows sideways: {wide}"
         );
+        let fit = c
+            .execute(JOBS_TABLE_FIT_JS, vec![])
+            .await
+            .expect("jobs table check");
+        if !fit.is_null() {
+            let n = |k: &str| fit[k].as_u64().unwrap_or(u64::MAX);
+            assert!(
+                n("table") <= n("box") && n("box_scroll") <= n("box") && fit["out"] == json!([]),
+                "{name} at {width} px: the jobs table is wider than its panel: {fit}"
+            );
+            println!("  {name} at {width} px: jobs table {fit}");
+        }
         // Grow the window to the page so the shot shows all of it.
         let h = c
             .execute(
@@ -326,6 +354,64 @@ const TRAJECTORY: [&str; 10] = [
 ];
 /// The convergence figures of a glide job page.
 const CONVERGENCE: [&str; 4] = ["cost", "psi", "cone", "step"];
+
+/// The server-drawn SVG each figure's *SVG* export opens (issue 16: every
+/// figure has one), by figure id: vx and vy share the two-panel `velocity`
+/// figure, D0 and t_s1 (`chute`, `d0`, `ts`) the `chute` one, and a job's
+/// cost, |ψ| and Γ the `convergence` one.
+fn svg_slug(figure: &str) -> &str {
+    match figure {
+        "vx" | "vy" => "velocity",
+        "d0" | "ts" => "chute",
+        "cost" | "psi" | "gamma-conv" => "convergence",
+        other => other,
+    }
+}
+
+/// Every figure in `charts` links the server SVG `{prefix}{slug}.svg`
+/// (`None` where the page must offer none), and every linked SVG loads: an
+/// SVG document with at least one polyline of data.
+async fn check_svg_links(http: &reqwest::Client, charts: &Value, prefix: &str, without: &[&str]) {
+    let mut fetched: Vec<String> = Vec::new();
+    for p in charts.as_array().unwrap() {
+        let fig = p["figure"].as_str().unwrap();
+        if without.contains(&fig) {
+            assert!(p["svg"].is_null(), "{fig} offers an SVG it has not: {p}");
+            continue;
+        }
+        let url = p["svg"]
+            .as_str()
+            .unwrap_or_else(|| panic!("{fig} has no SVG export: {p}"));
+        let want = format!("{prefix}{}.svg", svg_slug(fig));
+        assert!(url.contains(&want), "{fig} links {url}, not {want}");
+        if fetched.iter().any(|u| u == url) {
+            continue;
+        }
+        let r = http.get(url).send().await.unwrap();
+        assert_eq!(r.status().as_u16(), 200, "{url}");
+        let ct = r
+            .headers()
+            .get("content-type")
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_string();
+        assert!(ct.starts_with("image/svg+xml"), "{url}: {ct}");
+        let body = r.text().await.unwrap();
+        assert!(
+            body.starts_with("<svg") && body.trim_end().ends_with("</svg>"),
+            "{url}"
+        );
+        let data = body.split("<polyline").skip(1).any(|l| {
+            l.split("points=\"")
+                .nth(1)
+                .map(|s| s[..s.find('"').unwrap_or(0)].split_whitespace().count() >= 3)
+                .unwrap_or(false)
+        });
+        assert!(data, "{url}: no data drawn");
+        fetched.push(url.to_string());
+    }
+    println!("  {} server SVGs linked and loaded", fetched.len());
+}
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 #[ignore = "needs chromium and chromedriver: run .ci/browser-test.sh"]
@@ -666,14 +752,8 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     );
     assert_eq!(by_id("airspeed")["series"], 2);
     assert_eq!(by_id("wind")["series"], 2);
-    // Every trajectory figure with a server twin links its SVG, which loads.
-    let svg = by_id("q")["svg"]
-        .as_str()
-        .expect("q links its SVG")
-        .to_string();
-    let r = http.get(&svg).send().await.unwrap();
-    assert_eq!(r.status().as_u16(), 200, "{svg}");
-    assert!(r.text().await.unwrap().starts_with("<svg"), "{svg}");
+    // Every figure links its server-drawn SVG, which loads.
+    check_svg_links(&http, &charts, &format!("/dashboard/plots/{job_a}/"), &[]).await;
     interact_with_a_figure(c).await;
     let links = c
         .execute(
@@ -746,6 +826,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     )
     .await;
     check_charts(&charts, &["chute", "q", "alpha", "altitude"], 1);
+    check_svg_links(&http, &charts, &format!("/dashboard/plots/{job_d}/"), &[]).await;
     let q = charts
         .as_array()
         .unwrap()
@@ -858,6 +939,15 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     .await;
     check_charts(&charts, &TRAJECTORY, 2);
     check_charts(&charts, &["cost", "psi", "gamma-conv", "cone", "step"], 2);
+    // The overlaid SVGs, but none for cost, |ψ| and Γ: the server's
+    // convergence figure is one job's.
+    check_svg_links(
+        &http,
+        &charts,
+        "/dashboard/compare/",
+        &["cost", "psi", "gamma-conv"],
+    )
+    .await;
     for p in charts.as_array().unwrap() {
         assert_eq!(p["series"], 2, "the out-of-model job is in a figure: {p}");
     }
@@ -1075,6 +1165,9 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     println!("browser test passed; screenshots in {}", shots.display());
 }
 
+/// A tag longer than the jobs table's Tags column at 800 px: shown cut, whole on hover.
+const LONG_TAG: &str = "flight-readiness-review-candidate";
+
 /// Issue 13 in the browser: an inert hostile name, owner, tags as chips that
 /// filter, a sanitised markdown note, permalinks with a copy-link control,
 /// the "mine" filter and sign-out.
@@ -1111,7 +1204,7 @@ async fn team_story(
         .patch(format!("{base}/v1/jobs/{job_x}"))
         .json(&json!({
             "note": "<script>window.__xss = 1</script>\n<img src=x onerror=alert(2)>\n[click](javascript:alert(3)) **bold**",
-            "tags": ["hostile"], "version": 0
+            "tags": ["hostile", LONG_TAG], "version": 0
         }))
         .send()
         .await
@@ -1283,6 +1376,38 @@ async fn team_story(
         owners.as_array().unwrap().iter().any(|o| o == "bob"),
         "{owners}"
     );
+    // Everyone's jobs with their tags, the long one too: at 800 px the table
+    // still fits its panel (checked by `screenshot`), the long tag cut with
+    // its whole text in the chip's title.
+    let chip = c
+        .execute(
+            "const a = document.querySelector(`#jobs-body .tag[data-tag=\"${arguments[0]}\"] a`); \
+             return a ? { text: a.textContent, title: a.title } : null;",
+            vec![json!(LONG_TAG)],
+        )
+        .await
+        .unwrap();
+    assert_eq!(chip["text"], LONG_TAG, "{chip}");
+    assert!(
+        chip["title"].as_str().unwrap_or("").contains(LONG_TAG),
+        "{chip}"
+    );
+    screenshot(c, shots, "jobs-team").await;
+    c.set_window_size(800, 1000).await.unwrap();
+    tokio::time::sleep(Duration::from_millis(400)).await;
+    let cut = c
+        .execute(
+            "const a = document.querySelector(`#jobs-body .tag[data-tag=\"${arguments[0]}\"] a`); \
+             return { scroll: a.scrollWidth, client: a.clientWidth, ellipsis: getComputedStyle(a).textOverflow };",
+            vec![json!(LONG_TAG)],
+        )
+        .await
+        .unwrap();
+    assert!(
+        cut["scroll"].as_u64() > cut["client"].as_u64() && cut["ellipsis"] == "ellipsis",
+        "the long tag is not cut at 800 px: {cut}"
+    );
+    c.set_window_size(1440, 1000).await.unwrap();
     c.find(Locator::Css("#filter-mine"))
         .await
         .unwrap()

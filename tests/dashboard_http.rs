@@ -12,9 +12,11 @@ use eventsource_stream::Eventsource;
 use futures::StreamExt;
 use serde_json::{Value, json};
 
-const FIGURES: [&str; 7] = [
-    "altitude", "q", "velocity", "alpha", "mach", "pitch", "gamma",
+const FIGURES: [&str; 9] = [
+    "altitude", "q", "velocity", "alpha", "mach", "pitch", "gamma", "wind", "airspeed",
 ];
+/// The iteration-history figures beside `convergence` (issue 16).
+const HISTORIES: [&str; 3] = ["cone", "chute", "step"];
 const PALETTE: [&str; 2] = ["#1F77B4", "#FF7F0E"];
 
 async fn get(c: &reqwest::Client, url: &str) -> (u16, String, String) {
@@ -40,6 +42,50 @@ fn data_lines(svg: &str) -> usize {
                 .unwrap_or(false)
         })
         .count()
+}
+
+/// A well-formed SVG document: an `<svg>` root with the SVG namespace and a
+/// viewBox, every element closed in order, text with no raw `<` or stray `&`
+/// (user text must arrive escaped). No XML crate is a dependency, so this
+/// walks the tags itself.
+fn assert_well_formed_svg(svg: &str, what: &str) {
+    let doc = svg.trim();
+    assert!(doc.starts_with("<svg"), "{what}: not an SVG document");
+    assert!(
+        doc.contains("xmlns=\"http://www.w3.org/2000/svg\""),
+        "{what}: no SVG namespace"
+    );
+    assert!(doc.contains("viewBox=\"0 0 "), "{what}: no viewBox");
+    let mut open: Vec<&str> = Vec::new();
+    let mut rest = doc;
+    while let Some(lt) = rest.find('<') {
+        let text = &rest[..lt];
+        for (i, _) in text.match_indices('&') {
+            let ent = &text[i..text[i..].find(';').map_or(text.len(), |e| i + e + 1)];
+            assert!(
+                ["&amp;", "&lt;", "&gt;", "&quot;", "&apos;"].contains(&ent)
+                    || ent.starts_with("&#"),
+                "{what}: stray & in text: {ent:?}"
+            );
+        }
+        let gt = rest[lt..]
+            .find('>')
+            .unwrap_or_else(|| panic!("{what}: unterminated tag"))
+            + lt;
+        let tag = &rest[lt + 1..gt];
+        assert!(!tag.contains('<'), "{what}: '<' inside a tag: {tag:?}");
+        if let Some(name) = tag.strip_prefix('/') {
+            let top = open.pop();
+            assert_eq!(top, Some(name.trim()), "{what}: </{name}> closes {top:?}");
+        } else if !tag.starts_with('?') && !tag.starts_with('!') && !tag.ends_with('/') {
+            let name = tag.split_whitespace().next().unwrap_or("");
+            assert!(!name.is_empty(), "{what}: empty tag");
+            open.push(name);
+        }
+        rest = &rest[gt + 1..];
+    }
+    assert!(open.is_empty(), "{what}: unclosed {open:?}");
+    assert!(rest.trim().is_empty(), "{what}: text after the root");
 }
 
 fn server(dir: &tempfile::TempDir, workers: usize) -> Server {
@@ -129,7 +175,24 @@ async fn figures_of_finished_jobs_single_and_compared() {
     b["constraints"]["q_max_pa"] = json!(500.0);
     let id_a = submit(&c, &s, &a).await["id"].as_str().unwrap().to_string();
     let id_b = submit(&c, &s, &b).await["id"].as_str().unwrap().to_string();
-    for id in [&id_a, &id_b] {
+    // A coupled job (D0 and t_s1 are design variables), a few iterations on
+    // a coarse step; and one whose first guess flies into the ground, so it
+    // ends out of the model with no trajectory and no iteration.
+    let mut coupled: Value =
+        serde_json::from_str(include_str!("../examples/glide_parachute_baseline.json")).unwrap();
+    coupled["name"] = json!("coupled");
+    coupled["solver"] = json!({"max_iterations": 8, "step_s": 0.1});
+    let id_c = submit(&c, &s, &coupled).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let mut oom = common::case("into the ground", 50);
+    oom["control"] = json!({"alpha_deg": [[0.0, -20.0]]});
+    let id_d = submit(&c, &s, &oom).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    for id in [&id_a, &id_b, &id_c] {
         let j = wait_finished(&c, &s, id, Duration::from_secs(120)).await;
         assert!(
             !j["result_summary"].is_null(),
@@ -202,6 +265,243 @@ async fn figures_of_finished_jobs_single_and_compared() {
     )
     .await;
     assert_eq!(st, 409);
+
+    let d = wait_finished(&c, &s, &id_d, Duration::from_secs(60)).await;
+    assert_eq!(d["status"], "out_of_model", "{d}");
+    wind_and_airspeed_figures(&c, &s, &id_a, &id_b).await;
+    history_figures(&c, &s, &id_a, &id_c).await;
+    figures_of_a_job_without_a_trajectory(&c, &s, &id_d).await;
+}
+
+/// `(status, content type, body)` of a figure, checked to be a well-formed
+/// SVG served as one, with the figure CSP.
+async fn figure(c: &reqwest::Client, url: &str) -> (u16, String) {
+    let r = c.get(url).send().await.unwrap();
+    let status = r.status().as_u16();
+    let header = |h: &str| {
+        r.headers()
+            .get(h)
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_string()
+    };
+    assert!(header("content-type").starts_with("image/svg+xml"), "{url}");
+    assert!(
+        header("content-security-policy").starts_with("default-src 'none'"),
+        "{url}"
+    );
+    let body = r.text().await.unwrap();
+    assert_well_formed_svg(&body, url);
+    (status, body)
+}
+
+/// The `points` of every polyline with at least `min` points, as lists of
+/// `(x, y)` pixels. A data line has one point per sample; legend samples
+/// and ticks have 2, and each dash of a dotted line a few.
+fn data_polylines(svg: &str, min: usize) -> Vec<Vec<(f64, f64)>> {
+    svg.split("<polyline")
+        .skip(1)
+        .filter_map(|p| {
+            let pts = p.split("points=\"").nth(1)?;
+            let pts = &pts[..pts.find('"')?];
+            let xy: Vec<(f64, f64)> = pts
+                .split_whitespace()
+                .filter_map(|pair| {
+                    let (x, y) = pair.split_once(',')?;
+                    Some((x.parse().ok()?, y.parse().ok()?))
+                })
+                .collect();
+            (xy.len() >= min).then_some(xy)
+        })
+        .collect()
+}
+
+/// Polylines much shorter than a line through all `n_grid` samples: the
+/// dashes of a dotted or dashed series (and legend samples).
+fn dashes(svg: &str, n_grid: usize) -> usize {
+    data_polylines(svg, 2)
+        .iter()
+        .filter(|l| l.len() < n_grid / 4)
+        .count()
+}
+
+/// The stored trajectory of a finished job.
+async fn trajectory(c: &reqwest::Client, s: &Server, id: &str) -> Value {
+    let (st, r) = get_json(c, &s.url(&format!("/v1/jobs/{id}/result"))).await;
+    assert_eq!(st, 200, "{r}");
+    r["trajectory"].clone()
+}
+
+/// Wind and airspeed of a calm job (`calm`) and a head-wind job (`windy`).
+async fn wind_and_airspeed_figures(c: &reqwest::Client, s: &Server, calm: &str, windy: &str) {
+    let plot = |id: &str, f: &str| s.url(&format!("/dashboard/plots/{id}/{f}.svg"));
+    // The head-wind case's stored wind is not zero; the calm one's is.
+    let w = trajectory(c, s, windy).await;
+    let wind: Vec<f64> = w["wind_mps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_f64)
+        .collect();
+    assert!(
+        wind.iter().any(|v| v.abs() > 1.0),
+        "no wind in the head-wind case"
+    );
+    let n_grid = w["t_s"].as_array().unwrap().len();
+
+    let (st, svg) = figure(c, &plot(windy, "wind")).await;
+    assert_eq!(st, 200);
+    for l in [
+        "wind w (m/s, + along x)",
+        "altitude y (km)",
+        "time t (s)",
+        "100 % head wind",
+    ] {
+        assert!(svg.contains(l), "wind: {l:?} missing");
+    }
+    // One wind line through every grid node, and it is not flat; the
+    // altitude beside it is dotted (many 2-point dashes).
+    let lines: Vec<_> = data_polylines(&svg, n_grid / 4);
+    assert_eq!(lines.len(), 1, "wind: {} data lines", lines.len());
+    assert_eq!(lines[0].len(), n_grid, "wind: one point per grid node");
+    let (lo, hi) = lines[0]
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    assert!(hi - lo > 20.0, "wind line spans {} px only", hi - lo);
+    assert!(dashes(&svg, n_grid) > 50, "wind: no dotted altitude");
+    let (st, svg) = figure(c, &plot(calm, "wind")).await;
+    assert_eq!(st, 200);
+    let n_calm = trajectory(c, s, calm).await["t_s"]
+        .as_array()
+        .unwrap()
+        .len();
+    let lines = data_polylines(&svg, n_calm / 4);
+    assert_eq!(lines.len(), 1);
+    assert_eq!(lines[0].len(), n_calm);
+    assert!(
+        lines[0].iter().all(|p| (p.1 - lines[0][0].1).abs() < 0.5),
+        "a calm job's wind is a flat line"
+    );
+
+    let (st, svg) = figure(c, &plot(windy, "airspeed")).await;
+    assert_eq!(st, 200);
+    for l in [
+        "airspeed |v − w|, ground speed |v| (m/s)",
+        "airspeed |v − w|",
+        "ground speed |v|",
+        "time t (s)",
+        "100 % head wind",
+    ] {
+        assert!(svg.contains(l), "airspeed: {l:?} missing");
+    }
+    let lines = data_polylines(&svg, n_grid / 4);
+    assert_eq!(lines.len(), 1, "airspeed: one solid line");
+    assert_eq!(lines[0].len(), n_grid);
+    assert!(
+        dashes(&svg, n_grid) > 50,
+        "airspeed: no dotted ground speed"
+    );
+}
+
+/// δc, D0 and t_s1, and the step scale per iteration: one job, compared,
+/// and a glide job's (which has no parachute).
+async fn history_figures(c: &reqwest::Client, s: &Server, glide: &str, coupled: &str) {
+    let (st, it) = get_json(
+        c,
+        &s.url(&format!("/v1/jobs/{coupled}/iterations?limit=10000")),
+    )
+    .await;
+    assert_eq!(st, 200);
+    let it = it["iterations"].as_array().unwrap().clone();
+    assert!(it.len() >= 3, "{} iterations", it.len());
+    let positive_steps = it
+        .iter()
+        .filter(|e| e["step_scale"].as_f64().is_some_and(|v| v > 0.0))
+        .count();
+    for (f, labels, lines, points) in [
+        (
+            "cone",
+            vec!["cone half-angle δc (deg)", "iteration"],
+            1,
+            it.len(),
+        ),
+        (
+            "chute",
+            vec!["parachute diameter D0 (m)", "deployment time t_s1 (s)"],
+            2,
+            it.len(),
+        ),
+        (
+            "step",
+            vec!["step scale (–)   [log scale]", "iteration"],
+            1,
+            positive_steps,
+        ),
+    ] {
+        let (st, svg) = figure(c, &s.url(&format!("/dashboard/plots/{coupled}/{f}.svg"))).await;
+        assert_eq!(st, 200, "{f}");
+        assert!(svg.contains("coupled"), "{f}: no legend");
+        for l in labels {
+            assert!(svg.contains(l), "{f}: {l:?} missing");
+        }
+        let drawn = data_polylines(&svg, 3);
+        assert_eq!(drawn.len(), lines, "{f}: data lines");
+        // One point per stored iteration (no thinning below 4000).
+        assert!(
+            drawn.iter().all(|l| l.len() == points),
+            "{f}: {:?} points, {points} stored",
+            drawn.iter().map(Vec::len).collect::<Vec<_>>()
+        );
+    }
+    // A glide job has no parachute: said, not an empty frame.
+    let (st, svg) = figure(c, &s.url(&format!("/dashboard/plots/{glide}/chute.svg"))).await;
+    assert_eq!(st, 200);
+    assert!(svg.contains("no parachute"), "{svg}");
+    // Compared: each job in its colour (its position in the list).
+    for f in HISTORIES {
+        let url = s.url(&format!(
+            "/dashboard/compare/{f}.svg?jobs={glide},{coupled}"
+        ));
+        let (st, svg) = figure(c, &url).await;
+        assert_eq!(st, 200, "{f}");
+        assert!(svg.contains("no wind") && svg.contains("coupled"), "{f}");
+        assert!(svg.contains(&format!("stroke=\"{}\"", PALETTE[1])), "{f}");
+        if f != "chute" {
+            assert!(svg.contains(&format!("stroke=\"{}\"", PALETTE[0])), "{f}");
+        }
+    }
+}
+
+/// An out-of-model job: a result without a trajectory, and no iteration.
+async fn figures_of_a_job_without_a_trajectory(c: &reqwest::Client, s: &Server, id: &str) {
+    for f in ["wind", "airspeed"] {
+        let (st, svg) = figure(c, &s.url(&format!("/dashboard/plots/{id}/{f}.svg"))).await;
+        assert_eq!(st, 200, "{f}");
+        assert!(svg.contains("no trajectory to plot"), "{f}: {svg}");
+    }
+    for f in HISTORIES {
+        let (st, svg) = figure(c, &s.url(&format!("/dashboard/plots/{id}/{f}.svg"))).await;
+        assert_eq!(st, 200, "{f}");
+        assert!(
+            svg.contains("the job ended out of model before its first iteration"),
+            "{f}: {svg}"
+        );
+        let (st, svg) = figure(c, &s.url(&format!("/dashboard/compare/{f}.svg?jobs={id}"))).await;
+        assert_eq!(st, 409, "{f}");
+        assert!(
+            svg.contains("none of the selected jobs has an iteration"),
+            "{f}"
+        );
+    }
+    for f in ["wind", "airspeed", "cone", "chute", "step"] {
+        let (st, svg) = figure(c, &s.url(&format!("/dashboard/plots/no-such-job/{f}.svg"))).await;
+        assert_eq!(st, 404, "{f}");
+        assert!(svg.contains("no such job"), "{f}");
+        let (st, _) = figure(c, &s.url(&format!("/dashboard/compare/{f}.svg?jobs=nope"))).await;
+        assert_eq!(st, 409, "{f}");
+    }
 }
 
 #[tokio::test]
@@ -222,6 +522,16 @@ async fn figures_of_an_unfinished_job_say_so() {
     .await;
     assert_eq!(st, 200);
     assert!(svg.contains("waiting for the first iteration"));
+    for f in HISTORIES {
+        let (st, svg) = figure(&c, &s.url(&format!("/dashboard/plots/{id}/{f}.svg"))).await;
+        assert_eq!(st, 200, "{f}");
+        assert!(svg.contains("waiting for the first iteration"), "{f}");
+    }
+    for f in ["wind", "airspeed"] {
+        let (st, svg) = figure(&c, &s.url(&format!("/dashboard/plots/{id}/{f}.svg"))).await;
+        assert_eq!(st, 409, "{f}");
+        assert!(svg.contains("no result yet"), "{f}");
+    }
     for job in [&busy, &queued] {
         let id = job["id"].as_str().unwrap();
         let _ = c

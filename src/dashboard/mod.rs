@@ -7,7 +7,8 @@
 //! The page talks to the JSON API at `/v1` and gets its figures from here:
 //!
 //! - `GET /dashboard/plots/{id}/convergence.svg`: cost, |psi|, Gamma per iteration;
-//! - `GET /dashboard/plots/{id}/{figure}.svg`: one trajectory figure of a finished job;
+//! - `GET /dashboard/plots/{id}/{figure}.svg`: one trajectory figure of a finished job
+//!   ([`plots::Figure`]) or one iteration-history figure ([`plots::History`]);
 //! - `GET /dashboard/compare/{figure}.svg?jobs=a,b,...`: that figure overlaid;
 //! - `GET /dashboard/events`: one SSE stream for the whole job list
 //!   (`job` on every status change, `progress` coalesced per job, `resync`
@@ -21,6 +22,7 @@
 //!
 //! Everything is embedded in the binary: no CDN, works offline.
 
+mod iteration_plots;
 pub mod plots;
 pub mod studies;
 
@@ -45,7 +47,7 @@ use tokio_stream::wrappers::ReceiverStream;
 use crate::api::AppState;
 use crate::result::{ProgressEvent, SolveResult};
 use crate::store::{EventKind, JobRecord};
-use plots::{Figure, Trace};
+use plots::{Figure, History, Trace};
 
 const INDEX_HTML: &str = include_str!("assets/index.html");
 const APP_JS: &str = include_str!("assets/app.js");
@@ -91,8 +93,6 @@ const EXAMPLES: [(&str, &str); 6] = [
 
 /// Most jobs one compare figure overlays.
 pub const MAX_COMPARE: usize = 10;
-/// Most iterations the convergence figure reads.
-const MAX_ITERATIONS: u32 = 100_000;
 /// Period of the job list's coalesced progress events.
 const LIST_PROGRESS_PERIOD: Duration = Duration::from_millis(400);
 
@@ -227,27 +227,12 @@ pub(crate) fn figure_name(file: &str) -> &str {
 }
 
 /// A job's legend label: its name, else its short id.
-fn label_of(job: &JobRecord) -> String {
+pub(crate) fn label_of(job: &JobRecord) -> String {
     let short: String = job.id.chars().take(8).collect();
     // Control characters are not allowed in XML text, escaped or not: a name
     // with one would make the figure an invalid SVG. They are dropped.
     let name: String = job.name.chars().filter(|c| !c.is_control()).collect();
     if name.trim().is_empty() { short } else { name }
-}
-
-/// Thin a long iteration history for drawing (keeps the first and last).
-fn thin(events: Vec<ProgressEvent>, max: usize) -> Vec<ProgressEvent> {
-    if events.len() <= max {
-        return events;
-    }
-    let step = events.len().div_ceil(max);
-    let last = events.len() - 1;
-    events
-        .into_iter()
-        .enumerate()
-        .filter(|(i, _)| i.is_multiple_of(step) || *i == last)
-        .map(|(_, e)| e)
-        .collect()
 }
 
 async fn job_plot(
@@ -260,28 +245,8 @@ async fn job_plot(
         Ok(None) => return svg_message(StatusCode::NOT_FOUND, "no such job", plots::HEIGHT),
         Err(e) => return svg_error(e),
     };
-    if name == "convergence" {
-        let events = match state.store.iterations(&id, None, MAX_ITERATIONS).await {
-            Ok(ev) => thin(ev, 4000),
-            Err(e) => return svg_error(e),
-        };
-        if events.is_empty() && job.is_terminal() {
-            return svg(
-                StatusCode::OK,
-                plots::message_svg_sized(
-                    &format!(
-                        "no iterations recorded: the job ended {} before its first iteration",
-                        job.status.as_str().replace('_', " ")
-                    ),
-                    plots::CONV_SIZE,
-                ),
-                true,
-            );
-        }
-        return match plots::convergence_svg(&events) {
-            Ok(s) => svg(StatusCode::OK, s, false),
-            Err(e) => svg_error(e),
-        };
+    if let Some(resp) = iteration_plots::job_plot(&state, &job, name).await {
+        return resp;
     }
     let Some(figure) = Figure::from_slug(name) else {
         return svg_message(StatusCode::NOT_FOUND, "no such figure", plots::HEIGHT);
@@ -331,12 +296,23 @@ pub fn parse_job_ids(s: &str) -> Vec<String> {
     out
 }
 
+/// What a compare figure overlays: the jobs' results or their iteration histories.
+enum Overlay {
+    Trajectory(Figure),
+    History(History),
+}
+
 async fn compare_plot(
     State(state): State<AppState>,
     Path(file): Path<String>,
     Query(q): Query<CompareQuery>,
 ) -> Response {
-    let Some(figure) = Figure::from_slug(figure_name(&file)) else {
+    let name = figure_name(&file);
+    let overlay = if let Some(f) = Figure::from_slug(name) {
+        Overlay::Trajectory(f)
+    } else if let Some(h) = History::from_slug(name) {
+        Overlay::History(h)
+    } else {
         return svg_message(StatusCode::NOT_FOUND, "no such figure", plots::HEIGHT);
     };
     let ids = parse_job_ids(&q.jobs);
@@ -350,6 +326,10 @@ async fn compare_plot(
             plots::HEIGHT,
         );
     }
+    let figure = match overlay {
+        Overlay::Trajectory(f) => f,
+        Overlay::History(h) => return iteration_plots::compare_plot(&state, &ids, h).await,
+    };
     // Colour = position in the selection, so every figure agrees.
     let mut loaded: Vec<(usize, JobRecord, SolveResult)> = Vec::new();
     let mut missing: Vec<String> = Vec::new();
@@ -380,24 +360,8 @@ async fn compare_plot(
             plots::HEIGHT,
         );
     }
-    // Distinguish jobs that share a name.
-    let labels: Vec<String> = loaded
-        .iter()
-        .map(|(_, j, _)| {
-            let l = label_of(j);
-            let dup = loaded.iter().filter(|(_, k, _)| label_of(k) == l).count() > 1;
-            if dup {
-                let name: String = if l.chars().count() > 44 {
-                    format!("{}…", l.chars().take(43).collect::<String>().trim_end())
-                } else {
-                    l
-                };
-                format!("{name} ({})", j.id.chars().take(8).collect::<String>())
-            } else {
-                l
-            }
-        })
-        .collect();
+    let jobs: Vec<&JobRecord> = loaded.iter().map(|(_, j, _)| j).collect();
+    let labels = labels_of(&jobs);
     let traces: Vec<Trace> = loaded
         .iter()
         .zip(labels)
@@ -411,6 +375,27 @@ async fn compare_plot(
         Ok(s) => svg(StatusCode::OK, s, all_final),
         Err(e) => svg_error(e),
     }
+}
+
+/// The legend labels of jobs drawn together: a name two of them share gets
+/// the short id added, so the legend tells them apart.
+pub(crate) fn labels_of(jobs: &[&JobRecord]) -> Vec<String> {
+    jobs.iter()
+        .map(|j| {
+            let l = label_of(j);
+            let dup = jobs.iter().filter(|k| label_of(k) == l).count() > 1;
+            if dup {
+                let name: String = if l.chars().count() > 44 {
+                    format!("{}…", l.chars().take(43).collect::<String>().trim_end())
+                } else {
+                    l
+                };
+                format!("{name} ({})", j.id.chars().take(8).collect::<String>())
+            } else {
+                l
+            }
+        })
+        .collect()
 }
 
 /// `GET /dashboard/events`: the job list's live feed.
@@ -492,32 +477,6 @@ mod tests {
     fn figure_names_drop_the_extension() {
         assert_eq!(figure_name("altitude.svg"), "altitude");
         assert_eq!(figure_name("q"), "q");
-    }
-
-    #[test]
-    fn thinning_keeps_ends() {
-        let ev: Vec<ProgressEvent> = (0..10_001)
-            .map(|i| ProgressEvent {
-                iteration: i,
-                cost: 1.0,
-                mass_kg: 1.0,
-                penalty: 0.0,
-                psi_norm: 1.0,
-                gamma: 1.0,
-                step_scale: 1.0,
-                design: crate::result::DesignOut {
-                    cone_half_angle_deg: 1.0,
-                    parachute_diameter_m: None,
-                    switch_time_s: None,
-                },
-                max_q_pa: 1.0,
-                phase: crate::result::SolvePhase::Cost,
-            })
-            .collect();
-        let t = thin(ev, 4000);
-        assert!(t.len() <= 4001);
-        assert_eq!(t.first().unwrap().iteration, 0);
-        assert_eq!(t.last().unwrap().iteration, 10_000);
     }
 
     #[test]

@@ -1267,7 +1267,9 @@
     const convRuns = usable.map(({ j, i }, k) => ({ label: jobLabel(j), color: PALETTE[i % PALETTE.length], iterations: histories[k], case: j.case }))
       .filter((r) => r.iterations.length);
     if (convRuns.length) {
-      convBox.append(...FIG.convergence(convRuns, { svg: () => null, base: 'edlopt-compare' }).map((sp) => window.EDLOPT_CHARTS.figure(sp).card));
+      // The server overlays the design and step histories; its convergence figure is one job's.
+      const convSvg = (slug) => (slug === 'convergence' ? null : opts.svg(slug));
+      convBox.append(...FIG.convergence(convRuns, { svg: convSvg, base: 'edlopt-compare' }).map((sp) => window.EDLOPT_CHARTS.figure(sp).card));
     }
     app.dataset.final = '1';
   }

@@ -115,11 +115,11 @@ window.EDLOPT_FIGURES = (() => {
       timeFig('airspeed', single ? 'Airspeed and ground speed vs time' : 'Airspeed vs time', 'speed (m/s)', [
         { label: 'airspeed |v − w| (m/s)', pick: (t) => t.airspeed },
         { label: 'ground speed |v| (m/s)', pick: (t) => t.speed, dash: [5, 4] },
-      ], { slug: 'velocity', svgUrl: null, ...phaseMarks }),
+      ], phaseMarks),
       timeFig('wind', single ? 'Wind and altitude vs time' : 'Wind vs time', 'wind w (m/s, + along x)', [
         { label: 'wind w (m/s)', pick: (t) => t.wind_mps },
         { label: 'altitude y (km)', pick: (t) => t.ykm, dash: [5, 4], scale: 'y2' },
-      ], { svgUrl: null, y2Label: single ? 'altitude y (km)' : undefined, ...phaseMarks }),
+      ], { y2Label: single ? 'altitude y (km)' : undefined, ...phaseMarks }),
       timeFig('alpha', 'Angle of attack vs time', 'α (deg)', [{ label: 'α (deg)', pick: (t) => t.alpha_deg }], { hlines: aLines, ...phaseMarks }),
       timeFig('mach', 'Mach number vs time', 'Mach', [{ label: 'Mach', pick: (t) => t.mach }], phaseMarks),
       timeFig('pitch', 'Pitch angle vs time', 'θ (deg)', [{ label: 'θ (deg)', pick: (t) => t.theta_deg }], { slug: 'pitch', ...phaseMarks }),
@@ -128,7 +128,10 @@ window.EDLOPT_FIGURES = (() => {
     return figs;
   }
 
-  /** Convergence figures of one or more iteration histories. */
+  /**
+   * Convergence figures of one or more iteration histories. `svg(slug)`
+   * gives the server-drawn twin's address, or null where there is none.
+   */
   function convergence(runs, { svg, base }) {
     const single = runs.length === 1;
     const chute = runs.some((r) => r.iterations.some((e) => e.design && isNum(e.design.parachute_diameter_m)));
@@ -147,20 +150,20 @@ window.EDLOPT_FIGURES = (() => {
         data = C.joined(runs.map((r) => [it(r), p.positive ? C.positive(p.pick(r)) : p.pick(r)]));
         series = runs.map((r) => ({ label: r.label, color: r.color }));
       }
-      return { id, title, xLabel: 'iteration', yLabel, data, series, intX: true, bands, fileBase: `${base}-${id}`, svgUrl: null, ...extra };
+      return { id, title, xLabel: 'iteration', yLabel, data, series, intX: true, bands, fileBase: `${base}-${id}`, svgUrl: svg(extra.slug || id), ...extra };
     };
     const figs = [
       fig('cost', 'Cost J per iteration', 'cost J (kg)', [{ label: 'cost J (kg)', pick: get((e) => e.cost) }],
-        { svgUrl: svg('convergence'), note: single ? 'Shaded: constraint-only steps; then cost descent along the constraints.' : '' }),
+        { slug: 'convergence', note: single ? 'Shaded: constraint-only steps; then cost descent along the constraints.' : '' }),
     ];
     if (single) {
       figs.push(fig('psi', '|ψ| and Γ per iteration (log)', '|ψ| (scaled), Γ', [
         { label: '|ψ| (scaled)', pick: get((e) => e.psi_norm), positive: true },
         { label: 'Γ', pick: get((e) => e.gamma), positive: true },
-      ], { logY: true }));
+      ], { slug: 'convergence', logY: true }));
     } else {
-      figs.push(fig('psi', '|ψ| per iteration (log)', '|ψ| (scaled)', [{ label: '|ψ|', pick: get((e) => e.psi_norm), positive: true }], { logY: true }));
-      figs.push(fig('gamma-conv', 'Γ per iteration (log)', 'Γ', [{ label: 'Γ', pick: get((e) => e.gamma), positive: true }], { logY: true }));
+      figs.push(fig('psi', '|ψ| per iteration (log)', '|ψ| (scaled)', [{ label: '|ψ|', pick: get((e) => e.psi_norm), positive: true }], { slug: 'convergence', logY: true }));
+      figs.push(fig('gamma-conv', 'Γ per iteration (log)', 'Γ', [{ label: 'Γ', pick: get((e) => e.gamma), positive: true }], { slug: 'convergence', logY: true }));
     }
     figs.push(fig('cone', 'Cone half-angle δc per iteration', 'δc (deg)', [{ label: 'δc (deg)', pick: get((e) => e.design && e.design.cone_half_angle_deg) }]));
     if (chute && single) {
@@ -169,8 +172,9 @@ window.EDLOPT_FIGURES = (() => {
         { label: 't_s1 (s)', pick: get((e) => e.design && e.design.switch_time_s), scale: 'y2', dash: [5, 4] },
       ], { y2Label: 't_s1 (s)' }));
     } else if (chute) {
-      figs.push(fig('d0', 'Parachute diameter D0 per iteration', 'D0 (m)', [{ label: 'D0', pick: get((e) => e.design && e.design.parachute_diameter_m) }]));
-      figs.push(fig('ts', 'Deployment time t_s1 per iteration', 't_s1 (s)', [{ label: 't_s1', pick: get((e) => e.design && e.design.switch_time_s) }]));
+      // D0 and t_s1 share one server figure, side by side (like vx and vy).
+      figs.push(fig('d0', 'Parachute diameter D0 per iteration', 'D0 (m)', [{ label: 'D0', pick: get((e) => e.design && e.design.parachute_diameter_m) }], { slug: 'chute' }));
+      figs.push(fig('ts', 'Deployment time t_s1 per iteration', 't_s1 (s)', [{ label: 't_s1', pick: get((e) => e.design && e.design.switch_time_s) }], { slug: 'chute' }));
     }
     figs.push(fig('step', 'Step scale per iteration (log)', 'step scale', [{ label: 'step scale', pick: get((e) => e.step_scale), positive: true }], { logY: true }));
     return figs;

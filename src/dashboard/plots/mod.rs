@@ -1,0 +1,31 @@
+//! The dashboard's figures, drawn server-side as SVG by `plotters`.
+//!
+//! Pure functions: data in, an SVG document out, one file per figure group
+//! on a shared drawing core:
+//!
+//! - [`draw`]: palette, sizes, ranges and ticks, the legend strip, the chart style;
+//! - [`trajectory`]: the thesis' appendix set (altitude vs range, vx and vy,
+//!   angle of attack, dynamic pressure with its bounds, Mach, pitch,
+//!   flight-path angle) with the parachute deployment marked;
+//! - [`air`]: wind, and airspeed with ground speed (trajectory figures too);
+//! - [`convergence`]: cost, |ψ| and Γ per iteration of one job;
+//! - [`history`]: the design variables (δc, D0, t_s1) and the step scale per iteration.
+//!
+//! Every trajectory and history figure takes one job or several overlaid.
+//! Colours: a trace carries a palette index, so the page that lists jobs and
+//! every figure of that page agree on which colour is which job.
+
+mod air;
+mod convergence;
+mod draw;
+mod history;
+mod trajectory;
+
+#[cfg(test)]
+mod tests;
+
+pub use air::{airspeed_mps, ground_speed_mps};
+pub use convergence::convergence_svg;
+pub use draw::{CONV_SIZE, HEIGHT, PALETTE, WIDTH, color, message_svg, message_svg_sized};
+pub use history::{History, Run, history_svg};
+pub use trajectory::{Figure, Trace, deployment_indices, deployment_time, figure_size, figure_svg};

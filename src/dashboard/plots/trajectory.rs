@@ -1,0 +1,433 @@
+//! The trajectory figures of one result or several overlaid: the thesis'
+//! appendix set (altitude vs range, vx and vy vs time, angle of attack,
+//! dynamic pressure with its bounds, Mach, pitch and flight-path angle vs
+//! time), plus wind and airspeed (drawn in [`super::air`]), with the
+//! parachute deployment marked.
+
+use anyhow::Result;
+use plotters::prelude::*;
+
+use super::air;
+use super::draw::{
+    AXIS_COLOR, Area, BOUND_COLOR, Chart, HEIGHT, LegendItem, Sample, WIDTH, color, err, extent,
+    legend_strip, line_style, message_svg_sized, padded, points, styled_chart,
+};
+use crate::result::{SolveResult, TrajectoryOut};
+
+/// One job's result drawn on a figure.
+#[derive(Debug, Clone)]
+pub struct Trace<'a> {
+    /// Legend label (the job's name or id).
+    pub label: String,
+    /// Palette index.
+    pub color: usize,
+    pub result: &'a SolveResult,
+    /// The glide-phase dynamic-pressure bound of the job's case.
+    pub q_max_pa: Option<f64>,
+    /// The parachute-phase bound.
+    pub q_max_parachute_pa: Option<f64>,
+}
+
+/// The trajectory figures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Figure {
+    Altitude,
+    Velocity,
+    Alpha,
+    DynamicPressure,
+    Mach,
+    Pitch,
+    FlightPath,
+    /// Wind along x vs time (with the altitude beside it for one job).
+    Wind,
+    /// Airspeed |v − w| and ground speed |v| vs time.
+    Airspeed,
+}
+
+impl Figure {
+    pub const ALL: [Figure; 9] = [
+        Figure::Altitude,
+        Figure::Velocity,
+        Figure::Alpha,
+        Figure::DynamicPressure,
+        Figure::Mach,
+        Figure::Pitch,
+        Figure::FlightPath,
+        Figure::Wind,
+        Figure::Airspeed,
+    ];
+
+    /// The name used in URLs (`/dashboard/plots/{id}/{slug}.svg`).
+    pub fn slug(self) -> &'static str {
+        match self {
+            Figure::Altitude => "altitude",
+            Figure::Velocity => "velocity",
+            Figure::Alpha => "alpha",
+            Figure::DynamicPressure => "q",
+            Figure::Mach => "mach",
+            Figure::Pitch => "pitch",
+            Figure::FlightPath => "gamma",
+            Figure::Wind => "wind",
+            Figure::Airspeed => "airspeed",
+        }
+    }
+
+    pub fn from_slug(s: &str) -> Option<Figure> {
+        Figure::ALL.into_iter().find(|f| f.slug() == s)
+    }
+
+    pub fn title(self) -> &'static str {
+        match self {
+            Figure::Altitude => "Altitude vs range",
+            Figure::Velocity => "Velocity components vs time",
+            Figure::Alpha => "Angle of attack vs time",
+            Figure::DynamicPressure => "Dynamic pressure vs time",
+            Figure::Mach => "Mach number vs time",
+            Figure::Pitch => "Pitch angle vs time",
+            Figure::FlightPath => "Flight-path angle vs time",
+            Figure::Wind => "Wind vs time",
+            Figure::Airspeed => "Airspeed and ground speed vs time",
+        }
+    }
+}
+
+/// The grid indices where the phase changes (parachute deployment).
+pub fn deployment_indices(traj: &TrajectoryOut) -> Vec<usize> {
+    (1..traj.phase.len())
+        .filter(|&i| traj.phase[i] != traj.phase[i - 1])
+        .collect()
+}
+
+/// The time of parachute deployment: the design's switch time, else where the phase changes.
+pub fn deployment_time(r: &SolveResult) -> Option<f64> {
+    if let Some(ts) = r.design.switch_time_s.filter(|t| t.is_finite()) {
+        return Some(ts);
+    }
+    deployment_indices(&r.trajectory)
+        .first()
+        .and_then(|&i| r.trajectory.t_s.get(i).copied())
+}
+
+/// The legend of a trajectory figure: one entry per job, then the markers.
+fn trace_legend(
+    traces: &[Trace],
+    deployment: bool,
+    bounds: &[(f64, f64, f64, String)],
+) -> Vec<LegendItem> {
+    let mut items: Vec<LegendItem> = traces
+        .iter()
+        .map(|t| LegendItem::new(t.label.clone(), color(t.color), Sample::Line))
+        .collect();
+    if deployment && traces.iter().any(|t| deployment_time(t.result).is_some()) {
+        items.push(LegendItem::new(
+            "parachute deployment",
+            AXIS_COLOR,
+            Sample::Dashed,
+        ));
+    }
+    for b in bounds {
+        items.push(LegendItem::new(b.3.clone(), BOUND_COLOR, Sample::Dashed));
+    }
+    items
+}
+
+/// What the y axis of a time panel shows.
+struct Panel {
+    y_desc: &'static str,
+    column: fn(&TrajectoryOut) -> &[f64],
+    /// Draw the dynamic-pressure bounds.
+    q_bounds: bool,
+}
+
+fn col_vx(t: &TrajectoryOut) -> &[f64] {
+    &t.vx_mps
+}
+fn col_vy(t: &TrajectoryOut) -> &[f64] {
+    &t.vy_mps
+}
+fn col_alpha(t: &TrajectoryOut) -> &[f64] {
+    &t.alpha_deg
+}
+fn col_q(t: &TrajectoryOut) -> &[f64] {
+    &t.q_pa
+}
+fn col_mach(t: &TrajectoryOut) -> &[f64] {
+    &t.mach
+}
+fn col_theta(t: &TrajectoryOut) -> &[f64] {
+    &t.theta_deg
+}
+fn col_gamma(t: &TrajectoryOut) -> &[f64] {
+    &t.gamma_deg
+}
+
+/// The time span `(lo, hi)` of one phase of a trajectory.
+fn phase_span(traj: &TrajectoryOut, phase: &str) -> Option<(f64, f64)> {
+    let (lo, hi) = extent(
+        traj.t_s
+            .iter()
+            .zip(&traj.phase)
+            .filter(|(_, p)| p.as_str() == phase)
+            .map(|(t, _)| t),
+    );
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// `(t_lo, t_hi, bound, label)` segments of the Q bounds of every trace, deduplicated.
+fn q_bound_segments(traces: &[Trace]) -> Vec<(f64, f64, f64, String)> {
+    let mut out: Vec<(f64, f64, f64, String)> = Vec::new();
+    for tr in traces {
+        let traj = &tr.result.trajectory;
+        let (t_lo, t_hi) = extent(&traj.t_s);
+        if t_lo > t_hi {
+            continue;
+        }
+        let has_chute = traj.phase.iter().any(|p| p == "parachute");
+        let glide = if has_chute {
+            phase_span(traj, "glide")
+        } else {
+            Some((t_lo, t_hi))
+        };
+        if let (Some(q), Some((a, b))) = (tr.q_max_pa.filter(|q| q.is_finite()), glide) {
+            out.push((a, b, q, format!("Q bound, glide ({q:.0} Pa)")));
+        }
+        if let (Some(q), Some((a, b))) = (
+            tr.q_max_parachute_pa.filter(|q| q.is_finite()),
+            phase_span(traj, "parachute"),
+        ) {
+            out.push((a, b, q, format!("Q bound, parachute ({q:.0} Pa)")));
+        }
+    }
+    let mut dedup: Vec<(f64, f64, f64, String)> = Vec::new();
+    for s in out {
+        if let Some(d) = dedup.iter_mut().find(|d| d.3 == s.3) {
+            d.0 = d.0.min(s.0);
+            d.1 = d.1.max(s.1);
+        } else {
+            dedup.push(s);
+        }
+    }
+    dedup
+}
+
+/// The x range of a time panel: every trace's flight, to the landing at t = 0.
+pub(super) fn time_range(traces: &[Trace]) -> (f64, f64) {
+    let (t_lo, t_hi) = extent(traces.iter().flat_map(|t| &t.result.trajectory.t_s));
+    padded(t_lo, t_hi.max(0.0), 0.01)
+}
+
+/// A dashed vertical line at each trace's parachute deployment, in its colour,
+/// across the y range `(y0, y1)`.
+pub(super) fn mark_deployments(
+    chart: &mut Chart,
+    traces: &[Trace],
+    (y0, y1): (f64, f64),
+) -> Result<()> {
+    for tr in traces {
+        if let Some(ts) = deployment_time(tr.result) {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(ts, y0), (ts, y1)],
+                    6,
+                    4,
+                    line_style(color(tr.color), 1),
+                ))
+                .map_err(err)?;
+        }
+    }
+    Ok(())
+}
+
+/// Draw one time-history panel of every trace on `area`.
+fn draw_time_panel(
+    area: &Area,
+    traces: &[Trace],
+    panel: &Panel,
+    x_desc: Option<&str>,
+) -> Result<()> {
+    let (mut y_lo, mut y_hi) = extent(
+        traces
+            .iter()
+            .flat_map(|t| (panel.column)(&t.result.trajectory)),
+    );
+    let bounds = if panel.q_bounds {
+        q_bound_segments(traces)
+    } else {
+        Vec::new()
+    };
+    for b in &bounds {
+        y_lo = y_lo.min(b.2);
+        y_hi = y_hi.max(b.2);
+    }
+    if panel.q_bounds && y_lo.is_finite() {
+        y_lo = y_lo.min(0.0);
+    }
+    let (y0, y1) = padded(y_lo, y_hi, 0.06);
+    let mut chart = styled_chart(area, time_range(traces), (y0, y1), x_desc, panel.y_desc)?;
+
+    for tr in traces {
+        let traj = &tr.result.trajectory;
+        chart
+            .draw_series(LineSeries::new(
+                points(&traj.t_s, (panel.column)(traj)),
+                line_style(color(tr.color), 2),
+            ))
+            .map_err(err)?;
+    }
+    mark_deployments(&mut chart, traces, (y0, y1))?;
+    for (a, b, q, _) in bounds {
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(a, q), (b, q)],
+                10,
+                5,
+                line_style(BOUND_COLOR, 2),
+            ))
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
+fn draw_altitude(area: &Area, traces: &[Trace]) -> Result<()> {
+    let km = |v: &Vec<f64>| v.iter().map(|x| x / 1000.0).collect::<Vec<f64>>();
+    let data: Vec<(Vec<f64>, Vec<f64>)> = traces
+        .iter()
+        .map(|t| (km(&t.result.trajectory.x_m), km(&t.result.trajectory.y_m)))
+        .collect();
+    let (x_lo, x_hi) = extent(data.iter().flat_map(|d| &d.0));
+    let (y_lo, y_hi) = extent(data.iter().flat_map(|d| &d.1));
+    let (x0, x1) = padded(x_lo, x_hi, 0.02);
+    let (y0, y1) = padded(y_lo.min(0.0), y_hi, 0.05);
+    let mut chart = styled_chart(
+        area,
+        (x0, x1),
+        (y0, y1),
+        Some("range x (km)"),
+        "altitude y (km)",
+    )?;
+    for (tr, (xs, ys)) in traces.iter().zip(&data) {
+        chart
+            .draw_series(LineSeries::new(
+                points(xs, ys),
+                line_style(color(tr.color), 2),
+            ))
+            .map_err(err)?;
+    }
+    for (tr, (xs, ys)) in traces.iter().zip(&data) {
+        for i in deployment_indices(&tr.result.trajectory) {
+            if let (Some(&x), Some(&y)) = (xs.get(i), ys.get(i)) {
+                chart
+                    .draw_series(std::iter::once(Circle::new(
+                        (x, y),
+                        6,
+                        line_style(color(tr.color), 2),
+                    )))
+                    .map_err(err)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The x-axis title of every time panel.
+const TIME_DESC: &str = "time t (s)   [entry < 0, landing at t = 0]";
+
+/// The pixel size of a figure: vx and vy side by side make a wide one.
+pub fn figure_size(figure: Figure) -> (u32, u32) {
+    match figure {
+        Figure::Velocity => (2 * WIDTH, HEIGHT),
+        _ => (WIDTH, HEIGHT),
+    }
+}
+
+/// One trajectory figure for one or more results, overlaid.
+pub fn figure_svg(figure: Figure, traces: &[Trace]) -> Result<String> {
+    let size = figure_size(figure);
+    if traces.iter().all(|t| t.result.trajectory.t_s.is_empty()) {
+        return Ok(message_svg_sized("no trajectory to plot", size));
+    }
+    let mut buf = String::new();
+    {
+        let root = SVGBackend::with_string(&mut buf, size).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let bounds = if figure == Figure::DynamicPressure {
+            q_bound_segments(traces)
+        } else {
+            Vec::new()
+        };
+        let mut legend = trace_legend(traces, true, &bounds);
+        if figure == Figure::Altitude {
+            for it in legend
+                .iter_mut()
+                .filter(|i| i.label == "parachute deployment")
+            {
+                it.sample = Sample::Ring;
+            }
+        }
+        match figure {
+            Figure::Wind => legend.extend(air::wind_legend(traces)),
+            Figure::Airspeed => legend.extend(air::airspeed_legend()),
+            _ => {}
+        }
+        let body = legend_strip(&root, &legend)?;
+        let time = Some(TIME_DESC);
+        let panel = |y_desc, column, q_bounds| Panel {
+            y_desc,
+            column,
+            q_bounds,
+        };
+        match figure {
+            Figure::Altitude => draw_altitude(&body, traces)?,
+            Figure::Velocity => {
+                let (w, _) = body.dim_in_pixel();
+                let (left, right) = body.split_horizontally(w / 2);
+                draw_time_panel(
+                    &left,
+                    traces,
+                    &panel("horizontal velocity vx (m/s)", col_vx, false),
+                    time,
+                )?;
+                draw_time_panel(
+                    &right,
+                    traces,
+                    &panel("vertical velocity vy (m/s)", col_vy, false),
+                    time,
+                )?;
+            }
+            Figure::Alpha => draw_time_panel(
+                &body,
+                traces,
+                &panel("angle of attack α (deg)", col_alpha, false),
+                time,
+            )?,
+            Figure::DynamicPressure => draw_time_panel(
+                &body,
+                traces,
+                &panel("dynamic pressure Q (Pa)", col_q, true),
+                time,
+            )?,
+            Figure::Mach => draw_time_panel(
+                &body,
+                traces,
+                &panel("Mach number (–)", col_mach, false),
+                time,
+            )?,
+            Figure::Pitch => draw_time_panel(
+                &body,
+                traces,
+                &panel("pitch angle θ (deg)", col_theta, false),
+                time,
+            )?,
+            Figure::FlightPath => draw_time_panel(
+                &body,
+                traces,
+                &panel("flight-path angle γ (deg)", col_gamma, false),
+                time,
+            )?,
+            Figure::Wind => air::draw_wind(&body, traces, TIME_DESC)?,
+            Figure::Airspeed => air::draw_airspeed(&body, traces, TIME_DESC)?,
+        }
+        root.present().map_err(err)?;
+    }
+    Ok(buf)
+}
