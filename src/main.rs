@@ -1,4 +1,4 @@
-//! The `edlopt` command line: `serve`, `solve`, `simulate`, `study`, `token`, `gc`.
+//! The `edlopt` command line: `serve`, `worker`, `solve`, `simulate`, `study`, `token`, `gc`.
 
 mod cli;
 
@@ -35,6 +35,8 @@ enum Format {
 enum Command {
     /// Run the HTTP job service.
     Serve(edlopt::api::ServeArgs),
+    /// Run workers only (no HTTP): a compute node on a shared PostgreSQL database.
+    Worker(edlopt::jobs::node::WorkerArgs),
     /// Manage API tokens (create prints the token once).
     #[command(subcommand)]
     Token(edlopt::team::cli::TokenCommand),
@@ -73,6 +75,7 @@ fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Serve(args) => edlopt::api::serve_blocking(args),
+        Command::Worker(args) => edlopt::jobs::node::worker_blocking(args),
         Command::Token(cmd) => edlopt::team::cli::token(cmd),
         Command::Gc(args) => edlopt::team::cli::gc(args),
         Command::Study(args) => cli::study::run(args),

@@ -340,6 +340,33 @@ async fn a_second_server_on_the_same_database_refuses_to_start(backend: Backend)
         (job(&c, &first, &id).await["status"] == "running").then_some(())
     })
     .await;
+    if backend == Backend::Postgres {
+        // PostgreSQL takes many nodes (docs/scale.md): a second one starts,
+        // and leaves the first one's run alone (its lease holds).
+        let second = Server::start(&db, 1);
+        assert!(
+            second.log_text().contains("requeued=0"),
+            "{}",
+            second.log_text()
+        );
+        tokio::time::sleep(Duration::from_secs(1)).await;
+        let j = job(&c, &second, &id).await;
+        assert_eq!(
+            (j["status"].as_str(), j["attempts"].as_u64()),
+            (Some("running"), Some(1))
+        );
+        let r = c
+            .post(second.url(&format!("/v1/jobs/{id}/cancel")))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status().as_u16(), 202, "a cancel on any node");
+        assert_eq!(
+            wait_finished(&c, &first, &id, T).await["status"],
+            "cancelled"
+        );
+        return;
+    }
     let out = Command::new(BIN)
         .args(["serve", "--bind", "127.0.0.1:0", "--workers", "1"])
         .env("EDLOPT_DATABASE", &db)

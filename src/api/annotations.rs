@@ -178,7 +178,7 @@ pub async fn stop_if_active(state: &AppState, rec: &JobRecord) -> Result<(), Api
     }
     match state.queue.cancel(&rec.id) {
         CancelOutcome::Signalled => {}
-        CancelOutcome::WasQueued | CancelOutcome::NotActive => {
+        CancelOutcome::NotActive => {
             state
                 .store
                 .finish(&rec.id, JobStatus::Cancelled, None)

@@ -265,7 +265,7 @@ pub async fn submit(
     }
     // Backpressure: the check and the push are not one atomic step, so
     // concurrent submissions may overshoot the bound by their number.
-    let queued = state.queue.queued_len();
+    let queued = usize::try_from(state.store.queued_count().await?).unwrap_or(usize::MAX);
     let max = state.config.max_queued_jobs;
     if queued >= max {
         // About the time the workers need to make room for a few jobs.
@@ -293,7 +293,7 @@ pub async fn submit(
         }
         Err(e) => return Err(e.into()),
     }
-    state.queue.push(id.clone());
+    state.queue.wake();
     // Debug formatting escapes control characters: a name cannot forge log lines.
     info!(job_id = %id, problem = case.problem.as_str(), name = ?case.name, "job queued");
     Ok(created_response(
@@ -580,21 +580,13 @@ pub async fn cancel(
         .record(ResourceKind::Job, &id, &who.name, Action::Cancel, None)
         .await?;
     match state.queue.cancel(&id) {
-        CancelOutcome::WasQueued => {
-            if let Err(e) = state.store.finish(&id, JobStatus::Cancelled, None).await {
-                // Not cancelled after all: back into the queue, or it would
-                // sit `queued` in the file with no worker to take it.
-                state.queue.push(id.clone());
-                return Err(e.into());
-            }
-            info!(job_id = %id, "queued job cancelled");
-        }
         CancelOutcome::Signalled => {
             info!(job_id = %id, "running job asked to stop");
         }
         CancelOutcome::NotActive => {
-            // Not in this process's queue: either it just finished, or it is
-            // not yet (or no longer) handed to the queue. Finish it if not.
+            // Not running on this node: queued, running on another node
+            // (whose run the finish fences out: it stops and writes nothing
+            // more, docs/scale.md), or just finished.
             let rec = load(&state, &id).await?;
             if rec.is_terminal() {
                 return Err(ApiError::AlreadyFinished {
@@ -602,7 +594,7 @@ pub async fn cancel(
                 });
             }
             state.store.finish(&id, JobStatus::Cancelled, None).await?;
-            info!(job_id = %id, "inactive job cancelled");
+            info!(job_id = %id, was = %rec.status, "job cancelled");
         }
     }
     let rec = load(&state, &id).await?;

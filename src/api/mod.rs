@@ -29,9 +29,7 @@ use tracing::{Level, info, warn};
 
 pub use error::ApiError;
 
-use crate::jobs::{JobQueue, WorkerPool};
-use crate::store::lock::DbLock;
-use crate::store::pg_lock::PgServerLock;
+use crate::jobs::{JobQueue, LeaseConfig, WorkerPool, node};
 use crate::store::{DatabaseUrl, Store};
 pub use http::HostPolicy;
 
@@ -83,6 +81,29 @@ pub struct ServeArgs {
     /// `off`: one person on their own machine, every job owned by `local`.
     #[arg(long, env = "EDLOPT_AUTH", value_enum, default_value = "on")]
     pub auth: auth::AuthMode,
+    #[command(flatten)]
+    pub lease: LeaseArgs,
+}
+
+/// How a node claims and keeps jobs (docs/scale.md); `serve` and `worker`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct LeaseArgs {
+    /// This node's id in `lease_owner` [default: HOST-PID-RANDOM].
+    #[arg(long, env = "EDLOPT_NODE_ID")]
+    pub node_id: Option<String>,
+    /// Seconds a claimed job stays this node's without a renewal; after
+    /// that (the node died) any node re-queues it.
+    #[arg(long = "lease-s", env = "EDLOPT_LEASE_S", default_value_t = crate::jobs::lease::DEFAULT_LEASE_S)]
+    pub lease_s: u64,
+    /// Seconds between lease renewals (kept at most half the lease).
+    #[arg(long = "heartbeat-s", env = "EDLOPT_HEARTBEAT_S", default_value_t = crate::jobs::lease::DEFAULT_HEARTBEAT_S)]
+    pub heartbeat_s: u64,
+}
+
+impl LeaseArgs {
+    pub fn config(&self) -> LeaseConfig {
+        LeaseConfig::new(self.node_id.clone(), self.lease_s, self.heartbeat_s)
+    }
 }
 
 /// Settings handlers need.
@@ -208,8 +229,8 @@ async fn fallback() -> ApiError {
     ApiError::NoRoute
 }
 
-/// Start the service and block until it stops (SIGINT/SIGTERM).
-pub fn serve_blocking(args: ServeArgs) -> Result<()> {
+/// Logs to stderr, filtered by `RUST_LOG` (default `info,sqlx=warn`).
+pub(crate) fn init_tracing() {
     let _ = tracing_subscriber::fmt()
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_default_env()
@@ -218,6 +239,11 @@ pub fn serve_blocking(args: ServeArgs) -> Result<()> {
         .with_writer(std::io::stderr)
         .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
         .try_init();
+}
+
+/// Start the service and block until it stops (SIGINT/SIGTERM).
+pub fn serve_blocking(args: ServeArgs) -> Result<()> {
+    init_tracing();
     let rt = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .thread_name("edlopt-rt")
@@ -262,7 +288,7 @@ async fn first_admin_token(store: &Store, addr: std::net::SocketAddr) -> Result<
     Ok(())
 }
 
-async fn shutdown_on_signal(token: CancellationToken) {
+pub(crate) async fn shutdown_on_signal(token: CancellationToken) {
     let ctrl_c = tokio::signal::ctrl_c();
     #[cfg(unix)]
     let term = async {
@@ -296,36 +322,10 @@ pub async fn serve(
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .max(1);
-    // Before anything touches the database, a second server must not
-    // re-queue the first one's running jobs.
-    // Held until the server stops.
-    let (mut file_lock, mut pg_lock) = (None, None);
-    match &args.database {
-        DatabaseUrl::Sqlite(path) => {
-            let lock = DbLock::acquire(path)?;
-            info!(lock = %lock.path().display(), "database locked for this process");
-            file_lock = Some(lock);
-        }
-        DatabaseUrl::Postgres(url) => {
-            pg_lock = Some(PgServerLock::acquire(url, &args.database.to_string()).await?);
-            info!("database locked for this process (advisory lock)");
-        }
-    }
-    let (store, writer) = Store::connect_with(&args.database, args.db_pool_size)
-        .await
-        .with_context(|| format!("opening database {}", args.database))?;
-    let (queued, requeued) = store.recover().await.context("recovering the queue")?;
-    for id in &requeued {
-        info!(job_id = %id, "job was running when the service stopped: re-queued");
-    }
-    let requeued = requeued.len();
-    info!(
-        database = %args.database,
-        queued = queued.len(),
-        requeued,
-        workers,
-        "database ready"
-    );
+    let file_lock = node::lock_sqlite(&args.database)?;
+    let lease = args.lease.config();
+    let (store, writer) =
+        node::open_and_recover(&args.database, args.db_pool_size, workers, &lease).await?;
     // Bind before any worker starts: a taken port fails fast and cleanly.
     let listener = tokio::net::TcpListener::bind(&args.bind)
         .await
@@ -337,15 +337,14 @@ pub async fn serve(
         warn!("authentication is off (--auth off): every request acts as `local`, an admin");
     }
     let queue = JobQueue::new();
-    for id in queued {
-        queue.push(id);
-    }
+    let notifications = node::listen(&store, &queue, shutdown.clone());
     let pool = WorkerPool::start(
         workers,
         queue.clone(),
         store.clone(),
         tokio::runtime::Handle::current(),
         Duration::from_secs(args.max_job_seconds.max(1)),
+        lease,
     );
     let studies = crate::jobs::studies::Studies::new(store.clone(), queue.clone());
     let coordinator = studies.start(shutdown.clone());
@@ -380,18 +379,11 @@ pub async fn serve(
     .await;
     info!("HTTP server stopped; stopping workers");
     let _ = coordinator.await;
-    let stopped = tokio::task::spawn_blocking(move || pool.shutdown(Duration::from_secs(30)))
-        .await
-        .unwrap_or(false);
-    if !stopped {
-        warn!(
-            "a worker did not stop in time; its job stays running and is re-queued at the next start"
-        );
+    if let Some(l) = notifications {
+        let _ = l.await;
     }
-    writer.close().await;
-    store.close().await;
+    node::stop_workers(pool, writer, &store).await;
     drop(file_lock);
-    drop(pg_lock);
     info!("stopped");
     Ok(())
 }

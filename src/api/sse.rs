@@ -5,6 +5,14 @@
 //! events, dropping any whose id it has already sent. The store publishes an
 //! event only after committing it, so nothing falls between the two.
 //! Progress is coalesced (latest wins) to one event per `coalesce` period.
+//!
+//! On PostgreSQL a job may run on another node (docs/scale.md): its events
+//! reach this node as *pokes* (the job id of a `NOTIFY`), and every few
+//! seconds anyway (the fallback for a lost notification). Either marks the
+//! stream stale; at the next coalescing tick it catches up from the
+//! database: the transitions after the last event it sent and the latest
+//! iteration. Event ids come from the rows, so they are the same on every
+//! node, and the last-sent filter drops anything already sent.
 
 use std::convert::Infallible;
 use std::sync::Arc;
@@ -25,6 +33,7 @@ use tracing::{Instrument, debug, info_span, warn};
 use super::AppState;
 use super::error::ApiError;
 use crate::result::ProgressEvent;
+use crate::store::listen::ANY_JOB;
 use crate::store::{
     EventKind, JobStatus, Store, StoreError, StoreEvent, first_iteration_after_event,
     progress_event_id,
@@ -53,6 +62,7 @@ pub async fn events(
     };
     // Subscribe before anything is read from the database.
     let sub = state.store.subscribe();
+    let pokes = state.store.subscribe_pokes();
     if state.store.job(&id).await?.is_none() {
         return Err(ApiError::JobNotFound(id));
     }
@@ -64,12 +74,13 @@ pub async fn events(
         last_sent: last_event_id,
         pending: None,
         coalesce: state.config.sse_coalesce,
+        shared: state.store.is_shared(),
     };
     let token = state.shutdown.clone();
     let span = info_span!("sse", job_id = %id, last_event_id);
     tokio::spawn(
         async move {
-            if let Err(e) = stream_state.run(sub, last_event_id, token).await {
+            if let Err(e) = stream_state.run(sub, pokes, last_event_id, token).await {
                 warn!(error = %e, "event stream ended on a storage error");
             }
         }
@@ -88,7 +99,13 @@ struct StreamTask {
     last_sent: Option<u64>,
     pending: Option<(u64, Arc<ProgressEvent>)>,
     coalesce: Duration,
+    /// Whether other nodes write (PostgreSQL): then also follow pokes and poll.
+    shared: bool,
 }
+
+/// How often a stream on a shared database reads the database anyway, in
+/// case a notification was lost.
+const SHARED_POLL: Duration = Duration::from_secs(2);
 
 /// The client went away.
 struct Gone;
@@ -147,8 +164,10 @@ impl StreamTask {
 
     /// Fresh client: current status and latest progress, then `done` if over.
     async fn snapshot(&mut self) -> Result<Flow, StoreError> {
-        let last_t = self.store.last_transition(&self.id).await?;
+        // The iteration first: a transition committed after it has a larger
+        // id, so the pair never hides one (see `catch_up`).
         let last_p = self.store.last_iteration(&self.id).await?;
+        let last_t = self.store.last_transition(&self.id).await?;
         let mut items: Vec<(u64, Option<JobStatus>, Option<ProgressEvent>)> = Vec::new();
         if let Some(t) = &last_t {
             items.push((t.event_id, Some(t.status), None));
@@ -170,6 +189,45 @@ impl StreamTask {
         match last_t {
             Some(t) if t.status.is_terminal() => {
                 self.done_from_db(t.event_id, t.status).await?;
+                Ok(Flow::Finished)
+            }
+            _ => Ok(Flow::Continue),
+        }
+    }
+
+    /// Follow writes made on other nodes: the latest stored iteration (read
+    /// first), then every transition after the last event sent; in id order,
+    /// then `done` if over. Reading the iteration first keeps this gap-free:
+    /// a transition committed after that read has an id above it.
+    async fn catch_up(&mut self) -> Result<Flow, StoreError> {
+        let Some(after) = self.last_sent else {
+            return self.snapshot().await;
+        };
+        let last_p = self.store.last_iteration(&self.id).await?;
+        let transitions = self.store.transitions(&self.id, Some(after)).await?;
+        let mut progress = last_p
+            .map(|p| (progress_event_id(p.iteration), p))
+            .filter(|(pid, _)| *pid > after);
+        for t in &transitions {
+            if let Some((pid, p)) = progress.take_if(|(pid, _)| *pid < t.event_id)
+                && self.send_progress(pid, &p).await.is_err()
+            {
+                return Ok(Flow::Finished);
+            }
+            if self.send_status(t.event_id, t.status).await.is_err() {
+                return Ok(Flow::Finished);
+            }
+        }
+        if let Some((pid, p)) = progress {
+            // A coalesced progress still pending is dropped by `flush` if older.
+            if self.send_progress(pid, &p).await.is_err() {
+                return Ok(Flow::Finished);
+            }
+        }
+        match transitions.last() {
+            Some(t) if t.status.is_terminal() => {
+                let (tid, ts) = (t.event_id, t.status);
+                self.done_from_db(tid, ts).await?;
                 Ok(Flow::Finished)
             }
             _ => Ok(Flow::Continue),
@@ -224,6 +282,7 @@ impl StreamTask {
     async fn run(
         mut self,
         mut sub: broadcast::Receiver<StoreEvent>,
+        mut pokes: broadcast::Receiver<Arc<str>>,
         last_event_id: Option<u64>,
         token: CancellationToken,
     ) -> Result<(), StoreError> {
@@ -236,6 +295,10 @@ impl StreamTask {
         }
         let mut ticker = tokio::time::interval(self.coalesce);
         ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        let mut poll = tokio::time::interval(SHARED_POLL);
+        poll.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        // Events may have been committed elsewhere since the last read.
+        let mut stale = false;
         loop {
             tokio::select! {
                 _ = token.cancelled() => return Ok(()),
@@ -244,7 +307,23 @@ impl StreamTask {
                     if self.flush().await.is_err() {
                         return Ok(());
                     }
+                    if stale {
+                        stale = false;
+                        if let Flow::Finished = self.catch_up().await? {
+                            return Ok(());
+                        }
+                    }
                 }
+                _ = poll.tick(), if self.shared => stale = true,
+                r = pokes.recv(), if self.shared => match r {
+                    Ok(job) => {
+                        if *job == *self.id || &*job == ANY_JOB {
+                            stale = true;
+                        }
+                    }
+                    Err(RecvError::Lagged(_)) => stale = true,
+                    Err(RecvError::Closed) => self.shared = false,
+                },
                 r = sub.recv() => match r {
                     Ok(ev) => {
                         if *ev.job_id != *self.id || self.seen(ev.event_id) {

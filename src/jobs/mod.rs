@@ -1,27 +1,34 @@
-//! The job queue and the worker pool.
+//! The node's workers and its view of the queue.
 //!
-//! The queue's durable form is the `jobs` table; in memory it is a FIFO of job
-//! ids, filled at start-up from the queued jobs (after re-queueing the ones a
-//! dead process left `running`) and by each committed submission. Solves are
-//! CPU-bound and blocking: they run on dedicated `std::thread` workers, never
-//! on the async runtime. Each running job has a cancel flag the solver checks
-//! every iteration.
+//! The queue is the `jobs` table: a worker claims the oldest queued job from
+//! the database ([`Store::claim`], docs/scale.md), so every node's workers
+//! share one queue and nothing of it lives only in memory. In memory a node
+//! keeps the runs it holds (their cancel flags and leases, renewed by the
+//! [`lease`] task) and a wake-up signal: a submission on this node wakes an
+//! idle worker at once; otherwise idle workers look again every
+//! [`LeaseConfig::poll`]. Solves are CPU-bound and blocking: they run on
+//! dedicated `std::thread` workers, never on the async runtime. Each run
+//! has a stop flag the solver checks every iteration, raised by a user
+//! cancel, by shutdown, or by the loss of the run's lease.
 
+pub mod lease;
+pub mod node;
+mod run;
 pub mod studies;
 
-use std::collections::{HashMap, VecDeque};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use tracing::{error, info, info_span, warn};
+use tracing::{info, info_span, warn};
 
 use crate::case::Case;
 use crate::optimizer::{self, Interrupt, Observer, StartPoint};
-use crate::result::{ProgressEvent, SolveResult};
-use crate::store::{EncodedResult, JobStatus, Store, StoreError};
+use crate::result::SolveResult;
+use crate::store::{Lease, Store};
+pub use lease::LeaseConfig;
 
 /// The solve a worker runs (the optimiser's `solve`; tests inject others).
 pub type SolveFn = Arc<
@@ -30,19 +37,23 @@ pub type SolveFn = Arc<
         + Sync,
 >;
 
-/// Flags of one running job.
-#[derive(Debug, Default)]
+/// Flags of one run this node holds.
+#[derive(Debug)]
 struct RunFlags {
-    /// Passed to the solver: set by a user cancel or by shutdown.
-    cancel: AtomicBool,
+    /// Passed to the solver: set by a user cancel, by shutdown, or when the
+    /// lease is lost.
+    cancel: Arc<AtomicBool>,
     /// A user asked for the cancel (as opposed to a shutdown).
     user_cancel: AtomicBool,
+    lease: Lease,
 }
 
 #[derive(Default)]
 struct QueueState {
-    pending: VecDeque<String>,
     running: HashMap<String, Arc<RunFlags>>,
+    /// Bumped by every wake-up, so a worker that looked for work just
+    /// before a wake-up does not sleep through it.
+    wakes: u64,
     shutdown: bool,
 }
 
@@ -54,15 +65,15 @@ struct QueueInner {
 /// What a cancel request found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CancelOutcome {
-    /// The job was waiting: it is out of the queue and must be marked cancelled.
-    WasQueued,
-    /// The job is running: its solver was told to stop.
+    /// The job runs on this node: its solver was told to stop.
     Signalled,
-    /// The job is neither queued nor running in this process.
+    /// The job does not run on this node (queued, on another node, or
+    /// ended): the caller finishes it in the database, which also fences
+    /// out a run on another node (docs/scale.md).
     NotActive,
 }
 
-/// Handle on the in-memory queue. Cheap to clone.
+/// Handle on this node's runs and wake-up signal. Cheap to clone.
 #[derive(Clone)]
 pub struct JobQueue {
     inner: Arc<QueueInner>,
@@ -90,29 +101,20 @@ impl JobQueue {
         self.inner.state.lock().unwrap_or_else(|p| p.into_inner())
     }
 
-    /// Append a committed job at the end of the queue.
-    pub fn push(&self, id: String) {
-        self.lock().pending.push_back(id);
-        self.inner.cv.notify_one();
+    /// A job was queued (committed): wake idle workers to claim it.
+    pub fn wake(&self) {
+        self.lock().wakes += 1;
+        self.inner.cv.notify_all();
     }
 
-    /// Jobs waiting.
-    pub fn queued_len(&self) -> usize {
-        self.lock().pending.len()
-    }
-
-    /// Jobs running.
+    /// Runs this node holds.
     pub fn running_len(&self) -> usize {
         self.lock().running.len()
     }
 
-    /// Cancel a job: out of the queue if it waits, signalled if it runs.
+    /// Cancel a job if it runs here.
     pub fn cancel(&self, id: &str) -> CancelOutcome {
-        let mut st = self.lock();
-        if let Some(pos) = st.pending.iter().position(|p| p == id) {
-            st.pending.remove(pos);
-            return CancelOutcome::WasQueued;
-        }
+        let st = self.lock();
         if let Some(flags) = st.running.get(id) {
             flags.user_cancel.store(true, Ordering::SeqCst);
             flags.cancel.store(true, Ordering::SeqCst);
@@ -121,31 +123,63 @@ impl JobQueue {
         CancelOutcome::NotActive
     }
 
-    /// Wait for the next job; `None` once shut down.
-    fn pop(&self) -> Option<(String, Arc<RunFlags>)> {
+    /// The wake-up count now (to wait for the next one).
+    fn wakes(&self) -> u64 {
+        self.lock().wakes
+    }
+
+    /// Sleep until a wake-up after `seen`, shutdown, or `timeout`.
+    fn wait_for_work(&self, seen: u64, timeout: Duration) {
+        let deadline = Instant::now() + timeout;
         let mut st = self.lock();
-        loop {
-            if st.shutdown {
-                return None;
+        while !st.shutdown && st.wakes == seen {
+            let left = deadline.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                return;
             }
-            if let Some(id) = st.pending.pop_front() {
-                let flags = Arc::new(RunFlags::default());
-                st.running.insert(id.clone(), flags.clone());
-                return Some((id, flags));
-            }
-            st = self.inner.cv.wait(st).unwrap_or_else(|p| p.into_inner());
+            st = self
+                .inner
+                .cv
+                .wait_timeout(st, left)
+                .unwrap_or_else(|p| p.into_inner())
+                .0;
         }
+    }
+
+    /// Hold a run: its flags, for cancel and the lease task (already told
+    /// to stop if the node is shutting down).
+    fn hold(&self, lease: Lease, cancel: Arc<AtomicBool>) -> Arc<RunFlags> {
+        let flags = Arc::new(RunFlags {
+            cancel,
+            user_cancel: AtomicBool::new(false),
+            lease,
+        });
+        let mut st = self.lock();
+        if st.shutdown {
+            flags.cancel.store(true, Ordering::SeqCst);
+        }
+        st.running.insert(flags.lease.job_id.clone(), flags.clone());
+        flags
     }
 
     fn done(&self, id: &str) {
         self.lock().running.remove(id);
     }
 
+    /// The leases this node holds now.
+    fn leases(&self) -> Vec<Lease> {
+        self.lock()
+            .running
+            .values()
+            .map(|f| f.lease.clone())
+            .collect()
+    }
+
     fn is_shut_down(&self) -> bool {
         self.lock().shutdown
     }
 
-    /// Stop handing out jobs and tell every running solver to stop.
+    /// Stop claiming and tell every running solver to stop.
     fn shutdown(&self) {
         let mut st = self.lock();
         st.shutdown = true;
@@ -157,24 +191,34 @@ impl JobQueue {
     }
 }
 
-/// The worker threads.
+/// The worker threads and the lease task.
 pub struct WorkerPool {
     queue: JobQueue,
     handles: Vec<JoinHandle<()>>,
+    lease_task: tokio::task::JoinHandle<()>,
 }
 
 impl WorkerPool {
-    /// Start `n` worker threads taking jobs from `queue`. `rt` runs the
-    /// (short) database reads a worker needs.
-    /// Each run of a job is stopped after `max_job` of wall-clock time.
+    /// Start `n` worker threads claiming jobs for node `lease.node`. `rt`
+    /// runs the (short) database statements a worker needs, and the lease
+    /// task. Each run of a job is stopped after `max_job` of wall-clock time.
     pub fn start(
         n: usize,
         queue: JobQueue,
         store: Store,
         rt: tokio::runtime::Handle,
         max_job: Duration,
+        lease: LeaseConfig,
     ) -> WorkerPool {
-        Self::start_with(n, queue, store, rt, Arc::new(optimizer::solve), max_job)
+        Self::start_with(
+            n,
+            queue,
+            store,
+            rt,
+            Arc::new(optimizer::solve),
+            max_job,
+            lease,
+        )
     }
 
     /// As [`WorkerPool::start`], with another solve function.
@@ -185,7 +229,9 @@ impl WorkerPool {
         rt: tokio::runtime::Handle,
         solve: SolveFn,
         max_job: Duration,
+        lease: LeaseConfig,
     ) -> WorkerPool {
+        let lease_task = rt.spawn(lease::run(queue.clone(), store.clone(), lease.clone()));
         let handles = (0..n.max(1))
             .map(|k| {
                 let ctx = Worker {
@@ -194,6 +240,7 @@ impl WorkerPool {
                     rt: rt.clone(),
                     solve: solve.clone(),
                     max_job,
+                    lease: lease.clone(),
                 };
                 std::thread::Builder::new()
                     .name(format!("edlopt-worker-{k}"))
@@ -201,12 +248,17 @@ impl WorkerPool {
                     .expect("spawning a worker thread")
             })
             .collect();
-        WorkerPool { queue, handles }
+        WorkerPool {
+            queue,
+            handles,
+            lease_task,
+        }
     }
 
-    /// Stop: running solves are cancelled (their jobs stay `running` in the
-    /// database, to be re-queued at the next start). Waits up to `timeout`
-    /// for the threads; returns whether all of them ended.
+    /// Stop: running solves are interrupted and their jobs given back
+    /// (PostgreSQL: `queued` at once for any node; SQLite: left `running`
+    /// for the next start's recovery). Waits up to `timeout` for the
+    /// threads; returns whether all of them ended.
     pub fn shutdown(self, timeout: Duration) -> bool {
         self.queue.shutdown();
         let deadline = Instant::now() + timeout;
@@ -221,6 +273,8 @@ impl WorkerPool {
                 all = false;
             }
         }
+        // Renewals stop once no worker runs: a run left over now expires.
+        self.lease_task.abort();
         all
     }
 }
@@ -232,6 +286,7 @@ struct Worker {
     rt: tokio::runtime::Handle,
     solve: SolveFn,
     max_job: Duration,
+    lease: LeaseConfig,
 }
 
 /// Niceness of the solver threads: solves are batch work, the HTTP runtime
@@ -253,245 +308,58 @@ fn lower_priority() {
     }
 }
 
+/// Longest pause between claims while the database fails (backoff from
+/// [`LeaseConfig::poll`], doubling).
+const CLAIM_BACKOFF_MAX: Duration = Duration::from_secs(5);
+
 fn worker_loop(k: usize, w: Worker) {
     lower_priority();
-    info!(worker = k, "worker started");
-    while let Some((id, flags)) = w.queue.pop() {
-        let span = info_span!("job", job_id = %id);
-        let _enter = span.enter();
-        match run_job(&id, &flags, &w) {
-            Ran::Done => w.queue.done(&id),
-            Ran::StorageFailed => {
-                // Nothing could be read or written for it: put it back (it is
-                // still `queued` or `running` in the file) after a pause, so
-                // it runs once the storage answers again instead of sitting
-                // in the file with no worker.
-                w.queue.done(&id);
-                std::thread::sleep(STORAGE_RETRY);
-                if !w.queue.is_shut_down() {
-                    w.queue.push(id);
+    info!(worker = k, node = %w.lease.node, "worker started");
+    let mut backoff = w.lease.poll;
+    let mut failing = false;
+    while !w.queue.is_shut_down() {
+        let seen = w.queue.wakes();
+        match w.rt.block_on(w.store.claim(&w.lease.node, w.lease.ttl)) {
+            Ok(Some(claimed)) => {
+                if failing {
+                    info!(worker = k, "claiming works again");
+                    failing = false;
                 }
+                backoff = w.lease.poll;
+                let cancel = Arc::new(AtomicBool::new(false));
+                let lease = Lease::new(&claimed, w.lease.node.clone(), cancel.clone());
+                let flags = w.queue.hold(lease, cancel);
+                let span = info_span!("job", job_id = %claimed.job_id, attempt = claimed.attempt);
+                let _enter = span.enter();
+                let ran = run::run_job(&claimed, &flags, &w);
+                w.queue.done(&claimed.job_id);
+                if matches!(ran, run::Ran::StorageFailed) {
+                    std::thread::sleep(run::STORAGE_RETRY);
+                }
+            }
+            Ok(None) => {
+                backoff = w.lease.poll;
+                w.queue.wait_for_work(seen, w.lease.poll);
+            }
+            Err(e) => {
+                if !failing {
+                    warn!(worker = k, error = %e, "cannot claim a job; retrying with backoff");
+                    failing = true;
+                }
+                w.queue.wait_for_work(seen, backoff);
+                backoff = (backoff * 2).min(CLAIM_BACKOFF_MAX);
             }
         }
     }
     info!(worker = k, "worker stopped");
 }
 
-/// Pause between attempts at a write the storage refused.
-const STORAGE_RETRY: Duration = Duration::from_secs(1);
-
-enum Ran {
-    Done,
-    /// The job could not start because the storage failed; run it again later.
-    StorageFailed,
-}
-
-/// Finish a job, retrying for as long as the storage is unavailable (disk
-/// full, read-only): the result is kept in memory meanwhile, and the job is
-/// finished as soon as space returns. Gives up only on shutdown (the job is
-/// then still `running` in the file and re-queued at the next start) or on a
-/// failure that is not the storage's.
-fn finish_retrying(
-    w: &Worker,
-    id: &str,
-    status: JobStatus,
-    result: Option<EncodedResult>,
-    error: Option<String>,
-) {
-    let mut warned = false;
-    loop {
-        match w
-            .store
-            .finish_encoded_blocking(id, status, result.clone(), error.clone())
-        {
-            Ok(()) => {
-                if warned {
-                    info!(%status, "result stored after the storage recovered");
-                }
-                return;
-            }
-            Err(e) if e.unavailable_cause().is_some() => {
-                if !warned {
-                    error!(error = %e, "cannot store the job's end; retrying until the storage recovers");
-                    warned = true;
-                }
-                if w.queue.is_shut_down() {
-                    warn!(
-                        "shutting down with the job's end unstored; it is re-run at the next start"
-                    );
-                    return;
-                }
-                std::thread::sleep(STORAGE_RETRY);
-            }
-            Err(e) => {
-                error!(error = %e, "cannot store the job's end");
-                if result.is_some() {
-                    // The result itself was refused: say so rather than
-                    // leaving the job running forever.
-                    let msg = format!("the result could not be stored: {e}");
-                    let _ = w
-                        .store
-                        .finish_blocking(id, JobStatus::Failed, None, Some(msg));
-                }
-                return;
-            }
-        }
-    }
-}
-
-fn finish_plain(w: &Worker, id: &str, status: JobStatus, error: Option<String>) {
-    finish_retrying(w, id, status, None, error);
-}
-
-fn storage_failed(e: &StoreError) -> bool {
-    e.unavailable_cause().is_some()
-}
-
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = p.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = p.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "solver panicked".to_string()
-    }
-}
-
-fn run_job(id: &str, flags: &RunFlags, w: &Worker) -> Ran {
-    let (store, rt, solve) = (&w.store, &w.rt, &w.solve);
-    let record = match rt.block_on(store.job(id)) {
-        Ok(Some(r)) => r,
-        Ok(None) => {
-            warn!("queued job vanished from the database");
-            return Ran::Done;
-        }
-        Err(e) if storage_failed(&e) => {
-            error!(error = %e, "cannot load job: storage unavailable; re-queued");
-            return Ran::StorageFailed;
-        }
-        Err(e) => {
-            error!(error = %e, "cannot load job");
-            finish_plain(
-                w,
-                id,
-                JobStatus::Failed,
-                Some(format!("cannot load job: {e}")),
-            );
-            return Ran::Done;
-        }
-    };
-    if record.is_terminal() {
-        return Ran::Done;
-    }
-    if flags.user_cancel.load(Ordering::SeqCst) {
-        finish_plain(w, id, JobStatus::Cancelled, None);
-        return Ran::Done;
-    }
-    let start = match &record.case.warm_start {
-        None => None,
-        Some(ws) => match rt.block_on(store.result(&ws.job_id)) {
-            Ok(Some(r)) => Some(StartPoint::from_result(&r)),
-            Ok(None) => {
-                let msg = format!("warm start job {} has no result", ws.job_id);
-                error!("{msg}");
-                finish_plain(w, id, JobStatus::Failed, Some(msg));
-                return Ran::Done;
-            }
-            Err(e) if storage_failed(&e) => {
-                error!(error = %e, "cannot load the warm start: storage unavailable; re-queued");
-                return Ran::StorageFailed;
-            }
-            Err(e) => {
-                let msg = format!("warm start job {}: {e}", ws.job_id);
-                error!("{msg}");
-                finish_plain(w, id, JobStatus::Failed, Some(msg));
-                return Ran::Done;
-            }
-        },
-    };
-    // A job re-run after a restart continues its iteration numbering.
-    let offset = match rt.block_on(store.next_iteration(id)) {
-        Ok(n) => n,
-        Err(e) => {
-            error!(error = %e, "cannot read iteration history; re-queued");
-            return Ran::StorageFailed;
-        }
-    };
-    if store.job_started_blocking(id).is_err() {
-        return Ran::Done;
-    }
-    info!(
-        attempt = record.attempts + 1,
-        offset,
-        warm = start.is_some(),
-        "solve started"
-    );
-    let t0 = Instant::now();
-    let mut iterations = 0u32;
-    let mut observer = |ev: &ProgressEvent| {
-        let mut ev = ev.clone();
-        ev.iteration = ev.iteration.saturating_add(offset);
-        iterations += 1;
-        let _ = store.iteration_blocking(id, ev);
-    };
-    // Each run gets the whole limit: a run cut short by a restart has
-    // produced nothing durable but its iterations, and re-runs start over.
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
-        solve(
-            &record.case,
-            start.as_ref(),
-            &mut observer,
-            Interrupt::new(&flags.cancel).with_time_limit(w.max_job),
-        )
-    }));
-    let elapsed = t0.elapsed();
-    let shutting_down =
-        flags.cancel.load(Ordering::SeqCst) && !flags.user_cancel.load(Ordering::SeqCst);
-    match outcome {
-        Ok(result) => {
-            if shutting_down && result.status == crate::result::SolveStatus::Cancelled {
-                info!(
-                    iterations,
-                    "solve interrupted by shutdown; left running for recovery"
-                );
-                return Ran::Done;
-            }
-            let status = JobStatus::from(result.status);
-            info!(
-                %status,
-                iterations,
-                elapsed_s = elapsed.as_secs_f64(),
-                mass_kg = result.mass_kg.total,
-                "solve finished"
-            );
-            // Serialised and compressed here, on the worker thread, once:
-            // retries after a storage failure reuse it.
-            match crate::store::blob::encode(&result) {
-                Ok(encoded) => finish_retrying(w, id, status, Some(encoded), None),
-                Err(e) => {
-                    error!(error = %e, "cannot encode the result");
-                    finish_plain(
-                        w,
-                        id,
-                        JobStatus::Failed,
-                        Some(format!("the result could not be encoded: {e}")),
-                    );
-                }
-            }
-        }
-        Err(p) => {
-            let msg = format!("solver panicked: {}", panic_message(p.as_ref()));
-            error!(iterations, "{msg}");
-            finish_plain(w, id, JobStatus::Failed, Some(msg));
-        }
-    }
-    Ran::Done
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::result::DesignOut;
+    use crate::case::Case;
+    use crate::result::{DesignOut, ProgressEvent};
+    use crate::store::JobStatus;
 
     fn event(i: u32) -> ProgressEvent {
         ProgressEvent {
@@ -521,7 +389,6 @@ mod tests {
         let queue = JobQueue::new();
         for id in ["a", "b"] {
             rt.block_on(store.insert_job(id, &case)).unwrap();
-            queue.push(id.to_string());
         }
         let solve: SolveFn = Arc::new(|_c, _s, obs, _cancel| {
             obs.observe_iter(&event(0));
@@ -535,6 +402,7 @@ mod tests {
             rt.handle().clone(),
             solve,
             Duration::from_secs(60),
+            LeaseConfig::new(Some("test-node".into()), 30, 10),
         );
         let deadline = Instant::now() + Duration::from_secs(20);
         let done = |id: &str| {
@@ -568,21 +436,5 @@ mod tests {
         }
         assert!(pool.shutdown(Duration::from_secs(5)));
         rt.block_on(writer.close());
-    }
-
-    #[test]
-    fn cancel_finds_queued_then_nothing() {
-        let q = JobQueue::new();
-        q.push("x".into());
-        q.push("y".into());
-        assert_eq!(q.cancel("y"), CancelOutcome::WasQueued);
-        assert_eq!(q.cancel("y"), CancelOutcome::NotActive);
-        assert_eq!(q.queued_len(), 1);
-        let (id, flags) = q.pop().unwrap();
-        assert_eq!(id, "x");
-        assert_eq!(q.cancel("x"), CancelOutcome::Signalled);
-        assert!(flags.cancel.load(Ordering::SeqCst) && flags.user_cancel.load(Ordering::SeqCst));
-        q.done("x");
-        assert_eq!(q.running_len(), 0);
     }
 }

@@ -9,7 +9,9 @@
 //! its stored attempts into [`ThresholdSearch`] and schedules the next one.
 //! Reconciling is idempotent, so a restart after a crash simply resumes: every
 //! point's job id is stored before its job is inserted, so no point runs twice.
-//! Submit, cancel and reconcile hold one lock, so they never interleave.
+//! Submit, cancel and reconcile hold one lock, so they never interleave: a
+//! local mutex, and on PostgreSQL an advisory lock every node takes too
+//! (several `serve` nodes each run a coordinator, docs/scale.md).
 
 use std::sync::Arc;
 use std::time::Duration;
@@ -22,6 +24,7 @@ use tracing::{error, info, warn};
 
 use super::{CancelOutcome, JobQueue};
 use crate::case::WarmStartSpec;
+use crate::store::shared_lock::{STUDIES_KEY, SharedLock};
 use crate::store::studies::{NewPoint, PointRecord, StudyRecord, StudyStatus};
 use crate::store::{EventKind, JobStatus, Store, StoreError};
 use crate::study::local::threshold_json;
@@ -35,7 +38,10 @@ const RECONCILE_PERIOD: Duration = Duration::from_secs(2);
 struct Inner {
     store: Store,
     queue: JobQueue,
+    /// Submit, cancel and reconcile of this node, one at a time...
     lock: Mutex<()>,
+    /// ... and of every node on a shared database (docs/scale.md).
+    shared: SharedLock,
     notify: Notify,
     changed: broadcast::Sender<Arc<str>>,
 }
@@ -66,6 +72,7 @@ impl Studies {
                 store,
                 queue,
                 lock: Mutex::new(()),
+                shared: SharedLock::new(STUDIES_KEY),
                 notify: Notify::new(),
                 changed,
             }),
@@ -120,7 +127,12 @@ impl Studies {
     pub async fn reconcile_all(&self) -> Result<(), StoreError> {
         for id in self.inner.store.active_study_ids().await? {
             let _g = self.inner.lock.lock().await;
-            if let Err(e) = self.reconcile(&id).await {
+            let r = self
+                .inner
+                .shared
+                .run(&self.inner.store, self.reconcile(&id))
+                .await;
+            if let Err(e) = r {
                 error!(study_id = %id, error = %e, "study reconcile failed");
             }
         }
@@ -132,6 +144,13 @@ impl Studies {
     /// first points; returns its id.
     pub async fn submit(&self, spec: &StudySpec, owner: &str) -> Result<String, StoreError> {
         let _g = self.inner.lock.lock().await;
+        self.inner
+            .shared
+            .run(&self.inner.store, self.submit_locked(spec, owner))
+            .await
+    }
+
+    async fn submit_locked(&self, spec: &StudySpec, owner: &str) -> Result<String, StoreError> {
         let id = new_id();
         let points: Vec<NewPoint> = match &spec.sweep {
             Sweep::Grid { .. } => {
@@ -169,6 +188,13 @@ impl Studies {
     /// running ones told to stop, finished ones stay.
     pub async fn cancel(&self, id: &str, actor: &str) -> Result<StudyCancel, StoreError> {
         let _g = self.inner.lock.lock().await;
+        self.inner
+            .shared
+            .run(&self.inner.store, self.cancel_locked(id, actor))
+            .await
+    }
+
+    async fn cancel_locked(&self, id: &str, actor: &str) -> Result<StudyCancel, StoreError> {
         let store = &self.inner.store;
         let Some(st) = store.study(id).await? else {
             return Ok(StudyCancel::NotFound);
@@ -198,7 +224,7 @@ impl Studies {
                         .await?;
                     match self.inner.queue.cancel(job_id) {
                         CancelOutcome::Signalled => {}
-                        CancelOutcome::WasQueued | CancelOutcome::NotActive => {
+                        CancelOutcome::NotActive => {
                             store.finish(job_id, JobStatus::Cancelled, None).await?;
                         }
                     }
@@ -301,7 +327,7 @@ impl Studies {
             .store
             .insert_job_in(job_id, &case, &st.owner, Some((st.id.clone(), index)))
             .await?;
-        self.inner.queue.push(job_id.to_string());
+        self.inner.queue.wake();
         info!(study_id = %st.id, index, job_id, warm = warm.is_some(), "study point queued");
         Ok(())
     }

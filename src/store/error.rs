@@ -21,6 +21,10 @@ pub enum StoreError {
     /// An insert collided with a unique key (an idempotency key in use).
     #[error("conflicting write: {0}")]
     Conflict(String),
+    /// A fenced write of a run whose lease no longer holds (another node
+    /// took the job over, or it ended): nothing was written.
+    #[error("the lease of this run was lost: the job belongs to another run now")]
+    LeaseLost,
     #[error("the store's writer has stopped")]
     WriterGone,
     #[error("unsupported database URL {0:?}: expected a file path, sqlite:PATH or postgres://…")]
@@ -78,6 +82,8 @@ pub(crate) enum WriteFailure {
     Unavailable(String),
     Conflict(String),
     Other(String),
+    /// A fenced operation whose lease did not hold (nothing written).
+    LeaseLost,
 }
 
 impl WriteFailure {
@@ -100,6 +106,7 @@ impl From<WriteFailure> for StoreError {
             WriteFailure::Unavailable(cause) => StoreError::Unavailable { cause },
             WriteFailure::Conflict(msg) => StoreError::Conflict(msg),
             WriteFailure::Other(msg) => StoreError::Write(msg),
+            WriteFailure::LeaseLost => StoreError::LeaseLost,
         }
     }
 }

@@ -5,11 +5,11 @@
 use serde_json::Value;
 use sqlx::AssertSqlSafe;
 
-use super::db::{Tx, on_pool, on_tx};
+use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::events::transition_event_id;
 use super::rows::{ITERATION_COLUMNS, IterationRow, JOB_COLUMNS, JobRow, TransitionRow};
 use super::writer::finite;
-use super::{JobRecord, Store, StoreError, Transition, blob, now_rfc3339};
+use super::{JobRecord, Store, StoreError, Transition, blob};
 use crate::result::{ProgressEvent, SolveResult};
 use crate::status::JobStatus;
 
@@ -24,9 +24,46 @@ pub(crate) async fn next_iteration_tx(tx: &mut Tx, id: &str) -> Result<u32, sqlx
     Ok(u32::try_from(n).unwrap_or(u32::MAX))
 }
 
+/// Lock job `id`'s row until the transaction ends (PostgreSQL; SQLite's
+/// single writer needs nothing), so that the next-iteration number read
+/// after it stays the last one while this transaction writes.
+pub(crate) async fn lock_job_tx(tx: &mut Tx, id: &str) -> Result<(), sqlx::Error> {
+    if tx.dialect() == Dialect::Sqlite {
+        return Ok(());
+    }
+    on_tx!(tx, c => sqlx::query("SELECT id FROM jobs WHERE id = $1 FOR UPDATE")
+        .bind(id)
+        .fetch_optional(&mut *c)
+        .await
+        .map(|_| ()))?;
+    Ok(())
+}
+
+/// Wake the other nodes after commit (PostgreSQL `NOTIFY`, delivered only
+/// if the transaction commits; one per payload and transaction): `channel`
+/// is [`EVENTS_CHANNEL`] or [`QUEUED_CHANNEL`], `job_id` the only payload
+/// (docs/scale.md). A no-op on SQLite (one process).
+pub(crate) async fn notify_tx(tx: &mut Tx, channel: &str, job_id: &str) -> Result<(), sqlx::Error> {
+    if tx.dialect() == Dialect::Sqlite {
+        return Ok(());
+    }
+    on_tx!(tx, c => sqlx::query("SELECT pg_notify($1, $2)")
+        .bind(channel)
+        .bind(job_id)
+        .execute(&mut *c)
+        .await
+        .map(|_| ()))?;
+    Ok(())
+}
+
+/// Channel of "job `payload` has new committed events".
+pub const EVENTS_CHANNEL: &str = "edlopt_job_events";
+/// Channel of "job `payload` was queued": idle workers claim.
+pub const QUEUED_CHANNEL: &str = "edlopt_job_queued";
+
 /// Record that job `id` entered `status` (its next iteration being `next`)
-/// under the documented event id, which it returns. The jobs row itself is
-/// the caller's to update.
+/// under the documented event id, which it returns, and tell the other
+/// nodes after commit. The jobs row itself is the caller's to update.
 pub(crate) async fn insert_transition(
     tx: &mut Tx,
     id: &str,
@@ -45,6 +82,10 @@ pub(crate) async fn insert_transition(
     .bind(at)
     .execute(&mut *c)
     .await.map(|r| r.rows_affected()))?;
+    notify_tx(tx, EVENTS_CHANNEL, id).await?;
+    if status == JobStatus::Queued {
+        notify_tx(tx, QUEUED_CHANNEL, id).await?;
+    }
     Ok(event_id)
 }
 
@@ -115,31 +156,24 @@ pub(crate) async fn update_progress_tx(
 
 impl Store {
     /// Start-up recovery: jobs left `running` by a dead process go back to
-    /// `queued`. Returns the ids of every queued job, oldest first (FIFO),
-    /// and the ids of the jobs re-queued. Call before any worker starts.
-    pub async fn recover(&self) -> Result<(Vec<String>, Vec<String>), StoreError> {
-        let mut tx = self.pool.begin_write().await?;
-        let by_status = "SELECT id FROM jobs WHERE status = $1 ORDER BY seq";
-        let running: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(by_status)
-            .bind(JobStatus::Running)
-            .fetch_all(&mut *c)
-            .await)?;
-        let at = now_rfc3339();
-        for id in &running {
-            let next = next_iteration_tx(&mut tx, id).await?;
-            on_tx!(&mut tx, c => sqlx::query("UPDATE jobs SET status = $1 WHERE id = $2")
-                .bind(JobStatus::Queued)
-                .bind(id)
-                .execute(&mut *c)
-                .await.map(|r| r.rows_affected()))?;
-            insert_transition(&mut tx, id, next, JobStatus::Queued, &at).await?;
+    /// `queued` (a `queued` transition); returns their ids. SQLite (one
+    /// process per file): every running job. PostgreSQL (many nodes): only
+    /// those whose lease expired; live nodes' runs are theirs. Call before
+    /// this process's workers start.
+    pub async fn recover(&self) -> Result<Vec<String>, StoreError> {
+        let mut all = Vec::new();
+        loop {
+            let batch = if self.is_shared() {
+                self.requeue_expired().await?
+            } else {
+                self.requeue_all_running().await?
+            };
+            let more = batch.len() as i64 >= super::claim::REQUEUE_BATCH;
+            all.extend(batch);
+            if !more {
+                return Ok(all);
+            }
         }
-        let queued: Vec<String> = on_tx!(&mut tx, c => sqlx::query_scalar(by_status)
-            .bind(JobStatus::Queued)
-            .fetch_all(&mut *c)
-            .await)?;
-        tx.commit().await?;
-        Ok((queued, running))
     }
 
     /// A trivial query: is the database answering?

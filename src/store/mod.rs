@@ -8,19 +8,22 @@
 //! derived from the stored rows ([`events`]).
 //!
 //! Modules: [`db`] (the pools and the dispatch macros), [`rows`] (rows as
-//! read), [`jobs`] (job reads, recovery, the transition insert), [`list`]
+//! read), [`jobs`] (job reads, recovery, the transition insert), [`claim`]
+//! (claiming jobs, leases and fencing), [`list`]
 //! (the job list's filters, search and sort), [`writer`], [`studies`], [`team`], [`blob`] (result encoding), [`lock`] (one server
 //! per SQLite file), [`time`], [`events`], [`error`].
 
 pub mod blob;
+pub mod claim;
 pub(crate) mod db;
 pub mod error;
 pub mod events;
 mod jobs;
 mod list;
+pub mod listen;
 pub mod lock;
-pub mod pg_lock;
 mod rows;
+pub mod shared_lock;
 pub mod studies;
 pub mod team;
 pub mod time;
@@ -44,6 +47,7 @@ use crate::case::Case;
 use crate::result::{ProgressEvent, SolvePhase, SolveResult};
 pub use crate::status::JobStatus;
 pub use blob::EncodedResult;
+pub use claim::{Claimed, Lease};
 use db::Pool;
 pub use error::StoreError;
 pub use events::{
@@ -125,6 +129,8 @@ pub struct Store {
     pool: Pool,
     tx: mpsc::Sender<WriteOp>,
     events: broadcast::Sender<StoreEvent>,
+    /// Jobs with events committed by other nodes ([`listen`]).
+    pokes: broadcast::Sender<Arc<str>>,
     health: Arc<Mutex<WriteHealth>>,
 }
 
@@ -211,6 +217,7 @@ impl Store {
     fn start(pool: Pool) -> (Store, Writer) {
         let (tx, rx) = mpsc::channel(8192);
         let (events, _) = broadcast::channel(4096);
+        let (pokes, _) = broadcast::channel(4096);
         let health = Arc::new(Mutex::new(WriteHealth {
             at: Instant::now(),
             failing: None,
@@ -225,6 +232,7 @@ impl Store {
             pool,
             tx: tx.clone(),
             events,
+            pokes,
             health,
         };
         (store, Writer { tx, join })
@@ -343,19 +351,28 @@ impl Store {
         wait_ack(done.await)
     }
 
-    /// Mark a job `running` (from a worker thread; not waited for).
-    pub fn job_started_blocking(&self, job_id: &str) -> Result<(), StoreError> {
-        self.send_blocking(WriteOp::Started {
-            job_id: job_id.to_string(),
-            at: now_rfc3339(),
-        })
-    }
-
-    /// Queue one iteration row for the next batch (from a worker thread).
+    /// Queue one iteration row for the next batch (from a worker thread),
+    /// unfenced (tests).
     pub fn iteration_blocking(&self, job_id: &str, event: ProgressEvent) -> Result<(), StoreError> {
         self.send_blocking(WriteOp::Iteration {
             job_id: job_id.to_string(),
             event,
+            lease: None,
+        })
+    }
+
+    /// Queue one iteration row of the run `lease` (from its worker thread):
+    /// stored only while the lease holds; if it does not, the lease is
+    /// marked lost and the run's stop flag raised.
+    pub fn iteration_fenced_blocking(
+        &self,
+        lease: &Lease,
+        event: ProgressEvent,
+    ) -> Result<(), StoreError> {
+        self.send_blocking(WriteOp::Iteration {
+            job_id: lease.job_id.clone(),
+            event,
+            lease: Some(Box::new(lease.clone())),
         })
     }
 
@@ -380,6 +397,30 @@ impl Store {
         result: Option<EncodedResult>,
         error: Option<String>,
     ) -> Result<(), StoreError> {
+        self.finish_op_blocking(job_id, status, result, error, None)
+    }
+
+    /// Finish the run `lease` (from its worker thread); returns once
+    /// committed. [`StoreError::LeaseLost`] if the lease did not hold:
+    /// nothing was written.
+    pub fn finish_fenced_blocking(
+        &self,
+        lease: &Lease,
+        status: JobStatus,
+        result: Option<EncodedResult>,
+        error: Option<String>,
+    ) -> Result<(), StoreError> {
+        self.finish_op_blocking(&lease.job_id, status, result, error, Some(lease))
+    }
+
+    fn finish_op_blocking(
+        &self,
+        job_id: &str,
+        status: JobStatus,
+        result: Option<EncodedResult>,
+        error: Option<String>,
+        lease: Option<&Lease>,
+    ) -> Result<(), StoreError> {
         let (ack, done) = oneshot::channel();
         self.send_blocking(WriteOp::Finish {
             job_id: job_id.to_string(),
@@ -387,6 +428,7 @@ impl Store {
             result: result.map(Box::new),
             error,
             at: now_rfc3339(),
+            lease: lease.map(|l| Box::new(l.clone())),
             ack: Some(ack),
         })?;
         wait_ack(done.blocking_recv())
@@ -406,6 +448,7 @@ impl Store {
             result: None,
             error,
             at: now_rfc3339(),
+            lease: None,
             ack: Some(ack),
         })
         .await?;

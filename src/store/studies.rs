@@ -269,6 +269,16 @@ async fn append_event_tx(
     event: &str,
     data: &Value,
 ) -> Result<u64, sqlx::Error> {
+    // Several nodes append to one study's events (PostgreSQL): the study's
+    // row lock orders them, so MAX + 1 cannot be taken twice. SQLite has a
+    // single writer.
+    if tx.dialect() == super::db::Dialect::Postgres {
+        on_tx!(&mut *tx, c => sqlx::query("SELECT id FROM studies WHERE id = $1 FOR UPDATE")
+            .bind(study_id)
+            .fetch_optional(&mut *c)
+            .await
+            .map(|_| ()))?;
+    }
     let next: i64 = on_tx!(&mut *tx, c => sqlx::query_scalar(
         "SELECT COALESCE(MAX(event_id), 0) + 1 FROM study_events WHERE study_id = $1",
     )
@@ -637,7 +647,9 @@ mod tests {
         let case = Case::from_json(base).unwrap();
         rt.block_on(store.insert_job_in("j0", &case, "ann", Some(("s1".into(), 0))))
             .unwrap();
-        store.job_started_blocking("j0").unwrap();
+        rt.block_on(store.claim("test-node", Duration::from_secs(30)))
+            .unwrap()
+            .unwrap();
         rt.block_on(async {
             while store.job("j0").await.unwrap().unwrap().status != JobStatus::Running {
                 tokio::time::sleep(Duration::from_millis(10)).await;

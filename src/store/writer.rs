@@ -11,10 +11,14 @@ use std::time::{Duration, Instant};
 
 use tokio::sync::{broadcast, mpsc, oneshot};
 
-use super::db::{Pool, on_tx};
+use super::claim::{Lease, fence_holds};
+use super::db::{Pool, Tx, on_tx};
 use super::error::{WriteFailure, storage_cause};
 use super::events::{EventKind, StoreEvent, done_event_id, progress_event_id};
-use super::jobs::{insert_iteration_tx, insert_transition, next_iteration_tx, update_progress_tx};
+use super::jobs::{
+    EVENTS_CHANNEL, insert_iteration_tx, insert_transition, lock_job_tx, next_iteration_tx,
+    notify_tx, update_progress_tx,
+};
 use super::{EncodedResult, StoreError, blob, team};
 use crate::case::Case;
 use crate::result::ProgressEvent;
@@ -35,13 +39,11 @@ pub(crate) enum WriteOp {
         study: Option<(String, u32)>,
         ack: Option<Ack>,
     },
-    Started {
-        job_id: String,
-        at: String,
-    },
     Iteration {
         job_id: String,
         event: ProgressEvent,
+        /// The run that computed it: stored only while its lease holds.
+        lease: Option<Box<Lease>>,
     },
     Finish {
         job_id: String,
@@ -49,6 +51,9 @@ pub(crate) enum WriteOp {
         result: Option<Box<EncodedResult>>,
         error: Option<String>,
         at: String,
+        /// The run that ends: stored only while its lease holds (else the
+        /// ack says [`WriteFailure::LeaseLost`]). `None`: a cancel, any run.
+        lease: Option<Box<Lease>>,
         ack: Option<Ack>,
     },
     /// A one-row write that tells whether writes succeed (`/healthz`).
@@ -76,9 +81,7 @@ impl WriteOp {
     fn job_id(&self) -> &str {
         match self {
             WriteOp::Insert { id, .. } => id,
-            WriteOp::Started { job_id, .. }
-            | WriteOp::Iteration { job_id, .. }
-            | WriteOp::Finish { job_id, .. } => job_id,
+            WriteOp::Iteration { job_id, .. } | WriteOp::Finish { job_id, .. } => job_id,
             WriteOp::Probe { .. } | WriteOp::Close => "",
         }
     }
@@ -161,7 +164,7 @@ async fn apply_batch(
         return;
     }
     let acks: Vec<Option<Ack>> = ops.iter_mut().map(WriteOp::take_ack).collect();
-    let note = |r: &Result<Vec<StoreEvent>, sqlx::Error>| {
+    let note = |r: &Result<Applied, sqlx::Error>| {
         // A commit proves the storage works; a storage-class failure proves
         // it does not; any other failure (a bad row) says nothing about it.
         let failing = match r {
@@ -183,9 +186,9 @@ async fn apply_batch(
     let first = try_apply(pool, &ops).await;
     note(&first);
     match first {
-        Ok(published) => {
+        Ok(applied) => {
             tracing::trace!(ops = ops.len(), "batch committed");
-            publish(events, published, acks);
+            publish(events, applied, acks);
         }
         Err(e) if ops.len() == 1 => {
             tracing::error!(job_id = ops[0].job_id(), error = %e, "write failed; rolled back");
@@ -202,7 +205,7 @@ async fn apply_batch(
                 let r = try_apply(pool, std::slice::from_ref(op)).await;
                 note(&r);
                 match r {
-                    Ok(published) => publish(events, published, vec![ack]),
+                    Ok(applied) => publish(events, applied, vec![ack]),
                     Err(e) => {
                         tracing::error!(job_id = op.job_id(), error = %e, "write failed; rolled back");
                         nack(vec![ack], &e);
@@ -213,16 +216,27 @@ async fn apply_batch(
     }
 }
 
-fn publish(
-    events: &broadcast::Sender<StoreEvent>,
+/// What a committed batch did.
+struct Applied {
+    /// Events to publish, in order.
     published: Vec<StoreEvent>,
-    acks: Vec<Option<Ack>>,
-) {
-    for ev in published {
+    /// Positions (in the batch) of the fenced operations that were refused.
+    refused: Vec<usize>,
+}
+
+fn publish(events: &broadcast::Sender<StoreEvent>, applied: Applied, acks: Vec<Option<Ack>>) {
+    for ev in applied.published {
         let _ = events.send(ev);
     }
-    for ack in acks.into_iter().flatten() {
-        let _ = ack.send(Ok(()));
+    for (k, ack) in acks.into_iter().enumerate() {
+        if let Some(ack) = ack {
+            let outcome = if applied.refused.contains(&k) {
+                Err(WriteFailure::LeaseLost)
+            } else {
+                Ok(())
+            };
+            let _ = ack.send(outcome);
+        }
     }
 }
 
@@ -233,7 +247,7 @@ fn nack(acks: Vec<Option<Ack>>, e: &sqlx::Error) {
     }
 }
 
-fn status_event(job_id: &str, event_id: u64, status: JobStatus) -> StoreEvent {
+pub(crate) fn status_event(job_id: &str, event_id: u64, status: JobStatus) -> StoreEvent {
     StoreEvent {
         job_id: job_id.into(),
         event_id,
@@ -250,11 +264,38 @@ pub(crate) fn finite(v: f64) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
-async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>, sqlx::Error> {
+/// Whether a fenced operation may write, checked once per job and batch
+/// (`holds` caches it; a finish of the job forgets it). Refusal stops the run.
+async fn fenced_ok<'a>(
+    tx: &mut Tx,
+    holds: &mut HashMap<&'a str, bool>,
+    job_id: &'a str,
+    lease: Option<&Lease>,
+) -> Result<bool, sqlx::Error> {
+    let Some(lease) = lease else {
+        return Ok(true);
+    };
+    let ok = match holds.get(job_id) {
+        Some(&ok) => ok,
+        None => {
+            let ok = fence_holds(tx, lease).await?;
+            holds.insert(job_id, ok);
+            ok
+        }
+    };
+    if !ok {
+        lease.refuse();
+    }
+    Ok(ok)
+}
+
+async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Applied, sqlx::Error> {
     let mut published: Vec<StoreEvent> = Vec::with_capacity(ops.len());
+    let mut refused = Vec::new();
     let mut tx = pool.begin_write().await?;
     let mut last_progress: HashMap<&str, &ProgressEvent> = HashMap::new();
-    for op in ops {
+    let mut holds: HashMap<&str, bool> = HashMap::new();
+    for (k, op) in ops.iter().enumerate() {
         match op {
             WriteOp::Insert {
                 id,
@@ -297,22 +338,14 @@ async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>, sqlx
                 let event_id = insert_transition(&mut tx, id, 0, JobStatus::Queued, at).await?;
                 published.push(status_event(id, event_id, JobStatus::Queued));
             }
-            WriteOp::Started { job_id, at } => {
-                let next = next_iteration_tx(&mut tx, job_id).await?;
-                on_tx!(&mut tx, c => sqlx::query(
-                    "UPDATE jobs SET status = $1, started_at = $2, finished_at = NULL,
-                     attempts = attempts + 1 WHERE id = $3",
-                )
-                .bind(JobStatus::Running)
-                .bind(at)
-                .bind(job_id)
-                .execute(&mut *c)
-                .await.map(|r| r.rows_affected()))?;
-                let event_id =
-                    insert_transition(&mut tx, job_id, next, JobStatus::Running, at).await?;
-                published.push(status_event(job_id, event_id, JobStatus::Running));
-            }
-            WriteOp::Iteration { job_id, event: e } => {
+            WriteOp::Iteration {
+                job_id,
+                event: e,
+                lease,
+            } => {
+                if !fenced_ok(&mut tx, &mut holds, job_id, lease.as_deref()).await? {
+                    continue;
+                }
                 insert_iteration_tx(&mut tx, job_id, e).await?;
                 published.push(StoreEvent {
                     job_id: job_id.as_str().into(),
@@ -327,15 +360,27 @@ async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>, sqlx
                 result,
                 error,
                 at,
+                lease,
                 ..
             } => {
+                if lease.is_some() {
+                    // The fence check locks the row (and a cached one did).
+                    if !fenced_ok(&mut tx, &mut holds, job_id, lease.as_deref()).await? {
+                        refused.push(k);
+                        continue;
+                    }
+                } else {
+                    lock_job_tx(&mut tx, job_id).await?;
+                }
+                holds.remove(job_id.as_str());
                 let next = next_iteration_tx(&mut tx, job_id).await?;
                 let (mass, max_q) = match &result {
                     Some(r) => (r.mass_kg, r.max_q_pa),
                     None => (None, None),
                 };
                 on_tx!(&mut tx, c => sqlx::query(
-                    "UPDATE jobs SET status = $1, finished_at = $2, mass_kg = $3, max_q_pa = $4, error = $5
+                    "UPDATE jobs SET status = $1, finished_at = $2, mass_kg = $3, max_q_pa = $4, error = $5,
+                       lease_owner = NULL, lease_expires_at = NULL
                      WHERE id = $6",
                 )
                 .bind(status)
@@ -387,7 +432,9 @@ async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Vec<StoreEvent>, sqlx
     }
     for (job_id, e) in &last_progress {
         update_progress_tx(&mut tx, job_id, e).await?;
+        // Transitions notify by themselves; iterations once per job and batch.
+        notify_tx(&mut tx, EVENTS_CHANNEL, job_id).await?;
     }
     tx.commit().await?;
-    Ok(published)
+    Ok(Applied { published, refused })
 }

@@ -111,6 +111,66 @@ impl Db {
 }
 
 impl Db {
+    /// The same PostgreSQL database under another connection parameter
+    /// (e.g. `application_name=node-a`, to tell nodes apart in its views).
+    pub fn with_param(&self, param: &str) -> Db {
+        assert_eq!(
+            self.backend,
+            Backend::Postgres,
+            "a URL parameter needs PostgreSQL"
+        );
+        let sep = if self.arg.contains('?') { '&' } else { '?' };
+        Db {
+            arg: format!("{}{sep}{param}", self.arg),
+            ..self.clone()
+        }
+    }
+
+    /// The same database through another URL (e.g. via a proxy).
+    pub fn map_url(&self, f: impl FnOnce(&str) -> String) -> Db {
+        Db {
+            arg: f(&self.arg),
+            ..self.clone()
+        }
+    }
+
+    /// Rows of a PostgreSQL query, every column cast to text by the caller
+    /// (`NULL` as the empty string), beside running servers.
+    pub async fn rows(&self, sql: &str) -> Vec<Vec<String>> {
+        use sqlx::Row;
+        assert_eq!(self.backend, Backend::Postgres, "rows() reads PostgreSQL");
+        let mut conn = sqlx::PgConnection::connect(&self.arg).await.unwrap();
+        let rows = sqlx::query(sqlx::AssertSqlSafe(sql.to_string()))
+            .fetch_all(&mut conn)
+            .await
+            .unwrap();
+        conn.close().await.ok();
+        rows.iter()
+            .map(|r| {
+                (0..r.len())
+                    .map(|k| r.get::<Option<String>, _>(k).unwrap_or_default())
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// Run PostgreSQL statements (simple protocol: several at once).
+    pub async fn execute(&self, sql: &str) {
+        assert_eq!(
+            self.backend,
+            Backend::Postgres,
+            "execute() runs on PostgreSQL"
+        );
+        let mut conn = sqlx::PgConnection::connect(&self.arg).await.unwrap();
+        sqlx::raw_sql(sqlx::AssertSqlSafe(sql.to_string()))
+            .execute(&mut conn)
+            .await
+            .unwrap();
+        conn.close().await.ok();
+    }
+}
+
+impl Db {
     /// Whether `secret` appears anywhere the database keeps tokens: the
     /// SQLite file and its WAL byte for byte; PostgreSQL's `tokens` and
     /// `sessions` rows, as text and in their hashes.

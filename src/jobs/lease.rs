@@ -1,0 +1,102 @@
+//! The node's lease task (docs/scale.md, "Claiming and leases"): every
+//! heartbeat it renews the lease of each run this node holds, and stops
+//! a run whose lease does not hold any more; then it re-queues the jobs
+//! whose lease expired anywhere (their node died) and wakes this node's
+//! workers to take them. It never holds a transaction across the period.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use tracing::{info, warn};
+
+use super::JobQueue;
+use crate::store::Store;
+
+/// How this node claims and keeps jobs.
+#[derive(Debug, Clone)]
+pub struct LeaseConfig {
+    /// This node's id, stored as `lease_owner` on the jobs it runs.
+    pub node: Arc<str>,
+    /// How long a claim or a renewal holds.
+    pub ttl: Duration,
+    /// How often leases are renewed and expired ones re-queued.
+    pub heartbeat: Duration,
+    /// How often an idle worker looks for queued jobs without a wake-up.
+    pub poll: Duration,
+}
+
+/// Lease defaults (SCALE contract in docs/scale.md): 30 s, renewed every 10 s.
+pub const DEFAULT_LEASE_S: u64 = 30;
+pub const DEFAULT_HEARTBEAT_S: u64 = 10;
+/// Idle workers look for jobs queued on other nodes this often.
+pub const DEFAULT_POLL: Duration = Duration::from_millis(500);
+
+impl LeaseConfig {
+    /// `node` (or a fresh id when `None`), lease `ttl_s`, heartbeat
+    /// `heartbeat_s`; the heartbeat is kept below the lease.
+    pub fn new(node: Option<String>, ttl_s: u64, heartbeat_s: u64) -> LeaseConfig {
+        let ttl = Duration::from_secs(ttl_s.max(1));
+        let heartbeat = Duration::from_secs(heartbeat_s.max(1)).min(ttl / 2);
+        LeaseConfig {
+            node: node.unwrap_or_else(default_node_id).into(),
+            ttl,
+            heartbeat: heartbeat.max(Duration::from_millis(100)),
+            poll: DEFAULT_POLL,
+        }
+    }
+}
+
+/// `HOST-PID-RANDOM`: unique per process, readable in `lease_owner`.
+pub fn default_node_id() -> String {
+    let host = std::fs::read_to_string("/proc/sys/kernel/hostname")
+        .map(|h| h.trim().to_string())
+        .ok()
+        .filter(|h| !h.is_empty())
+        .unwrap_or_else(|| "node".into());
+    let rand = uuid::Uuid::new_v4().simple().to_string();
+    format!("{host}-{}-{}", std::process::id(), &rand[..8])
+}
+
+/// Renew, re-queue, repeat, until aborted.
+pub(super) async fn run(queue: JobQueue, store: Store, cfg: LeaseConfig) {
+    let mut tick = tokio::time::interval(cfg.heartbeat);
+    tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    let mut failing = false;
+    loop {
+        tick.tick().await;
+        let mut ok = true;
+        for lease in queue.leases() {
+            match store.renew(&lease, cfg.ttl).await {
+                Ok(true) => {}
+                Ok(false) => lease.refuse(),
+                Err(e) => {
+                    // Kept: when the database answers again the renewal
+                    // either succeeds (nobody took the job) or is refused.
+                    ok = false;
+                    if !failing {
+                        warn!(job_id = %lease.job_id, error = %e, "cannot renew a lease; retrying");
+                    }
+                }
+            }
+        }
+        match store.requeue_expired().await {
+            Ok(ids) if !ids.is_empty() => {
+                for id in &ids {
+                    info!(job_id = %id, "lease expired (its node is gone): job re-queued");
+                }
+                queue.wake();
+            }
+            Ok(_) => {}
+            Err(e) => {
+                ok = false;
+                if !failing {
+                    warn!(error = %e, "cannot re-queue expired leases; retrying");
+                }
+            }
+        }
+        if failing && ok {
+            info!("leases renewed again");
+        }
+        failing = !ok;
+    }
+}
