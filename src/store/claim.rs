@@ -107,20 +107,22 @@ impl Store {
     /// Publishes the `running` transition.
     pub async fn claim(&self, owner: &str, ttl: Duration) -> Result<Option<Claimed>, StoreError> {
         let sql = self.pool.dialect().pick(
-            "UPDATE jobs SET status = $1, started_at = $2, finished_at = NULL,
+            "UPDATE jobs SET status = $1,
+               started_at = CASE WHEN created_at > $2 THEN created_at ELSE $2 END, finished_at = NULL,
                attempts = attempts + 1, lease_owner = $3, lease_expires_at = $4
              WHERE id = (SELECT id FROM jobs WHERE status = $5 AND deleted_at IS NULL
                          ORDER BY seq LIMIT 1)
-             RETURNING id, attempts",
-            "UPDATE jobs SET status = $1, started_at = $2, finished_at = NULL,
+             RETURNING id, attempts, started_at",
+            "UPDATE jobs SET status = $1,
+               started_at = CASE WHEN created_at > $2 THEN created_at ELSE $2 END, finished_at = NULL,
                attempts = attempts + 1, lease_owner = $3, lease_expires_at = $4
              WHERE id = (SELECT id FROM jobs WHERE status = $5 AND deleted_at IS NULL ORDER BY seq LIMIT 1
                          FOR UPDATE SKIP LOCKED)
-             RETURNING id, attempts",
+             RETURNING id, attempts, started_at",
         );
         let at = now_rfc3339();
         let mut tx = self.pool.begin_write().await?;
-        let row: Option<(String, i64)> = on_tx!(&mut tx, c => sqlx::query_as(sql)
+        let row: Option<(String, i64, String)> = on_tx!(&mut tx, c => sqlx::query_as(sql)
             .bind(JobStatus::Running)
             .bind(&at)
             .bind(owner)
@@ -128,7 +130,9 @@ impl Store {
             .bind(JobStatus::Queued)
             .fetch_optional(&mut *c)
             .await)?;
-        let Some((job_id, attempts)) = row else {
+        // `started_at` is never before `created_at`: the claim may read a
+        // job committed after `at` was taken.
+        let Some((job_id, attempts, at)) = row else {
             // Nothing written: the (empty) transaction just ends.
             tx.commit().await?;
             return Ok(None);
