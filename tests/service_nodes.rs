@@ -440,14 +440,25 @@ async fn an_sse_stream_on_one_node_follows_a_job_on_another_and_resumes_on_a_thi
         status_ids(&seen_a).last(),
         "same done event on C"
     );
-    // Progress past the resume point was replayed in full on C.
-    let replayed: BTreeSet<u64> = seen_c
-        .iter()
-        .filter(|e| e.event == "progress")
-        .map(|e| e.id.parse().unwrap())
-        .collect();
+    // Live progress on C is coalesced (latest wins, as on the running
+    // node): only stored iterations past the resume point, the last included.
+    let progress_ids = |evs: &[eventsource_stream::Event]| -> BTreeSet<u64> {
+        evs.iter()
+            .filter(|e| e.event == "progress")
+            .map(|e| e.id.parse().unwrap())
+            .collect()
+    };
     let want: BTreeSet<u64> = stored.iter().copied().filter(|&k| k > resume_at).collect();
-    assert_eq!(replayed, want);
+    let live_c = progress_ids(&seen_c);
+    assert!(live_c.is_subset(&want), "{live_c:?} not in {want:?}");
+    assert_eq!(live_c.last(), want.last(), "C saw the last iteration");
+    // A replay from the store is complete: resume on C again, now the job
+    // is over, from the same id: every iteration past it, in order.
+    let mut again = events(&n3, &id, Some(resume_at)).await;
+    let replayed = collect_until_done(&mut again, T).await;
+    assert_strictly_increasing(&ids(&replayed));
+    assert_eq!(progress_ids(&replayed), want);
+    assert_eq!(status_ids(&replayed).last(), status_ids(&seen_a).last());
 }
 
 async fn writes_of_runner(db: &Db, id: &str) -> String {
