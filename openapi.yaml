@@ -432,7 +432,10 @@ paths:
       description: |
         A queued job is cancelled at once. A running job is asked to stop: its
         solver stops at the next iteration and the job ends `cancelled`, its
-        history kept. The response shows the job at the time of the request.
+        history and its result so far kept — also when another node runs it
+        (PostgreSQL, docs/scale.md), which is asked through the database; if
+        that node is gone, the job ends `cancelled` without a result once its
+        lease expires. The response shows the job at the time of the request.
       responses:
         '401':
           $ref: '#/components/responses/Unauthorized'

@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # The spec is the server: schemathesis (4.x, in a venv under target/) runs
 # every check against a live `edlopt serve` on a temporary database.
-# Usage: .ci/schemathesis.sh [extra st args]   (EDLOPT_ST_MAX_EXAMPLES, default 25)
+# Usage: .ci/schemathesis.sh [--prepare | extra st args]   (EDLOPT_ST_MAX_EXAMPLES, default 25)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 VENV=target/st-venv
 if [ ! -x "$VENV/bin/st" ]; then
+  mkdir -p target
   python3 -m venv "$VENV"
   "$VENV/bin/pip" install -q 'schemathesis>=4,<5'
+fi
+# `--prepare`: only install (CI does it while it compiles).
+if [ "${1:-}" = "--prepare" ]; then
+  exit 0
 fi
 cargo build -q
 WORK=$(mktemp -d)

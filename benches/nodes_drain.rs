@@ -4,11 +4,13 @@
 //! of a short CPU-bound case (a) with one worker in total (one `serve` node)
 //! and (b) with two workers in total spread over two nodes (a `serve` with
 //! one worker and an `edlopt worker` with one). Reports the drain rate, the
-//! speed-up, and the claim-to-start overhead per job: on a worker with a
-//! backlog, the time from one job's final transition to its next job's
-//! `running` transition (storing the end, claiming, loading), as the
-//! median over all jobs; and, with idle workers, the median time from a
-//! submission's `queued` transition to its `running` one (the wake-up).
+//! speed-up, and the overhead per job, as medians over all jobs: claim to
+//! start (a job's `running` transition, stamped as its claim begins, to its
+//! node's "solve started" log line: claiming and loading the job); on a
+//! worker with a backlog, the time from one job's final transition to its
+//! next job's `running` transition (storing the result, then claiming);
+//! and, with idle workers, the time from a submission's `queued`
+//! transition to its `running` one (the wake-up).
 //!
 //! ```text
 //! eval "$(.ci/postgres.sh start)"
@@ -16,7 +18,7 @@
 //! EDLOPT_BENCH_JOBS=40 EDLOPT_BENCH_ITERATIONS=4 cargo bench --profile dev --bench nodes_drain
 //! ```
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../tests/integration/common/mod.rs"]
 mod common;
 
 use std::io::{BufRead, BufReader};
@@ -49,15 +51,15 @@ impl Drop for Worker {
     }
 }
 
-fn worker(db: &Db, name: &str) -> Worker {
+fn worker(db: &Db, name: &str, log: &std::path::Path) -> Worker {
     let d = db.with_param(&format!("application_name={name}"));
     let mut child = Command::new(BIN)
         .args(["worker", "--workers", "1", "--node-id", name])
         .env("EDLOPT_DATABASE", &d)
-        .env("RUST_LOG", "warn")
+        .env("RUST_LOG", "info")
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
-        .stderr(Stdio::null())
+        .stderr(Stdio::from(std::fs::File::create(log).unwrap()))
         .spawn()
         .expect("spawning edlopt worker");
     let stdout = child.stdout.take().unwrap();
@@ -81,8 +83,8 @@ async fn times(db: &Db, status: &str) -> Vec<(String, f64, String)> {
 }
 
 /// Drain `jobs` jobs with `nodes` nodes of one worker each (the first a
-/// `serve`); returns (jobs per second, median claim-to-start gap in ms).
-async fn drain(nodes: usize, jobs: usize, iterations: u32) -> (f64, f64) {
+/// `serve`).
+async fn drain(nodes: usize, jobs: usize, iterations: u32) -> Drain {
     let dir = tempfile::tempdir().unwrap();
     let db = Backend::Postgres.db(dir.path(), "bench").await;
     let c = client();
@@ -109,8 +111,13 @@ async fn drain(nodes: usize, jobs: usize, iterations: u32) -> (f64, f64) {
                 .to_string(),
         );
     }
-    let _others: Vec<Worker> = (1..nodes)
-        .map(|k| worker(&db, &format!("node-{k}")))
+    let logs: Vec<std::path::PathBuf> = (1..nodes)
+        .map(|k| dir.path().join(format!("node-{k}.log")))
+        .collect();
+    let _others: Vec<Worker> = logs
+        .iter()
+        .enumerate()
+        .map(|(k, log)| worker(&db, &format!("node-{}", k + 1), log))
         .collect();
     for id in &ids {
         wait_finished(&c, &a, id, Duration::from_secs(1800)).await;
@@ -135,8 +142,83 @@ async fn drain(nodes: usize, jobs: usize, iterations: u32) -> (f64, f64) {
             gaps.push(s - e);
         }
     }
+    // Claim to solve start: each job's `running` transition (stamped as
+    // the claim begins) to its node's "solve started" log line (the job
+    // loaded, the solver about to run).
+    let mut started = std::collections::HashMap::new();
+    for log in logs.iter().chain(std::iter::once(&a.log)) {
+        solve_starts(log, &mut started);
+    }
+    let claim_to_start: Vec<f64> = running
+        .iter()
+        .filter_map(|(id, at, _)| started.get(id).map(|s| s - at))
+        .collect();
+    assert_eq!(
+        claim_to_start.len(),
+        jobs,
+        "a solve start per job in the logs"
+    );
     drop(a);
-    (rate, median(gaps))
+    Drain {
+        jobs_per_s: rate,
+        end_to_next_start_ms: median(gaps),
+        claim_to_start_ms: median(claim_to_start),
+    }
+}
+
+struct Drain {
+    jobs_per_s: f64,
+    /// A node's previous job's final transition to its next `running` one.
+    end_to_next_start_ms: f64,
+    /// A job's `running` transition to its solve's start.
+    claim_to_start_ms: f64,
+}
+
+/// Add each "solve started" line of a node's log (`job_id` -> ms since the
+/// epoch, from the line's RFC 3339 time stamp).
+fn solve_starts(log: &std::path::Path, out: &mut std::collections::HashMap<String, f64>) {
+    let text = std::fs::read_to_string(log).unwrap_or_default();
+    for line in text.lines().filter(|l| l.contains("solve started")) {
+        let Some(stamp) = line.split_whitespace().next() else {
+            continue;
+        };
+        let Some(id) = line
+            .split("job_id=")
+            .nth(1)
+            .and_then(|r| r.split([' ', '}', ':']).next())
+        else {
+            continue;
+        };
+        if let Some(ms) = rfc3339_ms(stamp) {
+            out.insert(id.to_string(), ms);
+        }
+    }
+}
+
+/// `YYYY-MM-DDTHH:MM:SS.ffffffZ` (UTC) to ms since the epoch.
+fn rfc3339_ms(s: &str) -> Option<f64> {
+    let (date, time) = s.trim_end_matches('Z').split_once('T')?;
+    let d: Vec<i64> = date
+        .split('-')
+        .map(|x| x.parse().ok())
+        .collect::<Option<_>>()?;
+    let (hms, frac) = time.split_once('.').unwrap_or((time, "0"));
+    let t: Vec<i64> = hms
+        .split(':')
+        .map(|x| x.parse().ok())
+        .collect::<Option<_>>()?;
+    let (y, m, day) = (d[0], d[1], d[2]);
+    // Days from the civil date (Howard Hinnant's algorithm).
+    let y2 = if m <= 2 { y - 1 } else { y };
+    let era = y2.div_euclid(400);
+    let yoe = y2 - era * 400;
+    let mp = (m + 9) % 12;
+    let doy = (153 * mp + 2) / 5 + day - 1;
+    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    let days = era * 146097 + doe - 719468;
+    let secs = days * 86400 + t[0] * 3600 + t[1] * 60 + t[2];
+    let frac: f64 = format!("0.{frac}").parse().ok()?;
+    Some((secs as f64 + frac) * 1000.0)
 }
 
 /// Median submission-to-running time with an idle worker, in ms.
@@ -145,7 +227,7 @@ async fn wake_latency(samples: usize) -> f64 {
     let db = Backend::Postgres.db(dir.path(), "bench").await;
     let c = client();
     let a = Server::start_with(&db, 1, &[]);
-    let _w = worker(&db, "idle-worker");
+    let _w = worker(&db, "idle-worker", &dir.path().join("idle-worker.log"));
     let mut lat = Vec::new();
     for k in 0..samples {
         let r = c
@@ -188,13 +270,24 @@ fn main() {
     let iterations = env_usize("EDLOPT_BENCH_ITERATIONS", 4) as u32;
     let rt = tokio::runtime::Runtime::new().unwrap();
     let t0 = Instant::now();
-    let (r1, gap1) = rt.block_on(drain(1, jobs, iterations));
-    let (r2, gap2) = rt.block_on(drain(2, jobs, iterations));
+    let one = rt.block_on(drain(1, jobs, iterations));
+    let two = rt.block_on(drain(2, jobs, iterations));
     let wake = rt.block_on(wake_latency(20));
     println!("nodes_drain: {jobs} jobs of long_case with {iterations} iterations");
-    println!("  1 worker  (1 node):   {r1:>7.3} jobs/s, claim-to-start median {gap1:>6.1} ms");
-    println!("  2 workers (2 nodes):  {r2:>7.3} jobs/s, claim-to-start median {gap2:>6.1} ms");
-    println!("  speed-up 2 vs 1:      {:>7.2}x", r2 / r1);
+    println!("  medians: claim -> solve start; previous job's end -> next job's claim");
+    for (label, d) in [
+        ("1 worker  (1 node): ", &one),
+        ("2 workers (2 nodes):", &two),
+    ] {
+        println!(
+            "  {label} {:>7.3} jobs/s, claim -> start {:>6.1} ms, end -> next {:>6.1} ms",
+            d.jobs_per_s, d.claim_to_start_ms, d.end_to_next_start_ms
+        );
+    }
+    println!(
+        "  speed-up 2 vs 1:      {:>7.2}x",
+        two.jobs_per_s / one.jobs_per_s
+    );
     println!("  idle worker, queued -> running median: {wake:.1} ms (20 jobs)");
     println!("  ({:.0} s)", t0.elapsed().as_secs_f64());
 }

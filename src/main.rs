@@ -85,6 +85,8 @@ fn main() -> Result<()> {
             history,
             warm_start,
         } => {
+            // Quiet by default; `RUST_LOG=edlopt::optimizer=debug` logs each step.
+            edlopt::api::init_tracing("warn");
             let case = read_case(&case)?;
             let start = match warm_start {
                 Some(p) => {

@@ -19,7 +19,7 @@ use super::auth::TeamError;
 use super::error::{ApiError, body_or};
 use super::jobs::{links, load, load_modifiable};
 use crate::case::{Case, CaseError};
-use crate::jobs::CancelOutcome;
+use crate::jobs::cancel_anywhere;
 use crate::optimizer::{self, Interrupt, NoObserver, Settings, StartPoint};
 use crate::result::{ProgressEvent, SolveResult};
 use crate::store::team::{AnnotateOutcome, AnnotationPatch, Annotations, ImportedJob};
@@ -176,15 +176,7 @@ pub async fn stop_if_active(state: &AppState, rec: &JobRecord) -> Result<(), Api
     if rec.is_terminal() {
         return Ok(());
     }
-    match state.queue.cancel(&rec.id) {
-        CancelOutcome::Signalled => {}
-        CancelOutcome::NotActive => {
-            state
-                .store
-                .finish(&rec.id, JobStatus::Cancelled, None)
-                .await?;
-        }
-    }
+    cancel_anywhere(&state.queue, &state.store, &rec.id).await?;
     Ok(())
 }
 

@@ -15,7 +15,7 @@ use tracing::info;
 use super::AppState;
 use super::error::{ApiError, body_or};
 use crate::case::{Case, CaseError};
-use crate::jobs::CancelOutcome;
+use crate::jobs::{CancelRoute, cancel_anywhere};
 use crate::result::{ProgressEvent, SolvePhase, TrajectoryOut};
 use crate::store::{JobRecord, JobSort, JobStatus, ListFilter, Progress, SortKey, StoreError};
 use crate::team::{Action, Identity, ResourceKind, Role};
@@ -579,23 +579,19 @@ pub async fn cancel(
         .store
         .record(ResourceKind::Job, &id, &who.name, Action::Cancel, None)
         .await?;
-    match state.queue.cancel(&id) {
-        CancelOutcome::Signalled => {
-            info!(job_id = %id, "running job asked to stop");
+    match cancel_anywhere(&state.queue, &state.store, &id).await {
+        Ok(CancelRoute::Signalled) => info!(job_id = %id, "running job asked to stop"),
+        Ok(CancelRoute::Requested) => {
+            info!(job_id = %id, "job runs on another node: cancel requested there");
         }
-        CancelOutcome::NotActive => {
-            // Not running on this node: queued, running on another node
-            // (whose run the finish fences out: it stops and writes nothing
-            // more, docs/scale.md), or just finished.
-            let rec = load(&state, &id).await?;
-            if rec.is_terminal() {
-                return Err(ApiError::AlreadyFinished {
-                    status: rec.status.as_str(),
-                });
-            }
-            state.store.finish(&id, JobStatus::Cancelled, None).await?;
-            info!(job_id = %id, was = %rec.status, "job cancelled");
+        Ok(CancelRoute::Finished) => info!(job_id = %id, "job cancelled"),
+        Ok(CancelRoute::AlreadyEnded(status)) => {
+            return Err(ApiError::AlreadyFinished {
+                status: status.as_str(),
+            });
         }
+        Ok(CancelRoute::Gone) => return Err(ApiError::JobNotFound(id)),
+        Err(e) => return Err(e.into()),
     }
     let rec = load(&state, &id).await?;
     let mut body = serde_json::to_value(JobSummary::from(&rec)).unwrap_or(Value::Null);

@@ -229,12 +229,15 @@ async fn fallback() -> ApiError {
     ApiError::NoRoute
 }
 
-/// Logs to stderr, filtered by `RUST_LOG` (default `info,sqlx=warn`).
-pub(crate) fn init_tracing() {
+/// The service's log filter when `RUST_LOG` is unset.
+pub const SERVICE_LOG_FILTER: &str = "info,sqlx=warn";
+
+/// Logs to stderr, filtered by `RUST_LOG` (default `default_filter`).
+pub fn init_tracing(default_filter: &str) {
     let _ = tracing_subscriber::fmt()
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,sqlx=warn")),
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default_filter)),
         )
         .with_writer(std::io::stderr)
         .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
@@ -243,7 +246,7 @@ pub(crate) fn init_tracing() {
 
 /// Start the service and block until it stops (SIGINT/SIGTERM).
 pub fn serve_blocking(args: ServeArgs) -> Result<()> {
-    init_tracing();
+    init_tracing(SERVICE_LOG_FILTER);
     let rt = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .thread_name("edlopt-rt")
@@ -336,7 +339,7 @@ pub async fn serve(
     } else {
         warn!("authentication is off (--auth off): every request acts as `local`, an admin");
     }
-    let queue = JobQueue::new();
+    let queue = JobQueue::new(lease.node.clone());
     let notifications = node::listen(&store, &queue, shutdown.clone());
     let pool = WorkerPool::start(
         workers,

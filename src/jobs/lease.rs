@@ -1,16 +1,19 @@
 //! The node's lease task (docs/scale.md, "Claiming and leases"): every
-//! heartbeat it renews the lease of each run this node holds, and stops
-//! a run whose lease does not hold any more; then it re-queues the jobs
-//! whose lease expired anywhere (their node died) and wakes this node's
-//! workers to take them. It never holds a transaction across the period.
+//! heartbeat it renews the lease of each run this node holds, stops a run
+//! whose lease does not hold any more, and cancels one another node asked
+//! to cancel; then it re-queues the jobs whose lease expired anywhere (their
+//! node died), wakes this node's workers to take them, and cancels the
+//! expired ones whose cancel was requested. It never holds a transaction
+//! across the period.
 
 use std::sync::Arc;
 use std::time::Duration;
 
 use tracing::{info, warn};
 
-use super::JobQueue;
-use crate::store::Store;
+use super::{CancelOutcome, JobQueue};
+use crate::status::JobStatus;
+use crate::store::{Renewal, Store};
 
 /// How this node claims and keeps jobs.
 #[derive(Debug, Clone)]
@@ -67,8 +70,14 @@ pub(super) async fn run(queue: JobQueue, store: Store, cfg: LeaseConfig) {
         let mut ok = true;
         for lease in queue.leases() {
             match store.renew(&lease, cfg.ttl).await {
-                Ok(true) => {}
-                Ok(false) => lease.refuse(),
+                Ok(Renewal::Held) => {}
+                // The fallback for a lost cancel notification.
+                Ok(Renewal::CancelRequested) => {
+                    if queue.cancel(&lease.job_id) == CancelOutcome::Signalled {
+                        info!(job_id = %lease.job_id, "cancel requested by another node: stopping");
+                    }
+                }
+                Ok(Renewal::Lost) => lease.refuse(),
                 Err(e) => {
                     // Kept: when the database answers again the renewal
                     // either succeeds (nobody took the job) or is refused.
@@ -91,6 +100,29 @@ pub(super) async fn run(queue: JobQueue, store: Store, cfg: LeaseConfig) {
                 ok = false;
                 if !failing {
                     warn!(error = %e, "cannot re-queue expired leases; retrying");
+                }
+            }
+        }
+        match store.expired_cancel_requests().await {
+            Ok(ids) => {
+                for id in &ids {
+                    match store.finish(id, JobStatus::Cancelled, None).await {
+                        Ok(()) => {
+                            info!(job_id = %id, "cancel requested and its node is gone: cancelled")
+                        }
+                        Err(e) => {
+                            ok = false;
+                            if !failing {
+                                warn!(job_id = %id, error = %e, "cannot cancel a job whose node is gone; retrying");
+                            }
+                        }
+                    }
+                }
+            }
+            Err(e) => {
+                ok = false;
+                if !failing {
+                    warn!(error = %e, "cannot read expired cancel requests; retrying");
                 }
             }
         }

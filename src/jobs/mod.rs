@@ -27,7 +27,8 @@ use tracing::{info, info_span, warn};
 use crate::case::Case;
 use crate::optimizer::{self, Interrupt, Observer, StartPoint};
 use crate::result::SolveResult;
-use crate::store::{Lease, Store};
+use crate::status::JobStatus;
+use crate::store::{Lease, Store, StoreError};
 pub use lease::LeaseConfig;
 
 /// The solve a worker runs (the optimiser's `solve`; tests inject others).
@@ -58,6 +59,7 @@ struct QueueState {
 }
 
 struct QueueInner {
+    node: Arc<str>,
     state: Mutex<QueueState>,
     cv: Condvar,
 }
@@ -68,9 +70,46 @@ pub enum CancelOutcome {
     /// The job runs on this node: its solver was told to stop.
     Signalled,
     /// The job does not run on this node (queued, on another node, or
-    /// ended): the caller finishes it in the database, which also fences
-    /// out a run on another node (docs/scale.md).
+    /// ended): see [`cancel_anywhere`].
     NotActive,
+}
+
+/// Where a cancel went.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CancelRoute {
+    /// The job runs on this node: its solver was told to stop.
+    Signalled,
+    /// It runs under another node's live lease: that node was asked to stop
+    /// it, and stores the partial result.
+    Requested,
+    /// It was queued, or its node is gone: finished `cancelled` here.
+    Finished,
+    /// It had ended meanwhile, with this status: nothing was changed.
+    AlreadyEnded(JobStatus),
+    /// It no longer exists (purged meanwhile).
+    Gone,
+}
+
+/// Cancel job `id` (not yet ended) wherever it runs (docs/scale.md,
+/// "Cancelling a job another node runs").
+pub async fn cancel_anywhere(
+    queue: &JobQueue,
+    store: &Store,
+    id: &str,
+) -> Result<CancelRoute, StoreError> {
+    if queue.cancel(id) == CancelOutcome::Signalled {
+        return Ok(CancelRoute::Signalled);
+    }
+    if store.request_cancel(id, queue.node()).await? {
+        return Ok(CancelRoute::Requested);
+    }
+    match store.job(id).await? {
+        Some(j) if j.is_terminal() => return Ok(CancelRoute::AlreadyEnded(j.status)),
+        None => return Ok(CancelRoute::Gone),
+        Some(_) => {}
+    }
+    store.finish(id, JobStatus::Cancelled, None).await?;
+    Ok(CancelRoute::Finished)
 }
 
 /// Handle on this node's runs and wake-up signal. Cheap to clone.
@@ -79,20 +118,21 @@ pub struct JobQueue {
     inner: Arc<QueueInner>,
 }
 
-impl Default for JobQueue {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
 impl JobQueue {
-    pub fn new() -> JobQueue {
+    /// The queue of node `node` (its `lease_owner` id).
+    pub fn new(node: Arc<str>) -> JobQueue {
         JobQueue {
             inner: Arc::new(QueueInner {
+                node,
                 state: Mutex::new(QueueState::default()),
                 cv: Condvar::new(),
             }),
         }
+    }
+
+    /// This node's id.
+    pub fn node(&self) -> &str {
+        &self.inner.node
     }
 
     fn lock(&self) -> MutexGuard<'_, QueueState> {
@@ -386,7 +426,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
         let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
-        let queue = JobQueue::new();
+        let queue = JobQueue::new("test-node".into());
         for id in ["a", "b"] {
             rt.block_on(store.insert_job(id, &case)).unwrap();
         }

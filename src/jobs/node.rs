@@ -9,8 +9,9 @@ use anyhow::{Context, Result};
 use tokio_util::sync::CancellationToken;
 use tracing::{info, warn};
 
-use super::{JobQueue, LeaseConfig, WorkerPool};
+use super::{CancelOutcome, JobQueue, LeaseConfig, WorkerPool};
 use crate::api::LeaseArgs;
+use crate::store::listen::Notified;
 use crate::store::lock::DbLock;
 use crate::store::{DatabaseUrl, Store, Writer};
 
@@ -36,7 +37,7 @@ pub struct WorkerArgs {
 
 /// Run `edlopt worker` until SIGINT/SIGTERM.
 pub fn worker_blocking(args: WorkerArgs) -> Result<()> {
-    crate::api::init_tracing();
+    crate::api::init_tracing(crate::api::SERVICE_LOG_FILTER);
     let rt = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .thread_name("edlopt-rt")
@@ -59,7 +60,7 @@ pub async fn run_worker(args: WorkerArgs, shutdown: CancellationToken) -> Result
     let lease = args.lease.config();
     let (store, writer) =
         open_and_recover(&args.database, args.db_pool_size, workers, &lease).await?;
-    let queue = JobQueue::new();
+    let queue = JobQueue::new(lease.node.clone());
     let listener = listen(&store, &queue, shutdown.clone());
     let pool = WorkerPool::start(
         workers,
@@ -86,14 +87,23 @@ pub async fn run_worker(args: WorkerArgs, shutdown: CancellationToken) -> Result
 }
 
 /// PostgreSQL: follow other nodes' notifications (docs/scale.md) until
-/// `shutdown`, waking this node's idle workers when a job is queued.
+/// `shutdown`, waking this node's idle workers when a job is queued and
+/// stopping a run here whose cancel another node requested.
 pub fn listen(
     store: &Store,
     queue: &JobQueue,
     shutdown: CancellationToken,
 ) -> Option<tokio::task::JoinHandle<()>> {
-    let queue = queue.clone();
-    store.start_listener(Arc::new(move || queue.wake()), shutdown)
+    let (wake, cancel) = (queue.clone(), queue.clone());
+    let handlers = Notified {
+        on_queued: Arc::new(move || wake.wake()),
+        on_cancel: Arc::new(move |id: &str| {
+            if cancel.cancel(id) == CancelOutcome::Signalled {
+                info!(job_id = %id, "cancel requested by another node: stopping");
+            }
+        }),
+    };
+    store.start_listener(handlers, shutdown)
 }
 
 /// SQLite: one process per file (`flock`), taken before anything touches

@@ -22,7 +22,7 @@ use tokio::task::JoinHandle;
 use tokio_util::sync::CancellationToken;
 use tracing::{error, info, warn};
 
-use super::{CancelOutcome, JobQueue};
+use super::{JobQueue, cancel_anywhere};
 use crate::case::WarmStartSpec;
 use crate::store::shared_lock::{STUDIES_KEY, SharedLock};
 use crate::store::studies::{NewPoint, PointRecord, StudyRecord, StudyStatus};
@@ -222,12 +222,7 @@ impl Studies {
                     store
                         .record(ResourceKind::Job, job_id, actor, Action::Cancel, None)
                         .await?;
-                    match self.inner.queue.cancel(job_id) {
-                        CancelOutcome::Signalled => {}
-                        CancelOutcome::NotActive => {
-                            store.finish(job_id, JobStatus::Cancelled, None).await?;
-                        }
-                    }
+                    cancel_anywhere(&self.inner.queue, store, job_id).await?;
                 }
             }
         }

@@ -19,7 +19,7 @@ use std::time::Duration;
 use sqlx::AssertSqlSafe;
 
 use super::db::{Dialect, Tx, on_pool, on_tx};
-use super::jobs::{insert_transition, next_iteration_tx};
+use super::jobs::{CANCEL_CHANNEL, insert_transition, next_iteration_tx, notify_tx};
 use super::time::rfc3339_in;
 use super::writer::status_event;
 use super::{Store, StoreError, now_rfc3339};
@@ -27,6 +27,18 @@ use crate::status::JobStatus;
 
 /// Most jobs one re-queue round takes (a round is one short transaction).
 pub(crate) const REQUEUE_BATCH: i64 = 256;
+
+/// What a lease renewal found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Renewal {
+    /// Renewed: the run goes on.
+    Held,
+    /// Renewed, but another node asked for a cancel: stop and store the
+    /// partial result.
+    CancelRequested,
+    /// Taken over, or the job ended: stop and write nothing more.
+    Lost,
+}
 
 /// One run of a job: the claim's `(job id, attempt, node)`, which every
 /// write of the run must still match. Cheap to clone (flags are shared).
@@ -150,30 +162,82 @@ impl Store {
         }))
     }
 
-    /// Extend `lease` to `ttl` from now. `Ok(false)`: the lease does not
-    /// hold any more (taken over, or the job ended): the run must stop.
-    pub async fn renew(&self, lease: &Lease, ttl: Duration) -> Result<bool, StoreError> {
-        let n = on_pool!(&self.pool, p => sqlx::query(
+    /// Extend `lease` to `ttl` from now, and tell whether another node
+    /// asked for the run to be cancelled meanwhile.
+    pub async fn renew(&self, lease: &Lease, ttl: Duration) -> Result<Renewal, StoreError> {
+        let row: Option<Option<String>> = on_pool!(&self.pool, p => sqlx::query_scalar(
             "UPDATE jobs SET lease_expires_at = $1
-             WHERE id = $2 AND attempts = $3 AND lease_owner = $4 AND status = $5",
+             WHERE id = $2 AND attempts = $3 AND lease_owner = $4 AND status = $5
+             RETURNING cancel_requested_at",
         )
         .bind(rfc3339_in(ttl))
         .bind(&lease.job_id)
         .bind(i64::from(lease.attempt))
         .bind(&*lease.owner)
         .bind(JobStatus::Running)
-        .execute(p)
+        .fetch_optional(p)
+        .await)?;
+        Ok(match row {
+            None => Renewal::Lost,
+            Some(None) => Renewal::Held,
+            Some(Some(_)) => Renewal::CancelRequested,
+        })
+    }
+
+    /// Ask the node that runs job `id` to cancel it (docs/scale.md,
+    /// "Cancelling a job another node runs"): stamps the request on the job
+    /// and notifies the other nodes; the running node stops the solve and
+    /// stores its partial result. `Ok(false)`: the job is not running under
+    /// a live lease of another node than `node` (queued, finished, running
+    /// here, or its node is gone), so the caller cancels it directly.
+    pub async fn request_cancel(&self, id: &str, node: &str) -> Result<bool, StoreError> {
+        let now = now_rfc3339();
+        let mut tx = self.pool.begin_write().await?;
+        let n = on_tx!(&mut tx, c => sqlx::query(
+            "UPDATE jobs SET cancel_requested_at = COALESCE(cancel_requested_at, $1)
+             WHERE id = $2 AND status = $3 AND lease_owner IS NOT NULL AND lease_owner <> $4
+               AND lease_expires_at >= $1",
+        )
+        .bind(&now)
+        .bind(id)
+        .bind(JobStatus::Running)
+        .bind(node)
+        .execute(&mut *c)
         .await
         .map(|r| r.rows_affected()))?;
+        if n > 0 {
+            notify_tx(&mut tx, CANCEL_CHANNEL, id).await?;
+        }
+        tx.commit().await?;
         Ok(n > 0)
+    }
+
+    /// Running jobs with a cancel request whose lease expired: their node
+    /// died before it could stop them. The caller finishes them `cancelled`.
+    pub async fn expired_cancel_requests(&self) -> Result<Vec<String>, StoreError> {
+        let ids: Vec<String> = on_pool!(&self.pool, p => sqlx::query_scalar(
+            "SELECT id FROM jobs WHERE status = $1 AND cancel_requested_at IS NOT NULL
+               AND (lease_expires_at IS NULL OR lease_expires_at < $2)
+             ORDER BY seq LIMIT $3",
+        )
+        .bind(JobStatus::Running)
+        .bind(now_rfc3339())
+        .bind(REQUEUE_BATCH)
+        .fetch_all(p)
+        .await)?;
+        Ok(ids)
     }
 
     /// Re-queue (with a `queued` transition) every running job whose lease
     /// expired, or that has none (left by a release before leases). Returns
     /// their ids. Any node may call it at any time.
     pub async fn requeue_expired(&self) -> Result<Vec<String>, StoreError> {
-        self.requeue_where("AND (lease_expires_at IS NULL OR lease_expires_at < $2)")
-            .await
+        // A job whose cancel was requested is finished instead (see
+        // `expired_cancel_requests`), never run again.
+        self.requeue_where(
+            "AND (lease_expires_at IS NULL OR lease_expires_at < $2) AND cancel_requested_at IS NULL",
+        )
+        .await
     }
 
     /// Re-queue every running job, whatever its lease: for a database only
@@ -202,7 +266,8 @@ impl Store {
         for id in &ids {
             let next = next_iteration_tx(&mut tx, id).await?;
             on_tx!(&mut tx, c => sqlx::query(
-                "UPDATE jobs SET status = $1, lease_owner = NULL, lease_expires_at = NULL WHERE id = $2",
+                "UPDATE jobs SET status = $1, lease_owner = NULL, lease_expires_at = NULL,
+               cancel_requested_at = NULL WHERE id = $2",
             )
             .bind(JobStatus::Queued)
             .bind(id)
@@ -231,7 +296,8 @@ impl Store {
         }
         let next = next_iteration_tx(&mut tx, &lease.job_id).await?;
         on_tx!(&mut tx, c => sqlx::query(
-            "UPDATE jobs SET status = $1, lease_owner = NULL, lease_expires_at = NULL WHERE id = $2",
+            "UPDATE jobs SET status = $1, lease_owner = NULL, lease_expires_at = NULL,
+               cancel_requested_at = NULL WHERE id = $2",
         )
         .bind(JobStatus::Queued)
         .bind(&lease.job_id)
@@ -308,19 +374,92 @@ mod tests {
         assert_eq!((j.status, j.attempts), (JobStatus::Running, 1));
         // Leases that have not expired are not re-queued.
         assert!(rt.block_on(store.requeue_expired()).unwrap().is_empty());
-        assert!(
+        assert_eq!(
             rt.block_on(store.renew(&lease_of(&a, "node-a"), ttl))
-                .unwrap()
-        );
-        assert!(
-            !rt.block_on(store.renew(&lease_of(&a, "node-b"), ttl))
                 .unwrap(),
+            Renewal::Held
+        );
+        assert_eq!(
+            rt.block_on(store.renew(&lease_of(&a, "node-b"), ttl))
+                .unwrap(),
+            Renewal::Lost,
             "another node cannot renew node-a's lease"
         );
         let t = rt.block_on(store.transitions("first", None)).unwrap();
         assert_eq!(
             t.iter().map(|t| (t.event_id, t.status)).collect::<Vec<_>>(),
             [(0, JobStatus::Queued), (1, JobStatus::Running)]
+        );
+        rt.block_on(writer.close());
+    }
+
+    #[test]
+    fn a_cancel_request_reaches_the_running_node_and_outlives_it() {
+        let rt = tokio::runtime::Runtime::new().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
+        let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+        for id in ["live", "dead", "queued"] {
+            rt.block_on(store.insert_job(id, &case)).unwrap();
+        }
+        let ttl = Duration::from_secs(30);
+        let live = rt.block_on(store.claim("node-a", ttl)).unwrap().unwrap();
+        rt.block_on(store.claim("node-a", ttl)).unwrap().unwrap();
+        let expire = |id: &str| {
+            rt.block_on(async {
+                on_pool!(&store.pool, p => sqlx::query(
+                    "UPDATE jobs SET lease_expires_at = '2000-01-01T00:00:00.000Z' WHERE id = $1"
+                )
+                .bind(id)
+                .execute(p)
+                .await
+                .map(|_| ()))
+                .unwrap();
+            })
+        };
+        expire("dead");
+        // Not through a request: a queued job, a job of the asking node, a
+        // job whose node is gone, an unknown one.
+        for (id, node) in [
+            ("queued", "node-b"),
+            ("live", "node-a"),
+            ("dead", "node-b"),
+            ("nope", "node-b"),
+        ] {
+            assert!(
+                !rt.block_on(store.request_cancel(id, node)).unwrap(),
+                "{id}"
+            );
+        }
+        assert!(rt.block_on(store.request_cancel("live", "node-b")).unwrap());
+        assert!(
+            rt.block_on(store.request_cancel("live", "node-b")).unwrap(),
+            "a repeated request is still a request"
+        );
+        let a = lease_of(&live, "node-a");
+        assert_eq!(
+            rt.block_on(store.renew(&a, ttl)).unwrap(),
+            Renewal::CancelRequested
+        );
+        assert!(
+            rt.block_on(store.expired_cancel_requests())
+                .unwrap()
+                .is_empty()
+        );
+        // The running node dies with the request pending: the job is not
+        // re-queued once its lease expires, it is left to be cancelled.
+        expire("live");
+        assert_eq!(rt.block_on(store.requeue_expired()).unwrap(), ["dead"]);
+        assert_eq!(
+            rt.block_on(store.expired_cancel_requests()).unwrap(),
+            ["live"]
+        );
+        rt.block_on(store.finish("live", JobStatus::Cancelled, None))
+            .unwrap();
+        assert!(
+            rt.block_on(store.expired_cancel_requests())
+                .unwrap()
+                .is_empty()
         );
         rt.block_on(writer.close());
     }
@@ -361,9 +500,10 @@ mod tests {
         let r = store.finish_fenced_blocking(&old, JobStatus::Converged, None, None);
         assert!(matches!(r, Err(StoreError::LeaseLost)), "{r:?}");
         assert!(old.is_lost() && old.stop.load(Ordering::SeqCst));
-        assert!(
-            !rt.block_on(store.renew(&old, Duration::from_secs(30)))
-                .unwrap()
+        assert_eq!(
+            rt.block_on(store.renew(&old, Duration::from_secs(30)))
+                .unwrap(),
+            Renewal::Lost
         );
         assert_eq!(
             rt.block_on(store.next_iteration("j")).unwrap(),

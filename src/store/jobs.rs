@@ -41,7 +41,7 @@ pub(crate) async fn lock_job_tx(tx: &mut Tx, id: &str) -> Result<(), sqlx::Error
 
 /// Wake the other nodes after commit (PostgreSQL `NOTIFY`, delivered only
 /// if the transaction commits; one per payload and transaction): `channel`
-/// is [`EVENTS_CHANNEL`] or [`QUEUED_CHANNEL`], `job_id` the only payload
+/// is [`EVENTS_CHANNEL`], [`QUEUED_CHANNEL`] or [`CANCEL_CHANNEL`], `job_id` the only payload
 /// (docs/scale.md). A no-op on SQLite (one process).
 pub(crate) async fn notify_tx(tx: &mut Tx, channel: &str, job_id: &str) -> Result<(), sqlx::Error> {
     if tx.dialect() == Dialect::Sqlite {
@@ -60,6 +60,8 @@ pub(crate) async fn notify_tx(tx: &mut Tx, channel: &str, job_id: &str) -> Resul
 pub const EVENTS_CHANNEL: &str = "edlopt_job_events";
 /// Channel of "job `payload` was queued": idle workers claim.
 pub const QUEUED_CHANNEL: &str = "edlopt_job_queued";
+/// Channel of "cancel job `payload`": the node that runs it stops it.
+pub const CANCEL_CHANNEL: &str = "edlopt_job_cancel";
 
 /// Record that job `id` entered `status` (its next iteration being `next`)
 /// under the documented event id, which it returns, and tell the other

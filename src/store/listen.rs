@@ -3,9 +3,10 @@
 //! id only ([`super::jobs::notify_tx`]); the listener turns each into a
 //! *poke* for that job, on which SSE streams read the committed rows after
 //! the last event they sent (the same ids on every node), and wakes idle
-//! workers when a job was queued. A notification lost while the connection
-//! is down is caught by the streams' and workers' slow polls; the listener
-//! reconnects with backoff.
+//! workers when a job was queued; a cancel request stops the run it names
+//! if it runs here. A notification lost while the connection is down is
+//! caught by the streams' and workers' slow polls and the lease renewals;
+//! the listener reconnects with backoff.
 
 use std::convert::Infallible;
 use std::sync::Arc;
@@ -19,7 +20,15 @@ use tracing::{debug, info, warn};
 
 use super::Store;
 use super::db::Pool;
-use super::jobs::{EVENTS_CHANNEL, QUEUED_CHANNEL};
+use super::jobs::{CANCEL_CHANNEL, EVENTS_CHANNEL, QUEUED_CHANNEL};
+
+/// What a node does on the other nodes' notifications.
+pub struct Notified {
+    /// A job was queued anywhere: wake idle workers.
+    pub on_queued: Arc<dyn Fn() + Send + Sync>,
+    /// Another node asked for the cancel of this job (it may run here).
+    pub on_cancel: Arc<dyn Fn(&str) + Send + Sync>,
+}
 
 /// The poke that means "any job may have new events" (after a reconnect).
 pub const ANY_JOB: &str = "*";
@@ -28,12 +37,12 @@ pub const ANY_JOB: &str = "*";
 const BACKOFF_MAX: Duration = Duration::from_secs(5);
 
 impl Store {
-    /// PostgreSQL: follow the other nodes' notifications until `shutdown`;
-    /// `on_queued` runs for each job queued anywhere. `None` on SQLite (one
-    /// process: its own broadcast is complete).
+    /// PostgreSQL: follow the other nodes' notifications until `shutdown`,
+    /// calling `handlers` on them. `None` on SQLite (one process: its own
+    /// broadcast is complete).
     pub fn start_listener(
         &self,
-        on_queued: Arc<dyn Fn() + Send + Sync>,
+        handlers: Notified,
         shutdown: CancellationToken,
     ) -> Option<JoinHandle<()>> {
         let Pool::Postgres(pool) = &self.pool else {
@@ -46,7 +55,7 @@ impl Store {
             loop {
                 tokio::select! {
                     _ = shutdown.cancelled() => return,
-                    r = listen_once(&pool, &pokes, on_queued.as_ref(), &mut failing) => {
+                    r = listen_once(&pool, &pokes, &handlers, &mut failing) => {
                         let e = match r {
                             Err(e) => e,
                             Ok(never) => match never {},
@@ -80,11 +89,13 @@ impl Store {
 async fn listen_once(
     pool: &sqlx::PgPool,
     pokes: &broadcast::Sender<Arc<str>>,
-    on_queued: &(dyn Fn() + Send + Sync),
+    handlers: &Notified,
     failing: &mut bool,
 ) -> Result<Infallible, sqlx::Error> {
+    let on_queued = handlers.on_queued.as_ref();
     let mut l = PgListener::connect_with(pool).await?;
-    l.listen_all([EVENTS_CHANNEL, QUEUED_CHANNEL]).await?;
+    l.listen_all([EVENTS_CHANNEL, QUEUED_CHANNEL, CANCEL_CHANNEL])
+        .await?;
     if *failing {
         info!("listening for other nodes' events again");
         *failing = false;
@@ -95,6 +106,8 @@ async fn listen_once(
     loop {
         match l.try_recv().await? {
             Some(n) if n.channel() == QUEUED_CHANNEL => on_queued(),
+            // A lost one is caught by the running node's next lease renewal.
+            Some(n) if n.channel() == CANCEL_CHANNEL => (handlers.on_cancel)(n.payload()),
             Some(n) => {
                 let _ = pokes.send(n.payload().into());
             }

@@ -47,7 +47,7 @@ use crate::case::Case;
 use crate::result::{ProgressEvent, SolvePhase, SolveResult};
 pub use crate::status::JobStatus;
 pub use blob::EncodedResult;
-pub use claim::{Claimed, Lease};
+pub use claim::{Claimed, Lease, Renewal};
 use db::Pool;
 pub use error::StoreError;
 pub use events::{

@@ -380,7 +380,7 @@ async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Applied, sqlx::Error>
                 };
                 on_tx!(&mut tx, c => sqlx::query(
                     "UPDATE jobs SET status = $1, finished_at = $2, mass_kg = $3, max_q_pa = $4, error = $5,
-                       lease_owner = NULL, lease_expires_at = NULL
+                       lease_owner = NULL, lease_expires_at = NULL, cancel_requested_at = NULL
                      WHERE id = $6",
                 )
                 .bind(status)

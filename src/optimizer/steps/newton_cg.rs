@@ -210,7 +210,9 @@ impl Model<'_, '_> {
                 *refusal = Some(Refusal::NotBetter);
                 return None;
             }
-            match trial_with_correction(prob, cur, lin, &mut step) {
+            let trial = trial_with_correction(prob, cur, lin, &mut step);
+            log_trial(lin, cur, &newton, a, predicted, &trial, merit);
+            match trial {
                 Ok(next) if next.psi_norm <= 1.0 => {
                     let actual = merit(cur) - merit(&next);
                     let noise = MERIT_NOISE * cur.objective.abs();
@@ -233,4 +235,59 @@ impl Model<'_, '_> {
         }
         None
     }
+}
+
+/// The step log (`RUST_LOG=edlopt::optimizer=debug`): each trial's scale,
+/// predicted and actual merit decrease, and where the Newton part lives.
+fn log_trial(
+    lin: &Linearisation,
+    cur: &Iterate,
+    newton: &NewtonStep,
+    a: f64,
+    predicted: f64,
+    trial: &Result<Iterate, Refusal>,
+    merit: impl Fn(&Iterate) -> f64,
+) {
+    if !tracing::enabled!(tracing::Level::DEBUG) {
+        return;
+    }
+    let nd = lin.n_design;
+    let d = &newton.step;
+    let design = norm(&d[..nd]);
+    let nodes = &d[nd..];
+    let (peak, peak_node) = nodes
+        .iter()
+        .enumerate()
+        .fold((0.0_f64, 0), |(m, k), (n, x)| {
+            if x.abs() > m { (x.abs(), n) } else { (m, k) }
+        });
+    // Share of the node part in the tenth of the grid at the entry end.
+    let tail = nodes.len() - nodes.len() / 10;
+    let tail_share = norm(&nodes[tail..]) / norm(nodes).max(1e-300);
+    let (actual, psi_norm, dobj) = match trial {
+        Ok(n) => (
+            merit(cur) - merit(n),
+            n.psi_norm,
+            cur.objective - n.objective,
+        ),
+        Err(_) => (f64::NAN, f64::NAN, f64::NAN),
+    };
+    tracing::debug!(
+        a,
+        length = newton.length,
+        products = newton.products,
+        on_boundary = newton.on_boundary,
+        predicted,
+        actual,
+        ratio = actual / predicted,
+        objective_decrease = dobj,
+        psi_norm,
+        design,
+        peak,
+        peak_node,
+        nodes = nodes.len(),
+        tail_share,
+        refused = ?trial.as_ref().err(),
+        "newton trial"
+    );
 }

@@ -3,11 +3,9 @@
 //! methods do not answer (404 / 405). The dashboard's routes (`/`,
 //! `/dashboard/...` and its page paths) are its own and are left out.
 
-mod common;
-
 use std::time::Duration;
 
-use common::*;
+use crate::common::*;
 use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(120);

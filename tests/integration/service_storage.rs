@@ -5,12 +5,10 @@
 //! limit is lifted (space returns) the service recovers by itself and every
 //! accepted job reaches a final status.
 
-mod common;
-
 use std::os::unix::process::CommandExt;
 use std::time::{Duration, Instant};
 
-use common::*;
+use crate::common::*;
 use serde_json::Value;
 
 const T: Duration = Duration::from_secs(180);

@@ -5,12 +5,10 @@
 //! `EDLOPT_FUZZ_CASES` sets the count (300 by default, what CI runs); the
 //! figures in docs/service.md come from `EDLOPT_FUZZ_CASES=10000`.
 
-mod common;
-
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
-use common::*;
+use crate::common::*;
 use futures::StreamExt;
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::{Config, TestRng, TestRunner};

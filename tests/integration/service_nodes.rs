@@ -6,8 +6,6 @@
 //!
 //! PostgreSQL only: skipped without `EDLOPT_TEST_POSTGRES_URL`.
 
-mod common;
-
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
@@ -15,7 +13,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-use common::*;
+use crate::common::*;
 use futures::StreamExt;
 use serde_json::Value;
 
@@ -626,4 +624,79 @@ async fn a_node_recovers_from_a_ten_second_database_outage_without_a_restart() {
     assert!(log.contains("storage") || log.contains("database"), "{log}");
     let t = transitions(&db).await;
     assert_eq!(t[&id].iter().filter(|s| is_final(s)).count(), 1, "{t:?}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_cancel_through_another_node_keeps_the_partial_result() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(db) = pg_db(dir.path(), "cancel_nodes").await else {
+        return;
+    };
+    let c = client();
+    let a = node(&db, "node-a", 1);
+    db.execute(WRITE_LOG).await;
+    let live = submit_id(&c, &a, &long_case("cancelled through B", 5000)).await;
+    wait_iterations(&c, &a, &live, 3, T).await;
+    let b = node(&db, "node-b", 1);
+    let r = c
+        .post(b.url(&format!("/v1/jobs/{live}/cancel")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 202);
+    let j = wait_finished(&c, &b, &live, T).await;
+    assert_eq!(j["status"], "cancelled", "{j}");
+    assert_eq!(j["attempts"], 1, "cancelled, not re-run");
+    // A stopped its own solve and stored what it had, as one node does.
+    let (st, result) = get_json(&c, &b.url(&format!("/v1/jobs/{live}/result"))).await;
+    assert_eq!(st, 200, "{result}");
+    assert_eq!(result["status"], "cancelled");
+    assert!(
+        result["iterations"].as_u64().unwrap() >= 3,
+        "{}",
+        result["iterations"]
+    );
+    assert_eq!(runners(&writes(&db).await[&live]), ["node-a"]);
+    let last_writer = db
+        .rows(&format!(
+            "SELECT app FROM test_writes WHERE job_id = '{live}' AND status = 'cancelled'"
+        ))
+        .await;
+    assert_eq!(last_writer, [["node-a".to_string()]]);
+
+    // A node that is frozen cannot stop its run: the request outlives its
+    // lease and the job ends `cancelled` (not re-queued, not re-run).
+    let frozen = submit_id(
+        &c,
+        &a,
+        &long_case("cancelled while its node is frozen", 5000),
+    )
+    .await;
+    let owner = poll(T, "a node to run the second job", || async {
+        let r = db
+            .rows(&format!(
+                "SELECT lease_owner FROM jobs WHERE id = '{frozen}' AND lease_owner IS NOT NULL"
+            ))
+            .await;
+        r.first().map(|r| r[0].clone())
+    })
+    .await;
+    let (runner, other) = if owner == "node-a" {
+        (&a, &b)
+    } else {
+        (&b, &a)
+    };
+    signal(runner.child.id(), "-STOP");
+    let r = c
+        .post(other.url(&format!("/v1/jobs/{frozen}/cancel")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 202);
+    let j = wait_finished(&c, other, &frozen, T).await;
+    signal(runner.child.id(), "-CONT");
+    assert_eq!(j["status"], "cancelled", "{j}");
+    assert_eq!(j["attempts"], 1, "not re-run by the other node");
+    assert_eq!(runners(&writes(&db).await[&frozen]), [owner]);
+    assert_job_histories(&db, &c, &b, &[live, frozen]).await;
 }

@@ -2,11 +2,11 @@
 //! binary with `--auth on`, a real SQLite file or PostgreSQL database, tokens from the real
 //! `edlopt token create`, real HTTP, and the real `edlopt gc` beside it.
 
-mod common;
+use crate::common;
 
 use std::time::Duration;
 
-use common::*;
+use crate::common::*;
 use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(180);
