@@ -14,7 +14,9 @@ fi
 if [ "${1:-}" = "--prepare" ]; then
   exit 0
 fi
-cargo build -q
+# `--tests`: the features `cargo test` resolved (dev-dependencies unify some),
+# so the binary it built is reused instead of a second build of everything.
+cargo build -q --bin edlopt --tests
 WORK=$(mktemp -d)
 cleanup() {
   if [ -n "${PID:-}" ]; then kill -TERM "$PID" 2>/dev/null || true; wait "$PID" 2>/dev/null || true; fi

@@ -263,6 +263,30 @@ pub struct ProgressEvent {
     pub phase: SolvePhase,
 }
 
+#[cfg(test)]
+impl ProgressEvent {
+    /// A plausible event of iteration `i` for tests: glide design
+    /// (delta_c 20 deg), cost 1 kg, cost phase. Vary it with `..sample(i)`.
+    pub(crate) fn sample(i: u32) -> ProgressEvent {
+        ProgressEvent {
+            iteration: i,
+            cost: 1.0,
+            mass_kg: 1.0,
+            penalty: 0.0,
+            psi_norm: 1.0,
+            gamma: 1.0,
+            step_scale: 1.0,
+            design: DesignOut {
+                cone_half_angle_deg: 20.0,
+                parachute_diameter_m: None,
+                switch_time_s: None,
+            },
+            max_q_pa: 500.0,
+            phase: SolvePhase::Cost,
+        }
+    }
+}
+
 impl ProgressEvent {
     /// Column order of the iteration-history CSV (the service's `?format=csv`, `edlopt solve --history`).
     pub const CSV_HEADER: &'static str = "iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase";

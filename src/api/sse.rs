@@ -156,10 +156,17 @@ impl StreamTask {
         Ok(())
     }
 
-    async fn done_from_db(&mut self, final_id: u64, status: JobStatus) -> Result<(), StoreError> {
-        let summary = self.store.result_summary(&self.id).await?;
-        let _ = self.send_done(final_id + 1, status, summary.as_ref()).await;
-        Ok(())
+    /// After the stored events: `done` (with the stored result summary) if
+    /// the last transition ended the job.
+    async fn done_if_over(&mut self, last: Option<(u64, JobStatus)>) -> Result<Flow, StoreError> {
+        match last {
+            Some((final_id, status)) if status.is_terminal() => {
+                let summary = self.store.result_summary(&self.id).await?;
+                let _ = self.send_done(final_id + 1, status, summary.as_ref()).await;
+                Ok(Flow::Finished)
+            }
+            _ => Ok(Flow::Continue),
+        }
     }
 
     /// Fresh client: current status and latest progress, then `done` if over.
@@ -186,13 +193,8 @@ impl StreamTask {
                 return Ok(Flow::Finished);
             }
         }
-        match last_t {
-            Some(t) if t.status.is_terminal() => {
-                self.done_from_db(t.event_id, t.status).await?;
-                Ok(Flow::Finished)
-            }
-            _ => Ok(Flow::Continue),
-        }
+        self.done_if_over(last_t.map(|t| (t.event_id, t.status)))
+            .await
     }
 
     /// Follow writes made on other nodes: the latest stored iteration (read
@@ -224,14 +226,8 @@ impl StreamTask {
                 return Ok(Flow::Finished);
             }
         }
-        match transitions.last() {
-            Some(t) if t.status.is_terminal() => {
-                let (tid, ts) = (t.event_id, t.status);
-                self.done_from_db(tid, ts).await?;
-                Ok(Flow::Finished)
-            }
-            _ => Ok(Flow::Continue),
-        }
+        let last = transitions.last().map(|t| (t.event_id, t.status));
+        self.done_if_over(last).await
     }
 
     /// Resume: every stored event after `after`, in id order, then `done` if over.
@@ -269,14 +265,8 @@ impl StreamTask {
                 return Ok(Flow::Finished);
             }
         }
-        match transitions.last() {
-            Some(t) if t.status.is_terminal() => {
-                let (tid, ts) = (t.event_id, t.status);
-                self.done_from_db(tid, ts).await?;
-                Ok(Flow::Finished)
-            }
-            _ => Ok(Flow::Continue),
-        }
+        let last = transitions.last().map(|t| (t.event_id, t.status));
+        self.done_if_over(last).await
     }
 
     async fn run(

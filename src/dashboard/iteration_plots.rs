@@ -128,24 +128,7 @@ mod tests {
 
     #[test]
     fn thinning_keeps_ends() {
-        let ev: Vec<ProgressEvent> = (0..10_001)
-            .map(|i| ProgressEvent {
-                iteration: i,
-                cost: 1.0,
-                mass_kg: 1.0,
-                penalty: 0.0,
-                psi_norm: 1.0,
-                gamma: 1.0,
-                step_scale: 1.0,
-                design: crate::result::DesignOut {
-                    cone_half_angle_deg: 1.0,
-                    parachute_diameter_m: None,
-                    switch_time_s: None,
-                },
-                max_q_pa: 1.0,
-                phase: crate::result::SolvePhase::Cost,
-            })
-            .collect();
+        let ev: Vec<ProgressEvent> = (0..10_001).map(ProgressEvent::sample).collect();
         let t = thin(ev, MAX_DRAWN);
         assert!(t.len() <= MAX_DRAWN + 1);
         assert_eq!(t.first().unwrap().iteration, 0);

@@ -398,25 +398,16 @@ fn worker_loop(k: usize, w: Worker) {
 mod tests {
     use super::*;
     use crate::case::Case;
-    use crate::result::{DesignOut, ProgressEvent};
+    use crate::result::ProgressEvent;
     use crate::store::JobStatus;
 
     fn event(i: u32) -> ProgressEvent {
         ProgressEvent {
-            iteration: i,
             cost: 3000.0,
             mass_kg: 3000.0,
-            penalty: 0.0,
             psi_norm: f64::NAN,
-            gamma: 1.0,
-            step_scale: 1.0,
-            design: DesignOut {
-                cone_half_angle_deg: 20.0,
-                parachute_diameter_m: None,
-                switch_time_s: None,
-            },
-            max_q_pa: 500.0,
             phase: crate::result::SolvePhase::Constraint,
+            ..ProgressEvent::sample(i)
         }
     }
 

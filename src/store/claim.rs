@@ -329,26 +329,7 @@ impl Store {
 mod tests {
     use super::*;
     use crate::case::Case;
-    use crate::result::{DesignOut, ProgressEvent, SolvePhase};
-
-    fn event(i: u32) -> ProgressEvent {
-        ProgressEvent {
-            iteration: i,
-            cost: 1.0,
-            mass_kg: 1.0,
-            penalty: 0.0,
-            psi_norm: 1.0,
-            gamma: 1.0,
-            step_scale: 1.0,
-            design: DesignOut {
-                cone_half_angle_deg: 20.0,
-                parachute_diameter_m: None,
-                switch_time_s: None,
-            },
-            max_q_pa: 500.0,
-            phase: SolvePhase::Cost,
-        }
-    }
+    use crate::result::ProgressEvent;
 
     fn lease_of(c: &Claimed, owner: &str) -> Lease {
         Lease::new(c, owner.into(), Arc::new(AtomicBool::new(false)))
@@ -477,8 +458,12 @@ mod tests {
             .unwrap()
             .unwrap();
         let old = lease_of(&a, "node-a");
-        store.iteration_fenced_blocking(&old, event(0)).unwrap();
-        store.iteration_fenced_blocking(&old, event(1)).unwrap();
+        store
+            .iteration_fenced_blocking(&old, ProgressEvent::sample(0))
+            .unwrap();
+        store
+            .iteration_fenced_blocking(&old, ProgressEvent::sample(1))
+            .unwrap();
         // Iterations are written in the background: wait for both.
         while rt.block_on(store.next_iteration("j")).unwrap() < 2 {
             std::thread::sleep(Duration::from_millis(5));
@@ -496,7 +481,9 @@ mod tests {
         );
         let new = lease_of(&b, "node-b");
         // The old run's late writes are refused, and it is told to stop.
-        store.iteration_fenced_blocking(&old, event(2)).unwrap();
+        store
+            .iteration_fenced_blocking(&old, ProgressEvent::sample(2))
+            .unwrap();
         let r = store.finish_fenced_blocking(&old, JobStatus::Converged, None, None);
         assert!(matches!(r, Err(StoreError::LeaseLost)), "{r:?}");
         assert!(old.is_lost() && old.stop.load(Ordering::SeqCst));
@@ -510,7 +497,9 @@ mod tests {
             2,
             "nothing of the old run after the take-over"
         );
-        store.iteration_fenced_blocking(&new, event(2)).unwrap();
+        store
+            .iteration_fenced_blocking(&new, ProgressEvent::sample(2))
+            .unwrap();
         store
             .finish_fenced_blocking(&new, JobStatus::Converged, None, None)
             .unwrap();

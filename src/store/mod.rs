@@ -488,20 +488,13 @@ mod tests {
 
     fn event(i: u32) -> ProgressEvent {
         ProgressEvent {
-            iteration: i,
-            cost: 1.0,
-            mass_kg: 1.0,
-            penalty: 0.0,
-            psi_norm: 1.0,
-            gamma: 1.0,
-            step_scale: 1.0,
             design: DesignOut {
                 cone_half_angle_deg: 20.0,
                 parachute_diameter_m: Some(17.0),
                 switch_time_s: Some(-17.7),
             },
             max_q_pa: f64::INFINITY,
-            phase: SolvePhase::Cost,
+            ..ProgressEvent::sample(i)
         }
     }
 

@@ -5,10 +5,12 @@
 //! limit is lifted (space returns) the service recovers by itself and every
 //! accepted job reaches a final status.
 
+mod common;
+
 use std::os::unix::process::CommandExt;
 use std::time::{Duration, Instant};
 
-use crate::common::*;
+use common::*;
 use serde_json::Value;
 
 const T: Duration = Duration::from_secs(180);

@@ -1,10 +1,10 @@
 //! The job service end to end: the real binary, real HTTP, real SSE.
 
-use crate::common;
+mod common;
 
 use std::time::{Duration, Instant};
 
-use crate::common::*;
+use common::*;
 use futures::StreamExt;
 use serde_json::{Value, json};
 
@@ -206,7 +206,7 @@ async fn list_filters_and_pagination(backend: Backend) {
         );
     }
     let mut para: Value =
-        serde_json::from_str(include_str!("../../examples/glide_parachute_baseline.json")).unwrap();
+        serde_json::from_str(include_str!("../examples/glide_parachute_baseline.json")).unwrap();
     para["name"] = json!("parachute ALPHA");
     para["solver"] = json!({"max_iterations": 2});
     ids.push(

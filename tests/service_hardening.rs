@@ -4,14 +4,14 @@
 //! header-read timeout, log escaping), non-finite results that still read.
 //! The disk-full test is in `service_storage.rs`.
 
-use crate::common;
+mod common;
 
 use std::io::{Read, Write};
 use std::net::TcpStream;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::common::*;
+use common::*;
 use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(120);

@@ -3,9 +3,11 @@
 //! methods do not answer (404 / 405). The dashboard's routes (`/`,
 //! `/dashboard/...` and its page paths) are its own and are left out.
 
+mod common;
+
 use std::time::Duration;
 
-use crate::common::*;
+use common::*;
 use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(120);

@@ -2,12 +2,12 @@
 //! it on the same database; the study finishes with every point run once to
 //! a final status, and a threshold search continues from its stored points.
 
-use crate::common;
+mod common;
 
 use std::collections::HashSet;
 use std::time::Duration;
 
-use crate::common::*;
+use common::*;
 use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(300);
@@ -114,7 +114,7 @@ async fn a_threshold_search_continues_from_its_stored_points_after_a_crash() {
     let db = dir.path().join("threshold.db");
     let c = client();
     let mut base: Value =
-        serde_json::from_str(include_str!("../../examples/glide_baseline.json")).unwrap();
+        serde_json::from_str(include_str!("../examples/glide_baseline.json")).unwrap();
     base["solver"] = json!({"max_iterations": 40, "step_s": 0.1});
     base["wind"] = json!({"profile": "most_extreme", "scale": 0.0, "direction": "tail"});
     let body = json!({

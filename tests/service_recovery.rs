@@ -1,9 +1,11 @@
 //! Durability: a crash (SIGKILL) or a shutdown (SIGTERM) while a job runs
 //! loses neither the job nor its committed history.
 
+mod common;
+
 use std::time::Duration;
 
-use crate::common::*;
+use common::*;
 use futures::StreamExt;
 use serde_json::Value;
 

@@ -2,12 +2,12 @@
 //! pages and embedded assets (nothing loaded from the network), the figure
 //! endpoints, and the job list's live feed. No browser needed.
 
-use crate::common;
+mod common;
 
 use std::time::Duration;
 
-use crate::common::backend::Backend;
-use crate::common::{Server, client, get_json, submit, wait_finished};
+use common::backend::Backend;
+use common::{Server, client, get_json, submit, wait_finished};
 use eventsource_stream::Eventsource;
 use futures::StreamExt;
 use serde_json::{Value, json};
@@ -170,7 +170,7 @@ async fn figures_of_finished_jobs_single_and_compared() {
     let mut a = common::case("no wind", 300);
     a["name"] = json!("no wind");
     let mut b: Value =
-        serde_json::from_str(include_str!("../../examples/glide_head_least_100.json")).unwrap();
+        serde_json::from_str(include_str!("../examples/glide_head_least_100.json")).unwrap();
     b["name"] = json!("100 % head wind");
     b["constraints"]["q_max_pa"] = json!(500.0);
     let id_a = submit(&c, &s, &a).await["id"].as_str().unwrap().to_string();
@@ -179,7 +179,7 @@ async fn figures_of_finished_jobs_single_and_compared() {
     // a coarse step; and one whose first guess flies into the ground, so it
     // ends out of the model with no trajectory and no iteration.
     let mut coupled: Value =
-        serde_json::from_str(include_str!("../../examples/glide_parachute_baseline.json")).unwrap();
+        serde_json::from_str(include_str!("../examples/glide_parachute_baseline.json")).unwrap();
     coupled["name"] = json!("coupled");
     coupled["solver"] = json!({"max_iterations": 8, "step_s": 0.1});
     let id_c = submit(&c, &s, &coupled).await["id"]

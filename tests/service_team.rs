@@ -1,12 +1,12 @@
 //! Team use (issue 13) end to end: the real binary with `--auth on`, a real
 //! SQLite file or PostgreSQL database, tokens made by the real `edlopt token create`, real HTTP.
 
-use crate::common;
+mod common;
 
 use std::path::Path;
 use std::time::Duration;
 
-use crate::common::*;
+use common::*;
 use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(120);
@@ -519,7 +519,7 @@ async fn export_and_checked_import(backend: Backend) {
     let ca = client_as(&ann);
     // A coupled (glide + parachute) job, a few iterations.
     let mut coupled: Value =
-        serde_json::from_str(include_str!("../../examples/glide_parachute_baseline.json")).unwrap();
+        serde_json::from_str(include_str!("../examples/glide_parachute_baseline.json")).unwrap();
     coupled["name"] = json!("to share");
     coupled["solver"] = json!({"max_iterations": 6});
     let id = submit_as(&ca, &s, &coupled).await["id"]

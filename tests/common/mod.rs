@@ -14,7 +14,6 @@ use serde_json::{Value, json};
 
 pub const BIN: &str = env!("CARGO_BIN_EXE_edlopt");
 
-#[macro_use]
 pub mod backend;
 #[allow(unused_imports)]
 pub use backend::{Backend, Db};
@@ -153,7 +152,7 @@ pub fn stream_client() -> reqwest::Client {
 /// The glide baseline example, with `max_iterations` and a name.
 pub fn case(name: &str, max_iterations: u32) -> Value {
     let mut v: Value =
-        serde_json::from_str(include_str!("../../../examples/glide_baseline.json")).unwrap();
+        serde_json::from_str(include_str!("../../examples/glide_baseline.json")).unwrap();
     v["name"] = json!(name);
     v["solver"] = json!({ "max_iterations": max_iterations });
     v
@@ -163,10 +162,8 @@ pub fn case(name: &str, max_iterations: u32) -> Value {
 /// stall detection effectively off, many iterations allowed.
 /// (The two-phase problem: a few seconds of solving on this machine.)
 pub fn long_case(name: &str, max_iterations: u32) -> Value {
-    let mut v: Value = serde_json::from_str(include_str!(
-        "../../../examples/glide_parachute_baseline.json"
-    ))
-    .unwrap();
+    let mut v: Value =
+        serde_json::from_str(include_str!("../../examples/glide_parachute_baseline.json")).unwrap();
     v["name"] = json!(name);
     v["solver"] = json!({
         "max_iterations": max_iterations,

@@ -2,11 +2,11 @@
 //! binary with `--auth on`, a real SQLite file or PostgreSQL database, tokens from the real
 //! `edlopt token create`, real HTTP, and the real `edlopt gc` beside it.
 
-use crate::common;
+mod common;
 
 use std::time::Duration;
 
-use crate::common::*;
+use common::*;
 use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(180);

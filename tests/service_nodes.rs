@@ -6,6 +6,8 @@
 //!
 //! PostgreSQL only: skipped without `EDLOPT_TEST_POSTGRES_URL`.
 
+mod common;
+
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
@@ -13,7 +15,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-use crate::common::*;
+use common::*;
 use futures::StreamExt;
 use serde_json::Value;
 

@@ -3,18 +3,18 @@
 //! chained, a threshold search, results as JSON and CSV, the SSE stream and
 //! its resume, cancel, and child jobs as ordinary jobs.
 
-use crate::common;
+mod common;
 
 use std::time::{Duration, Instant};
 
-use crate::common::*;
+use common::*;
 use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(300);
 
 fn glide(max_iterations: u32) -> Value {
     let mut v: Value =
-        serde_json::from_str(include_str!("../../examples/glide_baseline.json")).unwrap();
+        serde_json::from_str(include_str!("../examples/glide_baseline.json")).unwrap();
     v["solver"] = json!({"max_iterations": max_iterations, "step_s": 0.1});
     v
 }

@@ -5,10 +5,12 @@
 //! `EDLOPT_FUZZ_CASES` sets the count (300 by default, what CI runs); the
 //! figures in docs/service.md come from `EDLOPT_FUZZ_CASES=10000`.
 
+mod common;
+
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
-use crate::common::*;
+use common::*;
 use futures::StreamExt;
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::{Config, TestRng, TestRunner};
