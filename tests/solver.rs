@@ -189,12 +189,20 @@ fn an_unreachable_q_bound_ends_infeasible_with_its_floor() {
     // The true floor is lower: minimising the peak itself with IPOPT gives
     // 371.4 Pa at |alpha| <= 60 deg (tools/ipopt/README.md); the verdict
     // reports the lowest peak its iterates reached, never below that.
-    for (q_max, floor) in [(350.0, 376.8), (300.0, 382.1)] {
-        let r = run(&glide_with_q_max(q_max));
+    // With the thesis' |alpha| <= 60 deg box too: there the step search
+    // once failed inside an augmented-Lagrangian round and the solve ended
+    // `stalled` at 377.3 Pa instead of reaching the verdict.
+    let cases = [(350.0, 376.8), (300.0, 382.1)]
+        .into_iter()
+        .flat_map(|(q, floor)| [(q, floor, 90.0), (q, floor, 60.0)]);
+    for (q_max, floor, alpha_max_deg) in cases {
+        let mut c = glide_with_q_max(q_max);
+        c.constraints.alpha_max_deg = alpha_max_deg;
+        let r = run(&c);
         assert_eq!(
             r.status,
             SolveStatus::Infeasible,
-            "{q_max}: {}",
+            "{q_max} Pa, alpha_max {alpha_max_deg} deg: {}",
             r.stop_reason
         );
         assert!(r.stop_reason.contains("cannot be met"), "{}", r.stop_reason);

@@ -203,18 +203,7 @@ fn next_iter(
         && !q_met
         && q.inner_done(state.gamma, stalled(&state.objectives, prob.settings))
     {
-        return match q.update(&mut prob.cfg, &state.cur.traj) {
-            Verdict::Unreachable { lowest_peak_q_pa } => Err(Stop::QBoundUnreachable {
-                q_max_pa: prob.cfg.bounds.q_max_pa.unwrap_or(f64::NAN),
-                lowest_peak_q_pa,
-            }),
-            Verdict::Met | Verdict::Updated => {
-                state.cur = prob.refly(state.cur.clone());
-                state.objectives.clear();
-                cost.forget();
-                Ok(())
-            }
-        };
+        return end_inner_round(prob, state, q, cost);
     }
 
     observer.observe_iter(&progress(
@@ -243,7 +232,6 @@ fn next_iter(
         q.inner_iterations += 1;
     }
 
-    let prob: &Problem = prob;
     let accepted = if constraint_phase {
         cost.forget();
         constraint.step(prob, &state.cur, &lin, &mut state.refusal)
@@ -262,7 +250,36 @@ fn next_iter(
             Ok(())
         }
         None if constraint_phase => Err(Stop::ConstraintsStuck(state.refusal.take())),
-        None => Err(Stop::StepSearchFailed(state.refusal.take())),
+        // No step improves this augmented Lagrangian: its round is over
+        // (the multipliers move, or the bound is shown unreachable), not
+        // the solve.
+        None => match q_loop.as_mut() {
+            Some(q) if !q_met => end_inner_round(prob, state, q, cost),
+            _ => Err(Stop::StepSearchFailed(state.refusal.take())),
+        },
+    }
+}
+
+/// The end of an inner minimisation of the Q bounds' augmented Lagrangian:
+/// new multipliers and the iterate flown again under them, or the verdict
+/// that the bound cannot be met.
+fn end_inner_round(
+    prob: &mut Problem,
+    state: &mut State,
+    q: &mut QBoundLoop,
+    cost: &mut dyn CostStep,
+) -> Result<(), Stop> {
+    match q.update(&mut prob.cfg, &state.cur.traj) {
+        Verdict::Unreachable { lowest_peak_q_pa } => Err(Stop::QBoundUnreachable {
+            q_max_pa: prob.cfg.bounds.q_max_pa.unwrap_or(f64::NAN),
+            lowest_peak_q_pa,
+        }),
+        Verdict::Met | Verdict::Updated => {
+            state.cur = prob.refly(state.cur.clone());
+            state.objectives.clear();
+            cost.forget();
+            Ok(())
+        }
     }
 }
 
