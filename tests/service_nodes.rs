@@ -130,6 +130,16 @@ fn signal(pid: u32, sig: &str) {
     assert!(ok, "kill {sig} {pid}");
 }
 
+/// `POST /v1/jobs/{id}/cancel` through node `s`; asserts 202.
+async fn cancel_through(c: &reqwest::Client, s: &Server, id: &str) {
+    let r = c
+        .post(s.url(&format!("/v1/jobs/{id}/cancel")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 202);
+}
+
 async fn submit_id(c: &reqwest::Client, s: &Server, case: &Value) -> String {
     submit(c, s, case).await["id"].as_str().unwrap().to_string()
 }
@@ -396,12 +406,7 @@ async fn an_sse_stream_on_one_node_follows_a_job_on_another_and_resumes_on_a_thi
         .rows("SELECT id FROM jobs WHERE status = 'running' AND lease_owner = 'node-a'")
         .await[0][0]
         .clone();
-    let r = c
-        .post(a.url(&format!("/v1/jobs/{a_blocker}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, &a, &a_blocker).await;
     let mut seen_b = until_progress(&mut on_b).await;
     let resume_at: u64 = seen_b.last().unwrap().id.parse().unwrap();
     let mut on_c = events(&n3, &id, Some(resume_at)).await;
@@ -640,12 +645,7 @@ async fn a_cancel_through_another_node_keeps_the_partial_result() {
     let live = submit_id(&c, &a, &long_case("cancelled through B", 5000)).await;
     wait_iterations(&c, &a, &live, 3, T).await;
     let b = node(&db, "node-b", 1);
-    let r = c
-        .post(b.url(&format!("/v1/jobs/{live}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, &b, &live).await;
     let j = wait_finished(&c, &b, &live, T).await;
     assert_eq!(j["status"], "cancelled", "{j}");
     assert_eq!(j["attempts"], 1, "cancelled, not re-run");
@@ -689,12 +689,7 @@ async fn a_cancel_through_another_node_keeps_the_partial_result() {
         (&b, &a)
     };
     signal(runner.child.id(), "-STOP");
-    let r = c
-        .post(other.url(&format!("/v1/jobs/{frozen}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, other, &frozen).await;
     let j = wait_finished(&c, other, &frozen, T).await;
     signal(runner.child.id(), "-CONT");
     assert_eq!(j["status"], "cancelled", "{j}");

@@ -244,8 +244,13 @@ pub fn init_tracing(default_filter: &str) {
         .try_init();
 }
 
-/// Start the service and block until it stops (SIGINT/SIGTERM).
-pub fn serve_blocking(args: ServeArgs) -> Result<()> {
+/// A node process (`serve`, `worker`): the service's logs, a runtime, and
+/// `run` with a token cancelled on SIGINT/SIGTERM; blocks until it returns.
+pub fn run_node<F, Fut>(run: F) -> Result<()>
+where
+    F: FnOnce(CancellationToken) -> Fut,
+    Fut: std::future::Future<Output = Result<()>>,
+{
     init_tracing(SERVICE_LOG_FILTER);
     let rt = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
@@ -255,12 +260,18 @@ pub fn serve_blocking(args: ServeArgs) -> Result<()> {
     rt.block_on(async {
         let token = CancellationToken::new();
         tokio::spawn(shutdown_on_signal(token.clone()));
+        run(token).await
+    })
+}
+
+/// Start the service and block until it stops (SIGINT/SIGTERM).
+pub fn serve_blocking(args: ServeArgs) -> Result<()> {
+    run_node(|token| {
         serve(args, token, |addr| {
             use std::io::Write;
             println!("edlopt listening on http://{addr}");
             let _ = std::io::stdout().flush();
         })
-        .await
     })
 }
 

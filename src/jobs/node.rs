@@ -37,17 +37,7 @@ pub struct WorkerArgs {
 
 /// Run `edlopt worker` until SIGINT/SIGTERM.
 pub fn worker_blocking(args: WorkerArgs) -> Result<()> {
-    crate::api::init_tracing(crate::api::SERVICE_LOG_FILTER);
-    let rt = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .thread_name("edlopt-rt")
-        .build()
-        .context("building the tokio runtime")?;
-    rt.block_on(async {
-        let token = CancellationToken::new();
-        tokio::spawn(crate::api::shutdown_on_signal(token.clone()));
-        run_worker(args, token).await
-    })
+    crate::api::run_node(|token| run_worker(args, token))
 }
 
 /// Claim and solve jobs until `shutdown` is cancelled.

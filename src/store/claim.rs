@@ -330,6 +330,22 @@ mod tests {
     use super::*;
     use crate::case::Case;
     use crate::result::ProgressEvent;
+    use crate::store::Writer;
+
+    /// A runtime and a store on a fresh SQLite file with glide jobs `ids`
+    /// queued (the directory lives as long as the store is used).
+    fn store_with_jobs(
+        ids: &[&str],
+    ) -> (tokio::runtime::Runtime, tempfile::TempDir, Store, Writer) {
+        let rt = tokio::runtime::Runtime::new().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
+        let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+        for id in ids {
+            rt.block_on(store.insert_job(id, &case)).unwrap();
+        }
+        (rt, dir, store, writer)
+    }
 
     fn lease_of(c: &Claimed, owner: &str) -> Lease {
         Lease::new(c, owner.into(), Arc::new(AtomicBool::new(false)))
@@ -337,13 +353,7 @@ mod tests {
 
     #[test]
     fn claims_take_the_oldest_queued_job_once_and_count_runs() {
-        let rt = tokio::runtime::Runtime::new().unwrap();
-        let dir = tempfile::tempdir().unwrap();
-        let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
-        let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
-        for id in ["first", "second"] {
-            rt.block_on(store.insert_job(id, &case)).unwrap();
-        }
+        let (rt, _dir, store, writer) = store_with_jobs(&["first", "second"]);
         let ttl = Duration::from_secs(30);
         let a = rt.block_on(store.claim("node-a", ttl)).unwrap().unwrap();
         let b = rt.block_on(store.claim("node-b", ttl)).unwrap().unwrap();
@@ -376,13 +386,7 @@ mod tests {
 
     #[test]
     fn a_cancel_request_reaches_the_running_node_and_outlives_it() {
-        let rt = tokio::runtime::Runtime::new().unwrap();
-        let dir = tempfile::tempdir().unwrap();
-        let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
-        let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
-        for id in ["live", "dead", "queued"] {
-            rt.block_on(store.insert_job(id, &case)).unwrap();
-        }
+        let (rt, _dir, store, writer) = store_with_jobs(&["live", "dead", "queued"]);
         let ttl = Duration::from_secs(30);
         let live = rt.block_on(store.claim("node-a", ttl)).unwrap().unwrap();
         rt.block_on(store.claim("node-a", ttl)).unwrap().unwrap();
@@ -447,11 +451,7 @@ mod tests {
 
     #[test]
     fn a_run_whose_lease_was_taken_over_writes_nothing_more() {
-        let rt = tokio::runtime::Runtime::new().unwrap();
-        let dir = tempfile::tempdir().unwrap();
-        let (store, writer) = rt.block_on(Store::open(&dir.path().join("t.db"))).unwrap();
-        let case = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
-        rt.block_on(store.insert_job("j", &case)).unwrap();
+        let (rt, _dir, store, writer) = store_with_jobs(&["j"]);
         // A lease that expires at once: node-a "died".
         let a = rt
             .block_on(store.claim("node-a", Duration::ZERO))
