@@ -201,10 +201,20 @@ fn next_iter(
     if let Some(q) = q_loop.as_mut()
         && !constraint_phase
         && !q_met
-        && q.inner_done(state.gamma, stalled(&state.objectives, prob.settings))
+        && q.inner_done(
+            state.gamma,
+            stalled(&state.objectives, prob.settings),
+            cost.distance_to_minimum(),
+            prob.settings.stall_cost_kg,
+        )
     {
         return end_inner_round(prob, state, q, cost);
     }
+
+    prob.gamma_target = match q_loop.as_ref() {
+        Some(q) if !q_met => q.inner_gamma,
+        _ => prob.settings.gamma_tolerance,
+    };
 
     observer.observe_iter(&progress(
         prob,

@@ -110,18 +110,40 @@ impl QBoundLoop {
         shift_change_pa <= tolerance_pa(cfg) && excess_pa(cfg, traj) <= tolerance_pa(cfg)
     }
 
-    /// Is the inner minimisation done enough for an update (Gamma below its
-    /// tolerance, or its iteration budget spent, or its objective stalled)?
-    pub fn inner_done(&self, gamma: f64, stalled: bool) -> bool {
-        gamma <= self.inner_gamma || stalled || self.inner_iterations >= INNER_ITERATIONS
+    /// Is the inner minimisation done enough for an update: Gamma below
+    /// its tolerance, its iteration budget spent, its objective stalled, or
+    /// a Newton step that says the minimum is nearer than `resolution_kg`?
+    /// The last matters under a growing rho: Gamma then measures stiff
+    /// directions that hold a thousandth of a kg, and chasing it cost 60
+    /// Hessian products a step.
+    pub fn inner_done(
+        &self,
+        gamma: f64,
+        stalled: bool,
+        distance_to_minimum_kg: Option<f64>,
+        resolution_kg: f64,
+    ) -> bool {
+        gamma <= self.inner_gamma
+            || stalled
+            || self.inner_iterations >= INNER_ITERATIONS
+            || distance_to_minimum_kg.is_some_and(|d| d < resolution_kg)
     }
 
     /// Judge `traj` (the approximate minimiser for the current multipliers)
     /// and, unless the bound is met, install the updated multipliers in `cfg`.
     pub fn update(&mut self, cfg: &mut SimConfig, traj: &Trajectory) -> Verdict {
-        self.inner_iterations = 0;
         let excess = excess_pa(cfg, traj);
         let tol = tolerance_pa(cfg);
+        tracing::debug!(
+            excess_pa = excess,
+            peak_q_pa = peak_q_pa(cfg, traj),
+            rho = cfg.q_multipliers.as_ref().map(|m| m.rho),
+            inner_iterations = self.inner_iterations,
+            inner_gamma = self.inner_gamma,
+            updates = self.updates,
+            "q bound round ended"
+        );
+        self.inner_iterations = 0;
         self.lowest_peak_q_pa = self.lowest_peak_q_pa.min(peak_q_pa(cfg, traj));
         if Self::met(cfg, traj) {
             self.inner_gamma = self.final_gamma;
@@ -143,11 +165,19 @@ impl QBoundLoop {
         let (glide, parachute) = updated_multipliers(&cfg.bounds, m, traj, &cfg.wind);
         m.glide = glide;
         m.parachute = parachute;
-        if excess > tol && excess > self.last_excess_pa / RHO_GROWTH {
+        // Conn, Gould & Toint: a round that cut the excess enough earns a
+        // tighter next round; one that did not gets a larger rho and the same
+        // tolerance (a tighter minimisation of a penalty that is about to
+        // change buys nothing, and under an unreachable bound it is where the
+        // time went).
+        let rho_grows =
+            excess > tol && excess > self.last_excess_pa / RHO_GROWTH && m.rho < RHO_MAX;
+        if rho_grows {
             m.rho = (m.rho * RHO_GROWTH).min(RHO_MAX);
+        } else {
+            self.inner_gamma = (self.inner_gamma * INNER_GAMMA_FACTOR).max(self.final_gamma);
         }
         self.last_excess_pa = excess;
-        self.inner_gamma = (self.inner_gamma * INNER_GAMMA_FACTOR).max(self.final_gamma);
         self.updates += 1;
         Verdict::Updated
     }
@@ -224,4 +254,64 @@ fn updated_multipliers(
 pub fn multiplier_max(m: &QMultipliers) -> (f64, f64) {
     let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
     (max(&m.glide), max(&m.parachute))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::Case;
+    use crate::optimizer::problem::Problem;
+    use crate::optimizer::settings::Settings;
+
+    /// The shipped glide case under a bound its first guess far exceeds.
+    fn glide_under(q_max_pa: f64) -> Case {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_baseline.json");
+        let text = std::fs::read_to_string(path).expect("shipped example");
+        let mut case = Case::from_json(&text).expect("valid example");
+        case.constraints.q_max_pa = Some(q_max_pa);
+        case
+    }
+
+    /// Conn, Gould & Toint's rule: only an update that cut the excess
+    /// tightens the next round; one that did not grows rho and keeps the
+    /// tolerance, and three of those in a row are the verdict.
+    #[test]
+    fn an_update_that_does_not_cut_the_excess_grows_rho_and_keeps_the_tolerance() {
+        let case = glide_under(300.0);
+        let settings = Settings::from_case(&case);
+        let mut prob = Problem::new(&case, &settings);
+        let mut q = QBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
+        let traj = crate::optimizer::guess::first_iterate(&prob, None)
+            .expect("first guess flies")
+            .traj;
+        let rho = |cfg: &SimConfig| cfg.q_multipliers.as_ref().map(|m| m.rho).unwrap();
+        assert!(excess_pa(&prob.cfg, &traj) > 10.0);
+
+        // The first update has nothing to compare with: a success.
+        assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
+        assert_eq!(q.inner_gamma, INNER_GAMMA_START * INNER_GAMMA_FACTOR);
+        assert_eq!(rho(&prob.cfg), RHO_INITIAL);
+        // The same trajectory again: the excess did not move.
+        for k in 1..STALL_UPDATES {
+            assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
+            assert_eq!(q.inner_gamma, INNER_GAMMA_START * INNER_GAMMA_FACTOR);
+            assert_eq!(rho(&prob.cfg), RHO_INITIAL * RHO_GROWTH.powi(k as i32));
+        }
+        let Verdict::Unreachable { lowest_peak_q_pa } = q.update(&mut prob.cfg, &traj) else {
+            panic!("three updates without progress are the verdict");
+        };
+        assert!((lowest_peak_q_pa - (300.0 + excess_pa(&prob.cfg, &traj))).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_round_ends_when_newton_sees_its_minimum_within_the_resolution() {
+        let mut cfg = SimConfig::from_case(&glide_under(400.0));
+        let q = QBoundLoop::start(&mut cfg, 1e-6).expect("a bound");
+        let resolution = 1e-5;
+        assert!(!q.inner_done(1.0, false, None, resolution));
+        assert!(!q.inner_done(1.0, false, Some(2e-5), resolution));
+        assert!(q.inner_done(1.0, false, Some(5e-6), resolution));
+        assert!(q.inner_done(1e-3, false, None, resolution));
+        assert!(q.inner_done(1.0, true, None, resolution));
+    }
 }

@@ -27,6 +27,10 @@ pub struct Problem<'a> {
     pub tol: [f64; 3],
     pub smoothing: RateSmoothing,
     pub alpha_map: AlphaMap,
+    /// The stationarity (Gamma) the current minimisation aims for: the
+    /// Q bounds' round tolerance while a bound is unmet, else the solve's.
+    /// Newton's inner CG solves no tighter than this asks.
+    pub gamma_target: f64,
 }
 
 /// The current (or a trial) iterate.
@@ -103,6 +107,7 @@ impl<'a> Problem<'a> {
                 design_weight: 1.0,
             },
             tol: settings.tolerance,
+            gamma_target: settings.gamma_tolerance,
         }
     }
 

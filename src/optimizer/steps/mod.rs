@@ -34,6 +34,13 @@ pub trait CostStep {
     /// The step scale to report (trust radius or step length).
     fn scale(&self) -> f64;
 
+    /// How far (kg of merit) the last accepted step says the minimum still
+    /// is, where it knows: a Newton step that ended inside its trust region
+    /// predicted its own decrease. `None` for the others.
+    fn distance_to_minimum(&self) -> Option<f64> {
+        None
+    }
+
     /// Learn from an accepted step (`s`, projected) and the gradient change
     /// it caused; only quasi-Newton memories use it.
     fn learn(&mut self, _s: Vec<f64>, _y: Vec<f64>) {}

@@ -26,6 +26,11 @@ const RATIO_ACCEPT: f64 = 0.1;
 const HESSIAN_FD_STEP: f64 = 1e-6;
 /// Most Hessian-vector products (one simulation + one sweep each) per Newton step.
 const MAX_PRODUCTS: usize = 60;
+/// CG's residual goal as a share of `sqrt(gamma_target)`, and the loosest
+/// relative forcing that goal may set (0.5 made the step a scaled gradient
+/// step and crawled).
+const GOAL_RESIDUAL_SHARE: f64 = 0.1;
+const MAX_FORCING: f64 = 0.1;
 /// Back-tracking of a refused step: tries and the factor each.
 const BACKTRACKS: usize = 8;
 const BACKTRACK: f64 = 0.25;
@@ -35,6 +40,9 @@ const MERIT_NOISE: f64 = 1e-12;
 /// Truncated Newton: the trust radius carries over between iterations.
 pub struct NewtonCg {
     radius: f64,
+    /// The model decrease of the last accepted step if it was a whole step
+    /// inside the trust region: about how far the minimum is (kg).
+    interior_decrease: Option<f64>,
     ws: Workspace,
     /// When Newton cannot improve (bad curvature far from the optimum, or a
     /// model boundary): one steepest-descent step instead.
@@ -45,6 +53,7 @@ impl NewtonCg {
     pub fn new() -> Self {
         NewtonCg {
             radius: INITIAL_RADIUS,
+            interior_decrease: None,
             ws: Workspace::default(),
             fallback: SteepestDescent::new(),
         }
@@ -70,13 +79,28 @@ impl CostStep for NewtonCg {
             ws: &mut self.ws,
         };
         match model.step(&mut self.radius, refusal) {
-            Some(accepted) => Some(accepted),
-            None => self.fallback.step(prob, cur, lin, pg, pull, refusal),
+            Some((accepted, interior_decrease)) => {
+                self.interior_decrease = interior_decrease;
+                Some(accepted)
+            }
+            None => {
+                self.interior_decrease = None;
+                self.fallback.step(prob, cur, lin, pg, pull, refusal)
+            }
         }
     }
 
     fn scale(&self) -> f64 {
         self.radius
+    }
+
+    fn distance_to_minimum(&self) -> Option<f64> {
+        self.interior_decrease
+    }
+
+    /// Under another objective the last step's prediction says nothing.
+    fn forget(&mut self) {
+        self.interior_decrease = None;
     }
 }
 
@@ -144,6 +168,8 @@ impl Model<'_, '_> {
             x
         };
         let g = self.pg.clone();
+        let gamma = dot(&g, &precondition(&g));
+        let forcing = goal_forcing(forcing, gamma, self.prob.gamma_target);
         steihaug(
             &g,
             radius,
@@ -158,7 +184,13 @@ impl Model<'_, '_> {
     /// One trust-region Newton step on the tangent space plus the constraint
     /// correction, judged on the Lagrangian merit `J + nu.psi~` (to first order
     /// the correction leaves it unchanged, so the tangent model predicts it).
-    fn step(&mut self, radius: &mut f64, refusal: &mut Option<Refusal>) -> Option<Accepted> {
+    /// The accepted step, and its predicted decrease if it was the whole
+    /// step and ended inside the trust region.
+    fn step(
+        &mut self,
+        radius: &mut f64,
+        refusal: &mut Option<Refusal>,
+    ) -> Option<(Accepted, Option<f64>)> {
         let g_norm = norm(&self.pg);
         // CG stops at a residual of forcing * its start: tight enough that the
         // step resolves the stiff directions (0.5 made it a scaled gradient
@@ -223,7 +255,8 @@ impl Model<'_, '_> {
                         } else if rho < RATIO_SHRINK {
                             *radius = (0.5 * a * step_norm).max(MIN_RADIUS);
                         }
-                        return Some((next, step));
+                        let interior = (a == 1.0 && !newton.on_boundary).then_some(predicted);
+                        return Some(((next, step), interior));
                     }
                     *refusal = Some(Refusal::NotBetter);
                 }
@@ -235,6 +268,21 @@ impl Model<'_, '_> {
         }
         None
     }
+}
+
+/// CG's relative forcing for a step from stationarity `gamma` toward
+/// `gamma_target`: `forcing`, but no tighter than the goal needs. The new
+/// gradient is about CG's residual, so a residual of a share of
+/// `sqrt(gamma_target)` meets it; an augmented-Lagrangian round's early,
+/// loose goal would otherwise be solved to the final one's precision and
+/// then discarded with the multipliers.
+fn goal_forcing(forcing: f64, gamma: f64, gamma_target: f64) -> f64 {
+    if gamma <= 0.0 {
+        return forcing;
+    }
+    forcing
+        .max(GOAL_RESIDUAL_SHARE * (gamma_target / gamma).sqrt())
+        .min(MAX_FORCING.max(forcing))
 }
 
 /// The step log (`RUST_LOG=edlopt::optimizer=debug`): each trial's scale,
@@ -290,4 +338,20 @@ fn log_trial(
         refused = ?trial.as_ref().err(),
         "newton trial"
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_forcing_loosens_to_the_goal_and_no_further() {
+        // Far from a tight goal: the default.
+        assert_eq!(goal_forcing(0.01, 1e4, 1e-6), 0.01);
+        // Near a loose goal: residual 0.1 sqrt(1e-2) = 0.01 of sqrt(1) = 1.
+        assert!((goal_forcing(1e-3, 1.0, 1e-2) - 0.01).abs() < 1e-15);
+        // At the goal already: capped, never a gradient step.
+        assert_eq!(goal_forcing(1e-3, 1e-3, 1e-2), MAX_FORCING);
+        assert_eq!(goal_forcing(0.01, 0.0, 1e-2), 0.01);
+    }
 }
