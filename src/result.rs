@@ -188,6 +188,10 @@ pub struct SolveResult {
     pub status: SolveStatus,
     pub stop_reason: String,
     pub iterations: u32,
+    /// Iterations of the quiet pre-solves before `iterations` began
+    /// (docs/algorithm.md §8); 0 from a warm start.
+    #[serde(default)]
+    pub presolve_iterations: u32,
     pub design: DesignOut,
     pub mass_kg: MassBreakdown,
     #[serde(deserialize_with = "nan_if_null")]
@@ -358,6 +362,7 @@ mod tests {
             status: SolveStatus::OutOfModel,
             stop_reason: "x".into(),
             iterations: 0,
+            presolve_iterations: 0,
             design: DesignOut {
                 cone_half_angle_deg: f64::NAN,
                 parachute_diameter_m: Some(f64::NAN),

@@ -314,6 +314,8 @@ fn warm_start_from_a_result_converges_at_once() {
         first.iterations
     );
     assert!((again.mass_kg.total - first.mass_kg.total).abs() < 0.01);
+    // A warm start is its own start: no pre-solve.
+    assert_eq!(again.presolve_iterations, 0);
 }
 
 #[test]
@@ -321,11 +323,9 @@ fn the_alpha_bound_is_honoured() {
     let mut c = case("glide_baseline");
     c.constraints.alpha_max_deg = 45.0;
     let r = run(&c);
-    assert!(
-        matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled),
-        "{}",
-        r.stop_reason
-    );
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    // A box tighter than the thesis' is first solved at 60 deg (docs/algorithm.md §8).
+    assert!(r.presolve_iterations > 0);
     let max_alpha = r
         .trajectory
         .alpha_deg
@@ -333,8 +333,8 @@ fn the_alpha_bound_is_honoured() {
         .fold(0.0f64, |a, v| a.max(v.abs()));
     // The sine substitution (docs/algorithm.md §10) flies every control inside the box.
     assert!(max_alpha <= 45.0 + 1e-9, "max |alpha| {max_alpha}");
-    // Cheaper than the 23 deg first guess (3094.5 kg), though the bounded valley is slow (docs/validation.md).
-    assert!(r.mass_kg.total < 3090.0, "{}", r.mass_kg.total);
+    // IPOPT's optimum on the same case is 3083.775 kg (docs/validation.md).
+    assert!(r.mass_kg.total < 3083.78, "{}", r.mass_kg.total);
 }
 
 #[test]

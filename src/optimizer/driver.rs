@@ -11,13 +11,14 @@ use super::settings::Settings;
 use super::space::{Linearisation, dot};
 use super::steps::{ConstraintStep, CostStep, for_direction};
 use super::stop::Stop;
-use super::{External, GridMultipliers, Interrupt, Observer, StartPoint};
+use super::{External, Interrupt, Observer, StartPoint};
 use crate::adjoint::Workspace;
 use crate::case::{Case, QFormulation};
-use crate::result::{SolveResult, SolveStatus};
-use crate::simulator::{QMultipliers, SimConfig};
+use crate::result::SolveResult;
+use crate::simulator::QMultipliers;
 
-/// Solve with explicit settings (see [`super::solve`]).
+/// Solve with explicit settings (see [`super::solve`]): from `start`, or
+/// from what the pre-solves reach (`presolve`), else the first guess.
 pub fn solve_with(
     case: &Case,
     settings: &Settings,
@@ -25,64 +26,21 @@ pub fn solve_with(
     observer: &mut dyn Observer,
     interrupt: Interrupt,
 ) -> SolveResult {
-    if start.is_none()
-        && let Some(coarse) = coarse_start(case, settings, interrupt)
-    {
-        return solve_from(case, settings, Some(&coarse), observer, interrupt);
+    if start.is_some() {
+        return run(case, settings, start, observer, interrupt, &mut None);
     }
-    solve_from(case, settings, start, observer, interrupt)
-}
-
-/// Step of the coarse pre-solve of a fine-stepped case without a warm start.
-const COARSE_STEP_S: f64 = 0.05;
-/// Its iteration budget.
-const COARSE_ITERATIONS: u32 = 200;
-
-/// Solve a fine-stepped case (the coupled default, 0.025 s) once at 0.05 s
-/// from the built-in guess and start the fine solve from that answer (and its
-/// Q multipliers), when it meets the constraints. From the thesis' guess the
-/// constraint phase found the entry state at 0.05 s but not at 0.025 s
-/// (Qmax 600 coupled: infeasible after 500 iterations); re-flown at the fine
-/// step the coarse answer misses by ~160 m, which the fine constraint phase
-/// removes in a few iterations. The coarse solve reports no progress and
-/// counts no iterations.
-fn coarse_start(case: &Case, settings: &Settings, interrupt: Interrupt) -> Option<StartPoint> {
-    if SimConfig::from_case(case).step_s >= COARSE_STEP_S {
-        return None;
+    let (presolved, presolve_iterations) = super::presolve::start_for(case, settings, interrupt);
+    SolveResult {
+        presolve_iterations,
+        ..run(
+            case,
+            settings,
+            presolved.as_ref(),
+            observer,
+            interrupt,
+            &mut None,
+        )
     }
-    let mut coarse = case.clone();
-    coarse.solver.step_s = Some(COARSE_STEP_S);
-    let coarse_settings = Settings {
-        max_iterations: settings.max_iterations.min(COARSE_ITERATIONS),
-        ..settings.clone()
-    };
-    let mut multipliers = None;
-    let r = run(
-        &coarse,
-        &coarse_settings,
-        None,
-        &mut super::NoObserver,
-        interrupt,
-        &mut multipliers,
-    );
-    let feasible = matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled);
-    feasible.then(|| StartPoint {
-        q_multipliers: multipliers.map(|m| GridMultipliers {
-            step_s: COARSE_STEP_S,
-            multipliers: m,
-        }),
-        ..StartPoint::from_result(&r)
-    })
-}
-
-fn solve_from(
-    case: &Case,
-    settings: &Settings,
-    start: Option<&StartPoint>,
-    observer: &mut dyn Observer,
-    interrupt: Interrupt,
-) -> SolveResult {
-    run(case, settings, start, observer, interrupt, &mut None)
 }
 
 /// The solver's state between iterations (argmin's `IterState`).
@@ -100,7 +58,7 @@ struct State {
 
 /// Run the iteration from `start` (or the first guess); `multipliers_out`
 /// receives the Q multipliers it ended with.
-fn run(
+pub(super) fn run(
     case: &Case,
     settings: &Settings,
     start: Option<&StartPoint>,

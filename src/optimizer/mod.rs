@@ -10,6 +10,7 @@ mod guess;
 pub mod lbfgs;
 pub mod newton;
 pub mod path_bounds;
+mod presolve;
 mod problem;
 mod report;
 mod settings;

@@ -115,6 +115,7 @@ pub fn finish(
         status: stop.status(),
         stop_reason: stop.reason(),
         iterations,
+        presolve_iterations: 0,
         design: design_out(cfg.problem, &cur.design),
         mass_kg: MassBreakdown {
             total: t.entry_mass_kg,
@@ -148,6 +149,7 @@ pub fn model_failure(prob: &Problem, design: &Design, e: &SimError) -> SolveResu
         status: SolveStatus::OutOfModel,
         stop_reason: format!("the initial guess leaves the model: {e}"),
         iterations: 0,
+        presolve_iterations: 0,
         design: design_out(cfg.problem, design),
         mass_kg: MassBreakdown {
             total: v.entry_mass_kg,

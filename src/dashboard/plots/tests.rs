@@ -37,6 +37,7 @@ pub(crate) fn synthetic(parachute: bool, scale: f64) -> SolveResult {
         status: SolveStatus::Converged,
         stop_reason: "test".into(),
         iterations: 10,
+        presolve_iterations: 0,
         design: DesignOut {
             cone_half_angle_deg: 19.5,
             parachute_diameter_m: parachute.then_some(17.0),
