@@ -423,6 +423,26 @@ fn coupled_results_are_step_independent() {
     }
 }
 
+/// Issue 11: a bounded coupled case converges from the thesis' guess
+/// (through the unbounded pre-solve), meets its bound, lands within 0.1 kg
+/// of the independent IPOPT optimum (3089.701 kg, tools/ipopt) or lighter,
+/// and re-flies at half the step within the entry tolerances. Before the
+/// pre-solve it stalled (39-91 iterations, 0.38 kg heavier).
+#[test]
+fn coupled_qmax_600_converges_to_the_nlp_optimum() {
+    let c = case("glide_parachute_qmax600");
+    let r = run(&c);
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    assert!(r.presolve_iterations > 0);
+    assert!(r.mass_kg.total < 3089.701 + 0.1, "{}", r.mass_kg.total);
+    assert!(r.max_q_pa <= 600.0 * 1.005, "peak Q {}", r.max_q_pa);
+    let psi = resimulate(&c, &r, 0.0125);
+    assert!(
+        psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
+        "psi at half the step {psi:?}"
+    );
+}
+
 /// The largest change of alpha (deg) between adjacent glide nodes.
 fn largest_glide_jump_deg(tr: &edlopt::result::TrajectoryOut) -> f64 {
     (1..tr.t_s.len())

@@ -1,7 +1,8 @@
 //! The pre-solves of a case without a warm start (docs/algorithm.md §8):
 //! looser or cheaper versions of the case, solved quietly, each starting
-//! from the one before and the case from the last. The alpha box relaxed to
-//! the thesis' 60 deg, then the coarse step of a fine-stepped case.
+//! from the one before and the case from the last: the alpha box relaxed to
+//! the thesis' 60 deg and, for a fine-stepped case, the Q bounds dropped,
+//! the relaxed case solved at the coarse step first.
 
 use super::driver::run;
 use super::settings::Settings;
@@ -31,32 +32,65 @@ const PRESOLVE_ITERATIONS: u32 = 200;
 const RELAXED_ALPHA_MAX_DEG: f64 = 60.0;
 
 /// The start point the pre-solves reach, and the iterations they spent.
+///
+/// A fine-stepped case (the coupled problem) is pre-solved relaxed: without
+/// its dynamic-pressure bounds and with the box at least 60 deg, at the
+/// coarse step and then at its own; the case then starts from that answer.
+/// A coarse case is pre-solved only for a box tighter than 60 deg.
 pub fn start_for(
     case: &Case,
     settings: &Settings,
     interrupt: Interrupt,
 ) -> (Option<StartPoint>, u32) {
-    let fine = SimConfig::from_case(case).step_s < COARSE_STEP_S;
+    let step_s = SimConfig::from_case(case).step_s;
+    let fine = step_s < COARSE_STEP_S;
+    let relaxed = relaxed(case, fine);
+    let mut stages = Vec::new();
+    if fine {
+        stages.push(at_step(&relaxed, COARSE_STEP_S));
+        if relaxed != *case {
+            stages.push(relaxed);
+        }
+    } else if relaxed != *case {
+        stages.push(relaxed);
+    }
     let mut start = None;
     let mut iterations = 0;
-    if case.constraints.alpha_max_deg < RELAXED_ALPHA_MAX_DEG {
-        let mut relaxed = case.clone();
-        relaxed.constraints.alpha_max_deg = RELAXED_ALPHA_MAX_DEG;
-        if fine {
-            relaxed.solver.step_s = Some(COARSE_STEP_S);
-        }
-        let (s, n) = quiet_solve(&relaxed, settings, None, interrupt);
-        start = s;
-        iterations += n;
-    }
-    if fine {
-        let mut coarse = case.clone();
-        coarse.solver.step_s = Some(COARSE_STEP_S);
-        let (s, n) = quiet_solve(&coarse, settings, start.as_ref(), interrupt);
+    for stage in &stages {
+        let (s, n) = quiet_solve(stage, settings, start.as_ref(), interrupt);
         start = s.or(start);
         iterations += n;
     }
     (start, iterations)
+}
+
+/// `case` with the box widened to [`RELAXED_ALPHA_MAX_DEG`] and, when
+/// `without_q_bounds`, its dynamic-pressure bounds removed.
+///
+/// Why without the Q bounds (fine-stepped cases only): from the thesis'
+/// guess the bounded coupled solves crawl, the active block at the entry end
+/// moving a node per iteration (Qmax 1000: 234-500 iterations, stalled); from
+/// the unbounded answer they converge (Qmax 1000: 26 iterations, 3088.179
+/// kg; Qmax 600: 87, 3089.662). On the glide problem the same start measured
+/// no better (Qmax 400: 47 iterations against 27 from the guess; the
+/// unreachable Qmax 350 / 300 twice as long), so its cases keep their bounds.
+fn relaxed(case: &Case, without_q_bounds: bool) -> Case {
+    let mut relaxed = case.clone();
+    let c = &mut relaxed.constraints;
+    c.alpha_max_deg = c.alpha_max_deg.max(RELAXED_ALPHA_MAX_DEG);
+    if without_q_bounds {
+        c.q_max_pa = None;
+        c.q_weight = None;
+        c.q_max_parachute_pa = None;
+        c.q_weight_parachute = None;
+    }
+    relaxed
+}
+
+fn at_step(case: &Case, step_s: f64) -> Case {
+    let mut c = case.clone();
+    c.solver.step_s = Some(step_s);
+    c
 }
 
 /// Solve `case` with no progress reported; its answer (and Q multipliers)
