@@ -324,8 +324,16 @@ fn the_alpha_bound_is_honoured() {
     c.constraints.alpha_max_deg = 45.0;
     let r = run(&c);
     assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
-    // A box tighter than the thesis' is first solved at 60 deg (docs/algorithm.md §8).
+    // A box tighter than the thesis' is first solved in the glide's thesis
+    // box, 90 deg (docs/algorithm.md §8); issue 11 asks for fewer than 60
+    // iterations, pre-solve included (323 before the pre-solve).
     assert!(r.presolve_iterations > 0);
+    assert!(
+        r.iterations + r.presolve_iterations < 60,
+        "{} + {} iterations",
+        r.iterations,
+        r.presolve_iterations
+    );
     let max_alpha = r
         .trajectory
         .alpha_deg

@@ -1,13 +1,13 @@
 //! The pre-solves of a case without a warm start (docs/algorithm.md §8):
 //! looser or cheaper versions of the case, solved quietly, each starting
-//! from the one before and the case from the last: the alpha box relaxed to
-//! the thesis' 60 deg and, for a fine-stepped case, the Q bounds dropped,
-//! the relaxed case solved at the coarse step first.
+//! from the one before and the case from the last: a tight alpha box
+//! relaxed to the problem's thesis box and, for a fine-stepped case, the Q
+//! bounds dropped, the relaxed case solved at the coarse step first.
 
 use super::driver::run;
 use super::settings::Settings;
 use super::{GridMultipliers, Interrupt, NoObserver, StartPoint};
-use crate::case::Case;
+use crate::case::{Case, Problem};
 use crate::result::SolveStatus;
 use crate::simulator::SimConfig;
 
@@ -15,28 +15,40 @@ use crate::simulator::SimConfig;
 const COARSE_STEP_S: f64 = 0.05;
 /// Iteration budget of each pre-solve.
 const PRESOLVE_ITERATIONS: u32 = 200;
-/// The box of the relaxed pre-solve of a case with a tighter one: the
-/// thesis' (its cases fly `|alpha| <= 60 deg`).
+/// A box tighter than this (the thesis' `|alpha| <= 60 deg`, Chapter 6) is
+/// relaxed for a pre-solve.
 ///
 /// Why: under a tight box the early, long Newton steps press the nodes of
 /// the entry end onto the bound, where the optimum has none, and they leave
 /// it one node per iteration from the block's edge (glide alpha_max 45:
 /// the entry end at +45 deg from iteration 25, -23 deg in the answer; 323
-/// iterations). From the 60 deg answer, clamped into the box, the few
-/// nodes that must sit on the bound start there (glide: the landing end, at
-/// 50.8 deg when free) and the rest near their place (glide alpha_max 45:
-/// 37 and 16 iterations; coupled alpha_max 45, whose answer never reaches 45 deg:
-/// the 60 deg answer meets it as it is). The model's own 90 deg is no
-/// relaxation for the coupled problem: its entry end then presses onto
-/// 90 deg, the same crawl (Qmax 1000: 500 iterations, 87-88 deg).
-const RELAXED_ALPHA_MAX_DEG: f64 = 60.0;
+/// iterations). From a wider box's answer, clamped into the box, the few
+/// nodes that must sit on the bound start there and the rest near their
+/// place.
+const TIGHT_BOX_DEG: f64 = 60.0;
+
+/// The box a problem's relaxed pre-solve flies: its thesis baseline's.
+///
+/// Glide: the model's 90 deg (Chapter 5 flew no box). Its answer has the
+/// entry end at -6 deg, inside any box: glide alpha_max 45 in 37 + 16
+/// iterations, 1.2 s (from the 60 deg answer, whose entry end sits on
+/// that bound: 20 + 235, 5.1 s). Coupled: Chapter 6's 60 deg, whose answer
+/// never reaches 45 deg (coupled alpha_max 45: 151 + 0); at 90 deg its
+/// entry end presses onto 90 deg, the same crawl (Qmax 1000: 500
+/// iterations, 87-88 deg).
+fn relaxed_box_deg(problem: Problem) -> f64 {
+    match problem {
+        Problem::Glide => 90.0,
+        Problem::GlideParachute => TIGHT_BOX_DEG,
+    }
+}
 
 /// The start point the pre-solves reach, and the iterations they spent.
 ///
 /// A fine-stepped case (the coupled problem) is pre-solved relaxed: without
-/// its dynamic-pressure bounds and with the box at least 60 deg, at the
-/// coarse step and then at its own; the case then starts from that answer.
-/// A coarse case is pre-solved only for a box tighter than 60 deg.
+/// its dynamic-pressure bounds and with a tight box relaxed, at the coarse
+/// step and then at its own; the case then starts from that answer. A
+/// coarse case is pre-solved only for a box tighter than [`TIGHT_BOX_DEG`].
 pub fn start_for(
     case: &Case,
     settings: &Settings,
@@ -64,7 +76,7 @@ pub fn start_for(
     (start, iterations)
 }
 
-/// `case` with the box widened to [`RELAXED_ALPHA_MAX_DEG`] and, when
+/// `case` with a tight box widened to its problem's [`relaxed_box_deg`] and, when
 /// `without_q_bounds`, its dynamic-pressure bounds removed.
 ///
 /// Why without the Q bounds (fine-stepped cases only): from the thesis'
@@ -77,7 +89,9 @@ pub fn start_for(
 fn relaxed(case: &Case, without_q_bounds: bool) -> Case {
     let mut relaxed = case.clone();
     let c = &mut relaxed.constraints;
-    c.alpha_max_deg = c.alpha_max_deg.max(RELAXED_ALPHA_MAX_DEG);
+    if c.alpha_max_deg < TIGHT_BOX_DEG {
+        c.alpha_max_deg = relaxed_box_deg(case.problem);
+    }
     if without_q_bounds {
         c.q_max_pa = None;
         c.q_weight = None;

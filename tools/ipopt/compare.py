@@ -123,6 +123,7 @@ def main(argv=None):
             print_table(json.load(fh)["rows"])
         return 0
     cases = args.cases or [os.path.join(HERE, "cases", c + ".json") for c in DEFAULT_CASES]
+    cases = [os.path.abspath(c) for c in cases]  # edl_nlp.py runs in HERE
     extra = args.ipopt_args.split()
     if not os.path.exists(args.edlopt):
         raise SystemExit(f"no edlopt binary at {args.edlopt} (set $EDLOPT or --edlopt)")

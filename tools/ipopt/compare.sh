@@ -4,10 +4,10 @@
 # Extra arguments go to compare.py, e.g. `EDLOPT=/tmp/edlopt ./compare.sh --repeat 5 --json out.json`.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-cd "$here"
-if [ ! -x .venv/bin/python ]; then
-    python3 -m venv .venv
+# No cd: relative paths in the arguments (--json out.json, cases) stay the caller's.
+if [ ! -x "$here/.venv/bin/python" ]; then
+    python3 -m venv "$here/.venv"
 fi
-.venv/bin/pip install --quiet --disable-pip-version-check -r requirements.txt
+"$here/.venv/bin/pip" install --quiet --disable-pip-version-check -r "$here/requirements.txt"
 echo "uptime: $(uptime)"
-exec .venv/bin/python compare.py "$@"
+exec "$here/.venv/bin/python" "$here/compare.py" "$@"
