@@ -1,4 +1,4 @@
-//! Regenerates `docs/validation.md`: edlopt next to the thesis (MODEL.md §9).
+//! Regenerates `docs/validation.md`: edlopt next to the thesis (docs/model.md §9).
 //!
 //!     cargo run --release --example validate > docs/validation.md
 
@@ -283,7 +283,7 @@ fn main() {
         "(single thread, this repository's defaults, no per-case tuning; wall time on the machine that ran it)."
     );
     println!(
-        "Thesis columns: max Q (Pa), delta_c (deg), and for the coupled problem mass (kg), D0 (m), t_s1 (s) — MODEL.md §9.\n"
+        "Thesis columns: max Q (Pa), delta_c (deg), and for the coupled problem mass (kg), D0 (m), t_s1 (s) — docs/model.md §9.\n"
     );
     glide();
     coupled();

@@ -1,4 +1,4 @@
-//! The backward sweep (ALGORITHM.md §2–3): influence functions and the
+//! The backward sweep (docs/algorithm.md §2–3): influence functions and the
 //! gradients of the cost J and the terminal constraints psi with respect to
 //! the grid control (pitch or angle-of-attack nodes, whichever law the
 //! trajectory flew) and to the design parameters.
@@ -201,7 +201,7 @@ fn dual_vehicle<const M: usize>(
 /// Jacobian of one RK4 step: `[row][slot]`, rows = the four states then z.
 ///
 /// For the final step, whose length is fixed by Omega(x_out) = 0, the length
-/// is eliminated: `dh = -(Omega_x Phi_in) / (Omega_x Phi_h)` (ALGORITHM.md §2's
+/// is eliminated: `dh = -(Omega_x Phi_in) / (Omega_x Phi_h)` (docs/algorithm.md §2's
 /// cutoff terminal conditions, in discrete form).
 fn step_jacobian<const N: usize>(
     traj: &Trajectory,
@@ -263,7 +263,7 @@ fn step_jacobian<const N: usize>(
     rows
 }
 
-/// The partial derivatives of the physical dynamics at one point (ALGORITHM.md §2–3):
+/// The partial derivatives of the physical dynamics at one point (docs/algorithm.md §2–3):
 /// `f_x`, `f_u`, `f_p` with `p = [delta_c (rad), D0 (m)]`, and those of the running cost L.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointPartials {
@@ -320,14 +320,14 @@ pub fn point_partials(
     out
 }
 
-/// `Omega_x` at `x` (MODEL.md §8).
+/// `Omega_x` at `x` (docs/model.md §8).
 pub fn cutoff_partials(x: &State<f64>, entry: &[f64; 4]) -> [f64; 4] {
     type P = Dual<4>;
     let xd: State<P> = dual_state(x);
     energy_cutoff(&xd, entry).eps
 }
 
-/// `psi_x` at `x` (MODEL.md §8): rows x, y, vx.
+/// `psi_x` at `x` (docs/model.md §8): rows x, y, vx.
 pub fn constraint_partials(x: &State<f64>, entry: &[f64; 4]) -> [[f64; 4]; 3] {
     type P = Dual<4>;
     let xd: State<P> = dual_state(x);

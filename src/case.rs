@@ -1,7 +1,7 @@
-//! The case: what a user submits (CASES.md), parsed and validated at the edge.
+//! The case: what a user submits (docs/cases.md), parsed and validated at the edge.
 //!
 //! Parsing rejects unknown fields and names the offending path; validation
-//! checks every rule CASES.md states and names the field and the rule.
+//! checks every rule docs/cases.md states and names the field and the rule.
 //! Everything downstream may assume a [`Case`] that passed [`Case::validate`].
 
 use serde::{Deserialize, Serialize};
@@ -58,7 +58,7 @@ impl Problem {
     }
 }
 
-/// A boundary state in the 2-D frame of MODEL.md §1.
+/// A boundary state in the 2-D frame of docs/model.md §1.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StateSpec {
@@ -74,7 +74,7 @@ impl StateSpec {
     }
 }
 
-/// MODEL.md §5 constants.
+/// docs/model.md §5 constants.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct VehicleSpec {
@@ -290,7 +290,7 @@ pub struct WarmStartSpec {
     pub job_id: String,
 }
 
-/// A case as submitted (CASES.md).
+/// A case as submitted (docs/cases.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Case {
@@ -370,7 +370,7 @@ impl Case {
         Ok(case)
     }
 
-    /// Every rule of CASES.md that types alone cannot express.
+    /// Every rule of docs/cases.md that types alone cannot express.
     pub fn validate(&self) -> Result<(), CaseError> {
         for (prefix, s) in [("landing", &self.landing), ("entry", &self.entry)] {
             for (name, v) in [
@@ -620,7 +620,7 @@ impl Case {
 }
 
 /// serde also reads a struct from a JSON array of its fields in order
-/// (`["name", "glide", ...]`): not what CASES.md or the OpenAPI schema
+/// (`["name", "glide", ...]`): not what docs/cases.md or the OpenAPI schema
 /// describe, so the case and each of its sections must be JSON objects.
 fn check_objects(text: &str) -> Result<(), CaseError> {
     let v: serde_json::Value =

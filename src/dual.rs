@@ -1,6 +1,6 @@
 //! Forward-mode automatic differentiation: a [`Scalar`] trait the models are
 //! written over, implemented by `f64` (plain evaluation) and by [`Dual`]
-//! (value plus `N` partial derivatives, for the Jacobians of ALGORITHM.md §2–3).
+//! (value plus `N` partial derivatives, for the Jacobians of docs/algorithm.md §2–3).
 //!
 //! Hand-rolled rather than a crate: the models need a dozen operations, and a
 //! fixed-size `[f64; N]` lets the compiler vectorise the derivative lanes.

@@ -1,6 +1,6 @@
-//! Equations of motion of both flight phases (MODEL.md §2, §7) and the running
-//! cost of the dynamic-pressure and angle-of-attack bounds (MODEL.md §8,
-//! ALGORITHM.md §6), in physical (forward) time.
+//! Equations of motion of both flight phases (docs/model.md §2, §7) and the running
+//! cost of the dynamic-pressure and angle-of-attack bounds (docs/model.md §8,
+//! docs/algorithm.md §6), in physical (forward) time.
 
 use crate::dual::Scalar;
 use crate::model::G0_MPS2;
@@ -30,10 +30,10 @@ impl Phase {
     }
 }
 
-/// State `[x, y, vx, vy]` (m, m, m/s, m/s), inertial velocities (MODEL.md §1).
+/// State `[x, y, vx, vy]` (m, m, m/s, m/s), inertial velocities (docs/model.md §1).
 pub type State<S> = [S; 4];
 
-/// Air-relative quantities at a state (MODEL.md §2, 4.34–4.38).
+/// Air-relative quantities at a state (docs/model.md §2, 4.34–4.38).
 #[derive(Debug, Clone, Copy)]
 pub struct AirData<S> {
     pub wind_mps: S,
@@ -46,7 +46,7 @@ pub struct AirData<S> {
     pub mach: S,
 }
 
-/// Flight-path angle relative to the air, atan2(vy, vx - W(y)) (MODEL.md §2).
+/// Flight-path angle relative to the air, atan2(vy, vx - W(y)) (docs/model.md §2).
 #[inline]
 pub fn flight_path_angle_rad<S: Scalar>(x: &State<S>, wind: &Wind) -> S {
     x[3].atan2(x[2] - wind.speed_mps(x[1]))
@@ -69,12 +69,12 @@ pub fn air_data<S: Scalar>(x: &State<S>, wind: &Wind) -> AirData<S> {
     }
 }
 
-/// The bounds that enter the running cost, with their weights (SI, CASES.md).
+/// The bounds that enter the running cost, with their weights (SI, docs/cases.md).
 /// Half-width of the C2 rounding of a dynamic-pressure bound's penalty (Pa).
 /// The thesis' `K (Q - Qmax)^2` for `Q > Qmax` (Eq. 7.1) has a jump in its
 /// second derivative at the bound, where the optimum of a bounded case sits; a
 /// Newton step cannot see a penalty that is not yet active, overshoots into it
-/// and crawls (ALGORITHM.md §7). Rounded over `Qmax +- 1 Pa` (see
+/// and crawls (docs/algorithm.md §7). Rounded over `Qmax +- 1 Pa` (see
 /// `Scalar::smooth_hinge_sq`) the curvature builds up before the bound is
 /// reached; beyond `Qmax + 1 Pa` the penalty is the thesis' plus a constant
 /// `K / 3 Pa^2`.
@@ -319,14 +319,14 @@ pub fn rates_trig<S: Scalar>(
     (f, penalty)
 }
 
-/// Energy cutoff Omega = (v^2 + 2 g0 y) - (vf^2 + 2 g0 yf) (MODEL.md §8, 4.29).
+/// Energy cutoff Omega = (v^2 + 2 g0 y) - (vf^2 + 2 g0 yf) (docs/model.md §8, 4.29).
 #[inline]
 pub fn energy_cutoff<S: Scalar>(x: &State<S>, entry: &[f64; 4]) -> S {
     let e_entry = entry[2] * entry[2] + entry[3] * entry[3] + 2.0 * G0_MPS2 * entry[1];
     x[2] * x[2] + x[3] * x[3] + x[1] * (2.0 * G0_MPS2) - e_entry
 }
 
-/// Terminal constraints psi = [x - xf, y - yf, vx - vxf] (MODEL.md §8, 4.30).
+/// Terminal constraints psi = [x - xf, y - yf, vx - vxf] (docs/model.md §8, 4.30).
 #[inline]
 pub fn terminal_constraints<S: Scalar>(x: &State<S>, entry: &[f64; 4]) -> [S; 3] {
     [x[0] - entry[0], x[1] - entry[1], x[2] - entry[2]]

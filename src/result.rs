@@ -1,4 +1,4 @@
-//! The result of a solve (CASES.md "Result"): the public contract a job returns.
+//! The result of a solve (docs/cases.md "Result"): the public contract a job returns.
 
 use crate::case::AlphaBox;
 use serde::{Deserialize, Deserializer, Serialize};
@@ -182,7 +182,7 @@ pub struct ActiveBounds {
     pub design: Vec<String>,
 }
 
-/// The result of a solve (CASES.md).
+/// The result of a solve (docs/cases.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SolveResult {
     pub status: SolveStatus,

@@ -1,4 +1,4 @@
-//! The negative-time simulator (ALGORITHM.md §1).
+//! The negative-time simulator (docs/algorithm.md §1).
 //!
 //! Time before landing `s = -t` runs from the known landing state at `s = 0`
 //! toward entry. RK4 on a uniform grid `s_n = n h`; in the coupled problem the
@@ -20,7 +20,7 @@ use crate::model::atmosphere;
 use crate::model::vehicle::Vehicle;
 use crate::model::wind::Wind;
 
-/// Default weight KQ of a dynamic-pressure bound (SI: kg / (Pa^2 s)); CASES.md:
+/// Default weight KQ of a dynamic-pressure bound (SI: kg / (Pa^2 s)); docs/cases.md:
 /// 4.0 holds a glide bound to ~0.1 Pa.
 pub const DEFAULT_Q_WEIGHT: f64 = 4.0;
 /// Weight of the |alpha| bound penalty (kg / (rad^2 s)): 1 deg over for 10 s costs 30 kg.
@@ -28,7 +28,7 @@ pub const DEFAULT_ALPHA_WEIGHT: f64 = 1.0e5;
 /// Longest trajectory simulated before giving up on the energy cutoff (s).
 pub const MAX_DURATION_S: f64 = 2_000.0;
 /// Default integration step (s) per problem. The coupled problem is badly
-/// conditioned backward from landing (ALGORITHM.md §6): at 0.025 s, with the
+/// conditioned backward from landing (docs/algorithm.md §6): at 0.025 s, with the
 /// optimiser's alpha-rate regulariser, the coupled baseline's theta history
 /// re-flown at half and a quarter of the step meets the entry state within a
 /// few metres (`tests/solver.rs`). Without the regulariser it missed by 160 m
@@ -188,7 +188,7 @@ fn grid_at(values: &[f64], step_s: f64, s: f64) -> f64 {
     lo + (hi - lo) * frac
 }
 
-/// A piecewise-linear angle-of-attack schedule over physical time (CASES.md `control.alpha_deg`).
+/// A piecewise-linear angle-of-attack schedule over physical time (docs/cases.md `control.alpha_deg`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct AlphaSchedule {
     /// `(t_s, alpha_rad)`, t increasing.
@@ -689,7 +689,7 @@ fn check_node(cfg: &SimConfig, x: &State<f64>, s: f64, phase: Phase) -> Result<(
 }
 
 impl Trajectory {
-    /// The CASES.md trajectory columns, landing (t = 0) first.
+    /// The docs/cases.md trajectory columns, landing (t = 0) first.
     pub fn to_output(&self, wind: &Wind) -> crate::result::TrajectoryOut {
         let n = self.s.len();
         let mut out = crate::result::TrajectoryOut::default();

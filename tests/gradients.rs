@@ -1,5 +1,5 @@
 //! Every analytic partial derivative against central finite differences
-//! (issue 2 item 3; ALGORITHM.md §3).
+//! (issue 2 item 3; docs/algorithm.md §3).
 
 use edlopt::adjoint::{constraint_partials, cutoff_partials, gradients, point_partials};
 use edlopt::case::{Case, WindDirection, WindProfile, WindSpec};
@@ -328,7 +328,7 @@ fn check_case_gradients(
             .collect(),
     };
     let traj = fly(&cfg, &design, law, &control);
-    // The parachute drag fit's slope jumps at M = 1.01123 (MODEL.md §6.2): an
+    // The parachute drag fit's slope jumps at M = 1.01123 (docs/model.md §6.2): an
     // RK4 stage there has one-sided derivatives the differences average, so
     // the trajectory must keep clear of it.
     let kink = (0..traj.s.len())

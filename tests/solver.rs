@@ -500,7 +500,7 @@ fn a_parachute_guess_beyond_the_drag_fit_is_shrunk_not_refused() {
     assert_ne!(r.status, SolveStatus::OutOfModel, "{}", r.stop_reason);
     assert!(r.constraint_violation.x_m.abs() <= 5.0, "{}", r.stop_reason);
     assert!(r.design.parachute_diameter_m.unwrap() < 17.0);
-    // Thesis Table 6-6: 3064.5 kg; a lower feasible mass is acceptable (MODEL.md §9).
+    // Thesis Table 6-6: 3064.5 kg; a lower feasible mass is acceptable (docs/model.md §9).
     assert!(r.mass_kg.total < 3064.5 + 2.0, "{}", r.mass_kg.total);
 }
 

@@ -20,7 +20,7 @@ pub enum ApiError {
     /// 422: the case was refused (parse or validation), naming field and rule.
     #[error("invalid case: {0}")]
     InvalidCase(#[from] CaseError),
-    /// 422: a study was refused (STUDIES.md), naming the field and the rule.
+    /// 422: a study was refused (docs/studies.md), naming the field and the rule.
     #[error("invalid study: {0}")]
     InvalidStudy(CaseError),
     /// 404: no study with this id.

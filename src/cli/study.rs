@@ -26,7 +26,7 @@ pub enum StudyFormat {
 
 #[derive(Debug, clap::Args)]
 pub struct StudyArgs {
-    /// The study (STUDIES.md: name, base_case, sweep).
+    /// The study (docs/studies.md: name, base_case, sweep).
     pub study: PathBuf,
     /// Also write the report here: JSON, or CSV with `--format csv`.
     #[arg(short, long)]

@@ -1,4 +1,4 @@
-//! Aerodynamic coefficients (MODEL.md §6).
+//! Aerodynamic coefficients (docs/model.md §6).
 
 use crate::dual::Scalar;
 

@@ -1,4 +1,4 @@
-//! COSPAR nominal northern-hemisphere Mars atmosphere (MODEL.md §3, Eq. 3.24–3.25).
+//! COSPAR nominal northern-hemisphere Mars atmosphere (docs/model.md §3, Eq. 3.24–3.25).
 
 use crate::dual::Scalar;
 
@@ -62,7 +62,7 @@ mod tests {
 
     #[test]
     fn density_fits_join_to_1e4() {
-        // Measured: 4.8e-5 at 22.75 km and 1.05e-4 at 47.23 km ("1e-4" in MODEL.md, rounded).
+        // Measured: 4.8e-5 at 22.75 km and 1.05e-4 at 47.23 km ("1e-4" in docs/model.md, rounded).
         for join in [DENSITY_JOIN_LOW_M, DENSITY_JOIN_HIGH_M] {
             let below = density_kg_m3(join - 1e-6);
             let above = density_kg_m3(join + 1e-6);
@@ -89,7 +89,7 @@ mod tests {
         assert!(((lo_above - lo_below) / lo_above - 0.15299).abs() < 1e-3);
         let hi_above = slope_per_km(DENSITY_JOIN_HIGH_M + 1e-6);
         assert!(rel(hi_above, -2.088314e-5) < 1e-3, "{hi_above}");
-        // The second jump is 19.6 % by the printed fits (MODEL.md's "2 %" is an OCR loss).
+        // The second jump is 19.6 % by the printed fits (docs/model.md's "2 %" is an OCR loss).
         let hi_below = slope_per_km(DENSITY_JOIN_HIGH_M - 1e-6);
         assert!(((hi_above - hi_below) / hi_above - 0.196).abs() < 2e-3);
     }

@@ -1,4 +1,4 @@
-//! Physical models of MODEL.md, one small module each. All are pure
+//! Physical models of docs/model.md, one small module each. All are pure
 //! functions, generic over [`crate::dual::Scalar`] so that dual numbers give
 //! their exact partial derivatives.
 
@@ -7,5 +7,5 @@ pub mod atmosphere;
 pub mod vehicle;
 pub mod wind;
 
-/// Mars surface gravity (MODEL.md §1, Eq. 4.1).
+/// Mars surface gravity (docs/model.md §1, Eq. 4.1).
 pub const G0_MPS2: f64 = 3.7176;

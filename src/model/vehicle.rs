@@ -1,4 +1,4 @@
-//! Vehicle geometry and masses (MODEL.md §5, Eq. 3.1–3.13).
+//! Vehicle geometry and masses (docs/model.md §5, Eq. 3.1–3.13).
 
 use crate::case::VehicleSpec;
 use crate::dual::Scalar;

@@ -1,4 +1,4 @@
-//! Horizontal wind profiles (MODEL.md §4, Eq. 3.26).
+//! Horizontal wind profiles (docs/model.md §4, Eq. 3.26).
 
 use crate::case::{WindDirection, WindProfile, WindSpec};
 use crate::dual::Scalar;
@@ -78,7 +78,7 @@ mod tests {
         let zero = (20_000..35_000)
             .find(|&y| profile_mps(WindProfile::LeastExtreme, y as f64) < 0.0)
             .unwrap();
-        // MODEL.md says "above ~32 km"; the printed coefficients put the root at 30.45 km.
+        // docs/model.md says "above ~32 km"; the printed coefficients put the root at 30.45 km.
         assert!((zero as f64 - 30_448.0).abs() < 5.0, "{zero}");
     }
 

@@ -1,6 +1,6 @@
 //! The executor (argmin's `Executor`): owns the iteration loop, the solver
 //! state and the observer; constraint-first phase, then cost descent along
-//! the constraint surface (ALGORITHM.md §4–5), the Q bounds' augmented
+//! the constraint surface (docs/algorithm.md §4–5), the Q bounds' augmented
 //! Lagrangian around it, and a [`Stop`] that names why it ended.
 
 use super::active_set::{hold_active_set, near_bound};
@@ -264,7 +264,7 @@ fn gamma(prob: &Problem, cur: &Iterate, lin: &Linearisation, pg: &[f64]) -> f64 
 }
 
 /// Hold the control beyond the cutoff at its value on the last grid node
-/// inside the trajectory (ALGORITHM.md §1: "when S grows, extend it by
+/// inside the trajectory (docs/algorithm.md §1: "when S grows, extend it by
 /// holding the last value"). The node just past the cutoff only shapes the
 /// final sliver of a step, so its gradient is tiny and a quasi-Newton step
 /// can drive it anywhere; left alone, that value would be flown as soon as S

@@ -84,7 +84,7 @@ fn alpha_nodes(traj: &Trajectory, cfg: &SimConfig) -> Vec<f64> {
 }
 
 /// Shrink the first guess' parachute until its phase stays inside the drag
-/// fit's Mach range (MODEL.md §6.2). The parachute phase has no control, so
+/// fit's Mach range (docs/model.md §6.2). The parachute phase has no control, so
 /// only the design can mend it: integrated backward from landing, a large
 /// canopy's drag raises the speed fast, and a strong head wind raises the air
 /// speed further (the thesis' guess, D0 = 17 m, leaves the fit within 6 s of

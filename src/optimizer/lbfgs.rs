@@ -1,6 +1,6 @@
 //! L-BFGS two-loop recursion on the projected (Lagrangian) gradient.
 //!
-//! ALGORITHM.md §7.7: plain steepest descent crawls along the stiff penalty
+//! docs/algorithm.md §7.7: plain steepest descent crawls along the stiff penalty
 //! valley of a bounded case; a quasi-Newton direction on the tangent space
 //! of the constraints takes the curvature into account.
 

@@ -1,4 +1,4 @@
-//! The integrated design/control/trajectory optimiser (ALGORITHM.md).
+//! The integrated design/control/trajectory optimiser (docs/algorithm.md).
 //!
 //! Interface for the service: a validated case in, one [`ProgressEvent`] per
 //! iteration out through an [`Observer`], a [`SolveResult`] at the end. No I/O.

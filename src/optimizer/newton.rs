@@ -1,6 +1,6 @@
 //! Truncated Newton on the constraint tangent space: Steihaug's conjugate
 //! gradient for `min g.d + d.Hd/2` subject to `|d| <= radius`, given only
-//! Hessian-vector products (ALGORITHM.md §7: the stiff penalty valley needs
+//! Hessian-vector products (docs/algorithm.md §7: the stiff penalty valley needs
 //! curvature that a first-order or limited-memory direction cannot hold).
 //!
 //! Pure linear algebra: the caller supplies the projected gradient and a

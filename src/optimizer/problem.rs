@@ -57,7 +57,7 @@ pub enum Refusal {
     NotBetter,
 }
 
-/// `(lower, upper)` of `[delta_c (rad), D0 (m), t_s1 (s)]` (MODEL.md §5:
+/// `(lower, upper)` of `[delta_c (rad), D0 (m), t_s1 (s)]` (docs/model.md §5:
 /// 0 < delta_c < 90 deg, D0 > 0, t_s1 < 0 inside the trajectory), with
 /// numerical margins.
 pub fn physical_limits(cfg: &SimConfig) -> [(f64, f64); 3] {

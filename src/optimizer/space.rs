@@ -1,5 +1,5 @@
 //! The optimiser's variable space: control nodes and free design parameters,
-//! in the metric of ALGORITHM.md §4, transformed so the metric is Euclidean.
+//! in the metric of docs/algorithm.md §4, transformed so the metric is Euclidean.
 //!
 //! A variable vector `v` holds the free design parameters first and then the
 //! grid control (the angle of attack at every grid node, rad; the pitch for a
@@ -9,7 +9,7 @@
 //! `(dP)^2 = sum_n (w_n / T) du_n^2 + sum_j (dp_j / sigma_j)^2 * design_weight`
 //! (w_n the node's quadrature weight, T the glide duration) is applied by
 //! scaling: `v~ = sqrt(W) v`. In those coordinates the least-norm constraint
-//! step and the projected gradient of ALGORITHM.md §4 are plain linear algebra.
+//! step and the projected gradient of docs/algorithm.md §4 are plain linear algebra.
 
 use nalgebra::{Matrix3, Vector3};
 

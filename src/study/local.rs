@@ -29,7 +29,7 @@ pub struct StudyReport {
     pub wall_s: f64,
 }
 
-/// The `threshold` object of a study (STUDIES.md); `job_of` maps a point
+/// The `threshold` object of a study (docs/studies.md); `job_of` maps a point
 /// index to its job id (the service's) if any.
 pub fn threshold_json(o: &ThresholdOutcome, job_of: impl Fn(usize) -> Option<String>) -> Value {
     json!({

@@ -1289,7 +1289,7 @@
     }
     return out;
   }
-  /** A stored case in CASES.md's field order, without null (default) values. */
+  /** A stored case in docs/cases.md's field order, without null (default) values. */
   function tidyCase(c) {
     const ORDER = ['name', 'problem', 'landing', 'entry', 'vehicle', 'design', 'control', 'wind', 'constraints', 'solver', 'warm_start'];
     const clean = (v) => {

@@ -1,5 +1,5 @@
 //! First-order cost steps: the thesis' steepest descent with its step-scale
-//! search (ALGORITHM.md §7 lesson 6), and L-BFGS on the projected gradient.
+//! search (docs/algorithm.md §7 lesson 6), and L-BFGS on the projected gradient.
 
 use super::{Accepted, CostStep, trial_with_correction};
 use crate::optimizer::lbfgs;

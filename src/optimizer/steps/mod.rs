@@ -1,4 +1,4 @@
-//! The steps of an iteration (ALGORITHM.md §4–5): the constraint-only
+//! The steps of an iteration (docs/algorithm.md §4–5): the constraint-only
 //! Levenberg–Marquardt step, and one cost-step type per `solver.direction`,
 //! each a correction toward the constraints plus descent along them.
 
