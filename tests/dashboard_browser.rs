@@ -2238,6 +2238,18 @@ async fn submit_form_story(
         .unwrap();
     assert_eq!(j["case"]["warm_start"]["job_id"], job_a, "{j}");
     assert_eq!(j["name"], "typed in the editor");
+    // From its own answer the case converges, in as few as 0 iterations: an
+    // answer, not the initial guess (the page said "Initial guess" for every
+    // 0-iteration result before, a converged warm start included).
+    assert_eq!(wait_terminal(&http, base, &id).await, "converged");
+    let heading = wait_for(
+        c,
+        "the warm-started result",
+        "if (document.getElementById('app').dataset.final !== '1') return null; \
+         const d = document.getElementById('design-heading'); return d ? d.textContent : null;",
+    )
+    .await;
+    assert_eq!(heading, "Final design");
     // The case format, linked from the form, renders with its tables.
     c.goto(&format!("{base}/submit")).await.unwrap();
     let href = wait_for(

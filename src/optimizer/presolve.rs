@@ -13,6 +13,12 @@ use crate::simulator::SimConfig;
 
 /// Step of the coarse pre-solve of a fine-stepped case.
 const COARSE_STEP_S: f64 = 0.05;
+/// A coarser step first, when the case has no Q bound to drop: the coupled
+/// baseline in 118 + 1 + 0 iterations at 0.1 / 0.05 / 0.025 s, 2.8 s, against
+/// 151 + 1 at 0.05 / 0.025 s, 6.1 s. Not for a bounded case: from the
+/// unbounded answer reached this way coupled Qmax 800 stalled at its optimum
+/// (62 iterations) and Qmax 600 took 125 instead of 87 (docs/validation.md).
+const COARSEST_STEP_S: f64 = 0.1;
 /// Iteration budget of each pre-solve.
 const PRESOLVE_ITERATIONS: u32 = 200;
 /// A box tighter than this (the thesis' `|alpha| <= 60 deg`, Chapter 6) is
@@ -47,7 +53,7 @@ fn relaxed_box_deg(problem: Problem) -> f64 {
 ///
 /// A fine-stepped case (the coupled problem) is pre-solved relaxed: without
 /// its dynamic-pressure bounds and with a tight box relaxed, at the coarse
-/// step and then at its own; the case then starts from that answer. A
+/// step (without Q bounds to drop, a coarser one before it) and then at its own; the case then starts from that answer. A
 /// coarse case is pre-solved only for a box tighter than [`TIGHT_BOX_DEG`].
 pub fn start_for(
     case: &Case,
@@ -59,6 +65,9 @@ pub fn start_for(
     let relaxed = relaxed(case, fine);
     let mut stages = Vec::new();
     if fine {
+        if !has_q_bounds(case) {
+            stages.push(at_step(&relaxed, COARSEST_STEP_S));
+        }
         stages.push(at_step(&relaxed, COARSE_STEP_S));
         if relaxed != *case {
             stages.push(relaxed);
@@ -99,6 +108,11 @@ fn relaxed(case: &Case, without_q_bounds: bool) -> Case {
         c.q_weight_parachute = None;
     }
     relaxed
+}
+
+fn has_q_bounds(case: &Case) -> bool {
+    let c = &case.constraints;
+    c.q_max_pa.is_some() || c.q_max_parachute_pa.is_some()
 }
 
 fn at_step(case: &Case, step_s: f64) -> Case {

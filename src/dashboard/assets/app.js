@@ -175,6 +175,16 @@
     return h('div', { class: `notice ${kind}` }, text);
   }
 
+  /**
+   * Whether a result's design is the case's initial guess: no iteration ran
+   * (e.g. the first guess left the model) and no pre-solve moved it. A warm
+   * start or a pre-solve that already met the tolerances converges with 0
+   * iterations: that is an answer.
+   */
+  function isInitialGuess(rs) {
+    return rs.iterations === 0 && !(rs.presolve_iterations > 0) && rs.status !== 'converged';
+  }
+
   function kvTable(rows) {
     return h('table', { class: 'kv' }, h('tbody', null,
       rows.filter(Boolean).map(([k, v, cls]) => h('tr', null, h('th', null, k), h('td', { class: cls || '' }, v)))));
@@ -701,9 +711,7 @@
       parts.map(([n, v, col]) => h('span', { title: `${n}: ${fmt(v, 1)} kg`, style: { width: `${(100 * v / totalParts).toFixed(2)}%`, background: col } })));
     const sw = (col) => h('span', { class: 'swatch', style: { background: col } });
     const active = (rs.active_bounds && rs.active_bounds.design) || [];
-    // No iteration ran (e.g. the first guess left the model): what there is
-    // is the initial guess, not an answer.
-    const guess = rs.iterations === 0;
+    const guess = isInitialGuess(rs);
     return h('div', { class: `panel${guess ? ' guess' : ''}`, id: 'result-panel' },
       h('div', { class: 'page-head', style: { marginBottom: '6px' } }, h('h2', { style: { margin: 0 } }, 'Result'), badge(rs.status),
         h('span', { class: 'sub' }, rs.stop_reason || '')),
@@ -729,6 +737,7 @@
           h('h3', null, 'Solution'),
           kvTable([
             ['iterations', String(rs.iterations), 'num'],
+            rs.presolve_iterations > 0 && ['pre-solve iterations', String(rs.presolve_iterations), 'num'],
             ['cost J (kg)', fmt(rs.cost, 3), 'num'],
             ['penalty (kg)', fmt(rs.penalty, 3), 'num'],
             ['Γ', sci(rs.gamma), 'num'],
@@ -843,7 +852,7 @@
     return h('div', { class: `notice end-notice ${kind}`, id: 'end-notice', role: 'status' },
       h('div', { class: 'end-title' }, badge(j.status), ' ', h('b', null, text[0])),
       h('div', null, reason ? h('span', { id: 'end-reason' }, reason) : text[1]),
-      rs && rs.iterations === 0 ? h('div', { class: 'small' }, 'No iteration ran: the design shown is the initial guess.') : null);
+      rs && isInitialGuess(rs) ? h('div', { class: 'small' }, 'No iteration ran: the design shown is the initial guess.') : null);
   }
 
   async function jobView(id) {
