@@ -2241,7 +2241,7 @@ async fn submit_form_story(
     // From its own answer the case converges, in as few as 0 iterations: an
     // answer, not the initial guess (the page said "Initial guess" for every
     // 0-iteration result before, a converged warm start included).
-    assert_eq!(wait_terminal(&http, base, &id).await, "converged");
+    assert_eq!(wait_terminal(http, base, &id).await, "converged");
     let heading = wait_for(
         c,
         "the warm-started result",
