@@ -2238,18 +2238,49 @@ async fn submit_form_story(
         .unwrap();
     assert_eq!(j["case"]["warm_start"]["job_id"], job_a, "{j}");
     assert_eq!(j["name"], "typed in the editor");
-    // From its own answer the case converges, in as few as 0 iterations: an
+    // A case its pre-solve already solves (coupled, alpha_max 45: the 60 deg
+    // answer meets the box) converges with 0 iterations of its own: an
     // answer, not the initial guess (the page said "Initial guess" for every
-    // 0-iteration result before, a converged warm start included).
-    assert_eq!(wait_terminal(http, base, &id).await, "converged");
+    // 0-iteration result before).
+    let mut presolved: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("examples/glide_parachute_baseline.json")).unwrap(),
+    )
+    .unwrap();
+    presolved["name"] = json!("coupled, alpha_max 45 (solved in its pre-solve)");
+    presolved["constraints"]["alpha_max_deg"] = json!(45);
+    let job_p = submit(http, base, &presolved).await;
+    assert_eq!(wait_terminal(http, base, &job_p).await, "converged");
+    let r: Value = http
+        .get(format!("{base}/v1/jobs/{job_p}/result"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(
+        (
+            r["iterations"].as_u64(),
+            r["presolve_iterations"].as_u64().map(|n| n > 0)
+        ),
+        (Some(0), Some(true)),
+        "the case no longer converges inside its pre-solve; pick another: {}",
+        r["stop_reason"]
+    );
+    c.goto(&format!("{base}/jobs/{job_p}")).await.unwrap();
     let heading = wait_for(
         c,
-        "the warm-started result",
+        "the pre-solved result",
         "if (document.getElementById('app').dataset.final !== '1') return null; \
-         const d = document.getElementById('design-heading'); return d ? d.textContent : null;",
+         const d = document.getElementById('design-heading'); \
+         const rows = Array.from(document.querySelectorAll('#result-panel th')).map(t => t.textContent); \
+         return d ? { heading: d.textContent, presolve: rows.includes('pre-solve iterations') } : null;",
     )
     .await;
-    assert_eq!(heading, "Final design");
+    assert_eq!(
+        heading,
+        json!({"heading": "Final design", "presolve": true})
+    );
     // The case format, linked from the form, renders with its tables.
     c.goto(&format!("{base}/submit")).await.unwrap();
     let href = wait_for(
