@@ -4,7 +4,7 @@
 //! Lagrangian around it, and a [`Stop`] that names why it ended.
 
 use super::active_set::{hold_active_set, near_bound};
-use super::path_bounds::{QBoundLoop, Verdict};
+use super::path_bounds::{self, QBoundLoop, Verdict};
 use super::problem::{Iterate, Problem, Refusal};
 use super::report::{finish, model_failure, progress};
 use super::settings::Settings;
@@ -163,7 +163,7 @@ fn next_iter(
             state.gamma,
             stalled(&state.objectives, prob.settings),
             cost.distance_to_minimum(),
-            prob.settings.stall_cost_kg,
+            path_bounds::round_resolution_kg(prob.settings.stall_cost_kg, state.cur.traj.penalty()),
         )
     {
         return end_inner_round(prob, state, q, cost);

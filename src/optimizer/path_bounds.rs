@@ -38,6 +38,20 @@ pub const INNER_ITERATIONS: u32 = 25;
 const STALL_UPDATES: u32 = 3;
 const STALL_FRACTION: f64 = 0.02;
 
+/// A round resolves its minimum to this share of the AL term it carries.
+const PENALTY_RESOLUTION: f64 = 1e-6;
+
+/// How near its minimum (kg) a round's Newton step must see before the round
+/// ends: the solver's `stall_cost_kg`, or a millionth of the AL term when
+/// that is larger. Under a bound far from met the term is thousands of kg
+/// and the next update moves the objective by far more than 1e-5 kg: chasing
+/// that cost the unreachable glide Qmax 300 six CG solves at the 60-product
+/// cap, each predicting gains of 1e-5 kg or less. Near a met bound the term
+/// is small and `stall_cost_kg` rules.
+pub fn round_resolution_kg(stall_cost_kg: f64, penalty_kg: f64) -> f64 {
+    stall_cost_kg.max(PENALTY_RESOLUTION * penalty_kg)
+}
+
 /// What an update found.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Verdict {
@@ -301,6 +315,16 @@ mod tests {
             panic!("three updates without progress are the verdict");
         };
         assert!((lowest_peak_q_pa - (300.0 + excess_pa(&prob.cfg, &traj))).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_round_resolution_follows_a_large_al_term_only() {
+        // A met or nearly met bound: the solver's own resolution.
+        assert_eq!(round_resolution_kg(1e-5, 0.0), 1e-5);
+        assert_eq!(round_resolution_kg(1e-5, 2.0), 1e-5);
+        // An unreachable one (glide Qmax 300: an AL term of ~3.5e4 kg).
+        let r = round_resolution_kg(1e-5, 3.5e4);
+        assert!((r - 0.035).abs() < 1e-12, "{r}");
     }
 
     #[test]
