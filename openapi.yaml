@@ -4,7 +4,7 @@ info:
   version: 0.1.0
   summary: Optimise a Mars entry vehicle (design, pitch history, trajectory) as queued jobs.
   description: |
-    Submit a case (CASES.md), follow its progress over server-sent events,
+    Submit a case (docs/cases.md), follow its progress over server-sent events,
     fetch the result. Jobs are durable (SQLite): a job is committed before
     its 201, and jobs a dead process left `running` are re-queued at start-up.
 
@@ -64,7 +64,7 @@ paths:
             pattern: '^[!-~]([ -~]*[!-~])?$'
       requestBody:
         required: true
-        description: A case (CASES.md); at most 1 MiB, sent as `application/json` (415 otherwise), nothing after it but whitespace.
+        description: A case (docs/cases.md); at most 1 MiB, sent as `application/json` (415 otherwise), nothing after it but whitespace.
         content:
           application/json:
             schema:
@@ -294,7 +294,7 @@ paths:
       - $ref: '#/components/parameters/JobId'
     get:
       operationId: getJobResult
-      summary: The full result (CASES.md), trajectory included.
+      summary: The full result (docs/cases.md), trajectory included.
       responses:
         '401':
           $ref: '#/components/responses/Unauthorized'
@@ -632,7 +632,7 @@ paths:
   /v1/studies:
     post:
       operationId: submitStudy
-      summary: Submit a study (STUDIES.md) - a grid sweep or a threshold search; its points run as child jobs.
+      summary: Submit a study (docs/studies.md) - a grid sweep or a threshold search; its points run as child jobs.
       description: |
         Validated before anything is queued: an unknown or non-numeric path, a
         non-numeric value, an empty `values`, more than 1000 points, or a point
@@ -660,6 +660,22 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/StudyDetail'
+          links:
+            GetStudy:
+              operationId: getStudy
+              parameters: {id: '$response.body#/id'}
+            GetStudyResults:
+              operationId: getStudyResults
+              parameters: {id: '$response.body#/id'}
+            GetStudyHistory:
+              operationId: getStudyHistory
+              parameters: {id: '$response.body#/id'}
+            StudyEvents:
+              operationId: studyEvents
+              parameters: {id: '$response.body#/id'}
+            CancelStudy:
+              operationId: cancelStudy
+              parameters: {id: '$response.body#/id'}
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '422':
@@ -1429,7 +1445,7 @@ components:
               $ref: '#/components/schemas/Links'
     Case:
       type: object
-      description: A case (CASES.md). Unknown fields are refused.
+      description: A case (docs/cases.md). Unknown fields are refused.
       required: [problem, landing, entry]
       additionalProperties: false
       properties:
