@@ -805,10 +805,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
 
     // 4b. A coupled job (coarse step, 30 iterations): the parachute phase
     //     shaded, D0 and t_s1 per iteration.
-    let mut coupled: Value = serde_json::from_str(
-        &std::fs::read_to_string(root().join("examples/glide_parachute_baseline.json")).unwrap(),
-    )
-    .unwrap();
+    let mut coupled: Value = example_case("glide_parachute_baseline");
     coupled["name"] = json!("coupled, coarse step");
     coupled["solver"] = json!({"max_iterations": 30, "step_s": 0.1});
     let job_d = submit(&http, base, &coupled).await;
@@ -849,10 +846,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     // 4c. An out-of-model job (its first guess flies into the ground): the
     //     reason as a notice, the design called the initial guess, no empty
     //     figure panels.
-    let mut oom: Value = serde_json::from_str(
-        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
-    )
-    .unwrap();
+    let mut oom: Value = example_case("glide_baseline");
     oom["name"] = json!("into the ground (out of model)");
     oom["control"] = json!({"alpha_deg": [[0.0, -20.0]]});
     let job_oom = submit(&http, base, &oom).await;
@@ -991,10 +985,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     //    its phase and elapsed time and the convergence figures growing as
     //    iterations arrive; then the cancel button stops it.
     println!("running job, live convergence, cancel");
-    let mut long: Value = serde_json::from_str(
-        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
-    )
-    .unwrap();
+    let mut long: Value = example_case("glide_baseline");
     long["name"] = json!("long run (cancelled by the browser test)");
     // A fine integration step makes every iteration slow: the job runs for
     // many seconds, iteration by iteration (after a coarse first-guess solve).
@@ -1182,10 +1173,7 @@ async fn team_story(
 ) {
     println!("team: hostile name, owner, tags, note, permalinks, sign-out");
     let hostile = "<img src=x onerror=alert(1)>";
-    let mut case: Value = serde_json::from_str(
-        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
-    )
-    .unwrap();
+    let mut case: Value = example_case("glide_baseline");
     case["name"] = json!(hostile);
     case["solver"] = json!({"max_iterations": 3});
     let r = client_as(bob)
@@ -1320,14 +1308,7 @@ async fn team_story(
         note,
         json!({"h": "Design review", "li": 2, "href": "https://example.org/thesis"})
     );
-    let detail: Value = http
-        .get(format!("{base}/v1/jobs/{job_a}"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let detail: Value = fetch_json(http, &format!("{base}/v1/jobs/{job_a}")).await;
     assert_eq!(detail["tags"], json!(["baseline"]));
     assert_eq!(detail["annotation_version"], 2);
     screenshot(c, shots, "job-annotated").await;
@@ -1502,10 +1483,7 @@ return Array.from(document.querySelectorAll('#study-figures .plot[data-figure]')
 /// threshold; a point's job page links back to its study.
 async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Client) -> String {
     println!("study page");
-    let mut case: Value = serde_json::from_str(
-        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
-    )
-    .unwrap();
+    let mut case: Value = example_case("glide_baseline");
     case["solver"] = json!({"max_iterations": 30, "step_s": 0.1});
     case["wind"] = json!({"profile": "least_extreme", "scale": 1.0, "direction": "head"});
     let grid = json!({
@@ -1644,10 +1622,7 @@ async fn study_team(
     bob: &str,
 ) {
     println!("team: study owner, tags, note, permalink, filters");
-    let mut case: Value = serde_json::from_str(
-        &std::fs::read_to_string(root().join("examples/glide_baseline.json")).unwrap(),
-    )
-    .unwrap();
+    let mut case: Value = example_case("glide_baseline");
     case["solver"] = json!({"max_iterations": 3, "step_s": 0.1});
     let r = client_as(bob)
         .post(format!("{base}/v1/studies"))
@@ -1718,14 +1693,7 @@ async fn study_team(
         note,
         json!({"h": "Sweep review", "li": 2, "strong": "mass", "img": 0, "js": 0, "xss": 0})
     );
-    let detail: Value = http
-        .get(format!("{base}/v1/studies/{id}"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let detail: Value = fetch_json(http, &format!("{base}/v1/studies/{id}")).await;
     assert_eq!(detail["tags"], json!(["qmax"]));
     assert_eq!(detail["annotation_version"], 2);
     let copied = c
@@ -1808,6 +1776,17 @@ async fn study_team(
 }
 
 /// `POST /v1/jobs` as the test's editor; the new job's id.
+/// A shipped example case as JSON, to edit before submitting.
+fn example_case(name: &str) -> Value {
+    let path = root().join(format!("examples/{name}.json"));
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// GET `url` and parse its JSON body.
+async fn fetch_json(http: &reqwest::Client, url: &str) -> Value {
+    http.get(url).send().await.unwrap().json().await.unwrap()
+}
+
 async fn submit(http: &reqwest::Client, base: &str, case: &Value) -> String {
     let r = http
         .post(format!("{base}/v1/jobs"))
@@ -1826,14 +1805,7 @@ async fn submit(http: &reqwest::Client, base: &str, case: &Value) -> String {
 async fn wait_terminal(http: &reqwest::Client, base: &str, id: &str) -> String {
     let t0 = Instant::now();
     while t0.elapsed() < timeout() {
-        let j: Value = http
-            .get(format!("{base}/v1/jobs/{id}"))
-            .send()
-            .await
-            .unwrap()
-            .json()
-            .await
-            .unwrap();
+        let j: Value = fetch_json(http, &format!("{base}/v1/jobs/{id}")).await;
         let st = j["status"].as_str().unwrap_or("").to_string();
         if st != "queued" && st != "running" {
             return st;
@@ -2083,15 +2055,7 @@ async fn submit_form_story(
 ) {
     println!("submit form: fields, invalid JSON, warm start");
     let count = |v: Value| v["total"].as_u64().unwrap();
-    let before = count(
-        http.get(format!("{base}/v1/jobs?limit=1"))
-            .send()
-            .await
-            .unwrap()
-            .json()
-            .await
-            .unwrap(),
-    );
+    let before = count(fetch_json(http, &format!("{base}/v1/jobs?limit=1")).await);
     c.goto(&format!("{base}/jobs/{job_a}")).await.unwrap();
     wait_for(
         c,
@@ -2177,15 +2141,7 @@ async fn submit_form_story(
     .await
     .unwrap();
     tokio::time::sleep(Duration::from_millis(600)).await;
-    let after = count(
-        http.get(format!("{base}/v1/jobs?limit=1"))
-            .send()
-            .await
-            .unwrap()
-            .json()
-            .await
-            .unwrap(),
-    );
+    let after = count(fetch_json(http, &format!("{base}/v1/jobs?limit=1")).await);
     assert_eq!(after, before, "invalid JSON was sent");
     let fields_off = c
         .execute(
@@ -2228,36 +2184,19 @@ async fn submit_form_story(
         .next()
         .unwrap()
         .to_string();
-    let j: Value = http
-        .get(format!("{base}/v1/jobs/{id}"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let j: Value = fetch_json(http, &format!("{base}/v1/jobs/{id}")).await;
     assert_eq!(j["case"]["warm_start"]["job_id"], job_a, "{j}");
     assert_eq!(j["name"], "typed in the editor");
     // A case its pre-solve already solves (coupled, alpha_max 45: the 60 deg
     // answer meets the box) converges with 0 iterations of its own: an
     // answer, not the initial guess (the page said "Initial guess" for every
     // 0-iteration result before).
-    let mut presolved: Value = serde_json::from_str(
-        &std::fs::read_to_string(root().join("examples/glide_parachute_baseline.json")).unwrap(),
-    )
-    .unwrap();
+    let mut presolved: Value = example_case("glide_parachute_baseline");
     presolved["name"] = json!("coupled, alpha_max 45 (solved in its pre-solve)");
     presolved["constraints"]["alpha_max_deg"] = json!(45);
     let job_p = submit(http, base, &presolved).await;
     assert_eq!(wait_terminal(http, base, &job_p).await, "converged");
-    let r: Value = http
-        .get(format!("{base}/v1/jobs/{job_p}/result"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let r: Value = fetch_json(http, &format!("{base}/v1/jobs/{job_p}/result")).await;
     assert_eq!(
         (
             r["iterations"].as_u64(),

@@ -346,12 +346,7 @@ async fn cancel_queued_and_running_jobs(backend: Backend) {
 
     // A running job stops cooperatively, its history kept.
     let mut stream = events(&s, &running, None).await;
-    let r = c
-        .post(s.url(&format!("/v1/jobs/{running}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, &s, &running).await;
     let evs = collect_until_done(&mut stream, Duration::from_secs(30)).await;
     let done: Value = serde_json::from_str(&evs.last().unwrap().data).unwrap();
     assert_eq!(done["status"], "cancelled", "{done}");
@@ -481,12 +476,7 @@ async fn invalid_inputs_are_refused(backend: Backend) {
     assert_eq!((st, e["field"].as_str()), (400, Some("format")));
     let (st, _) = get_json(&c, &s.url(&format!("/v1/jobs/{busy}/iterations?after=x"))).await;
     assert_eq!(st, 400);
-    let r = c
-        .post(s.url(&format!("/v1/jobs/{busy}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, &s, &busy).await;
 }
 
 async fn warm_start_from_a_finished_job(backend: Backend) {
@@ -636,12 +626,7 @@ async fn sse_sends_keep_alives_while_waiting(backend: Backend) {
         text.contains("event: status") && text.contains("\"queued\""),
         "{text}"
     );
-    let r = c
-        .post(s.url(&format!("/v1/jobs/{blocker}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, &s, &blocker).await;
 }
 
 both_backends!(

@@ -217,19 +217,9 @@ async fn full_queue_answers_429_with_retry_after() {
     let (_, l) = get_json(&c, &s.url("/v1/jobs")).await;
     assert_eq!(l["total"], 3);
     // Room again once a queued job leaves the queue.
-    let r = c
-        .post(s.url(&format!("/v1/jobs/{q1}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, &s, &q1).await;
     submit(&c, &s, &case("q3", 1)).await;
-    let r = c
-        .post(s.url(&format!("/v1/jobs/{running}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, &s, &running).await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -391,12 +381,7 @@ async fn a_second_server_on_the_same_database_refuses_to_start(backend: Backend)
         j["attempts"].as_u64() <= Some(2),
         "re-run by the new owner only: {j}"
     );
-    let r = c
-        .post(second.url(&format!("/v1/jobs/{id}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, &second, &id).await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

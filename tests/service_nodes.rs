@@ -130,16 +130,6 @@ fn signal(pid: u32, sig: &str) {
     assert!(ok, "kill {sig} {pid}");
 }
 
-/// `POST /v1/jobs/{id}/cancel` through node `s`; asserts 202.
-async fn cancel_through(c: &reqwest::Client, s: &Server, id: &str) {
-    let r = c
-        .post(s.url(&format!("/v1/jobs/{id}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
-}
-
 async fn submit_id(c: &reqwest::Client, s: &Server, case: &Value) -> String {
     submit(c, s, case).await["id"].as_str().unwrap().to_string()
 }

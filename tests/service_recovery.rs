@@ -117,12 +117,7 @@ async fn sigterm_ends_streams_and_leaves_the_job_for_the_next_start() {
     })
     .await;
     assert_eq!(job(&c, &s, &waiting).await["status"], "queued");
-    let r = c
-        .post(s.url(&format!("/v1/jobs/{id}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
+    cancel_through(&c, &s, &id).await;
     assert_eq!(wait_finished(&c, &s, &id, T).await["status"], "cancelled");
     let w = wait_finished(&c, &s, &waiting, T).await;
     assert_ne!(w["status"], "cancelled");

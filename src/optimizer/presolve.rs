@@ -53,8 +53,9 @@ fn relaxed_box_deg(problem: Problem) -> f64 {
 ///
 /// A fine-stepped case (the coupled problem) is pre-solved relaxed: without
 /// its dynamic-pressure bounds and with a tight box relaxed, at the coarse
-/// step (without Q bounds to drop, a coarser one before it) and then at its own; the case then starts from that answer. A
-/// coarse case is pre-solved only for a box tighter than [`TIGHT_BOX_DEG`].
+/// step (without Q bounds to drop, a coarser one before it) and then at its
+/// own; the case then starts from that answer. A coarse case is pre-solved
+/// only for a box tighter than [`TIGHT_BOX_DEG`].
 pub fn start_for(
     case: &Case,
     settings: &Settings,
@@ -64,15 +65,13 @@ pub fn start_for(
     let fine = step_s < COARSE_STEP_S;
     let relaxed = relaxed(case, fine);
     let mut stages = Vec::new();
+    if fine && !has_q_bounds(case) {
+        stages.push(at_step(&relaxed, COARSEST_STEP_S));
+    }
     if fine {
-        if !has_q_bounds(case) {
-            stages.push(at_step(&relaxed, COARSEST_STEP_S));
-        }
         stages.push(at_step(&relaxed, COARSE_STEP_S));
-        if relaxed != *case {
-            stages.push(relaxed);
-        }
-    } else if relaxed != *case {
+    }
+    if relaxed != *case {
         stages.push(relaxed);
     }
     let mut start = None;

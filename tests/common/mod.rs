@@ -203,6 +203,16 @@ pub async fn get_json(c: &reqwest::Client, url: &str) -> (u16, Value) {
     (status, v)
 }
 
+/// `POST /v1/jobs/{id}/cancel` through server `s`; asserts 202.
+pub async fn cancel_through(c: &reqwest::Client, s: &Server, id: &str) {
+    let r = c
+        .post(s.url(&format!("/v1/jobs/{id}/cancel")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 202);
+}
+
 pub async fn job(c: &reqwest::Client, s: &Server, id: &str) -> Value {
     let (st, v) = get_json(c, &s.url(&format!("/v1/jobs/{id}"))).await;
     assert_eq!(st, 200, "{v}");

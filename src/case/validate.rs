@@ -1,336 +1,8 @@
-//! The case: what a user submits (docs/cases.md), parsed and validated at the edge.
-//!
-//! Parsing rejects unknown fields and names the offending path; validation
-//! checks every rule docs/cases.md states and names the field and the rule.
-//! Everything downstream may assume a [`Case`] that passed [`Case::validate`].
+//! Parsing and validation of a [`Case`] at the edge (docs/cases.md): the
+//! JSON must be objects with known fields, every rule docs/cases.md states
+//! holds, and a refusal names the field and the rule.
 
-use serde::{Deserialize, Serialize};
-
-// Limits of the edge (docs/cases.md "Limits"). They are wide enough for every
-// thesis case and its variations and narrow enough that no finite input can
-// overflow the model into non-finite results, and that one job cannot hold a
-// worker or the database for long: max_iterations and step_s bound the work
-// and the size of the result (flight time / step_s grid points).
-
-/// Most solver iterations a case may ask for.
-pub const MAX_ITERATIONS: u32 = 5000;
-/// Finest integration step (s): at most ~1/MIN_STEP_S grid points per second of flight.
-pub const MIN_STEP_S: f64 = 0.005;
-/// |x| of a boundary state (m): 10,000 km, more than a Mars radius.
-pub const MAX_RANGE_M: f64 = 1.0e7;
-/// |vx|, |vy| of a boundary state (m/s): above any Mars entry speed (~7.5 km/s).
-pub const MAX_SPEED_MPS: f64 = 1.0e4;
-/// Vehicle volume (m^3).
-pub const MAX_VOLUME_M3: f64 = 1.0e4;
-/// Lander or payload mass (kg).
-pub const MAX_MASS_KG: f64 = 1.0e5;
-/// Aeroshell areal mass (kg/m^2).
-pub const MAX_AREAL_MASS_KG_M2: f64 = 1.0e3;
-/// Parachute diameter (m).
-pub const MAX_PARACHUTE_DIAMETER_M: f64 = 200.0;
-/// Earliest time (s before landing) of a control node or of the parachute switch.
-pub const MAX_DURATION_S: f64 = 1.0e4;
-/// Factor on a wind profile.
-pub const MAX_WIND_SCALE: f64 = 10.0;
-/// Q bounds (Pa) and penalty weights.
-pub const MAX_CONSTRAINT_VALUE: f64 = 1.0e9;
-/// Solver tolerances (m, m/s, kg, scaled Gamma).
-pub const MAX_TOLERANCE: f64 = 1.0e9;
-/// Alpha-rate regulariser weight (kg s / rad^2).
-pub const MAX_ALPHA_RATE_WEIGHT: f64 = 1.0e6;
-
-/// Which thesis problem the case poses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Problem {
-    /// Chapter 5: one hypersonic glide phase, fixed payload, design = cone angle.
-    Glide,
-    /// Chapter 6: glide then parachute; design = cone angle, parachute diameter, switch time.
-    GlideParachute,
-}
-
-impl Problem {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Problem::Glide => "glide",
-            Problem::GlideParachute => "glide_parachute",
-        }
-    }
-}
-
-/// A boundary state in the 2-D frame of docs/model.md §1.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct StateSpec {
-    pub x_m: f64,
-    pub y_m: f64,
-    pub vx_mps: f64,
-    pub vy_mps: f64,
-}
-
-impl StateSpec {
-    pub fn as_array(&self) -> [f64; 4] {
-        [self.x_m, self.y_m, self.vx_mps, self.vy_mps]
-    }
-}
-
-/// docs/model.md §5 constants.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct VehicleSpec {
-    pub volume_m3: f64,
-    pub lander_mass_kg: f64,
-    pub payload_mass_kg: f64,
-    pub aeroshell_areal_mass_kg_m2: f64,
-}
-
-impl Default for VehicleSpec {
-    fn default() -> Self {
-        VehicleSpec {
-            volume_m3: 200.0,
-            lander_mass_kg: 950.0,
-            payload_mass_kg: 1000.0,
-            aeroshell_areal_mass_kg_m2: 10.0,
-        }
-    }
-}
-
-/// Names of the design parameters, as they appear in JSON.
-pub const CONE_HALF_ANGLE_DEG: &str = "cone_half_angle_deg";
-pub const PARACHUTE_DIAMETER_M: &str = "parachute_diameter_m";
-pub const SWITCH_TIME_S: &str = "switch_time_s";
-
-/// First design guess.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct DesignSpec {
-    pub cone_half_angle_deg: f64,
-    pub parachute_diameter_m: f64,
-    pub switch_time_s: f64,
-    /// Design names held constant.
-    pub fixed: Vec<String>,
-}
-
-impl Default for DesignSpec {
-    fn default() -> Self {
-        DesignSpec {
-            cone_half_angle_deg: 23.0,
-            parachute_diameter_m: 17.0,
-            switch_time_s: -17.7,
-            fixed: Vec::new(),
-        }
-    }
-}
-
-impl DesignSpec {
-    pub fn is_fixed(&self, name: &str) -> bool {
-        self.fixed.iter().any(|f| f == name)
-    }
-}
-
-/// Optional initial control guess.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ControlSpec {
-    /// `[[t_s, alpha_deg], ...]`, `t_s <= 0`, piecewise linear, held beyond its ends.
-    pub alpha_deg: Vec<[f64; 2]>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum WindProfile {
-    #[default]
-    None,
-    LeastExtreme,
-    MedianOscillatory,
-    MostExtreme,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum WindDirection {
-    #[default]
-    Head,
-    Tail,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct WindSpec {
-    pub profile: WindProfile,
-    pub scale: f64,
-    pub direction: WindDirection,
-}
-
-impl Default for WindSpec {
-    fn default() -> Self {
-        WindSpec {
-            profile: WindProfile::None,
-            scale: 1.0,
-            direction: WindDirection::Head,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct ConstraintSpec {
-    pub q_max_pa: Option<f64>,
-    pub q_weight: Option<f64>,
-    pub q_max_parachute_pa: Option<f64>,
-    pub q_weight_parachute: Option<f64>,
-    /// How the dynamic-pressure bounds are enforced (default: augmented Lagrangian).
-    pub q_formulation: Option<QFormulation>,
-    pub alpha_max_deg: f64,
-}
-
-/// How the optimiser enforces the dynamic-pressure bounds (docs/algorithm.md §9).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum QFormulation {
-    /// The bound held exactly (to a tolerance) by an augmented Lagrangian with
-    /// one multiplier per grid interval.
-    #[default]
-    AugmentedLagrangian,
-    /// The thesis' penalty `KQ (Q - Qmax)^2` for `Q > Qmax` (Eq. 7.1), weights
-    /// `q_weight` / `q_weight_parachute`: results comparable with the thesis.
-    Penalty,
-}
-
-impl QFormulation {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            QFormulation::AugmentedLagrangian => "augmented_lagrangian",
-            QFormulation::Penalty => "penalty",
-        }
-    }
-}
-
-impl Default for ConstraintSpec {
-    fn default() -> Self {
-        ConstraintSpec {
-            q_max_pa: None,
-            q_weight: None,
-            q_max_parachute_pa: None,
-            q_weight_parachute: None,
-            q_formulation: None,
-            alpha_max_deg: 90.0,
-        }
-    }
-}
-
-/// Which search direction the optimiser uses on the projected gradient.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum Direction {
-    /// The thesis' plain steepest descent.
-    SteepestDescent,
-    /// L-BFGS on the projected gradient.
-    Lbfgs,
-    /// The default. Truncated Newton: trust-region conjugate gradient on the tangent space
-    /// with finite-difference Hessian-vector products of the Lagrangian.
-    #[default]
-    NewtonCg,
-}
-
-/// How the optimiser keeps the angle of attack inside `|alpha| <= alpha_max`
-/// (docs/algorithm.md §10).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum AlphaBox {
-    /// The optimiser's control variable is `u` with `alpha = alpha_max sin(u / alpha_max)`:
-    /// every `u` flies inside the box, and no node is ever held on it.
-    #[default]
-    Substitution,
-    /// The control is alpha itself, nodes on the bound held by a projected
-    /// active set (Bertsekas' epsilon-active set).
-    ActiveSet,
-}
-
-impl AlphaBox {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            AlphaBox::Substitution => "substitution",
-            AlphaBox::ActiveSet => "active_set",
-        }
-    }
-}
-
-/// Solver settings; every one optional with working defaults.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
-pub struct SolverSpec {
-    /// Integration step (s).
-    pub step_s: Option<f64>,
-    pub max_iterations: Option<u32>,
-    /// Constraint tolerances on |x - xf|, |y - yf| (m) and |vx - vxf| (m/s).
-    pub tolerance_x_m: Option<f64>,
-    pub tolerance_y_m: Option<f64>,
-    pub tolerance_vx_mps: Option<f64>,
-    /// Stop when the projected-gradient norm Gamma (scaled) falls below this.
-    pub gamma_tolerance: Option<f64>,
-    /// Equality-constraint emphasis c_psi in (0, 1].
-    pub constraint_gain: Option<f64>,
-    /// Search direction.
-    pub direction: Option<Direction>,
-    /// Stop as `stalled` when the cost changes less than this (kg) over `stall_iterations`.
-    pub stall_cost_kg: Option<f64>,
-    pub stall_iterations: Option<u32>,
-    /// Weight of the alpha-rate regulariser `w * integral (d alpha/dt)^2 dt`
-    /// (kg s / rad^2, >= 0; 0 switches it off).
-    pub alpha_rate_weight: Option<f64>,
-    /// How the alpha box is kept (default: the sine substitution).
-    pub alpha_box: Option<AlphaBox>,
-}
-
-/// Start from a finished job (service only).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct WarmStartSpec {
-    pub job_id: String,
-}
-
-/// A case as submitted (docs/cases.md).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Case {
-    #[serde(default)]
-    pub name: String,
-    pub problem: Problem,
-    pub landing: StateSpec,
-    pub entry: StateSpec,
-    #[serde(default)]
-    pub vehicle: VehicleSpec,
-    #[serde(default)]
-    pub design: DesignSpec,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub control: Option<ControlSpec>,
-    #[serde(default)]
-    pub wind: WindSpec,
-    #[serde(default)]
-    pub constraints: ConstraintSpec,
-    #[serde(default)]
-    pub solver: SolverSpec,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub warm_start: Option<WarmStartSpec>,
-}
-
-/// A case that was refused: the field (a dotted path) and the rule it broke.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error, Serialize)]
-#[error("{field}: {rule}")]
-pub struct CaseError {
-    pub field: String,
-    pub rule: String,
-}
-
-impl CaseError {
-    pub fn new(field: impl Into<String>, rule: impl Into<String>) -> Self {
-        CaseError {
-            field: field.into(),
-            rule: rule.into(),
-        }
-    }
-}
+use super::*;
 
 impl Case {
     /// Parse JSON text and validate it; the error names the field and the rule.
@@ -690,7 +362,7 @@ fn within(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), CaseE
 mod tests {
     use super::*;
 
-    const BASE: &str = include_str!("../examples/glide_baseline.json");
+    const BASE: &str = include_str!("../../examples/glide_baseline.json");
 
     fn with(edit: impl FnOnce(&mut serde_json::Value)) -> Result<Case, CaseError> {
         let mut v: serde_json::Value = serde_json::from_str(BASE).unwrap();
@@ -701,12 +373,12 @@ mod tests {
     #[test]
     fn shipped_cases_parse_and_validate() {
         for text in [
-            include_str!("../examples/glide_baseline.json"),
-            include_str!("../examples/glide_qmax400.json"),
-            include_str!("../examples/glide_head_least_100.json"),
-            include_str!("../examples/glide_parachute_baseline.json"),
-            include_str!("../examples/glide_parachute_qmax600.json"),
-            include_str!("../examples/glide_parachute_head_most_100.json"),
+            include_str!("../../examples/glide_baseline.json"),
+            include_str!("../../examples/glide_qmax400.json"),
+            include_str!("../../examples/glide_head_least_100.json"),
+            include_str!("../../examples/glide_parachute_baseline.json"),
+            include_str!("../../examples/glide_parachute_qmax600.json"),
+            include_str!("../../examples/glide_parachute_head_most_100.json"),
         ] {
             Case::from_json(text).unwrap();
         }
@@ -873,7 +545,7 @@ mod tests {
 
     #[test]
     fn parachute_rules() {
-        let text = include_str!("../examples/glide_parachute_baseline.json");
+        let text = include_str!("../../examples/glide_parachute_baseline.json");
         let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
         v["design"]["parachute_diameter_m"] = (-3.0).into();
         let e = Case::from_json(&v.to_string()).unwrap_err();
