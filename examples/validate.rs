@@ -298,7 +298,7 @@ fn main() {
         "the release profile"
     };
     println!(
-        "(single thread, this repository's defaults, no per-case tuning; wall time on the machine that ran it, {profile})."
+        "(one case at a time, its backward sweep on all cores; this repository's defaults, no per-case tuning; wall time on the machine that ran it, {profile})."
     );
     println!(
         "Thesis columns: max Q (Pa), delta_c (deg), and for the coupled problem mass (kg), D0 (m), t_s1 (s) — docs/model.md §9.\n"

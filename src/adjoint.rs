@@ -65,6 +65,7 @@ pub struct Gradients {
 #[derive(Debug, Default)]
 pub struct Workspace {
     grads: Option<Gradients>,
+    jacobians: Vec<[[f64; W_MAX]; 5]>,
 }
 
 /// The backward sweep along `traj` (simulated from `design` with its own pitch).
@@ -95,8 +96,10 @@ pub fn gradients_into<'w>(
     g.cost_design = [0.0; NP];
     g.psi_design = [[0.0; NP]; 3];
     match cfg.problem {
-        Problem::Glide => sweep::<7, 8>(cfg, design, traj, g, GLIDE_SLOTS),
-        Problem::GlideParachute => sweep::<8, 10>(cfg, design, traj, g, COUPLED_SLOTS),
+        Problem::Glide => sweep::<7, 8>(cfg, design, traj, g, &mut ws.jacobians, GLIDE_SLOTS),
+        Problem::GlideParachute => {
+            sweep::<8, 10>(cfg, design, traj, g, &mut ws.jacobians, COUPLED_SLOTS)
+        }
     }
     g
 }
@@ -110,13 +113,11 @@ fn sweep<const N: usize, const W: usize>(
     design: &Design,
     traj: &Trajectory,
     g: &mut Gradients,
+    jacobians: &mut Vec<[[f64; W_MAX]; 5]>,
     slots: Slots,
 ) {
     let nodes = traj.control_nodes().len();
-    let (cone, vehicle) = dual_vehicle::<N>(cfg, design, slots);
-    let mut env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
-    let (cone_w, vehicle_w) = dual_vehicle::<W>(cfg, design, slots);
-    let mut env_w = Environment::new(&vehicle_w, cone_w, &cfg.wind, &cfg.bounds);
+    step_jacobians::<N, W>(cfg, design, traj, slots, sweep_threads(), jacobians);
 
     // Adjoints of [J, psi_x, psi_y, psi_vx] w.r.t. the state at the current node;
     // each functional's sensitivity to z is constant (1 for J, 0 for psi).
@@ -126,21 +127,8 @@ fn sweep<const N: usize, const W: usize>(
     }
     let lam_z = [1.0, 0.0, 0.0, 0.0];
     let mut design_grad = [[0.0f64; NP]; 4];
-    let h = cfg.step_s;
 
-    for (k, seg) in traj.segments.iter().enumerate().rev() {
-        // cols[row][slot]: rows 0..4 state, row 4 z; slots beyond the width are zero.
-        let mut cols = [[0.0f64; W]; 5];
-        if seg.is_final || seg.starts_at_switch || seg.ends_at_switch {
-            cfg.set_q_terms(&mut env_w, seg.grid_index);
-            cols = step_jacobian(traj, k, seg, h, &env_w, &cfg.entry, slots);
-        } else {
-            cfg.set_q_terms(&mut env, seg.grid_index);
-            let narrow = step_jacobian(traj, k, seg, h, &env, &cfg.entry, slots);
-            for (wide, row) in cols.iter_mut().zip(narrow) {
-                wide[..N].copy_from_slice(&row);
-            }
-        }
+    for (seg, cols) in traj.segments.iter().zip(jacobians.iter()).rev() {
         let n = seg.grid_index;
         for f in 0..4 {
             let mut grad = [0.0f64; W];
@@ -171,12 +159,95 @@ fn sweep<const N: usize, const W: usize>(
             }
         }
     }
+    let (_, vehicle) = dual_vehicle::<N>(cfg, design, slots);
     g.cost_design = design_grad[0];
     g.cost_design[0] += vehicle.entry_mass_kg.eps[SLOT_CONE];
     if let Some(i) = slots.diameter {
         g.cost_design[1] += vehicle.entry_mass_kg.eps[i];
     }
     g.psi_design.copy_from_slice(&design_grad[1..]);
+}
+
+/// Widest Jacobian row (the coupled problem's `W`).
+const W_MAX: usize = 10;
+
+/// Steps below which the Jacobians are not worth a second thread (the glide
+/// baseline flies ~1900, the coupled one ~7500 at its 0.025 s step).
+const PARALLEL_MIN_STEPS: usize = 1000;
+
+/// Threads that share the step Jacobians, about 60 % of a Hessian-vector
+/// product's time: each step's Jacobian depends only on the trajectory, so
+/// the steps split into contiguous chunks with the same arithmetic and the
+/// gradients are bit-identical whatever the count. Under a busy job queue
+/// the threads of two workers share the cores; a lone solve gets both.
+fn sweep_threads() -> usize {
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *THREADS.get_or_init(|| {
+        std::thread::available_parallelism()
+            .map_or(1, |n| n.get())
+            .min(4)
+    })
+}
+
+/// Every step's Jacobian into `out` (rows padded to `W_MAX`).
+fn step_jacobians<const N: usize, const W: usize>(
+    cfg: &SimConfig,
+    design: &Design,
+    traj: &Trajectory,
+    slots: Slots,
+    threads: usize,
+    out: &mut Vec<[[f64; W_MAX]; 5]>,
+) {
+    out.clear();
+    out.resize(traj.segments.len(), [[0.0; W_MAX]; 5]);
+    if threads < 2 || out.len() < PARALLEL_MIN_STEPS {
+        jacobian_chunk::<N, W>(cfg, design, traj, slots, 0, out);
+        return;
+    }
+    let chunk = out.len().div_ceil(threads);
+    std::thread::scope(|scope| {
+        let mut chunks = out.chunks_mut(chunk).enumerate();
+        let first = chunks.next();
+        for (i, part) in chunks {
+            scope.spawn(move || jacobian_chunk::<N, W>(cfg, design, traj, slots, i * chunk, part));
+        }
+        if let Some((_, part)) = first {
+            jacobian_chunk::<N, W>(cfg, design, traj, slots, 0, part);
+        }
+    });
+}
+
+/// The Jacobians of steps `start..start + out.len()`.
+fn jacobian_chunk<const N: usize, const W: usize>(
+    cfg: &SimConfig,
+    design: &Design,
+    traj: &Trajectory,
+    slots: Slots,
+    start: usize,
+    out: &mut [[[f64; W_MAX]; 5]],
+) {
+    let (cone, vehicle) = dual_vehicle::<N>(cfg, design, slots);
+    let mut env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
+    let (cone_w, vehicle_w) = dual_vehicle::<W>(cfg, design, slots);
+    let mut env_w = Environment::new(&vehicle_w, cone_w, &cfg.wind, &cfg.bounds);
+    let h = cfg.step_s;
+    for (i, cols) in out.iter_mut().enumerate() {
+        let k = start + i;
+        let seg = &traj.segments[k];
+        if seg.is_final || seg.starts_at_switch || seg.ends_at_switch {
+            cfg.set_q_terms(&mut env_w, seg.grid_index);
+            let wide = step_jacobian(traj, k, seg, h, &env_w, &cfg.entry, slots);
+            for (row, src) in cols.iter_mut().zip(wide) {
+                row[..W].copy_from_slice(&src);
+            }
+        } else {
+            cfg.set_q_terms(&mut env, seg.grid_index);
+            let narrow = step_jacobian(traj, k, seg, h, &env, &cfg.entry, slots);
+            for (row, src) in cols.iter_mut().zip(narrow) {
+                row[..N].copy_from_slice(&src);
+            }
+        }
+    }
 }
 
 /// A state whose four components are the first four independent variables.
@@ -332,4 +403,51 @@ pub fn constraint_partials(x: &State<f64>, entry: &[f64; 4]) -> [[f64; 4]; 3] {
     type P = Dual<4>;
     let xd: State<P> = dual_state(x);
     terminal_constraints(&xd, entry).map(|p| p.eps)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::Case;
+    use crate::simulator::{AlphaSchedule, ControlLaw, QMultipliers, simulate};
+
+    /// The Jacobians shared between threads are the ones one thread computes,
+    /// bit for bit, on a trajectory long enough to be split: the coupled
+    /// Qmax 600 case at its own step under an augmented Lagrangian, its
+    /// switch and cutoff steps included.
+    #[test]
+    fn step_jacobians_do_not_depend_on_the_thread_count() {
+        let text = include_str!("../examples/glide_parachute_qmax600.json");
+        let case = Case::from_json(text).expect("valid example");
+        let mut cfg = SimConfig::from_case(&case);
+        cfg.q_multipliers = Some(QMultipliers {
+            rho: 2e-3,
+            rounding_pa: 0.25,
+            glide: vec![1e-3; 10_000],
+            parachute: Vec::new(),
+        });
+        let design = Design {
+            cone_half_angle_rad: 21f64.to_radians(),
+            parachute_diameter_m: 15.0,
+            switch_s: 23.3,
+        };
+        let alpha = AlphaSchedule {
+            points: vec![(-150.0, 35f64.to_radians()), (0.0, 15f64.to_radians())],
+        };
+        let traj = simulate(&cfg, &design, ControlLaw::Alpha(&alpha)).expect("flies");
+        assert!(traj.segments.len() > 2 * PARALLEL_MIN_STEPS);
+        let jacobians = |threads: usize| {
+            let mut out = Vec::new();
+            step_jacobians::<8, 10>(&cfg, &design, &traj, COUPLED_SLOTS, threads, &mut out);
+            out
+        };
+        let one = jacobians(1);
+        for threads in [2, 3] {
+            assert!(
+                one == jacobians(threads),
+                "{threads} threads differ from one"
+            );
+        }
+        assert!(one.iter().all(|j| j[0][0] != 0.0));
+    }
 }

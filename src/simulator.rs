@@ -603,14 +603,16 @@ fn implied_pitch(
     h: f64,
     wind: &Wind,
 ) -> PitchHistory {
+    // The state at grid time s: the first node at or past it. Nodes and grid
+    // times both increase, so one forward walk finds them all.
+    let last = traj.s.len() - 1;
+    let mut k = 0;
     let theta = (0..nodes)
         .map(|n| {
             let s = n as f64 * h;
-            // The state at grid time s: nodes are increasing in s.
-            let k = traj
-                .s
-                .partition_point(|&sk| sk < s - 1e-9 * h)
-                .min(traj.s.len() - 1);
+            while k < last && traj.s[k] < s - 1e-9 * h {
+                k += 1;
+            }
             let gamma = flight_path_angle_rad(&traj.x[k], wind);
             alpha_at_s(s) + gamma
         })

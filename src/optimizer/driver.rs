@@ -163,7 +163,11 @@ fn next_iter(
             state.gamma,
             stalled(&state.objectives, prob.settings),
             cost.distance_to_minimum(),
-            path_bounds::round_resolution_kg(prob.settings.stall_cost_kg, state.cur.traj.penalty()),
+            path_bounds::round_resolution_kg(
+                prob.settings.stall_cost_kg,
+                state.cur.traj.penalty(),
+                path_bounds::update_change_kg(&prob.cfg, &state.cur.traj),
+            ),
         )
     {
         return end_inner_round(prob, state, q, cost);

@@ -42,14 +42,43 @@ const STALL_FRACTION: f64 = 0.02;
 const PENALTY_RESOLUTION: f64 = 1e-6;
 
 /// How near its minimum (kg) a round's Newton step must see before the round
-/// ends: the solver's `stall_cost_kg`, or a millionth of the AL term when
-/// that is larger. Under a bound far from met the term is thousands of kg
+/// ends: the solver's `stall_cost_kg`, a millionth of the AL term, or a
+/// hundredth of what the coming update moves, whichever is largest. Under a bound far from met the term is thousands of kg
 /// and the next update moves the objective by far more than 1e-5 kg: chasing
 /// that cost the unreachable glide Qmax 300 six CG solves at the 60-product
 /// cap, each predicting gains of 1e-5 kg or less. Near a met bound the term
 /// is small and `stall_cost_kg` rules.
-pub fn round_resolution_kg(stall_cost_kg: f64, penalty_kg: f64) -> f64 {
-    stall_cost_kg.max(PENALTY_RESOLUTION * penalty_kg)
+pub fn round_resolution_kg(stall_cost_kg: f64, penalty_kg: f64, update_change_kg: f64) -> f64 {
+    stall_cost_kg
+        .max(PENALTY_RESOLUTION * penalty_kg)
+        .max(UPDATE_RESOLUTION * update_change_kg)
+}
+
+/// A round resolves its minimum to this share of what the coming update
+/// moves (docs/algorithm.md §9): coupled Qmax 400 in 110 iterations, 21 s,
+/// instead of 147, 47 s (release build), the same mass; 1e-1 stalled it.
+const UPDATE_RESOLUTION: f64 = 1e-2;
+
+/// How much the coming multiplier update moves the objective (kg), to first
+/// order: the AL term's slope in `lambda` is `(lambda_new - lambda) / rho`
+/// per second, so the update moves it by the integral of `dlambda^2 / rho`.
+pub fn update_change_kg(cfg: &SimConfig, traj: &Trajectory) -> f64 {
+    let Some(m) = &cfg.q_multipliers else {
+        return 0.0;
+    };
+    let (glide, parachute) = updated_multipliers(&cfg.bounds, m, traj, &cfg.wind);
+    let at = |v: &[f64], n: usize| v.get(n).copied().unwrap_or(0.0);
+    traj.segments
+        .iter()
+        .map(|seg| {
+            let n = seg.grid_index;
+            let d = match seg.phase {
+                Phase::Glide => at(&glide, n) - at(&m.glide, n),
+                Phase::Parachute => at(&parachute, n) - at(&m.parachute, n),
+            };
+            d * d / m.rho * seg.h
+        })
+        .sum()
 }
 
 /// What an update found.
@@ -320,11 +349,46 @@ mod tests {
     #[test]
     fn the_round_resolution_follows_a_large_al_term_only() {
         // A met or nearly met bound: the solver's own resolution.
-        assert_eq!(round_resolution_kg(1e-5, 0.0), 1e-5);
-        assert_eq!(round_resolution_kg(1e-5, 2.0), 1e-5);
+        assert_eq!(round_resolution_kg(1e-5, 0.0, 0.0), 1e-5);
+        assert_eq!(round_resolution_kg(1e-5, 2.0, 0.0), 1e-5);
         // An unreachable one (glide Qmax 300: an AL term of ~3.5e4 kg).
-        let r = round_resolution_kg(1e-5, 3.5e4);
+        let r = round_resolution_kg(1e-5, 3.5e4, 0.0);
         assert!((r - 0.035).abs() < 1e-12, "{r}");
+    }
+
+    /// From zero multipliers the update is exact to first order: the AL
+    /// term is linear in lambda where the bound is violated, so re-flying the
+    /// same controls under the new multipliers moves the objective by
+    /// `update_change_kg` (up to the hinge's rounding and the two-node slope).
+    #[test]
+    fn the_update_change_is_what_the_update_moves() {
+        let case = glide_under(300.0);
+        let settings = Settings::from_case(&case);
+        let mut prob = Problem::new(&case, &settings);
+        let mut q = QBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
+        let first = crate::optimizer::guess::first_iterate(&prob, None).expect("first guess flies");
+        let predicted = update_change_kg(&prob.cfg, &first.traj);
+        assert!(predicted > 1.0, "{predicted}");
+        assert_eq!(q.update(&mut prob.cfg, &first.traj), Verdict::Updated);
+        let again = prob
+            .fly(first.design, first.control.clone())
+            .expect("the same controls fly");
+        let moved = again.traj.penalty() - first.traj.penalty();
+        assert!(
+            (moved - predicted).abs() < 0.01 * predicted,
+            "moved {moved} kg, predicted {predicted} kg"
+        );
+        // A bound nowhere reached leaves zero multipliers at zero: no move.
+        let mut loose = SimConfig::from_case(&glide_under(1e5));
+        QBoundLoop::start(&mut loose, settings.gamma_tolerance).expect("a bound");
+        assert_eq!(update_change_kg(&loose, &first.traj), 0.0);
+    }
+
+    #[test]
+    fn the_round_resolution_follows_a_large_update_only() {
+        assert_eq!(round_resolution_kg(1e-5, 0.0, 1e-4), 1e-5);
+        let r = round_resolution_kg(1e-5, 0.0, 2.0);
+        assert!((r - 0.02).abs() < 1e-15, "{r}");
     }
 
     #[test]
