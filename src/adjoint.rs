@@ -10,6 +10,8 @@
 //! thesis' lambda / Lambda equations, with the same terminal conditions,
 //! applied step by step.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use crate::case::Problem;
 use crate::dual::{Dual, Scalar};
 use crate::dynamics::{
@@ -178,15 +180,27 @@ const PARALLEL_MIN_STEPS: usize = 1000;
 /// Threads that share the step Jacobians, about 60 % of a Hessian-vector
 /// product's time: each step's Jacobian depends only on the trajectory, so
 /// the steps split into contiguous chunks with the same arithmetic and the
-/// gradients are bit-identical whatever the count. Under a busy job queue
-/// the threads of two workers share the cores; a lone solve gets both.
+/// gradients are bit-identical whatever the count. 0 (the default): every
+/// core, at most [`MAX_SWEEP_THREADS`]; see [`set_sweep_threads`].
+static SWEEP_THREADS: AtomicUsize = AtomicUsize::new(0);
+pub const MAX_SWEEP_THREADS: usize = 4;
+
+/// Threads each backward sweep may use from now on (0: every core, at most
+/// [`MAX_SWEEP_THREADS`]). For a process that runs several solves at once:
+/// the split costs ~25 % more CPU in all (coupled Qmax 1000: 12.0 s of CPU
+/// for 8.9 s of wall time, against ~9.6 s of both on one thread; two at once
+/// took 12.2 s each), which only a lone solve gets back in wall time.
+pub fn set_sweep_threads(threads: usize) {
+    SWEEP_THREADS.store(threads, Ordering::Relaxed);
+}
+
 fn sweep_threads() -> usize {
-    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    *THREADS.get_or_init(|| {
-        std::thread::available_parallelism()
+    match SWEEP_THREADS.load(Ordering::Relaxed) {
+        0 => std::thread::available_parallelism()
             .map_or(1, |n| n.get())
-            .min(4)
-    })
+            .min(MAX_SWEEP_THREADS),
+        n => n,
+    }
 }
 
 /// Every step's Jacobian into `out` (rows padded to `W_MAX`).
@@ -198,7 +212,7 @@ fn step_jacobians<const N: usize, const W: usize>(
     threads: usize,
     out: &mut Vec<[[f64; W_MAX]; 5]>,
 ) {
-    out.clear();
+    // Every entry a step uses is written below: no clearing pass.
     out.resize(traj.segments.len(), [[0.0; W_MAX]; 5]);
     if threads < 2 || out.len() < PARALLEL_MIN_STEPS {
         jacobian_chunk::<N, W>(cfg, design, traj, slots, 0, out);
@@ -245,6 +259,7 @@ fn jacobian_chunk<const N: usize, const W: usize>(
             let narrow = step_jacobian(traj, k, seg, h, &env, &cfg.entry, slots);
             for (row, src) in cols.iter_mut().zip(narrow) {
                 row[..N].copy_from_slice(&src);
+                row[N..W].fill(0.0);
             }
         }
     }
@@ -449,5 +464,14 @@ mod tests {
             );
         }
         assert!(one.iter().all(|j| j[0][0] != 0.0));
+    }
+
+    #[test]
+    fn the_sweep_thread_count_is_set_or_every_core() {
+        set_sweep_threads(1);
+        assert_eq!(sweep_threads(), 1);
+        set_sweep_threads(0);
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        assert_eq!(sweep_threads(), cores.min(MAX_SWEEP_THREADS));
     }
 }

@@ -42,8 +42,21 @@ impl Case {
         Ok(case)
     }
 
-    /// Every rule of docs/cases.md that types alone cannot express.
+    /// Every rule of docs/cases.md that types alone cannot express, section by section.
     pub fn validate(&self) -> Result<(), CaseError> {
+        self.validate_states()?;
+        self.validate_vehicle()?;
+        self.validate_design()?;
+        self.validate_control()?;
+        self.validate_wind()?;
+        self.validate_constraints()?;
+        self.validate_solver()?;
+        self.validate_warm_start()?;
+        Ok(())
+    }
+
+    /// The boundary states: finite, inside the models' ranges, the landing below and less energetic than the entry.
+    fn validate_states(&self) -> Result<(), CaseError> {
         for (prefix, s) in [("landing", &self.landing), ("entry", &self.entry)] {
             for (name, v) in [
                 ("x_m", s.x_m),
@@ -95,7 +108,11 @@ impl Case {
                 "the entry energy (v^2 + 2 g0 y) must exceed the landing energy: the energy cutoff is never reached",
             ));
         }
+        Ok(())
+    }
 
+    /// The vehicle's masses and volume: positive and below their limits.
+    fn validate_vehicle(&self) -> Result<(), CaseError> {
         let v = &self.vehicle;
         for (name, val, max, unit) in [
             ("vehicle.volume_m3", v.volume_m3, MAX_VOLUME_M3, "m^3"),
@@ -120,7 +137,11 @@ impl Case {
         ] {
             positive_at_most(name, val, max, unit)?;
         }
+        Ok(())
+    }
 
+    /// The first design guess and the names it may fix.
+    fn validate_design(&self) -> Result<(), CaseError> {
         let d = &self.design;
         finite("design.cone_half_angle_deg", d.cone_half_angle_deg)?;
         if !(d.cone_half_angle_deg > 0.0 && d.cone_half_angle_deg < 90.0) {
@@ -167,7 +188,11 @@ impl Case {
                 ));
             }
         }
+        Ok(())
+    }
 
+    /// The first pitch guess: `[t_s, alpha_deg]` pairs, strictly increasing in time.
+    fn validate_control(&self) -> Result<(), CaseError> {
         if let Some(c) = &self.control {
             if c.alpha_deg.is_empty() {
                 return Err(CaseError::new(
@@ -199,7 +224,11 @@ impl Case {
                 last_t = t;
             }
         }
+        Ok(())
+    }
 
+    /// The wind scale.
+    fn validate_wind(&self) -> Result<(), CaseError> {
         finite("wind.scale", self.wind.scale)?;
         if !(0.0..=MAX_WIND_SCALE).contains(&self.wind.scale) {
             return Err(CaseError::new(
@@ -207,7 +236,11 @@ impl Case {
                 format!("must lie in [0, {MAX_WIND_SCALE}]"),
             ));
         }
+        Ok(())
+    }
 
+    /// The path bounds, their weights and the alpha box.
+    fn validate_constraints(&self) -> Result<(), CaseError> {
         let c = &self.constraints;
         for (name, val) in [
             ("constraints.q_max_pa", c.q_max_pa),
@@ -234,7 +267,11 @@ impl Case {
                 "must lie in (0, 90] degrees",
             ));
         }
+        Ok(())
+    }
 
+    /// The solver settings.
+    fn validate_solver(&self) -> Result<(), CaseError> {
         let s = &self.solver;
         if let Some(h) = s.step_s {
             finite("solver.step_s", h)?;
@@ -282,6 +319,11 @@ impl Case {
                 ));
             }
         }
+        Ok(())
+    }
+
+    /// The warm start's job id.
+    fn validate_warm_start(&self) -> Result<(), CaseError> {
         if let Some(w) = &self.warm_start
             && w.job_id.trim().is_empty()
         {

@@ -271,6 +271,7 @@ impl WorkerPool {
         max_job: Duration,
         lease: LeaseConfig,
     ) -> WorkerPool {
+        optimizer::share_cores_among(n);
         let lease_task = rt.spawn(lease::run(queue.clone(), store.clone(), lease.clone()));
         let handles = (0..n.max(1))
             .map(|k| {

@@ -27,6 +27,15 @@ use crate::result::{ProgressEvent, SolveResult};
 use crate::simulator::QMultipliers;
 
 pub use driver::solve_with;
+
+/// Share the machine's cores among `solves` running at once (a worker pool,
+/// a study's parallel points): each solve's backward sweep gets
+/// `cores / solves` threads, at least one. A lone solve uses every core
+/// without this call.
+pub fn share_cores_among(solves: usize) {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    crate::adjoint::set_sweep_threads((cores / solves.max(1)).max(1));
+}
 pub use report::first_guess;
 pub use settings::{DEFAULT_ALPHA_RATE_WEIGHT, DEFAULT_MAX_ITERATIONS, Settings};
 

@@ -70,6 +70,9 @@ pub fn run(
     on_point: &(dyn Fn(&PointRow) + Sync),
 ) -> StudyReport {
     let t0 = Instant::now();
+    if !spec.chained() && matches!(spec.sweep, Sweep::Grid { .. }) {
+        crate::optimizer::share_cores_among(threads);
+    }
     let (points, threshold) = match &spec.sweep {
         Sweep::Grid { .. } if !spec.chained() => {
             (run_parallel(spec, threads, solver, on_point), None)
