@@ -54,8 +54,10 @@ fn relaxed_box_deg(problem: Problem) -> f64 {
 /// A fine-stepped case (the coupled problem) is pre-solved relaxed: without
 /// its dynamic-pressure bounds and with a tight box relaxed, at the coarse
 /// step (without Q bounds to drop, a coarser one before it) and then at its
-/// own; the case then starts from that answer. A coarse case is pre-solved
-/// only for a box tighter than [`TIGHT_BOX_DEG`].
+/// own; with Q bounds, the case itself at the coarse step takes the place
+/// of the relaxed one at its own (docs/algorithm.md §8); the case then
+/// starts from the last answer. A coarse case is pre-solved only for a box
+/// tighter than [`TIGHT_BOX_DEG`].
 pub fn start_for(
     case: &Case,
     settings: &Settings,
@@ -71,7 +73,11 @@ pub fn start_for(
     if fine {
         stages.push(at_step(&relaxed, COARSE_STEP_S));
     }
-    if relaxed != *case {
+    if fine && has_q_bounds(case) {
+        // The bounded case at the coarse step, from the unbounded answer:
+        // the fine solve then only polishes (2-4 iterations).
+        stages.push(at_step(case, COARSE_STEP_S));
+    } else if relaxed != *case {
         stages.push(relaxed);
     }
     let mut start = None;

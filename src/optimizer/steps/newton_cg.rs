@@ -1,7 +1,7 @@
 //! The default cost step: truncated Newton in a trust region on the
 //! constraint tangent space (Steihaug CG on finite-difference Hessian-vector
 //! products of the Lagrangian), plus the constraint correction, judged on
-//! the Lagrangian merit.
+//! an augmented Lagrangian merit (`J + nu.psi~ + mu/2 |psi~|^2`).
 
 use super::descent::SteepestDescent;
 use super::{Accepted, CostStep, trial_with_correction};
@@ -34,8 +34,26 @@ const MAX_FORCING: f64 = 0.1;
 /// Back-tracking of a refused step: tries and the factor each.
 const BACKTRACKS: usize = 8;
 const BACKTRACK: f64 = 0.25;
+/// The merit's price of psi as a multiple of the correction's second-order
+/// cost (`mu/2 |psi~|^2 = 2 x` that cost): the full correction's predicted
+/// gain is then at least its cost.
+const MERIT_PSI_PRICE: f64 = 4.0;
 /// Below this share of the objective, merit differences are round-off.
 const MERIT_NOISE: f64 = 1e-12;
+
+/// The constraint correction's share of the model change of a composite
+/// step of scale `a`: `a slope + a^2 curvature` (kg).
+#[derive(Debug, Default, Clone, Copy)]
+struct CorrectionModel {
+    slope: f64,
+    curvature: f64,
+}
+
+impl CorrectionModel {
+    fn change(&self, a: f64) -> f64 {
+        a * self.slope + a * a * self.curvature
+    }
+}
 
 /// Truncated Newton: the trust radius carries over between iterations.
 pub struct NewtonCg {
@@ -143,6 +161,41 @@ impl Model<'_, '_> {
         hv.iter().all(|x| x.is_finite()).then_some(hv)
     }
 
+    /// The Lagrangian model's terms of the constraint correction `c` in a
+    /// composite step `a (c + n)`: `a gL.c + a^2 (n.Hc + c.Hc / 2)`, from one
+    /// more (unprojected) Hessian product along `c`.
+    fn correction_model(&mut self, c: &[f64], n: &[f64]) -> CorrectionModel {
+        let none = CorrectionModel::default();
+        let nc = norm(c);
+        if nc == 0.0 {
+            return none;
+        }
+        let lin = &self.lin;
+        let mut lg = lin.g.clone();
+        for i in 0..3 {
+            axpy(&mut lg, lin.nu[i], &lin.a[i]);
+        }
+        let eps = HESSIAN_FD_STEP / nc;
+        let step: Vec<f64> = c.iter().map(|x| x * eps).collect();
+        let prob = self.prob;
+        let (control, design) = lin.apply(&step, &self.cur.control, &self.cur.design, &prob.free);
+        let Ok(probe) = prob.fly(design, control) else {
+            return none;
+        };
+        let grads = prob.gradients(&probe, self.ws);
+        let mut hc = lin.lagrangian_gradient_of(grads, &prob.free, &prob.tol);
+        for (h, l) in hc.iter_mut().zip(&lg) {
+            *h = (*h - l) / eps;
+        }
+        if !hc.iter().all(|x| x.is_finite()) {
+            return none;
+        }
+        CorrectionModel {
+            slope: dot(&lg, c),
+            curvature: dot(n, &hc) + 0.5 * dot(c, &hc),
+        }
+    }
+
     /// The trust-region subproblem: preconditioned Steihaug CG on the
     /// projected gradient. The preconditioner is `P M^-1 P` with `M` the
     /// identity plus the alpha-rate regulariser's (scaled) Hessian: CG meets
@@ -222,12 +275,28 @@ impl Model<'_, '_> {
         // -P g . onto_bound.
         let onto = onto_bound(&self.lin, &self.cur.control, limit);
         let snap_slope = dot(self.pull, &onto);
+        let correction = self.lin.constraint_step(1.0);
+        let cm = self.correction_model(&correction, &newton.step);
         let (prob, cur, lin, pg) = (self.prob, self.cur, &self.lin, &self.pg);
         let tol = &prob.tol;
-        let merit = |it: &Iterate| {
-            it.objective + (0..3).map(|i| lin.nu[i] * it.psi[i] / tol[i]).sum::<f64>()
+        let psi2 = |it: &Iterate| (0..3).map(|i| (it.psi[i] / tol[i]).powi(2)).sum::<f64>();
+        let psi2_cur = psi2(cur);
+        // The Lagrangian merit alone does not reward a smaller psi: near the
+        // optimum, the correction of a within-tolerance psi (~0.1 of the
+        // tolerance, as after a change of step) costs ~1e-7 kg at second
+        // order, against Newton gains of 1e-8 kg, and every trial scale was
+        // refused alike. mu prices psi at MERIT_PSI_PRICE times that cost
+        // (Byrd-Omojokun's rule: the step must buy its feasibility).
+        let mu = if psi2_cur > 0.0 {
+            MERIT_PSI_PRICE * cm.curvature.max(0.0) / psi2_cur
+        } else {
+            0.0
         };
-        let correction = lin.constraint_step(1.0);
+        let merit = |it: &Iterate| {
+            it.objective
+                + (0..3).map(|i| lin.nu[i] * it.psi[i] / tol[i]).sum::<f64>()
+                + 0.5 * mu * psi2(it)
+        };
         let step_norm = newton.length;
         let mut a = 1.0;
         for _ in 0..BACKTRACKS {
@@ -237,7 +306,9 @@ impl Model<'_, '_> {
             let mut step: Vec<f64> = correction.iter().map(|c| a * c).collect();
             axpy(&mut step, a, &newton.step);
             axpy(&mut step, a, &onto);
-            let predicted = -newton.model_change(pg, a) - a * snap_slope;
+            let feasibility = 0.5 * mu * psi2_cur * (1.0 - (1.0 - a) * (1.0 - a));
+            let predicted =
+                -newton.model_change(pg, a) - a * snap_slope - cm.change(a) + feasibility;
             if predicted <= 0.0 {
                 *refusal = Some(Refusal::NotBetter);
                 return None;
