@@ -1573,7 +1573,7 @@ components:
           $ref: '#/components/schemas/JobStatus'
         stop_reason: {type: string}
         iterations: {type: integer}
-        presolve_iterations: {type: integer, description: 'iterations of the quiet pre-solves (a tight alpha box relaxed to the thesis box of its problem, a fine-stepped case without its Q bounds, at the coarse step first) before `iterations` began; 0 from a warm start. docs/algorithm.md §8.'}
+        presolve_iterations: {type: integer, description: 'iterations of the quiet pre-solves before `iterations` began (a tight alpha box relaxed to the thesis box of its problem; a fine-stepped case first without its Q bounds at the coarse step, then, with Q bounds, bounded at the coarse step, else unbounded at its own step); 0 from a warm start. docs/algorithm.md §8.'}
         design:
           $ref: '#/components/schemas/Design'
         mass_kg:
