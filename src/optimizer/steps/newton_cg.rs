@@ -141,9 +141,19 @@ impl Model<'_, '_> {
         if nv == 0.0 {
             return Some(vec![0.0; v.len()]);
         }
-        let eps = HESSIAN_FD_STEP / nv;
         let mut v = v.to_vec();
         self.lin.project(&mut v);
+        let base = self.pg.clone();
+        let mut hv = self.gradient_difference(&v, HESSIAN_FD_STEP / nv, &base)?;
+        self.lin.project(&mut hv);
+        Some(hv)
+    }
+
+    /// `(gL(cur + eps v) - base) / eps`: the forward difference of the
+    /// Lagrangian gradient (this linearisation's metric and multipliers)
+    /// along `v`, against `base`, its value here (projected or not, as the
+    /// caller compares). `None` if the probe does not fly or is not finite.
+    fn gradient_difference(&mut self, v: &[f64], eps: f64, base: &[f64]) -> Option<Vec<f64>> {
         let step: Vec<f64> = v.iter().map(|x| x * eps).collect();
         let prob = self.prob;
         let (control, design) =
@@ -151,45 +161,27 @@ impl Model<'_, '_> {
                 .apply(&step, &self.cur.control, &self.cur.design, &prob.free);
         let probe = prob.fly(design, control).ok()?;
         let grads = prob.gradients(&probe, self.ws);
-        let mut hv = self
+        let mut d = self
             .lin
             .lagrangian_gradient_of(grads, &prob.free, &prob.tol);
-        for (h, p) in hv.iter_mut().zip(&self.pg) {
-            *h = (*h - p) / eps;
+        for (x, b) in d.iter_mut().zip(base) {
+            *x = (*x - b) / eps;
         }
-        self.lin.project(&mut hv);
-        hv.iter().all(|x| x.is_finite()).then_some(hv)
+        d.iter().all(|x| x.is_finite()).then_some(d)
     }
 
     /// The Lagrangian model's terms of the constraint correction `c` in a
     /// composite step `a (c + n)`: `a gL.c + a^2 (n.Hc + c.Hc / 2)`, from one
     /// more (unprojected) Hessian product along `c`.
     fn correction_model(&mut self, c: &[f64], n: &[f64]) -> CorrectionModel {
-        let none = CorrectionModel::default();
         let nc = norm(c);
         if nc == 0.0 {
-            return none;
+            return CorrectionModel::default();
         }
-        let lin = &self.lin;
-        let mut lg = lin.g.clone();
-        for i in 0..3 {
-            axpy(&mut lg, lin.nu[i], &lin.a[i]);
-        }
-        let eps = HESSIAN_FD_STEP / nc;
-        let step: Vec<f64> = c.iter().map(|x| x * eps).collect();
-        let prob = self.prob;
-        let (control, design) = lin.apply(&step, &self.cur.control, &self.cur.design, &prob.free);
-        let Ok(probe) = prob.fly(design, control) else {
-            return none;
+        let lg = self.lin.lagrangian_gradient_with(&self.lin);
+        let Some(hc) = self.gradient_difference(c, HESSIAN_FD_STEP / nc, &lg) else {
+            return CorrectionModel::default();
         };
-        let grads = prob.gradients(&probe, self.ws);
-        let mut hc = lin.lagrangian_gradient_of(grads, &prob.free, &prob.tol);
-        for (h, l) in hc.iter_mut().zip(&lg) {
-            *h = (*h - l) / eps;
-        }
-        if !hc.iter().all(|x| x.is_finite()) {
-            return none;
-        }
         CorrectionModel {
             slope: dot(&lg, c),
             curvature: dot(n, &hc) + 0.5 * dot(c, &hc),
