@@ -1788,7 +1788,18 @@ components:
         start:
           type: string
           enum: [guess, warm]
-          description: Threshold studies only.
+          description: >-
+            Threshold studies: how the point started. A chained grid point
+            retried from the guess: which of its two attempts the row
+            reports (`job_id` is that attempt's job).
+        retry_job_id:
+          type: string
+          description: >-
+            A chained grid point that did not end `converged` from its
+            predecessor's answer is solved once more from the case's own
+            guess; this is that job (same `study_index`). The row reports
+            the better attempt: `converged` over any other status, a success
+            over a failure, then the lighter.
     Threshold:
       type: [object, 'null']
       description: Threshold studies only; the outcome so far, final once `finished` is true.

@@ -176,14 +176,14 @@ fn profile_name(p: WindProfile) -> &'static str {
 
 /// Tables 6-7 to 6-9: the largest tail wind reached by continuation (the
 /// library's threshold search, `edlopt::study::threshold`, as a threshold
-/// study runs it): 5 % steps, halved on failure down to 1 %.
+/// study runs it): 5 % steps, halved on failure down to 0.25 %.
 fn tail_winds() {
     println!("\n## Tail winds by continuation (thesis Tables 6-7 to 6-9)\n");
     println!(
         "Each run warm-starts from the previous converged one, from the no-wind optimum. The scale steps by 5 %; when a run"
     );
     println!(
-        "does not converge the step halves (1 % at least) and doubles back after a success; the loop stops when a 1 % step\nfails even from the built-in guess (that run's status is shown). This is `edlopt::study::threshold`, the search a\nthreshold study runs (`docs/studies.md`, `examples/study_tail_*.json`)."
+        "does not converge the step halves (0.25 % at least) and doubles back after a success; the loop stops when a 0.25 % step\nfails even from the built-in guess (that run's status is shown). This is `edlopt::study::threshold`, the search a\nthreshold study runs (`docs/studies.md`, `examples/study_tail_*.json`)."
     );
     println!();
     println!(
@@ -201,7 +201,7 @@ fn tail_winds() {
             path: "wind.scale".into(),
             start: 0.0,
             step: 0.05,
-            min_step: 0.01,
+            min_step: 0.0025,
             max: 1.0,
         };
         // Successful results by attempt index (the warm starts), stop reasons of every attempt.

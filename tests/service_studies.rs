@@ -244,7 +244,7 @@ async fn a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one(backend
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id"
+        "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id,start,retry_job_id"
     );
     assert_eq!(lines.len(), 13);
     assert!(lines[6].starts_with("5,500,0.25,"), "{}", lines[6]);
@@ -299,7 +299,11 @@ async fn a_chained_grid_warm_starts_each_point_from_its_predecessor(backend: Bac
         let j = job(&c, &s, points[k]["job_id"].as_str().unwrap()).await;
         let prev = points[k - 1]["status"].as_str().unwrap();
         let warm = &j["case"]["warm_start"]["job_id"];
-        if matches!(prev, "converged" | "stalled") {
+        if points[k]["start"] == "guess" {
+            // A retry from the guess was kept (the next test looks closer).
+            assert!(warm.is_null(), "point {k}: {j}");
+            assert_eq!(points[k]["retry_job_id"], points[k]["job_id"]);
+        } else if matches!(prev, "converged" | "stalled") {
             assert_eq!(warm, &points[k - 1]["job_id"], "point {k}: {j}");
         } else {
             assert!(
@@ -327,6 +331,83 @@ async fn a_chained_grid_warm_starts_each_point_from_its_predecessor(backend: Bac
         );
         last_end = rfc3339_s(j["finished_at"].as_str().unwrap());
     }
+}
+
+/// A chained point that does not converge from its predecessor's answer is
+/// solved once more from the guess, and its row reports the better attempt.
+/// Glide, coarse step: `solver.max_iterations` 3 after 200, so the two last
+/// points cannot converge in their warm attempt.
+async fn a_chained_point_short_of_converged_is_retried_from_the_guess(backend: Backend) {
+    let dir = tempfile::tempdir().unwrap();
+    let s = Server::start(&backend.db(dir.path(), "s.db").await, 2);
+    let c = client();
+    let body = json!({
+        "name": "chain with retries",
+        "base_case": glide(200),
+        "sweep": {"kind": "grid", "warm_start": "chain", "parameters": [
+            {"path": "solver.max_iterations", "values": [200, 3]},
+            {"path": "constraints.q_max_pa", "values": [100000, 450]}
+        ]}
+    });
+    let id = create(&c, &s, &body).await;
+    let v = wait_study(&c, &s, &id).await;
+    assert_eq!(v["status"], "finished", "{v}");
+    let points = v["points"].as_array().unwrap();
+    let (_, jobs) = get_json(&c, &s.url(&format!("/v1/jobs?study_id={id}&limit=100"))).await;
+    let jobs = jobs["jobs"].as_array().unwrap();
+    let rank = |st: &str| match st {
+        "converged" => 2,
+        "stalled" => 1,
+        _ => 0,
+    };
+    let mut retried = 0;
+    let mut own_jobs = Vec::new();
+    for (k, p) in points.iter().enumerate() {
+        let of_point: Vec<&Value> = jobs
+            .iter()
+            .filter(|j| j["study_index"] == k as u64)
+            .collect();
+        let first = of_point
+            .iter()
+            .find(|j| Some(j["id"].as_str()) != Some(p["retry_job_id"].as_str()))
+            .expect("the point's own job");
+        let first = job(&c, &s, first["id"].as_str().unwrap()).await;
+        own_jobs.push(first.clone());
+        let warm_started = first["case"]["warm_start"]["job_id"].is_string();
+        if !warm_started || first["status"] == "converged" {
+            assert_eq!(of_point.len(), 1, "point {k} needs no retry: {p}");
+            assert!(p["retry_job_id"].is_null() && p["start"].is_null(), "{p}");
+            continue;
+        }
+        retried += 1;
+        assert_eq!(of_point.len(), 2, "point {k}: one warm attempt, one retry");
+        let retry = job(&c, &s, p["retry_job_id"].as_str().expect("a retry")).await;
+        assert!(retry["case"]["warm_start"].is_null(), "{retry}");
+        assert_eq!(retry["study_index"], k as u64);
+        let (kept, other) = match p["start"].as_str() {
+            Some("guess") => (&retry, &first),
+            Some("warm") => (&first, &retry),
+            s => panic!("a retried point says which attempt it reports: {s:?}"),
+        };
+        assert_eq!(p["job_id"], kept["id"], "{p}");
+        assert_eq!(p["status"], kept["status"], "{p}");
+        let (ks, os) = (
+            kept["status"].as_str().unwrap(),
+            other["status"].as_str().unwrap(),
+        );
+        assert!(rank(ks) >= rank(os), "kept {ks} over {os}");
+        if rank(ks) == rank(os) && rank(ks) > 0 {
+            let mass = |j: &Value| j["mass_kg"].as_f64().unwrap();
+            assert!(mass(kept) <= mass(other) + 1e-9, "the lighter is kept");
+        }
+    }
+    // Points 2 and 3 start warm with 3 iterations: they cannot converge.
+    assert_eq!(retried, 2, "{v}");
+    // The chain went on from the retried point 2's kept job.
+    assert_eq!(
+        own_jobs[3]["case"]["warm_start"]["job_id"],
+        points[2]["job_id"]
+    );
 }
 
 async fn a_threshold_study_finds_the_largest_tail_wind_by_continuation(backend: Backend) {
@@ -438,6 +519,7 @@ both_backends!(
     bad_studies_are_refused_naming_the_field_and_nothing_is_queued,
     a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one,
     a_chained_grid_warm_starts_each_point_from_its_predecessor,
+    a_chained_point_short_of_converged_is_retried_from_the_guess,
     a_threshold_study_finds_the_largest_tail_wind_by_continuation,
     cancel_stops_queued_and_running_points_and_keeps_finished_ones,
 );

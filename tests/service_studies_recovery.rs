@@ -1,6 +1,7 @@
 //! Studies survive a crash (issue 14): SIGKILL the server mid-study, restart
 //! it on the same database; the study finishes with every point run once to
-//! a final status, and a threshold search continues from its stored points.
+//! a final status (a chained point's retry from the guess included), and a
+//! threshold search continues from its stored points.
 
 mod common;
 
@@ -75,17 +76,29 @@ async fn a_killed_server_finishes_the_study_running_every_point_once() {
         assert!(is_terminal(p["status"].as_str().unwrap()), "{p}");
         assert_ne!(p["status"], "failed", "{p}");
     }
-    // One job per point, no more: the interrupted one re-ran (attempt 2), the others once.
+    // One job per point (and per retry from the guess of a chained point
+    // that did not converge warm), no more: the interrupted one re-ran
+    // (attempt 2), the others once.
     let jobs = study_jobs(&c, &s, &id).await;
-    assert_eq!(jobs.len(), 3, "{jobs:?}");
+    let retries: Vec<&str> = points
+        .iter()
+        .filter_map(|p| p["retry_job_id"].as_str())
+        .collect();
+    assert_eq!(jobs.len(), 3 + retries.len(), "{jobs:?}");
     let ids: HashSet<&str> = jobs.iter().map(|j| j["id"].as_str().unwrap()).collect();
     for p in points {
         assert!(ids.contains(p["job_id"].as_str().unwrap()));
     }
+    for r in &retries {
+        assert!(ids.contains(r));
+        assert_eq!(job(&c, &s, r).await["attempts"], 1);
+    }
     assert_eq!(points[0]["job_id"], first.as_str());
     for (k, p) in points.iter().enumerate() {
         let j = job(&c, &s, p["job_id"].as_str().unwrap()).await;
-        assert_eq!(j["attempts"], if k == 0 { 2 } else { 1 }, "{j}");
+        let own = p["start"] != "guess";
+        let expected = if k == 0 && own { 2 } else { 1 };
+        assert_eq!(j["attempts"], expected, "{j}");
     }
     // The stream tells it once: three point events, then finished and done.
     let mut stream = {
@@ -106,6 +119,77 @@ async fn a_killed_server_finishes_the_study_running_every_point_once() {
     let evs = collect_until_done(&mut stream, T).await;
     assert_eq!(evs.iter().filter(|e| e.event == "point").count(), 3);
     assert_strictly_increasing(&common::ids(&evs));
+}
+
+/// A chained point's retry from the guess (it did not converge warm) that is
+/// running when the server dies re-runs once after the restart, and the
+/// point is reported once.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_killed_retry_of_a_chained_point_runs_again_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("retry.db");
+    let c = client();
+    let s = Server::start(&db, 1);
+    // Point 0 converges; point 1 (gamma tolerance 1e-300) cannot, so its
+    // warm attempt is retried from the guess, and the crash hits the retry.
+    let mut base: Value =
+        serde_json::from_str(include_str!("../examples/glide_baseline.json")).unwrap();
+    base["solver"] = json!({"max_iterations": 60, "step_s": 0.1,
+                            "stall_cost_kg": 1e-300, "stall_iterations": 1000000});
+    let body = json!({
+        "name": "retried",
+        "base_case": base,
+        "sweep": {"kind": "grid", "warm_start": "chain", "parameters": [
+            {"path": "solver.gamma_tolerance", "values": [1e-6, 1e-300]}
+        ]}
+    });
+    let id = create(&c, &s, &body).await;
+    let retry = poll(T, "point 1's retry", || async {
+        study(&c, &s, &id).await["points"][1]["retry_job_id"]
+            .as_str()
+            .map(str::to_string)
+    })
+    .await;
+    wait_iterations(&c, &s, &retry, 3, T).await;
+    s.kill();
+
+    let s = Server::start(&db, 1);
+    let v = wait_study(&c, &s, &id).await;
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points[1]["retry_job_id"], retry.as_str(), "{v}");
+    assert!(matches!(
+        points[1]["start"].as_str(),
+        Some("warm" | "guess")
+    ));
+    // Two points, one retry: three jobs, the retry on its second attempt.
+    let jobs = study_jobs(&c, &s, &id).await;
+    assert_eq!(jobs.len(), 3, "{jobs:?}");
+    assert_eq!(job(&c, &s, &retry).await["attempts"], 2);
+    let first_of_1 = jobs
+        .iter()
+        .find(|j| j["study_index"] == 1 && j["id"] != retry.as_str())
+        .unwrap();
+    assert_eq!(
+        job(&c, &s, first_of_1["id"].as_str().unwrap()).await["attempts"],
+        1
+    );
+    let mut stream = {
+        use eventsource_stream::Eventsource;
+        use futures::StreamExt;
+        let resp = stream_client()
+            .get(s.url(&format!("/v1/studies/{id}/events")))
+            .send()
+            .await
+            .unwrap();
+        Box::pin(
+            resp.bytes_stream()
+                .eventsource()
+                .take_while(|r| futures::future::ready(r.is_ok()))
+                .filter_map(|r| futures::future::ready(r.ok())),
+        )
+    };
+    let evs = collect_until_done(&mut stream, T).await;
+    assert_eq!(evs.iter().filter(|e| e.event == "point").count(), 2);
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

@@ -48,16 +48,26 @@ fn a_grid_study_runs_in_process_and_writes_csv_and_json() {
     assert!(lines[0].starts_with("index,constraints.q_max_pa,wind.scale,status,mass_kg,"));
     assert!(lines[3].starts_with("2,450,0,"), "{}", lines[3]);
 
+    let results = dir.path().join("points");
     let o = Command::new(BIN)
         .args(["study"])
         .arg(&study)
-        .args(["--format", "json", "--threads", "2"])
+        .args(["--format", "json", "--threads", "2", "--results-dir"])
+        .arg(&results)
         .output()
         .unwrap();
     assert!(o.status.success());
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["status"], "finished");
     assert_eq!(v["points"].as_array().unwrap().len(), 4);
+    // Each point's whole result, the row's numbers and the trajectory with them.
+    for p in v["points"].as_array().unwrap() {
+        let path = results.join(format!("point-{}.json", p["index"]));
+        let r: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        assert_eq!(r["status"], p["status"]);
+        assert_eq!(r["mass_kg"]["total"], p["mass_kg"]);
+        assert!(!r["trajectory"]["t_s"].as_array().unwrap().is_empty());
+    }
     let o = Command::new(BIN)
         .args(["study"])
         .arg(&study)
@@ -106,7 +116,8 @@ fn the_shipped_study_files_are_valid() {
 
 /// The thesis' Table 6-3 as one chained study from the coupled baseline
 /// (`examples/study_table_6_3.json`: the unbounded optimum first, then
-/// Qmax 1000 / 800 / 600 / 400 Pa): each within 0.5 kg of the thesis' mass.
+/// Qmax 1000 / 800 / 600 / 400 Pa): each `converged` within 0.5 kg of the
+/// thesis' mass.
 /// Minutes of solving: `cargo test --test study_cli -- --ignored`.
 #[test]
 #[ignore = "minutes of coupled solves"]
@@ -129,10 +140,9 @@ fn table_6_3_as_one_chained_study() {
         assert_eq!(p["values"]["constraints.q_max_pa"], q);
         let m = p["mass_kg"].as_f64().unwrap();
         println!("Qmax {q}: {} {m:.2} kg (thesis {thesis})", p["status"]);
-        assert!(
-            matches!(p["status"].as_str(), Some("converged" | "stalled")),
-            "{p}"
-        );
+        // The 400 Pa point stalls from the 600 Pa answer; its retry from the
+        // guess converges and is kept (docs/studies.md).
+        assert_eq!(p["status"], "converged", "{p}");
         assert!(
             (m - thesis).abs() <= 0.5,
             "Qmax {q}: {m:.2} kg vs thesis {thesis}"

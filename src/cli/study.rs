@@ -1,6 +1,7 @@
-//! `edlopt study STUDY.json [-o OUT] [--format table|csv|json]`: a study run
-//! in-process (independent points on all cores), with a progress bar on a
-//! terminal; prints the results table.
+//! `edlopt study STUDY.json [-o OUT] [--format table|csv|json] [--results-dir DIR]`:
+//! a study run in-process (independent points on all cores), with a progress
+//! bar on a terminal; prints the results table and, on request, writes each
+//! point's whole result.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -37,6 +38,10 @@ pub struct StudyArgs {
     /// Worker threads for independent points [default: number of cores].
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Also write each point's whole result (the `edlopt solve` JSON, its
+    /// trajectory included) as `point-<index>.json` in this directory.
+    #[arg(long)]
+    pub results_dir: Option<PathBuf>,
 }
 
 fn solve_point(case: &Case, start: Option<&StartPoint>) -> SolveResult {
@@ -80,7 +85,19 @@ pub fn run(args: StudyArgs) -> Result<()> {
         b.enable_steady_tick(std::time::Duration::from_millis(200));
         b
     });
-    let on_point = |row: &PointRow| {
+    if let Some(d) = &args.results_dir {
+        std::fs::create_dir_all(d).with_context(|| format!("creating {}", d.display()))?;
+    }
+    let on_point = |row: &PointRow, result: Option<&SolveResult>| {
+        if let (Some(d), Some(r)) = (&args.results_dir, result) {
+            let path = d.join(format!("point-{}.json", row.index));
+            let written = serde_json::to_string(r)
+                .map_err(anyhow::Error::from)
+                .and_then(|text| std::fs::write(&path, text).map_err(anyhow::Error::from));
+            if let Err(e) = written {
+                eprintln!("writing {}: {e}", path.display());
+            }
+        }
         let line = format!(
             "point {} {}: {} mass {}",
             row.index,

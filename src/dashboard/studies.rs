@@ -282,6 +282,7 @@ mod tests {
             design: None,
             wall_s: None,
             start: None,
+            retry_job_id: None,
         }
     }
 

@@ -29,7 +29,9 @@ use crate::store::studies::{NewPoint, PointRecord, StudyRecord, StudyStatus};
 use crate::store::{EventKind, JobStatus, Store, StoreError};
 use crate::study::local::threshold_json;
 use crate::study::threshold::{Attempt, Next, ThresholdSearch};
-use crate::study::{DesignRow, PointRow, Start, StudySpec, Sweep, point_case};
+use crate::study::{
+    DesignRow, PointRow, Start, StudySpec, Sweep, kept_attempt, needs_retry, point_case,
+};
 use crate::team::{Action, ResourceKind};
 
 /// Safety net: reconcile at least this often.
@@ -225,9 +227,17 @@ impl Studies {
                     cancel_anywhere(&self.inner.queue, store, job_id).await?;
                 }
             }
+            if let (Some(retry_id), Some(s)) = (&p.retry_job_id, p.retry_status)
+                && !s.is_terminal()
+            {
+                store
+                    .record(ResourceKind::Job, retry_id, actor, Action::Cancel, None)
+                    .await?;
+                cancel_anywhere(&self.inner.queue, store, retry_id).await?;
+            }
         }
         // Take in what ended now, then close the study.
-        self.take_in(&st).await?;
+        self.take_in(&st, false).await?;
         store
             .set_study_status(id, StudyStatus::Cancelled, None)
             .await?;
@@ -237,7 +247,10 @@ impl Studies {
     }
 
     /// Record every point whose job has ended; returns whether any was.
-    async fn take_in(&self, st: &StudyRecord) -> Result<bool, StoreError> {
+    /// With `schedule_retries`, a chained point that did not converge from
+    /// its predecessor's answer first gets its retry from the guess, and is
+    /// recorded once that ends (docs/studies.md, "Grid").
+    async fn take_in(&self, st: &StudyRecord, schedule_retries: bool) -> Result<bool, StoreError> {
         let store = &self.inner.store;
         let mut any = false;
         for p in store.study_points(&st.id).await? {
@@ -250,7 +263,39 @@ impl Studies {
             if !status.is_terminal() {
                 continue;
             }
-            let row = self.finished_row(&p, job_id, status).await?;
+            let retried = st.spec.chained() && p.warm_start_job_id.is_some() && needs_retry(status);
+            let row = match (&p.retry_job_id, p.retry_status) {
+                (None, _) if retried && schedule_retries => {
+                    let retry_id = new_id();
+                    store.assign_retry(&st.id, p.index, &retry_id).await?;
+                    self.create_job(st, p.index, &p.values, &retry_id, None)
+                        .await?;
+                    any = true;
+                    continue;
+                }
+                // Its job is still to be created (a crash in between), or
+                // still running; a closed study reports the warm attempt.
+                (Some(_), None) if schedule_retries => continue,
+                (Some(_), None) => self.finished_row(&p, job_id, status).await?,
+                (Some(_), Some(s)) if !s.is_terminal() => continue,
+                (Some(retry_id), Some(retry_status)) => {
+                    let warm = self.finished_row(&p, job_id, status).await?;
+                    let retry = self.finished_row(&p, retry_id, retry_status).await?;
+                    let kept =
+                        kept_attempt((warm.status, warm.mass_kg), (retry.status, retry.mass_kg));
+                    let mut row = match kept {
+                        Start::Guess => PointRow {
+                            job_id: Some(retry_id.clone()),
+                            ..retry
+                        },
+                        Start::Warm => warm,
+                    };
+                    row.start = Some(kept);
+                    row.retry_job_id = Some(retry_id.clone());
+                    row
+                }
+                _ => self.finished_row(&p, job_id, status).await?,
+            };
             store.record_point(&st.id, &row).await?;
             any = true;
         }
@@ -299,18 +344,7 @@ impl Studies {
             Err(e) => {
                 // Validated at submission; a stored spec that no longer passes is a bug.
                 warn!(study_id = %st.id, index, error = %e, "point case invalid");
-                let row = PointRow {
-                    index,
-                    values: crate::study::values_json(values),
-                    job_id: None,
-                    status: JobStatus::Failed,
-                    iterations: None,
-                    mass_kg: None,
-                    max_q_pa: None,
-                    design: None,
-                    wall_s: None,
-                    start: None,
-                };
+                let row = PointRow::failed(index, values);
                 self.inner.store.record_point(&st.id, &row).await?;
                 return Ok(());
             }
@@ -333,7 +367,7 @@ impl Studies {
         let Some(st) = store.study(id).await? else {
             return Ok(());
         };
-        let mut changed = self.take_in(&st).await?;
+        let mut changed = self.take_in(&st, !st.status.is_terminal()).await?;
         if st.status.is_terminal() {
             if changed {
                 self.changed(id);
@@ -352,6 +386,12 @@ impl Studies {
                     p.warm_start_job_id.as_deref(),
                 )
                 .await?;
+                changed = true;
+            }
+            if let (Some(retry_id), None, false) = (&p.retry_job_id, &p.retry_status, p.is_final())
+            {
+                self.create_job(&st, p.index, &p.values, retry_id, None)
+                    .await?;
                 changed = true;
             }
         }
@@ -374,7 +414,7 @@ impl Studies {
                         let prev = pos.checked_sub(1).map(|i| &points[i]);
                         let warm = prev
                             .filter(|p| p.status().is_success())
-                            .and_then(|p| p.job_id.clone());
+                            .and_then(|p| p.kept_job_id().map(str::to_string));
                         let job_id = new_id();
                         store
                             .assign_point(id, points[pos].index, &job_id, warm.as_deref())

@@ -105,6 +105,8 @@ pub struct QBoundLoop {
     pub updates: u32,
     /// Iterations since the last update.
     pub inner_iterations: u32,
+    /// Whether the round being judged ended on its iteration budget.
+    budget_spent: bool,
 }
 
 impl QBoundLoop {
@@ -129,6 +131,7 @@ impl QBoundLoop {
             lowest_peak_q_pa: f64::INFINITY,
             updates: 0,
             inner_iterations: 0,
+            budget_spent: false,
         })
     }
 
@@ -186,6 +189,7 @@ impl QBoundLoop {
             updates = self.updates,
             "q bound round ended"
         );
+        self.budget_spent = self.inner_iterations >= INNER_ITERATIONS;
         self.inner_iterations = 0;
         self.lowest_peak_q_pa = self.lowest_peak_q_pa.min(peak_q_pa(cfg, traj));
         if Self::met(cfg, traj) {
@@ -204,6 +208,16 @@ impl QBoundLoop {
             }
         } else {
             self.stalled_updates = 0;
+        }
+        // A first-order multiplier estimate needs a minimiser: a round its
+        // budget stopped short of one, far outside the bound, raises rho
+        // instead.
+        let cut_short = self.budget_spent && excess > tol && m.rho < RHO_MAX;
+        if cut_short {
+            m.rho = (m.rho * RHO_GROWTH).min(RHO_MAX);
+            self.last_excess_pa = excess;
+            self.updates += 1;
+            return Verdict::Updated;
         }
         let (glide, parachute) = updated_multipliers(&cfg.bounds, m, traj, &cfg.wind);
         m.glide = glide;
@@ -344,6 +358,34 @@ mod tests {
             panic!("three updates without progress are the verdict");
         };
         assert!((lowest_peak_q_pa - (300.0 + excess_pa(&prob.cfg, &traj))).abs() < 1e-9);
+    }
+
+    /// A round its budget stopped far outside the bound is no minimiser:
+    /// its first-order multipliers would be far too large (coupled Qmax 400
+    /// from the unbounded answer: 247 Pa over after 25 iterations, the next
+    /// round 9 Pa under, four more updates to walk them back). It raises rho
+    /// instead; a round that ended on its tolerance updates them.
+    #[test]
+    fn a_round_cut_short_by_its_budget_raises_rho_and_keeps_the_multipliers() {
+        let case = glide_under(300.0);
+        let settings = Settings::from_case(&case);
+        let mut prob = Problem::new(&case, &settings);
+        let mut q = QBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
+        let traj = crate::optimizer::guess::first_iterate(&prob, None)
+            .expect("first guess flies")
+            .traj;
+        assert!(excess_pa(&prob.cfg, &traj) > 10.0);
+        let m = |cfg: &SimConfig| cfg.q_multipliers.clone().unwrap();
+
+        q.inner_iterations = INNER_ITERATIONS;
+        assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
+        assert_eq!(m(&prob.cfg).rho, RHO_INITIAL * RHO_GROWTH);
+        assert_eq!(multiplier_max(&m(&prob.cfg)), (0.0, 0.0));
+        assert_eq!(q.inner_gamma, INNER_GAMMA_START);
+        assert_eq!(q.inner_iterations, 0);
+
+        assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
+        assert!(multiplier_max(&m(&prob.cfg)).0 > 0.0);
     }
 
     #[test]

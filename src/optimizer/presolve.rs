@@ -13,12 +13,21 @@ use crate::simulator::SimConfig;
 
 /// Step of the coarse pre-solve of a fine-stepped case.
 const COARSE_STEP_S: f64 = 0.05;
-/// A coarser step first, when the case has no Q bound to drop: the coupled
-/// baseline in 118 + 1 + 0 iterations at 0.1 / 0.05 / 0.025 s, 2.8 s, against
-/// 151 + 1 at 0.05 / 0.025 s, 6.1 s. Not for a bounded case: from the
-/// unbounded answer reached this way coupled Qmax 800 stalled at its optimum
-/// (62 iterations) and Qmax 600 took 125 instead of 87 (docs/validation.md).
+/// A coarser step first for the unbounded solves: the coupled baseline in
+/// 118 + 1 + 0 iterations at 0.1 / 0.05 / 0.025 s, 2.8 s, against 151 + 1 at
+/// 0.05 / 0.025 s, 6.1 s. A bounded case takes the same road to its bounded
+/// coarse stage (the unbounded 0.05 s stage then takes 0-1 iterations
+/// instead of 151); before that stage existed, the fine bounded solve from
+/// this answer stalled (Qmax 800) or crawled (Qmax 600: 125 iterations
+/// instead of 87; docs/validation.md).
 const COARSEST_STEP_S: f64 = 0.1;
+/// Gamma tolerance of a bounded fine-stepped case's pre-solves (the
+/// default tolerance is 1e-6). Coupled Qmax 1000 / 800 / 600 / 400 in
+/// 2 (+148) / 1 (+171) / 3 (+201) / 3 (+235) iterations, 3.9 / 4.3 / 5.8 /
+/// 8.7 s, against 2 (+180) / 2 (+191) / 3 (+261) / 4 (+297), 6.1 / 6.1 /
+/// 10.5 / 13.7 s at the full tolerance (2026-12-17; since the Q bound's
+/// budget rule, Qmax 600 / 400 take 3 (+182) / 3 (+197); docs/validation.md).
+const COARSE_GAMMA: f64 = 1e-5;
 /// Iteration budget of each pre-solve.
 const PRESOLVE_ITERATIONS: u32 = 200;
 /// A box tighter than this (the thesis' `|alpha| <= 60 deg`, Chapter 6) is
@@ -52,11 +61,10 @@ fn relaxed_box_deg(problem: Problem) -> f64 {
 /// The start point the pre-solves reach, and the iterations they spent.
 ///
 /// A fine-stepped case (the coupled problem) is pre-solved relaxed: without
-/// its dynamic-pressure bounds and with a tight box relaxed, at the coarse
-/// step (without Q bounds to drop, a coarser one before it) and then at its
-/// own; with Q bounds, the case itself at the coarse step takes the place
-/// of the relaxed one at its own (docs/algorithm.md §8); the case then
-/// starts from the last answer. A coarse case is pre-solved only for a box
+/// its dynamic-pressure bounds and with a tight box relaxed, at the
+/// coarsest step, at the coarse one and then at its own; with Q bounds, the
+/// case itself at the coarse step takes the place of the relaxed one at its
+/// own (docs/algorithm.md §8); the case then starts from the last answer. A coarse case is pre-solved only for a box
 /// tighter than [`TIGHT_BOX_DEG`].
 pub fn start_for(
     case: &Case,
@@ -66,24 +74,45 @@ pub fn start_for(
     let step_s = SimConfig::from_case(case).step_s;
     let fine = step_s < COARSE_STEP_S;
     let relaxed = relaxed(case, fine);
+    // A bounded fine-stepped case is polished again at its own step, its
+    // multipliers settling anew there: its pre-solves stop at COARSE_GAMMA.
+    // (An unbounded one's are not: from a looser 0.05 s answer its fine
+    // solve needs 1-2 iterations instead of none.)
+    let bounded_fine = fine && has_q_bounds(case);
+    let gamma = if bounded_fine {
+        settings.gamma_tolerance.max(COARSE_GAMMA)
+    } else {
+        settings.gamma_tolerance
+    };
     let mut stages = Vec::new();
-    if fine && !has_q_bounds(case) {
-        stages.push(at_step(&relaxed, COARSEST_STEP_S));
-    }
     if fine {
+        stages.push(at_step(&relaxed, COARSEST_STEP_S));
         stages.push(at_step(&relaxed, COARSE_STEP_S));
     }
-    if fine && has_q_bounds(case) {
+    if bounded_fine {
         // The bounded case at the coarse step, from the unbounded answer:
         // the fine solve then only polishes (2-4 iterations).
         stages.push(at_step(case, COARSE_STEP_S));
     } else if relaxed != *case {
         stages.push(relaxed);
     }
+    let stage_settings = Settings {
+        gamma_tolerance: gamma,
+        ..settings.clone()
+    };
     let mut start = None;
     let mut iterations = 0;
     for stage in &stages {
-        let (s, n) = quiet_solve(stage, settings, start.as_ref(), interrupt);
+        let began = std::time::Instant::now();
+        let (s, n) = quiet_solve(stage, &stage_settings, start.as_ref(), interrupt);
+        tracing::debug!(
+            step_s = SimConfig::from_case(stage).step_s,
+            bounded = has_q_bounds(stage),
+            iterations = n,
+            reached = s.is_some(),
+            elapsed_s = began.elapsed().as_secs_f64(),
+            "pre-solve stage ended"
+        );
         start = s.or(start);
         iterations += n;
     }

@@ -89,6 +89,9 @@ pub struct PointRecord {
     pub job_status: Option<JobStatus>,
     pub job_mass_kg: Option<f64>,
     pub job_max_q_pa: Option<f64>,
+    /// A chained point's retry from the guess, once scheduled, and its job's status.
+    pub retry_job_id: Option<String>,
+    pub retry_status: Option<JobStatus>,
 }
 
 impl PointRecord {
@@ -108,7 +111,7 @@ impl PointRecord {
         PointRow {
             index: self.index,
             values: crate::study::values_json(&self.values),
-            job_id: self.job_id.clone(),
+            job_id: self.kept_job_id().map(str::to_string),
             status: self.status(),
             iterations: self.iterations,
             mass_kg: self.mass_kg.or(self.job_mass_kg),
@@ -116,6 +119,16 @@ impl PointRecord {
             design: self.design,
             wall_s: self.wall_s,
             start: self.start,
+            retry_job_id: self.retry_job_id.clone(),
+        }
+    }
+
+    /// The job whose result the point reports: its retry's once that was
+    /// kept (`start` = `guess` on a retried point), else its own.
+    pub fn kept_job_id(&self) -> Option<&str> {
+        match (&self.retry_job_id, self.start) {
+            (Some(retry), Some(Start::Guess)) => Some(retry),
+            _ => self.job_id.as_deref(),
         }
     }
 }
@@ -224,6 +237,8 @@ struct PointRowDb {
     job_status: Option<JobStatus>,
     job_mass_kg: Option<f64>,
     job_max_q_pa: Option<f64>,
+    retry_job_id: Option<String>,
+    retry_status: Option<JobStatus>,
 }
 
 impl TryFrom<PointRowDb> for PointRecord {
@@ -252,6 +267,8 @@ impl TryFrom<PointRowDb> for PointRecord {
             job_status: r.job_status,
             job_mass_kg: r.job_mass_kg,
             job_max_q_pa: r.job_max_q_pa,
+            retry_job_id: r.retry_job_id,
+            retry_status: r.retry_status,
         })
     }
 }
@@ -373,13 +390,34 @@ impl Store {
         Ok(())
     }
 
+    /// Schedule a chained point's retry from the guess: give it its job id
+    /// (before the job exists).
+    pub async fn assign_retry(
+        &self,
+        study_id: &str,
+        index: u32,
+        job_id: &str,
+    ) -> Result<(), StoreError> {
+        on_pool!(&self.pool, p => sqlx::query(
+            "UPDATE study_points SET retry_job_id = $1
+             WHERE study_id = $2 AND idx = $3 AND retry_job_id IS NULL AND status IS NULL",
+        )
+        .bind(job_id)
+        .bind(study_id)
+        .bind(i64::from(index))
+        .execute(p)
+        .await.map(|r| r.rows_affected()))?;
+        Ok(())
+    }
+
     /// Take a finished point in: its row, and a `point` event. Returns the event id.
     pub async fn record_point(&self, study_id: &str, row: &PointRow) -> Result<u64, StoreError> {
         let mut tx = self.pool.begin_write().await?;
         let d = row.design;
         let changed = on_tx!(&mut tx, c => sqlx::query(
             "UPDATE study_points SET status = $1, iterations = $2, mass_kg = $3, max_q_pa = $4,
-               cone_half_angle_deg = $5, parachute_diameter_m = $6, switch_time_s = $7, wall_s = $8
+               cone_half_angle_deg = $5, parachute_diameter_m = $6, switch_time_s = $7, wall_s = $8,
+               start = COALESCE($11, start)
              WHERE study_id = $9 AND idx = $10 AND status IS NULL",
         )
         .bind(row.status)
@@ -392,6 +430,7 @@ impl Store {
         .bind(row.wall_s)
         .bind(study_id)
         .bind(i64::from(row.index))
+        .bind(row.start.map(Start::as_str))
         .execute(&mut *c)
         .await.map(|r| r.rows_affected()))?;
         let id = if changed > 0 {
@@ -534,8 +573,10 @@ impl Store {
             "SELECT p.idx, p.values_json, p.job_id, p.warm_start_job_id, p.start, p.status,
                     p.iterations, p.mass_kg, p.max_q_pa, p.cone_half_angle_deg,
                     p.parachute_diameter_m, p.switch_time_s, p.wall_s,
-                    j.status AS job_status, j.mass_kg AS job_mass_kg, j.max_q_pa AS job_max_q_pa
+                    j.status AS job_status, j.mass_kg AS job_mass_kg, j.max_q_pa AS job_max_q_pa,
+                    p.retry_job_id, r.status AS retry_status
              FROM study_points p LEFT JOIN jobs j ON j.id = p.job_id
+               LEFT JOIN jobs r ON r.id = p.retry_job_id
              WHERE p.study_id = $1 ORDER BY p.idx",
         )
         .bind(study_id)

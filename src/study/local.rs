@@ -9,11 +9,10 @@ use serde::Serialize;
 use serde_json::{Value, json};
 
 use super::threshold::{Attempt, Start, ThresholdOutcome, ThresholdSearch};
-use super::{PointRow, StudySpec, Sweep, counts, point_case, succeeded};
+use super::{PointRow, StudySpec, Sweep, counts, kept_attempt, needs_retry, point_case, succeeded};
 use crate::case::Case;
 use crate::optimizer::StartPoint;
 use crate::result::SolveResult;
-use crate::status::JobStatus;
 use crate::store::studies::StudyStatus;
 
 /// The report of a study run in-process (the service's study detail without ids).
@@ -62,12 +61,13 @@ fn timed(solver: &dyn Solver, case: &Case, start: Option<&SolveResult>) -> (Solv
 }
 
 /// Run `spec`: `threads` workers for independent points; `on_point` sees
-/// every finished point (from any thread).
+/// every finished point (from any thread) with the result its row reports
+/// (none for a point that could not be run).
 pub fn run(
     spec: &StudySpec,
     threads: usize,
     solver: &dyn Solver,
-    on_point: &(dyn Fn(&PointRow) + Sync),
+    on_point: &(dyn Fn(&PointRow, Option<&SolveResult>) + Sync),
 ) -> StudyReport {
     let t0 = Instant::now();
     if !spec.chained() && matches!(spec.sweep, Sweep::Grid { .. }) {
@@ -96,18 +96,7 @@ pub fn run(
 }
 
 fn failed_row(index: usize, values: &[(String, f64)], msg: &str) -> PointRow {
-    let row = PointRow {
-        index: index as u32,
-        values: super::values_json(values),
-        job_id: None,
-        status: JobStatus::Failed,
-        iterations: None,
-        mass_kg: None,
-        max_q_pa: None,
-        design: None,
-        wall_s: None,
-        start: None,
-    };
+    let row = PointRow::failed(index as u32, values);
     tracing::error!(index, "point not run: {msg}");
     row
 }
@@ -116,7 +105,7 @@ fn run_parallel(
     spec: &StudySpec,
     threads: usize,
     solver: &dyn Solver,
-    on_point: &(dyn Fn(&PointRow) + Sync),
+    on_point: &(dyn Fn(&PointRow, Option<&SolveResult>) + Sync),
 ) -> Vec<PointRow> {
     let pts = spec.grid_points();
     let next = AtomicUsize::new(0);
@@ -127,14 +116,15 @@ fn run_parallel(
                 loop {
                     let i = next.fetch_add(1, Ordering::SeqCst);
                     let Some(p) = pts.get(i) else { break };
-                    let row = match point_case(spec, &p.values) {
+                    let (row, r) = match point_case(spec, &p.values) {
                         Ok(c) => {
                             let (r, wall) = timed(solver, &c, None);
-                            PointRow::from_result(i as u32, &p.values, &r, wall, None)
+                            let row = PointRow::from_result(i as u32, &p.values, &r, wall, None);
+                            (row, Some(r))
                         }
-                        Err(e) => failed_row(i, &p.values, &e.to_string()),
+                        Err(e) => (failed_row(i, &p.values, &e.to_string()), None),
                     };
-                    on_point(&row);
+                    on_point(&row, r.as_ref());
                     if let Ok(mut g) = rows.lock() {
                         g[i] = Some(row);
                     }
@@ -152,24 +142,32 @@ fn run_parallel(
 fn run_chain(
     spec: &StudySpec,
     solver: &dyn Solver,
-    on_point: &(dyn Fn(&PointRow) + Sync),
+    on_point: &(dyn Fn(&PointRow, Option<&SolveResult>) + Sync),
 ) -> Vec<PointRow> {
     let mut prev: Option<SolveResult> = None;
     let mut rows = Vec::new();
     for p in spec.grid_points() {
-        let row = match point_case(spec, &p.values) {
+        let (row, result) = match point_case(spec, &p.values) {
             Ok(c) => {
-                let (r, wall) = timed(solver, &c, prev.as_ref());
-                let row = PointRow::from_result(p.index as u32, &p.values, &r, wall, None);
-                prev = succeeded(r.status).then_some(r);
-                row
+                let index = p.index as u32;
+                let (mut r, wall) = timed(solver, &c, prev.as_ref());
+                let mut row = PointRow::from_result(index, &p.values, &r, wall, None);
+                if prev.is_some() && needs_retry(row.status) {
+                    let (r2, wall2) = timed(solver, &c, None);
+                    let retry = PointRow::from_result(index, &p.values, &r2, wall2, None);
+                    let kept =
+                        kept_attempt((row.status, row.mass_kg), (retry.status, retry.mass_kg));
+                    if kept == Start::Guess {
+                        (r, row) = (r2, retry);
+                    }
+                    row.start = Some(kept);
+                }
+                (row, Some(r))
             }
-            Err(e) => {
-                prev = None;
-                failed_row(p.index, &p.values, &e.to_string())
-            }
+            Err(e) => (failed_row(p.index, &p.values, &e.to_string()), None),
         };
-        on_point(&row);
+        on_point(&row, result.as_ref());
+        prev = result.filter(|r| succeeded(r.status));
         rows.push(row);
     }
     rows
@@ -178,7 +176,7 @@ fn run_chain(
 fn run_threshold(
     spec: &StudySpec,
     solver: &dyn Solver,
-    on_point: &(dyn Fn(&PointRow) + Sync),
+    on_point: &(dyn Fn(&PointRow, Option<&SolveResult>) + Sync),
 ) -> (Vec<PointRow>, ThresholdOutcome) {
     let Sweep::Threshold(t) = &spec.sweep else {
         unreachable!("run_threshold on a grid")
@@ -189,12 +187,12 @@ fn run_threshold(
         let values = vec![(t.path.clone(), a.value)];
         let index = rows.len();
         let from = a.from.and_then(|i| results.get(i)).and_then(Option::as_ref);
-        let (row, kept) = match point_case(spec, &values) {
+        let (row, result) = match point_case(spec, &values) {
             Ok(c) => {
                 let start = if a.start == Start::Warm { from } else { None };
                 let (r, wall) = timed(solver, &c, start);
                 let row = PointRow::from_result(index as u32, &values, &r, wall, None);
-                (row, succeeded(r.status).then_some(r))
+                (row, Some(r))
             }
             Err(e) => (failed_row(index, &values, &e.to_string()), None),
         };
@@ -202,7 +200,8 @@ fn run_threshold(
             start: Some(a.start),
             ..row
         };
-        on_point(&row);
+        on_point(&row, result.as_ref());
+        let kept = result.filter(|r| succeeded(r.status));
         let status = row.status;
         let ok = kept.is_some();
         results.push(kept);
@@ -216,6 +215,7 @@ fn run_threshold(
 mod tests {
     use super::*;
     use crate::result::SolveStatus;
+    use crate::status::JobStatus;
 
     fn fake() -> impl Fn(&Case, Option<&StartPoint>) -> SolveResult + Sync {
         let base: SolveResult = {
@@ -247,7 +247,7 @@ mod tests {
         let s = spec(json!({"kind": "grid", "parameters": [
             {"path": "wind.scale", "values": [0.0, 0.05, 0.1, 0.2, 0.25]}]}));
         let seen = AtomicUsize::new(0);
-        let rep = run(&s, 3, &fake(), &|_| {
+        let rep = run(&s, 3, &fake(), &|_, _| {
             seen.fetch_add(1, Ordering::SeqCst);
         });
         assert_eq!(seen.load(Ordering::SeqCst), 5);
@@ -262,7 +262,7 @@ mod tests {
             json!({"kind": "grid", "warm_start": "chain", "parameters": [
             {"path": "wind.scale", "values": [0.0, 0.2, 0.3, 0.5, 0.2]}]}),
         );
-        let rep = run(&s, 1, &fake(), &|_| {});
+        let rep = run(&s, 1, &fake(), &|_, _| {});
         let st: Vec<&str> = rep.points.iter().map(|p| p.status.as_str()).collect();
         // 0.2 and 0.3 only succeed warm; after the 0.5 failure, 0.2 starts from the guess.
         assert_eq!(
@@ -278,10 +278,45 @@ mod tests {
     }
 
     #[test]
+    fn a_chained_point_short_of_converged_is_retried_from_the_guess() {
+        let base: SolveResult = {
+            let c = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+            crate::optimizer::first_guess(&c).expect("first guess flies")
+        };
+        let calls = AtomicUsize::new(0);
+        // From a warm start 0.2 stalls 5 kg heavy; from the guess it converges.
+        let solver = |c: &Case, start: Option<&StartPoint>| {
+            calls.fetch_add(1, Ordering::SeqCst);
+            let mut r = base.clone();
+            r.mass_kg.total = 1000.0 + c.wind.scale * 100.0;
+            r.status = SolveStatus::Converged;
+            if start.is_some() && c.wind.scale > 0.1 {
+                r.mass_kg.total += 5.0;
+                r.status = SolveStatus::Stalled;
+            }
+            r
+        };
+        let s = spec(
+            json!({"kind": "grid", "warm_start": "chain", "parameters": [
+            {"path": "wind.scale", "values": [0.0, 0.05, 0.2]}]}),
+        );
+        let rep = run(&s, 1, &solver, &|_, _| {});
+        // The first point starts from the guess and the second converges warm:
+        // neither is retried.
+        assert_eq!(calls.load(Ordering::SeqCst), 4);
+        assert_eq!(rep.points[0].start, None);
+        assert_eq!(rep.points[1].start, None);
+        let p = &rep.points[2];
+        assert_eq!(p.status, JobStatus::Converged);
+        assert_eq!(p.start, Some(Start::Guess));
+        assert!((p.mass_kg.unwrap() - 1020.0).abs() < 1e-9);
+    }
+
+    #[test]
     fn a_threshold_runs_the_continuation() {
         let s = spec(json!({"kind": "threshold", "path": "wind.scale",
             "start": 0.0, "step": 0.1, "min_step": 0.05, "max": 1.0}));
-        let rep = run(&s, 1, &fake(), &|_| {});
+        let rep = run(&s, 1, &fake(), &|_, _| {});
         let t = rep.threshold.unwrap();
         assert_eq!(t["largest_succeeded"], json!(0.3));
         assert_eq!(t["first_failed"]["value"], json!(0.35));

@@ -465,6 +465,32 @@ pub fn succeeded(status: SolveStatus) -> bool {
     matches!(status, SolveStatus::Converged | SolveStatus::Stalled)
 }
 
+/// Whether a chained point that did not converge from its predecessor's
+/// answer is retried from the case's own guess (docs/studies.md, "Grid"):
+/// every status but `converged` and `cancelled`.
+pub fn needs_retry(status: JobStatus) -> bool {
+    !matches!(status, JobStatus::Converged | JobStatus::Cancelled)
+}
+
+/// Which of a retried point's attempts its row reports: a `converged` one
+/// over any other, a success (the entry constraints met) over a failure,
+/// then the lighter; the warm one on a tie.
+pub fn kept_attempt(warm: (JobStatus, Option<f64>), retry: (JobStatus, Option<f64>)) -> Start {
+    let rank = |s: JobStatus| match s {
+        JobStatus::Converged => 2,
+        s if s.is_success() => 1,
+        _ => 0,
+    };
+    let (rw, rr) = (rank(warm.0), rank(retry.0));
+    if rr != rw {
+        return if rr > rw { Start::Guess } else { Start::Warm };
+    }
+    match (warm.1, retry.1) {
+        (Some(w), Some(r)) if rw > 0 && r < w => Start::Guess,
+        _ => Start::Warm,
+    }
+}
+
 /// One row of a study's results table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PointRow {
@@ -478,9 +504,14 @@ pub struct PointRow {
     pub max_q_pa: Option<f64>,
     pub design: Option<DesignRow>,
     pub wall_s: Option<f64>,
-    /// Threshold studies: how the point started (`guess` or `warm`).
+    /// Threshold studies: how the point started (`guess` or `warm`). A
+    /// retried chained point: which of its two attempts the row reports.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub start: Option<Start>,
+    /// A chained point that did not converge from its predecessor's answer:
+    /// the job of its retry from the guess (the service's runs only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub retry_job_id: Option<String>,
 }
 
 /// The design values of a row.
@@ -519,6 +550,24 @@ impl PointRow {
             }),
             wall_s: Some(wall_s),
             start: None,
+            retry_job_id: None,
+        }
+    }
+
+    /// The row of a point that could not be run.
+    pub fn failed(index: u32, values: &[(String, f64)]) -> PointRow {
+        PointRow {
+            index,
+            values: values_json(values),
+            job_id: None,
+            status: JobStatus::Failed,
+            iterations: None,
+            mass_kg: None,
+            max_q_pa: None,
+            design: None,
+            wall_s: None,
+            start: None,
+            retry_job_id: None,
         }
     }
 
@@ -543,6 +592,8 @@ pub fn csv_header(paths: &[String]) -> String {
             "iterations",
             "wall_s",
             "job_id",
+            "start",
+            "retry_job_id",
         ]
         .map(String::from),
     );
@@ -550,7 +601,8 @@ pub fn csv_header(paths: &[String]) -> String {
 }
 
 /// The results table as CSV (header first): `index`, one column per swept
-/// path, `status`, `mass_kg`, the design, `max_q_pa`, `iterations`, `wall_s`, `job_id`.
+/// path, `status`, `mass_kg`, the design, `max_q_pa`, `iterations`, `wall_s`,
+/// `job_id`, `start` and `retry_job_id` (empty where they do not apply).
 pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
     use std::fmt::Write;
     let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
@@ -564,7 +616,7 @@ pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
         let d = r.design;
         let _ = writeln!(
             out,
-            ",{},{},{},{},{},{},{},{},{}",
+            ",{},{},{},{},{},{},{},{},{},{},{}",
             r.status,
             opt(r.mass_kg),
             opt(d.and_then(|d| d.cone_half_angle_deg)),
@@ -573,7 +625,9 @@ pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
             opt(r.max_q_pa),
             r.iterations.map(|i| i.to_string()).unwrap_or_default(),
             opt(r.wall_s),
-            r.job_id.as_deref().unwrap_or("")
+            r.job_id.as_deref().unwrap_or(""),
+            r.start.map_or("", Start::as_str),
+            r.retry_job_id.as_deref().unwrap_or("")
         );
     }
     out
@@ -590,8 +644,8 @@ pub fn results_table(paths: &[String], rows: &[PointRow]) -> String {
     }
     let _ = writeln!(
         out,
-        " {:>12} {:>10} {:>8} {:>7} {:>8} {:>9} {:>6} {:>8}",
-        "status", "mass_kg", "delta_c", "D0_m", "t_s1_s", "max_q_pa", "iters", "wall_s"
+        " {:>12} {:>10} {:>8} {:>7} {:>8} {:>9} {:>6} {:>8} {:>6}",
+        "status", "mass_kg", "delta_c", "D0_m", "t_s1_s", "max_q_pa", "iters", "wall_s", "start"
     );
     for r in rows {
         let _ = write!(out, "{:>5}", r.index);
@@ -601,7 +655,7 @@ pub fn results_table(paths: &[String], rows: &[PointRow]) -> String {
         let d = r.design;
         let _ = writeln!(
             out,
-            " {:>12} {:>10} {:>8} {:>7} {:>8} {:>9} {:>6} {:>8}",
+            " {:>12} {:>10} {:>8} {:>7} {:>8} {:>9} {:>6} {:>8} {:>6}",
             r.status,
             opt(r.mass_kg, 2),
             opt(d.and_then(|d| d.cone_half_angle_deg), 3),
@@ -609,7 +663,8 @@ pub fn results_table(paths: &[String], rows: &[PointRow]) -> String {
             opt(d.and_then(|d| d.switch_time_s), 2),
             opt(r.max_q_pa, 1),
             r.iterations.map_or("—".into(), |i| i.to_string()),
-            opt(r.wall_s, 1)
+            opt(r.wall_s, 1),
+            r.start.map_or("", Start::as_str)
         );
     }
     out
@@ -766,6 +821,47 @@ mod tests {
     }
 
     #[test]
+    fn a_retry_is_kept_when_it_converges_or_is_lighter() {
+        use JobStatus::*;
+        let kept = |w, r| kept_attempt(w, r);
+        assert_eq!(
+            kept((Stalled, Some(3092.0)), (Converged, Some(3091.8))),
+            Start::Guess
+        );
+        assert_eq!(
+            kept((Stalled, Some(3091.0)), (Converged, Some(3091.8))),
+            Start::Guess
+        );
+        assert_eq!(
+            kept((Converged, Some(3091.8)), (Stalled, Some(3091.0))),
+            Start::Warm
+        );
+        assert_eq!(
+            kept((Stalled, Some(3092.0)), (Stalled, Some(3091.9))),
+            Start::Guess
+        );
+        assert_eq!(
+            kept((Stalled, Some(3091.9)), (Stalled, Some(3092.0))),
+            Start::Warm
+        );
+        assert_eq!(
+            kept((Infeasible, None), (Stalled, Some(3099.0))),
+            Start::Guess
+        );
+        assert_eq!(
+            kept((Stalled, Some(3099.0)), (Infeasible, None)),
+            Start::Warm
+        );
+        // Two failures: masses say nothing, the warm one stays.
+        assert_eq!(
+            kept((Infeasible, Some(9.0e6)), (Failed, Some(1.0))),
+            Start::Warm
+        );
+        assert!(needs_retry(Stalled) && needs_retry(Infeasible) && needs_retry(Failed));
+        assert!(!needs_retry(Converged) && !needs_retry(Cancelled));
+    }
+
+    #[test]
     fn results_csv_has_one_column_per_path() {
         let rows = vec![PointRow {
             index: 0,
@@ -781,18 +877,19 @@ mod tests {
                 switch_time_s: Some(-33.3),
             }),
             wall_s: Some(1.5),
-            start: None,
+            start: Some(Start::Guess),
+            retry_job_id: Some("j".into()),
         }];
         let paths = vec!["constraints.q_max_pa".to_string(), "wind.scale".to_string()];
         let csv = results_csv(&paths, &rows);
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(
             lines[0],
-            "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id"
+            "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id,start,retry_job_id"
         );
         assert_eq!(
             lines[1],
-            "0,1000,0.5,converged,3088.2,19.2,13.8,-33.3,999,41,1.5,j"
+            "0,1000,0.5,converged,3088.2,19.2,13.8,-33.3,999,41,1.5,j,guess,j"
         );
         assert_eq!(counts(&rows), json!({"converged": 1}));
     }

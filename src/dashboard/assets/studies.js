@@ -20,6 +20,13 @@ window.EDLOPT_STUDIES = (() => {
     return `largest succeeded ${ok}${ff}${t.finished ? '' : ' (searching…)'}`;
   };
 
+  // How a point started: a threshold attempt's `guess` / `warm`; a chained
+  // point retried from the guess says which attempt its row reports.
+  const startNote = (p) => {
+    if (p.retry_job_id) return p.start === 'guess' ? 'retried: the guess kept' : 'retried: warm kept';
+    return p.start || '';
+  };
+
   async function listView(ui) {
     const { h, api, badge, when, copyLink, tagChips } = ui;
     const me = ui.me();
@@ -171,7 +178,7 @@ window.EDLOPT_STUDIES = (() => {
         const best = s.threshold && s.threshold.largest_succeeded_job_id && s.threshold.largest_succeeded_job_id === p.job_id;
         return h('tr', { 'data-index': String(p.index), class: best ? 'best' : '' }, h('td', { class: 'num' }, String(p.index)),
           paths.map((q) => h('td', { class: 'num' }, String(p.values[q]))),
-          h('td', null, badge(p.status), p.start ? h('span', { class: 'sub' }, ` ${p.start}`) : null),
+          h('td', null, badge(p.status), startNote(p) ? h('span', { class: 'sub' }, ` ${startNote(p)}`) : null),
           h('td', { class: 'num' }, num(p.mass_kg, 2)), h('td', { class: 'num' }, num(d.cone_half_angle_deg, 3)),
           h('td', { class: 'num' }, num(d.parachute_diameter_m, 2)), h('td', { class: 'num' }, num(d.switch_time_s, 2)),
           h('td', { class: 'num' }, num(p.max_q_pa, 1)), h('td', { class: 'num' }, p.iterations === null || p.iterations === undefined ? '–' : String(p.iterations)),
