@@ -210,8 +210,9 @@ impl QBoundLoop {
             self.stalled_updates = 0;
         }
         // A first-order multiplier estimate needs a minimiser: a round its
-        // budget stopped short of one, far outside the bound, raises rho
-        // instead.
+        // budget stopped short of one, outside the bound, raises rho
+        // instead. Any excess over the tolerance counts, which costs warm
+        // starts just over the bound iterations (docs/validation.md).
         let cut_short = self.budget_spent && excess > tol && m.rho < RHO_MAX;
         if cut_short {
             m.rho = (m.rho * RHO_GROWTH).min(RHO_MAX);
