@@ -58,24 +58,6 @@ async fn wait_study(c: &reqwest::Client, s: &Server, id: &str) -> Value {
     .await
 }
 
-async fn study_events(s: &Server, id: &str, last: Option<u64>) -> Vec<eventsource_stream::Event> {
-    use eventsource_stream::Eventsource;
-    use futures::StreamExt;
-    let mut req = stream_client().get(s.url(&format!("/v1/studies/{id}/events")));
-    if let Some(k) = last {
-        req = req.header("Last-Event-ID", k.to_string());
-    }
-    let resp = req.send().await.unwrap();
-    assert_eq!(resp.status().as_u16(), 200);
-    let mut stream = Box::pin(
-        resp.bytes_stream()
-            .eventsource()
-            .take_while(|r| futures::future::ready(r.is_ok()))
-            .filter_map(|r| futures::future::ready(r.ok())),
-    );
-    collect_until_done(&mut stream, T).await
-}
-
 fn rfc3339_s(t: &str) -> f64 {
     // "2026-12-15T18:58:36.123Z": seconds of the day are enough within one test.
     let time = &t[11..23];

@@ -101,22 +101,7 @@ async fn a_killed_server_finishes_the_study_running_every_point_once() {
         assert_eq!(j["attempts"], expected, "{j}");
     }
     // The stream tells it once: three point events, then finished and done.
-    let mut stream = {
-        use eventsource_stream::Eventsource;
-        use futures::StreamExt;
-        let resp = stream_client()
-            .get(s.url(&format!("/v1/studies/{id}/events")))
-            .send()
-            .await
-            .unwrap();
-        Box::pin(
-            resp.bytes_stream()
-                .eventsource()
-                .take_while(|r| futures::future::ready(r.is_ok()))
-                .filter_map(|r| futures::future::ready(r.ok())),
-        )
-    };
-    let evs = collect_until_done(&mut stream, T).await;
+    let evs = study_events(&s, &id, None).await;
     assert_eq!(evs.iter().filter(|e| e.event == "point").count(), 3);
     assert_strictly_increasing(&common::ids(&evs));
 }
@@ -173,22 +158,7 @@ async fn a_killed_retry_of_a_chained_point_runs_again_once() {
         job(&c, &s, first_of_1["id"].as_str().unwrap()).await["attempts"],
         1
     );
-    let mut stream = {
-        use eventsource_stream::Eventsource;
-        use futures::StreamExt;
-        let resp = stream_client()
-            .get(s.url(&format!("/v1/studies/{id}/events")))
-            .send()
-            .await
-            .unwrap();
-        Box::pin(
-            resp.bytes_stream()
-                .eventsource()
-                .take_while(|r| futures::future::ready(r.is_ok()))
-                .filter_map(|r| futures::future::ready(r.ok())),
-        )
-    };
-    let evs = collect_until_done(&mut stream, T).await;
+    let evs = study_events(&s, &id, None).await;
     assert_eq!(evs.iter().filter(|e| e.event == "point").count(), 2);
 }
 

@@ -270,8 +270,23 @@ pub async fn events(
     id: &str,
     last_event_id: Option<u64>,
 ) -> impl Stream<Item = Event> + Unpin + use<> {
+    sse(s, &format!("/v1/jobs/{id}/events"), last_event_id).await
+}
+
+/// Every event of the study's SSE stream up to `done`, from `last_event_id` on.
+pub async fn study_events(s: &Server, id: &str, last_event_id: Option<u64>) -> Vec<Event> {
+    let mut stream = sse(s, &format!("/v1/studies/{id}/events"), last_event_id).await;
+    collect_until_done(&mut stream, Duration::from_secs(300)).await
+}
+
+/// Open an SSE stream at `path` (asserting 200 and the event-stream type).
+async fn sse(
+    s: &Server,
+    path: &str,
+    last_event_id: Option<u64>,
+) -> impl Stream<Item = Event> + Unpin + use<> {
     // A client without a total timeout: the stream may outlive it.
-    let mut req = stream_client().get(s.url(&format!("/v1/jobs/{id}/events")));
+    let mut req = stream_client().get(s.url(path));
     if let Some(k) = last_event_id {
         req = req.header("Last-Event-ID", k.to_string());
     }
