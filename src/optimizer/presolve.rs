@@ -1,8 +1,9 @@
 //! The pre-solves of a case without a warm start (docs/algorithm.md §8):
 //! looser or cheaper versions of the case, solved quietly, each starting
 //! from the one before and the case from the last: a tight alpha box
-//! relaxed to the problem's thesis box and, for a fine-stepped case, the Q
-//! bounds dropped, the relaxed case solved at the coarse step first.
+//! relaxed to the problem's thesis box and, for a fine-stepped case, the
+//! relaxed case solved at coarser steps first; a bounded fine-stepped case
+//! then solved under its bounds at those steps.
 
 use super::driver::run;
 use super::settings::Settings;
@@ -13,20 +14,22 @@ use crate::simulator::SimConfig;
 
 /// Step of the coarse pre-solve of a fine-stepped case.
 const COARSE_STEP_S: f64 = 0.05;
-/// A coarser step first for the unbounded solves: the coupled baseline in
-/// 118 + 1 + 0 iterations at 0.1 / 0.05 / 0.025 s, 2.8 s, against 151 + 1 at
-/// 0.05 / 0.025 s, 6.1 s. A bounded case takes the same road to its bounded
-/// coarse stage (the unbounded 0.05 s stage then takes 0-1 iterations
-/// instead of 151); before that stage existed, the fine bounded solve from
-/// this answer stalled (Qmax 800) or crawled (Qmax 600: 125 iterations
-/// instead of 87; docs/validation.md).
+/// A coarser step first: the coupled baseline in 118 + 1 + 0 iterations at
+/// 0.1 / 0.05 / 0.025 s, 2.8 s, against 151 + 1 at 0.05 / 0.025 s, 6.1 s.
+/// A bounded case is solved under its bounds at this step too, from the
+/// unbounded answer, before the 0.05 s stage: the augmented-Lagrangian
+/// rounds that find the multipliers then run on half the nodes, and the
+/// 0.05 s stage takes 3-4 iterations instead of 80-100. Coupled Qmax 1000 /
+/// 800 / 600 / 400 in 2.5-3.2 / 2.8-3.0 / 4.2-5.3 / 4.8-5.4 s against
+/// 3.4-3.5 / 4.0-4.4 / 5.6-6.5 / 8.0-8.5 s, the same masses within 1e-6 kg
+/// (interleaved, 2026-12-22; docs/validation.md).
 const COARSEST_STEP_S: f64 = 0.1;
 /// Gamma tolerance of a bounded fine-stepped case's pre-solves (the
-/// default tolerance is 1e-6). Coupled Qmax 1000 / 800 / 600 / 400 in
-/// 2 (+148) / 1 (+171) / 3 (+201) / 3 (+235) iterations, 3.9 / 4.3 / 5.8 /
-/// 8.7 s, against 2 (+180) / 2 (+191) / 3 (+261) / 4 (+297), 6.1 / 6.1 /
-/// 10.5 / 13.7 s at the full tolerance (2026-12-17; since the Q bound's
-/// budget rule, Qmax 600 / 400 take 3 (+182) / 3 (+197); docs/validation.md).
+/// default tolerance is 1e-6): the fine solve re-polishes under the same
+/// bounds anyway. Measured from the unbounded 0.05 s answer (2026-12-17):
+/// coupled Qmax 1000 / 800 / 600 / 400 in 3.9 / 4.3 / 5.8 / 8.7 s against
+/// 6.1 / 6.1 / 10.5 / 13.7 s at the full tolerance. With the 0.1 s bounded
+/// stage 1e-3 measured no better (Qmax 400 4.9 s against 4.4 s).
 const COARSE_GAMMA: f64 = 1e-5;
 /// Iteration budget of each pre-solve.
 const PRESOLVE_ITERATIONS: u32 = 200;
@@ -62,10 +65,11 @@ fn relaxed_box_deg(problem: Problem) -> f64 {
 ///
 /// A fine-stepped case (the coupled problem) is pre-solved relaxed: without
 /// its dynamic-pressure bounds and with a tight box relaxed, at the
-/// coarsest step, at the coarse one and then at its own; with Q bounds, the
-/// case itself at the coarse step takes the place of the relaxed one at its
-/// own (docs/algorithm.md §8); the case then starts from the last answer. A coarse case is pre-solved only for a box
-/// tighter than [`TIGHT_BOX_DEG`].
+/// coarsest step, then at the coarse one and at its own. With Q bounds the
+/// case itself follows the coarsest relaxed stage, at the coarsest and then
+/// the coarse step (docs/algorithm.md §8). The case then starts from the
+/// last answer. A coarse case is pre-solved only for a box tighter than
+/// [`TIGHT_BOX_DEG`].
 pub fn start_for(
     case: &Case,
     settings: &Settings,
@@ -87,14 +91,22 @@ pub fn start_for(
     let mut stages = Vec::new();
     if fine {
         stages.push(at_step(&relaxed, COARSEST_STEP_S));
-        stages.push(at_step(&relaxed, COARSE_STEP_S));
     }
     if bounded_fine {
-        // The bounded case at the coarse step, from the unbounded answer:
-        // the fine solve then only polishes (2-4 iterations).
+        // The bounded case at the coarsest step from the unbounded answer,
+        // then at the coarse one from that (its multipliers resampled): the
+        // 0.05 s stage then takes ~3 iterations and the fine solve only
+        // polishes (2-4). The augmented-Lagrangian rounds that find the
+        // multipliers run on half the nodes (docs/algorithm.md §8).
+        stages.push(at_step(case, COARSEST_STEP_S));
         stages.push(at_step(case, COARSE_STEP_S));
-    } else if relaxed != *case {
-        stages.push(relaxed);
+    } else {
+        if fine {
+            stages.push(at_step(&relaxed, COARSE_STEP_S));
+        }
+        if relaxed != *case {
+            stages.push(relaxed);
+        }
     }
     let stage_settings = Settings {
         gamma_tolerance: gamma,
