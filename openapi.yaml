@@ -320,7 +320,7 @@ paths:
         '401':
           $ref: '#/components/responses/Unauthorized'
         '200':
-          description: 'Columns: t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,phase'
+          description: 'Columns: t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,phase'
           content:
             text/csv:
               schema:
@@ -1465,6 +1465,7 @@ components:
             lander_mass_kg: {type: number, exclusiveMinimum: 0, maximum: 100000}
             payload_mass_kg: {type: number, exclusiveMinimum: 0, maximum: 100000}
             aeroshell_areal_mass_kg_m2: {type: number, exclusiveMinimum: 0, maximum: 1000}
+            nose_radius_m: {type: number, exclusiveMinimum: 0, maximum: 20, description: 'nose radius of the Sutton–Graves heat rate (m; default 0.5)'}
         design:
           type: object
           additionalProperties: false
@@ -1511,10 +1512,18 @@ components:
             q_weight: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
             q_max_parachute_pa: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
             q_weight_parachute: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            heat_rate_max_w_m2: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9, description: 'glide-phase bound on the Sutton–Graves stagnation-point heat rate (W/m^2)'}
+            heat_rate_weight: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9, description: 'its penalty weight (kg/((W/m^2)^2 s); default 4e6 / bound^2)'}
+            heat_rate_max_parachute_w_m2: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            heat_rate_weight_parachute: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            load_max_g: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9, description: 'glide-phase bound on the sensed aerodynamic load (Earth g)'}
+            load_weight: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9, description: 'its penalty weight (kg/(g^2 s); default 4e6 / bound^2)'}
+            load_max_parachute_g: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
+            load_weight_parachute: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1.0e9}
             q_formulation:
               type: [string, 'null']
               enum: [augmented_lagrangian, penalty, null]
-              description: How the dynamic-pressure bounds are enforced. augmented_lagrangian (default) holds them to 0.1 % of the bound with one multiplier per grid interval; penalty is the thesis' KQ (Q - Qmax)^2 with q_weight / q_weight_parachute (results comparable with the thesis).
+              description: How the path bounds (dynamic pressure, heat rate, load) are enforced. augmented_lagrangian (default) holds them to 0.1 % of the bound with one multiplier per grid interval; penalty is the thesis' KQ (Q - Qmax)^2 with q_weight / q_weight_parachute, and the same form for the others with their weights (results comparable with the thesis).
             alpha_max_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
         solver:
           type: object
@@ -1595,6 +1604,9 @@ components:
             y_m: {type: [number, 'null']}
             vx_mps: {type: [number, 'null']}
         max_q_pa: {type: [number, 'null']}
+        max_heat_rate_w_m2: {type: [number, 'null'], description: 'peak Sutton–Graves stagnation-point heat rate (W/m^2); null in results stored before it existed'}
+        heat_load_j_m2: {type: [number, 'null'], description: 'its integral over the flight (J/m^2)'}
+        max_load_g: {type: [number, 'null'], description: 'peak sensed aerodynamic load (Earth g)'}
         flight_time_s: {type: [number, 'null']}
         solver:
           type: object
@@ -1619,6 +1631,10 @@ components:
           properties:
             q_bound:
               $ref: '#/components/schemas/QBoundReport'
+            heat_rate_bound:
+              $ref: '#/components/schemas/PathBoundReport'
+            load_bound:
+              $ref: '#/components/schemas/PathBoundReport'
             trajectory:
               $ref: '#/components/schemas/Trajectory'
     QBoundReport:
@@ -1632,6 +1648,18 @@ components:
         penalty_parameter: {type: [number, 'null'], description: 'rho (kg/(Pa^2 s)) the solve ended with; null for the penalty'}
         max_excess_pa: {type: [number, 'null'], description: 'largest Q - Qmax over the bounded phases (Pa; <= 0 when met)'}
         lowest_peak_q_pa: {type: number, description: 'for a bound found unreachable (status infeasible): the lowest peak Q any iterate reached (Pa)'}
+    PathBoundReport:
+      type: object
+      description: Present when the case has a heat-rate (heat_rate_bound) or load (load_bound) bound. As QBoundReport, in the quantity's unit.
+      required: [formulation, unit, max_excess]
+      properties:
+        formulation: {type: string, enum: [augmented_lagrangian, penalty]}
+        unit: {type: string, enum: ['W/m^2', g]}
+        multiplier_max_glide: {type: [number, 'null'], description: 'largest augmented-Lagrangian multiplier of the glide bound (kg/(unit s))'}
+        multiplier_max_parachute: {type: [number, 'null']}
+        penalty_parameter: {type: [number, 'null'], description: 'rho (kg/(unit^2 s)) the solve ended with; null for the penalty'}
+        max_excess: {type: [number, 'null'], description: 'largest value - bound over the bounded phases (<= 0 when met)'}
+        lowest_peak: {type: number, description: 'for a bound found unreachable: the lowest peak any iterate reached'}
     Trajectory:
       type: object
       description: Every integration grid point from landing (t = 0) back to entry.
@@ -1648,6 +1676,8 @@ components:
         q_pa: {$ref: '#/components/schemas/Series'}
         mach: {$ref: '#/components/schemas/Series'}
         wind_mps: {$ref: '#/components/schemas/Series'}
+        heat_rate_w_m2: {$ref: '#/components/schemas/Series'}
+        load_g: {$ref: '#/components/schemas/Series'}
         phase:
           type: array
           items:

@@ -249,13 +249,13 @@ fn jacobian_chunk<const N: usize, const W: usize>(
         let k = start + i;
         let seg = &traj.segments[k];
         if seg.is_final || seg.starts_at_switch || seg.ends_at_switch {
-            cfg.set_q_terms(&mut env_w, seg.grid_index);
+            cfg.set_path_terms(&mut env_w, seg.grid_index);
             let wide = step_jacobian(traj, k, seg, h, &env_w, &cfg.entry, slots);
             for (row, src) in cols.iter_mut().zip(wide) {
                 row[..W].copy_from_slice(&src);
             }
         } else {
-            cfg.set_q_terms(&mut env, seg.grid_index);
+            cfg.set_path_terms(&mut env, seg.grid_index);
             let narrow = step_jacobian(traj, k, seg, h, &env, &cfg.entry, slots);
             for (row, src) in cols.iter_mut().zip(narrow) {
                 row[..N].copy_from_slice(&src);
@@ -424,7 +424,9 @@ pub fn constraint_partials(x: &State<f64>, entry: &[f64; 4]) -> [[f64; 4]; 3] {
 mod tests {
     use super::*;
     use crate::case::Case;
-    use crate::simulator::{AlphaSchedule, ControlLaw, QMultipliers, simulate};
+    use crate::dynamics::PathQuantity;
+    use crate::optimizer::path_bounds::zero_multipliers;
+    use crate::simulator::{AlphaSchedule, ControlLaw, simulate};
 
     /// The Jacobians shared between threads are the ones one thread computes,
     /// bit for bit, on a trajectory long enough to be split: the coupled
@@ -435,12 +437,9 @@ mod tests {
         let text = include_str!("../examples/glide_parachute_qmax600.json");
         let case = Case::from_json(text).expect("valid example");
         let mut cfg = SimConfig::from_case(&case);
-        cfg.q_multipliers = Some(QMultipliers {
-            rho: 2e-3,
-            rounding_pa: 0.25,
-            glide: vec![1e-3; 10_000],
-            parachute: Vec::new(),
-        });
+        let mut m = zero_multipliers(&cfg);
+        m.lambda[PathQuantity::DynamicPressure.index()][0] = vec![1e-3; 10_000];
+        cfg.path_multipliers = Some(m);
         let design = Design {
             cone_half_angle_rad: 21f64.to_radians(),
             parachute_diameter_m: 15.0,

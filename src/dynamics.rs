@@ -1,6 +1,7 @@
 //! Equations of motion of both flight phases (docs/model.md §2, §7) and the running
-//! cost of the dynamic-pressure and angle-of-attack bounds (docs/model.md §8,
-//! docs/algorithm.md §6), in physical (forward) time.
+//! cost of the path bounds (dynamic pressure, heat rate, load) and the
+//! angle-of-attack bound (docs/model.md §8, §10, docs/algorithm.md §6), in
+//! physical (forward) time.
 
 use crate::dual::Scalar;
 use crate::model::G0_MPS2;
@@ -9,6 +10,7 @@ use crate::model::aero::{
     parachute_drag_vs_mach,
 };
 use crate::model::atmosphere::{density_kg_m3, speed_of_sound_mps};
+use crate::model::loads::{heat_rate_w_m2, sensed_load_g};
 use crate::model::vehicle::Vehicle;
 use crate::model::wind::Wind;
 
@@ -22,6 +24,17 @@ pub enum Phase {
 }
 
 impl Phase {
+    /// How many phases there are (the width of per-phase tables).
+    pub const COUNT: usize = 2;
+
+    /// The phase's place in per-phase tables.
+    pub const fn index(self) -> usize {
+        match self {
+            Phase::Glide => 0,
+            Phase::Parachute => 1,
+        }
+    }
+
     pub fn as_str(self) -> &'static str {
         match self {
             Phase::Glide => "glide",
@@ -69,7 +82,6 @@ pub fn air_data<S: Scalar>(x: &State<S>, wind: &Wind) -> AirData<S> {
     }
 }
 
-/// The bounds that enter the running cost, with their weights (SI, docs/cases.md).
 /// Half-width of the C2 rounding of a dynamic-pressure bound's penalty (Pa).
 /// The thesis' `K (Q - Qmax)^2` for `Q > Qmax` (Eq. 7.1) has a jump in its
 /// second derivative at the bound, where the optimum of a bounded case sits; a
@@ -77,17 +89,106 @@ pub fn air_data<S: Scalar>(x: &State<S>, wind: &Wind) -> AirData<S> {
 /// and crawls (docs/algorithm.md §7). Rounded over `Qmax +- 1 Pa` (see
 /// `Scalar::smooth_hinge_sq`) the curvature builds up before the bound is
 /// reached; beyond `Qmax + 1 Pa` the penalty is the thesis' plus a constant
-/// `K / 3 Pa^2`.
+/// `K / 3 Pa^2`. The heat-rate and load penalties are rounded over the same
+/// share of their bound (`PathQuantity::penalty_rounding`).
 pub const Q_BOUND_ROUNDING_PA: f64 = 1.0;
 
+/// A quantity along the path that a bound holds below a maximum, per phase
+/// (docs/model.md §8, §10).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PathQuantity {
+    /// Q = rho V^2 / 2 (Pa).
+    DynamicPressure,
+    /// Sutton–Graves stagnation-point heat rate (W/m^2).
+    HeatRate,
+    /// Sensed aerodynamic load (Earth g).
+    Load,
+}
+
+impl PathQuantity {
+    pub const ALL: [PathQuantity; 3] = [
+        PathQuantity::DynamicPressure,
+        PathQuantity::HeatRate,
+        PathQuantity::Load,
+    ];
+    /// How many quantities there are (the height of per-quantity tables).
+    pub const COUNT: usize = 3;
+
+    /// The quantity's place in per-quantity tables.
+    pub const fn index(self) -> usize {
+        match self {
+            PathQuantity::DynamicPressure => 0,
+            PathQuantity::HeatRate => 1,
+            PathQuantity::Load => 2,
+        }
+    }
+
+    /// Its unit, as the docs and messages write it.
+    pub fn unit(self) -> &'static str {
+        match self {
+            PathQuantity::DynamicPressure => "Pa",
+            PathQuantity::HeatRate => "W/m^2",
+            PathQuantity::Load => "g",
+        }
+    }
+
+    /// Its name in a sentence ("the heat-rate bound").
+    pub fn describe(self) -> &'static str {
+        match self {
+            PathQuantity::DynamicPressure => "dynamic-pressure",
+            PathQuantity::HeatRate => "heat-rate",
+            PathQuantity::Load => "load",
+        }
+    }
+
+    /// Half-width of the penalty formulation's hinge rounding for a bound of
+    /// `max`: 1 Pa for Q (the thesis cases' bounds are 300-1000 Pa), the
+    /// same 1/500 share of the bound for the others.
+    pub fn penalty_rounding(self, max: f64) -> f64 {
+        match self {
+            PathQuantity::DynamicPressure => Q_BOUND_ROUNDING_PA,
+            PathQuantity::HeatRate | PathQuantity::Load => 2e-3 * max,
+        }
+    }
+}
+
+/// One path bound of one phase: its maximum (in the quantity's unit) and
+/// the weight of its penalty formulation (kg / (unit^2 s)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathBound {
+    pub max: f64,
+    pub weight: f64,
+}
+
+/// The path bounds of a case, by quantity and phase.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PathBounds([[Option<PathBound>; Phase::COUNT]; PathQuantity::COUNT]);
+
+impl PathBounds {
+    pub fn get(&self, quantity: PathQuantity, phase: Phase) -> Option<PathBound> {
+        self.0[quantity.index()][phase.index()]
+    }
+
+    pub fn set(&mut self, quantity: PathQuantity, phase: Phase, bound: Option<PathBound>) {
+        self.0[quantity.index()][phase.index()] = bound;
+    }
+
+    /// Does `quantity` have a bound in any phase?
+    pub fn has(&self, quantity: PathQuantity) -> bool {
+        self.0[quantity.index()].iter().any(Option::is_some)
+    }
+
+    /// Is there any path bound at all?
+    pub fn any(&self) -> bool {
+        PathQuantity::ALL.iter().any(|&q| self.has(q))
+    }
+}
+
+/// The bounds that enter the running cost, with their weights (SI, docs/cases.md).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bounds {
-    /// Glide-phase dynamic-pressure bound and weight KQ.
-    pub q_max_pa: Option<f64>,
-    pub q_weight: f64,
-    /// Parachute-phase bound and weight KQp.
-    pub q_max_parachute_pa: Option<f64>,
-    pub q_weight_parachute: f64,
+    /// Dynamic pressure, heat rate and load, per phase.
+    pub path: PathBounds,
     /// Glide-phase |alpha| bound and the weight of its penalty (thesis Eq. 7.1).
     pub alpha_max_rad: f64,
     pub alpha_weight: f64,
@@ -109,65 +210,91 @@ pub struct Environment<'a, S> {
     /// 1 / mass of each phase: the inner loop multiplies.
     pub inv_entry_mass: S,
     pub inv_descent_mass: S,
-    /// The dynamic-pressure running cost of each phase on the step being
+    /// The path bounds' running costs of each phase on the step being
     /// flown (per grid interval under an augmented Lagrangian).
-    pub q_glide: Option<QTerm>,
-    pub q_parachute: Option<QTerm>,
+    pub terms: PathTerms,
+    /// Nose radius r_n (m) of the Sutton–Graves heat rate.
+    pub nose_radius_m: f64,
 }
 
-/// One phase's dynamic-pressure running cost on one grid interval,
-/// `weight * hinge^2(Q - threshold) - offset`, the hinge's corner rounded
-/// (C2) over `+- rounding_pa` (docs/algorithm.md §9).
+/// The path bounds' running costs, by phase and quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PathTerms(pub [[Option<PathTerm>; PathQuantity::COUNT]; Phase::COUNT]);
+
+impl PathTerms {
+    /// The thesis-style penalties of `bounds`, the same on every interval.
+    pub fn penalties(bounds: &PathBounds) -> PathTerms {
+        let mut t = PathTerms::default();
+        for phase in [Phase::Glide, Phase::Parachute] {
+            for q in PathQuantity::ALL {
+                t.0[phase.index()][q.index()] = bounds
+                    .get(q, phase)
+                    .map(|b| PathTerm::penalty(b.max, b.weight, q.penalty_rounding(b.max)));
+            }
+        }
+        t
+    }
+
+    #[inline(always)]
+    pub fn get(&self, phase: Phase, quantity: PathQuantity) -> Option<&PathTerm> {
+        self.0[phase.index()][quantity.index()].as_ref()
+    }
+}
+
+/// One phase's running cost of one path bound `g <= g_max` on one grid
+/// interval, `weight * hinge^2(g - threshold) - offset`, the hinge's corner
+/// rounded (C2) over `+- rounding` (docs/algorithm.md §9). Units are the
+/// quantity's (Pa, W/m^2, g).
 ///
 /// The thesis' penalty (Eq. 7.1) is `weight = KQ`, `threshold = Qmax`,
-/// `offset = 0`. Rockafellar's augmented-Lagrangian term for `Q <= Qmax` with
+/// `offset = 0`. Rockafellar's augmented-Lagrangian term for `g <= g_max` with
 /// multiplier `lambda >= 0` and penalty parameter `rho`,
-/// `(rho/2) max(0, g + lambda/rho)^2 - lambda^2/(2 rho)` with `g = Q - Qmax`,
-/// is `weight = rho/2`, `threshold = Qmax - lambda/rho`,
+/// `(rho/2) max(0, c + lambda/rho)^2 - lambda^2/(2 rho)` with `c = g - g_max`,
+/// is `weight = rho/2`, `threshold = g_max - lambda/rho`,
 /// `offset = lambda^2/(2 rho)`: the same shape, so one code path serves both.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct QTerm {
-    pub threshold_pa: f64,
-    /// kg / (Pa^2 s).
+pub struct PathTerm {
+    pub threshold: f64,
+    /// kg / (unit^2 s).
     pub weight: f64,
     /// kg / s.
     pub offset: f64,
-    pub rounding_pa: f64,
+    pub rounding: f64,
 }
 
-impl QTerm {
-    /// The thesis' penalty `KQ hinge^2(Q - Qmax)`.
-    pub fn penalty(q_max_pa: f64, weight: f64) -> QTerm {
-        QTerm {
-            threshold_pa: q_max_pa,
+impl PathTerm {
+    /// The thesis' penalty `K hinge^2(g - g_max)`.
+    pub fn penalty(max: f64, weight: f64, rounding: f64) -> PathTerm {
+        PathTerm {
+            threshold: max,
             weight,
             offset: 0.0,
-            rounding_pa: Q_BOUND_ROUNDING_PA,
+            rounding,
         }
     }
 
-    /// The augmented-Lagrangian term of multiplier `lambda` (kg / (Pa s)) and
-    /// penalty parameter `rho` (kg / (Pa^2 s)).
-    pub fn augmented(q_max_pa: f64, rho: f64, lambda: f64, rounding_pa: f64) -> QTerm {
-        QTerm {
-            threshold_pa: q_max_pa - lambda / rho,
+    /// The augmented-Lagrangian term of multiplier `lambda` (kg / (unit s))
+    /// and penalty parameter `rho` (kg / (unit^2 s)).
+    pub fn augmented(max: f64, rho: f64, lambda: f64, rounding: f64) -> PathTerm {
+        PathTerm {
+            threshold: max - lambda / rho,
             weight: 0.5 * rho,
             offset: 0.5 * lambda * lambda / rho,
-            rounding_pa,
+            rounding,
         }
     }
 
-    /// The running cost at dynamic pressure `q` (kg / s).
+    /// The running cost at value `g` (kg / s).
     #[inline(always)]
-    pub fn cost<S: Scalar>(&self, q: S) -> S {
-        (q - self.threshold_pa).smooth_hinge_sq(self.rounding_pa) * self.weight - self.offset
+    pub fn cost<S: Scalar>(&self, g: S) -> S {
+        (g - self.threshold).smooth_hinge_sq(self.rounding) * self.weight - self.offset
     }
 
-    /// Its derivative in `q`: the first-order multiplier estimate
-    /// `max(0, lambda + rho g)` of the augmented Lagrangian (kg / (Pa s)).
-    pub fn slope(&self, q: f64) -> f64 {
-        let d = crate::dual::Dual::<1>::var(q - self.threshold_pa, 0);
-        d.smooth_hinge_sq(self.rounding_pa).eps[0] * self.weight
+    /// Its derivative in `g`: the first-order multiplier estimate
+    /// `max(0, lambda + rho c)` of the augmented Lagrangian (kg / (unit s)).
+    pub fn slope(&self, g: f64) -> f64 {
+        let d = crate::dual::Dual::<1>::var(g - self.threshold, 0);
+        d.smooth_hinge_sq(self.rounding).eps[0] * self.weight
     }
 }
 
@@ -189,10 +316,8 @@ impl<'a, S: Scalar> Environment<'a, S> {
             alpha_max_cos: bounds.alpha_max_rad.cos(),
             inv_entry_mass: S::cst(1.0) / vehicle.entry_mass_kg,
             inv_descent_mass: S::cst(1.0) / vehicle.descent_mass_kg,
-            q_glide: bounds.q_max_pa.map(|q| QTerm::penalty(q, bounds.q_weight)),
-            q_parachute: bounds
-                .q_max_parachute_pa
-                .map(|q| QTerm::penalty(q, bounds.q_weight_parachute)),
+            terms: PathTerms::penalties(&bounds.path),
+            nose_radius_m: vehicle.nose_radius_m,
         }
     }
 }
@@ -258,23 +383,41 @@ pub fn rates<S: Scalar>(
     rates_trig(phase, x, trig, env)
 }
 
-/// [`rates`] given the attitude's sine and cosine.
+/// What the right-hand side and the path bounds need at one state and
+/// attitude: the aerodynamic forces and the air data they come from.
+#[derive(Debug, Clone, Copy)]
+pub struct Forces<S> {
+    pub drag_n: S,
+    pub lift_n: S,
+    pub inv_mass_per_kg: S,
+    pub cos_gamma: S,
+    pub sin_gamma: S,
+    /// Angle of attack's sine and cosine (0 deg in the parachute phase).
+    pub sin_alpha: S,
+    pub cos_alpha: S,
+    pub density_kg_m3: S,
+    pub speed_mps: S,
+    pub dynamic_pressure_pa: S,
+}
+
+/// The forces of `phase` at `x` flown at `attitude` (docs/model.md §6-7).
 #[inline(always)]
-pub fn rates_trig<S: Scalar>(
+pub fn forces<S: Scalar>(
     phase: Phase,
     x: &State<S>,
     attitude: AttitudeTrig<S>,
     env: &Environment<S>,
-) -> (State<S>, S) {
+) -> Forces<S> {
     // Only what each phase needs: the glide needs no Mach number, the
     // parachute no flight-path angle (this is the integration's inner loop).
     let w = env.wind.speed_mps(x[1]);
     let vxl = x[2] - w;
     let v = (vxl * vxl + x[3] * x[3]).sqrt();
-    let q = density_kg_m3(x[1]) * v * v * 0.5;
+    let rho = density_kg_m3(x[1]);
+    let q = rho * v * v * 0.5;
     let cos_g = vxl / v;
     let sin_g = x[3] / v;
-    let (drag, lift, inv_mass, penalty) = match phase {
+    let (drag, lift, inv_mass, sin_a, cos_a) = match phase {
         Phase::Glide => {
             let (sin_a, cos_a) = match attitude {
                 // alpha = theta - gamma_f, through its sine and cosine.
@@ -285,31 +428,70 @@ pub fn rates_trig<S: Scalar>(
             };
             let (cd, cl) = cone_coefficients_cs(env.cone_cdo, cos_a, sin_a);
             let qa = q * env.vehicle.aeroshell_area_m2;
-            let b = env.bounds;
-            let mut penalty = S::cst(0.0);
-            if let Some(term) = &env.q_glide {
-                penalty = term.cost(q);
-            }
-            // |alpha| > alpha_max (<= 90 deg) exactly when cos(alpha) < cos(alpha_max).
-            // The optimiser keeps alpha inside the box, so this penalty only
-            // prices a pitch history flown as given (a re-simulation).
-            if cos_a.re() < env.alpha_max_cos {
-                let over = (sin_a.atan2(cos_a).abs() - b.alpha_max_rad).pos();
-                penalty = penalty + over * over * b.alpha_weight;
-            }
-            (qa * cd, qa * cl, env.inv_entry_mass, penalty)
+            (qa * cd, qa * cl, env.inv_entry_mass, sin_a, cos_a)
         }
         Phase::Parachute => {
             let mach = v / speed_of_sound_mps(x[1]);
             let cdp = parachute_drag_vs_mach(mach);
             let drag = q * (env.lander_drag_area_m2 + env.parachute_drag_area_per_cd_m2 * cdp);
-            let mut penalty = S::cst(0.0);
-            if let Some(term) = &env.q_parachute {
-                penalty = term.cost(q);
-            }
-            (drag, S::cst(0.0), env.inv_descent_mass, penalty)
+            let zero = S::cst(0.0);
+            (drag, zero, env.inv_descent_mass, zero, S::cst(1.0))
         }
     };
+    Forces {
+        drag_n: drag,
+        lift_n: lift,
+        inv_mass_per_kg: inv_mass,
+        cos_gamma: cos_g,
+        sin_gamma: sin_g,
+        sin_alpha: sin_a,
+        cos_alpha: cos_a,
+        density_kg_m3: rho,
+        speed_mps: v,
+        dynamic_pressure_pa: q,
+    }
+}
+
+impl<S: Scalar> Forces<S> {
+    /// The value of a path quantity (docs/model.md §2, §10).
+    #[inline(always)]
+    pub fn path_value(&self, quantity: PathQuantity, nose_radius_m: f64) -> S {
+        match quantity {
+            PathQuantity::DynamicPressure => self.dynamic_pressure_pa,
+            PathQuantity::HeatRate => {
+                heat_rate_w_m2(self.density_kg_m3, self.speed_mps, nose_radius_m)
+            }
+            PathQuantity::Load => sensed_load_g(self.drag_n, self.lift_n, self.inv_mass_per_kg),
+        }
+    }
+}
+
+/// [`rates`] given the attitude's sine and cosine.
+#[inline(always)]
+pub fn rates_trig<S: Scalar>(
+    phase: Phase,
+    x: &State<S>,
+    attitude: AttitudeTrig<S>,
+    env: &Environment<S>,
+) -> (State<S>, S) {
+    let a = forces(phase, x, attitude, env);
+    let mut penalty = S::cst(0.0);
+    for quantity in PathQuantity::ALL {
+        if let Some(term) = env.terms.get(phase, quantity) {
+            penalty = penalty + term.cost(a.path_value(quantity, env.nose_radius_m));
+        }
+    }
+    // |alpha| > alpha_max (<= 90 deg) exactly when cos(alpha) < cos(alpha_max)
+    // (never in the parachute phase, flown at zero alpha). The optimiser
+    // keeps alpha inside the box, so this penalty only prices a pitch
+    // history flown as given (a re-simulation).
+    if a.cos_alpha.re() < env.alpha_max_cos {
+        let b = env.bounds;
+        let over = (a.sin_alpha.atan2(a.cos_alpha).abs() - b.alpha_max_rad).pos();
+        penalty = penalty + over * over * b.alpha_weight;
+    }
+    let (drag, lift, inv_mass) = (a.drag_n, a.lift_n, a.inv_mass_per_kg);
+    let (cos_g, sin_g) = (a.cos_gamma, a.sin_gamma);
     let f = [
         x[2],
         x[3],

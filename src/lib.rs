@@ -1,7 +1,7 @@
 //! edlopt: integrated design, control and trajectory optimisation of a Mars
 //! entry vehicle (hypersonic glide, then parachute descent).
 //!
-//! Numerical core: [`model`], [`dual`], [`dynamics`], [`simulator`], [`optimizer`].
+//! Numerical core: [`model`], [`dual`], [`dynamics`], [`simulator`], [`trajectory`], [`optimizer`].
 //! Service: `api`, `jobs`, `store`. They meet at [`case::Case`] in,
 //! [`result::ProgressEvent`] out, [`result::SolveResult`] at the end.
 
@@ -24,3 +24,4 @@ pub mod status;
 pub mod store;
 pub mod study;
 pub mod team;
+pub mod trajectory;

@@ -9,6 +9,10 @@ fn nan_if_null<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
+fn nan() -> f64 {
+    f64::NAN
+}
+
 /// As [`nan_if_null`], for every element of a series.
 fn nan_if_null_vec<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
     Ok(Vec::<Option<f64>>::deserialize(d)?
@@ -100,13 +104,19 @@ pub struct TrajectoryOut {
     pub mach: Vec<f64>,
     #[serde(deserialize_with = "nan_if_null_vec")]
     pub wind_mps: Vec<f64>,
+    /// Sutton–Graves stagnation-point heat rate (docs/model.md §10); absent
+    /// (empty) in results stored before it existed.
+    #[serde(default, deserialize_with = "nan_if_null_vec")]
+    pub heat_rate_w_m2: Vec<f64>,
+    /// Sensed aerodynamic load in Earth g (docs/model.md §10); as above.
+    #[serde(default, deserialize_with = "nan_if_null_vec")]
+    pub load_g: Vec<f64>,
     pub phase: Vec<String>,
 }
 
 impl TrajectoryOut {
     /// The CSV column names, in order.
-    pub const CSV_HEADER: &'static str =
-        "t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,phase";
+    pub const CSV_HEADER: &'static str = "t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,phase";
 
     /// The histories as CSV (header line first).
     pub fn to_csv(&self) -> String {
@@ -117,7 +127,7 @@ impl TrajectoryOut {
         for i in 0..self.t_s.len() {
             let _ = writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 self.t_s[i],
                 self.x_m[i],
                 self.y_m[i],
@@ -129,6 +139,8 @@ impl TrajectoryOut {
                 self.q_pa[i],
                 self.mach[i],
                 self.wind_mps[i],
+                self.heat_rate_w_m2.get(i).copied().unwrap_or(f64::NAN),
+                self.load_g.get(i).copied().unwrap_or(f64::NAN),
                 self.phase[i]
             );
         }
@@ -176,6 +188,28 @@ pub struct QBoundReport {
     pub lowest_peak_q_pa: Option<f64>,
 }
 
+/// How a heat-rate or load bound was held, and what that found (absent
+/// without such a bound). As [`QBoundReport`], in the quantity's unit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PathBoundReport {
+    pub formulation: crate::case::QFormulation,
+    /// `W/m^2` or `g`.
+    pub unit: String,
+    /// Largest augmented-Lagrangian multiplier of each phase's bound
+    /// (kg / (unit s)); `None` for the penalty formulation or a phase
+    /// without a bound.
+    pub multiplier_max_glide: Option<f64>,
+    pub multiplier_max_parachute: Option<f64>,
+    /// The penalty parameter rho (kg / (unit^2 s)) the solve ended with.
+    pub penalty_parameter: Option<f64>,
+    /// Largest excess over its bound over both phases (<= 0 when met).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub max_excess: f64,
+    /// For a bound found unreachable: the lowest peak any iterate reached.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lowest_peak: Option<f64>,
+}
+
 /// Which bounds of the physical design were active when the solve stopped.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct ActiveBounds {
@@ -203,6 +237,15 @@ pub struct SolveResult {
     pub constraint_violation: ConstraintViolation,
     #[serde(deserialize_with = "nan_if_null")]
     pub max_q_pa: f64,
+    /// Peak Sutton–Graves heat rate, its integral over the flight, and the
+    /// peak sensed load (docs/model.md §10); NaN in results stored before
+    /// they existed.
+    #[serde(default = "nan", deserialize_with = "nan_if_null")]
+    pub max_heat_rate_w_m2: f64,
+    #[serde(default = "nan", deserialize_with = "nan_if_null")]
+    pub heat_load_j_m2: f64,
+    #[serde(default = "nan", deserialize_with = "nan_if_null")]
+    pub max_load_g: f64,
     #[serde(deserialize_with = "nan_if_null")]
     pub flight_time_s: f64,
     pub solver: SolverEcho,
@@ -210,6 +253,10 @@ pub struct SolveResult {
     pub active_bounds: ActiveBounds,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub q_bound: Option<QBoundReport>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heat_rate_bound: Option<PathBoundReport>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub load_bound: Option<PathBoundReport>,
     pub trajectory: TrajectoryOut,
 }
 
@@ -355,10 +402,17 @@ mod tests {
             q_pa: vec![f64::NEG_INFINITY, 1.0],
             mach: vec![1.0, 1.0],
             wind_mps: vec![1.0, 1.0],
+            heat_rate_w_m2: vec![f64::NAN, 1.0],
+            load_g: vec![1.0, f64::INFINITY],
             phase: vec!["glide".into(), "glide".into()],
         };
         let r = SolveResult {
             q_bound: None,
+            heat_rate_bound: None,
+            load_bound: None,
+            max_heat_rate_w_m2: f64::NAN,
+            heat_load_j_m2: f64::NAN,
+            max_load_g: f64::NAN,
             status: SolveStatus::OutOfModel,
             stop_reason: "x".into(),
             iterations: 0,
@@ -404,6 +458,8 @@ mod tests {
         );
         assert!(back.trajectory.x_m[0].is_nan() && back.trajectory.y_m[0].is_nan());
         assert!(back.trajectory.q_pa[0].is_nan() && back.trajectory.x_m[1] == 1.0);
+        assert!(back.trajectory.heat_rate_w_m2[0].is_nan() && back.trajectory.load_g[1].is_nan());
+        assert!(back.max_heat_rate_w_m2.is_nan() && back.max_load_g.is_nan());
         // And once more: what was read writes the same JSON.
         assert_eq!(serde_json::to_string(&back).unwrap(), json);
     }

@@ -9,20 +9,34 @@
 
 use std::ops::{Add, Mul, Neg, Sub};
 
+use crate::case::ConstraintSpec;
 use crate::case::{Case, Problem, VehicleSpec};
 use crate::dual::Scalar;
 use crate::dynamics::{
-    AirData, Attitude, AttitudeTrig, Bounds, Environment, Phase, QTerm, State, air_data,
-    energy_cutoff, flight_path_angle_rad, rates_trig, terminal_constraints,
+    Attitude, AttitudeTrig, Bounds, Environment, PathBound, PathBounds, PathQuantity, PathTerm,
+    Phase, State, air_data, energy_cutoff, flight_path_angle_rad, rates_trig,
 };
 use crate::model::aero::parachute_mach_in_range;
 use crate::model::atmosphere;
 use crate::model::vehicle::Vehicle;
 use crate::model::wind::Wind;
+pub use crate::trajectory::{Segment, Trajectory};
 
 /// Default weight KQ of a dynamic-pressure bound (SI: kg / (Pa^2 s)); docs/cases.md:
 /// 4.0 holds a glide bound to ~0.1 Pa.
 pub const DEFAULT_Q_WEIGHT: f64 = 4.0;
+/// Default penalty weight of a heat-rate or load bound of maximum `g_max`:
+/// this over `g_max^2` (kg/s), so an excess of a given share of the bound
+/// costs what it costs a 1000 Pa Q bound at KQ = 4.
+pub const DEFAULT_RELATIVE_WEIGHT_KG_S: f64 = 4.0e6;
+
+/// The penalty weight of a path bound when the case gives none.
+pub fn default_path_weight(quantity: PathQuantity, max: f64) -> f64 {
+    match quantity {
+        PathQuantity::DynamicPressure => DEFAULT_Q_WEIGHT,
+        PathQuantity::HeatRate | PathQuantity::Load => DEFAULT_RELATIVE_WEIGHT_KG_S / (max * max),
+    }
+}
 /// Weight of the |alpha| bound penalty (kg / (rad^2 s)): 1 deg over for 10 s costs 30 kg.
 pub const DEFAULT_ALPHA_WEIGHT: f64 = 1.0e5;
 /// Longest trajectory simulated before giving up on the energy cutoff (s).
@@ -47,22 +61,54 @@ pub struct SimConfig {
     pub bounds: Bounds,
     pub step_s: f64,
     pub max_duration_s: f64,
-    /// Augmented-Lagrangian multipliers of the Q bounds; `None` flies the
-    /// thesis' penalty.
-    pub q_multipliers: Option<QMultipliers>,
+    /// Augmented-Lagrangian multipliers of the path bounds; `None` flies
+    /// the thesis' penalty.
+    pub path_multipliers: Option<PathMultipliers>,
 }
 
-/// Augmented-Lagrangian state of the dynamic-pressure bounds: the penalty
-/// parameter and one multiplier per grid interval `[s_n, s_n+1]` and phase
-/// (docs/algorithm.md §9). Intervals past the end of a vector have none.
+/// Augmented-Lagrangian state of the path bounds: each quantity's penalty
+/// parameter and hinge rounding, and one multiplier per grid interval
+/// `[s_n, s_n+1]`, quantity and phase (docs/algorithm.md §9). Intervals past
+/// the end of a vector have none.
 #[derive(Debug, Clone, PartialEq)]
-pub struct QMultipliers {
-    /// kg / (Pa^2 s).
-    pub rho: f64,
-    pub rounding_pa: f64,
-    /// kg / (Pa s), per grid interval.
-    pub glide: Vec<f64>,
-    pub parachute: Vec<f64>,
+pub struct PathMultipliers {
+    /// rho of each quantity, kg / (unit^2 s) (`PathQuantity::index`).
+    pub rho: [f64; PathQuantity::COUNT],
+    /// Half-width of each quantity's hinge rounding (its unit).
+    pub rounding: [f64; PathQuantity::COUNT],
+    /// kg / (unit s) per grid interval, by quantity and phase.
+    pub lambda: [[Vec<f64>; Phase::COUNT]; PathQuantity::COUNT],
+}
+
+impl PathMultipliers {
+    /// One bound's multipliers, per grid interval.
+    pub fn lambdas(&self, quantity: PathQuantity, phase: Phase) -> &[f64] {
+        &self.lambda[quantity.index()][phase.index()]
+    }
+
+    /// The penalty parameter of `quantity`.
+    pub fn rho_of(&self, quantity: PathQuantity) -> f64 {
+        self.rho[quantity.index()]
+    }
+}
+
+/// The path bounds of a case's constraints, their weights defaulted.
+fn path_bounds(c: &ConstraintSpec) -> PathBounds {
+    let mut bounds = PathBounds::default();
+    for quantity in PathQuantity::ALL {
+        for phase in [Phase::Glide, Phase::Parachute] {
+            let (max, weight) = c.path_bound(quantity, phase);
+            bounds.set(
+                quantity,
+                phase,
+                max.map(|max| PathBound {
+                    max,
+                    weight: weight.unwrap_or_else(|| default_path_weight(quantity, max)),
+                }),
+            );
+        }
+    }
+    bounds
 }
 
 impl SimConfig {
@@ -79,35 +125,38 @@ impl SimConfig {
             vehicle: case.vehicle,
             wind: Wind::from_spec(&case.wind),
             bounds: Bounds {
-                q_max_pa: c.q_max_pa,
-                q_weight: c.q_weight.unwrap_or(DEFAULT_Q_WEIGHT),
-                q_max_parachute_pa: c.q_max_parachute_pa,
-                q_weight_parachute: c.q_weight_parachute.unwrap_or(DEFAULT_Q_WEIGHT),
+                path: path_bounds(c),
                 alpha_max_rad: c.alpha_max_deg.to_radians(),
                 alpha_weight: DEFAULT_ALPHA_WEIGHT,
             },
             step_s: case.solver.step_s.unwrap_or(default_step),
             max_duration_s: MAX_DURATION_S,
-            q_multipliers: None,
+            path_multipliers: None,
         }
     }
 
-    /// Set the Q running costs of grid interval `n` on `env`: under an
-    /// augmented Lagrangian each interval has its own; the penalty's are
-    /// the same everywhere (set by [`Environment::new`]).
+    /// Set the path bounds' running costs of grid interval `n` on `env`:
+    /// under an augmented Lagrangian each interval has its own; the
+    /// penalty's are the same everywhere (set by [`Environment::new`]).
     #[inline]
-    pub fn set_q_terms<S>(&self, env: &mut Environment<S>, n: usize) {
-        let Some(m) = &self.q_multipliers else {
+    pub fn set_path_terms<S>(&self, env: &mut Environment<S>, n: usize) {
+        let Some(m) = &self.path_multipliers else {
             return;
         };
-        let term = |q_max: Option<f64>, lambdas: &[f64]| {
-            q_max.map(|q| {
-                let lambda = lambdas.get(n).copied().unwrap_or(0.0);
-                QTerm::augmented(q, m.rho, lambda, m.rounding_pa)
-            })
-        };
-        env.q_glide = term(self.bounds.q_max_pa, &m.glide);
-        env.q_parachute = term(self.bounds.q_max_parachute_pa, &m.parachute);
+        for phase in [Phase::Glide, Phase::Parachute] {
+            for quantity in PathQuantity::ALL {
+                env.terms.0[phase.index()][quantity.index()] =
+                    self.bounds.path.get(quantity, phase).map(|b| {
+                        let lambda = m.lambdas(quantity, phase).get(n).copied().unwrap_or(0.0);
+                        PathTerm::augmented(
+                            b.max,
+                            m.rho_of(quantity),
+                            lambda,
+                            m.rounding[quantity.index()],
+                        )
+                    });
+            }
+        }
     }
 
     /// The vehicle a design implies, for this problem.
@@ -225,102 +274,6 @@ pub enum ControlLaw<'a> {
     Alpha(&'a AlphaSchedule),
     /// theta = alpha + gamma_f(x), alpha on the grid: the optimiser's control.
     AlphaGrid(&'a AlphaGrid),
-}
-
-/// One RK4 step of the trajectory, from node `k` to node `k + 1`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Segment {
-    pub phase: Phase,
-    pub s_start: f64,
-    pub h: f64,
-    /// Grid interval `[s_n, s_{n+1}]` that holds the step (for the pitch interpolation).
-    pub grid_index: usize,
-    /// A glide step that starts at the switch time (its start moves with s1).
-    pub starts_at_switch: bool,
-    /// A parachute step that ends at the switch time (its length moves with s1).
-    pub ends_at_switch: bool,
-    /// The shortened last step that ends on Omega = 0.
-    pub is_final: bool,
-}
-
-/// A simulated trajectory: nodes from landing (s = 0) to the cutoff (s = S).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Trajectory {
-    pub s: Vec<f64>,
-    pub x: Vec<State<f64>>,
-    /// Running-cost integral z at each node.
-    pub cost_integral: Vec<f64>,
-    /// Phase of each node (the switch node counts as parachute: the phase that ends there).
-    pub phase: Vec<Phase>,
-    /// `segments[k]` joins node k to node k + 1.
-    pub segments: Vec<Segment>,
-    pub switch_node: Option<usize>,
-    /// The pitch history the trajectory flew (for an alpha law: the one it
-    /// implies at the grid nodes).
-    pub pitch: PitchHistory,
-    /// The alpha grid it flew, when flown by [`ControlLaw::AlphaGrid`].
-    pub alpha_grid: Option<AlphaGrid>,
-    /// Masses of the design.
-    pub entry_mass_kg: f64,
-    pub aeroshell_mass_kg: f64,
-    pub parachute_mass_kg: f64,
-    pub lander_or_payload_kg: f64,
-}
-
-impl Trajectory {
-    pub fn duration_s(&self) -> f64 {
-        *self.s.last().expect("a trajectory has nodes")
-    }
-    pub fn final_state(&self) -> &State<f64> {
-        self.x.last().expect("a trajectory has nodes")
-    }
-    /// The running-cost integral: the penalty part of the cost.
-    pub fn penalty(&self) -> f64 {
-        *self.cost_integral.last().expect("a trajectory has nodes")
-    }
-    /// J = m_v + penalty.
-    pub fn cost(&self) -> f64 {
-        self.entry_mass_kg + self.penalty()
-    }
-    /// psi at entry.
-    pub fn psi(&self, entry: &[f64; 4]) -> [f64; 3] {
-        terminal_constraints(self.final_state(), entry)
-    }
-    /// Pitch at node `k` (for the parachute phase: gamma_f, alpha = 0).
-    pub fn theta_at_node(&self, k: usize, wind: &Wind) -> f64 {
-        match self.phase[k] {
-            Phase::Parachute => flight_path_angle_rad(&self.x[k], wind),
-            Phase::Glide => match &self.alpha_grid {
-                Some(a) => a.at(self.s[k]) + flight_path_angle_rad(&self.x[k], wind),
-                None => self.pitch.at(self.s[k]),
-            },
-        }
-    }
-    /// The grid control the optimiser moves: the alpha nodes when flown by an
-    /// alpha grid, else the pitch nodes.
-    pub fn control_nodes(&self) -> &[f64] {
-        match &self.alpha_grid {
-            Some(a) => &a.alpha_rad,
-            None => &self.pitch.theta_rad,
-        }
-    }
-    /// Air data at every node.
-    pub fn air(&self, wind: &Wind) -> Vec<AirData<f64>> {
-        self.x.iter().map(|x| air_data(x, wind)).collect()
-    }
-    pub fn max_q_pa(&self, wind: &Wind) -> f64 {
-        self.x
-            .iter()
-            .map(|x| air_data(x, wind).dynamic_pressure_pa)
-            .fold(0.0, f64::max)
-    }
-    /// Largest |alpha| over the glide nodes (rad).
-    pub fn max_abs_alpha_rad(&self, wind: &Wind) -> f64 {
-        (0..self.s.len())
-            .filter(|&k| self.phase[k] == Phase::Glide)
-            .map(|k| (self.theta_at_node(k, wind) - flight_path_angle_rad(&self.x[k], wind)).abs())
-            .fold(0.0, f64::max)
-    }
 }
 
 /// Leaving the model's validity, or never reaching the cutoff.
@@ -454,6 +407,7 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
             theta_rad: Vec::new(),
         },
         alpha_grid: None,
+        design: *design,
         entry_mass_kg: vehicle.entry_mass_kg,
         aeroshell_mass_kg: vehicle.aeroshell_mass_kg,
         parachute_mass_kg: vehicle.parachute_mass_kg,
@@ -490,7 +444,7 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
             (grid_hi, false)
         };
         let h_seg = s_b - s;
-        cfg.set_q_terms(&mut env, n);
+        cfg.set_path_terms(&mut env, n);
         let theta_fn = |s_q: f64| pitch_at(law, s_q, n, grid_lo, h);
         let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
 
@@ -688,31 +642,4 @@ fn check_node(cfg: &SimConfig, x: &State<f64>, s: f64, phase: Phase) -> Result<(
         }
     }
     Ok(())
-}
-
-impl Trajectory {
-    /// The docs/cases.md trajectory columns, landing (t = 0) first.
-    pub fn to_output(&self, wind: &Wind) -> crate::result::TrajectoryOut {
-        let n = self.s.len();
-        let mut out = crate::result::TrajectoryOut::default();
-        for k in 0..n {
-            let x = &self.x[k];
-            let air = air_data(x, wind);
-            let theta = self.theta_at_node(k, wind);
-            out.t_s.push(0.0 - self.s[k]);
-            out.x_m.push(x[0]);
-            out.y_m.push(x[1]);
-            out.vx_mps.push(x[2]);
-            out.vy_mps.push(x[3]);
-            out.theta_deg.push(theta.to_degrees());
-            out.alpha_deg
-                .push((theta - air.flight_path_angle_rad).to_degrees());
-            out.gamma_deg.push(air.flight_path_angle_rad.to_degrees());
-            out.q_pa.push(air.dynamic_pressure_pa);
-            out.mach.push(air.mach);
-            out.wind_mps.push(air.wind_mps);
-            out.phase.push(self.phase[k].as_str().to_string());
-        }
-        out
-    }
 }

@@ -3,11 +3,11 @@
 
 use edlopt::adjoint::{constraint_partials, cutoff_partials, gradients, point_partials};
 use edlopt::case::{Case, WindDirection, WindProfile, WindSpec};
-use edlopt::dynamics::Phase;
+use edlopt::dynamics::{PathQuantity, Phase};
 use edlopt::model::wind::Wind;
 use edlopt::model::{aero, atmosphere};
 use edlopt::simulator::{
-    AlphaGrid, AlphaSchedule, ControlLaw, Design, PitchHistory, QMultipliers, SimConfig,
+    AlphaGrid, AlphaSchedule, ControlLaw, Design, PathMultipliers, PitchHistory, SimConfig,
     Trajectory, simulate,
 };
 
@@ -283,7 +283,7 @@ fn check_trajectory_gradients_at(
     wind: Option<WindSpec>,
     law: Law,
     (d0, step_s): (f64, Option<f64>),
-    multipliers: Option<QMultipliers>,
+    multipliers: Option<PathMultipliers>,
 ) {
     let mut c = case(case_name);
     if step_s.is_some() {
@@ -304,22 +304,12 @@ fn check_case_gradients(
     case_name: &str,
     law: Law,
     d0: f64,
-    multipliers: Option<QMultipliers>,
+    multipliers: Option<PathMultipliers>,
 ) {
     let mut cfg = SimConfig::from_case(&c);
-    cfg.q_multipliers = multipliers;
-    let design = Design {
-        cone_half_angle_rad: 21f64.to_radians(),
-        parachute_diameter_m: d0,
-        switch_s: 23.3,
-    };
-    let alpha = AlphaSchedule {
-        points: vec![
-            (-150.0, 35f64.to_radians()),
-            (-60.0, 5f64.to_radians()),
-            (0.0, 15f64.to_radians()),
-        ],
-    };
+    cfg.path_multipliers = multipliers;
+    let design = reference_design(d0);
+    let alpha = reference_alpha();
     let first = simulate(&cfg, &design, ControlLaw::Alpha(&alpha)).unwrap();
     let control: Vec<f64> = match law {
         Law::Pitch => first.pitch.theta_rad.clone(),
@@ -339,21 +329,28 @@ fn check_case_gradients(
         kink > 1e-3,
         "{case_name}: a parachute node {kink:.1e} from the Mach kink"
     );
-    if let Some(m) = &cfg.q_multipliers {
-        // The check means something only if both sides of the hinge are flown.
-        let q = |k: usize| edlopt::dynamics::air_data(&traj.x[k], &cfg.wind).dynamic_pressure_pa;
-        for (phase, bound) in [
-            (Phase::Glide, cfg.bounds.q_max_pa),
-            (Phase::Parachute, cfg.bounds.q_max_parachute_pa),
-        ] {
-            let Some(bound) = bound else { continue };
-            let shift = m.glide.iter().fold(0.0f64, |a, l| a.max(*l)) / m.rho;
+    // The check means something only if both sides of every hinge are flown.
+    for quantity in PathQuantity::ALL {
+        let values = traj.path_values(&cfg, quantity);
+        for phase in [Phase::Glide, Phase::Parachute] {
+            let Some(bound) = cfg.bounds.path.get(quantity, phase) else {
+                continue;
+            };
+            let shift = cfg.path_multipliers.as_ref().map_or(0.0, |m| {
+                m.lambdas(quantity, phase)
+                    .iter()
+                    .fold(0.0f64, |a, l| a.max(*l))
+                    / m.rho_of(quantity)
+            });
             let ks = (0..traj.s.len()).filter(|&k| traj.phase[k] == phase);
-            let above = ks.clone().filter(|&k| q(k) > bound - shift).count();
-            let below = ks.filter(|&k| q(k) < bound - shift).count();
+            let above = ks
+                .clone()
+                .filter(|&k| values[k] > bound.max - shift)
+                .count();
+            let below = ks.filter(|&k| values[k] < bound.max - shift).count();
             assert!(
                 above > 0 && below > 0,
-                "{case_name} {phase:?}: {above} above, {below} below"
+                "{case_name} {quantity:?} {phase:?}: {above} above, {below} below"
             );
         }
     }
@@ -488,19 +485,109 @@ fn coupled_gradients_with_bound_and_head_wind() {
     );
 }
 
-/// Multipliers that vary from interval to interval (kg / (Pa s)), zero on some.
-fn varied_multipliers(rho: f64) -> QMultipliers {
+/// The design and alpha schedule every gradient check flies.
+fn reference_design(d0: f64) -> Design {
+    Design {
+        cone_half_angle_rad: 21f64.to_radians(),
+        parachute_diameter_m: d0,
+        switch_s: 23.3,
+    }
+}
+
+fn reference_alpha() -> AlphaSchedule {
+    AlphaSchedule {
+        points: vec![
+            (-150.0, 35f64.to_radians()),
+            (-60.0, 5f64.to_radians()),
+            (0.0, 15f64.to_radians()),
+        ],
+    }
+}
+
+/// Multipliers of the Q bounds that vary from interval to interval
+/// (kg / (Pa s)), zero on some.
+fn varied_multipliers(rho: f64) -> PathMultipliers {
+    let mut m = PathMultipliers {
+        rho: [0.0; PathQuantity::COUNT],
+        rounding: [0.0; PathQuantity::COUNT],
+        lambda: Default::default(),
+    };
+    vary(&mut m, PathQuantity::DynamicPressure, rho, 1.0);
+    m
+}
+
+/// Give `quantity` varied multipliers: rho, rounding and lambda are the Q
+/// test's scaled by `scale` (a bound `scale` times a Q bound's size), so the
+/// threshold shifts by the same share of the bound.
+fn vary(m: &mut PathMultipliers, quantity: PathQuantity, rho_q: f64, scale: f64) {
     let lambda = |phase: f64| -> Vec<f64> {
         (0..20_000)
-            .map(|n| (0.02 * ((n as f64) * 0.37 + phase).sin()).max(0.0))
+            .map(|n| (0.02 / scale * ((n as f64) * 0.37 + phase).sin()).max(0.0))
             .collect()
     };
-    QMultipliers {
-        rho,
-        rounding_pa: 0.5,
-        glide: lambda(0.0),
-        parachute: lambda(1.0),
+    let i = quantity.index();
+    m.rho[i] = rho_q / (scale * scale);
+    m.rounding[i] = 0.5 * scale;
+    m.lambda[i] = [lambda(0.0), lambda(1.0)];
+}
+
+/// The peak heat rate and load of each phase the reference design and
+/// alpha schedule fly on `c`, without bounds.
+fn reference_peaks(c: &Case, d0: f64) -> [[f64; 2]; 2] {
+    let cfg = SimConfig::from_case(c);
+    let traj = simulate(
+        &cfg,
+        &reference_design(d0),
+        ControlLaw::Alpha(&reference_alpha()),
+    )
+    .unwrap();
+    [PathQuantity::HeatRate, PathQuantity::Load].map(|q| {
+        let v = traj.path_values(&cfg, q);
+        [Phase::Glide, Phase::Parachute].map(|p| {
+            (0..v.len())
+                .filter(|&k| traj.phase[k] == p)
+                .map(|k| v[k])
+                .fold(0.0, f64::max)
+        })
+    })
+}
+
+/// The heat-rate and load penalties (thesis-style weights) in the glide:
+/// their terms' partials in state, control and design (the load's through
+/// the mass and the aeroshell area).
+#[test]
+fn glide_gradients_with_heat_rate_and_load_penalties() {
+    let mut c = case("glide_baseline");
+    let [heat, load] = reference_peaks(&c, 15.0);
+    c.constraints.heat_rate_max_w_m2 = Some(0.8 * heat[0]);
+    c.constraints.load_max_g = Some(0.8 * load[0]);
+    for law in [Law::Pitch, Law::AlphaGrid] {
+        check_case_gradients(c.clone(), "glide, heat + load penalties", law, 15.0, None);
     }
+}
+
+/// All three path bounds in both phases under an augmented Lagrangian with
+/// varied multipliers.
+#[test]
+fn coupled_gradients_with_every_path_bound_under_the_augmented_lagrangian() {
+    let mut c = case("glide_parachute_qmax600");
+    c.solver.step_s = Some(0.05);
+    c.wind = WindSpec {
+        profile: WindProfile::LeastExtreme,
+        scale: 0.2,
+        direction: WindDirection::Head,
+    };
+    c.constraints.q_max_parachute_pa = Some(150.0);
+    let [heat, load] = reference_peaks(&c, 14.7);
+    let c2 = &mut c.constraints;
+    c2.heat_rate_max_w_m2 = Some(0.8 * heat[0]);
+    c2.heat_rate_max_parachute_w_m2 = Some(0.8 * heat[1]);
+    c2.load_max_g = Some(0.8 * load[0]);
+    c2.load_max_parachute_g = Some(0.8 * load[1]);
+    let mut m = varied_multipliers(0.05);
+    vary(&mut m, PathQuantity::HeatRate, 0.05, heat[0] / 600.0);
+    vary(&mut m, PathQuantity::Load, 0.05, load[0] / 600.0);
+    check_case_gradients(c, "coupled, AL every bound", Law::AlphaGrid, 14.7, Some(m));
 }
 
 #[test]

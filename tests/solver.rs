@@ -526,3 +526,170 @@ fn a_design_driven_to_its_physical_limit_says_so() {
         vec!["parachute_diameter_m".to_string()]
     );
 }
+
+/// The heat-rate and load bounds of docs/model.md §10 on the coupled
+/// baseline: `set` puts a bound at `share` of the unbounded answer's peak.
+fn coupled_under(
+    set: fn(&mut Case, f64),
+    peak: fn(&SolveResult) -> f64,
+    share: f64,
+) -> (Case, SolveResult) {
+    let mut c = case("glide_parachute_baseline");
+    set(&mut c, share * peak(coupled_baseline()));
+    let r = run(&c);
+    (c, r)
+}
+
+/// The unbounded coupled answer reports its peaks and heat load; they are
+/// the trajectory columns' (docs/model.md §10).
+#[test]
+fn the_coupled_baseline_reports_heat_rate_and_load() {
+    let r = coupled_baseline();
+    let tr = &r.trajectory;
+    let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+    assert_eq!(tr.heat_rate_w_m2.len(), tr.t_s.len());
+    assert_eq!(tr.load_g.len(), tr.t_s.len());
+    assert_eq!(r.max_heat_rate_w_m2, max(&tr.heat_rate_w_m2));
+    assert_eq!(r.max_load_g, max(&tr.load_g));
+    // The heat rate is largest near entry (fast, thin air), small at landing.
+    let k = tr
+        .heat_rate_w_m2
+        .iter()
+        .position(|&q| q == r.max_heat_rate_w_m2)
+        .unwrap();
+    assert!(tr.t_s[k] < -60.0, "peak heat rate at t = {} s", tr.t_s[k]);
+    assert!(tr.heat_rate_w_m2[0] < 0.05 * r.max_heat_rate_w_m2);
+    // Heat load: between peak x flight time and zero, and the trapezoid's value.
+    let trapezoid: f64 = (1..tr.t_s.len())
+        .map(|k| {
+            0.5 * (tr.heat_rate_w_m2[k] + tr.heat_rate_w_m2[k - 1]) * (tr.t_s[k - 1] - tr.t_s[k])
+        })
+        .sum();
+    assert!((r.heat_load_j_m2 - trapezoid).abs() <= 1e-9 * trapezoid);
+    assert!(r.heat_load_j_m2 < r.max_heat_rate_w_m2 * r.flight_time_s);
+    assert!(r.heat_rate_bound.is_none() && r.load_bound.is_none());
+}
+
+/// A heat-rate bound at 90 % of the unbounded peak binds: converged, met to
+/// 0.1 %, an active multiplier, heavier than the unbounded optimum, and
+/// step-independent like the coupled results.
+#[test]
+fn a_binding_heat_rate_bound_converges_and_holds() {
+    let (c, r) = coupled_under(
+        |c, v| c.constraints.heat_rate_max_w_m2 = Some(v),
+        |r| r.max_heat_rate_w_m2,
+        0.9,
+    );
+    let bound = c.constraints.heat_rate_max_w_m2.unwrap();
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    assert!(
+        r.max_heat_rate_w_m2 <= bound * 1.001,
+        "{} over {bound}",
+        r.max_heat_rate_w_m2
+    );
+    assert!(
+        r.max_heat_rate_w_m2 >= bound * 0.99,
+        "{} well under {bound}",
+        r.max_heat_rate_w_m2
+    );
+    let report = r.heat_rate_bound.as_ref().expect("a heat-rate report");
+    assert_eq!(report.unit, "W/m^2");
+    assert!(report.multiplier_max_glide.unwrap() > 0.0, "{report:?}");
+    assert!(
+        r.mass_kg.total > coupled_baseline().mass_kg.total,
+        "{}",
+        r.mass_kg.total
+    );
+    let psi = resimulate(&c, &r, 0.0125);
+    assert!(
+        psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
+        "psi at half the step {psi:?}"
+    );
+}
+
+/// The same for a load bound on both phases at 90 % of the unbounded peak.
+#[test]
+fn a_binding_load_bound_converges_and_holds() {
+    let (c, r) = coupled_under(
+        |c, v| {
+            c.constraints.load_max_g = Some(v);
+            c.constraints.load_max_parachute_g = Some(v);
+        },
+        |r| r.max_load_g,
+        0.9,
+    );
+    let bound = c.constraints.load_max_g.unwrap();
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    assert!(
+        r.max_load_g <= bound * 1.001,
+        "{} over {bound}",
+        r.max_load_g
+    );
+    assert!(
+        r.max_load_g >= bound * 0.99,
+        "{} well under {bound}",
+        r.max_load_g
+    );
+    let report = r.load_bound.as_ref().expect("a load report");
+    assert_eq!(report.unit, "g");
+    assert!(report.max_excess <= 1e-3 * bound, "{report:?}");
+    assert!(
+        r.mass_kg.total > coupled_baseline().mass_kg.total,
+        "{}",
+        r.mass_kg.total
+    );
+    let psi = resimulate(&c, &r, 0.0125);
+    assert!(
+        psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
+        "psi at half the step {psi:?}"
+    );
+}
+
+/// A heat-rate bound under the lowest peak any glide can fly ends
+/// `infeasible`, saying so and with the floor reached, not `stalled`.
+#[test]
+fn an_unreachable_heat_rate_bound_ends_infeasible_with_its_floor() {
+    let mut c = case("glide_baseline");
+    c.constraints.heat_rate_max_w_m2 = Some(100.0);
+    let r = run(&c);
+    assert_eq!(r.status, SolveStatus::Infeasible, "{}", r.stop_reason);
+    assert!(
+        r.stop_reason
+            .contains("heat-rate bound 100 W/m^2 cannot be met"),
+        "{}",
+        r.stop_reason
+    );
+    let floor = r
+        .heat_rate_bound
+        .as_ref()
+        .and_then(|b| b.lowest_peak)
+        .expect("the floor");
+    assert!(floor > 100.0, "{floor}");
+}
+
+/// The thesis-style penalty stays selectable for the new bounds: it holds
+/// a glide heat-rate bound near, not exactly at, its value.
+#[test]
+fn the_heat_rate_penalty_formulation_holds_the_bound_approximately() {
+    let mut c = case("glide_baseline");
+    let unbounded = run(&c);
+    let bound = 0.9 * unbounded.max_heat_rate_w_m2;
+    c.constraints.heat_rate_max_w_m2 = Some(bound);
+    c.constraints.q_formulation = Some(QFormulation::Penalty);
+    let r = run(&c);
+    assert!(
+        matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled),
+        "{}",
+        r.stop_reason
+    );
+    assert_eq!(
+        r.heat_rate_bound.as_ref().unwrap().formulation,
+        QFormulation::Penalty
+    );
+    assert!(
+        r.max_heat_rate_w_m2 <= bound * 1.01,
+        "{} over {bound}",
+        r.max_heat_rate_w_m2
+    );
+    assert!(r.mass_kg.total > unbounded.mass_kg.total);
+}

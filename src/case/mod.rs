@@ -4,6 +4,7 @@
 //! checks every rule docs/cases.md states and names the field and the rule.
 //! Everything downstream may assume a [`Case`] that passed [`Case::validate`].
 
+use crate::dynamics::{PathQuantity, Phase};
 use serde::{Deserialize, Serialize};
 
 mod validate;
@@ -28,6 +29,8 @@ pub const MAX_VOLUME_M3: f64 = 1.0e4;
 pub const MAX_MASS_KG: f64 = 1.0e5;
 /// Aeroshell areal mass (kg/m^2).
 pub const MAX_AREAL_MASS_KG_M2: f64 = 1.0e3;
+/// Heat-rate nose radius (m).
+pub const MAX_NOSE_RADIUS_M: f64 = 20.0;
 /// Parachute diameter (m).
 pub const MAX_PARACHUTE_DIAMETER_M: f64 = 200.0;
 /// Earliest time (s before landing) of a control node or of the parachute switch.
@@ -84,6 +87,8 @@ pub struct VehicleSpec {
     pub lander_mass_kg: f64,
     pub payload_mass_kg: f64,
     pub aeroshell_areal_mass_kg_m2: f64,
+    /// Nose radius of the Sutton–Graves heat rate (docs/model.md §10).
+    pub nose_radius_m: f64,
 }
 
 impl Default for VehicleSpec {
@@ -93,6 +98,7 @@ impl Default for VehicleSpec {
             lander_mass_kg: 950.0,
             payload_mass_kg: 1000.0,
             aeroshell_areal_mass_kg_m2: 10.0,
+            nose_radius_m: crate::model::loads::DEFAULT_NOSE_RADIUS_M,
         }
     }
 }
@@ -181,9 +187,89 @@ pub struct ConstraintSpec {
     pub q_weight: Option<f64>,
     pub q_max_parachute_pa: Option<f64>,
     pub q_weight_parachute: Option<f64>,
-    /// How the dynamic-pressure bounds are enforced (default: augmented Lagrangian).
+    /// Sutton–Graves stagnation-point heat-rate bounds (W/m^2) and their
+    /// penalty weights (kg / ((W/m^2)^2 s)), per phase (docs/model.md §10).
+    pub heat_rate_max_w_m2: Option<f64>,
+    pub heat_rate_weight: Option<f64>,
+    pub heat_rate_max_parachute_w_m2: Option<f64>,
+    pub heat_rate_weight_parachute: Option<f64>,
+    /// Sensed-load bounds (Earth g) and their penalty weights (kg / (g^2 s)),
+    /// per phase (docs/model.md §10).
+    pub load_max_g: Option<f64>,
+    pub load_weight: Option<f64>,
+    pub load_max_parachute_g: Option<f64>,
+    pub load_weight_parachute: Option<f64>,
+    /// How the path bounds (dynamic pressure, heat rate, load) are enforced
+    /// (default: augmented Lagrangian). Named for the first of them.
     pub q_formulation: Option<QFormulation>,
     pub alpha_max_deg: f64,
+}
+
+/// The JSON names of one path bound's fields: (maximum, weight), per
+/// quantity and phase.
+pub fn path_bound_field_names(
+    quantity: PathQuantity,
+    phase: Phase,
+) -> (&'static str, &'static str) {
+    use PathQuantity::*;
+    match (quantity, phase) {
+        (DynamicPressure, Phase::Glide) => ("q_max_pa", "q_weight"),
+        (DynamicPressure, Phase::Parachute) => ("q_max_parachute_pa", "q_weight_parachute"),
+        (HeatRate, Phase::Glide) => ("heat_rate_max_w_m2", "heat_rate_weight"),
+        (HeatRate, Phase::Parachute) => {
+            ("heat_rate_max_parachute_w_m2", "heat_rate_weight_parachute")
+        }
+        (Load, Phase::Glide) => ("load_max_g", "load_weight"),
+        (Load, Phase::Parachute) => ("load_max_parachute_g", "load_weight_parachute"),
+    }
+}
+
+impl ConstraintSpec {
+    /// One path bound's (maximum, weight) fields.
+    pub fn path_bound(&self, quantity: PathQuantity, phase: Phase) -> (Option<f64>, Option<f64>) {
+        use PathQuantity::*;
+        match (quantity, phase) {
+            (DynamicPressure, Phase::Glide) => (self.q_max_pa, self.q_weight),
+            (DynamicPressure, Phase::Parachute) => {
+                (self.q_max_parachute_pa, self.q_weight_parachute)
+            }
+            (HeatRate, Phase::Glide) => (self.heat_rate_max_w_m2, self.heat_rate_weight),
+            (HeatRate, Phase::Parachute) => (
+                self.heat_rate_max_parachute_w_m2,
+                self.heat_rate_weight_parachute,
+            ),
+            (Load, Phase::Glide) => (self.load_max_g, self.load_weight),
+            (Load, Phase::Parachute) => (self.load_max_parachute_g, self.load_weight_parachute),
+        }
+    }
+
+    /// Does the case bound any path quantity?
+    pub fn has_path_bounds(&self) -> bool {
+        PathQuantity::ALL.iter().any(|&q| {
+            [Phase::Glide, Phase::Parachute]
+                .iter()
+                .any(|&p| self.path_bound(q, p).0.is_some())
+        })
+    }
+
+    /// The case without its path bounds (and their weights).
+    pub fn without_path_bounds(&self) -> ConstraintSpec {
+        ConstraintSpec {
+            q_max_pa: None,
+            q_weight: None,
+            q_max_parachute_pa: None,
+            q_weight_parachute: None,
+            heat_rate_max_w_m2: None,
+            heat_rate_weight: None,
+            heat_rate_max_parachute_w_m2: None,
+            heat_rate_weight_parachute: None,
+            load_max_g: None,
+            load_weight: None,
+            load_max_parachute_g: None,
+            load_weight_parachute: None,
+            ..*self
+        }
+    }
 }
 
 /// How the optimiser enforces the dynamic-pressure bounds (docs/algorithm.md §9).
@@ -215,6 +301,14 @@ impl Default for ConstraintSpec {
             q_weight: None,
             q_max_parachute_pa: None,
             q_weight_parachute: None,
+            heat_rate_max_w_m2: None,
+            heat_rate_weight: None,
+            heat_rate_max_parachute_w_m2: None,
+            heat_rate_weight_parachute: None,
+            load_max_g: None,
+            load_weight: None,
+            load_max_parachute_g: None,
+            load_weight_parachute: None,
             q_formulation: None,
             alpha_max_deg: 90.0,
         }

@@ -134,6 +134,12 @@ impl Case {
                 MAX_AREAL_MASS_KG_M2,
                 "kg/m^2",
             ),
+            (
+                "vehicle.nose_radius_m",
+                v.nose_radius_m,
+                MAX_NOSE_RADIUS_M,
+                "m",
+            ),
         ] {
             positive_at_most(name, val, max, unit)?;
         }
@@ -242,23 +248,22 @@ impl Case {
     /// The path bounds, their weights and the alpha box.
     fn validate_constraints(&self) -> Result<(), CaseError> {
         let c = &self.constraints;
-        for (name, val) in [
-            ("constraints.q_max_pa", c.q_max_pa),
-            ("constraints.q_weight", c.q_weight),
-            ("constraints.q_max_parachute_pa", c.q_max_parachute_pa),
-            ("constraints.q_weight_parachute", c.q_weight_parachute),
-        ] {
-            if let Some(val) = val {
-                positive_at_most(name, val, MAX_CONSTRAINT_VALUE, "")?;
+        for quantity in PathQuantity::ALL {
+            for phase in [Phase::Glide, Phase::Parachute] {
+                let (max_name, weight_name) = path_bound_field_names(quantity, phase);
+                let (max, weight) = c.path_bound(quantity, phase);
+                for (name, val) in [(max_name, max), (weight_name, weight)] {
+                    let Some(val) = val else { continue };
+                    let field = format!("constraints.{name}");
+                    positive_at_most(&field, val, MAX_CONSTRAINT_VALUE, "")?;
+                    if phase == Phase::Parachute && self.problem == Problem::Glide {
+                        return Err(CaseError::new(
+                            &field,
+                            "only a glide_parachute case has a parachute phase",
+                        ));
+                    }
+                }
             }
-        }
-        if self.problem == Problem::Glide
-            && (c.q_max_parachute_pa.is_some() || c.q_weight_parachute.is_some())
-        {
-            return Err(CaseError::new(
-                "constraints.q_max_parachute_pa",
-                "only a glide_parachute case has a parachute phase",
-            ));
         }
         finite("constraints.alpha_max_deg", c.alpha_max_deg)?;
         if !(c.alpha_max_deg > 0.0 && c.alpha_max_deg <= 90.0) {
@@ -526,6 +531,22 @@ mod tests {
             (
                 |v| v["vehicle"] = serde_json::json!({"aeroshell_areal_mass_kg_m2": 1e4}),
                 "vehicle.aeroshell_areal_mass_kg_m2",
+            ),
+            (
+                |v| v["vehicle"] = serde_json::json!({"nose_radius_m": 0.0}),
+                "vehicle.nose_radius_m",
+            ),
+            (
+                |v| v["constraints"]["heat_rate_max_w_m2"] = (-5.0).into(),
+                "constraints.heat_rate_max_w_m2",
+            ),
+            (
+                |v| v["constraints"]["load_weight_parachute"] = 1e300.into(),
+                "constraints.load_weight_parachute",
+            ),
+            (
+                |v| v["constraints"]["heat_rate_max_parachute_w_m2"] = 1e5.into(),
+                "constraints.heat_rate_max_parachute_w_m2",
             ),
             (|v| v["entry"]["vx_mps"] = 2e4.into(), "entry.vx_mps"),
             (|v| v["landing"]["vy_mps"] = (-1e5).into(), "landing.vy_mps"),

@@ -4,6 +4,7 @@
 
 pub mod aero;
 pub mod atmosphere;
+pub mod loads;
 pub mod vehicle;
 pub mod wind;
 

@@ -41,6 +41,8 @@ pub struct Vehicle<S> {
     pub parachute_mass_kg: S,
     /// Lander (glide_parachute) or fixed payload (glide) mass.
     pub lander_or_payload_kg: f64,
+    /// Nose radius r_n of the heat rate (docs/model.md §10).
+    pub nose_radius_m: f64,
     /// Mass in the glide phase m_v (3.1) and in the parachute phase m_p (3.3).
     pub entry_mass_kg: S,
     pub descent_mass_kg: S,
@@ -95,6 +97,7 @@ impl<S: Scalar> Vehicle<S> {
             parachute_area_m2: a_p,
             parachute_mass_kg: m_o,
             lander_or_payload_kg: 0.0,
+            nose_radius_m: spec.nose_radius_m,
             entry_mass_kg: S::cst(0.0),
             descent_mass_kg: S::cst(0.0),
         }

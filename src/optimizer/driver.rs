@@ -4,7 +4,7 @@
 //! Lagrangian around it, and a [`Stop`] that names why it ended.
 
 use super::active_set::{hold_active_set, near_bound};
-use super::path_bounds::{self, QBoundLoop, Verdict};
+use super::path_bounds::{self, PathBoundLoop, Verdict};
 use super::problem::{Iterate, Problem, Refusal};
 use super::report::{finish, model_failure, progress};
 use super::settings::Settings;
@@ -15,7 +15,7 @@ use super::{External, Interrupt, Observer, StartPoint};
 use crate::adjoint::Workspace;
 use crate::case::{Case, QFormulation};
 use crate::result::SolveResult;
-use crate::simulator::QMultipliers;
+use crate::simulator::PathMultipliers;
 
 /// Solve with explicit settings (see [`super::solve`]): from `start`, or
 /// from what the pre-solves reach (`presolve`), else the first guess.
@@ -64,15 +64,15 @@ pub(super) fn run(
     start: Option<&StartPoint>,
     observer: &mut dyn Observer,
     interrupt: Interrupt,
-    multipliers_out: &mut Option<QMultipliers>,
+    multipliers_out: &mut Option<PathMultipliers>,
 ) -> SolveResult {
     let mut prob = Problem::new(case, settings);
-    let mut q_loop = match settings.q_formulation {
+    let mut path_loop = match settings.q_formulation {
         QFormulation::AugmentedLagrangian => {
-            prob.cfg.q_multipliers = start
-                .and_then(|s| s.q_multipliers.as_ref())
+            prob.cfg.path_multipliers = start
+                .and_then(|s| s.path_multipliers.as_ref())
                 .map(|g| g.resampled(prob.cfg.step_s));
-            QBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance)
+            PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance)
         }
         QFormulation::Penalty => None,
     };
@@ -95,7 +95,7 @@ pub(super) fn run(
         match next_iter(
             &mut prob,
             &mut state,
-            &mut q_loop,
+            &mut path_loop,
             &mut constraint,
             cost.as_mut(),
             &mut ws,
@@ -106,7 +106,7 @@ pub(super) fn run(
             Err(stop) => break stop,
         }
     };
-    *multipliers_out = prob.cfg.q_multipliers.clone();
+    *multipliers_out = prob.cfg.path_multipliers.clone();
     finish(&prob, &state.cur, &stop, state.iteration, state.gamma)
 }
 
@@ -115,7 +115,7 @@ pub(super) fn run(
 fn next_iter(
     prob: &mut Problem,
     state: &mut State,
-    q_loop: &mut Option<QBoundLoop>,
+    path_loop: &mut Option<PathBoundLoop>,
     constraint: &mut ConstraintStep,
     cost: &mut dyn CostStep,
     ws: &mut Workspace,
@@ -155,10 +155,10 @@ fn next_iter(
 
     // The Q bounds' outer loop: an approximately minimised augmented
     // Lagrangian gets new multipliers, and the iterate is flown again under them.
-    let q_met = QBoundLoop::met(&prob.cfg, &state.cur.traj);
-    if let Some(q) = q_loop.as_mut()
+    let bounds_met = PathBoundLoop::met(&prob.cfg, &state.cur.traj);
+    if let Some(q) = path_loop.as_mut()
         && !constraint_phase
-        && !q_met
+        && !bounds_met
         && q.inner_done(
             state.gamma,
             stalled(&state.objectives, prob.settings),
@@ -173,8 +173,8 @@ fn next_iter(
         return end_inner_round(prob, state, q, cost);
     }
 
-    prob.gamma_target = match q_loop.as_ref() {
-        Some(q) if !q_met => q.inner_gamma,
+    prob.gamma_target = match path_loop.as_ref() {
+        Some(q) if !bounds_met => q.inner_gamma,
         _ => prob.settings.gamma_tolerance,
     };
 
@@ -187,20 +187,20 @@ fn next_iter(
         constraint_phase,
     ));
     let settings = prob.settings;
-    if !constraint_phase && state.gamma <= settings.gamma_tolerance && q_met {
+    if !constraint_phase && state.gamma <= settings.gamma_tolerance && bounds_met {
         return Err(Stop::Converged);
     }
     if state.iteration >= settings.max_iterations {
         return Err(Stop::IterationLimit { feasible });
     }
-    if !constraint_phase && q_met && stalled(&state.objectives, settings) {
+    if !constraint_phase && bounds_met && stalled(&state.objectives, settings) {
         return Err(Stop::CostStalled {
             kg: settings.stall_cost_kg,
             iterations: settings.stall_iterations,
         });
     }
     state.iteration += 1;
-    if let Some(q) = q_loop.as_mut() {
+    if let Some(q) = path_loop.as_mut() {
         q.inner_iterations += 1;
     }
 
@@ -225,8 +225,8 @@ fn next_iter(
         // No step improves this augmented Lagrangian: its round is over
         // (the multipliers move, or the bound is shown unreachable), not
         // the solve.
-        None => match q_loop.as_mut() {
-            Some(q) if !q_met => end_inner_round(prob, state, q, cost),
+        None => match path_loop.as_mut() {
+            Some(q) if !bounds_met => end_inner_round(prob, state, q, cost),
             _ => Err(Stop::StepSearchFailed(state.refusal.take())),
         },
     }
@@ -238,13 +238,18 @@ fn next_iter(
 fn end_inner_round(
     prob: &mut Problem,
     state: &mut State,
-    q: &mut QBoundLoop,
+    q: &mut PathBoundLoop,
     cost: &mut dyn CostStep,
 ) -> Result<(), Stop> {
     match q.update(&mut prob.cfg, &state.cur.traj) {
-        Verdict::Unreachable { lowest_peak_q_pa } => Err(Stop::QBoundUnreachable {
-            q_max_pa: prob.cfg.bounds.q_max_pa.unwrap_or(f64::NAN),
-            lowest_peak_q_pa,
+        Verdict::Unreachable {
+            quantity,
+            bound,
+            lowest_peak,
+        } => Err(Stop::PathBoundUnreachable {
+            quantity,
+            bound,
+            lowest_peak,
         }),
         Verdict::Met | Verdict::Updated => {
             state.cur = prob.refly(state.cur.clone());

@@ -24,7 +24,7 @@ use std::time::{Duration, Instant};
 
 use crate::case::Case;
 use crate::result::{ProgressEvent, SolveResult};
-use crate::simulator::QMultipliers;
+use crate::simulator::PathMultipliers;
 
 pub use driver::solve_with;
 
@@ -71,20 +71,20 @@ pub struct StartPoint {
     pub alpha_deg: Vec<(f64, f64)>,
     /// Q-bound multipliers to start the augmented Lagrangian from (a
     /// continuation step, or the coarse pre-solve of a fine-stepped case).
-    pub q_multipliers: Option<GridMultipliers>,
+    pub path_multipliers: Option<GridMultipliers>,
 }
 
 /// Augmented-Lagrangian multipliers on the grid of step `step_s`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridMultipliers {
     pub step_s: f64,
-    pub multipliers: QMultipliers,
+    pub multipliers: PathMultipliers,
 }
 
 impl GridMultipliers {
     /// The multipliers on a grid of step `step_s`: each interval takes the
     /// value of the interval of this grid that holds its midpoint.
-    pub fn resampled(&self, step_s: f64) -> QMultipliers {
+    pub fn resampled(&self, step_s: f64) -> PathMultipliers {
         let m = &self.multipliers;
         let map = |v: &[f64]| -> Vec<f64> {
             let n = (v.len() as f64 * self.step_s / step_s).ceil() as usize;
@@ -95,9 +95,8 @@ impl GridMultipliers {
                 })
                 .collect()
         };
-        QMultipliers {
-            glide: map(&m.glide),
-            parachute: map(&m.parachute),
+        PathMultipliers {
+            lambda: m.lambda.clone().map(|phases| phases.map(|v| map(&v))),
             ..m.clone()
         }
     }
@@ -114,7 +113,7 @@ impl StartPoint {
                 .filter(|&k| t.phase[k] == "glide")
                 .map(|k| (t.t_s[k], t.alpha_deg[k]))
                 .collect(),
-            q_multipliers: None,
+            path_multipliers: None,
         }
     }
 }

@@ -1,29 +1,43 @@
-//! The dynamic-pressure bounds held exactly by an augmented Lagrangian
-//! (docs/algorithm.md §9): one multiplier per grid interval and phase, a
-//! moderate penalty parameter, the first-order multiplier update after each
-//! approximate inner minimisation, and a verdict when the bound cannot be met.
+//! The path bounds (dynamic pressure, heat rate, load; docs/model.md §8,
+//! §10) held exactly by an augmented Lagrangian (docs/algorithm.md §9): one
+//! multiplier per grid interval, quantity and phase, a moderate penalty
+//! parameter per quantity, the first-order multiplier update after each
+//! approximate inner minimisation, and a verdict when a bound cannot be met.
 //!
 //! The thesis' penalty `KQ (Q - Qmax)^2` holds a bound only as tightly as a
 //! large `KQ` makes the cost a stiff valley along it; here `rho` stays small
 //! (the valley is shallow) and the multipliers carry the bound. The running
-//! cost keeps its shape (`dynamics::QTerm`), so the gradient is still one
+//! cost keeps its shape (`dynamics::PathTerm`), so the gradient is still one
 //! backward sweep.
+//!
+//! The quantities have their own units; the loop judges them together by
+//! their excess over their own tolerance, and grows every rho by the same
+//! factor. With only a Q bound it is the Q-bound loop it replaced, step for
+//! step.
 
-use crate::dynamics::{Phase, QTerm, air_data};
-use crate::simulator::{QMultipliers, SimConfig, Trajectory};
+use crate::dynamics::{PathQuantity, Phase};
+use crate::simulator::{PathMultipliers, SimConfig, Trajectory};
 
-/// Initial penalty parameter rho (kg / (Pa^2 s)); the thesis' KQ = 4 is rho = 8.
-/// Multipliers of the bounded thesis cases are ~1e-3–1e-2 kg / (Pa s), so the
-/// first inner minimisation overshoots the bound by ~lambda / rho, a few Pa.
+/// Initial penalty parameter rho of a Q bound (kg / (Pa^2 s)); the thesis'
+/// KQ = 4 is rho = 8. Multipliers of the bounded thesis cases are
+/// ~1e-3–1e-2 kg / (Pa s), so the first inner minimisation overshoots the
+/// bound by ~lambda / rho, a few Pa.
 pub const RHO_INITIAL: f64 = 2e-3;
+/// The heat-rate and load bounds' initial rho is this over the square of the
+/// bound (kg/s): what a 700 Pa Q bound starts with, relative to its bound.
+const RHO_INITIAL_RELATIVE_KG_S: f64 = RHO_INITIAL * 700.0 * 700.0;
 /// Growth of rho when an update did not cut the excess by this factor.
 const RHO_GROWTH: f64 = 4.0;
+/// The largest rho of a Q bound, and of the others as a multiple of their first.
 const RHO_MAX: f64 = 8.0;
-/// Rounding of the AL term's hinge (Pa): C2 for the Newton steps, small
-/// against the bound tolerance.
+const RHO_MAX_FACTOR: f64 = RHO_MAX / RHO_INITIAL;
+/// Rounding of a Q bound's AL hinge (Pa): C2 for the Newton steps, small
+/// against the bound tolerance. The others round over the same share of a
+/// 400 Pa bound.
 pub const AL_ROUNDING_PA: f64 = 0.25;
-/// The bound counts as met when no node exceeds it by more than this share of
-/// the bound (1e-3: 0.4 Pa at 400 Pa), or by `EXCESS_FLOOR_PA`.
+const AL_ROUNDING_SHARE: f64 = AL_ROUNDING_PA / 400.0;
+/// A bound counts as met when no node exceeds it by more than this share of
+/// the bound (1e-3: 0.4 Pa at 400 Pa), or, for Q, by `EXCESS_FLOOR_PA`.
 const EXCESS_TOLERANCE: f64 = 1e-3;
 const EXCESS_FLOOR_PA: f64 = 0.05;
 /// First stationarity tolerance (on Gamma) of an inner minimisation, and its
@@ -59,24 +73,76 @@ pub fn round_resolution_kg(stall_cost_kg: f64, penalty_kg: f64, update_change_kg
 /// instead of 147, 47 s (release build), the same mass; 1e-1 stalled it.
 const UPDATE_RESOLUTION: f64 = 1e-2;
 
+/// The tightest bound of `quantity` over the phases, if it has one.
+fn tightest_bound(cfg: &SimConfig, quantity: PathQuantity) -> Option<f64> {
+    [Phase::Glide, Phase::Parachute]
+        .iter()
+        .filter_map(|&p| cfg.bounds.path.get(quantity, p).map(|b| b.max))
+        .reduce(f64::min)
+}
+
+/// The quantities `cfg` bounds.
+fn bounded(cfg: &SimConfig) -> impl Iterator<Item = PathQuantity> + '_ {
+    PathQuantity::ALL
+        .into_iter()
+        .filter(|&q| cfg.bounds.path.has(q))
+}
+
+/// First rho of a bound whose tightest maximum is `max`.
+fn rho_initial(quantity: PathQuantity, max: f64) -> f64 {
+    match quantity {
+        PathQuantity::DynamicPressure => RHO_INITIAL,
+        PathQuantity::HeatRate | PathQuantity::Load => RHO_INITIAL_RELATIVE_KG_S / (max * max),
+    }
+}
+
+fn rho_max(quantity: PathQuantity, max: f64) -> f64 {
+    match quantity {
+        PathQuantity::DynamicPressure => RHO_MAX,
+        _ => RHO_MAX_FACTOR * rho_initial(quantity, max),
+    }
+}
+
+/// Multipliers at zero for every bound of `cfg`.
+pub fn zero_multipliers(cfg: &SimConfig) -> PathMultipliers {
+    let mut rho = [0.0; PathQuantity::COUNT];
+    let mut rounding = [0.0; PathQuantity::COUNT];
+    for q in bounded(cfg) {
+        let max = tightest_bound(cfg, q).unwrap_or(1.0);
+        rho[q.index()] = rho_initial(q, max);
+        rounding[q.index()] = match q {
+            PathQuantity::DynamicPressure => AL_ROUNDING_PA,
+            _ => AL_ROUNDING_SHARE * max,
+        };
+    }
+    PathMultipliers {
+        rho,
+        rounding,
+        lambda: Default::default(),
+    }
+}
+
 /// How much the coming multiplier update moves the objective (kg), to first
 /// order: the AL term's slope in `lambda` is `(lambda_new - lambda) / rho`
 /// per second, so the update moves it by the integral of `dlambda^2 / rho`.
 pub fn update_change_kg(cfg: &SimConfig, traj: &Trajectory) -> f64 {
-    let Some(m) = &cfg.q_multipliers else {
+    let Some(m) = &cfg.path_multipliers else {
         return 0.0;
     };
-    let (glide, parachute) = updated_multipliers(&cfg.bounds, m, traj, &cfg.wind);
     let at = |v: &[f64], n: usize| v.get(n).copied().unwrap_or(0.0);
-    traj.segments
-        .iter()
-        .map(|seg| {
-            let n = seg.grid_index;
-            let d = match seg.phase {
-                Phase::Glide => at(&glide, n) - at(&m.glide, n),
-                Phase::Parachute => at(&parachute, n) - at(&m.parachute, n),
-            };
-            d * d / m.rho * seg.h
+    bounded(cfg)
+        .map(|quantity| {
+            let new = updated_multipliers(cfg, m, traj, quantity);
+            let rho = m.rho_of(quantity);
+            traj.segments
+                .iter()
+                .map(|seg| {
+                    let n = seg.grid_index;
+                    let p = seg.phase.index();
+                    let d = at(&new[p], n) - at(m.lambdas(quantity, seg.phase), n);
+                    d * d / rho * seg.h
+                })
+                .sum::<f64>()
         })
         .sum()
 }
@@ -84,24 +150,30 @@ pub fn update_change_kg(cfg: &SimConfig, traj: &Trajectory) -> f64 {
 /// What an update found.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Verdict {
-    /// The bound is met to tolerance: the multipliers stand.
+    /// The bounds are met to tolerance: the multipliers stand.
     Met,
     /// New multipliers installed: minimise again.
     Updated,
-    /// The excess does not fall however the multipliers grow: the bound
-    /// cannot be met. The lowest peak Q any update saw (Pa).
-    Unreachable { lowest_peak_q_pa: f64 },
+    /// The excess does not fall however the multipliers grow: a bound
+    /// cannot be met. The worst bound and the lowest peak of its quantity
+    /// any update saw (its unit).
+    Unreachable {
+        quantity: PathQuantity,
+        bound: f64,
+        lowest_peak: f64,
+    },
 }
 
 /// The augmented-Lagrangian loop's state.
 #[derive(Debug, Clone)]
-pub struct QBoundLoop {
+pub struct PathBoundLoop {
     /// Gamma below which the inner minimisation counts as done.
     pub inner_gamma: f64,
     final_gamma: f64,
-    last_excess_pa: f64,
+    /// The last update's excess, in tolerances.
+    last_excess: f64,
     stalled_updates: u32,
-    lowest_peak_q_pa: f64,
+    lowest_peak: [f64; PathQuantity::COUNT],
     pub updates: u32,
     /// Iterations since the last update.
     pub inner_iterations: u32,
@@ -109,51 +181,62 @@ pub struct QBoundLoop {
     budget_spent: bool,
 }
 
-impl QBoundLoop {
-    /// The loop for a case whose config has a Q bound; installs zero
+impl PathBoundLoop {
+    /// The loop for a case whose config has a path bound; installs zero
     /// multipliers (or keeps given ones) and returns `None` without a bound.
-    pub fn start(cfg: &mut SimConfig, gamma_tolerance: f64) -> Option<QBoundLoop> {
-        if cfg.bounds.q_max_pa.is_none() && cfg.bounds.q_max_parachute_pa.is_none() {
-            cfg.q_multipliers = None;
+    pub fn start(cfg: &mut SimConfig, gamma_tolerance: f64) -> Option<PathBoundLoop> {
+        if !cfg.bounds.path.any() {
+            cfg.path_multipliers = None;
             return None;
         }
-        cfg.q_multipliers.get_or_insert_with(|| QMultipliers {
-            rho: RHO_INITIAL,
-            rounding_pa: AL_ROUNDING_PA,
-            glide: Vec::new(),
-            parachute: Vec::new(),
-        });
-        Some(QBoundLoop {
+        // Given multipliers (a warm start, a pre-solve) may lack a quantity
+        // bounded here: it starts at zero.
+        let zero = zero_multipliers(cfg);
+        let m = cfg.path_multipliers.get_or_insert_with(|| zero.clone());
+        for q in PathQuantity::ALL {
+            let i = q.index();
+            if zero.rho[i] > 0.0 && m.rho[i] <= 0.0 {
+                m.rho[i] = zero.rho[i];
+                m.rounding[i] = zero.rounding[i];
+            }
+        }
+        Some(PathBoundLoop {
             inner_gamma: INNER_GAMMA_START.max(gamma_tolerance),
             final_gamma: gamma_tolerance,
-            last_excess_pa: f64::INFINITY,
+            last_excess: f64::INFINITY,
             stalled_updates: 0,
-            lowest_peak_q_pa: f64::INFINITY,
+            lowest_peak: [f64::INFINITY; PathQuantity::COUNT],
             updates: 0,
             inner_iterations: 0,
             budget_spent: false,
         })
     }
 
-    /// Are the bound and its multipliers consistent along `traj` (a KKT
-    /// point of the bound)? The update would move no interval's shifted
-    /// threshold `Qmax - lambda/rho` by more than the tolerance: the
+    /// Are the bounds and their multipliers consistent along `traj` (a KKT
+    /// point of the bounds)? The update would move no interval's shifted
+    /// threshold `g_max - lambda/rho` by more than the tolerance: the
     /// excess is within it on active intervals, and no multiplier is left
     /// on an interval where the bound is inactive.
     pub fn met(cfg: &SimConfig, traj: &Trajectory) -> bool {
-        let Some(m) = &cfg.q_multipliers else {
+        let Some(m) = &cfg.path_multipliers else {
             return true;
         };
-        let (glide, parachute) = updated_multipliers(&cfg.bounds, m, traj, &cfg.wind);
         let change = |new: &[f64], old: &[f64]| {
             new.iter()
                 .enumerate()
                 .map(|(n, l)| (l - old.get(n).copied().unwrap_or(0.0)).abs())
                 .fold(0.0, f64::max)
         };
-        let shift_change_pa =
-            change(&glide, &m.glide).max(change(&parachute, &m.parachute)) / m.rho;
-        shift_change_pa <= tolerance_pa(cfg) && excess_pa(cfg, traj) <= tolerance_pa(cfg)
+        bounded(cfg).all(|quantity| {
+            let new = updated_multipliers(cfg, m, traj, quantity);
+            let shift = [Phase::Glide, Phase::Parachute]
+                .iter()
+                .map(|&p| change(&new[p.index()], m.lambdas(quantity, p)))
+                .fold(0.0, f64::max)
+                / m.rho_of(quantity);
+            let tol = tolerance(cfg, quantity);
+            shift <= tol && excess(cfg, traj, quantity) <= tol
+        })
     }
 
     /// Is the inner minimisation done enough for an update: Gamma below
@@ -176,142 +259,216 @@ impl QBoundLoop {
     }
 
     /// Judge `traj` (the approximate minimiser for the current multipliers)
-    /// and, unless the bound is met, install the updated multipliers in `cfg`.
+    /// and, unless the bounds are met, install the updated multipliers in `cfg`.
     pub fn update(&mut self, cfg: &mut SimConfig, traj: &Trajectory) -> Verdict {
-        let excess = excess_pa(cfg, traj);
-        let tol = tolerance_pa(cfg);
+        // The excess in tolerances: 1 is "just met".
+        let (worst, excess) = worst_excess(cfg, traj);
         tracing::debug!(
-            excess_pa = excess,
-            peak_q_pa = peak_q_pa(cfg, traj),
-            rho = cfg.q_multipliers.as_ref().map(|m| m.rho),
+            excess_in_tolerances = excess,
+            worst = worst.describe(),
+            peak = peak(cfg, traj, worst),
+            rho = cfg.path_multipliers.as_ref().map(|m| m.rho_of(worst)),
             inner_iterations = self.inner_iterations,
             inner_gamma = self.inner_gamma,
             updates = self.updates,
-            "q bound round ended"
+            "path bound round ended"
         );
         self.budget_spent = self.inner_iterations >= INNER_ITERATIONS;
         self.inner_iterations = 0;
-        self.lowest_peak_q_pa = self.lowest_peak_q_pa.min(peak_q_pa(cfg, traj));
+        for q in bounded(cfg) {
+            let i = q.index();
+            self.lowest_peak[i] = self.lowest_peak[i].min(peak(cfg, traj, q));
+        }
         if Self::met(cfg, traj) {
             self.inner_gamma = self.final_gamma;
             return Verdict::Met;
         }
-        let Some(m) = cfg.q_multipliers.as_mut() else {
-            return Verdict::Met;
-        };
-        if excess > tol && excess > (1.0 - STALL_FRACTION) * self.last_excess_pa {
+        if excess > 1.0 && excess > (1.0 - STALL_FRACTION) * self.last_excess {
             self.stalled_updates += 1;
             if self.stalled_updates >= STALL_UPDATES {
                 return Verdict::Unreachable {
-                    lowest_peak_q_pa: self.lowest_peak_q_pa,
+                    quantity: worst,
+                    bound: worst_bound(cfg, traj, worst),
+                    lowest_peak: self.lowest_peak[worst.index()],
                 };
             }
         } else {
             self.stalled_updates = 0;
         }
+        let can_grow = rho_can_grow(cfg);
         // A first-order multiplier estimate needs a minimiser: a round its
         // budget stopped short of one, outside the bound, raises rho
         // instead. Any excess over the tolerance counts, which costs warm
         // starts just over the bound iterations (docs/validation.md).
-        let cut_short = self.budget_spent && excess > tol && m.rho < RHO_MAX;
+        let cut_short = self.budget_spent && excess > 1.0 && can_grow;
         if cut_short {
-            m.rho = (m.rho * RHO_GROWTH).min(RHO_MAX);
-            self.last_excess_pa = excess;
+            grow_rho(cfg);
+            self.last_excess = excess;
             self.updates += 1;
             return Verdict::Updated;
         }
-        let (glide, parachute) = updated_multipliers(&cfg.bounds, m, traj, &cfg.wind);
-        m.glide = glide;
-        m.parachute = parachute;
+        let new: Vec<_> = bounded(cfg)
+            .map(|q| {
+                let m = cfg
+                    .path_multipliers
+                    .as_ref()
+                    .expect("a bounded loop has multipliers");
+                (q, updated_multipliers(cfg, m, traj, q))
+            })
+            .collect();
+        if let Some(m) = cfg.path_multipliers.as_mut() {
+            for (q, lambdas) in new {
+                m.lambda[q.index()] = lambdas;
+            }
+        }
         // Conn, Gould & Toint: a round that cut the excess enough earns a
         // tighter next round; one that did not gets a larger rho and the same
         // tolerance (a tighter minimisation of a penalty that is about to
         // change buys nothing, and under an unreachable bound it is where the
         // time went).
-        let rho_grows =
-            excess > tol && excess > self.last_excess_pa / RHO_GROWTH && m.rho < RHO_MAX;
+        let rho_grows = excess > 1.0 && excess > self.last_excess / RHO_GROWTH && can_grow;
         if rho_grows {
-            m.rho = (m.rho * RHO_GROWTH).min(RHO_MAX);
+            grow_rho(cfg);
         } else {
             self.inner_gamma = (self.inner_gamma * INNER_GAMMA_FACTOR).max(self.final_gamma);
         }
-        self.last_excess_pa = excess;
+        self.last_excess = excess;
         self.updates += 1;
         Verdict::Updated
     }
 }
 
-/// The bound tolerance (Pa): the tighter of the two phases' bounds sets it.
-fn tolerance_pa(cfg: &SimConfig) -> f64 {
-    let b = &cfg.bounds;
-    let q = b
-        .q_max_pa
-        .into_iter()
-        .chain(b.q_max_parachute_pa)
-        .fold(f64::INFINITY, f64::min);
-    (EXCESS_TOLERANCE * q).max(EXCESS_FLOOR_PA)
+/// Is any bounded quantity's rho below its largest?
+fn rho_can_grow(cfg: &SimConfig) -> bool {
+    let Some(m) = &cfg.path_multipliers else {
+        return false;
+    };
+    bounded(cfg).any(|q| {
+        let max = tightest_bound(cfg, q).unwrap_or(1.0);
+        m.rho_of(q) < rho_max(q, max)
+    })
 }
 
-/// Largest `Q - Qmax` over the nodes of each bounded phase (Pa; negative
-/// when every node is inside; `-inf` without a bound).
-pub fn excess_pa(cfg: &SimConfig, traj: &Trajectory) -> f64 {
-    let b = &cfg.bounds;
+/// Every bounded quantity's rho times `RHO_GROWTH`, up to its largest.
+fn grow_rho(cfg: &mut SimConfig) {
+    let quantities: Vec<_> = bounded(cfg)
+        .map(|q| (q, rho_max(q, tightest_bound(cfg, q).unwrap_or(1.0))))
+        .collect();
+    if let Some(m) = cfg.path_multipliers.as_mut() {
+        for (q, max) in quantities {
+            let rho = &mut m.rho[q.index()];
+            *rho = (*rho * RHO_GROWTH).min(max);
+        }
+    }
+}
+
+/// A bound's tolerance (its unit): the tighter of the two phases' bounds
+/// sets it.
+pub fn tolerance(cfg: &SimConfig, quantity: PathQuantity) -> f64 {
+    let max = tightest_bound(cfg, quantity).unwrap_or(f64::INFINITY);
+    match quantity {
+        PathQuantity::DynamicPressure => (EXCESS_TOLERANCE * max).max(EXCESS_FLOOR_PA),
+        _ => EXCESS_TOLERANCE * max,
+    }
+}
+
+/// The bounded quantity furthest over its bound, and by how many of its
+/// tolerances (negative when every node is inside; `-inf` without a bound).
+fn worst_excess(cfg: &SimConfig, traj: &Trajectory) -> (PathQuantity, f64) {
+    bounded(cfg)
+        .map(|q| (q, excess(cfg, traj, q) / tolerance(cfg, q)))
+        .fold(
+            (PathQuantity::DynamicPressure, f64::NEG_INFINITY),
+            |a, b| if b.1 > a.1 { b } else { a },
+        )
+}
+
+/// Largest `g - g_max` of `quantity` over the nodes of each bounded phase
+/// (its unit; negative when every node is inside; `-inf` without a bound).
+pub fn excess(cfg: &SimConfig, traj: &Trajectory, quantity: PathQuantity) -> f64 {
+    if !cfg.bounds.path.has(quantity) {
+        return f64::NEG_INFINITY;
+    }
+    let values = traj.path_values(cfg, quantity);
     (0..traj.s.len())
         .filter_map(|k| {
-            let bound = match traj.phase[k] {
-                Phase::Glide => b.q_max_pa,
-                Phase::Parachute => b.q_max_parachute_pa,
-            }?;
-            Some(air_data(&traj.x[k], &cfg.wind).dynamic_pressure_pa - bound)
+            let bound = cfg.bounds.path.get(quantity, traj.phase[k])?;
+            Some(values[k] - bound.max)
         })
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
-/// Peak Q over the nodes of the bounded phases (Pa).
-fn peak_q_pa(cfg: &SimConfig, traj: &Trajectory) -> f64 {
-    let b = &cfg.bounds;
+/// The bound of the phase where `quantity` exceeds its bound most.
+fn worst_bound(cfg: &SimConfig, traj: &Trajectory, quantity: PathQuantity) -> f64 {
+    let values = traj.path_values(cfg, quantity);
     (0..traj.s.len())
-        .filter(|&k| match traj.phase[k] {
-            Phase::Glide => b.q_max_pa.is_some(),
-            Phase::Parachute => b.q_max_parachute_pa.is_some(),
+        .filter_map(|k| {
+            let bound = cfg.bounds.path.get(quantity, traj.phase[k])?;
+            Some((values[k] - bound.max, bound.max))
         })
-        .map(|k| air_data(&traj.x[k], &cfg.wind).dynamic_pressure_pa)
+        .fold(
+            (f64::NEG_INFINITY, f64::NAN),
+            |a, b| if b.0 > a.0 { b } else { a },
+        )
+        .1
+}
+
+/// Peak of `quantity` over the nodes of its bounded phases (its unit).
+fn peak(cfg: &SimConfig, traj: &Trajectory, quantity: PathQuantity) -> f64 {
+    let values = traj.path_values(cfg, quantity);
+    (0..traj.s.len())
+        .filter(|&k| cfg.bounds.path.get(quantity, traj.phase[k]).is_some())
+        .map(|k| values[k])
         .fold(0.0, f64::max)
 }
 
-/// The first-order update `lambda <- max(0, lambda + rho g)` per grid
-/// interval, taken as the slope of the interval's own running cost averaged
-/// over the step's two end nodes (with the rounded hinge, the slope is the
-/// exact derivative of what was integrated). Intervals a phase did not fly
-/// get none.
+/// The first-order update `lambda <- max(0, lambda + rho g)` of one
+/// quantity's multipliers per grid interval and phase, taken as the slope
+/// of the interval's own running cost averaged over the step's two end
+/// nodes (with the rounded hinge, the slope is the exact derivative of what
+/// was integrated). Intervals a phase did not fly get none.
 fn updated_multipliers(
-    bounds: &crate::dynamics::Bounds,
-    m: &QMultipliers,
+    cfg: &SimConfig,
+    m: &PathMultipliers,
     traj: &Trajectory,
-    wind: &crate::model::wind::Wind,
-) -> (Vec<f64>, Vec<f64>) {
+    quantity: PathQuantity,
+) -> [Vec<f64>; Phase::COUNT] {
     let intervals = traj.segments.last().map_or(0, |s| s.grid_index + 1);
-    let mut glide = vec![0.0; intervals];
-    let mut parachute = vec![0.0; intervals];
-    let q = |k: usize| air_data(&traj.x[k], wind).dynamic_pressure_pa;
-    for (k, seg) in traj.segments.iter().enumerate() {
-        let n = seg.grid_index;
-        let (bound, old, out) = match seg.phase {
-            Phase::Glide => (bounds.q_max_pa, &m.glide, &mut glide),
-            Phase::Parachute => (bounds.q_max_parachute_pa, &m.parachute, &mut parachute),
+    let mut out: [Vec<f64>; Phase::COUNT] = std::array::from_fn(|_| vec![0.0; intervals]);
+    let ends = traj.segment_path_values(cfg, quantity);
+    let rho = m.rho_of(quantity);
+    let rounding = m.rounding[quantity.index()];
+    for (seg, &(a, b)) in traj.segments.iter().zip(&ends) {
+        let Some(bound) = cfg.bounds.path.get(quantity, seg.phase) else {
+            continue;
         };
-        let Some(bound) = bound else { continue };
-        let lambda = old.get(n).copied().unwrap_or(0.0);
-        let term = QTerm::augmented(bound, m.rho, lambda, m.rounding_pa);
-        out[n] = 0.5 * (term.slope(q(k)) + term.slope(q(k + 1)));
+        let n = seg.grid_index;
+        let lambda = m
+            .lambdas(quantity, seg.phase)
+            .get(n)
+            .copied()
+            .unwrap_or(0.0);
+        let term = crate::dynamics::PathTerm::augmented(bound.max, rho, lambda, rounding);
+        out[seg.phase.index()][n] = 0.5 * (term.slope(a) + term.slope(b));
     }
-    (glide, parachute)
+    out
 }
 
-/// Largest multiplier of each phase (kg / (Pa s)).
-pub fn multiplier_max(m: &QMultipliers) -> (f64, f64) {
+/// Largest multiplier of each phase's bound of `quantity` (kg / (unit s))
+/// at `traj`: the first-order estimate the next update would install. At a
+/// met bound it is the stored multiplier to within the tolerance, and it is
+/// also right where the penalty term alone held the bound and no update was
+/// needed (a bound of little cost: the coupled baseline's heat rate at 90 %
+/// of its peak met at zero multipliers).
+pub fn multiplier_max(
+    cfg: &SimConfig,
+    traj: &Trajectory,
+    quantity: PathQuantity,
+) -> Option<(f64, f64)> {
+    let m = cfg.path_multipliers.as_ref()?;
+    let new = updated_multipliers(cfg, m, traj, quantity);
     let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
-    (max(&m.glide), max(&m.parachute))
+    Some((max(&new[0]), max(&new[1])))
 }
 
 #[cfg(test)]
@@ -320,6 +477,17 @@ mod tests {
     use crate::case::Case;
     use crate::optimizer::problem::Problem;
     use crate::optimizer::settings::Settings;
+
+    const Q: PathQuantity = PathQuantity::DynamicPressure;
+
+    /// The largest stored Q multiplier of either phase.
+    fn stored_max(m: &PathMultipliers) -> f64 {
+        m.lambda[Q.index()]
+            .iter()
+            .flatten()
+            .copied()
+            .fold(0.0, f64::max)
+    }
 
     /// The shipped glide case under a bound its first guess far exceeds.
     fn glide_under(q_max_pa: f64) -> Case {
@@ -338,12 +506,12 @@ mod tests {
         let case = glide_under(300.0);
         let settings = Settings::from_case(&case);
         let mut prob = Problem::new(&case, &settings);
-        let mut q = QBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
+        let mut q = PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
         let traj = crate::optimizer::guess::first_iterate(&prob, None)
             .expect("first guess flies")
             .traj;
-        let rho = |cfg: &SimConfig| cfg.q_multipliers.as_ref().map(|m| m.rho).unwrap();
-        assert!(excess_pa(&prob.cfg, &traj) > 10.0);
+        let rho = |cfg: &SimConfig| cfg.path_multipliers.as_ref().map(|m| m.rho_of(Q)).unwrap();
+        assert!(excess(&prob.cfg, &traj, Q) > 10.0);
 
         // The first update has nothing to compare with: a success.
         assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
@@ -355,10 +523,10 @@ mod tests {
             assert_eq!(q.inner_gamma, INNER_GAMMA_START * INNER_GAMMA_FACTOR);
             assert_eq!(rho(&prob.cfg), RHO_INITIAL * RHO_GROWTH.powi(k as i32));
         }
-        let Verdict::Unreachable { lowest_peak_q_pa } = q.update(&mut prob.cfg, &traj) else {
+        let Verdict::Unreachable { lowest_peak, .. } = q.update(&mut prob.cfg, &traj) else {
             panic!("three updates without progress are the verdict");
         };
-        assert!((lowest_peak_q_pa - (300.0 + excess_pa(&prob.cfg, &traj))).abs() < 1e-9);
+        assert!((lowest_peak - (300.0 + excess(&prob.cfg, &traj, Q))).abs() < 1e-9);
     }
 
     /// A round its budget stopped far outside the bound is no minimiser:
@@ -371,22 +539,22 @@ mod tests {
         let case = glide_under(300.0);
         let settings = Settings::from_case(&case);
         let mut prob = Problem::new(&case, &settings);
-        let mut q = QBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
+        let mut q = PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
         let traj = crate::optimizer::guess::first_iterate(&prob, None)
             .expect("first guess flies")
             .traj;
-        assert!(excess_pa(&prob.cfg, &traj) > 10.0);
-        let m = |cfg: &SimConfig| cfg.q_multipliers.clone().unwrap();
+        assert!(excess(&prob.cfg, &traj, Q) > 10.0);
+        let m = |cfg: &SimConfig| cfg.path_multipliers.clone().unwrap();
 
         q.inner_iterations = INNER_ITERATIONS;
         assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
-        assert_eq!(m(&prob.cfg).rho, RHO_INITIAL * RHO_GROWTH);
-        assert_eq!(multiplier_max(&m(&prob.cfg)), (0.0, 0.0));
+        assert_eq!(m(&prob.cfg).rho_of(Q), RHO_INITIAL * RHO_GROWTH);
+        assert_eq!(stored_max(&m(&prob.cfg)), 0.0);
         assert_eq!(q.inner_gamma, INNER_GAMMA_START);
         assert_eq!(q.inner_iterations, 0);
 
         assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
-        assert!(multiplier_max(&m(&prob.cfg)).0 > 0.0);
+        assert!(stored_max(&m(&prob.cfg)) > 0.0);
     }
 
     #[test]
@@ -408,7 +576,7 @@ mod tests {
         let case = glide_under(300.0);
         let settings = Settings::from_case(&case);
         let mut prob = Problem::new(&case, &settings);
-        let mut q = QBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
+        let mut q = PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
         let first = crate::optimizer::guess::first_iterate(&prob, None).expect("first guess flies");
         let predicted = update_change_kg(&prob.cfg, &first.traj);
         assert!(predicted > 1.0, "{predicted}");
@@ -423,7 +591,7 @@ mod tests {
         );
         // A bound nowhere reached leaves zero multipliers at zero: no move.
         let mut loose = SimConfig::from_case(&glide_under(1e5));
-        QBoundLoop::start(&mut loose, settings.gamma_tolerance).expect("a bound");
+        PathBoundLoop::start(&mut loose, settings.gamma_tolerance).expect("a bound");
         assert_eq!(update_change_kg(&loose, &first.traj), 0.0);
     }
 
@@ -437,7 +605,7 @@ mod tests {
     #[test]
     fn a_round_ends_when_newton_sees_its_minimum_within_the_resolution() {
         let mut cfg = SimConfig::from_case(&glide_under(400.0));
-        let q = QBoundLoop::start(&mut cfg, 1e-6).expect("a bound");
+        let q = PathBoundLoop::start(&mut cfg, 1e-6).expect("a bound");
         let resolution = 1e-5;
         assert!(!q.inner_done(1.0, false, None, resolution));
         assert!(!q.inner_done(1.0, false, Some(2e-5), resolution));

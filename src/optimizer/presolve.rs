@@ -82,7 +82,7 @@ pub fn start_for(
     // multipliers settling anew there: its pre-solves stop at COARSE_GAMMA.
     // (An unbounded one's are not: from a looser 0.05 s answer its fine
     // solve needs 1-2 iterations instead of none.)
-    let bounded_fine = fine && has_q_bounds(case);
+    let bounded_fine = fine && has_path_bounds(case);
     let gamma = if bounded_fine {
         settings.gamma_tolerance.max(COARSE_GAMMA)
     } else {
@@ -119,7 +119,7 @@ pub fn start_for(
         let (s, n) = quiet_solve(stage, &stage_settings, start.as_ref(), interrupt);
         tracing::debug!(
             step_s = SimConfig::from_case(stage).step_s,
-            bounded = has_q_bounds(stage),
+            bounded = has_path_bounds(stage),
             iterations = n,
             reached = s.is_some(),
             elapsed_s = began.elapsed().as_secs_f64(),
@@ -132,7 +132,7 @@ pub fn start_for(
 }
 
 /// `case` with a tight box widened to its problem's [`relaxed_box_deg`] and, when
-/// `without_q_bounds`, its dynamic-pressure bounds removed.
+/// `without_path_bounds`, its path bounds (Q, heat rate, load) removed.
 ///
 /// Why without the Q bounds (fine-stepped cases only): from the thesis'
 /// guess the bounded coupled solves crawl, the active block at the entry end
@@ -141,24 +141,20 @@ pub fn start_for(
 /// kg; Qmax 600: 87, 3089.662). On the glide problem the same start measured
 /// no better (Qmax 400: 47 iterations against 27 from the guess; the
 /// unreachable Qmax 350 / 300 twice as long), so its cases keep their bounds.
-fn relaxed(case: &Case, without_q_bounds: bool) -> Case {
+fn relaxed(case: &Case, without_path_bounds: bool) -> Case {
     let mut relaxed = case.clone();
     let c = &mut relaxed.constraints;
     if c.alpha_max_deg < TIGHT_BOX_DEG {
         c.alpha_max_deg = relaxed_box_deg(case.problem);
     }
-    if without_q_bounds {
-        c.q_max_pa = None;
-        c.q_weight = None;
-        c.q_max_parachute_pa = None;
-        c.q_weight_parachute = None;
+    if without_path_bounds {
+        *c = c.without_path_bounds();
     }
     relaxed
 }
 
-fn has_q_bounds(case: &Case) -> bool {
-    let c = &case.constraints;
-    c.q_max_pa.is_some() || c.q_max_parachute_pa.is_some()
+fn has_path_bounds(case: &Case) -> bool {
+    case.constraints.has_path_bounds()
 }
 
 fn at_step(case: &Case, step_s: f64) -> Case {
@@ -196,7 +192,7 @@ fn quiet_solve(
     let feasible = matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled);
     let step_s = SimConfig::from_case(case).step_s;
     let start = feasible.then(|| StartPoint {
-        q_multipliers: multipliers.map(|m| GridMultipliers {
+        path_multipliers: multipliers.map(|m| GridMultipliers {
             step_s,
             multipliers: m,
         }),

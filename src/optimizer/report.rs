@@ -1,14 +1,15 @@
 //! What leaves the solver: progress events and the result (docs/cases.md).
 
-use super::path_bounds::{excess_pa, multiplier_max};
+use super::path_bounds::{excess, multiplier_max};
 use super::problem::{DESIGN_NAMES, Iterate, Problem, design_count, physical_limits};
 use super::settings::Settings;
 use super::space::design_array;
 use super::stop::Stop;
 use crate::case::{Case, Direction, Problem as Kind, QFormulation};
+use crate::dynamics::{PathQuantity, Phase};
 use crate::result::{
-    ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, ProgressEvent, QBoundReport,
-    SolvePhase, SolveResult, SolveStatus, SolverEcho, TrajectoryOut,
+    ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, PathBoundReport, ProgressEvent,
+    QBoundReport, SolvePhase, SolveResult, SolveStatus, SolverEcho, TrajectoryOut,
 };
 use crate::simulator::{Design, SimConfig, SimError};
 
@@ -78,26 +79,48 @@ fn active_bounds(cfg: &SimConfig, d: &Design) -> ActiveBounds {
     ActiveBounds { design }
 }
 
-/// How the Q bounds were held, for a case that has one.
-fn q_bound_report(prob: &Problem, cur: &Iterate, stop: &Stop) -> Option<QBoundReport> {
-    let b = &prob.cfg.bounds;
-    if b.q_max_pa.is_none() && b.q_max_parachute_pa.is_none() {
+/// How one quantity's path bounds were held, for a case that has one.
+fn path_bound_report(
+    prob: &Problem,
+    cur: &Iterate,
+    stop: &Stop,
+    quantity: PathQuantity,
+) -> Option<PathBoundReport> {
+    let b = &prob.cfg.bounds.path;
+    if !b.has(quantity) {
         return None;
     }
-    let m = prob.cfg.q_multipliers.as_ref();
-    let (glide, parachute) = m.map(multiplier_max).unzip();
-    Some(QBoundReport {
+    let m = prob.cfg.path_multipliers.as_ref();
+    let (glide, parachute) = multiplier_max(&prob.cfg, &cur.traj, quantity).unzip();
+    Some(PathBoundReport {
         formulation: prob.settings.q_formulation,
-        multiplier_max_glide: glide.filter(|_| b.q_max_pa.is_some()),
-        multiplier_max_parachute: parachute.filter(|_| b.q_max_parachute_pa.is_some()),
-        penalty_parameter: m.map(|m| m.rho),
-        max_excess_pa: excess_pa(&prob.cfg, &cur.traj),
-        lowest_peak_q_pa: match stop {
-            Stop::QBoundUnreachable {
-                lowest_peak_q_pa, ..
-            } => Some(*lowest_peak_q_pa),
+        unit: quantity.unit().to_string(),
+        multiplier_max_glide: glide.filter(|_| b.get(quantity, Phase::Glide).is_some()),
+        multiplier_max_parachute: parachute.filter(|_| b.get(quantity, Phase::Parachute).is_some()),
+        penalty_parameter: m.map(|m| m.rho_of(quantity)),
+        max_excess: excess(&prob.cfg, &cur.traj, quantity),
+        lowest_peak: match stop {
+            Stop::PathBoundUnreachable {
+                quantity: q,
+                lowest_peak,
+                ..
+            } if *q == quantity => Some(*lowest_peak),
             _ => None,
         },
+    })
+}
+
+/// The Q bound's report, in the field names results have had since before
+/// the other path bounds existed.
+fn q_bound_report(prob: &Problem, cur: &Iterate, stop: &Stop) -> Option<QBoundReport> {
+    let r = path_bound_report(prob, cur, stop, PathQuantity::DynamicPressure)?;
+    Some(QBoundReport {
+        formulation: r.formulation,
+        multiplier_max_glide: r.multiplier_max_glide,
+        multiplier_max_parachute: r.multiplier_max_parachute,
+        penalty_parameter: r.penalty_parameter,
+        max_excess_pa: r.max_excess,
+        lowest_peak_q_pa: r.lowest_peak,
     })
 }
 
@@ -132,11 +155,16 @@ pub fn finish(
             vx_mps: cur.psi[2],
         },
         max_q_pa: t.max_q_pa(&cfg.wind),
+        max_heat_rate_w_m2: t.max_path_value(cfg, PathQuantity::HeatRate),
+        heat_load_j_m2: t.heat_load_j_m2(cfg),
+        max_load_g: t.max_path_value(cfg, PathQuantity::Load),
         flight_time_s: t.duration_s(),
         solver: echo(cfg, prob.settings),
         active_bounds: active_bounds(cfg, &cur.design),
         q_bound: q_bound_report(prob, cur, stop),
-        trajectory: t.to_output(&cfg.wind),
+        heat_rate_bound: path_bound_report(prob, cur, stop, PathQuantity::HeatRate),
+        load_bound: path_bound_report(prob, cur, stop, PathQuantity::Load),
+        trajectory: t.to_output(cfg),
     }
 }
 
@@ -166,10 +194,15 @@ pub fn model_failure(prob: &Problem, design: &Design, e: &SimError) -> SolveResu
             vx_mps: f64::NAN,
         },
         max_q_pa: f64::NAN,
+        max_heat_rate_w_m2: f64::NAN,
+        heat_load_j_m2: f64::NAN,
+        max_load_g: f64::NAN,
         flight_time_s: f64::NAN,
         solver: echo(cfg, prob.settings),
         active_bounds: ActiveBounds::default(),
         q_bound: None,
+        heat_rate_bound: None,
+        load_bound: None,
         trajectory: TrajectoryOut::default(),
     }
 }

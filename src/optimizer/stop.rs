@@ -4,6 +4,7 @@
 use std::time::Duration;
 
 use super::problem::Refusal;
+use crate::dynamics::PathQuantity;
 use crate::result::SolveStatus;
 use crate::simulator::SimError;
 
@@ -31,11 +32,13 @@ pub enum Stop {
     ConstraintsStuck(Option<Refusal>),
     /// The controls cannot move the entry state.
     SingularJacobian,
-    /// The augmented Lagrangian's multipliers grow while the Q excess does not
-    /// fall: the bound cannot be met.
-    QBoundUnreachable {
-        q_max_pa: f64,
-        lowest_peak_q_pa: f64,
+    /// The augmented Lagrangian's multipliers grow while a path bound's
+    /// excess does not fall: the bound cannot be met. Its maximum and the
+    /// lowest peak reached, in the quantity's unit.
+    PathBoundUnreachable {
+        quantity: PathQuantity,
+        bound: f64,
+        lowest_peak: f64,
     },
 }
 
@@ -65,7 +68,7 @@ impl Stop {
                 _ => SolveStatus::Infeasible,
             },
             Stop::SingularJacobian => SolveStatus::Failed,
-            Stop::QBoundUnreachable { .. } => SolveStatus::Infeasible,
+            Stop::PathBoundUnreachable { .. } => SolveStatus::Infeasible,
         }
     }
 
@@ -97,13 +100,22 @@ impl Stop {
                 "the constraint Jacobian is singular: the controls cannot move the entry state"
                     .into()
             }
-            Stop::QBoundUnreachable {
-                q_max_pa,
-                lowest_peak_q_pa,
-            } => format!(
-                "the dynamic-pressure bound {q_max_pa} Pa cannot be met: the multipliers grow \
-                 while the peak stays at {lowest_peak_q_pa:.1} Pa (the lowest peak reached)"
-            ),
+            Stop::PathBoundUnreachable {
+                quantity,
+                bound,
+                lowest_peak,
+            } => {
+                let (name, unit) = (quantity.describe(), quantity.unit());
+                let digits = match quantity {
+                    PathQuantity::DynamicPressure => 1,
+                    PathQuantity::HeatRate => 0,
+                    PathQuantity::Load => 3,
+                };
+                format!(
+                    "the {name} bound {bound} {unit} cannot be met: the multipliers grow \
+                     while the peak stays at {lowest_peak:.digits$} {unit} (the lowest peak reached)"
+                )
+            }
         }
     }
 }
@@ -142,9 +154,10 @@ mod tests {
             (Stop::ConstraintsStuck(None), SolveStatus::Infeasible),
             (Stop::SingularJacobian, SolveStatus::Failed),
             (
-                Stop::QBoundUnreachable {
-                    q_max_pa: 350.0,
-                    lowest_peak_q_pa: 376.8,
+                Stop::PathBoundUnreachable {
+                    quantity: PathQuantity::DynamicPressure,
+                    bound: 350.0,
+                    lowest_peak: 376.8,
                 },
                 SolveStatus::Infeasible,
             ),
@@ -153,11 +166,26 @@ mod tests {
             assert_eq!(stop.status(), status, "{stop:?}");
             assert!(!stop.reason().is_empty());
         }
-        let r = Stop::QBoundUnreachable {
-            q_max_pa: 350.0,
-            lowest_peak_q_pa: 376.8,
+        let r = Stop::PathBoundUnreachable {
+            quantity: PathQuantity::DynamicPressure,
+            bound: 350.0,
+            lowest_peak: 376.8,
         }
         .reason();
-        assert!(r.contains("cannot be met") && r.contains("376.8"), "{r}");
+        assert_eq!(
+            r,
+            "the dynamic-pressure bound 350 Pa cannot be met: the multipliers grow while the \
+             peak stays at 376.8 Pa (the lowest peak reached)"
+        );
+        let r = Stop::PathBoundUnreachable {
+            quantity: PathQuantity::Load,
+            bound: 2.5,
+            lowest_peak: 2.71234,
+        }
+        .reason();
+        assert!(
+            r.contains("load bound 2.5 g") && r.contains("2.712 g"),
+            "{r}"
+        );
     }
 }

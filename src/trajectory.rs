@@ -1,0 +1,214 @@
+//! A simulated trajectory and what can be read off it: boundary states,
+//! the path quantities at its nodes, the output columns (docs/cases.md).
+
+use crate::dynamics::{
+    AirData, Attitude, AttitudeTrig, Environment, PathQuantity, Phase, State, air_data,
+    flight_path_angle_rad, forces, terminal_constraints,
+};
+use crate::model::wind::Wind;
+use crate::simulator::{AlphaGrid, Design, PitchHistory, SimConfig};
+
+/// One RK4 step of the trajectory, from node `k` to node `k + 1`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    pub phase: Phase,
+    pub s_start: f64,
+    pub h: f64,
+    /// Grid interval `[s_n, s_{n+1}]` that holds the step (for the pitch interpolation).
+    pub grid_index: usize,
+    /// A glide step that starts at the switch time (its start moves with s1).
+    pub starts_at_switch: bool,
+    /// A parachute step that ends at the switch time (its length moves with s1).
+    pub ends_at_switch: bool,
+    /// The shortened last step that ends on Omega = 0.
+    pub is_final: bool,
+}
+
+/// A simulated trajectory: nodes from landing (s = 0) to the cutoff (s = S).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    pub s: Vec<f64>,
+    pub x: Vec<State<f64>>,
+    /// Running-cost integral z at each node.
+    pub cost_integral: Vec<f64>,
+    /// Phase of each node (the switch node counts as parachute: the phase that ends there).
+    pub phase: Vec<Phase>,
+    /// `segments[k]` joins node k to node k + 1.
+    pub segments: Vec<Segment>,
+    pub switch_node: Option<usize>,
+    /// The pitch history the trajectory flew (for an alpha law: the one it
+    /// implies at the grid nodes).
+    pub pitch: PitchHistory,
+    /// The alpha grid it flew, when flown by [`ControlLaw::AlphaGrid`].
+    pub alpha_grid: Option<AlphaGrid>,
+    /// The design flown.
+    pub design: Design,
+    /// Masses of the design.
+    pub entry_mass_kg: f64,
+    pub aeroshell_mass_kg: f64,
+    pub parachute_mass_kg: f64,
+    pub lander_or_payload_kg: f64,
+}
+
+impl Trajectory {
+    pub fn duration_s(&self) -> f64 {
+        *self.s.last().expect("a trajectory has nodes")
+    }
+    pub fn final_state(&self) -> &State<f64> {
+        self.x.last().expect("a trajectory has nodes")
+    }
+    /// The running-cost integral: the penalty part of the cost.
+    pub fn penalty(&self) -> f64 {
+        *self.cost_integral.last().expect("a trajectory has nodes")
+    }
+    /// J = m_v + penalty.
+    pub fn cost(&self) -> f64 {
+        self.entry_mass_kg + self.penalty()
+    }
+    /// psi at entry.
+    pub fn psi(&self, entry: &[f64; 4]) -> [f64; 3] {
+        terminal_constraints(self.final_state(), entry)
+    }
+    /// Pitch at node `k` (for the parachute phase: gamma_f, alpha = 0).
+    pub fn theta_at_node(&self, k: usize, wind: &Wind) -> f64 {
+        match self.phase[k] {
+            Phase::Parachute => flight_path_angle_rad(&self.x[k], wind),
+            Phase::Glide => match &self.alpha_grid {
+                Some(a) => a.at(self.s[k]) + flight_path_angle_rad(&self.x[k], wind),
+                None => self.pitch.at(self.s[k]),
+            },
+        }
+    }
+    /// The grid control the optimiser moves: the alpha nodes when flown by an
+    /// alpha grid, else the pitch nodes.
+    pub fn control_nodes(&self) -> &[f64] {
+        match &self.alpha_grid {
+            Some(a) => &a.alpha_rad,
+            None => &self.pitch.theta_rad,
+        }
+    }
+    /// Air data at every node.
+    pub fn air(&self, wind: &Wind) -> Vec<AirData<f64>> {
+        self.x.iter().map(|x| air_data(x, wind)).collect()
+    }
+    pub fn max_q_pa(&self, wind: &Wind) -> f64 {
+        self.x
+            .iter()
+            .map(|x| air_data(x, wind).dynamic_pressure_pa)
+            .fold(0.0, f64::max)
+    }
+    /// Largest |alpha| over the glide nodes (rad).
+    pub fn max_abs_alpha_rad(&self, wind: &Wind) -> f64 {
+        (0..self.s.len())
+            .filter(|&k| self.phase[k] == Phase::Glide)
+            .map(|k| (self.theta_at_node(k, wind) - flight_path_angle_rad(&self.x[k], wind)).abs())
+            .fold(0.0, f64::max)
+    }
+}
+
+impl Trajectory {
+    /// A path quantity's value at every node, each node in the phase it is
+    /// labelled with (the switch node is the parachute phase's last).
+    pub fn path_values(&self, cfg: &SimConfig, quantity: PathQuantity) -> Vec<f64> {
+        self.sample(cfg, |probe| {
+            (0..self.s.len())
+                .map(|k| probe.value(quantity, self.phase[k], k))
+                .collect()
+        })
+    }
+
+    /// A path quantity's values at the two end nodes of every segment, in
+    /// the segment's phase: what the running cost integrated over it saw.
+    /// (Only the load differs from [`Self::path_values`]: at the switch
+    /// node the glide's aeroshell and the parachute load differently.)
+    pub fn segment_path_values(&self, cfg: &SimConfig, quantity: PathQuantity) -> Vec<(f64, f64)> {
+        self.sample(cfg, |probe| {
+            self.segments
+                .iter()
+                .enumerate()
+                .map(|(k, seg)| {
+                    (
+                        probe.value(quantity, seg.phase, k),
+                        probe.value(quantity, seg.phase, k + 1),
+                    )
+                })
+                .collect()
+        })
+    }
+
+    /// The largest value of a path quantity over the nodes.
+    pub fn max_path_value(&self, cfg: &SimConfig, quantity: PathQuantity) -> f64 {
+        self.path_values(cfg, quantity)
+            .into_iter()
+            .fold(0.0, f64::max)
+    }
+
+    /// Stagnation-point heat load, the integral of the heat rate over the
+    /// flight (J/m^2, trapezoidal over the nodes; docs/model.md §10).
+    pub fn heat_load_j_m2(&self, cfg: &SimConfig) -> f64 {
+        let q = self.path_values(cfg, PathQuantity::HeatRate);
+        (1..q.len())
+            .map(|k| 0.5 * (q[k] + q[k - 1]) * (self.s[k] - self.s[k - 1]))
+            .sum()
+    }
+
+    /// Run `f` with a probe that evaluates path quantities at nodes.
+    fn sample<T>(&self, cfg: &SimConfig, f: impl FnOnce(&NodeProbe) -> T) -> T {
+        let d = &self.design;
+        let vehicle = cfg.vehicle(d.cone_half_angle_rad, d.parachute_diameter_m);
+        let env = Environment::new(&vehicle, d.cone_half_angle_rad, &cfg.wind, &cfg.bounds);
+        f(&NodeProbe { traj: self, env })
+    }
+
+    /// The docs/cases.md trajectory columns, landing (t = 0) first.
+    pub fn to_output(&self, cfg: &SimConfig) -> crate::result::TrajectoryOut {
+        let wind = &cfg.wind;
+        let n = self.s.len();
+        let mut out = crate::result::TrajectoryOut {
+            heat_rate_w_m2: self.path_values(cfg, PathQuantity::HeatRate),
+            load_g: self.path_values(cfg, PathQuantity::Load),
+            ..Default::default()
+        };
+        for k in 0..n {
+            let x = &self.x[k];
+            let air = air_data(x, wind);
+            let theta = self.theta_at_node(k, wind);
+            out.t_s.push(0.0 - self.s[k]);
+            out.x_m.push(x[0]);
+            out.y_m.push(x[1]);
+            out.vx_mps.push(x[2]);
+            out.vy_mps.push(x[3]);
+            out.theta_deg.push(theta.to_degrees());
+            out.alpha_deg
+                .push((theta - air.flight_path_angle_rad).to_degrees());
+            out.gamma_deg.push(air.flight_path_angle_rad.to_degrees());
+            out.q_pa.push(air.dynamic_pressure_pa);
+            out.mach.push(air.mach);
+            out.wind_mps.push(air.wind_mps);
+            out.phase.push(self.phase[k].as_str().to_string());
+        }
+        out
+    }
+}
+
+/// Evaluates path quantities at a trajectory's nodes (docs/model.md §10).
+struct NodeProbe<'a> {
+    traj: &'a Trajectory,
+    env: Environment<'a, f64>,
+}
+
+impl NodeProbe<'_> {
+    /// `quantity` at node `k`, flown in `phase` (the load depends on it).
+    fn value(&self, quantity: PathQuantity, phase: Phase, k: usize) -> f64 {
+        let t = self.traj;
+        let x = &t.x[k];
+        let attitude = match phase {
+            Phase::Parachute => AttitudeTrig::level(),
+            Phase::Glide => match &t.alpha_grid {
+                Some(a) => Attitude::AlphaRad(a.at(t.s[k])).trig(),
+                None => Attitude::PitchRad(t.pitch.at(t.s[k])).trig(),
+            },
+        };
+        forces(phase, x, attitude, &self.env).path_value(quantity, self.env.nose_radius_m)
+    }
+}
