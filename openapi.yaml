@@ -1466,6 +1466,10 @@ components:
             payload_mass_kg: {type: number, exclusiveMinimum: 0, maximum: 100000}
             aeroshell_areal_mass_kg_m2: {type: number, exclusiveMinimum: 0, maximum: 1000}
             nose_radius_m: {type: number, exclusiveMinimum: 0, maximum: 20, description: 'nose radius of the Sutton–Graves heat rate (m; default 0.5)'}
+            aeroshell_jettison:
+              type: string
+              enum: [at_deployment, at_landing_state]
+              description: 'when the aeroshell is dropped: at parachute deployment (the thesis, default) or after the landing state, carried through the parachute phase with its mass and zero-alpha drag (glide_parachute only)'
         design:
           type: object
           additionalProperties: false

@@ -203,6 +203,9 @@ pub struct Environment<'a, S> {
     /// K_CD(l_e / D0) * parachute area and lander C_D * area: the parachute-phase drag areas.
     pub parachute_drag_area_per_cd_m2: S,
     pub lander_drag_area_m2: S,
+    /// C_D(alpha = 0, delta_c) * A_po of an aeroshell carried through the
+    /// parachute phase (docs/model.md §11), else zero.
+    pub carried_aeroshell_drag_area_m2: S,
     pub wind: &'a Wind,
     pub bounds: &'a Bounds,
     /// cos(alpha_max), for the inner loop's test of the alpha bound.
@@ -306,11 +309,17 @@ impl<'a, S: Scalar> Environment<'a, S> {
         bounds: &'a Bounds,
     ) -> Self {
         let kcd = line_length_correction(vehicle.line_length_m / vehicle.parachute_diameter_m);
+        let cone_cdo = cone_zero_alpha_drag(cone_half_angle_rad);
         Environment {
             vehicle,
-            cone_cdo: cone_zero_alpha_drag(cone_half_angle_rad),
+            cone_cdo,
             parachute_drag_area_per_cd_m2: kcd * vehicle.parachute_area_m2,
             lander_drag_area_m2: vehicle.lander_area_m2 * LANDER_DRAG_COEFFICIENT,
+            carried_aeroshell_drag_area_m2: if vehicle.aeroshell_in_parachute_phase {
+                cone_cdo * vehicle.aeroshell_area_m2
+            } else {
+                S::cst(0.0)
+            },
             wind,
             bounds,
             alpha_max_cos: bounds.alpha_max_rad.cos(),
@@ -433,7 +442,10 @@ pub fn forces<S: Scalar>(
         Phase::Parachute => {
             let mach = v / speed_of_sound_mps(x[1]);
             let cdp = parachute_drag_vs_mach(mach);
-            let drag = q * (env.lander_drag_area_m2 + env.parachute_drag_area_per_cd_m2 * cdp);
+            let drag = q
+                * (env.lander_drag_area_m2
+                    + env.parachute_drag_area_per_cd_m2 * cdp
+                    + env.carried_aeroshell_drag_area_m2);
             let zero = S::cst(0.0);
             (drag, zero, env.inv_descent_mass, zero, S::cst(1.0))
         }
@@ -512,4 +524,51 @@ pub fn energy_cutoff<S: Scalar>(x: &State<S>, entry: &[f64; 4]) -> S {
 #[inline]
 pub fn terminal_constraints<S: Scalar>(x: &State<S>, entry: &[f64; 4]) -> [S; 3] {
     [x[0] - entry[0], x[1] - entry[1], x[2] - entry[2]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::{AeroshellJettison, VehicleSpec};
+
+    /// docs/model.md §11: the carried aeroshell adds its zero-alpha drag
+    /// `C_D(0, delta_c) A_po q` to the parachute phase and its mass to the
+    /// phase's; the glide is unchanged.
+    #[test]
+    fn a_carried_aeroshell_drags_and_weighs_in_the_parachute_phase() {
+        let cone = 19.4f64.to_radians();
+        let early_spec = VehicleSpec::default();
+        let late_spec = VehicleSpec {
+            aeroshell_jettison: AeroshellJettison::AtLandingState,
+            ..early_spec
+        };
+        let early = Vehicle::glide_parachute(&early_spec, cone, 13.7);
+        let late = Vehicle::glide_parachute(&late_spec, cone, 13.7);
+        let wind = Wind::from_spec(&crate::case::WindSpec::default());
+        let bounds = Bounds {
+            path: PathBounds::default(),
+            alpha_max_rad: 1.0,
+            alpha_weight: 0.0,
+        };
+        let x = [50_000.0, 8_000.0, 250.0, -120.0];
+        let (e, l) = (
+            Environment::new(&early, cone, &wind, &bounds),
+            Environment::new(&late, cone, &wind, &bounds),
+        );
+        let level = AttitudeTrig::level();
+        let (fe, fl) = (
+            forces(Phase::Parachute, &x, level, &e),
+            forces(Phase::Parachute, &x, level, &l),
+        );
+        let extra = fe.dynamic_pressure_pa * cone_zero_alpha_drag(cone) * early.aeroshell_area_m2;
+        assert!(extra > 0.0);
+        assert!((fl.drag_n - fe.drag_n - extra).abs() < 1e-9 * fl.drag_n);
+        assert_eq!(fl.inv_mass_per_kg, 1.0 / early.entry_mass_kg);
+        let pitch = Attitude::AlphaRad(0.3).trig();
+        let (ge, gl) = (
+            forces(Phase::Glide, &x, pitch, &e),
+            forces(Phase::Glide, &x, pitch, &l),
+        );
+        assert_eq!((ge.drag_n, ge.lift_n), (gl.drag_n, gl.lift_n));
+    }
 }

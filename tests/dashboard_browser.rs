@@ -349,8 +349,19 @@ fn check_charts(charts: &Value, expect: &[&str], min_series: usize) {
 }
 
 /// The trajectory figures of a job page (glide) and of a comparison.
-const TRAJECTORY: [&str; 10] = [
-    "altitude", "q", "vx", "vy", "airspeed", "wind", "alpha", "mach", "pitch", "gamma",
+const TRAJECTORY: [&str; 12] = [
+    "altitude",
+    "q",
+    "heat_rate",
+    "load",
+    "vx",
+    "vy",
+    "airspeed",
+    "wind",
+    "alpha",
+    "mach",
+    "pitch",
+    "gamma",
 ];
 /// The convergence figures of a glide job page.
 const CONVERGENCE: [&str; 4] = ["cost", "psi", "cone", "step"];
@@ -808,6 +819,10 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     let mut coupled: Value = example_case("glide_parachute_baseline");
     coupled["name"] = json!("coupled, coarse step");
     coupled["solver"] = json!({"max_iterations": 30, "step_s": 0.1});
+    // Never-active heat-rate and load bounds (the baseline peaks near
+    // 7100 W/m^2 and 8.3 g), one per figure, drawn as bound lines.
+    coupled["constraints"]["heat_rate_max_w_m2"] = json!(20000.0);
+    coupled["constraints"]["load_max_parachute_g"] = json!(20.0);
     let job_d = submit(&http, base, &coupled).await;
     wait_terminal(&http, base, &job_d).await;
     c.goto(&format!("{base}/jobs/{job_d}")).await.unwrap();
@@ -822,7 +837,11 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         ),
     )
     .await;
-    check_charts(&charts, &["chute", "q", "alpha", "altitude"], 1);
+    check_charts(
+        &charts,
+        &["chute", "q", "heat_rate", "load", "alpha", "altitude"],
+        1,
+    );
     check_svg_links(&http, &charts, &format!("/dashboard/plots/{job_d}/"), &[]).await;
     let q = charts
         .as_array()
@@ -831,6 +850,19 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         .find(|p| p["figure"] == "q")
         .unwrap();
     assert_eq!(q["marks"]["bands"], 1, "parachute phase not shaded: {q}");
+    for f in ["heat_rate", "load"] {
+        let p = charts
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["figure"] == f)
+            .unwrap();
+        assert_eq!(p["marks"]["hlines"], 1, "{f}: its one bound: {p}");
+        assert_eq!(
+            p["marks"]["bands"], 1,
+            "{f}: parachute phase not shaded: {p}"
+        );
+    }
     assert_eq!(
         charts
             .as_array()

@@ -12,8 +12,18 @@ use eventsource_stream::Eventsource;
 use futures::StreamExt;
 use serde_json::{Value, json};
 
-const FIGURES: [&str; 9] = [
-    "altitude", "q", "velocity", "alpha", "mach", "pitch", "gamma", "wind", "airspeed",
+const FIGURES: [&str; 11] = [
+    "altitude",
+    "q",
+    "velocity",
+    "alpha",
+    "mach",
+    "pitch",
+    "gamma",
+    "wind",
+    "airspeed",
+    "heat_rate",
+    "load",
 ];
 /// The iteration-history figures beside `convergence` (issue 16).
 const HISTORIES: [&str; 3] = ["cone", "chute", "step"];
@@ -182,6 +192,10 @@ async fn figures_of_finished_jobs_single_and_compared() {
         serde_json::from_str(include_str!("../examples/glide_parachute_baseline.json")).unwrap();
     coupled["name"] = json!("coupled");
     coupled["solver"] = json!({"max_iterations": 8, "step_s": 0.1});
+    // Heat-rate and load bounds far above the baseline's peaks (about
+    // 7100 W/m^2 and 8.3 g): never active, drawn on their figures.
+    coupled["constraints"]["heat_rate_max_w_m2"] = json!(20000.0);
+    coupled["constraints"]["load_max_parachute_g"] = json!(20.0);
     let id_c = submit(&c, &s, &coupled).await["id"]
         .as_str()
         .unwrap()
@@ -223,6 +237,7 @@ async fn figures_of_finished_jobs_single_and_compared() {
     // The Q bound of the case is drawn.
     let (_, _, q) = get(&c, &s.url(&format!("/dashboard/plots/{id_b}/q.svg"))).await;
     assert!(q.contains("Q bound, glide (500 Pa)"), "Q bound not drawn");
+    heat_rate_and_load_figures(&c, &s, &id_a, &id_c).await;
 
     // Compare: both jobs on every figure, in their own colours.
     for f in FIGURES {
@@ -405,6 +420,65 @@ async fn wind_and_airspeed_figures(c: &reqwest::Client, s: &Server, calm: &str, 
     );
 }
 
+/// The heat rate and sensed load of a glide job without their bounds
+/// (`glide`) and of a coupled job with a glide heat-rate bound and a
+/// parachute load bound (`coupled`): one line through every grid node, the
+/// bounds in the legend, the axis titles.
+async fn heat_rate_and_load_figures(c: &reqwest::Client, s: &Server, glide: &str, coupled: &str) {
+    let plot = |id: &str, f: &str| s.url(&format!("/dashboard/plots/{id}/{f}.svg"));
+    let t = trajectory(c, s, coupled).await;
+    let n_grid = t["t_s"].as_array().unwrap().len();
+    for key in ["heat_rate_w_m2", "load_g"] {
+        let series = t[key].as_array().unwrap();
+        assert_eq!(series.len(), n_grid, "{key}: one value per node");
+        assert!(
+            series.iter().any(|v| v.as_f64().is_some_and(|v| v > 0.0)),
+            "{key}: no positive value"
+        );
+    }
+    for (f, axis, bound, other) in [
+        (
+            "heat_rate",
+            "stagnation heat rate (W/m²)",
+            "heat-rate bound, glide (20000 W/m²)",
+            "heat-rate bound, parachute",
+        ),
+        (
+            "load",
+            "load (Earth g)",
+            "load bound, parachute (20 g)",
+            "load bound, glide",
+        ),
+    ] {
+        let (st, svg) = figure(c, &plot(coupled, f)).await;
+        assert_eq!(st, 200, "{f}");
+        for l in [axis, bound, "coupled", "parachute deployment", "time t (s)"] {
+            assert!(svg.contains(l), "{f}: {l:?} missing");
+        }
+        assert!(!svg.contains(other), "{f}: a bound the case has not");
+        assert!(!svg.contains("Q bound"), "{f}: the Q bound drawn");
+        let lines = data_polylines(&svg, n_grid / 4);
+        assert_eq!(lines.len(), 1, "{f}: {} data lines", lines.len());
+        assert_eq!(lines[0].len(), n_grid, "{f}: one point per grid node");
+        let (st, svg) = figure(c, &plot(glide, f)).await;
+        assert_eq!(st, 200, "{f}");
+        assert!(svg.contains(axis) && !svg.contains("bound,"), "{f}: {svg}");
+        // Compared: both in their colours, the coupled job's bound once.
+        let url = s.url(&format!(
+            "/dashboard/compare/{f}.svg?jobs={glide},{coupled}"
+        ));
+        let (st, svg) = figure(c, &url).await;
+        assert_eq!(st, 200, "{f}");
+        assert_eq!(svg.matches(bound).count(), 1, "{f}");
+        for colour in PALETTE {
+            assert!(
+                svg.contains(&format!("stroke=\"{colour}\"")),
+                "{f}: {colour}"
+            );
+        }
+    }
+}
+
 /// δc, D0 and t_s1, and the step scale per iteration: one job, compared,
 /// and a glide job's (which has no parachute).
 async fn history_figures(c: &reqwest::Client, s: &Server, glide: &str, coupled: &str) {
@@ -476,7 +550,7 @@ async fn history_figures(c: &reqwest::Client, s: &Server, glide: &str, coupled: 
 
 /// An out-of-model job: a result without a trajectory, and no iteration.
 async fn figures_of_a_job_without_a_trajectory(c: &reqwest::Client, s: &Server, id: &str) {
-    for f in ["wind", "airspeed"] {
+    for f in ["wind", "airspeed", "heat_rate", "load"] {
         let (st, svg) = figure(c, &s.url(&format!("/dashboard/plots/{id}/{f}.svg"))).await;
         assert_eq!(st, 200, "{f}");
         assert!(svg.contains("no trajectory to plot"), "{f}: {svg}");
@@ -495,7 +569,15 @@ async fn figures_of_a_job_without_a_trajectory(c: &reqwest::Client, s: &Server, 
             "{f}"
         );
     }
-    for f in ["wind", "airspeed", "cone", "chute", "step"] {
+    for f in [
+        "wind",
+        "airspeed",
+        "heat_rate",
+        "load",
+        "cone",
+        "chute",
+        "step",
+    ] {
         let (st, svg) = figure(c, &s.url(&format!("/dashboard/plots/no-such-job/{f}.svg"))).await;
         assert_eq!(st, 404, "{f}");
         assert!(svg.contains("no such job"), "{f}");
@@ -527,7 +609,7 @@ async fn figures_of_an_unfinished_job_say_so() {
         assert_eq!(st, 200, "{f}");
         assert!(svg.contains("waiting for the first iteration"), "{f}");
     }
-    for f in ["wind", "airspeed"] {
+    for f in ["wind", "airspeed", "heat_rate", "load"] {
         let (st, svg) = figure(&c, &s.url(&format!("/dashboard/plots/{id}/{f}.svg"))).await;
         assert_eq!(st, 409, "{f}");
         assert!(svg.contains("no result yet"), "{f}");

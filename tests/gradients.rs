@@ -295,7 +295,7 @@ fn check_trajectory_gradients_at(
     if let Some(w) = wind {
         c.wind = w;
     }
-    check_case_gradients(c, case_name, law, d0, multipliers);
+    check_case_gradients(c, case_name, law, (d0, REFERENCE_SWITCH_S), multipliers);
 }
 
 /// [`check_trajectory_gradients_at`] on a given case, labelled `case_name`.
@@ -303,12 +303,15 @@ fn check_case_gradients(
     c: Case,
     case_name: &str,
     law: Law,
-    d0: f64,
+    (d0, switch_s): (f64, f64),
     multipliers: Option<PathMultipliers>,
 ) {
     let mut cfg = SimConfig::from_case(&c);
     cfg.path_multipliers = multipliers;
-    let design = reference_design(d0);
+    let design = Design {
+        switch_s,
+        ..reference_design(d0)
+    };
     let alpha = reference_alpha();
     let first = simulate(&cfg, &design, ControlLaw::Alpha(&alpha)).unwrap();
     let control: Vec<f64> = match law {
@@ -490,9 +493,12 @@ fn reference_design(d0: f64) -> Design {
     Design {
         cone_half_angle_rad: 21f64.to_radians(),
         parachute_diameter_m: d0,
-        switch_s: 23.3,
+        switch_s: REFERENCE_SWITCH_S,
     }
 }
+
+/// Switch time of the reference design, as s1 = -t_s1 (s).
+const REFERENCE_SWITCH_S: f64 = 23.3;
 
 fn reference_alpha() -> AlphaSchedule {
     AlphaSchedule {
@@ -562,7 +568,13 @@ fn glide_gradients_with_heat_rate_and_load_penalties() {
     c.constraints.heat_rate_max_w_m2 = Some(0.8 * heat[0]);
     c.constraints.load_max_g = Some(0.8 * load[0]);
     for law in [Law::Pitch, Law::AlphaGrid] {
-        check_case_gradients(c.clone(), "glide, heat + load penalties", law, 15.0, None);
+        check_case_gradients(
+            c.clone(),
+            "glide, heat + load penalties",
+            law,
+            (15.0, REFERENCE_SWITCH_S),
+            None,
+        );
     }
 }
 
@@ -587,7 +599,13 @@ fn coupled_gradients_with_every_path_bound_under_the_augmented_lagrangian() {
     let mut m = varied_multipliers(0.05);
     vary(&mut m, PathQuantity::HeatRate, 0.05, heat[0] / 600.0);
     vary(&mut m, PathQuantity::Load, 0.05, load[0] / 600.0);
-    check_case_gradients(c, "coupled, AL every bound", Law::AlphaGrid, 14.7, Some(m));
+    check_case_gradients(
+        c,
+        "coupled, AL every bound",
+        Law::AlphaGrid,
+        (14.7, REFERENCE_SWITCH_S),
+        Some(m),
+    );
 }
 
 #[test]
@@ -619,7 +637,7 @@ fn coupled_gradients_under_the_augmented_lagrangian_both_phases() {
         c,
         "coupled, AL both phases",
         Law::AlphaGrid,
-        14.7,
+        (14.7, REFERENCE_SWITCH_S),
         Some(varied_multipliers(0.05)),
     );
 }
@@ -632,4 +650,26 @@ fn wind_is_seen_by_the_partials() {
         direction: WindDirection::Head,
     });
     assert!(w.speed_mps(3_000.0) < -80.0);
+}
+
+/// The aeroshell carried through the parachute phase (docs/model.md §11):
+/// its mass and zero-alpha drag in that phase, so the switch time's
+/// gradient loses the mass jump and gains the drag term. D0 28 m deployed
+/// 30 s before landing holds the heavier descent in the model (the
+/// reference design's 15 m at 23.3 s dives into the ground).
+#[test]
+fn coupled_gradients_with_the_aeroshell_carried_to_the_landing_state() {
+    let mut c = case("glide_parachute_late_jettison");
+    c.solver.step_s = Some(0.05);
+    for law in [Law::Pitch, Law::AlphaGrid] {
+        check_case_gradients(c.clone(), "coupled, late jettison", law, (28.0, 30.0), None);
+    }
+    c.constraints.q_max_pa = Some(600.0);
+    check_case_gradients(
+        c,
+        "coupled, late jettison, Q bound",
+        Law::AlphaGrid,
+        (28.0, 30.0),
+        Some(varied_multipliers(0.05)),
+    );
 }

@@ -693,3 +693,37 @@ fn the_heat_rate_penalty_formulation_holds_the_bound_approximately() {
     );
     assert!(r.mass_kg.total > unbounded.mass_kg.total);
 }
+
+/// docs/model.md §11, the thesis' §7.2.2: carried through the parachute
+/// phase, the aeroshell needs a larger canopy; from the baseline's own
+/// design guess the late-jettison vehicle converges, heavier than the
+/// thesis' jettison at deployment, and re-flies at half and a quarter of
+/// the step like the coupled results.
+#[test]
+fn a_late_aeroshell_jettison_converges_with_a_larger_parachute() {
+    let c = case("glide_parachute_late_jettison");
+    let r = run(&c);
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    let early = coupled_baseline();
+    let (d0, d0_early) = (
+        r.design.parachute_diameter_m.unwrap(),
+        early.design.parachute_diameter_m.unwrap(),
+    );
+    assert!(d0 > 1.5 * d0_early, "D0 {d0} m against {d0_early} m");
+    assert!(
+        r.mass_kg.total > early.mass_kg.total + 10.0,
+        "{}",
+        r.mass_kg.total
+    );
+    assert_eq!(
+        r.mass_kg.aeroshell + r.mass_kg.parachute.unwrap() + 950.0,
+        r.mass_kg.total
+    );
+    for h in [0.0125, 0.00625] {
+        let psi = resimulate(&c, &r, h);
+        assert!(
+            psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
+            "psi at h = {h} s {psi:?}"
+        );
+    }
+}

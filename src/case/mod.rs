@@ -89,6 +89,20 @@ pub struct VehicleSpec {
     pub aeroshell_areal_mass_kg_m2: f64,
     /// Nose radius of the Sutton–Graves heat rate (docs/model.md §10).
     pub nose_radius_m: f64,
+    /// When the aeroshell is dropped (glide_parachute only; docs/model.md §11).
+    pub aeroshell_jettison: AeroshellJettison,
+}
+
+/// When the coupled vehicle drops its aeroshell (docs/model.md §11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum AeroshellJettison {
+    /// At parachute deployment `t_s1` (the thesis).
+    #[default]
+    AtDeployment,
+    /// After the landing state: the parachute phase carries the aeroshell's
+    /// mass and its zero-alpha drag (the thesis' §7.2.2).
+    AtLandingState,
 }
 
 impl Default for VehicleSpec {
@@ -99,6 +113,7 @@ impl Default for VehicleSpec {
             payload_mass_kg: 1000.0,
             aeroshell_areal_mass_kg_m2: 10.0,
             nose_radius_m: crate::model::loads::DEFAULT_NOSE_RADIUS_M,
+            aeroshell_jettison: AeroshellJettison::AtDeployment,
         }
     }
 }

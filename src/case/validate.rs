@@ -114,6 +114,13 @@ impl Case {
     /// The vehicle's masses and volume: positive and below their limits.
     fn validate_vehicle(&self) -> Result<(), CaseError> {
         let v = &self.vehicle;
+        if v.aeroshell_jettison != AeroshellJettison::AtDeployment && self.problem == Problem::Glide
+        {
+            return Err(CaseError::new(
+                "vehicle.aeroshell_jettison",
+                "only a glide_parachute case has a parachute phase to carry the aeroshell through",
+            ));
+        }
         for (name, val, max, unit) in [
             ("vehicle.volume_m3", v.volume_m3, MAX_VOLUME_M3, "m^3"),
             (
@@ -535,6 +542,10 @@ mod tests {
             (
                 |v| v["vehicle"] = serde_json::json!({"nose_radius_m": 0.0}),
                 "vehicle.nose_radius_m",
+            ),
+            (
+                |v| v["vehicle"] = serde_json::json!({"aeroshell_jettison": "at_landing_state"}),
+                "vehicle.aeroshell_jettison",
             ),
             (
                 |v| v["constraints"]["heat_rate_max_w_m2"] = (-5.0).into(),

@@ -276,6 +276,10 @@ fn trace_of<'a>(job: &JobRecord, result: &'a SolveResult, color: usize) -> Trace
         result,
         q_max_pa: job.case.constraints.q_max_pa,
         q_max_parachute_pa: job.case.constraints.q_max_parachute_pa,
+        heat_rate_max_w_m2: job.case.constraints.heat_rate_max_w_m2,
+        heat_rate_max_parachute_w_m2: job.case.constraints.heat_rate_max_parachute_w_m2,
+        load_max_g: job.case.constraints.load_max_g,
+        load_max_parachute_g: job.case.constraints.load_max_parachute_g,
     }
 }
 

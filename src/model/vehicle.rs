@@ -1,6 +1,6 @@
 //! Vehicle geometry and masses (docs/model.md §5, Eq. 3.1–3.13).
 
-use crate::case::VehicleSpec;
+use crate::case::{AeroshellJettison, VehicleSpec};
 use crate::dual::Scalar;
 
 /// Disk-gap-band gores (N), canopy areal mass (kg/m^2), line mass per length (kg/m).
@@ -43,13 +43,18 @@ pub struct Vehicle<S> {
     pub lander_or_payload_kg: f64,
     /// Nose radius r_n of the heat rate (docs/model.md §10).
     pub nose_radius_m: f64,
+    /// Whether the parachute phase still carries the aeroshell (jettisoned
+    /// after the landing state, docs/model.md §11).
+    pub aeroshell_in_parachute_phase: bool,
     /// Mass in the glide phase m_v (3.1) and in the parachute phase m_p (3.3).
     pub entry_mass_kg: S,
     pub descent_mass_kg: S,
 }
 
 impl<S: Scalar> Vehicle<S> {
-    /// The coupled vehicle of Chapter 6: m_v = m_l + m_o + m_a.
+    /// The coupled vehicle of Chapter 6: m_v = m_l + m_o + m_a. The
+    /// parachute phase flies m_p = m_l + m_o, or all of m_v when the
+    /// aeroshell is jettisoned after the landing state (docs/model.md §11).
     pub fn glide_parachute(
         spec: &VehicleSpec,
         cone_half_angle_rad: S,
@@ -57,8 +62,15 @@ impl<S: Scalar> Vehicle<S> {
     ) -> Self {
         let mut v = Self::geometry(spec, cone_half_angle_rad, parachute_diameter_m);
         v.lander_or_payload_kg = spec.lander_mass_kg;
-        v.descent_mass_kg = v.parachute_mass_kg + spec.lander_mass_kg;
-        v.entry_mass_kg = v.descent_mass_kg + v.aeroshell_mass_kg;
+        let lander_and_parachute = v.parachute_mass_kg + spec.lander_mass_kg;
+        v.entry_mass_kg = lander_and_parachute + v.aeroshell_mass_kg;
+        v.aeroshell_in_parachute_phase =
+            spec.aeroshell_jettison == AeroshellJettison::AtLandingState;
+        v.descent_mass_kg = if v.aeroshell_in_parachute_phase {
+            v.entry_mass_kg
+        } else {
+            lander_and_parachute
+        };
         v
     }
 
@@ -98,6 +110,7 @@ impl<S: Scalar> Vehicle<S> {
             parachute_mass_kg: m_o,
             lander_or_payload_kg: 0.0,
             nose_radius_m: spec.nose_radius_m,
+            aeroshell_in_parachute_phase: false,
             entry_mass_kg: S::cst(0.0),
             descent_mass_kg: S::cst(0.0),
         }
@@ -152,6 +165,25 @@ mod tests {
             let m = Vehicle::glide_parachute(&spec, deg(d), d0).entry_mass_kg;
             assert!((m - expect).abs() < 0.05, "{d} deg {d0} m: {m} vs {expect}");
         }
+    }
+
+    /// docs/model.md §11: carried to the landing state, the aeroshell's mass
+    /// is in the parachute phase; the entry mass does not change.
+    #[test]
+    fn a_late_jettison_flies_the_parachute_phase_at_the_entry_mass() {
+        let early = VehicleSpec::default();
+        let late = VehicleSpec {
+            aeroshell_jettison: AeroshellJettison::AtLandingState,
+            ..early
+        };
+        let (a, b) = (
+            Vehicle::glide_parachute(&early, deg(19.4), 13.7),
+            Vehicle::glide_parachute(&late, deg(19.4), 13.7),
+        );
+        assert_eq!(a.entry_mass_kg, b.entry_mass_kg);
+        assert!(!a.aeroshell_in_parachute_phase && b.aeroshell_in_parachute_phase);
+        assert!((b.descent_mass_kg - a.descent_mass_kg - a.aeroshell_mass_kg).abs() < 1e-9);
+        assert_eq!(b.descent_mass_kg, b.entry_mass_kg);
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use super::StartPoint;
 use super::problem::{Iterate, Problem, Refusal};
-use crate::case::PARACHUTE_DIAMETER_M;
+use crate::case::{PARACHUTE_DIAMETER_M, Problem as Kind, SWITCH_TIME_S};
 use crate::dynamics::{Phase, flight_path_angle_rad};
 use crate::simulator::{
     AlphaSchedule, ControlLaw, Design, SimConfig, SimError, Trajectory, simulate,
@@ -102,6 +102,91 @@ fn fit_parachute_to_model(cfg: &SimConfig, design: &mut Design) {
     }
 }
 
+/// Multiples of the guessed switch time tried, in order, when the case's
+/// design guess flies no trajectory: a parachute phase that carries the
+/// aeroshell (docs/model.md §11) is three times heavier, and from the
+/// thesis' 17 m, -17.7 s every glide guess dived into the ground; with the
+/// canopy scaled to 28.9 m, from -26.6 s (1.5x) the late-jettison baseline
+/// converges.
+/// (1 first: with a scaled canopy, the guessed switch time is tried too.)
+const SWITCH_RETRY_FACTORS: [f64; 4] = [1.0, 1.5, 2.0, 1.25];
+
+/// The parachute a carried aeroshell needs, as a multiple of the guessed
+/// diameter: the same drag per unit weight at the landing state, so the
+/// area grows with the phase's mass (thesis 17 m: 28.9 m).
+fn carried_aeroshell_scale(cfg: &SimConfig, design: &Design) -> f64 {
+    let v = cfg.vehicle(design.cone_half_angle_rad, design.parachute_diameter_m);
+    if !v.aeroshell_in_parachute_phase {
+        return 1.0;
+    }
+    (v.descent_mass_kg / (v.descent_mass_kg - v.aeroshell_mass_kg)).sqrt()
+}
+
+/// The designs tried, in order, when the case's own design guess flies no
+/// trajectory (coupled problem only, free parameters only): its switch time
+/// times [`SWITCH_RETRY_FACTORS`], then, for a carried aeroshell, its
+/// parachute scaled by [`carried_aeroshell_scale`] at each of those switch
+/// times. A guess that flies is flown as given.
+fn retry_designs(prob: &Problem, guessed: &Design) -> Vec<Design> {
+    let (case, cfg) = (prob.case, &prob.cfg);
+    if cfg.problem != Kind::GlideParachute {
+        return Vec::new();
+    }
+    let switch_factors: &[f64] = if case.design.is_fixed(SWITCH_TIME_S) {
+        &[1.0]
+    } else {
+        &SWITCH_RETRY_FACTORS
+    };
+    let scale = if case.design.is_fixed(PARACHUTE_DIAMETER_M) {
+        1.0
+    } else {
+        carried_aeroshell_scale(cfg, guessed)
+    };
+    let at = |d0_scale: f64, f: f64| Design {
+        parachute_diameter_m: guessed.parachute_diameter_m * d0_scale,
+        switch_s: guessed.switch_s * f,
+        ..*guessed
+    };
+    // The guess itself (1, 1) was flown already.
+    let mut out: Vec<Design> = switch_factors
+        .iter()
+        .filter(|&&f| f != 1.0)
+        .map(|&f| at(1.0, f))
+        .collect();
+    if scale != 1.0 {
+        out.extend(switch_factors.iter().map(|&f| at(scale, f)));
+    }
+    out
+}
+
+/// A trajectory of the built-in (or the case's own) control guess for
+/// `design`, its parachute first fitted to the model.
+fn guess_trajectory(
+    prob: &Problem,
+    design: &mut Design,
+    fit_parachute: bool,
+) -> Result<Trajectory, SimError> {
+    let (case, cfg) = (prob.case, &prob.cfg);
+    if fit_parachute {
+        fit_parachute_to_model(cfg, design);
+    }
+    let alpha = match &case.control {
+        Some(c) => AlphaSchedule {
+            points: c
+                .alpha_deg
+                .iter()
+                .map(|p| (p[0], p[1].to_radians()))
+                .collect(),
+        },
+        None => {
+            let mut coarse = cfg.clone();
+            coarse.step_s = cfg.step_s.max(GUESS_STEP_S);
+            default_alpha_guess(&coarse, design)
+        }
+    };
+    simulate(cfg, design, ControlLaw::Alpha(&alpha))
+}
+
 /// The design and trajectory to start from; on failure the design that
 /// left the model and why.
 pub fn first_iterate(
@@ -140,25 +225,28 @@ pub fn first_iterate(
     });
     let traj = match warm {
         Some(Ok(t)) => Ok(t),
-        _ => {
-            if start.is_none() && !case.design.is_fixed(PARACHUTE_DIAMETER_M) {
-                fit_parachute_to_model(cfg, &mut design);
-            }
-            let alpha = match &case.control {
-                Some(c) if start.is_none() => AlphaSchedule {
-                    points: c
-                        .alpha_deg
-                        .iter()
-                        .map(|p| (p[0], p[1].to_radians()))
-                        .collect(),
-                },
-                _ => {
-                    let mut coarse = cfg.clone();
-                    coarse.step_s = cfg.step_s.max(GUESS_STEP_S);
-                    default_alpha_guess(&coarse, &design)
-                }
-            };
+        Some(Err(_)) => {
+            // The warm start's design with the built-in control guess.
+            let mut coarse = cfg.clone();
+            coarse.step_s = cfg.step_s.max(GUESS_STEP_S);
+            let alpha = default_alpha_guess(&coarse, &design);
             simulate(cfg, &design, ControlLaw::Alpha(&alpha))
+        }
+        None => {
+            let free_d0 = !case.design.is_fixed(PARACHUTE_DIAMETER_M);
+            let guessed = design;
+            let mut traj = guess_trajectory(prob, &mut design, free_d0);
+            for retry in retry_designs(prob, &guessed) {
+                if traj.is_ok() {
+                    break;
+                }
+                let mut retry = retry;
+                if let Ok(t) = guess_trajectory(prob, &mut retry, free_d0) {
+                    design = retry;
+                    traj = Ok(t);
+                }
+            }
+            traj
         }
     };
     // The optimiser's control: alpha on the grid, inside its box.

@@ -77,6 +77,8 @@
     if (Math.abs(v) < 0.5 * 10 ** -digits) v = 0;
     return v.toLocaleString('en-GB', { minimumFractionDigits: digits, maximumFractionDigits: digits });
   }
+  /** A value in thousands (J/m² to kJ/m²); null stays null. */
+  const kilo = (v) => (isNum(v) ? v / 1000 : null);
   function sci(v) {
     if (!isNum(v)) return '–';
     if (v === 0) return '0';
@@ -680,6 +682,11 @@
       isNum(k.q_weight) && ['K_Q', String(k.q_weight)],
       chute && ['Q bound, parachute (Pa)', isNum(k.q_max_parachute_pa) ? fmt(k.q_max_parachute_pa, 0) : 'none'],
       chute && isNum(k.q_weight_parachute) && ['K_Qp', String(k.q_weight_parachute)],
+      // The heat-rate and load bounds, where the case sets them.
+      isNum(k.heat_rate_max_w_m2) && ['heat-rate bound, glide (W/m²)', fmt(k.heat_rate_max_w_m2, 0)],
+      chute && isNum(k.heat_rate_max_parachute_w_m2) && ['heat-rate bound, parachute (W/m²)', fmt(k.heat_rate_max_parachute_w_m2, 0)],
+      isNum(k.load_max_g) && ['load bound, glide (g)', String(k.load_max_g)],
+      chute && isNum(k.load_max_parachute_g) && ['load bound, parachute (g)', String(k.load_max_parachute_g)],
       ['|α| bound (deg)', fmt(k.alpha_max_deg, 0)],
     ];
     const ws = c.warm_start && c.warm_start.job_id;
@@ -742,6 +749,10 @@
             ['penalty (kg)', fmt(rs.penalty, 3), 'num'],
             ['Γ', sci(rs.gamma), 'num'],
             ['max Q (Pa)', fmt(rs.max_q_pa, 1), 'num'],
+            // Null (–) in results stored before the heat rate and load existed.
+            ['max heat rate (W/m²)', fmt(rs.max_heat_rate_w_m2, 0), 'num'],
+            ['heat load (kJ/m²)', fmt(kilo(rs.heat_load_j_m2), 1), 'num'],
+            ['max load (g)', fmt(rs.max_load_g, 2), 'num'],
             ['flight time (s)', fmt(rs.flight_time_s, 2), 'num'],
             rs.solver && ['step (s)', String(rs.solver.step_s), 'num'],
           ])),
@@ -1203,6 +1214,9 @@
       ['parachute (kg)', R((r) => r.mass_kg.parachute), 2],
       ['lander / payload (kg)', R((r) => r.mass_kg.lander_or_payload), 2],
       ['max Q (Pa)', R((r) => r.max_q_pa), 1],
+      ['max heat rate (W/m²)', R((r) => r.max_heat_rate_w_m2), 0],
+      ['heat load (kJ/m²)', R((r) => kilo(r.heat_load_j_m2)), 1],
+      ['max load (g)', R((r) => r.max_load_g), 2],
       ['flight time (s)', R((r) => r.flight_time_s), 2],
       ['entry error ψx (m)', R((r) => r.constraint_violation && r.constraint_violation.x_m), 3],
       ['entry error ψy (m)', R((r) => r.constraint_violation && r.constraint_violation.y_m), 3],

@@ -367,9 +367,11 @@ window.EDLOPT_CHARTS = (() => {
     const n = (tr && tr.t_s) ? tr.t_s.length : 0;
     const idx = [];
     for (let i = n - 1; i >= 0; i -= 1) idx.push(i);
-    const pick = (k) => idx.map((i) => (tr[k] ? tr[k][i] : null));
+    // A series a result stored before it existed lacks (or has empty, like
+    // the heat rate and load of old results) comes out as nulls.
+    const pick = (k) => idx.map((i) => (tr[k] && tr[k][i] !== undefined ? tr[k][i] : null));
     const out = { t: pick('t_s') };
-    for (const k of ['x_m', 'y_m', 'vx_mps', 'vy_mps', 'theta_deg', 'alpha_deg', 'gamma_deg', 'q_pa', 'mach', 'wind_mps', 'phase']) out[k] = pick(k);
+    for (const k of ['x_m', 'y_m', 'vx_mps', 'vy_mps', 'theta_deg', 'alpha_deg', 'gamma_deg', 'q_pa', 'mach', 'wind_mps', 'heat_rate_w_m2', 'load_g', 'phase']) out[k] = pick(k);
     out.xkm = out.x_m.map((v) => (isNum(v) ? v / 1000 : null));
     out.ykm = out.y_m.map((v) => (isNum(v) ? v / 1000 : null));
     out.airspeed = out.vx_mps.map((vx, i) => {

@@ -69,15 +69,34 @@ window.EDLOPT_FIGURES = (() => {
     const deployLines = single ? [] : trs.map((tr, i) => (tr.deploy ? { x: tr.deploy.t, color: runs[i].color, label: '' } : null)).filter(Boolean);
     const phaseMarks = { bands: deployBand, vlines: deployLines };
 
-    // Q bounds: over the glide (to deployment) and over the parachute phase.
-    const qLines = [];
-    runs.forEach((r, i) => {
-      const k = (r.case && r.case.constraints) || {};
-      const dep = trs[i].deploy ? trs[i].deploy.t : 0;
-      const color = single ? BOUND : r.color;
-      if (isNum(k.q_max_pa)) qLines.push({ y: k.q_max_pa, label: `Q bound ${k.q_max_pa} Pa`, color, from: tMin, to: dep });
-      if (isNum(k.q_max_parachute_pa) && trs[i].deploy) qLines.push({ y: k.q_max_parachute_pa, label: `parachute Q bound ${k.q_max_parachute_pa} Pa`, color, from: dep, to: 0 });
-    });
+    // Path bounds of the case: over the glide (to deployment) and over the
+    // parachute phase. `name` and `unit` make the labels ("Q bound 450 Pa").
+    const phaseLines = (glideKey, chuteKey, name, unit) => {
+      const lines = [];
+      runs.forEach((r, i) => {
+        const k = (r.case && r.case.constraints) || {};
+        const dep = trs[i].deploy ? trs[i].deploy.t : 0;
+        const color = single ? BOUND : r.color;
+        if (isNum(k[glideKey])) lines.push({ y: k[glideKey], label: `${name} ${k[glideKey]} ${unit}`, color, from: tMin, to: dep });
+        if (isNum(k[chuteKey]) && trs[i].deploy) lines.push({ y: k[chuteKey], label: `parachute ${name} ${k[chuteKey]} ${unit}`, color, from: dep, to: 0 });
+      });
+      return lines;
+    };
+    const qLines = phaseLines('q_max_pa', 'q_max_parachute_pa', 'Q bound', 'Pa');
+    const heatLines = phaseLines('heat_rate_max_w_m2', 'heat_rate_max_parachute_w_m2', 'heat-rate bound', 'W/m²');
+    const loadLines = phaseLines('load_max_g', 'load_max_parachute_g', 'load bound', 'g');
+    // A quantity results stored before it existed lack (heat rate, load):
+    // those runs are marked in the legend; with none having it, the figure
+    // is an empty frame that says so.
+    const optionalFig = (key, what, spec) => {
+      const has = trs.map((tr) => tr[key].some(isNum));
+      if (!has.some(Boolean)) {
+        return { ...spec, data: [[], ...spec.series.map(() => [])], hlines: [], bands: [], vlines: [],
+          note: `No ${what} in ${single ? 'this result' : 'these results'}: stored before edlopt computed it.` };
+      }
+      if (single || has.every(Boolean)) return spec;
+      return { ...spec, series: spec.series.map((s, i) => (has[i] ? s : { ...s, label: `${s.label} (no ${what} stored)` })) };
+    };
     const aLines = [];
     runs.forEach((r, i) => {
       const a = r.case && r.case.constraints && r.case.constraints.alpha_max_deg;
@@ -110,6 +129,10 @@ window.EDLOPT_FIGURES = (() => {
     const figs = [
       altitude,
       timeFig('q', 'Dynamic pressure vs time', 'Q (Pa)', [{ label: 'Q (Pa)', pick: (t) => t.q_pa }], { hlines: qLines, ...phaseMarks }),
+      optionalFig('heat_rate_w_m2', 'heat rate', timeFig('heat_rate', 'Heat rate vs time', 'stagnation heat rate (W/m²)',
+        [{ label: 'heat rate (W/m²)', pick: (t) => t.heat_rate_w_m2 }], { hlines: heatLines, ...phaseMarks })),
+      optionalFig('load_g', 'sensed load', timeFig('load', 'Sensed load vs time', 'load (Earth g)',
+        [{ label: 'load (g)', pick: (t) => t.load_g }], { hlines: loadLines, ...phaseMarks })),
       timeFig('vx', 'Horizontal velocity vx vs time', 'vx (m/s)', [{ label: 'vx (m/s)', pick: (t) => t.vx_mps }], { slug: 'velocity', ...phaseMarks }),
       timeFig('vy', 'Vertical velocity vy vs time', 'vy (m/s)', [{ label: 'vy (m/s)', pick: (t) => t.vy_mps }], { slug: 'velocity', ...phaseMarks }),
       timeFig('airspeed', single ? 'Airspeed and ground speed vs time' : 'Airspeed vs time', 'speed (m/s)', [

@@ -6,7 +6,10 @@
 //! - [`draw`]: palette, sizes, ranges and ticks, the legend strip, the chart style;
 //! - [`trajectory`]: the thesis' appendix set (altitude vs range, vx and vy,
 //!   angle of attack, dynamic pressure with its bounds, Mach, pitch,
-//!   flight-path angle) with the parachute deployment marked;
+//!   flight-path angle), and the Sutton–Graves stagnation heat rate and the
+//!   sensed load (Earth g) with their bounds, each bound drawn over the phase
+//!   it holds in, with the parachute deployment marked (a result stored
+//!   before the heat rate and load existed gets a message on those two);
 //! - [`air`]: wind, and airspeed with ground speed (trajectory figures too);
 //! - [`convergence`]: cost, |ψ| and Γ per iteration of one job;
 //! - [`history`]: the design variables (δc, D0, t_s1) and the step scale per iteration.

@@ -1,7 +1,8 @@
 //! The trajectory figures of one result or several overlaid: the thesis'
 //! appendix set (altitude vs range, vx and vy vs time, angle of attack,
 //! dynamic pressure with its bounds, Mach, pitch and flight-path angle vs
-//! time), plus wind and airspeed (drawn in [`super::air`]), with the
+//! time), the stagnation-point heat rate and the sensed load vs time with
+//! their bounds, plus wind and airspeed (drawn in [`super::air`]), with the
 //! parachute deployment marked.
 
 use anyhow::Result;
@@ -26,6 +27,14 @@ pub struct Trace<'a> {
     pub q_max_pa: Option<f64>,
     /// The parachute-phase bound.
     pub q_max_parachute_pa: Option<f64>,
+    /// The glide-phase heat-rate bound (W/m²) of the job's case.
+    pub heat_rate_max_w_m2: Option<f64>,
+    /// The parachute-phase heat-rate bound (W/m²).
+    pub heat_rate_max_parachute_w_m2: Option<f64>,
+    /// The glide-phase sensed-load bound (Earth g) of the job's case.
+    pub load_max_g: Option<f64>,
+    /// The parachute-phase sensed-load bound (Earth g).
+    pub load_max_parachute_g: Option<f64>,
 }
 
 /// The trajectory figures.
@@ -42,10 +51,14 @@ pub enum Figure {
     Wind,
     /// Airspeed |v − w| and ground speed |v| vs time.
     Airspeed,
+    /// Sutton–Graves stagnation-point heat rate vs time, with its bounds.
+    HeatRate,
+    /// Sensed aerodynamic load (Earth g) vs time, with its bounds.
+    Load,
 }
 
 impl Figure {
-    pub const ALL: [Figure; 9] = [
+    pub const ALL: [Figure; 11] = [
         Figure::Altitude,
         Figure::Velocity,
         Figure::Alpha,
@@ -55,6 +68,8 @@ impl Figure {
         Figure::FlightPath,
         Figure::Wind,
         Figure::Airspeed,
+        Figure::HeatRate,
+        Figure::Load,
     ];
 
     /// The name used in URLs (`/dashboard/plots/{id}/{slug}.svg`).
@@ -69,6 +84,8 @@ impl Figure {
             Figure::FlightPath => "gamma",
             Figure::Wind => "wind",
             Figure::Airspeed => "airspeed",
+            Figure::HeatRate => "heat_rate",
+            Figure::Load => "load",
         }
     }
 
@@ -87,6 +104,8 @@ impl Figure {
             Figure::FlightPath => "Flight-path angle vs time",
             Figure::Wind => "Wind vs time",
             Figure::Airspeed => "Airspeed and ground speed vs time",
+            Figure::HeatRate => "Heat rate vs time",
+            Figure::Load => "Sensed load vs time",
         }
     }
 }
@@ -131,12 +150,54 @@ fn trace_legend(
     items
 }
 
+/// One series of a trajectory.
+type Column = fn(&TrajectoryOut) -> &[f64];
+
 /// What the y axis of a time panel shows.
 struct Panel {
     y_desc: &'static str,
-    column: fn(&TrajectoryOut) -> &[f64],
-    /// Draw the dynamic-pressure bounds.
-    q_bounds: bool,
+    column: Column,
+    /// The case's per-phase bounds drawn on the panel (the y axis then starts at 0).
+    bounds: Option<Bound>,
+}
+
+/// A path quantity whose case bounds a figure draws, per phase.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Bound {
+    DynamicPressure,
+    HeatRate,
+    Load,
+}
+
+impl Bound {
+    /// The bound a figure draws, if any.
+    fn of_figure(figure: Figure) -> Option<Bound> {
+        match figure {
+            Figure::DynamicPressure => Some(Bound::DynamicPressure),
+            Figure::HeatRate => Some(Bound::HeatRate),
+            Figure::Load => Some(Bound::Load),
+            _ => None,
+        }
+    }
+
+    /// The `(glide, parachute)` bounds of a trace's case.
+    fn values(self, tr: &Trace) -> (Option<f64>, Option<f64>) {
+        match self {
+            Bound::DynamicPressure => (tr.q_max_pa, tr.q_max_parachute_pa),
+            Bound::HeatRate => (tr.heat_rate_max_w_m2, tr.heat_rate_max_parachute_w_m2),
+            Bound::Load => (tr.load_max_g, tr.load_max_parachute_g),
+        }
+    }
+
+    /// The legend label of a bound of value `v` over `phase`.
+    fn label(self, phase: &str, v: f64) -> String {
+        match self {
+            Bound::DynamicPressure => format!("Q bound, {phase} ({v:.0} Pa)"),
+            Bound::HeatRate => format!("heat-rate bound, {phase} ({v:.0} W/m²)"),
+            // A load bound is a few g: as given (2.5 g stays 2.5 g).
+            Bound::Load => format!("load bound, {phase} ({v} g)"),
+        }
+    }
 }
 
 fn col_vx(t: &TrajectoryOut) -> &[f64] {
@@ -160,6 +221,27 @@ fn col_theta(t: &TrajectoryOut) -> &[f64] {
 fn col_gamma(t: &TrajectoryOut) -> &[f64] {
     &t.gamma_deg
 }
+fn col_heat_rate(t: &TrajectoryOut) -> &[f64] {
+    &t.heat_rate_w_m2
+}
+fn col_load(t: &TrajectoryOut) -> &[f64] {
+    &t.load_g
+}
+
+/// For the figures of a quantity results stored before it existed lack (an
+/// empty series): the column, and what to call the quantity when it is missing.
+fn optional_column(figure: Figure) -> Option<(Column, &'static str)> {
+    match figure {
+        Figure::HeatRate => Some((col_heat_rate, "heat rate")),
+        Figure::Load => Some((col_load, "sensed load")),
+        _ => None,
+    }
+}
+
+/// Whether a series has a value to draw.
+fn has_data(column: &[f64]) -> bool {
+    column.iter().any(|v| v.is_finite())
+}
 
 /// The time span `(lo, hi)` of one phase of a trajectory.
 fn phase_span(traj: &TrajectoryOut, phase: &str) -> Option<(f64, f64)> {
@@ -173,8 +255,10 @@ fn phase_span(traj: &TrajectoryOut, phase: &str) -> Option<(f64, f64)> {
     (lo <= hi).then_some((lo, hi))
 }
 
-/// `(t_lo, t_hi, bound, label)` segments of the Q bounds of every trace, deduplicated.
-fn q_bound_segments(traces: &[Trace]) -> Vec<(f64, f64, f64, String)> {
+/// `(t_lo, t_hi, bound, label)` segments of the `kind` bounds of every
+/// trace (the glide one over the glide, the parachute one over the
+/// parachute phase), deduplicated.
+fn bound_segments(traces: &[Trace], kind: Bound) -> Vec<(f64, f64, f64, String)> {
     let mut out: Vec<(f64, f64, f64, String)> = Vec::new();
     for tr in traces {
         let traj = &tr.result.trajectory;
@@ -188,14 +272,15 @@ fn q_bound_segments(traces: &[Trace]) -> Vec<(f64, f64, f64, String)> {
         } else {
             Some((t_lo, t_hi))
         };
-        if let (Some(q), Some((a, b))) = (tr.q_max_pa.filter(|q| q.is_finite()), glide) {
-            out.push((a, b, q, format!("Q bound, glide ({q:.0} Pa)")));
+        let (on_glide, on_chute) = kind.values(tr);
+        if let (Some(v), Some((a, b))) = (on_glide.filter(|v| v.is_finite()), glide) {
+            out.push((a, b, v, kind.label("glide", v)));
         }
-        if let (Some(q), Some((a, b))) = (
-            tr.q_max_parachute_pa.filter(|q| q.is_finite()),
+        if let (Some(v), Some((a, b))) = (
+            on_chute.filter(|v| v.is_finite()),
             phase_span(traj, "parachute"),
         ) {
-            out.push((a, b, q, format!("Q bound, parachute ({q:.0} Pa)")));
+            out.push((a, b, v, kind.label("parachute", v)));
         }
     }
     let mut dedup: Vec<(f64, f64, f64, String)> = Vec::new();
@@ -250,16 +335,15 @@ fn draw_time_panel(
             .iter()
             .flat_map(|t| (panel.column)(&t.result.trajectory)),
     );
-    let bounds = if panel.q_bounds {
-        q_bound_segments(traces)
-    } else {
-        Vec::new()
-    };
+    let bounds = panel
+        .bounds
+        .map(|k| bound_segments(traces, k))
+        .unwrap_or_default();
     for b in &bounds {
         y_lo = y_lo.min(b.2);
         y_hi = y_hi.max(b.2);
     }
-    if panel.q_bounds && y_lo.is_finite() {
+    if panel.bounds.is_some() && y_lo.is_finite() {
         y_lo = y_lo.min(0.0);
     }
     let (y0, y1) = padded(y_lo, y_hi, 0.06);
@@ -329,8 +413,22 @@ fn draw_altitude(area: &Area, traces: &[Trace]) -> Result<()> {
     Ok(())
 }
 
+/// `label` cut to at most `n` characters, with an ellipsis where cut (room
+/// for a remark after it within the legend's limit).
+fn short_label(label: &str, n: usize) -> String {
+    if label.chars().count() > n {
+        let cut: String = label.chars().take(n - 1).collect();
+        format!("{}…", cut.trim_end())
+    } else {
+        label.to_string()
+    }
+}
+
 /// The x-axis title of every time panel.
 const TIME_DESC: &str = "time t (s)   [entry < 0, landing at t = 0]";
+/// The y-axis titles of the heat-rate and load figures.
+const HEAT_RATE_DESC: &str = "stagnation heat rate (W/m²)";
+const LOAD_DESC: &str = "load (Earth g)";
 
 /// The pixel size of a figure: vx and vy side by side make a wide one.
 pub fn figure_size(figure: Figure) -> (u32, u32) {
@@ -346,16 +444,42 @@ pub fn figure_svg(figure: Figure, traces: &[Trace]) -> Result<String> {
     if traces.iter().all(|t| t.result.trajectory.t_s.is_empty()) {
         return Ok(message_svg_sized("no trajectory to plot", size));
     }
+    let optional = optional_column(figure);
+    if let Some((column, what)) = optional
+        && !traces
+            .iter()
+            .any(|t| has_data(column(&t.result.trajectory)))
+    {
+        let whose = if traces.len() == 1 {
+            "this result"
+        } else {
+            "these results"
+        };
+        return Ok(message_svg_sized(
+            &format!("{what} not in {whose} (stored before edlopt computed it)"),
+            size,
+        ));
+    }
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let bounds = if figure == Figure::DynamicPressure {
-            q_bound_segments(traces)
-        } else {
-            Vec::new()
-        };
+        let bounds = Bound::of_figure(figure)
+            .map(|k| bound_segments(traces, k))
+            .unwrap_or_default();
         let mut legend = trace_legend(traces, true, &bounds);
+        // Overlaid with newer ones, an old result without the series says so.
+        if let Some((column, what)) = optional {
+            for (item, tr) in legend.iter_mut().zip(traces) {
+                if !has_data(column(&tr.result.trajectory)) {
+                    *item = LegendItem::new(
+                        format!("{} (no {what} stored)", short_label(&tr.label, 36)),
+                        item.color,
+                        item.sample,
+                    );
+                }
+            }
+        }
         if figure == Figure::Altitude {
             for it in legend
                 .iter_mut()
@@ -371,10 +495,10 @@ pub fn figure_svg(figure: Figure, traces: &[Trace]) -> Result<String> {
         }
         let body = legend_strip(&root, &legend)?;
         let time = Some(TIME_DESC);
-        let panel = |y_desc, column, q_bounds| Panel {
+        let panel = |y_desc, column, with_bounds: bool| Panel {
             y_desc,
             column,
-            q_bounds,
+            bounds: Bound::of_figure(figure).filter(|_| with_bounds),
         };
         match figure {
             Figure::Altitude => draw_altitude(&body, traces)?,
@@ -426,6 +550,15 @@ pub fn figure_svg(figure: Figure, traces: &[Trace]) -> Result<String> {
             )?,
             Figure::Wind => air::draw_wind(&body, traces, TIME_DESC)?,
             Figure::Airspeed => air::draw_airspeed(&body, traces, TIME_DESC)?,
+            Figure::HeatRate => draw_time_panel(
+                &body,
+                traces,
+                &panel(HEAT_RATE_DESC, col_heat_rate, true),
+                time,
+            )?,
+            Figure::Load => {
+                draw_time_panel(&body, traces, &panel(LOAD_DESC, col_load, true), time)?
+            }
         }
         root.present().map_err(err)?;
     }
