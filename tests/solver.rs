@@ -570,9 +570,29 @@ fn the_coupled_baseline_reports_heat_rate_and_load() {
     assert!(r.heat_rate_bound.is_none() && r.load_bound.is_none());
 }
 
-/// A heat-rate bound at 90 % of the unbounded peak binds: converged, met to
-/// 0.1 %, an active multiplier, heavier than the unbounded optimum, and
-/// step-independent like the coupled results.
+/// What a binding bound of value `bound` must show: converged, the peak
+/// within 0.1 % over and 1 % under it, the report's excess within the
+/// tolerance, heavier than the unbounded optimum, and step-independent like
+/// the coupled results.
+fn assert_binds_and_holds(c: &Case, r: &SolveResult, bound: f64, peak: f64, excess: f64) {
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    assert!(peak <= bound * 1.001, "{peak} over {bound}");
+    assert!(peak >= bound * 0.99, "{peak} well under {bound}");
+    assert!(excess <= 1e-3 * bound, "excess {excess}");
+    let unbounded = coupled_baseline().mass_kg.total;
+    assert!(
+        r.mass_kg.total > unbounded,
+        "{} against {unbounded}",
+        r.mass_kg.total
+    );
+    let psi = resimulate(c, r, 0.0125);
+    assert!(
+        psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
+        "psi at half the step {psi:?}"
+    );
+}
+
+/// A heat-rate bound at 90 % of the unbounded peak binds (in the glide).
 #[test]
 fn a_binding_heat_rate_bound_converges_and_holds() {
     let (c, r) = coupled_under(
@@ -580,34 +600,15 @@ fn a_binding_heat_rate_bound_converges_and_holds() {
         |r| r.max_heat_rate_w_m2,
         0.9,
     );
-    let bound = c.constraints.heat_rate_max_w_m2.unwrap();
-    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
-    assert!(
-        r.max_heat_rate_w_m2 <= bound * 1.001,
-        "{} over {bound}",
-        r.max_heat_rate_w_m2
-    );
-    assert!(
-        r.max_heat_rate_w_m2 >= bound * 0.99,
-        "{} well under {bound}",
-        r.max_heat_rate_w_m2
-    );
     let report = r.heat_rate_bound.as_ref().expect("a heat-rate report");
     assert_eq!(report.unit, "W/m^2");
     assert!(report.multiplier_max_glide.unwrap() > 0.0, "{report:?}");
-    assert!(
-        r.mass_kg.total > coupled_baseline().mass_kg.total,
-        "{}",
-        r.mass_kg.total
-    );
-    let psi = resimulate(&c, &r, 0.0125);
-    assert!(
-        psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
-        "psi at half the step {psi:?}"
-    );
+    let bound = c.constraints.heat_rate_max_w_m2.unwrap();
+    assert_binds_and_holds(&c, &r, bound, r.max_heat_rate_w_m2, report.max_excess);
 }
 
-/// The same for a load bound on both phases at 90 % of the unbounded peak.
+/// The same for a load bound on both phases at 90 % of the unbounded peak
+/// (it binds at parachute deployment).
 #[test]
 fn a_binding_load_bound_converges_and_holds() {
     let (c, r) = coupled_under(
@@ -618,31 +619,11 @@ fn a_binding_load_bound_converges_and_holds() {
         |r| r.max_load_g,
         0.9,
     );
-    let bound = c.constraints.load_max_g.unwrap();
-    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
-    assert!(
-        r.max_load_g <= bound * 1.001,
-        "{} over {bound}",
-        r.max_load_g
-    );
-    assert!(
-        r.max_load_g >= bound * 0.99,
-        "{} well under {bound}",
-        r.max_load_g
-    );
     let report = r.load_bound.as_ref().expect("a load report");
     assert_eq!(report.unit, "g");
-    assert!(report.max_excess <= 1e-3 * bound, "{report:?}");
-    assert!(
-        r.mass_kg.total > coupled_baseline().mass_kg.total,
-        "{}",
-        r.mass_kg.total
-    );
-    let psi = resimulate(&c, &r, 0.0125);
-    assert!(
-        psi[0].abs() <= 50.0 && psi[1].abs() <= 50.0 && psi[2].abs() <= 1.0,
-        "psi at half the step {psi:?}"
-    );
+    assert!(report.multiplier_max_parachute.unwrap() > 0.0, "{report:?}");
+    let bound = c.constraints.load_max_g.unwrap();
+    assert_binds_and_holds(&c, &r, bound, r.max_load_g, report.max_excess);
 }
 
 /// A heat-rate bound under the lowest peak any glide can fly ends

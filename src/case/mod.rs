@@ -270,19 +270,9 @@ impl ConstraintSpec {
     /// The case without its path bounds (and their weights).
     pub fn without_path_bounds(&self) -> ConstraintSpec {
         ConstraintSpec {
-            q_max_pa: None,
-            q_weight: None,
-            q_max_parachute_pa: None,
-            q_weight_parachute: None,
-            heat_rate_max_w_m2: None,
-            heat_rate_weight: None,
-            heat_rate_max_parachute_w_m2: None,
-            heat_rate_weight_parachute: None,
-            load_max_g: None,
-            load_weight: None,
-            load_max_parachute_g: None,
-            load_weight_parachute: None,
-            ..*self
+            q_formulation: self.q_formulation,
+            alpha_max_deg: self.alpha_max_deg,
+            ..ConstraintSpec::default()
         }
     }
 }
