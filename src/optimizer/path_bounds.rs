@@ -52,6 +52,16 @@ pub const INNER_ITERATIONS: u32 = 25;
 const STALL_UPDATES: u32 = 3;
 const STALL_FRACTION: f64 = 0.02;
 
+/// The budget rule (a round its budget ended raises rho and keeps the
+/// multipliers) fires only beyond this excess, in tolerances. Coupled Qmax
+/// 400's first round ends 567 tolerances over; the Table 6-3 chain's 600 Pa
+/// point, warm from the 800 Pa answer, ends its first round 1.15 over, where
+/// the multiplier update was right: with the rule firing there it took 72
+/// iterations instead of 47. At 3: 47, and coupled Qmax 500 from the guess
+/// in 3 (+206) instead of 7 (+217), the other cold cases unchanged (at 5 and
+/// 10 glide Qmax 450 at 60 deg took 46 instead of 43; docs/validation.md).
+const BUDGET_RULE_MIN_EXCESS: f64 = 3.0;
+
 /// A round resolves its minimum to this share of the AL term it carries.
 const PENALTY_RESOLUTION: f64 = 1e-6;
 
@@ -297,10 +307,9 @@ impl PathBoundLoop {
         }
         let can_grow = rho_can_grow(cfg);
         // A first-order multiplier estimate needs a minimiser: a round its
-        // budget stopped short of one, outside the bound, raises rho
-        // instead. Any excess over the tolerance counts, which costs warm
-        // starts just over the bound iterations (docs/validation.md).
-        let cut_short = self.budget_spent && excess > 1.0 && can_grow;
+        // budget stopped short of one, far outside the bound, raises rho
+        // instead (BUDGET_RULE_MIN_EXCESS).
+        let cut_short = self.budget_spent && excess > BUDGET_RULE_MIN_EXCESS && can_grow;
         if cut_short {
             grow_rho(cfg);
             self.last_excess = excess;
@@ -555,6 +564,34 @@ mod tests {
 
         assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
         assert!(stored_max(&m(&prob.cfg)) > 0.0);
+    }
+
+    /// Just over the bound (2 tolerances), a round its budget ended updates
+    /// the multipliers: the update is right there (the Table 6-3 chain's
+    /// warm 600 Pa point), and raising rho cost it 25 iterations.
+    #[test]
+    fn a_round_cut_short_just_over_the_bound_updates_the_multipliers() {
+        let peak = {
+            let case = glide_under(1e5);
+            let settings = Settings::from_case(&case);
+            let prob = Problem::new(&case, &settings);
+            let first = crate::optimizer::guess::first_iterate(&prob, None).expect("flies");
+            first.traj.max_q_pa(&prob.cfg.wind)
+        };
+        let case = glide_under(peak / 1.002);
+        let settings = Settings::from_case(&case);
+        let mut prob = Problem::new(&case, &settings);
+        let mut q = PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
+        let traj = crate::optimizer::guess::first_iterate(&prob, None)
+            .expect("first guess flies")
+            .traj;
+        let over = excess(&prob.cfg, &traj, Q) / tolerance(&prob.cfg, Q);
+        assert!(over > 1.0 && over < BUDGET_RULE_MIN_EXCESS, "{over}");
+        q.inner_iterations = INNER_ITERATIONS;
+        assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
+        let m = prob.cfg.path_multipliers.clone().unwrap();
+        assert_eq!(m.rho_of(Q), RHO_INITIAL);
+        assert!(stored_max(&m) > 0.0);
     }
 
     #[test]
