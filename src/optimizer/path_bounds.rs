@@ -507,35 +507,46 @@ mod tests {
         case
     }
 
+    /// Run `f` on the glide case under `q_max_pa`: its problem, a started
+    /// loop and the first iterate (the problem borrows the case, so the
+    /// setup is a scope, not a fixture).
+    fn on_first_guess<T>(
+        q_max_pa: f64,
+        f: impl FnOnce(&mut Problem, PathBoundLoop, crate::optimizer::problem::Iterate) -> T,
+    ) -> T {
+        let case = glide_under(q_max_pa);
+        let settings = Settings::from_case(&case);
+        let mut prob = Problem::new(&case, &settings);
+        let q = PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
+        let first = crate::optimizer::guess::first_iterate(&prob, None).expect("first guess flies");
+        f(&mut prob, q, first)
+    }
+
     /// Conn, Gould & Toint's rule: only an update that cut the excess
     /// tightens the next round; one that did not grows rho and keeps the
     /// tolerance, and three of those in a row are the verdict.
     #[test]
     fn an_update_that_does_not_cut_the_excess_grows_rho_and_keeps_the_tolerance() {
-        let case = glide_under(300.0);
-        let settings = Settings::from_case(&case);
-        let mut prob = Problem::new(&case, &settings);
-        let mut q = PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
-        let traj = crate::optimizer::guess::first_iterate(&prob, None)
-            .expect("first guess flies")
-            .traj;
-        let rho = |cfg: &SimConfig| cfg.path_multipliers.as_ref().map(|m| m.rho_of(Q)).unwrap();
-        assert!(excess(&prob.cfg, &traj, Q) > 10.0);
+        on_first_guess(300.0, |prob, mut q, first| {
+            let traj = first.traj;
+            let rho = |cfg: &SimConfig| cfg.path_multipliers.as_ref().map(|m| m.rho_of(Q)).unwrap();
+            assert!(excess(&prob.cfg, &traj, Q) > 10.0);
 
-        // The first update has nothing to compare with: a success.
-        assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
-        assert_eq!(q.inner_gamma, INNER_GAMMA_START * INNER_GAMMA_FACTOR);
-        assert_eq!(rho(&prob.cfg), RHO_INITIAL);
-        // The same trajectory again: the excess did not move.
-        for k in 1..STALL_UPDATES {
+            // The first update has nothing to compare with: a success.
             assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
             assert_eq!(q.inner_gamma, INNER_GAMMA_START * INNER_GAMMA_FACTOR);
-            assert_eq!(rho(&prob.cfg), RHO_INITIAL * RHO_GROWTH.powi(k as i32));
-        }
-        let Verdict::Unreachable { lowest_peak, .. } = q.update(&mut prob.cfg, &traj) else {
-            panic!("three updates without progress are the verdict");
-        };
-        assert!((lowest_peak - (300.0 + excess(&prob.cfg, &traj, Q))).abs() < 1e-9);
+            assert_eq!(rho(&prob.cfg), RHO_INITIAL);
+            // The same trajectory again: the excess did not move.
+            for k in 1..STALL_UPDATES {
+                assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
+                assert_eq!(q.inner_gamma, INNER_GAMMA_START * INNER_GAMMA_FACTOR);
+                assert_eq!(rho(&prob.cfg), RHO_INITIAL * RHO_GROWTH.powi(k as i32));
+            }
+            let Verdict::Unreachable { lowest_peak, .. } = q.update(&mut prob.cfg, &traj) else {
+                panic!("three updates without progress are the verdict");
+            };
+            assert!((lowest_peak - (300.0 + excess(&prob.cfg, &traj, Q))).abs() < 1e-9);
+        });
     }
 
     /// A round its budget stopped far outside the bound is no minimiser:
@@ -545,25 +556,21 @@ mod tests {
     /// instead; a round that ended on its tolerance updates them.
     #[test]
     fn a_round_cut_short_by_its_budget_raises_rho_and_keeps_the_multipliers() {
-        let case = glide_under(300.0);
-        let settings = Settings::from_case(&case);
-        let mut prob = Problem::new(&case, &settings);
-        let mut q = PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
-        let traj = crate::optimizer::guess::first_iterate(&prob, None)
-            .expect("first guess flies")
-            .traj;
-        assert!(excess(&prob.cfg, &traj, Q) > 10.0);
-        let m = |cfg: &SimConfig| cfg.path_multipliers.clone().unwrap();
+        on_first_guess(300.0, |prob, mut q, first| {
+            let traj = first.traj;
+            assert!(excess(&prob.cfg, &traj, Q) > 10.0);
+            let m = |cfg: &SimConfig| cfg.path_multipliers.clone().unwrap();
 
-        q.inner_iterations = INNER_ITERATIONS;
-        assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
-        assert_eq!(m(&prob.cfg).rho_of(Q), RHO_INITIAL * RHO_GROWTH);
-        assert_eq!(stored_max(&m(&prob.cfg)), 0.0);
-        assert_eq!(q.inner_gamma, INNER_GAMMA_START);
-        assert_eq!(q.inner_iterations, 0);
+            q.inner_iterations = INNER_ITERATIONS;
+            assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
+            assert_eq!(m(&prob.cfg).rho_of(Q), RHO_INITIAL * RHO_GROWTH);
+            assert_eq!(stored_max(&m(&prob.cfg)), 0.0);
+            assert_eq!(q.inner_gamma, INNER_GAMMA_START);
+            assert_eq!(q.inner_iterations, 0);
 
-        assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
-        assert!(stored_max(&m(&prob.cfg)) > 0.0);
+            assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
+            assert!(stored_max(&m(&prob.cfg)) > 0.0);
+        });
     }
 
     /// Just over the bound (2 tolerances), a round its budget ended updates
@@ -571,27 +578,17 @@ mod tests {
     /// warm 600 Pa point), and raising rho cost it 25 iterations.
     #[test]
     fn a_round_cut_short_just_over_the_bound_updates_the_multipliers() {
-        let peak = {
-            let case = glide_under(1e5);
-            let settings = Settings::from_case(&case);
-            let prob = Problem::new(&case, &settings);
-            let first = crate::optimizer::guess::first_iterate(&prob, None).expect("flies");
-            first.traj.max_q_pa(&prob.cfg.wind)
-        };
-        let case = glide_under(peak / 1.002);
-        let settings = Settings::from_case(&case);
-        let mut prob = Problem::new(&case, &settings);
-        let mut q = PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
-        let traj = crate::optimizer::guess::first_iterate(&prob, None)
-            .expect("first guess flies")
-            .traj;
-        let over = excess(&prob.cfg, &traj, Q) / tolerance(&prob.cfg, Q);
-        assert!(over > 1.0 && over < BUDGET_RULE_MIN_EXCESS, "{over}");
-        q.inner_iterations = INNER_ITERATIONS;
-        assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
-        let m = prob.cfg.path_multipliers.clone().unwrap();
-        assert_eq!(m.rho_of(Q), RHO_INITIAL);
-        assert!(stored_max(&m) > 0.0);
+        let peak = on_first_guess(1e5, |prob, _, first| first.traj.max_q_pa(&prob.cfg.wind));
+        on_first_guess(peak / 1.002, |prob, mut q, first| {
+            let traj = first.traj;
+            let over = excess(&prob.cfg, &traj, Q) / tolerance(&prob.cfg, Q);
+            assert!(over > 1.0 && over < BUDGET_RULE_MIN_EXCESS, "{over}");
+            q.inner_iterations = INNER_ITERATIONS;
+            assert_eq!(q.update(&mut prob.cfg, &traj), Verdict::Updated);
+            let m = prob.cfg.path_multipliers.clone().unwrap();
+            assert_eq!(m.rho_of(Q), RHO_INITIAL);
+            assert!(stored_max(&m) > 0.0);
+        });
     }
 
     #[test]
@@ -610,26 +607,23 @@ mod tests {
     /// `update_change_kg` (up to the hinge's rounding and the two-node slope).
     #[test]
     fn the_update_change_is_what_the_update_moves() {
-        let case = glide_under(300.0);
-        let settings = Settings::from_case(&case);
-        let mut prob = Problem::new(&case, &settings);
-        let mut q = PathBoundLoop::start(&mut prob.cfg, settings.gamma_tolerance).expect("a bound");
-        let first = crate::optimizer::guess::first_iterate(&prob, None).expect("first guess flies");
-        let predicted = update_change_kg(&prob.cfg, &first.traj);
-        assert!(predicted > 1.0, "{predicted}");
-        assert_eq!(q.update(&mut prob.cfg, &first.traj), Verdict::Updated);
-        let again = prob
-            .fly(first.design, first.control.clone())
-            .expect("the same controls fly");
-        let moved = again.traj.penalty() - first.traj.penalty();
-        assert!(
-            (moved - predicted).abs() < 0.01 * predicted,
-            "moved {moved} kg, predicted {predicted} kg"
-        );
-        // A bound nowhere reached leaves zero multipliers at zero: no move.
-        let mut loose = SimConfig::from_case(&glide_under(1e5));
-        PathBoundLoop::start(&mut loose, settings.gamma_tolerance).expect("a bound");
-        assert_eq!(update_change_kg(&loose, &first.traj), 0.0);
+        on_first_guess(300.0, |prob, mut q, first| {
+            let predicted = update_change_kg(&prob.cfg, &first.traj);
+            assert!(predicted > 1.0, "{predicted}");
+            assert_eq!(q.update(&mut prob.cfg, &first.traj), Verdict::Updated);
+            let again = prob
+                .fly(first.design, first.control.clone())
+                .expect("the same controls fly");
+            let moved = again.traj.penalty() - first.traj.penalty();
+            assert!(
+                (moved - predicted).abs() < 0.01 * predicted,
+                "moved {moved} kg, predicted {predicted} kg"
+            );
+            // A bound nowhere reached leaves zero multipliers at zero: no move.
+            let mut loose = SimConfig::from_case(&glide_under(1e5));
+            PathBoundLoop::start(&mut loose, 1e-6).expect("a bound");
+            assert_eq!(update_change_kg(&loose, &first.traj), 0.0);
+        });
     }
 
     #[test]
