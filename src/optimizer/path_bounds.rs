@@ -271,12 +271,26 @@ impl PathBoundLoop {
     /// Judge `traj` (the approximate minimiser for the current multipliers)
     /// and, unless the bounds are met, install the updated multipliers in `cfg`.
     pub fn update(&mut self, cfg: &mut SimConfig, traj: &Trajectory) -> Verdict {
-        // The excess in tolerances: 1 is "just met".
-        let (worst, excess) = worst_excess(cfg, traj);
+        // Each bounded quantity's nodes, evaluated once.
+        let extremes: Vec<(PathQuantity, NodeExtremes)> = bounded(cfg)
+            .map(|q| (q, node_extremes(cfg, traj, q)))
+            .collect();
+        // The worst excess in tolerances: 1 is "just met".
+        let (worst, excess, worst_at) = extremes
+            .iter()
+            .map(|&(q, e)| (q, e.excess / tolerance(cfg, q), e))
+            .fold(
+                (
+                    PathQuantity::DynamicPressure,
+                    f64::NEG_INFINITY,
+                    NodeExtremes::NONE,
+                ),
+                |a, b| if b.1 > a.1 { b } else { a },
+            );
         tracing::debug!(
             excess_in_tolerances = excess,
             worst = worst.describe(),
-            peak = peak(cfg, traj, worst),
+            peak = worst_at.peak,
             rho = cfg.path_multipliers.as_ref().map(|m| m.rho_of(worst)),
             inner_iterations = self.inner_iterations,
             inner_gamma = self.inner_gamma,
@@ -285,9 +299,9 @@ impl PathBoundLoop {
         );
         self.budget_spent = self.inner_iterations >= INNER_ITERATIONS;
         self.inner_iterations = 0;
-        for q in bounded(cfg) {
+        for (q, e) in &extremes {
             let i = q.index();
-            self.lowest_peak[i] = self.lowest_peak[i].min(peak(cfg, traj, q));
+            self.lowest_peak[i] = self.lowest_peak[i].min(e.peak);
         }
         if Self::met(cfg, traj) {
             self.inner_gamma = self.final_gamma;
@@ -298,7 +312,7 @@ impl PathBoundLoop {
             if self.stalled_updates >= STALL_UPDATES {
                 return Verdict::Unreachable {
                     quantity: worst,
-                    bound: worst_bound(cfg, traj, worst),
+                    bound: worst_at.worst_bound,
                     lowest_peak: self.lowest_peak[worst.index()],
                 };
             }
@@ -381,54 +395,49 @@ pub fn tolerance(cfg: &SimConfig, quantity: PathQuantity) -> f64 {
     }
 }
 
-/// The bounded quantity furthest over its bound, and by how many of its
-/// tolerances (negative when every node is inside; `-inf` without a bound).
-fn worst_excess(cfg: &SimConfig, traj: &Trajectory) -> (PathQuantity, f64) {
-    bounded(cfg)
-        .map(|q| (q, excess(cfg, traj, q) / tolerance(cfg, q)))
-        .fold(
-            (PathQuantity::DynamicPressure, f64::NEG_INFINITY),
-            |a, b| if b.1 > a.1 { b } else { a },
-        )
+/// What the nodes of `quantity`'s bounded phases show, from one evaluation.
+#[derive(Debug, Clone, Copy)]
+struct NodeExtremes {
+    /// Largest `g - g_max` (its unit; negative when every node is inside;
+    /// `-inf` without a bound).
+    excess: f64,
+    /// The bound of the phase where that excess is.
+    worst_bound: f64,
+    /// Peak of the quantity over those nodes (its unit).
+    peak: f64,
+}
+
+impl NodeExtremes {
+    const NONE: NodeExtremes = NodeExtremes {
+        excess: f64::NEG_INFINITY,
+        worst_bound: f64::NAN,
+        peak: 0.0,
+    };
+}
+
+fn node_extremes(cfg: &SimConfig, traj: &Trajectory, quantity: PathQuantity) -> NodeExtremes {
+    let mut e = NodeExtremes::NONE;
+    if !cfg.bounds.path.has(quantity) {
+        return e;
+    }
+    let values = traj.path_values(cfg, quantity);
+    for (k, &v) in values.iter().enumerate() {
+        let Some(bound) = cfg.bounds.path.get(quantity, traj.phase[k]) else {
+            continue;
+        };
+        if v - bound.max > e.excess {
+            e.excess = v - bound.max;
+            e.worst_bound = bound.max;
+        }
+        e.peak = e.peak.max(v);
+    }
+    e
 }
 
 /// Largest `g - g_max` of `quantity` over the nodes of each bounded phase
 /// (its unit; negative when every node is inside; `-inf` without a bound).
 pub fn excess(cfg: &SimConfig, traj: &Trajectory, quantity: PathQuantity) -> f64 {
-    if !cfg.bounds.path.has(quantity) {
-        return f64::NEG_INFINITY;
-    }
-    let values = traj.path_values(cfg, quantity);
-    (0..traj.s.len())
-        .filter_map(|k| {
-            let bound = cfg.bounds.path.get(quantity, traj.phase[k])?;
-            Some(values[k] - bound.max)
-        })
-        .fold(f64::NEG_INFINITY, f64::max)
-}
-
-/// The bound of the phase where `quantity` exceeds its bound most.
-fn worst_bound(cfg: &SimConfig, traj: &Trajectory, quantity: PathQuantity) -> f64 {
-    let values = traj.path_values(cfg, quantity);
-    (0..traj.s.len())
-        .filter_map(|k| {
-            let bound = cfg.bounds.path.get(quantity, traj.phase[k])?;
-            Some((values[k] - bound.max, bound.max))
-        })
-        .fold(
-            (f64::NEG_INFINITY, f64::NAN),
-            |a, b| if b.0 > a.0 { b } else { a },
-        )
-        .1
-}
-
-/// Peak of `quantity` over the nodes of its bounded phases (its unit).
-fn peak(cfg: &SimConfig, traj: &Trajectory, quantity: PathQuantity) -> f64 {
-    let values = traj.path_values(cfg, quantity);
-    (0..traj.s.len())
-        .filter(|&k| cfg.bounds.path.get(quantity, traj.phase[k]).is_some())
-        .map(|k| values[k])
-        .fold(0.0, f64::max)
+    node_extremes(cfg, traj, quantity).excess
 }
 
 /// The first-order update `lambda <- max(0, lambda + rho g)` of one
