@@ -320,7 +320,7 @@ paths:
         '401':
           $ref: '#/components/responses/Unauthorized'
         '200':
-          description: 'Columns: t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,phase'
+          description: 'Columns: t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,mass_kg,throttle,thrust_direction_deg,phase'
           content:
             text/csv:
               schema:

@@ -41,6 +41,7 @@ fn benches(c: &mut Criterion) {
         cone_half_angle_rad: 23f64.to_radians(),
         parachute_diameter_m: 17.0,
         switch_s: 17.7,
+        ..Default::default()
     };
     let traj = simulate(&cfg, &design, ControlLaw::Pitch(&pitch)).expect("simulates");
     eprintln!(

@@ -21,17 +21,22 @@ pub enum Phase {
     Glide,
     /// Parachute-aided descent of lander + parachute; no control (alpha = 0).
     Parachute,
+    /// All-propulsive descent of the lander to touchdown; throttle and
+    /// thrust direction are the controls, mass is a state (docs/model.md §12).
+    Powered,
 }
 
 impl Phase {
     /// How many phases there are (the width of per-phase tables).
-    pub const COUNT: usize = 2;
+    pub const COUNT: usize = 3;
+    pub const ALL: [Phase; 3] = [Phase::Glide, Phase::Parachute, Phase::Powered];
 
     /// The phase's place in per-phase tables.
     pub const fn index(self) -> usize {
         match self {
             Phase::Glide => 0,
             Phase::Parachute => 1,
+            Phase::Powered => 2,
         }
     }
 
@@ -39,6 +44,7 @@ impl Phase {
         match self {
             Phase::Glide => "glide",
             Phase::Parachute => "parachute",
+            Phase::Powered => "powered",
         }
     }
 }
@@ -213,6 +219,11 @@ pub struct Environment<'a, S> {
     /// 1 / mass of each phase: the inner loop multiplies.
     pub inv_entry_mass: S,
     pub inv_descent_mass: S,
+    /// 1 / touchdown mass: the powered phase's mass where it starts.
+    pub inv_touchdown_mass: S,
+    /// The powered phase's engines: full thrust (N) and 1 / (Isp g0) (s/m).
+    pub max_thrust_n: S,
+    pub inv_exhaust_speed: f64,
     /// The path bounds' running costs of each phase on the step being
     /// flown (per grid interval under an augmented Lagrangian).
     pub terms: PathTerms,
@@ -228,7 +239,7 @@ impl PathTerms {
     /// The thesis-style penalties of `bounds`, the same on every interval.
     pub fn penalties(bounds: &PathBounds) -> PathTerms {
         let mut t = PathTerms::default();
-        for phase in [Phase::Glide, Phase::Parachute] {
+        for phase in Phase::ALL {
             for q in PathQuantity::ALL {
                 t.0[phase.index()][q.index()] = bounds
                     .get(q, phase)
@@ -325,6 +336,13 @@ impl<'a, S: Scalar> Environment<'a, S> {
             alpha_max_cos: bounds.alpha_max_rad.cos(),
             inv_entry_mass: S::cst(1.0) / vehicle.entry_mass_kg,
             inv_descent_mass: S::cst(1.0) / vehicle.descent_mass_kg,
+            inv_touchdown_mass: if vehicle.powered.touchdown_mass_kg.re() > 0.0 {
+                S::cst(1.0) / vehicle.powered.touchdown_mass_kg
+            } else {
+                S::cst(0.0)
+            },
+            max_thrust_n: vehicle.powered.max_thrust_n,
+            inv_exhaust_speed: 1.0 / vehicle.powered.exhaust_speed_mps,
             terms: PathTerms::penalties(&bounds.path),
             nose_radius_m: vehicle.nose_radius_m,
         }
@@ -387,7 +405,7 @@ pub fn rates<S: Scalar>(
 ) -> (State<S>, S) {
     let trig = match phase {
         Phase::Glide => attitude.trig(),
-        Phase::Parachute => AttitudeTrig::level(),
+        Phase::Parachute | Phase::Powered => AttitudeTrig::level(),
     };
     rates_trig(phase, x, trig, env)
 }
@@ -449,6 +467,14 @@ pub fn forces<S: Scalar>(
             let zero = S::cst(0.0);
             (drag, zero, env.inv_descent_mass, zero, S::cst(1.0))
         }
+        Phase::Powered => {
+            // The lander alone: the parachute is cut and the aeroshell gone
+            // (docs/model.md §12). Its mass is the state's: the caller sets
+            // it (`Forces::with_mass`); this is the touchdown mass's.
+            let zero = S::cst(0.0);
+            let drag = q * env.lander_drag_area_m2;
+            (drag, zero, env.inv_touchdown_mass, zero, S::cst(1.0))
+        }
     };
     Forces {
         drag_n: drag,
@@ -465,6 +491,13 @@ pub fn forces<S: Scalar>(
 }
 
 impl<S: Scalar> Forces<S> {
+    /// The same forces on a body of mass `mass_kg` (the powered phase's state).
+    #[inline(always)]
+    pub fn with_mass(mut self, mass_kg: S) -> Self {
+        self.inv_mass_per_kg = S::cst(1.0) / mass_kg;
+        self
+    }
+
     /// The value of a path quantity (docs/model.md §2, §10).
     #[inline(always)]
     pub fn path_value(&self, quantity: PathQuantity, nose_radius_m: f64) -> S {
@@ -487,12 +520,7 @@ pub fn rates_trig<S: Scalar>(
     env: &Environment<S>,
 ) -> (State<S>, S) {
     let a = forces(phase, x, attitude, env);
-    let mut penalty = S::cst(0.0);
-    for quantity in PathQuantity::ALL {
-        if let Some(term) = env.terms.get(phase, quantity) {
-            penalty = penalty + term.cost(a.path_value(quantity, env.nose_radius_m));
-        }
-    }
+    let mut penalty = path_penalty(phase, &a, env);
     // |alpha| > alpha_max (<= 90 deg) exactly when cos(alpha) < cos(alpha_max)
     // (never in the parachute phase, flown at zero alpha). The optimiser
     // keeps alpha inside the box, so this penalty only prices a pitch
@@ -511,6 +539,70 @@ pub fn rates_trig<S: Scalar>(
         (lift * cos_g - drag * sin_g) * inv_mass - G0_MPS2,
     ];
     (f, penalty)
+}
+
+/// The path bounds' running cost of `phase` at forces `a`.
+#[inline(always)]
+fn path_penalty<S: Scalar>(phase: Phase, a: &Forces<S>, env: &Environment<S>) -> S {
+    let mut penalty = S::cst(0.0);
+    for quantity in PathQuantity::ALL {
+        if let Some(term) = env.terms.get(phase, quantity) {
+            penalty = penalty + term.cost(a.path_value(quantity, env.nose_radius_m));
+        }
+    }
+    penalty
+}
+
+/// The powered phase's control at one instant: throttle `u` in [0, 1] and
+/// thrust direction `phi` from the local horizontal, positive up (rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Thrust<S> {
+    pub throttle: S,
+    pub direction_rad: S,
+}
+
+impl<S: Scalar> Thrust<S> {
+    /// The thrust vector's components (N) for engines of full thrust `max_thrust_n`.
+    #[inline(always)]
+    pub fn components(self, max_thrust_n: S) -> ThrustComponents<S> {
+        let (sin, cos) = self.direction_rad.sin_cos();
+        let t = self.throttle * max_thrust_n;
+        ThrustComponents {
+            thrust_n: t,
+            horizontal_n: t * cos,
+            vertical_n: t * sin,
+        }
+    }
+}
+
+/// A thrust by its magnitude and components (N).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ThrustComponents<S> {
+    pub thrust_n: S,
+    pub horizontal_n: S,
+    pub vertical_n: S,
+}
+
+/// The powered phase's physical time derivatives at `x` of mass `mass_kg`
+/// (docs/model.md §12): `m dv/dt = lander drag + T (cos phi, sin phi) - m g`,
+/// `dm/dt = -T / (Isp g0)`. Returns `(f, dm/dt, L)`.
+#[inline(always)]
+pub fn powered_rates<S: Scalar>(
+    x: &State<S>,
+    mass_kg: S,
+    thrust: ThrustComponents<S>,
+    env: &Environment<S>,
+) -> (State<S>, S, S) {
+    let a = forces(Phase::Powered, x, AttitudeTrig::level(), env).with_mass(mass_kg);
+    let penalty = path_penalty(Phase::Powered, &a, env);
+    let inv_mass = a.inv_mass_per_kg;
+    let f = [
+        x[2],
+        x[3],
+        (thrust.horizontal_n - a.drag_n * a.cos_gamma) * inv_mass,
+        (thrust.vertical_n - a.drag_n * a.sin_gamma) * inv_mass - G0_MPS2,
+    ];
+    (f, thrust.thrust_n * (-env.inv_exhaust_speed), penalty)
 }
 
 /// Energy cutoff Omega = (v^2 + 2 g0 y) - (vf^2 + 2 g0 yf) (docs/model.md §8, 4.29).

@@ -49,15 +49,22 @@ impl SolveStatus {
 }
 
 /// Design values; `None` where the problem has no such parameter.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 pub struct DesignOut {
     #[serde(deserialize_with = "nan_if_null")]
     pub cone_half_angle_deg: f64,
     pub parachute_diameter_m: Option<f64>,
     pub switch_time_s: Option<f64>,
+    /// The powered phase's (docs/model.md §12): absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ignition_time_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_thrust_n: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub propellant_mass_kg: Option<f64>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 pub struct MassBreakdown {
     #[serde(deserialize_with = "nan_if_null")]
     pub total: f64,
@@ -66,10 +73,17 @@ pub struct MassBreakdown {
     pub parachute: Option<f64>,
     #[serde(deserialize_with = "nan_if_null")]
     pub lander_or_payload: f64,
+    /// The powered phase's engines, tanks and loaded propellant (absent otherwise).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub engines: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tanks: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub propellant: Option<f64>,
 }
 
 /// `psi`: the entry state reached minus the entry state asked for.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 pub struct ConstraintViolation {
     #[serde(deserialize_with = "nan_if_null")]
     pub x_m: f64,
@@ -77,6 +91,9 @@ pub struct ConstraintViolation {
     pub y_m: f64,
     #[serde(deserialize_with = "nan_if_null")]
     pub vx_mps: f64,
+    /// The propellant match `m(s2) - m(0) - P` (kg; powered problem only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub propellant_kg: Option<f64>,
 }
 
 /// Time histories on every integration grid point, landing (t = 0) first.
@@ -111,12 +128,22 @@ pub struct TrajectoryOut {
     /// Sensed aerodynamic load in Earth g (docs/model.md §10); as above.
     #[serde(default, deserialize_with = "nan_if_null_vec")]
     pub load_g: Vec<f64>,
+    /// Mass (kg): each phase's, the state in the powered phase
+    /// (docs/model.md §12); absent in results stored before it existed.
+    #[serde(default, deserialize_with = "nan_if_null_vec")]
+    pub mass_kg: Vec<f64>,
+    /// The powered phase's throttle in [0, 1] (0 in the other phases) and
+    /// thrust direction from the local horizontal (null outside it).
+    #[serde(default, deserialize_with = "nan_if_null_vec")]
+    pub throttle: Vec<f64>,
+    #[serde(default, deserialize_with = "nan_if_null_vec")]
+    pub thrust_direction_deg: Vec<f64>,
     pub phase: Vec<String>,
 }
 
 impl TrajectoryOut {
     /// The CSV column names, in order.
-    pub const CSV_HEADER: &'static str = "t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,phase";
+    pub const CSV_HEADER: &'static str = "t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,mass_kg,throttle,thrust_direction_deg,phase";
 
     /// The histories as CSV (header line first).
     pub fn to_csv(&self) -> String {
@@ -127,7 +154,7 @@ impl TrajectoryOut {
         for i in 0..self.t_s.len() {
             let _ = writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 self.t_s[i],
                 self.x_m[i],
                 self.y_m[i],
@@ -141,6 +168,12 @@ impl TrajectoryOut {
                 self.wind_mps[i],
                 self.heat_rate_w_m2.get(i).copied().unwrap_or(f64::NAN),
                 self.load_g.get(i).copied().unwrap_or(f64::NAN),
+                self.mass_kg.get(i).copied().unwrap_or(f64::NAN),
+                self.throttle.get(i).copied().unwrap_or(f64::NAN),
+                self.thrust_direction_deg
+                    .get(i)
+                    .copied()
+                    .unwrap_or(f64::NAN),
                 self.phase[i]
             );
         }
@@ -331,6 +364,7 @@ impl ProgressEvent {
                 cone_half_angle_deg: 20.0,
                 parachute_diameter_m: None,
                 switch_time_s: None,
+                ..Default::default()
             },
             max_q_pa: 500.0,
             phase: SolvePhase::Cost,
@@ -381,6 +415,7 @@ mod tests {
             x_m: f64::NAN,
             y_m: 1.5,
             vx_mps: f64::INFINITY,
+            ..Default::default()
         };
         let json = serde_json::to_string(&v).unwrap();
         assert_eq!(json, r#"{"x_m":null,"y_m":1.5,"vx_mps":null}"#);
@@ -405,6 +440,7 @@ mod tests {
             heat_rate_w_m2: vec![f64::NAN, 1.0],
             load_g: vec![1.0, f64::INFINITY],
             phase: vec!["glide".into(), "glide".into()],
+            ..Default::default()
         };
         let r = SolveResult {
             q_bound: None,
@@ -421,12 +457,14 @@ mod tests {
                 cone_half_angle_deg: f64::NAN,
                 parachute_diameter_m: Some(f64::NAN),
                 switch_time_s: None,
+                ..Default::default()
             },
             mass_kg: MassBreakdown {
                 total: f64::NAN,
                 aeroshell: f64::INFINITY,
                 parachute: None,
                 lander_or_payload: 1.0,
+                ..Default::default()
             },
             cost: f64::NAN,
             penalty: f64::NAN,
@@ -435,6 +473,7 @@ mod tests {
                 x_m: f64::NAN,
                 y_m: f64::NAN,
                 vx_mps: f64::NAN,
+                ..Default::default()
             },
             max_q_pa: f64::NAN,
             flight_time_s: f64::NAN,

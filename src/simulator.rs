@@ -14,13 +14,14 @@ use crate::case::{Case, Problem, VehicleSpec};
 use crate::dual::Scalar;
 use crate::dynamics::{
     Attitude, AttitudeTrig, Bounds, Environment, PathBound, PathBounds, PathQuantity, PathTerm,
-    Phase, State, air_data, energy_cutoff, flight_path_angle_rad, rates_trig,
+    Phase, State, Thrust, air_data, energy_cutoff, flight_path_angle_rad, powered_rates,
+    rates_trig,
 };
 use crate::model::aero::parachute_mach_in_range;
 use crate::model::atmosphere;
 use crate::model::vehicle::Vehicle;
 use crate::model::wind::Wind;
-pub use crate::trajectory::{Segment, Trajectory};
+pub use crate::trajectory::{Segment, Switch, Trajectory};
 
 /// Default weight KQ of a dynamic-pressure bound (SI: kg / (Pa^2 s)); docs/cases.md:
 /// 4.0 holds a glide bound to ~0.1 Pa.
@@ -116,7 +117,9 @@ impl SimConfig {
         let c = &case.constraints;
         let default_step = match case.problem {
             Problem::Glide => DEFAULT_STEP_GLIDE_S,
-            Problem::GlideParachute => DEFAULT_STEP_GLIDE_PARACHUTE_S,
+            Problem::GlideParachute | Problem::GlideParachutePowered => {
+                DEFAULT_STEP_GLIDE_PARACHUTE_S
+            }
         };
         SimConfig {
             problem: case.problem,
@@ -159,29 +162,67 @@ impl SimConfig {
         }
     }
 
-    /// The vehicle a design implies, for this problem.
-    pub fn vehicle<S: Scalar>(
-        &self,
-        cone_half_angle_rad: S,
-        parachute_diameter_m: S,
-    ) -> Vehicle<S> {
+    /// The vehicle a design implies, for this problem (the thrust and the
+    /// propellant only count in the powered problem).
+    pub fn vehicle<S: Scalar>(&self, p: VehicleDesign<S>) -> Vehicle<S> {
         match self.problem {
-            Problem::Glide => Vehicle::glide(&self.vehicle, cone_half_angle_rad),
-            Problem::GlideParachute => {
-                Vehicle::glide_parachute(&self.vehicle, cone_half_angle_rad, parachute_diameter_m)
-            }
+            Problem::Glide => Vehicle::glide(&self.vehicle, p.cone_half_angle_rad),
+            Problem::GlideParachute => Vehicle::glide_parachute(
+                &self.vehicle,
+                p.cone_half_angle_rad,
+                p.parachute_diameter_m,
+            ),
+            Problem::GlideParachutePowered => Vehicle::glide_parachute_powered(
+                &self.vehicle,
+                p.cone_half_angle_rad,
+                p.parachute_diameter_m,
+                p.max_thrust_n,
+                p.propellant_mass_kg,
+            ),
+        }
+    }
+
+    /// The vehicle of a design, in plain numbers.
+    pub fn vehicle_of(&self, d: &Design) -> Vehicle<f64> {
+        self.vehicle(VehicleDesign::of(d))
+    }
+}
+
+/// The design parameters a vehicle depends on (not the switch times), in
+/// any scalar: a dual carries their derivatives.
+#[derive(Debug, Clone, Copy)]
+pub struct VehicleDesign<S> {
+    pub cone_half_angle_rad: S,
+    pub parachute_diameter_m: S,
+    pub max_thrust_n: S,
+    pub propellant_mass_kg: S,
+}
+
+impl VehicleDesign<f64> {
+    pub fn of(d: &Design) -> Self {
+        VehicleDesign {
+            cone_half_angle_rad: d.cone_half_angle_rad,
+            parachute_diameter_m: d.parachute_diameter_m,
+            max_thrust_n: d.max_thrust_n,
+            propellant_mass_kg: d.propellant_mass_kg,
         }
     }
 }
 
 /// The design parameters in the optimiser's units.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Design {
     pub cone_half_angle_rad: f64,
     /// Parachute nominal diameter (glide_parachute only).
     pub parachute_diameter_m: f64,
     /// Switch (deployment) time as time before landing, `s1 = -t_s1 > 0` (glide_parachute only).
     pub switch_s: f64,
+    /// Powered phase only (docs/model.md §12), zero otherwise: ignition as
+    /// time before touchdown `s2 = -t_s2` (`0 < s2 < s1`), full thrust (N)
+    /// and loaded propellant (kg).
+    pub ignition_s: f64,
+    pub max_thrust_n: f64,
+    pub propellant_mass_kg: f64,
 }
 
 /// Pitch on the uniform grid `s_n = n * step_s`, piecewise linear, held beyond its end.
@@ -265,6 +306,137 @@ pub fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
     a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0)
 }
 
+/// The powered phase's control on the uniform grid (docs/model.md §12):
+/// throttle in [0, 1] and thrust direction (rad from the local horizontal)
+/// at every node that reaches the phase, piecewise linear, held beyond its end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoweredGrid {
+    pub step_s: f64,
+    pub throttle: Vec<f64>,
+    pub direction_rad: Vec<f64>,
+}
+
+impl PoweredGrid {
+    /// The thrust at time-before-landing `s`.
+    pub fn at(&self, s: f64) -> Thrust<f64> {
+        Thrust {
+            throttle: grid_at(&self.throttle, self.step_s, s),
+            direction_rad: grid_at(&self.direction_rad, self.step_s, s),
+        }
+    }
+
+    /// The node values of throttle and direction bracketing interval `n`.
+    #[inline]
+    pub fn interval(&self, n: usize) -> ((f64, f64), (f64, f64)) {
+        (
+            grid_interval(&self.throttle, n),
+            grid_interval(&self.direction_rad, n),
+        )
+    }
+
+    /// Extended to at least `nodes` nodes, the last values held.
+    pub fn extended_to(&self, nodes: usize) -> PoweredGrid {
+        let hold = |v: &[f64]| {
+            let mut v = v.to_vec();
+            let last = v.last().copied().unwrap_or(0.0);
+            v.resize(nodes.max(v.len()), last);
+            v
+        };
+        PoweredGrid {
+            step_s: self.step_s,
+            throttle: hold(&self.throttle),
+            direction_rad: hold(&self.direction_rad),
+        }
+    }
+}
+
+/// The powered phase's first-guess law over physical time (docs/cases.md
+/// `control.throttle`, `control.thrust_direction_deg`): throttle and
+/// direction piecewise linear in t, held beyond their ends.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoweredSchedule {
+    /// `(t_s, u)`, t increasing.
+    pub throttle: Vec<(f64, f64)>,
+    /// `(t_s, phi_rad)`, t increasing.
+    pub direction_rad: Vec<(f64, f64)>,
+}
+
+/// The built-in first guess's throttle (0.6 of full thrust; the guess
+/// refits it, `optimizer::guess`) and its thrust's tilt off the vertical,
+/// against the downrange travel: a vertical thrust keeps a lander that
+/// touches down at vx = 0 vertical all the way up (backward) through the
+/// parachute phase, and no glide reaches the entry state from a vertical
+/// dive; tilted 20 deg, the shipped example's guess misses it by 5 km.
+pub const FIRST_GUESS_THROTTLE: f64 = 0.6;
+pub const FIRST_GUESS_TILT_DEG: f64 = 20.0;
+
+impl PoweredSchedule {
+    /// A constant 0.6 throttle, the thrust tilted [`FIRST_GUESS_TILT_DEG`]
+    /// off vertical against the travel from `entry` to `landing`.
+    pub fn first_guess(cfg: &SimConfig) -> PoweredSchedule {
+        let downrange = (cfg.landing[0] - cfg.entry[0]).signum();
+        PoweredSchedule {
+            throttle: vec![(0.0, FIRST_GUESS_THROTTLE)],
+            direction_rad: vec![(0.0, (90.0 + downrange * FIRST_GUESS_TILT_DEG).to_radians())],
+        }
+    }
+
+    fn at(&self, t_s: f64) -> Thrust<f64> {
+        Thrust {
+            throttle: interpolate(&self.throttle, t_s).clamp(0.0, 1.0),
+            direction_rad: interpolate(&self.direction_rad, t_s),
+        }
+    }
+}
+
+/// How the powered phase's thrust is given to a simulation.
+#[derive(Debug, Clone, Copy)]
+pub enum PoweredLaw<'a> {
+    /// On the grid: the optimiser's control.
+    Grid(&'a PoweredGrid),
+    /// A first guess over physical time.
+    Schedule(&'a PoweredSchedule),
+}
+
+impl PoweredLaw<'_> {
+    /// The thrust at `s_q` inside grid interval `n`.
+    #[inline]
+    fn at(self, s_q: f64, n: usize, grid_lo: f64, h: f64) -> Thrust<f64> {
+        match self {
+            PoweredLaw::Grid(g) => {
+                let ((u0, u1), (p0, p1)) = g.interval(n);
+                let f = (s_q - grid_lo) / h;
+                Thrust {
+                    throttle: u0 + (u1 - u0) * f,
+                    direction_rad: p0 + (p1 - p0) * f,
+                }
+            }
+            PoweredLaw::Schedule(p) => p.at(-s_q),
+        }
+    }
+
+    /// The grid this law flew, on `nodes` nodes (for a schedule: its
+    /// values at the grid nodes).
+    fn grid(self, nodes: usize, h: f64) -> PoweredGrid {
+        match self {
+            PoweredLaw::Grid(g) => g.extended_to(nodes),
+            PoweredLaw::Schedule(p) => {
+                let (mut throttle, mut direction_rad) = (Vec::new(), Vec::new());
+                for n in 0..nodes {
+                    let thrust = p.at(-(n as f64) * h);
+                    throttle.push(thrust.throttle);
+                    direction_rad.push(thrust.direction_rad);
+                }
+                PoweredGrid {
+                    step_s: h,
+                    throttle,
+                    direction_rad,
+                }
+            }
+        }
+    }
+}
+
 /// How the glide-phase pitch is given to a simulation.
 #[derive(Debug, Clone, Copy)]
 pub enum ControlLaw<'a> {
@@ -287,6 +459,13 @@ pub enum SimError {
     NonFinite { t_s: f64 },
     #[error("no energy cutoff within {duration_s:.0} s of flight")]
     NoCutoff { duration_s: f64 },
+    #[error(
+        "the ignition time {ignition_time_s:.2} s must come after the switch time {switch_time_s:.2} s and before touchdown"
+    )]
+    IgnitionOrder {
+        ignition_time_s: f64,
+        switch_time_s: f64,
+    },
     #[error(
         "the energy cutoff (t = {entry_time_s:.2} s) comes before the switch time {switch_time_s:.2} s"
     )]
@@ -330,7 +509,7 @@ where
     let half = h * 0.5;
     let trig = |s: T| match phase {
         Phase::Glide => control(s).trig(),
-        Phase::Parachute => AttitudeTrig::level(),
+        Phase::Parachute | Phase::Powered => AttitudeTrig::level(),
     };
     let (u1, u23, u4) = (trig(s_a), trig(s_a + half), trig(s_a + h));
     let back_half = -half;
@@ -347,6 +526,70 @@ where
         out[i] = x[i] - (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * w;
     }
     (out, z + (l1 + (l2 + l3) * 2.0 + l4) * w)
+}
+
+/// One RK4 step of the powered phase (docs/model.md §12) from `(x, m, z)`
+/// at `s_a`, in time-before-landing: the mass is a state (`dm/ds = T / (Isp
+/// g0)`, it grows backward). `control(s)` gives the thrust at a stage.
+#[inline]
+pub fn rk4_powered_step<S, T>(
+    x: &State<S>,
+    m: S,
+    z: S,
+    s_a: T,
+    h: T,
+    control: impl Fn(T) -> Thrust<S>,
+    env: &Environment<S>,
+) -> (State<S>, S, S)
+where
+    S: Scalar + Mul<T, Output = S>,
+    T: StepTime,
+{
+    let half = h * 0.5;
+    let back_half = -half;
+    // The two middle stages fly the same thrust: three evaluations.
+    let thrust = |s: T| control(s).components(env.max_thrust_n);
+    let (t1, t23, t4) = (thrust(s_a), thrust(s_a + half), thrust(s_a + h));
+    let (k1, m1, l1) = powered_rates(x, m, t1, env);
+    let x2 = axpy(x, back_half, &k1);
+    let (k2, m2, l2) = powered_rates(&x2, m + m1 * back_half, t23, env);
+    let x3 = axpy(x, back_half, &k2);
+    let (k3, m3, l3) = powered_rates(&x3, m + m2 * back_half, t23, env);
+    let x4 = axpy(x, -h, &k3);
+    let (k4, m4, l4) = powered_rates(&x4, m - m3 * h, t4, env);
+    let w = h * (1.0 / 6.0);
+    let mut out = *x;
+    for i in 0..4 {
+        out[i] = x[i] - (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * w;
+    }
+    (
+        out,
+        m - (m1 + (m2 + m3) * 2.0 + m4) * w,
+        z + (l1 + (l2 + l3) * 2.0 + l4) * w,
+    )
+}
+
+/// A grid control of the powered phase on interval `[s_lo, s_lo + grid_h]`:
+/// throttle and direction linear in s between their end values.
+#[inline]
+pub fn linear_thrust<S, T>(
+    throttle: (S, S),
+    direction_rad: (S, S),
+    s_lo: f64,
+    grid_h: f64,
+) -> impl Fn(T) -> Thrust<S>
+where
+    S: Scalar + Mul<T, Output = S>,
+    T: StepTime,
+{
+    let inv_h = 1.0 / grid_h;
+    move |s: T| {
+        let f = (s - s_lo) * inv_h;
+        Thrust {
+            throttle: throttle.0 + (throttle.1 - throttle.0) * f,
+            direction_rad: direction_rad.0 + (direction_rad.1 - direction_rad.0) * f,
+        }
+    }
 }
 
 /// The arithmetic a step's start and length need (`f64`, or a dual when they move).
@@ -385,77 +628,128 @@ where
 }
 
 /// Simulate a design flown with a control law. Never panics on a bad design:
-/// leaving the model is a [`SimError`].
+/// leaving the model is a [`SimError`]. A powered problem's terminal phase
+/// flies its first-guess law ([`PoweredLaw::first_guess`]).
 pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Trajectory, SimError> {
+    let guess = PoweredSchedule::first_guess(cfg);
+    simulate_with(cfg, design, law, PoweredLaw::Schedule(&guess))
+}
+
+/// The phases a problem flies, in backward order from the landing state,
+/// each with the switch that ends it (the last ends at the energy cutoff).
+fn phase_plan(problem: Problem) -> &'static [(Phase, Option<Switch>)] {
+    match problem {
+        Problem::Glide => &[(Phase::Glide, None)],
+        Problem::GlideParachute => &[
+            (Phase::Parachute, Some(Switch::Deployment)),
+            (Phase::Glide, None),
+        ],
+        Problem::GlideParachutePowered => &[
+            (Phase::Powered, Some(Switch::Ignition)),
+            (Phase::Parachute, Some(Switch::Deployment)),
+            (Phase::Glide, None),
+        ],
+    }
+}
+
+/// [`simulate`] with the powered phase's law given.
+pub fn simulate_with(
+    cfg: &SimConfig,
+    design: &Design,
+    law: ControlLaw,
+    powered: PoweredLaw,
+) -> Result<Trajectory, SimError> {
     let h = cfg.step_s;
-    let vehicle = cfg.vehicle(design.cone_half_angle_rad, design.parachute_diameter_m);
+    let vehicle = cfg.vehicle_of(design);
     let mut env = Environment::new(&vehicle, design.cone_half_angle_rad, &cfg.wind, &cfg.bounds);
-    let coupled = cfg.problem == Problem::GlideParachute;
-    let s1 = if coupled { design.switch_s } else { 0.0 };
+    let plan = phase_plan(cfg.problem);
+    if cfg.problem.is_powered() && !(design.ignition_s < design.switch_s && design.ignition_s > 0.0)
+    {
+        return Err(SimError::IgnitionOrder {
+            ignition_time_s: -design.ignition_s,
+            switch_time_s: -design.switch_s,
+        });
+    }
+    let switch_s = |switch: Switch| match switch {
+        Switch::Deployment => design.switch_s,
+        Switch::Ignition => design.ignition_s,
+    };
 
     let x0 = cfg.landing;
     let est_nodes = 2_048;
     let mut traj = Trajectory {
         s: Vec::with_capacity(est_nodes),
         x: Vec::with_capacity(est_nodes),
+        mass_kg: Vec::with_capacity(est_nodes),
         cost_integral: Vec::with_capacity(est_nodes),
         phase: Vec::with_capacity(est_nodes),
         segments: Vec::with_capacity(est_nodes),
         switch_node: None,
+        ignition_node: None,
         pitch: PitchHistory {
             step_s: h,
             theta_rad: Vec::new(),
         },
         alpha_grid: None,
+        powered_grid: None,
         design: *design,
         entry_mass_kg: vehicle.entry_mass_kg,
         aeroshell_mass_kg: vehicle.aeroshell_mass_kg,
         parachute_mass_kg: vehicle.parachute_mass_kg,
         lander_or_payload_kg: vehicle.lander_or_payload_kg,
     };
-    let mut phase = if coupled {
-        Phase::Parachute
-    } else {
-        Phase::Glide
+    let mut stage = 0;
+    let (mut phase, mut ends_with) = plan[0];
+    let phase_mass = |phase: Phase| match phase {
+        Phase::Glide => vehicle.entry_mass_kg,
+        Phase::Parachute => vehicle.descent_mass_kg,
+        Phase::Powered => vehicle.powered.touchdown_mass_kg,
     };
     let mut x = x0;
+    let mut m = phase_mass(phase);
     let mut z = 0.0;
     let mut s = 0.0;
     let mut n = 0usize;
-    push_node(&mut traj, s, x, z, phase);
+    push_node(&mut traj, s, x, m, z, phase);
     check_node(cfg, &x, s, phase)?;
 
     // Snap a switch within a hair of a grid point onto it: no zero-length steps.
     let snap = 1e-9 * h;
-    let mut starts_at_switch = false;
+    let mut starts_at = None;
     loop {
         let grid_lo = n as f64 * h;
         let grid_hi = grid_lo + h;
-        let (s_b, ends_at_switch) = if phase == Phase::Parachute && s1 <= grid_hi + snap {
-            (
-                if (s1 - grid_hi).abs() <= snap {
+        let (s_b, ends_at) = match ends_with {
+            Some(switch) if switch_s(switch) <= grid_hi + snap => {
+                let at = switch_s(switch);
+                let at = if (at - grid_hi).abs() <= snap {
                     grid_hi
                 } else {
-                    s1
-                },
-                true,
-            )
-        } else {
-            (grid_hi, false)
+                    at
+                };
+                (at, Some(switch))
+            }
+            _ => (grid_hi, None),
         };
         let h_seg = s_b - s;
         cfg.set_path_terms(&mut env, n);
         let theta_fn = |s_q: f64| pitch_at(law, s_q, n, grid_lo, h);
-        let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
+        let (x_new, m_new, z_new) = if phase == Phase::Powered {
+            let thrust = |s_q: f64| powered.at(s_q, n, grid_lo, h);
+            rk4_powered_step(&x, m, z, s, h_seg, thrust, &env)
+        } else {
+            let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
+            (x_new, m, z_new)
+        };
 
         let omega_new = energy_cutoff(&x_new, &cfg.entry);
         if !omega_new.is_finite() {
             return Err(SimError::NonFinite { t_s: -s_b });
         }
         if omega_new >= 0.0 {
-            if phase == Phase::Parachute {
+            if let Some(switch) = ends_with {
                 return Err(SimError::SwitchBeyondEntry {
-                    switch_time_s: -s1,
+                    switch_time_s: -switch_s(switch),
                     entry_time_s: -s_b,
                 });
             }
@@ -466,11 +760,11 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
                 s_start: s,
                 h: h_f,
                 grid_index: n,
-                starts_at_switch,
-                ends_at_switch: false,
+                starts_at,
+                ends_at: None,
                 is_final: true,
             });
-            push_node(&mut traj, s + h_f, x_f, z_f, phase);
+            push_node(&mut traj, s + h_f, x_f, m, z_f, phase);
             check_node(cfg, &x_f, s + h_f, phase)?;
             break;
         }
@@ -479,20 +773,27 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
             s_start: s,
             h: h_seg,
             grid_index: n,
-            starts_at_switch,
-            ends_at_switch,
+            starts_at,
+            ends_at,
             is_final: false,
         });
         x = x_new;
+        m = m_new;
         z = z_new;
         s = s_b;
-        push_node(&mut traj, s, x, z, phase);
+        push_node(&mut traj, s, x, m, z, phase);
         check_node(cfg, &x, s, phase)?;
-        starts_at_switch = false;
-        if ends_at_switch {
-            traj.switch_node = Some(traj.s.len() - 1);
-            phase = Phase::Glide;
-            starts_at_switch = true;
+        starts_at = None;
+        if let Some(switch) = ends_at {
+            let node = Some(traj.s.len() - 1);
+            match switch {
+                Switch::Deployment => traj.switch_node = node,
+                Switch::Ignition => traj.ignition_node = node,
+            }
+            stage += 1;
+            (phase, ends_with) = plan[stage];
+            m = phase_mass(phase);
+            starts_at = Some(switch);
         }
         if (s - grid_hi).abs() <= snap {
             n += 1;
@@ -530,7 +831,45 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
             pitch
         }
     };
+    if let Some(k) = traj.ignition_node {
+        // The nodes whose hat functions reach the powered phase.
+        let nodes = traj.segments[k - 1].grid_index + 2;
+        traj.powered_grid = Some(powered.grid(nodes, h));
+    }
     Ok(traj)
+}
+
+/// The descent below the glide alone (the powered phase, then the
+/// parachute's), flown backward from the landing state to deployment: the
+/// state there, or where it left the model (for a first guess that fits
+/// the powered phase's throttle to the parachute phase).
+pub fn fly_descent(
+    cfg: &SimConfig,
+    design: &Design,
+    law: &PoweredSchedule,
+) -> Result<State<f64>, SimError> {
+    let h = cfg.step_s;
+    let vehicle = cfg.vehicle_of(design);
+    let env = Environment::new(&vehicle, design.cone_half_angle_rad, &cfg.wind, &cfg.bounds);
+    let (mut x, mut m, mut s) = (cfg.landing, vehicle.powered.touchdown_mass_kg, 0.0);
+    let thrust = |s_q: f64| law.at(-s_q);
+    let level = |_: f64| Attitude::AlphaRad(0.0);
+    for (phase, end) in [
+        (Phase::Powered, design.ignition_s),
+        (Phase::Parachute, design.switch_s),
+    ] {
+        while s < end {
+            let step = h.min(end - s);
+            if phase == Phase::Powered {
+                (x, m, _) = rk4_powered_step(&x, m, 0.0, s, step, thrust, &env);
+            } else {
+                (x, _) = rk4_step(phase, &x, 0.0, s, step, level, &env);
+            }
+            s += step;
+            check_node(cfg, &x, s, phase)?;
+        }
+    }
+    Ok(x)
 }
 
 /// The attitude a control law flies at `s_q` inside grid interval `n`.
@@ -621,9 +960,10 @@ fn cutoff_step(
     c
 }
 
-fn push_node(traj: &mut Trajectory, s: f64, x: State<f64>, z: f64, phase: Phase) {
+fn push_node(traj: &mut Trajectory, s: f64, x: State<f64>, m: f64, z: f64, phase: Phase) {
     traj.s.push(s);
     traj.x.push(x);
+    traj.mass_kg.push(m);
     traj.cost_integral.push(z);
     traj.phase.push(phase);
 }

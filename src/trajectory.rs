@@ -6,7 +6,7 @@ use crate::dynamics::{
     flight_path_angle_rad, forces, terminal_constraints,
 };
 use crate::model::wind::Wind;
-use crate::simulator::{AlphaGrid, Design, PitchHistory, SimConfig};
+use crate::simulator::{AlphaGrid, Design, PitchHistory, PoweredGrid, SimConfig};
 
 /// One RK4 step of the trajectory, from node `k` to node `k + 1`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,12 +16,30 @@ pub struct Segment {
     pub h: f64,
     /// Grid interval `[s_n, s_{n+1}]` that holds the step (for the pitch interpolation).
     pub grid_index: usize,
-    /// A glide step that starts at the switch time (its start moves with s1).
-    pub starts_at_switch: bool,
-    /// A parachute step that ends at the switch time (its length moves with s1).
-    pub ends_at_switch: bool,
+    /// The switch the step starts at (its start moves with that switch time).
+    pub starts_at: Option<Switch>,
+    /// The switch the step ends at (its length moves with that switch time).
+    pub ends_at: Option<Switch>,
     /// The shortened last step that ends on Omega = 0.
     pub is_final: bool,
+}
+
+impl Segment {
+    /// Does the step's start or length move with a design parameter (a
+    /// switch time or the cutoff)?
+    pub fn moves(&self) -> bool {
+        self.is_final || self.starts_at.is_some() || self.ends_at.is_some()
+    }
+}
+
+/// A switch between phases (docs/model.md §7, §12).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Switch {
+    /// Parachute deployment at `t_s1`: glide before, parachute after.
+    Deployment,
+    /// Parachute cut and engine ignition at `t_s2`: parachute before,
+    /// powered after.
+    Ignition,
 }
 
 /// A simulated trajectory: nodes from landing (s = 0) to the cutoff (s = S).
@@ -29,18 +47,25 @@ pub struct Segment {
 pub struct Trajectory {
     pub s: Vec<f64>,
     pub x: Vec<State<f64>>,
+    /// Mass at each node (kg): the phase's design mass, the state in the
+    /// powered phase.
+    pub mass_kg: Vec<f64>,
     /// Running-cost integral z at each node.
     pub cost_integral: Vec<f64>,
     /// Phase of each node (the switch node counts as parachute: the phase that ends there).
     pub phase: Vec<Phase>,
     /// `segments[k]` joins node k to node k + 1.
     pub segments: Vec<Segment>,
+    /// The deployment node (s = s1) and the ignition node (s = s2).
     pub switch_node: Option<usize>,
+    pub ignition_node: Option<usize>,
     /// The pitch history the trajectory flew (for an alpha law: the one it
     /// implies at the grid nodes).
     pub pitch: PitchHistory,
     /// The alpha grid it flew, when flown by [`ControlLaw::AlphaGrid`].
     pub alpha_grid: Option<AlphaGrid>,
+    /// The powered phase's throttle and direction on the grid it flew.
+    pub powered_grid: Option<PoweredGrid>,
     /// The design flown.
     pub design: Design,
     /// Masses of the design.
@@ -69,10 +94,17 @@ impl Trajectory {
     pub fn psi(&self, entry: &[f64; 4]) -> [f64; 3] {
         terminal_constraints(self.final_state(), entry)
     }
-    /// Pitch at node `k` (for the parachute phase: gamma_f, alpha = 0).
+    /// The propellant match `m(s2) - m(0) - P` (kg; docs/model.md §12): what
+    /// the powered phase burned less what the tanks hold. Zero without one.
+    pub fn propellant_residual_kg(&self) -> f64 {
+        self.ignition_node.map_or(0.0, |k| {
+            self.mass_kg[k] - self.mass_kg[0] - self.design.propellant_mass_kg
+        })
+    }
+    /// Pitch at node `k` (for the parachute and powered phases: gamma_f, alpha = 0).
     pub fn theta_at_node(&self, k: usize, wind: &Wind) -> f64 {
         match self.phase[k] {
-            Phase::Parachute => flight_path_angle_rad(&self.x[k], wind),
+            Phase::Parachute | Phase::Powered => flight_path_angle_rad(&self.x[k], wind),
             Phase::Glide => match &self.alpha_grid {
                 Some(a) => a.at(self.s[k]) + flight_path_angle_rad(&self.x[k], wind),
                 None => self.pitch.at(self.s[k]),
@@ -155,7 +187,7 @@ impl Trajectory {
     /// Run `f` with a probe that evaluates path quantities at nodes.
     fn sample<T>(&self, cfg: &SimConfig, f: impl FnOnce(&NodeProbe) -> T) -> T {
         let d = &self.design;
-        let vehicle = cfg.vehicle(d.cone_half_angle_rad, d.parachute_diameter_m);
+        let vehicle = cfg.vehicle_of(d);
         let env = Environment::new(&vehicle, d.cone_half_angle_rad, &cfg.wind, &cfg.bounds);
         f(&NodeProbe { traj: self, env })
     }
@@ -167,6 +199,7 @@ impl Trajectory {
         let mut out = crate::result::TrajectoryOut {
             heat_rate_w_m2: self.path_values(cfg, PathQuantity::HeatRate),
             load_g: self.path_values(cfg, PathQuantity::Load),
+            mass_kg: self.mass_kg.clone(),
             ..Default::default()
         };
         for k in 0..n {
@@ -185,6 +218,13 @@ impl Trajectory {
             out.q_pa.push(air.dynamic_pressure_pa);
             out.mach.push(air.mach);
             out.wind_mps.push(air.wind_mps);
+            let thrust = match (&self.powered_grid, self.phase[k]) {
+                (Some(g), Phase::Powered) => Some(g.at(self.s[k])),
+                _ => None,
+            };
+            out.throttle.push(thrust.map_or(0.0, |t| t.throttle));
+            out.thrust_direction_deg
+                .push(thrust.map_or(f64::NAN, |t| t.direction_rad.to_degrees()));
             out.phase.push(self.phase[k].as_str().to_string());
         }
         out
@@ -203,12 +243,16 @@ impl NodeProbe<'_> {
         let t = self.traj;
         let x = &t.x[k];
         let attitude = match phase {
-            Phase::Parachute => AttitudeTrig::level(),
+            Phase::Parachute | Phase::Powered => AttitudeTrig::level(),
             Phase::Glide => match &t.alpha_grid {
                 Some(a) => Attitude::AlphaRad(a.at(t.s[k])).trig(),
                 None => Attitude::PitchRad(t.pitch.at(t.s[k])).trig(),
             },
         };
-        forces(phase, x, attitude, &self.env).path_value(quantity, self.env.nose_radius_m)
+        let mut f = forces(phase, x, attitude, &self.env);
+        if phase == Phase::Powered {
+            f = f.with_mass(t.mass_kg[k]);
+        }
+        f.path_value(quantity, self.env.nose_radius_m)
     }
 }

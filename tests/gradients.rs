@@ -83,7 +83,7 @@ fn point_partials_match_central_differences_across_the_envelope() {
         let y = rng.uniform(500.0, 99_000.0);
         let speed = match phase {
             Phase::Glide => rng.uniform(100.0, 900.0),
-            Phase::Parachute => rng.uniform(25.0, 600.0),
+            Phase::Parachute | Phase::Powered => rng.uniform(25.0, 600.0),
         };
         let gamma = rng.uniform(-1.4, 0.3);
         let x = [
@@ -494,6 +494,7 @@ fn reference_design(d0: f64) -> Design {
         cone_half_angle_rad: 21f64.to_radians(),
         parachute_diameter_m: d0,
         switch_s: REFERENCE_SWITCH_S,
+        ..Design::default()
     }
 }
 
@@ -534,7 +535,7 @@ fn vary(m: &mut PathMultipliers, quantity: PathQuantity, rho_q: f64, scale: f64)
     let i = quantity.index();
     m.rho[i] = rho_q / (scale * scale);
     m.rounding[i] = 0.5 * scale;
-    m.lambda[i] = [lambda(0.0), lambda(1.0)];
+    m.lambda[i] = [lambda(0.0), lambda(1.0), Vec::new()];
 }
 
 /// The peak heat rate and load of each phase the reference design and

@@ -94,7 +94,7 @@ async fn submit_follow_sse_to_done_then_result_and_iterations(backend: Backend) 
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,phase"
+        "t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,mass_kg,throttle,thrust_direction_deg,phase"
     );
     assert_eq!(lines.count(), n_grid);
 

@@ -16,6 +16,7 @@ fn design() -> Design {
         cone_half_angle_rad: 21f64.to_radians(),
         parachute_diameter_m: 15.0,
         switch_s: 23.3,
+        ..Default::default()
     }
 }
 

@@ -45,6 +45,7 @@ fn resimulate(c: &Case, r: &SolveResult, h: f64) -> [f64; 3] {
         cone_half_angle_rad: r.design.cone_half_angle_deg.to_radians(),
         parachute_diameter_m: r.design.parachute_diameter_m.unwrap_or(17.0),
         switch_s: -r.design.switch_time_s.unwrap_or(-17.7),
+        ..Default::default()
     };
     simulate(&cfg, &design, ControlLaw::Pitch(&pitch))
         .unwrap()
@@ -266,6 +267,7 @@ fn a_first_guess_into_the_ground_is_out_of_model() {
     let mut c = case("glide_baseline");
     c.control = Some(edlopt::case::ControlSpec {
         alpha_deg: vec![[0.0, -20.0]],
+        ..Default::default()
     });
     let r = run(&c);
     assert_eq!(r.status, SolveStatus::OutOfModel, "{}", r.stop_reason);
@@ -376,6 +378,7 @@ fn results_round_trip_through_json() {
     let mut c = case("glide_baseline");
     c.control = Some(edlopt::case::ControlSpec {
         alpha_deg: vec![[0.0, -20.0]],
+        ..Default::default()
     });
     for r in [run(&case("glide_head_least_100")), run(&c)] {
         let back: SolveResult = serde_json::from_str(&serde_json::to_string(&r).unwrap()).unwrap();

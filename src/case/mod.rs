@@ -41,6 +41,12 @@ pub const MAX_WIND_SCALE: f64 = 10.0;
 pub const MAX_CONSTRAINT_VALUE: f64 = 1.0e9;
 /// Solver tolerances (m, m/s, kg, scaled Gamma).
 pub const MAX_TOLERANCE: f64 = 1.0e9;
+/// Engine specific impulse (s), thrust-to-weight, tank mass fraction and
+/// full thrust (N) of the powered phase.
+pub const MAX_ENGINE_ISP_S: f64 = 1.0e4;
+pub const MAX_ENGINE_THRUST_TO_WEIGHT: f64 = 1.0e4;
+pub const MAX_TANK_MASS_FRACTION: f64 = 10.0;
+pub const MAX_THRUST_NEWTONS: f64 = 1.0e7;
 /// Alpha-rate regulariser weight (kg s / rad^2).
 pub const MAX_ALPHA_RATE_WEIGHT: f64 = 1.0e6;
 
@@ -52,6 +58,10 @@ pub enum Problem {
     Glide,
     /// Chapter 6: glide then parachute; design = cone angle, parachute diameter, switch time.
     GlideParachute,
+    /// Glide, parachute, then an all-propulsive terminal phase to touchdown
+    /// (docs/model.md §12); design adds the ignition time, the engines' thrust
+    /// and the propellant.
+    GlideParachutePowered,
 }
 
 impl Problem {
@@ -59,7 +69,18 @@ impl Problem {
         match self {
             Problem::Glide => "glide",
             Problem::GlideParachute => "glide_parachute",
+            Problem::GlideParachutePowered => "glide_parachute_powered",
         }
+    }
+
+    /// Does the problem fly a parachute phase?
+    pub fn has_parachute(self) -> bool {
+        self != Problem::Glide
+    }
+
+    /// Does the problem end with the powered phase?
+    pub fn is_powered(self) -> bool {
+        self == Problem::GlideParachutePowered
     }
 }
 
@@ -89,8 +110,14 @@ pub struct VehicleSpec {
     pub aeroshell_areal_mass_kg_m2: f64,
     /// Nose radius of the Sutton–Graves heat rate (docs/model.md §10).
     pub nose_radius_m: f64,
-    /// When the aeroshell is dropped (glide_parachute only; docs/model.md §11).
+    /// When the aeroshell is dropped (not in a glide case; docs/model.md §11).
     pub aeroshell_jettison: AeroshellJettison,
+    /// Specific impulse of the terminal engines (s; docs/model.md §12).
+    pub engine_isp_s: f64,
+    /// Engine thrust over its own Earth weight, `T_max / (m_e g0)` (docs/model.md §12).
+    pub engine_thrust_to_weight: f64,
+    /// Tank mass per kg of loaded propellant (docs/model.md §12).
+    pub tank_mass_fraction: f64,
 }
 
 /// When the coupled vehicle drops its aeroshell (docs/model.md §11).
@@ -114,6 +141,9 @@ impl Default for VehicleSpec {
             aeroshell_areal_mass_kg_m2: 10.0,
             nose_radius_m: crate::model::loads::DEFAULT_NOSE_RADIUS_M,
             aeroshell_jettison: AeroshellJettison::AtDeployment,
+            engine_isp_s: crate::model::propulsion::DEFAULT_ENGINE_ISP_S,
+            engine_thrust_to_weight: crate::model::propulsion::DEFAULT_ENGINE_THRUST_TO_WEIGHT,
+            tank_mass_fraction: crate::model::propulsion::DEFAULT_TANK_MASS_FRACTION,
         }
     }
 }
@@ -122,6 +152,14 @@ impl Default for VehicleSpec {
 pub const CONE_HALF_ANGLE_DEG: &str = "cone_half_angle_deg";
 pub const PARACHUTE_DIAMETER_M: &str = "parachute_diameter_m";
 pub const SWITCH_TIME_S: &str = "switch_time_s";
+pub const IGNITION_TIME_S: &str = "ignition_time_s";
+pub const MAX_THRUST_N: &str = "max_thrust_n";
+pub const PROPELLANT_MASS_KG: &str = "propellant_mass_kg";
+
+/// First guesses of the powered phase's design when the case gives none
+/// (docs/cases.md): ignition 15 s before touchdown, 15 kN of thrust.
+pub const DEFAULT_IGNITION_TIME_S: f64 = -15.0;
+pub const DEFAULT_MAX_THRUST_N: f64 = 15_000.0;
 
 /// First design guess.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -130,6 +168,16 @@ pub struct DesignSpec {
     pub cone_half_angle_deg: f64,
     pub parachute_diameter_m: f64,
     pub switch_time_s: f64,
+    /// Powered phase only (docs/model.md §12): engine ignition and parachute
+    /// cut `t_s2` (s, `switch_time_s < t_s2 < 0`), the engines' full thrust
+    /// `T_max` (N) and the loaded propellant `P` (kg). Defaults: -15 s,
+    /// 15 kN, and the propellant the first guess burns.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ignition_time_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_thrust_n: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub propellant_mass_kg: Option<f64>,
     /// Design names held constant.
     pub fixed: Vec<String>,
 }
@@ -140,6 +188,9 @@ impl Default for DesignSpec {
             cone_half_angle_deg: 23.0,
             parachute_diameter_m: 17.0,
             switch_time_s: -17.7,
+            ignition_time_s: None,
+            max_thrust_n: None,
+            propellant_mass_kg: None,
             fixed: Vec::new(),
         }
     }
@@ -152,11 +203,20 @@ impl DesignSpec {
 }
 
 /// Optional initial control guess.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct ControlSpec {
     /// `[[t_s, alpha_deg], ...]`, `t_s <= 0`, piecewise linear, held beyond its ends.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub alpha_deg: Vec<[f64; 2]>,
+    /// Powered phase (docs/model.md §12): `[[t_s, u], ...]`, throttle `u` in
+    /// [0, 1], and `[[t_s, phi_deg], ...]`, thrust direction from the local
+    /// horizontal (positive up), same reading as `alpha_deg`. Defaults: a
+    /// constant 0.6 and the thrust opposite the air-relative velocity.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub throttle: Vec<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub thrust_direction_deg: Vec<[f64; 2]>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -221,13 +281,13 @@ pub struct ConstraintSpec {
 }
 
 /// The JSON names of one path bound's fields: (maximum, weight), per
-/// quantity and phase.
+/// quantity and phase (the powered phase has none).
 pub fn path_bound_field_names(
     quantity: PathQuantity,
     phase: Phase,
-) -> (&'static str, &'static str) {
+) -> Option<(&'static str, &'static str)> {
     use PathQuantity::*;
-    match (quantity, phase) {
+    Some(match (quantity, phase) {
         (DynamicPressure, Phase::Glide) => ("q_max_pa", "q_weight"),
         (DynamicPressure, Phase::Parachute) => ("q_max_parachute_pa", "q_weight_parachute"),
         (HeatRate, Phase::Glide) => ("heat_rate_max_w_m2", "heat_rate_weight"),
@@ -236,7 +296,8 @@ pub fn path_bound_field_names(
         }
         (Load, Phase::Glide) => ("load_max_g", "load_weight"),
         (Load, Phase::Parachute) => ("load_max_parachute_g", "load_weight_parachute"),
-    }
+        (_, Phase::Powered) => return None,
+    })
 }
 
 impl ConstraintSpec {
@@ -255,6 +316,8 @@ impl ConstraintSpec {
             ),
             (Load, Phase::Glide) => (self.load_max_g, self.load_weight),
             (Load, Phase::Parachute) => (self.load_max_parachute_g, self.load_weight_parachute),
+            // No case field bounds the powered phase (docs/model.md §12).
+            (_, Phase::Powered) => (None, None),
         }
     }
 

@@ -121,6 +121,26 @@ impl Case {
                 "only a glide_parachute case has a parachute phase to carry the aeroshell through",
             ));
         }
+        positive_at_most(
+            "vehicle.engine_isp_s",
+            v.engine_isp_s,
+            MAX_ENGINE_ISP_S,
+            "s",
+        )?;
+        positive_at_most(
+            "vehicle.engine_thrust_to_weight",
+            v.engine_thrust_to_weight,
+            MAX_ENGINE_THRUST_TO_WEIGHT,
+            "",
+        )?;
+        finite("vehicle.tank_mass_fraction", v.tank_mass_fraction)?;
+        within(
+            "vehicle.tank_mass_fraction",
+            v.tank_mass_fraction,
+            0.0,
+            MAX_TANK_MASS_FRACTION,
+            "",
+        )?;
         for (name, val, max, unit) in [
             ("vehicle.volume_m3", v.volume_m3, MAX_VOLUME_M3, "m^3"),
             (
@@ -166,6 +186,14 @@ impl Case {
         let allowed: &[&str] = match self.problem {
             Problem::Glide => &[CONE_HALF_ANGLE_DEG],
             Problem::GlideParachute => &[CONE_HALF_ANGLE_DEG, PARACHUTE_DIAMETER_M, SWITCH_TIME_S],
+            Problem::GlideParachutePowered => &[
+                CONE_HALF_ANGLE_DEG,
+                PARACHUTE_DIAMETER_M,
+                SWITCH_TIME_S,
+                IGNITION_TIME_S,
+                MAX_THRUST_N,
+                PROPELLANT_MASS_KG,
+            ],
         };
         for (i, f) in d.fixed.iter().enumerate() {
             if !allowed.contains(&f.as_str()) {
@@ -201,43 +229,79 @@ impl Case {
                 ));
             }
         }
+        self.validate_powered_design()
+    }
+
+    /// The powered phase's design guesses: only on a powered case; ignition
+    /// between deployment and touchdown, thrust and propellant in range.
+    fn validate_powered_design(&self) -> Result<(), CaseError> {
+        let d = &self.design;
+        let given = [
+            ("design.ignition_time_s", d.ignition_time_s),
+            ("design.max_thrust_n", d.max_thrust_n),
+            ("design.propellant_mass_kg", d.propellant_mass_kg),
+        ];
+        if !self.problem.is_powered() {
+            if let Some((field, _)) = given.iter().find(|(_, v)| v.is_some()) {
+                return Err(CaseError::new(
+                    *field,
+                    "only a glide_parachute_powered case has a powered phase",
+                ));
+            }
+            return Ok(());
+        }
+        let ignition = d.ignition_time_s.unwrap_or(DEFAULT_IGNITION_TIME_S);
+        finite("design.ignition_time_s", ignition)?;
+        if !(ignition < 0.0 && ignition > d.switch_time_s) {
+            return Err(CaseError::new(
+                "design.ignition_time_s",
+                format!(
+                    "must lie between design.switch_time_s ({} s) and touchdown (0 s)",
+                    d.switch_time_s
+                ),
+            ));
+        }
+        if let Some(t) = d.max_thrust_n {
+            positive_at_most("design.max_thrust_n", t, MAX_THRUST_NEWTONS, "N")?;
+        }
+        if let Some(p) = d.propellant_mass_kg {
+            finite("design.propellant_mass_kg", p)?;
+            within("design.propellant_mass_kg", p, 0.0, MAX_MASS_KG, "kg")?;
+        }
         Ok(())
     }
 
-    /// The first pitch guess: `[t_s, alpha_deg]` pairs, strictly increasing in time.
+    /// The first control guesses: `[t_s, value]` pairs, strictly increasing
+    /// in time; the powered phase's only on a powered case.
     fn validate_control(&self) -> Result<(), CaseError> {
-        if let Some(c) = &self.control {
-            if c.alpha_deg.is_empty() {
+        let Some(c) = &self.control else {
+            return Ok(());
+        };
+        if c.alpha_deg.is_empty() && c.throttle.is_empty() && c.thrust_direction_deg.is_empty() {
+            return Err(CaseError::new(
+                "control.alpha_deg",
+                "must hold at least one [t_s, alpha_deg] pair",
+            ));
+        }
+        schedule("control.alpha_deg", &c.alpha_deg, -90.0, 90.0)?;
+        for (name, points) in [
+            ("control.throttle", &c.throttle),
+            ("control.thrust_direction_deg", &c.thrust_direction_deg),
+        ] {
+            if !points.is_empty() && !self.problem.is_powered() {
                 return Err(CaseError::new(
-                    "control.alpha_deg",
-                    "must hold at least one [t_s, alpha_deg] pair",
+                    name,
+                    "only a glide_parachute_powered case has a powered phase",
                 ));
             }
-            let mut last_t = f64::NEG_INFINITY;
-            for (i, [t, a]) in c.alpha_deg.iter().copied().enumerate() {
-                let field = format!("control.alpha_deg[{i}]");
-                if !t.is_finite() || !a.is_finite() {
-                    return Err(CaseError::new(field, "must be finite numbers"));
-                }
-                if t > 0.0 {
-                    return Err(CaseError::new(field, "t_s must be <= 0"));
-                }
-                if t < -MAX_DURATION_S {
-                    return Err(CaseError::new(
-                        field,
-                        format!("t_s must be >= -{MAX_DURATION_S}"),
-                    ));
-                }
-                if a.abs() > 90.0 {
-                    return Err(CaseError::new(field, "alpha_deg must lie in [-90, 90]"));
-                }
-                if t <= last_t {
-                    return Err(CaseError::new(field, "t_s must increase strictly"));
-                }
-                last_t = t;
-            }
         }
-        Ok(())
+        schedule("control.throttle", &c.throttle, 0.0, 1.0)?;
+        schedule(
+            "control.thrust_direction_deg",
+            &c.thrust_direction_deg,
+            -180.0,
+            180.0,
+        )
     }
 
     /// The wind scale.
@@ -257,7 +321,9 @@ impl Case {
         let c = &self.constraints;
         for quantity in PathQuantity::ALL {
             for phase in [Phase::Glide, Phase::Parachute] {
-                let (max_name, weight_name) = path_bound_field_names(quantity, phase);
+                let Some((max_name, weight_name)) = path_bound_field_names(quantity, phase) else {
+                    continue;
+                };
                 let (max, weight) = c.path_bound(quantity, phase);
                 for (name, val) in [(max_name, max), (weight_name, weight)] {
                     let Some(val) = val else { continue };
@@ -266,7 +332,7 @@ impl Case {
                     if phase == Phase::Parachute && self.problem == Problem::Glide {
                         return Err(CaseError::new(
                             &field,
-                            "only a glide_parachute case has a parachute phase",
+                            "only a glide_parachute or glide_parachute_powered case has a parachute phase",
                         ));
                     }
                 }
@@ -380,6 +446,39 @@ fn finite(field: &str, v: f64) -> Result<(), CaseError> {
     } else {
         Err(CaseError::new(field, "must be a finite number"))
     }
+}
+
+/// A control schedule's `[t_s, value]` pairs: finite, `t_s` in
+/// `[-MAX_DURATION_S, 0]` and strictly increasing, values in `[lo, hi]`.
+fn schedule(name: &str, points: &[[f64; 2]], lo: f64, hi: f64) -> Result<(), CaseError> {
+    let mut last_t = f64::NEG_INFINITY;
+    let value = name.rsplit('.').next().unwrap_or(name);
+    for (i, [t, v]) in points.iter().copied().enumerate() {
+        let field = format!("{name}[{i}]");
+        if !t.is_finite() || !v.is_finite() {
+            return Err(CaseError::new(field, "must be finite numbers"));
+        }
+        if t > 0.0 {
+            return Err(CaseError::new(field, "t_s must be <= 0"));
+        }
+        if t < -MAX_DURATION_S {
+            return Err(CaseError::new(
+                field,
+                format!("t_s must be >= -{MAX_DURATION_S}"),
+            ));
+        }
+        if !(lo..=hi).contains(&v) {
+            return Err(CaseError::new(
+                field,
+                format!("{value} must lie in [{lo}, {hi}]"),
+            ));
+        }
+        if t <= last_t {
+            return Err(CaseError::new(field, "t_s must increase strictly"));
+        }
+        last_t = t;
+    }
+    Ok(())
 }
 
 /// `v` in `(0, max]`.

@@ -5,6 +5,7 @@
 pub mod aero;
 pub mod atmosphere;
 pub mod loads;
+pub mod propulsion;
 pub mod vehicle;
 pub mod wind;
 

@@ -2,6 +2,7 @@
 
 use crate::case::{AeroshellJettison, VehicleSpec};
 use crate::dual::Scalar;
+use crate::model::propulsion::{engine_mass_kg, exhaust_speed_mps, tank_mass_kg};
 
 /// Disk-gap-band gores (N), canopy areal mass (kg/m^2), line mass per length (kg/m).
 pub const GORES: f64 = 72.0;
@@ -49,6 +50,41 @@ pub struct Vehicle<S> {
     /// Mass in the glide phase m_v (3.1) and in the parachute phase m_p (3.3).
     pub entry_mass_kg: S,
     pub descent_mass_kg: S,
+    /// The powered phase's engines and propellant (docs/model.md §12), zero
+    /// without one.
+    pub powered: Propulsion<S>,
+}
+
+/// The terminal engines of a powered landing and what they carry
+/// (docs/model.md §12).
+#[derive(Debug, Clone, Copy)]
+pub struct Propulsion<S> {
+    /// Full thrust T_max (N).
+    pub max_thrust_n: S,
+    /// Loaded propellant P (kg).
+    pub propellant_mass_kg: S,
+    /// Engines `T_max / (T/W g0)` and tanks `f P` (kg).
+    pub engine_mass_kg: S,
+    pub tank_mass_kg: S,
+    /// Mass at touchdown, lander + engines + tanks (kg): where the powered
+    /// phase's mass state starts, integrating backward.
+    pub touchdown_mass_kg: S,
+    /// `Isp g0` (m/s).
+    pub exhaust_speed_mps: f64,
+}
+
+impl<S: Scalar> Propulsion<S> {
+    fn none() -> Self {
+        let zero = S::cst(0.0);
+        Propulsion {
+            max_thrust_n: zero,
+            propellant_mass_kg: zero,
+            engine_mass_kg: zero,
+            tank_mass_kg: zero,
+            touchdown_mass_kg: zero,
+            exhaust_speed_mps: 1.0,
+        }
+    }
 }
 
 impl<S: Scalar> Vehicle<S> {
@@ -70,6 +106,35 @@ impl<S: Scalar> Vehicle<S> {
             v.entry_mass_kg
         } else {
             lander_and_parachute
+        };
+        v
+    }
+
+    /// The coupled vehicle with a powered terminal phase (docs/model.md §12):
+    /// the lander carries engines of full thrust `max_thrust_n` and tanks
+    /// loaded with `propellant_mass_kg`, m_p = m_l + m_e + m_t + P + m_o and
+    /// m_v = m_p + m_a (the aeroshell, unless carried through the parachute
+    /// phase, is dropped at deployment; the parachute is cut at ignition).
+    pub fn glide_parachute_powered(
+        spec: &VehicleSpec,
+        cone_half_angle_rad: S,
+        parachute_diameter_m: S,
+        max_thrust_n: S,
+        propellant_mass_kg: S,
+    ) -> Self {
+        let mut v = Self::glide_parachute(spec, cone_half_angle_rad, parachute_diameter_m);
+        let engine = engine_mass_kg(max_thrust_n, spec.engine_thrust_to_weight);
+        let tank = tank_mass_kg(propellant_mass_kg, spec.tank_mass_fraction);
+        let carried = engine + tank + propellant_mass_kg;
+        v.entry_mass_kg = v.entry_mass_kg + carried;
+        v.descent_mass_kg = v.descent_mass_kg + carried;
+        v.powered = Propulsion {
+            max_thrust_n,
+            propellant_mass_kg,
+            engine_mass_kg: engine,
+            tank_mass_kg: tank,
+            touchdown_mass_kg: engine + tank + spec.lander_mass_kg,
+            exhaust_speed_mps: exhaust_speed_mps(spec.engine_isp_s),
         };
         v
     }
@@ -113,6 +178,7 @@ impl<S: Scalar> Vehicle<S> {
             aeroshell_in_parachute_phase: false,
             entry_mass_kg: S::cst(0.0),
             descent_mass_kg: S::cst(0.0),
+            powered: Propulsion::none(),
         }
     }
 }
@@ -184,6 +250,24 @@ mod tests {
         assert!(!a.aeroshell_in_parachute_phase && b.aeroshell_in_parachute_phase);
         assert!((b.descent_mass_kg - a.descent_mass_kg - a.aeroshell_mass_kg).abs() < 1e-9);
         assert_eq!(b.descent_mass_kg, b.entry_mass_kg);
+    }
+
+    /// docs/model.md §12: engines, tanks and propellant ride in both the
+    /// parachute and the glide phase; touchdown weighs lander + engines + tanks.
+    #[test]
+    fn a_powered_lander_carries_engines_tanks_and_propellant() {
+        let spec = VehicleSpec::default();
+        let coupled = Vehicle::glide_parachute(&spec, deg(19.4), 13.7);
+        let powered = Vehicle::glide_parachute_powered(&spec, deg(19.4), 13.7, 15_000.0, 300.0);
+        let p = powered.powered;
+        assert!((p.engine_mass_kg - 38.2394).abs() < 1e-4);
+        assert!((p.tank_mass_kg - 30.0).abs() < 1e-12);
+        assert!((p.touchdown_mass_kg - (950.0 + 38.2394 + 30.0)).abs() < 1e-4);
+        let carried = p.engine_mass_kg + p.tank_mass_kg + 300.0;
+        assert!((powered.entry_mass_kg - coupled.entry_mass_kg - carried).abs() < 1e-9);
+        assert!((powered.descent_mass_kg - coupled.descent_mass_kg - carried).abs() < 1e-9);
+        assert!((p.exhaust_speed_mps - 225.0 * 9.80665).abs() < 1e-9);
+        assert_eq!(coupled.powered.max_thrust_n, 0.0);
     }
 
     #[test]

@@ -132,12 +132,21 @@ fn next_iter(
         return Err(Stop::SingularJacobian);
     };
     let constraint_phase = !feasible;
-    let near = if prob.alpha_map.holds_nodes() {
-        near_bound(&lin, &state.cur.traj, prob.cfg.bounds.alpha_max_rad)
+    let near = near_bound(prob, &lin, &state.cur);
+    // The powered problem's corrections move the glide, the canopy, the
+    // deployment and the propellant, not the powered descent: integrated
+    // backward, the parachute phase amplifies a change of the ignition state
+    // ~e^5-fold, and corrections through it only held within a hair
+    // (measured: from the shipped example's guess, 500 constraint
+    // iterations ended 100-800 m from the entry state).
+    if lin.n_powered > 0 {
+        let held = lin.with_powered_held(&near, &prob.free);
+        if !lin.hold_for_corrections(&held) {
+            lin.hold_for_corrections(&near);
+        }
     } else {
-        vec![false; lin.len()]
-    };
-    lin.hold_for_corrections(&near);
+        lin.hold_for_corrections(&near);
+    }
     let mut pull = lin.projected_gradient();
     if !constraint_phase {
         pull = hold_active_set(prob, &state.cur, &mut lin, &near);
@@ -264,10 +273,8 @@ fn end_inner_round(
 fn gamma(prob: &Problem, cur: &Iterate, lin: &Linearisation, pg: &[f64]) -> f64 {
     let mut x = pg.to_vec();
     lin.project(&mut x);
-    let nd = lin.n_design;
-    let scale = prob.smoothing_scale(lin, cur);
-    prob.smoothing
-        .precondition(&scale, &lin.held[nd..], &mut x[nd..]);
+    let scales = prob.node_scales(lin, cur);
+    prob.precondition_nodes(lin, &scales, &mut x);
     lin.project(&mut x);
     dot(pg, &x)
 }
@@ -292,7 +299,8 @@ fn hold_beyond_cutoff(prob: &Problem, it: Iterate) -> Iterate {
     let hold = held[last_inside];
     held[last_inside + 1..].iter_mut().for_each(|a| *a = hold);
     let design = it.design;
-    prob.fly(design, held).unwrap_or(it)
+    prob.fly(design, held, it.traj.powered_grid.as_ref())
+        .unwrap_or(it)
 }
 
 fn stalled(history: &[f64], settings: &Settings) -> bool {

@@ -23,6 +23,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use crate::case::Case;
+use crate::dynamics::Phase;
 use crate::result::{ProgressEvent, SolveResult};
 use crate::simulator::PathMultipliers;
 
@@ -69,6 +70,13 @@ pub struct StartPoint {
     pub switch_time_s: Option<f64>,
     /// `(t_s, alpha_deg)` pairs over the glide, t_s <= 0, any order.
     pub alpha_deg: Vec<(f64, f64)>,
+    /// The powered phase's design and `(t_s, throttle)`, `(t_s,
+    /// thrust_direction_deg)` pairs over it (empty without one).
+    pub ignition_time_s: Option<f64>,
+    pub max_thrust_n: Option<f64>,
+    pub propellant_mass_kg: Option<f64>,
+    pub throttle: Vec<(f64, f64)>,
+    pub thrust_direction_deg: Vec<(f64, f64)>,
     /// Q-bound multipliers to start the augmented Lagrangian from (a
     /// continuation step, or the coarse pre-solve of a fine-stepped case).
     pub path_multipliers: Option<GridMultipliers>,
@@ -105,14 +113,22 @@ impl GridMultipliers {
 impl StartPoint {
     pub fn from_result(r: &SolveResult) -> StartPoint {
         let t = &r.trajectory;
+        let column = |values: &[f64], phase: Phase| -> Vec<(f64, f64)> {
+            (0..t.t_s.len().min(values.len()).min(t.phase.len()))
+                .filter(|&k| t.phase[k] == phase.as_str())
+                .map(|k| (t.t_s[k], values[k]))
+                .collect()
+        };
         StartPoint {
             cone_half_angle_deg: r.design.cone_half_angle_deg,
             parachute_diameter_m: r.design.parachute_diameter_m,
             switch_time_s: r.design.switch_time_s,
-            alpha_deg: (0..t.t_s.len().min(t.alpha_deg.len()).min(t.phase.len()))
-                .filter(|&k| t.phase[k] == "glide")
-                .map(|k| (t.t_s[k], t.alpha_deg[k]))
-                .collect(),
+            alpha_deg: column(&t.alpha_deg, Phase::Glide),
+            ignition_time_s: r.design.ignition_time_s,
+            max_thrust_n: r.design.max_thrust_n,
+            propellant_mass_kg: r.design.propellant_mass_kg,
+            throttle: column(&t.throttle, Phase::Powered),
+            thrust_direction_deg: column(&t.thrust_direction_deg, Phase::Powered),
             path_multipliers: None,
         }
     }

@@ -621,7 +621,7 @@ mod tests {
             assert!(predicted > 1.0, "{predicted}");
             assert_eq!(q.update(&mut prob.cfg, &first.traj), Verdict::Updated);
             let again = prob
-                .fly(first.design, first.control.clone())
+                .fly(first.design, first.control.clone(), None)
                 .expect("the same controls fly");
             let moved = again.traj.penalty() - first.traj.penalty();
             assert!(

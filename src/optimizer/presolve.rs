@@ -57,7 +57,7 @@ const TIGHT_BOX_DEG: f64 = 60.0;
 fn relaxed_box_deg(problem: Problem) -> f64 {
     match problem {
         Problem::Glide => 90.0,
-        Problem::GlideParachute => TIGHT_BOX_DEG,
+        Problem::GlideParachute | Problem::GlideParachutePowered => TIGHT_BOX_DEG,
     }
 }
 

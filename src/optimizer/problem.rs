@@ -9,12 +9,18 @@
 use super::alpha_map::AlphaMap;
 use super::settings::Settings;
 use super::smoothing::RateSmoothing;
-use super::space::{FreeDesign, Linearisation, design_array, design_from_array};
-use crate::adjoint::{Gradients, Workspace, gradients_into};
-use crate::case::{
-    CONE_HALF_ANGLE_DEG, Case, PARACHUTE_DIAMETER_M, Problem as Kind, SWITCH_TIME_S,
+use super::space::{
+    FreeDesign, Linearisation, OwnedVariables, Variables, design_array, design_from_array,
 };
-use crate::simulator::{AlphaGrid, ControlLaw, Design, SimConfig, SimError, Trajectory, simulate};
+use crate::adjoint::{Gradients, NP, Workspace, gradients_into};
+use crate::case::{
+    CONE_HALF_ANGLE_DEG, Case, IGNITION_TIME_S, MAX_THRUST_N, PARACHUTE_DIAMETER_M,
+    PROPELLANT_MASS_KG, Problem as Kind, SWITCH_TIME_S,
+};
+use crate::simulator::{
+    AlphaGrid, ControlLaw, Design, PoweredGrid, PoweredLaw, SimConfig, SimError, Trajectory,
+    simulate, simulate_with,
+};
 
 /// Everything fixed while the optimiser works, but the Q multipliers in `cfg`
 /// (changed between inner minimisations, see `path_bounds`).
@@ -24,7 +30,9 @@ pub struct Problem<'a> {
     pub settings: &'a Settings,
     pub cfg: SimConfig,
     pub free: FreeDesign,
-    pub tol: [f64; 3],
+    /// Tolerances of the equality constraints: the entry state's x (m), y
+    /// (m), vx (m/s) and, powered, the propellant match (kg).
+    pub tol: Vec<f64>,
     pub smoothing: RateSmoothing,
     pub alpha_map: AlphaMap,
     /// The stationarity (Gamma) the current minimisation aims for: the
@@ -33,21 +41,38 @@ pub struct Problem<'a> {
     pub gamma_target: f64,
 }
 
+/// Tolerance of the propellant match (kg): a tenth of the 0.1 kg docs/cases.md promises.
+pub const PROPELLANT_TOLERANCE_KG: f64 = 0.01;
+
 /// The current (or a trial) iterate.
 #[derive(Debug, Clone)]
 pub struct Iterate {
     pub design: Design,
     /// The control at every grid node (rad): what `alpha_map` maps to the
-    /// angle of attack flown (`traj.control_nodes()`).
+    /// angle of attack flown (`traj.control_nodes()`). The powered phase's
+    /// throttle and direction nodes are `traj.powered_grid`'s.
     pub control: Vec<f64>,
     pub traj: Trajectory,
     /// J = mass + Q running cost, as reported.
     pub cost: f64,
-    /// What the optimiser minimises: J plus the alpha-rate regulariser.
+    /// What the optimiser minimises: J plus the rate regularisers.
     pub objective: f64,
-    pub psi: [f64; 3],
-    /// |psi| over its tolerances (<= 1: the entry constraints are met).
+    /// The equality constraints: psi (x, y, vx at entry) and, powered,
+    /// the propellant match `m(s2) - m(0) - P` (kg).
+    pub psi: Vec<f64>,
+    /// |psi| over its tolerances (<= 1: the constraints are met).
     pub psi_norm: f64,
+}
+
+impl Iterate {
+    /// The variables the optimiser moves.
+    pub fn variables(&self) -> Variables<'_> {
+        Variables {
+            control: &self.control,
+            powered: self.traj.powered_grid.as_ref(),
+            design: &self.design,
+        }
+    }
 }
 
 /// Why a trial point was refused.
@@ -57,25 +82,37 @@ pub enum Refusal {
     NotBetter,
 }
 
-/// `(lower, upper)` of `[delta_c (rad), D0 (m), t_s1 (s)]` (docs/model.md §5:
-/// 0 < delta_c < 90 deg, D0 > 0, t_s1 < 0 inside the trajectory), with
-/// numerical margins.
-pub fn physical_limits(cfg: &SimConfig) -> [(f64, f64); 3] {
+/// `(lower, upper)` of the design in `design_array` order (docs/model.md
+/// §5, §12: 0 < delta_c < 90 deg, D0 > 0, t_s1 < t_s2 < 0 inside the
+/// trajectory, thrust and propellant positive), with numerical margins.
+/// (The order of the switch times is the simulator's to refuse.)
+pub fn physical_limits(cfg: &SimConfig) -> [(f64, f64); NP] {
     [
         (1f64.to_radians(), 89f64.to_radians()),
         (0.1, 100.0),
         (-cfg.max_duration_s, -cfg.step_s),
+        (-cfg.max_duration_s, -cfg.step_s),
+        (100.0, 1.0e6),
+        (0.0, 1.0e5),
     ]
 }
 
-/// Names of the design parameters in `[cone, diameter, switch]` order.
-pub const DESIGN_NAMES: [&str; 3] = [CONE_HALF_ANGLE_DEG, PARACHUTE_DIAMETER_M, SWITCH_TIME_S];
+/// Names of the design parameters in `design_array` order.
+pub const DESIGN_NAMES: [&str; NP] = [
+    CONE_HALF_ANGLE_DEG,
+    PARACHUTE_DIAMETER_M,
+    SWITCH_TIME_S,
+    IGNITION_TIME_S,
+    MAX_THRUST_N,
+    PROPELLANT_MASS_KG,
+];
 
-/// How many design parameters a problem has (`[cone]` or all three).
+/// How many design parameters a problem has (the first ones of `DESIGN_NAMES`).
 pub fn design_count(kind: Kind) -> usize {
     match kind {
         Kind::Glide => 1,
         Kind::GlideParachute => 3,
+        Kind::GlideParachutePowered => NP,
     }
 }
 
@@ -89,12 +126,25 @@ pub fn optimiser_config(case: &Case) -> SimConfig {
     cfg
 }
 
+/// The scale of each node variable in which the rate regularisers'
+/// Hessians are expressed for the preconditioner (see
+/// [`Problem::node_scales`]).
+#[derive(Debug, Clone)]
+pub struct NodeScales {
+    pub glide: Vec<f64>,
+    pub direction: Vec<f64>,
+}
+
 impl<'a> Problem<'a> {
     pub fn new(case: &'a Case, settings: &'a Settings) -> Problem<'a> {
         let cfg = optimiser_config(case);
         let index = (0..design_count(case.problem))
             .filter(|&j| !case.design.is_fixed(DESIGN_NAMES[j]))
             .collect();
+        let mut tol = settings.tolerance.to_vec();
+        if case.problem.is_powered() {
+            tol.push(PROPELLANT_TOLERANCE_KG);
+        }
         Problem {
             case,
             settings,
@@ -103,23 +153,34 @@ impl<'a> Problem<'a> {
             cfg,
             free: FreeDesign {
                 index,
-                sigma: [0.05, 2.0, 5.0],
+                sigma: [0.05, 2.0, 5.0, 2.0, 2000.0, 20.0],
                 design_weight: 1.0,
             },
-            tol: settings.tolerance,
+            tol,
             gamma_target: settings.gamma_tolerance,
         }
     }
 
     /// Fly a design and control as given (a Hessian probe may cross the
-    /// alpha bound by its tiny step: clamped, its difference would be one-sided).
-    pub fn fly(&self, design: Design, mut control: Vec<f64>) -> Result<Iterate, Refusal> {
+    /// alpha bound by its tiny step: clamped, its difference would be
+    /// one-sided). A powered problem flies `powered` (its first-guess law
+    /// without one).
+    pub fn fly(
+        &self,
+        design: Design,
+        mut control: Vec<f64>,
+        powered: Option<&PoweredGrid>,
+    ) -> Result<Iterate, Refusal> {
         let grid = AlphaGrid {
             step_s: self.cfg.step_s,
             alpha_rad: control.iter().map(|&u| self.alpha_map.alpha(u)).collect(),
         };
-        let traj =
-            simulate(&self.cfg, &design, ControlLaw::AlphaGrid(&grid)).map_err(Refusal::Model)?;
+        let law = ControlLaw::AlphaGrid(&grid);
+        let traj = match powered {
+            Some(g) => simulate_with(&self.cfg, &design, law, PoweredLaw::Grid(g)),
+            None => simulate(&self.cfg, &design, law),
+        }
+        .map_err(Refusal::Model)?;
         if !traj.cost().is_finite() {
             return Err(Refusal::NotBetter);
         }
@@ -130,25 +191,43 @@ impl<'a> Problem<'a> {
         Ok(self.iterate(design, control, traj))
     }
 
+    /// Fly owned variables.
+    pub fn fly_variables(&self, v: OwnedVariables) -> Result<Iterate, Refusal> {
+        self.fly(v.design, v.control, v.powered.as_ref())
+    }
+
     /// Fly a design and an angle of attack per grid node (rad, inside the box).
-    pub fn fly_alpha(&self, design: Design, alpha: &[f64]) -> Result<Iterate, Refusal> {
+    pub fn fly_alpha(
+        &self,
+        design: Design,
+        alpha: &[f64],
+        powered: Option<&PoweredGrid>,
+    ) -> Result<Iterate, Refusal> {
         let control = alpha.iter().map(|&a| self.alpha_map.control(a)).collect();
-        self.fly(design, control)
+        self.fly(design, control, powered)
     }
 
     /// The same point flown again (after the multipliers changed).
     pub fn refly(&self, it: Iterate) -> Iterate {
         let (design, control) = (it.design, it.control.clone());
-        self.fly(design, control).unwrap_or(it)
+        self.fly(design, control, it.traj.powered_grid.as_ref())
+            .unwrap_or(it)
     }
 
     fn iterate(&self, design: Design, control: Vec<f64>, traj: Trajectory) -> Iterate {
-        let psi = traj.psi(&self.cfg.entry);
+        let mut psi = traj.psi(&self.cfg.entry).to_vec();
+        if self.cfg.problem.is_powered() {
+            psi.push(traj.propellant_residual_kg());
+        }
         let cost = traj.cost();
+        let mut objective = cost + self.smoothing.value(traj.control_nodes());
+        if let Some(g) = &traj.powered_grid {
+            objective += self.smoothing.value(&g.direction_rad);
+        }
         Iterate {
             design,
             cost,
-            objective: cost + self.smoothing.value(traj.control_nodes()),
+            objective,
             psi_norm: scaled_norm(&psi, &self.tol),
             psi,
             control,
@@ -165,13 +244,17 @@ impl<'a> Problem<'a> {
         design_from_array(&p)
     }
 
-    /// The gradients of the objective and psi with respect to the variables:
-    /// the backward sweep's plus the regulariser's, in alpha, times
-    /// `d alpha / d u` at each node.
+    /// The gradients of the objective and the constraints with respect to
+    /// the variables: the backward sweep's plus the regularisers', in alpha,
+    /// times `d alpha / d u` at each node.
     pub fn gradients<'w>(&self, it: &Iterate, ws: &'w mut Workspace) -> &'w Gradients {
         let g = gradients_into(&self.cfg, &it.design, &it.traj, ws);
         self.smoothing
             .add_gradient(it.traj.control_nodes(), &mut g.cost_control);
+        if let (Some(p), Some(grid)) = (g.powered.as_mut(), &it.traj.powered_grid) {
+            self.smoothing
+                .add_gradient(&grid.direction_rad, &mut p.direction[0]);
+        }
         if self.alpha_map.holds_nodes() {
             return g;
         }
@@ -193,14 +276,13 @@ impl<'a> Problem<'a> {
         Linearisation::new(&it.traj, grads, &self.free, &self.tol, &it.psi)
     }
 
-    /// The scale of each node variable in which the regulariser's Hessian
-    /// is expressed for the preconditioner: the metric's `sqrt_w` divided by
-    /// `d alpha / d u` (a change `du` moves alpha by `slope du`). The slope
-    /// is floored so that a node on the map's fold decouples instead of
-    /// dividing by zero.
-    pub fn smoothing_scale(&self, lin: &Linearisation, it: &Iterate) -> Vec<f64> {
-        let nd = lin.n_design;
-        (0..lin.n_nodes)
+    /// The scale of each node variable in which the regularisers' Hessians
+    /// are expressed for the preconditioner: the metric's `sqrt_w` divided
+    /// by `d alpha / d u` (a change `du` moves alpha by `slope du`; the
+    /// thrust direction is its own variable). The slope is floored so that
+    /// a node on the map's fold decouples instead of dividing by zero.
+    pub fn node_scales(&self, lin: &Linearisation, it: &Iterate) -> NodeScales {
+        let glide = (0..lin.n_nodes)
             .map(|n| {
                 let slope = it.control.get(n).map_or(1.0, |&u| self.alpha_map.slope(u));
                 let floored = if slope.abs() < SLOPE_FLOOR {
@@ -208,9 +290,36 @@ impl<'a> Problem<'a> {
                 } else {
                     slope
                 };
-                lin.sqrt_w[nd + n] / floored
+                lin.sqrt_w[lin.glide_index(n)] / floored
             })
-            .collect()
+            .collect();
+        NodeScales {
+            glide,
+            direction: lin.sqrt_w[lin.direction_block()].to_vec(),
+        }
+    }
+
+    /// `x` through the inverse of the regularisers' preconditioner, block
+    /// by block (the throttle has no regulariser: identity).
+    pub fn precondition_nodes(&self, lin: &Linearisation, scales: &NodeScales, x: &mut [f64]) {
+        for (block, scale) in [
+            (lin.glide_block(), &scales.glide),
+            (lin.direction_block(), &scales.direction),
+        ] {
+            let held = &lin.held[block.clone()];
+            self.smoothing.precondition(scale, held, &mut x[block]);
+        }
+    }
+
+    /// `x` through the regularisers' metric, block by block.
+    pub fn apply_node_metric(&self, lin: &Linearisation, scales: &NodeScales, x: &mut [f64]) {
+        for (block, scale) in [
+            (lin.glide_block(), &scales.glide),
+            (lin.direction_block(), &scales.direction),
+        ] {
+            let held = &lin.held[block.clone()];
+            self.smoothing.apply_metric(scale, held, &mut x[block]);
+        }
     }
 
     /// A scaled step applied to an iterate, projected into the boxes and flown.
@@ -220,20 +329,31 @@ impl<'a> Problem<'a> {
         lin: &Linearisation,
         step: &[f64],
     ) -> Result<Iterate, Refusal> {
-        let (mut control, design) = lin.apply(step, &cur.control, &cur.design, &self.free);
+        let mut v = lin.apply(step, &cur.variables(), &self.free);
         if self.alpha_map.holds_nodes() {
             let limit = self.cfg.bounds.alpha_max_rad;
-            control.iter_mut().for_each(|a| *a = a.clamp(-limit, limit));
+            v.control
+                .iter_mut()
+                .for_each(|a| *a = a.clamp(-limit, limit));
         }
-        self.fly(self.project(design), control)
+        if let Some(g) = v.powered.as_mut() {
+            g.throttle.iter_mut().for_each(|u| *u = u.clamp(0.0, 1.0));
+        }
+        v.design = self.project(v.design);
+        self.fly_variables(v)
     }
 }
 
 /// Smallest `|d alpha / d u|` the preconditioner divides by.
 const SLOPE_FLOOR: f64 = 1e-3;
 
-pub fn scaled_norm(psi: &[f64; 3], tol: &[f64; 3]) -> f64 {
-    ((psi[0] / tol[0]).powi(2) + (psi[1] / tol[1]).powi(2) + (psi[2] / tol[2]).powi(2)).sqrt()
+/// |psi / tol|.
+pub fn scaled_norm(psi: &[f64], tol: &[f64]) -> f64 {
+    psi.iter()
+        .zip(tol)
+        .map(|(p, t)| (p / t).powi(2))
+        .sum::<f64>()
+        .sqrt()
 }
 
 #[cfg(test)]
@@ -278,7 +398,7 @@ mod tests {
         for &n in &glide[2 * third..2 * third + 20] {
             control[n] = 1.1 * limit * std::f64::consts::FRAC_PI_2;
         }
-        let it = prob.fly(first.design, control).expect("flies");
+        let it = prob.fly(first.design, control, None).expect("flies");
         let mut ws = Workspace::default();
         let g = prob.gradients(&it, &mut ws).clone();
         let mut checked = 0;
@@ -295,8 +415,8 @@ mod tests {
             up[n] += eps;
             let mut down = it.control.clone();
             down[n] -= eps;
-            let a = prob.fly(it.design, up).expect("flies");
-            let b = prob.fly(it.design, down).expect("flies");
+            let a = prob.fly(it.design, up, None).expect("flies");
+            let b = prob.fly(it.design, down, None).expect("flies");
             let fd = (a.objective - b.objective) / (2.0 * eps);
             let scale = g.cost_control.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             assert!(

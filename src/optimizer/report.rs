@@ -14,11 +14,29 @@ use crate::result::{
 use crate::simulator::{Design, SimConfig, SimError};
 
 pub fn design_out(kind: Kind, d: &Design) -> DesignOut {
-    let coupled = kind == Kind::GlideParachute;
+    let (coupled, powered) = (kind.has_parachute(), kind.is_powered());
     DesignOut {
         cone_half_angle_deg: d.cone_half_angle_rad.to_degrees(),
         parachute_diameter_m: coupled.then_some(d.parachute_diameter_m),
         switch_time_s: coupled.then_some(-d.switch_s),
+        ignition_time_s: powered.then_some(-d.ignition_s),
+        max_thrust_n: powered.then_some(d.max_thrust_n),
+        propellant_mass_kg: powered.then_some(d.propellant_mass_kg),
+    }
+}
+
+/// The mass breakdown of a design.
+fn mass_breakdown(cfg: &SimConfig, d: &Design) -> MassBreakdown {
+    let v = cfg.vehicle_of(d);
+    let (coupled, powered) = (cfg.problem.has_parachute(), cfg.problem.is_powered());
+    MassBreakdown {
+        total: v.entry_mass_kg,
+        aeroshell: v.aeroshell_mass_kg,
+        parachute: coupled.then_some(v.parachute_mass_kg),
+        lander_or_payload: v.lander_or_payload_kg,
+        engines: powered.then_some(v.powered.engine_mass_kg),
+        tanks: powered.then_some(v.powered.tank_mass_kg),
+        propellant: powered.then_some(v.powered.propellant_mass_kg),
     }
 }
 
@@ -64,7 +82,19 @@ fn echo(cfg: &SimConfig, settings: &Settings) -> SolverEcho {
     }
 }
 
-/// The design parameters within 1e-3 of their range of a physical limit.
+/// The design parameters within 1e-3 of their range of a physical limit;
+/// for the thrust and the propellant, of a typical range (10 kN, 1000 kg):
+/// their limits are 1e6 N and 1e5 kg apart, and a 1e-3 share of that would
+/// call 100 kg of propellant "on its lower limit".
+const TYPICAL_RANGE: [f64; crate::adjoint::NP] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    1.0e4,
+    1.0e3,
+];
+
 fn active_bounds(cfg: &SimConfig, d: &Design) -> ActiveBounds {
     let p = design_array(d);
     let limits = physical_limits(cfg);
@@ -72,6 +102,7 @@ fn active_bounds(cfg: &SimConfig, d: &Design) -> ActiveBounds {
         .filter(|&j| {
             let (lo, hi) = limits[j];
             let span = hi - lo;
+            let span = span.min(TYPICAL_RANGE[j]);
             p[j] - lo < 1e-3 * span || hi - p[j] < 1e-3 * span
         })
         .map(|j| DESIGN_NAMES[j].to_string())
@@ -133,19 +164,13 @@ pub fn finish(
     gamma: f64,
 ) -> SolveResult {
     let (cfg, t) = (&prob.cfg, &cur.traj);
-    let coupled = cfg.problem == Kind::GlideParachute;
     SolveResult {
         status: stop.status(),
         stop_reason: stop.reason(),
         iterations,
         presolve_iterations: 0,
         design: design_out(cfg.problem, &cur.design),
-        mass_kg: MassBreakdown {
-            total: t.entry_mass_kg,
-            aeroshell: t.aeroshell_mass_kg,
-            parachute: coupled.then_some(t.parachute_mass_kg),
-            lander_or_payload: t.lander_or_payload_kg,
-        },
+        mass_kg: mass_breakdown(cfg, &cur.design),
         cost: cur.cost,
         penalty: t.penalty(),
         gamma,
@@ -153,6 +178,7 @@ pub fn finish(
             x_m: cur.psi[0],
             y_m: cur.psi[1],
             vx_mps: cur.psi[2],
+            propellant_kg: cur.psi.get(3).copied(),
         },
         max_q_pa: t.max_q_pa(&cfg.wind),
         max_heat_rate_w_m2: t.max_path_value(cfg, PathQuantity::HeatRate),
@@ -171,20 +197,14 @@ pub fn finish(
 /// The first trajectory already leaves the model: report it, with the design's masses.
 pub fn model_failure(prob: &Problem, design: &Design, e: &SimError) -> SolveResult {
     let cfg = &prob.cfg;
-    let v = cfg.vehicle(design.cone_half_angle_rad, design.parachute_diameter_m);
-    let coupled = cfg.problem == Kind::GlideParachute;
+    let v = cfg.vehicle_of(design);
     SolveResult {
         status: SolveStatus::OutOfModel,
         stop_reason: format!("the initial guess leaves the model: {e}"),
         iterations: 0,
         presolve_iterations: 0,
         design: design_out(cfg.problem, design),
-        mass_kg: MassBreakdown {
-            total: v.entry_mass_kg,
-            aeroshell: v.aeroshell_mass_kg,
-            parachute: coupled.then_some(v.parachute_mass_kg),
-            lander_or_payload: v.lander_or_payload_kg,
-        },
+        mass_kg: mass_breakdown(cfg, design),
         cost: v.entry_mass_kg,
         penalty: 0.0,
         gamma: f64::NAN,
@@ -192,6 +212,7 @@ pub fn model_failure(prob: &Problem, design: &Design, e: &SimError) -> SolveResu
             x_m: f64::NAN,
             y_m: f64::NAN,
             vx_mps: f64::NAN,
+            propellant_kg: None,
         },
         max_q_pa: f64::NAN,
         max_heat_rate_w_m2: f64::NAN,

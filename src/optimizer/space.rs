@@ -11,22 +11,32 @@
 //! scaling: `v~ = sqrt(W) v`. In those coordinates the least-norm constraint
 //! step and the projected gradient of docs/algorithm.md §4 are plain linear algebra.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{DMatrix, DVector};
 
-use crate::adjoint::Gradients;
-use crate::simulator::{Design, Trajectory};
+use crate::adjoint::{Gradients, NP};
 
-/// Which design parameters are free: indices into `[cone, diameter, switch]`.
+/// Where the ignition time and the full thrust sit in `design_array`.
+const P_IGNITION: usize = 3;
+const P_THRUST: usize = 4;
+use crate::simulator::{Design, PoweredGrid, Trajectory};
+
+/// Which design parameters are free: indices into `design_array`'s
+/// `[cone, diameter, t_s1, t_s2, T_max, P]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FreeDesign {
     pub index: Vec<usize>,
-    /// Scale of each design parameter: rad, m, s.
-    pub sigma: [f64; 3],
+    /// Scale of each design parameter: rad, m, s, s, N, kg.
+    pub sigma: [f64; NP],
     /// Relative metric weight of design changes against pitch changes.
     pub design_weight: f64,
 }
 
 /// One linearisation: metric, gradient and constraint Jacobian in scaled coordinates.
+///
+/// The variables are the free design parameters, the glide's control
+/// nodes, and in the powered problem the throttle nodes then the thrust
+/// direction nodes of the powered grid. The constraints are the entry
+/// state's three psi and, powered, the propellant match (docs/algorithm.md §10).
 #[derive(Debug, Clone)]
 pub struct Linearisation {
     /// sqrt of the metric weight of each variable.
@@ -35,45 +45,103 @@ pub struct Linearisation {
     pub n_design: usize,
     /// Number of control-node variables (after the design ones).
     pub n_nodes: usize,
+    /// Nodes of each powered-phase control (0 without one): throttle
+    /// then direction, after the glide's.
+    pub n_powered: usize,
     /// Cost gradient, scaled: g~ = W^-1/2 g.
     pub g: Vec<f64>,
     /// Constraint Jacobian rows, scaled by the tolerances and W^-1/2.
-    pub a: [Vec<f64>; 3],
-    /// psi over its tolerances.
-    pub psi: [f64; 3],
+    pub a: Vec<Vec<f64>>,
+    /// The constraints over their tolerances.
+    pub psi: Vec<f64>,
     /// A~ A~^T and its inverse.
-    pub m: Matrix3<f64>,
-    pub b: Matrix3<f64>,
+    pub m: DMatrix<f64>,
+    pub b: DMatrix<f64>,
     /// Least-squares multipliers of the scaled constraints: g~ + A~^T nu = P g~.
-    pub nu: Vector3<f64>,
+    pub nu: DVector<f64>,
     /// Variables held fixed (control nodes on their bound): no step moves them.
     pub held: Vec<bool>,
     /// The constraint rows the corrections use, and `(rows rows^T)^-1`: with
     /// every node on the bound dropped, whichever way the cost pulls it, as a
     /// correction pushing one outward would be clipped and fall short.
-    correction_rows: [Vec<f64>; 3],
-    correction_b: Matrix3<f64>,
-    correction_m: Matrix3<f64>,
+    correction_rows: Vec<Vec<f64>>,
+    correction_b: DMatrix<f64>,
+    correction_m: DMatrix<f64>,
 }
 
-/// Scale raw gradients (per pitch node and per design parameter) into the
-/// optimiser's coordinates: `W^-1/2 grad / divisor`. Nodes the gradient does
-/// not reach (a shorter trajectory) count as zero.
+/// One functional's raw gradient, per block of variables.
+#[derive(Debug, Clone, Copy)]
+pub struct GradientRow<'a> {
+    pub control: &'a [f64],
+    pub design: &'a [f64; NP],
+    pub throttle: &'a [f64],
+    pub direction: &'a [f64],
+}
+
+/// The rows of the cost (first) and of every constraint.
+pub fn gradient_rows(grads: &Gradients) -> Vec<GradientRow<'_>> {
+    let empty: &[f64] = &[];
+    let p = grads.powered.as_ref();
+    let powered = |f: usize| {
+        p.map_or((empty, empty), |p| {
+            (p.throttle[f].as_slice(), p.direction[f].as_slice())
+        })
+    };
+    let mut rows = Vec::with_capacity(5);
+    let (throttle, direction) = powered(0);
+    rows.push(GradientRow {
+        control: &grads.cost_control,
+        design: &grads.cost_design,
+        throttle,
+        direction,
+    });
+    for i in 0..3 {
+        let (throttle, direction) = powered(i + 1);
+        rows.push(GradientRow {
+            control: &grads.psi_control[i],
+            design: &grads.psi_design[i],
+            throttle,
+            direction,
+        });
+    }
+    if let Some(p) = p {
+        rows.push(GradientRow {
+            control: &p.propellant_control,
+            design: &p.propellant_design,
+            throttle: &p.throttle[4],
+            direction: &p.direction[4],
+        });
+    }
+    rows
+}
+
+/// Scale a raw gradient row into the optimiser's coordinates:
+/// `W^-1/2 grad / divisor`. Nodes the gradient does not reach (a shorter
+/// trajectory) count as zero.
 fn pack(
+    lin_shape: Shape,
     sqrt_w: &[f64],
-    n_design: usize,
     free: &FreeDesign,
-    nodes: &[f64],
-    design: &[f64; 3],
+    row: &GradientRow,
     divisor: f64,
 ) -> Vec<f64> {
+    let at = |v: &[f64], n: usize| v.get(n).copied().unwrap_or(0.0);
     let mut out = Vec::with_capacity(sqrt_w.len());
-    out.extend(free.index.iter().map(|&j| design[j]));
-    out.extend((0..sqrt_w.len() - n_design).map(|n| nodes.get(n).copied().unwrap_or(0.0)));
+    out.extend(free.index.iter().map(|&j| row.design[j]));
+    out.extend((0..lin_shape.n_nodes).map(|n| at(row.control, n)));
+    out.extend((0..lin_shape.n_powered).map(|n| at(row.throttle, n)));
+    out.extend((0..lin_shape.n_powered).map(|n| at(row.direction, n)));
     for (o, s) in out.iter_mut().zip(sqrt_w) {
         *o /= s * divisor;
     }
     out
+}
+
+/// The sizes of a linearisation's blocks.
+#[derive(Debug, Clone, Copy)]
+struct Shape {
+    n_nodes: usize,
+    n_powered: usize,
 }
 
 /// Quadrature weight of the hat function of node `s_n` over `[a, b]`.
@@ -99,71 +167,119 @@ pub fn glide_interval(traj: &Trajectory) -> (f64, f64) {
     (start, traj.duration_s())
 }
 
+/// The powered interval `[0, s2]` of a trajectory (empty without one).
+pub fn powered_interval(traj: &Trajectory) -> (f64, f64) {
+    (0.0, traj.ignition_node.map_or(0.0, |k| traj.s[k]))
+}
+
+/// The metric weights `sqrt(w_n / T)` of nodes `0..nodes` over `[a, b]`,
+/// floored at half a step: a node that barely touches the interval (the one
+/// past the cutoff, the one before a switch) must not be cheap to move, or
+/// the step piles onto it and the problem turns non-smooth as the end moves.
+fn node_weights(nodes: usize, h: f64, (a, b): (f64, f64)) -> impl Iterator<Item = f64> {
+    let total = (b - a).max(h);
+    (0..nodes).map(move |n| {
+        let w = hat_weight(n as f64 * h, h, a, b);
+        (w.max(0.5 * h) / total).sqrt()
+    })
+}
+
 impl Linearisation {
     pub fn new(
         traj: &Trajectory,
         grads: &Gradients,
         free: &FreeDesign,
-        tol: &[f64; 3],
-        psi: &[f64; 3],
+        tol: &[f64],
+        psi: &[f64],
     ) -> Option<Linearisation> {
         let h = traj.pitch.step_s;
-        let (a0, b0) = glide_interval(traj);
-        let total = (b0 - a0).max(h);
         let nodes = traj.control_nodes().len();
-        let mut sqrt_w = Vec::with_capacity(nodes + 3);
+        let n_powered = traj.powered_grid.as_ref().map_or(0, |g| g.throttle.len());
+        let mut sqrt_w = Vec::with_capacity(nodes + 2 * n_powered + NP);
         for &j in &free.index {
             sqrt_w.push(free.design_weight.sqrt() / free.sigma[j]);
         }
-        for n in 0..nodes {
-            let w = hat_weight(n as f64 * h, h, a0, b0);
-            // Floor at half a step: a node that barely touches the glide (the one
-            // past the cutoff, the one before the switch) must not be cheap to move,
-            // or the step piles onto it and the problem turns non-smooth as S moves.
-            sqrt_w.push((w.max(0.5 * h) / total).sqrt());
+        sqrt_w.extend(node_weights(nodes, h, glide_interval(traj)));
+        for _ in 0..2 {
+            sqrt_w.extend(node_weights(n_powered, h, powered_interval(traj)));
         }
+        let shape = Shape {
+            n_nodes: nodes,
+            n_powered,
+        };
         let n_design = free.index.len();
-        let g = pack(
-            &sqrt_w,
-            n_design,
-            free,
-            &grads.cost_control,
-            &grads.cost_design,
-            1.0,
-        );
-        let a = [0, 1, 2].map(|i| {
-            pack(
-                &sqrt_w,
-                n_design,
-                free,
-                &grads.psi_control[i],
-                &grads.psi_design[i],
-                tol[i],
-            )
-        });
-        let psi = [psi[0] / tol[0], psi[1] / tol[1], psi[2] / tol[2]];
+        let rows = gradient_rows(grads);
+        let g = pack(shape, &sqrt_w, free, &rows[0], 1.0);
+        let a: Vec<Vec<f64>> = (0..psi.len())
+            .map(|i| pack(shape, &sqrt_w, free, &rows[i + 1], tol[i]))
+            .collect();
+        let psi: Vec<f64> = psi.iter().zip(tol).map(|(p, t)| p / t).collect();
+        let nc = psi.len();
         let held = vec![false; sqrt_w.len()];
         let mut lin = Linearisation {
             sqrt_w,
             n_design,
             n_nodes: nodes,
+            n_powered,
             g,
             a,
             psi,
-            m: Matrix3::zeros(),
-            b: Matrix3::zeros(),
-            nu: Vector3::zeros(),
+            m: DMatrix::zeros(nc, nc),
+            b: DMatrix::zeros(nc, nc),
+            nu: DVector::zeros(nc),
             held,
-            correction_rows: [Vec::new(), Vec::new(), Vec::new()],
-            correction_b: Matrix3::zeros(),
-            correction_m: Matrix3::zeros(),
+            correction_rows: Vec::new(),
+            correction_b: DMatrix::zeros(nc, nc),
+            correction_m: DMatrix::zeros(nc, nc),
         };
         if !lin.factor() {
             return None;
         }
         lin.correction_rows = lin.a.clone();
-        (lin.correction_m, lin.correction_b) = (lin.m, lin.b);
+        (lin.correction_m, lin.correction_b) = (lin.m.clone(), lin.b.clone());
         Some(lin)
+    }
+
+    /// How many constraints there are.
+    pub fn constraints(&self) -> usize {
+        self.psi.len()
+    }
+
+    /// The index of the glide's node `n`, of the powered grid's throttle
+    /// and direction node `n`.
+    pub fn glide_index(&self, n: usize) -> usize {
+        self.n_design + n
+    }
+    pub fn throttle_index(&self, n: usize) -> usize {
+        self.n_design + self.n_nodes + n
+    }
+    pub fn direction_index(&self, n: usize) -> usize {
+        self.n_design + self.n_nodes + self.n_powered + n
+    }
+
+    /// The powered phase's variables that shape the descent under the
+    /// parachute (throttle and direction nodes, ignition time, full thrust),
+    /// marked on top of `held`: what the corrections toward the constraints
+    /// leave alone (see `driver`).
+    pub fn with_powered_held(&self, held: &[bool], free: &FreeDesign) -> Vec<bool> {
+        let mut out = held.to_vec();
+        for (k, &j) in free.index.iter().enumerate() {
+            if j == P_IGNITION || j == P_THRUST {
+                out[k] = true;
+            }
+        }
+        let start = self.throttle_index(0);
+        out[start..start + 2 * self.n_powered].fill(true);
+        out
+    }
+
+    /// The glide's node block and the powered direction block.
+    pub fn glide_block(&self) -> std::ops::Range<usize> {
+        self.n_design..self.n_design + self.n_nodes
+    }
+    pub fn direction_block(&self) -> std::ops::Range<usize> {
+        let start = self.direction_index(0);
+        start..start + self.n_powered
     }
 
     /// Keep the corrections off the marked variables (every node on or near
@@ -176,8 +292,8 @@ impl Linearisation {
                 row[k] = 0.0;
             }
         }
-        let m = Matrix3::from_fn(|i, j| dot(&rows[i], &rows[j]));
-        let Some(b) = m.try_inverse() else {
+        let m = gram(&rows);
+        let Some(b) = m.clone().try_inverse() else {
             return false;
         };
         (self.correction_rows, self.correction_m, self.correction_b) = (rows, m, b);
@@ -186,14 +302,13 @@ impl Linearisation {
 
     /// `M = A~ A~^T`, its inverse and the multipliers; false if M is singular.
     fn factor(&mut self) -> bool {
-        let a = &self.a;
-        self.m = Matrix3::from_fn(|i, j| dot(&a[i], &a[j]));
-        let Some(b) = self.m.try_inverse() else {
+        self.m = gram(&self.a);
+        let Some(b) = self.m.clone().try_inverse() else {
             return false;
         };
         self.b = b;
-        let ag = Vector3::from_fn(|i, _| dot(&a[i], &self.g));
-        self.nu = -(b * ag);
+        let ag = DVector::from_iterator(self.a.len(), self.a.iter().map(|r| dot(r, &self.g)));
+        self.nu = -(&self.b * ag);
         true
     }
 
@@ -229,32 +344,35 @@ impl Linearisation {
 
     /// Least-norm step (scaled) that changes psi~ by `-gain * psi~`.
     pub fn constraint_step(&self, gain: f64) -> Vec<f64> {
-        self.correction_for(&self.psi.map(|p| p * gain))
+        let scaled: Vec<f64> = self.psi.iter().map(|p| p * gain).collect();
+        self.correction_for(&scaled)
     }
 
     /// Least-norm step (scaled) that changes psi~ by `-psi_scaled`.
-    pub fn correction_for(&self, psi_scaled: &[f64; 3]) -> Vec<f64> {
-        let mu = self.correction_b * Vector3::new(-psi_scaled[0], -psi_scaled[1], -psi_scaled[2]);
+    pub fn correction_for(&self, psi_scaled: &[f64]) -> Vec<f64> {
+        let rhs = DVector::from_iterator(psi_scaled.len(), psi_scaled.iter().map(|p| -p));
+        let mu = &self.correction_b * rhs;
         let mut out = vec![0.0; self.len()];
-        for i in 0..3 {
-            axpy(&mut out, mu[i], &self.correction_rows[i]);
+        for (i, row) in self.correction_rows.iter().enumerate() {
+            axpy(&mut out, mu[i], row);
         }
         out
     }
 
-    /// Levenberg-Marquardt step: `A~^T (M + mu tr(M)/3 I)^-1 (-gain psi~)`;
-    /// for large `mu` it turns into steepest descent of |psi~|^2.
+    /// Levenberg-Marquardt step: `A~^T (M + mu tr(M)/k I)^-1 (-gain psi~)`
+    /// (k constraints); for large `mu` it turns into steepest descent of |psi~|^2.
     pub fn damped_constraint_step(&self, gain: f64, mu: f64) -> Vec<f64> {
-        let mut m = self.correction_m;
-        let shift = mu * m.trace() / 3.0;
-        for i in 0..3 {
+        let nc = self.constraints();
+        let mut m = self.correction_m.clone();
+        let shift = mu * m.trace() / nc as f64;
+        for i in 0..nc {
             m[(i, i)] += shift;
         }
-        let rhs = Vector3::new(-self.psi[0], -self.psi[1], -self.psi[2]) * gain;
-        let coef = m.try_inverse().map_or(Vector3::zeros(), |inv| inv * rhs);
+        let rhs = DVector::from_iterator(nc, self.psi.iter().map(|p| -p * gain));
+        let coef = m.try_inverse().map_or(DVector::zeros(nc), |inv| inv * rhs);
         let mut out = vec![0.0; self.len()];
-        for i in 0..3 {
-            axpy(&mut out, coef[i], &self.correction_rows[i]);
+        for (i, row) in self.correction_rows.iter().enumerate() {
+            axpy(&mut out, coef[i], row);
         }
         out
     }
@@ -265,10 +383,10 @@ impl Linearisation {
         for (vi, _) in v.iter_mut().zip(&self.held).filter(|(_, h)| **h) {
             *vi = 0.0;
         }
-        let r = Vector3::new(dot(&self.a[0], v), dot(&self.a[1], v), dot(&self.a[2], v));
-        let mu = self.b * r;
-        for i in 0..3 {
-            axpy(v, -mu[i], &self.a[i]);
+        let r = DVector::from_iterator(self.a.len(), self.a.iter().map(|row| dot(row, v)));
+        let mu = &self.b * r;
+        for (i, row) in self.a.iter().enumerate() {
+            axpy(v, -mu[i], row);
         }
     }
 
@@ -284,8 +402,8 @@ impl Linearisation {
     pub fn lagrangian_gradient_with(&self, other: &Linearisation) -> Vec<f64> {
         let mut out = self.g.clone();
         out.resize(self.len().max(other.len()), 0.0);
-        for i in 0..3 {
-            for (o, a) in out.iter_mut().zip(&self.a[i]) {
+        for (i, row) in self.a.iter().enumerate() {
+            for (o, a) in out.iter_mut().zip(row) {
                 *o += other.nu[i] * a;
             }
         }
@@ -299,49 +417,57 @@ impl Linearisation {
         &self,
         grads: &Gradients,
         free: &FreeDesign,
-        tol: &[f64; 3],
+        tol: &[f64],
     ) -> Vec<f64> {
-        let sw = &self.sqrt_w;
-        let nd = self.n_design;
-        let mut out = pack(sw, nd, free, &grads.cost_control, &grads.cost_design, 1.0);
-        for i in 0..3 {
-            let row = pack(
-                sw,
-                nd,
-                free,
-                &grads.psi_control[i],
-                &grads.psi_design[i],
-                tol[i],
-            );
+        let (sw, shape) = (&self.sqrt_w, self.shape());
+        let rows = gradient_rows(grads);
+        let mut out = pack(shape, sw, free, &rows[0], 1.0);
+        for i in 0..self.constraints() {
+            let row = pack(shape, sw, free, &rows[i + 1], tol[i]);
             axpy(&mut out, self.nu[i], &row);
         }
         out
     }
 
-    /// Apply a scaled step: new control nodes and design.
-    pub fn apply(
-        &self,
-        step: &[f64],
-        nodes: &[f64],
-        design: &Design,
-        free: &FreeDesign,
-    ) -> (Vec<f64>, Design) {
+    fn shape(&self) -> Shape {
+        Shape {
+            n_nodes: self.n_nodes,
+            n_powered: self.n_powered,
+        }
+    }
+
+    /// Apply a scaled step: new control nodes, powered grid and design.
+    pub fn apply(&self, step: &[f64], at: &Variables, free: &FreeDesign) -> OwnedVariables {
+        let nodes = at.control;
         let mut new_nodes = nodes.to_vec();
         new_nodes.resize(self.n_nodes.max(nodes.len()), *nodes.last().unwrap_or(&0.0));
-        let off = self.n_design;
         for n in 0..self.n_nodes {
-            new_nodes[n] += step[off + n] / self.sqrt_w[off + n];
+            let j = self.glide_index(n);
+            new_nodes[n] += step[j] / self.sqrt_w[j];
         }
-        let mut p = design_array(design);
+        let powered = at.powered.map(|g| {
+            let mut g = g.extended_to(self.n_powered);
+            for n in 0..self.n_powered {
+                let (t, d) = (self.throttle_index(n), self.direction_index(n));
+                g.throttle[n] += step[t] / self.sqrt_w[t];
+                g.direction_rad[n] += step[d] / self.sqrt_w[d];
+            }
+            g
+        });
+        let mut p = design_array(at.design);
         for (k, &j) in free.index.iter().enumerate() {
             p[j] += step[k] / self.sqrt_w[k];
         }
-        (new_nodes, design_from_array(&p))
+        OwnedVariables {
+            control: new_nodes,
+            powered,
+            design: design_from_array(&p),
+        }
     }
 
-    /// The design part of a scaled step, unscaled: `[d cone, d diameter, d t_s1]`.
-    pub fn design_change(&self, step: &[f64], free: &FreeDesign) -> [f64; 3] {
-        let mut d = [0.0; 3];
+    /// The design part of a scaled step, unscaled, in `design_array` order.
+    pub fn design_change(&self, step: &[f64], free: &FreeDesign) -> [f64; NP] {
+        let mut d = [0.0; NP];
         for (k, &j) in free.index.iter().enumerate() {
             d[j] = step[k] / self.sqrt_w[k];
         }
@@ -349,16 +475,49 @@ impl Linearisation {
     }
 }
 
-/// `[cone (rad), diameter (m), t_s1 (s)]`.
-pub fn design_array(d: &Design) -> [f64; 3] {
-    [d.cone_half_angle_rad, d.parachute_diameter_m, -d.switch_s]
+/// `rows rows^T`.
+fn gram(rows: &[Vec<f64>]) -> DMatrix<f64> {
+    let k = rows.len();
+    DMatrix::from_fn(k, k, |i, j| dot(&rows[i], &rows[j]))
 }
 
-pub fn design_from_array(p: &[f64; 3]) -> Design {
+/// The optimiser's variables at a point, borrowed: glide control nodes,
+/// the powered grid (powered problem) and the design.
+#[derive(Debug, Clone, Copy)]
+pub struct Variables<'a> {
+    pub control: &'a [f64],
+    pub powered: Option<&'a PoweredGrid>,
+    pub design: &'a Design,
+}
+
+/// [`Variables`], owned: what a step produces.
+#[derive(Debug, Clone)]
+pub struct OwnedVariables {
+    pub control: Vec<f64>,
+    pub powered: Option<PoweredGrid>,
+    pub design: Design,
+}
+
+/// `[cone (rad), diameter (m), t_s1 (s), t_s2 (s), T_max (N), P (kg)]`.
+pub fn design_array(d: &Design) -> [f64; NP] {
+    [
+        d.cone_half_angle_rad,
+        d.parachute_diameter_m,
+        -d.switch_s,
+        -d.ignition_s,
+        d.max_thrust_n,
+        d.propellant_mass_kg,
+    ]
+}
+
+pub fn design_from_array(p: &[f64; NP]) -> Design {
     Design {
         cone_half_angle_rad: p[0],
         parachute_diameter_m: p[1],
         switch_s: -p[2],
+        ignition_s: -p[3],
+        max_thrust_n: p[4],
+        propellant_mass_kg: p[5],
     }
 }
 

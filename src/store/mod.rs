@@ -492,6 +492,7 @@ mod tests {
                 cone_half_angle_deg: 20.0,
                 parachute_diameter_m: Some(17.0),
                 switch_time_s: Some(-17.7),
+                ..Default::default()
             },
             max_q_pa: f64::INFINITY,
             ..ProgressEvent::sample(i)

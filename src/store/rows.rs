@@ -94,7 +94,8 @@ impl TryFrom<JobRow> for JobRecord {
 /// The columns every iteration read selects.
 pub(crate) const ITERATION_COLUMNS: &str =
     "iteration, cost, mass_kg, penalty, psi_norm, gamma, step_scale,
-     cone_half_angle_deg, parachute_diameter_m, switch_time_s, max_q_pa, phase";
+     cone_half_angle_deg, parachute_diameter_m, switch_time_s, max_q_pa, phase,
+     ignition_time_s, max_thrust_n, propellant_mass_kg";
 
 #[derive(sqlx::FromRow)]
 pub(crate) struct IterationRow {
@@ -110,6 +111,9 @@ pub(crate) struct IterationRow {
     switch_time_s: Option<f64>,
     max_q_pa: Option<f64>,
     phase: SolvePhase,
+    ignition_time_s: Option<f64>,
+    max_thrust_n: Option<f64>,
+    propellant_mass_kg: Option<f64>,
 }
 
 fn nan_if_null(v: Option<f64>) -> f64 {
@@ -130,6 +134,9 @@ impl From<IterationRow> for ProgressEvent {
                 cone_half_angle_deg: nan_if_null(r.cone_half_angle_deg),
                 parachute_diameter_m: r.parachute_diameter_m,
                 switch_time_s: r.switch_time_s,
+                ignition_time_s: r.ignition_time_s,
+                max_thrust_n: r.max_thrust_n,
+                propellant_mass_kg: r.propellant_mass_kg,
             },
             max_q_pa: nan_if_null(r.max_q_pa),
             phase: r.phase,

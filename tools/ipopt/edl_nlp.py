@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Direct-collocation NLP of both edlopt problems, glide and glide + parachute (CasADi + IPOPT).
+"""Direct-collocation NLP of the edlopt problems glide, glide + parachute and glide + parachute +
+powered landing (CasADi + IPOPT).
 
 One solve per call, from one start built from the case's own design guess. The
 model functions of the glide phase are those of glide_nlp.py (MODEL.md §2–§8);
@@ -16,9 +17,20 @@ this file adds the parachute phase (MODEL.md §3 temperature, §5 parachute mass
                the parachute phase when q_max_parachute_pa is set), no penalty;
                'penalty':    KQ * hinge(Q - Qmax)^2 integrated, as src/dynamics.rs.
 
+Problem glide_parachute_powered adds, before the parachute phase in s:
+
+    powered    s in [0, s2]   (s2 = -t_s2, ignition: parachute cut, engine lit), states x, y, vx,
+               vy, m; controls throttle u in [0, 1] and thrust direction phi (from the local
+               horizontal, up +), T = u T_max; lander drag only; dm/dt = -T / (Isp g_E)
+    parachute  s in [s2, s1], mass m_p = m_l + m_e + m_t + P + m_o (the glide flies m_p + m_a)
+    masses     engines m_e = T_max / (T/W g_E), tanks m_t = f_t P, m(0) = m_l + m_e + m_t,
+               propellant match m(s2) - m(0) - P = 0; design adds T_max and P
+    cost       m_v + the glide's alpha-rate regulariser + the same weight on (d phi/dt)^2
+
 Each phase: Hermite–Simpson (separated), N uniform intervals of its scaled duration,
 alpha piecewise linear between glide nodes (the Rust simulator's reading of
-`control.alpha_deg`). Design and durations are carried as per-interval copies tied
+`control.alpha_deg`; u and phi likewise between powered nodes, `control.throttle` and
+`control.thrust_direction_deg` in the answer). Design and durations are carried as per-interval copies tied
 by equalities (keeps the KKT matrix banded; see README.md).
 
 Command line: python edl_nlp.py CASE.json [--out RESULT.json] [--check] ...
@@ -81,6 +93,15 @@ DEFAULT_Q_ROUNDING_PA = 1.0  # penalty form: C2 rounding as src/dynamics.rs Q_BO
 DEFAULT_STEP = {"glide": 0.1, "glide_parachute": 0.025}  # src/simulator.rs default steps
 T_SCALE = 100.0  # phase durations (s)
 PARA_T_SCALE = 10.0
+# Powered phase (problem glide_parachute_powered)
+G_EARTH = 9.80665  # m/s^2: Isp and engine thrust-to-weight reference
+POW_T_SCALE = 10.0  # powered-phase duration (s)
+M_SCALE = 1.0e3  # the powered phase's mass state (kg)
+TMAX_SCALE, PROP_SCALE = 1.0e4, 1.0e2  # design T_max (N), P (kg)
+TMAX_RANGE_N, PROP_RANGE_KG = (100.0, 1.0e6), (0.0, 1.0e5)
+MIN_PHASE_S = 1.0  # s2 >= 1 s and s1 - s2 >= 1 s (t_s1 < t_s2 < 0)
+START_THROTTLE = 0.6
+START_DEPLOY_MACH = 1.4  # powered start: deployment Mach number when D0 must be bisected
 
 
 class Case:
@@ -90,9 +111,10 @@ class Case:
         self.raw = raw
         self.name = raw.get("name", name)
         self.problem = raw.get("problem", "glide")
-        if self.problem not in ("glide", "glide_parachute"):
+        if self.problem not in ("glide", "glide_parachute", "glide_parachute_powered"):
             raise SystemExit(f"unknown problem {self.problem!r}")
-        self.coupled = self.problem == "glide_parachute"
+        self.coupled = self.problem in ("glide_parachute", "glide_parachute_powered")
+        self.powered = self.problem == "glide_parachute_powered"
 
         def st(d):
             return np.array([d["x_m"], d["y_m"], d["vx_mps"], d["vy_mps"]], dtype=float)
@@ -107,6 +129,13 @@ class Case:
         self.delta_guess_deg = des.get("cone_half_angle_deg", 23.0)
         self.d0_guess_m = des.get("parachute_diameter_m", 17.0)
         self.ts1_guess_s = des.get("switch_time_s", -17.7)
+        # powered terminal phase (problem glide_parachute_powered)
+        self.ts2_guess_s = des.get("ignition_time_s", -15.0)
+        self.tmax_guess_n = des.get("max_thrust_n", 15000.0)
+        self.prop_guess_kg = des.get("propellant_mass_kg")  # None: the start's burned mass
+        self.isp_s = veh.get("engine_isp_s", 225.0)
+        self.engine_tw = veh.get("engine_thrust_to_weight", 40.0)
+        self.tank_fraction = veh.get("tank_mass_fraction", 0.10)
         self.fixed = des.get("fixed", [])
         self.wind_profile = wind.get("profile", "none")
         sign = 1.0 if wind.get("direction", "head") == "tail" else -1.0
@@ -162,8 +191,11 @@ def line_length_correction(x):
     return ca.if_else(x >= 4.95, 1.08168, horner(x, [0.54707, 0.41093, -0.10055, 0.00795]))
 
 
-def vehicle(case: Case, delta, d0):
-    """Areas and masses (MODEL.md §5; src/model/vehicle.rs). Glide problem: m_v = m_a + payload."""
+def vehicle(case: Case, delta, d0, tmax=None, prop=None):
+    """Areas and masses (MODEL.md §5; src/model/vehicle.rs). Glide problem: m_v = m_a + payload.
+    Powered problem (tmax = T_max N, prop = loaded propellant P kg): engines
+    m_e = T_max / (T/W * g_E), tanks m_t = f_t P, touchdown mass m_l + m_e + m_t, parachute-phase
+    mass m_l + m_e + m_t + P + m_o, entry mass that + m_a."""
     d_a = (24.0 * case.volume_m3 * ca.tan(delta) / math.pi) ** (1.0 / 3.0)
     a_po = math.pi * d_a**2 / 4.0
     m_a = case.areal_mass_kg_m2 * a_po * (1.0 + 1.0 / ca.sin(delta))
@@ -181,6 +213,12 @@ def vehicle(case: Case, delta, d0):
     m_o = PARACHUTE_SYSTEM_FACTOR * (m_c + m_le)
     v.update(m_o=m_o, m_descent=case.lander_mass_kg + m_o, m_entry=case.lander_mass_kg + m_o + m_a,
              lander_drag_area=LANDER_CD * a_l, chute_area_kcd=line_length_correction(l_e / d0) * a_p)
+    if case.powered:
+        m_e = tmax / (case.engine_tw * G_EARTH)
+        m_t = case.tank_fraction * prop
+        m_td = case.lander_mass_kg + m_e + m_t
+        v.update(m_engines=m_e, m_tanks=m_t, m_touchdown=m_td, m_descent=m_td + prop + m_o,
+                 m_entry=m_td + prop + m_o + m_a)
     return v
 
 
@@ -212,6 +250,18 @@ def parachute_rates(case, x, veh, branch: int | None = None):
     return f, q, mach
 
 
+def powered_rates(case, x, u, phi, tmax, veh):
+    """f (5 states: x, y, vx, vy, m) and Q of the powered phase: the lander's drag alone (the
+    parachute phase's lander term), thrust T = u T_max along (cos phi, sin phi), dm/dt = -T/(Isp g_E)."""
+    vxl, v, q = air(case, x)
+    drag = q * veh["lander_drag_area"]
+    thrust = u * tmax
+    m = x[4]
+    f = ca.vertcat(x[2], x[3], (-drag * vxl / v + thrust * ca.cos(phi)) / m,
+                   (-drag * x[3] / v + thrust * ca.sin(phi)) / m - G0, -thrust / (case.isp_s * G_EARTH))
+    return f, q
+
+
 def omega(case, x):
     e = case.entry
     return (x[2] ** 2 + x[3] ** 2 + 2.0 * G0 * x[1]) - (e[2] ** 2 + e[3] ** 2 + 2.0 * G0 * e[1])
@@ -234,14 +284,17 @@ def parachute_nodes_s(nlp, durations) -> np.ndarray:
 
 def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_form: str = "constraint",
           rate_weight: float = DEFAULT_RATE_WEIGHT, rate_max_deg_s: float | None = None,
-          objective: str = "mass", ipopt_options: dict | None = None) -> Nlp:
+          objective: str = "mass", ipopt_options: dict | None = None, n_powered: int = 0) -> Nlp:
     """The NLP. q_form 'constraint' | 'penalty'. objective 'mass' | 'minmaxq' (minimise the
-    glide's peak Q, the entry constraints and boxes kept: the floor of an unreachable bound)."""
+    glide's peak Q, the entry constraints and boxes kept: the floor of an unreachable bound).
+    n_powered: intervals of the powered phase (problem glide_parachute_powered only)."""
     t0 = time.perf_counter()
     sym = ca.SX.sym
     coupled = case.coupled
+    powered = case.powered
+    npow = n_powered if powered else 0
     # The parachute phase as sub-phases, one per branch of the drag fit it crosses, in
-    # order from landing: [(branch, intervals), ...]. Each sub-phase uses its branch's
+    # order from landing (or ignition): [(branch, intervals), ...]. Each sub-phase uses its branch's
     # polynomial (no if_else: smooth, so Hermite-Simpson keeps its order) and bounds the
     # Mach number to the branch's range; a node shared by two sub-phases is thereby at the
     # join. This assumes the Mach number is monotone in the phase (true when it decelerates).
@@ -250,27 +303,49 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
     width = [1.0 / subs[j][1] for j in sub_of]
     npar = len(sub_of)
     scale = ca.DM(X_SCALE)
+    scale5 = ca.DM(list(X_SCALE) + [M_SCALE])
     minmax = objective == "minmaxq"
     # Per-interval copies: [delta (rad), D0 (m) / 10, duration / scale, qbar / 100 Pa]
-    P = [sym(f"P_{k}", 4) for k in range(npar + n_glide)]
-    Xp = [sym(f"Xp_{k}", 4) for k in range(npar)]  # parachute nodes 0..Np-1 (0 = landing)
+    # (+ [T_max / 1e4 N, P / 100 kg] in the powered problem)
+    ncopy = 6 if powered else 4
+    P = [sym(f"P_{k}", ncopy) for k in range(npow + npar + n_glide)]
+    # powered phase: nodes 0..npow-1 (0 = touchdown; 5 states), midpoints, controls [u, phi] at
+    # nodes 0..npow; node npow is (Xp_0, Mend): the ignition state shared with the parachute phase
+    Xw = [sym(f"Xw_{k}", 5) for k in range(npow)]
+    Xwm = [sym(f"Xwm_{k}", 5) for k in range(npow)]
+    Uw = [sym(f"Uw_{k}", 2) for k in range(npow + 1)] if powered else []
+    Mend = sym("Mend") if powered else None
+    Xp = [sym(f"Xp_{k}", 4) for k in range(npar)]  # parachute nodes 0..Np-1 (0 = landing / ignition)
     Xpm = [sym(f"Xpm_{k}", 4) for k in range(npar)]
     Xg = [sym(f"Xg_{k}", 4) for k in range(n_glide + 1)]  # glide nodes; Xg_0 = switch (or landing)
     Xgm = [sym(f"Xgm_{k}", 4) for k in range(n_glide)]
     U = [sym(f"U_{k}") for k in range(n_glide + 1)]
 
     def design(p):
+        if powered:
+            return p[0], p[1] * 10.0, p[4] * TMAX_SCALE, p[5] * PROP_SCALE
         return p[0], p[1] * 10.0
 
     xs, asym, ds, d0s = sym("x", 4), sym("a"), sym("d"), sym("d0")
-    veh_s = vehicle(case, ds, d0s)
+    dsyms = [ds, d0s]
+    if powered:
+        tms, prs = sym("tmax"), sym("prop")
+        dsyms += [tms, prs]
+        veh_s = vehicle(case, ds, d0s, tms, prs)
+    else:
+        veh_s = vehicle(case, ds, d0s)
     fg, qg = glide_rates(case, xs, asym, ds, veh_s)
-    Fg = ca.Function("fg", [xs, asym, ds, d0s], [-fg, qg])
+    Fg = ca.Function("fg", [xs, asym] + dsyms, [-fg, qg])
     if coupled:
         Fps = []
         for b, _ in subs:
             fp, qp, mp = parachute_rates(case, xs, veh_s, b)
-            Fps.append(ca.Function(f"fp{b}", [xs, ds, d0s], [-fp, qp, mp]))
+            Fps.append(ca.Function(f"fp{b}", [xs] + dsyms, [-fp, qp, mp]))
+    if powered:
+        x5, us, phs = sym("x5", 5), sym("u"), sym("phi")
+        fw, qw = powered_rates(case, x5, us, phs, tms, veh_s)
+        Fw = ca.Function("fw", [x5, us, phs] + dsyms, [-fw, qw])
+        Mtd = ca.Function("mtd", dsyms, [veh_s["m_touchdown"]])
 
     g, lbg, ubg = [], [], []
 
@@ -283,7 +358,7 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
     penalty, smooth = 0.0, 0.0
     rate_rows = []
     qmax, qmaxp = case.q_max_pa, case.q_max_parachute_pa
-    q_glide, q_para, mach_para = [], [], []
+    q_glide, q_para, mach_para, q_pow = [], [], [], []
 
     def q_bound(q, bound, weight, h_weight, p):
         """Constraint or penalty term for one point; returns the penalty contribution."""
@@ -306,20 +381,51 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
     free.append(2)  # the glide duration is always free
     if minmax:
         free.append(3)
+    if powered:
+        free += [i for i, f in ((4, "max_thrust_n"), (5, "propellant_mass_kg")) if f not in case.fixed]
     k_all = 0  # index into P
-    # ---- parachute phase: s in [0, s1] ----
+    # ---- powered phase: s in [0, s2] ----
+    for k in range(npow):
+        p = P[k_all]
+        dv = design(p)
+        h = p[2] * POW_T_SCALE / npow
+        xa = Xw[k] * scale5
+        xb = (Xw[k + 1] if k + 1 < npow else ca.vertcat(Xp[0], Mend)) * scale5
+        xm = Xwm[k] * scale5
+        um = 0.5 * (Uw[k] + Uw[k + 1])  # u, phi piecewise linear between nodes
+        fa, qa = Fw(xa, Uw[k][0], Uw[k][1], *dv)
+        fb, qb = Fw(xb, Uw[k + 1][0], Uw[k + 1][1], *dv)
+        fm, qm = Fw(xm, um[0], um[1], *dv)
+        add((xm - (0.5 * (xa + xb) + h / 8.0 * (fa - fb))) / scale5, 0.0, 0.0)
+        add((xb - xa - h / 6.0 * (fa + 4.0 * fm + fb)) / scale5, 0.0, 0.0)
+        q_pow += ([qa] if k == 0 else []) + [qm, qb]
+        if k == 0:  # touchdown mass m(0) = m_l + m_e + m_t
+            add((xa[4] - Mtd(*dv)) / M_SCALE, 0.0, 0.0)
+        if k + 1 == npow:  # propellant match m(s2) - m(0) - P = 0 (with m(0) = m_l + m_e + m_t)
+            add((xb[4] - Mtd(*dv) - dv[3]) / M_SCALE, 0.0, 0.0)
+        add(omega(case, xb) / 1e5, -np.inf, 0.0)
+        smooth += rate_weight * (Uw[k + 1][1] - Uw[k][1]) ** 2 / h  # w * integral (d phi/dt)^2 dt
+        nxt = P[k_all + 1]
+        add(ca.vertcat(*[nxt[i] - p[i] for i in free if i != 2]), 0.0, 0.0)
+        if k + 1 < npow:
+            add(nxt[2] - p[2], 0.0, 0.0)
+        k_all += 1
+    if powered:  # s1 - s2 >= MIN_PHASE_S: the parachute sub-phase durations' sum
+        add(ca.vertcat(sum(P[npow + sub_of.index(j)][2] for j in range(len(subs))) * PARA_T_SCALE),
+            MIN_PHASE_S, np.inf)
+    # ---- parachute phase: s in [s2, s1] (s2 = 0 without a powered phase) ----
     for k in range(npar):
         p = P[k_all]
-        d, d0 = design(p)
+        dv = design(p)
         h = p[2] * PARA_T_SCALE * width[k]
         Fp = Fps[sub_of[k]]
         mlo, mhi = MACH_BRANCH_RANGE[subs[sub_of[k]][0]]
         xa = Xp[k] * scale
         xb = (Xp[k + 1] if k + 1 < npar else Xg[0]) * scale
         xm = Xpm[k] * scale
-        fa, qa, ma = Fp(xa, d, d0)
-        fb, qb, mb = Fp(xb, d, d0)
-        fm, qm, mm = Fp(xm, d, d0)
+        fa, qa, ma = Fp(xa, *dv)
+        fb, qb, mb = Fp(xb, *dv)
+        fm, qm, mm = Fp(xm, *dv)
         add((xm - (0.5 * (xa + xb) + h / 8.0 * (fa - fb))) / scale, 0.0, 0.0)
         add((xb - xa - h / 6.0 * (fa + 4.0 * fm + fb)) / scale, 0.0, 0.0)
         # the first node of each sub-phase too: a node shared by two sub-phases is at the join
@@ -342,13 +448,13 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
     # ---- glide phase: s in [s1, S] ----
     for k in range(n_glide):
         p = P[k_all]
-        d, d0 = design(p)
+        dv = design(p)
         h = p[2] * T_SCALE / n_glide
         xa, xb, xm = Xg[k] * scale, Xg[k + 1] * scale, Xgm[k] * scale
         um = 0.5 * (U[k] + U[k + 1])
-        fa, qa = Fg(xa, U[k], d, d0)
-        fb, qb = Fg(xb, U[k + 1], d, d0)
-        fm, qm = Fg(xm, um, d, d0)
+        fa, qa = Fg(xa, U[k], *dv)
+        fb, qb = Fg(xb, U[k + 1], *dv)
+        fm, qm = Fg(xm, um, *dv)
         add((xm - (0.5 * (xa + xb) + h / 8.0 * (fa - fb))) / scale, 0.0, 0.0)
         add((xb - xa - h / 6.0 * (fa + 4.0 * fm + fb)) / scale, 0.0, 0.0)
         q_glide += ([qa] if k == 0 else []) + [qm, qb]
@@ -372,8 +478,8 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
     add(ca.vertcat(xN[0] - e[0], xN[1] - e[1], xN[2] - e[2]) / X_SCALE[:3], 0.0, 0.0)
     add(omega(case, xN) / 1e5, 0.0, 0.0)
 
-    d_0, d0_0 = design(P[0])
-    mass = vehicle(case, d_0, d0_0)["m_entry"]
+    veh0 = vehicle(case, *design(P[0]))
+    mass = veh0["m_entry"]
     J = (P[0][3] * 100.0 if minmax else mass + penalty) + smooth
 
     # ---- variables and bounds ----
@@ -398,15 +504,42 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
     qlims = ([0.0], [100.0]) if minmax else ([0.0], [0.0])
     if coupled and "switch_time_s" in case.fixed:
         raise SystemExit("a fixed switch time is not modelled here")
+    if powered and "ignition_time_s" in case.fixed:
+        raise SystemExit("a fixed ignition time is not modelled here")
+    plims = ([], [])  # powered: T_max, P
+    if powered:
+        for f, (lo, hi), sc, guess in (("max_thrust_n", TMAX_RANGE_N, TMAX_SCALE, case.tmax_guess_n),
+                                       ("propellant_mass_kg", PROP_RANGE_KG, PROP_SCALE, case.prop_guess_kg)):
+            if f in case.fixed:
+                if guess is None:
+                    raise SystemExit(f"design.{f} is fixed but not given")
+                lo = hi = guess
+            plims[0].append(lo / sc)
+            plims[1].append(hi / sc)
     s1lims = ([0.01 / PARA_T_SCALE], [MAX_DURATION_S / PARA_T_SCALE])  # each sub-phase's duration
     amax = case.alpha_max_rad
+    if powered:
+        x5lo, x5hi = xlo + [1.0 / M_SCALE], xhi + [np.inf]
+        land5 = (land + [-np.inf], land + [np.inf])  # touchdown: x, y, vx, vy fixed, mass by constraint
+        s2lims = ([MIN_PHASE_S / POW_T_SCALE], [MAX_DURATION_S / POW_T_SCALE])
+        ulims = ([0.0, -2.0 * math.pi], [1.0, 2.0 * math.pi])  # throttle box; phi (rad) wide
+        for k in range(npow):
+            var(P[k], dlims[0] + d0lims[0] + s2lims[0] + qlims[0] + plims[0],
+                dlims[1] + d0lims[1] + s2lims[1] + qlims[1] + plims[1])
+            var(Xw[k], land5[0] if k == 0 else x5lo, land5[1] if k == 0 else x5hi)
+            var(Uw[k], ulims[0], ulims[1])
+            var(Xwm[k], x5lo, x5hi)
+        var(Mend, [1.0 / M_SCALE], [np.inf])
+        var(Uw[npow], ulims[0], ulims[1])
     for k in range(npar):
-        var(P[k], dlims[0] + d0lims[0] + s1lims[0] + qlims[0], dlims[1] + d0lims[1] + s1lims[1] + qlims[1])
-        var(Xp[k], land if k == 0 else xlo, land if k == 0 else xhi)
+        var(P[npow + k], dlims[0] + d0lims[0] + s1lims[0] + qlims[0] + plims[0],
+            dlims[1] + d0lims[1] + s1lims[1] + qlims[1] + plims[1])
+        fixed0 = k == 0 and not powered
+        var(Xp[k], land if fixed0 else xlo, land if fixed0 else xhi)
         var(Xpm[k], xlo, xhi)
     for k in range(n_glide):
-        var(P[npar + k], dlims[0] + d0lims[0] + [1.0 / T_SCALE] + qlims[0],
-            dlims[1] + d0lims[1] + [MAX_DURATION_S / T_SCALE] + qlims[1])
+        var(P[npow + npar + k], dlims[0] + d0lims[0] + [1.0 / T_SCALE] + qlims[0] + plims[0],
+            dlims[1] + d0lims[1] + [MAX_DURATION_S / T_SCALE] + qlims[1] + plims[1])
         var(Xg[k], land if (k == 0 and not coupled) else xlo, land if (k == 0 and not coupled) else xhi)
         var(U[k], [-amax], [amax])
         var(Xgm[k], xlo, xhi)
@@ -421,17 +554,26 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
     t_ns = time.perf_counter()
     nlp.solver = ca.nlpsol("edl", "ipopt", {"x": wv, "f": J, "g": ca.vertcat(*g)}, opts)
     nlp.nlpsol_setup_s = time.perf_counter() - t_ns
-    nlp.case, nlp.n_glide, nlp.n_para = case, n_glide, npar
+    nlp.case, nlp.n_glide, nlp.n_para, nlp.n_pow = case, n_glide, npar, npow
     nlp.subs, nlp.sub_of, nlp.width = subs, sub_of, width
     nlp.rate_rows, nlp.rate_max_deg_s = np.array(rate_rows, int), rate_max_deg_s
     nlp.lbx, nlp.ubx = np.array(lbx, float), np.array(ubx, float)
     nlp.lbg, nlp.ubg = np.array(lbg, float), np.array(ubg, float)
     nlp.w = wv
-    nlp.syms = dict(P=P, Xp=Xp, Xpm=Xpm, Xg=Xg, Xgm=Xgm, U=U)
+    nlp.syms = dict(P=P, Xp=Xp, Xpm=Xpm, Xg=Xg, Xgm=Xgm, U=U, Xw=Xw, Xwm=Xwm, Uw=Uw, Mend=Mend)
     nlp.xp = ca.horzcat(*(Xp + [Xg[0]])) * ca.repmat(scale, 1, npar + 1) if coupled else ca.DM.zeros(4, 0)
     outs = [mass, penalty, smooth, ca.vertcat(*q_glide), ca.vertcat(*q_para) if q_para else ca.DM.zeros(0),
             ca.vertcat(*mach_para) if mach_para else ca.DM.zeros(0)]
     nlp.report = ca.Function("report", [wv], outs)
+    if powered:
+        xw_all = ca.horzcat(*[x * scale5 for x in Xw], ca.vertcat(Xp[0], Mend) * scale5)
+        smooth_phi = sum(rate_weight * (Uw[k + 1][1] - Uw[k][1]) ** 2 / (P[k][2] * POW_T_SCALE / npow)
+                         for k in range(npow))
+        nlp.report_powered = ca.Function(
+            "report_powered", [wv],
+            [xw_all, ca.horzcat(*Uw), ca.vertcat(*q_pow), smooth_phi,
+             veh0["m_engines"], veh0["m_tanks"], veh0["m_touchdown"], veh0["m_descent"], veh0["m_o"], veh0["m_a"],
+             Mend * M_SCALE - Xw[0][4] * M_SCALE - design(P[0])[3]])
     nlp.n_var, nlp.n_con = wv.shape[0], len(lbg)
     nlp.build_s = time.perf_counter() - t0
     return nlp
@@ -440,15 +582,12 @@ def build(case: Case, n_glide: int, para_subphases: list[tuple[int, int]], q_for
 # --------------------------------------------------------------------------
 # The start: the case's own design guess, simulated parachute phase, straight-line glide
 # --------------------------------------------------------------------------
-def simulate_parachute(case: Case, delta, d0, s1, h=0.025):
-    """RK4 of the parachute phase backward from landing for s1 seconds (numpy via CasADi)."""
-    xs = ca.SX.sym("x", 4)
-    fp, _, mach = parachute_rates(case, xs, vehicle(case, delta, d0))
-    F = ca.Function("f", [xs], [-fp, mach])
-    n = max(1, int(math.ceil(s1 / h)))
-    h = s1 / n
-    x = case.landing.copy()
-    xs_out, mach_out = [x.copy()], [float(F(x)[1])]
+def rk4_backward(F, x0, s_len, h):
+    """RK4 of dx/ds = F(x)[0] from x0 over s in [0, s_len]; samples and F(x)[1] at each."""
+    n = max(1, int(math.ceil(s_len / h)))
+    h = s_len / n
+    x = np.array(x0, float)
+    xs_out, aux_out = [x.copy()], [np.array(F(x)[1]).ravel()]
     for _ in range(n):
         k1 = np.array(F(x)[0]).ravel()
         k2 = np.array(F(x + h / 2 * k1)[0]).ravel()
@@ -456,21 +595,148 @@ def simulate_parachute(case: Case, delta, d0, s1, h=0.025):
         k4 = np.array(F(x + h * k3)[0]).ravel()
         x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         xs_out.append(x.copy())
-        mach_out.append(float(F(x)[1]))
-    return np.linspace(0.0, s1, n + 1), np.array(xs_out).T, np.array(mach_out)
+        aux_out.append(np.array(F(x)[1]).ravel())
+    return np.linspace(0.0, s_len, n + 1), np.array(xs_out).T, np.array(aux_out).T
 
 
-def parachute_start(case: Case, n_slow: int, n_fast: int):
+def simulate_parachute(case: Case, delta, d0, s1, h=0.025, x0=None, tmax=None, prop=None):
+    """RK4 of the parachute phase backward from landing (or from x0, the ignition state) for s1
+    seconds (numpy via CasADi); the powered problem's parachute mass from tmax and prop."""
+    xs = ca.SX.sym("x", 4)
+    veh = vehicle(case, delta, d0, tmax, prop) if case.powered else vehicle(case, delta, d0)
+    fp, _, mach = parachute_rates(case, xs, veh)
+    if case.powered:  # one CasADi call per simulation (the powered start simulates up to ~80 times)
+        sim, ts = rk4_map(-fp, xs, ca.SX.sym("p", 0), s1, h)
+        xsim = np.array(sim(x0, ca.DM.zeros(0)))
+        mach = np.array(ca.Function("m", [xs], [mach]).map(xsim.shape[1])(xsim)).ravel()
+        return ts, xsim, mach
+    F = ca.Function("f", [xs], [-fp, mach])
+    ts, xsim, mach = rk4_backward(F, case.landing if x0 is None else x0, s1, h)
+    return ts, xsim, mach.ravel()
+
+
+def powered_start(case: Case, h=0.025, throttle: float = START_THROTTLE) -> dict:
+    """The powered problem's start: from touchdown, backward for s2 = -t_s2 with throttle 0.6 and
+    the thrust opposite the air-relative velocity (phi = gamma + pi), T_max the case's guess, the
+    touchdown mass m_l + m_e + m_t. The burn rate is u T_max / (Isp g_E), so the burned mass is
+    0.6 T_max s2 / (Isp g_E) whatever the trajectory: it is the propellant guess when the case has
+    none (then the start meets the propellant match)."""
+    delta, d0 = math.radians(case.delta_guess_deg), case.d0_guess_m
+    s2, tmax = -case.ts2_guess_s, case.tmax_guess_n
+    if s2 < MIN_PHASE_S or -case.ts1_guess_s < s2 + MIN_PHASE_S:
+        raise SystemExit("design guess: need t_s1 < t_s2 < 0 (s2 >= 1 s, s1 - s2 >= 1 s)")
+    burned = throttle * tmax * s2 / (case.isp_s * G_EARTH)
+    prop = burned if case.prop_guess_kg is None else float(case.prop_guess_kg)
+    veh = vehicle(case, delta, d0, tmax, prop)
+    m_td = float(veh["m_touchdown"])
+    x5 = ca.SX.sym("x", 5)
+    vxl = x5[2] - wind_speed(case, x5[1])
+    phi = ca.atan2(x5[3], vxl) + math.pi
+    fw, q = powered_rates(case, x5, throttle, phi, tmax, veh)
+    F = ca.Function("fw", [x5], [-fw, ca.vertcat(phi, q)])
+    ts, xsim, aux = rk4_backward(F, np.append(case.landing, m_td), s2, h)
+    return {"s2": s2, "tmax": tmax, "prop": prop, "throttle": throttle, "burned": float(xsim[4, -1] - xsim[4, 0]),
+            "ts": ts, "x": xsim, "phi": aux[0], "q": aux[1]}
+
+
+def powered_parachute_start(case: Case, n_slow: int, n_fast: int, throttle: float = START_THROTTLE,
+                            deploy_mach: float = START_DEPLOY_MACH):
+    """`powered_start` then `parachute_start` from its end state. In a wind this can fail: at
+    touchdown in a tail wind the air-relative velocity is nearly horizontal, so is the thrust
+    opposite it, nothing holds the lander up and the backward start flies underground (half the
+    most-extreme tail wind: y -788 m after 15 s); steering opposite the ground-relative velocity
+    instead, the wind's drag drives vx to -95 m/s backward and no D0 keeps the parachute phase's
+    Mach number in range. Then the start is built in still air (the same recipe, wind off: the
+    glide's straight line is no flight either); the NLP flies the case's wind."""
+    pw = powered_start(case, throttle=throttle)
+    why = None
+    if pw["x"][1].min() < 0.0:
+        why = f"flies underground (y {pw['x'][1].min():.0f} m)"
+    else:
+        try:
+            return pw, parachute_start(case, n_slow, n_fast, pw, deploy_mach)
+        except SystemExit as e:
+            why = str(e)
+    if case.wind_factor == 0.0:
+        raise SystemExit(f"no powered start: {why}")
+    calm = Case(dict(case.raw, wind={"profile": "none"}), case.name)
+    pw = powered_start(calm, throttle=throttle)
+    pw["start_fallback"] = why
+    return pw, parachute_start(calm, n_slow, n_fast, pw, deploy_mach)
+
+
+def rk4_map(f, x, p, s_len, h):
+    """A CasADi Function (x0, p) -> samples (n+1 columns) of RK4 on dx/ds = f(x, p) over
+    [0, s_len], n = ceil(s_len / h) steps: one call per simulation."""
+    n = max(1, int(math.ceil(s_len / h)))
+    h = s_len / n
+    F = ca.Function("f", [x, p], [f])
+    k1 = F(x, p)
+    k2 = F(x + h / 2 * k1, p)
+    k3 = F(x + h / 2 * k2, p)
+    k4 = F(x + h * k3, p)
+    step = ca.Function("step", [x, p], [x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+    run = step.mapaccum("run", n)
+    x0, p0 = ca.MX.sym("x0", x.shape[0]), ca.MX.sym("p0", p.shape[0])
+    return ca.Function("sim", [x0, p0], [ca.horzcat(x0, run(x0, p0))]), np.linspace(0.0, s_len, n + 1)
+
+
+def parachute_d0_bisection(case: Case, delta, s_len, kw, mach_target=START_DEPLOY_MACH, h=0.025):
+    """The powered start's D0 when the shrink loop fails. Backward from a near-terminal ignition
+    state the parachute phase is unstable: above the terminal speed it speeds up exponentially
+    (Mach > 2.6 for a large D0), below it slows through zero (Mach < 0.1 for a small D0). Bisect
+    log D0 in [0.1, 100] m for a deployment Mach number mach_target at s1: the forward reading is a
+    deployment at that Mach number, a quick deceleration and a long near-terminal descent."""
+    xs, d0s = ca.SX.sym("x", 4), ca.SX.sym("d0")
+    veh = vehicle(case, delta, d0s, kw["tmax"], kw["prop"])
+    fp, _, mach = parachute_rates(case, xs, veh)
+    sim, _ = rk4_map(-fp, xs, d0s, s_len, h)
+    machf = ca.Function("mach", [xs], [mach]).map(sim.size_out(0)[1])
+    lo, hi = math.log(0.1), math.log(100.0)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        with np.errstate(all="ignore"):
+            xsim = np.array(sim(kw["x0"], math.exp(mid)))
+            m = np.array(machf(xsim)).ravel()
+        fast = not np.isfinite(m).all() or m.max() > 10.0 or (m.min() > MACH_MIN and m[-1] > mach_target)
+        if fast:
+            hi = mid  # too much drag backward: a smaller canopy
+        else:
+            lo = mid
+        if hi - lo < 1e-10:
+            break
+    return math.exp(0.5 * (lo + hi))
+
+
+def parachute_start(case: Case, n_slow: int, n_fast: int, pw: dict | None = None,
+                    deploy_mach: float = START_DEPLOY_MACH):
     """The coupled start's parachute phase: the case's design guess (D0 shrunk by 0.8 until the
     Mach number stays in the fit's range, as src/optimizer/driver.rs fit_parachute_to_model),
-    simulated backward from landing for -t_s1; the sub-phases it crosses, with their durations.
-    Returns (d0, s1, ts, xsim, subphases [(branch, intervals)], durations)."""
+    simulated backward from landing (powered problem: from the end state of `powered_start`,
+    for s1 - s2) for -t_s1; the sub-phases it crosses, with their durations.
+    Returns (d0, s1, ts, xsim, subphases [(branch, intervals)], durations); ts from 0 at the
+    phase's landing end."""
     delta, d0, s1 = math.radians(case.delta_guess_deg), case.d0_guess_m, -case.ts1_guess_s
+    kw = {} if pw is None else {"x0": pw["x"][:4, -1], "tmax": pw["tmax"], "prop": pw["prop"]}
+    s_len = s1 - (pw["s2"] if pw else 0.0)
+    ok = lambda xsim, mach: mach.max() <= MACH_MAX and mach.min() > MACH_MIN and np.isfinite(xsim).all()
     for _ in range(20):
-        ts, xsim, mach = simulate_parachute(case, delta, d0, s1)
-        if mach.max() <= MACH_MAX and mach.min() > MACH_MIN and np.isfinite(xsim).all():
+        with np.errstate(all="ignore"):
+            ts, xsim, mach = simulate_parachute(case, delta, d0, s_len, **kw)
+        if ok(xsim, mach):
             break
         d0 *= 0.8
+    if pw is not None and not ok(xsim, mach):
+        d0 = parachute_d0_bisection(case, delta, s_len, kw, deploy_mach)
+        pw["deploy_mach"] = deploy_mach
+        ts, xsim, mach = simulate_parachute(case, delta, d0, s_len, **kw)
+        if not ok(xsim, mach):
+            v = float(np.hypot(kw["x0"][2] - float(wind_speed(case, kw["x0"][1])), kw["x0"][3]))
+            raise SystemExit(
+                f"no parachute start found: for no D0 in 0.1-100 m does the backward parachute phase "
+                f"({s_len:g} s from the powered start's end, air speed {v:.1f} m/s at {kw['x0'][1]:.0f} m) keep "
+                f"its Mach number in 0.1-2.6 and reach Mach {deploy_mach:g}: change the design guess "
+                f"(t_s1, t_s2, T_max) or --start-throttle / --start-deploy-mach")
     # The branch at each sample; sub-phases = the runs of one branch (Mach assumed monotone).
     br = np.searchsorted(MACH_JOINS, mach, side="left")  # 0 if M <= 0.80563, 1 if <= 1.01123, else 2
     bounds, b_seq = [0.0], [int(br[0])]
@@ -484,16 +750,18 @@ def parachute_start(case: Case, n_slow: int, n_fast: int):
                 t = ts[i - 1] + (mj - mach[i - 1]) / (mach[i] - mach[i - 1]) * (ts[i] - ts[i - 1])
                 bounds.append(t)
                 b_seq.append(b + 1)
-    bounds.append(s1)
+    bounds.append(s_len)
     durations = list(np.diff(bounds))
     subs = [(b, n_slow if b == b_seq[0] else n_fast) for b in b_seq]
     return d0, s1, ts, xsim, subs, durations
 
 
-def initial_point(nlp: Nlp, alpha_deg: float, glide_time_s: float, pstart=None) -> tuple[np.ndarray, str]:
+def initial_point(nlp: Nlp, alpha_deg: float, glide_time_s: float, pstart=None, pw=None) -> tuple[np.ndarray, str]:
     """The start. Design = the case's guess (delta_c, D0, t_s1). Coupled: the parachute phase
     simulated with that design (`parachute_start`); glide: every state on a straight line from
-    the switch (or landing) state to the entry state over glide_time_s, constant alpha."""
+    the switch (or landing) state to the entry state over glide_time_s, constant alpha.
+    Powered: the powered phase simulated first (`powered_start`, T_max and P the guesses), the
+    parachute phase from its end state."""
     case = nlp.case
     sy = nlp.syms
     delta = math.radians(case.delta_guess_deg)
@@ -501,6 +769,29 @@ def initial_point(nlp: Nlp, alpha_deg: float, glide_time_s: float, pstart=None) 
     vals = {}
     alpha = max(-case.alpha_max_rad, min(case.alpha_max_rad, math.radians(alpha_deg)))
     desc = []
+    npw = nlp.n_pow
+    extra = [pw["tmax"] / TMAX_SCALE, pw["prop"] / PROP_SCALE] if case.powered else []
+    if case.powered:
+        d0 = pstart[0]
+        tn = pw["s2"] * np.linspace(0.0, 1.0, npw + 1)
+        tm = 0.5 * (tn[:-1] + tn[1:])
+        sc5 = np.append(X_SCALE, M_SCALE)[:, None]
+        atw = lambda t: np.array([np.interp(t, pw["ts"], row) for row in pw["x"]]) / sc5
+        xn, xm = atw(tn), atw(tm)
+        phin = np.interp(tn, pw["ts"], pw["phi"])
+        for k in range(npw):
+            vals[id(sy["P"][k])] = [delta, d0 / 10.0, pw["s2"] / POW_T_SCALE, 0.0] + extra
+            vals[id(sy["Xw"][k])] = xn[:, k]
+            vals[id(sy["Xwm"][k])] = xm[:, k]
+        for k in range(npw + 1):
+            vals[id(sy["Uw"][k])] = [pw["throttle"], phin[k]]
+        vals[id(sy["Mend"])] = [xn[4, npw]]
+        if "start_fallback" in pw:
+            desc.append(f"STILL-AIR START (in the case's wind the start {pw['start_fallback']}); the powered "
+                        "and parachute phases below are simulated with the wind off")
+        desc.append(f"powered phase simulated (RK4 0.025 s) from touchdown, throttle {pw['throttle']:g}, thrust "
+                    f"opposite the air-relative velocity, T_max {pw['tmax']:g} N, t_s2 {-pw['s2']:g} s, "
+                    f"propellant {pw['prop']:.3f} kg (burned {pw['burned']:.3f} kg)")
     if case.coupled:
         d0, s1, ts, xsim, subs, durations = pstart
         tn = parachute_nodes_s(nlp, durations)
@@ -508,12 +799,14 @@ def initial_point(nlp: Nlp, alpha_deg: float, glide_time_s: float, pstart=None) 
         at = lambda t: np.array([np.interp(t, ts, row) for row in xsim]) / X_SCALE[:, None]
         xn, xm = at(tn), at(tm)
         for k in range(nlp.n_para):
-            vals[id(sy["P"][k])] = [delta, d0 / 10.0, durations[nlp.sub_of[k]] / PARA_T_SCALE, 0.0]
+            vals[id(sy["P"][npw + k])] = [delta, d0 / 10.0, durations[nlp.sub_of[k]] / PARA_T_SCALE, 0.0] + extra
             vals[id(sy["Xp"][k])] = xn[:, k]
             vals[id(sy["Xpm"][k])] = xm[:, k]
         x_start = xsim[:, -1]
+        how = (" (D0 bisected for deployment Mach %g: the guess' shrink loop failed)" % pw["deploy_mach"]
+               if case.powered and pw.get("deploy_mach") is not None else "")
         desc.append(f"parachute phase simulated (RK4 0.025 s) with delta_c {case.delta_guess_deg:g} deg, "
-                    f"D0 {d0:g} m, t_s1 {-s1:g} s (drag-fit branches {[b for b, _ in subs]}, "
+                    f"D0 {d0:g} m{how}, t_s1 {-s1:g} s (drag-fit branches {[b for b, _ in subs]}, "
                     f"durations {[round(float(d), 2) for d in durations]} s)")
     else:
         x_start = case.landing
@@ -523,26 +816,93 @@ def initial_point(nlp: Nlp, alpha_deg: float, glide_time_s: float, pstart=None) 
     line = lambda t: (x_start[:, None] + (case.entry - x_start)[:, None] * t[None, :]) / X_SCALE[:, None]
     xn, xm = line(tau), line(taum)
     for k in range(ng):
-        vals[id(sy["P"][nlp.n_para + k])] = [delta, d0 / 10.0, glide_time_s / T_SCALE, 0.0]
+        vals[id(sy["P"][npw + nlp.n_para + k])] = [delta, d0 / 10.0, glide_time_s / T_SCALE, 0.0] + extra
         vals[id(sy["Xgm"][k])] = xm[:, k]
     for k in range(ng + 1):
         vals[id(sy["Xg"][k])] = xn[:, k]
         vals[id(sy["U"][k])] = [alpha]
     desc.append(f"glide: straight line to the entry state over {glide_time_s:g} s, alpha {math.degrees(alpha):g} deg, "
                 f"delta_c {case.delta_guess_deg:g} deg")
-    # Assemble in the order of nlp.w
+    return assemble(nlp, vals), "; ".join(desc)
+
+
+def assemble(nlp: Nlp, vals: dict) -> np.ndarray:
+    """The start vector in the order of nlp.w from {id(symbol): values}, clipped to the bounds."""
+    sy, npw, ng = nlp.syms, nlp.n_pow, nlp.n_glide
     x0 = []
     order = []
+    for k in range(npw):
+        order += [sy["P"][k], sy["Xw"][k], sy["Uw"][k], sy["Xwm"][k]]
+    if npw:
+        order += [sy["Mend"], sy["Uw"][npw]]
     for k in range(nlp.n_para):
-        order += [sy["P"][k], sy["Xp"][k], sy["Xpm"][k]]
+        order += [sy["P"][npw + k], sy["Xp"][k], sy["Xpm"][k]]
     for k in range(ng):
-        order += [sy["P"][nlp.n_para + k], sy["Xg"][k], sy["U"][k], sy["Xgm"][k]]
+        order += [sy["P"][npw + nlp.n_para + k], sy["Xg"][k], sy["U"][k], sy["Xgm"][k]]
     order += [sy["Xg"][ng], sy["U"][ng]]
     for v in order:
         x0 += list(np.ravel(vals[id(v)]))
     x0 = np.array(x0, float)
     assert x0.size == nlp.n_var
-    return np.clip(x0, nlp.lbx, nlp.ubx), "; ".join(desc)
+    return np.clip(x0, nlp.lbx, nlp.ubx)
+
+
+def warm_point(nlp: Nlp, res: dict) -> tuple[np.ndarray, str]:
+    """Powered problem: the start from a previous result JSON of the same case (`--warm`), e.g. to
+    refine the mesh inside one basin: the design, durations and the node histories of all three
+    phases interpolated (linearly in s) onto this NLP's nodes and midpoints. The parachute
+    sub-phases must be the same branches (the result's `parachute_subphases`)."""
+    case, sy, npw, ng = nlp.case, nlp.syms, nlp.n_pow, nlp.n_glide
+    if [b for b, _ in res["parachute_subphases"]] != [b for b, _ in nlp.subs]:
+        raise SystemExit("--warm: the result's parachute sub-phases are other drag-fit branches")
+    delta, d0 = math.radians(res["delta_deg"]), res["D0_m"]
+    extra = [res["max_thrust_n"] / TMAX_SCALE, res["propellant_mass_kg"] / PROP_SCALE]
+    s2, durs = -res["ignition_time_s"], res["parachute_durations_s"]
+    s1 = -res["switch_time_s"]
+    tg = res["glide_time_s"]
+    vals = {}
+
+    def interp(s_new, s_old, rows):
+        return np.array([np.interp(s_new, s_old, r) for r in np.atleast_2d(rows)])
+
+    # powered: nodes at s = -t (increasing from touchdown)
+    so = -np.array(res["powered_t_s"])
+    xo = np.vstack([np.array(res["powered_x"]), np.array(res["powered_mass_kg"])[None, :]])
+    uo = np.vstack([res["powered_throttle"], np.radians(res["powered_thrust_direction_deg"])])
+    sc5 = np.append(X_SCALE, M_SCALE)[:, None]
+    tn = s2 * np.linspace(0.0, 1.0, npw + 1)
+    tm = 0.5 * (tn[:-1] + tn[1:])
+    xn, xm, un = interp(tn, so, xo) / sc5, interp(tm, so, xo) / sc5, interp(tn, so, uo)
+    for k in range(npw):
+        vals[id(sy["P"][k])] = [delta, d0 / 10.0, s2 / POW_T_SCALE, 0.0] + extra
+        vals[id(sy["Xw"][k])] = xn[:, k]
+        vals[id(sy["Xwm"][k])] = xm[:, k]
+    for k in range(npw + 1):
+        vals[id(sy["Uw"][k])] = un[:, k]
+    vals[id(sy["Mend"])] = [xn[4, npw]]
+    # parachute: the result's nodes (s from ignition), this NLP's sub-phase meshes
+    so, xo = np.array(res["parachute_s"]), np.array(res["parachute_x"])
+    tn = s2 + parachute_nodes_s(nlp, durs)
+    tm = 0.5 * (tn[:-1] + tn[1:])
+    xn, xm = interp(tn, so, xo) / X_SCALE[:, None], interp(tm, so, xo) / X_SCALE[:, None]
+    for k in range(nlp.n_para):
+        vals[id(sy["P"][npw + k])] = [delta, d0 / 10.0, durs[nlp.sub_of[k]] / PARA_T_SCALE, 0.0] + extra
+        vals[id(sy["Xp"][k])] = xn[:, k]
+        vals[id(sy["Xpm"][k])] = xm[:, k]
+    # glide
+    so = -np.array(res["alpha_t_s"])
+    xo, ao = np.array(res["glide_x"]), np.radians(res["alpha_deg"])
+    tn = s1 + tg * np.linspace(0.0, 1.0, ng + 1)
+    tm = 0.5 * (tn[:-1] + tn[1:])
+    xn, xm, an = interp(tn, so, xo) / X_SCALE[:, None], interp(tm, so, xo) / X_SCALE[:, None], np.interp(tn, so, ao)
+    for k in range(ng):
+        vals[id(sy["P"][npw + nlp.n_para + k])] = [delta, d0 / 10.0, tg / T_SCALE, 0.0] + extra
+        vals[id(sy["Xgm"][k])] = xm[:, k]
+    for k in range(ng + 1):
+        vals[id(sy["Xg"][k])] = xn[:, k]
+        vals[id(sy["U"][k])] = [an[k]]
+    return assemble(nlp, vals), f"warm start from {res.get('case')} (N_powered {res.get('N_powered')}, " \
+        f"N_glide {res.get('N_glide')}, N_para {res.get('N_para')}; {res['mass_kg']:.6f} kg)"
 
 
 # --------------------------------------------------------------------------
@@ -557,11 +917,16 @@ def unpack(nlp: Nlp, w: np.ndarray) -> dict:
     p0 = P[:, 0]
     out = {"delta_deg": math.degrees(p0[0]), "D0_m": p0[1] * 10.0 if nlp.case.coupled else None,
            "qbar_pa": p0[3] * 100.0}
-    durs = [P[2, nlp.sub_of.index(j)] * PARA_T_SCALE for j in range(len(nlp.subs))]
-    s1 = sum(durs)
+    npw = nlp.n_pow
+    s2 = P[2, 0] * POW_T_SCALE if npw else 0.0  # ignition (0 without a powered phase)
+    durs = [P[2, npw + nlp.sub_of.index(j)] * PARA_T_SCALE for j in range(len(nlp.subs))]
+    s1 = s2 + sum(durs)
     out["parachute_durations_s"] = durs
-    tg = P[2, nlp.n_para] * T_SCALE
-    out.update(switch_s=s1, glide_time_s=tg, flight_time_s=s1 + tg)
+    tg = P[2, npw + nlp.n_para] * T_SCALE
+    out.update(ignition_s=s2, switch_s=s1, glide_time_s=tg, flight_time_s=s1 + tg)
+    if npw:
+        out.update(max_thrust_n=p0[4] * TMAX_SCALE, propellant_mass_kg=p0[5] * PROP_SCALE,
+                   s_powered=s2 * np.linspace(0.0, 1.0, npw + 1))
     out["s_glide"] = s1 + tg * np.linspace(0.0, 1.0, nlp.n_glide + 1)
     out["alpha_rad"] = U.ravel()
     out["Xg"] = Xg * X_SCALE[:, None]
@@ -612,8 +977,27 @@ def solve(nlp: Nlp, x0: np.ndarray, release_rate: bool = True) -> dict:
         "qbar_pa": a["qbar_pa"],
         "alpha_t_s": list(-a["s_glide"]), "alpha_deg": list(alpha_deg),
     }
+    if nlp.case.powered:
+        xw, uw, qw, *sc = (np.array(v) for v in nlp.report_powered(w))
+        smooth_phi, m_e, m_t, m_td, m_p, m_o, m_a, resid = (v.item() for v in sc)
+        phi_deg = np.degrees(uw[1])
+        hw = a["ignition_s"] / nlp.n_pow
+        res.update(
+            ignition_time_s=-a["ignition_s"], max_thrust_n=float(a["max_thrust_n"]),
+            propellant_mass_kg=float(a["propellant_mass_kg"]),
+            masses_kg={"entry": float(mass[0]), "aeroshell": float(m_a), "parachute": float(m_o),
+                       "lander": nlp.case.lander_mass_kg, "engines": float(m_e), "tanks": float(m_t),
+                       "propellant": float(a["propellant_mass_kg"]), "touchdown": float(m_td),
+                       "parachute_phase": float(m_p)},
+            propellant_match_residual_kg=float(resid), propellant_burned_kg=float(xw[4, -1] - xw[4, 0]),
+            regulariser_phi_kg=float(smooth_phi),
+            max_q_powered_pa=float(qw.max()),
+            max_thrust_direction_rate_deg_s=float(np.abs(np.diff(phi_deg)).max() / hw),
+            powered_t_s=list(-a["s_powered"]), powered_throttle=uw[0].tolist(),
+            powered_thrust_direction_deg=phi_deg.tolist(), powered_mass_kg=xw[4].tolist(),
+            powered_x=xw[:4].tolist(), powered_duration_s=a["ignition_s"], glide_x=a["Xg"].tolist())
     if nlp.case.coupled:
-        res["parachute_s"] = list(parachute_nodes_s(nlp, a["parachute_durations_s"]))
+        res["parachute_s"] = list(a["ignition_s"] + parachute_nodes_s(nlp, a["parachute_durations_s"]))
         res["parachute_subphases"] = nlp.subs
         res["parachute_durations_s"] = a["parachute_durations_s"]
         res["parachute_x"] = np.array(ca.Function("xp", [nlp.w], [nlp.xp])(w)).tolist()
@@ -630,8 +1014,18 @@ def answer_case(case: Case, res: dict, step_s: float | None = None) -> dict:
     if case.coupled:
         d["parachute_diameter_m"] = res["D0_m"]
         d["switch_time_s"] = res["switch_time_s"]
+    if case.powered:
+        d["ignition_time_s"] = res["ignition_time_s"]
+        d["max_thrust_n"] = res["max_thrust_n"]
+        d["propellant_mass_kg"] = res["propellant_mass_kg"]
     pts = sorted(zip(res["alpha_t_s"], res["alpha_deg"]))
     raw["control"] = {"alpha_deg": [[float(t), float(max(-90.0, min(90.0, a)))] for t, a in pts]}
+    if case.powered:  # the powered phase's node schedules, t from t_s2 to 0 (piecewise linear)
+        tw = res["powered_t_s"]
+        raw["control"]["throttle"] = [[float(t), float(min(1.0, max(0.0, u)))]
+                                      for t, u in sorted(zip(tw, res["powered_throttle"]))]
+        raw["control"]["thrust_direction_deg"] = [[float(t), float(p)]
+                                                  for t, p in sorted(zip(tw, res["powered_thrust_direction_deg"]))]
     if step_s is not None:
         raw.setdefault("solver", {})["step_s"] = step_s
     return raw
@@ -660,6 +1054,8 @@ def main(argv=None):
                    help="intervals of the parachute sub-phase at landing (drag-fit branch M <= 0.806)")
     p.add_argument("--N-para-fast", type=int, default=8,
                    help="intervals of each further parachute sub-phase (the fit's other branches)")
+    p.add_argument("--N-powered", type=int, default=40,
+                   help="intervals of the powered phase (problem glide_parachute_powered)")
     p.add_argument("--q-formulation", choices=["constraint", "penalty"], default="constraint")
     p.add_argument("--objective", choices=["mass", "minmaxq"], default="mass",
                    help="minmaxq: minimise the glide's peak Q (the floor of an unreachable bound)")
@@ -672,6 +1068,13 @@ def main(argv=None):
     p.add_argument("--start-alpha", type=float, default=40.0, help="the start's constant glide alpha (deg)")
     p.add_argument("--start-glide-time", type=float, default=None,
                    help="the start's glide duration (s); default 180 (glide) / 160 (coupled)")
+    p.add_argument("--start-throttle", type=float, default=START_THROTTLE,
+                   help="powered problem: the start's constant throttle (default 0.6)")
+    p.add_argument("--start-deploy-mach", type=float, default=START_DEPLOY_MACH,
+                   help="powered problem: the deployment Mach number D0 is bisected for when the guess' D0 "
+                        "shrink loop fails (default 1.4: all three drag-fit branches; < 0.806: the low one alone)")
+    p.add_argument("--warm", metavar="RESULT.json",
+                   help="powered problem: start from this earlier result of the same case (mesh refinement)")
     p.add_argument("--max-cpu", type=float, default=300.0)
     p.add_argument("--print-level", type=int, default=0)
     p.add_argument("--ipopt", nargs="*", default=[], metavar="KEY=VALUE", help="extra IPOPT options")
@@ -694,29 +1097,55 @@ def main(argv=None):
             except ValueError:
                 pass
         extra["ipopt." + k] = v
-    opts = {"ipopt.print_level": args.print_level, "ipopt.max_cpu_time": args.max_cpu, **extra}
+    # --warm: a start at a solution; a small barrier and bound push keep IPOPT in its basin (measured,
+    # README.md: with the defaults the tail-wind answer refined to N_powered 80 fell into another minimum)
+    warm_opts = ({"ipopt.mu_init": 1e-6, "ipopt.bound_push": 1e-9, "ipopt.bound_frac": 1e-9}
+                 if args.warm else {})
+    opts = {"ipopt.print_level": args.print_level, "ipopt.max_cpu_time": args.max_cpu, **warm_opts, **extra}
     if args.alpha_rate_max is None:
         args.alpha_rate_max = DEFAULT_RATE_MAX_DEG_S
     rate_max = args.alpha_rate_max if args.alpha_rate_max > 0 else None
-    pstart = parachute_start(case, args.N_para, args.N_para_fast) if case.coupled else None
+    pw = warm = None
+    if args.warm and not case.powered:
+        raise SystemExit("--warm is for the problem glide_parachute_powered only")
+    if args.warm:
+        with open(args.warm) as fh:
+            warm = json.load(fh)
+        subs = [(b, args.N_para if j == 0 else args.N_para_fast)
+                for j, (b, _) in enumerate(warm["parachute_subphases"])]
+        pstart = (None, None, None, None, subs, None)
+    elif case.powered:
+        pw, pstart = powered_parachute_start(case, args.N_para, args.N_para_fast, args.start_throttle,
+                                             args.start_deploy_mach)
+    else:
+        pstart = parachute_start(case, args.N_para, args.N_para_fast) if case.coupled else None
     nlp = build(case, args.N_glide, pstart[4] if pstart else [], args.q_formulation, args.rate_weight,
-                rate_max, args.objective, opts)
+                rate_max, args.objective, opts, args.N_powered)
     gt = args.start_glide_time or (160.0 if case.coupled else 180.0)
-    x0, start = initial_point(nlp, args.start_alpha, gt, pstart)
+    x0, start = warm_point(nlp, warm) if warm else initial_point(nlp, args.start_alpha, gt, pstart, pw)
     res = solve(nlp, x0, not args.keep_rate_bound)
+    if case.powered:
+        res["N_powered"] = args.N_powered
     res.update(case=args.case, problem=case.problem, N_glide=args.N_glide, N_para=nlp.n_para,
                q_formulation=args.q_formulation, objective=args.objective, rate_weight=args.rate_weight,
                alpha_rate_max_deg_s=args.alpha_rate_max or None, start=start,
                n_variables=nlp.n_var, n_constraints=nlp.n_con, build_s=nlp.build_s,
                nlpsol_setup_s=nlp.nlpsol_setup_s, casadi=ca.__version__)
     res["process_to_solved_s"] = time.perf_counter() - T_PROCESS0
-    if args.check and args.edlopt:
+    if args.check and case.powered:
+        print("--check: `edlopt simulate` does not fly glide_parachute_powered yet; no re-flight", file=sys.stderr)
+        res["reflight"] = [{"skipped": "edlopt simulate does not support glide_parachute_powered yet"}]
+    elif args.check and args.edlopt:
         steps = args.check_step or [DEFAULT_STEP[case.problem], DEFAULT_STEP[case.problem] / 2]
         res["reflight"] = reflight(args.edlopt, case, res, steps)
     summary = {k: res[k] for k in ("status", "iterations", "stages", "mass_kg", "delta_deg", "D0_m", "switch_time_s",
                                    "max_q_glide_pa", "max_q_parachute_pa", "mach_parachute_range",
                                    "max_alpha_rate_deg_s", "max_abs_alpha_deg", "regulariser_kg", "penalty_kg",
                                    "flight_time_s", "build_s", "nlpsol_wall_s", "qbar_pa")}
+    if case.powered:
+        summary.update({k: res[k] for k in ("ignition_time_s", "max_thrust_n", "propellant_mass_kg", "masses_kg",
+                                            "propellant_match_residual_kg", "max_q_powered_pa",
+                                            "max_thrust_direction_rate_deg_s", "regulariser_phi_kg")})
     print(json.dumps(summary))
     for c in res.get("reflight", []):
         print(json.dumps(c))

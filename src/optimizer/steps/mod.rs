@@ -131,11 +131,7 @@ pub fn trial_with_correction(
         if next.psi_norm <= 1.0 {
             break;
         }
-        let psi_scaled = [
-            next.psi[0] / tol[0],
-            next.psi[1] / tol[1],
-            next.psi[2] / tol[2],
-        ];
+        let psi_scaled: Vec<f64> = next.psi.iter().zip(tol).map(|(p, t)| p / t).collect();
         let soc = lin.correction_for(&psi_scaled);
         let mut corrected = step.clone();
         axpy(&mut corrected, 1.0, &soc);

@@ -156,10 +156,8 @@ impl Model<'_, '_> {
     fn gradient_difference(&mut self, v: &[f64], eps: f64, base: &[f64]) -> Option<Vec<f64>> {
         let step: Vec<f64> = v.iter().map(|x| x * eps).collect();
         let prob = self.prob;
-        let (control, design) =
-            self.lin
-                .apply(&step, &self.cur.control, &self.cur.design, &prob.free);
-        let probe = prob.fly(design, control).ok()?;
+        let at = self.lin.apply(&step, &self.cur.variables(), &prob.free);
+        let probe = prob.fly_variables(at).ok()?;
         let grads = prob.gradients(&probe, self.ws);
         let mut d = self
             .lin
@@ -197,19 +195,18 @@ impl Model<'_, '_> {
     /// not demand that round-off-sized node wiggles be resolved.
     fn solve(&mut self, radius: f64, forcing: f64) -> Option<NewtonStep> {
         let lin = self.lin.clone();
-        let smoothing = self.prob.smoothing;
-        let nd = lin.n_design;
-        let scale = self.prob.smoothing_scale(&lin, self.cur);
+        let prob = self.prob;
+        let scales = prob.node_scales(&lin, self.cur);
         let precondition = |r: &[f64]| {
             let mut x = r.to_vec();
             lin.project(&mut x);
-            smoothing.precondition(&scale, &lin.held[nd..], &mut x[nd..]);
+            prob.precondition_nodes(&lin, &scales, &mut x);
             lin.project(&mut x);
             x
         };
         let metric = |v: &[f64]| {
             let mut x = v.to_vec();
-            smoothing.apply_metric(&scale, &lin.held[nd..], &mut x[nd..]);
+            prob.apply_node_metric(&lin, &scales, &mut x);
             x
         };
         let g = self.pg.clone();
@@ -246,13 +243,14 @@ impl Model<'_, '_> {
         // (on the bound) and the step is recomputed without them: a clipped
         // step is not the step the model predicted.
         let limit = self.prob.cfg.bounds.alpha_max_rad;
-        let passes = if self.prob.alpha_map.holds_nodes() {
+        let alpha_box = self.prob.alpha_map.holds_nodes();
+        let passes = if alpha_box || self.lin.n_powered > 0 {
             ACTIVE_SET_PASSES
         } else {
             0
         };
         for _ in 0..passes {
-            let Some(held) = held_after(&self.lin, &self.cur.control, &newton.step, limit) else {
+            let Some(held) = held_after(&self.lin, self.cur, &newton.step, limit, alpha_box) else {
                 break;
             };
             if !self.lin.hold(&held) {
@@ -265,13 +263,19 @@ impl Model<'_, '_> {
         // Newton: the projection of a gradient step for them), so the step is
         // continuous in its scale; to first order that lowers the merit by
         // -P g . onto_bound.
-        let onto = onto_bound(&self.lin, &self.cur.control, limit);
+        let onto = onto_bound(&self.lin, self.cur, limit);
         let snap_slope = dot(self.pull, &onto);
         let correction = self.lin.constraint_step(1.0);
         let cm = self.correction_model(&correction, &newton.step);
         let (prob, cur, lin, pg) = (self.prob, self.cur, &self.lin, &self.pg);
         let tol = &prob.tol;
-        let psi2 = |it: &Iterate| (0..3).map(|i| (it.psi[i] / tol[i]).powi(2)).sum::<f64>();
+        let psi2 = |it: &Iterate| {
+            it.psi
+                .iter()
+                .zip(tol)
+                .map(|(p, t)| (p / t).powi(2))
+                .sum::<f64>()
+        };
         let psi2_cur = psi2(cur);
         // The Lagrangian merit alone does not reward a smaller psi: near the
         // optimum, the correction of a within-tolerance psi (~0.1 of the
@@ -286,7 +290,9 @@ impl Model<'_, '_> {
         };
         let merit = |it: &Iterate| {
             it.objective
-                + (0..3).map(|i| lin.nu[i] * it.psi[i] / tol[i]).sum::<f64>()
+                + (0..lin.constraints())
+                    .map(|i| lin.nu[i] * it.psi[i] / tol[i])
+                    .sum::<f64>()
                 + 0.5 * mu * psi2(it)
         };
         let step_norm = newton.length;

@@ -12,6 +12,7 @@ fn coupled_events(n: u32) -> Vec<ProgressEvent> {
             cone_half_angle_deg: 23.0 - 0.05 * k,
             parachute_diameter_m: Some(15.0 + 0.1 * k),
             switch_time_s: Some(-20.0 - 0.2 * k),
+            ..Default::default()
         };
         e.step_scale = if i == 5 {
             0.0

@@ -58,12 +58,14 @@ pub(crate) fn synthetic(parachute: bool, scale: f64) -> SolveResult {
             cone_half_angle_deg: 19.5,
             parachute_diameter_m: parachute.then_some(17.0),
             switch_time_s: parachute.then_some(ts),
+            ..Default::default()
         },
         mass_kg: MassBreakdown {
             total: 3000.0,
             aeroshell: 2000.0,
             parachute: None,
             lander_or_payload: 1000.0,
+            ..Default::default()
         },
         cost: 3000.0,
         penalty: 0.0,
@@ -72,6 +74,7 @@ pub(crate) fn synthetic(parachute: bool, scale: f64) -> SolveResult {
             x_m: 0.0,
             y_m: 0.0,
             vx_mps: 0.0,
+            ..Default::default()
         },
         max_q_pa: 500.0,
         flight_time_s: 180.0,
@@ -105,6 +108,7 @@ fn events(n: u32) -> Vec<ProgressEvent> {
                 cone_half_angle_deg: 23.0,
                 parachute_diameter_m: None,
                 switch_time_s: None,
+                ..Default::default()
             },
             max_q_pa: 500.0,
             phase: crate::result::SolvePhase::Cost,
