@@ -149,7 +149,7 @@ paths:
           description: Only jobs of this problem (empty, no filter).
           schema:
             type: string
-            enum: [glide, glide_parachute, '']
+            enum: [glide, glide_parachute, glide_parachute_powered, '']
         - name: name
           in: query
           description: Case-insensitive substring of the job name.
@@ -1367,7 +1367,7 @@ components:
           type: string
         problem:
           type: string
-          enum: [glide, glide_parachute]
+          enum: [glide, glide_parachute, glide_parachute_powered]
         status:
           $ref: '#/components/schemas/JobStatus'
         created_at:
@@ -1452,7 +1452,7 @@ components:
         name: {type: string}
         problem:
           type: string
-          enum: [glide, glide_parachute]
+          enum: [glide, glide_parachute, glide_parachute_powered]
         landing:
           $ref: '#/components/schemas/State'
         entry:
@@ -1469,7 +1469,10 @@ components:
             aeroshell_jettison:
               type: string
               enum: [at_deployment, at_landing_state]
-              description: 'when the aeroshell is dropped: at parachute deployment (the thesis, default) or after the landing state, carried through the parachute phase with its mass and zero-alpha drag (glide_parachute only)'
+              description: 'when the aeroshell is dropped: at parachute deployment (the thesis, default) or after the landing state, carried through the parachute phase with its mass and zero-alpha drag (not for glide)'
+            engine_isp_s: {type: number, exclusiveMinimum: 0, maximum: 10000, description: 'specific impulse of the powered phase''s engines (s; default 225; docs/model.md §12)'}
+            engine_thrust_to_weight: {type: number, exclusiveMinimum: 0, maximum: 10000, description: 'full thrust over the engines'' Earth weight (default 40)'}
+            tank_mass_fraction: {type: number, minimum: 0, maximum: 10, description: 'tank mass per kg of loaded propellant (default 0.10)'}
         design:
           type: object
           additionalProperties: false
@@ -1477,24 +1480,44 @@ components:
             cone_half_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
             parachute_diameter_m: {type: number, exclusiveMinimum: 0, maximum: 200}
             switch_time_s: {type: number, minimum: -10000, exclusiveMaximum: 0}
+            ignition_time_s: {type: number, minimum: -10000, exclusiveMaximum: 0, description: 'glide_parachute_powered only: first guess of t_s2, engine ignition and parachute cut, after switch_time_s (default -15)'}
+            max_thrust_n: {type: number, exclusiveMinimum: 0, maximum: 1.0e7, description: 'glide_parachute_powered only: first guess of the full thrust (N; default 15000)'}
+            propellant_mass_kg: {type: number, minimum: 0, maximum: 100000, description: 'glide_parachute_powered only: first guess of the loaded propellant (kg; default what the first-guess throttle burns)'}
             fixed:
               type: array
               items:
                 type: string
-                enum: [cone_half_angle_deg, parachute_diameter_m, switch_time_s]
+                enum: [cone_half_angle_deg, parachute_diameter_m, switch_time_s, ignition_time_s, max_thrust_n, propellant_mass_kg]
         control:
           type: object
           additionalProperties: false
-          required: [alpha_deg]
+          description: 'At least one of the schedules; throttle and thrust_direction_deg only on a glide_parachute_powered case.'
           properties:
             alpha_deg:
               type: array
-              minItems: 1
               items:
                 type: array
                 prefixItems:
                   - {type: number, minimum: -10000, maximum: 0}
                   - {type: number, minimum: -90, maximum: 90}
+                minItems: 2
+                maxItems: 2
+            throttle:
+              type: array
+              items:
+                type: array
+                prefixItems:
+                  - {type: number, minimum: -10000, maximum: 0}
+                  - {type: number, minimum: 0, maximum: 1}
+                minItems: 2
+                maxItems: 2
+            thrust_direction_deg:
+              type: array
+              items:
+                type: array
+                prefixItems:
+                  - {type: number, minimum: -10000, maximum: 0}
+                  - {type: number, minimum: -180, maximum: 180}
                 minItems: 2
                 maxItems: 2
         wind:
@@ -1577,6 +1600,9 @@ components:
         cone_half_angle_deg: {type: [number, 'null']}
         parachute_diameter_m: {type: [number, 'null']}
         switch_time_s: {type: [number, 'null']}
+        ignition_time_s: {type: [number, 'null'], description: 'glide_parachute_powered only (absent otherwise)'}
+        max_thrust_n: {type: [number, 'null']}
+        propellant_mass_kg: {type: [number, 'null']}
     ResultSummary:
       type: object
       description: The result without `trajectory`. Non-finite numbers are null.
@@ -1597,6 +1623,9 @@ components:
             aeroshell: {type: [number, 'null']}
             parachute: {type: [number, 'null']}
             lander_or_payload: {type: [number, 'null']}
+            engines: {type: [number, 'null'], description: 'glide_parachute_powered only (absent otherwise)'}
+            tanks: {type: [number, 'null']}
+            propellant: {type: [number, 'null']}
         cost: {type: [number, 'null']}
         penalty: {type: [number, 'null']}
         gamma: {type: [number, 'null']}
@@ -1607,6 +1636,7 @@ components:
             x_m: {type: [number, 'null']}
             y_m: {type: [number, 'null']}
             vx_mps: {type: [number, 'null']}
+            propellant_kg: {type: [number, 'null'], description: 'glide_parachute_powered only: the propellant match m(t_s2) - m(0) - P (kg)'}
         max_q_pa: {type: [number, 'null']}
         max_heat_rate_w_m2: {type: [number, 'null'], description: 'peak Sutton–Graves stagnation-point heat rate (W/m^2); null in results stored before it existed'}
         heat_load_j_m2: {type: [number, 'null'], description: 'its integral over the flight (J/m^2)'}
@@ -1682,11 +1712,14 @@ components:
         wind_mps: {$ref: '#/components/schemas/Series'}
         heat_rate_w_m2: {$ref: '#/components/schemas/Series'}
         load_g: {$ref: '#/components/schemas/Series'}
+        mass_kg: {$ref: '#/components/schemas/Series'}
+        throttle: {$ref: '#/components/schemas/Series'}
+        thrust_direction_deg: {$ref: '#/components/schemas/Series'}
         phase:
           type: array
           items:
             type: string
-            enum: [glide, parachute]
+            enum: [glide, parachute, powered]
     Series:
       type: array
       items: {type: [number, 'null']}

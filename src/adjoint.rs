@@ -122,7 +122,7 @@ pub struct Gradients {
 const F_COST: usize = 0;
 const F_PROPELLANT: usize = 4;
 
-/// The powered problem's gradients (docs/algorithm.md §10).
+/// The powered problem's gradients (docs/algorithm.md §12).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PoweredGradients {
     /// d f / d throttle_n and d f / d direction_n for `f` in [J, psi_x,

@@ -623,6 +623,47 @@ mod tests {
     use super::*;
     use crate::case::{AeroshellJettison, VehicleSpec};
 
+    /// docs/model.md §12 model checks: a hovering lander (thrust m g0 up,
+    /// still air, at rest but for 1e-9 m/s) does not accelerate, burns
+    /// T / (Isp g0), and the powered phase's drag is the lander's alone.
+    #[test]
+    fn a_powered_lander_hovers_on_its_weight_and_burns_at_isp() {
+        let cone = 19.4f64.to_radians();
+        let spec = VehicleSpec::default();
+        let v = Vehicle::glide_parachute_powered(&spec, cone, 13.7, 15_000.0, 300.0);
+        let wind = Wind::from_spec(&crate::case::WindSpec::default());
+        let bounds = Bounds {
+            path: PathBounds::default(),
+            alpha_max_rad: 1.0,
+            alpha_weight: 0.0,
+        };
+        let env = Environment::new(&v, cone, &wind, &bounds);
+        let m = 1200.0;
+        let hover = Thrust {
+            throttle: m * G0_MPS2 / 15_000.0,
+            direction_rad: std::f64::consts::FRAC_PI_2,
+        };
+        let still = [0.0, 2_000.0, 0.0, -1e-9];
+        let (f, dm, l) = powered_rates(&still, m, hover.components(15_000.0), &env);
+        assert!(f[2].abs() < 1e-9 && f[3].abs() < 1e-9, "{f:?}");
+        assert_eq!(l, 0.0);
+        let flow = m * G0_MPS2 / (225.0 * crate::model::loads::EARTH_G0_MPS2);
+        assert!((dm + flow).abs() < 1e-12, "{dm} vs -{flow}");
+        // Horizontal thrust at phi = 0; the drag is the lander's.
+        let x = [0.0, 2_000.0, 40.0, -60.0];
+        let level = Thrust {
+            throttle: 0.5,
+            direction_rad: 0.0,
+        };
+        let (f, _, _) = powered_rates(&x, m, level.components(15_000.0), &env);
+        let a = forces(Phase::Parachute, &x, AttitudeTrig::level(), &env);
+        let lander_drag = a.dynamic_pressure_pa * env.lander_drag_area_m2;
+        let ax = (7_500.0 - lander_drag * a.cos_gamma) / m;
+        let ay = -lander_drag * a.sin_gamma / m - G0_MPS2;
+        assert!((f[2] - ax).abs() < 1e-9 && (f[3] - ay).abs() < 1e-9);
+        assert!(lander_drag < a.drag_n, "the parachute's drag is gone");
+    }
+
     /// docs/model.md §11: the carried aeroshell adds its zero-alpha drag
     /// `C_D(0, delta_c) A_po q` to the parachute phase and its mass to the
     /// phase's; the glide is unchanged.

@@ -308,6 +308,7 @@ return Array.from(document.querySelectorAll('.chart[data-figure]')).map(b => {
   return { figure: b.dataset.figure, points: +b.dataset.points || 0, series: +b.dataset.series || 0, hits,
            marks: JSON.parse(b.dataset.marks || '{}'),
            legend: b.querySelectorAll('.u-legend .u-series').length,
+           note: (b.closest('.fig').querySelector('.fig-note') || {}).textContent || '',
            styled: !!marker && getComputedStyle(marker).borderColor !== 'rgba(0, 0, 0, 0)' && getComputedStyle(marker).borderColor !== '',
            svg: (b.closest('.fig').querySelector('a[data-export=svg]') || {}).href || null };
 });
@@ -349,11 +350,12 @@ fn check_charts(charts: &Value, expect: &[&str], min_series: usize) {
 }
 
 /// The trajectory figures of a job page (glide) and of a comparison.
-const TRAJECTORY: [&str; 12] = [
+const TRAJECTORY: [&str; 13] = [
     "altitude",
     "q",
     "heat_rate",
     "load",
+    "mass",
     "vx",
     "vy",
     "airspeed",
@@ -363,6 +365,31 @@ const TRAJECTORY: [&str; 12] = [
     "pitch",
     "gamma",
 ];
+/// The powered phase's figures: on every trajectory page, an empty frame
+/// whose note says so for jobs without a powered phase (all of this story's).
+const POWERED_ONLY: [&str; 2] = ["throttle", "thrust_direction"];
+/// JS: `p` (from [`CHARTS_JS`]) without the powered phase's empty frames.
+const DRAWN_JS: &str = "p.filter(x => !['throttle', 'thrust_direction'].includes(x.figure))";
+
+/// The powered phase's figures are on the page, empty, and say why.
+fn check_no_powered_phase(charts: &Value) {
+    let list = charts.as_array().expect("chart list");
+    for fig in POWERED_ONLY {
+        let p = list
+            .iter()
+            .find(|p| p["figure"] == fig)
+            .unwrap_or_else(|| panic!("figure {fig} missing from the page: {charts}"));
+        assert_eq!(p["points"], 0, "{fig}: drawn without a powered phase: {p}");
+        assert!(
+            p["note"]
+                .as_str()
+                .unwrap_or("")
+                .starts_with("No powered phase in"),
+            "{fig}: no note: {p}"
+        );
+    }
+}
+
 /// The convergence figures of a glide job page.
 const CONVERGENCE: [&str; 4] = ["cost", "psi", "cone", "step"];
 
@@ -381,7 +408,8 @@ fn svg_slug(figure: &str) -> &str {
 
 /// Every figure in `charts` links the server SVG `{prefix}{slug}.svg`
 /// (`None` where the page must offer none), and every linked SVG loads: an
-/// SVG document with at least one polyline of data.
+/// SVG document with at least one polyline of data (the powered phase's
+/// figures of these jobs, none of which flies one: a message saying so).
 async fn check_svg_links(http: &reqwest::Client, charts: &Value, prefix: &str, without: &[&str]) {
     let mut fetched: Vec<String> = Vec::new();
     for p in charts.as_array().unwrap() {
@@ -418,7 +446,14 @@ async fn check_svg_links(http: &reqwest::Client, charts: &Value, prefix: &str, w
                 .map(|s| s[..s.find('"').unwrap_or(0)].split_whitespace().count() >= 3)
                 .unwrap_or(false)
         });
-        assert!(data, "{url}: no data drawn");
+        if POWERED_ONLY.contains(&fig) {
+            assert!(
+                !data && body.contains("no powered phase in"),
+                "{url}: {body}"
+            );
+        } else {
+            assert!(data, "{url}: no data drawn");
+        }
         fetched.push(url.to_string());
     }
     println!("  {} server SVGs linked and loaded", fetched.len());
@@ -739,12 +774,13 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         "every figure drawn",
         &format!(
             "const p = (function() {{ {CHARTS_JS} }})(); \
-             return p.length === {} && p.every(x => x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
-            expect.len()
+             return p.length === {} && {DRAWN_JS}.every(x => x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
+            expect.len() + POWERED_ONLY.len()
         ),
     )
     .await;
     check_charts(&charts, &expect, 1);
+    check_no_powered_phase(&charts);
     let by_id = |id: &str| {
         charts
             .as_array()
@@ -833,15 +869,24 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
             "if (document.getElementById('app').dataset.final !== '1') return null; \
              const p = (function() {{ {CHARTS_JS} }})(); \
              return p.some(x => x.figure === 'chute') && p.some(x => x.figure === 'q') \
-               && p.every(x => x.points > 0 && x.hits.length && x.hits.every(n => n > 15)) ? p : null;"
+               && {DRAWN_JS}.every(x => x.points > 0 && x.hits.length && x.hits.every(n => n > 15)) ? p : null;"
         ),
     )
     .await;
     check_charts(
         &charts,
-        &["chute", "q", "heat_rate", "load", "alpha", "altitude"],
+        &[
+            "chute",
+            "q",
+            "heat_rate",
+            "load",
+            "mass",
+            "alpha",
+            "altitude",
+        ],
         1,
     );
+    check_no_powered_phase(&charts);
     check_svg_links(&http, &charts, &format!("/dashboard/plots/{job_d}/"), &[]).await;
     let q = charts
         .as_array()
@@ -958,12 +1003,13 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         &format!(
             "if (document.getElementById('app').dataset.final !== '1') return null; \
              const p = (function() {{ {CHARTS_JS} }})(); \
-             return p.length >= {} && p.every(x => x.points > 0 && x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
-            TRAJECTORY.len() + 5
+             return p.length >= {} && {DRAWN_JS}.every(x => x.points > 0 && x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
+            TRAJECTORY.len() + POWERED_ONLY.len() + 5
         ),
     )
     .await;
     check_charts(&charts, &TRAJECTORY, 2);
+    check_no_powered_phase(&charts);
     check_charts(&charts, &["cost", "psi", "gamma-conv", "cone", "step"], 2);
     // The overlaid SVGs, but none for cost, |ψ| and Γ: the server's
     // convergence figure is one job's.
@@ -974,7 +1020,11 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         &["cost", "psi", "gamma-conv"],
     )
     .await;
+    // (The powered phase's empty frames hold no series at all.)
     for p in charts.as_array().unwrap() {
+        if POWERED_ONLY.contains(&p["figure"].as_str().unwrap_or("")) {
+            continue;
+        }
         assert_eq!(p["series"], 2, "the out-of-model job is in a figure: {p}");
     }
     let table = c

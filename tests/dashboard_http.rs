@@ -12,7 +12,7 @@ use eventsource_stream::Eventsource;
 use futures::StreamExt;
 use serde_json::{Value, json};
 
-const FIGURES: [&str; 11] = [
+const FIGURES: [&str; 12] = [
     "altitude",
     "q",
     "velocity",
@@ -24,7 +24,10 @@ const FIGURES: [&str; 11] = [
     "airspeed",
     "heat_rate",
     "load",
+    "mass",
 ];
+/// The powered phase's figures: a glide or coupled job has none to draw.
+const POWERED_FIGURES: [&str; 2] = ["throttle", "thrust_direction"];
 /// The iteration-history figures beside `convergence` (issue 16).
 const HISTORIES: [&str; 3] = ["cone", "chute", "step"];
 const PALETTE: [&str; 2] = ["#1F77B4", "#FF7F0E"];
@@ -238,6 +241,7 @@ async fn figures_of_finished_jobs_single_and_compared() {
     let (_, _, q) = get(&c, &s.url(&format!("/dashboard/plots/{id_b}/q.svg"))).await;
     assert!(q.contains("Q bound, glide (500 Pa)"), "Q bound not drawn");
     heat_rate_and_load_figures(&c, &s, &id_a, &id_c).await;
+    mass_and_powered_figures(&c, &s, &id_a, &id_c).await;
 
     // Compare: both jobs on every figure, in their own colours.
     for f in FIGURES {
@@ -479,6 +483,55 @@ async fn heat_rate_and_load_figures(c: &reqwest::Client, s: &Server, glide: &str
     }
 }
 
+/// The mass of a glide and a coupled job (each phase's: one step at the
+/// deployment), and their throttle and thrust direction: no powered phase,
+/// said, not an empty frame, alone or compared.
+async fn mass_and_powered_figures(c: &reqwest::Client, s: &Server, glide: &str, coupled: &str) {
+    let plot = |id: &str, f: &str| s.url(&format!("/dashboard/plots/{id}/{f}.svg"));
+    for (id, phases) in [(glide, 1), (coupled, 2)] {
+        let t = trajectory(c, s, id).await;
+        let n_grid = t["t_s"].as_array().unwrap().len();
+        let mass: Vec<f64> = t["mass_kg"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(Value::as_f64)
+            .collect();
+        assert_eq!(mass.len(), n_grid, "{id}: a mass per node");
+        assert!(mass.iter().all(|m| *m > 0.0), "{id}: {mass:?}");
+        let (st, svg) = figure(c, &plot(id, "mass")).await;
+        assert_eq!(st, 200, "{id}");
+        for l in ["mass m (kg)", "time t (s)"] {
+            assert!(svg.contains(l), "{id}: {l:?} missing");
+        }
+        assert!(
+            !svg.contains("powered phase"),
+            "{id}: a powered phase shaded"
+        );
+        // Through every node, with a corner at each phase change.
+        let lines = data_polylines(&svg, n_grid / 4);
+        assert_eq!(lines.len(), 1, "{id}: mass lines");
+        assert_eq!(lines[0].len(), n_grid + phases - 1, "{id}: mass points");
+    }
+    for f in POWERED_FIGURES {
+        for id in [glide, coupled] {
+            let (st, svg) = figure(c, &plot(id, f)).await;
+            assert_eq!(st, 200, "{f}");
+            assert!(
+                svg.contains("no powered phase in this result"),
+                "{f}: {svg}"
+            );
+            assert_eq!(data_polylines(&svg, 2).len(), 0, "{f}: an empty frame");
+        }
+        let url = s.url(&format!(
+            "/dashboard/compare/{f}.svg?jobs={glide},{coupled}"
+        ));
+        let (st, svg) = figure(c, &url).await;
+        assert_eq!(st, 200, "{f}");
+        assert!(svg.contains("no powered phase in these results"), "{f}");
+    }
+}
+
 /// δc, D0 and t_s1, and the step scale per iteration: one job, compared,
 /// and a glide job's (which has no parachute).
 async fn history_figures(c: &reqwest::Client, s: &Server, glide: &str, coupled: &str) {
@@ -550,7 +603,15 @@ async fn history_figures(c: &reqwest::Client, s: &Server, glide: &str, coupled: 
 
 /// An out-of-model job: a result without a trajectory, and no iteration.
 async fn figures_of_a_job_without_a_trajectory(c: &reqwest::Client, s: &Server, id: &str) {
-    for f in ["wind", "airspeed", "heat_rate", "load"] {
+    for f in [
+        "wind",
+        "airspeed",
+        "heat_rate",
+        "load",
+        "mass",
+        "throttle",
+        "thrust_direction",
+    ] {
         let (st, svg) = figure(c, &s.url(&format!("/dashboard/plots/{id}/{f}.svg"))).await;
         assert_eq!(st, 200, "{f}");
         assert!(svg.contains("no trajectory to plot"), "{f}: {svg}");
@@ -574,6 +635,9 @@ async fn figures_of_a_job_without_a_trajectory(c: &reqwest::Client, s: &Server, 
         "airspeed",
         "heat_rate",
         "load",
+        "mass",
+        "throttle",
+        "thrust_direction",
         "cone",
         "chute",
         "step",
@@ -583,6 +647,94 @@ async fn figures_of_a_job_without_a_trajectory(c: &reqwest::Client, s: &Server, 
         assert!(svg.contains("no such job"), "{f}");
         let (st, _) = figure(c, &s.url(&format!("/dashboard/compare/{f}.svg?jobs=nope"))).await;
         assert_eq!(st, 409, "{f}");
+    }
+}
+
+/// The powered phase's shade: a filled rectangle in its colour.
+const POWERED_SHADE: &str = "fill=\"#2CA02C\"";
+
+/// A powered job (`glide_parachute_powered`, one iteration: its three-phase
+/// trajectory is all the figures need): throttle and thrust direction over
+/// the powered phase, the mass over the flight, the powered phase shaded on
+/// the others; compared with a glide job, which has no powered phase.
+#[tokio::test]
+async fn figures_of_a_powered_job() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = server(&dir, 2);
+    let c = client();
+    let mut powered: Value =
+        serde_json::from_str(include_str!("../examples/glide_parachute_powered.json")).unwrap();
+    powered["name"] = json!("powered");
+    powered["solver"] = json!({"max_iterations": 1, "step_s": 0.1});
+    let id = submit(&c, &s, &powered).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let glide = submit(&c, &s, &common::case("glide", 2)).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    for j in [&id, &glide] {
+        let j = wait_finished(&c, &s, j, Duration::from_secs(120)).await;
+        assert!(
+            !j["result_summary"].is_null(),
+            "ended {} without a result",
+            j["status"]
+        );
+    }
+    let t = trajectory(&c, &s, &id).await;
+    let n_grid = t["t_s"].as_array().unwrap().len();
+    let phases: Vec<&str> = t["phase"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    let n_powered = phases.iter().filter(|p| **p == "powered").count();
+    assert!(n_powered > 10, "{n_powered} powered nodes");
+    let plot = |f: &str| s.url(&format!("/dashboard/plots/{id}/{f}.svg"));
+    for (f, axis) in [
+        ("throttle", "throttle u (0 to 1 of full thrust)"),
+        (
+            "thrust_direction",
+            "thrust direction φ (deg from horizontal, + up)",
+        ),
+    ] {
+        let (st, svg) = figure(&c, &plot(f)).await;
+        assert_eq!(st, 200, "{f}");
+        for l in [axis, "time t (s)", "powered"] {
+            assert!(svg.contains(l), "{f}: {l:?} missing");
+        }
+        assert!(
+            !svg.contains("parachute deployment"),
+            "{f}: before its x range"
+        );
+        let lines = data_polylines(&svg, n_powered / 2);
+        assert_eq!(lines.len(), 1, "{f}: data lines");
+        assert_eq!(lines[0].len(), n_powered, "{f}: one point per powered node");
+        // Compared with the glide job: it says why it is not drawn.
+        let url = s.url(&format!("/dashboard/compare/{f}.svg?jobs={glide},{id}"));
+        let (st, svg) = figure(&c, &url).await;
+        assert_eq!(st, 200, "{f}");
+        assert!(svg.contains("glide (no powered phase)"), "{f}");
+        assert!(svg.contains(&format!("stroke=\"{}\"", PALETTE[1])), "{f}");
+    }
+    // The mass: every node, a step at deployment and at ignition.
+    let (st, svg) = figure(&c, &plot("mass")).await;
+    assert_eq!(st, 200);
+    for l in ["mass m (kg)", "parachute deployment", "powered phase"] {
+        assert!(svg.contains(l), "mass: {l:?} missing");
+    }
+    let lines = data_polylines(&svg, n_grid / 4);
+    assert_eq!(lines.len(), 1, "mass lines");
+    assert_eq!(lines[0].len(), n_grid + 2, "mass points");
+    // Every other figure shades the powered phase (vx and vy: one panel each).
+    for f in FIGURES {
+        let (st, svg) = figure(&c, &plot(f)).await;
+        assert_eq!(st, 200, "{f}");
+        assert!(svg.contains("powered phase"), "{f}: no legend entry");
+        let panels = if f == "velocity" { 2 } else { 1 };
+        assert_eq!(svg.matches(POWERED_SHADE).count(), panels + 1, "{f}: shade");
     }
 }
 
@@ -609,7 +761,15 @@ async fn figures_of_an_unfinished_job_say_so() {
         assert_eq!(st, 200, "{f}");
         assert!(svg.contains("waiting for the first iteration"), "{f}");
     }
-    for f in ["wind", "airspeed", "heat_rate", "load"] {
+    for f in [
+        "wind",
+        "airspeed",
+        "heat_rate",
+        "load",
+        "mass",
+        "throttle",
+        "thrust_direction",
+    ] {
         let (st, svg) = figure(&c, &s.url(&format!("/dashboard/plots/{id}/{f}.svg"))).await;
         assert_eq!(st, 409, "{f}");
         assert!(svg.contains("no result yet"), "{f}");

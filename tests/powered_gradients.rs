@@ -1,5 +1,5 @@
 //! The powered terminal phase's gradients (docs/model.md §12,
-//! docs/algorithm.md §10) against central finite differences of re-flown
+//! docs/algorithm.md §12) against central finite differences of re-flown
 //! trajectories: every design parameter (cone, D0, t_s1, t_s2, T_max, P),
 //! throttle and thrust-direction bumps in the powered phase and an alpha
 //! bump in the glide, for the cost, the three entry constraints and the

@@ -14,7 +14,7 @@ use tracing::info;
 
 use super::AppState;
 use super::error::{ApiError, body_or};
-use crate::case::{Case, CaseError};
+use crate::case::{Case, CaseError, Problem};
 use crate::jobs::{CancelRoute, cancel_anywhere};
 use crate::result::{ProgressEvent, SolvePhase, TrajectoryOut};
 use crate::store::{JobRecord, JobSort, JobStatus, ListFilter, Progress, SortKey, StoreError};
@@ -363,11 +363,14 @@ pub async fn list(
         .transpose()?;
     let problem = param(&q, "problem");
     if let Some(p) = problem
-        && !["glide", "glide_parachute"].contains(&p)
+        && Problem::parse(p).is_none()
     {
         return Err(ApiError::BadQuery {
             field: "problem".into(),
-            message: format!("unknown problem {p:?}; expected glide or glide_parachute"),
+            message: format!(
+                "unknown problem {p:?}; expected one of {:?}",
+                Problem::ALL.map(Problem::as_str)
+            ),
         });
     }
     let limit = int_param(&q, "limit")?.unwrap_or(50).min(500);

@@ -65,6 +65,17 @@ pub enum Problem {
 }
 
 impl Problem {
+    pub const ALL: [Problem; 3] = [
+        Problem::Glide,
+        Problem::GlideParachute,
+        Problem::GlideParachutePowered,
+    ];
+
+    /// The problem of a JSON name.
+    pub fn parse(name: &str) -> Option<Problem> {
+        Problem::ALL.into_iter().find(|p| p.as_str() == name)
+    }
+
     pub fn as_str(self) -> &'static str {
         match self {
             Problem::Glide => "glide",

@@ -729,6 +729,74 @@ mod tests {
         assert_eq!(e.field, "design.switch_time_s");
     }
 
+    /// The powered phase's fields: only on a powered case, in range, the
+    /// ignition between deployment and touchdown; each refusal names its field.
+    #[test]
+    fn powered_rules() {
+        let powered = include_str!("../../examples/glide_parachute_powered.json");
+        let coupled = include_str!("../../examples/glide_parachute_baseline.json");
+        let refused = |text: &str, edit: &dyn Fn(&mut serde_json::Value)| {
+            let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
+            edit(&mut v);
+            Case::from_json(&v.to_string()).unwrap_err().field
+        };
+        type Edit<'a> = &'a dyn Fn(&mut serde_json::Value);
+        let cases: [(&str, Edit, &str); 9] = [
+            (
+                powered,
+                &|v| v["design"]["ignition_time_s"] = (-40.0).into(),
+                "design.ignition_time_s",
+            ),
+            (
+                powered,
+                &|v| v["design"]["ignition_time_s"] = 0.0.into(),
+                "design.ignition_time_s",
+            ),
+            (
+                powered,
+                &|v| v["design"]["max_thrust_n"] = (-1.0).into(),
+                "design.max_thrust_n",
+            ),
+            (
+                powered,
+                &|v| v["design"]["propellant_mass_kg"] = (-1.0).into(),
+                "design.propellant_mass_kg",
+            ),
+            (
+                powered,
+                &|v| v["vehicle"] = serde_json::json!({"engine_isp_s": 0.0}),
+                "vehicle.engine_isp_s",
+            ),
+            (
+                powered,
+                &|v| v["vehicle"] = serde_json::json!({"tank_mass_fraction": -0.1}),
+                "vehicle.tank_mass_fraction",
+            ),
+            (
+                powered,
+                &|v| v["control"] = serde_json::json!({"throttle": [[0.0, 1.5]]}),
+                "control.throttle[0]",
+            ),
+            (
+                coupled,
+                &|v| v["design"]["max_thrust_n"] = 1000.0.into(),
+                "design.max_thrust_n",
+            ),
+            (
+                coupled,
+                &|v| v["control"] = serde_json::json!({"thrust_direction_deg": [[0.0, 90.0]]}),
+                "control.thrust_direction_deg",
+            ),
+        ];
+        for (text, edit, field) in cases {
+            assert_eq!(refused(text, edit), field);
+        }
+        let mut v: serde_json::Value = serde_json::from_str(powered).unwrap();
+        v["design"]["fixed"] = serde_json::json!(["max_thrust_n", "ignition_time_s"]);
+        v["control"] = serde_json::json!({"throttle": [[-10.0, 0.2], [0.0, 1.0]]});
+        assert!(Case::from_json(&v.to_string()).is_ok());
+    }
+
     #[test]
     fn malformed_json_names_no_field() {
         let text = r#"{"name": "x", "problem": "glide", "landing": {"x_m": 1"#;

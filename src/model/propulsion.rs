@@ -37,7 +37,7 @@ mod tests {
 
     /// docs/model.md §12 checks by hand: 15 kN of engines at T/W 40 weigh
     /// 15000 / (40 * 9.80665) = 38.239 kg; 300 kg of propellant need 30 kg of
-    /// tanks; at Isp 225 s, 15 kN burns 15000 / 2206.5 = 6.798 kg/s.
+    /// tanks; at Isp 225 s, 15 kN burns 15000 / 2206.496 = 6.79811 kg/s.
     #[test]
     fn masses_and_flow_at_hand_computed_points() {
         let e: f64 = engine_mass_kg(15_000.0, DEFAULT_ENGINE_THRUST_TO_WEIGHT);
@@ -45,6 +45,6 @@ mod tests {
         let t: f64 = tank_mass_kg(300.0, DEFAULT_TANK_MASS_FRACTION);
         assert!((t - 30.0).abs() < 1e-12, "{t}");
         let flow = 15_000.0 / exhaust_speed_mps(DEFAULT_ENGINE_ISP_S);
-        assert!((flow - 6.7980).abs() < 1e-4, "{flow}");
+        assert!((flow - 6.79811).abs() < 1e-5, "{flow}");
     }
 }

@@ -36,7 +36,7 @@ pub struct FreeDesign {
 /// The variables are the free design parameters, the glide's control
 /// nodes, and in the powered problem the throttle nodes then the thrust
 /// direction nodes of the powered grid. The constraints are the entry
-/// state's three psi and, powered, the propellant match (docs/algorithm.md §10).
+/// state's three psi and, powered, the propellant match (docs/algorithm.md §12).
 #[derive(Debug, Clone)]
 pub struct Linearisation {
     /// sqrt of the metric weight of each variable.

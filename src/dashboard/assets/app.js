@@ -14,7 +14,7 @@
     ? SERVER_PALETTE
     : ['#1F77B4', '#FF7F0E', '#2CA02C', '#D62728', '#9467BD', '#8C564B', '#E377C2', '#7F7F7F', '#BCBD22', '#17BECF'];
   const STATUSES = ['queued', 'running', 'converged', 'stalled', 'infeasible', 'diverged', 'out_of_model', 'cancelled', 'failed'];
-  const PROBLEMS = ['glide', 'glide_parachute'];
+  const PROBLEMS = ['glide', 'glide_parachute', 'glide_parachute_powered'];
   const FIG = window.EDLOPT_FIGURES;
   const PHASE_TEXT = { first_guess: 'first guess', constraint: 'constraint phase', cost: 'cost phase' };
   // Statuses whose result carries a flown trajectory worth plotting.
@@ -77,7 +77,7 @@
     if (Math.abs(v) < 0.5 * 10 ** -digits) v = 0;
     return v.toLocaleString('en-GB', { minimumFractionDigits: digits, maximumFractionDigits: digits });
   }
-  /** A value in thousands (J/m² to kJ/m²); null stays null. */
+  /** A value in thousands (J/m² to kJ/m², N to kN); null stays null. */
   const kilo = (v) => (isNum(v) ? v / 1000 : null);
   function sci(v) {
     if (!isNum(v)) return '–';
@@ -665,7 +665,7 @@
         h('td', { class: 'num' }, fmt(c.landing && c.landing[k], 2)),
         h('td', { class: 'num' }, k === 'vy_mps' ? h('span', { class: 'muted', title: 'not constrained' }, fmt(c.entry && c.entry[k], 2)) : fmt(c.entry && c.entry[k], 2))))));
     const d = c.design || {};
-    const chute = c.problem === 'glide_parachute';
+    const chute = c.problem === 'glide_parachute' || c.problem === 'glide_parachute_powered';
     const fixed = (d.fixed || []);
     const w = c.wind || {};
     const k = c.constraints || {};
@@ -708,9 +708,14 @@
     const d = rs.design || {};
     const cv = rs.constraint_violation || {};
     const chute = isNum(d.parachute_diameter_m);
+    // The powered phase's (glide_parachute_powered): absent for the other problems.
+    const powered = isNum(d.ignition_time_s);
     const parts = [
       ['aeroshell', m.aeroshell, PALETTE[0]],
       ['parachute', m.parachute, PALETTE[1]],
+      ['engines', m.engines, PALETTE[3]],
+      ['tanks', m.tanks, PALETTE[4]],
+      ['propellant', m.propellant, PALETTE[2]],
       [chute ? 'lander' : 'payload', m.lander_or_payload, PALETTE[7]],
     ].filter(([, v]) => isNum(v) && v > 0);
     const totalParts = parts.reduce((a, [, v]) => a + v, 0) || 1;
@@ -729,6 +734,9 @@
             ['cone half-angle δc (deg)', fmt(d.cone_half_angle_deg, 3), 'num'],
             chute && ['parachute diameter D0 (m)', fmt(d.parachute_diameter_m, 3), 'num'],
             isNum(d.switch_time_s) && ['deployment time ts (s)', fmt(d.switch_time_s, 2), 'num'],
+            powered && ['ignition time t_s2 (s)', fmt(d.ignition_time_s, 2), 'num'],
+            powered && ['max thrust T_max (kN)', fmt(kilo(d.max_thrust_n), 2), 'num'],
+            powered && ['propellant P (kg)', fmt(d.propellant_mass_kg, 2), 'num'],
             active.length && ['active bounds', active.join(', ')],
           ])),
         h('div', null,
@@ -738,6 +746,9 @@
             ['total (kg)', h('b', null, fmt(m.total, 2)), 'num'],
             [h('span', null, sw(PALETTE[0]), 'aeroshell (kg)'), fmt(m.aeroshell, 2), 'num'],
             chute && [h('span', null, sw(PALETTE[1]), 'parachute (kg)'), fmt(m.parachute, 2), 'num'],
+            powered && [h('span', null, sw(PALETTE[3]), 'engines (kg)'), fmt(m.engines, 2), 'num'],
+            powered && [h('span', null, sw(PALETTE[4]), 'tanks (kg)'), fmt(m.tanks, 2), 'num'],
+            powered && [h('span', null, sw(PALETTE[2]), 'propellant (kg)'), fmt(m.propellant, 2), 'num'],
             [h('span', null, sw(PALETTE[7]), chute ? 'lander (kg)' : 'payload (kg)'), fmt(m.lander_or_payload, 2), 'num'],
           ])),
         h('div', null,
@@ -762,6 +773,8 @@
             ['x (m)', fmt(cv.x_m, 3), 'num'],
             ['y (m)', fmt(cv.y_m, 3), 'num'],
             ['vx (m/s)', fmt(cv.vx_mps, 4), 'num'],
+            // The propellant burnt matches the loaded P: m(s2) − m(0) − P.
+            powered && ['propellant match (kg)', sci(cv.propellant_kg), 'num'],
           ]))));
   }
 
@@ -1551,7 +1564,7 @@
   function caseFields(ta, changed) {
     const F = [
       ['name', 'name', 'text'],
-      ['problem', 'problem', ['glide', 'glide_parachute']],
+      ['problem', 'problem', PROBLEMS],
       ['wind.profile', 'wind profile', ['none', 'least_extreme', 'median_oscillatory', 'most_extreme']],
       ['wind.scale', 'wind scale (× profile)', 'number'],
       ['wind.direction', 'wind direction', ['head', 'tail']],

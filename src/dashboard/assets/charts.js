@@ -8,7 +8,10 @@
 
 window.EDLOPT_CHARTS = (() => {
   const HEIGHT = 250;
-  const SHADE = { parachute: 'rgba(255,127,14,0.08)', constraint: 'rgba(148,103,189,0.10)' };
+  // Background shades: the flight phases after the glide, and the
+  // constraint-only iterations. Band labels take `labelColor` (else LABEL.parachute).
+  const SHADE = { parachute: 'rgba(255,127,14,0.08)', powered: 'rgba(44,160,44,0.12)', constraint: 'rgba(148,103,189,0.10)' };
+  const LABEL = { parachute: '#8a5300', powered: '#1e6b1e' };
   const AXIS_FONT = '11px system-ui, "DejaVu Sans", sans-serif';
   const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
 
@@ -111,7 +114,9 @@ window.EDLOPT_CHARTS = (() => {
           for (const b of spec.bands || []) {
             if (!b.label) continue;
             const x0 = u.valToPos(b.x0, 'x', true);
-            if (x0 >= left && x0 <= left + width) drawText(ctx, b.label, x0 + 4 * pr, top + 13 * pr, '#8a5300');
+            // `labelRow` 1: below the first row (the powered label beside the parachute's).
+            const y = top + (13 + 14 * (b.labelRow || 0)) * pr;
+            if (x0 >= left && x0 <= left + width) drawText(ctx, b.label, x0 + 4 * pr, y, b.labelColor || LABEL.parachute);
           }
           for (const l of spec.hlines || []) {
             const y = u.valToPos(l.y, l.scale || 'y', true);
@@ -242,8 +247,9 @@ window.EDLOPT_CHARTS = (() => {
 
   /**
    * A figure card. spec: {id, title, xLabel, yLabel, y2Label?, data: [xs, ys...],
-   * series: [{label, color, dash?, scale?, width?}], logY?, intX?, bands?,
-   * hlines?, vlines?, boxes?, points?, svgUrl?, fileBase, wide?, note?}.
+   * series: [{label, color, dash?, scale?, width?}], logY?, yRange?, intX?,
+   * bands? ({x0, x1, fill, label, labelColor?, labelRow?}), hlines?, vlines?, boxes?,
+   * points?, svgUrl?, fileBase, wide?, note?}.
    * Returns {card, update(data, extra)}.
    */
   function figure(spec) {
@@ -273,7 +279,9 @@ window.EDLOPT_CHARTS = (() => {
         }
         return tightRange(u, lo, hi);
       };
-      const scales = { x: { time: false }, y: spec.logY ? { distr: 3 } : { range: withBounds('y') } };
+      // `yRange` [lo, hi]: a quantity with fixed limits (the throttle's 0 to 1).
+      const yRange = spec.yRange ? () => spec.yRange : withBounds('y');
+      const scales = { x: { time: false }, y: spec.logY ? { distr: 3 } : { range: yRange } };
       if (spec.y2Label) scales.y2 = spec.logY2 ? { distr: 3 } : { range: withBounds('y2') };
       const axes = [
         { label: spec.xLabel, labelSize: 18, font: AXIS_FONT, labelFont: AXIS_FONT, size: 34, splits: spec.intX ? intSplits : undefined },
@@ -362,16 +370,19 @@ window.EDLOPT_CHARTS = (() => {
   }
 
   // ---------- data shaping ----------
+  /** The stored trajectory columns the figures draw (besides t_s). */
+  const SERIES = ['x_m', 'y_m', 'vx_mps', 'vy_mps', 'theta_deg', 'alpha_deg', 'gamma_deg', 'q_pa', 'mach', 'wind_mps',
+    'heat_rate_w_m2', 'load_g', 'mass_kg', 'throttle', 'thrust_direction_deg', 'phase'];
   /** Series of a trajectory in ascending time (stored landing first, t <= 0). */
   function ascending(tr) {
     const n = (tr && tr.t_s) ? tr.t_s.length : 0;
     const idx = [];
     for (let i = n - 1; i >= 0; i -= 1) idx.push(i);
     // A series a result stored before it existed lacks (or has empty, like
-    // the heat rate and load of old results) comes out as nulls.
+    // the heat rate, load and mass of old results) comes out as nulls.
     const pick = (k) => idx.map((i) => (tr[k] && tr[k][i] !== undefined ? tr[k][i] : null));
     const out = { t: pick('t_s') };
-    for (const k of ['x_m', 'y_m', 'vx_mps', 'vy_mps', 'theta_deg', 'alpha_deg', 'gamma_deg', 'q_pa', 'mach', 'wind_mps', 'heat_rate_w_m2', 'load_g', 'phase']) out[k] = pick(k);
+    for (const k of SERIES) out[k] = pick(k);
     out.xkm = out.x_m.map((v) => (isNum(v) ? v / 1000 : null));
     out.ykm = out.y_m.map((v) => (isNum(v) ? v / 1000 : null));
     out.airspeed = out.vx_mps.map((vx, i) => {
@@ -380,9 +391,21 @@ window.EDLOPT_CHARTS = (() => {
       return isNum(vx) && isNum(vy) && isNum(w) ? Math.hypot(vx - w, vy) : null;
     });
     out.speed = out.vx_mps.map((vx, i) => (isNum(vx) && isNum(out.vy_mps[i]) ? Math.hypot(vx, out.vy_mps[i]) : null));
-    // Parachute deployment: the first parachute node in ascending time.
-    const k = out.phase.indexOf('parachute');
-    out.deploy = k >= 0 ? { t: out.t[k], x: out.xkm[k] } : null;
+    // Parachute deployment and ignition: the first node of the phase in ascending time.
+    const start = (phase) => {
+      const k = out.phase.indexOf(phase);
+      return k >= 0 ? { t: out.t[k], x: out.xkm[k] } : null;
+    };
+    out.deploy = start('parachute');
+    out.ignite = start('powered');
+    return out;
+  }
+
+  /** The nodes of one phase of an `ascending` trajectory (the powered phase's figures). */
+  function phaseOnly(tr, phase) {
+    const idx = tr.phase.map((p, i) => (p === phase ? i : -1)).filter((i) => i >= 0);
+    const out = { t: idx.map((i) => tr.t[i]) };
+    for (const k of SERIES) out[k] = idx.map((i) => tr[k][i]);
     return out;
   }
 
@@ -397,5 +420,5 @@ window.EDLOPT_CHARTS = (() => {
 
   const positive = (arr) => arr.map((v) => (isNum(v) && v > 0 ? v : null));
 
-  return { figure, ascending, joined, positive, toCsv, num, SHADE };
+  return { figure, ascending, phaseOnly, joined, positive, toCsv, num, SHADE, LABEL };
 })();

@@ -50,23 +50,33 @@ window.EDLOPT_FIGURES = (() => {
     const trs = runs.map((r) => C.ascending(r.result.trajectory));
     const tAll = trs.flatMap((t) => t.t.filter(isNum));
     const tMin = tAll.length ? Math.min(...tAll) : 0;
-    // One spec per quantity; `pick(tr)` gives its y series.
-    const timeFig = (id, title, yLabel, picks, extra = {}) => {
+    // One spec per quantity; `pick(tr)` gives its y series, over the
+    // trajectories `src` (the whole flights, or one phase of each).
+    const timeFig = (id, title, yLabel, picks, extra = {}, src = trs) => {
       let data;
       let series;
       if (single) {
-        const tr = trs[0];
+        const tr = src[0];
         data = [tr.t, ...picks.map((p) => p.pick(tr))];
         series = picks.map((p, i) => ({ label: p.label, color: p.color || runs[0].colors[i], dash: p.dash, scale: p.scale }));
       } else {
         const p = picks[0];
-        data = C.joined(trs.map((tr) => [tr.t, p.pick(tr)]));
+        data = C.joined(src.map((tr) => [tr.t, p.pick(tr)]));
         series = runs.map((r) => ({ label: r.label, color: r.color }));
       }
       return { id, title, xLabel: 'time t (s), landing at 0', yLabel, data, series, svgUrl: svg(extra.slug || id), fileBase: `${base}-${id}`, ...extra };
     };
-    const deployBand = single && trs[0].deploy ? [{ x0: trs[0].deploy.t, x1: 0, fill: C.SHADE.parachute, label: 'parachute' }] : [];
-    const deployLines = single ? [] : trs.map((tr, i) => (tr.deploy ? { x: tr.deploy.t, color: runs[i].color, label: '' } : null)).filter(Boolean);
+    // The phases after the glide: shaded for one job (the parachute to the
+    // ignition, the powered phase to the landing), marked at their start in
+    // each job's colour for several.
+    const ignition = (tr) => (tr.ignite ? tr.ignite.t : 0);
+    const flightBands = (tr, at, end) => [
+      tr.deploy && { x0: at(tr.deploy), x1: tr.ignite ? at(tr.ignite) : end, fill: C.SHADE.parachute, label: 'parachute' },
+      tr.ignite && { x0: at(tr.ignite), x1: end, fill: C.SHADE.powered, label: 'powered', labelColor: C.LABEL.powered, labelRow: 1 },
+    ].filter(Boolean);
+    const deployBand = single ? flightBands(trs[0], (p) => p.t, 0) : [];
+    const deployLines = single ? [] : trs.flatMap((tr, i) => [tr.deploy, tr.ignite]
+      .filter(Boolean).map((p) => ({ x: p.t, color: runs[i].color, label: '' })));
     const phaseMarks = { bands: deployBand, vlines: deployLines };
 
     // Path bounds of the case: over the glide (to deployment) and over the
@@ -78,25 +88,30 @@ window.EDLOPT_FIGURES = (() => {
         const dep = trs[i].deploy ? trs[i].deploy.t : 0;
         const color = single ? BOUND : r.color;
         if (isNum(k[glideKey])) lines.push({ y: k[glideKey], label: `${name} ${k[glideKey]} ${unit}`, color, from: tMin, to: dep });
-        if (isNum(k[chuteKey]) && trs[i].deploy) lines.push({ y: k[chuteKey], label: `parachute ${name} ${k[chuteKey]} ${unit}`, color, from: dep, to: 0 });
+        if (isNum(k[chuteKey]) && trs[i].deploy) lines.push({ y: k[chuteKey], label: `parachute ${name} ${k[chuteKey]} ${unit}`, color, from: dep, to: ignition(trs[i]) });
       });
       return lines;
     };
     const qLines = phaseLines('q_max_pa', 'q_max_parachute_pa', 'Q bound', 'Pa');
     const heatLines = phaseLines('heat_rate_max_w_m2', 'heat_rate_max_parachute_w_m2', 'heat-rate bound', 'W/m²');
     const loadLines = phaseLines('load_max_g', 'load_max_parachute_g', 'load bound', 'g');
-    // A quantity results stored before it existed lack (heat rate, load):
-    // those runs are marked in the legend; with none having it, the figure
-    // is an empty frame that says so.
-    const optionalFig = (key, what, spec) => {
-      const has = trs.map((tr) => tr[key].some(isNum));
-      if (!has.some(Boolean)) {
-        return { ...spec, data: [[], ...spec.series.map(() => [])], hlines: [], bands: [], vlines: [],
-          note: `No ${what} in ${single ? 'this result' : 'these results'}: stored before edlopt computed it.` };
-      }
+    // A figure some runs cannot draw (`has[i]` false): those runs are marked
+    // in the legend with `remark`; with none drawn, the figure is an empty
+    // frame whose note says why.
+    const whose = single ? 'this result' : 'these results';
+    const gapFig = (has, note, remark, spec) => {
+      if (!has.some(Boolean)) return { ...spec, data: [[], ...spec.series.map(() => [])], hlines: [], bands: [], vlines: [], note };
       if (single || has.every(Boolean)) return spec;
-      return { ...spec, series: spec.series.map((s, i) => (has[i] ? s : { ...s, label: `${s.label} (no ${what} stored)` })) };
+      return { ...spec, series: spec.series.map((s, i) => (has[i] ? s : { ...s, label: `${s.label} (${remark})` })) };
     };
+    // A quantity results stored before it existed lack (heat rate, load, mass).
+    const optionalFig = (key, what, spec) => gapFig(trs.map((tr) => tr[key].some(isNum)),
+      `No ${what} in ${whose}: stored before edlopt computed it.`, `no ${what} stored`, spec);
+    // A quantity of the powered phase, drawn over it (glide_parachute_powered only).
+    const powered = trs.map((tr) => C.phaseOnly(tr, 'powered'));
+    const poweredFig = (id, title, yLabel, label, key, extra = {}) => gapFig(powered.map((p) => p[key].some(isNum)),
+      `No powered phase in ${whose}: only glide_parachute_powered flies one.`, 'no powered phase',
+      timeFig(id, title, yLabel, [{ label, pick: (t) => t[key] }], extra, powered));
     const aLines = [];
     runs.forEach((r, i) => {
       const a = r.case && r.case.constraints && r.case.constraints.alpha_max_deg;
@@ -118,7 +133,7 @@ window.EDLOPT_FIGURES = (() => {
     } else {
       alt = { data: C.joined(trs.map((tr) => [tr.xkm, tr.ykm])), series: runs.map((r) => ({ label: r.label, color: r.color })) };
     }
-    const altBands = single && trs[0].deploy ? [{ x0: trs[0].deploy.x, x1: Math.max(...trs[0].xkm.filter(isNum)), fill: C.SHADE.parachute, label: 'parachute' }] : [];
+    const altBands = single ? flightBands(trs[0], (p) => p.x, Math.max(...trs[0].xkm.filter(isNum))) : [];
     const altitude = {
       id: 'altitude', title: 'Altitude vs range', xLabel: 'range x (km)', yLabel: 'altitude y (km)', ...alt,
       boxes: marks.flatMap((m) => m.boxes), points: marks.flatMap((m) => m.points), bands: altBands,
@@ -133,6 +148,12 @@ window.EDLOPT_FIGURES = (() => {
         [{ label: 'heat rate (W/m²)', pick: (t) => t.heat_rate_w_m2 }], { hlines: heatLines, ...phaseMarks })),
       optionalFig('load_g', 'sensed load', timeFig('load', 'Sensed load vs time', 'load (Earth g)',
         [{ label: 'load (g)', pick: (t) => t.load_g }], { hlines: loadLines, ...phaseMarks })),
+      optionalFig('mass_kg', 'mass', timeFig('mass', 'Mass vs time', 'mass m (kg)',
+        [{ label: 'mass (kg)', pick: (t) => t.mass_kg }], phaseMarks)),
+      poweredFig('throttle', 'Throttle vs time (powered phase)', 'throttle u (0 to 1 of full thrust)', 'throttle u', 'throttle',
+        { yRange: [-0.05, 1.05] }),
+      poweredFig('thrust_direction', 'Thrust direction vs time (powered phase)', 'φ (deg from horizontal, + up)',
+        'φ (deg)', 'thrust_direction_deg'),
       timeFig('vx', 'Horizontal velocity vx vs time', 'vx (m/s)', [{ label: 'vx (m/s)', pick: (t) => t.vx_mps }], { slug: 'velocity', ...phaseMarks }),
       timeFig('vy', 'Vertical velocity vy vs time', 'vy (m/s)', [{ label: 'vy (m/s)', pick: (t) => t.vy_mps }], { slug: 'velocity', ...phaseMarks }),
       timeFig('airspeed', single ? 'Airspeed and ground speed vs time' : 'Airspeed vs time', 'speed (m/s)', [

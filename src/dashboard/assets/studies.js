@@ -142,7 +142,7 @@ window.EDLOPT_STUDIES = (() => {
     // Tags and the sanitised-markdown note: the job page's panel, for a study.
     const notes = ui.annotationsPanel(st, editable, (a) => { st.tags = a.tags; st.note = a.note; st.annotation_version = a.annotation_version; }, 'study');
     app.append(msgs, h('div', { class: 'panel' }, summary), notes, h('div', { class: 'panel', style: { overflowX: 'auto' } }, h('h2', null, 'Results'), table), figs);
-    const parachute = st.base_case && st.base_case.problem === 'glide_parachute';
+    const parachute = st.base_case && ['glide_parachute', 'glide_parachute_powered'].includes(st.base_case.problem);
     const boxes = [];
     for (const f of FIGURES) {
       if (f.parachute && !parachute) continue;

@@ -12,6 +12,7 @@ use super::draw::{
     AXIS_COLOR, Area, DESC_PX, DOT_GAP_PX, DOT_PX, FONT, GRID_COLOR, LABEL_PX, LegendItem, Sample,
     color, err, extent, line_style, padded, points, styled_chart, tick_format,
 };
+use super::powered::shade_powered;
 use super::trajectory::{Trace, mark_deployments, time_range};
 use crate::result::TrajectoryOut;
 
@@ -82,6 +83,7 @@ pub(super) fn draw_airspeed(area: &Area, traces: &[Trace], x_desc: &str) -> Resu
     // Speeds are magnitudes: the axis starts at 0 so they compare at a glance.
     let (y0, y1) = padded(lo.min(0.0), hi, 0.06);
     let mut chart = styled_chart(area, time_range(traces), (y0, y1), Some(x_desc), SPEED_DESC)?;
+    shade_powered(&mut chart, traces, (y0, y1))?;
     for (tr, (air, ground)) in traces.iter().zip(&series) {
         let t = &tr.result.trajectory.t_s;
         chart
@@ -113,6 +115,7 @@ pub(super) fn draw_wind(area: &Area, traces: &[Trace], x_desc: &str) -> Result<(
     let y = wind_range(traces);
     let [one] = traces else {
         let mut chart = styled_chart(area, x, y, Some(x_desc), WIND_DESC)?;
+        shade_powered(&mut chart, traces, y)?;
         for tr in traces {
             let traj = &tr.result.trajectory;
             chart
@@ -167,6 +170,7 @@ pub(super) fn draw_wind(area: &Area, traces: &[Trace], x_desc: &str) -> Result<(
         .y_labels(7)
         .draw()
         .map_err(err)?;
+    shade_powered(&mut chart, traces, y)?;
     chart
         .draw_series(LineSeries::new(
             points(&traj.t_s, &traj.wind_mps),

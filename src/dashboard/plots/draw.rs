@@ -20,6 +20,8 @@ pub(super) const BOUND_COLOR: RGBColor = RGBColor(0x33, 0x33, 0x33);
 pub(super) const GRID_COLOR: RGBColor = RGBColor(0xE4, 0xE7, 0xEB);
 pub(super) const AXIS_COLOR: RGBColor = RGBColor(0x55, 0x5B, 0x66);
 pub(super) const FONT: &str = "sans-serif";
+/// The opacity of a shaded flight phase (the powered phase) behind the data.
+pub(super) const SHADE_ALPHA: f64 = 0.12;
 
 /// Width of every figure (px); the page scales them with CSS.
 pub const WIDTH: u32 = 680;
@@ -136,6 +138,8 @@ pub(super) enum Sample {
     /// Short dashes close together: a second quantity in a job's own colour.
     Dotted,
     Ring,
+    /// A filled swatch: a shaded phase (`color` at [`SHADE_ALPHA`]).
+    Band,
 }
 
 pub(super) struct LegendItem {
@@ -237,6 +241,12 @@ pub(super) fn legend_strip<'a>(area: &Area<'a>, items: &[LegendItem]) -> Result<
             }
             Sample::Ring => strip
                 .draw(&Circle::new((x + 12, y), 5, line_style(it.color, 2)))
+                .map_err(err)?,
+            Sample::Band => strip
+                .draw(&Rectangle::new(
+                    [(x, y - 6), (x + 24, y + 6)],
+                    it.color.mix(2.0 * SHADE_ALPHA).filled(),
+                ))
                 .map_err(err)?,
         }
         strip

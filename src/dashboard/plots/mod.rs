@@ -11,6 +11,10 @@
 //!   it holds in, with the parachute deployment marked (a result stored
 //!   before the heat rate and load existed gets a message on those two);
 //! - [`air`]: wind, and airspeed with ground speed (trajectory figures too);
+//! - [`powered`]: the powered phase's throttle and thrust direction, the mass
+//!   over the whole flight (a result stored before the mass existed, or
+//!   without a powered phase, gets a message), and the powered phase's shade
+//!   on every other figure;
 //! - [`convergence`]: cost, |ψ| and Γ per iteration of one job;
 //! - [`history`]: the design variables (δc, D0, t_s1) and the step scale per iteration.
 //!
@@ -22,6 +26,7 @@ mod air;
 mod convergence;
 mod draw;
 mod history;
+mod powered;
 mod trajectory;
 
 #[cfg(test)]

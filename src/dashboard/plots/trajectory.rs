@@ -3,7 +3,9 @@
 //! dynamic pressure with its bounds, Mach, pitch and flight-path angle vs
 //! time), the stagnation-point heat rate and the sensed load vs time with
 //! their bounds, plus wind and airspeed (drawn in [`super::air`]), with the
-//! parachute deployment marked.
+//! parachute deployment marked; and the powered phase's throttle, thrust
+//! direction and the mass (drawn in [`super::powered`]), the powered phase
+//! shaded on every figure that shows it.
 
 use anyhow::Result;
 use plotters::prelude::*;
@@ -13,6 +15,7 @@ use super::draw::{
     AXIS_COLOR, Area, BOUND_COLOR, Chart, HEIGHT, LegendItem, Sample, WIDTH, color, err, extent,
     legend_strip, line_style, message_svg_sized, padded, points, styled_chart,
 };
+use super::powered::{self, PoweredPanel};
 use crate::result::{SolveResult, TrajectoryOut};
 
 /// One job's result drawn on a figure.
@@ -55,10 +58,16 @@ pub enum Figure {
     HeatRate,
     /// Sensed aerodynamic load (Earth g) vs time, with its bounds.
     Load,
+    /// Mass vs time over the whole flight (each phase's; the mass state in the powered phase).
+    Mass,
+    /// Throttle (0 to 1) vs time over the powered phase.
+    Throttle,
+    /// Thrust direction from the local horizontal (deg) vs time over the powered phase.
+    ThrustDirection,
 }
 
 impl Figure {
-    pub const ALL: [Figure; 11] = [
+    pub const ALL: [Figure; 14] = [
         Figure::Altitude,
         Figure::Velocity,
         Figure::Alpha,
@@ -70,6 +79,9 @@ impl Figure {
         Figure::Airspeed,
         Figure::HeatRate,
         Figure::Load,
+        Figure::Mass,
+        Figure::Throttle,
+        Figure::ThrustDirection,
     ];
 
     /// The name used in URLs (`/dashboard/plots/{id}/{slug}.svg`).
@@ -86,6 +98,9 @@ impl Figure {
             Figure::Airspeed => "airspeed",
             Figure::HeatRate => "heat_rate",
             Figure::Load => "load",
+            Figure::Mass => "mass",
+            Figure::Throttle => "throttle",
+            Figure::ThrustDirection => "thrust_direction",
         }
     }
 
@@ -106,7 +121,15 @@ impl Figure {
             Figure::Airspeed => "Airspeed and ground speed vs time",
             Figure::HeatRate => "Heat rate vs time",
             Figure::Load => "Sensed load vs time",
+            Figure::Mass => "Mass vs time",
+            Figure::Throttle => "Throttle vs time (powered phase)",
+            Figure::ThrustDirection => "Thrust direction vs time (powered phase)",
         }
+    }
+
+    /// Whether the figure shows the powered phase only (its x axis spans it).
+    pub fn powered_only(self) -> bool {
+        matches!(self, Figure::Throttle | Figure::ThrustDirection)
     }
 }
 
@@ -114,6 +137,15 @@ impl Figure {
 pub fn deployment_indices(traj: &TrajectoryOut) -> Vec<usize> {
     (1..traj.phase.len())
         .filter(|&i| traj.phase[i] != traj.phase[i - 1])
+        .collect()
+}
+
+/// The grid indices of the parachute deployment: the phase changes from
+/// the glide (not the powered phase's ignition, which is shaded).
+fn parachute_deployments(traj: &TrajectoryOut) -> Vec<usize> {
+    deployment_indices(traj)
+        .into_iter()
+        .filter(|&i| traj.phase[i] == "glide" || traj.phase[i - 1] == "glide")
         .collect()
 }
 
@@ -151,7 +183,7 @@ fn trace_legend(
 }
 
 /// One series of a trajectory.
-type Column = fn(&TrajectoryOut) -> &[f64];
+pub(super) type Column = fn(&TrajectoryOut) -> &[f64];
 
 /// What the y axis of a time panel shows.
 struct Panel {
@@ -227,14 +259,68 @@ fn col_heat_rate(t: &TrajectoryOut) -> &[f64] {
 fn col_load(t: &TrajectoryOut) -> &[f64] {
     &t.load_g
 }
+fn col_throttle(t: &TrajectoryOut) -> &[f64] {
+    &t.throttle
+}
+fn col_thrust_direction(t: &TrajectoryOut) -> &[f64] {
+    &t.thrust_direction_deg
+}
+fn col_mass(t: &TrajectoryOut) -> &[f64] {
+    &t.mass_kg
+}
 
 /// For the figures of a quantity results stored before it existed lack (an
-/// empty series): the column, and what to call the quantity when it is missing.
+/// empty series), or that only the powered phase has: the column, and what
+/// to call the quantity when it is missing.
 fn optional_column(figure: Figure) -> Option<(Column, &'static str)> {
     match figure {
         Figure::HeatRate => Some((col_heat_rate, "heat rate")),
         Figure::Load => Some((col_load, "sensed load")),
+        Figure::Mass => Some((col_mass, "mass")),
+        Figure::Throttle => Some((col_throttle, "throttle")),
+        Figure::ThrustDirection => Some((col_thrust_direction, "thrust direction")),
         _ => None,
+    }
+}
+
+/// Why one result has nothing to draw on a figure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Gap {
+    /// A series results stored before edlopt computed it lack.
+    NotStored(&'static str),
+    /// A figure of the powered phase, for a result that flies none.
+    NoPoweredPhase,
+}
+
+impl Gap {
+    /// What `traj` lacks to be drawn on `figure`, if anything.
+    fn of(figure: Figure, traj: &TrajectoryOut) -> Option<Gap> {
+        let (column, what) = optional_column(figure)?;
+        if figure.powered_only() {
+            (!powered::has_powered_data(traj, column)).then_some(Gap::NoPoweredPhase)
+        } else {
+            (!has_data(column(traj))).then_some(Gap::NotStored(what))
+        }
+    }
+
+    /// The figure's message when no result has it (`whose`: "this result", ...).
+    fn message(self, whose: &str) -> String {
+        match self {
+            Gap::NotStored(what) => {
+                format!("{what} not in {whose} (stored before edlopt computed it)")
+            }
+            Gap::NoPoweredPhase => {
+                format!("no powered phase in {whose} (only glide_parachute_powered flies one)")
+            }
+        }
+    }
+
+    /// The remark after a job's name in the legend of a figure others draw.
+    fn remark(self) -> String {
+        match self {
+            Gap::NotStored(what) => format!("no {what} stored"),
+            Gap::NoPoweredPhase => "no powered phase".into(),
+        }
     }
 }
 
@@ -244,7 +330,7 @@ fn has_data(column: &[f64]) -> bool {
 }
 
 /// The time span `(lo, hi)` of one phase of a trajectory.
-fn phase_span(traj: &TrajectoryOut, phase: &str) -> Option<(f64, f64)> {
+pub(super) fn phase_span(traj: &TrajectoryOut, phase: &str) -> Option<(f64, f64)> {
     let (lo, hi) = extent(
         traj.t_s
             .iter()
@@ -348,7 +434,7 @@ fn draw_time_panel(
     }
     let (y0, y1) = padded(y_lo, y_hi, 0.06);
     let mut chart = styled_chart(area, time_range(traces), (y0, y1), x_desc, panel.y_desc)?;
-
+    powered::shade_powered(&mut chart, traces, (y0, y1))?;
     for tr in traces {
         let traj = &tr.result.trajectory;
         chart
@@ -389,6 +475,7 @@ fn draw_altitude(area: &Area, traces: &[Trace]) -> Result<()> {
         Some("range x (km)"),
         "altitude y (km)",
     )?;
+    powered::shade_powered_range(&mut chart, traces, (y0, y1))?;
     for (tr, (xs, ys)) in traces.iter().zip(&data) {
         chart
             .draw_series(LineSeries::new(
@@ -398,7 +485,7 @@ fn draw_altitude(area: &Area, traces: &[Trace]) -> Result<()> {
             .map_err(err)?;
     }
     for (tr, (xs, ys)) in traces.iter().zip(&data) {
-        for i in deployment_indices(&tr.result.trajectory) {
+        for i in parachute_deployments(&tr.result.trajectory) {
             if let (Some(&x), Some(&y)) = (xs.get(i), ys.get(i)) {
                 chart
                     .draw_series(std::iter::once(Circle::new(
@@ -438,129 +525,131 @@ pub fn figure_size(figure: Figure) -> (u32, u32) {
     }
 }
 
+/// The throttle and thrust-direction panels (the powered phase only).
+const THROTTLE: PoweredPanel = PoweredPanel {
+    y_desc: powered::THROTTLE_DESC,
+    column: col_throttle,
+    y_span: Some((0.0, 1.0)),
+};
+const THRUST_DIRECTION: PoweredPanel = PoweredPanel {
+    y_desc: powered::THRUST_DIRECTION_DESC,
+    column: col_thrust_direction,
+    y_span: None,
+};
+
+/// "this result" or "these results".
+fn whose(traces: &[Trace]) -> &'static str {
+    if traces.len() == 1 {
+        "this result"
+    } else {
+        "these results"
+    }
+}
+
 /// One trajectory figure for one or more results, overlaid.
 pub fn figure_svg(figure: Figure, traces: &[Trace]) -> Result<String> {
     let size = figure_size(figure);
     if traces.iter().all(|t| t.result.trajectory.t_s.is_empty()) {
         return Ok(message_svg_sized("no trajectory to plot", size));
     }
-    let optional = optional_column(figure);
-    if let Some((column, what)) = optional
-        && !traces
-            .iter()
-            .any(|t| has_data(column(&t.result.trajectory)))
+    let gaps: Vec<Option<Gap>> = traces
+        .iter()
+        .map(|t| Gap::of(figure, &t.result.trajectory))
+        .collect();
+    if let Some(Some(gap)) = gaps.first()
+        && gaps.iter().all(Option::is_some)
     {
-        let whose = if traces.len() == 1 {
-            "this result"
-        } else {
-            "these results"
-        };
-        return Ok(message_svg_sized(
-            &format!("{what} not in {whose} (stored before edlopt computed it)"),
-            size,
-        ));
+        return Ok(message_svg_sized(&gap.message(whose(traces)), size));
     }
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let bounds = Bound::of_figure(figure)
-            .map(|k| bound_segments(traces, k))
-            .unwrap_or_default();
-        let mut legend = trace_legend(traces, true, &bounds);
-        // Overlaid with newer ones, an old result without the series says so.
-        if let Some((column, what)) = optional {
-            for (item, tr) in legend.iter_mut().zip(traces) {
-                if !has_data(column(&tr.result.trajectory)) {
-                    *item = LegendItem::new(
-                        format!("{} (no {what} stored)", short_label(&tr.label, 36)),
-                        item.color,
-                        item.sample,
-                    );
-                }
-            }
-        }
-        if figure == Figure::Altitude {
-            for it in legend
-                .iter_mut()
-                .filter(|i| i.label == "parachute deployment")
-            {
-                it.sample = Sample::Ring;
-            }
-        }
-        match figure {
-            Figure::Wind => legend.extend(air::wind_legend(traces)),
-            Figure::Airspeed => legend.extend(air::airspeed_legend()),
-            _ => {}
-        }
+        let legend = figure_legend(figure, traces, &gaps);
         let body = legend_strip(&root, &legend)?;
-        let time = Some(TIME_DESC);
-        let panel = |y_desc, column, with_bounds: bool| Panel {
-            y_desc,
-            column,
-            bounds: Bound::of_figure(figure).filter(|_| with_bounds),
-        };
-        match figure {
-            Figure::Altitude => draw_altitude(&body, traces)?,
-            Figure::Velocity => {
-                let (w, _) = body.dim_in_pixel();
-                let (left, right) = body.split_horizontally(w / 2);
-                draw_time_panel(
-                    &left,
-                    traces,
-                    &panel("horizontal velocity vx (m/s)", col_vx, false),
-                    time,
-                )?;
-                draw_time_panel(
-                    &right,
-                    traces,
-                    &panel("vertical velocity vy (m/s)", col_vy, false),
-                    time,
-                )?;
-            }
-            Figure::Alpha => draw_time_panel(
-                &body,
-                traces,
-                &panel("angle of attack α (deg)", col_alpha, false),
-                time,
-            )?,
-            Figure::DynamicPressure => draw_time_panel(
-                &body,
-                traces,
-                &panel("dynamic pressure Q (Pa)", col_q, true),
-                time,
-            )?,
-            Figure::Mach => draw_time_panel(
-                &body,
-                traces,
-                &panel("Mach number (–)", col_mach, false),
-                time,
-            )?,
-            Figure::Pitch => draw_time_panel(
-                &body,
-                traces,
-                &panel("pitch angle θ (deg)", col_theta, false),
-                time,
-            )?,
-            Figure::FlightPath => draw_time_panel(
-                &body,
-                traces,
-                &panel("flight-path angle γ (deg)", col_gamma, false),
-                time,
-            )?,
-            Figure::Wind => air::draw_wind(&body, traces, TIME_DESC)?,
-            Figure::Airspeed => air::draw_airspeed(&body, traces, TIME_DESC)?,
-            Figure::HeatRate => draw_time_panel(
-                &body,
-                traces,
-                &panel(HEAT_RATE_DESC, col_heat_rate, true),
-                time,
-            )?,
-            Figure::Load => {
-                draw_time_panel(&body, traces, &panel(LOAD_DESC, col_load, true), time)?
-            }
-        }
+        draw_figure(figure, &body, traces)?;
         root.present().map_err(err)?;
     }
     Ok(buf)
+}
+
+/// The legend of `figure`: the jobs (an overlaid one without the figure's
+/// series says why), the markers and bounds, the figure's own entries.
+fn figure_legend(figure: Figure, traces: &[Trace], gaps: &[Option<Gap>]) -> Vec<LegendItem> {
+    let bounds = Bound::of_figure(figure)
+        .map(|k| bound_segments(traces, k))
+        .unwrap_or_default();
+    let mut legend = trace_legend(traces, !figure.powered_only(), &bounds);
+    for ((item, tr), gap) in legend.iter_mut().zip(traces).zip(gaps) {
+        if let Some(gap) = gap {
+            *item = LegendItem::new(
+                format!("{} ({})", short_label(&tr.label, 36), gap.remark()),
+                item.color,
+                item.sample,
+            );
+        }
+    }
+    if figure == Figure::Altitude {
+        for it in legend
+            .iter_mut()
+            .filter(|i| i.label == "parachute deployment")
+        {
+            it.sample = Sample::Ring;
+        }
+    }
+    match figure {
+        Figure::Wind => legend.extend(air::wind_legend(traces)),
+        Figure::Airspeed => legend.extend(air::airspeed_legend()),
+        _ => {}
+    }
+    if !figure.powered_only() {
+        legend.extend(powered::phase_legend(traces));
+    }
+    legend
+}
+
+/// Draw the panels of `figure` on `body` (below the legend).
+fn draw_figure(figure: Figure, body: &Area, traces: &[Trace]) -> Result<()> {
+    let time = Some(TIME_DESC);
+    let panel = |y_desc, column, with_bounds: bool| Panel {
+        y_desc,
+        column,
+        bounds: Bound::of_figure(figure).filter(|_| with_bounds),
+    };
+    let one = |y_desc, column, with_bounds| {
+        draw_time_panel(body, traces, &panel(y_desc, column, with_bounds), time)
+    };
+    match figure {
+        Figure::Altitude => draw_altitude(body, traces),
+        Figure::Velocity => {
+            let (w, _) = body.dim_in_pixel();
+            let (left, right) = body.split_horizontally(w / 2);
+            draw_time_panel(
+                &left,
+                traces,
+                &panel("horizontal velocity vx (m/s)", col_vx, false),
+                time,
+            )?;
+            draw_time_panel(
+                &right,
+                traces,
+                &panel("vertical velocity vy (m/s)", col_vy, false),
+                time,
+            )
+        }
+        Figure::Alpha => one("angle of attack α (deg)", col_alpha, false),
+        Figure::DynamicPressure => one("dynamic pressure Q (Pa)", col_q, true),
+        Figure::Mach => one("Mach number (–)", col_mach, false),
+        Figure::Pitch => one("pitch angle θ (deg)", col_theta, false),
+        Figure::FlightPath => one("flight-path angle γ (deg)", col_gamma, false),
+        Figure::Wind => air::draw_wind(body, traces, TIME_DESC),
+        Figure::Airspeed => air::draw_airspeed(body, traces, TIME_DESC),
+        Figure::HeatRate => one(HEAT_RATE_DESC, col_heat_rate, true),
+        Figure::Load => one(LOAD_DESC, col_load, true),
+        Figure::Mass => powered::draw_mass(body, traces, TIME_DESC),
+        Figure::Throttle => powered::draw_powered_panel(body, traces, &THROTTLE, TIME_DESC),
+        Figure::ThrustDirection => {
+            powered::draw_powered_panel(body, traces, &THRUST_DIRECTION, TIME_DESC)
+        }
+    }
 }

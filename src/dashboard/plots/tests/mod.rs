@@ -6,6 +6,7 @@ use crate::result::*;
 
 mod bounds;
 mod history;
+mod powered;
 
 /// A synthetic two-phase result: parachute for t in [ts, 0], glide before.
 pub(crate) fn synthetic(parachute: bool, scale: f64) -> SolveResult {
@@ -34,14 +35,13 @@ pub(crate) fn synthetic(parachute: bool, scale: f64) -> SolveResult {
         } else {
             0.3 + 1.0 * scale * (-((t + 100.0) / 40.0).powi(2)).exp()
         });
-        tr.phase.push(
-            if parachute && t > ts {
-                "parachute"
-            } else {
-                "glide"
-            }
-            .into(),
-        );
+        let on_chute = parachute && t > ts;
+        // Each phase's mass; no powered phase: no throttle, no thrust direction.
+        tr.mass_kg.push(if on_chute { 1000.0 } else { 3000.0 });
+        tr.throttle.push(0.0);
+        tr.thrust_direction_deg.push(f64::NAN);
+        tr.phase
+            .push(if on_chute { "parachute" } else { "glide" }.into());
     }
     SolveResult {
         q_bound: None,
@@ -183,10 +183,13 @@ fn bounded<'a>(r: &'a SolveResult, label: &str, color: usize) -> Trace<'a> {
     }
 }
 
-/// `r` as stored before the heat rate and load existed: empty series, NaN peaks.
+/// `r` as stored before the heat rate, load and mass existed: empty series, NaN peaks.
 fn old(mut r: SolveResult) -> SolveResult {
     r.trajectory.heat_rate_w_m2.clear();
     r.trajectory.load_g.clear();
+    r.trajectory.mass_kg.clear();
+    r.trajectory.throttle.clear();
+    r.trajectory.thrust_direction_deg.clear();
     r.max_heat_rate_w_m2 = f64::NAN;
     r.heat_load_j_m2 = f64::NAN;
     r.max_load_g = f64::NAN;
@@ -228,6 +231,7 @@ fn every_figure_renders_with_labels_and_units() {
             vec!["stagnation heat rate (W/m²)", "time t (s)"],
         ),
         (Figure::Load, vec!["load (Earth g)", "time t (s)"]),
+        (Figure::Mass, vec!["mass m (kg)", "time t (s)"]),
     ];
     for (fig, labels) in expect {
         let svg = figure_svg(fig, &traces).unwrap();
@@ -255,7 +259,8 @@ fn overlay_draws_one_series_per_job_in_its_colour() {
         trace(&b, "100 % wind", 3),
         trace(&c, "chute", 5),
     ];
-    for fig in Figure::ALL {
+    // The powered phase's figures: none of these flies one (tests/powered.rs).
+    for fig in Figure::ALL.into_iter().filter(|f| !f.powered_only()) {
         let svg = figure_svg(fig, &traces).unwrap();
         check_svg(&svg);
         let per_panel = if fig == Figure::Velocity { 2 } else { 1 };
