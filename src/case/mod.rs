@@ -84,6 +84,20 @@ impl Problem {
         }
     }
 
+    /// How many design parameters the problem has (the first ones of [`DESIGN_NAMES`]).
+    pub fn design_count(self) -> usize {
+        match self {
+            Problem::Glide => 1,
+            Problem::GlideParachute => 3,
+            Problem::GlideParachutePowered => DESIGN_NAMES.len(),
+        }
+    }
+
+    /// The problem's design names.
+    pub fn design_names(self) -> &'static [&'static str] {
+        &DESIGN_NAMES[..self.design_count()]
+    }
+
     /// Does the problem fly a parachute phase?
     pub fn has_parachute(self) -> bool {
         self != Problem::Glide
@@ -166,6 +180,17 @@ pub const SWITCH_TIME_S: &str = "switch_time_s";
 pub const IGNITION_TIME_S: &str = "ignition_time_s";
 pub const MAX_THRUST_N: &str = "max_thrust_n";
 pub const PROPELLANT_MASS_KG: &str = "propellant_mass_kg";
+
+/// Every design name, in the optimiser's order (`optimizer::space::design_array`);
+/// a problem has the first [`Problem::design_count`] of them.
+pub const DESIGN_NAMES: [&str; 6] = [
+    CONE_HALF_ANGLE_DEG,
+    PARACHUTE_DIAMETER_M,
+    SWITCH_TIME_S,
+    IGNITION_TIME_S,
+    MAX_THRUST_N,
+    PROPELLANT_MASS_KG,
+];
 
 /// First guesses of the powered phase's design when the case gives none
 /// (docs/cases.md): ignition 15 s before touchdown, 15 kN of thrust.

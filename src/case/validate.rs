@@ -183,18 +183,7 @@ impl Case {
                 "must lie in (0, 90) degrees",
             ));
         }
-        let allowed: &[&str] = match self.problem {
-            Problem::Glide => &[CONE_HALF_ANGLE_DEG],
-            Problem::GlideParachute => &[CONE_HALF_ANGLE_DEG, PARACHUTE_DIAMETER_M, SWITCH_TIME_S],
-            Problem::GlideParachutePowered => &[
-                CONE_HALF_ANGLE_DEG,
-                PARACHUTE_DIAMETER_M,
-                SWITCH_TIME_S,
-                IGNITION_TIME_S,
-                MAX_THRUST_N,
-                PROPELLANT_MASS_KG,
-            ],
-        };
+        let allowed = self.problem.design_names();
         for (i, f) in d.fixed.iter().enumerate() {
             if !allowed.contains(&f.as_str()) {
                 return Err(CaseError::new(

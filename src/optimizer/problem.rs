@@ -13,10 +13,7 @@ use super::space::{
     FreeDesign, Linearisation, OwnedVariables, Variables, design_array, design_from_array,
 };
 use crate::adjoint::{Gradients, NP, Workspace, gradients_into};
-use crate::case::{
-    CONE_HALF_ANGLE_DEG, Case, IGNITION_TIME_S, MAX_THRUST_N, PARACHUTE_DIAMETER_M,
-    PROPELLANT_MASS_KG, Problem as Kind, SWITCH_TIME_S,
-};
+use crate::case::Case;
 use crate::simulator::{
     AlphaGrid, ControlLaw, Design, PoweredGrid, PoweredLaw, SimConfig, SimError, Trajectory,
     simulate, simulate_with,
@@ -97,25 +94,6 @@ pub fn physical_limits(cfg: &SimConfig) -> [(f64, f64); NP] {
     ]
 }
 
-/// Names of the design parameters in `design_array` order.
-pub const DESIGN_NAMES: [&str; NP] = [
-    CONE_HALF_ANGLE_DEG,
-    PARACHUTE_DIAMETER_M,
-    SWITCH_TIME_S,
-    IGNITION_TIME_S,
-    MAX_THRUST_N,
-    PROPELLANT_MASS_KG,
-];
-
-/// How many design parameters a problem has (the first ones of `DESIGN_NAMES`).
-pub fn design_count(kind: Kind) -> usize {
-    match kind {
-        Kind::Glide => 1,
-        Kind::GlideParachute => 3,
-        Kind::GlideParachutePowered => NP,
-    }
-}
-
 /// The optimiser's simulation setup: the case's, with the alpha-bound
 /// penalty off, because its iterates never leave the box. (A penalty would
 /// only see the finite-difference probes that cross the bound, one-sidedly,
@@ -138,8 +116,9 @@ pub struct NodeScales {
 impl<'a> Problem<'a> {
     pub fn new(case: &'a Case, settings: &'a Settings) -> Problem<'a> {
         let cfg = optimiser_config(case);
-        let index = (0..design_count(case.problem))
-            .filter(|&j| !case.design.is_fixed(DESIGN_NAMES[j]))
+        let names = case.problem.design_names();
+        let index = (0..names.len())
+            .filter(|&j| !case.design.is_fixed(names[j]))
             .collect();
         let mut tol = settings.tolerance.to_vec();
         if case.problem.is_powered() {

@@ -1,7 +1,7 @@
 //! What leaves the solver: progress events and the result (docs/cases.md).
 
 use super::path_bounds::{excess, multiplier_max};
-use super::problem::{DESIGN_NAMES, Iterate, Problem, design_count, physical_limits};
+use super::problem::{Iterate, Problem, physical_limits};
 use super::settings::Settings;
 use super::space::design_array;
 use super::stop::Stop;
@@ -98,14 +98,15 @@ const TYPICAL_RANGE: [f64; crate::adjoint::NP] = [
 fn active_bounds(cfg: &SimConfig, d: &Design) -> ActiveBounds {
     let p = design_array(d);
     let limits = physical_limits(cfg);
-    let design = (0..design_count(cfg.problem))
+    let names = cfg.problem.design_names();
+    let design = (0..names.len())
         .filter(|&j| {
             let (lo, hi) = limits[j];
             let span = hi - lo;
             let span = span.min(TYPICAL_RANGE[j]);
             p[j] - lo < 1e-3 * span || hi - p[j] < 1e-3 * span
         })
-        .map(|j| DESIGN_NAMES[j].to_string())
+        .map(|j| names[j].to_string())
         .collect();
     ActiveBounds { design }
 }
