@@ -129,8 +129,6 @@ pub struct PoweredGradients {
     /// psi_y, psi_vx, c_P], per node of the powered grid.
     pub throttle: [Vec<f64>; 5],
     pub direction: [Vec<f64>; 5],
-    /// d c_P / du_n of the glide control (zero: the match does not see the glide).
-    pub propellant_control: Vec<f64>,
     /// d c_P / dp.
     pub propellant_design: [f64; NP],
 }
@@ -182,8 +180,6 @@ pub fn gradients_into<'w>(
             v.clear();
             v.resize(n, 0.0);
         }
-        p.propellant_control.clear();
-        p.propellant_control.resize(nodes, 0.0);
         p.propellant_design = [0.0; NP];
         p
     });

@@ -106,7 +106,8 @@ pub fn gradient_rows(grads: &Gradients) -> Vec<GradientRow<'_>> {
     }
     if let Some(p) = p {
         rows.push(GradientRow {
-            control: &p.propellant_control,
+            // The match does not see the glide: no glide entries (zero).
+            control: &[],
             design: &p.propellant_design,
             throttle: &p.throttle[4],
             direction: &p.direction[4],
