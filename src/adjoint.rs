@@ -13,13 +13,14 @@
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::case::Problem;
+use crate::drag_fit_joins::{DragFit, crossing_step, join_distance};
 use crate::dual::{Dual, Scalar};
 use crate::dynamics::{
     Attitude, Environment, Phase, State, energy_cutoff, rates, terminal_constraints,
 };
 use crate::model::vehicle::Vehicle;
 use crate::simulator::{
-    Design, SimConfig, Switch, Trajectory, VehicleDesign, linear_control, linear_thrust,
+    Design, Segment, SimConfig, Switch, Trajectory, VehicleDesign, linear_control, linear_thrust,
     rk4_powered_step, rk4_step,
 };
 
@@ -388,13 +389,13 @@ fn jacobian_chunk<const N: usize, const W: usize>(
         let seg = &traj.segments[k];
         if seg.moves() {
             cfg.set_path_terms(&mut env_w, seg.grid_index);
-            let wide = step_jacobian(traj, k, seg, h, &env_w, &cfg.entry, slots);
+            let wide = step_jacobian(traj, k, seg, h, &mut env_w, &cfg.entry, slots);
             for (row, src) in cols.iter_mut().zip(wide) {
                 row[..W].copy_from_slice(&src);
             }
         } else {
             cfg.set_path_terms(&mut env, seg.grid_index);
-            let narrow = step_jacobian(traj, k, seg, h, &env, &cfg.entry, slots);
+            let narrow = step_jacobian(traj, k, seg, h, &mut env, &cfg.entry, slots);
             for (row, src) in cols.iter_mut().zip(narrow) {
                 row[..N].copy_from_slice(&src);
                 row[N..W].fill(0.0);
@@ -440,9 +441,9 @@ fn dual_vehicle<const M: usize>(
 fn step_jacobian<const N: usize>(
     traj: &Trajectory,
     k: usize,
-    seg: &crate::simulator::Segment,
+    seg: &Segment,
     h: f64,
-    env: &Environment<Dual<N>>,
+    env: &mut Environment<Dual<N>>,
     entry: &[f64; 4],
     slots: Slots,
 ) -> [[f64; N]; ROWS] {
@@ -451,14 +452,14 @@ fn step_jacobian<const N: usize>(
     let n = seg.grid_index;
     let grid_lo = seg.grid_index as f64 * h;
     let (s_a, step) = step_times::<N>(seg, slots);
-    let (xo, mo, zo) = match (seg.phase, &traj.powered_grid, slots.powered) {
+    let (xo, mo, zo, event) = match (seg.phase, &traj.powered_grid, slots.powered) {
         (Phase::Powered, Some(grid), Some(ps)) => {
             let ((u0, u1), (p0, p1)) = grid.interval(n);
             let throttle = (D::var(u0, ps.throttle_lo), D::var(u1, ps.throttle_hi));
             let direction = (D::var(p0, SLOT_CONTROL_LO), D::var(p1, SLOT_CONTROL_HI));
             let m = D::var(traj.mass_kg[k], ps.mass);
             let z = D::cst(0.0);
-            match (s_a, step) {
+            let (xo, mo, zo) = match (s_a, step) {
                 (None, None) => {
                     let control = linear_thrust(throttle, direction, grid_lo, h);
                     rk4_powered_step(&x, m, z, seg.s_start, seg.h, control, env)
@@ -469,7 +470,12 @@ fn step_jacobian<const N: usize>(
                     let control = linear_thrust(throttle, direction, grid_lo, h);
                     rk4_powered_step(&x, m, z, s_a, step, control, env)
                 }
-            }
+            };
+            (xo, mo, zo, None)
+        }
+        (Phase::Parachute, ..) => {
+            let (xo, zo, event) = parachute_step_duals(seg, &x, s_a, step, env, slots);
+            (xo, D::cst(0.0), zo, event)
         }
         _ => {
             let nodes = traj.control_nodes();
@@ -490,18 +496,24 @@ fn step_jacobian<const N: usize>(
                     rk4_step(seg.phase, &x, D::cst(0.0), s_a, step, control, env)
                 }
             };
-            (xo, D::cst(0.0), zo)
+            (xo, D::cst(0.0), zo, None)
         }
     };
     let step_slot = slots.step;
     let mut rows = [xo[0].eps, xo[1].eps, xo[2].eps, xo[3].eps, zo.eps, mo.eps];
-    if seg.is_final {
-        let omega = energy_cutoff(&xo, entry).eps;
-        let omega_h = omega[step_slot];
+    // A step whose length an event fixes (the cutoff's Omega = 0, a drag-fit
+    // join's Mach): the length is eliminated, `dh = -(g_x Phi_in) / (g_x Phi_h)`.
+    let event = if seg.is_final {
+        Some(energy_cutoff(&xo, entry).eps)
+    } else {
+        event
+    };
+    if let Some(g) = event {
+        let g_h = g[step_slot];
         for row in rows.iter_mut() {
             let r_h = row[step_slot];
             for slot in 0..step_slot {
-                row[slot] -= r_h * omega[slot] / omega_h;
+                row[slot] -= r_h * g[slot] / g_h;
             }
             row[step_slot] = 0.0;
         }
@@ -509,14 +521,64 @@ fn step_jacobian<const N: usize>(
     rows
 }
 
+/// A parachute step in duals on its pieces of the drag fit. A step split at
+/// a join (its sub-step length in the step slot) also returns the event
+/// whose zero fixes that length: the Mach number's distance from the join
+/// at the split.
+fn parachute_step_duals<const N: usize>(
+    seg: &Segment,
+    x: &State<Dual<N>>,
+    s_a: Option<Dual<N>>,
+    step: Option<Dual<N>>,
+    env: &mut Environment<Dual<N>>,
+    slots: Slots,
+) -> (State<Dual<N>>, Dual<N>, Option<[f64; N]>) {
+    let zero = Dual::<N>::cst(0.0);
+    let out = match seg.drag_fit {
+        Some(DragFit::Crossing {
+            before,
+            after,
+            split_h,
+        }) => {
+            let s_a = s_a.unwrap_or(Dual::cst(seg.s_start));
+            let step = step.unwrap_or(Dual::cst(seg.h));
+            let mut split = Dual::<N>::cst(split_h);
+            split.eps[slots.step] = 1.0;
+            let (xo, zo, x_mid) = crossing_step(x, zero, s_a, step, split, before, after, env);
+            let event = before
+                .join_with(after)
+                .map(|join| join_distance(&x_mid, env.wind, join).eps);
+            (xo, zo, event)
+        }
+        fit => {
+            env.drag_fit_piece = match fit {
+                Some(DragFit::On(piece)) => Some(piece),
+                _ => None,
+            };
+            let (xo, zo) = match (s_a, step) {
+                (None, None) => {
+                    let level = |_: f64| Attitude::AlphaRad(zero);
+                    rk4_step(Phase::Parachute, x, zero, seg.s_start, seg.h, level, env)
+                }
+                (s_a, step) => {
+                    let s_a = s_a.unwrap_or(Dual::cst(seg.s_start));
+                    let step = step.unwrap_or(Dual::cst(seg.h));
+                    let level = |_: Dual<N>| Attitude::AlphaRad(zero);
+                    rk4_step(Phase::Parachute, x, zero, s_a, step, level, env)
+                }
+            };
+            (xo, zo, None)
+        }
+    };
+    env.drag_fit_piece = None;
+    out
+}
+
 /// A moving step's start and length as duals (`None`: that one is fixed):
 /// a step that starts at a switch starts at, and is shortened by, its
 /// time; one that ends at a switch is lengthened by it; the final step's
 /// length has its own slot.
-fn step_times<const N: usize>(
-    seg: &crate::simulator::Segment,
-    slots: Slots,
-) -> (Option<Dual<N>>, Option<Dual<N>>) {
+fn step_times<const N: usize>(seg: &Segment, slots: Slots) -> (Option<Dual<N>>, Option<Dual<N>>) {
     if !seg.moves() {
         return (None, None);
     }

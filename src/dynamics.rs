@@ -6,8 +6,8 @@
 use crate::dual::Scalar;
 use crate::model::G0_MPS2;
 use crate::model::aero::{
-    LANDER_DRAG_COEFFICIENT, cone_coefficients_cs, cone_zero_alpha_drag, line_length_correction,
-    parachute_drag_vs_mach,
+    DragFitPiece, LANDER_DRAG_COEFFICIENT, cone_coefficients_cs, cone_zero_alpha_drag,
+    line_length_correction, parachute_drag_on_piece, parachute_drag_vs_mach,
 };
 use crate::model::atmosphere::{density_kg_m3, speed_of_sound_mps};
 use crate::model::loads::{heat_rate_w_m2, sensed_load_g};
@@ -229,6 +229,10 @@ pub struct Environment<'a, S> {
     pub terms: PathTerms,
     /// Nose radius r_n (m) of the Sutton–Graves heat rate.
     pub nose_radius_m: f64,
+    /// The piece of the parachute's drag fit the step being flown stays
+    /// on (`None`: the piece of each evaluation's Mach number; see
+    /// `DragFitPiece`).
+    pub drag_fit_piece: Option<DragFitPiece>,
 }
 
 /// The path bounds' running costs, by phase and quantity.
@@ -345,6 +349,7 @@ impl<'a, S: Scalar> Environment<'a, S> {
             inv_exhaust_speed: 1.0 / vehicle.powered.exhaust_speed_mps,
             terms: PathTerms::penalties(&bounds.path),
             nose_radius_m: vehicle.nose_radius_m,
+            drag_fit_piece: None,
         }
     }
 }
@@ -459,7 +464,10 @@ pub fn forces<S: Scalar>(
         }
         Phase::Parachute => {
             let mach = v / speed_of_sound_mps(x[1]);
-            let cdp = parachute_drag_vs_mach(mach);
+            let cdp = match env.drag_fit_piece {
+                Some(piece) => parachute_drag_on_piece(mach, piece),
+                None => parachute_drag_vs_mach(mach),
+            };
             let drag = q
                 * (env.lander_drag_area_m2
                     + env.parachute_drag_area_per_cd_m2 * cdp

@@ -16,6 +16,7 @@ pub mod result;
 pub mod adjoint;
 pub mod api;
 pub mod dashboard;
+pub mod drag_fit_joins;
 pub mod dual;
 pub mod dynamics;
 pub mod jobs;

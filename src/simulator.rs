@@ -11,13 +11,14 @@ use std::ops::{Add, Mul, Neg, Sub};
 
 use crate::case::ConstraintSpec;
 use crate::case::{Case, Problem, VehicleSpec};
+use crate::drag_fit_joins::parachute_step;
 use crate::dual::Scalar;
 use crate::dynamics::{
     Attitude, AttitudeTrig, Bounds, Environment, PathBound, PathBounds, PathQuantity, PathTerm,
     Phase, State, Thrust, air_data, energy_cutoff, flight_path_angle_rad, powered_rates,
     rates_trig,
 };
-use crate::model::aero::parachute_mach_in_range;
+use crate::model::aero::{DragFitPiece, parachute_mach_in_range};
 use crate::model::atmosphere;
 use crate::model::vehicle::Vehicle;
 use crate::model::wind::Wind;
@@ -716,6 +717,8 @@ pub fn simulate_with(
     // Snap a switch within a hair of a grid point onto it: no zero-length steps.
     let snap = 1e-9 * h;
     let mut starts_at = None;
+    // The drag-fit piece the parachute phase has reached (from its first state).
+    let mut drag_piece: Option<DragFitPiece> = None;
     loop {
         let grid_lo = n as f64 * h;
         let grid_hi = grid_lo + h;
@@ -734,12 +737,24 @@ pub fn simulate_with(
         let h_seg = s_b - s;
         cfg.set_path_terms(&mut env, n);
         let theta_fn = |s_q: f64| pitch_at(law, s_q, n, grid_lo, h);
-        let (x_new, m_new, z_new) = if phase == Phase::Powered {
-            let thrust = |s_q: f64| powered.at(s_q, n, grid_lo, h);
-            rk4_powered_step(&x, m, z, s, h_seg, thrust, &env)
-        } else {
-            let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
-            (x_new, m, z_new)
+        let mut drag_fit = None;
+        let (x_new, m_new, z_new) = match phase {
+            Phase::Powered => {
+                let thrust = |s_q: f64| powered.at(s_q, n, grid_lo, h);
+                rk4_powered_step(&x, m, z, s, h_seg, thrust, &env)
+            }
+            Phase::Parachute => {
+                let piece = drag_piece
+                    .get_or_insert_with(|| DragFitPiece::of_mach(air_data(&x, &cfg.wind).mach));
+                let (x_new, z_new, fit) = parachute_step(&x, z, s, h_seg, piece, &mut env);
+                env.drag_fit_piece = None;
+                drag_fit = Some(fit);
+                (x_new, m, z_new)
+            }
+            Phase::Glide => {
+                let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
+                (x_new, m, z_new)
+            }
         };
 
         let omega_new = energy_cutoff(&x_new, &cfg.entry);
@@ -763,6 +778,7 @@ pub fn simulate_with(
                 starts_at,
                 ends_at: None,
                 is_final: true,
+                drag_fit: None,
             });
             push_node(&mut traj, s + h_f, x_f, m, z_f, phase);
             check_node(cfg, &x_f, s + h_f, phase)?;
@@ -776,6 +792,7 @@ pub fn simulate_with(
             starts_at,
             ends_at,
             is_final: false,
+            drag_fit,
         });
         x = x_new;
         m = m_new;

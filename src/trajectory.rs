@@ -1,6 +1,7 @@
 //! A simulated trajectory and what can be read off it: boundary states,
 //! the path quantities at its nodes, the output columns (docs/cases.md).
 
+use crate::drag_fit_joins::DragFit;
 use crate::dynamics::{
     AirData, Attitude, AttitudeTrig, Environment, PathQuantity, Phase, State, air_data,
     flight_path_angle_rad, forces, terminal_constraints,
@@ -22,13 +23,19 @@ pub struct Segment {
     pub ends_at: Option<Switch>,
     /// The shortened last step that ends on Omega = 0.
     pub is_final: bool,
+    /// A parachute step's pieces of the drag fit (`None` in the other phases).
+    pub drag_fit: Option<DragFit>,
 }
 
 impl Segment {
     /// Does the step's start or length move with a design parameter (a
-    /// switch time or the cutoff)?
+    /// switch time or the cutoff), or is it split at a state event (a join
+    /// of the drag fit)?
     pub fn moves(&self) -> bool {
-        self.is_final || self.starts_at.is_some() || self.ends_at.is_some()
+        self.is_final
+            || self.starts_at.is_some()
+            || self.ends_at.is_some()
+            || matches!(self.drag_fit, Some(DragFit::Crossing { .. }))
     }
 }
 

@@ -321,9 +321,10 @@ fn check_case_gradients(
             .collect(),
     };
     let traj = fly(&cfg, &design, law, &control);
-    // The parachute drag fit's slope jumps at M = 1.01123 (docs/model.md §6.2): an
-    // RK4 stage there has one-sided derivatives the differences average, so
-    // the trajectory must keep clear of it.
+    // The parachute drag fit's slope jumps at M = 1.01123 (docs/model.md §6.2).
+    // The step across it is split on the join (tests/drag_fit_joins.rs), so
+    // the map is smooth there; a node on the join itself, where the split
+    // moves from one step to the next, is kept out of these checks.
     let kink = (0..traj.s.len())
         .filter(|&k| traj.phase[k] == edlopt::dynamics::Phase::Parachute)
         .map(|k| (edlopt::dynamics::air_data(&traj.x[k], &cfg.wind).mach - 1.01123).abs())

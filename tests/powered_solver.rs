@@ -1,6 +1,7 @@
 //! The powered terminal phase end to end (docs/model.md §12): the shipped
-//! example solved from its own guess, against the independent IPOPT
-//! optimum of the same model, re-flown at half the step.
+//! example solved from its own guess and from the powered design's
+//! defaults, against the independent IPOPT optimum of the same model,
+//! re-flown at half the step.
 
 use std::sync::atomic::AtomicBool;
 
@@ -87,19 +88,14 @@ fn the_powered_example_reaches_the_ipopt_optimum_and_reflies() {
         &mut NoObserver,
         Interrupt::new(&AtomicBool::new(false)),
     );
-    assert!(
-        matches!(r.status, SolveStatus::Converged | SolveStatus::Stalled),
-        "{:?}: {}",
-        r.status,
-        r.stop_reason
-    );
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
     let v = &r.constraint_violation;
     assert!(v.x_m.abs() <= 5.0 && v.y_m.abs() <= 5.0 && v.vx_mps.abs() <= 0.05);
     let residual = v.propellant_kg.expect("a propellant match");
     assert!(residual.abs() <= 0.1, "propellant residual {residual} kg");
     let mass = r.mass_kg.total;
     assert!(
-        (mass - IPOPT_MASS_KG).abs() <= 0.05,
+        (mass - IPOPT_MASS_KG).abs() <= 1e-3,
         "mass {mass} kg against IPOPT's {IPOPT_MASS_KG}"
     );
     // The burn of the optimum: full throttle from ignition to touchdown.
@@ -117,8 +113,9 @@ fn the_powered_example_reaches_the_ipopt_optimum_and_reflies() {
         "burned {burned} kg of {loaded}"
     );
     // Step independence as the coupled results' (tests/solver.rs): within
-    // 50 m / 1 m/s at half and a quarter of the step (measured: 16.9 m,
-    // -9.5 m, 0.043 m/s at half).
+    // 50 m / 1 m/s at half and a quarter of the step (measured: 0.17 m,
+    // -0.10 m, 0.0004 m/s at half; 16.9 m, -9.5 m, 0.043 m/s before the
+    // parachute steps were split at the drag fit's joins).
     for h in [0.0125, 0.00625] {
         let (psi, residual) = reflown(&c, &r, h);
         eprintln!("re-flown at {h} s: psi {psi:?}, residual {residual} kg");
@@ -131,4 +128,31 @@ fn the_powered_example_reaches_the_ipopt_optimum_and_reflies() {
             "re-flown at {h} s: residual {residual} kg"
         );
     }
+}
+
+/// The shipped example with the powered design left to its defaults
+/// (ignition at t = -15 s, 15 kN, the propellant matched; docs/cases.md).
+#[test]
+fn the_powered_example_from_the_design_defaults_converges_to_the_same_optimum() {
+    let mut c = example();
+    c.design.ignition_time_s = None;
+    c.design.max_thrust_n = None;
+    c.design.propellant_mass_kg = None;
+    let r = solve(
+        &c,
+        None,
+        &mut NoObserver,
+        Interrupt::new(&AtomicBool::new(false)),
+    );
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    let residual = r
+        .constraint_violation
+        .propellant_kg
+        .expect("a propellant match");
+    assert!(residual.abs() <= 0.1, "propellant residual {residual} kg");
+    let mass = r.mass_kg.total;
+    assert!(
+        (mass - IPOPT_MASS_KG).abs() <= 1e-3,
+        "mass {mass} kg against IPOPT's {IPOPT_MASS_KG}"
+    );
 }

@@ -46,16 +46,62 @@ pub fn parachute_mach_in_range(mach: f64) -> bool {
     mach > PARACHUTE_MACH_MIN && mach <= PARACHUTE_MACH_MAX
 }
 
+/// The three pieces of the Viking disk-gap-band fit (3.19), in Mach order.
+/// Its second join is a kink (the slope falls from 4.15 to 0.92); a step of
+/// the integrator that straddles it is split there (docs/algorithm.md §2),
+/// and each part flies one piece.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DragFitPiece {
+    /// `M <= 0.80563`: constant.
+    Subsonic,
+    /// `0.80563 < M <= 1.01123`: the transonic quintic.
+    Transonic,
+    /// `M > 1.01123`: the supersonic quintic.
+    Supersonic,
+}
+
+impl DragFitPiece {
+    /// The piece that holds Mach number `mach`.
+    pub fn of_mach(mach: f64) -> DragFitPiece {
+        if mach <= MACH_JOIN_1 {
+            DragFitPiece::Subsonic
+        } else if mach <= MACH_JOIN_2 {
+            DragFitPiece::Transonic
+        } else {
+            DragFitPiece::Supersonic
+        }
+    }
+
+    /// The Mach number of the join between this piece and an adjacent one.
+    pub fn join_with(self, other: DragFitPiece) -> Option<f64> {
+        use DragFitPiece::*;
+        match (self, other) {
+            (Subsonic, Transonic) | (Transonic, Subsonic) => Some(MACH_JOIN_1),
+            (Transonic, Supersonic) | (Supersonic, Transonic) => Some(MACH_JOIN_2),
+            _ => None,
+        }
+    }
+}
+
 /// Viking disk-gap-band drag `C_Dpa(M)` (3.19). Caller checks the range.
 #[inline]
 pub fn parachute_drag_vs_mach<S: Scalar>(mach: S) -> S {
-    let m = mach.re();
-    if m <= MACH_JOIN_1 {
-        S::cst(0.60355)
-    } else if m <= MACH_JOIN_2 {
-        horner(mach, &[-16.599, 174.51, -633.3, 1060.9, -837.26, 252.28])
-    } else {
-        horner(mach, &[0.79939, -5.7367, 12.214, -9.5059, 3.1789, -0.3893])
+    parachute_drag_on_piece(mach, DragFitPiece::of_mach(mach.re()))
+}
+
+/// One piece of the fit (3.19), whatever the Mach number: a step split at
+/// a join evaluates each part on its own piece, so its stages, which may
+/// stray a hair across the join, see a smooth function.
+#[inline]
+pub fn parachute_drag_on_piece<S: Scalar>(mach: S, piece: DragFitPiece) -> S {
+    match piece {
+        DragFitPiece::Subsonic => S::cst(0.60355),
+        DragFitPiece::Transonic => {
+            horner(mach, &[-16.599, 174.51, -633.3, 1060.9, -837.26, 252.28])
+        }
+        DragFitPiece::Supersonic => {
+            horner(mach, &[0.79939, -5.7367, 12.214, -9.5059, 3.1789, -0.3893])
+        }
     }
 }
 
@@ -172,6 +218,20 @@ mod tests {
         );
         assert!((slope(MACH_JOIN_2) - slope(MACH_JOIN_2 + 1e-9)).abs() > 0.5);
         assert!(parachute_mach_in_range(2.6) && !parachute_mach_in_range(2.61));
+        // The pieces are the fit's, and meet at the joins.
+        use DragFitPiece::*;
+        for m in [0.5, 0.9, 1.2, 2.0] {
+            let piece = DragFitPiece::of_mach(m);
+            assert_eq!(parachute_drag_on_piece(m, piece), parachute_drag_vs_mach(m));
+        }
+        assert_eq!(DragFitPiece::of_mach(MACH_JOIN_2), Transonic);
+        assert_eq!(DragFitPiece::of_mach(MACH_JOIN_2 + 1e-12), Supersonic);
+        assert_eq!(Supersonic.join_with(Transonic), Some(MACH_JOIN_2));
+        assert_eq!(Subsonic.join_with(Transonic), Some(MACH_JOIN_1));
+        assert_eq!(Subsonic.join_with(Supersonic), None);
+        let gap = parachute_drag_on_piece(MACH_JOIN_2, Transonic)
+            - parachute_drag_on_piece(MACH_JOIN_2, Supersonic);
+        assert!(gap.abs() < 1e-5, "{gap}");
         assert!(!parachute_mach_in_range(0.1) && parachute_mach_in_range(0.11));
     }
 

@@ -31,9 +31,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_CASES = [
     "glide_qmax500_a60", "glide_qmax450_a60", "glide_qmax400_a60", "glide_qmax350_a60", "glide_qmax300_a60",
     "glide_baseline_a45", "coupled_baseline", "coupled_qmax1000", "coupled_qmax800", "coupled_qmax600",
-    "coupled_qmax400", "coupled_baseline_a45",
+    "coupled_qmax400", "coupled_baseline_a45", "coupled_powered",
 ]
-DEFAULT_STEP = {"glide": 0.1, "glide_parachute": 0.025}
+DEFAULT_STEP = {"glide": 0.1, "glide_parachute": 0.025, "glide_parachute_powered": 0.025}
 
 
 def run_edlopt(binary: str, case: str, timeout: float) -> dict:
@@ -107,7 +107,7 @@ def fmt(v, spec=".3f", none="—"):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("cases", nargs="*", help="case JSON files (default: the 12 in tools/ipopt/cases/)")
+    p.add_argument("cases", nargs="*", help="case JSON files (default: the 13 in tools/ipopt/cases/)")
     p.add_argument("--edlopt", default=os.environ.get("EDLOPT", os.path.join(HERE, "..", "..", "target",
                                                                              "debug", "edlopt")))
     p.add_argument("--python", default=sys.executable, help="the Python that runs edl_nlp.py")
