@@ -23,6 +23,16 @@ fn example() -> Case {
     Case::from_json(text).expect("the shipped example is valid")
 }
 
+/// The case solved from its own guess, with the default settings.
+fn solved(c: &Case) -> SolveResult {
+    solve(
+        c,
+        None,
+        &mut NoObserver,
+        Interrupt::new(&AtomicBool::new(false)),
+    )
+}
+
 /// `(t_s, value)` pairs of a trajectory column over one phase, time increasing.
 fn column(r: &SolveResult, values: &[f64], phase: &str) -> Vec<(f64, f64)> {
     let t = &r.trajectory;
@@ -82,12 +92,7 @@ fn reflown(c: &Case, r: &SolveResult, h: f64) -> ([f64; 3], f64) {
 #[test]
 fn the_powered_example_reaches_the_ipopt_optimum_and_reflies() {
     let c = example();
-    let r = solve(
-        &c,
-        None,
-        &mut NoObserver,
-        Interrupt::new(&AtomicBool::new(false)),
-    );
+    let r = solved(&c);
     assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
     let v = &r.constraint_violation;
     assert!(v.x_m.abs() <= 5.0 && v.y_m.abs() <= 5.0 && v.vx_mps.abs() <= 0.05);
@@ -138,12 +143,7 @@ fn the_powered_example_from_the_design_defaults_converges_to_the_same_optimum() 
     c.design.ignition_time_s = None;
     c.design.max_thrust_n = None;
     c.design.propellant_mass_kg = None;
-    let r = solve(
-        &c,
-        None,
-        &mut NoObserver,
-        Interrupt::new(&AtomicBool::new(false)),
-    );
+    let r = solved(&c);
     assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
     let residual = r
         .constraint_violation
