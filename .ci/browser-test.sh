@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Browser test of the dashboard (issue 6): installs Debian's chromium and
-# chromedriver when missing, builds, and runs tests/dashboard_browser.rs,
+# chromedriver when missing, builds, and runs tests/integration/dashboard_browser.rs,
 # which starts the real `edlopt serve` (temp database, loopback port) and
 # chromedriver itself. Screenshots land in screenshots/ (gitignored).
 # Exits non-zero on any failure.
@@ -22,5 +22,5 @@ cargo build --bin edlopt --tests
 
 echo "== browser test"
 mkdir -p screenshots
-cargo test --test dashboard_browser -- --ignored --nocapture --test-threads=1
+cargo test --test integration dashboard_browser:: -- --ignored --nocapture --test-threads=1
 ls -l screenshots/

@@ -18,7 +18,7 @@
 //! EDLOPT_BENCH_JOBS=40 EDLOPT_BENCH_ITERATIONS=4 cargo bench --profile dev --bench nodes_drain
 //! ```
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../tests/integration/common/mod.rs"]
 mod common;
 
 use std::io::{BufRead, BufReader};

@@ -12,7 +12,7 @@
 //! ```
 //! (`--profile dev` reuses the test build: opt-level 2, as the tests.)
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../tests/integration/common/mod.rs"]
 mod common;
 
 use std::time::{Duration, Instant};

@@ -1,7 +1,7 @@
 //! Durability: a crash (SIGKILL) or a shutdown (SIGTERM) while a job runs
 //! loses neither the job nor its committed history.
 
-mod common;
+use crate::common;
 
 use std::time::Duration;
 

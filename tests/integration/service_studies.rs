@@ -3,7 +3,7 @@
 //! chained, a threshold search, results as JSON and CSV, the SSE stream and
 //! its resume, cancel, and child jobs as ordinary jobs.
 
-mod common;
+use crate::common;
 
 use std::time::{Duration, Instant};
 

@@ -5,7 +5,7 @@
 //! `EDLOPT_FUZZ_CASES` sets the count (300 by default, what CI runs); the
 //! figures in docs/service.md come from `EDLOPT_FUZZ_CASES=10000`.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};

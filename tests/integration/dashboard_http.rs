@@ -2,7 +2,7 @@
 //! pages and embedded assets (nothing loaded from the network), the figure
 //! endpoints, and the job list's live feed. No browser needed.
 
-mod common;
+use crate::common;
 
 use std::time::Duration;
 

@@ -5,7 +5,7 @@
 //! limit is lifted (space returns) the service recovers by itself and every
 //! accepted job reaches a final status.
 
-mod common;
+use crate::common;
 
 use std::os::unix::process::CommandExt;
 use std::time::{Duration, Instant};

@@ -2,7 +2,7 @@
 //! binary with `--auth on`, a real SQLite file or PostgreSQL database, tokens from the real
 //! `edlopt token create`, real HTTP, and the real `edlopt gc` beside it.
 
-mod common;
+use crate::common;
 
 use std::time::Duration;
 

@@ -3,7 +3,7 @@
 //! a final status (a chained point's retry from the guess included), and a
 //! threshold search continues from its stored points.
 
-mod common;
+use crate::common;
 
 use std::collections::HashSet;
 use std::time::Duration;

@@ -117,7 +117,7 @@ fn the_powered_example_reaches_the_ipopt_optimum_and_reflies() {
         (burned - loaded).abs() <= 0.1,
         "burned {burned} kg of {loaded}"
     );
-    // Step independence as the coupled results' (tests/solver.rs): within
+    // Step independence as the coupled results' (tests/integration/solver.rs): within
     // 50 m / 1 m/s at half and a quarter of the step (measured: 0.17 m,
     // -0.10 m, 0.0004 m/s at half; 16.9 m, -9.5 m, 0.043 m/s before the
     // parachute steps were split at the drag fit's joins).

@@ -4,7 +4,7 @@
 //! header-read timeout, log escaping), non-finite results that still read.
 //! The disk-full test is in `service_storage.rs`.
 
-mod common;
+use crate::common;
 
 use std::io::{Read, Write};
 use std::net::TcpStream;

@@ -1,7 +1,7 @@
 //! Team use (issue 13) end to end: the real binary with `--auth on`, a real
 //! SQLite file or PostgreSQL database, tokens made by the real `edlopt token create`, real HTTP.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::time::Duration;

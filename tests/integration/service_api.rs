@@ -1,6 +1,6 @@
 //! The job service end to end: the real binary, real HTTP, real SSE.
 
-mod common;
+use crate::common;
 
 use std::time::{Duration, Instant};
 

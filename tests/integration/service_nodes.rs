@@ -6,7 +6,7 @@
 //!
 //! PostgreSQL only: skipped without `EDLOPT_TEST_POSTGRES_URL`.
 
-mod common;
+use crate::common;
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::{BufRead, BufReader};

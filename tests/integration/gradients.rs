@@ -322,7 +322,7 @@ fn check_case_gradients(
     };
     let traj = fly(&cfg, &design, law, &control);
     // The parachute drag fit's slope jumps at M = 1.01123 (docs/model.md §6.2).
-    // The step across it is split on the join (tests/drag_fit_joins.rs), so
+    // The step across it is split on the join (tests/integration/drag_fit_joins.rs), so
     // the map is smooth there; a node on the join itself, where the split
     // moves from one step to the next, is kept out of these checks.
     let kink = (0..traj.s.len())

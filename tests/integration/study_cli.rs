@@ -118,7 +118,7 @@ fn the_shipped_study_files_are_valid() {
 /// (`examples/study_table_6_3.json`: the unbounded optimum first, then
 /// Qmax 1000 / 800 / 600 / 400 Pa): each `converged` within 0.5 kg of the
 /// thesis' mass.
-/// Minutes of solving: `cargo test --test study_cli -- --ignored`.
+/// Minutes of solving: `cargo test --test integration study_cli:: -- --ignored`.
 #[test]
 #[ignore = "minutes of coupled solves"]
 fn table_6_3_as_one_chained_study() {

@@ -3,7 +3,7 @@
 //!
 //! Ignored by a plain `cargo test` (it needs chromium and chromedriver);
 //! `.ci/browser-test.sh` installs them and runs
-//! `cargo test --test dashboard_browser -- --ignored --nocapture`.
+//! `cargo test --test integration dashboard_browser:: -- --ignored --nocapture`.
 //!
 //! Story: the jobs view is open in one tab; in another tab a user submits an
 //! invalid case through the form (sees the field and rule), then a valid one

@@ -4,7 +4,7 @@
 //! iteration cap and a wall-clock limit keep it under a minute); the same
 //! generator drives the fuzz run against the real server (`service_fuzz.rs`).
 
-mod common;
+use crate::common;
 
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;

@@ -3,7 +3,7 @@
 //! methods do not answer (404 / 405). The dashboard's routes (`/`,
 //! `/dashboard/...` and its page paths) are its own and are left out.
 
-mod common;
+use crate::common;
 
 use std::time::Duration;
 
