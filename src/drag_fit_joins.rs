@@ -20,7 +20,7 @@ use crate::dual::Scalar;
 use crate::dynamics::{Attitude, Environment, Phase, State, air_data};
 use crate::model::aero::DragFitPiece;
 use crate::model::wind::Wind;
-use crate::simulator::{StepTime, rk4_step};
+use crate::simulator::{RootTolerance, StepTime, illinois, rk4_step};
 
 /// The drag-fit pieces a parachute step flies.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,6 +38,14 @@ pub enum DragFit {
 
 /// Most false-position iterations that locate a join (each one sub-step).
 const ROOT_ITERATIONS: usize = 60;
+/// A join is located to 1e-14 in Mach, or to a bracket of 1e-15 of the step.
+fn join_tolerance(h: f64) -> RootTolerance {
+    RootTolerance {
+        g_tolerance: 1e-14,
+        width: 1e-15 * h,
+        iterations: ROOT_ITERATIONS,
+    }
+}
 
 /// One parachute step of length `h` from `(x, z)` at `s`, on `piece` (the
 /// piece the phase has reached), split where it crosses a join; `piece`
@@ -111,8 +119,7 @@ pub fn join_distance<S: Scalar>(x: &State<S>, wind: &Wind, join: f64) -> S {
 }
 
 /// The length of the sub-step from `x` at `s` on the current piece whose
-/// end sits on the join (false position, Illinois variant); `None` if the
-/// step's ends do not bracket it.
+/// end sits on the join; `None` if the step's ends do not bracket it.
 fn join_crossing(
     x: &State<f64>,
     s: f64,
@@ -122,37 +129,13 @@ fn join_crossing(
     x_end: &State<f64>,
 ) -> Option<f64> {
     let g = |x: &State<f64>| join_distance(x, env.wind, join);
-    let (mut a, mut b) = (0.0, h);
-    let (mut ga, mut gb) = (g(x), g(x_end));
+    let (ga, gb) = (g(x), g(x_end));
     let bracket = ga * gb;
     if bracket.is_nan() || bracket >= 0.0 {
         return None;
     }
-    let mut side = 0i8;
-    for _ in 0..ROOT_ITERATIONS {
-        let c = (a * gb - b * ga) / (gb - ga);
-        let (xc, _) = rk4_step(Phase::Parachute, x, 0.0, s, c, level, env);
-        let gc = g(&xc);
-        if gc == 0.0 || (b - a).abs() <= 1e-15 * h {
-            return Some(c);
-        }
-        if gc * gb < 0.0 {
-            (a, ga) = (b, gb);
-            (b, gb) = (c, gc);
-            side = 0;
-        } else {
-            (b, gb) = (c, gc);
-            // Illinois: halve the end that stayed twice in a row.
-            if side == 1 {
-                ga *= 0.5;
-            }
-            side = 1;
-        }
-        if gc.abs() <= 1e-14 {
-            return Some(c);
-        }
-    }
-    Some(b)
+    let at = |c: f64| g(&rk4_step(Phase::Parachute, x, 0.0, s, c, level, env).0);
+    Some(illinois(at, (0.0, ga), (h, gb), join_tolerance(h)))
 }
 
 fn level(_: f64) -> Attitude<f64> {

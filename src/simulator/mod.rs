@@ -25,6 +25,7 @@ pub use crate::trajectory::{Segment, Switch, Trajectory};
 
 mod controls;
 mod powered;
+mod root;
 pub use controls::{
     AlphaGrid, AlphaSchedule, ControlLaw, PitchHistory, interpolate, linear_control,
 };
@@ -33,6 +34,7 @@ pub use powered::{
     FIRST_GUESS_THROTTLE, FIRST_GUESS_TILT_DEG, PoweredGrid, PoweredLaw, PoweredSchedule,
     fly_descent, linear_thrust, rk4_powered_step,
 };
+pub use root::{RootTolerance, illinois};
 
 /// Default weight KQ of a dynamic-pressure bound (SI: kg / (Pa^2 s)); docs/cases.md:
 /// 4.0 holds a glide bound to ~0.1 Pa.
@@ -554,7 +556,7 @@ pub fn simulate_with(
     Ok(traj)
 }
 
-/// Step length in `(0, h_seg]` that lands on Omega = 0 (Illinois regula falsi, to 1e-9 relative).
+/// Step length in `(0, h_seg]` that lands on Omega = 0 (to 1e-9 relative).
 fn cutoff_step(
     cfg: &SimConfig,
     x: &State<f64>,
@@ -569,33 +571,14 @@ fn cutoff_step(
         energy_cutoff(&xq, &cfg.entry)
     };
     let scale = energy_cutoff(&[0.0; 4], &cfg.entry).abs().max(1.0);
-    let (mut a, mut fa) = (0.0, energy_cutoff(x, &cfg.entry));
-    let (mut b, mut fb) = (h_seg, omega(h_seg));
-    let mut side = 0i8;
-    let mut c = b;
-    for _ in 0..100 {
-        c = (a * fb - b * fa) / (fb - fa);
-        let fc = omega(c);
-        if fc.abs() <= 1e-9 * scale || (b - a).abs() <= 1e-14 * h_seg {
-            return c;
-        }
-        if (fc > 0.0) == (fb > 0.0) {
-            b = c;
-            fb = fc;
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
-        } else {
-            a = c;
-            fa = fc;
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
-        }
-    }
-    c
+    let tol = RootTolerance {
+        g_tolerance: 1e-9 * scale,
+        width: 1e-14 * h_seg,
+        iterations: 100,
+    };
+    let start = (0.0, energy_cutoff(x, &cfg.entry));
+    let end = (h_seg, omega(h_seg));
+    illinois(omega, start, end, tol)
 }
 
 fn push_node(traj: &mut Trajectory, s: f64, x: State<f64>, m: f64, z: f64, phase: Phase) {
