@@ -4,7 +4,8 @@
 use super::StartPoint;
 use super::problem::{Iterate, Problem, Refusal};
 use crate::case::{
-    Case, DEFAULT_IGNITION_TIME_S, DEFAULT_MAX_THRUST_N, PARACHUTE_DIAMETER_M, SWITCH_TIME_S,
+    CONE_HALF_ANGLE_DEG, Case, DEFAULT_IGNITION_TIME_S, DEFAULT_MAX_THRUST_N, PARACHUTE_DIAMETER_M,
+    SWITCH_TIME_S,
 };
 use crate::dynamics::{Phase, air_data, flight_path_angle_rad};
 use crate::simulator::{
@@ -271,15 +272,34 @@ fn carried_aeroshell_scale(cfg: &SimConfig, design: &Design) -> f64 {
     (v.descent_mass_kg / (v.descent_mass_kg - v.aeroshell_mass_kg)).sqrt()
 }
 
+/// Cone half-angles (deg) tried, in order, when a glide guess flies no
+/// trajectory: the thesis' guess, then a spread over the model's range. A
+/// slender cone has too little drag to fly any glide guess backward to the
+/// entry state (the glide baseline guessed at 3 deg dives below the ground
+/// at t = -108 s; from 23 deg it converges to the same optimum).
+const CONE_RETRY_DEG: [f64; 5] = [23.0, 15.0, 30.0, 10.0, 45.0];
+
 /// The designs tried, in order, when the case's own design guess flies no
-/// trajectory (coupled problem only, free parameters only): its switch time
-/// times [`SWITCH_RETRY_FACTORS`], then, for a carried aeroshell, its
+/// trajectory (free parameters only). The glide problem: the cone
+/// half-angles of [`CONE_RETRY_DEG`]. The coupled problems: the switch
+/// time times [`SWITCH_RETRY_FACTORS`], then, for a carried aeroshell, the
 /// parachute scaled by [`carried_aeroshell_scale`] at each of those switch
 /// times. A guess that flies is flown as given.
 fn retry_designs(prob: &Problem, guessed: &Design) -> Vec<Design> {
     let (case, cfg) = (prob.case, &prob.cfg);
     if !cfg.problem.has_parachute() {
-        return Vec::new();
+        if case.design.is_fixed(CONE_HALF_ANGLE_DEG) {
+            return Vec::new();
+        }
+        return CONE_RETRY_DEG
+            .iter()
+            .map(|deg| deg.to_radians())
+            .filter(|&rad| (rad - guessed.cone_half_angle_rad).abs() > 1e-9)
+            .map(|rad| Design {
+                cone_half_angle_rad: rad,
+                ..*guessed
+            })
+            .collect();
     }
     let switch_factors: &[f64] = if case.design.is_fixed(SWITCH_TIME_S) {
         &[1.0]

@@ -116,19 +116,62 @@ pub fn start_for(
     let mut iterations = 0;
     for stage in &stages {
         let began = std::time::Instant::now();
-        let (s, n) = quiet_solve(stage, &stage_settings, start.as_ref(), interrupt);
+        let mut end = quiet_solve(stage, &stage_settings, start.as_ref(), interrupt);
+        if let Some(from) = end.start.as_ref().filter(|_| restarts(stage, &end)) {
+            let again = quiet_solve(&restarted(stage, from), &stage_settings, None, interrupt);
+            tracing::debug!(
+                iterations = again.iterations,
+                converged = again.converged,
+                "pre-solve stage restarted from its design"
+            );
+            iterations += end.iterations;
+            if again.converged {
+                end = again;
+            } else {
+                end.iterations = again.iterations;
+            }
+        }
         tracing::debug!(
             step_s = SimConfig::from_case(stage).step_s,
             bounded = has_path_bounds(stage),
-            iterations = n,
-            reached = s.is_some(),
+            iterations = end.iterations,
+            reached = end.start.is_some(),
             elapsed_s = began.elapsed().as_secs_f64(),
             "pre-solve stage ended"
         );
-        start = s.or(start);
-        iterations += n;
+        start = end.start.or(start);
+        iterations += end.iterations;
     }
     (start, iterations)
+}
+
+/// Whether a stage's answer is solved again from its own design with a
+/// fresh control guess (a restart): a powered stage that met the
+/// constraints but did not converge.
+///
+/// Why: the powered problem's controls can settle into a narrow valley
+/// along which the design crawls (measured on the coupled baseline switched
+/// to the powered problem, at 0.1 s: 500 iterations, stalled 1.07 kg above
+/// the optimum, ~4e-4 kg an iteration). Restarted from where it stopped,
+/// the design kept and the built-in guess flown anew for its controls, the
+/// same stage converged in 105 iterations to within 1e-7 kg of the optimum.
+fn restarts(stage: &Case, end: &StageEnd) -> bool {
+    stage.problem.is_powered() && !end.converged
+}
+
+/// `case` with its design guess moved to `from`'s design and its control
+/// guess dropped: the built-in guess is flown for that design.
+fn restarted(case: &Case, from: &StartPoint) -> Case {
+    let mut c = case.clone();
+    let d = &mut c.design;
+    d.cone_half_angle_deg = from.cone_half_angle_deg;
+    d.parachute_diameter_m = from.parachute_diameter_m.unwrap_or(d.parachute_diameter_m);
+    d.switch_time_s = from.switch_time_s.unwrap_or(d.switch_time_s);
+    d.ignition_time_s = from.ignition_time_s.or(d.ignition_time_s);
+    d.max_thrust_n = from.max_thrust_n.or(d.max_thrust_n);
+    d.propellant_mass_kg = from.propellant_mass_kg.or(d.propellant_mass_kg);
+    c.control = None;
+    c
 }
 
 /// `case` with a tight box widened to its problem's [`relaxed_box_deg`] and, when
@@ -163,6 +206,14 @@ fn at_step(case: &Case, step_s: f64) -> Case {
     c
 }
 
+/// How a pre-solve stage ended.
+struct StageEnd {
+    /// Its answer (and Q multipliers) when it met the constraints.
+    start: Option<StartPoint>,
+    iterations: u32,
+    converged: bool,
+}
+
 /// Solve `case` with no progress reported; its answer (and Q multipliers)
 /// as a start point when it meets the constraints.
 ///
@@ -175,7 +226,7 @@ fn quiet_solve(
     settings: &Settings,
     start: Option<&StartPoint>,
     interrupt: Interrupt,
-) -> (Option<StartPoint>, u32) {
+) -> StageEnd {
     let settings = Settings {
         max_iterations: settings.max_iterations.min(PRESOLVE_ITERATIONS),
         ..settings.clone()
@@ -198,5 +249,9 @@ fn quiet_solve(
         }),
         ..StartPoint::from_result(&r)
     });
-    (start, r.iterations)
+    StageEnd {
+        start,
+        iterations: r.iterations,
+        converged: r.status == SolveStatus::Converged,
+    }
 }

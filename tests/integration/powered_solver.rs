@@ -19,7 +19,10 @@ use edlopt::simulator::{
 const IPOPT_MASS_KG: f64 = 3148.172105;
 
 fn example() -> Case {
-    let text = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_powered.json"));
+    let text = include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_powered.json"
+    ));
     Case::from_json(text).expect("the shipped example is valid")
 }
 
@@ -150,6 +153,31 @@ fn the_powered_example_from_the_design_defaults_converges_to_the_same_optimum() 
         .propellant_kg
         .expect("a propellant match");
     assert!(residual.abs() <= 0.1, "propellant residual {residual} kg");
+    let mass = r.mass_kg.total;
+    assert!(
+        (mass - IPOPT_MASS_KG).abs() <= 1e-3,
+        "mass {mass} kg against IPOPT's {IPOPT_MASS_KG}"
+    );
+}
+
+/// The coupled baseline (thesis Table 6-1) switched to the powered problem,
+/// every design guess as the coupled case has it (23 deg, 17 m, -17.7 s),
+/// 15 kN and 150 kg of propellant: the first try a user makes. Its guess
+/// leaves a 2.7 s parachute phase where the optimum has 19.6 s.
+#[test]
+fn the_coupled_baseline_switched_to_powered_converges_to_the_same_optimum() {
+    let text = include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_baseline.json"
+    ));
+    let mut v: serde_json::Value = serde_json::from_str(text).expect("JSON");
+    v["problem"] = "glide_parachute_powered".into();
+    v["landing"] = serde_json::json!({"x_m": 100000, "y_m": 0, "vx_mps": 0, "vy_mps": -2});
+    v["design"]["max_thrust_n"] = 15000.0.into();
+    v["design"]["propellant_mass_kg"] = 150.0.into();
+    let c = Case::from_json(&v.to_string()).expect("a valid powered case");
+    let r = solved(&c);
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
     let mass = r.mass_kg.total;
     assert!(
         (mass - IPOPT_MASS_KG).abs() <= 1e-3,

@@ -269,12 +269,34 @@ fn a_first_guess_into_the_ground_is_out_of_model() {
         alpha_deg: vec![[0.0, -20.0]],
         ..Default::default()
     });
+    // Held, the cone is not retried at other angles (where this control
+    // flies: the solve then converges).
+    c.design.fixed = vec!["cone_half_angle_deg".into()];
     let r = run(&c);
     assert_eq!(r.status, SolveStatus::OutOfModel, "{}", r.stop_reason);
     assert!(r.stop_reason.contains("altitude"), "{}", r.stop_reason);
     // The result still serialises (NaN fields become null) and reads back.
     let json = serde_json::to_string(&r).unwrap();
     assert!(json.contains("\"out_of_model\""));
+}
+
+#[test]
+fn a_glide_design_guess_that_flies_nothing_is_retried_at_other_cones() {
+    // At 3 deg every built-in glide guess dives below the ground (a slender
+    // cone has too little drag); the retry at the thesis' 23 deg flies.
+    let mut c = case("glide_baseline");
+    c.design.cone_half_angle_deg = 3.0;
+    let r = run(&c);
+    assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
+    assert!(
+        (r.mass_kg.total - 3083.76).abs() < 0.01,
+        "{}",
+        r.mass_kg.total
+    );
+    // Held at 3 deg, nothing is retried: the first guess's failure is the answer.
+    c.design.fixed = vec!["cone_half_angle_deg".into()];
+    let r = run(&c);
+    assert_eq!(r.status, SolveStatus::OutOfModel, "{}", r.stop_reason);
 }
 
 #[test]
