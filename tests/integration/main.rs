@@ -2,6 +2,7 @@
 //! crate, so one binary of modules builds in a fraction of the time of one
 //! per file. Run a group with `cargo test --test integration service_api::`.
 
+#[macro_use]
 mod common;
 
 mod case_properties;

@@ -206,7 +206,7 @@ async fn list_filters_and_pagination(backend: Backend) {
         );
     }
     let mut para: Value =
-        serde_json::from_str(include_str!("../examples/glide_parachute_baseline.json")).unwrap();
+        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_baseline.json"))).unwrap();
     para["name"] = json!("parachute ALPHA");
     para["solver"] = json!({"max_iterations": 2});
     ids.push(

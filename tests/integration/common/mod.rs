@@ -14,6 +14,7 @@ use serde_json::{Value, json};
 
 pub const BIN: &str = env!("CARGO_BIN_EXE_edlopt");
 
+#[macro_use]
 pub mod backend;
 #[allow(unused_imports)]
 pub use backend::{Backend, Db};
@@ -152,7 +153,7 @@ pub fn stream_client() -> reqwest::Client {
 /// The glide baseline example, with `max_iterations` and a name.
 pub fn case(name: &str, max_iterations: u32) -> Value {
     let mut v: Value =
-        serde_json::from_str(include_str!("../../examples/glide_baseline.json")).unwrap();
+        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_baseline.json"))).unwrap();
     v["name"] = json!(name);
     v["solver"] = json!({ "max_iterations": max_iterations });
     v
@@ -163,7 +164,7 @@ pub fn case(name: &str, max_iterations: u32) -> Value {
 /// (The two-phase problem: a few seconds of solving on this machine.)
 pub fn long_case(name: &str, max_iterations: u32) -> Value {
     let mut v: Value =
-        serde_json::from_str(include_str!("../../examples/glide_parachute_baseline.json")).unwrap();
+        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_baseline.json"))).unwrap();
     v["name"] = json!(name);
     v["solver"] = json!({
         "max_iterations": max_iterations,
