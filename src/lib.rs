@@ -26,3 +26,4 @@ pub mod store;
 pub mod study;
 pub mod team;
 pub mod trajectory;
+pub mod user_text;

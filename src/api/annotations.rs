@@ -88,17 +88,8 @@ fn check_patch(bytes: &[u8]) -> Result<AnnotationPatch, TeamError> {
         .map(|t| team::normalise_tags(&t))
         .transpose()
         .map_err(|(f, m)| TeamError::invalid(f, m))?;
-    if let Some(n) = &body.note
-        && n.len() > team::MAX_NOTE_BYTES
-    {
-        return Err(TeamError::invalid(
-            "note",
-            format!(
-                "{} bytes; at most {} bytes of markdown",
-                n.len(),
-                team::MAX_NOTE_BYTES
-            ),
-        ));
+    if let Some(n) = &body.note {
+        team::check_note(n).map_err(|m| TeamError::invalid("note", m))?;
     }
     Ok(AnnotationPatch {
         tags,

@@ -44,6 +44,7 @@ impl Case {
 
     /// Every rule of docs/cases.md that types alone cannot express, section by section.
     pub fn validate(&self) -> Result<(), CaseError> {
+        crate::user_text::check_name(&self.name).map_err(|rule| CaseError::new("name", rule))?;
         self.validate_states()?;
         self.validate_vehicle()?;
         self.validate_design()?;
@@ -391,10 +392,12 @@ impl Case {
 
     /// The warm start's job id.
     fn validate_warm_start(&self) -> Result<(), CaseError> {
-        if let Some(w) = &self.warm_start
-            && w.job_id.trim().is_empty()
-        {
-            return Err(CaseError::new("warm_start.job_id", "must not be empty"));
+        if let Some(w) = &self.warm_start {
+            if w.job_id.trim().is_empty() {
+                return Err(CaseError::new("warm_start.job_id", "must not be empty"));
+            }
+            crate::user_text::check_filter(&w.job_id)
+                .map_err(|rule| CaseError::new("warm_start.job_id", rule))?;
         }
         Ok(())
     }
@@ -793,5 +796,17 @@ mod tests {
         assert_eq!(e.field, "(case)", "{e:?}");
         assert!(e.rule.contains("not valid JSON (inside landing"), "{e:?}");
         assert!(e.rule.contains("line 1"), "{e:?}");
+    }
+
+    #[test]
+    fn the_name_and_warm_start_id_are_bounded_text() {
+        let max = crate::user_text::MAX_NAME_CHARS;
+        with(|v| v["name"] = "n".repeat(max).into()).unwrap();
+        for bad in ["n".repeat(max + 1), "a\0b".to_string()] {
+            let e = with(|v| v["name"] = bad.into()).unwrap_err();
+            assert_eq!(e.field, "name", "{e:?}");
+        }
+        let e = with(|v| v["warm_start"] = serde_json::json!({"job_id": "a\0b"})).unwrap_err();
+        assert_eq!(e.field, "warm_start.job_id", "{e:?}");
     }
 }

@@ -18,6 +18,7 @@ use serde_json::{Map, Number, Value};
 use crate::case::{Case, CaseError};
 use crate::result::{SolveResult, SolveStatus};
 use crate::status::JobStatus;
+use crate::user_text::MAX_NAME_CHARS;
 
 pub use threshold::{Attempt, Start, ThresholdOutcome, ThresholdSearch, ThresholdSpec};
 
@@ -190,7 +191,15 @@ pub fn point_case(spec: &StudySpec, values: &[(String, f64)]) -> Result<Case, Ca
     } else {
         spec.name.as_str()
     };
-    c.name = format!("{base} [{}]", label.join(", "));
+    // Within the name limit like every submitted name: the study's name is
+    // shortened, never the values that tell the points apart.
+    let label = format!(" [{}]", label.join(", "));
+    let room = MAX_NAME_CHARS.saturating_sub(label.chars().count());
+    let base: String = base.chars().take(room).collect();
+    c.name = format!("{base}{label}")
+        .chars()
+        .take(MAX_NAME_CHARS)
+        .collect();
     Ok(c)
 }
 
@@ -256,6 +265,7 @@ impl StudySpec {
             Some(Value::String(s)) => s.clone(),
             Some(_) => return Err(CaseError::new("name", "must be a string")),
         };
+        crate::user_text::check_name(&name).map_err(|rule| CaseError::new("name", rule))?;
         let Some(base) = obj.get("base_case") else {
             return Err(CaseError::new(
                 "base_case",
@@ -727,6 +737,29 @@ mod tests {
         assert_eq!(c.constraints.q_max_pa, Some(400.0));
         assert_eq!(c.wind.scale, 0.5);
         assert!(c.name.contains("constraints.q_max_pa=400"), "{}", c.name);
+    }
+
+    #[test]
+    fn names_are_bounded_and_point_names_keep_their_values() {
+        let grid = json!({"kind": "grid", "parameters": [
+            {"path": "constraints.q_max_pa", "values": [500]}
+        ]});
+        let mut v = study(grid.clone());
+        v["name"] = json!("n".repeat(MAX_NAME_CHARS + 1));
+        assert_eq!(refused(v).field, "name");
+        let mut v = study(grid.clone());
+        v["name"] = json!("a\u{0}b");
+        assert_eq!(refused(v).field, "name");
+        let mut v = study(grid);
+        v["name"] = json!("n".repeat(MAX_NAME_CHARS));
+        let s = StudySpec::from_value(&v).unwrap();
+        let c = point_case(&s, &s.grid_points()[0].values).unwrap();
+        assert_eq!(c.name.chars().count(), MAX_NAME_CHARS);
+        assert!(
+            c.name.ends_with(" [constraints.q_max_pa=500]"),
+            "{}",
+            c.name
+        );
     }
 
     #[test]

@@ -155,10 +155,13 @@ pub fn digest_eq(a: &[u8], b: &[u8]) -> bool {
     a.ct_eq(b).into()
 }
 
+pub use crate::user_text::{MAX_NOTE_BYTES, MAX_TAGS, check_note};
+use crate::user_text::{MAX_TAG_CHARS, MAX_TOKEN_NAME_CHARS};
+
 /// Token names: 1-64 characters of `[A-Za-z0-9_.@-]`.
 pub fn check_token_name(name: &str) -> Result<(), String> {
-    if name.is_empty() || name.len() > 64 {
-        return Err("must be 1 to 64 characters".into());
+    if name.is_empty() || name.chars().count() > MAX_TOKEN_NAME_CHARS {
+        return Err(format!("must be 1 to {MAX_TOKEN_NAME_CHARS} characters"));
     }
     if !name
         .chars()
@@ -169,17 +172,10 @@ pub fn check_token_name(name: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// Most tags on one resource.
-pub const MAX_TAGS: usize = 32;
-/// Longest tag, in characters.
-pub const MAX_TAG_LEN: usize = 64;
-/// Longest note, in bytes.
-pub const MAX_NOTE_BYTES: usize = 64 * 1024;
-
 /// Check one tag: 1-64 characters of `[A-Za-z0-9_.:/-]`.
 pub fn check_tag(tag: &str) -> Result<(), String> {
-    if tag.is_empty() || tag.chars().count() > MAX_TAG_LEN {
-        return Err(format!("a tag has 1 to {MAX_TAG_LEN} characters"));
+    if tag.is_empty() || tag.chars().count() > MAX_TAG_CHARS {
+        return Err(format!("a tag has 1 to {MAX_TAG_CHARS} characters"));
     }
     if !tag
         .chars()
