@@ -37,6 +37,20 @@ info:
     started with `--auth off` needs no token and acts as `local`, an admin.
     The dashboard's session cookie is accepted too (state-changing cookie
     requests must be same-origin).
+
+    Cross-site requests (every auth mode): a `POST`, `PATCH` or `DELETE`
+    whose `Origin` is not this server (`http://` or `https://` and its
+    `Host`) or whose `Sec-Fetch-Site` is not `same-origin` or `none` is 403
+    `cross_site`; a request without either header (not a browser) is
+    served. A body, or a declared `Content-Type`, that is not
+    `application/json` is 415 on every such route. A body must arrive whole
+    within `--body-timeout-s` (30 s) of its headers, else 408 and the
+    connection is closed. Two `Host` headers are 400 `invalid_header`.
+
+    Text: names at most 200 characters, tags 64 (at most 32 per job or
+    study), notes 64 KiB, text query filters 200 characters (400 beyond);
+    NUL (U+0000) in any text is 422 naming the field or parameter, on
+    every backend. A 500 never carries the database's own message.
   license:
     name: MIT
 servers:
@@ -76,6 +90,8 @@ paths:
               entry: {x_m: 22622, y_m: 33428, vx_mps: 777.84, vy_mps: -181.95}
               solver: {max_iterations: 2}
       responses:
+        '408':
+          $ref: '#/components/responses/BodyTimeout'
         '200':
           description: The `Idempotency-Key` was seen with this case; the job it created (its current status).
           headers:
@@ -152,14 +168,18 @@ paths:
             enum: [glide, glide_parachute, glide_parachute_powered, '']
         - name: name
           in: query
-          description: Case-insensitive substring of the job name.
+          description: Case-insensitive substring of the job name. At most 200 characters (400 beyond).
           schema:
             type: string
+            maxLength: 200
+            pattern: '^[^\x00]*$'
         - name: owner
           in: query
-          description: Jobs of this owner (a token name, or `local`).
+          description: Jobs of this owner (a token name, or `local`). At most 200 characters (400 beyond).
           schema:
             type: string
+            maxLength: 200
+            pattern: '^[^\x00]*$'
         - name: tag
           in: query
           description: Jobs carrying every one of these tags (repeat the parameter).
@@ -171,9 +191,11 @@ paths:
               $ref: '#/components/schemas/Tag'
         - name: study_id
           in: query
-          description: Only the child jobs of this study.
+          description: Only the child jobs of this study. At most 200 characters (400 beyond).
           schema:
             type: string
+            maxLength: 200
+            pattern: '^[^\x00]*$'
         - name: q
           in: query
           description: |
@@ -181,8 +203,11 @@ paths:
             of which must match, case-insensitively, a substring of the name,
             a prefix of the id, a substring of the problem or of the wind
             profile or direction, or (as a number, e.g. `400`) a Q bound in Pa.
+            At most 200 characters (400 beyond).
           schema:
             type: string
+            maxLength: 200
+            pattern: '^[^\x00]*$'
         - name: sort
           in: query
           description: |
@@ -209,6 +234,8 @@ paths:
             maximum: 4294967295
             default: 0
       responses:
+        '422':
+          $ref: '#/components/responses/InvalidQueryText'
         '401':
           $ref: '#/components/responses/Unauthorized'
         '200':
@@ -256,6 +283,10 @@ paths:
             schema:
               $ref: '#/components/schemas/AnnotationPatch'
       responses:
+        '408':
+          $ref: '#/components/responses/BodyTimeout'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '200':
           description: The annotations after the change.
           content:
@@ -281,6 +312,8 @@ paths:
         The job leaves every list and its routes answer 404. Its rows stay
         until `edlopt gc --deleted-older-than AGE` purges them.
       responses:
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '204':
           description: Deleted.
         '401':
@@ -364,6 +397,8 @@ paths:
             enum: [json, csv, '']
             default: json
       responses:
+        '422':
+          $ref: '#/components/responses/InvalidQueryText'
         '401':
           $ref: '#/components/responses/Unauthorized'
         '200':
@@ -437,6 +472,8 @@ paths:
         that node is gone, the job ends `cancelled` without a result once its
         lease expires. The response shows the job at the time of the request.
       responses:
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '401':
           $ref: '#/components/responses/Unauthorized'
         '202':
@@ -518,6 +555,10 @@ paths:
             schema:
               $ref: '#/components/schemas/Bundle'
       responses:
+        '408':
+          $ref: '#/components/responses/BodyTimeout'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '201':
           description: Imported.
           headers:
@@ -555,6 +596,10 @@ paths:
                 role:
                   $ref: '#/components/schemas/Role'
       responses:
+        '408':
+          $ref: '#/components/responses/BodyTimeout'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '201':
           description: Created.
           content:
@@ -608,6 +653,8 @@ paths:
       operationId: revokeToken
       summary: Revoke a token at once (admin); its dashboard sessions end too.
       responses:
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '204':
           description: Revoked.
         '401':
@@ -645,6 +692,10 @@ paths:
             schema:
               $ref: '#/components/schemas/StudyRequest'
       responses:
+        '408':
+          $ref: '#/components/responses/BodyTimeout'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '401':
           $ref: '#/components/responses/Unauthorized'
         '403':
@@ -693,9 +744,11 @@ paths:
               - const: ''
         - name: owner
           in: query
-          description: Only this owner's studies (a token name, or `local`).
+          description: Only this owner's studies (a token name, or `local`). At most 200 characters (400 beyond).
           schema:
             type: string
+            maxLength: 200
+            pattern: '^[^\x00]*$'
         - name: tag
           in: query
           description: Studies carrying every one of these tags (repeat the parameter).
@@ -720,6 +773,8 @@ paths:
             minimum: 0
             default: 0
       responses:
+        '422':
+          $ref: '#/components/responses/InvalidQueryText'
         '401':
           $ref: '#/components/responses/Unauthorized'
         '200':
@@ -762,6 +817,10 @@ paths:
             schema:
               $ref: '#/components/schemas/AnnotationPatch'
       responses:
+        '408':
+          $ref: '#/components/responses/BodyTimeout'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '200':
           description: The annotations after the change.
           content:
@@ -790,6 +849,8 @@ paths:
         rows stay until `edlopt gc --deleted-older-than AGE` purges the study
         with its children, points and events.
       responses:
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '204':
           description: Deleted.
         '401':
@@ -836,6 +897,8 @@ paths:
             enum: [json, csv]
             default: json
       responses:
+        '422':
+          $ref: '#/components/responses/InvalidQueryText'
         '401':
           $ref: '#/components/responses/Unauthorized'
         '200':
@@ -886,6 +949,8 @@ paths:
       operationId: cancelStudy
       summary: Cancel queued and running points (owner or admin); finished points stay.
       responses:
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
         '401':
           $ref: '#/components/responses/Unauthorized'
         '403':
@@ -979,7 +1044,7 @@ components:
           schema:
             $ref: '#/components/schemas/Error'
     Forbidden:
-      description: The token's role, or the resource's owner, does not allow it (`forbidden`); or a cookie request that changes state without a same-origin check (`cross_site`).
+      description: The token's role, or the resource's owner, does not allow it (`forbidden`); or a state-changing request from another site (`cross_site`, any auth mode), i.e. an `Origin` that is not this server or a `Sec-Fetch-Site` other than `same-origin`/`none`, or a cookie request without a same-origin `Origin` or `Sec-Fetch-Site`.
       content:
         application/json:
           schema:
@@ -997,7 +1062,7 @@ components:
           schema:
             $ref: '#/components/schemas/Error'
     InvalidField:
-      description: A field of the body is invalid; `field` names it (e.g. `tags[2]`, `version`, `case.design.cone_half_angle_deg`, `result.constraint_violation`).
+      description: A field of the body is invalid; `field` names it (e.g. `tags[2]`, `version`, `note`, `name`, `case.design.cone_half_angle_deg`, `result.constraint_violation`). No text may hold NUL (U+0000); names are at most 200 characters, tags 64 (at most 32), notes 64 KiB.
       content:
         application/json:
           schema:
@@ -1045,7 +1110,7 @@ components:
           schema:
             $ref: '#/components/schemas/StatusError'
     Internal:
-      description: Storage failure.
+      description: Storage failure. The message is generic; the cause is in the server's log only.
       content:
         application/json:
           schema:
@@ -1057,7 +1122,24 @@ components:
           schema:
             $ref: '#/components/schemas/Error'
     UnsupportedMediaType:
-      description: The body is not declared `application/json` (forms and text/plain are refused).
+      description: A body (or a declared `Content-Type`) that is not `application/json`; forms and text/plain, which another site's page can post, are refused on every route that changes state.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    BodyTimeout:
+      description: The body did not arrive whole within `--body-timeout-s` (30 s) of the headers; nothing was changed and the connection is closed (`Connection` is `close`).
+      headers:
+        Connection:
+          description: '`close`'
+          schema:
+            type: string
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    InvalidQueryText:
+      description: A query parameter holds NUL (U+0000); `field` names it (`invalid_field`). Nothing was read.
       content:
         application/json:
           schema:
@@ -1181,6 +1263,11 @@ components:
         auth:
           type: string
           enum: ['on', 'off']
+    Name:
+      type: string
+      description: A job's or a study's name; at most 200 characters, no NUL (422 naming `name`).
+      maxLength: 200
+      pattern: '^[^\x00]*$'
     Tag:
       type: string
       pattern: '^[A-Za-z0-9_.:/-]{1,64}$'
@@ -1198,7 +1285,8 @@ components:
         note:
           type: [string, 'null']
           maxLength: 65536
-          description: Markdown, at most 64 KiB; absent or null leaves it.
+          pattern: '^[^\x00]*$'
+          description: Markdown, at most 64 KiB (UTF-8 bytes), no NUL; absent or null leaves it.
         version:
           type: integer
           minimum: 0
@@ -1449,7 +1537,8 @@ components:
       required: [problem, landing, entry]
       additionalProperties: false
       properties:
-        name: {type: string}
+        name:
+          $ref: '#/components/schemas/Name'
         problem:
           type: string
           enum: [glide, glide_parachute, glide_parachute_powered]
@@ -1774,7 +1863,7 @@ components:
       required: [base_case, sweep]
       properties:
         name:
-          type: string
+          $ref: '#/components/schemas/Name'
         base_case:
           $ref: '#/components/schemas/Case'
         sweep:

@@ -1,14 +1,16 @@
 //! Identity of requests (issue 13): the authentication middleware, the
 //! [`Identity`] extractor, the team errors and the dashboard's sign-in.
 //!
-//! A request to `/v1/…` or to the dashboard's data routes must carry
-//! `Authorization: Bearer TOKEN` or the dashboard's session cookie. Both are
+//! A request to an `Identity` route (`api::routes`: `/v1/…` and the
+//! dashboard's data routes) must carry `Authorization: Bearer TOKEN` or the
+//! dashboard's session cookie. Both are
 //! looked up by their SHA-256 on every request: nothing is cached, so a
 //! revoked token stops working at once. `last_used_at` is written at most
 //! once per [`TOUCH_PERIOD`] per token, off the request path.
 //!
-//! Cookie requests that change state must be same-origin (CSRF): their
-//! `Origin` (or, failing that, `Sec-Fetch-Site`) must name this server.
+//! Every state-changing request passes `api::csrf` first; one with the
+//! session cookie must moreover show it is same-origin: its `Origin` (or,
+//! failing that, `Sec-Fetch-Site`) must name this server.
 
 use std::collections::HashMap;
 use std::sync::Mutex;
@@ -24,7 +26,9 @@ use serde::Deserialize;
 use serde_json::{Value, json};
 
 use super::AppState;
+use super::csrf::{is_safe, same_origin};
 use super::error::ApiError;
+use super::http::Transport;
 use crate::store::Store;
 use crate::team::{Identity, Role};
 
@@ -90,9 +94,10 @@ pub enum TeamError {
     /// 403: the role or ownership does not allow it.
     #[error("{0}")]
     Forbidden(String),
-    /// 403: a cookie request that changes state without a same-origin check.
+    /// 403: a state-changing request from another site (CSRF), or a cookie
+    /// request that does not show it is same-origin.
     #[error(
-        "cross-site request refused: a state-changing request with the session cookie must be same-origin"
+        "cross-site request refused: a request that changes state must come from this server's own pages (Origin, Sec-Fetch-Site)"
     )]
     CrossSite,
     /// 409: the annotations changed since `version` was read.
@@ -214,15 +219,6 @@ impl<S: Send + Sync> FromRequestParts<S> for Identity {
     }
 }
 
-/// Whether a path serves data and so needs an identity.
-fn needs_identity(path: &str) -> bool {
-    path.starts_with("/v1/")
-        || path == "/v1"
-        || path.starts_with("/dashboard/events")
-        || path.starts_with("/dashboard/plots/")
-        || path.starts_with("/dashboard/compare/")
-}
-
 fn bearer(headers: &HeaderMap) -> Option<Result<&str, ()>> {
     let v = headers.get(header::AUTHORIZATION)?;
     let s = v.to_str().map_err(|_| ());
@@ -248,33 +244,11 @@ pub fn cookie<'a>(headers: &'a HeaderMap, name: &str) -> Option<&'a str> {
         .map(|(_, v)| v.trim())
 }
 
-/// CSRF check of a cookie request: same origin as this server.
-pub fn same_origin(headers: &HeaderMap) -> bool {
-    let host = headers.get(header::HOST).and_then(|h| h.to_str().ok());
-    if let Some(origin) = headers.get(header::ORIGIN).and_then(|o| o.to_str().ok()) {
-        let Some(host) = host else { return false };
-        let bare = origin
-            .strip_prefix("http://")
-            .or_else(|| origin.strip_prefix("https://"));
-        return bare == Some(host);
-    }
-    headers
-        .get("sec-fetch-site")
-        .and_then(|v| v.to_str().ok())
-        .is_some_and(|v| v == "same-origin")
-}
-
-fn is_safe(method: &Method) -> bool {
-    matches!(*method, Method::GET | Method::HEAD | Method::OPTIONS)
-}
-
-/// The middleware: attach an [`Identity`] or answer 401 / 403.
+/// The middleware of every [`super::Access::Identity`] route: attach an
+/// [`Identity`] or answer 401 / 403.
 pub async fn authenticate(State(state): State<AppState>, mut req: Request, next: Next) -> Response {
     if state.auth.mode == AuthMode::Off {
         req.extensions_mut().insert(Identity::local());
-        return next.run(req).await;
-    }
-    if !needs_identity(req.uri().path()) {
         return next.run(req).await;
     }
     match identify(&state, req.headers(), req.method()).await {
@@ -322,9 +296,12 @@ pub struct SignIn {
     token: String,
 }
 
-fn session_cookie(value: &str, max_age: u64) -> HeaderValue {
+/// The session cookie; `Secure` when the browser reached us over TLS (a
+/// trusted proxy said so), so that it is never sent in clear text.
+fn session_cookie(value: &str, max_age: u64, transport: Transport) -> HeaderValue {
+    let secure = if transport.over_tls { "; Secure" } else { "" };
     HeaderValue::from_str(&format!(
-        "{SESSION_COOKIE}={value}; HttpOnly; SameSite=Strict; Path=/; Max-Age={max_age}"
+        "{SESSION_COOKIE}={value}; HttpOnly; SameSite=Strict; Path=/; Max-Age={max_age}{secure}"
     ))
     .unwrap_or_else(|_| HeaderValue::from_static("edlopt_session=; Max-Age=0; Path=/"))
 }
@@ -332,6 +309,7 @@ fn session_cookie(value: &str, max_age: u64) -> HeaderValue {
 /// `POST /dashboard/session` `{"token"}`: sign in, set the session cookie.
 pub async fn sign_in(
     State(state): State<AppState>,
+    transport: Transport,
     headers: HeaderMap,
     body: Result<Json<SignIn>, axum::extract::rejection::JsonRejection>,
 ) -> Result<Response, ApiError> {
@@ -356,7 +334,7 @@ pub async fn sign_in(
     let mut resp = Json(json!({"name": id.name, "role": id.role, "auth": "on"})).into_response();
     resp.headers_mut().insert(
         header::SET_COOKIE,
-        session_cookie(&secret, SESSION_LIFETIME.as_secs()),
+        session_cookie(&secret, SESSION_LIFETIME.as_secs(), transport),
     );
     Ok(resp)
 }
@@ -364,6 +342,7 @@ pub async fn sign_in(
 /// `DELETE /dashboard/session`: sign out (ends the session, clears the cookie).
 pub async fn sign_out(
     State(state): State<AppState>,
+    transport: Transport,
     headers: HeaderMap,
 ) -> Result<Response, ApiError> {
     if !same_origin(&headers) {
@@ -374,7 +353,7 @@ pub async fn sign_out(
     }
     let mut resp = StatusCode::NO_CONTENT.into_response();
     resp.headers_mut()
-        .insert(header::SET_COOKIE, session_cookie("", 0));
+        .insert(header::SET_COOKIE, session_cookie("", 0, transport));
     Ok(resp)
 }
 
@@ -410,35 +389,10 @@ mod tests {
     }
 
     #[test]
-    fn same_origin_compares_origin_with_host() {
-        let mut h = HeaderMap::new();
-        h.insert(header::HOST, HeaderValue::from_static("127.0.0.1:8080"));
-        assert!(!same_origin(&h));
-        h.insert(
-            header::ORIGIN,
-            HeaderValue::from_static("http://127.0.0.1:8080"),
-        );
-        assert!(same_origin(&h));
-        h.insert(
-            header::ORIGIN,
-            HeaderValue::from_static("http://evil.example"),
-        );
-        assert!(!same_origin(&h));
-        h.remove(header::ORIGIN);
-        h.insert("sec-fetch-site", HeaderValue::from_static("same-origin"));
-        assert!(same_origin(&h));
-        h.insert("sec-fetch-site", HeaderValue::from_static("cross-site"));
-        assert!(!same_origin(&h));
-    }
-
-    #[test]
-    fn data_paths_need_identity_assets_do_not() {
-        assert!(needs_identity("/v1/jobs"));
-        assert!(needs_identity("/dashboard/events"));
-        assert!(needs_identity("/dashboard/plots/x/q.svg"));
-        assert!(!needs_identity("/healthz"));
-        assert!(!needs_identity("/openapi.yaml"));
-        assert!(!needs_identity("/dashboard/assets/app.js"));
-        assert!(!needs_identity("/jobs/abc"));
+    fn the_cookie_is_secure_over_tls_only() {
+        let plain = session_cookie("s", 60, Transport { over_tls: false });
+        let tls = session_cookie("s", 60, Transport { over_tls: true });
+        assert!(!plain.to_str().unwrap().contains("Secure"));
+        assert!(tls.to_str().unwrap().ends_with("; Secure"));
     }
 }

@@ -12,6 +12,9 @@ use crate::store::{JobStatus, StoreError};
 /// Request body limit of `POST /v1/jobs`.
 pub const BODY_LIMIT_BYTES: usize = 1 << 20;
 
+/// The message of every 500: the cause is in the server's log only.
+pub const INTERNAL_MESSAGE: &str = "internal error; the server's log has the cause";
+
 /// `Retry-After` (s) of a 503 `storage_unavailable`.
 pub const STORAGE_RETRY_AFTER_S: u64 = 5;
 
@@ -51,6 +54,9 @@ pub enum ApiError {
     /// 400: the `Host` header names no host this server answers for.
     #[error("host {0:?} is not served here (DNS rebinding protection; see --allowed-host)")]
     BadHost(String),
+    /// 408: the body did not arrive within `--body-timeout-s`.
+    #[error("the request body did not arrive within {seconds} s; the connection is closed")]
+    BodyTimeout { seconds: u64 },
     /// 415: a body that is not declared as JSON.
     #[error("the body must be sent as application/json (got {0:?})")]
     UnsupportedMediaType(String),
@@ -104,6 +110,7 @@ impl ApiError {
                 StatusCode::BAD_REQUEST
             }
             ApiError::UnsupportedMediaType(_) => StatusCode::UNSUPPORTED_MEDIA_TYPE,
+            ApiError::BodyTimeout { .. } => StatusCode::REQUEST_TIMEOUT,
             ApiError::IdempotencyKeyReused { .. } => StatusCode::UNPROCESSABLE_ENTITY,
             ApiError::QueueFull { .. } => StatusCode::TOO_MANY_REQUESTS,
             ApiError::Store(e) if e.unavailable_cause().is_some() => {
@@ -150,6 +157,9 @@ impl IntoResponse for ApiError {
             ApiError::UnsupportedMediaType(_) => {
                 json!({"error": "unsupported_media_type", "message": message})
             }
+            ApiError::BodyTimeout { .. } => {
+                json!({"error": "request_timeout", "message": message})
+            }
             ApiError::IdempotencyKeyReused { job_id } => json!({
                 "error": "idempotency_key_reused", "field": "Idempotency-Key", "job_id": job_id,
                 "message": message,
@@ -157,14 +167,19 @@ impl IntoResponse for ApiError {
             ApiError::QueueFull { retry_after_s, .. } => json!({
                 "error": "queue_full", "retry_after_s": retry_after_s, "message": message,
             }),
+            // The database's own words stay in the log: they describe the
+            // schema and the statement, nothing a client can act on.
             ApiError::Store(e) => match e.unavailable_cause() {
                 Some(cause) => {
                     tracing::error!(error = %e, "storage unavailable");
-                    json!({"error": "storage_unavailable", "cause": cause, "message": message})
+                    json!({
+                        "error": "storage_unavailable", "cause": cause,
+                        "message": format!("the storage is unavailable: {cause}; retry later"),
+                    })
                 }
                 None => {
                     tracing::error!(error = %e, "storage error");
-                    json!({"error": "internal", "message": message})
+                    json!({"error": "internal", "message": INTERNAL_MESSAGE})
                 }
             },
             ApiError::Team(_) => json!({"error": "internal", "message": message}),
@@ -175,6 +190,10 @@ impl IntoResponse for ApiError {
             _ => None,
         };
         let mut resp = (self.status_code(), Json(body)).into_response();
+        if matches!(self, ApiError::BodyTimeout { .. }) {
+            resp.headers_mut()
+                .insert(header::CONNECTION, HeaderValue::from_static("close"));
+        }
         if let Some(s) = retry_after
             && let Ok(v) = HeaderValue::from_str(&s.to_string())
         {

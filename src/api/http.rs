@@ -1,5 +1,6 @@
 //! The HTTP layer under the router: the accept loop with header-read and
-//! idle timeouts, the `Host` check, and headers every response carries.
+//! idle timeouts, the checks of a request's head (one allowed `Host`, no NUL
+//! in the target) and how it reached us ([`Transport`]).
 //!
 //! `axum::serve` sets no timer on hyper, so a connection that sends half a
 //! request line is held forever (slowloris). This loop serves each connection
@@ -14,8 +15,9 @@ use std::net::{IpAddr, SocketAddr};
 use std::time::Duration;
 
 use axum::Router;
-use axum::extract::{Request, State};
-use axum::http::header;
+use axum::extract::{ConnectInfo, FromRequestParts, Query, Request, State};
+use axum::http::request::Parts;
+use axum::http::{HeaderMap, header};
 use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
 use hyper_util::rt::{TokioIo, TokioTimer};
@@ -23,9 +25,12 @@ use hyper_util::service::TowerToHyperService;
 use tokio::net::TcpListener;
 use tokio::sync::watch;
 use tokio_util::sync::CancellationToken;
+use tower::ServiceExt;
 use tracing::{debug, warn};
 
+use super::auth::TeamError;
 use super::{ApiError, AppState};
+use crate::user_text::NUL_RULE;
 
 /// Which `Host` header values this server answers (DNS rebinding protection:
 /// a page on `evil.example` that resolves its name to 127.0.0.1 sends
@@ -113,19 +118,97 @@ impl HostPolicy {
     }
 }
 
-/// Middleware: 400 `invalid_host` unless the `Host` header is allowed.
-pub async fn check_host(State(state): State<AppState>, req: Request, next: Next) -> Response {
-    let host = req
-        .headers()
-        .get(header::HOST)
+/// How the browser reached this server: `over_tls` when a trusted proxy
+/// (`--trusted-proxy`, the connecting peer) says `X-Forwarded-Proto: https`.
+/// Set on every request by [`check_head`]; absent, plain HTTP.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Transport {
+    pub over_tls: bool,
+}
+
+impl<S: Send + Sync> FromRequestParts<S> for Transport {
+    type Rejection = std::convert::Infallible;
+
+    async fn from_request_parts(parts: &mut Parts, _state: &S) -> Result<Self, Self::Rejection> {
+        Ok(parts
+            .extensions
+            .get::<Transport>()
+            .copied()
+            .unwrap_or_default())
+    }
+}
+
+/// The transport of a request from `peer` with these headers: the last
+/// `X-Forwarded-Proto` value (the one the nearest proxy added) counts, and
+/// only from a trusted peer.
+pub fn transport(headers: &HeaderMap, peer: Option<IpAddr>, trusted: &[IpAddr]) -> Transport {
+    // A dual-stack listener sees IPv4 peers as `::ffff:a.b.c.d`.
+    let from_proxy = peer.is_some_and(|p| trusted.contains(&p.to_canonical()));
+    let proto = headers
+        .get_all("x-forwarded-proto")
+        .iter()
+        .filter_map(|v| v.to_str().ok())
+        .flat_map(|v| v.split(','))
+        .next_back()
+        .map(str::trim);
+    Transport {
+        over_tls: from_proxy && proto.is_some_and(|p| p.eq_ignore_ascii_case("https")),
+    }
+}
+
+/// Why a request head is refused before any route sees it.
+fn refuse_head(req: &Request, hosts: &HostPolicy) -> Option<ApiError> {
+    let mut host_headers = req.headers().get_all(header::HOST).iter();
+    let first = host_headers.next();
+    if host_headers.next().is_some() {
+        // Two `Host`s: a proxy and this server could each believe another one.
+        return Some(ApiError::BadHeader {
+            field: "Host".into(),
+            message: "sent more than once".into(),
+        });
+    }
+    let host = first
         .and_then(|v| v.to_str().ok())
         .map(str::to_string)
         .or_else(|| req.uri().authority().map(|a| a.to_string()));
     match host {
-        Some(h) if state.config.hosts.allows(&h) => next.run(req).await,
-        Some(h) => ApiError::BadHost(h).into_response(),
-        None => ApiError::BadHost(String::new()).into_response(),
+        Some(h) if hosts.allows(&h) => {}
+        Some(h) => return Some(ApiError::BadHost(h)),
+        None => return Some(ApiError::BadHost(String::new())),
     }
+    // NUL can only come percent-encoded: no resource has it in its name.
+    if req.uri().path().contains("%00") {
+        return Some(ApiError::NoRoute);
+    }
+    nul_in_query(req.uri()).map(ApiError::from)
+}
+
+/// A query parameter whose name or value holds NUL: 422 naming it.
+fn nul_in_query(uri: &axum::http::Uri) -> Option<TeamError> {
+    if !uri.query().is_some_and(|q| q.contains("%00")) {
+        return None;
+    }
+    let Query(pairs) = Query::<Vec<(String, String)>>::try_from_uri(uri).ok()?;
+    pairs
+        .into_iter()
+        .find(|(k, v)| k.contains('\0') || v.contains('\0'))
+        .map(|(k, _)| TeamError::invalid(k.replace('\0', "\\0"), NUL_RULE))
+}
+
+/// Middleware: 400 `invalid_host` unless there is one `Host` header and it
+/// is allowed; 404 / 422 for NUL in the path / a query parameter; the
+/// request's [`Transport`] recorded.
+pub async fn check_head(State(state): State<AppState>, mut req: Request, next: Next) -> Response {
+    if let Some(e) = refuse_head(&req, &state.config.hosts) {
+        return e.into_response();
+    }
+    let peer = req
+        .extensions()
+        .get::<ConnectInfo<SocketAddr>>()
+        .map(|c| c.0.ip());
+    let t = transport(req.headers(), peer, &state.config.trusted_proxies);
+    req.extensions_mut().insert(t);
+    next.run(req).await
 }
 
 /// Serve `app` on `listener` until `shutdown`; then stop accepting, let every
@@ -152,7 +235,13 @@ pub async fn serve(
             _ = shutdown.cancelled() => break,
         };
         let _ = stream.set_nodelay(true);
-        let service = TowerToHyperService::new(app.clone());
+        // The peer's address, for `Transport` (is it a trusted proxy?).
+        let service = TowerToHyperService::new(app.clone().map_request(
+            move |mut req: axum::http::Request<hyper::body::Incoming>| {
+                req.extensions_mut().insert(ConnectInfo(remote));
+                req
+            },
+        ));
         let close_rx = close_rx.clone();
         let token = shutdown.clone();
         tokio::spawn(async move {
@@ -226,6 +315,36 @@ mod tests {
         assert!(p.allows("edlopt.example:8080"));
         assert!(p.allows("proxy.local:443"));
         assert!(!p.allows("proxy.local:8080"));
+    }
+
+    #[test]
+    fn forwarded_proto_counts_from_a_trusted_peer_only() {
+        let proxy: IpAddr = "10.0.0.7".parse().unwrap();
+        let mut h = HeaderMap::new();
+        h.insert("x-forwarded-proto", "https".parse().unwrap());
+        assert!(transport(&h, Some(proxy), &[proxy]).over_tls);
+        let mapped: IpAddr = "::ffff:10.0.0.7".parse().unwrap();
+        assert!(transport(&h, Some(mapped), &[proxy]).over_tls);
+        assert!(!transport(&h, Some("10.0.0.8".parse().unwrap()), &[proxy]).over_tls);
+        assert!(!transport(&h, None, &[proxy]).over_tls);
+        assert!(!transport(&h, Some(proxy), &[]).over_tls);
+        // The nearest proxy's value is the last one.
+        h.insert("x-forwarded-proto", "https, http".parse().unwrap());
+        assert!(!transport(&h, Some(proxy), &[proxy]).over_tls);
+        h.insert("x-forwarded-proto", "http,HTTPS".parse().unwrap());
+        assert!(transport(&h, Some(proxy), &[proxy]).over_tls);
+        assert!(!transport(&HeaderMap::new(), Some(proxy), &[proxy]).over_tls);
+    }
+
+    #[test]
+    fn nul_in_a_query_names_the_parameter() {
+        let uri = |s: &str| s.parse::<axum::http::Uri>().unwrap();
+        assert!(nul_in_query(&uri("/v1/jobs?name=a%2500b")).is_none());
+        assert!(nul_in_query(&uri("/v1/jobs?name=ab")).is_none());
+        match nul_in_query(&uri("/v1/jobs?limit=1&q=a%00b")) {
+            Some(TeamError::InvalidField { field, .. }) => assert_eq!(field, "q"),
+            other => panic!("{other:?}"),
+        }
     }
 
     #[test]

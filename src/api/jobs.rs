@@ -145,26 +145,6 @@ pub(super) async fn load_modifiable(
 /// Longest accepted `Idempotency-Key`.
 const MAX_IDEMPOTENCY_KEY_LEN: usize = 255;
 
-/// The body must be declared JSON: a form or `text/plain` post is what a
-/// cross-site page can send without a preflight, so it is refused (415).
-fn require_json(headers: &HeaderMap) -> Result<(), ApiError> {
-    let ct = headers
-        .get(header::CONTENT_TYPE)
-        .map(|v| String::from_utf8_lossy(v.as_bytes()).into_owned())
-        .unwrap_or_default();
-    let essence = ct
-        .split(';')
-        .next()
-        .unwrap_or("")
-        .trim()
-        .to_ascii_lowercase();
-    if essence == "application/json" {
-        Ok(())
-    } else {
-        Err(ApiError::UnsupportedMediaType(ct))
-    }
-}
-
 /// The `Idempotency-Key` header, if any: 1..=255 visible ASCII characters.
 fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
     let Some(v) = headers.get("idempotency-key") else {
@@ -224,7 +204,6 @@ pub async fn submit(
     let body = body_or(body, ApiError::PayloadTooLarge, |why| {
         CaseError::new("(case)", why).into()
     })?;
-    require_json(&headers)?;
     let key = idempotency_key(&headers)?;
     let text = std::str::from_utf8(&body)
         .map_err(|_| CaseError::new("(case)", "the body must be UTF-8 JSON"))?;
@@ -309,6 +288,22 @@ pub(super) fn param<'a>(q: &'a HashMap<String, String>, name: &str) -> Option<&'
     q.get(name).map(String::as_str).filter(|s| !s.is_empty())
 }
 
+/// A text filter parameter (`name`, `owner`, `q`, `study_id`): as
+/// [`param`], at most [`crate::user_text::MAX_FILTER_CHARS`].
+pub(super) fn filter_param<'a>(
+    q: &'a HashMap<String, String>,
+    name: &str,
+) -> Result<Option<&'a str>, ApiError> {
+    let Some(v) = param(q, name) else {
+        return Ok(None);
+    };
+    crate::user_text::check_filter(v).map_err(|message| ApiError::BadQuery {
+        field: name.to_string(),
+        message,
+    })?;
+    Ok(Some(v))
+}
+
 /// An integer parameter; empty (`limit=`) is an error, not "absent", as in
 /// the spec (an empty filter, by contrast, means no filter).
 pub(super) fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Option<u32>, ApiError> {
@@ -376,14 +371,14 @@ pub async fn list(
     let limit = int_param(&q, "limit")?.unwrap_or(50).min(500);
     let offset = int_param(&q, "offset")?.unwrap_or(0);
     let sort = sort_param(&q)?;
-    let search = search_terms(param(&q, "q").unwrap_or(""))?;
+    let search = search_terms(filter_param(&q, "q")?.unwrap_or(""))?;
     let filter = ListFilter {
         status,
         problem: problem.map(str::to_string),
-        name: param(&q, "name").map(str::to_string),
-        owner: param(&q, "owner").map(str::to_string),
+        name: filter_param(&q, "name")?.map(str::to_string),
+        owner: filter_param(&q, "owner")?.map(str::to_string),
         tags,
-        study_id: param(&q, "study_id").map(str::to_string),
+        study_id: filter_param(&q, "study_id")?.map(str::to_string),
         search,
         sort,
         limit,

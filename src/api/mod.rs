@@ -4,9 +4,12 @@
 
 pub mod annotations;
 pub mod auth;
+pub mod body_timeout;
+pub mod csrf;
 pub mod error;
 pub mod http;
 pub mod jobs;
+pub mod routes;
 pub mod sse;
 pub mod studies;
 pub mod tokens;
@@ -19,8 +22,7 @@ use axum::Router;
 use axum::extract::DefaultBodyLimit;
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::IntoResponse;
-use axum::routing::{delete, patch};
-use axum::routing::{get, post};
+use axum::routing::{delete, get, post};
 use serde_json::json;
 use tokio_util::sync::CancellationToken;
 use tower_http::set_header::SetResponseHeaderLayer;
@@ -32,6 +34,7 @@ pub use error::ApiError;
 use crate::jobs::{JobQueue, LeaseConfig, WorkerPool, node};
 use crate::store::{DatabaseUrl, Store};
 pub use http::HostPolicy;
+pub use routes::{Access, Route, routes};
 
 /// The OpenAPI description served at `/openapi.yaml`.
 pub const OPENAPI_YAML: &str = include_str!("../../openapi.yaml");
@@ -77,6 +80,24 @@ pub struct ServeArgs {
     /// keep-alive idle timeout).
     #[arg(long, env = "EDLOPT_HEADER_READ_TIMEOUT_SECS", default_value_t = 30)]
     pub header_read_timeout_secs: u64,
+    /// Seconds a client has to send a request's whole body, from the end of
+    /// its headers; a body still incomplete then answers 408 and the
+    /// connection is closed (slow or stalled uploads).
+    #[arg(
+        long = "body-timeout-s",
+        env = "EDLOPT_BODY_TIMEOUT_S",
+        default_value_t = 30
+    )]
+    pub body_timeout_s: u64,
+    /// A reverse proxy whose `X-Forwarded-Proto` is believed (an IP address;
+    /// repeatable): a request from it marked `https` gets a `Secure` session
+    /// cookie. The header is ignored from any other peer.
+    #[arg(
+        long = "trusted-proxy",
+        env = "EDLOPT_TRUSTED_PROXIES",
+        value_delimiter = ','
+    )]
+    pub trusted_proxies: Vec<std::net::IpAddr>,
     /// `on`: every /v1 request needs a bearer token (see `edlopt token`).
     /// `off`: one person on their own machine, every job owned by `local`.
     #[arg(long, env = "EDLOPT_AUTH", value_enum, default_value = "on")]
@@ -118,6 +139,10 @@ pub struct ServiceConfig {
     pub max_queued_jobs: usize,
     /// `Host` values served.
     pub hosts: HostPolicy,
+    /// Time to receive a request's body, from the end of its headers.
+    pub body_timeout: Duration,
+    /// Peers whose `X-Forwarded-Proto` is believed.
+    pub trusted_proxies: Vec<std::net::IpAddr>,
 }
 
 /// Shared state of every handler (the dashboard's too).
@@ -134,51 +159,54 @@ pub struct AppState {
     pub studies: crate::jobs::studies::Studies,
 }
 
-/// The service's own routes (without the dashboard, without state).
-pub fn api_router() -> Router<AppState> {
-    Router::new()
-        .route("/v1/jobs", post(jobs::submit).get(jobs::list))
-        .route("/v1/jobs/{id}", get(jobs::get))
-        .route("/v1/jobs/{id}/result", get(jobs::result))
-        .route("/v1/jobs/{id}/trajectory", get(jobs::trajectory))
-        .route("/v1/jobs/{id}/iterations", get(jobs::iterations))
-        .route("/v1/jobs/{id}/events", get(sse::events))
-        .route("/v1/jobs/{id}/cancel", post(jobs::cancel))
-        .route(
+/// The service's own routes (without the studies' and the dashboard's).
+pub fn api_routes() -> Vec<Route> {
+    vec![
+        Route::identity("/v1/jobs", post(jobs::submit).get(jobs::list)),
+        Route::identity(
             "/v1/jobs/{id}",
-            patch(annotations::patch_job).delete(annotations::delete_job),
-        )
-        .route("/v1/jobs/{id}/history", get(annotations::history))
-        .route("/v1/jobs/{id}/export", get(annotations::export))
-        .route(
+            get(jobs::get)
+                .patch(annotations::patch_job)
+                .delete(annotations::delete_job),
+        ),
+        Route::identity("/v1/jobs/{id}/result", get(jobs::result)),
+        Route::identity("/v1/jobs/{id}/trajectory", get(jobs::trajectory)),
+        Route::identity("/v1/jobs/{id}/iterations", get(jobs::iterations)),
+        Route::identity("/v1/jobs/{id}/events", get(sse::events)),
+        Route::identity("/v1/jobs/{id}/cancel", post(jobs::cancel)),
+        Route::identity("/v1/jobs/{id}/history", get(annotations::history)),
+        Route::identity("/v1/jobs/{id}/export", get(annotations::export)),
+        Route::identity(
             "/v1/jobs/import",
             post(annotations::import).layer(DefaultBodyLimit::max(annotations::IMPORT_LIMIT_BYTES)),
-        )
-        .route("/v1/tokens", post(tokens::create).get(tokens::list))
-        .route("/v1/tokens/{name}", delete(tokens::revoke))
-        .route("/v1/whoami", get(auth::whoami))
-        .route(
+        ),
+        Route::identity("/v1/tokens", post(tokens::create).get(tokens::list)),
+        Route::identity("/v1/tokens/{name}", delete(tokens::revoke)),
+        Route::identity("/v1/whoami", get(auth::whoami)),
+        // Sign-in checks the token it is given; sign-out ends whatever session it carries.
+        Route::public(
             "/dashboard/session",
             post(auth::sign_in).delete(auth::sign_out),
-        )
-        .route("/healthz", get(healthz))
-        .route("/openapi.yaml", get(openapi))
-        .merge(studies::router())
+        ),
+        Route::public("/healthz", get(healthz)),
+        Route::public("/openapi.yaml", get(openapi)),
+    ]
 }
 
-/// The full application: API + dashboard, with state and layers.
+/// The full application: every route of [`routes::routes`], with state and
+/// layers (the first listed runs innermost).
 pub fn app(state: AppState) -> Router {
-    api_router()
-        .merge(crate::dashboard::router())
+    routes::router(&state)
         .fallback(fallback)
-        .layer(axum::middleware::from_fn_with_state(
-            state.clone(),
-            auth::authenticate,
-        ))
         .layer(DefaultBodyLimit::max(error::BODY_LIMIT_BYTES))
+        .layer(axum::middleware::from_fn(csrf::refuse_cross_site))
         .layer(axum::middleware::from_fn_with_state(
             state.clone(),
-            http::check_host,
+            body_timeout::limit_body_time,
+        ))
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            http::check_head,
         ))
         // Outside the Host check, so its 400 carries it too.
         .layer(SetResponseHeaderLayer::overriding(
@@ -373,6 +401,8 @@ pub async fn serve(
             workers,
             max_queued_jobs: args.max_queued_jobs.max(1),
             hosts: HostPolicy::new(addr, &args.allowed_hosts),
+            body_timeout: Duration::from_secs(args.body_timeout_s.max(1)),
+            trusted_proxies: args.trusted_proxies.clone(),
         }),
         auth: Arc::new(auth::Auth::new(args.auth)),
     };

@@ -8,6 +8,7 @@ use std::collections::HashMap;
 use std::convert::Infallible;
 use std::time::Duration;
 
+use axum::Json;
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
 use axum::extract::{Path, Query, State};
@@ -15,7 +16,6 @@ use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
-use axum::{Json, Router};
 use futures::{Stream, StreamExt};
 use serde_json::{Value, json};
 use tokio::sync::broadcast::error::RecvError;
@@ -23,10 +23,10 @@ use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 use tracing::info;
 
-use super::AppState;
 use super::annotations::patch_resource;
 use super::error::{ApiError, body_or};
-use super::jobs::{int_param, param, tag_params};
+use super::jobs::{filter_param, int_param, param, tag_params};
+use super::{AppState, Route};
 use crate::case::CaseError;
 use crate::jobs::studies::StudyCancel;
 use crate::store::JobStatus;
@@ -35,17 +35,18 @@ use crate::study::{self, PointRow, StudySpec};
 use crate::team::{Identity, ResourceKind, Role};
 
 /// The studies resource.
-pub fn router() -> Router<AppState> {
-    Router::new()
-        .route("/v1/studies", post(submit).get(list))
-        .route(
+pub fn routes() -> Vec<Route> {
+    vec![
+        Route::identity("/v1/studies", post(submit).get(list)),
+        Route::identity(
             "/v1/studies/{id}",
             get(detail).patch(patch_study).delete(delete_study),
-        )
-        .route("/v1/studies/{id}/history", get(history))
-        .route("/v1/studies/{id}/results", get(results))
-        .route("/v1/studies/{id}/events", get(events))
-        .route("/v1/studies/{id}/cancel", post(cancel))
+        ),
+        Route::identity("/v1/studies/{id}/history", get(history)),
+        Route::identity("/v1/studies/{id}/results", get(results)),
+        Route::identity("/v1/studies/{id}/events", get(events)),
+        Route::identity("/v1/studies/{id}/cancel", post(cancel)),
+    ]
 }
 
 fn links(id: &str) -> Value {
@@ -174,7 +175,7 @@ async fn list(
     let offset = int_param(&q, "offset")?.unwrap_or(0);
     let filter = StudyFilter {
         status,
-        owner: param(&q, "owner").map(str::to_string),
+        owner: filter_param(&q, "owner")?.map(str::to_string),
         tags,
         limit,
         offset,

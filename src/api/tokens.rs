@@ -28,7 +28,6 @@ pub async fn create(
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
     id.require(Role::Admin)?;
-    // JSON whatever the Content-Type says (as `POST /v1/jobs`): `curl -d` works.
     let body = body.map_err(|e| TeamError::invalid("(body)", e.body_text()))?;
     let req: NewToken = super::annotations::parse_body(&body)?;
     team::check_token_name(&req.name).map_err(|m| TeamError::invalid("name", m))?;

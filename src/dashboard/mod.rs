@@ -31,7 +31,6 @@ use std::convert::Infallible;
 use std::sync::Arc;
 use std::time::Duration;
 
-use axum::Router;
 use axum::extract::{Path, Query, State};
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::sse::{Event, KeepAlive, Sse};
@@ -44,7 +43,7 @@ use tokio::sync::broadcast::error::RecvError;
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
-use crate::api::AppState;
+use crate::api::{AppState, Route};
 use crate::result::{ProgressEvent, SolveResult};
 use crate::store::{EventKind, JobRecord};
 use plots::{Figure, History, Trace};
@@ -96,23 +95,28 @@ pub const MAX_COMPARE: usize = 10;
 /// Period of the job list's coalesced progress events.
 const LIST_PROGRESS_PERIOD: Duration = Duration::from_millis(400);
 
-/// The dashboard's routes, merged into the service's router.
-pub fn router() -> Router<AppState> {
-    Router::new()
-        .route("/", get(page))
-        .route("/jobs/{id}", get(page_with_id))
-        .route("/compare", get(page))
-        .route("/submit", get(page))
-        .route("/signin", get(page))
-        .route("/docs/cases", get(page))
-        .route("/dashboard", get(page))
-        .route("/dashboard/", get(page))
-        .route("/dashboard/assets/{file}", get(asset))
-        .route("/dashboard/examples.json", get(examples))
-        .route("/dashboard/events", get(list_events))
-        .route("/dashboard/plots/{id}/{figure}", get(job_plot))
-        .route("/dashboard/compare/{figure}", get(compare_plot))
-        .merge(studies::router())
+/// The dashboard's routes, in the service's table (`api::routes`). The page
+/// shell and the embedded files are public: they hold nothing stored, and
+/// the shell sends a visitor without a session to sign in. Every route that
+/// reads the store needs an identity.
+pub fn routes() -> Vec<Route> {
+    let mut r = vec![
+        Route::public("/", get(page)),
+        Route::public("/jobs/{id}", get(page_with_id)),
+        Route::public("/compare", get(page)),
+        Route::public("/submit", get(page)),
+        Route::public("/signin", get(signin_page)),
+        Route::public("/docs/cases", get(page)),
+        Route::public("/dashboard", get(page)),
+        Route::public("/dashboard/", get(page)),
+        Route::public("/dashboard/assets/{file}", get(asset)),
+        Route::public("/dashboard/examples.json", get(examples)),
+        Route::identity("/dashboard/events", get(list_events)),
+        Route::identity("/dashboard/plots/{id}/{figure}", get(job_plot)),
+        Route::identity("/dashboard/compare/{figure}", get(compare_plot)),
+    ];
+    r.extend(studies::routes());
+    r
 }
 
 /// Content-Security-Policy of the HTML shell: scripts only from this
@@ -150,6 +154,27 @@ async fn page() -> Response {
 }
 
 async fn page_with_id(Path(_id): Path<String>) -> Response {
+    html_page()
+}
+
+/// Whether `next` (where sign-in sends the browser) is a path of this
+/// origin: one `/`, then neither `/` nor `\` (browsers read `/\host` as
+/// `//host`, another origin), no backslash or control character anywhere
+/// (a URL parser drops tabs and newlines, which could make `//` of `/\t/`).
+/// `app.js` applies the same rule.
+pub fn is_local_path(next: &str) -> bool {
+    let mut chars = next.chars();
+    chars.next() == Some('/')
+        && !matches!(chars.next(), Some('/' | '\\'))
+        && !next.chars().any(|c| c == '\\' || c.is_control())
+}
+
+/// `GET /signin`: the shell, once `next` is a local path; otherwise a
+/// redirect to `/signin` without it, so the page never holds another target.
+async fn signin_page(Query(q): Query<Vec<(String, String)>>) -> Response {
+    if q.iter().any(|(k, v)| k == "next" && !is_local_path(v)) {
+        return axum::response::Redirect::to("/signin").into_response();
+    }
     html_page()
 }
 
@@ -475,6 +500,33 @@ mod tests {
     fn job_ids_are_split_trimmed_and_deduplicated() {
         assert_eq!(parse_job_ids(" a, b,,a ,c"), vec!["a", "b", "c"]);
         assert!(parse_job_ids("").is_empty());
+    }
+
+    #[test]
+    fn sign_in_returns_only_to_local_paths() {
+        for ok in [
+            "/",
+            "/jobs/abc?x=1#f",
+            "/studies/a%2Fb",
+            "/compare?jobs=a,b",
+        ] {
+            assert!(is_local_path(ok), "{ok}");
+        }
+        for bad in [
+            "",
+            "//evil.example",
+            "/\\127.0.0.1:42891/redirected",
+            "/\\/evil",
+            "https://evil.example",
+            "javascript:alert(1)",
+            "evil.example",
+            "/\t/evil.example",
+            "/\n/evil.example",
+            "/a\\b",
+            " /x",
+        ] {
+            assert!(!is_local_path(bad), "{bad:?}");
+        }
     }
 
     #[test]

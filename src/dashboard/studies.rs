@@ -7,7 +7,6 @@
 //! [`STUDY_FIGURES`]; `/studies` and `/studies/{id}` are pages of the shell.
 
 use anyhow::{Result, anyhow};
-use axum::Router;
 use axum::extract::{Path, State};
 use axum::http::StatusCode;
 use axum::response::Response;
@@ -15,7 +14,7 @@ use axum::routing::get;
 use plotters::prelude::*;
 
 use super::plots::{self, color};
-use crate::api::AppState;
+use crate::api::{AppState, Route};
 use crate::case::Problem;
 use crate::store::studies::PointRecord;
 use crate::study::{PointRow, number};
@@ -29,11 +28,13 @@ pub const STUDY_FIGURES: [(&str, &str); 5] = [
     ("max_q_pa", "max dynamic pressure (Pa)"),
 ];
 
-pub fn router() -> Router<AppState> {
-    Router::new()
-        .route("/studies", get(super_page))
-        .route("/studies/{id}", get(super_page_id))
-        .route("/dashboard/studies/{id}/{figure}", get(study_plot))
+/// The study pages (the shell, public) and figures (read the store).
+pub fn routes() -> Vec<Route> {
+    vec![
+        Route::public("/studies", get(super_page)),
+        Route::public("/studies/{id}", get(super_page_id)),
+        Route::identity("/dashboard/studies/{id}/{figure}", get(study_plot)),
+    ]
 }
 
 async fn super_page() -> Response {

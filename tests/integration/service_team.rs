@@ -430,10 +430,24 @@ async fn first_start_admin_token_http_management_and_revocation(backend: Backend
     )
     .await;
     assert_eq!((st, v["field"].as_str()), (422, Some("name")), "{v}");
-    // JSON whatever the Content-Type (as `curl -d` sends it).
+    // The body must be declared JSON (a form post is what a cross-site page
+    // can send): 415, and no token.
     let (st, v) = status_of(
         cr.post(s.url("/v1/tokens"))
+            .header("Content-Type", "application/x-www-form-urlencoded")
             .body(r#"{"name":"gil","role":"viewer"}"#),
+    )
+    .await;
+    assert_eq!(
+        (st, v["error"].as_str()),
+        (415, Some("unsupported_media_type")),
+        "{v}"
+    );
+    let listed = get_as(&cr, &s, "/v1/tokens").await;
+    assert!(!listed.to_string().contains("\"gil\""), "{listed}");
+    let (st, v) = status_of(
+        cr.post(s.url("/v1/tokens"))
+            .json(&json!({"name": "gil", "role": "viewer"})),
     )
     .await;
     assert_eq!(st, 201, "{v}");
@@ -518,8 +532,11 @@ async fn export_and_checked_import(backend: Backend) {
     let s = start_auth(&db, 1);
     let ca = client_as(&ann);
     // A coupled (glide + parachute) job, a few iterations.
-    let mut coupled: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_baseline.json"))).unwrap();
+    let mut coupled: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_baseline.json"
+    )))
+    .unwrap();
     coupled["name"] = json!("to share");
     coupled["solver"] = json!({"max_iterations": 6});
     let id = submit_as(&ca, &s, &coupled).await["id"]

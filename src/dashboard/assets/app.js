@@ -319,11 +319,23 @@
   }
 
   // ---------- sign-in ----------
+  /**
+   * Where sign-in may send the browser: a path of this origin, else `/`. The
+   * server's rule (dashboard::is_local_path): one `/`, then not `/` or `\`
+   * (`/\host` is `//host` to a browser), no backslash or control character;
+   * and the resolved URL must still be this origin.
+   */
+  function localPath(next) {
+    if (!next || next[0] !== '/' || next[1] === '/' || next.includes('\\')) return '/';
+    if (/[\u0000-\u001f\u007f-\u009f]/.test(next)) return '/';
+    const u = new URL(next, location.origin);
+    return u.origin === location.origin ? u.pathname + u.search + u.hash : '/';
+  }
+
   function signInView() {
     const app = $('#app');
     const params = new URLSearchParams(location.search);
-    const next = params.get('next');
-    const safeNext = next && next.startsWith('/') && !next.startsWith('//') ? next : '/';
+    const safeNext = localPath(params.get('next'));
     const input = h('input', { type: 'password', id: 'signin-token', placeholder: 'edl_…', autocomplete: 'off', 'aria-label': 'API token', size: 60 });
     const msg = h('div', { id: 'signin-message' });
     const go = async () => {
