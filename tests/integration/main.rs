@@ -13,6 +13,7 @@ mod gradients;
 mod powered_gradients;
 mod powered_solver;
 mod service_api;
+mod service_edge;
 mod service_fuzz;
 mod service_hardening;
 mod service_nodes;
