@@ -430,10 +430,24 @@ async fn first_start_admin_token_http_management_and_revocation(backend: Backend
     )
     .await;
     assert_eq!((st, v["field"].as_str()), (422, Some("name")), "{v}");
-    // JSON whatever the Content-Type (as `curl -d` sends it).
+    // The body must be declared JSON (a form post is what a cross-site page
+    // can send): 415, and no token.
     let (st, v) = status_of(
         cr.post(s.url("/v1/tokens"))
+            .header("Content-Type", "application/x-www-form-urlencoded")
             .body(r#"{"name":"gil","role":"viewer"}"#),
+    )
+    .await;
+    assert_eq!(
+        (st, v["error"].as_str()),
+        (415, Some("unsupported_media_type")),
+        "{v}"
+    );
+    let listed = get_as(&cr, &s, "/v1/tokens").await;
+    assert!(!listed.to_string().contains("\"gil\""), "{listed}");
+    let (st, v) = status_of(
+        cr.post(s.url("/v1/tokens"))
+            .json(&json!({"name": "gil", "role": "viewer"})),
     )
     .await;
     assert_eq!(st, 201, "{v}");
