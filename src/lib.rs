@@ -2,7 +2,7 @@
 //! entry vehicle (hypersonic glide, then parachute descent).
 //!
 //! Numerical core: [`model`], [`dual`], [`dynamics`], [`simulator`], [`trajectory`], [`optimizer`].
-//! Service: `api`, `jobs`, `store`. They meet at [`case::Case`] in,
+//! Service: `api`, `jobs`, `store`, `bundle` (export and checked import). They meet at [`case::Case`] in,
 //! [`result::ProgressEvent`] out, [`result::SolveResult`] at the end.
 
 // Index loops over the 3- and 4-vectors of the numerics read as the equations do.
@@ -15,6 +15,7 @@ pub mod result;
 
 pub mod adjoint;
 pub mod api;
+pub mod bundle;
 pub mod dashboard;
 pub mod drag_fit_joins;
 pub mod dual;

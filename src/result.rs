@@ -1,6 +1,9 @@
 //! The result of a solve (docs/cases.md "Result"): the public contract a job returns.
 
 use crate::case::AlphaBox;
+use std::marker::PhantomData;
+
+use serde::de::{Error as _, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize};
 
 /// JSON has no NaN: serde_json writes a non-finite f64 as `null`. Read `null` back as NaN,
@@ -13,12 +16,53 @@ fn nan() -> f64 {
     f64::NAN
 }
 
-/// As [`nan_if_null`], for every element of a series.
+/// Most nodes a trajectory can have: the simulator's longest flight at the
+/// finest step a case may ask for, and room for the partial steps (switches,
+/// the drag fit's joins, the cutoff). A longer series is refused as it is
+/// read, before it is held: `[0,0,...]` in a 64 MiB body would otherwise
+/// take four times that.
+pub const MAX_SERIES_LEN: usize =
+    (crate::simulator::MAX_DURATION_S / crate::case::MIN_STEP_S) as usize + 1024;
+
+/// Reads a JSON array of at most `MAX` elements.
+struct Bounded<T, const MAX: usize>(PhantomData<T>);
+
+impl<'de, T: Deserialize<'de>, const MAX: usize> Visitor<'de> for Bounded<T, MAX> {
+    type Value = Vec<T>;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "an array of at most {MAX} elements")
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
+        let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(MAX).min(4096));
+        while let Some(v) = seq.next_element()? {
+            if out.len() == MAX {
+                return Err(A::Error::invalid_length(MAX + 1, &self));
+            }
+            out.push(v);
+        }
+        Ok(out)
+    }
+}
+
+/// A JSON array of at most `MAX` elements, refused as soon as it has more.
+pub fn bounded_vec<'de, D: Deserializer<'de>, T: Deserialize<'de>, const MAX: usize>(
+    d: D,
+) -> Result<Vec<T>, D::Error> {
+    d.deserialize_seq(Bounded::<T, MAX>(PhantomData))
+}
+
+/// As [`nan_if_null`], for every element of a series (at most [`MAX_SERIES_LEN`]).
 fn nan_if_null_vec<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
-    Ok(Vec::<Option<f64>>::deserialize(d)?
+    Ok(bounded_vec::<D, Option<f64>, MAX_SERIES_LEN>(d)?
         .into_iter()
         .map(|v| v.unwrap_or(f64::NAN))
         .collect())
+}
+
+fn bounded_labels<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<String>, D::Error> {
+    bounded_vec::<D, String, MAX_SERIES_LEN>(d)
 }
 
 /// How a solve ended.
@@ -138,10 +182,33 @@ pub struct TrajectoryOut {
     pub throttle: Vec<f64>,
     #[serde(default, deserialize_with = "nan_if_null_vec")]
     pub thrust_direction_deg: Vec<f64>,
+    #[serde(deserialize_with = "bounded_labels")]
     pub phase: Vec<String>,
 }
 
 impl TrajectoryOut {
+    /// The numeric columns, by name, in CSV order (`phase` is the last column).
+    pub fn columns(&self) -> [(&'static str, &[f64]); 16] {
+        [
+            ("t_s", &self.t_s),
+            ("x_m", &self.x_m),
+            ("y_m", &self.y_m),
+            ("vx_mps", &self.vx_mps),
+            ("vy_mps", &self.vy_mps),
+            ("theta_deg", &self.theta_deg),
+            ("alpha_deg", &self.alpha_deg),
+            ("gamma_deg", &self.gamma_deg),
+            ("q_pa", &self.q_pa),
+            ("mach", &self.mach),
+            ("wind_mps", &self.wind_mps),
+            ("heat_rate_w_m2", &self.heat_rate_w_m2),
+            ("load_g", &self.load_g),
+            ("mass_kg", &self.mass_kg),
+            ("throttle", &self.throttle),
+            ("thrust_direction_deg", &self.thrust_direction_deg),
+        ]
+    }
+
     /// The CSV column names, in order.
     pub const CSV_HEADER: &'static str = "t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,mass_kg,throttle,thrust_direction_deg,phase";
 
@@ -179,6 +246,35 @@ impl TrajectoryOut {
         }
         out
     }
+}
+
+/// The control a result flew, on the integration grid `s_n = n * step_s`
+/// before landing: with `design`, all a re-flight needs (docs/cases.md
+/// "Result"). The trajectory's columns show the control at the nodes
+/// flown; a partial step at a switch also reads the grid node beyond it,
+/// which only this holds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ControlGrid {
+    #[serde(deserialize_with = "nan_if_null")]
+    pub step_s: f64,
+    /// Angle of attack at each grid node (rad), read in the glide; nodes
+    /// the glide does not reach hold the nearest glide node's value.
+    #[serde(deserialize_with = "nan_if_null_vec")]
+    pub alpha_rad: Vec<f64>,
+    /// The powered phase's throttle in [0, 1] and thrust direction from
+    /// the local horizontal (rad) at each grid node; empty without one.
+    #[serde(
+        default,
+        skip_serializing_if = "Vec::is_empty",
+        deserialize_with = "nan_if_null_vec"
+    )]
+    pub throttle: Vec<f64>,
+    #[serde(
+        default,
+        skip_serializing_if = "Vec::is_empty",
+        deserialize_with = "nan_if_null_vec"
+    )]
+    pub thrust_direction_rad: Vec<f64>,
 }
 
 /// The solver settings a result was computed with.
@@ -290,6 +386,10 @@ pub struct SolveResult {
     pub heat_rate_bound: Option<PathBoundReport>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub load_bound: Option<PathBoundReport>,
+    /// The control flown on its grid; absent in results stored before it
+    /// existed and when the first guess already left the model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control_grid: Option<ControlGrid>,
     pub trajectory: TrajectoryOut,
 }
 
@@ -485,6 +585,7 @@ mod tests {
                 alpha_rate_weight: f64::NAN,
             },
             active_bounds: ActiveBounds::default(),
+            control_grid: None,
             trajectory: t,
         };
         let json = serde_json::to_string(&r).unwrap();

@@ -2,15 +2,14 @@
 //! export and checked import of result bundles. The annotation checks and
 //! [`annotate`] serve studies too (`api::studies`).
 
-use std::sync::atomic::AtomicBool;
-
 use axum::Json;
-use axum::body::Bytes;
+use axum::body::{Body, Bytes};
 use axum::extract::rejection::BytesRejection;
 use axum::extract::{Path, State};
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
+use futures::StreamExt;
 use serde_json::{Value, json};
 use tracing::info;
 
@@ -18,16 +17,12 @@ use super::AppState;
 use super::auth::TeamError;
 use super::error::{ApiError, body_or};
 use super::jobs::{links, load, load_modifiable};
-use crate::case::{Case, CaseError};
+use crate::bundle;
 use crate::jobs::cancel_anywhere;
-use crate::optimizer::{self, Interrupt, NoObserver, Settings, StartPoint};
-use crate::result::{ProgressEvent, SolveResult};
 use crate::store::team::{AnnotateOutcome, AnnotationPatch, Annotations, ImportedJob};
 use crate::store::{JobRecord, JobStatus, Transition};
 use crate::team::{self, Action, Identity, ResourceKind, Role};
 
-/// Format name of an exported bundle.
-pub const BUNDLE_FORMAT: &str = "edlopt-bundle/1";
 /// Request body limit of `POST /v1/jobs/import` (a coupled job's bundle,
 /// trajectory at 0.025 s and every iteration, is a few MiB).
 pub const IMPORT_LIMIT_BYTES: usize = 64 << 20;
@@ -288,7 +283,7 @@ pub async fn export(
         .clone()
         .unwrap_or_else(|| json!({"server": server_name(&headers), "job_id": rec.id}));
     let bundle = json!({
-        "format": BUNDLE_FORMAT,
+        "format": bundle::BUNDLE_FORMAT,
         "case": rec.case,
         "result": result,
         "iterations": iterations,
@@ -305,119 +300,49 @@ pub async fn export(
     Ok(([(header::CONTENT_DISPOSITION, disposition)], Json(bundle)).into_response())
 }
 
-#[derive(Debug, Deserialize)]
-struct Bundle {
-    format: String,
-    case: Value,
-    result: SolveResult,
-    #[serde(default)]
-    iterations: Vec<ProgressEvent>,
-    #[serde(default)]
-    tags: Vec<String>,
-    #[serde(default)]
-    note: String,
-    created_at: Option<String>,
-    source: Option<BundleSource>,
-    // Informational; the importer becomes the owner.
-    #[serde(default, rename = "owner")]
-    _owner: Option<String>,
-    #[serde(default, rename = "finished_at")]
-    _finished_at: Option<String>,
-}
-
-#[derive(Debug, Deserialize, serde::Serialize)]
-struct BundleSource {
-    server: String,
-    job_id: String,
-}
-
-/// How far a re-flight's entry miss is from the bundle's, per component,
-/// against the case's tolerances; `Err` names the first component off.
-pub fn check_reflight(
-    case: &Case,
-    stated: &SolveResult,
-    reflown: &SolveResult,
-) -> Result<(), String> {
-    let tol = Settings::from_case(case).tolerance;
-    let s = &stated.constraint_violation;
-    let r = &reflown.constraint_violation;
-    for (name, a, b, t) in [
-        ("x_m", s.x_m, r.x_m, tol[0]),
-        ("y_m", s.y_m, r.y_m, tol[1]),
-        ("vx_mps", s.vx_mps, r.vx_mps, tol[2]),
-    ] {
-        let ok = (a.is_nan() && b.is_nan()) || (a - b).abs() <= t;
-        if !ok {
-            return Err(format!(
-                "the bundle states an entry miss {name} = {a} but its design and control history fly to {b} (tolerance {t})"
-            ));
-        }
+/// A bundle's body, into one buffer sized from its `Content-Length`: held
+/// once, not as received chunks and then their copy (the `Bytes`
+/// extractor's way, twice the body at its peak). 413 past
+/// [`IMPORT_LIMIT_BYTES`], declared or sent.
+async fn read_bundle(body: Body, headers: &HeaderMap) -> Result<Vec<u8>, ApiError> {
+    let declared = headers
+        .get(header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<usize>().ok());
+    if declared.is_some_and(|n| n > IMPORT_LIMIT_BYTES) {
+        return Err(TeamError::BundleTooLarge.into());
     }
-    Ok(())
-}
-
-/// Re-fly a result's design and angle-of-attack history on its case: a
-/// solve from that start point with no iterations.
-pub fn reflight(case: &Case, result: &SolveResult) -> SolveResult {
-    let mut c = case.clone();
-    c.solver.max_iterations = Some(0);
-    c.warm_start = None;
-    let start = StartPoint::from_result(result);
-    optimizer::solve(
-        &c,
-        Some(&start),
-        &mut NoObserver,
-        Interrupt::new(&AtomicBool::new(false)),
-    )
+    let mut buf = Vec::with_capacity(declared.unwrap_or(0));
+    let mut chunks = body.into_data_stream();
+    while let Some(chunk) = chunks.next().await {
+        let chunk = chunk.map_err(|e| invalid_body(format!("reading the body: {e}")))?;
+        if buf.len() + chunk.len() > IMPORT_LIMIT_BYTES {
+            return Err(TeamError::BundleTooLarge.into());
+        }
+        buf.extend_from_slice(&chunk);
+    }
+    Ok(buf)
 }
 
 /// `POST /v1/jobs/import`: a bundle becomes a finished job of the importer,
-/// once its result re-flies to its own stated entry miss.
+/// once every field has its form and its result re-flies to what it states
+/// ([`bundle::check_import`], off the runtime: it parses up to 64 MiB and
+/// re-flies the result).
 pub async fn import(
     State(state): State<AppState>,
     who: Identity,
     headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
+    body: Body,
 ) -> Result<Response, ApiError> {
     who.require(Role::Editor)?;
-    let bytes = body_or(body, TeamError::BundleTooLarge.into(), invalid_body)?;
-    let bundle: Bundle = parse_body(&bytes)?;
-    if bundle.format != BUNDLE_FORMAT {
-        return Err(TeamError::invalid(
-            "format",
-            format!("{:?} is not {BUNDLE_FORMAT:?}", bundle.format),
-        )
-        .into());
-    }
-    let case = Case::from_json(&bundle.case.to_string()).map_err(|e| CaseError {
-        field: format!("case.{}", e.field),
-        ..e
-    })?;
-    let tags = team::normalise_tags(&bundle.tags).map_err(|(f, m)| TeamError::invalid(f, m))?;
-    if bundle.note.len() > team::MAX_NOTE_BYTES {
-        return Err(
-            TeamError::invalid("note", format!("at most {} bytes", team::MAX_NOTE_BYTES)).into(),
-        );
-    }
-    if bundle.result.trajectory.t_s.is_empty() {
-        return Err(TeamError::invalid("result.trajectory", "empty: nothing to re-fly").into());
-    }
-    let stated = bundle.result;
-    let (case, stated, reflown) = tokio::task::spawn_blocking(move || {
-        let r = reflight(&case, &stated);
-        (case, stated, r)
-    })
-    .await
-    .map_err(|e| TeamError::invalid("result", format!("the re-flight failed: {e}")))?;
-    if let Err(msg) = check_reflight(&case, &stated, &reflown) {
-        return Err(TeamError::invalid("result.constraint_violation", msg).into());
-    }
+    let bytes = read_bundle(body, &headers).await?;
+    let server = server_name(&headers);
+    let checked = tokio::task::spawn_blocking(move || bundle::check_import(bytes, &server))
+        .await
+        .map_err(|e| ApiError::Internal(format!("the import check stopped: {e}")))?
+        .map_err(|e| TeamError::invalid(e.field, e.message))?;
     let id = uuid::Uuid::new_v4().to_string();
-    let source = match &bundle.source {
-        Some(s) => json!(s),
-        None => json!({"server": server_name(&headers), "job_id": Value::Null}),
-    };
-    let created_at = bundle
+    let created_at = checked
         .created_at
         .clone()
         .unwrap_or_else(crate::store::now_rfc3339);
@@ -425,17 +350,17 @@ pub async fn import(
         .store
         .import_job(&ImportedJob {
             id: &id,
-            case: &case,
-            result: &stated,
-            iterations: &bundle.iterations,
+            case: &checked.case,
+            result: &checked.result,
+            iterations: &checked.iterations,
             owner: &who.name,
-            tags: &tags,
-            note: &bundle.note,
-            source: &source,
+            tags: &checked.tags,
+            note: &checked.note,
+            source: &checked.source,
             created_at: &created_at,
         })
         .await?;
-    info!(job_id = %id, by = %who.name, source = %source, "bundle imported");
+    info!(job_id = %id, by = %who.name, source = %checked.source, "bundle imported");
     let links = links(&id);
     let mut h = HeaderMap::new();
     if let Ok(v) = HeaderValue::from_str(&links.self_) {
@@ -445,12 +370,12 @@ pub async fn import(
         StatusCode::CREATED,
         h,
         Json(json!({
-            "id": id, "status": stated.status.as_str(), "owner": who.name,
-            "source": source, "links": links,
+            "id": id, "status": checked.result.status.as_str(), "owner": who.name,
+            "source": checked.source, "links": links,
             "check": {
-                "stated": stated.constraint_violation,
-                "reflown": reflown.constraint_violation,
-                "tolerance": Settings::from_case(&case).tolerance,
+                "stated": checked.result.constraint_violation,
+                "reflown": checked.reflown.constraint_violation,
+                "tolerances": bundle::tolerances(),
             },
         })),
     )

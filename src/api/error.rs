@@ -67,6 +67,9 @@ pub enum ApiError {
     /// 500: the database failed.
     #[error("storage: {0}")]
     Store(#[from] StoreError),
+    /// 500: the server failed, not the request (a task that stopped).
+    #[error("internal error: {0}")]
+    Internal(String),
     /// 401 / 403 / 409 / 422 of team use (issue 13).
     #[error(transparent)]
     Team(#[from] super::auth::TeamError),
@@ -109,7 +112,7 @@ impl ApiError {
             ApiError::Store(e) if e.unavailable_cause().is_some() => {
                 StatusCode::SERVICE_UNAVAILABLE
             }
-            ApiError::Store(_) => StatusCode::INTERNAL_SERVER_ERROR,
+            ApiError::Store(_) | ApiError::Internal(_) => StatusCode::INTERNAL_SERVER_ERROR,
             ApiError::Team(e) => e.status_code(),
         }
     }
@@ -167,6 +170,10 @@ impl IntoResponse for ApiError {
                     json!({"error": "internal", "message": message})
                 }
             },
+            ApiError::Internal(why) => {
+                tracing::error!(error = %why, "internal error");
+                json!({"error": "internal", "message": message})
+            }
             ApiError::Team(_) => json!({"error": "internal", "message": message}),
         };
         let retry_after = match &self {

@@ -150,10 +150,8 @@ pub fn api_router() -> Router<AppState> {
         )
         .route("/v1/jobs/{id}/history", get(annotations::history))
         .route("/v1/jobs/{id}/export", get(annotations::export))
-        .route(
-            "/v1/jobs/import",
-            post(annotations::import).layer(DefaultBodyLimit::max(annotations::IMPORT_LIMIT_BYTES)),
-        )
+        // Reads its body itself, to its own limit (`IMPORT_LIMIT_BYTES`).
+        .route("/v1/jobs/import", post(annotations::import))
         .route("/v1/tokens", post(tokens::create).get(tokens::list))
         .route("/v1/tokens/{name}", delete(tokens::revoke))
         .route("/v1/whoami", get(auth::whoami))

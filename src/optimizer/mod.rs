@@ -12,6 +12,7 @@ pub mod newton;
 pub mod path_bounds;
 mod presolve;
 mod problem;
+mod reflight;
 mod report;
 mod settings;
 pub mod smoothing;
@@ -24,7 +25,7 @@ use std::time::{Duration, Instant};
 
 use crate::case::Case;
 use crate::dynamics::Phase;
-use crate::result::{ProgressEvent, SolveResult};
+use crate::result::{ConstraintViolation, ProgressEvent, SolveResult};
 use crate::simulator::PathMultipliers;
 
 pub use driver::solve_with;
@@ -37,6 +38,7 @@ pub fn share_cores_among(solves: usize) {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     crate::adjoint::set_sweep_threads((cores / solves.max(1)).max(1));
 }
+pub use reflight::reflight;
 pub use report::first_guess;
 pub use settings::{DEFAULT_ALPHA_RATE_WEIGHT, DEFAULT_MAX_ITERATIONS, Settings};
 
@@ -113,10 +115,13 @@ impl GridMultipliers {
 impl StartPoint {
     pub fn from_result(r: &SolveResult) -> StartPoint {
         let t = &r.trajectory;
+        // Only finite points: a stored result has no others in these
+        // phases, and a control law cannot be read between NaNs.
         let column = |values: &[f64], phase: Phase| -> Vec<(f64, f64)> {
             (0..t.t_s.len().min(values.len()).min(t.phase.len()))
                 .filter(|&k| t.phase[k] == phase.as_str())
                 .map(|k| (t.t_s[k], values[k]))
+                .filter(|(t, v)| t.is_finite() && v.is_finite())
                 .collect()
         };
         StartPoint {
@@ -177,6 +182,20 @@ impl<'a> Interrupt<'a> {
             _ => None,
         }
     }
+}
+
+/// A stated entry miss (and, in the powered problem, propellant match) in
+/// units of the case's tolerances, root-sum-square: what the solver calls
+/// feasible when it is at most 1 (`psi_norm` of the progress events).
+pub fn scaled_entry_miss(case: &Case, miss: &ConstraintViolation) -> f64 {
+    let tol = Settings::from_case(case).tolerance;
+    let mut psi = vec![miss.x_m, miss.y_m, miss.vx_mps];
+    let mut scale = tol.to_vec();
+    if case.problem.is_powered() {
+        psi.push(miss.propellant_kg.unwrap_or(f64::NAN));
+        scale.push(problem::PROPELLANT_TOLERANCE_KG);
+    }
+    problem::scaled_norm(&psi, &scale)
 }
 
 /// Solve a validated case. Never panics on user input: failure is a status.

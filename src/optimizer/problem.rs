@@ -170,6 +170,27 @@ impl<'a> Problem<'a> {
         Ok(self.iterate(design, control, traj))
     }
 
+    /// Fly a recorded angle-of-attack grid as it is (a re-flight): unlike
+    /// [`Problem::fly_alpha`], nothing passes through the control variable.
+    pub fn fly_grid(
+        &self,
+        design: Design,
+        alpha: &AlphaGrid,
+        powered: Option<&PoweredGrid>,
+    ) -> Result<Iterate, SimError> {
+        let law = ControlLaw::AlphaGrid(alpha);
+        let traj = match powered {
+            Some(g) => simulate_with(&self.cfg, &design, law, PoweredLaw::Grid(g)),
+            None => simulate(&self.cfg, &design, law),
+        }?;
+        let control = alpha
+            .alpha_rad
+            .iter()
+            .map(|&a| self.alpha_map.control(a))
+            .collect();
+        Ok(self.iterate(design, control, traj))
+    }
+
     /// Fly owned variables.
     pub fn fly_variables(&self, v: OwnedVariables) -> Result<Iterate, Refusal> {
         self.fly(v.design, v.control, v.powered.as_ref())

@@ -8,10 +8,10 @@ use super::stop::Stop;
 use crate::case::{Case, Direction, Problem as Kind, QFormulation};
 use crate::dynamics::{PathQuantity, Phase};
 use crate::result::{
-    ActiveBounds, ConstraintViolation, DesignOut, MassBreakdown, PathBoundReport, ProgressEvent,
+    ActiveBounds, ConstraintViolation, ControlGrid, DesignOut, MassBreakdown, PathBoundReport, ProgressEvent,
     QBoundReport, SolvePhase, SolveResult, SolveStatus, SolverEcho, TrajectoryOut,
 };
-use crate::simulator::{Design, SimConfig, SimError};
+use crate::simulator::{Design, SimConfig, SimError, Trajectory};
 
 pub fn design_out(kind: Kind, d: &Design) -> DesignOut {
     let (coupled, powered) = (kind.has_parachute(), kind.is_powered());
@@ -156,6 +156,22 @@ fn q_bound_report(prob: &Problem, cur: &Iterate, stop: &Stop) -> Option<QBoundRe
     })
 }
 
+/// The grid control a trajectory flew (an optimiser's iterate flies one).
+fn control_grid(t: &Trajectory) -> Option<ControlGrid> {
+    let alpha = t.alpha_grid.as_ref()?;
+    let (throttle, thrust_direction_rad) = t
+        .powered_grid
+        .as_ref()
+        .map(|g| (g.throttle.clone(), g.direction_rad.clone()))
+        .unwrap_or_default();
+    Some(ControlGrid {
+        step_s: alpha.step_s,
+        alpha_rad: alpha.alpha_rad.clone(),
+        throttle,
+        thrust_direction_rad,
+    })
+}
+
 /// The result at the iterate a solve stopped on.
 pub fn finish(
     prob: &Problem,
@@ -191,6 +207,7 @@ pub fn finish(
         q_bound: q_bound_report(prob, cur, stop),
         heat_rate_bound: path_bound_report(prob, cur, stop, PathQuantity::HeatRate),
         load_bound: path_bound_report(prob, cur, stop, PathQuantity::Load),
+        control_grid: control_grid(t),
         trajectory: t.to_output(cfg),
     }
 }
@@ -225,6 +242,7 @@ pub fn model_failure(prob: &Problem, design: &Design, e: &SimError) -> SolveResu
         q_bound: None,
         heat_rate_bound: None,
         load_bound: None,
+        control_grid: None,
         trajectory: TrajectoryOut::default(),
     }
 }

@@ -76,9 +76,12 @@ impl AlphaSchedule {
 }
 
 /// Piecewise-linear interpolation in sorted `(x, y)` points, held beyond the ends.
+/// NaN where nothing brackets `x` (no points, NaN among them or in `x`):
+/// a simulation then stops with [`super::SimError::NonFinite`].
 pub fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
-    let first = points[0];
-    let last = points[points.len() - 1];
+    let (Some(&first), Some(&last)) = (points.first(), points.last()) else {
+        return f64::NAN;
+    };
     if x <= first.0 {
         return first.1;
     }
@@ -86,8 +89,10 @@ pub fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
         return last.1;
     }
     let i = points.partition_point(|p| p.0 <= x);
-    let (a, b) = (points[i - 1], points[i]);
-    a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0)
+    match (i.checked_sub(1).map(|j| points[j]), points.get(i)) {
+        (Some(a), Some(&b)) => a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0),
+        _ => f64::NAN,
+    }
 }
 
 /// How the glide-phase pitch is given to a simulation.
@@ -176,5 +181,24 @@ pub(super) fn implied_pitch(
     PitchHistory {
         step_s: h,
         theta_rad: theta,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::interpolate;
+
+    #[test]
+    fn interpolation_reads_sorted_points_and_never_panics() {
+        let p = [(-10.0, 1.0), (0.0, 3.0)];
+        assert_eq!(interpolate(&p, -5.0), 2.0);
+        assert_eq!(interpolate(&p, -20.0), 1.0);
+        assert_eq!(interpolate(&p, 5.0), 3.0);
+        // What no control law holds gives NaN (a simulation then stops on
+        // a non-finite state), not an index out of bounds.
+        assert!(interpolate(&[], 0.0).is_nan());
+        assert!(interpolate(&[(f64::NAN, 1.0), (f64::NAN, 2.0)], -1.0).is_nan());
+        assert!(interpolate(&p, f64::NAN).is_nan());
+        assert!(interpolate(&[(0.0, 1.0), (f64::NAN, 2.0), (-5.0, 0.0)], -1.0).is_finite());
     }
 }
