@@ -162,10 +162,9 @@ impl Check<'_> {
                     b[k]
                 )))
             }
-            (Quantity::Text(a), Quantity::Text(b)) if a != b => off(
-                format!("{:?}", super::fields::excerpt(a)),
-                format!("{b:?}"),
-            ),
+            (Quantity::Text(a), Quantity::Text(b)) if a != b => {
+                off(format!("{:?}", super::fields::excerpt(a)), format!("{b:?}"))
+            }
             (Quantity::Present(a), Quantity::Present(b)) if a != b => {
                 let p = |x: bool| if x { "present" } else { "absent" };
                 off(p(a).into(), p(b).into())
@@ -232,7 +231,12 @@ fn checks<'a>(case: &Case, s: &'a SolveResult, r: &'a SolveResult) -> Vec<Check<
     ];
     let (sm, rm) = (&s.mass_kg, &r.mass_kg);
     list.extend([
-        check("result.mass_kg.total", Number(sm.total), Number(rm.total), d),
+        check(
+            "result.mass_kg.total",
+            Number(sm.total),
+            Number(rm.total),
+            d,
+        ),
         check(
             "result.mass_kg.aeroshell",
             Number(sm.aeroshell),
@@ -296,7 +300,12 @@ fn checks<'a>(case: &Case, s: &'a SolveResult, r: &'a SolveResult) -> Vec<Check<
             Optional(rc.propellant_kg),
             flown,
         ),
-        check("result.max_q_pa", Number(s.max_q_pa), Number(r.max_q_pa), flown),
+        check(
+            "result.max_q_pa",
+            Number(s.max_q_pa),
+            Number(r.max_q_pa),
+            flown,
+        ),
         check(
             "result.max_heat_rate_w_m2",
             Number(s.max_heat_rate_w_m2),
@@ -548,13 +557,23 @@ fn phase_peak(t: &TrajectoryOut, quantity: PathQuantity, phase: Phase) -> f64 {
         .filter(|(_, p)| *p == phase.as_str())
         .map(|(v, _)| *v)
         // NaN propagates: a peak that cannot be read meets no bound.
-        .fold(f64::NEG_INFINITY, |m, v| if v.is_nan() || m.is_nan() { f64::NAN } else { m.max(v) })
+        .fold(f64::NEG_INFINITY, |m, v| {
+            if v.is_nan() || m.is_nan() {
+                f64::NAN
+            } else {
+                m.max(v)
+            }
+        })
 }
 
 /// Compare a stated result with its re-flight on `case`: the status'
 /// claims, then every series' length, then every value ([`checks`]).
 /// `Err` names the first field that disagrees, with both values.
-pub fn compare(case: &Case, stated: &SolveResult, reflown: &SolveResult) -> Result<(), BundleError> {
+pub fn compare(
+    case: &Case,
+    stated: &SolveResult,
+    reflown: &SolveResult,
+) -> Result<(), BundleError> {
     check_claims(case, stated, reflown)?;
     let list = checks(case, stated, reflown);
     if let Some(e) = list.iter().find_map(Check::length_mismatch) {

@@ -50,10 +50,7 @@ pub fn source(server: &str, job_id: Option<&str>) -> Result<Value, BundleError> 
             uuid::Uuid::try_parse(id)
                 .map(|u| u.hyphenated().to_string())
                 .map_err(|_| {
-                    BundleError::new(
-                        "source.job_id",
-                        format!("{:?} is not a UUID", excerpt(id)),
-                    )
+                    BundleError::new("source.job_id", format!("{:?} is not a UUID", excerpt(id)))
                 })
         })
         .transpose()?;
@@ -66,7 +63,12 @@ fn check_server_name(s: &str) -> Result<(), String> {
     if s.len() > MAX_SERVER_NAME_BYTES {
         return Err(format!("at most {MAX_SERVER_NAME_BYTES} bytes"));
     }
-    let bad = || format!("{:?} is not a server name ([http://]host[:port])", excerpt(s));
+    let bad = || {
+        format!(
+            "{:?} is not a server name ([http://]host[:port])",
+            excerpt(s)
+        )
+    };
     let rest = s
         .strip_prefix("http://")
         .or_else(|| s.strip_prefix("https://"))
@@ -196,7 +198,11 @@ pub fn check_result(case: &Case, r: &SolveResult) -> Result<(), BundleError> {
     for (name, column, phase) in [
         ("alpha_deg", &t.alpha_deg, Phase::Glide),
         ("throttle", &t.throttle, Phase::Powered),
-        ("thrust_direction_deg", &t.thrust_direction_deg, Phase::Powered),
+        (
+            "thrust_direction_deg",
+            &t.thrust_direction_deg,
+            Phase::Powered,
+        ),
     ] {
         if let Some(k) = (0..n).find(|&k| flown[k] == phase && !column[k].is_finite()) {
             return Err(BundleError::new(

@@ -8,8 +8,8 @@ use super::stop::Stop;
 use crate::case::{Case, Direction, Problem as Kind, QFormulation};
 use crate::dynamics::{PathQuantity, Phase};
 use crate::result::{
-    ActiveBounds, ConstraintViolation, ControlGrid, DesignOut, MassBreakdown, PathBoundReport, ProgressEvent,
-    QBoundReport, SolvePhase, SolveResult, SolveStatus, SolverEcho, TrajectoryOut,
+    ActiveBounds, ConstraintViolation, ControlGrid, DesignOut, MassBreakdown, PathBoundReport,
+    ProgressEvent, QBoundReport, SolvePhase, SolveResult, SolveStatus, SolverEcho, TrajectoryOut,
 };
 use crate::simulator::{Design, SimConfig, SimError, Trajectory};
 

@@ -34,10 +34,11 @@ pub fn canonical_rfc3339(text: &str) -> Option<String> {
     }
     let num = |from: usize, len: usize| -> Option<i64> {
         let digits = b.get(from..from + len)?;
-        digits
-            .iter()
-            .all(u8::is_ascii_digit)
-            .then(|| digits.iter().fold(0i64, |n, d| n * 10 + i64::from(d - b'0')))
+        digits.iter().all(u8::is_ascii_digit).then(|| {
+            digits
+                .iter()
+                .fold(0i64, |n, d| n * 10 + i64::from(d - b'0'))
+        })
     };
     let sep = |at: usize, c: &[u8]| b.get(at).is_some_and(|x| c.contains(x));
     if !(sep(4, b"-") && sep(7, b"-") && sep(10, b"Tt") && sep(13, b":") && sep(16, b":")) {
@@ -46,7 +47,20 @@ pub fn canonical_rfc3339(text: &str) -> Option<String> {
     let (year, month, day) = (num(0, 4)?, num(5, 2)?, num(8, 2)?);
     let (hour, minute, second) = (num(11, 2)?, num(14, 2)?, num(17, 2)?);
     let leap = year % 4 == 0 && (year % 100 != 0 || year % 400 == 0);
-    let month_days = [31, if leap { 29 } else { 28 }, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31];
+    let month_days = [
+        31,
+        if leap { 29 } else { 28 },
+        31,
+        30,
+        31,
+        30,
+        31,
+        31,
+        30,
+        31,
+        30,
+        31,
+    ];
     if !(1..=12).contains(&month)
         || !(1..=month_days[month as usize - 1]).contains(&day)
         || hour > 23
@@ -59,7 +73,10 @@ pub fn canonical_rfc3339(text: &str) -> Option<String> {
     let mut at = 19;
     let mut millis = 0u32;
     if sep(at, b".") {
-        let digits = b[at + 1..].iter().take_while(|c| c.is_ascii_digit()).count();
+        let digits = b[at + 1..]
+            .iter()
+            .take_while(|c| c.is_ascii_digit())
+            .count();
         if digits == 0 {
             return None;
         }
@@ -81,8 +98,8 @@ pub fn canonical_rfc3339(text: &str) -> Option<String> {
         }
         _ => return None,
     };
-    let secs = days_from_civil(year, month, day) * 86_400 + hour * 3600 + minute * 60 + second
-        - offset_s;
+    let secs =
+        days_from_civil(year, month, day) * 86_400 + hour * 3600 + minute * 60 + second - offset_s;
     // 1970-01-01 to 9999-12-31 (UTC).
     if !(0..253_402_300_800).contains(&secs) {
         return None;
@@ -143,7 +160,10 @@ mod tests {
         for (text, stored) in [
             ("2026-12-11T04:34:21.999Z", "2026-12-11T04:34:21.999Z"),
             ("2026-12-11t04:34:21z", "2026-12-11T04:34:21.000Z"),
-            ("2026-12-11T06:34:21.99987+02:00", "2026-12-11T04:34:21.999Z"),
+            (
+                "2026-12-11T06:34:21.99987+02:00",
+                "2026-12-11T04:34:21.999Z",
+            ),
             ("2000-02-29T23:30:00-01:00", "2000-03-01T00:30:00.000Z"),
             ("1970-01-01T00:00:00Z", "1970-01-01T00:00:00.000Z"),
             ("2016-12-31T23:59:60Z", "2017-01-01T00:00:00.000Z"),

@@ -182,8 +182,11 @@ async fn figures_of_finished_jobs_single_and_compared() {
     let c = client();
     let mut a = common::case("no wind", 300);
     a["name"] = json!("no wind");
-    let mut b: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_head_least_100.json"))).unwrap();
+    let mut b: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_head_least_100.json"
+    )))
+    .unwrap();
     b["name"] = json!("100 % head wind");
     b["constraints"]["q_max_pa"] = json!(500.0);
     let id_a = submit(&c, &s, &a).await["id"].as_str().unwrap().to_string();
@@ -191,8 +194,11 @@ async fn figures_of_finished_jobs_single_and_compared() {
     // A coupled job (D0 and t_s1 are design variables), a few iterations on
     // a coarse step; and one whose first guess flies into the ground, so it
     // ends out of the model with no trajectory and no iteration.
-    let mut coupled: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_baseline.json"))).unwrap();
+    let mut coupled: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_baseline.json"
+    )))
+    .unwrap();
     coupled["name"] = json!("coupled");
     coupled["solver"] = json!({"max_iterations": 8, "step_s": 0.1});
     // Heat-rate and load bounds far above the baseline's peaks (about
@@ -662,8 +668,11 @@ async fn figures_of_a_powered_job() {
     let dir = tempfile::tempdir().unwrap();
     let s = server(&dir, 2);
     let c = client();
-    let mut powered: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_powered.json"))).unwrap();
+    let mut powered: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_powered.json"
+    )))
+    .unwrap();
     powered["name"] = json!("powered");
     powered["solver"] = json!({"max_iterations": 1, "step_s": 0.1});
     let id = submit(&c, &s, &powered).await["id"]

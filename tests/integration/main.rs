@@ -15,6 +15,7 @@ mod powered_solver;
 mod service_api;
 mod service_fuzz;
 mod service_hardening;
+mod service_import;
 mod service_nodes;
 mod service_openapi;
 mod service_recovery;

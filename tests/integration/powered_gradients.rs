@@ -16,7 +16,10 @@ use edlopt::simulator::{
 /// The shipped powered example at a 0.05 s step (the sweep is the same at
 /// any step; this halves the test's time).
 fn config() -> SimConfig {
-    let text = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_powered.json"));
+    let text = include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_powered.json"
+    ));
     let mut case = Case::from_json(text).expect("the shipped example is valid");
     case.solver.step_s = Some(0.05);
     SimConfig::from_case(&case)

@@ -19,7 +19,10 @@ use edlopt::simulator::{
 const IPOPT_MASS_KG: f64 = 3148.172105;
 
 fn example() -> Case {
-    let text = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_powered.json"));
+    let text = include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_powered.json"
+    ));
     Case::from_json(text).expect("the shipped example is valid")
 }
 

@@ -205,8 +205,11 @@ async fn list_filters_and_pagination(backend: Backend) {
                 .to_string(),
         );
     }
-    let mut para: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_baseline.json"))).unwrap();
+    let mut para: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_baseline.json"
+    )))
+    .unwrap();
     para["name"] = json!("parachute ALPHA");
     para["solver"] = json!({"max_iterations": 2});
     ids.push(

@@ -13,8 +13,11 @@ use serde_json::{Value, json};
 const T: Duration = Duration::from_secs(300);
 
 fn glide(max_iterations: u32) -> Value {
-    let mut v: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_baseline.json"))).unwrap();
+    let mut v: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_baseline.json"
+    )))
+    .unwrap();
     v["solver"] = json!({"max_iterations": max_iterations, "step_s": 0.1});
     v
 }

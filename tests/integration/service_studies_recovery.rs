@@ -117,8 +117,11 @@ async fn a_killed_retry_of_a_chained_point_runs_again_once() {
     let s = Server::start(&db, 1);
     // Point 0 converges; point 1 (gamma tolerance 1e-300) cannot, so its
     // warm attempt is retried from the guess, and the crash hits the retry.
-    let mut base: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_baseline.json"))).unwrap();
+    let mut base: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_baseline.json"
+    )))
+    .unwrap();
     base["solver"] = json!({"max_iterations": 60, "step_s": 0.1,
                             "stall_cost_kg": 1e-300, "stall_iterations": 1000000});
     let body = json!({
@@ -167,8 +170,11 @@ async fn a_threshold_search_continues_from_its_stored_points_after_a_crash() {
     let dir = tempfile::tempdir().unwrap();
     let db = dir.path().join("threshold.db");
     let c = client();
-    let mut base: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_baseline.json"))).unwrap();
+    let mut base: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_baseline.json"
+    )))
+    .unwrap();
     base["solver"] = json!({"max_iterations": 40, "step_s": 0.1});
     base["wind"] = json!({"profile": "most_extreme", "scale": 0.0, "direction": "tail"});
     let body = json!({

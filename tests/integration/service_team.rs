@@ -518,8 +518,11 @@ async fn export_and_checked_import(backend: Backend) {
     let s = start_auth(&db, 1);
     let ca = client_as(&ann);
     // A coupled (glide + parachute) job, a few iterations.
-    let mut coupled: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_baseline.json"))).unwrap();
+    let mut coupled: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_baseline.json"
+    )))
+    .unwrap();
     coupled["name"] = json!("to share");
     coupled["solver"] = json!({"max_iterations": 6});
     let id = submit_as(&ca, &s, &coupled).await["id"]

@@ -12,8 +12,11 @@ fn root() -> std::path::PathBuf {
 }
 
 fn glide_study(dir: &std::path::Path, sweep: Value) -> std::path::PathBuf {
-    let mut base: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_baseline.json"))).unwrap();
+    let mut base: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_baseline.json"
+    )))
+    .unwrap();
     base["solver"] = json!({"max_iterations": 30, "step_s": 0.1});
     let p = dir.join("study.json");
     let body = json!({"name": "cli", "base_case": base, "sweep": sweep});

@@ -7,12 +7,30 @@ use serde_json::{Map, Value, json};
 
 /// The shipped examples: the starting points of the mutations.
 pub const EXAMPLES: [&str; 6] = [
-    include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_baseline.json")),
-    include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_qmax400.json")),
-    include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_head_least_100.json")),
-    include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_baseline.json")),
-    include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_qmax600.json")),
-    include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_head_most_100.json")),
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_baseline.json"
+    )),
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_qmax400.json"
+    )),
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_head_least_100.json"
+    )),
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_baseline.json"
+    )),
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_qmax600.json"
+    )),
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_head_most_100.json"
+    )),
 ];
 
 /// Every field path of a case (and a few that do not exist).

@@ -152,8 +152,11 @@ pub fn stream_client() -> reqwest::Client {
 
 /// The glide baseline example, with `max_iterations` and a name.
 pub fn case(name: &str, max_iterations: u32) -> Value {
-    let mut v: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_baseline.json"))).unwrap();
+    let mut v: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_baseline.json"
+    )))
+    .unwrap();
     v["name"] = json!(name);
     v["solver"] = json!({ "max_iterations": max_iterations });
     v
@@ -163,8 +166,11 @@ pub fn case(name: &str, max_iterations: u32) -> Value {
 /// stall detection effectively off, many iterations allowed.
 /// (The two-phase problem: a few seconds of solving on this machine.)
 pub fn long_case(name: &str, max_iterations: u32) -> Value {
-    let mut v: Value =
-        serde_json::from_str(include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/glide_parachute_baseline.json"))).unwrap();
+    let mut v: Value = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/glide_parachute_baseline.json"
+    )))
+    .unwrap();
     v["name"] = json!(name);
     v["solver"] = json!({
         "max_iterations": max_iterations,

@@ -47,6 +47,7 @@ pub(crate) fn synthetic(parachute: bool, scale: f64) -> SolveResult {
         q_bound: None,
         heat_rate_bound: None,
         load_bound: None,
+        control_grid: None,
         max_heat_rate_w_m2: 2.0e5,
         heat_load_j_m2: 1.0e7,
         max_load_g: 2.5,
