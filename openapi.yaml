@@ -505,11 +505,22 @@ paths:
       operationId: importJob
       summary: Import a bundle as a finished job owned by the importer (editor).
       description: |
-        The server re-flies the bundle's design and angle-of-attack history on
-        its case (no iterations) and refuses with 422
-        (`field: result.constraint_violation`) a result that does not
-        reproduce its own stated entry miss within the case's tolerances.
-        The imported job keeps `source`; its tags and note come along.
+        The server checks the form of every field (typed `source` and
+        times, the design in range, trajectory columns of one length with
+        times running backward from landing, at most 5001 iterations
+        numbered within the case's budget), re-flies the result's design
+        and `control_grid` on its case, and compares every re-derived value
+        (design, masses, entry miss, peaks, penalty and cost, solver echo,
+        bound reports, each trajectory column node by node) with the stated
+        one; the stated status must hold what it claims (converged: the
+        case's path bounds met; converged or stalled: the entry state met).
+        Any refusal is a 422 naming the first field that is malformed or
+        disagrees, e.g. `result.mass_kg.total`, `result.max_q_pa`,
+        `result.trajectory.y_m`, `case.constraints.q_max_pa`,
+        `result.status`, `source.server`, `created_at`, `iterations`, with
+        both values in the message; nothing is stored. Tolerances and
+        limits: docs/service.md "Sharing". The imported job keeps `source`;
+        its tags and note come along.
       requestBody:
         required: true
         description: A bundle; at most 64 MiB (a coupled job's is a few MiB).
@@ -1303,7 +1314,7 @@ components:
           $ref: '#/components/schemas/Links'
         check:
           type: object
-          description: The stated and re-flown entry miss, and the tolerances (x, y, vx).
+          description: 'The stated and re-flown entry miss (`stated`, `reflown`) and the comparison''s tolerances (`tolerances`: `design` and `flown`, each `{rel, abs}`).'
     JobCreated:
       type: object
       required: [id, status, owner, links]
@@ -1669,8 +1680,28 @@ components:
               $ref: '#/components/schemas/PathBoundReport'
             load_bound:
               $ref: '#/components/schemas/PathBoundReport'
+            control_grid:
+              $ref: '#/components/schemas/ControlGrid'
             trajectory:
               $ref: '#/components/schemas/Trajectory'
+    ControlGrid:
+      type: object
+      description: The control flown on the integration grid (s_n = n step_s before landing); with the design, all a re-flight needs. Absent when the first guess left the model, and in results stored before it existed.
+      required: [step_s, alpha_rad]
+      properties:
+        step_s: {type: number}
+        alpha_rad:
+          type: array
+          description: the glide's angle of attack at each grid node (rad); nodes it does not reach hold the nearest glide node's value
+          items: {type: [number, 'null']}
+        throttle:
+          type: array
+          description: powered problem only, in [0, 1]
+          items: {type: [number, 'null']}
+        thrust_direction_rad:
+          type: array
+          description: powered problem only, from the local horizontal (rad)
+          items: {type: [number, 'null']}
     QBoundReport:
       type: object
       description: Present when the case has a dynamic-pressure bound. How it was enforced and what that found.

@@ -38,9 +38,9 @@ impl Tolerance {
         abs: 1e-9,
     };
     /// What is read off the re-flown trajectory (its columns, peaks, entry
-    /// miss, the penalty). An honest round trip differs by 1e-9 relative at
-    /// most (docs/service.md "Sharing"): this is 1000 times that, and a
-    /// hundred times finer than a centimetre in 10 km or 0.5 mPa in 500 Pa.
+    /// miss, the penalty). An honest round trip reproduces them bit for bit
+    /// (docs/service.md "Sharing"); this leaves room for another machine's
+    /// floating point, and is 1 cm in 10 km, 0.5 mPa in 500 Pa.
     pub const FLOWN: Tolerance = Tolerance {
         rel: 1e-6,
         abs: 1e-6,
@@ -513,7 +513,9 @@ fn check_claims(case: &Case, s: &SolveResult, r: &SolveResult) -> Result<(), Bun
                 };
                 let peak = phase_peak(&r.trajectory, quantity, phase);
                 let allowed = path_bounds::tolerance(&cfg, quantity);
-                if !(peak - max <= allowed + Tolerance::FLOWN.abs + Tolerance::FLOWN.rel * max) {
+                // NaN (a peak that cannot be read) meets no bound.
+                let met = peak - max <= allowed + Tolerance::FLOWN.abs + Tolerance::FLOWN.rel * max;
+                if !met {
                     return Err(BundleError::new(
                         format!("case.constraints.{field}"),
                         format!(
@@ -531,7 +533,8 @@ fn check_claims(case: &Case, s: &SolveResult, r: &SolveResult) -> Result<(), Bun
     }
     if matches!(s.status, SolveStatus::Converged | SolveStatus::Stalled) {
         let norm = optimizer::scaled_entry_miss(case, &r.constraint_violation);
-        if !(norm <= 1.0 + Tolerance::FLOWN.rel) {
+        let feasible = norm <= 1.0 + Tolerance::FLOWN.rel;
+        if !feasible {
             return Err(BundleError::new(
                 "result.status",
                 format!(

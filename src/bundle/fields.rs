@@ -375,3 +375,49 @@ pub fn check_iterations(case: &Case, iterations: &[ProgressEvent]) -> Result<(),
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn server_names_are_hosts_with_an_optional_port() {
+        for ok in [
+            "http://127.0.0.1:8080",
+            "https://edl.example.org",
+            "edl-1.example.org:443",
+            "localhost",
+            "unknown",
+            "[::1]:8080",
+            "http://[2001:db8::1]",
+        ] {
+            assert_eq!(check_server_name(ok), Ok(()), "{ok}");
+        }
+        for bad in [
+            "",
+            "http://",
+            "evil.example\r\nX-Injected: 1",
+            "a b",
+            "host:0",
+            "host:70000",
+            "host:",
+            "-host",
+            "ftp://host",
+            "[::1",
+            "[nope]:80",
+            "host/path",
+            "host..example",
+        ] {
+            assert!(check_server_name(bad).is_err(), "{bad:?}");
+        }
+        assert!(check_server_name(&"a".repeat(300)).is_err());
+    }
+
+    #[test]
+    fn a_source_job_id_is_normalised_to_a_hyphenated_uuid() {
+        let v = source("h:1", Some("67E55044-10B1-426F-9247-BB680E5FE0C8")).unwrap();
+        assert_eq!(v["job_id"], "67e55044-10b1-426f-9247-bb680e5fe0c8");
+        assert_eq!(source("h", None).unwrap()["job_id"], Value::Null);
+        assert_eq!(source("h", Some("x")).unwrap_err().field, "source.job_id");
+    }
+}

@@ -601,7 +601,8 @@ async fn export_and_checked_import(backend: Backend) {
     lie["result"]["constraint_violation"]["x_m"] = json!(x + 500.0);
     let (st, v) = status_of(cb.post(s2.url("/v1/jobs/import")).json(&lie)).await;
     assert_eq!(st, 422, "{v}");
-    assert_eq!(v["field"], "result.constraint_violation");
+    assert_eq!(v["field"], "result.constraint_violation.x_m");
+    // (Each forgery and its field: tests/integration/service_import.rs.)
     let mut lie = bundle.clone();
     let d = lie["result"]["design"]["cone_half_angle_deg"]
         .as_f64()
@@ -610,7 +611,7 @@ async fn export_and_checked_import(backend: Backend) {
     let (st, v) = status_of(cb.post(s2.url("/v1/jobs/import")).json(&lie)).await;
     assert_eq!(
         (st, v["field"].as_str()),
-        (422, Some("result.constraint_violation")),
+        (422, Some("result.trajectory.t_s")),
         "{v}"
     );
     let mut lie = bundle.clone();
@@ -621,7 +622,7 @@ async fn export_and_checked_import(backend: Backend) {
     let (st, v) = status_of(cb.post(s2.url("/v1/jobs/import")).json(&lie)).await;
     assert_eq!(
         (st, v["field"].as_str()),
-        (422, Some("result.constraint_violation")),
+        (422, Some("result.trajectory.t_s")),
         "{v}"
     );
     let mut lie = bundle.clone();
