@@ -176,10 +176,8 @@ pub fn api_routes() -> Vec<Route> {
         Route::identity("/v1/jobs/{id}/cancel", post(jobs::cancel)),
         Route::identity("/v1/jobs/{id}/history", get(annotations::history)),
         Route::identity("/v1/jobs/{id}/export", get(annotations::export)),
-        Route::identity(
-            "/v1/jobs/import",
-            post(annotations::import).layer(DefaultBodyLimit::max(annotations::IMPORT_LIMIT_BYTES)),
-        ),
+        // Reads its body itself, to its own limit (`IMPORT_LIMIT_BYTES`).
+        Route::identity("/v1/jobs/import", post(annotations::import)),
         Route::identity("/v1/tokens", post(tokens::create).get(tokens::list)),
         Route::identity("/v1/tokens/{name}", delete(tokens::revoke)),
         Route::identity("/v1/whoami", get(auth::whoami)),

@@ -16,6 +16,7 @@ mod service_api;
 mod service_edge;
 mod service_fuzz;
 mod service_hardening;
+mod service_import;
 mod service_nodes;
 mod service_openapi;
 mod service_recovery;
