@@ -96,15 +96,16 @@ pub fn listen(
     store.start_listener(handlers, shutdown)
 }
 
-/// SQLite: one process per file (`flock`), taken before anything touches
-/// the database, so a second process cannot re-queue the first one's
-/// running jobs; held until the process stops. PostgreSQL takes many nodes
-/// (docs/scale.md): leases keep their runs apart.
+/// SQLite: one process per file (`flock` on the file itself, whatever
+/// name reaches it), taken before anything touches the database, so a
+/// second process cannot re-queue the first one's running jobs; held until
+/// the process stops (drop it after the store is closed). PostgreSQL takes
+/// many nodes (docs/scale.md): leases keep their runs apart.
 pub fn lock_sqlite(database: &DatabaseUrl) -> Result<Option<DbLock>> {
     match database {
         DatabaseUrl::Sqlite(path) => {
             let lock = DbLock::acquire(path)?;
-            info!(lock = %lock.path().display(), "database locked for this process");
+            info!(file = %lock.path().display(), "database file locked for this process");
             Ok(Some(lock))
         }
         DatabaseUrl::Postgres(_) => Ok(None),
