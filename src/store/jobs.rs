@@ -9,9 +9,37 @@ use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::events::transition_event_id;
 use super::rows::{ITERATION_COLUMNS, IterationRow, JOB_COLUMNS, JobRow, TransitionRow};
 use super::writer::finite;
-use super::{JobRecord, Store, StoreError, Transition, blob};
+use super::{EncodedResult, JobRecord, Store, StoreError, Transition, blob};
 use crate::result::{ProgressEvent, SolveResult};
 use crate::status::JobStatus;
+
+/// Store a job's result: the summary in `results`, the compressed JSON in
+/// `result_data` (its own table, so that reading a summary never walks the
+/// blob's pages).
+pub(crate) async fn insert_result_tx(
+    tx: &mut Tx,
+    job_id: &str,
+    r: &EncodedResult,
+) -> Result<(), sqlx::Error> {
+    on_tx!(&mut *tx, c => sqlx::query(
+        "INSERT INTO results (job_id, summary_json) VALUES ($1, $2)
+         ON CONFLICT (job_id) DO UPDATE SET summary_json = excluded.summary_json",
+    )
+    .bind(job_id)
+    .bind(&r.summary_json)
+    .execute(&mut *c)
+    .await.map(|r| r.rows_affected()))?;
+    on_tx!(&mut *tx, c => sqlx::query(
+        "INSERT INTO result_data (job_id, encoding, data) VALUES ($1, $2, $3)
+         ON CONFLICT (job_id) DO UPDATE SET encoding = excluded.encoding, data = excluded.data",
+    )
+    .bind(job_id)
+    .bind(blob::DEFLATE)
+    .bind(&r.data)
+    .execute(&mut *c)
+    .await.map(|r| r.rows_affected()))?;
+    Ok(())
+}
 
 /// One past the job's last stored iteration (0 if none), inside a transaction.
 pub(crate) async fn next_iteration_tx(tx: &mut Tx, id: &str) -> Result<u32, sqlx::Error> {
@@ -227,7 +255,7 @@ impl Store {
     /// The full result of a job as JSON text (decompressed off the runtime).
     pub async fn result_json(&self, id: &str) -> Result<Option<String>, StoreError> {
         let row: Option<(String, Vec<u8>)> = on_pool!(&self.pool, p => sqlx::query_as(
-            "SELECT encoding, data FROM results WHERE job_id = $1",
+            "SELECT encoding, data FROM result_data WHERE job_id = $1",
         )
         .bind(id)
         .fetch_optional(p)

@@ -461,7 +461,7 @@ impl Store {
 async fn compress_legacy_results(pool: &SqlitePool) -> Result<(), StoreError> {
     loop {
         let rows: Vec<(String, Vec<u8>)> =
-            sqlx::query_as("SELECT job_id, data FROM results WHERE encoding = 'json' LIMIT 32")
+            sqlx::query_as("SELECT job_id, data FROM result_data WHERE encoding = 'json' LIMIT 32")
                 .fetch_all(pool)
                 .await?;
         if rows.is_empty() {
@@ -470,7 +470,7 @@ async fn compress_legacy_results(pool: &SqlitePool) -> Result<(), StoreError> {
         let mut tx = pool.begin().await?;
         for (job_id, data) in rows {
             let packed = blob::compress_json(&data)?;
-            sqlx::query("UPDATE results SET encoding = 'deflate', data = ? WHERE job_id = ?")
+            sqlx::query("UPDATE result_data SET encoding = 'deflate', data = ? WHERE job_id = ?")
                 .bind(packed)
                 .bind(&job_id)
                 .execute(&mut *tx)
@@ -598,7 +598,7 @@ mod tests {
         assert_eq!(summary, expected);
         let encoding: String = rt
             .block_on(
-                sqlx::query_scalar("SELECT encoding FROM results WHERE job_id = 'old'")
+                sqlx::query_scalar("SELECT encoding FROM result_data WHERE job_id = 'old'")
                     .fetch_one(store.sqlite_pool()),
             )
             .unwrap();

@@ -20,7 +20,7 @@ use serde_json::Value;
 use sqlx::AssertSqlSafe;
 
 use super::db::{Dialect, Tx, on_pool, on_tx};
-use super::jobs::{insert_iteration_tx, insert_transition, update_progress_tx};
+use super::jobs::{insert_iteration_tx, insert_result_tx, insert_transition, update_progress_tx};
 use super::time::{rfc3339_ago, rfc3339_in};
 use super::writer::finite;
 use super::{JobRecord, Store, StoreError, now_rfc3339};
@@ -505,15 +505,7 @@ impl Store {
         if let Some(last) = job.iterations.iter().max_by_key(|e| e.iteration) {
             update_progress_tx(&mut tx, job.id, last).await?;
         }
-        on_tx!(&mut tx, c => sqlx::query(
-            "INSERT INTO results (job_id, encoding, data, summary_json) VALUES ($1, $2, $3, $4)",
-        )
-        .bind(job.id)
-        .bind(super::blob::DEFLATE)
-        .bind(&encoded.data)
-        .bind(&encoded.summary_json)
-        .execute(&mut *c)
-        .await.map(|r| r.rows_affected()))?;
+        insert_result_tx(&mut tx, job.id, &encoded).await?;
         // The documented event ids: queued 4n (n = 0 at submission), final 4n+2.
         insert_transition(&mut tx, job.id, 0, JobStatus::Queued, &at).await?;
         insert_transition(&mut tx, job.id, next, status, &at).await?;

@@ -16,10 +16,10 @@ use super::db::{Pool, Tx, on_tx};
 use super::error::{WriteFailure, storage_cause};
 use super::events::{EventKind, StoreEvent, done_event_id, progress_event_id};
 use super::jobs::{
-    EVENTS_CHANNEL, insert_iteration_tx, insert_transition, lock_job_tx, next_iteration_tx,
-    notify_tx, update_progress_tx,
+    EVENTS_CHANNEL, insert_iteration_tx, insert_result_tx, insert_transition, lock_job_tx,
+    next_iteration_tx, notify_tx, update_progress_tx,
 };
-use super::{EncodedResult, StoreError, blob, team};
+use super::{EncodedResult, StoreError, team};
 use crate::case::Case;
 use crate::result::ProgressEvent;
 use crate::status::JobStatus;
@@ -393,18 +393,7 @@ async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Applied, sqlx::Error>
                 .await.map(|r| r.rows_affected()))?;
                 let mut summary = None;
                 if let Some(r) = &result {
-                    on_tx!(&mut tx, c => sqlx::query(
-                        "INSERT INTO results (job_id, encoding, data, summary_json)
-                         VALUES ($1, $2, $3, $4)
-                         ON CONFLICT (job_id) DO UPDATE SET encoding = excluded.encoding,
-                           data = excluded.data, summary_json = excluded.summary_json",
-                    )
-                    .bind(job_id)
-                    .bind(blob::DEFLATE)
-                    .bind(&r.data)
-                    .bind(&r.summary_json)
-                    .execute(&mut *c)
-                    .await.map(|r| r.rows_affected()))?;
+                    insert_result_tx(&mut tx, job_id, r).await?;
                     summary = Some(r.summary.clone());
                 }
                 let event_id = insert_transition(&mut tx, job_id, next, *status, at).await?;
