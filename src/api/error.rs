@@ -7,7 +7,7 @@ use axum::response::{IntoResponse, Response};
 use serde_json::json;
 
 use crate::case::CaseError;
-use crate::store::{JobStatus, StoreError};
+use crate::store::{Bound, JobStatus, Refusal, StoreError};
 
 /// Request body limit of `POST /v1/jobs`.
 pub const BODY_LIMIT_BYTES: usize = 1 << 20;
@@ -57,11 +57,11 @@ pub enum ApiError {
     /// 422: an idempotency key reused with another case.
     #[error("the Idempotency-Key was used for job {job_id} with a different case")]
     IdempotencyKeyReused { job_id: String },
-    /// 429: the queue is full.
-    #[error("the queue is full ({queued} jobs waiting, at most {max}); retry later")]
+    /// 429: the queue, or the owner's share of it, has no room for the
+    /// work now (docs/service.md, "Admission").
+    #[error("{refusal}")]
     QueueFull {
-        queued: usize,
-        max: usize,
+        refusal: Refusal,
         retry_after_s: u64,
     },
     /// 500: the database failed.
@@ -90,6 +90,17 @@ pub fn body_or(
 }
 
 impl ApiError {
+    /// The answer to work the queue's bounds did not admit now: 429 with a
+    /// `Retry-After` estimated from `workers`. (Work that could never be
+    /// admitted, [`Refusal::never_fits`], is the route's 422 to give.)
+    pub fn not_admitted(refusal: Refusal, workers: usize) -> ApiError {
+        let retry_after_s = crate::store::admission::retry_after_s(&refusal, workers);
+        ApiError::QueueFull {
+            refusal,
+            retry_after_s,
+        }
+    }
+
     pub fn status_code(&self) -> StatusCode {
         match self {
             ApiError::InvalidCase(_) | ApiError::InvalidStudy(_) => {
@@ -154,9 +165,21 @@ impl IntoResponse for ApiError {
                 "error": "idempotency_key_reused", "field": "Idempotency-Key", "job_id": job_id,
                 "message": message,
             }),
-            ApiError::QueueFull { retry_after_s, .. } => json!({
-                "error": "queue_full", "retry_after_s": retry_after_s, "message": message,
-            }),
+            ApiError::QueueFull {
+                refusal,
+                retry_after_s,
+            } => {
+                let mut body = json!({
+                    "error": "queue_full", "retry_after_s": retry_after_s,
+                    "queued": refusal.queued, "max": refusal.max, "asked": refusal.asked,
+                    "message": message,
+                });
+                if let Bound::Owner(owner) = &refusal.bound {
+                    body["error"] = json!("owner_queue_full");
+                    body["owner"] = json!(owner);
+                }
+                body
+            }
             ApiError::Store(e) => match e.unavailable_cause() {
                 Some(cause) => {
                     tracing::error!(error = %e, "storage unavailable");

@@ -17,7 +17,9 @@ use super::error::{ApiError, body_or};
 use crate::case::{Case, CaseError, Problem};
 use crate::jobs::{CancelRoute, cancel_anywhere};
 use crate::result::{ProgressEvent, SolvePhase, TrajectoryOut};
-use crate::store::{JobRecord, JobSort, JobStatus, ListFilter, Progress, SortKey, StoreError};
+use crate::store::{
+    JobRecord, JobSort, JobStatus, ListFilter, NewJob, Progress, SortKey, StoreError,
+};
 use crate::team::{Action, Identity, ResourceKind, Role};
 
 /// Links of a job.
@@ -263,25 +265,17 @@ pub async fn submit(
             .into());
         }
     }
-    // Backpressure: the check and the push are not one atomic step, so
-    // concurrent submissions may overshoot the bound by their number.
-    let queued = usize::try_from(state.store.queued_count().await?).unwrap_or(usize::MAX);
-    let max = state.config.max_queued_jobs;
-    if queued >= max {
-        // About the time the workers need to make room for a few jobs.
-        let retry_after_s = (queued / (state.config.workers.max(1) * 50)).clamp(1, 60) as u64;
-        return Err(ApiError::QueueFull {
-            queued,
-            max,
-            retry_after_s,
-        });
-    }
     let id = uuid::Uuid::new_v4().to_string();
-    match state
-        .store
-        .insert_job_as(&id, &case, &who.name, key.as_deref())
-        .await
-    {
+    let job = NewJob {
+        id: &id,
+        case: &case,
+        owner: &who.name,
+        idempotency_key: key.as_deref(),
+        study: None,
+    };
+    // Admitted (or not) in the insert's own transaction: concurrent
+    // submissions cannot take the queue past its bounds.
+    match state.store.insert_queued(&job, &state.config.limits).await {
         Ok(()) => {}
         // Another request with the same key won the race: answer as it did.
         Err(StoreError::Conflict(_)) if key.is_some() => {
@@ -290,6 +284,9 @@ pub async fn submit(
                 return replay(&rec, &case);
             }
             return Err(StoreError::Write("idempotency key conflict without a job".into()).into());
+        }
+        Err(StoreError::Refused(r)) => {
+            return Err(ApiError::not_admitted(r, state.config.workers));
         }
         Err(e) => return Err(e.into()),
     }

@@ -30,7 +30,7 @@ use tracing::{Level, info, warn};
 pub use error::ApiError;
 
 use crate::jobs::{JobQueue, LeaseConfig, WorkerPool, node};
-use crate::store::{DatabaseUrl, Store};
+use crate::store::{DatabaseUrl, QueueLimits, Store};
 pub use http::HostPolicy;
 
 /// The OpenAPI description served at `/openapi.yaml`.
@@ -60,9 +60,16 @@ pub struct ServeArgs {
     /// best iterate. A job re-run after a restart gets the full limit again.
     #[arg(long, env = "EDLOPT_MAX_JOB_SECONDS", default_value_t = 3600)]
     pub max_job_seconds: u64,
-    /// Most jobs waiting in the queue; a submission beyond answers 429.
-    #[arg(long, env = "EDLOPT_MAX_QUEUED_JOBS", default_value_t = 1000)]
-    pub max_queued_jobs: usize,
+    /// Most jobs waiting in the queue, study points included; a submission
+    /// beyond answers 429.
+    #[arg(long, env = "EDLOPT_MAX_QUEUED_JOBS", default_value_t = 1000,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_queued_jobs: u64,
+    /// Most jobs one owner (token) may have waiting, study points included;
+    /// a submission beyond answers 429 [default: no per-owner bound].
+    #[arg(long, env = "EDLOPT_MAX_QUEUED_PER_OWNER",
+          value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_queued_per_owner: Option<u64>,
     /// Another `Host` this server answers for (`name` or `name:port`;
     /// repeatable), e.g. behind a reverse proxy. The bind address (and, for a
     /// loopback bind, localhost / 127.0.0.1 / [::1]) with its port always is.
@@ -114,8 +121,8 @@ pub struct ServiceConfig {
     /// SSE progress coalescing period (at most one progress event per period).
     pub sse_coalesce: Duration,
     pub workers: usize,
-    /// Most jobs waiting before a submission answers 429.
-    pub max_queued_jobs: usize,
+    /// What the queue admits (`--max-queued-jobs`, `--max-queued-per-owner`).
+    pub limits: QueueLimits,
     /// `Host` values served.
     pub hosts: HostPolicy,
 }
@@ -360,7 +367,11 @@ pub async fn serve(
         Duration::from_secs(args.max_job_seconds.max(1)),
         lease,
     );
-    let studies = crate::jobs::studies::Studies::new(store.clone(), queue.clone());
+    let limits = QueueLimits {
+        max_queued_jobs: args.max_queued_jobs,
+        max_queued_per_owner: args.max_queued_per_owner,
+    };
+    let studies = crate::jobs::studies::Studies::new(store.clone(), queue.clone(), limits);
     let coordinator = studies.start(shutdown.clone());
     let state = AppState {
         store: store.clone(),
@@ -371,7 +382,7 @@ pub async fn serve(
             keepalive: Duration::from_secs(args.sse_keepalive_secs.max(1)),
             sse_coalesce: Duration::from_millis(100),
             workers,
-            max_queued_jobs: args.max_queued_jobs.max(1),
+            limits,
             hosts: HostPolicy::new(addr, &args.allowed_hosts),
         }),
         auth: Arc::new(auth::Auth::new(args.auth)),
@@ -380,6 +391,7 @@ pub async fn serve(
         %addr,
         max_job_seconds = args.max_job_seconds,
         max_queued_jobs = args.max_queued_jobs,
+        max_queued_per_owner = ?args.max_queued_per_owner,
         "listening"
     );
     on_bound(addr);

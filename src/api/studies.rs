@@ -29,8 +29,8 @@ use super::error::{ApiError, body_or};
 use super::jobs::{int_param, param, tag_params};
 use crate::case::CaseError;
 use crate::jobs::studies::StudyCancel;
-use crate::store::JobStatus;
 use crate::store::studies::{PointRecord, StudyFilter, StudyRecord, StudyStatus};
+use crate::store::{Bound, JobStatus, StoreError};
 use crate::study::{self, PointRow, StudySpec};
 use crate::team::{Identity, ResourceKind, Role};
 
@@ -141,7 +141,32 @@ async fn submit(
         ApiError::InvalidStudy(CaseError::new("(study)", "the body must be UTF-8 JSON"))
     })?;
     let spec = StudySpec::from_json(text).map_err(ApiError::InvalidStudy)?;
-    let id = state.studies.submit(&spec, &who.name).await?;
+    let id = match state.studies.submit(&spec, &who.name).await {
+        Ok(id) => id,
+        Err(StoreError::Refused(r)) if r.never_fits() => {
+            let bound = match r.bound {
+                Bound::Queue => format!(
+                    "this server's queue ever holds (--max-queued-jobs {})",
+                    r.max
+                ),
+                Bound::Owner(_) => format!(
+                    "one owner may have queued (--max-queued-per-owner {})",
+                    r.max
+                ),
+            };
+            return Err(ApiError::InvalidStudy(CaseError::new(
+                "sweep",
+                format!(
+                    "the study queues {} points at once, more than {bound}",
+                    r.asked
+                ),
+            )));
+        }
+        Err(StoreError::Refused(r)) => {
+            return Err(ApiError::not_admitted(r, state.config.workers));
+        }
+        Err(e) => return Err(e.into()),
+    };
     let (st, points) = load(&state, &id).await?;
     let mut headers = HeaderMap::new();
     if let Ok(v) = HeaderValue::from_str(&format!("/v1/studies/{id}")) {
@@ -257,7 +282,9 @@ async fn cancel(
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
     who.require(Role::Editor)?;
-    let (st, _) = load(&state, &id).await?;
+    let Some(st) = state.store.study(&id).await? else {
+        return Err(ApiError::StudyNotFound(id));
+    };
     who.require_modify(&st.owner, "this study")?;
     match state.studies.cancel(&id, &who.name).await? {
         StudyCancel::NotFound => Err(ApiError::StudyNotFound(id)),

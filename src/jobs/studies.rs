@@ -20,13 +20,13 @@ use serde_json::Value;
 use tokio::sync::{Mutex, Notify, broadcast};
 use tokio::task::JoinHandle;
 use tokio_util::sync::CancellationToken;
-use tracing::{error, info, warn};
+use tracing::{debug, error, info, warn};
 
 use super::{JobQueue, cancel_anywhere};
-use crate::case::WarmStartSpec;
+use crate::case::{Case, WarmStartSpec};
 use crate::store::shared_lock::{STUDIES_KEY, SharedLock};
 use crate::store::studies::{NewPoint, PointRecord, StudyRecord, StudyStatus};
-use crate::store::{EventKind, JobStatus, Store, StoreError};
+use crate::store::{EventKind, JobStatus, NewJob, QueueLimits, Store, StoreError};
 use crate::study::local::threshold_json;
 use crate::study::threshold::{Attempt, Next, ThresholdSearch};
 use crate::study::{
@@ -40,6 +40,8 @@ const RECONCILE_PERIOD: Duration = Duration::from_secs(2);
 struct Inner {
     store: Store,
     queue: JobQueue,
+    /// What the queue admits: a study's points count as jobs.
+    limits: QueueLimits,
     /// Submit, cancel and reconcile of this node, one at a time...
     lock: Mutex<()>,
     /// ... and of every node on a shared database (docs/scale.md).
@@ -67,12 +69,13 @@ fn new_id() -> String {
 }
 
 impl Studies {
-    pub fn new(store: Store, queue: JobQueue) -> Studies {
+    pub fn new(store: Store, queue: JobQueue, limits: QueueLimits) -> Studies {
         let (changed, _) = broadcast::channel(1024);
         Studies {
             inner: Arc::new(Inner {
                 store,
                 queue,
+                limits,
                 lock: Mutex::new(()),
                 shared: SharedLock::new(STUDIES_KEY),
                 notify: Notify::new(),
@@ -143,7 +146,9 @@ impl Studies {
 
     /// Validate-free: `spec` has passed [`StudySpec::from_value`]. Stores the
     /// study, owned by `owner` (as its child jobs will be), and queues its
-    /// first points; returns its id.
+    /// first points — every point of a parallel grid, the first of a chained
+    /// grid or a threshold search — if the queue admits them all
+    /// ([`StoreError::Refused`], nothing stored, if not); returns its id.
     pub async fn submit(&self, spec: &StudySpec, owner: &str) -> Result<String, StoreError> {
         let _g = self.inner.lock.lock().await;
         self.inner
@@ -176,18 +181,38 @@ impl Studies {
                 start: Some(Start::Guess),
             }],
         };
+        let cases: Vec<(&str, u32, Case)> = points
+            .iter()
+            .filter_map(|p| {
+                // A case that no longer passes is recorded failed by the reconcile.
+                let case = point_case(spec, &p.values).ok()?;
+                Some((p.job_id.as_deref()?, p.index, case))
+            })
+            .collect();
+        let jobs: Vec<NewJob<'_>> = cases
+            .iter()
+            .map(|(job_id, index, case)| NewJob {
+                id: job_id,
+                case,
+                owner,
+                idempotency_key: None,
+                study: Some((&id, *index)),
+            })
+            .collect();
         self.inner
             .store
-            .insert_study(&id, spec, owner, &points)
+            .insert_study(&id, spec, owner, &points, &jobs, &self.inner.limits)
             .await?;
+        self.inner.queue.wake();
         info!(study_id = %id, kind = spec.kind().as_str(), points = points.len(), name = %spec.name, "study created");
         self.reconcile(&id).await?;
         Ok(id)
     }
 
     /// Cancel a study on behalf of `actor` (recorded in the study's history
-    /// and in that of each child job it stops): queued points are cancelled,
-    /// running ones told to stop, finished ones stay.
+    /// and in that of each child job it stops): queued points are cancelled
+    /// all at once ([`Store::cancel_study_queue`]), running ones told to
+    /// stop, finished ones stay.
     pub async fn cancel(&self, id: &str, actor: &str) -> Result<StudyCancel, StoreError> {
         let _g = self.inner.lock.lock().await;
         self.inner
@@ -207,41 +232,37 @@ impl Studies {
         store
             .record(ResourceKind::Study, id, actor, Action::Cancel, None)
             .await?;
-        for p in store.study_points(id).await? {
-            if p.is_final() {
-                continue;
-            }
-            let Some(job_id) = &p.job_id else {
-                store.record_point(id, &cancelled_row(&p)).await?;
-                continue;
-            };
-            match p.job_status {
-                None => {
-                    store.record_point(id, &cancelled_row(&p)).await?;
+        let points = store.study_points(id).await?;
+        let closed = store.cancel_study_queue(id, actor, &points).await?;
+        // What is left runs (or ran, or was claimed meanwhile): stop each
+        // where it runs, and take in what ended.
+        let left: Vec<&PointRecord> = points
+            .iter()
+            .filter(|p| !p.is_final() && !closed.points.contains(&p.index))
+            .collect();
+        for p in &left {
+            let jobs = [(&p.job_id, p.job_status), (&p.retry_job_id, p.retry_status)];
+            for (job_id, status) in jobs {
+                let (Some(job_id), Some(status)) = (job_id, status) else {
+                    continue;
+                };
+                if status.is_terminal() || closed.jobs.contains(job_id) {
+                    continue;
                 }
-                Some(s) if s.is_terminal() => {}
-                Some(_) => {
-                    store
-                        .record(ResourceKind::Job, job_id, actor, Action::Cancel, None)
-                        .await?;
-                    cancel_anywhere(&self.inner.queue, store, job_id).await?;
-                }
-            }
-            if let (Some(retry_id), Some(s)) = (&p.retry_job_id, p.retry_status)
-                && !s.is_terminal()
-            {
                 store
-                    .record(ResourceKind::Job, retry_id, actor, Action::Cancel, None)
+                    .record(ResourceKind::Job, job_id, actor, Action::Cancel, None)
                     .await?;
-                cancel_anywhere(&self.inner.queue, store, retry_id).await?;
+                cancel_anywhere(&self.inner.queue, store, job_id).await?;
             }
         }
-        // Take in what ended now, then close the study.
-        self.take_in(&st, false).await?;
+        if !left.is_empty() {
+            self.take_in(&st, false).await?;
+        }
         store
             .set_study_status(id, StudyStatus::Cancelled, None)
             .await?;
-        info!(study_id = %id, "study cancelled");
+        info!(study_id = %id, queued_jobs_cancelled = closed.jobs.len(),
+            points_closed = closed.points.len(), "study cancelled");
         self.changed(id);
         Ok(StudyCancel::Cancelled)
     }
@@ -330,7 +351,10 @@ impl Studies {
         Ok(row)
     }
 
-    /// Insert the job of a point that has a job id but no job.
+    /// Insert the job of a point that has a job id but no job, if the queue
+    /// admits it; returns whether it was inserted. A point the queue has no
+    /// room for keeps its job id and waits: a later reconcile (each job
+    /// status change, and every [`RECONCILE_PERIOD`]) tries again.
     async fn create_job(
         &self,
         st: &StudyRecord,
@@ -338,7 +362,7 @@ impl Studies {
         values: &[(String, f64)],
         job_id: &str,
         warm: Option<&str>,
-    ) -> Result<(), StoreError> {
+    ) -> Result<bool, StoreError> {
         let mut case = match point_case(&st.spec, values) {
             Ok(c) => c,
             Err(e) => {
@@ -346,19 +370,35 @@ impl Studies {
                 warn!(study_id = %st.id, index, error = %e, "point case invalid");
                 let row = PointRow::failed(index, values);
                 self.inner.store.record_point(&st.id, &row).await?;
-                return Ok(());
+                return Ok(true);
             }
         };
         case.warm_start = warm.map(|w| WarmStartSpec {
             job_id: w.to_string(),
         });
-        self.inner
+        let job = NewJob {
+            id: job_id,
+            case: &case,
+            owner: &st.owner,
+            idempotency_key: None,
+            study: Some((&st.id, index)),
+        };
+        match self
+            .inner
             .store
-            .insert_job_in(job_id, &case, &st.owner, Some((st.id.clone(), index)))
-            .await?;
+            .insert_queued(&job, &self.inner.limits)
+            .await
+        {
+            Ok(()) => {}
+            Err(StoreError::Refused(r)) => {
+                debug!(study_id = %st.id, index, job_id, refusal = %r, "study point waits for room in the queue");
+                return Ok(false);
+            }
+            Err(e) => return Err(e),
+        }
         self.inner.queue.wake();
         info!(study_id = %st.id, index, job_id, warm = warm.is_some(), "study point queued");
-        Ok(())
+        Ok(true)
     }
 
     /// Advance one study from what is stored (idempotent). Call under the lock.
@@ -375,24 +415,25 @@ impl Studies {
             return Ok(());
         }
         let mut points = store.study_points(id).await?;
-        // Points scheduled but whose job is missing (a crash in between): create it.
+        // Points scheduled but whose job is missing (waiting for room in the
+        // queue, or a crash in between): create it.
         for p in &points {
             if let (Some(job_id), None, false) = (&p.job_id, &p.job_status, p.is_final()) {
-                self.create_job(
-                    &st,
-                    p.index,
-                    &p.values,
-                    job_id,
-                    p.warm_start_job_id.as_deref(),
-                )
-                .await?;
-                changed = true;
+                changed |= self
+                    .create_job(
+                        &st,
+                        p.index,
+                        &p.values,
+                        job_id,
+                        p.warm_start_job_id.as_deref(),
+                    )
+                    .await?;
             }
             if let (Some(retry_id), None, false) = (&p.retry_job_id, &p.retry_status, p.is_final())
             {
-                self.create_job(&st, p.index, &p.values, retry_id, None)
+                changed |= self
+                    .create_job(&st, p.index, &p.values, retry_id, None)
                     .await?;
-                changed = true;
             }
         }
         let started = points
@@ -507,12 +548,5 @@ impl Studies {
     /// Ask the coordinator to reconcile soon.
     pub fn kick(&self) {
         self.inner.notify.notify_one();
-    }
-}
-
-fn cancelled_row(p: &PointRecord) -> PointRow {
-    PointRow {
-        status: JobStatus::Cancelled,
-        ..p.row()
     }
 }

@@ -25,6 +25,9 @@ pub enum StoreError {
     /// took the job over, or it ended): nothing was written.
     #[error("the lease of this run was lost: the job belongs to another run now")]
     LeaseLost,
+    /// Work the queue's bounds did not admit (nothing was written).
+    #[error("not admitted: {0}")]
+    Refused(super::Refusal),
     #[error("the store's writer has stopped")]
     WriterGone,
     #[error("unsupported database URL {0:?}: expected a file path, sqlite:PATH or postgres://…")]
@@ -84,6 +87,8 @@ pub(crate) enum WriteFailure {
     Other(String),
     /// A fenced operation whose lease did not hold (nothing written).
     LeaseLost,
+    /// An insert the queue's bounds did not admit (nothing written).
+    Refused(super::Refusal),
 }
 
 impl WriteFailure {
@@ -107,6 +112,7 @@ impl From<WriteFailure> for StoreError {
             WriteFailure::Conflict(msg) => StoreError::Conflict(msg),
             WriteFailure::Other(msg) => StoreError::Write(msg),
             WriteFailure::LeaseLost => StoreError::LeaseLost,
+            WriteFailure::Refused(r) => StoreError::Refused(r),
         }
     }
 }

@@ -9,9 +9,65 @@ use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::events::transition_event_id;
 use super::rows::{ITERATION_COLUMNS, IterationRow, JOB_COLUMNS, JobRow, TransitionRow};
 use super::writer::finite;
-use super::{EncodedResult, JobRecord, Store, StoreError, Transition, blob};
+use super::{EncodedResult, JobRecord, Store, StoreError, Transition, blob, team};
+use crate::case::Case;
 use crate::result::{ProgressEvent, SolveResult};
 use crate::status::JobStatus;
+use crate::team::{Action, ResourceKind};
+
+/// A job to store `queued`.
+#[derive(Debug, Clone, Copy)]
+pub struct NewJob<'a> {
+    pub id: &'a str,
+    pub case: &'a Case,
+    /// The token name that submits it (a study's point: the study's owner).
+    pub owner: &'a str,
+    /// The client's `Idempotency-Key`, unique when given.
+    pub idempotency_key: Option<&'a str>,
+    /// `(study id, point index)` of a study's point.
+    pub study: Option<(&'a str, u32)>,
+}
+
+/// Insert `job` as `queued` (its row, its `submit` history, its `queued`
+/// transition) with its case as `case_json`; returns the transition's
+/// event id. Admission is the caller's ([`super::admission`]).
+pub(crate) async fn insert_queued_tx(
+    tx: &mut Tx,
+    job: &NewJob<'_>,
+    case_json: &str,
+    at: &str,
+) -> Result<u64, sqlx::Error> {
+    let case = job.case;
+    on_tx!(&mut *tx, c => sqlx::query(
+        "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at,
+           idempotency_key, owner, study_id, study_index)
+         VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11)",
+    )
+    .bind(job.id)
+    .bind(&case.name)
+    .bind(case.problem.as_str())
+    .bind(JobStatus::Queued)
+    .bind(case_json)
+    .bind(case.warm_start.as_ref().map(|w| w.job_id.as_str()))
+    .bind(at)
+    .bind(job.idempotency_key)
+    .bind(job.owner)
+    .bind(job.study.map(|s| s.0))
+    .bind(job.study.map(|s| i64::from(s.1)))
+    .execute(&mut *c)
+    .await.map(|r| r.rows_affected()))?;
+    team::record_tx(
+        tx,
+        ResourceKind::Job,
+        job.id,
+        at,
+        job.owner,
+        Action::Submit,
+        None,
+    )
+    .await?;
+    insert_transition(tx, job.id, 0, JobStatus::Queued, at).await
+}
 
 /// Store a job's result: the summary in `results`, the compressed JSON in
 /// `result_data` (its own table, so that reading a summary never walks the

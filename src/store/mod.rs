@@ -8,11 +8,13 @@
 //! derived from the stored rows ([`events`]).
 //!
 //! Modules: [`db`] (the pools and the dispatch macros), [`rows`] (rows as
-//! read), [`jobs`] (job reads, recovery, the transition insert), [`claim`]
-//! (claiming jobs, leases and fencing), [`list`]
-//! (the job list's filters, search and sort), [`writer`], [`studies`], [`team`], [`blob`] (result encoding), [`lock`] (one server
-//! per SQLite file), [`time`], [`events`], [`error`].
+//! read), [`jobs`] (job reads, recovery, the job and transition inserts),
+//! [`admission`] (the queue's bounds), [`claim`] (claiming jobs, leases and
+//! fencing), [`list`] (the job list's filters, search and sort), [`writer`],
+//! [`studies`] and [`study_cancel`], [`team`], [`blob`] (result encoding),
+//! [`lock`] (one server per SQLite file), [`time`], [`events`], [`error`].
 
+pub mod admission;
 pub mod blob;
 pub mod claim;
 pub(crate) mod db;
@@ -25,6 +27,7 @@ pub mod lock;
 mod rows;
 pub mod shared_lock;
 pub mod studies;
+mod study_cancel;
 pub mod team;
 pub mod time;
 pub mod url;
@@ -46,6 +49,7 @@ use tokio::task::JoinHandle;
 use crate::case::Case;
 use crate::result::{ProgressEvent, SolvePhase, SolveResult};
 pub use crate::status::JobStatus;
+pub use admission::{Bound, QueueLimits, Refusal};
 pub use blob::EncodedResult;
 pub use claim::{Claimed, Lease, Renewal};
 use db::Pool;
@@ -53,7 +57,9 @@ pub use error::StoreError;
 pub use events::{
     EventKind, StoreEvent, done_event_id, first_iteration_after_event, progress_event_id,
 };
+pub use jobs::NewJob;
 pub use list::{JobSort, ListFilter, SortKey};
+pub use study_cancel::ClosedQueue;
 pub use time::{now_rfc3339, rfc3339_ago};
 pub use url::DatabaseUrl;
 use writer::{WriteHealth, WriteOp, wait_ack, writer_loop};
@@ -294,57 +300,39 @@ impl Store {
 
     // ---------------------------------------------------------------- writes
 
-    /// Store a new `queued` job owned by `local`; returns once it is committed.
+    /// Store a new `queued` job owned by `local`, without queue bounds
+    /// (tests, tools); returns once it is committed.
     pub async fn insert_job(&self, id: &str, case: &Case) -> Result<(), StoreError> {
-        self.insert_job_as(id, case, crate::team::LOCAL_OWNER, None)
-            .await
+        let job = NewJob {
+            id,
+            case,
+            owner: crate::team::LOCAL_OWNER,
+            idempotency_key: None,
+            study: None,
+        };
+        self.insert_queued(&job, &QueueLimits::UNLIMITED).await
     }
 
-    /// Store a new `queued` job that is point `study.1` of study `study.0`,
-    /// owned by `owner` (the study's owner).
-    pub async fn insert_job_in(
+    /// Store a new `queued` job if `limits` admit it
+    /// ([`StoreError::Refused`] if not; [`StoreError::Conflict`] if its
+    /// idempotency key is taken); returns once it is committed.
+    pub async fn insert_queued(
         &self,
-        id: &str,
-        case: &Case,
-        owner: &str,
-        study: Option<(String, u32)>,
-    ) -> Result<(), StoreError> {
-        self.insert_job_full(id, case, owner, None, study).await
-    }
-
-    /// Store a new `queued` job owned by `owner`, under an idempotency key
-    /// if given ([`StoreError::Conflict`] if a job already has it); returns
-    /// once it is committed.
-    pub async fn insert_job_as(
-        &self,
-        id: &str,
-        case: &Case,
-        owner: &str,
-        idempotency_key: Option<&str>,
-    ) -> Result<(), StoreError> {
-        self.insert_job_full(id, case, owner, idempotency_key, None)
-            .await
-    }
-
-    async fn insert_job_full(
-        &self,
-        id: &str,
-        case: &Case,
-        owner: &str,
-        idempotency_key: Option<&str>,
-        study: Option<(String, u32)>,
+        job: &NewJob<'_>,
+        limits: &QueueLimits,
     ) -> Result<(), StoreError> {
         let case_json =
-            serde_json::to_string(case).map_err(|e| StoreError::Encode(e.to_string()))?;
+            serde_json::to_string(job.case).map_err(|e| StoreError::Encode(e.to_string()))?;
         let (ack, done) = oneshot::channel();
         self.send(WriteOp::Insert {
-            id: id.to_string(),
-            case: Box::new(case.clone()),
+            id: job.id.to_string(),
+            case: Box::new(job.case.clone()),
             case_json,
-            idempotency_key: idempotency_key.map(str::to_string),
-            owner: owner.to_string(),
+            idempotency_key: job.idempotency_key.map(str::to_string),
+            owner: job.owner.to_string(),
             at: now_rfc3339(),
-            study,
+            study: job.study.map(|(s, i)| (s.to_string(), i)),
+            limits: *limits,
             ack: Some(ack),
         })
         .await?;

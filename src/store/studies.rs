@@ -1,12 +1,17 @@
 //! Studies in the database (migration 0004): the study, its points, its
-//! SSE events. Child jobs go through the ordinary job writer
-//! ([`Store::insert_job_in`]); the study's own rows are written here, in
-//! short transactions, by the studies coordinator (one task) and the
+//! SSE events. The jobs a study queues at submission are inserted with it
+//! ([`Store::insert_study`]); later ones go through the ordinary job writer
+//! ([`Store::insert_queued`]); both are admitted like any job
+//! ([`super::admission`]). The study's own rows are written here, in short
+//! transactions, by the studies coordinator (one task) and the
 //! submit/cancel handlers (under the coordinator's lock).
 
 use sqlx::AssertSqlSafe;
 
+use super::admission::{Admitter, QueueLimits};
 use super::db::{Dialect, Tx, on_pool, on_tx};
+use super::jobs::{NewJob, insert_queued_tx};
+use super::writer::status_event;
 use super::{Store, StoreError, now_rfc3339};
 use crate::status::JobStatus;
 use crate::study::{DesignRow, PointRow, Start, StudySpec};
@@ -313,18 +318,36 @@ async fn append_event_tx(
 }
 
 impl Store {
-    /// Store a new study and its first points (one transaction).
+    /// Store a new study, its first points and the jobs of those it queues
+    /// at once (`jobs`, the study's owner's), in one transaction, if
+    /// `limits` admit those jobs ([`StoreError::Refused`] and nothing
+    /// stored if not). Publishes the jobs' `queued` transitions.
     pub async fn insert_study(
         &self,
         id: &str,
         spec: &StudySpec,
         owner: &str,
         points: &[NewPoint],
+        jobs: &[NewJob<'_>],
+        limits: &QueueLimits,
     ) -> Result<(), StoreError> {
         let spec_json =
             serde_json::to_string(spec).map_err(|e| StoreError::Decode(e.to_string()))?;
+        let case_jsons = jobs
+            .iter()
+            .map(|j| serde_json::to_string(j.case).map_err(|e| StoreError::Encode(e.to_string())))
+            .collect::<Result<Vec<_>, _>>()?;
         let at = now_rfc3339();
         let mut tx = self.pool.begin_write().await?;
+        let mut admitter = Admitter::default();
+        if let Err(refusal) = admitter
+            .admit(&mut tx, owner, jobs.len() as u64, limits)
+            .await?
+        {
+            // Nothing written yet: the transaction just ends.
+            tx.commit().await?;
+            return Err(StoreError::Refused(refusal));
+        }
         on_tx!(&mut tx, c => sqlx::query(
             "INSERT INTO studies (id, name, owner, kind, status, spec_json, created_at)
              VALUES ($1, $2, $3, $4, $5, $6, $7)",
@@ -351,6 +374,11 @@ impl Store {
         for p in points {
             insert_point_tx(&mut tx, id, p).await?;
         }
+        let mut queued = Vec::with_capacity(jobs.len());
+        for (job, case_json) in jobs.iter().zip(&case_jsons) {
+            let event_id = insert_queued_tx(&mut tx, job, case_json, &at).await?;
+            queued.push(status_event(job.id, event_id, JobStatus::Queued));
+        }
         append_event_tx(
             &mut tx,
             id,
@@ -359,6 +387,9 @@ impl Store {
         )
         .await?;
         tx.commit().await?;
+        for ev in queued {
+            let _ = self.events.send(ev);
+        }
         Ok(())
     }
 
@@ -683,11 +714,23 @@ mod tests {
             warm_start_job_id: None,
             start: None,
         };
-        rt.block_on(store.insert_study("s1", &spec, "ann", &[point]))
-            .unwrap();
         let case = Case::from_json(base).unwrap();
-        rt.block_on(store.insert_job_in("j0", &case, "ann", Some(("s1".into(), 0))))
-            .unwrap();
+        let job = NewJob {
+            id: "j0",
+            case: &case,
+            owner: "ann",
+            idempotency_key: None,
+            study: Some(("s1", 0)),
+        };
+        rt.block_on(store.insert_study(
+            "s1",
+            &spec,
+            "ann",
+            &[point],
+            &[job],
+            &QueueLimits::UNLIMITED,
+        ))
+        .unwrap();
         rt.block_on(store.claim("test-node", Duration::from_secs(30)))
             .unwrap()
             .unwrap();

@@ -11,19 +11,19 @@ use std::time::{Duration, Instant};
 
 use tokio::sync::{broadcast, mpsc, oneshot};
 
+use super::admission::{Admitter, QueueLimits};
 use super::claim::{Lease, fence_holds};
 use super::db::{Pool, Tx, on_tx};
 use super::error::{WriteFailure, storage_cause};
 use super::events::{EventKind, StoreEvent, done_event_id, progress_event_id};
 use super::jobs::{
-    EVENTS_CHANNEL, insert_iteration_tx, insert_result_tx, insert_transition, lock_job_tx,
-    next_iteration_tx, notify_tx, update_progress_tx,
+    EVENTS_CHANNEL, NewJob, insert_iteration_tx, insert_queued_tx, insert_result_tx,
+    insert_transition, lock_job_tx, next_iteration_tx, notify_tx, update_progress_tx,
 };
-use super::{EncodedResult, StoreError, team};
+use super::{EncodedResult, StoreError};
 use crate::case::Case;
 use crate::result::ProgressEvent;
 use crate::status::JobStatus;
-use crate::team::{Action, ResourceKind};
 
 pub(crate) type Ack = oneshot::Sender<Result<(), WriteFailure>>;
 
@@ -37,6 +37,9 @@ pub(crate) enum WriteOp {
         at: String,
         /// `(study id, point index)` of a study's child job.
         study: Option<(String, u32)>,
+        /// Admitted only within these (else the ack says
+        /// [`WriteFailure::Refused`]).
+        limits: QueueLimits,
         ack: Option<Ack>,
     },
     Iteration {
@@ -67,6 +70,10 @@ pub(crate) enum WriteOp {
 impl WriteOp {
     fn is_iteration(&self) -> bool {
         matches!(self, WriteOp::Iteration { .. })
+    }
+
+    fn is_insert(&self) -> bool {
+        matches!(self, WriteOp::Insert { .. })
     }
 
     fn take_ack(&mut self) -> Option<Ack> {
@@ -220,21 +227,22 @@ async fn apply_batch(
 struct Applied {
     /// Events to publish, in order.
     published: Vec<StoreEvent>,
-    /// Positions (in the batch) of the fenced operations that were refused.
-    refused: Vec<usize>,
+    /// Positions (in the batch) of the operations that were refused (a
+    /// fence that did not hold, an insert not admitted), and why.
+    refused: Vec<(usize, WriteFailure)>,
 }
 
 fn publish(events: &broadcast::Sender<StoreEvent>, applied: Applied, acks: Vec<Option<Ack>>) {
     for ev in applied.published {
         let _ = events.send(ev);
     }
+    let mut refused = applied.refused.into_iter().peekable();
     for (k, ack) in acks.into_iter().enumerate() {
+        let outcome = match refused.next_if(|(at, _)| *at == k) {
+            Some((_, why)) => Err(why),
+            None => Ok(()),
+        };
         if let Some(ack) = ack {
-            let outcome = if applied.refused.contains(&k) {
-                Err(WriteFailure::LeaseLost)
-            } else {
-                Ok(())
-            };
             let _ = ack.send(outcome);
         }
     }
@@ -295,6 +303,11 @@ async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Applied, sqlx::Error>
     let mut tx = pool.begin_write().await?;
     let mut last_progress: HashMap<&str, &ProgressEvent> = HashMap::new();
     let mut holds: HashMap<&str, bool> = HashMap::new();
+    let mut admitter = Admitter::default();
+    if ops.iter().any(WriteOp::is_insert) {
+        // Before any row lock of this transaction (see `admission`).
+        admitter.lock(&mut tx).await?;
+    }
     for (k, op) in ops.iter().enumerate() {
         match op {
             WriteOp::Insert {
@@ -305,37 +318,21 @@ async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Applied, sqlx::Error>
                 owner,
                 at,
                 study,
+                limits,
                 ..
             } => {
-                on_tx!(&mut tx, c => sqlx::query(
-                    "INSERT INTO jobs (id, name, problem, status, case_json, warm_start_job_id, created_at,
-                       idempotency_key, owner, study_id, study_index)
-                     VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11)",
-                )
-                .bind(id)
-                .bind(&case.name)
-                .bind(case.problem.as_str())
-                .bind(JobStatus::Queued)
-                .bind(case_json)
-                .bind(case.warm_start.as_ref().map(|w| w.job_id.clone()))
-                .bind(at)
-                .bind(idempotency_key)
-                .bind(owner)
-                .bind(study.as_ref().map(|s| s.0.clone()))
-                .bind(study.as_ref().map(|s| i64::from(s.1)))
-                .execute(&mut *c)
-                .await.map(|r| r.rows_affected()))?;
-                team::record_tx(
-                    &mut tx,
-                    ResourceKind::Job,
+                if let Err(refusal) = admitter.admit(&mut tx, owner, 1, limits).await? {
+                    refused.push((k, WriteFailure::Refused(refusal)));
+                    continue;
+                }
+                let job = NewJob {
                     id,
-                    at,
+                    case,
                     owner,
-                    Action::Submit,
-                    None,
-                )
-                .await?;
-                let event_id = insert_transition(&mut tx, id, 0, JobStatus::Queued, at).await?;
+                    idempotency_key: idempotency_key.as_deref(),
+                    study: study.as_ref().map(|(s, i)| (s.as_str(), *i)),
+                };
+                let event_id = insert_queued_tx(&mut tx, &job, case_json, at).await?;
                 published.push(status_event(id, event_id, JobStatus::Queued));
             }
             WriteOp::Iteration {
@@ -366,7 +363,7 @@ async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Applied, sqlx::Error>
                 if lease.is_some() {
                     // The fence check locks the row (and a cached one did).
                     if !fenced_ok(&mut tx, &mut holds, job_id, lease.as_deref()).await? {
-                        refused.push(k);
+                        refused.push((k, WriteFailure::LeaseLost));
                         continue;
                     }
                 } else {

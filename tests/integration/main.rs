@@ -12,6 +12,7 @@ mod drag_fit_joins;
 mod gradients;
 mod powered_gradients;
 mod powered_solver;
+mod service_admission;
 mod service_api;
 mod service_fuzz;
 mod service_hardening;
