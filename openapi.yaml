@@ -638,6 +638,14 @@ paths:
         non-numeric value, an empty `values`, more than 1000 points, or a point
         whose case fails validation is refused with 422 naming the field
         (`sweep.parameters[0].path`, `sweep.parameters[1].values[3]`, ...).
+
+        Admitted whole or not at all (docs/studies.md, "Admission"): the
+        points it queues at once (every point of a parallel grid; one for a
+        chained grid or a threshold search) count against `--max-queued-jobs`
+        and the owner's `--max-queued-per-owner` like jobs. If they do not
+        fit now: 429 with `Retry-After`, nothing stored. More points at once
+        than a bound itself: 422 on field `sweep`. Later points of a chained
+        grid or a threshold search wait for room when they come due.
       requestBody:
         required: true
         content:
@@ -680,6 +688,10 @@ paths:
           $ref: '#/components/responses/PayloadTooLarge'
         '422':
           $ref: '#/components/responses/InvalidStudy'
+        '429':
+          $ref: '#/components/responses/QueueFull'
+        '503':
+          $ref: '#/components/responses/StorageUnavailable'
     get:
       operationId: listStudies
       summary: List studies, newest first.
@@ -1063,7 +1075,11 @@ components:
           schema:
             $ref: '#/components/schemas/Error'
     QueueFull:
-      description: The queue holds `--max-queued-jobs` jobs; retry after `Retry-After` seconds.
+      description: |
+        No room for the work now: the queue holds `--max-queued-jobs` jobs
+        (`queue_full`), or the owner `--max-queued-per-owner`
+        (`owner_queue_full`), counting study points; nothing was stored.
+        Retry after `Retry-After` seconds.
       headers:
         Retry-After:
           description: Seconds to wait before retrying.
@@ -1073,7 +1089,27 @@ components:
       content:
         application/json:
           schema:
-            $ref: '#/components/schemas/Error'
+            type: object
+            required: [error, message, retry_after_s, queued, max, asked]
+            properties:
+              error:
+                enum: [queue_full, owner_queue_full]
+              message: {type: string}
+              retry_after_s:
+                type: integer
+                minimum: 1
+              queued:
+                type: integer
+                description: Jobs queued under the bound that refused (all, or the owner's).
+              max:
+                type: integer
+                description: That bound.
+              asked:
+                type: integer
+                description: Jobs the refused work would have queued (1 for a job; a study's points).
+              owner:
+                type: string
+                description: With `owner_queue_full`, the owner whose share is full.
     StorageUnavailable:
       description: The storage fails (disk full, read-only); `cause` says how. Nothing was changed; retry after `Retry-After` seconds.
       headers:
@@ -1099,7 +1135,7 @@ components:
       properties:
         error:
           type: string
-          description: 'Machine-readable code: not_found, invalid_query, invalid_header, invalid_host, unsupported_media_type, payload_too_large, queue_full, internal, ...'
+          description: 'Machine-readable code: not_found, invalid_query, invalid_header, invalid_host, unsupported_media_type, payload_too_large, queue_full, owner_queue_full, internal, ...'
         message:
           type: string
         field:
