@@ -235,21 +235,17 @@ async fn a_killed_nodes_jobs_finish_on_the_other_after_its_lease_expires() {
     for k in 0..12 {
         ids.push(submit_id(&c, &a, &long_case(&format!("j{k}"), 30)).await);
     }
-    // Node A runs two jobs, one of them with stored iterations; node B
-    // joins. (Only the main solve reports iterations, after its quiet
-    // pre-solves: waiting for both to report at once waited for two short
-    // windows to overlap, and missed them under load.)
-    poll(T, "node A to run two jobs, one with iterations", || async {
-        let running = db
-            .scalar("SELECT COUNT(*) FROM jobs WHERE status = 'running' AND lease_owner = 'node-a'")
-            .await;
-        let reporting = db
+    // Node A is mid-solve on two jobs; node B joins. (Only the main solve
+    // reports iterations, after its quiet pre-solves: 30 iterations make
+    // the two reporting windows overlap long enough to be seen under load.)
+    poll(T, "node A to solve two jobs", || async {
+        let n = db
             .scalar(
                 "SELECT COUNT(*) FROM jobs WHERE status = 'running' AND lease_owner = 'node-a'
                    AND progress_iteration >= 1",
             )
             .await;
-        (running == 2 && reporting >= 1).then_some(())
+        (n == 2).then_some(())
     })
     .await;
     let b = node(&db, "node-b", 2);
