@@ -1741,7 +1741,7 @@ components:
         propellant_mass_kg: {type: [number, 'null']}
     ResultSummary:
       type: object
-      description: The result without `trajectory`. Non-finite numbers are null.
+      description: The result without its series (`trajectory`, `control_grid`). Non-finite numbers are null.
       required: [status, stop_reason, iterations, design, mass_kg, cost, penalty, gamma, constraint_violation, max_q_pa, flight_time_s, solver]
       properties:
         status:

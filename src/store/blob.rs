@@ -1,5 +1,6 @@
 //! How a result is stored: its JSON compressed (raw DEFLATE), and beside it
-//! the summary (the result without its trajectory) as plain JSON, so that
+//! the summary (the result without its series: the trajectory and the
+//! control grid) as plain JSON, so that
 //! reads of a job never touch the large part.
 
 use std::io::{Read, Write};
@@ -49,8 +50,11 @@ pub fn encode(r: &SolveResult) -> Result<EncodedResult, StoreError> {
         .finish()
         .map_err(|e| StoreError::Encode(e.to_string()))?;
     let mut summary = serde_json::to_value(r).map_err(|e| StoreError::Encode(e.to_string()))?;
+    // The summary is read on every job page and list: the series (the
+    // trajectory, the control grid) stay in the blob.
     if let Some(o) = summary.as_object_mut() {
         o.remove("trajectory");
+        o.remove("control_grid");
     }
     Ok(EncodedResult {
         data,

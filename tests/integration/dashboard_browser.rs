@@ -926,6 +926,8 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     let mut oom: Value = example_case("glide_baseline");
     oom["name"] = json!("into the ground (out of model)");
     oom["control"] = json!({"alpha_deg": [[0.0, -20.0]]});
+    // Held: at other cone angles the guess retry finds one this control flies.
+    oom["design"]["fixed"] = json!(["cone_half_angle_deg"]);
     let job_oom = submit(&http, base, &oom).await;
     let st = wait_terminal(&http, base, &job_oom).await;
     assert_eq!(st, "out_of_model");

@@ -211,6 +211,8 @@ async fn figures_of_finished_jobs_single_and_compared() {
         .to_string();
     let mut oom = common::case("into the ground", 50);
     oom["control"] = json!({"alpha_deg": [[0.0, -20.0]]});
+    // Held: at other cone angles the guess retry finds one this control flies.
+    oom["design"]["fixed"] = json!(["cone_half_angle_deg"]);
     let id_d = submit(&c, &s, &oom).await["id"]
         .as_str()
         .unwrap()

@@ -397,11 +397,14 @@ fn hostile_cases_end_in_a_status_not_a_panic() {
 
 #[test]
 fn results_round_trip_through_json() {
+    // An out-of-model result (NaN fields) among them: the cone held, so
+    // that no other cone is tried.
     let mut c = case("glide_baseline");
     c.control = Some(edlopt::case::ControlSpec {
         alpha_deg: vec![[0.0, -20.0]],
         ..Default::default()
     });
+    c.design.fixed = vec!["cone_half_angle_deg".into()];
     for r in [run(&case("glide_head_least_100")), run(&c)] {
         let back: SolveResult = serde_json::from_str(&serde_json::to_string(&r).unwrap()).unwrap();
         assert_eq!(back.status, r.status);
