@@ -60,7 +60,8 @@ async fn submit_follow_sse_to_done_then_result_and_iterations(backend: Backend) 
     assert!(is_terminal(&final_status));
     assert_ne!(final_status, "failed", "log:\n{}", s.log_text());
 
-    // Result: the full docs/cases.md result; the done summary is it without trajectory.
+    // Result: the full docs/cases.md result; the done summary is it without
+    // its series (trajectory, control grid).
     let (st, result) = get_json(&c, &s.url(&format!("/v1/jobs/{id}/result"))).await;
     assert_eq!(st, 200);
     assert_eq!(result["status"], final_status.as_str());
@@ -68,6 +69,7 @@ async fn submit_follow_sse_to_done_then_result_and_iterations(backend: Backend) 
     assert!(n_grid > 1);
     let mut summary = result.clone();
     summary.as_object_mut().unwrap().remove("trajectory");
+    summary.as_object_mut().unwrap().remove("control_grid");
     assert_eq!(done_data["result_summary"], summary);
     let j = job(&c, &s, &id).await;
     assert_eq!(j["result_summary"], summary);
