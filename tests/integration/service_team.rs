@@ -15,16 +15,6 @@ fn start_auth(db: impl Into<Db>, workers: usize) -> Server {
     Server::start_with(db, workers, &["--auth", "on"])
 }
 
-async fn status_of(r: reqwest::RequestBuilder) -> (u16, Value) {
-    let r = r.send().await.unwrap();
-    let st = r.status().as_u16();
-    let text = r.text().await.unwrap();
-    (
-        st,
-        serde_json::from_str(&text).unwrap_or(Value::String(text)),
-    )
-}
-
 async fn submit_as(c: &reqwest::Client, s: &Server, case: &Value) -> Value {
     let (st, v) = status_of(c.post(s.url("/v1/jobs")).json(case)).await;
     assert_eq!(st, 201, "{v}");

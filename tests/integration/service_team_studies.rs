@@ -11,16 +11,6 @@ use serde_json::{Value, json};
 
 const T: Duration = Duration::from_secs(180);
 
-async fn status_of(r: reqwest::RequestBuilder) -> (u16, Value) {
-    let r = r.send().await.unwrap();
-    let st = r.status().as_u16();
-    let text = r.text().await.unwrap();
-    (
-        st,
-        serde_json::from_str(&text).unwrap_or(Value::String(text)),
-    )
-}
-
 async fn get_as(c: &reqwest::Client, s: &Server, path: &str) -> Value {
     let (st, v) = status_of(c.get(s.url(path))).await;
     assert_eq!(st, 200, "{path}: {v}");

@@ -413,3 +413,14 @@ pub fn client_as(token: &str) -> reqwest::Client {
         .build()
         .expect("client")
 }
+
+/// A request's status and its body as JSON (a string when it is not JSON).
+pub async fn status_of(r: reqwest::RequestBuilder) -> (u16, Value) {
+    let r = r.send().await.unwrap();
+    let st = r.status().as_u16();
+    let text = r.text().await.unwrap();
+    (
+        st,
+        serde_json::from_str(&text).unwrap_or(Value::String(text)),
+    )
+}
