@@ -12,7 +12,7 @@ use super::threshold::{Attempt, Start, ThresholdOutcome, ThresholdSearch};
 use super::{PointRow, StudySpec, Sweep, counts, kept_attempt, needs_retry, point_case, succeeded};
 use crate::case::Case;
 use crate::optimizer::StartPoint;
-use crate::result::SolveResult;
+use crate::result::{SolveResult, SolveStatus};
 use crate::store::studies::StudyStatus;
 
 /// The report of a study run in-process (the service's study detail without ids).
@@ -144,29 +144,56 @@ fn run_chain(
     solver: &dyn Solver,
     on_point: &(dyn Fn(&PointRow, Option<&SolveResult>) + Sync),
 ) -> Vec<PointRow> {
+    // The last success (converged or stalled) and the last converged point.
     let mut prev: Option<SolveResult> = None;
+    let mut converged: Option<SolveResult> = None;
     let mut rows = Vec::new();
     for p in spec.grid_points() {
         let (row, result) = match point_case(spec, &p.values) {
             Ok(c) => {
                 let index = p.index as u32;
-                let (mut r, wall) = timed(solver, &c, prev.as_ref());
-                let mut row = PointRow::from_result(index, &p.values, &r, wall, None);
+                let attempt = |start: Option<&SolveResult>| {
+                    let (r, wall) = timed(solver, &c, start);
+                    let row = PointRow::from_result(index, &p.values, &r, wall, None);
+                    (r, row)
+                };
+                let (mut r, mut row) = attempt(prev.as_ref());
+                let mut wall_s = row.wall_s.unwrap_or(0.0);
                 if prev.is_some() && needs_retry(row.status) {
-                    let (r2, wall2) = timed(solver, &c, None);
-                    let retry = PointRow::from_result(index, &p.values, &r2, wall2, None);
-                    let kept =
-                        kept_attempt((row.status, row.mass_kg), (retry.status, retry.mass_kg));
-                    if kept == Start::Guess {
-                        (r, row) = (r2, retry);
+                    let mut kept = Start::Warm;
+                    // From the guess, then (if the predecessor had not
+                    // converged) from the nearest converged point.
+                    let neighbour = converged.as_ref().filter(|_| {
+                        prev.as_ref()
+                            .is_some_and(|p| p.status != SolveStatus::Converged)
+                    });
+                    for (start, from) in [(Start::Guess, None), (Start::Warm, neighbour)] {
+                        if (start == Start::Warm && from.is_none()) || !needs_retry(row.status) {
+                            continue;
+                        }
+                        let (r2, retry) = attempt(from);
+                        wall_s += retry.wall_s.unwrap_or(0.0);
+                        let better =
+                            kept_attempt((row.status, row.mass_kg), (retry.status, retry.mass_kg));
+                        if better == Start::Guess {
+                            (r, row, kept) = (r2, retry, start);
+                        }
                     }
                     row.start = Some(kept);
                 }
+                // The point's cost is every attempt's.
+                row.wall_s = Some(wall_s);
                 (row, Some(r))
             }
             Err(e) => (failed_row(p.index, &p.values, &e.to_string()), None),
         };
         on_point(&row, result.as_ref());
+        if let Some(r) = result
+            .as_ref()
+            .filter(|r| r.status == SolveStatus::Converged)
+        {
+            converged = Some(r.clone());
+        }
         prev = result.filter(|r| succeeded(r.status));
         rows.push(row);
     }
@@ -310,6 +337,54 @@ mod tests {
         assert_eq!(p.status, JobStatus::Converged);
         assert_eq!(p.start, Some(Start::Guess));
         assert!((p.mass_kg.unwrap() - 1020.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_chained_point_stalled_warm_and_from_the_guess_is_retried_from_the_nearest_converged() {
+        let base: SolveResult = {
+            let c = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+            crate::optimizer::first_guess(&c).expect("first guess flies")
+        };
+        let starts = Mutex::new(Vec::new());
+        // Each answer's cone angle names its point (10 deg + 100 x scale):
+        // every start stalls but 0.3 from the converged 0.0.
+        let solver = |c: &Case, start: Option<&StartPoint>| {
+            let from =
+                start.map(|s| ((s.cone_half_angle_deg - 10.0) / 100.0 * 10.0).round() / 10.0);
+            starts.lock().unwrap().push((c.wind.scale, from));
+            let mut r = base.clone();
+            r.design.cone_half_angle_deg = 10.0 + 100.0 * c.wind.scale;
+            r.mass_kg.total = 1000.0 + c.wind.scale * 100.0;
+            r.status = match (c.wind.scale, from) {
+                (s, _) if s == 0.0 => SolveStatus::Converged,
+                (s, Some(f)) if s == 0.3 && f == 0.0 => SolveStatus::Converged,
+                _ => SolveStatus::Stalled,
+            };
+            r
+        };
+        let s = spec(
+            json!({"kind": "grid", "warm_start": "chain", "parameters": [
+            {"path": "wind.scale", "values": [0.0, 0.2, 0.3]}]}),
+        );
+        let rep = run(&s, 1, &solver, &|_, _| {});
+        assert_eq!(
+            *starts.lock().unwrap(),
+            [
+                (0.0, None),
+                // 0.2 stalls warm (from the converged 0.0) and from the guess.
+                (0.2, Some(0.0)),
+                (0.2, None),
+                // 0.3: warm from the stalled 0.2, the guess, then the nearest
+                // converged point, 0.0, from which it converges.
+                (0.3, Some(0.2)),
+                (0.3, None),
+                (0.3, Some(0.0)),
+            ]
+        );
+        let p = &rep.points[2];
+        assert_eq!(p.status, JobStatus::Converged);
+        assert_eq!(p.start, Some(Start::Warm));
+        assert_eq!(rep.points[1].status, JobStatus::Stalled);
     }
 
     #[test]

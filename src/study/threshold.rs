@@ -9,6 +9,12 @@
 //! from the last success, try that value once more from the built-in guess;
 //! if that fails too, the search ends. It also ends at `max`.
 //!
+//! A success short of converged (`stalled`: the entry constraints met, the
+//! optimum not proven) is retried at the same value before the search goes
+//! on: from the nearest converged attempt, when that is not where it
+//! started, then from the built-in guess. The first retry that converges
+//! becomes the success the search continues from.
+//!
 //! [`ThresholdSearch`] is a pure state machine: [`ThresholdSearch::next`]
 //! says what to run, [`ThresholdSearch::record`] takes its outcome. Replaying
 //! stored outcomes into a fresh search restores it exactly (how the service
@@ -109,6 +115,12 @@ pub struct ThresholdSearch {
     history: Vec<(Attempt, bool, JobStatus)>,
     /// The status of the warm attempt a guess retry follows.
     warm_failure: Option<JobStatus>,
+    /// `(value, index)` of the last converged attempt.
+    converged: Option<(f64, usize)>,
+    /// Retries still to run of a stalled success, in order.
+    retries: Vec<Attempt>,
+    /// The stalled value reached `max`: finish once its retries are done.
+    max_after_retries: bool,
     done: Option<ThresholdOutcome>,
 }
 
@@ -126,6 +138,9 @@ impl ThresholdSearch {
             step,
             history: Vec::new(),
             warm_failure: None,
+            converged: None,
+            retries: Vec::new(),
+            max_after_retries: false,
             done: None,
         }
     }
@@ -148,6 +163,9 @@ impl ThresholdSearch {
     pub fn next(&self) -> Next {
         if let Some(d) = &self.done {
             return Next::Done(d.clone());
+        }
+        if let Some(a) = self.retries.first() {
+            return Next::Run(*a);
         }
         let Some((last, idx)) = self.last else {
             return Next::Run(Attempt {
@@ -208,14 +226,34 @@ impl ThresholdSearch {
         let index = self.history.len();
         self.history.push((attempt, success, status));
         let min_step = self.spec.min_step;
-        if success {
+        let converged = status == JobStatus::Converged;
+        if converged {
+            self.converged = Some((attempt.value, index));
+        }
+        if !self.retries.is_empty() {
+            self.retries.remove(0);
+            if converged {
+                self.last = Some((attempt.value, index));
+                self.retries.clear();
+            }
+            if self.retries.is_empty() && self.max_after_retries {
+                self.finish(None, true);
+            }
+        } else if success {
             self.last = Some((attempt.value, index));
             if attempt.start == Start::Warm || attempt.value != self.spec.start {
                 self.step = snap((2.0 * self.step).min(self.spec.step));
             }
             self.warm_failure = None;
+            if !converged {
+                self.retries = self.retries_of(attempt);
+            }
             if attempt.value >= self.spec.max {
-                self.finish(None, true);
+                if self.retries.is_empty() {
+                    self.finish(None, true);
+                } else {
+                    self.max_after_retries = true;
+                }
             }
         } else if self.last.is_none() {
             // The start itself failed.
@@ -248,6 +286,26 @@ impl ThresholdSearch {
         if self.done.is_none() && self.history.len() >= MAX_ATTEMPTS {
             self.finish(None, false);
         }
+    }
+
+    /// The retries of a stalled success: from the nearest converged
+    /// attempt (if it did not start there), then from the guess (if it did
+    /// not start from it).
+    fn retries_of(&self, stalled: Attempt) -> Vec<Attempt> {
+        let neighbour = self
+            .converged
+            .filter(|&(_, i)| stalled.start == Start::Guess || stalled.from != Some(i))
+            .map(|(_, i)| Attempt {
+                value: stalled.value,
+                start: Start::Warm,
+                from: Some(i),
+            });
+        let guess = (stalled.start == Start::Warm).then_some(Attempt {
+            value: stalled.value,
+            start: Start::Guess,
+            from: None,
+        });
+        neighbour.into_iter().chain(guess).collect()
     }
 
     /// Run the whole search with `solve(attempt) -> (success, status)`.
@@ -406,6 +464,78 @@ mod tests {
         } else {
             JobStatus::Infeasible
         }
+    }
+
+    /// The attempts of a search whose `status(attempt, index)` is given.
+    fn attempts(
+        s: ThresholdSpec,
+        status: impl Fn(&Attempt) -> JobStatus,
+    ) -> (ThresholdOutcome, Vec<Attempt>) {
+        let mut seen = Vec::new();
+        let o = ThresholdSearch::new(s).run(|a| {
+            seen.push(*a);
+            let st = status(a);
+            (st.is_success(), st)
+        });
+        (o, seen)
+    }
+
+    #[test]
+    fn a_stalled_success_is_retried_from_the_guess_and_the_search_goes_on_from_it() {
+        // 0.2 stalls warm and converges from the guess; everything else converges.
+        let (o, seen) = attempts(spec(0.1, 0.1, 0.3), |a| {
+            if a.value == 0.2 && a.start == Start::Warm {
+                JobStatus::Stalled
+            } else {
+                JobStatus::Converged
+            }
+        });
+        let trail: Vec<(f64, Start, Option<usize>)> =
+            seen.iter().map(|a| (a.value, a.start, a.from)).collect();
+        // The stalled 0.2 started from the converged 0.1, so there is no other
+        // converged neighbour: one retry, from the guess (attempt 3), which
+        // the next step starts from.
+        assert_eq!(
+            trail,
+            [
+                (0.0, Start::Guess, None),
+                (0.1, Start::Warm, Some(0)),
+                (0.2, Start::Warm, Some(1)),
+                (0.2, Start::Guess, None),
+                (0.3, Start::Warm, Some(3)),
+            ]
+        );
+        assert!(o.reached_max);
+    }
+
+    #[test]
+    fn a_stalled_success_from_a_stalled_one_is_retried_from_the_nearest_converged() {
+        // Warm starts stall beyond 0.1 unless they start from attempt 1 (0.1,
+        // converged) at 0.3; the guess always stalls there.
+        let (o, seen) = attempts(spec(0.1, 0.1, 0.3), |a| match (a.value, a.from) {
+            (v, _) if v <= 0.1 => JobStatus::Converged,
+            (v, Some(1)) if v > 0.25 => JobStatus::Converged,
+            _ => JobStatus::Stalled,
+        });
+        let trail: Vec<(f64, Start, Option<usize>)> =
+            seen.iter().map(|a| (a.value, a.start, a.from)).collect();
+        assert_eq!(
+            trail,
+            [
+                (0.0, Start::Guess, None),
+                (0.1, Start::Warm, Some(0)),
+                (0.2, Start::Warm, Some(1)),
+                // Started from the converged 0.1: the guess only.
+                (0.2, Start::Guess, None),
+                // Both stalled: the search goes on from the first, stalled 0.2.
+                (0.3, Start::Warm, Some(2)),
+                // From the nearest converged (0.1) it converges: no guess retry,
+                // and the search, at max, ends.
+                (0.3, Start::Warm, Some(1)),
+            ]
+        );
+        assert!(o.reached_max && o.finished);
+        assert_eq!(o.largest_succeeded_index, Some(5));
     }
 
     #[test]

@@ -31,7 +31,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_CASES = [
     "glide_qmax500_a60", "glide_qmax450_a60", "glide_qmax400_a60", "glide_qmax350_a60", "glide_qmax300_a60",
     "glide_baseline_a45", "coupled_baseline", "coupled_qmax1000", "coupled_qmax800", "coupled_qmax600",
-    "coupled_qmax400", "coupled_baseline_a45", "coupled_powered",
+    "coupled_qmax400", "coupled_baseline_a45", "coupled_powered", "coupled_powered_tail_most_50",
 ]
 DEFAULT_STEP = {"glide": 0.1, "glide_parachute": 0.025, "glide_parachute_powered": 0.025}
 
@@ -47,7 +47,8 @@ def run_edlopt(binary: str, case: str, timeout: float) -> dict:
         return {"wall_s": wall, "error": (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1]}
     r = json.loads(p.stdout)
     return {"wall_s": wall, "status": r.get("status"), "stop_reason": r.get("stop_reason"),
-            "iterations": r.get("iterations"), "mass_kg": r["mass_kg"]["total"], "penalty_kg": r.get("penalty"),
+            "iterations": r.get("iterations"),
+            "presolve_iterations": r.get("presolve_iterations"), "gamma": r.get("gamma"), "mass_kg": r["mass_kg"]["total"], "penalty_kg": r.get("penalty"),
             "max_q_pa": r.get("max_q_pa"), "design": r.get("design"),
             "constraint_violation": r.get("constraint_violation")}
 
@@ -107,7 +108,7 @@ def fmt(v, spec=".3f", none="—"):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("cases", nargs="*", help="case JSON files (default: the 13 in tools/ipopt/cases/)")
+    p.add_argument("cases", nargs="*", help="case JSON files (default: the 14 of DEFAULT_CASES)")
     p.add_argument("--edlopt", default=os.environ.get("EDLOPT", os.path.join(HERE, "..", "..", "target",
                                                                              "debug", "edlopt")))
     p.add_argument("--python", default=sys.executable, help="the Python that runs edl_nlp.py")
@@ -177,21 +178,24 @@ def main(argv=None):
 def print_table(rows):
     print()
     print("| case | edlopt status | iter | mass (kg) | max Q (Pa) | wall (s) | IPOPT status | iter | mass (kg) "
-          "| max Q (Pa) | wall, process (s) | wall, nlpsol (s) | edlopt / IPOPT (process) | edlopt − IPOPT mass (kg) "
-          "| IPOPT re-flight miss x, y (m), vx (m/s) at h, h/2 |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| max Q (Pa) | wall, process (s) | wall, nlpsol (s) | edlopt / IPOPT nlpsol | edlopt / IPOPT process "
+          "| edlopt − IPOPT mass (kg) | IPOPT re-flight miss x, y (m), vx (m/s) at h, h/2 |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         e, q = r["edlopt"], r["ipopt"]
         ratio = e["wall_s"] / q["process_wall_s"] if q.get("process_wall_s") else None
+        solver_ratio = e["wall_s"] / q["nlpsol_wall_s"] if q.get("nlpsol_wall_s") else None
+        pre = e.get("presolve_iterations")
+        iters = f"{e.get('iterations', '—')}" + (f" (+{pre})" if pre else "")
         dm = e["mass_kg"] - q["mass_kg"] if e.get("mass_kg") is not None and q.get("mass_kg") is not None else None
         miss = []
         for c in q.get("reflight", []):
             miss.append("refused" if "error" in c else f"{c['psi_x_m']:+.2f}, {c['psi_y_m']:+.2f}, {c['psi_vx_mps']:+.4f}")
         ipst = q.get("status") or q.get("error")
-        print(f"| {r['case']} | {e.get('status') or e.get('error')} | {e.get('iterations', '—')} | "
+        print(f"| {r['case']} | {e.get('status') or e.get('error')} | {iters} | "
               f"{fmt(e.get('mass_kg'))} | {fmt(e.get('max_q_pa'), '.1f')} | {fmt(e['wall_s'], '.2f')} | "
               f"{ipst} | {q.get('iterations', '—')} | {fmt(q.get('mass_kg'))} | {fmt(q.get('max_q_pa'), '.1f')} | "
-              f"{fmt(q.get('process_wall_s'), '.2f')} | {fmt(q.get('nlpsol_wall_s'), '.2f')} | {fmt(ratio, '.2f')} | "
+              f"{fmt(q.get('process_wall_s'), '.2f')} | {fmt(q.get('nlpsol_wall_s'), '.2f')} | {fmt(solver_ratio, '.2f')} | {fmt(ratio, '.2f')} | "
               f"{fmt(dm, '+.3f')} | {' / '.join(miss)} |")
     print()
     print("IPOPT answers (medians of the wall times; re-flight = `edlopt simulate` of the answer, psi at h and h/2):")
