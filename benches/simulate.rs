@@ -1,14 +1,49 @@
 //! One simulation, one forward+backward sweep (pitch law and the optimiser's
-//! alpha grid), and whole solves: glide baseline, glide Qmax 400, coupled baseline.
+//! alpha grid), the backward sweep against its floor (RK4's four right-hand
+//! sides with their partials, per step), and whole solves: glide baseline,
+//! glide Qmax 400, coupled baseline.
 
 use std::hint::black_box;
 use std::sync::atomic::AtomicBool;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use edlopt::adjoint::{Workspace, gradients_into};
+use edlopt::adjoint::{Workspace, gradients_into, set_sweep_threads};
 use edlopt::case::Case;
+use edlopt::dual::{Dual, Scalar};
+use edlopt::dynamics::{Attitude, Environment, Phase, rates};
 use edlopt::optimizer::{Interrupt, NoObserver, first_guess, solve};
-use edlopt::simulator::{AlphaGrid, ControlLaw, Design, PitchHistory, SimConfig, simulate};
+use edlopt::simulator::{
+    AlphaGrid, ControlLaw, Design, PitchHistory, SimConfig, Trajectory, VehicleDesign, simulate,
+};
+
+/// The glide sweep's dual width: state 0..4, the control's two ends, the cone.
+const GLIDE_SLOTS: usize = 7;
+
+/// The floor of a backward sweep's step: the four RK4 right-hand sides in
+/// the sweep's duals, at every step's start state (no RK4 combination, no
+/// recursion), summed so nothing is optimised away.
+fn four_rhs_per_step(cfg: &SimConfig, design: &Design, traj: &Trajectory) -> f64 {
+    let cone = Dual::<GLIDE_SLOTS>::var(design.cone_half_angle_rad, 6);
+    let p = VehicleDesign::of(design);
+    let vehicle = cfg.vehicle(VehicleDesign {
+        cone_half_angle_rad: cone,
+        parachute_diameter_m: Dual::cst(p.parachute_diameter_m),
+        max_thrust_n: Dual::cst(p.max_thrust_n),
+        propellant_mass_kg: Dual::cst(p.propellant_mass_kg),
+    });
+    let env = Environment::new(&vehicle, cone, &cfg.wind, &cfg.bounds);
+    let alpha = traj.control_nodes();
+    let mut acc = 0.0;
+    for (k, x) in traj.x.iter().take(traj.segments.len()).enumerate() {
+        let x = [0, 1, 2, 3].map(|i| Dual::<GLIDE_SLOTS>::var(x[i], i));
+        let a = Dual::var(alpha[k.min(alpha.len() - 1)], 4);
+        for _ in 0..4 {
+            let (dx, dz) = rates(Phase::Glide, black_box(&x), Attitude::AlphaRad(a), &env);
+            acc += dx[2].eps[0] + dz.re();
+        }
+    }
+    acc
+}
 
 fn baseline() -> Case {
     Case::from_json(include_str!("../examples/glide_baseline.json")).expect("shipped case")
@@ -79,6 +114,16 @@ fn benches(c: &mut Criterion) {
             })
         },
     );
+    // Per step, one thread: the backward sweep alone against its floor.
+    let t = simulate(&cfg, &design, ControlLaw::AlphaGrid(&grid)).expect("simulates");
+    set_sweep_threads(1);
+    c.bench_function("backward sweep glide baseline h=0.1, alpha grid, 1 thread", |b| {
+        b.iter(|| gradients_into(black_box(&cfg), &design, &t, &mut ws).cost_design[0])
+    });
+    c.bench_function("floor: 4 dual right-hand sides per step, glide baseline h=0.1", |b| {
+        b.iter(|| four_rhs_per_step(black_box(&cfg), &design, &t))
+    });
+    set_sweep_threads(0);
     let qmax400 =
         Case::from_json(include_str!("../examples/glide_qmax400.json")).expect("shipped case");
     let coupled = Case::from_json(include_str!("../examples/glide_parachute_baseline.json"))
