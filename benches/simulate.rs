@@ -38,7 +38,8 @@ fn four_rhs_per_step(cfg: &SimConfig, design: &Design, traj: &Trajectory) -> f64
         let x = [0, 1, 2, 3].map(|i| Dual::<GLIDE_SLOTS>::var(x[i], i));
         let a = Dual::var(alpha[k.min(alpha.len() - 1)], 4);
         for _ in 0..4 {
-            let (dx, dz) = rates(Phase::Glide, black_box(&x), Attitude::AlphaRad(a), &env);
+            let attitude = Attitude::AlphaRad(black_box(a));
+            let (dx, dz) = rates(Phase::Glide, black_box(&x), attitude, black_box(&env));
             acc += dx[2].eps[0] + dz.re();
         }
     }
@@ -117,12 +118,14 @@ fn benches(c: &mut Criterion) {
     // Per step, one thread: the backward sweep alone against its floor.
     let t = simulate(&cfg, &design, ControlLaw::AlphaGrid(&grid)).expect("simulates");
     set_sweep_threads(1);
-    c.bench_function("backward sweep glide baseline h=0.1, alpha grid, 1 thread", |b| {
-        b.iter(|| gradients_into(black_box(&cfg), &design, &t, &mut ws).cost_design[0])
-    });
-    c.bench_function("floor: 4 dual right-hand sides per step, glide baseline h=0.1", |b| {
-        b.iter(|| four_rhs_per_step(black_box(&cfg), &design, &t))
-    });
+    c.bench_function(
+        "backward sweep glide baseline h=0.1, alpha grid, 1 thread",
+        |b| b.iter(|| gradients_into(black_box(&cfg), &design, &t, &mut ws).cost_design[0]),
+    );
+    c.bench_function(
+        "floor: 4 dual right-hand sides per step, glide baseline h=0.1",
+        |b| b.iter(|| four_rhs_per_step(black_box(&cfg), &design, &t)),
+    );
     set_sweep_threads(0);
     let qmax400 =
         Case::from_json(include_str!("../examples/glide_qmax400.json")).expect("shipped case");
