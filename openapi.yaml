@@ -70,7 +70,9 @@ paths:
             A client-chosen key (1-255 visible ASCII characters), stored with
             the job. A repeated key with the same case answers 200 with the job
             it created (also after a restart); with another case 422
-            `idempotency_key_reused`.
+            `idempotency_key_reused`. A key names its job for the server's
+            `--idempotency-key-lifetime-s` (default one day) from the job's
+            submission; after that it is released and creates a new job.
           schema:
             type: string
             minLength: 1
@@ -2032,12 +2034,17 @@ components:
         largest_succeeded_index: {type: [integer, 'null']}
         largest_succeeded_job_id: {type: [string, 'null']}
         first_failed:
-          type: [object, 'null']
-          properties:
-            value: {type: number}
-            status: {type: string}
+          oneOf:
+            - $ref: '#/components/schemas/ThresholdFailure'
+            - type: 'null'
         finished: {type: boolean}
         reached_max: {type: boolean}
+    ThresholdFailure:
+      type: object
+      description: The smallest value of a threshold search whose point failed.
+      properties:
+        value: {type: number}
+        status: {type: string}
     StudySummary:
       type: object
       required: [id, name, owner, tags, note, annotation_version, kind, status, created_at, finished_at, paths, total_points, counts, threshold, links]

@@ -2,7 +2,8 @@
 //! entry vehicle (hypersonic glide, then parachute descent).
 //!
 //! Numerical core: [`model`], [`dual`], [`dynamics`], [`simulator`], [`trajectory`], [`optimizer`].
-//! Service: `api`, `jobs`, `store`, `bundle` (export and checked import). They meet at [`case::Case`] in,
+//! Service: `web` (shared state and route table), `api`, `dashboard`, `service` (the
+//! application and its commands), `jobs` (with `jobs::bundle`, export and checked import), `store`, `team`. They meet at [`case::Case`] in,
 //! [`result::ProgressEvent`] out, [`result::SolveResult`] at the end.
 
 // Index loops over the 3- and 4-vectors of the numerics read as the equations do.
@@ -15,12 +16,12 @@ pub mod result;
 
 pub mod adjoint;
 pub mod api;
-pub mod bundle;
 pub mod dashboard;
 pub mod drag_fit_joins;
 pub mod dual;
 pub mod dynamics;
 pub mod jobs;
+pub mod service;
 pub mod simulator;
 pub mod status;
 pub mod store;
@@ -28,3 +29,4 @@ pub mod study;
 pub mod team;
 pub mod trajectory;
 pub mod user_text;
+pub mod web;

@@ -34,14 +34,14 @@ enum Format {
 #[derive(Subcommand)]
 enum Command {
     /// Run the HTTP job service.
-    Serve(edlopt::api::ServeArgs),
+    Serve(edlopt::service::ServeArgs),
     /// Run workers only (no HTTP): a compute node on a shared PostgreSQL database.
-    Worker(edlopt::jobs::node::WorkerArgs),
+    Worker(edlopt::service::WorkerArgs),
     /// Manage API tokens (create prints the token once).
     #[command(subcommand)]
-    Token(edlopt::team::cli::TokenCommand),
+    Token(edlopt::service::cli::TokenCommand),
     /// Purge deleted (and, for retention, old finished) jobs.
-    Gc(edlopt::team::cli::GcArgs),
+    Gc(edlopt::service::cli::GcArgs),
     /// Optimise a case; the result JSON goes to stdout (or -o).
     Solve {
         case: PathBuf,
@@ -74,10 +74,10 @@ fn read_case(path: &PathBuf) -> Result<Case> {
 fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
-        Command::Serve(args) => edlopt::api::serve_blocking(args),
-        Command::Worker(args) => edlopt::jobs::node::worker_blocking(args),
-        Command::Token(cmd) => edlopt::team::cli::token(cmd),
-        Command::Gc(args) => edlopt::team::cli::gc(args),
+        Command::Serve(args) => edlopt::service::serve_blocking(args),
+        Command::Worker(args) => edlopt::service::worker_blocking(args),
+        Command::Token(cmd) => edlopt::service::cli::token(cmd),
+        Command::Gc(args) => edlopt::service::cli::gc(args),
         Command::Study(args) => cli::study::run(args),
         Command::Solve {
             case,
@@ -86,7 +86,7 @@ fn main() -> Result<()> {
             warm_start,
         } => {
             // Quiet by default; `RUST_LOG=edlopt::optimizer=debug` logs each step.
-            edlopt::api::init_tracing("warn");
+            edlopt::service::runtime::init_tracing("warn");
             let case = read_case(&case)?;
             let start = match warm_start {
                 Some(p) => {

@@ -1,4 +1,4 @@
-//! A job's status: the vocabulary the store, the workers, the HTTP API, the
+//! A job's and a study's status: the vocabulary the store, the workers, the HTTP API, the
 //! dashboard and studies share. Stored as text (its snake_case name), sent
 //! as the same text in JSON.
 
@@ -102,5 +102,44 @@ mod tests {
             JobStatus::from(SolveStatus::OutOfModel).as_str(),
             SolveStatus::OutOfModel.as_str()
         );
+    }
+}
+
+/// A study's status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
+#[serde(rename_all = "snake_case")]
+#[sqlx(type_name = "TEXT", rename_all = "snake_case")]
+pub enum StudyStatus {
+    /// No point has started yet.
+    Queued,
+    Running,
+    /// Every point ran to a final status (a threshold search: it has ended).
+    Finished,
+    Cancelled,
+}
+
+impl StudyStatus {
+    pub const ALL: [StudyStatus; 4] = [
+        StudyStatus::Queued,
+        StudyStatus::Running,
+        StudyStatus::Finished,
+        StudyStatus::Cancelled,
+    ];
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            StudyStatus::Queued => "queued",
+            StudyStatus::Running => "running",
+            StudyStatus::Finished => "finished",
+            StudyStatus::Cancelled => "cancelled",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<StudyStatus> {
+        Self::ALL.into_iter().find(|x| x.as_str() == s)
+    }
+
+    pub fn is_terminal(self) -> bool {
+        matches!(self, StudyStatus::Finished | StudyStatus::Cancelled)
     }
 }

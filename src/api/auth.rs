@@ -1,7 +1,7 @@
-//! Identity of requests (issue 13): the authentication middleware, the
-//! [`Identity`] extractor, the team errors and the dashboard's sign-in.
+//! Identity of requests: the authentication middleware and the dashboard's
+//! sign-in (the [`Identity`] extractor is `api::extract`'s).
 //!
-//! A request to an `Identity` route (`api::routes`: `/v1/…` and the
+//! A request to an `Identity` route (`service::routes`: `/v1/…` and the
 //! dashboard's data routes) must carry `Authorization: Bearer TOKEN` or the
 //! dashboard's session cookie. Both are
 //! looked up by their SHA-256 on every request: nothing is cached, so a
@@ -12,13 +12,10 @@
 //! session cookie must moreover show it is same-origin: its `Origin` (or,
 //! failing that, `Sec-Fetch-Site`) must name this server.
 
-use std::collections::HashMap;
-use std::sync::Mutex;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use axum::Json;
-use axum::extract::{FromRequestParts, Request, State};
-use axum::http::request::Parts;
+use axum::extract::{Request, State};
 use axum::http::{HeaderMap, HeaderValue, Method, StatusCode, header};
 use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
@@ -28,197 +25,26 @@ use serde_json::{Value, json};
 use super::AppState;
 use super::csrf::{is_safe, same_origin};
 use super::error::ApiError;
+use super::error::TeamError;
 use super::http::Transport;
-use crate::store::Store;
 use crate::team::{Identity, Role};
+use crate::web::AuthMode;
+use crate::web::Route;
+use axum::routing::{get, post};
+
+/// Who am I, and the dashboard's sign-in and sign-out.
+pub fn routes() -> Vec<Route> {
+    vec![
+        Route::identity("/v1/whoami", get(whoami)),
+        // Sign-in checks the token it is given; sign-out ends whatever session it carries.
+        Route::public("/dashboard/session", post(sign_in).delete(sign_out)),
+    ]
+}
 
 /// The dashboard's session cookie.
 pub const SESSION_COOKIE: &str = "edlopt_session";
 /// How long a dashboard sign-in lasts.
 pub const SESSION_LIFETIME: Duration = Duration::from_secs(7 * 86_400);
-/// `last_used_at` is written at most this often per token.
-pub const TOUCH_PERIOD: Duration = Duration::from_secs(60);
-
-/// `edlopt serve --auth on|off`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum AuthMode {
-    /// Every `/v1` request needs a token.
-    On,
-    /// One person on their own machine: no identity, every owner is `local`.
-    Off,
-}
-
-/// Authentication state shared by the handlers.
-pub struct Auth {
-    pub mode: AuthMode,
-    /// When each token's `last_used_at` was last written.
-    touched: Mutex<HashMap<String, Instant>>,
-}
-
-impl Auth {
-    pub fn new(mode: AuthMode) -> Auth {
-        Auth {
-            mode,
-            touched: Mutex::new(HashMap::new()),
-        }
-    }
-
-    /// Record a use of `name`, writing it at most once per [`TOUCH_PERIOD`].
-    fn touch(&self, store: &Store, name: &str) {
-        let now = Instant::now();
-        {
-            let mut t = self.touched.lock().unwrap_or_else(|p| p.into_inner());
-            if t.get(name)
-                .is_some_and(|at| now.duration_since(*at) < TOUCH_PERIOD)
-            {
-                return;
-            }
-            t.insert(name.to_string(), now);
-        }
-        let store = store.clone();
-        let name = name.to_string();
-        tokio::spawn(async move {
-            if let Err(e) = store.touch_token(&name, &crate::store::now_rfc3339()).await {
-                tracing::warn!(error = %e, token = %name, "cannot record token use");
-            }
-        });
-    }
-}
-
-/// Errors of identity, permission, annotations and bundles.
-#[derive(Debug, thiserror::Error)]
-pub enum TeamError {
-    /// 401: no token, or not a live one.
-    #[error("{0}")]
-    Unauthorized(&'static str),
-    /// 403: the role or ownership does not allow it.
-    #[error("{0}")]
-    Forbidden(String),
-    /// 403: a state-changing request from another site (CSRF), or a cookie
-    /// request that does not show it is same-origin.
-    #[error(
-        "cross-site request refused: a request that changes state must come from this server's own pages (Origin, Sec-Fetch-Site)"
-    )]
-    CrossSite,
-    /// 409: the annotations changed since `version` was read.
-    #[error("annotation version {sent} is not the current version {current}")]
-    VersionConflict {
-        sent: u32,
-        current: u32,
-        annotations: Value,
-    },
-    /// 409: a token with this name exists.
-    #[error("a token named {0:?} exists")]
-    TokenExists(String),
-    /// 404: no token with this name.
-    #[error("no token named {0:?}")]
-    TokenNotFound(String),
-    /// 413: a bundle over the import limit.
-    #[error("bundle larger than {} bytes", super::annotations::IMPORT_LIMIT_BYTES)]
-    BundleTooLarge,
-    /// 422: a field of the request body is invalid.
-    #[error("invalid {field}: {message}")]
-    InvalidField { field: String, message: String },
-}
-
-impl TeamError {
-    pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> TeamError {
-        TeamError::InvalidField {
-            field: field.into(),
-            message: message.into(),
-        }
-    }
-
-    pub fn status_code(&self) -> StatusCode {
-        match self {
-            TeamError::Unauthorized(_) => StatusCode::UNAUTHORIZED,
-            TeamError::Forbidden(_) | TeamError::CrossSite => StatusCode::FORBIDDEN,
-            TeamError::VersionConflict { .. } | TeamError::TokenExists(_) => StatusCode::CONFLICT,
-            TeamError::TokenNotFound(_) => StatusCode::NOT_FOUND,
-            TeamError::InvalidField { .. } => StatusCode::UNPROCESSABLE_ENTITY,
-            TeamError::BundleTooLarge => StatusCode::PAYLOAD_TOO_LARGE,
-        }
-    }
-}
-
-impl IntoResponse for TeamError {
-    fn into_response(self) -> Response {
-        let message = self.to_string();
-        let body = match &self {
-            TeamError::Unauthorized(_) => json!({"error": "unauthorized", "message": message}),
-            TeamError::Forbidden(_) => json!({"error": "forbidden", "message": message}),
-            TeamError::CrossSite => json!({"error": "cross_site", "message": message}),
-            TeamError::VersionConflict {
-                current,
-                annotations,
-                ..
-            } => json!({
-                "error": "version_conflict", "message": message,
-                "version": current, "current": annotations,
-            }),
-            TeamError::TokenExists(_) => json!({"error": "token_exists", "message": message}),
-            TeamError::TokenNotFound(_) => json!({"error": "not_found", "message": message}),
-            TeamError::BundleTooLarge => json!({
-                "error": "payload_too_large", "message": message,
-                "limit_bytes": super::annotations::IMPORT_LIMIT_BYTES,
-            }),
-            TeamError::InvalidField { field, .. } => {
-                json!({"error": "invalid_field", "field": field, "message": message})
-            }
-        };
-        let mut resp = (self.status_code(), Json(body)).into_response();
-        if matches!(self, TeamError::Unauthorized(_)) {
-            resp.headers_mut().insert(
-                header::WWW_AUTHENTICATE,
-                HeaderValue::from_static("Bearer realm=\"edlopt\""),
-            );
-        }
-        resp
-    }
-}
-
-impl Identity {
-    /// 403 unless this identity has at least `role`.
-    pub fn require(&self, role: Role) -> Result<(), TeamError> {
-        if self.role >= role {
-            Ok(())
-        } else {
-            Err(TeamError::Forbidden(format!(
-                "this needs the {role} role; token {:?} is {}",
-                self.name, self.role
-            )))
-        }
-    }
-
-    /// 403 unless this identity may change a resource owned by `owner`.
-    pub fn require_modify(&self, owner: &str, what: &str) -> Result<(), TeamError> {
-        if self.may_modify(owner) {
-            Ok(())
-        } else if self.role < Role::Editor {
-            self.require(Role::Editor)
-        } else {
-            Err(TeamError::Forbidden(format!(
-                "{what} is owned by {owner:?}: only its owner or an admin may change it"
-            )))
-        }
-    }
-}
-
-/// The identity the middleware attached to the request.
-impl<S: Send + Sync> FromRequestParts<S> for Identity {
-    type Rejection = ApiError;
-
-    async fn from_request_parts(parts: &mut Parts, _state: &S) -> Result<Self, Self::Rejection> {
-        parts
-            .extensions
-            .get::<Identity>()
-            .cloned()
-            .ok_or(ApiError::Team(TeamError::Unauthorized(
-                "a bearer token is required",
-            )))
-    }
-}
-
 fn bearer(headers: &HeaderMap) -> Option<Result<&str, ()>> {
     let v = headers.get(header::AUTHORIZATION)?;
     let s = v.to_str().map_err(|_| ());
@@ -244,7 +70,7 @@ pub fn cookie<'a>(headers: &'a HeaderMap, name: &str) -> Option<&'a str> {
         .map(|(_, v)| v.trim())
 }
 
-/// The middleware of every [`super::Access::Identity`] route: attach an
+/// The middleware of every [`crate::web::Access::Identity`] route: attach an
 /// [`Identity`] or answer 401 / 403.
 pub async fn authenticate(State(state): State<AppState>, mut req: Request, next: Next) -> Response {
     if state.auth.mode == AuthMode::Off {

@@ -20,8 +20,7 @@ use axum::http::{HeaderMap, Method, header};
 use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
 
-use super::auth::TeamError;
-use super::error::ApiError;
+use super::error::{ApiError, TeamError};
 
 /// Methods that change nothing, so need no CSRF check.
 pub fn is_safe(method: &Method) -> bool {

@@ -6,6 +6,8 @@ use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde_json::json;
 
+use serde_json::Value;
+
 use crate::case::CaseError;
 use crate::store::{Bound, JobStatus, Refusal, StoreError};
 
@@ -76,26 +78,9 @@ pub enum ApiError {
     /// 500: the server failed, not the request (a task that stopped).
     #[error("internal error: {0}")]
     Internal(String),
-    /// 401 / 403 / 409 / 422 of team use (issue 13).
+    /// 401 / 403 / 409 / 422 of team use.
     #[error(transparent)]
-    Team(#[from] super::auth::TeamError),
-}
-
-/// A request body, or the error its rejection earns: `too_large` past the
-/// route's body limit, `invalid(reason)` for any other (each route names
-/// its own field and error kind).
-pub fn body_or(
-    body: Result<axum::body::Bytes, axum::extract::rejection::BytesRejection>,
-    too_large: ApiError,
-    invalid: impl FnOnce(String) -> ApiError,
-) -> Result<axum::body::Bytes, ApiError> {
-    body.map_err(|r| {
-        if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
-            too_large
-        } else {
-            invalid(r.body_text())
-        }
-    })
+    Team(#[from] TeamError),
 }
 
 impl ApiError {
@@ -228,6 +213,102 @@ impl IntoResponse for ApiError {
             && let Ok(v) = HeaderValue::from_str(&s.to_string())
         {
             resp.headers_mut().insert(header::RETRY_AFTER, v);
+        }
+        resp
+    }
+}
+
+/// Request body limit of `POST /v1/jobs/import` (a coupled job's bundle,
+/// trajectory at 0.025 s and every iteration, is a few MiB).
+pub const IMPORT_LIMIT_BYTES: usize = 64 << 20;
+
+/// Errors of identity, permission, annotations and bundles.
+#[derive(Debug, thiserror::Error)]
+pub enum TeamError {
+    /// 401: no token, or not a live one.
+    #[error("{0}")]
+    Unauthorized(&'static str),
+    /// 403: the role or ownership does not allow it.
+    #[error("{0}")]
+    Forbidden(String),
+    /// 403: a state-changing request from another site (CSRF), or a cookie
+    /// request that does not show it is same-origin.
+    #[error(
+        "cross-site request refused: a request that changes state must come from this server's own pages (Origin, Sec-Fetch-Site)"
+    )]
+    CrossSite,
+    /// 409: the annotations changed since `version` was read.
+    #[error("annotation version {sent} is not the current version {current}")]
+    VersionConflict {
+        sent: u32,
+        current: u32,
+        annotations: Value,
+    },
+    /// 409: a token with this name exists.
+    #[error("a token named {0:?} exists")]
+    TokenExists(String),
+    /// 404: no token with this name.
+    #[error("no token named {0:?}")]
+    TokenNotFound(String),
+    /// 413: a bundle over the import limit.
+    #[error("bundle larger than {} bytes", IMPORT_LIMIT_BYTES)]
+    BundleTooLarge,
+    /// 422: a field of the request body is invalid.
+    #[error("invalid {field}: {message}")]
+    InvalidField { field: String, message: String },
+}
+
+impl TeamError {
+    pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> TeamError {
+        TeamError::InvalidField {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+
+    pub fn status_code(&self) -> StatusCode {
+        match self {
+            TeamError::Unauthorized(_) => StatusCode::UNAUTHORIZED,
+            TeamError::Forbidden(_) | TeamError::CrossSite => StatusCode::FORBIDDEN,
+            TeamError::VersionConflict { .. } | TeamError::TokenExists(_) => StatusCode::CONFLICT,
+            TeamError::TokenNotFound(_) => StatusCode::NOT_FOUND,
+            TeamError::InvalidField { .. } => StatusCode::UNPROCESSABLE_ENTITY,
+            TeamError::BundleTooLarge => StatusCode::PAYLOAD_TOO_LARGE,
+        }
+    }
+}
+
+impl IntoResponse for TeamError {
+    fn into_response(self) -> Response {
+        let message = self.to_string();
+        let body = match &self {
+            TeamError::Unauthorized(_) => json!({"error": "unauthorized", "message": message}),
+            TeamError::Forbidden(_) => json!({"error": "forbidden", "message": message}),
+            TeamError::CrossSite => json!({"error": "cross_site", "message": message}),
+            TeamError::VersionConflict {
+                current,
+                annotations,
+                ..
+            } => json!({
+                "error": "version_conflict", "message": message,
+                "version": current, "current": annotations,
+            }),
+            TeamError::TokenExists(_) => json!({"error": "token_exists", "message": message}),
+            TeamError::TokenNotFound(_) => json!({"error": "not_found", "message": message}),
+            TeamError::BundleTooLarge => json!({
+                "error": "payload_too_large", "message": message,
+                "limit_bytes": IMPORT_LIMIT_BYTES,
+            }),
+            TeamError::InvalidField { field, .. } => {
+                json!({"error": "invalid_field", "field": field, "message": message})
+            }
+        };
+        let mut resp = (self.status_code(), Json(body)).into_response();
+        if matches!(self, TeamError::Unauthorized(_)) {
+            resp.headers_mut().insert(
+                header::WWW_AUTHENTICATE,
+                HeaderValue::from_static("Bearer realm=\"edlopt\""),
+            );
         }
         resp
     }

@@ -8,12 +8,16 @@ use axum::extract::rejection::BytesRejection;
 use axum::extract::{Path, Query, State};
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
 use serde::Serialize;
 use serde_json::{Value, json};
 use tracing::info;
 
-use super::AppState;
-use super::error::{ApiError, body_or};
+use super::error::ApiError;
+use super::extract::{
+    Links, body_or, filter_param, int_param, links, load, load_modifiable, param, tag_params,
+};
+use super::{AppState, annotations, sse};
 use crate::case::{Case, CaseError, Problem};
 use crate::jobs::{CancelRoute, cancel_anywhere};
 use crate::result::{ProgressEvent, SolvePhase, TrajectoryOut};
@@ -21,33 +25,28 @@ use crate::store::{
     JobRecord, JobSort, JobStatus, ListFilter, NewJob, Progress, SortKey, StoreError,
 };
 use crate::team::{Action, Identity, ResourceKind, Role};
+use crate::web::Route;
 
-/// Links of a job.
-#[derive(Debug, Serialize)]
-pub struct Links {
-    #[serde(rename = "self")]
-    pub self_: String,
-    pub events: String,
-    pub result: String,
-    pub iterations: String,
-    pub cancel: String,
-    pub trajectory: String,
-    pub history: String,
-    pub export: String,
-}
-
-pub fn links(id: &str) -> Links {
-    let base = format!("/v1/jobs/{id}");
-    Links {
-        events: format!("{base}/events"),
-        result: format!("{base}/result"),
-        iterations: format!("{base}/iterations"),
-        cancel: format!("{base}/cancel"),
-        trajectory: format!("{base}/trajectory"),
-        history: format!("{base}/history"),
-        export: format!("{base}/export"),
-        self_: base,
-    }
+/// `/v1/jobs` and each job's own paths.
+pub fn routes() -> Vec<Route> {
+    vec![
+        Route::identity("/v1/jobs", post(submit).get(list)),
+        Route::identity(
+            "/v1/jobs/{id}",
+            get(get_job)
+                .patch(annotations::patch_job)
+                .delete(annotations::delete_job),
+        ),
+        Route::identity("/v1/jobs/{id}/result", get(result)),
+        Route::identity("/v1/jobs/{id}/trajectory", get(trajectory)),
+        Route::identity("/v1/jobs/{id}/iterations", get(iterations)),
+        Route::identity("/v1/jobs/{id}/events", get(sse::events)),
+        Route::identity("/v1/jobs/{id}/cancel", post(cancel)),
+        Route::identity("/v1/jobs/{id}/history", get(annotations::history)),
+        Route::identity("/v1/jobs/{id}/export", get(annotations::export)),
+        // Reads its body itself, to its own limit (`IMPORT_LIMIT_BYTES`).
+        Route::identity("/v1/jobs/import", post(annotations::import)),
+    ]
 }
 
 /// A job in a listing.
@@ -124,26 +123,6 @@ pub struct JobDetail<'a> {
     pub links: Links,
 }
 
-pub(super) async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
-    state
-        .store
-        .job(id)
-        .await?
-        .ok_or_else(|| ApiError::JobNotFound(id.to_string()))
-}
-
-/// The job, if `who` may change it: an editor who owns it, or an admin.
-pub(super) async fn load_modifiable(
-    state: &AppState,
-    who: &Identity,
-    id: &str,
-) -> Result<JobRecord, ApiError> {
-    who.require(Role::Editor)?;
-    let rec = load(state, id).await?;
-    who.require_modify(&rec.owner, "this job")?;
-    Ok(rec)
-}
-
 /// Longest accepted `Idempotency-Key`.
 const MAX_IDEMPOTENCY_KEY_LEN: usize = 255;
 
@@ -217,7 +196,10 @@ pub async fn submit(
         e
     })?;
     if let Some(k) = &key
-        && let Some(rec) = state.store.job_by_idempotency_key(k).await?
+        && let Some(rec) = state
+            .store
+            .job_by_idempotency_key(k, state.config.idempotency_key_lifetime)
+            .await?
     {
         return replay(&rec, &case);
     }
@@ -259,7 +241,11 @@ pub async fn submit(
         // Another request with the same key won the race: answer as it did.
         Err(StoreError::Conflict(_)) if key.is_some() => {
             let k = key.as_deref().unwrap_or_default();
-            if let Some(rec) = state.store.job_by_idempotency_key(k).await? {
+            if let Some(rec) = state
+                .store
+                .job_by_idempotency_key(k, state.config.idempotency_key_lifetime)
+                .await?
+            {
                 return replay(&rec, &case);
             }
             return Err(StoreError::Write("idempotency key conflict without a job".into()).into());
@@ -278,61 +264,6 @@ pub async fn submit(
         JobStatus::Queued,
         &who.name,
     ))
-}
-
-/// A query parameter; empty counts as absent (an empty filter is no filter).
-pub(super) fn param<'a>(q: &'a HashMap<String, String>, name: &str) -> Option<&'a str> {
-    q.get(name).map(String::as_str).filter(|s| !s.is_empty())
-}
-
-/// A text filter parameter (`name`, `owner`, `q`, `study_id`): as
-/// [`param`], at most [`crate::user_text::MAX_FILTER_CHARS`].
-pub(super) fn filter_param<'a>(
-    q: &'a HashMap<String, String>,
-    name: &str,
-) -> Result<Option<&'a str>, ApiError> {
-    let Some(v) = param(q, name) else {
-        return Ok(None);
-    };
-    crate::user_text::check_filter(v).map_err(|message| ApiError::BadQuery {
-        field: name.to_string(),
-        message,
-    })?;
-    Ok(Some(v))
-}
-
-/// An integer parameter; empty (`limit=`) is an error, not "absent", as in
-/// the spec (an empty filter, by contrast, means no filter).
-pub(super) fn int_param(q: &HashMap<String, String>, name: &str) -> Result<Option<u32>, ApiError> {
-    q.get(name)
-        .map(|s| {
-            s.parse::<u32>().map_err(|_| ApiError::BadQuery {
-                field: name.to_string(),
-                message: format!("{s:?} is not a non-negative integer"),
-            })
-        })
-        .transpose()
-}
-
-/// Split a list's query into its checked `tag`s, which may repeat
-/// (resources carrying every one), and the other parameters, which may not.
-/// Jobs and studies alike.
-pub fn tag_params(
-    pairs: Vec<(String, String)>,
-) -> Result<(Vec<String>, HashMap<String, String>), ApiError> {
-    let tags: Vec<String> = pairs
-        .iter()
-        .filter(|(k, v)| k == "tag" && !v.is_empty())
-        .map(|(_, v)| v.clone())
-        .collect();
-    for t in &tags {
-        crate::team::check_tag(t).map_err(|message| ApiError::BadQuery {
-            field: "tag".into(),
-            message,
-        })?;
-    }
-    let rest = pairs.into_iter().filter(|(k, _)| k != "tag").collect();
-    Ok((tags, rest))
 }
 
 /// `GET /v1/jobs`
@@ -365,8 +296,8 @@ pub async fn list(
             ),
         });
     }
-    let limit = int_param(&q, "limit")?.unwrap_or(50).min(500);
-    let offset = int_param(&q, "offset")?.unwrap_or(0);
+    let limit = int_param::<u32>(&q, "limit")?.unwrap_or(50).min(500);
+    let offset = int_param::<u32>(&q, "offset")?.unwrap_or(0);
     let sort = sort_param(&q)?;
     let search = search_terms(filter_param(&q, "q")?.unwrap_or(""))?;
     let filter = ListFilter {
@@ -423,7 +354,7 @@ fn sort_param(q: &HashMap<String, String>) -> Result<JobSort, ApiError> {
 }
 
 /// `GET /v1/jobs/{id}`
-pub async fn get(
+pub async fn get_job(
     State(state): State<AppState>,
     _who: Identity,
     Path(id): Path<String>,
@@ -526,8 +457,10 @@ pub async fn iterations(
     Path(id): Path<String>,
     Query(q): Query<HashMap<String, String>>,
 ) -> Result<Response, ApiError> {
-    let after = int_param(&q, "after")?;
-    let limit = int_param(&q, "limit")?.unwrap_or(1000).clamp(1, 10_000);
+    let after = int_param::<u32>(&q, "after")?;
+    let limit = int_param::<u32>(&q, "limit")?
+        .unwrap_or(1000)
+        .clamp(1, 10_000);
     let csv = match param(&q, "format") {
         None | Some("json") => false,
         Some("csv") => true,

@@ -23,16 +23,18 @@ use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 use tracing::info;
 
-use super::annotations::patch_resource;
-use super::error::{ApiError, body_or};
-use super::jobs::{filter_param, int_param, param, tag_params};
-use super::{AppState, Route};
+use super::AppState;
+use super::annotate::patch_resource;
+use super::error::ApiError;
+use super::extract::{body_or, filter_param, int_param, param, tag_params};
 use crate::case::CaseError;
 use crate::jobs::studies::StudyCancel;
-use crate::store::studies::{PointRecord, StudyFilter, StudyRecord, StudyStatus};
+use crate::status::StudyStatus;
+use crate::store::studies::{PointRecord, StudyFilter, StudyRecord};
 use crate::store::{Bound, JobStatus, StoreError};
 use crate::study::{self, PointRow, StudySpec};
 use crate::team::{Identity, ResourceKind, Role};
+use crate::web::Route;
 
 /// The studies resource.
 pub fn routes() -> Vec<Route> {
@@ -196,8 +198,9 @@ async fn list(
             ),
         })?),
     };
-    let limit = int_param(&q, "limit")?.unwrap_or(50).min(500);
-    let offset = int_param(&q, "offset")?.unwrap_or(0);
+    let limit = int_param::<u32>(&q, "limit")?.unwrap_or(50).min(500);
+    // Any offset the spec allows: one past the end is an empty page.
+    let offset = int_param::<u64>(&q, "offset")?.unwrap_or(0);
     let filter = StudyFilter {
         status,
         owner: filter_param(&q, "owner")?.map(str::to_string),

@@ -10,15 +10,25 @@ use serde::Deserialize;
 use serde_json::{Value, json};
 
 use super::AppState;
-use super::auth::TeamError;
-use super::error::ApiError;
+use super::error::{ApiError, TeamError};
+use super::extract::parse_body;
 use crate::team::{self, Identity, Role};
+use crate::web::Route;
+use axum::routing::{delete, post};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NewToken {
     name: String,
     role: Role,
+}
+
+/// `/v1/tokens`: creating, listing and revoking tokens (admins).
+pub fn routes() -> Vec<Route> {
+    vec![
+        Route::identity("/v1/tokens", post(create).get(list)),
+        Route::identity("/v1/tokens/{name}", delete(revoke)),
+    ]
 }
 
 /// `POST /v1/tokens` `{"name","role"}` -> 201 `{"name","role","token"}`.
@@ -29,7 +39,7 @@ pub async fn create(
 ) -> Result<Response, ApiError> {
     id.require(Role::Admin)?;
     let body = body.map_err(|e| TeamError::invalid("(body)", e.body_text()))?;
-    let req: NewToken = super::annotations::parse_body(&body)?;
+    let req: NewToken = parse_body(&body)?;
     team::check_token_name(&req.name).map_err(|m| TeamError::invalid("name", m))?;
     let Some(token) = state.store.create_token(&req.name, req.role).await? else {
         return Err(TeamError::TokenExists(req.name).into());

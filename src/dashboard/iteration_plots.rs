@@ -9,9 +9,9 @@ use axum::response::Response;
 
 use super::plots::{self, History, Run};
 use super::{label_of, labels_of, svg, svg_error, svg_message};
-use crate::api::AppState;
 use crate::result::ProgressEvent;
 use crate::store::JobRecord;
+use crate::web::AppState;
 
 /// Most iterations a figure reads.
 const MAX_ITERATIONS: u32 = 100_000;

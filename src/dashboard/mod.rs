@@ -43,9 +43,9 @@ use tokio::sync::broadcast::error::RecvError;
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
-use crate::api::{AppState, Route};
 use crate::result::{ProgressEvent, SolveResult};
 use crate::store::{EventKind, JobRecord};
+use crate::web::{AppState, Route};
 use plots::{Figure, History, Trace};
 
 const INDEX_HTML: &str = include_str!("assets/index.html");
@@ -95,7 +95,7 @@ pub const MAX_COMPARE: usize = 10;
 /// Period of the job list's coalesced progress events.
 const LIST_PROGRESS_PERIOD: Duration = Duration::from_millis(400);
 
-/// The dashboard's routes, in the service's table (`api::routes`). The page
+/// The dashboard's routes, in the service's table (`service::routes`). The page
 /// shell and the embedded files are public: they hold nothing stored, and
 /// the shell sends a visitor without a session to sign in. Every route that
 /// reads the store needs an identity.

@@ -14,10 +14,10 @@ use axum::routing::get;
 use plotters::prelude::*;
 
 use super::plots::{self, color};
-use crate::api::{AppState, Route};
 use crate::case::Problem;
 use crate::store::studies::PointRecord;
 use crate::study::{PointRow, number};
+use crate::web::{AppState, Route};
 
 /// Slugs of the study figures, with their axis titles.
 pub const STUDY_FIGURES: [(&str, &str); 5] = [

@@ -15,6 +15,27 @@ use super::{CancelOutcome, JobQueue};
 use crate::status::JobStatus;
 use crate::store::{Renewal, Store};
 
+/// How a node claims and keeps jobs (docs/scale.md); `serve` and `worker`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct LeaseArgs {
+    /// This node's id in `lease_owner` [default: HOST-PID-RANDOM].
+    #[arg(long, env = "EDLOPT_NODE_ID")]
+    pub node_id: Option<String>,
+    /// Seconds a claimed job stays this node's without a renewal; after
+    /// that (the node died) any node re-queues it.
+    #[arg(long = "lease-s", env = "EDLOPT_LEASE_S", default_value_t = crate::jobs::lease::DEFAULT_LEASE_S)]
+    pub lease_s: u64,
+    /// Seconds between lease renewals (kept at most half the lease).
+    #[arg(long = "heartbeat-s", env = "EDLOPT_HEARTBEAT_S", default_value_t = crate::jobs::lease::DEFAULT_HEARTBEAT_S)]
+    pub heartbeat_s: u64,
+}
+
+impl LeaseArgs {
+    pub fn config(&self) -> LeaseConfig {
+        LeaseConfig::new(self.node_id.clone(), self.lease_s, self.heartbeat_s)
+    }
+}
+
 /// How this node claims and keeps jobs.
 #[derive(Debug, Clone)]
 pub struct LeaseConfig {

@@ -11,6 +11,7 @@
 //! has a stop flag the solver checks every iteration, raised by a user
 //! cancel, by shutdown, or by the loss of the run's lease.
 
+pub mod bundle;
 pub mod lease;
 pub mod node;
 mod run;

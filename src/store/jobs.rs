@@ -2,12 +2,15 @@
 //! (the next iteration number, the status-transition and iteration inserts,
 //! the job row's latest progress).
 
+use std::time::Duration;
+
 use serde_json::Value;
 use sqlx::AssertSqlSafe;
 
 use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::events::transition_event_id;
 use super::rows::{ITERATION_COLUMNS, IterationRow, JOB_COLUMNS, JobRow, TransitionRow};
+use super::time::rfc3339_ago;
 use super::writer::finite;
 use super::{EncodedResult, JobRecord, Store, StoreError, Transition, blob, team};
 use crate::case::Case;
@@ -293,8 +296,21 @@ impl Store {
         Ok(job)
     }
 
-    /// The job submitted under this idempotency key, if any.
-    pub async fn job_by_idempotency_key(&self, key: &str) -> Result<Option<JobRecord>, StoreError> {
+    /// The job submitted under this idempotency key within `lifetime`, if
+    /// any. A key older than that is released first (its job keeps no key),
+    /// so it can name a new job and the unique index stays small.
+    pub async fn job_by_idempotency_key(
+        &self,
+        key: &str,
+        lifetime: Duration,
+    ) -> Result<Option<JobRecord>, StoreError> {
+        on_pool!(&self.pool, p => sqlx::query(
+            "UPDATE jobs SET idempotency_key = NULL WHERE idempotency_key = $1 AND created_at < $2",
+        )
+        .bind(key)
+        .bind(rfc3339_ago(lifetime))
+        .execute(p)
+        .await.map(|r| r.rows_affected()))?;
         self.job_where("idempotency_key = $1", key).await
     }
 

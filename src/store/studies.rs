@@ -16,47 +16,10 @@ use super::{Store, StoreError, now_rfc3339};
 use crate::status::JobStatus;
 use crate::study::{DesignRow, PointRow, Start, StudySpec};
 use crate::team::{Action, ResourceKind};
-use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-/// A study's status.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
-#[serde(rename_all = "snake_case")]
-#[sqlx(type_name = "TEXT", rename_all = "snake_case")]
-pub enum StudyStatus {
-    /// No point has started yet.
-    Queued,
-    Running,
-    /// Every point ran to a final status (a threshold search: it has ended).
-    Finished,
-    Cancelled,
-}
-
-impl StudyStatus {
-    pub const ALL: [StudyStatus; 4] = [
-        StudyStatus::Queued,
-        StudyStatus::Running,
-        StudyStatus::Finished,
-        StudyStatus::Cancelled,
-    ];
-
-    pub fn as_str(self) -> &'static str {
-        match self {
-            StudyStatus::Queued => "queued",
-            StudyStatus::Running => "running",
-            StudyStatus::Finished => "finished",
-            StudyStatus::Cancelled => "cancelled",
-        }
-    }
-
-    pub fn parse(s: &str) -> Option<StudyStatus> {
-        Self::ALL.into_iter().find(|x| x.as_str() == s)
-    }
-
-    pub fn is_terminal(self) -> bool {
-        matches!(self, StudyStatus::Finished | StudyStatus::Cancelled)
-    }
-}
+// Where the study domain (`study::local`) still finds it.
+pub use crate::status::StudyStatus;
 
 /// A study as stored.
 #[derive(Debug, Clone)]
@@ -69,7 +32,7 @@ pub struct StudyRecord {
     pub created_at: String,
     pub finished_at: Option<String>,
     pub threshold: Option<Value>,
-    /// Team use (issue 13): the same annotations as a job's.
+    /// The same annotations as a job's.
     pub note: String,
     pub annotation_version: u32,
     pub tags: Vec<String>,
@@ -164,7 +127,7 @@ pub struct StudyFilter {
     /// Studies carrying every one of these tags.
     pub tags: Vec<String>,
     pub limit: u32,
-    pub offset: u32,
+    pub offset: u64,
 }
 
 const STUDY_COLUMNS: &str =
@@ -584,7 +547,7 @@ impl Store {
         }
         let rows: Vec<StudyRow> = on_pool!(&self.pool, p => bind_filter!(sqlx::query_as(AssertSqlSafe(list_sql)))
             .bind(i64::from(f.limit))
-            .bind(i64::from(f.offset))
+            .bind(i64::try_from(f.offset).unwrap_or(i64::MAX))
             .fetch_all(p)
             .await)?;
         let total: i64 = on_pool!(&self.pool, p => bind_filter!(sqlx::query_scalar(AssertSqlSafe(count_sql)))

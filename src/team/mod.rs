@@ -11,8 +11,6 @@ use std::fmt;
 use std::str::FromStr;
 use std::time::Duration;
 
-pub mod cli;
-
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use subtle::ConstantTimeEq;

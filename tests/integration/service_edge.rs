@@ -527,10 +527,10 @@ async fn every_route_but_the_public_ones_needs_identity(backend: Backend) {
     assert_eq!(r.status().as_u16(), 200, "{fig} with a token");
 
     let anonymous = client();
-    let routes = edlopt::api::routes();
+    let routes = edlopt::service::routes();
     let mut public: Vec<&str> = routes
         .iter()
-        .filter(|r| r.access == edlopt::api::Access::Public)
+        .filter(|r| r.access == edlopt::web::Access::Public)
         .map(|r| r.path)
         .collect();
     public.sort_unstable();
@@ -544,7 +544,7 @@ async fn every_route_but_the_public_ones_needs_identity(backend: Backend) {
     let mut walked = Vec::new();
     for r in routes
         .iter()
-        .filter(|r| r.access == edlopt::api::Access::Identity)
+        .filter(|r| r.access == edlopt::web::Access::Identity)
     {
         let url = s.url(&concrete(r.path, &job, &study));
         let mut unauthorized = 0;

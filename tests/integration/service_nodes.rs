@@ -235,27 +235,31 @@ async fn a_killed_nodes_jobs_finish_on_the_other_after_its_lease_expires() {
     for k in 0..12 {
         ids.push(submit_id(&c, &a, &long_case(&format!("j{k}"), 30)).await);
     }
-    // Node A is mid-solve on two jobs; node B joins. (Only the main solve
-    // reports iterations, after its quiet pre-solves: 30 iterations make
-    // the two reporting windows overlap long enough to be seen under load.)
-    poll(T, "node A to solve two jobs", || async {
-        let n = db
-            .scalar(
-                "SELECT COUNT(*) FROM jobs WHERE status = 'running' AND lease_owner = 'node-a'
-                   AND progress_iteration >= 1",
+    // Node B joins; node A is then killed mid-solve on two jobs. The state
+    // is read with A frozen (SIGSTOP), so it cannot change between the read
+    // and the kill: a sample where A is not reporting on two jobs lets A go
+    // on and is taken again.
+    let b = node(&db, "node-b", 2);
+    let killed: BTreeSet<String> = poll(T, "node A frozen mid-solve on two jobs", || async {
+        signal(a.child.id(), "-STOP");
+        let rows = db
+            .rows(
+                "SELECT id, COALESCE(progress_iteration, 0)::text FROM jobs
+                 WHERE status = 'running' AND lease_owner = 'node-a'",
             )
             .await;
-        (n == 2).then_some(())
+        let reporting = rows.len() == 2
+            && rows
+                .iter()
+                .all(|r| r[1].parse::<i64>().is_ok_and(|i| i >= 1));
+        if reporting {
+            return Some(rows.into_iter().map(|r| r[0].clone()).collect());
+        }
+        signal(a.child.id(), "-CONT");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+        None
     })
     .await;
-    let b = node(&db, "node-b", 2);
-    let killed: BTreeSet<String> = db
-        .rows("SELECT id FROM jobs WHERE status = 'running' AND lease_owner = 'node-a'")
-        .await
-        .into_iter()
-        .map(|r| r[0].clone())
-        .collect();
-    assert!(!killed.is_empty());
     a.kill();
     let t0 = Instant::now();
     for id in &ids {

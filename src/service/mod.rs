@@ -1,55 +1,29 @@
-//! Every route of the server in one table, each with who may call it. The
-//! router is built from the table alone: the identity check is a
-//! `route_layer` over the [`Access::Identity`] routes, so a route is public
-//! only where its module says so, and the tests walk the same table
-//! (`routes()`) to show that no other route answers without credentials.
+//! The application: the API's and the dashboard's routes in one router
+//! behind the service's layers, and the node commands (`serve`, `worker`,
+//! `token`, `gc`) that run it.
+
+pub mod cli;
+pub mod runtime;
+pub mod serve;
+pub mod worker;
 
 use axum::Router;
+use axum::extract::DefaultBodyLimit;
+use axum::http::{HeaderValue, header};
 use axum::middleware::from_fn_with_state;
-use axum::routing::MethodRouter;
+use tower_http::set_header::SetResponseHeaderLayer;
+use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
+use tracing::Level;
 
-use super::{AppState, auth};
+use crate::api::{auth, body_timeout, csrf, error, http, meta};
+use crate::web::{Access, AppState, Route};
 
-/// Who may call a route.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Access {
-    /// Anyone: the route serves nothing stored (health, the spec, the
-    /// dashboard's page shell and embedded assets, sign-in itself).
-    Public,
-    /// A bearer token or the dashboard's session cookie (with `--auth off`,
-    /// everyone is `local`).
-    Identity,
-}
+pub use serve::{ServeArgs, serve, serve_blocking};
+pub use worker::{WorkerArgs, worker_blocking};
 
-/// One path of the router, its handlers and its [`Access`].
-pub struct Route {
-    pub path: &'static str,
-    pub access: Access,
-    pub methods: MethodRouter<AppState>,
-}
-
-impl Route {
-    pub fn public(path: &'static str, methods: MethodRouter<AppState>) -> Route {
-        Route {
-            path,
-            access: Access::Public,
-            methods,
-        }
-    }
-
-    pub fn identity(path: &'static str, methods: MethodRouter<AppState>) -> Route {
-        Route {
-            path,
-            access: Access::Identity,
-            methods,
-        }
-    }
-}
-
-/// Every route: the API's, the studies', the dashboard's.
+/// Every route: the API's and the dashboard's.
 pub fn routes() -> Vec<Route> {
-    let mut all = super::api_routes();
-    all.extend(super::studies::routes());
+    let mut all = crate::api::routes();
     all.extend(crate::dashboard::routes());
     all
 }
@@ -65,6 +39,31 @@ pub fn router(state: &AppState) -> Router<AppState> {
         }
     }
     public.merge(private.route_layer(from_fn_with_state(state.clone(), auth::authenticate)))
+}
+
+/// The full application: every route of [`routes`], with state and
+/// layers (the first listed runs innermost).
+pub fn app(state: AppState) -> Router {
+    router(&state)
+        .fallback(meta::fallback)
+        .layer(DefaultBodyLimit::max(error::BODY_LIMIT_BYTES))
+        .layer(axum::middleware::from_fn(csrf::refuse_cross_site))
+        .layer(from_fn_with_state(
+            state.clone(),
+            body_timeout::limit_body_time,
+        ))
+        .layer(from_fn_with_state(state.clone(), http::check_head))
+        // Outside the Host check, so its 400 carries it too.
+        .layer(SetResponseHeaderLayer::overriding(
+            header::X_CONTENT_TYPE_OPTIONS,
+            HeaderValue::from_static("nosniff"),
+        ))
+        .layer(
+            TraceLayer::new_for_http()
+                .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
+                .on_response(DefaultOnResponse::new().level(Level::DEBUG)),
+        )
+        .with_state(state)
 }
 
 #[cfg(test)]

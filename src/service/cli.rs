@@ -3,8 +3,8 @@
 
 use anyhow::{Context, Result, bail};
 
-use super::{Role, check_token_name, parse_age};
 use crate::store::{DatabaseUrl, Store};
+use crate::team::{Role, check_token_name, parse_age};
 
 /// `edlopt token` subcommands.
 #[derive(Debug, clap::Subcommand)]
