@@ -1,0 +1,228 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.error import Error
+from ...types import UNSET, Unset
+from typing import cast
+from uuid import UUID
+
+
+
+def _get_kwargs(
+    id: UUID,
+    *,
+    last_event_id: int | Unset = UNSET,
+
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+    if not isinstance(last_event_id, Unset):
+        headers["Last-Event-ID"] = str(last_event_id)
+
+
+
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/v1/studies/{id}/events".format(id=quote(str(id), safe=""),),
+    }
+
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Error | str | None:
+    if response.status_code == 200:
+        response_200 = response.text
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Error.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 404:
+        response_404 = Error.from_dict(response.json())
+
+
+
+        return response_404
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Error | str]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    id: UUID,
+    *,
+    client: AuthenticatedClient | Client,
+    last_event_id: int | Unset = UNSET,
+
+) -> Response[Error | str]:
+    """ Server-sent events of a study.
+
+     Every stored event (ids 1, 2, ... per study), then live ones, ending
+    after `done`. Events: `status` (`{"status": ...}`), `point` (a point's
+    job finished; data is its results row, a `StudyPoint`), `done`
+    (`{"status": ..., "threshold": ...}`). Send `Last-Event-ID` to resume
+    after that event.
+
+    Args:
+        id (UUID):
+        last_event_id (int | Unset):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Error | str]
+     """
+
+
+    kwargs = _get_kwargs(
+        id=id,
+last_event_id=last_event_id,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    id: UUID,
+    *,
+    client: AuthenticatedClient | Client,
+    last_event_id: int | Unset = UNSET,
+
+) -> Error | str | None:
+    """ Server-sent events of a study.
+
+     Every stored event (ids 1, 2, ... per study), then live ones, ending
+    after `done`. Events: `status` (`{"status": ...}`), `point` (a point's
+    job finished; data is its results row, a `StudyPoint`), `done`
+    (`{"status": ..., "threshold": ...}`). Send `Last-Event-ID` to resume
+    after that event.
+
+    Args:
+        id (UUID):
+        last_event_id (int | Unset):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Error | str
+     """
+
+
+    return sync_detailed(
+        id=id,
+client=client,
+last_event_id=last_event_id,
+
+    ).parsed
+
+async def asyncio_detailed(
+    id: UUID,
+    *,
+    client: AuthenticatedClient | Client,
+    last_event_id: int | Unset = UNSET,
+
+) -> Response[Error | str]:
+    """ Server-sent events of a study.
+
+     Every stored event (ids 1, 2, ... per study), then live ones, ending
+    after `done`. Events: `status` (`{"status": ...}`), `point` (a point's
+    job finished; data is its results row, a `StudyPoint`), `done`
+    (`{"status": ..., "threshold": ...}`). Send `Last-Event-ID` to resume
+    after that event.
+
+    Args:
+        id (UUID):
+        last_event_id (int | Unset):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Error | str]
+     """
+
+
+    kwargs = _get_kwargs(
+        id=id,
+last_event_id=last_event_id,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    id: UUID,
+    *,
+    client: AuthenticatedClient | Client,
+    last_event_id: int | Unset = UNSET,
+
+) -> Error | str | None:
+    """ Server-sent events of a study.
+
+     Every stored event (ids 1, 2, ... per study), then live ones, ending
+    after `done`. Events: `status` (`{"status": ...}`), `point` (a point's
+    job finished; data is its results row, a `StudyPoint`), `done`
+    (`{"status": ..., "threshold": ...}`). Send `Last-Event-ID` to resume
+    after that event.
+
+    Args:
+        id (UUID):
+        last_event_id (int | Unset):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Error | str
+     """
+
+
+    return (await asyncio_detailed(
+        id=id,
+client=client,
+last_event_id=last_event_id,
+
+    )).parsed

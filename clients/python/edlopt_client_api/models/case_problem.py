@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+class CaseProblem(StrEnum):
+    GLIDE = "glide"
+    GLIDE_PARACHUTE = "glide_parachute"
+    GLIDE_PARACHUTE_POWERED = "glide_parachute_powered"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+class CaseSolverDirectionType1(StrEnum):
+    LBFGS = "lbfgs"
+    NEWTON_CG = "newton_cg"
+    STEEPEST_DESCENT = "steepest_descent"
+
+    def __str__(self) -> str:
+        return str(self.value)

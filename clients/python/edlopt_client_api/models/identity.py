@@ -1,0 +1,100 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..models.identity_auth import IdentityAuth
+from ..models.role import Role
+
+
+
+
+
+
+T = TypeVar("T", bound="Identity")
+
+
+
+@_attrs_define
+class Identity:
+    """ 
+        Attributes:
+            name (str):
+            role (Role):
+            auth (IdentityAuth):
+     """
+
+    name: str
+    role: Role
+    auth: IdentityAuth
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        name = self.name
+
+        role = self.role.value
+
+        auth = self.auth.value
+
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update({
+            "name": name,
+            "role": role,
+            "auth": auth,
+        })
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        name = d.pop("name")
+
+        role = Role(d.pop("role"))
+
+
+
+
+        auth = IdentityAuth(d.pop("auth"))
+
+
+
+
+        identity = cls(
+            name=name,
+            role=role,
+            auth=auth,
+        )
+
+
+        identity.additional_properties = d
+        return identity
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

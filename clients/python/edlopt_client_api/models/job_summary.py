@@ -1,0 +1,342 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..models.job_status import JobStatus
+from ..models.job_summary_problem import JobSummaryProblem
+from ..models.solve_phase import SolvePhase
+from ..types import UNSET, Unset
+from typing import cast
+from uuid import UUID
+import datetime
+
+if TYPE_CHECKING:
+  from ..models.progress import Progress
+
+
+
+
+
+T = TypeVar("T", bound="JobSummary")
+
+
+
+@_attrs_define
+class JobSummary:
+    """ 
+        Attributes:
+            owner (str): Name of the token that submitted (or imported) it; `local` without auth.
+            tags (list[str]):
+            annotation_version (int): Incremented by every change of tags or note.
+            id (UUID):
+            name (str):
+            problem (JobSummaryProblem):
+            status (JobStatus):
+            created_at (datetime.datetime):
+            started_at (datetime.datetime | None): Start of the latest attempt.
+            finished_at (datetime.datetime | None):
+            progress (None | Progress):
+            phase (None | SolvePhase): Where a running job's solve is; null unless the job is running.
+            mass_kg (float | None): Final total mass (kg).
+            max_q_pa (float | None): Final maximum dynamic pressure (Pa).
+            study_id (None | str | Unset): The study this job is a point of (issue 14), else null.
+            study_index (int | None | Unset): Its point index in that study.
+     """
+
+    owner: str
+    tags: list[str]
+    annotation_version: int
+    id: UUID
+    name: str
+    problem: JobSummaryProblem
+    status: JobStatus
+    created_at: datetime.datetime
+    started_at: datetime.datetime | None
+    finished_at: datetime.datetime | None
+    progress: None | Progress
+    phase: None | SolvePhase
+    mass_kg: float | None
+    max_q_pa: float | None
+    study_id: None | str | Unset = UNSET
+    study_index: int | None | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.progress import Progress # noqa: PLC0415
+        owner = self.owner
+
+        tags = self.tags
+
+
+
+        annotation_version = self.annotation_version
+
+        id = str(self.id)
+
+        name = self.name
+
+        problem = self.problem.value
+
+        status = self.status.value
+
+        created_at = self.created_at.isoformat()
+
+        started_at: None | str
+        if isinstance(self.started_at, datetime.datetime):
+            started_at = self.started_at.isoformat()
+        else:
+            started_at = self.started_at
+
+        finished_at: None | str
+        if isinstance(self.finished_at, datetime.datetime):
+            finished_at = self.finished_at.isoformat()
+        else:
+            finished_at = self.finished_at
+
+        progress: dict[str, Any] | None
+        if isinstance(self.progress, Progress):
+            progress = self.progress.to_dict()
+        else:
+            progress = self.progress
+
+        phase: None | str
+        if isinstance(self.phase, SolvePhase):
+            phase = self.phase.value
+        else:
+            phase = self.phase
+
+        mass_kg: float | None
+        mass_kg = self.mass_kg
+
+        max_q_pa: float | None
+        max_q_pa = self.max_q_pa
+
+        study_id: None | str | Unset
+        if isinstance(self.study_id, Unset):
+            study_id = UNSET
+        else:
+            study_id = self.study_id
+
+        study_index: int | None | Unset
+        if isinstance(self.study_index, Unset):
+            study_index = UNSET
+        else:
+            study_index = self.study_index
+
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update({
+            "owner": owner,
+            "tags": tags,
+            "annotation_version": annotation_version,
+            "id": id,
+            "name": name,
+            "problem": problem,
+            "status": status,
+            "created_at": created_at,
+            "started_at": started_at,
+            "finished_at": finished_at,
+            "progress": progress,
+            "phase": phase,
+            "mass_kg": mass_kg,
+            "max_q_pa": max_q_pa,
+        })
+        if study_id is not UNSET:
+            field_dict["study_id"] = study_id
+        if study_index is not UNSET:
+            field_dict["study_index"] = study_index
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.progress import Progress # noqa: PLC0415
+        d = dict(src_dict)
+        owner = d.pop("owner")
+
+        tags = cast(list[str], d.pop("tags"))
+
+
+        annotation_version = d.pop("annotation_version")
+
+        id = UUID(d.pop("id"))
+
+
+
+
+        name = d.pop("name")
+
+        problem = JobSummaryProblem(d.pop("problem"))
+
+
+
+
+        status = JobStatus(d.pop("status"))
+
+
+
+
+        created_at = datetime.datetime.fromisoformat(d.pop("created_at"))
+
+
+
+
+        def _parse_started_at(data: object) -> datetime.datetime | None:
+            if data is None:
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                started_at_type_0 = datetime.datetime.fromisoformat(data)
+
+
+
+                return started_at_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(datetime.datetime | None, data)
+
+        started_at = _parse_started_at(d.pop("started_at"))
+
+
+        def _parse_finished_at(data: object) -> datetime.datetime | None:
+            if data is None:
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                finished_at_type_0 = datetime.datetime.fromisoformat(data)
+
+
+
+                return finished_at_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(datetime.datetime | None, data)
+
+        finished_at = _parse_finished_at(d.pop("finished_at"))
+
+
+        def _parse_progress(data: object) -> None | Progress:
+            if data is None:
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                progress_type_0 = Progress.from_dict(data)
+
+
+
+                return progress_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | Progress, data)
+
+        progress = _parse_progress(d.pop("progress"))
+
+
+        def _parse_phase(data: object) -> None | SolvePhase:
+            if data is None:
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                phase_type_0 = SolvePhase(data)
+
+
+
+                return phase_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SolvePhase, data)
+
+        phase = _parse_phase(d.pop("phase"))
+
+
+        def _parse_mass_kg(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        mass_kg = _parse_mass_kg(d.pop("mass_kg"))
+
+
+        def _parse_max_q_pa(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        max_q_pa = _parse_max_q_pa(d.pop("max_q_pa"))
+
+
+        def _parse_study_id(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        study_id = _parse_study_id(d.pop("study_id", UNSET))
+
+
+        def _parse_study_index(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        study_index = _parse_study_index(d.pop("study_index", UNSET))
+
+
+        job_summary = cls(
+            owner=owner,
+            tags=tags,
+            annotation_version=annotation_version,
+            id=id,
+            name=name,
+            problem=problem,
+            status=status,
+            created_at=created_at,
+            started_at=started_at,
+            finished_at=finished_at,
+            progress=progress,
+            phase=phase,
+            mass_kg=mass_kg,
+            max_q_pa=max_q_pa,
+            study_id=study_id,
+            study_index=study_index,
+        )
+
+
+        job_summary.additional_properties = d
+        return job_summary
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties
