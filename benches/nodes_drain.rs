@@ -1,4 +1,4 @@
-//! Many-node drain benchmark (issue 15, docs/scale.md) — not a timed test.
+//! Many-node drain benchmark (docs/scale.md) — not a timed test.
 //!
 //! On the PostgreSQL cluster of `EDLOPT_TEST_POSTGRES_URL`, drains J jobs
 //! of a short CPU-bound case (a) with one worker in total (one `serve` node)

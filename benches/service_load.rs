@@ -1,4 +1,4 @@
-//! Service load benchmark (issue 5, item 7) — not a timed test.
+//! Service load benchmark — not a timed test.
 //!
 //! Starts the real `edlopt serve` on a loopback port with a temporary
 //! database and N workers, submits J jobs of a short case, and while the

@@ -68,7 +68,7 @@ pub struct JobSummary<'a> {
     pub owner: &'a str,
     pub tags: &'a [String],
     pub annotation_version: u32,
-    /// The study this job is a point of (issue 14), and its index there.
+    /// The study this job is a point of, and its index there.
     pub study_id: Option<&'a str>,
     pub study_index: Option<u32>,
 }

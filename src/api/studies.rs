@@ -1,7 +1,7 @@
 //! `/v1/studies`: trade sweeps and feasibility thresholds as one resource
-//! (issue 14, docs/studies.md). The coordinator (`jobs::studies`) runs them; this
+//! (docs/studies.md). The coordinator (`jobs::studies`) runs them; this
 //! router validates at the edge (422 naming the field, nothing queued) and
-//! reads them back. Team use (issue 13) is the jobs' own code path with
+//! reads them back. Team use is the jobs' own code path with
 //! `ResourceKind::Study`: owner, tags, note, `PATCH`, `DELETE`, history.
 
 use std::collections::HashMap;

@@ -1,4 +1,4 @@
-//! The browser dashboard (issue 6). It serves `/` and `/dashboard/...`; the
+//! The browser dashboard. It serves `/` and `/dashboard/...`; the
 //! service merges this router.
 //!
 //! Pages (one embedded HTML shell, routed by path in `app.js`):

@@ -1,4 +1,4 @@
-//! The dashboard's study figures (issue 14): mass, each design parameter and
+//! The dashboard's study figures: mass, each design parameter and
 //! max Q against the swept parameter, one line per value of a second swept
 //! parameter, the threshold marked. SVG drawn server-side by plotters, like
 //! the job figures in [`super::plots`].

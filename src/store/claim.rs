@@ -115,7 +115,7 @@ pub(crate) async fn fence_holds(tx: &mut Tx, lease: &Lease) -> Result<bool, sqlx
 
 impl Store {
     /// Claim the oldest queued job for node `owner` with a lease of `ttl`;
-    /// `None` if nothing waits. Deleted jobs (issue 13) are never claimed.
+    /// `None` if nothing waits. Deleted jobs are never claimed.
     /// Publishes the `running` transition.
     pub async fn claim(&self, owner: &str, ttl: Duration) -> Result<Option<Claimed>, StoreError> {
         let sql = self.pool.dialect().pick(

@@ -287,7 +287,7 @@ impl Store {
 
     /// One job, or `None` if there is no such job.
     pub async fn job(&self, id: &str) -> Result<Option<JobRecord>, StoreError> {
-        // Deleted jobs (issue 13) are invisible to every read until `edlopt
+        // Deleted jobs are invisible to every read until `edlopt
         // gc` purges them.
         let mut job = self.job_where("id = $1 AND deleted_at IS NULL", id).await?;
         if let Some(j) = job.as_mut() {

@@ -1,5 +1,5 @@
-//! Durable job store: one interface over SQLite (embedded, the default) and,
-//! from stage two of issue 15, PostgreSQL (many nodes).
+//! Durable job store: one interface over SQLite (embedded, the default) and
+//! PostgreSQL (many nodes).
 //!
 //! Reads go straight to the pool (SQLite in WAL mode: readers never wait for
 //! the writer). Job writes go through one writer task ([`writer`]) that
@@ -102,7 +102,7 @@ pub struct JobRecord {
     pub attempts: u32,
     /// The token name that submitted (or imported) it; `local` without auth.
     pub owner: String,
-    /// Markdown note (issue 13).
+    /// Markdown note.
     pub note: String,
     /// Bumped by every change of the tags or the note.
     pub annotation_version: u32,

@@ -135,7 +135,7 @@ const STUDY_COLUMNS: &str =
      note, annotation_version";
 
 /// `WHERE` of a study listing: $1 status, $2 owner, $3 number of tags, $4
-/// the tags (JSON), $5 the kind. Deleted studies (issue 13) are invisible to
+/// the tags (JSON), $5 the kind. Deleted studies are invisible to
 /// every read until `edlopt gc` purges them, as deleted jobs are.
 fn study_where(d: Dialect) -> String {
     let tags = d.pick(

@@ -1,4 +1,4 @@
-//! Storage of team use (issue 13): tokens, sessions, annotations (tags and
+//! Storage of team use: tokens, sessions, annotations (tags and
 //! notes with a version counter), soft deletion, history and purging.
 //!
 //! These writes go straight to the pool rather than through the writer task:
@@ -6,7 +6,7 @@
 //! busy timeout serialises them with the writer's batches. The `edlopt token`
 //! and `edlopt gc` commands use them beside a running server the same way.
 //!
-//! Annotation functions take a [`ResourceKind`] so studies (issue 14) reuse
+//! Annotation functions take a [`ResourceKind`] so studies reuse
 //! them: the kind's table must have `id`, `owner`, `note`,
 //! `annotation_version` and `deleted_at` columns.
 

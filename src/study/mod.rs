@@ -1,4 +1,4 @@
-//! Studies (issue 14, `docs/studies.md`): a base case, what varies, and the
+//! Studies (`docs/studies.md`): a base case, what varies, and the
 //! points that vary it: a grid sweep (cartesian product over dotted case
 //! paths) or a feasibility threshold found by continuation.
 //!

@@ -1,4 +1,4 @@
-//! Team use (issue 13): roles, API tokens, identities and the checks on
+//! Team use: roles, API tokens, identities and the checks on
 //! tags and notes. Storage is in `store::team`, HTTP in `api::auth`,
 //! `api::tokens` and `api::annotations`.
 //!
@@ -70,7 +70,7 @@ impl FromStr for Role {
 }
 
 /// The kinds of resource that carry an owner, tags, a note and a history.
-/// Studies (issue 14) join with their own table.
+/// Studies join with their own table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, sqlx::Type)]
 #[serde(rename_all = "lowercase")]
 #[sqlx(type_name = "TEXT", rename_all = "lowercase")]

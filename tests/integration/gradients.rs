@@ -1,5 +1,5 @@
 //! Every analytic partial derivative against central finite differences
-//! (issue 2 item 3; docs/algorithm.md §3).
+//! (docs/algorithm.md §3).
 
 use edlopt::adjoint::{constraint_partials, cutoff_partials, gradients, point_partials};
 use edlopt::case::{Case, WindDirection, WindProfile, WindSpec};

@@ -1,4 +1,4 @@
-//! Studies (issue 14, docs/studies.md) on the real server, a real SQLite file and
+//! Studies (docs/studies.md) on the real server, a real SQLite file and
 //! real HTTP: refusals before anything is queued, grid sweeps in parallel and
 //! chained, a threshold search, results as JSON and CSV, the SSE stream and
 //! its resume, cancel, and child jobs as ordinary jobs.

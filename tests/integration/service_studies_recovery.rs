@@ -1,4 +1,4 @@
-//! Studies survive a crash (issue 14): SIGKILL the server mid-study, restart
+//! Studies survive a crash: SIGKILL the server mid-study, restart
 //! it on the same database; the study finishes with every point run once to
 //! a final status (a chained point's retry from the guess included), and a
 //! threshold search continues from its stored points.

@@ -1,4 +1,4 @@
-//! Team use (issue 13) end to end: the real binary with `--auth on`, a real
+//! Team use end to end: the real binary with `--auth on`, a real
 //! SQLite file or PostgreSQL database, tokens made by the real `edlopt token create`, real HTTP.
 
 use crate::common;

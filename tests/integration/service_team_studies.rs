@@ -1,4 +1,4 @@
-//! Team use of studies (issues 13 and 14 together) end to end: the real
+//! Team use of studies end to end: the real
 //! binary with `--auth on`, a real SQLite file or PostgreSQL database, tokens from the real
 //! `edlopt token create`, real HTTP, and the real `edlopt gc` beside it.
 

@@ -349,8 +349,8 @@ fn the_alpha_bound_is_honoured() {
     let r = run(&c);
     assert_eq!(r.status, SolveStatus::Converged, "{}", r.stop_reason);
     // A box tighter than the thesis' is first solved in the glide's thesis
-    // box, 90 deg (docs/algorithm.md §8); issue 11 asks for fewer than 60
-    // iterations, pre-solve included (323 before the pre-solve).
+    // box, 90 deg (docs/algorithm.md §8): fewer than 60 iterations,
+    // pre-solve included, where a direct solve took hundreds.
     assert!(r.presolve_iterations > 0);
     assert!(
         r.iterations + r.presolve_iterations < 60,

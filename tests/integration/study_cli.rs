@@ -1,4 +1,4 @@
-//! `edlopt study` (issue 14): the real binary runs a study in-process and
+//! `edlopt study`: the real binary runs a study in-process and
 //! prints or writes the results table.
 
 use std::process::Command;

@@ -55,7 +55,7 @@ impl Server {
             .args(["--bind", "127.0.0.1:0", "--workers", &workers.to_string()])
             .args(extra)
             .env("EDLOPT_DATABASE", &db)
-            // The older tests predate tokens (issue 13): they run in
+            // The older tests predate tokens: they run in
             // one-person mode unless they pass `--auth on`.
             .env("EDLOPT_AUTH", "off")
             .env("RUST_LOG", "info,edlopt=debug")
