@@ -143,3 +143,38 @@ impl StudyStatus {
         matches!(self, StudyStatus::Finished | StudyStatus::Cancelled)
     }
 }
+
+/// The name of a server-sent event, on every stream: a job's (`status`,
+/// `progress`, `done`), a study's (`status`, `point`, `done`, stored by this
+/// name) and the dashboard's list (`hello`, `job`, `progress`, `resync`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SseEvent {
+    /// A job's or a study's new status.
+    Status,
+    /// A job's latest iteration.
+    Progress,
+    /// The last event: the job's or study's end.
+    Done,
+    /// A study's point with its results row.
+    Point,
+    /// The dashboard list: a job changed status.
+    Job,
+    /// The dashboard list: the stream starts.
+    Hello,
+    /// The dashboard list: events were missed; reload.
+    Resync,
+}
+
+impl SseEvent {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SseEvent::Status => "status",
+            SseEvent::Progress => "progress",
+            SseEvent::Done => "done",
+            SseEvent::Point => "point",
+            SseEvent::Job => "job",
+            SseEvent::Hello => "hello",
+            SseEvent::Resync => "resync",
+        }
+    }
+}

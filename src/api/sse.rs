@@ -33,6 +33,7 @@ use tracing::{Instrument, debug, info_span, warn};
 use super::AppState;
 use super::error::ApiError;
 use crate::result::ProgressEvent;
+use crate::status::SseEvent;
 use crate::store::listen::ANY_JOB;
 use crate::store::{
     EventKind, JobStatus, Store, StoreError, StoreEvent, first_iteration_after_event,
@@ -116,8 +117,11 @@ enum Flow {
 }
 
 impl StreamTask {
-    async fn send(&mut self, id: u64, name: &str, data: String) -> Result<(), Gone> {
-        let ev = Event::default().id(id.to_string()).event(name).data(data);
+    async fn send(&mut self, id: u64, name: SseEvent, data: String) -> Result<(), Gone> {
+        let ev = Event::default()
+            .id(id.to_string())
+            .event(name.as_str())
+            .data(data);
         self.tx.send(ev).await.map_err(|_| Gone)?;
         self.last_sent = Some(self.last_sent.map_or(id, |l| l.max(id)));
         Ok(())
@@ -129,12 +133,16 @@ impl StreamTask {
 
     async fn send_progress(&mut self, id: u64, p: &ProgressEvent) -> Result<(), Gone> {
         let data = serde_json::to_string(p).unwrap_or_else(|_| "{}".into());
-        self.send(id, "progress", data).await
+        self.send(id, SseEvent::Progress, data).await
     }
 
     async fn send_status(&mut self, id: u64, status: JobStatus) -> Result<(), Gone> {
-        self.send(id, "status", json!({ "status": status }).to_string())
-            .await
+        self.send(
+            id,
+            SseEvent::Status,
+            json!({ "status": status }).to_string(),
+        )
+        .await
     }
 
     async fn send_done(
@@ -144,7 +152,7 @@ impl StreamTask {
         summary: Option<&Value>,
     ) -> Result<(), Gone> {
         let data = json!({"status": status, "result_summary": summary}).to_string();
-        self.send(id, "done", data).await
+        self.send(id, SseEvent::Done, data).await
     }
 
     async fn flush(&mut self) -> Result<(), Gone> {

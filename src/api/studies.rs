@@ -29,7 +29,7 @@ use super::error::ApiError;
 use super::extract::{body_or, filter_param, int_param, param, tag_params};
 use crate::case::CaseError;
 use crate::jobs::studies::StudyCancel;
-use crate::status::StudyStatus;
+use crate::status::{SseEvent, StudyStatus};
 use crate::store::studies::{PointRecord, StudyFilter, StudyRecord};
 use crate::store::{Bound, JobStatus, StoreError};
 use crate::study::{self, PointRow, StudySpec};
@@ -385,7 +385,7 @@ async fn events(
                 }
             };
             for ev in evs {
-                let done = ev.event == "done";
+                let done = ev.event == SseEvent::Done.as_str();
                 let sse = Event::default()
                     .id(ev.event_id.to_string())
                     .event(ev.event)

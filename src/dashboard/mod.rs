@@ -44,6 +44,7 @@ use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
 use crate::result::{ProgressEvent, SolveResult};
+use crate::status::SseEvent;
 use crate::store::{EventKind, JobRecord};
 use crate::web::{AppState, Route};
 use plots::{Figure, History, Trace};
@@ -439,7 +440,7 @@ async fn list_events(
         let mut tick = tokio::time::interval(LIST_PROGRESS_PERIOD);
         tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
         if tx
-            .send(Event::default().event("hello").data("{}"))
+            .send(Event::default().event(SseEvent::Hello.as_str()).data("{}"))
             .await
             .is_err()
         {
@@ -455,7 +456,7 @@ async fn list_events(
                             "psi_norm": p.psi_norm, "gamma": p.gamma,
                             "mass_kg": p.mass_kg, "max_q_pa": p.max_q_pa, "phase": p.phase,
                         });
-                        if tx.send(Event::default().event("progress").data(data.to_string())).await.is_err() {
+                        if tx.send(Event::default().event(SseEvent::Progress.as_str()).data(data.to_string())).await.is_err() {
                             return;
                         }
                     }
@@ -470,14 +471,14 @@ async fn list_events(
                                 pending.remove(&ev.job_id);
                             }
                             let data = json!({"id": &*ev.job_id, "status": status});
-                            if tx.send(Event::default().event("job").data(data.to_string())).await.is_err() {
+                            if tx.send(Event::default().event(SseEvent::Job.as_str()).data(data.to_string())).await.is_err() {
                                 return;
                             }
                         }
                     },
                     Err(RecvError::Lagged(_)) => {
                         pending.clear();
-                        if tx.send(Event::default().event("resync").data("{}")).await.is_err() {
+                        if tx.send(Event::default().event(SseEvent::Resync.as_str()).data("{}")).await.is_err() {
                             return;
                         }
                     }

@@ -13,7 +13,7 @@ use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::jobs::{NewJob, insert_queued_tx};
 use super::writer::status_event;
 use super::{Store, StoreError, now_rfc3339};
-use crate::status::JobStatus;
+use crate::status::{JobStatus, SseEvent};
 use crate::study::{DesignRow, PointRow, Start, StudySpec};
 use crate::team::{Action, ResourceKind};
 use serde_json::Value;
@@ -251,7 +251,7 @@ struct StudyEventRow {
 async fn append_event_tx(
     tx: &mut Tx,
     study_id: &str,
-    event: &str,
+    event: SseEvent,
     data: &Value,
 ) -> Result<u64, sqlx::Error> {
     // Several nodes append to one study's events (PostgreSQL): the study's
@@ -273,7 +273,7 @@ async fn append_event_tx(
     on_tx!(&mut *tx, c => sqlx::query("INSERT INTO study_events (study_id, event_id, event, data) VALUES ($1, $2, $3, $4)")
         .bind(study_id)
         .bind(next)
-        .bind(event)
+        .bind(event.as_str())
         .bind(data.to_string())
         .execute(&mut *c)
         .await.map(|r| r.rows_affected()))?;
@@ -345,7 +345,7 @@ impl Store {
         append_event_tx(
             &mut tx,
             id,
-            "status",
+            SseEvent::Status,
             &serde_json::json!({"status": StudyStatus::Queued}),
         )
         .await?;
@@ -429,7 +429,7 @@ impl Store {
         .await.map(|r| r.rows_affected()))?;
         let id = if changed > 0 {
             let data = serde_json::to_value(row).map_err(|e| StoreError::Decode(e.to_string()))?;
-            append_event_tx(&mut tx, study_id, "point", &data).await?
+            append_event_tx(&mut tx, study_id, SseEvent::Point, &data).await?
         } else {
             0
         };
@@ -464,7 +464,7 @@ impl Store {
             append_event_tx(
                 &mut tx,
                 study_id,
-                "status",
+                SseEvent::Status,
                 &serde_json::json!({"status": status}),
             )
             .await?;
@@ -479,7 +479,7 @@ impl Store {
                 append_event_tx(
                     &mut tx,
                     study_id,
-                    "done",
+                    SseEvent::Done,
                     &serde_json::json!({"status": status, "threshold": t}),
                 )
                 .await?;

@@ -13,7 +13,7 @@ use super::events::{EventKind, StoreEvent, done_event_id, transition_event_id};
 use super::jobs::EVENTS_CHANNEL;
 use super::studies::PointRecord;
 use super::{Store, StoreError, now_rfc3339};
-use crate::status::JobStatus;
+use crate::status::{JobStatus, SseEvent};
 use crate::study::PointRow;
 use crate::team::{Action, ResourceKind};
 
@@ -233,7 +233,7 @@ async fn close_points_tx(
             q.push_values(chunk, |mut b, (id, data)| {
                 b.push_bind(study_id)
                     .push_bind(*id)
-                    .push_bind("point")
+                    .push_bind(SseEvent::Point.as_str())
                     .push_bind(data.as_str());
             });
             q.build().execute(&mut *c).await.map(|_| ())
