@@ -172,6 +172,7 @@ pub fn links(id: &str) -> Links {
     }
 }
 
+/// The job, or 404 `not_found`.
 pub async fn load(state: &AppState, id: &str) -> Result<JobRecord, ApiError> {
     state
         .store

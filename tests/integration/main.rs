@@ -8,6 +8,7 @@ mod common;
 mod case_properties;
 mod dashboard_browser;
 mod dashboard_http;
+mod docs_present;
 mod drag_fit_joins;
 mod gradients;
 mod layers;
