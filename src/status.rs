@@ -1,4 +1,4 @@
-//! A job's status: the vocabulary the store, the workers, the HTTP API, the
+//! A job's and a study's status: the vocabulary the store, the workers, the HTTP API, the
 //! dashboard and studies share. Stored as text (its snake_case name), sent
 //! as the same text in JSON.
 
@@ -102,5 +102,79 @@ mod tests {
             JobStatus::from(SolveStatus::OutOfModel).as_str(),
             SolveStatus::OutOfModel.as_str()
         );
+    }
+}
+
+/// A study's status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
+#[serde(rename_all = "snake_case")]
+#[sqlx(type_name = "TEXT", rename_all = "snake_case")]
+pub enum StudyStatus {
+    /// No point has started yet.
+    Queued,
+    Running,
+    /// Every point ran to a final status (a threshold search: it has ended).
+    Finished,
+    Cancelled,
+}
+
+impl StudyStatus {
+    pub const ALL: [StudyStatus; 4] = [
+        StudyStatus::Queued,
+        StudyStatus::Running,
+        StudyStatus::Finished,
+        StudyStatus::Cancelled,
+    ];
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            StudyStatus::Queued => "queued",
+            StudyStatus::Running => "running",
+            StudyStatus::Finished => "finished",
+            StudyStatus::Cancelled => "cancelled",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<StudyStatus> {
+        Self::ALL.into_iter().find(|x| x.as_str() == s)
+    }
+
+    pub fn is_terminal(self) -> bool {
+        matches!(self, StudyStatus::Finished | StudyStatus::Cancelled)
+    }
+}
+
+/// The name of a server-sent event, on every stream: a job's (`status`,
+/// `progress`, `done`), a study's (`status`, `point`, `done`, stored by this
+/// name) and the dashboard's list (`hello`, `job`, `progress`, `resync`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SseEvent {
+    /// A job's or a study's new status.
+    Status,
+    /// A job's latest iteration.
+    Progress,
+    /// The last event: the job's or study's end.
+    Done,
+    /// A study's point with its results row.
+    Point,
+    /// The dashboard list: a job changed status.
+    Job,
+    /// The dashboard list: the stream starts.
+    Hello,
+    /// The dashboard list: events were missed; reload.
+    Resync,
+}
+
+impl SseEvent {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SseEvent::Status => "status",
+            SseEvent::Progress => "progress",
+            SseEvent::Done => "done",
+            SseEvent::Point => "point",
+            SseEvent::Job => "job",
+            SseEvent::Hello => "hello",
+            SseEvent::Resync => "resync",
+        }
     }
 }

@@ -1,4 +1,4 @@
-//! The browser dashboard (issue 6). It serves `/` and `/dashboard/...`; the
+//! The browser dashboard. It serves `/` and `/dashboard/...`; the
 //! service merges this router.
 //!
 //! Pages (one embedded HTML shell, routed by path in `app.js`):
@@ -43,9 +43,10 @@ use tokio::sync::broadcast::error::RecvError;
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
-use crate::api::{AppState, Route};
 use crate::result::{ProgressEvent, SolveResult};
+use crate::status::SseEvent;
 use crate::store::{EventKind, JobRecord};
+use crate::web::{AppState, Route};
 use plots::{Figure, History, Trace};
 
 const INDEX_HTML: &str = include_str!("assets/index.html");
@@ -95,7 +96,7 @@ pub const MAX_COMPARE: usize = 10;
 /// Period of the job list's coalesced progress events.
 const LIST_PROGRESS_PERIOD: Duration = Duration::from_millis(400);
 
-/// The dashboard's routes, in the service's table (`api::routes`). The page
+/// The dashboard's routes, in the service's table (`service::routes`). The page
 /// shell and the embedded files are public: they hold nothing stored, and
 /// the shell sends a visitor without a session to sign in. Every route that
 /// reads the store needs an identity.
@@ -439,7 +440,7 @@ async fn list_events(
         let mut tick = tokio::time::interval(LIST_PROGRESS_PERIOD);
         tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
         if tx
-            .send(Event::default().event("hello").data("{}"))
+            .send(Event::default().event(SseEvent::Hello.as_str()).data("{}"))
             .await
             .is_err()
         {
@@ -455,7 +456,7 @@ async fn list_events(
                             "psi_norm": p.psi_norm, "gamma": p.gamma,
                             "mass_kg": p.mass_kg, "max_q_pa": p.max_q_pa, "phase": p.phase,
                         });
-                        if tx.send(Event::default().event("progress").data(data.to_string())).await.is_err() {
+                        if tx.send(Event::default().event(SseEvent::Progress.as_str()).data(data.to_string())).await.is_err() {
                             return;
                         }
                     }
@@ -470,14 +471,14 @@ async fn list_events(
                                 pending.remove(&ev.job_id);
                             }
                             let data = json!({"id": &*ev.job_id, "status": status});
-                            if tx.send(Event::default().event("job").data(data.to_string())).await.is_err() {
+                            if tx.send(Event::default().event(SseEvent::Job.as_str()).data(data.to_string())).await.is_err() {
                                 return;
                             }
                         }
                     },
                     Err(RecvError::Lagged(_)) => {
                         pending.clear();
-                        if tx.send(Event::default().event("resync").data("{}")).await.is_err() {
+                        if tx.send(Event::default().event(SseEvent::Resync.as_str()).data("{}")).await.is_err() {
                             return;
                         }
                     }

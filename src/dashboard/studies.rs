@@ -1,4 +1,4 @@
-//! The dashboard's study figures (issue 14): mass, each design parameter and
+//! The dashboard's study figures: mass, each design parameter and
 //! max Q against the swept parameter, one line per value of a second swept
 //! parameter, the threshold marked. SVG drawn server-side by plotters, like
 //! the job figures in [`super::plots`].
@@ -14,10 +14,10 @@ use axum::routing::get;
 use plotters::prelude::*;
 
 use super::plots::{self, color};
-use crate::api::{AppState, Route};
 use crate::case::Problem;
 use crate::store::studies::PointRecord;
 use crate::study::{PointRow, number};
+use crate::web::{AppState, Route};
 
 /// Slugs of the study figures, with their axis titles.
 pub const STUDY_FIGURES: [(&str, &str); 5] = [

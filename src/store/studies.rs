@@ -13,50 +13,13 @@ use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::jobs::{NewJob, insert_queued_tx};
 use super::writer::status_event;
 use super::{Store, StoreError, now_rfc3339};
-use crate::status::JobStatus;
+use crate::status::{JobStatus, SseEvent};
 use crate::study::{DesignRow, PointRow, Start, StudySpec};
 use crate::team::{Action, ResourceKind};
-use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-/// A study's status.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
-#[serde(rename_all = "snake_case")]
-#[sqlx(type_name = "TEXT", rename_all = "snake_case")]
-pub enum StudyStatus {
-    /// No point has started yet.
-    Queued,
-    Running,
-    /// Every point ran to a final status (a threshold search: it has ended).
-    Finished,
-    Cancelled,
-}
-
-impl StudyStatus {
-    pub const ALL: [StudyStatus; 4] = [
-        StudyStatus::Queued,
-        StudyStatus::Running,
-        StudyStatus::Finished,
-        StudyStatus::Cancelled,
-    ];
-
-    pub fn as_str(self) -> &'static str {
-        match self {
-            StudyStatus::Queued => "queued",
-            StudyStatus::Running => "running",
-            StudyStatus::Finished => "finished",
-            StudyStatus::Cancelled => "cancelled",
-        }
-    }
-
-    pub fn parse(s: &str) -> Option<StudyStatus> {
-        Self::ALL.into_iter().find(|x| x.as_str() == s)
-    }
-
-    pub fn is_terminal(self) -> bool {
-        matches!(self, StudyStatus::Finished | StudyStatus::Cancelled)
-    }
-}
+// Where the study domain (`study::local`) still finds it.
+pub use crate::status::StudyStatus;
 
 /// A study as stored.
 #[derive(Debug, Clone)]
@@ -69,7 +32,7 @@ pub struct StudyRecord {
     pub created_at: String,
     pub finished_at: Option<String>,
     pub threshold: Option<Value>,
-    /// Team use (issue 13): the same annotations as a job's.
+    /// The same annotations as a job's.
     pub note: String,
     pub annotation_version: u32,
     pub tags: Vec<String>,
@@ -164,7 +127,7 @@ pub struct StudyFilter {
     /// Studies carrying every one of these tags.
     pub tags: Vec<String>,
     pub limit: u32,
-    pub offset: u32,
+    pub offset: u64,
 }
 
 const STUDY_COLUMNS: &str =
@@ -172,7 +135,7 @@ const STUDY_COLUMNS: &str =
      note, annotation_version";
 
 /// `WHERE` of a study listing: $1 status, $2 owner, $3 number of tags, $4
-/// the tags (JSON), $5 the kind. Deleted studies (issue 13) are invisible to
+/// the tags (JSON), $5 the kind. Deleted studies are invisible to
 /// every read until `edlopt gc` purges them, as deleted jobs are.
 fn study_where(d: Dialect) -> String {
     let tags = d.pick(
@@ -288,7 +251,7 @@ struct StudyEventRow {
 async fn append_event_tx(
     tx: &mut Tx,
     study_id: &str,
-    event: &str,
+    event: SseEvent,
     data: &Value,
 ) -> Result<u64, sqlx::Error> {
     // Several nodes append to one study's events (PostgreSQL): the study's
@@ -310,7 +273,7 @@ async fn append_event_tx(
     on_tx!(&mut *tx, c => sqlx::query("INSERT INTO study_events (study_id, event_id, event, data) VALUES ($1, $2, $3, $4)")
         .bind(study_id)
         .bind(next)
-        .bind(event)
+        .bind(event.as_str())
         .bind(data.to_string())
         .execute(&mut *c)
         .await.map(|r| r.rows_affected()))?;
@@ -382,7 +345,7 @@ impl Store {
         append_event_tx(
             &mut tx,
             id,
-            "status",
+            SseEvent::Status,
             &serde_json::json!({"status": StudyStatus::Queued}),
         )
         .await?;
@@ -466,7 +429,7 @@ impl Store {
         .await.map(|r| r.rows_affected()))?;
         let id = if changed > 0 {
             let data = serde_json::to_value(row).map_err(|e| StoreError::Decode(e.to_string()))?;
-            append_event_tx(&mut tx, study_id, "point", &data).await?
+            append_event_tx(&mut tx, study_id, SseEvent::Point, &data).await?
         } else {
             0
         };
@@ -501,7 +464,7 @@ impl Store {
             append_event_tx(
                 &mut tx,
                 study_id,
-                "status",
+                SseEvent::Status,
                 &serde_json::json!({"status": status}),
             )
             .await?;
@@ -516,7 +479,7 @@ impl Store {
                 append_event_tx(
                     &mut tx,
                     study_id,
-                    "done",
+                    SseEvent::Done,
                     &serde_json::json!({"status": status, "threshold": t}),
                 )
                 .await?;
@@ -584,7 +547,7 @@ impl Store {
         }
         let rows: Vec<StudyRow> = on_pool!(&self.pool, p => bind_filter!(sqlx::query_as(AssertSqlSafe(list_sql)))
             .bind(i64::from(f.limit))
-            .bind(i64::from(f.offset))
+            .bind(i64::try_from(f.offset).unwrap_or(i64::MAX))
             .fetch_all(p)
             .await)?;
         let total: i64 = on_pool!(&self.pool, p => bind_filter!(sqlx::query_scalar(AssertSqlSafe(count_sql)))
