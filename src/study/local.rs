@@ -355,10 +355,11 @@ mod tests {
             let mut r = base.clone();
             r.design.cone_half_angle_deg = 10.0 + 100.0 * c.wind.scale;
             r.mass_kg.total = 1000.0 + c.wind.scale * 100.0;
-            r.status = match (c.wind.scale, from) {
-                (s, _) if s == 0.0 => SolveStatus::Converged,
-                (s, Some(f)) if s == 0.3 && f == 0.0 => SolveStatus::Converged,
-                _ => SolveStatus::Stalled,
+            let from_first = from == Some(0.0);
+            r.status = if c.wind.scale == 0.0 || (c.wind.scale == 0.3 && from_first) {
+                SolveStatus::Converged
+            } else {
+                SolveStatus::Stalled
             };
             r
         };
