@@ -24,8 +24,9 @@ use tracing::{debug, error, info, warn};
 
 use super::{JobQueue, cancel_anywhere};
 use crate::case::{Case, WarmStartSpec};
+use crate::status::StudyStatus;
 use crate::store::shared_lock::{STUDIES_KEY, SharedLock};
-use crate::store::studies::{NewPoint, PointRecord, StudyRecord, StudyStatus};
+use crate::store::studies::{NewPoint, PointRecord, StudyRecord};
 use crate::store::{EventKind, JobStatus, NewJob, QueueLimits, Store, StoreError};
 use crate::study::local::threshold_json;
 use crate::study::threshold::{Attempt, Next, ThresholdSearch};

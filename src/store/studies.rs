@@ -13,13 +13,10 @@ use super::db::{Dialect, Tx, on_pool, on_tx};
 use super::jobs::{NewJob, insert_queued_tx};
 use super::writer::status_event;
 use super::{Store, StoreError, now_rfc3339};
-use crate::status::{JobStatus, SseEvent};
+use crate::status::{JobStatus, SseEvent, StudyStatus};
 use crate::study::{DesignRow, PointRow, Start, StudySpec};
 use crate::team::{Action, ResourceKind};
 use serde_json::Value;
-
-// Where the study domain (`study::local`) still finds it.
-pub use crate::status::StudyStatus;
 
 /// A study as stored.
 #[derive(Debug, Clone)]

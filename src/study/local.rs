@@ -13,7 +13,7 @@ use super::{PointRow, StudySpec, Sweep, counts, kept_attempt, needs_retry, point
 use crate::case::Case;
 use crate::optimizer::StartPoint;
 use crate::result::{SolveResult, SolveStatus};
-use crate::store::studies::StudyStatus;
+use crate::status::StudyStatus;
 
 /// The report of a study run in-process (the service's study detail without ids).
 #[derive(Debug, Clone, Serialize)]

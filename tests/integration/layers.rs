@@ -29,11 +29,6 @@ fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
     }
 }
 
-/// Edges left out, each until its file's owner changes one import:
-/// `study::local` still names `StudyStatus` by its old home in `store`
-/// (`crate::status::StudyStatus` breaks the circle). Printed, not hidden.
-const PENDING: [(&str, &str); 1] = [("study/local.rs", "store")];
-
 /// Top-level module -> the top-level modules its code names.
 fn graph() -> BTreeMap<String, BTreeSet<String>> {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
@@ -63,10 +58,7 @@ fn graph() -> BTreeMap<String, BTreeSet<String>> {
                     .chars()
                     .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
                     .collect();
-                let rel_s = rel.to_string_lossy();
-                if PENDING.iter().any(|(f, d)| rel_s == *f && name == *d) {
-                    println!("left out until changed: {rel_s} -> crate::{name}");
-                } else if !name.is_empty() && name != module {
+                if !name.is_empty() && name != module {
                     deps.insert(name);
                 }
                 // `use crate::{a, b::c}`: each name in the braces.
