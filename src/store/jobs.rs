@@ -293,6 +293,13 @@ impl Store {
         Ok(job)
     }
 
+    /// A deleted job not yet purged (its history stays readable to an
+    /// admin); `None` for a live job or none.
+    pub async fn deleted_job(&self, id: &str) -> Result<Option<JobRecord>, StoreError> {
+        self.job_where("id = $1 AND deleted_at IS NOT NULL", id)
+            .await
+    }
+
     /// The job submitted under this idempotency key, if any.
     pub async fn job_by_idempotency_key(&self, key: &str) -> Result<Option<JobRecord>, StoreError> {
         self.job_where("idempotency_key = $1", key).await

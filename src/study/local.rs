@@ -161,6 +161,8 @@ fn run_chain(
                         (r, row) = (r2, retry);
                     }
                     row.start = Some(kept);
+                    // The point cost both attempts, whichever it reports.
+                    row.wall_s = Some(wall + wall2);
                 }
                 (row, Some(r))
             }
