@@ -553,14 +553,27 @@ mod tests {
     #[test]
     fn a_near_miss_field_name_gets_a_suggestion() {
         let m = "unknown field `q_max`, expected one of `q_max_pa`, `q_max_parachute_pa`, `alpha_max_deg`";
-        assert!(super::did_you_mean(m).ends_with("; did you mean `q_max_pa`?"), "{}", super::did_you_mean(m));
+        assert!(
+            super::did_you_mean(m).ends_with("; did you mean `q_max_pa`?"),
+            "{}",
+            super::did_you_mean(m)
+        );
         let m = "unknown field `alpha_max_dg`, expected one of `q_max_pa`, `alpha_max_deg`";
         assert!(super::did_you_mean(m).ends_with("did you mean `alpha_max_deg`?"));
         let m = "unknown field `zzz`, expected one of `q_max_pa`, `alpha_max_deg`";
         assert_eq!(super::did_you_mean(m), m);
-        assert_eq!(super::did_you_mean("invalid type: string"), "invalid type: string");
-        let e = Case::from_json(&include_str!("../../examples/glide_baseline.json").replacen("\"constraints\": {", "\"constraints\": {\"q_max\": 400, ", 1))
-            .unwrap_err();
+        assert_eq!(
+            super::did_you_mean("invalid type: string"),
+            "invalid type: string"
+        );
+        let e = Case::from_json(
+            &include_str!("../../examples/glide_baseline.json").replacen(
+                "\"constraints\": {",
+                "\"constraints\": {\"q_max\": 400, ",
+                1,
+            ),
+        )
+        .unwrap_err();
         assert_eq!(e.field, "constraints.q_max");
         assert!(e.rule.contains("did you mean `q_max_pa`?"), "{e}");
     }

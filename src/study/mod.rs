@@ -822,7 +822,10 @@ mod tests {
         // A section is refused in the case's words, with what to sweep instead.
         let e = check_path(&base, "wind", 1.0).unwrap_err();
         assert!(!e.contains("WindSpec") && !e.contains("struct"), "{e}");
-        assert!(e.contains("wind is a section") && e.contains("wind.scale"), "{e}");
+        assert!(
+            e.contains("wind is a section") && e.contains("wind.scale"),
+            "{e}"
+        );
         let e = check_path(&base, "problem", 1.0).unwrap_err();
         assert_eq!(e, "problem is not a numeric field of the case");
     }

@@ -486,10 +486,9 @@ impl Session {
             http: client_as(&ann),
             ann,
             bob,
-            db,
             _driver: driver,
             _server: server,
-            tmp,
+            _tmp: tmp,
         }
     }
 
@@ -504,18 +503,9 @@ impl Session {
     }
 }
 
-/// Run one flow in its own session; on a failure, a screenshot
-/// `failure-{name}.png` of where it stopped.
-async fn run<F, Fut>(name: &str, signed_in: bool, flow: F)
-where
-    F: FnOnce(&Session) -> Fut,
-    Fut: std::future::Future<Output = ()>,
-{
-    let s = Session::start().await;
-    if signed_in {
-        s.sign_in().await;
-    }
-    let outcome = AssertUnwindSafe(flow(&s)).catch_unwind().await;
+/// The end of a test: on a failure a screenshot `failure-{name}.png` of
+/// where it stopped; the browser session closed either way.
+async fn finish(s: Session, name: &str, outcome: std::thread::Result<()>) {
     if outcome.is_err()
         && let Ok(png) = s.c.screenshot().await
     {
@@ -534,7 +524,12 @@ macro_rules! browser_test {
         #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
         #[ignore = "needs chromium and chromedriver: run .ci/browser-test.sh"]
         async fn $name() {
-            run(stringify!($name), $signed_in, |s| $flow(s)).await;
+            let s = Session::start().await;
+            if $signed_in {
+                s.sign_in().await;
+            }
+            let outcome = AssertUnwindSafe($flow(&s)).catch_unwind().await;
+            finish(s, stringify!($name), outcome).await;
         }
     };
 }
@@ -547,7 +542,7 @@ browser_test!(out_of_model_job_page, true, out_of_model_flow);
 browser_test!(compare_page, true, compare_flow);
 browser_test!(running_job_live_and_cancel, true, long_job_flow);
 browser_test!(submit_form, true, submit_form_flow);
-browser_test!(study_pages, true, study_pages_flow);
+browser_test!(studies_pages, true, study_pages_flow);
 browser_test!(team_pages, true, team_flow);
 browser_test!(sign_in_link_in_a_tab_on_signin, false, sign_in_link_flow);
 browser_test!(table_6_3_study_jobs_list_and_compare, true, table_6_3_flow);

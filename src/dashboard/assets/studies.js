@@ -185,7 +185,7 @@ async function studyView(id) {
         h('td', { class: 'num', title: (p.attempt_job_ids || []).length > 1 ? 'the sum of the wall times of its attempts' : '' }, num(p.wall_s, 1)),
         h('td', null, p.job_id ? h('a', { class: 'mono', href: `/jobs/${encodeURIComponent(p.job_id)}` }, p.job_id.slice(0, 8)) : '–'),
         // Every job the point ran (a retried chained point: both), each linked.
-        h('td', { class: 'attempts' }, (p.attempt_job_ids || []).map((j, k) => [k ? ' ' : '',
+        h('td', { class: 'attempts' }, (p.attempt_job_ids || []).flatMap((j, k) => [k ? ' ' : '',
           h('a', { class: 'mono small', href: `/jobs/${encodeURIComponent(j)}`, 'data-attempt': String(k + 1) }, `${k + 1}: ${j.slice(0, 8)}`)])));
     }));
     drawFigures(s);
