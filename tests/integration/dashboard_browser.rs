@@ -1103,7 +1103,7 @@ async fn job_page_flow(s: &Session) {
     assert_eq!(by_id("airspeed")["series"], 2);
     assert_eq!(by_id("wind")["series"], 2);
     // Every figure links its server-drawn SVG, which loads.
-    check_svg_links(&http, &charts, &format!("/dashboard/plots/{job_a}/"), &[]).await;
+    check_svg_links(http, &charts, &format!("/dashboard/plots/{job_a}/"), &[]).await;
     interact_with_a_figure(c).await;
     let links = c
         .execute(
@@ -1166,8 +1166,8 @@ async fn coupled_job_flow(s: &Session) {
     // 7100 W/m^2 and 8.3 g), one per figure, drawn as bound lines.
     coupled["constraints"]["heat_rate_max_w_m2"] = json!(20000.0);
     coupled["constraints"]["load_max_parachute_g"] = json!(20.0);
-    let job_d = submit(&http, base, &coupled).await;
-    wait_terminal(&http, base, &job_d).await;
+    let job_d = submit(http, base, &coupled).await;
+    wait_terminal(http, base, &job_d).await;
     c.goto(&format!("{base}/jobs/{job_d}")).await.unwrap();
     let charts = wait_for(
         c,
@@ -1194,7 +1194,7 @@ async fn coupled_job_flow(s: &Session) {
         1,
     );
     check_no_powered_phase(&charts);
-    check_svg_links(&http, &charts, &format!("/dashboard/plots/{job_d}/"), &[]).await;
+    check_svg_links(http, &charts, &format!("/dashboard/plots/{job_d}/"), &[]).await;
     let q = charts
         .as_array()
         .unwrap()
@@ -1239,8 +1239,8 @@ async fn out_of_model_flow(s: &Session) {
     oom["control"] = json!({"alpha_deg": [[0.0, -20.0]]});
     // Held: at other cone angles the guess retry finds one this control flies.
     oom["design"]["fixed"] = json!(["cone_half_angle_deg"]);
-    let job_oom = submit(&http, base, &oom).await;
-    let st = wait_terminal(&http, base, &job_oom).await;
+    let job_oom = submit(http, base, &oom).await;
+    let st = wait_terminal(http, base, &job_oom).await;
     assert_eq!(st, "out_of_model");
     c.goto(&format!("{base}/jobs/{job_oom}")).await.unwrap();
     let page = wait_for(
@@ -1338,7 +1338,7 @@ async fn compare_flow(s: &Session) {
     // The overlaid SVGs, but none for cost, |ψ| and Γ: the server's
     // convergence figure is one job's.
     check_svg_links(
-        &http,
+        http,
         &charts,
         "/dashboard/compare/",
         &["cost", "psi", "gamma-conv"],
@@ -1399,7 +1399,7 @@ async fn long_job_flow(s: &Session) {
         "step_s": 0.005, "max_iterations": 5000, "gamma_tolerance": 1e-300,
         "stall_cost_kg": 1e-300, "stall_iterations": 1_000_000
     });
-    let job_c = submit(&http, base, &long).await;
+    let job_c = submit(http, base, &long).await;
     c.goto(&format!("{base}/jobs/{job_c}")).await.unwrap();
     c.execute("window.__edloptMarker = 'job-page'; return true;", vec![])
         .await
