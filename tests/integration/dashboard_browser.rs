@@ -1040,6 +1040,9 @@ async fn submit_and_list_flow(s: &Session) {
         .unwrap();
     assert_ne!(mass_a, "–", "job A's mass not shown");
     screenshot(c, shots, "jobs").await;
+    // The list's sort checks read at least three finished masses.
+    let job_c = submit(http, base, &example_case("glide_qmax400")).await;
+    wait_terminal(http, base, &job_c).await;
     check_jobs_list(c, &job_a, &job_b).await;
 }
 
