@@ -466,14 +466,15 @@ mod tests {
         }
     }
 
-    /// The attempts of a search whose `status(attempt, index)` is given.
+    /// The outcome and the `(value, start, from)` of every attempt of a
+    /// search whose attempts end as `status` says.
     fn attempts(
         s: ThresholdSpec,
         status: impl Fn(&Attempt) -> JobStatus,
-    ) -> (ThresholdOutcome, Vec<Attempt>) {
+    ) -> (ThresholdOutcome, Vec<(f64, Start, Option<usize>)>) {
         let mut seen = Vec::new();
         let o = ThresholdSearch::new(s).run(|a| {
-            seen.push(*a);
+            seen.push((a.value, a.start, a.from));
             let st = status(a);
             (st.is_success(), st)
         });
@@ -483,15 +484,13 @@ mod tests {
     #[test]
     fn a_stalled_success_is_retried_from_the_guess_and_the_search_goes_on_from_it() {
         // 0.2 stalls warm and converges from the guess; everything else converges.
-        let (o, seen) = attempts(spec(0.1, 0.1, 0.3), |a| {
+        let (o, trail) = attempts(spec(0.1, 0.1, 0.3), |a| {
             if a.value == 0.2 && a.start == Start::Warm {
                 JobStatus::Stalled
             } else {
                 JobStatus::Converged
             }
         });
-        let trail: Vec<(f64, Start, Option<usize>)> =
-            seen.iter().map(|a| (a.value, a.start, a.from)).collect();
         // The stalled 0.2 started from the converged 0.1, so there is no other
         // converged neighbour: one retry, from the guess (attempt 3), which
         // the next step starts from.
@@ -512,13 +511,11 @@ mod tests {
     fn a_stalled_success_from_a_stalled_one_is_retried_from_the_nearest_converged() {
         // Warm starts stall beyond 0.1 unless they start from attempt 1 (0.1,
         // converged) at 0.3; the guess always stalls there.
-        let (o, seen) = attempts(spec(0.1, 0.1, 0.3), |a| match (a.value, a.from) {
+        let (o, trail) = attempts(spec(0.1, 0.1, 0.3), |a| match (a.value, a.from) {
             (v, _) if v <= 0.1 => JobStatus::Converged,
             (v, Some(1)) if v > 0.25 => JobStatus::Converged,
             _ => JobStatus::Stalled,
         });
-        let trail: Vec<(f64, Start, Option<usize>)> =
-            seen.iter().map(|a| (a.value, a.start, a.from)).collect();
         assert_eq!(
             trail,
             [
