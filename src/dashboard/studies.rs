@@ -284,7 +284,6 @@ mod tests {
             wall_s: None,
             start: None,
             retry_job_id: None,
-            attempt_job_ids: Vec::new(),
         }
     }
 

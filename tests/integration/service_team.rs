@@ -69,12 +69,7 @@ async fn tokens_roles_and_ownership(backend: Backend) {
     .await;
     assert_eq!(st, 401);
     // Open routes need none.
-    for p in [
-        "/healthz",
-        "/openapi.yaml",
-        "/dashboard/assets/main.js",
-        "/",
-    ] {
+    for p in ["/healthz", "/openapi.yaml", "/dashboard/assets/app.js", "/"] {
         let r = client().get(s.url(p)).send().await.unwrap();
         assert_eq!(r.status().as_u16(), 200, "{p}");
     }
