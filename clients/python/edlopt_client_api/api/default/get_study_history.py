@@ -81,9 +81,7 @@ def sync_detailed(
     """ Who did what to the study (submit, cancel, annotate), oldest first.
 
      The study's actions with their actor. Its points' status changes are
-    in their jobs' histories (`GET /v1/jobs/{id}/history`). A deleted
-    study's history stays readable to an admin until it is purged
-    (`deleted: true`); to everyone else it is a 404.
+    in their jobs' histories (`GET /v1/jobs/{id}/history`).
 
     Args:
         id (UUID):
@@ -117,9 +115,7 @@ def sync(
     """ Who did what to the study (submit, cancel, annotate), oldest first.
 
      The study's actions with their actor. Its points' status changes are
-    in their jobs' histories (`GET /v1/jobs/{id}/history`). A deleted
-    study's history stays readable to an admin until it is purged
-    (`deleted: true`); to everyone else it is a 404.
+    in their jobs' histories (`GET /v1/jobs/{id}/history`).
 
     Args:
         id (UUID):
@@ -148,9 +144,7 @@ async def asyncio_detailed(
     """ Who did what to the study (submit, cancel, annotate), oldest first.
 
      The study's actions with their actor. Its points' status changes are
-    in their jobs' histories (`GET /v1/jobs/{id}/history`). A deleted
-    study's history stays readable to an admin until it is purged
-    (`deleted: true`); to everyone else it is a 404.
+    in their jobs' histories (`GET /v1/jobs/{id}/history`).
 
     Args:
         id (UUID):
@@ -184,9 +178,7 @@ async def asyncio(
     """ Who did what to the study (submit, cancel, annotate), oldest first.
 
      The study's actions with their actor. Its points' status changes are
-    in their jobs' histories (`GET /v1/jobs/{id}/history`). A deleted
-    study's history stays readable to an admin until it is purged
-    (`deleted: true`); to everyone else it is a 404.
+    in their jobs' histories (`GET /v1/jobs/{id}/history`).
 
     Args:
         id (UUID):

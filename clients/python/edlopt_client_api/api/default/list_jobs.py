@@ -14,7 +14,6 @@ from ...models.job_status import JobStatus
 from ...models.list_jobs_problem import ListJobsProblem
 from ...models.list_jobs_response_503 import ListJobsResponse503
 from ...models.list_jobs_sort import ListJobsSort
-from ...models.list_jobs_study_points import ListJobsStudyPoints
 from ...types import UNSET, Unset
 from typing import cast
 from typing import Literal, cast
@@ -29,7 +28,6 @@ def _get_kwargs(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
-    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -69,12 +67,6 @@ def _get_kwargs(
     params["tag"] = json_tag
 
     params["study_id"] = study_id
-
-    json_study_points: str | Unset = UNSET
-    if not isinstance(study_points, Unset):
-        json_study_points = study_points.value
-
-    params["study_points"] = json_study_points
 
     params["q"] = q
 
@@ -163,7 +155,6 @@ def sync_detailed(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
-    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -179,7 +170,6 @@ def sync_detailed(
         owner (str | Unset):
         tag (list[str] | Unset):
         study_id (str | Unset):
-        study_points (ListJobsStudyPoints | Unset):
         q (str | Unset):
         sort (ListJobsSort | Unset):
         limit (int | Unset):  Default: 50.
@@ -201,7 +191,6 @@ name=name,
 owner=owner,
 tag=tag,
 study_id=study_id,
-study_points=study_points,
 q=q,
 sort=sort,
 limit=limit,
@@ -224,7 +213,6 @@ def sync(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
-    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -240,7 +228,6 @@ def sync(
         owner (str | Unset):
         tag (list[str] | Unset):
         study_id (str | Unset):
-        study_points (ListJobsStudyPoints | Unset):
         q (str | Unset):
         sort (ListJobsSort | Unset):
         limit (int | Unset):  Default: 50.
@@ -263,7 +250,6 @@ name=name,
 owner=owner,
 tag=tag,
 study_id=study_id,
-study_points=study_points,
 q=q,
 sort=sort,
 limit=limit,
@@ -280,7 +266,6 @@ async def asyncio_detailed(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
-    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -296,7 +281,6 @@ async def asyncio_detailed(
         owner (str | Unset):
         tag (list[str] | Unset):
         study_id (str | Unset):
-        study_points (ListJobsStudyPoints | Unset):
         q (str | Unset):
         sort (ListJobsSort | Unset):
         limit (int | Unset):  Default: 50.
@@ -318,7 +302,6 @@ name=name,
 owner=owner,
 tag=tag,
 study_id=study_id,
-study_points=study_points,
 q=q,
 sort=sort,
 limit=limit,
@@ -341,7 +324,6 @@ async def asyncio(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
-    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -357,7 +339,6 @@ async def asyncio(
         owner (str | Unset):
         tag (list[str] | Unset):
         study_id (str | Unset):
-        study_points (ListJobsStudyPoints | Unset):
         q (str | Unset):
         sort (ListJobsSort | Unset):
         limit (int | Unset):  Default: 50.
@@ -380,7 +361,6 @@ name=name,
 owner=owner,
 tag=tag,
 study_id=study_id,
-study_points=study_points,
 q=q,
 sort=sort,
 limit=limit,
