@@ -33,6 +33,10 @@ pub trait Scalar:
     fn sqrt(self) -> Self;
     fn cbrt(self) -> Self;
     fn powi(self, n: i32) -> Self;
+    /// Natural logarithm (of a positive value).
+    fn ln(self) -> Self;
+    /// `self^p` for a real exponent (of a positive value).
+    fn powf(self, p: f64) -> Self;
     /// `atan2(self, x)`, self being the ordinate.
     fn atan2(self, x: Self) -> Self;
     /// `max(self, 0)`, with derivative zero on the flat side.
@@ -102,6 +106,14 @@ impl Scalar for f64 {
     #[inline(always)]
     fn powi(self, n: i32) -> Self {
         f64::powi(self, n)
+    }
+    #[inline(always)]
+    fn ln(self) -> Self {
+        f64::ln(self)
+    }
+    #[inline(always)]
+    fn powf(self, p: f64) -> Self {
+        f64::powf(self, p)
     }
     #[inline(always)]
     fn atan2(self, x: Self) -> Self {
@@ -298,6 +310,15 @@ impl<const N: usize> Scalar for Dual<N> {
         self.chain(p * self.re, n as f64 * p)
     }
     #[inline(always)]
+    fn ln(self) -> Self {
+        self.chain(self.re.ln(), 1.0 / self.re)
+    }
+    #[inline(always)]
+    fn powf(self, p: f64) -> Self {
+        let q = self.re.powf(p - 1.0);
+        self.chain(q * self.re, p * q)
+    }
+    #[inline(always)]
     fn atan2(self, x: Self) -> Self {
         // d atan2(y, x) = (x dy - y dx) / (x^2 + y^2)
         let y = self;
@@ -343,6 +364,12 @@ mod tests {
             check(|d| d.exp(), f64::exp, x);
             check(|d| d.cbrt(), f64::cbrt, x);
             check(|d| d.powi(3), |v| v.powi(3), x);
+            check(|d| (d * d + 0.5).ln(), |v| (v * v + 0.5).ln(), x);
+            check(
+                |d| (d * d + 0.5).powf(3.07),
+                |v| (v * v + 0.5).powf(3.07),
+                x,
+            );
             check(|d| (d * d + 1.0).sqrt(), |v| (v * v + 1.0).sqrt(), x);
             check(
                 |d| (d * 2.0 - 1.0) / (d * d + 3.0),

@@ -1,7 +1,8 @@
 //! edlopt: integrated design, control and trajectory optimisation of a Mars
 //! entry vehicle (hypersonic glide, then parachute descent).
 //!
-//! Numerical core: [`model`], [`dual`], [`dynamics`], [`simulator`], [`trajectory`], [`optimizer`].
+//! Numerical core: [`model`], [`dual`], [`dynamics`], [`simulator`], [`trajectory`], [`optimizer`];
+//! [`entry_3dof`] holds the 3-DOF equations over a round, rotating planet.
 //! Service: `web` (shared state and route table), `api`, `dashboard`, `service` (the
 //! application and its commands), `jobs` (with `jobs::bundle`, export and checked import), `store`, `team`. They meet at [`case::Case`] in,
 //! [`result::ProgressEvent`] out, [`result::SolveResult`] at the end.
@@ -20,6 +21,7 @@ pub mod dashboard;
 pub mod drag_fit_joins;
 pub mod dual;
 pub mod dynamics;
+pub mod entry_3dof;
 pub mod jobs;
 pub mod service;
 pub mod simulator;

@@ -29,9 +29,49 @@ pub fn sensed_load_g<S: Scalar>(drag_n: S, lift_n: S, inv_mass_per_kg: S) -> S {
     (drag_n * drag_n + lift_n * lift_n).sqrt() * inv_mass_per_kg * (1.0 / EARTH_G0_MPS2)
 }
 
+/// Betts' Space Shuttle heat-rate fit (docs/entry_3dof.md §4), in SI:
+/// `q = q_a(alpha) q_r` BTU/ft^2/s with `q_r = 17 700 sqrt(rho) (1e-4 V)^3.07`
+/// (rho in slug/ft^3, V in ft/s) and `q_a` a cubic in alpha in degrees.
+#[inline]
+pub fn betts_shuttle_heat_rate_w_m2<S: Scalar>(density_kg_m3: S, speed_mps: S, alpha_rad: S) -> S {
+    let rho = density_kg_m3 * (1.0 / SLUG_PER_FT3_KG_M3);
+    let v = speed_mps * (1.0 / FT_M);
+    let radiative = rho.sqrt() * (v * 1e-4).powf(3.07) * 17_700.0;
+    let a = alpha_rad * (180.0 / std::f64::consts::PI);
+    let attitude = ((a * -0.10117249e-5 + 0.21286289e-3) * a - 0.19213774e-1) * a + 1.0672181;
+    attitude * radiative * BTU_FT2_S_W_M2
+}
+
+/// Exact unit conversions of Betts' data (docs/entry_3dof.md §4).
+pub const FT_M: f64 = 0.3048;
+pub const SLUG_KG: f64 = 14.59390294;
+/// 1 slug/ft^3 in kg/m^3.
+pub const SLUG_PER_FT3_KG_M3: f64 = SLUG_KG / (FT_M * FT_M * FT_M);
+/// 1 BTU/ft^2/s in W/m^2.
+pub const BTU_FT2_S_W_M2: f64 = 11_356.53;
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Betts' fit at h 200 000 ft, V 20 000 ft/s, alpha 40 deg, by hand in
+    /// his units: rho = 0.002378 exp(-200000/23800) = 5.3294e-7 slug/ft^3,
+    /// q_r = 17700 sqrt(rho) 2^3.07 = 108.51, q_a(40) = 0.57450:
+    /// 62.34 BTU/ft^2/s.
+    #[test]
+    fn the_shuttle_heat_rate_at_a_hand_computed_point() {
+        let rho_slug = 0.002378 * (-200_000.0f64 / 23_800.0).exp();
+        let q_r = 17_700.0 * rho_slug.sqrt() * 2.0f64.powf(3.07);
+        let a = 40.0f64;
+        let q_a = 1.0672181 - 0.19213774e-1 * a + 0.21286289e-3 * a * a - 0.10117249e-5 * a * a * a;
+        let q = betts_shuttle_heat_rate_w_m2(
+            rho_slug * SLUG_PER_FT3_KG_M3,
+            20_000.0 * FT_M,
+            a.to_radians(),
+        ) / BTU_FT2_S_W_M2;
+        assert!((q - q_a * q_r).abs() < 1e-9 * q, "{q} vs {}", q_a * q_r);
+        assert!((q - 62.34).abs() < 0.01, "{q}");
+    }
 
     /// docs/model.md §10 check: at rho = 1e-4 kg/m^3, V = 4000 m/s, r_n = 0.5 m,
     /// qdot = 1.9027e-4 * sqrt(2e-4) * 6.4e10 = 1.72212e5 W/m^2 (by hand).

@@ -4,7 +4,10 @@
 
 pub mod aero;
 pub mod atmosphere;
+pub mod exponential_atmosphere;
+pub mod lift_drag;
 pub mod loads;
+pub mod planet;
 pub mod propulsion;
 pub mod vehicle;
 pub mod wind;
