@@ -1,12 +1,17 @@
 //! Entry over a round, rotating planet with bank-angle steering
-//! (docs/entry_3dof.md): the typed state, and Vinh's planet-relative
-//! equations of motion with the planet's rotation.
+//! (docs/entry_3dof.md): the typed state, Vinh's planet-relative equations
+//! of motion with the planet's rotation, the forces that drive them, and a
+//! forward flight to a stopping condition.
 //!
-//! These are the equations and their checks; the engine that optimises
-//! them (`problem: "entry_3dof"`) is not built on them yet.
+//! The optimiser does not fly these yet (`problem: "entry_3dof"` is not
+//! accepted by cases).
 
 pub mod equations;
+pub mod flight;
+pub mod model;
 pub mod state;
 
 pub use equations::{Accelerations, Singularity, check_state, vinh_rates};
+pub use flight::{Flight, FlightError, StopCondition, TerminalField, fly};
+pub use model::{Atmosphere, Controls, EntryModel, LiftDrag};
 pub use state::EntryState;

@@ -25,7 +25,7 @@ pub use crate::trajectory::{Segment, Switch, Trajectory};
 
 mod controls;
 mod powered;
-mod root;
+pub mod root;
 pub use controls::{
     AlphaGrid, AlphaSchedule, ControlLaw, PitchHistory, interpolate, linear_control,
 };
