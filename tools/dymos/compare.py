@@ -138,6 +138,7 @@ def summarise(variant, dymos_runs, edlopt_runs):
                    edlopt_iterations=med(edlopt_runs, 'iterations'),
                    edlopt_final_time_s=med(edlopt_runs, 'final_time_s'),
                    edlopt_final_latitude_deg=med(edlopt_runs, 'final_latitude_deg'),
+                   edlopt_max_heat_rate_btu_ft2_s=med(edlopt_runs, 'max_heat_rate_btu_ft2_s'),
                    edlopt_wall_s=med(edlopt_runs, 'wall_s'))
         e, d = row['edlopt_wall_s'], row['dymos_process_wall_s']
         row['edlopt_over_dymos_process'] = e / d if e is not None and d else None
@@ -151,7 +152,8 @@ def table(rows, driver, edlopt_note):
             'run_driver (s)', 'process (s)']
     with_edlopt = any('edlopt_wall_s' in r for r in rows)
     if with_edlopt:
-        head += ['edlopt status', 'iter', 'final time (s)', 'final lat (deg)', 'edlopt (s)',
+        head += ['edlopt status', 'iter', 'final time (s)', 'final lat (deg)',
+                 'max q (BTU/ft²/s)', 'edlopt (s)',
                  'edlopt / dymos process']
     lines = ['| ' + ' | '.join(head) + ' |', '|' + '---|' * len(head)]
     for r in rows:
@@ -165,6 +167,7 @@ def table(rows, driver, edlopt_note):
             cells += [str(r.get('edlopt_status')), fmt(r.get('edlopt_iterations'), '.0f'),
                       fmt(r.get('edlopt_final_time_s'), '.2f'),
                       fmt(r.get('edlopt_final_latitude_deg'), '.4f'),
+                      fmt(r.get('edlopt_max_heat_rate_btu_ft2_s'), '.2f'),
                       fmt(r.get('edlopt_wall_s'), '.2f'),
                       fmt(r.get('edlopt_over_dymos_process'), '.2f')]
         lines.append('| ' + ' | '.join(cells) + ' |')

@@ -19,4 +19,4 @@ if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv
 fi
 .venv/bin/pip install --quiet --disable-pip-version-check -r requirements.txt
-.venv/bin/python -c "import cyipopt, dymos, openmdao; print('dymos', dymos.__version__, 'openmdao', openmdao.__version__, 'cyipopt', cyipopt.__version__, 'ipopt', '.'.join(map(str, cyipopt.IPOPT_VERSION)))"
+.venv/bin/python -W ignore -c "import cyipopt, dymos, openmdao; print('dymos', dymos.__version__, 'openmdao', openmdao.__version__, 'cyipopt', cyipopt.__version__, 'ipopt', '.'.join(map(str, cyipopt.IPOPT_VERSION)))"

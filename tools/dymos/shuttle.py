@@ -57,20 +57,20 @@ IPOPT_SETTINGS = {
 }
 
 
-def make_driver(driver):
+def make_driver(driver, ipopt_settings):
     if driver == 'ipopt':
         d = IpoptDriver()
-        d.opt_settings.update(IPOPT_SETTINGS)
+        d.opt_settings.update(ipopt_settings)
     else:
         d = om.ScipyOptimizeDriver(optimizer='SLSQP')
     d.declare_coloring()
     return d
 
 
-def make_problem(variant, driver, segments, order):
+def make_problem(variant, driver, segments, order, ipopt_settings=IPOPT_SETTINGS):
     """test_reentry.py's make_problem, Radau transcription."""
     p = om.Problem(model=om.Group(), reports=False)
-    p.driver = make_driver(driver)
+    p.driver = make_driver(driver, ipopt_settings)
 
     traj = p.model.add_subsystem('traj', dm.Trajectory())
     phase0 = traj.add_phase('phase0', dm.Phase(
@@ -140,9 +140,9 @@ def driver_outcome(p, driver, failed):
             'jacobian_evaluations': int(getattr(res, 'njev', -1))}
 
 
-def solve_once(variant, driver, segments, order):
+def solve_once(variant, driver, segments, order, ipopt_settings):
     setup_start = time.perf_counter()
-    p = make_problem(variant, driver, segments, order)
+    p = make_problem(variant, driver, segments, order, ipopt_settings)
     p.final_setup()
     setup_s = time.perf_counter() - setup_start
 
@@ -167,6 +167,16 @@ def solve_once(variant, driver, segments, order):
     return out
 
 
+def parse_option(value):
+    """An IPOPT option value as IPOPT types it: integer, number or string."""
+    for kind in (int, float):
+        try:
+            return kind(value)
+        except ValueError:
+            pass
+    return value
+
+
 def versions():
     v = {'dymos': dm.__version__, 'openmdao': openmdao.__version__,
          'numpy': np.__version__, 'scipy': scipy.__version__}
@@ -187,8 +197,14 @@ def main():
     ap.add_argument('--order', type=int, default=3)
     ap.add_argument('--repeat', type=int, default=1,
                     help='solves in this process (fresh problem each); medians reported')
+    ap.add_argument('--ipopt', nargs='*', default=[], metavar='KEY=VALUE',
+                    help="IPOPT options over dymos' test's, e.g. tol=1e-8")
     ap.add_argument('--out', help='write the JSON here')
     args = ap.parse_args()
+    ipopt_settings = dict(IPOPT_SETTINGS)
+    for kv in args.ipopt:
+        key, _, value = kv.partition('=')
+        ipopt_settings[key] = parse_option(value)
     out_path = pathlib.Path(args.out).resolve() if args.out else None
 
     load_start = os.getloadavg()
@@ -196,7 +212,7 @@ def main():
     work_dir = tempfile.mkdtemp(prefix='dymos-shuttle-')
     os.chdir(work_dir)
     try:
-        runs = [solve_once(args.variant, args.driver, args.segments, args.order)
+        runs = [solve_once(args.variant, args.driver, args.segments, args.order, ipopt_settings)
                 for _ in range(args.repeat)]
     finally:
         os.chdir('/')
@@ -207,7 +223,7 @@ def main():
         'variant': args.variant,
         'driver': args.driver,
         'transcription': f'Radau {args.segments}x{args.order}',
-        'ipopt_settings': IPOPT_SETTINGS if args.driver == 'ipopt' else None,
+        'ipopt_settings': ipopt_settings if args.driver == 'ipopt' else None,
         'published': PUBLISHED[args.variant],
         'runs': runs,
         'median_run_driver_s': statistics.median(r['run_driver_s'] for r in runs),
