@@ -131,6 +131,7 @@ def summarise(variant, dymos_runs, edlopt_runs):
            'dymos_final_latitude_deg': med(dymos_runs, 'final_latitude_deg'),
            'dymos_max_heat_rate_btu_ft2_s': med(dymos_runs, 'max_heat_rate_btu_ft2_s'),
            'dymos_nlp_solve_s': med(dymos_runs, 'nlp_solve_s'),
+           'dymos_total_coloring_s': med(dymos_runs, 'total_coloring_s'),
            'dymos_run_driver_s': med(dymos_runs, 'run_driver_s'),
            'dymos_process_wall_s': med(dymos_runs, 'process_wall_s')}
     if edlopt_runs:
@@ -149,7 +150,7 @@ def table(rows, driver, edlopt_note):
     published = {'unconstrained': (2008.59, 34.1412), 'heating': (2198.67, 30.6255)}
     head = ['variant', f'dymos {driver} status', 'iter', 'final time (s)', 'published',
             'final lat (deg)', 'published', 'max q (BTU/ft²/s)', 'IPOPT solve (s)',
-            'run_driver (s)', 'process (s)']
+            'coloring (s)', 'run_driver (s)', 'process (s)']
     with_edlopt = any('edlopt_wall_s' in r for r in rows)
     if with_edlopt:
         head += ['edlopt status', 'iter', 'final time (s)', 'final lat (deg)',
@@ -162,7 +163,8 @@ def table(rows, driver, edlopt_note):
                  fmt(r['dymos_final_time_s'], '.2f'), f'{t_pub:.2f}',
                  fmt(r['dymos_final_latitude_deg'], '.4f'), f'{lat_pub:.4f}',
                  fmt(r['dymos_max_heat_rate_btu_ft2_s'], '.2f'), fmt(r['dymos_nlp_solve_s'], '.2f'),
-                 fmt(r['dymos_run_driver_s'], '.2f'), fmt(r['dymos_process_wall_s'], '.2f')]
+                 fmt(r['dymos_total_coloring_s'], '.2f'), fmt(r['dymos_run_driver_s'], '.2f'),
+                 fmt(r['dymos_process_wall_s'], '.2f')]
         if with_edlopt:
             cells += [str(r.get('edlopt_status')), fmt(r.get('edlopt_iterations'), '.0f'),
                       fmt(r.get('edlopt_final_time_s'), '.2f'),
