@@ -198,6 +198,15 @@ paths:
             type: string
             maxLength: 200
             pattern: '^[^\x00]*$'
+        - name: study_points
+          in: query
+          description: >-
+            `exclude` leaves every study's points out of the list (the jobs
+            submitted on their own only); `include`, the default, lists them.
+            Anything else is a 400 naming `study_points`.
+          schema:
+            type: string
+            enum: [include, exclude]
         - name: q
           in: query
           description: |
@@ -509,6 +518,9 @@ paths:
         their actor, and every status transition (`action: status`): the
         submitter for the first `queued`, whoever asked for a `cancelled`,
         `system` for what the service did (running, final statuses, re-queues).
+        A deleted job's history (with who deleted it) stays readable to an
+        admin until `edlopt gc` purges it (`deleted: true`); to everyone else
+        a deleted job is a 404.
       responses:
         '401':
           $ref: '#/components/responses/Unauthorized'
@@ -892,7 +904,9 @@ paths:
       summary: Who did what to the study (submit, cancel, annotate), oldest first.
       description: |
         The study's actions with their actor. Its points' status changes are
-        in their jobs' histories (`GET /v1/jobs/{id}/history`).
+        in their jobs' histories (`GET /v1/jobs/{id}/history`). A deleted
+        study's history stays readable to an admin until it is purged
+        (`deleted: true`); to everyone else it is a 404.
       responses:
         '401':
           $ref: '#/components/responses/Unauthorized'
@@ -1370,6 +1384,9 @@ components:
       properties:
         id: {type: string}
         owner: {type: string}
+        deleted:
+          type: boolean
+          description: Present (true) when the resource is deleted (an admin's read).
         history:
           type: array
           items:
@@ -1719,7 +1736,7 @@ components:
           type: object
           additionalProperties: false
           required: [job_id]
-          description: Start from that finished job's design and angle-of-attack history (wind-independent; the built-in guess with that design if it leaves the model). 422 on `warm_start.job_id` if the job does not exist or has no result.
+          description: Start from that finished job's design and angle-of-attack history (wind-independent; the built-in guess with that design if it leaves the model). 422 on `warm_start.job_id` if the job does not exist, has no result, is still queued or running, ended `out_of_model` or `failed`, or ended before its first iteration without a pre-solve (its result is the initial guess).
           properties:
             job_id: {type: string, pattern: '\S'}
     State:
@@ -2009,7 +2026,19 @@ components:
             cone_half_angle_deg: {type: [number, 'null']}
             parachute_diameter_m: {type: [number, 'null']}
             switch_time_s: {type: [number, 'null']}
-        wall_s: {type: [number, 'null']}
+        wall_s:
+          type: [number, 'null']
+          description: >-
+            Wall time of the point, start to end, in seconds: the sum over
+            all its attempts (a retried chained point: both), whichever one
+            the row reports.
+        attempt_job_ids:
+          type: array
+          items: {type: string}
+          description: >-
+            Every job the point ran, in order: its own, then its retry from
+            the guess where it had one. The CSV's `attempt_job_ids` column
+            holds them `;`-separated.
         start:
           type: string
           enum: [guess, warm]

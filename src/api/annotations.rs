@@ -88,10 +88,21 @@ pub const SYSTEM_ACTOR: &str = "system";
 /// `GET /v1/jobs/{id}/history`: status changes and actions, with their actor.
 pub async fn history(
     State(state): State<AppState>,
-    _who: Identity,
+    who: Identity,
     Path(id): Path<String>,
 ) -> Result<Json<Value>, ApiError> {
-    let rec = load(&state, &id).await?;
+    // A deleted job's history (who deleted it) stays readable to an admin
+    // until `edlopt gc` purges it; to everyone else it is gone.
+    let deleted = if who.role == Role::Admin {
+        state.store.deleted_job(&id).await?
+    } else {
+        None
+    };
+    let is_deleted = deleted.is_some();
+    let rec = match deleted {
+        Some(rec) => rec,
+        None => load(&state, &id).await?,
+    };
     let actions = state.store.history(ResourceKind::Job, &id).await?;
     let transitions = state.store.transitions(&id, None).await?;
     let canceller = actions
@@ -120,9 +131,11 @@ pub async fn history(
     // Oldest first; at equal times an action precedes the status it caused.
     entries.sort_by(|a, b| (&a.0, a.1).cmp(&(&b.0, b.1)));
     let history: Vec<Value> = entries.into_iter().map(|(_, _, v)| v).collect();
-    Ok(Json(
-        json!({"id": id, "owner": rec.owner, "history": history}),
-    ))
+    let mut body = json!({"id": id, "owner": rec.owner, "history": history});
+    if is_deleted {
+        body["deleted"] = json!(true);
+    }
+    Ok(Json(body))
 }
 
 fn server_name(headers: &HeaderMap) -> String {

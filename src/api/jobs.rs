@@ -225,6 +225,9 @@ pub async fn submit(
             )
             .into());
         }
+        if let Some(why) = no_answer_to_start_from(src.status, &summary) {
+            return Err(CaseError::new("warm_start.job_id", why).into());
+        }
     }
     let id = uuid::Uuid::new_v4().to_string();
     let job = NewJob {
@@ -264,6 +267,31 @@ pub async fn submit(
         JobStatus::Queued,
         &who.name,
     ))
+}
+
+/// Why a job's result is no start for a warm start, if it is none: the job
+/// is still running, its trajectory left the model or never flew, or
+/// nothing moved its design (no iteration and no pre-solve ran: the initial
+/// guess, kilometres from the entry target).
+fn no_answer_to_start_from(status: JobStatus, summary: &Value) -> Option<String> {
+    if !status.is_terminal() {
+        return Some(format!("the job is still {status}: wait for its result"));
+    }
+    if matches!(status, JobStatus::OutOfModel | JobStatus::Failed) {
+        return Some(format!(
+            "the job ended {status}: its result is no flown answer"
+        ));
+    }
+    let count = |k: &str| summary[k].as_u64().unwrap_or(0);
+    if status != JobStatus::Converged
+        && count("iterations") == 0
+        && count("presolve_iterations") == 0
+    {
+        return Some(format!(
+            "the job ended {status} before its first iteration: its result is the initial guess"
+        ));
+    }
+    None
 }
 
 /// `GET /v1/jobs`
@@ -307,6 +335,7 @@ pub async fn list(
         owner: filter_param(&q, "owner")?.map(str::to_string),
         tags,
         study_id: filter_param(&q, "study_id")?.map(str::to_string),
+        hide_study_points: study_points_param(&q)?,
         search,
         sort,
         limit,
@@ -317,6 +346,19 @@ pub async fn list(
     Ok(Json(
         json!({"jobs": jobs, "total": total, "limit": limit, "offset": offset}),
     ))
+}
+
+/// `study_points`: `include` (the default) or `exclude`, which leaves every
+/// study's points out of the list.
+fn study_points_param(q: &HashMap<String, String>) -> Result<bool, ApiError> {
+    match param(q, "study_points") {
+        None | Some("include") => Ok(false),
+        Some("exclude") => Ok(true),
+        Some(v) => Err(ApiError::BadQuery {
+            field: "study_points".into(),
+            message: format!("{v:?} is neither \"include\" nor \"exclude\""),
+        }),
+    }
 }
 
 /// Most search terms in one `q`.

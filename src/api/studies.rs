@@ -342,13 +342,26 @@ async fn delete_study(
 /// `GET /v1/studies/{id}/history`: who submitted, annotated, cancelled it.
 async fn history(
     State(state): State<AppState>,
+    who: Identity,
     Path(id): Path<String>,
 ) -> Result<Json<Value>, ApiError> {
-    let (st, _) = load(&state, &id).await?;
+    // As a job's: a deleted study's history stays readable to an admin.
+    let deleted_owner = if who.role == Role::Admin {
+        state.store.deleted_study_owner(&id).await?
+    } else {
+        None
+    };
+    let is_deleted = deleted_owner.is_some();
+    let owner = match deleted_owner {
+        Some(o) => o,
+        None => load(&state, &id).await?.0.owner,
+    };
     let actions = state.store.history(ResourceKind::Study, &id).await?;
-    Ok(Json(
-        json!({"id": id, "owner": st.owner, "history": actions}),
-    ))
+    let mut body = json!({"id": id, "owner": owner, "history": actions});
+    if is_deleted {
+        body["deleted"] = json!(true);
+    }
+    Ok(Json(body))
 }
 
 /// Safety net of a study stream: re-read the database at least this often.

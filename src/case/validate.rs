@@ -4,6 +4,51 @@
 
 use super::*;
 
+/// serde's "unknown field `q_max`, expected one of `q_max_pa`, …" with the
+/// nearest expected name suggested ("did you mean `q_max_pa`?"): the one
+/// that starts with the unknown name, else the one fewest edits away.
+pub fn did_you_mean(message: &str) -> String {
+    let Some(rest) = message.strip_prefix("unknown field `") else {
+        return message.to_string();
+    };
+    let Some((unknown, expected)) = rest.split_once('`') else {
+        return message.to_string();
+    };
+    let names: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+    let best = names
+        .iter()
+        .filter(|n| n.starts_with(unknown) || unknown.starts_with(**n))
+        .min_by_key(|n| n.len().abs_diff(unknown.len()))
+        .or_else(|| {
+            names
+                .iter()
+                .map(|n| (edits(unknown, n), n))
+                .filter(|(d, n)| *d <= n.len().max(unknown.len()) / 3 + 1)
+                .min_by_key(|(d, _)| *d)
+                .map(|(_, n)| n)
+        });
+    match best {
+        Some(n) => format!("{message}; did you mean `{n}`?"),
+        None => message.to_string(),
+    }
+}
+
+/// Levenshtein distance (names are short: a quadratic table is fine).
+fn edits(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
 impl Case {
     /// Parse JSON text and validate it; the error names the field and the rule.
     pub fn from_json(text: &str) -> Result<Case, CaseError> {
@@ -32,7 +77,7 @@ impl Case {
             } else {
                 path
             };
-            CaseError::new(field, inner.to_string())
+            CaseError::new(field, did_you_mean(&inner.to_string()))
         })?;
         // Only whitespace may follow the case: `{..} garbage` is not a case.
         de.end()
@@ -505,6 +550,34 @@ fn within(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), CaseE
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_near_miss_field_name_gets_a_suggestion() {
+        let m = "unknown field `q_max`, expected one of `q_max_pa`, `q_max_parachute_pa`, `alpha_max_deg`";
+        assert!(
+            super::did_you_mean(m).ends_with("; did you mean `q_max_pa`?"),
+            "{}",
+            super::did_you_mean(m)
+        );
+        let m = "unknown field `alpha_max_dg`, expected one of `q_max_pa`, `alpha_max_deg`";
+        assert!(super::did_you_mean(m).ends_with("did you mean `alpha_max_deg`?"));
+        let m = "unknown field `zzz`, expected one of `q_max_pa`, `alpha_max_deg`";
+        assert_eq!(super::did_you_mean(m), m);
+        assert_eq!(
+            super::did_you_mean("invalid type: string"),
+            "invalid type: string"
+        );
+        let e = Case::from_json(
+            &include_str!("../../examples/glide_baseline.json").replacen(
+                "\"constraints\": {",
+                "\"constraints\": {\"q_max\": 400, ",
+                1,
+            ),
+        )
+        .unwrap_err();
+        assert_eq!(e.field, "constraints.q_max");
+        assert!(e.rule.contains("did you mean `q_max_pa`?"), "{e}");
+    }
+
     use super::*;
 
     const BASE: &str = include_str!("../../examples/glide_baseline.json");

@@ -1,7 +1,7 @@
 //! The browser dashboard. It serves `/` and `/dashboard/...`; the
 //! service merges this router.
 //!
-//! Pages (one embedded HTML shell, routed by path in `app.js`):
+//! Pages (one embedded HTML shell, routed by path in `main.js`):
 //! `/` jobs, `/jobs/{id}` one job, `/compare?jobs=a,b` overlay, `/submit` form,
 //! `/docs/cases` the case format.
 //! The page talks to the JSON API at `/v1` and gets its figures from here:
@@ -13,8 +13,10 @@
 //! - `GET /dashboard/events`: one SSE stream for the whole job list
 //!   (`job` on every status change, `progress` coalesced per job, `resync`
 //!   when the client must reload the list);
-//! - `GET /dashboard/assets/{file}` (app, the vendored uPlot and its
-//!   licence, `cases.md`), `GET /dashboard/examples.json`.
+//! - `GET /dashboard/assets/{file}` (the page's ES modules, the vendored
+//!   uPlot and its licence, `cases.md`), `GET /dashboard/examples.json`;
+//! - `GET /dashboard/enums.json`: the vocabularies the page shows, read off
+//!   the Rust enums ([`enums`]).
 //!
 //! The job and compare pages draw their figures in the browser (uPlot, from
 //! the result and iteration JSON); the SVGs stay for permalinks, exports and
@@ -22,6 +24,7 @@
 //!
 //! Everything is embedded in the binary: no CDN, works offline.
 
+mod enums;
 mod iteration_plots;
 pub mod plots;
 pub mod studies;
@@ -50,21 +53,63 @@ use crate::web::{AppState, Route};
 use plots::{Figure, History, Trace};
 
 const INDEX_HTML: &str = include_str!("assets/index.html");
-const APP_JS: &str = include_str!("assets/app.js");
-const APP_CSS: &str = include_str!("assets/app.css");
-const FAVICON_SVG: &str = include_str!("assets/favicon.svg");
-const STUDIES_JS: &str = include_str!("assets/studies.js");
-const CHARTS_JS: &str = include_str!("assets/charts.js");
-const FIGURES_JS: &str = include_str!("assets/figures.js");
-/// uPlot, vendored unchanged from its npm package (assets/vendor/uplot/VERSION).
-const UPLOT_JS: &str = include_str!("assets/vendor/uplot/uPlot.iife.min.js");
-const UPLOT_CSS: &str = include_str!("assets/vendor/uplot/uPlot.min.css");
-const UPLOT_LICENSE: &str = include_str!("assets/vendor/uplot/LICENSE");
-/// The case format, linked from the submit form.
-const CASES_MD: &str = include_str!("../../docs/cases.md");
+
+const JS: &str = "text/javascript; charset=utf-8";
+const CSS: &str = "text/css; charset=utf-8";
+
+/// The files under `/dashboard/assets/`: name, body, content type. The
+/// page's script is ES modules served as they are (`main.js` imports the
+/// rest by relative URL); uPlot is vendored unchanged from its npm package
+/// (assets/vendor/uplot/VERSION) and sets a global.
+const ASSETS: [(&str, &str, &str); 23] = [
+    ("main.js", include_str!("assets/main.js"), JS),
+    ("api.js", include_str!("assets/api.js"), JS),
+    ("live.js", include_str!("assets/live.js"), JS),
+    ("enums.js", include_str!("assets/enums.js"), JS),
+    ("format.js", include_str!("assets/format.js"), JS),
+    ("dom.js", include_str!("assets/dom.js"), JS),
+    ("markdown.js", include_str!("assets/markdown.js"), JS),
+    ("charts.js", include_str!("assets/charts.js"), JS),
+    ("figures.js", include_str!("assets/figures.js"), JS),
+    ("jobs.js", include_str!("assets/jobs.js"), JS),
+    ("job.js", include_str!("assets/job.js"), JS),
+    ("compare.js", include_str!("assets/compare.js"), JS),
+    ("studies.js", include_str!("assets/studies.js"), JS),
+    ("studyform.js", include_str!("assets/studyform.js"), JS),
+    ("studyspec.js", include_str!("assets/studyspec.js"), JS),
+    ("team.js", include_str!("assets/team.js"), JS),
+    ("submit.js", include_str!("assets/submit.js"), JS),
+    ("app.css", include_str!("assets/app.css"), CSS),
+    (
+        "favicon.svg",
+        include_str!("assets/favicon.svg"),
+        "image/svg+xml",
+    ),
+    (
+        "uPlot.iife.min.js",
+        include_str!("assets/vendor/uplot/uPlot.iife.min.js"),
+        JS,
+    ),
+    (
+        "uPlot.min.css",
+        include_str!("assets/vendor/uplot/uPlot.min.css"),
+        CSS,
+    ),
+    (
+        "uPlot.LICENSE.txt",
+        include_str!("assets/vendor/uplot/LICENSE"),
+        "text/plain; charset=utf-8",
+    ),
+    // The case format, linked from the submit form.
+    (
+        "cases.md",
+        include_str!("../../docs/cases.md"),
+        "text/markdown; charset=utf-8",
+    ),
+];
 
 /// Example cases offered by the submit form.
-const EXAMPLES: [(&str, &str); 6] = [
+const EXAMPLES: [(&str, &str); 8] = [
     (
         "glide_baseline",
         include_str!("../../examples/glide_baseline.json"),
@@ -89,6 +134,14 @@ const EXAMPLES: [(&str, &str); 6] = [
         "glide_parachute_head_most_100",
         include_str!("../../examples/glide_parachute_head_most_100.json"),
     ),
+    (
+        "glide_parachute_late_jettison",
+        include_str!("../../examples/glide_parachute_late_jettison.json"),
+    ),
+    (
+        "glide_parachute_powered",
+        include_str!("../../examples/glide_parachute_powered.json"),
+    ),
 ];
 
 /// Most jobs one compare figure overlays.
@@ -112,6 +165,7 @@ pub fn routes() -> Vec<Route> {
         Route::public("/dashboard/", get(page)),
         Route::public("/dashboard/assets/{file}", get(asset)),
         Route::public("/dashboard/examples.json", get(examples)),
+        Route::public("/dashboard/enums.json", get(enums::enums_json)),
         Route::identity("/dashboard/events", get(list_events)),
         Route::identity("/dashboard/plots/{id}/{figure}", get(job_plot)),
         Route::identity("/dashboard/compare/{figure}", get(compare_plot)),
@@ -162,7 +216,7 @@ async fn page_with_id(Path(_id): Path<String>) -> Response {
 /// origin: one `/`, then neither `/` nor `\` (browsers read `/\host` as
 /// `//host`, another origin), no backslash or control character anywhere
 /// (a URL parser drops tabs and newlines, which could make `//` of `/\t/`).
-/// `app.js` applies the same rule.
+/// `format.js` (`localPath`) applies the same rule.
 pub fn is_local_path(next: &str) -> bool {
     let mut chars = next.chars();
     chars.next() == Some('/')
@@ -180,26 +234,16 @@ async fn signin_page(Query(q): Query<Vec<(String, String)>>) -> Response {
 }
 
 async fn asset(Path(file): Path<String>) -> Response {
-    let (body, mime) = match file.as_str() {
-        "app.js" => (APP_JS, "text/javascript; charset=utf-8"),
-        "studies.js" => (STUDIES_JS, "text/javascript; charset=utf-8"),
-        "app.css" => (APP_CSS, "text/css; charset=utf-8"),
-        "charts.js" => (CHARTS_JS, "text/javascript; charset=utf-8"),
-        "figures.js" => (FIGURES_JS, "text/javascript; charset=utf-8"),
-        "uPlot.iife.min.js" => (UPLOT_JS, "text/javascript; charset=utf-8"),
-        "uPlot.min.css" => (UPLOT_CSS, "text/css; charset=utf-8"),
-        "uPlot.LICENSE.txt" => (UPLOT_LICENSE, "text/plain; charset=utf-8"),
-        "cases.md" => (CASES_MD, "text/markdown; charset=utf-8"),
-        "favicon.svg" => (FAVICON_SVG, "image/svg+xml"),
-        _ => return (StatusCode::NOT_FOUND, "no such asset").into_response(),
+    let Some((_, body, mime)) = ASSETS.iter().find(|(name, _, _)| *name == file) else {
+        return (StatusCode::NOT_FOUND, "no such asset").into_response();
     };
     (
         [
-            (header::CONTENT_TYPE, mime),
+            (header::CONTENT_TYPE, *mime),
             (header::CACHE_CONTROL, "no-cache"),
             (header::X_CONTENT_TYPE_OPTIONS, "nosniff"),
         ],
-        body,
+        *body,
     )
         .into_response()
 }
@@ -537,9 +581,25 @@ mod tests {
     }
 
     #[test]
+    fn the_submit_form_offers_every_example_case() {
+        // Every case file in examples/ (study files aside) is offered.
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+        let mut cases: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter_map(|n| n.strip_suffix(".json").map(str::to_string))
+            .filter(|n| !n.starts_with("study_"))
+            .collect();
+        cases.sort();
+        let mut offered: Vec<String> = EXAMPLES.iter().map(|(n, _)| n.to_string()).collect();
+        offered.sort();
+        assert_eq!(offered, cases);
+    }
+
+    #[test]
     fn the_shell_page_carries_the_palette_and_assets() {
         let body = INDEX_HTML.replace("__PALETTE__", "[]");
-        assert!(body.contains("/dashboard/assets/app.js"));
+        assert!(body.contains(r#"<script type="module" src="/dashboard/assets/main.js">"#));
         assert!(body.contains("/dashboard/assets/app.css"));
         assert!(INDEX_HTML.contains("__PALETTE__"));
         for (_, text) in EXAMPLES {

@@ -284,6 +284,7 @@ mod tests {
             wall_s: None,
             start: None,
             retry_job_id: None,
+            attempt_job_ids: Vec::new(),
         }
     }
 

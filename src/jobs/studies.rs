@@ -303,6 +303,7 @@ impl Studies {
                 (Some(retry_id), Some(retry_status)) => {
                     let warm = self.finished_row(&p, job_id, status).await?;
                     let retry = self.finished_row(&p, retry_id, retry_status).await?;
+                    let (warm_wall_s, retry_wall_s) = (warm.wall_s, retry.wall_s);
                     let kept =
                         kept_attempt((warm.status, warm.mass_kg), (retry.status, retry.mass_kg));
                     let mut row = match kept {
@@ -314,6 +315,8 @@ impl Studies {
                     };
                     row.start = Some(kept);
                     row.retry_job_id = Some(retry_id.clone());
+                    // The point cost both attempts, whichever it reports.
+                    row.wall_s = total_wall_s(warm_wall_s, retry_wall_s);
                     row
                 }
                 _ => self.finished_row(&p, job_id, status).await?,
@@ -549,5 +552,13 @@ impl Studies {
     /// Ask the coordinator to reconcile soon.
     pub fn kick(&self) {
         self.inner.notify.notify_one();
+    }
+}
+
+/// The wall time of a point's attempts together: the sum of those known.
+fn total_wall_s(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (None, None) => None,
+        _ => Some(a.unwrap_or(0.0) + b.unwrap_or(0.0)),
     }
 }

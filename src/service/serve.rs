@@ -108,7 +108,11 @@ pub fn serve_blocking(args: ServeArgs) -> Result<()> {
 
 /// With auth on and no token yet: create the admin token `admin` and print
 /// it, once, on stderr with the dashboard's sign-in URL.
-async fn first_admin_token(store: &Store, addr: std::net::SocketAddr) -> Result<()> {
+async fn first_admin_token(
+    store: &Store,
+    addr: std::net::SocketAddr,
+    database: &DatabaseUrl,
+) -> Result<()> {
     if store.token_count().await? > 0 {
         return Ok(());
     }
@@ -128,7 +132,8 @@ async fn first_admin_token(store: &Store, addr: std::net::SocketAddr) -> Result<
          It is shown this once (the database keeps only its SHA-256):\n\n    {token}\n\n\
          Dashboard sign-in: http://{host}/signin#token={token}\n\
          API: curl -H \"Authorization: Bearer {token}\" http://{host}/v1/jobs\n\
-         More tokens: edlopt token create --name NAME --role viewer|editor|admin\n"
+         More tokens: {}\n",
+        token_tip(database)
     );
     Ok(())
 }
@@ -154,7 +159,7 @@ pub async fn serve(
         .with_context(|| format!("binding {}", args.bind))?;
     let addr = listener.local_addr()?;
     if args.auth == AuthMode::On {
-        first_admin_token(&store, addr).await?;
+        first_admin_token(&store, addr, &args.database).await?;
     } else {
         warn!("authentication is off (--auth off): every request acts as `local`, an admin");
     }
@@ -216,4 +221,57 @@ pub async fn serve(
     drop(file_lock);
     info!("stopped");
     Ok(())
+}
+
+/// The `edlopt token create` line the first start prints: with this
+/// server's database, so it works as printed from any folder (a SQLite path
+/// made absolute; a PostgreSQL URL's password left out, to be filled in).
+pub fn token_tip(database: &DatabaseUrl) -> String {
+    let db = match database {
+        DatabaseUrl::Sqlite(p) => {
+            let abs = std::fs::canonicalize(p)
+                .or_else(|_| std::path::absolute(p))
+                .unwrap_or_else(|_| p.clone());
+            shell_quote(&abs.to_string_lossy())
+        }
+        DatabaseUrl::Postgres(_) => shell_quote(&database.to_string()),
+    };
+    format!("edlopt token create --name NAME --role viewer|editor|admin --database {db}")
+}
+
+/// A word the shell reads back as `s`: bare when it holds only safe
+/// characters, else in single quotes.
+fn shell_quote(s: &str) -> String {
+    let safe = |c: char| c.is_ascii_alphanumeric() || "/._-+:@%=,".contains(c);
+    if !s.is_empty() && s.chars().all(safe) {
+        s.to_string()
+    } else {
+        format!("'{}'", s.replace('\'', "'\\''"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_token_tip_names_the_database_absolute_and_quoted() {
+        let dir = tempfile::tempdir().unwrap();
+        let db = dir.path().join("a b's.db");
+        std::fs::write(&db, b"").unwrap();
+        let tip = token_tip(&DatabaseUrl::Sqlite(db.clone()));
+        let real = std::fs::canonicalize(&db).unwrap();
+        let quoted = format!("'{}'", real.to_string_lossy().replace('\'', r"'\''"));
+        assert!(tip.ends_with(&format!("--database {quoted}")), "{tip}");
+        let plain = token_tip(&DatabaseUrl::Sqlite("/srv/edlopt.db".into()));
+        assert!(plain.ends_with("--database /srv/edlopt.db"), "{plain}");
+        let pg = token_tip(&DatabaseUrl::Postgres(
+            "postgres://u:secret@db:5432/edl".into(),
+        ));
+        assert!(!pg.contains("secret"), "{pg}");
+        assert!(
+            pg.ends_with("--database 'postgres://u:***@db:5432/edl'"),
+            "{pg}"
+        );
+    }
 }

@@ -296,6 +296,13 @@ impl Store {
         Ok(job)
     }
 
+    /// A deleted job not yet purged (its history stays readable to an
+    /// admin); `None` for a live job or none.
+    pub async fn deleted_job(&self, id: &str) -> Result<Option<JobRecord>, StoreError> {
+        self.job_where("id = $1 AND deleted_at IS NOT NULL", id)
+            .await
+    }
+
     /// The job submitted under this idempotency key within `lifetime`, if
     /// any. A key older than that is released first (its job keeps no key),
     /// so it can name a new job and the unique index stays small.

@@ -25,6 +25,8 @@ pub struct ListFilter {
     pub tags: Vec<String>,
     /// Only the points of this study.
     pub study_id: Option<String>,
+    /// Leave out every study's points (jobs submitted on their own only).
+    pub hide_study_points: bool,
     /// Search terms, all of which must match (see [`term_matches`]).
     pub search: Vec<String>,
     pub sort: JobSort,
@@ -160,7 +162,7 @@ fn term_matches(d: Dialect) -> &'static str {
     )
 }
 
-/// `WHERE` of a job listing; `$1`…`$9` as bound by [`Store::list`].
+/// `WHERE` of a job listing; `$1`…`$10` as bound by [`Store::list`].
 fn list_where(d: Dialect) -> String {
     let name = d.pick(
         "instr(lower(name), lower($3)) > 0",
@@ -182,6 +184,7 @@ fn list_where(d: Dialect) -> String {
            AND ($5 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = $7 AND t.resource_id = jobs.id
                             AND t.tag IN ({tags})) = $5)
            AND ($8 IS NULL OR study_id = $8)
+           AND ($10 = 0 OR study_id IS NULL)
            AND NOT EXISTS (SELECT 1 FROM {terms} term WHERE NOT COALESCE({matches}, FALSE))"
     )
 }
@@ -197,7 +200,7 @@ impl Store {
         let dialect = self.pool.dialect();
         let filter = list_where(dialect);
         let rows_sql = format!(
-            "SELECT {JOB_COLUMNS} FROM jobs {filter} ORDER BY {} LIMIT $10 OFFSET $11",
+            "SELECT {JOB_COLUMNS} FROM jobs {filter} ORDER BY {} LIMIT $11 OFFSET $12",
             f.sort.order_by(dialect)
         );
         let count_sql = format!("SELECT COUNT(*) FROM jobs {filter}");
@@ -212,6 +215,7 @@ impl Store {
                     .bind(ResourceKind::Job)
                     .bind(f.study_id.as_deref())
                     .bind(&search_json)
+                    .bind(i64::from(f.hide_study_points))
             };
         }
         let rows: Vec<JobRow> = on_pool!(&self.pool, p => bind_filter!(sqlx::query_as(AssertSqlSafe(rows_sql)))

@@ -85,6 +85,12 @@ impl PointRecord {
             wall_s: self.wall_s,
             start: self.start,
             retry_job_id: self.retry_job_id.clone(),
+            attempt_job_ids: self
+                .job_id
+                .iter()
+                .chain(&self.retry_job_id)
+                .cloned()
+                .collect(),
         }
     }
 
@@ -494,6 +500,16 @@ impl Store {
             .execute(p)
             .await.map(|r| r.rows_affected()))?;
         Ok(())
+    }
+
+    /// The owner of a deleted study not yet purged (its history stays
+    /// readable to an admin); `None` for a live study or none.
+    pub async fn deleted_study_owner(&self, id: &str) -> Result<Option<String>, StoreError> {
+        Ok(on_pool!(&self.pool, p => sqlx::query_scalar(
+                "SELECT owner FROM studies WHERE id = $1 AND deleted_at IS NOT NULL")
+            .bind(id)
+            .fetch_optional(p)
+            .await)?)
     }
 
     pub async fn study(&self, id: &str) -> Result<Option<StudyRecord>, StoreError> {

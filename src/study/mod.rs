@@ -150,6 +150,25 @@ pub fn check_path(base: &Case, path: &str, probe: f64) -> Result<(), String> {
         return Err(format!("{path} cannot be swept"));
     }
     let mut v = serde_json::to_value(base).map_err(|e| e.to_string())?;
+    // A section (`wind`) or a text field (`problem`) is no number: say so in
+    // the case's words, with the numbers a section holds.
+    if let Some(held) = path.split('.').try_fold(&v, |cur, k| cur.get(k)) {
+        if let Some(section) = held.as_object() {
+            let mut numbers: Vec<String> = section
+                .iter()
+                .filter(|(_, x)| x.is_number())
+                .map(|(k, _)| format!("{path}.{k}"))
+                .collect();
+            numbers.sort();
+            return Err(format!(
+                "{path} is a section of the case, not a number; sweep one of its numeric fields: {}",
+                numbers.join(", ")
+            ));
+        }
+        if held.is_string() || held.is_boolean() || held.is_array() {
+            return Err(format!("{path} is not a numeric field of the case"));
+        }
+    }
     set_path(&mut v, path, number(probe)).map_err(|e| format!("unknown path {path:?}: {e}"))?;
     // The probe value is a number: a type error means the field is not numeric.
     if let Err(e) = serde_json::from_value::<Case>(v) {
@@ -522,6 +541,10 @@ pub struct PointRow {
     /// the job of its retry from the guess (the service's runs only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub retry_job_id: Option<String>,
+    /// Every job the point ran, in order (a retried chained point: its warm
+    /// attempt, then its retry); `wall_s` is the sum of their wall times.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub attempt_job_ids: Vec<String>,
 }
 
 /// The design values of a row.
@@ -561,6 +584,7 @@ impl PointRow {
             wall_s: Some(wall_s),
             start: None,
             retry_job_id: None,
+            attempt_job_ids: Vec::new(),
         }
     }
 
@@ -578,6 +602,7 @@ impl PointRow {
             wall_s: None,
             start: None,
             retry_job_id: None,
+            attempt_job_ids: Vec::new(),
         }
     }
 
@@ -604,6 +629,7 @@ pub fn csv_header(paths: &[String]) -> String {
             "job_id",
             "start",
             "retry_job_id",
+            "attempt_job_ids",
         ]
         .map(String::from),
     );
@@ -612,7 +638,8 @@ pub fn csv_header(paths: &[String]) -> String {
 
 /// The results table as CSV (header first): `index`, one column per swept
 /// path, `status`, `mass_kg`, the design, `max_q_pa`, `iterations`, `wall_s`,
-/// `job_id`, `start` and `retry_job_id` (empty where they do not apply).
+/// `job_id`, `start`, `retry_job_id` and `attempt_job_ids` (`;`-separated;
+/// empty where they do not apply).
 pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
     use std::fmt::Write;
     let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
@@ -626,7 +653,7 @@ pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
         let d = r.design;
         let _ = writeln!(
             out,
-            ",{},{},{},{},{},{},{},{},{},{},{}",
+            ",{},{},{},{},{},{},{},{},{},{},{},{}",
             r.status,
             opt(r.mass_kg),
             opt(d.and_then(|d| d.cone_half_angle_deg)),
@@ -637,7 +664,8 @@ pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
             opt(r.wall_s),
             r.job_id.as_deref().unwrap_or(""),
             r.start.map_or("", Start::as_str),
-            r.retry_job_id.as_deref().unwrap_or("")
+            r.retry_job_id.as_deref().unwrap_or(""),
+            r.attempt_job_ids.join(";")
         );
     }
     out
@@ -791,6 +819,15 @@ mod tests {
         ] {
             assert!(check_path(&base, p, 1.0).is_err(), "{p} must be refused");
         }
+        // A section is refused in the case's words, with what to sweep instead.
+        let e = check_path(&base, "wind", 1.0).unwrap_err();
+        assert!(!e.contains("WindSpec") && !e.contains("struct"), "{e}");
+        assert!(
+            e.contains("wind is a section") && e.contains("wind.scale"),
+            "{e}"
+        );
+        let e = check_path(&base, "problem", 1.0).unwrap_err();
+        assert_eq!(e, "problem is not a numeric field of the case");
     }
 
     #[test]
@@ -912,17 +949,18 @@ mod tests {
             wall_s: Some(1.5),
             start: Some(Start::Guess),
             retry_job_id: Some("j".into()),
+            attempt_job_ids: vec!["w".into(), "j".into()],
         }];
         let paths = vec!["constraints.q_max_pa".to_string(), "wind.scale".to_string()];
         let csv = results_csv(&paths, &rows);
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(
             lines[0],
-            "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id,start,retry_job_id"
+            "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id,start,retry_job_id,attempt_job_ids"
         );
         assert_eq!(
             lines[1],
-            "0,1000,0.5,converged,3088.2,19.2,13.8,-33.3,999,41,1.5,j,guess,j"
+            "0,1000,0.5,converged,3088.2,19.2,13.8,-33.3,999,41,1.5,j,guess,j,w;j"
         );
         assert_eq!(counts(&rows), json!({"converged": 1}));
     }

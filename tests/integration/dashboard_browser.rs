@@ -1,17 +1,14 @@
-//! The dashboard in a real browser (issue 6): Debian's chromium driven by
+//! The dashboard in a real browser: Debian's chromium driven by
 //! chromedriver through fantoccini, against the real `edlopt serve` binary.
 //!
 //! Ignored by a plain `cargo test` (it needs chromium and chromedriver);
 //! `.ci/browser-test.sh` installs them and runs
 //! `cargo test --test integration dashboard_browser:: -- --ignored --nocapture`.
 //!
-//! Story: the jobs view is open in one tab; in another tab a user submits an
-//! invalid case through the form (sees the field and rule), then a valid one
-//! from a file, and the form opens the new job; back in the first tab the job
-//! appears and reaches `converged` without a reload; a second job (100 % head
-//! wind) is submitted; the first job is opened and every figure is checked
-//! for drawn data; the two are compared. Screenshots go to `screenshots/`
-//! (or `$EDLOPT_SCREENSHOTS`).
+//! One test per page or flow, each with its own server (fresh database,
+//! auth on), chromedriver and browser profile ([`Session`]), so a failure
+//! names its page and leaves `failure-{test}.png`. Screenshots of every page
+//! at 1400 and 800 px go to `screenshots/` (or `$EDLOPT_SCREENSHOTS`).
 //!
 //! Environment: `CHROMIUM` (default `/usr/bin/chromium`), `CHROMEDRIVER`
 //! (default `chromedriver`), `EDLOPT_BROWSER_TIMEOUT_S` (default 180),
@@ -365,27 +362,20 @@ const TRAJECTORY: [&str; 13] = [
     "pitch",
     "gamma",
 ];
-/// The powered phase's figures: on every trajectory page, an empty frame
-/// whose note says so for jobs without a powered phase (all of this story's).
+/// The powered phase's figures: not shown for jobs without a powered phase
+/// (all of these tests'); their server SVGs say there is none.
 const POWERED_ONLY: [&str; 2] = ["throttle", "thrust_direction"];
-/// JS: `p` (from [`CHARTS_JS`]) without the powered phase's empty frames.
+/// JS: `p` (from [`CHARTS_JS`]) without the powered phase's figures (none expected).
 const DRAWN_JS: &str = "p.filter(x => !['throttle', 'thrust_direction'].includes(x.figure))";
 
-/// The powered phase's figures are on the page, empty, and say why.
+/// The powered phase's figures are not on the page: no empty panels.
 fn check_no_powered_phase(charts: &Value) {
+    // A figure no job on the page can draw is not shown: no empty panels.
     let list = charts.as_array().expect("chart list");
     for fig in POWERED_ONLY {
-        let p = list
-            .iter()
-            .find(|p| p["figure"] == fig)
-            .unwrap_or_else(|| panic!("figure {fig} missing from the page: {charts}"));
-        assert_eq!(p["points"], 0, "{fig}: drawn without a powered phase: {p}");
         assert!(
-            p["note"]
-                .as_str()
-                .unwrap_or("")
-                .starts_with("No powered phase in"),
-            "{fig}: no note: {p}"
+            !list.iter().any(|p| p["figure"] == fig),
+            "{fig}: an empty panel on a page without a powered phase: {charts}"
         );
     }
 }
@@ -459,37 +449,331 @@ async fn check_svg_links(http: &reqwest::Client, charts: &Value, prefix: &str, w
     println!("  {} server SVGs linked and loaded", fetched.len());
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-#[ignore = "needs chromium and chromedriver: run .ci/browser-test.sh"]
-async fn dashboard_in_a_real_browser() {
-    let tmp = tempfile::tempdir().expect("temp dir");
-    let shots = std::env::var("EDLOPT_SCREENSHOTS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| root().join("screenshots"));
-    std::fs::create_dir_all(&shots).expect("screenshot dir");
-    let db = tmp.path().join("edlopt.db");
-    let ann = create_token(&db, "ann", "editor");
-    let bob = create_token(&db, "bob", "editor");
-    let (_server, base) = start_server(tmp.path());
-    println!("server at {base}");
-    let (_driver, driver_url) = start_chromedriver().await;
-    let c = connect(&driver_url, &tmp.path().join("profile")).await;
-    let outcome = AssertUnwindSafe(story(&c, &base, &shots, tmp.path(), &ann, &bob))
-        .catch_unwind()
-        .await;
-    if outcome.is_err()
-        && let Ok(png) = c.screenshot().await
-    {
-        let _ = std::fs::write(shots.join("failure.png"), png);
+/// One browser test's world: its own server (fresh database, auth on),
+/// chromedriver and chromium profile, tokens for ann and bob (editors), and
+/// ann's API client. Each test starts one, so a failure names its page and
+/// no test depends on another's jobs.
+struct Session {
+    c: Client,
+    base: String,
+    shots: PathBuf,
+    http: reqwest::Client,
+    ann: String,
+    bob: String,
+    _driver: Guard,
+    _server: Guard,
+    _tmp: tempfile::TempDir,
+}
+
+impl Session {
+    async fn start() -> Session {
+        let tmp = tempfile::tempdir().expect("temp dir");
+        let shots = std::env::var("EDLOPT_SCREENSHOTS")
+            .map(PathBuf::from)
+            .unwrap_or_else(|_| root().join("screenshots"));
+        std::fs::create_dir_all(&shots).expect("screenshot dir");
+        let db = tmp.path().join("edlopt.db");
+        let ann = create_token(&db, "ann", "editor");
+        let bob = create_token(&db, "bob", "editor");
+        let (server, base) = start_server(tmp.path());
+        println!("server at {base}");
+        let (driver, driver_url) = start_chromedriver().await;
+        let c = connect(&driver_url, &tmp.path().join("profile")).await;
+        Session {
+            c,
+            base,
+            shots,
+            http: client_as(&ann),
+            ann,
+            bob,
+            _driver: driver,
+            _server: server,
+            _tmp: tmp,
+        }
     }
-    let _ = c.close().await;
-    if let Err(panic) = outcome {
-        std::panic::resume_unwind(panic);
+
+    /// Sign ann in through the sign-in link (the token in the fragment).
+    async fn sign_in(&self) {
+        self.c
+            .goto(&format!("{}/signin#token={}", self.base, self.ann))
+            .await
+            .expect("open the sign-in link");
+        wait_for(&self.c, "signed in as ann",
+            "const w = document.getElementById('whoami'); return location.pathname === '/' && w && w.textContent.includes('ann');").await;
     }
 }
 
-async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob: &str) {
-    let http = client_as(ann);
+/// The end of a test: on a failure a screenshot `failure-{name}.png` of
+/// where it stopped; the browser session closed either way.
+async fn finish(s: Session, name: &str, outcome: std::thread::Result<()>) {
+    if outcome.is_err()
+        && let Ok(png) = s.c.screenshot().await
+    {
+        let _ = std::fs::write(s.shots.join(format!("failure-{name}.png")), png);
+    }
+    let _ = s.c.clone().close().await;
+    if let Err(panic) = outcome {
+        std::panic::resume_unwind(panic);
+    }
+    println!("{name} passed; screenshots in {}", s.shots.display());
+}
+
+/// A browser test: one flow, named after its page.
+macro_rules! browser_test {
+    ($name:ident, $signed_in:expr, $flow:ident) => {
+        #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+        #[ignore = "needs chromium and chromedriver: run .ci/browser-test.sh"]
+        async fn $name() {
+            let s = Session::start().await;
+            if $signed_in {
+                s.sign_in().await;
+            }
+            let outcome = AssertUnwindSafe($flow(&s)).catch_unwind().await;
+            finish(s, stringify!($name), outcome).await;
+        }
+    };
+}
+
+browser_test!(sign_in_page, false, sign_in_flow);
+browser_test!(submit_and_jobs_list_live, true, submit_and_list_flow);
+browser_test!(job_page, true, job_page_flow);
+browser_test!(coupled_job_page, true, coupled_job_flow);
+browser_test!(out_of_model_job_page, true, out_of_model_flow);
+browser_test!(compare_page, true, compare_flow);
+browser_test!(running_job_live_and_cancel, true, long_job_flow);
+browser_test!(submit_form, true, submit_form_flow);
+browser_test!(studies_pages, true, study_pages_flow);
+browser_test!(team_pages, true, team_flow);
+browser_test!(sign_in_link_in_a_tab_on_signin, false, sign_in_link_flow);
+browser_test!(table_6_3_study_jobs_list_and_compare, true, table_6_3_flow);
+
+/// The sign-in link opened in a tab already on `/signin`: only the fragment
+/// changes (no page load), and it still signs in and leaves the address.
+async fn sign_in_link_flow(s: &Session) {
+    let c = &s.c;
+    c.goto(&format!("{}/signin", s.base))
+        .await
+        .expect("open /signin");
+    wait_for(
+        c,
+        "the sign-in page",
+        "return !!document.getElementById('signin-token');",
+    )
+    .await;
+    c.execute(
+        "location.hash = '#token=' + arguments[0]; return true;",
+        vec![json!(s.ann)],
+    )
+    .await
+    .unwrap();
+    wait_for(
+        c,
+        "signed in from the link in the same tab",
+        "const w = document.getElementById('whoami'); \
+         return location.pathname === '/' && w && w.textContent.includes('ann');",
+    )
+    .await;
+    let url = c.current_url().await.unwrap();
+    assert!(
+        !url.as_str().contains("token"),
+        "the token stays in the address: {url}"
+    );
+    screenshot(c, &s.shots, "signin-link").await;
+}
+
+/// A study, through the API, finished (it may take minutes).
+async fn wait_study(http: &reqwest::Client, base: &str, id: &str, limit: Duration) -> Value {
+    let t0 = Instant::now();
+    loop {
+        let v = fetch_json(http, &format!("{base}/v1/studies/{id}")).await;
+        if matches!(v["status"].as_str(), Some("finished" | "cancelled")) {
+            return v;
+        }
+        assert!(
+            t0.elapsed() < limit,
+            "study {id} not finished after {limit:?}: {v}"
+        );
+        tokio::time::sleep(Duration::from_millis(500)).await;
+    }
+}
+
+/// The thesis' Table 6-3 study (coupled, Qmax 100 kPa (no bound), 1000 to
+/// 400 Pa, chained) and the coupled baseline: the study's mass figure reads
+/// 400-1000 Pa across most of its width with the no-bound point drawn
+/// apart, its results scroll in their own box and link every attempt; the
+/// jobs list hides the study's points until asked and then names them
+/// short; Compare of the baseline (0 main iterations after its pre-solve)
+/// and the Qmax 600 point draws every figure with both.
+async fn table_6_3_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
+    let study: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("examples/study_table_6_3.json")).unwrap(),
+    )
+    .unwrap();
+    let r = http
+        .post(format!("{base}/v1/studies"))
+        .json(&study)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 201);
+    let sid = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let baseline = submit(http, base, &example_case("glide_parachute_baseline")).await;
+    let st = wait_study(http, base, &sid, Duration::from_secs(900)).await;
+    assert_eq!(wait_terminal(http, base, &baseline).await, "converged");
+    let point = |q: u64| {
+        st["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["values"]["constraints.q_max_pa"] == q)
+            .unwrap_or_else(|| panic!("no {q} Pa point: {st}"))
+            .clone()
+    };
+    let p600 = point(600)["job_id"].as_str().unwrap().to_string();
+
+    println!("study page");
+    c.goto(&format!("{base}/studies/{sid}")).await.unwrap();
+    let mass = wait_for(
+        c,
+        "the study's mass figure",
+        "const b = document.querySelector('.chart[data-figure=\"study-mass\"]'); \
+         if (!b || !b.querySelector('canvas') || !b.dataset.xMin) return null; \
+         return { min: +b.dataset.xMin, max: +b.dataset.xMax, points: +b.dataset.points, \
+                  marks: JSON.parse(b.dataset.marks), \
+                  note: b.closest('.fig').querySelector('.fig-note').textContent };",
+    )
+    .await;
+    let (lo, hi) = (mass["min"].as_f64().unwrap(), mass["max"].as_f64().unwrap());
+    assert!(
+        lo <= 400.0 && hi >= 1000.0,
+        "the 400-1000 Pa points are in view: {mass}"
+    );
+    assert!(
+        (1000.0 - 400.0) / (hi - lo) >= 0.5,
+        "400-1000 Pa across at least half the width: {mass}"
+    );
+    assert_eq!(mass["points"], 4, "{mass}");
+    assert_eq!(
+        mass["marks"]["hlines"], 1,
+        "the no-bound point drawn apart: {mass}"
+    );
+    assert!(
+        mass["note"].as_str().unwrap().contains("no bound"),
+        "{mass}"
+    );
+    let table = c
+        .execute(
+            "const box = document.getElementById('study-results-box'); \
+             return { overflow: getComputedStyle(box).overflowX, \
+                      attempts: Array.from(document.querySelectorAll('#study-results td.attempts')).map(td => td.querySelectorAll('a').length) };",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(table["overflow"], "auto", "{table}");
+    for (k, p) in st["points"].as_array().unwrap().iter().enumerate() {
+        let n = p["attempt_job_ids"].as_array().map_or(0, Vec::len);
+        assert!(n >= 1, "{p}");
+        assert_eq!(
+            table["attempts"][k], n,
+            "point {k}: every attempt linked: {table}"
+        );
+    }
+    screenshot(c, shots, "study-table-6-3").await;
+
+    println!("jobs list, study points");
+    c.goto(&format!("{base}/")).await.unwrap();
+    wait_for(
+        c,
+        "jobs table loaded",
+        "return document.getElementById('app').dataset.loaded === '1';",
+    )
+    .await;
+    let listed =
+        |id: &str| format!("return !!document.querySelector(\"#jobs-body tr[data-id='{id}']\");");
+    assert_eq!(c.execute(&listed(&baseline), vec![]).await.unwrap(), true);
+    assert_eq!(
+        c.execute(&listed(&p600), vec![]).await.unwrap(),
+        false,
+        "study points are hidden by default"
+    );
+    c.find(Locator::Css("#filter-hide-points"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let name = wait_for(
+        c,
+        "the study point listed with its short name",
+        &format!(
+            "const a = document.querySelector(\"#jobs-body tr[data-id='{p600}'] td.name a\"); \
+             return a && a.textContent.startsWith('Qmax 600 Pa · ') ? a.textContent : null;"
+        ),
+    )
+    .await;
+    assert!(name.as_str().unwrap().contains("Table 6-3"), "{name}");
+    screenshot(c, shots, "jobs-study-points").await;
+
+    println!("compare the baseline and the Qmax 600 point");
+    c.goto(&format!("{base}/compare?jobs={baseline},{p600}"))
+        .await
+        .unwrap();
+    let charts = wait_for(
+        c,
+        "compare figures drawn with both jobs",
+        &format!(
+            "if (document.getElementById('app').dataset.final !== '1') return null; \
+             const p = (function() {{ {CHARTS_JS} }})(); \
+             return p.length >= {} && p.every(x => x.points > 0 && x.hits.length === 2 && x.hits.every(n => n > 15)) ? p : null;",
+            TRAJECTORY.len()
+        ),
+    )
+    .await;
+    check_charts(&charts, &TRAJECTORY, 2);
+    check_no_powered_phase(&charts);
+    let page = c
+        .execute(
+            "return { off: document.querySelectorAll('#compare-chips .chip-off').length, \
+                      chips: document.getElementById('compare-chips').textContent };",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(page["off"], 0, "a job left out: {page}");
+    assert!(
+        page["chips"]
+            .as_str()
+            .unwrap()
+            .contains("Qmax 600 Pa · Table 6-3"),
+        "{page}"
+    );
+    screenshot(c, shots, "compare-coupled").await;
+}
+
+/// The glide baseline (job A), through the API, finished.
+async fn job_a(s: &Session) -> String {
+    let id = submit(&s.http, &s.base, &example_case("glide_baseline")).await;
+    assert_eq!(wait_terminal(&s.http, &s.base, &id).await, "converged");
+    id
+}
+
+/// The 100 % head-wind glide (job B), through the API, finished with a result.
+async fn job_b(s: &Session) -> String {
+    let id = submit(&s.http, &s.base, &example_case("glide_head_least_100")).await;
+    wait_terminal(&s.http, &s.base, &id).await;
+    id
+}
+
+/// Signed out, the dashboard sends you to sign in; a wrong token is refused; a pasted one signs you in with an HttpOnly session.
+async fn sign_in_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
+    let ann = s.ann.as_str();
+    let _ = (http, shots);
     // 0. Signed out, the dashboard sends you to the sign-in page; the
     //    printed sign-in URL (token in the fragment) signs you in.
     println!("sign in");
@@ -536,6 +820,11 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         !js_cookie.as_str().unwrap_or("").contains("edlopt_session"),
         "the session cookie must be HttpOnly: {js_cookie}"
     );
+}
+
+/// The jobs view open in one tab while a job is submitted from a file in another: it appears and converges without a reload; so does a second job by someone else.
+async fn submit_and_list_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
     // 1. The jobs view, open in the first tab, stays open (a marker on
     //    `window` would vanish on any reload).
     println!("jobs view");
@@ -751,7 +1040,24 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         .unwrap();
     assert_ne!(mass_a, "–", "job A's mass not shown");
     screenshot(c, shots, "jobs").await;
+    // The list's sort checks read at least three finished masses.
+    let job_c = submit(http, base, &example_case("glide_qmax400")).await;
+    wait_terminal(http, base, &job_c).await;
+    check_jobs_list(c, &job_a, &job_b).await;
+}
 
+/// A converged job opened from the list: every figure drawn in the browser, hover, zoom, reset, exports, downloads, warm start.
+async fn job_page_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
+    let job_a = job_a(s).await;
+    c.goto(&format!("{base}/")).await.expect("open /");
+    let row = format!("#jobs-body tr[data-id='{job_a}']");
+    wait_for(
+        c,
+        "job A listed",
+        &format!("return !!document.querySelector(\"{row}\");"),
+    )
+    .await;
     // 4. Open job A from the list: every figure drawn in the browser, with
     //    hover read-out, zoom, reset and exports; downloads offered.
     println!("job view");
@@ -775,7 +1081,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         &format!(
             "const p = (function() {{ {CHARTS_JS} }})(); \
              return p.length === {} && {DRAWN_JS}.every(x => x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
-            expect.len() + POWERED_ONLY.len()
+            expect.len()
         ),
     )
     .await;
@@ -800,7 +1106,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     assert_eq!(by_id("airspeed")["series"], 2);
     assert_eq!(by_id("wind")["series"], 2);
     // Every figure links its server-drawn SVG, which loads.
-    check_svg_links(&http, &charts, &format!("/dashboard/plots/{job_a}/"), &[]).await;
+    check_svg_links(http, &charts, &format!("/dashboard/plots/{job_a}/"), &[]).await;
     interact_with_a_figure(c).await;
     let links = c
         .execute(
@@ -849,7 +1155,11 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         "a converged job offers a warm start"
     );
     screenshot(c, shots, "job").await;
+}
 
+/// A coupled job (coarse step, 30 iterations): the parachute phase shaded, D0 and t_s1 per iteration, bound lines.
+async fn coupled_job_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
     // 4b. A coupled job (coarse step, 30 iterations): the parachute phase
     //     shaded, D0 and t_s1 per iteration.
     let mut coupled: Value = example_case("glide_parachute_baseline");
@@ -859,8 +1169,8 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     // 7100 W/m^2 and 8.3 g), one per figure, drawn as bound lines.
     coupled["constraints"]["heat_rate_max_w_m2"] = json!(20000.0);
     coupled["constraints"]["load_max_parachute_g"] = json!(20.0);
-    let job_d = submit(&http, base, &coupled).await;
-    wait_terminal(&http, base, &job_d).await;
+    let job_d = submit(http, base, &coupled).await;
+    wait_terminal(http, base, &job_d).await;
     c.goto(&format!("{base}/jobs/{job_d}")).await.unwrap();
     let charts = wait_for(
         c,
@@ -887,7 +1197,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         1,
     );
     check_no_powered_phase(&charts);
-    check_svg_links(&http, &charts, &format!("/dashboard/plots/{job_d}/"), &[]).await;
+    check_svg_links(http, &charts, &format!("/dashboard/plots/{job_d}/"), &[]).await;
     let q = charts
         .as_array()
         .unwrap()
@@ -919,7 +1229,11 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         "D0 and t_s1 per iteration"
     );
     screenshot(c, shots, "job-coupled").await;
+}
 
+/// An out-of-model job: the reason as a notice, the design called the initial guess, no empty figure panels.
+async fn out_of_model_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
     // 4c. An out-of-model job (its first guess flies into the ground): the
     //     reason as a notice, the design called the initial guess, no empty
     //     figure panels.
@@ -928,8 +1242,8 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     oom["control"] = json!({"alpha_deg": [[0.0, -20.0]]});
     // Held: at other cone angles the guess retry finds one this control flies.
     oom["design"]["fixed"] = json!(["cone_half_angle_deg"]);
-    let job_oom = submit(&http, base, &oom).await;
-    let st = wait_terminal(&http, base, &job_oom).await;
+    let job_oom = submit(http, base, &oom).await;
+    let st = wait_terminal(http, base, &job_oom).await;
     assert_eq!(st, "out_of_model");
     c.goto(&format!("{base}/jobs/{job_oom}")).await.unwrap();
     let page = wait_for(
@@ -963,7 +1277,18 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         "no warm start from an out-of-model job: {page}"
     );
     screenshot(c, shots, "job-out-of-model").await;
+}
 
+/// Compare two jobs picked in the jobs view, then with an out-of-model job added: flagged, left out, never lightest.
+async fn compare_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
+    let (job_a, job_b) = (job_a(s).await, job_b(s).await);
+    let mut oom: Value = example_case("glide_baseline");
+    oom["name"] = json!("into the ground (out of model)");
+    oom["control"] = json!({"alpha_deg": [[0.0, -20.0]]});
+    oom["design"]["fixed"] = json!(["cone_half_angle_deg"]);
+    let job_oom = submit(http, base, &oom).await;
+    assert_eq!(wait_terminal(http, base, &job_oom).await, "out_of_model");
     // 5. Compare A and B, picked in the jobs view, then with the
     //    out-of-model job added: it is flagged and left out, never lightest.
     println!("compare view");
@@ -1006,7 +1331,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
             "if (document.getElementById('app').dataset.final !== '1') return null; \
              const p = (function() {{ {CHARTS_JS} }})(); \
              return p.length >= {} && {DRAWN_JS}.every(x => x.points > 0 && x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
-            TRAJECTORY.len() + POWERED_ONLY.len() + 5
+            TRAJECTORY.len() + 5
         ),
     )
     .await;
@@ -1016,17 +1341,13 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     // The overlaid SVGs, but none for cost, |ψ| and Γ: the server's
     // convergence figure is one job's.
     check_svg_links(
-        &http,
+        http,
         &charts,
         "/dashboard/compare/",
         &["cost", "psi", "gamma-conv"],
     )
     .await;
-    // (The powered phase's empty frames hold no series at all.)
     for p in charts.as_array().unwrap() {
-        if POWERED_ONLY.contains(&p["figure"].as_str().unwrap_or("")) {
-            continue;
-        }
         assert_eq!(p["series"], 2, "the out-of-model job is in a figure: {p}");
     }
     let table = c
@@ -1064,7 +1385,11 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         "the picker offers a job without a trajectory: {table}"
     );
     screenshot(c, shots, "compare").await;
+}
 
+/// A long job: live mass and max Q in the list, phase, elapsed time and growing convergence figures on its page, then cancelled from it.
+async fn long_job_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
     // 6. A long job: the jobs list shows its live mass and max Q, its page
     //    its phase and elapsed time and the convergence figures growing as
     //    iterations arrive; then the cancel button stops it.
@@ -1077,7 +1402,7 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         "step_s": 0.005, "max_iterations": 5000, "gamma_tolerance": 1e-300,
         "stall_cost_kg": 1e-300, "stall_iterations": 1_000_000
     });
-    let job_c = submit(&http, base, &long).await;
+    let job_c = submit(http, base, &long).await;
     c.goto(&format!("{base}/jobs/{job_c}")).await.unwrap();
     c.execute("window.__edloptMarker = 'job-page'; return true;", vec![])
         .await
@@ -1190,7 +1515,6 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
     )
     .await;
     assert_eq!(live["phase"], "cost phase", "{live}");
-    check_jobs_list(c, &job_a, &job_b).await;
     screenshot(c, shots, "jobs-live").await;
     c.goto(&format!("{base}/jobs/{job_c}")).await.unwrap();
     wait_for(
@@ -1232,12 +1556,24 @@ async fn story(c: &Client, base: &str, shots: &Path, tmp: &Path, ann: &str, bob:
         "{cancelled}"
     );
     screenshot(c, shots, "job-cancelled").await;
-    submit_form_story(c, base, shots, &http, &job_a).await;
-    let study_id = study_pages(c, base, shots, &http).await;
-    study_team(c, base, shots, &http, &study_id, bob).await;
-    team_story(c, base, shots, &http, &job_a, ann, bob).await;
-    let _ = tmp;
-    println!("browser test passed; screenshots in {}", shots.display());
+}
+
+/// The submit form: fields and JSON in step, invalid JSON blocked, a 422 at its field, edit-as-new and warm start.
+async fn submit_form_flow(s: &Session) {
+    let job_a = job_a(s).await;
+    submit_form_story(&s.c, &s.base, &s.shots, &s.http, &job_a).await;
+}
+
+/// Study pages, and another editor's study: readable, not editable.
+async fn study_pages_flow(s: &Session) {
+    let study_id = study_pages(&s.c, &s.base, &s.shots, &s.http).await;
+    study_team(&s.c, &s.base, &s.shots, &s.http, &study_id, &s.bob).await;
+}
+
+/// The team in the browser: names, tags, notes, permalinks, "mine", sign-out.
+async fn team_flow(s: &Session) {
+    let job_a = job_a(s).await;
+    team_story(&s.c, &s.base, &s.shots, &s.http, &job_a, &s.ann, &s.bob).await;
 }
 
 /// A tag longer than the jobs table's Tags column at 800 px: shown cut, whole on hover.

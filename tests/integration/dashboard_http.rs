@@ -120,12 +120,27 @@ async fn pages_and_assets_are_embedded_and_offline() {
         let (st, ct, body) = get(&c, &s.url(page)).await;
         assert_eq!(st, 200, "{page}");
         assert!(ct.starts_with("text/html"), "{page}: {ct}");
-        assert!(body.contains("/dashboard/assets/app.js"), "{page}");
+        assert!(
+            body.contains(r#"<script type="module" src="/dashboard/assets/main.js">"#),
+            "{page}"
+        );
         assert!(body.contains("#1F77B4"), "{page}: palette not injected");
         assert!(!body.contains("__PALETTE__"), "{page}");
     }
     for (asset, mime) in [
-        ("app.js", "text/javascript"),
+        ("main.js", "text/javascript"),
+        ("api.js", "text/javascript"),
+        ("live.js", "text/javascript"),
+        ("enums.js", "text/javascript"),
+        ("format.js", "text/javascript"),
+        ("dom.js", "text/javascript"),
+        ("markdown.js", "text/javascript"),
+        ("jobs.js", "text/javascript"),
+        ("job.js", "text/javascript"),
+        ("compare.js", "text/javascript"),
+        ("studies.js", "text/javascript"),
+        ("team.js", "text/javascript"),
+        ("submit.js", "text/javascript"),
         ("app.css", "text/css"),
         ("favicon.svg", "image/svg+xml"),
         ("charts.js", "text/javascript"),
@@ -159,7 +174,35 @@ async fn pages_and_assets_are_embedded_and_offline() {
             .find(s)
             .unwrap_or_else(|| panic!("{s} not in the page"))
     };
-    assert!(at("uPlot.iife.min.js") < at("charts.js") && at("charts.js") < at("app.js"));
+    assert!(at("uPlot.iife.min.js") < at("main.js"));
+    // Every module the entry imports, and what they import, is served.
+    let mut todo = vec!["main.js".to_string()];
+    let mut seen = std::collections::BTreeSet::new();
+    while let Some(m) = todo.pop() {
+        if !seen.insert(m.clone()) {
+            continue;
+        }
+        let (st, ct, js) = get(&c, &s.url(&format!("/dashboard/assets/{m}"))).await;
+        assert_eq!(st, 200, "{m}");
+        assert!(ct.starts_with("text/javascript"), "{m}: {ct}");
+        for line in js.lines().filter(|l| l.starts_with("import ")) {
+            let from = line
+                .rsplit("from './")
+                .next()
+                .and_then(|r| r.split('\'').next())
+                .unwrap_or_else(|| panic!("{m}: an import not relative to ./: {line}"));
+            todo.push(from.to_string());
+        }
+    }
+    assert!(seen.len() >= 13, "{seen:?}");
+    // The enums the page loads are the server's.
+    let (st, enums) = get_json(&c, &s.url("/dashboard/enums.json")).await;
+    assert_eq!(st, 200);
+    assert_eq!(
+        enums["problems"],
+        serde_json::json!(["glide", "glide_parachute", "glide_parachute_powered"])
+    );
+    assert_eq!(enums["job_statuses"].as_array().map(Vec::len), Some(9));
     let (st, _, _) = get(&c, &s.url("/docs/cases")).await;
     assert_eq!(st, 200);
     let (st, _, _) = get(&c, &s.url("/dashboard/assets/nope.js")).await;

@@ -449,9 +449,9 @@ async fn nul_is_refused_on_every_backend(backend: Backend) {
 
 /// Every route that is public, by design: the health check, the spec, the
 /// dashboard's page shell (it holds no data and sends a visitor without a
-/// session to sign in), its embedded files and examples, and sign-in.
+/// session to sign in), its embedded files, examples and enums, and sign-in.
 /// docs/service.md ("Security") lists the same.
-const PUBLIC_ROUTES: [&str; 15] = [
+const PUBLIC_ROUTES: [&str; 16] = [
     "/healthz",
     "/openapi.yaml",
     "/dashboard/session",
@@ -465,6 +465,7 @@ const PUBLIC_ROUTES: [&str; 15] = [
     "/dashboard/",
     "/dashboard/assets/{file}",
     "/dashboard/examples.json",
+    "/dashboard/enums.json",
     "/studies",
     "/studies/{id}",
 ];
@@ -485,7 +486,7 @@ fn concrete(path: &str, job: &str, study: &str) -> String {
             },
         )
         .replace("{name}", "admin")
-        .replace("{file}", "app.js");
+        .replace("{file}", "main.js");
     assert!(
         !out.contains('{'),
         "{path}: a parameter this test has no value for; add one"
@@ -630,14 +631,14 @@ async fn sign_in_never_redirects_off_site(backend: Backend) {
     assert_eq!(r.status().as_u16(), 200);
     // The page applies the same rule to what it reads.
     let js = c
-        .get(s.url("/dashboard/assets/app.js"))
+        .get(s.url("/dashboard/assets/team.js"))
         .send()
         .await
         .unwrap()
         .text()
         .await
         .unwrap();
-    assert!(js.contains("const safeNext = localPath(params.get('next'));"));
+    assert!(js.contains("const safeNext = localPath(params.get('next'), location.origin);"));
 }
 
 /// A body that does not arrive within `--body-timeout-s`: 408 and the

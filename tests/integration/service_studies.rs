@@ -229,7 +229,7 @@ async fn a_2d_grid_runs_its_points_on_both_workers_and_reports_every_one(backend
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id,start,retry_job_id"
+        "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id,start,retry_job_id,attempt_job_ids"
     );
     assert_eq!(lines.len(), 13);
     assert!(lines[6].starts_with("5,500,0.25,"), "{}", lines[6]);
@@ -347,6 +347,7 @@ async fn a_chained_point_short_of_converged_is_retried_from_the_guess(backend: B
     };
     let mut retried = 0;
     let mut own_jobs = Vec::new();
+    let mut attempts_csv = Vec::new();
     for (k, p) in points.iter().enumerate() {
         let of_point: Vec<&Value> = jobs
             .iter()
@@ -376,6 +377,24 @@ async fn a_chained_point_short_of_converged_is_retried_from_the_guess(backend: B
         };
         assert_eq!(p["job_id"], kept["id"], "{p}");
         assert_eq!(p["status"], kept["status"], "{p}");
+        // The point's cost is honest: both attempts, linked, their wall
+        // times summed (not the kept attempt's alone).
+        assert_eq!(
+            p["attempt_job_ids"],
+            json!([first["id"], retry["id"]]),
+            "{p}"
+        );
+        let (w1, w2) = (job_wall_s(&first), job_wall_s(&retry));
+        let wall = p["wall_s"].as_f64().expect("wall_s");
+        assert!(
+            (wall - (w1 + w2)).abs() < 0.01 && wall > job_wall_s(kept) + 1e-3,
+            "point {k}: wall_s {wall} against attempts {w1} + {w2}"
+        );
+        attempts_csv.push(format!(
+            "{};{}",
+            first["id"].as_str().unwrap(),
+            retry["id"].as_str().unwrap()
+        ));
         let (ks, os) = (
             kept["status"].as_str().unwrap(),
             other["status"].as_str().unwrap(),
@@ -388,11 +407,32 @@ async fn a_chained_point_short_of_converged_is_retried_from_the_guess(backend: B
     }
     // Points 2 and 3 start warm with 3 iterations: they cannot converge.
     assert_eq!(retried, 2, "{v}");
+    // The CSV links the attempts too.
+    let csv = c
+        .get(s.url(&format!("/v1/studies/{id}/results?format=csv")))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    for a in &attempts_csv {
+        assert!(
+            csv.lines().any(|l| l.ends_with(&format!(",{a}"))),
+            "{a} not in\n{csv}"
+        );
+    }
     // The chain went on from the retried point 2's kept job.
     assert_eq!(
         own_jobs[3]["case"]["warm_start"]["job_id"],
         points[2]["job_id"]
     );
+}
+
+/// A finished job's wall time, from its start to its end.
+fn job_wall_s(j: &Value) -> f64 {
+    rfc3339_s(j["finished_at"].as_str().expect("finished"))
+        - rfc3339_s(j["started_at"].as_str().expect("started"))
 }
 
 async fn a_threshold_study_finds_the_largest_tail_wind_by_continuation(backend: Backend) {

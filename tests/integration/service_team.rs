@@ -69,7 +69,12 @@ async fn tokens_roles_and_ownership(backend: Backend) {
     .await;
     assert_eq!(st, 401);
     // Open routes need none.
-    for p in ["/healthz", "/openapi.yaml", "/dashboard/assets/app.js", "/"] {
+    for p in [
+        "/healthz",
+        "/openapi.yaml",
+        "/dashboard/assets/main.js",
+        "/",
+    ] {
         let r = client().get(s.url(p)).send().await.unwrap();
         assert_eq!(r.status().as_u16(), 200, "{p}");
     }

@@ -1,228 +1,301 @@
 // edlopt dashboard: which figures a job (or a comparison) shows, built on
-// charts.js. A "run" is {label, color, result?, iterations?, case}: one for a
-// job page, several overlaid for compare. Loaded after charts.js.
-'use strict';
+// charts.js. A "run" is {label, color, colors?, result?, iterations?, case}:
+// one for a job page, several overlaid for compare. Pure but for what
+// charts.js draws: the specs these functions return are tested in tests/js.
+import * as C from './charts.js';
+import { DEFAULT_PALETTE, isNum } from './format.js';
 
-window.EDLOPT_FIGURES = (() => {
-  const C = window.EDLOPT_CHARTS;
-  const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
-  const BOUND = '#c5221f';
+const BOUND = '#c5221f';
+/** The colours of one run's several series: its own list, else the palette from its colour on. */
+const colorsOf = (r) => (r.colors && r.colors.length ? r.colors : [r.color, ...DEFAULT_PALETTE.filter((c) => c !== r.color)]);
 
-  /** Constraint-phase stretches of an iteration history, as background bands. */
-  function phaseBands(iters) {
-    const bands = [];
-    let start = null;
-    iters.forEach((e, i) => {
-      const c = e.phase === 'constraint';
-      if (c && start === null) start = e.iteration;
-      const next = iters[i + 1];
-      if (start !== null && (!next || next.phase !== 'constraint')) {
-        bands.push({ x0: start - 0.5, x1: e.iteration + 0.5, fill: C.SHADE.constraint, label: bands.length ? '' : 'constraint phase' });
-        start = null;
-      }
-    });
-    return bands;
-  }
+/** Constraint-phase stretches of an iteration history, as background bands. */
+export function phaseBands(iters) {
+  const bands = [];
+  let start = null;
+  iters.forEach((e, i) => {
+    const c = e.phase === 'constraint';
+    if (c && start === null) start = e.iteration;
+    const next = iters[i + 1];
+    if (start !== null && (!next || next.phase !== 'constraint')) {
+      bands.push({ x0: start - 0.5, x1: e.iteration + 0.5, fill: C.SHADE.constraint, label: bands.length ? '' : 'constraint phase' });
+      start = null;
+    }
+  });
+  return bands;
+}
 
-  /** The entry target with its tolerance box (km), and the entry reached. */
-  function entryMarks(run, tr, color) {
-    const c = run.case || {};
-    const e = c.entry || {};
-    const s = c.solver || {};
-    if (!isNum(e.x_m) || !isNum(e.y_m)) return { boxes: [], points: [] };
-    const tx = (isNum(s.tolerance_x_m) ? s.tolerance_x_m : 5) / 1000;
-    const ty = (isNum(s.tolerance_y_m) ? s.tolerance_y_m : 5) / 1000;
-    const cv = (run.result && run.result.constraint_violation) || {};
-    const miss = isNum(cv.x_m) && isNum(cv.y_m) ? ` (miss ${C.num(Math.hypot(cv.x_m, cv.y_m), 3)} m)` : '';
-    const first = tr.t.length ? { x: tr.xkm[0], y: tr.ykm[0], color } : null;
-    return {
-      boxes: [{ x0: e.x_m / 1000 - tx, x1: e.x_m / 1000 + tx, y0: e.y_m / 1000 - ty, y1: e.y_m / 1000 + ty, color, label: `entry target ±${C.num(tx * 1000)} m${miss}` }],
-      points: first ? [first] : [],
-    };
-  }
+/** The entry target with its tolerance box (km), and the entry reached. */
+export function entryMarks(run, tr, color) {
+  const c = run.case || {};
+  const e = c.entry || {};
+  const s = c.solver || {};
+  if (!isNum(e.x_m) || !isNum(e.y_m)) return { boxes: [], points: [] };
+  const tx = (isNum(s.tolerance_x_m) ? s.tolerance_x_m : 5) / 1000;
+  const ty = (isNum(s.tolerance_y_m) ? s.tolerance_y_m : 5) / 1000;
+  const cv = (run.result && run.result.constraint_violation) || {};
+  const miss = isNum(cv.x_m) && isNum(cv.y_m) ? ` (miss ${C.num(Math.hypot(cv.x_m, cv.y_m), 3)} m)` : '';
+  const first = tr.t.length ? { x: tr.xkm[0], y: tr.ykm[0], color } : null;
+  return {
+    boxes: [{ x0: e.x_m / 1000 - tx, x1: e.x_m / 1000 + tx, y0: e.y_m / 1000 - ty, y1: e.y_m / 1000 + ty, color, label: `entry target ±${C.num(tx * 1000)} m${miss}` }],
+    points: first ? [first] : [],
+  };
+}
 
-  /**
-   * Trajectory figures of one or more results. `svg(slug)` gives the
-   * server-drawn twin's address; `base` names the downloaded files.
-   */
-  function trajectory(runs, { svg, base }) {
-    const single = runs.length === 1;
-    const trs = runs.map((r) => C.ascending(r.result.trajectory));
-    const tAll = trs.flatMap((t) => t.t.filter(isNum));
-    const tMin = tAll.length ? Math.min(...tAll) : 0;
-    // One spec per quantity; `pick(tr)` gives its y series, over the
-    // trajectories `src` (the whole flights, or one phase of each).
-    const timeFig = (id, title, yLabel, picks, extra = {}, src = trs) => {
-      let data;
-      let series;
-      if (single) {
-        const tr = src[0];
-        data = [tr.t, ...picks.map((p) => p.pick(tr))];
-        series = picks.map((p, i) => ({ label: p.label, color: p.color || runs[0].colors[i], dash: p.dash, scale: p.scale }));
-      } else {
-        const p = picks[0];
-        data = C.joined(src.map((tr) => [tr.t, p.pick(tr)]));
-        series = runs.map((r) => ({ label: r.label, color: r.color }));
-      }
-      return { id, title, xLabel: 'time t (s), landing at 0', yLabel, data, series, svgUrl: svg(extra.slug || id), fileBase: `${base}-${id}`, ...extra };
-    };
-    // The phases after the glide: shaded for one job (the parachute to the
-    // ignition, the powered phase to the landing), marked at their start in
-    // each job's colour for several.
-    const ignition = (tr) => (tr.ignite ? tr.ignite.t : 0);
-    const flightBands = (tr, at, end) => [
-      tr.deploy && { x0: at(tr.deploy), x1: tr.ignite ? at(tr.ignite) : end, fill: C.SHADE.parachute, label: 'parachute' },
-      tr.ignite && { x0: at(tr.ignite), x1: end, fill: C.SHADE.powered, label: 'powered', labelColor: C.LABEL.powered, labelRow: 1 },
-    ].filter(Boolean);
-    const deployBand = single ? flightBands(trs[0], (p) => p.t, 0) : [];
-    const deployLines = single ? [] : trs.flatMap((tr, i) => [tr.deploy, tr.ignite]
-      .filter(Boolean).map((p) => ({ x: p.t, color: runs[i].color, label: '' })));
-    const phaseMarks = { bands: deployBand, vlines: deployLines };
+/**
+ * Trajectory figures of one or more results. `svg(slug)` gives the
+ * server-drawn twin's address; `base` names the downloaded files.
+ */
+export function trajectory(runs, { svg, base }) {
+  const single = runs.length === 1;
+  const trs = runs.map((r) => C.ascending(r.result.trajectory));
+  const tAll = trs.flatMap((t) => t.t.filter(isNum));
+  const tMin = tAll.length ? Math.min(...tAll) : 0;
+  // One spec per quantity; `pick(tr)` gives its y series, over the
+  // trajectories `src` (the whole flights, or one phase of each).
+  const timeFig = (id, title, yLabel, picks, extra = {}, src = trs) => {
+    let data;
+    let series;
+    if (single) {
+      const tr = src[0];
+      data = [tr.t, ...picks.map((p) => p.pick(tr))];
+      series = picks.map((p, i) => ({ label: p.label, color: p.color || colorsOf(runs[0])[i], dash: p.dash, scale: p.scale }));
+    } else {
+      const p = picks[0];
+      data = C.joined(src.map((tr) => [tr.t, p.pick(tr)]));
+      series = runs.map((r) => ({ label: r.label, color: r.color }));
+    }
+    return { id, title, xLabel: 'time t (s), landing at 0', yLabel, data, series, svgUrl: svg(extra.slug || id), fileBase: `${base}-${id}`, ...extra };
+  };
+  // The phases after the glide: shaded for one job (the parachute to the
+  // ignition, the powered phase to the landing), marked at their start in
+  // each job's colour for several.
+  const ignition = (tr) => (tr.ignite ? tr.ignite.t : 0);
+  const flightBands = (tr, at, end) => [
+    tr.deploy && { x0: at(tr.deploy), x1: tr.ignite ? at(tr.ignite) : end, fill: C.SHADE.parachute, label: 'parachute' },
+    tr.ignite && { x0: at(tr.ignite), x1: end, fill: C.SHADE.powered, label: 'powered', labelColor: C.LABEL.powered, labelRow: 1 },
+  ].filter(Boolean);
+  const deployBand = single ? flightBands(trs[0], (p) => p.t, 0) : [];
+  const deployLines = single ? [] : trs.flatMap((tr, i) => [tr.deploy, tr.ignite]
+    .filter(Boolean).map((p) => ({ x: p.t, color: runs[i].color, label: '' })));
+  const phaseMarks = { bands: deployBand, vlines: deployLines };
 
-    // Path bounds of the case: over the glide (to deployment) and over the
-    // parachute phase. `name` and `unit` make the labels ("Q bound 450 Pa").
-    const phaseLines = (glideKey, chuteKey, name, unit) => {
-      const lines = [];
-      runs.forEach((r, i) => {
-        const k = (r.case && r.case.constraints) || {};
-        const dep = trs[i].deploy ? trs[i].deploy.t : 0;
-        const color = single ? BOUND : r.color;
-        if (isNum(k[glideKey])) lines.push({ y: k[glideKey], label: `${name} ${k[glideKey]} ${unit}`, color, from: tMin, to: dep });
-        if (isNum(k[chuteKey]) && trs[i].deploy) lines.push({ y: k[chuteKey], label: `parachute ${name} ${k[chuteKey]} ${unit}`, color, from: dep, to: ignition(trs[i]) });
-      });
-      return lines;
-    };
-    const qLines = phaseLines('q_max_pa', 'q_max_parachute_pa', 'Q bound', 'Pa');
-    const heatLines = phaseLines('heat_rate_max_w_m2', 'heat_rate_max_parachute_w_m2', 'heat-rate bound', 'W/m²');
-    const loadLines = phaseLines('load_max_g', 'load_max_parachute_g', 'load bound', 'g');
-    // A figure some runs cannot draw (`has[i]` false): those runs are marked
-    // in the legend with `remark`; with none drawn, the figure is an empty
-    // frame whose note says why.
-    const whose = single ? 'this result' : 'these results';
-    const gapFig = (has, note, remark, spec) => {
-      if (!has.some(Boolean)) return { ...spec, data: [[], ...spec.series.map(() => [])], hlines: [], bands: [], vlines: [], note };
-      if (single || has.every(Boolean)) return spec;
-      return { ...spec, series: spec.series.map((s, i) => (has[i] ? s : { ...s, label: `${s.label} (${remark})` })) };
-    };
-    // A quantity results stored before it existed lack (heat rate, load, mass).
-    const optionalFig = (key, what, spec) => gapFig(trs.map((tr) => tr[key].some(isNum)),
-      `No ${what} in ${whose}: stored before edlopt computed it.`, `no ${what} stored`, spec);
-    // A quantity of the powered phase, drawn over it (glide_parachute_powered only).
-    const powered = trs.map((tr) => C.phaseOnly(tr, 'powered'));
-    const poweredFig = (id, title, yLabel, label, key, extra = {}) => gapFig(powered.map((p) => p[key].some(isNum)),
-      `No powered phase in ${whose}: only glide_parachute_powered flies one.`, 'no powered phase',
-      timeFig(id, title, yLabel, [{ label, pick: (t) => t[key] }], extra, powered));
-    const aLines = [];
+  // Path bounds of the case: over the glide (to deployment) and over the
+  // parachute phase. `name` and `unit` make the labels ("Q bound 450 Pa").
+  const phaseLines = (glideKey, chuteKey, name, unit) => {
+    const lines = [];
     runs.forEach((r, i) => {
-      const a = r.case && r.case.constraints && r.case.constraints.alpha_max_deg;
-      if (isNum(a) && (single || !aLines.some((l) => l.y === a))) {
-        const color = single ? BOUND : runs[i].color;
-        aLines.push({ y: a, label: `|α| bound ${a}°`, color }, { y: -a, label: '', color });
-      }
+      const k = (r.case && r.case.constraints) || {};
+      const dep = trs[i].deploy ? trs[i].deploy.t : 0;
+      const color = single ? BOUND : r.color;
+      if (isNum(k[glideKey])) lines.push({ y: k[glideKey], label: `${name} ${k[glideKey]} ${unit}`, color, from: tMin, to: dep });
+      if (isNum(k[chuteKey]) && trs[i].deploy) lines.push({ y: k[chuteKey], label: `parachute ${name} ${k[chuteKey]} ${unit}`, color, from: dep, to: ignition(trs[i]) });
     });
-
-    // Altitude vs range: x is range (ascending along the flight).
-    let alt;
-    const marks = runs.map((r, i) => entryMarks(r, trs[i], single ? BOUND : r.color));
-    // Overlaid jobs with one target: label it once.
-    marks.forEach((m, i) => { if (i > 0 && m.boxes[0] && marks[0].boxes[0] && m.boxes[0].x0 === marks[0].boxes[0].x0 && m.boxes[0].y0 === marks[0].boxes[0].y0) m.boxes[0].label = ''; });
-    if (!single && marks[0] && marks[0].boxes[0]) marks[0].boxes[0].label = marks[0].boxes[0].label.replace(/ \(miss.*\)$/, '');
-    if (single) {
-      const tr = trs[0];
-      alt = { data: [tr.xkm, tr.ykm], series: [{ label: 'altitude y (km)', color: runs[0].color }] };
-    } else {
-      alt = { data: C.joined(trs.map((tr) => [tr.xkm, tr.ykm])), series: runs.map((r) => ({ label: r.label, color: r.color })) };
+    return lines;
+  };
+  const qLines = phaseLines('q_max_pa', 'q_max_parachute_pa', 'Q bound', 'Pa');
+  const heatLines = phaseLines('heat_rate_max_w_m2', 'heat_rate_max_parachute_w_m2', 'heat-rate bound', 'W/m²');
+  const loadLines = phaseLines('load_max_g', 'load_max_parachute_g', 'load bound', 'g');
+  // A figure some runs cannot draw (`has[i]` false): those runs are marked
+  // in the legend with `remark`; a figure none can draw is not shown (an
+  // unpowered job has no throttle panel).
+  const gapFig = (has, remark, spec) => {
+    if (!has.some(Boolean)) return null;
+    if (single || has.every(Boolean)) return spec;
+    return { ...spec, series: spec.series.map((s, i) => (has[i] ? s : { ...s, label: `${s.label} (${remark})` })) };
+  };
+  // A quantity results stored before it existed lack (heat rate, load, mass).
+  const optionalFig = (key, what, spec) => gapFig(trs.map((tr) => tr[key].some(isNum)), `no ${what} stored`, spec);
+  // A quantity of the powered phase, drawn over it (glide_parachute_powered only).
+  const powered = trs.map((tr) => C.phaseOnly(tr, 'powered'));
+  const poweredFig = (id, title, yLabel, label, key, extra = {}) => gapFig(powered.map((p) => p[key].some(isNum)), 'no powered phase',
+    timeFig(id, title, yLabel, [{ label, pick: (t) => t[key] }], extra, powered));
+  const aLines = [];
+  runs.forEach((r, i) => {
+    const a = r.case && r.case.constraints && r.case.constraints.alpha_max_deg;
+    if (isNum(a) && (single || !aLines.some((l) => l.y === a))) {
+      const color = single ? BOUND : runs[i].color;
+      aLines.push({ y: a, label: `|α| bound ${a}°`, color }, { y: -a, label: '', color });
     }
-    const altBands = single ? flightBands(trs[0], (p) => p.x, Math.max(...trs[0].xkm.filter(isNum))) : [];
-    const altitude = {
-      id: 'altitude', title: 'Altitude vs range', xLabel: 'range x (km)', yLabel: 'altitude y (km)', ...alt,
-      boxes: marks.flatMap((m) => m.boxes), points: marks.flatMap((m) => m.points), bands: altBands,
-      svgUrl: svg('altitude'), fileBase: `${base}-altitude`,
-      note: 'The square marks the entry target and its tolerance box; zoom in (drag) to see the miss.',
-    };
+  });
 
-    const figs = [
-      altitude,
-      timeFig('q', 'Dynamic pressure vs time', 'Q (Pa)', [{ label: 'Q (Pa)', pick: (t) => t.q_pa }], { hlines: qLines, ...phaseMarks }),
-      optionalFig('heat_rate_w_m2', 'heat rate', timeFig('heat_rate', 'Heat rate vs time', 'stagnation heat rate (W/m²)',
-        [{ label: 'heat rate (W/m²)', pick: (t) => t.heat_rate_w_m2 }], { hlines: heatLines, ...phaseMarks })),
-      optionalFig('load_g', 'sensed load', timeFig('load', 'Sensed load vs time', 'load (Earth g)',
-        [{ label: 'load (g)', pick: (t) => t.load_g }], { hlines: loadLines, ...phaseMarks })),
-      optionalFig('mass_kg', 'mass', timeFig('mass', 'Mass vs time', 'mass m (kg)',
-        [{ label: 'mass (kg)', pick: (t) => t.mass_kg }], phaseMarks)),
-      poweredFig('throttle', 'Throttle vs time (powered phase)', 'throttle u (0 to 1 of full thrust)', 'throttle u', 'throttle',
-        { yRange: [-0.05, 1.05] }),
-      poweredFig('thrust_direction', 'Thrust direction vs time (powered phase)', 'φ (deg from horizontal, + up)',
-        'φ (deg)', 'thrust_direction_deg'),
-      timeFig('vx', 'Horizontal velocity vx vs time', 'vx (m/s)', [{ label: 'vx (m/s)', pick: (t) => t.vx_mps }], { slug: 'velocity', ...phaseMarks }),
-      timeFig('vy', 'Vertical velocity vy vs time', 'vy (m/s)', [{ label: 'vy (m/s)', pick: (t) => t.vy_mps }], { slug: 'velocity', ...phaseMarks }),
-      timeFig('airspeed', single ? 'Airspeed and ground speed vs time' : 'Airspeed vs time', 'speed (m/s)', [
-        { label: 'airspeed |v − w| (m/s)', pick: (t) => t.airspeed },
-        { label: 'ground speed |v| (m/s)', pick: (t) => t.speed, dash: [5, 4] },
-      ], phaseMarks),
-      timeFig('wind', single ? 'Wind and altitude vs time' : 'Wind vs time', 'wind w (m/s, + along x)', [
-        { label: 'wind w (m/s)', pick: (t) => t.wind_mps },
-        { label: 'altitude y (km)', pick: (t) => t.ykm, dash: [5, 4], scale: 'y2' },
-      ], { y2Label: single ? 'altitude y (km)' : undefined, ...phaseMarks }),
-      timeFig('alpha', 'Angle of attack vs time', 'α (deg)', [{ label: 'α (deg)', pick: (t) => t.alpha_deg }], { hlines: aLines, ...phaseMarks }),
-      timeFig('mach', 'Mach number vs time', 'Mach', [{ label: 'Mach', pick: (t) => t.mach }], phaseMarks),
-      timeFig('pitch', 'Pitch angle vs time', 'θ (deg)', [{ label: 'θ (deg)', pick: (t) => t.theta_deg }], { slug: 'pitch', ...phaseMarks }),
-      timeFig('gamma', 'Flight-path angle vs time', 'γ (deg)', [{ label: 'γ (deg)', pick: (t) => t.gamma_deg }], phaseMarks),
-    ];
-    return figs;
+  // Altitude vs range: x is range (ascending along the flight).
+  let alt;
+  const marks = runs.map((r, i) => entryMarks(r, trs[i], single ? BOUND : r.color));
+  // Overlaid jobs with one target: label it once.
+  marks.forEach((m, i) => { if (i > 0 && m.boxes[0] && marks[0].boxes[0] && m.boxes[0].x0 === marks[0].boxes[0].x0 && m.boxes[0].y0 === marks[0].boxes[0].y0) m.boxes[0].label = ''; });
+  if (!single && marks[0] && marks[0].boxes[0]) marks[0].boxes[0].label = marks[0].boxes[0].label.replace(/ \(miss.*\)$/, '');
+  if (single) {
+    const tr = trs[0];
+    alt = { data: [tr.xkm, tr.ykm], series: [{ label: 'altitude y (km)', color: runs[0].color }] };
+  } else {
+    alt = { data: C.joined(trs.map((tr) => [tr.xkm, tr.ykm])), series: runs.map((r) => ({ label: r.label, color: r.color })) };
   }
+  const altBands = single ? flightBands(trs[0], (p) => p.x, Math.max(...trs[0].xkm.filter(isNum))) : [];
+  const altitude = {
+    id: 'altitude', title: 'Altitude vs range', xLabel: 'range x (km)', yLabel: 'altitude y (km)', ...alt,
+    boxes: marks.flatMap((m) => m.boxes), points: marks.flatMap((m) => m.points), bands: altBands,
+    svgUrl: svg('altitude'), fileBase: `${base}-altitude`,
+    note: 'The square marks the entry target and its tolerance box; zoom in (drag) to see the miss.',
+  };
 
-  /**
-   * Convergence figures of one or more iteration histories. `svg(slug)`
-   * gives the server-drawn twin's address, or null where there is none.
-   */
-  function convergence(runs, { svg, base }) {
-    const single = runs.length === 1;
-    const chute = runs.some((r) => r.iterations.some((e) => e.design && isNum(e.design.parachute_diameter_m)));
-    const it = (r) => r.iterations.map((e) => e.iteration);
-    const get = (f) => (r) => r.iterations.map((e) => { const v = f(e); return isNum(v) ? v : null; });
-    const bands = single ? phaseBands(runs[0].iterations) : [];
-    const fig = (id, title, yLabel, picks, extra = {}) => {
-      let data;
-      let series;
-      if (single) {
-        const r = runs[0];
-        data = [it(r), ...picks.map((p) => (p.positive ? C.positive(p.pick(r)) : p.pick(r)))];
-        series = picks.map((p, i) => ({ label: p.label, color: p.color || r.colors[i], dash: p.dash, scale: p.scale }));
-      } else {
-        const p = picks[0];
-        data = C.joined(runs.map((r) => [it(r), p.positive ? C.positive(p.pick(r)) : p.pick(r)]));
-        series = runs.map((r) => ({ label: r.label, color: r.color }));
-      }
-      return { id, title, xLabel: 'iteration', yLabel, data, series, intX: true, bands, fileBase: `${base}-${id}`, svgUrl: svg(extra.slug || id), ...extra };
-    };
-    const figs = [
-      fig('cost', 'Cost J per iteration', 'cost J (kg)', [{ label: 'cost J (kg)', pick: get((e) => e.cost) }],
-        { slug: 'convergence', note: single ? 'Shaded: constraint-only steps; then cost descent along the constraints.' : '' }),
-    ];
+  const figs = [
+    altitude,
+    timeFig('q', 'Dynamic pressure vs time', 'Q (Pa)', [{ label: 'Q (Pa)', pick: (t) => t.q_pa }], { hlines: qLines, ...phaseMarks }),
+    optionalFig('heat_rate_w_m2', 'heat rate', timeFig('heat_rate', 'Heat rate vs time', 'stagnation heat rate (W/m²)',
+      [{ label: 'heat rate (W/m²)', pick: (t) => t.heat_rate_w_m2 }], { hlines: heatLines, ...phaseMarks })),
+    optionalFig('load_g', 'sensed load', timeFig('load', 'Sensed load vs time', 'load (Earth g)',
+      [{ label: 'load (g)', pick: (t) => t.load_g }], { hlines: loadLines, ...phaseMarks })),
+    optionalFig('mass_kg', 'mass', timeFig('mass', 'Mass vs time', 'mass m (kg)',
+      [{ label: 'mass (kg)', pick: (t) => t.mass_kg }], phaseMarks)),
+    poweredFig('throttle', 'Throttle vs time (powered phase)', 'throttle u (0 to 1 of full thrust)', 'throttle u', 'throttle',
+      { yRange: [-0.05, 1.05] }),
+    poweredFig('thrust_direction', 'Thrust direction vs time (powered phase)', 'φ (deg from horizontal, + up)',
+      'φ (deg)', 'thrust_direction_deg'),
+    timeFig('vx', 'Horizontal velocity vx vs time', 'vx (m/s)', [{ label: 'vx (m/s)', pick: (t) => t.vx_mps }], { slug: 'velocity', ...phaseMarks }),
+    timeFig('vy', 'Vertical velocity vy vs time', 'vy (m/s)', [{ label: 'vy (m/s)', pick: (t) => t.vy_mps }], { slug: 'velocity', ...phaseMarks }),
+    timeFig('airspeed', single ? 'Airspeed and ground speed vs time' : 'Airspeed vs time', 'speed (m/s)', [
+      { label: 'airspeed |v − w| (m/s)', pick: (t) => t.airspeed },
+      { label: 'ground speed |v| (m/s)', pick: (t) => t.speed, dash: [5, 4] },
+    ], phaseMarks),
+    timeFig('wind', single ? 'Wind and altitude vs time' : 'Wind vs time', 'wind w (m/s, + along x)', [
+      { label: 'wind w (m/s)', pick: (t) => t.wind_mps },
+      { label: 'altitude y (km)', pick: (t) => t.ykm, dash: [5, 4], scale: 'y2' },
+    ], { y2Label: single ? 'altitude y (km)' : undefined, ...phaseMarks }),
+    timeFig('alpha', 'Angle of attack vs time', 'α (deg)', [{ label: 'α (deg)', pick: (t) => t.alpha_deg }], { hlines: aLines, ...phaseMarks }),
+    timeFig('mach', 'Mach number vs time', 'Mach', [{ label: 'Mach', pick: (t) => t.mach }], phaseMarks),
+    timeFig('pitch', 'Pitch angle vs time', 'θ (deg)', [{ label: 'θ (deg)', pick: (t) => t.theta_deg }], { slug: 'pitch', ...phaseMarks }),
+    timeFig('gamma', 'Flight-path angle vs time', 'γ (deg)', [{ label: 'γ (deg)', pick: (t) => t.gamma_deg }], phaseMarks),
+  ];
+  return figs.filter(Boolean);
+}
+
+/**
+ * Convergence figures of one or more iteration histories. `svg(slug)`
+ * gives the server-drawn twin's address, or null where there is none.
+ */
+export function convergence(runs, { svg, base }) {
+  const single = runs.length === 1;
+  const chute = runs.some((r) => r.iterations.some((e) => e.design && isNum(e.design.parachute_diameter_m)));
+  const it = (r) => r.iterations.map((e) => e.iteration);
+  const get = (f) => (r) => r.iterations.map((e) => { const v = f(e); return isNum(v) ? v : null; });
+  const bands = single ? phaseBands(runs[0].iterations) : [];
+  const fig = (id, title, yLabel, picks, extra = {}) => {
+    let data;
+    let series;
     if (single) {
-      figs.push(fig('psi', '|ψ| and Γ per iteration (log)', '|ψ| (scaled), Γ', [
-        { label: '|ψ| (scaled)', pick: get((e) => e.psi_norm), positive: true },
-        { label: 'Γ', pick: get((e) => e.gamma), positive: true },
-      ], { slug: 'convergence', logY: true }));
+      const r = runs[0];
+      data = [it(r), ...picks.map((p) => (p.positive ? C.positive(p.pick(r)) : p.pick(r)))];
+      series = picks.map((p, i) => ({ label: p.label, color: p.color || colorsOf(r)[i], dash: p.dash, scale: p.scale }));
     } else {
-      figs.push(fig('psi', '|ψ| per iteration (log)', '|ψ| (scaled)', [{ label: '|ψ|', pick: get((e) => e.psi_norm), positive: true }], { slug: 'convergence', logY: true }));
-      figs.push(fig('gamma-conv', 'Γ per iteration (log)', 'Γ', [{ label: 'Γ', pick: get((e) => e.gamma), positive: true }], { slug: 'convergence', logY: true }));
+      const p = picks[0];
+      data = C.joined(runs.map((r) => [it(r), p.positive ? C.positive(p.pick(r)) : p.pick(r)]));
+      series = runs.map((r) => ({ label: r.label, color: r.color }));
     }
-    figs.push(fig('cone', 'Cone half-angle δc per iteration', 'δc (deg)', [{ label: 'δc (deg)', pick: get((e) => e.design && e.design.cone_half_angle_deg) }]));
-    if (chute && single) {
-      figs.push(fig('chute', 'Parachute diameter D0 and deployment time t_s1 per iteration', 'D0 (m)', [
-        { label: 'D0 (m)', pick: get((e) => e.design && e.design.parachute_diameter_m) },
-        { label: 't_s1 (s)', pick: get((e) => e.design && e.design.switch_time_s), scale: 'y2', dash: [5, 4] },
-      ], { y2Label: 't_s1 (s)' }));
-    } else if (chute) {
-      // D0 and t_s1 share one server figure, side by side (like vx and vy).
-      figs.push(fig('d0', 'Parachute diameter D0 per iteration', 'D0 (m)', [{ label: 'D0', pick: get((e) => e.design && e.design.parachute_diameter_m) }], { slug: 'chute' }));
-      figs.push(fig('ts', 'Deployment time t_s1 per iteration', 't_s1 (s)', [{ label: 't_s1', pick: get((e) => e.design && e.design.switch_time_s) }], { slug: 'chute' }));
-    }
-    figs.push(fig('step', 'Step scale per iteration (log)', 'step scale', [{ label: 'step scale', pick: get((e) => e.step_scale), positive: true }], { logY: true }));
-    return figs;
+    return { id, title, xLabel: 'iteration', yLabel, data, series, intX: true, bands, fileBase: `${base}-${id}`, svgUrl: svg(extra.slug || id), ...extra };
+  };
+  const figs = [
+    fig('cost', 'Cost J per iteration', 'cost J (kg)', [{ label: 'cost J (kg)', pick: get((e) => e.cost) }],
+      { slug: 'convergence', note: single ? 'Shaded: constraint-only steps; then cost descent along the constraints.' : '' }),
+  ];
+  if (single) {
+    figs.push(fig('psi', '|ψ| and Γ per iteration (log)', '|ψ| (scaled), Γ', [
+      { label: '|ψ| (scaled)', pick: get((e) => e.psi_norm), positive: true },
+      { label: 'Γ', pick: get((e) => e.gamma), positive: true },
+    ], { slug: 'convergence', logY: true }));
+  } else {
+    figs.push(fig('psi', '|ψ| per iteration (log)', '|ψ| (scaled)', [{ label: '|ψ|', pick: get((e) => e.psi_norm), positive: true }], { slug: 'convergence', logY: true }));
+    figs.push(fig('gamma-conv', 'Γ per iteration (log)', 'Γ', [{ label: 'Γ', pick: get((e) => e.gamma), positive: true }], { slug: 'convergence', logY: true }));
   }
+  figs.push(fig('cone', 'Cone half-angle δc per iteration', 'δc (deg)', [{ label: 'δc (deg)', pick: get((e) => e.design && e.design.cone_half_angle_deg) }]));
+  if (chute && single) {
+    figs.push(fig('chute', 'Parachute diameter D0 and deployment time t_s1 per iteration', 'D0 (m)', [
+      { label: 'D0 (m)', pick: get((e) => e.design && e.design.parachute_diameter_m) },
+      { label: 't_s1 (s)', pick: get((e) => e.design && e.design.switch_time_s), scale: 'y2', dash: [5, 4] },
+    ], { y2Label: 't_s1 (s)' }));
+  } else if (chute) {
+    // D0 and t_s1 share one server figure, side by side (like vx and vy).
+    figs.push(fig('d0', 'Parachute diameter D0 per iteration', 'D0 (m)', [{ label: 'D0', pick: get((e) => e.design && e.design.parachute_diameter_m) }], { slug: 'chute' }));
+    figs.push(fig('ts', 'Deployment time t_s1 per iteration', 't_s1 (s)', [{ label: 't_s1', pick: get((e) => e.design && e.design.switch_time_s) }], { slug: 'chute' }));
+  }
+  figs.push(fig('step', 'Step scale per iteration (log)', 'step scale', [{ label: 'step scale', pick: get((e) => e.step_scale), positive: true }], { logY: true }));
+  return figs;
+}
 
-  return { trajectory, convergence, phaseBands };
-})();
+/** The study figures: what each plots of a point row, and its axis title. */
+export const STUDY_FIGURES = [
+  { id: 'mass', title: 'Total mass', yLabel: 'total mass (kg)', pick: (p) => p.mass_kg },
+  { id: 'cone_half_angle_deg', title: 'Cone half-angle δc', yLabel: 'cone half-angle δc (deg)', pick: (p) => p.design && p.design.cone_half_angle_deg },
+  { id: 'parachute_diameter_m', title: 'Parachute diameter D0', yLabel: 'parachute diameter D0 (m)', pick: (p) => p.design && p.design.parachute_diameter_m, parachute: true },
+  { id: 'switch_time_s', title: 'Deployment time t_s1', yLabel: 'deployment time t_s1 (s)', pick: (p) => p.design && p.design.switch_time_s, parachute: true },
+  { id: 'max_q_pa', title: 'Max dynamic pressure', yLabel: 'max dynamic pressure (Pa)', pick: (p) => p.max_q_pa },
+];
+
+/**
+ * How a study's swept values lie on the x axis. A value a decade or more
+ * above all the others (the "no bound" point of a bound sweep: 100 kPa
+ * beside 400–1000 Pa) is drawn apart, as a reference line, so the others
+ * spread across the figure; the rest go on a log axis where they still span
+ * a decade or more.
+ */
+export function sweepAxis(values) {
+  const xs = [...new Set(values.filter(isNum))].sort((a, b) => a - b);
+  const apart = [];
+  // Apart only when the others lie within a decade: an evenly logarithmic
+  // sweep (1, 10, 100, 1000) goes on a log axis whole.
+  const n = xs.length;
+  if (n > 2 && xs[0] > 0 && xs[n - 1] >= 10 * xs[n - 2] && xs[n - 2] < 10 * xs[0]) apart.push(xs.pop());
+  const log = xs.length > 2 && xs[0] > 0 && xs[xs.length - 1] >= 10 * xs[0];
+  return { apart, log };
+}
+
+/** A swept value with the unit its path names ("600 Pa"). */
+const withUnit = (path, v) => {
+  const leaf = String(path || '').split('.').pop();
+  if (leaf.endsWith('_pa')) return `${v} Pa`;
+  if (leaf.endsWith('_deg')) return `${v}°`;
+  return String(v);
+};
+
+/**
+ * The interactive figures of a study: each quantity against the first
+ * swept path, one line per value of the second. `st` is the study's JSON
+ * (`GET /v1/studies/{id}`), `colors` the palette, `svg(slug)` the
+ * server-drawn twin. Points without a result are left out; a value drawn
+ * apart (sweepAxis) is a dashed line labelled with it ("no bound" for a
+ * bound of 100 kPa or more).
+ */
+export function study(st, { colors, svg, base }) {
+  const paths = st.paths || [];
+  const [xPath, linePath] = paths;
+  const chute = !!(st.base_case && st.base_case.problem && st.base_case.problem !== 'glide');
+  const points = (st.points || []).filter((p) => p.values && isNum(p.values[xPath]) && isNum(p.mass_kg));
+  const axis = sweepAxis(points.map((p) => p.values[xPath]));
+  const isApart = (p) => axis.apart.includes(p.values[xPath]);
+  const lineValues = linePath ? [...new Set(points.map((p) => p.values[linePath]))].sort((a, b) => a - b) : [null];
+  const t = st.threshold;
+  const apartLabel = (x) => (/_pa$/.test(xPath) && x >= 1e5 ? `no bound (${withUnit(xPath, x)})` : withUnit(xPath, x));
+  return STUDY_FIGURES.filter((f) => !f.parachute || chute).map((f) => {
+    const lines = lineValues.map((lv, i) => {
+      const mine = points.filter((p) => (lv === null || p.values[linePath] === lv) && isNum(f.pick(p)));
+      const main = mine.filter((p) => !isApart(p)).sort((a, b) => a.values[xPath] - b.values[xPath]);
+      return {
+        label: linePath ? `${linePath} = ${lv}` : f.yLabel,
+        color: colors[i % colors.length],
+        xs: main.map((p) => p.values[xPath]),
+        ys: main.map((p) => f.pick(p)),
+        apart: mine.filter(isApart).map((p) => ({ x: p.values[xPath], y: f.pick(p) })),
+      };
+    });
+    const data = lines.length === 1 ? [lines[0].xs, lines[0].ys] : C.joined(lines.map((l) => [l.xs, l.ys]));
+    const hlines = lines.flatMap((l) => l.apart.map((a) => ({ y: a.y, color: l.color, label: `${apartLabel(a.x)}: ${C.num(a.y)}` })));
+    const vlines = t && isNum(t.largest_succeeded) && !axis.apart.includes(t.largest_succeeded)
+      ? [{ x: t.largest_succeeded, color: BOUND, label: `threshold ${withUnit(xPath, t.largest_succeeded)}` }] : [];
+    return {
+      id: `study-${f.id}`, title: `${f.title} vs ${xPath}`, xLabel: xPath, yLabel: f.yLabel, data,
+      series: lines.map((l) => ({ label: l.label, color: l.color, points: true })),
+      logX: axis.log, hlines, vlines, svgUrl: svg(f.id), fileBase: `${base}-${f.id}`,
+      note: axis.apart.length ? `Dashed, drawn apart: ${axis.apart.map(apartLabel).join(', ')}, a decade above the other values.` : '',
+    };
+  }).filter((spec) => spec.data[0].length || spec.hlines.length);
+}
