@@ -65,6 +65,7 @@ from .links import Links
 from .list_jobs_problem import ListJobsProblem
 from .list_jobs_response_503 import ListJobsResponse503
 from .list_jobs_sort import ListJobsSort
+from .list_jobs_study_points import ListJobsStudyPoints
 from .list_tokens_response_200 import ListTokensResponse200
 from .path_bound_report import PathBoundReport
 from .path_bound_report_formulation import PathBoundReportFormulation
@@ -181,6 +182,7 @@ __all__ = (
     "ListJobsProblem",
     "ListJobsResponse503",
     "ListJobsSort",
+    "ListJobsStudyPoints",
     "ListTokensResponse200",
     "PathBoundReport",
     "PathBoundReportFormulation",

@@ -48,7 +48,8 @@ class Case:
             solver (CaseSolver | Unset):
             warm_start (CaseWarmStart | Unset): Start from that finished job's design and angle-of-attack history (wind-
                 independent; the built-in guess with that design if it leaves the model). 422 on `warm_start.job_id` if the job
-                does not exist or has no result.
+                does not exist, has no result, is still queued or running, ended `out_of_model` or `failed`, or ended before its
+                first iteration without a pre-solve (its result is the initial guess).
      """
 
     problem: CaseProblem

@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
@@ -28,11 +29,13 @@ class History:
             id (str):
             owner (str):
             history (list[HistoryHistoryItem]):
+            deleted (bool | Unset): Present (true) when the resource is deleted (an admin's read).
      """
 
     id: str
     owner: str
     history: list[HistoryHistoryItem]
+    deleted: bool | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -52,6 +55,8 @@ class History:
 
 
 
+        deleted = self.deleted
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -60,6 +65,8 @@ class History:
             "owner": owner,
             "history": history,
         })
+        if deleted is not UNSET:
+            field_dict["deleted"] = deleted
 
         return field_dict
 
@@ -83,10 +90,13 @@ class History:
             history.append(history_item)
 
 
+        deleted = d.pop("deleted", UNSET)
+
         history = cls(
             id=id,
             owner=owner,
             history=history,
+            deleted=deleted,
         )
 
 

@@ -37,7 +37,10 @@ class StudyPoint:
             mass_kg (float | None):
             max_q_pa (float | None):
             design (None | StudyPointDesignType0):
-            wall_s (float | None):
+            wall_s (float | None): Wall time of the point, start to end, in seconds: the sum over all its attempts (a
+                retried chained point: both), whichever one the row reports.
+            attempt_job_ids (list[str] | Unset): Every job the point ran, in order: its own, then its retry from the guess
+                where it had one. The CSV's `attempt_job_ids` column holds them `;`-separated.
             start (StudyPointStart | Unset): Threshold studies: how the point started. A chained grid point retried from the
                 guess: which of its two attempts the row reports (`job_id` is that attempt's job).
             retry_job_id (str | Unset): A chained grid point that did not end `converged` from its predecessor's answer is
@@ -54,6 +57,7 @@ class StudyPoint:
     max_q_pa: float | None
     design: None | StudyPointDesignType0
     wall_s: float | None
+    attempt_job_ids: list[str] | Unset = UNSET
     start: StudyPointStart | Unset = UNSET
     retry_job_id: str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -92,6 +96,12 @@ class StudyPoint:
         wall_s: float | None
         wall_s = self.wall_s
 
+        attempt_job_ids: list[str] | Unset = UNSET
+        if not isinstance(self.attempt_job_ids, Unset):
+            attempt_job_ids = self.attempt_job_ids
+
+
+
         start: str | Unset = UNSET
         if not isinstance(self.start, Unset):
             start = self.start.value
@@ -113,6 +123,8 @@ class StudyPoint:
             "design": design,
             "wall_s": wall_s,
         })
+        if attempt_job_ids is not UNSET:
+            field_dict["attempt_job_ids"] = attempt_job_ids
         if start is not UNSET:
             field_dict["start"] = start
         if retry_job_id is not UNSET:
@@ -197,6 +209,9 @@ class StudyPoint:
         wall_s = _parse_wall_s(d.pop("wall_s"))
 
 
+        attempt_job_ids = cast(list[str], d.pop("attempt_job_ids", UNSET))
+
+
         _start = d.pop("start", UNSET)
         start: StudyPointStart | Unset
         if isinstance(_start,  Unset):
@@ -219,6 +234,7 @@ class StudyPoint:
             max_q_pa=max_q_pa,
             design=design,
             wall_s=wall_s,
+            attempt_job_ids=attempt_job_ids,
             start=start,
             retry_job_id=retry_job_id,
         )

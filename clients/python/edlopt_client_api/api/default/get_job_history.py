@@ -84,6 +84,9 @@ def sync_detailed(
     their actor, and every status transition (`action: status`): the
     submitter for the first `queued`, whoever asked for a `cancelled`,
     `system` for what the service did (running, final statuses, re-queues).
+    A deleted job's history (with who deleted it) stays readable to an
+    admin until `edlopt gc` purges it (`deleted: true`); to everyone else
+    a deleted job is a 404.
 
     Args:
         id (UUID):
@@ -120,6 +123,9 @@ def sync(
     their actor, and every status transition (`action: status`): the
     submitter for the first `queued`, whoever asked for a `cancelled`,
     `system` for what the service did (running, final statuses, re-queues).
+    A deleted job's history (with who deleted it) stays readable to an
+    admin until `edlopt gc` purges it (`deleted: true`); to everyone else
+    a deleted job is a 404.
 
     Args:
         id (UUID):
@@ -151,6 +157,9 @@ async def asyncio_detailed(
     their actor, and every status transition (`action: status`): the
     submitter for the first `queued`, whoever asked for a `cancelled`,
     `system` for what the service did (running, final statuses, re-queues).
+    A deleted job's history (with who deleted it) stays readable to an
+    admin until `edlopt gc` purges it (`deleted: true`); to everyone else
+    a deleted job is a 404.
 
     Args:
         id (UUID):
@@ -187,6 +196,9 @@ async def asyncio(
     their actor, and every status transition (`action: status`): the
     submitter for the first `queued`, whoever asked for a `cancelled`,
     `system` for what the service did (running, final statuses, re-queues).
+    A deleted job's history (with who deleted it) stays readable to an
+    admin until `edlopt gc` purges it (`deleted: true`); to everyone else
+    a deleted job is a 404.
 
     Args:
         id (UUID):

@@ -81,7 +81,9 @@ def sync_detailed(
     """ Who did what to the study (submit, cancel, annotate), oldest first.
 
      The study's actions with their actor. Its points' status changes are
-    in their jobs' histories (`GET /v1/jobs/{id}/history`).
+    in their jobs' histories (`GET /v1/jobs/{id}/history`). A deleted
+    study's history stays readable to an admin until it is purged
+    (`deleted: true`); to everyone else it is a 404.
 
     Args:
         id (UUID):
@@ -115,7 +117,9 @@ def sync(
     """ Who did what to the study (submit, cancel, annotate), oldest first.
 
      The study's actions with their actor. Its points' status changes are
-    in their jobs' histories (`GET /v1/jobs/{id}/history`).
+    in their jobs' histories (`GET /v1/jobs/{id}/history`). A deleted
+    study's history stays readable to an admin until it is purged
+    (`deleted: true`); to everyone else it is a 404.
 
     Args:
         id (UUID):
@@ -144,7 +148,9 @@ async def asyncio_detailed(
     """ Who did what to the study (submit, cancel, annotate), oldest first.
 
      The study's actions with their actor. Its points' status changes are
-    in their jobs' histories (`GET /v1/jobs/{id}/history`).
+    in their jobs' histories (`GET /v1/jobs/{id}/history`). A deleted
+    study's history stays readable to an admin until it is purged
+    (`deleted: true`); to everyone else it is a 404.
 
     Args:
         id (UUID):
@@ -178,7 +184,9 @@ async def asyncio(
     """ Who did what to the study (submit, cancel, annotate), oldest first.
 
      The study's actions with their actor. Its points' status changes are
-    in their jobs' histories (`GET /v1/jobs/{id}/history`).
+    in their jobs' histories (`GET /v1/jobs/{id}/history`). A deleted
+    study's history stays readable to an admin until it is purged
+    (`deleted: true`); to everyone else it is a 404.
 
     Args:
         id (UUID):

@@ -14,6 +14,7 @@ from ...models.job_status import JobStatus
 from ...models.list_jobs_problem import ListJobsProblem
 from ...models.list_jobs_response_503 import ListJobsResponse503
 from ...models.list_jobs_sort import ListJobsSort
+from ...models.list_jobs_study_points import ListJobsStudyPoints
 from ...types import UNSET, Unset
 from typing import cast
 from typing import Literal, cast
@@ -28,6 +29,7 @@ def _get_kwargs(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
+    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -67,6 +69,12 @@ def _get_kwargs(
     params["tag"] = json_tag
 
     params["study_id"] = study_id
+
+    json_study_points: str | Unset = UNSET
+    if not isinstance(study_points, Unset):
+        json_study_points = study_points.value
+
+    params["study_points"] = json_study_points
 
     params["q"] = q
 
@@ -155,6 +163,7 @@ def sync_detailed(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
+    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -170,6 +179,7 @@ def sync_detailed(
         owner (str | Unset):
         tag (list[str] | Unset):
         study_id (str | Unset):
+        study_points (ListJobsStudyPoints | Unset):
         q (str | Unset):
         sort (ListJobsSort | Unset):
         limit (int | Unset):  Default: 50.
@@ -191,6 +201,7 @@ name=name,
 owner=owner,
 tag=tag,
 study_id=study_id,
+study_points=study_points,
 q=q,
 sort=sort,
 limit=limit,
@@ -213,6 +224,7 @@ def sync(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
+    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -228,6 +240,7 @@ def sync(
         owner (str | Unset):
         tag (list[str] | Unset):
         study_id (str | Unset):
+        study_points (ListJobsStudyPoints | Unset):
         q (str | Unset):
         sort (ListJobsSort | Unset):
         limit (int | Unset):  Default: 50.
@@ -250,6 +263,7 @@ name=name,
 owner=owner,
 tag=tag,
 study_id=study_id,
+study_points=study_points,
 q=q,
 sort=sort,
 limit=limit,
@@ -266,6 +280,7 @@ async def asyncio_detailed(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
+    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -281,6 +296,7 @@ async def asyncio_detailed(
         owner (str | Unset):
         tag (list[str] | Unset):
         study_id (str | Unset):
+        study_points (ListJobsStudyPoints | Unset):
         q (str | Unset):
         sort (ListJobsSort | Unset):
         limit (int | Unset):  Default: 50.
@@ -302,6 +318,7 @@ name=name,
 owner=owner,
 tag=tag,
 study_id=study_id,
+study_points=study_points,
 q=q,
 sort=sort,
 limit=limit,
@@ -324,6 +341,7 @@ async def asyncio(
     owner: str | Unset = UNSET,
     tag: list[str] | Unset = UNSET,
     study_id: str | Unset = UNSET,
+    study_points: ListJobsStudyPoints | Unset = UNSET,
     q: str | Unset = UNSET,
     sort: ListJobsSort | Unset = UNSET,
     limit: int | Unset = 50,
@@ -339,6 +357,7 @@ async def asyncio(
         owner (str | Unset):
         tag (list[str] | Unset):
         study_id (str | Unset):
+        study_points (ListJobsStudyPoints | Unset):
         q (str | Unset):
         sort (ListJobsSort | Unset):
         limit (int | Unset):  Default: 50.
@@ -361,6 +380,7 @@ name=name,
 owner=owner,
 tag=tag,
 study_id=study_id,
+study_points=study_points,
 q=q,
 sort=sort,
 limit=limit,
