@@ -9,6 +9,8 @@ use serde::{Deserialize, Serialize};
 
 mod validate;
 
+pub use validate::did_you_mean;
+
 // Limits of the edge (docs/cases.md "Limits"). They are wide enough for every
 // thesis case and its variations and narrow enough that no finite input can
 // overflow the model into non-finite results, and that one job cannot hold a

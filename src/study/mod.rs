@@ -2,24 +2,28 @@
 //! points that vary it: a grid sweep (cartesian product over dotted case
 //! paths) or a feasibility threshold found by continuation.
 //!
-//! This module is pure: parsing and validation of a study request at the
-//! edge (every refusal names its field, e.g. `sweep.parameters[1].values[3]`),
-//! dotted-path patching of a case, grid expansion, the results table (JSON
-//! rows and CSV) and, in [`threshold`], the continuation state machine. The
+//! This module is pure: dotted-path patching of a case and grid expansion;
+//! in `spec`, parsing and validation of a study request at the edge (every
+//! refusal names its field, e.g. `sweep.parameters[1].values[3]`); in `rows`,
+//! the results table (JSON rows and CSV); in [`threshold`], the continuation
+//! state machine. The
 //! service (`jobs::studies`, `api::studies`, `store::studies`) and the
 //! command line (`edlopt study`, [`local`]) both drive it.
 
 pub mod local;
+mod rows;
+mod spec;
 pub mod threshold;
 
-use serde::{Deserialize, Serialize};
 use serde_json::{Map, Number, Value};
 
 use crate::case::{Case, CaseError};
-use crate::result::{SolveResult, SolveStatus};
+use crate::result::SolveStatus;
 use crate::status::JobStatus;
 use crate::user_text::MAX_NAME_CHARS;
 
+pub use rows::{DesignRow, PointRow, counts, results_csv, results_table};
+pub use spec::{Parameter, StudyKind, StudySpec, Sweep, WarmStart};
 pub use threshold::{Attempt, Start, ThresholdOutcome, ThresholdSearch, ThresholdSpec};
 
 /// Most points a grid study may have.
@@ -27,62 +31,6 @@ pub const MAX_POINTS: usize = 1000;
 
 /// A study that was refused: the field (a dotted path into the request) and the rule.
 pub type StudyError = CaseError;
-
-/// How the points of a grid start.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum WarmStart {
-    /// Independent points, run in parallel.
-    #[default]
-    None,
-    /// Each point starts from the previous point's result.
-    Chain,
-}
-
-/// One swept parameter of a grid.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Parameter {
-    pub path: String,
-    pub values: Vec<f64>,
-}
-
-/// What a study varies.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum Sweep {
-    Grid {
-        parameters: Vec<Parameter>,
-        #[serde(default)]
-        warm_start: WarmStart,
-    },
-    Threshold(ThresholdSpec),
-}
-
-/// Which kind of study (as stored).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StudyKind {
-    Grid,
-    Threshold,
-}
-
-impl StudyKind {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            StudyKind::Grid => "grid",
-            StudyKind::Threshold => "threshold",
-        }
-    }
-}
-
-/// A validated study: every point's case is known to be valid (grids), or
-/// the start and the end of the search are (thresholds).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StudySpec {
-    pub name: String,
-    pub base_case: Case,
-    pub sweep: Sweep,
-}
 
 /// One point of a grid: its index and the value of each swept path.
 #[derive(Debug, Clone, PartialEq)]
@@ -257,74 +205,6 @@ impl StudySpec {
         };
         grid(parameters)
     }
-
-    /// Parse and validate a study request (JSON text). Nothing about the
-    /// study is kept when this fails.
-    pub fn from_json(text: &str) -> Result<StudySpec, StudyError> {
-        let raw: Value = serde_json::from_str(text)
-            .map_err(|e| CaseError::new("(study)", format!("not JSON: {e}")))?;
-        Self::from_value(&raw)
-    }
-
-    /// As [`StudySpec::from_json`], from a parsed JSON value.
-    pub fn from_value(raw: &Value) -> Result<StudySpec, StudyError> {
-        let Some(obj) = raw.as_object() else {
-            return Err(CaseError::new("(study)", "must be a JSON object"));
-        };
-        for k in obj.keys() {
-            if !["name", "base_case", "sweep"].contains(&k.as_str()) {
-                return Err(CaseError::new(
-                    k.clone(),
-                    "unknown field; expected name, base_case, sweep",
-                ));
-            }
-        }
-        let name = match obj.get("name") {
-            None | Some(Value::Null) => String::new(),
-            Some(Value::String(s)) => s.clone(),
-            Some(_) => return Err(CaseError::new("name", "must be a string")),
-        };
-        crate::user_text::check_name(&name).map_err(|rule| CaseError::new("name", rule))?;
-        let Some(base) = obj.get("base_case") else {
-            return Err(CaseError::new(
-                "base_case",
-                "missing: the case every point varies",
-            ));
-        };
-        let base_text = base.to_string();
-        let base_case = Case::from_json(&base_text).map_err(|e| {
-            let field = if e.field == "(case)" {
-                "base_case".to_string()
-            } else {
-                format!("base_case.{}", e.field)
-            };
-            CaseError::new(field, e.rule)
-        })?;
-        if base_case.warm_start.is_some() {
-            return Err(CaseError::new(
-                "base_case.warm_start",
-                "a study's points start from the built-in guess or from each other; remove warm_start",
-            ));
-        }
-        let Some(sweep) = obj.get("sweep").and_then(Value::as_object) else {
-            return Err(CaseError::new("sweep", "missing or not an object"));
-        };
-        let sweep = match sweep.get("kind").and_then(Value::as_str) {
-            Some("grid") => parse_grid(&base_case, sweep)?,
-            Some("threshold") => Sweep::Threshold(threshold::parse(&base_case, sweep)?),
-            _ => {
-                return Err(CaseError::new(
-                    "sweep.kind",
-                    "must be \"grid\" or \"threshold\"",
-                ));
-            }
-        };
-        Ok(StudySpec {
-            name,
-            base_case,
-            sweep,
-        })
-    }
 }
 
 fn grid(parameters: &[Parameter]) -> Vec<GridPoint> {
@@ -344,149 +224,6 @@ fn grid(parameters: &[Parameter]) -> Vec<GridPoint> {
         .enumerate()
         .map(|(index, values)| GridPoint { index, values })
         .collect()
-}
-
-/// A JSON number as f64, naming `field` if it is not one.
-pub(crate) fn num_field(v: Option<&Value>, field: &str) -> Result<f64, StudyError> {
-    match v {
-        None => Err(CaseError::new(field, "missing")),
-        Some(Value::Number(n)) => n
-            .as_f64()
-            .filter(|x| x.is_finite())
-            .ok_or_else(|| CaseError::new(field, "must be a finite number")),
-        Some(other) => Err(CaseError::new(
-            field,
-            format!("must be a number, not {}", json_kind(other)),
-        )),
-    }
-}
-
-pub(crate) fn json_kind(v: &Value) -> &'static str {
-    match v {
-        Value::Null => "null",
-        Value::Bool(_) => "a boolean",
-        Value::Number(_) => "a number",
-        Value::String(_) => "a string",
-        Value::Array(_) => "an array",
-        Value::Object(_) => "an object",
-    }
-}
-
-pub(crate) fn unknown_keys(
-    obj: &Map<String, Value>,
-    prefix: &str,
-    allowed: &[&str],
-) -> Result<(), StudyError> {
-    for k in obj.keys() {
-        if !allowed.contains(&k.as_str()) {
-            return Err(CaseError::new(
-                format!("{prefix}.{k}"),
-                format!("unknown field; expected one of {allowed:?}"),
-            ));
-        }
-    }
-    Ok(())
-}
-
-fn parse_grid(base: &Case, sweep: &Map<String, Value>) -> Result<Sweep, StudyError> {
-    unknown_keys(sweep, "sweep", &["kind", "parameters", "warm_start"])?;
-    let warm_start = match sweep.get("warm_start") {
-        None | Some(Value::Null) => WarmStart::None,
-        Some(Value::String(s)) if s == "none" => WarmStart::None,
-        Some(Value::String(s)) if s == "chain" => WarmStart::Chain,
-        Some(_) => {
-            return Err(CaseError::new(
-                "sweep.warm_start",
-                "must be \"none\" or \"chain\"",
-            ));
-        }
-    };
-    let Some(params) = sweep.get("parameters").and_then(Value::as_array) else {
-        return Err(CaseError::new(
-            "sweep.parameters",
-            "must be an array of {path, values}",
-        ));
-    };
-    if params.is_empty() {
-        return Err(CaseError::new(
-            "sweep.parameters",
-            "must name at least one parameter",
-        ));
-    }
-    let mut parameters: Vec<Parameter> = Vec::with_capacity(params.len());
-    let mut total: usize = 1;
-    for (i, p) in params.iter().enumerate() {
-        let at = format!("sweep.parameters[{i}]");
-        let Some(p) = p.as_object() else {
-            return Err(CaseError::new(at, "must be an object {path, values}"));
-        };
-        unknown_keys(p, &at, &["path", "values"])?;
-        let path = match p.get("path") {
-            Some(Value::String(s)) => s.trim().to_string(),
-            Some(_) => return Err(CaseError::new(format!("{at}.path"), "must be a string")),
-            None => return Err(CaseError::new(format!("{at}.path"), "missing")),
-        };
-        if parameters.iter().any(|q| q.path == path) {
-            return Err(CaseError::new(
-                format!("{at}.path"),
-                format!("{path} is swept twice"),
-            ));
-        }
-        let Some(vals) = p.get("values").and_then(Value::as_array) else {
-            return Err(CaseError::new(
-                format!("{at}.values"),
-                "must be an array of numbers",
-            ));
-        };
-        if vals.is_empty() {
-            return Err(CaseError::new(
-                format!("{at}.values"),
-                "must hold at least one value",
-            ));
-        }
-        let values = vals
-            .iter()
-            .enumerate()
-            .map(|(k, v)| num_field(Some(v), &format!("{at}.values[{k}]")))
-            .collect::<Result<Vec<f64>, _>>()?;
-        check_path(base, &path, values[0]).map_err(|e| CaseError::new(format!("{at}.path"), e))?;
-        // Each value alone on the base case must give a valid case.
-        for (k, v) in values.iter().enumerate() {
-            patch(base, &[(path.clone(), *v)]).map_err(|e| {
-                CaseError::new(
-                    format!("{at}.values[{k}]"),
-                    format!("{}: {}", e.field, e.rule),
-                )
-            })?;
-        }
-        total = total.saturating_mul(values.len());
-        if total > MAX_POINTS {
-            return Err(CaseError::new(
-                "sweep.parameters",
-                format!("the grid has more than {MAX_POINTS} points"),
-            ));
-        }
-        parameters.push(Parameter { path, values });
-    }
-    // Combinations may break rules that single values do not.
-    for pt in grid(&parameters) {
-        if let Err(e) = patch(base, &pt.values) {
-            return Err(CaseError::new(
-                "sweep.parameters",
-                format!(
-                    "point {} ({}) is not a valid case: {}: {}",
-                    pt.index,
-                    values_json(&pt.values),
-                    e.field,
-                    e.rule
-                ),
-            ));
-        }
-    }
-    Ok(Sweep::Grid {
-        parameters,
-        warm_start,
-    })
 }
 
 /// Whether a point in this status met the entry constraints (a study's success).
@@ -518,205 +255,6 @@ pub fn kept_attempt(warm: (JobStatus, Option<f64>), retry: (JobStatus, Option<f6
         (Some(w), Some(r)) if rw > 0 && r < w => Start::Guess,
         _ => Start::Warm,
     }
-}
-
-/// One row of a study's results table.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PointRow {
-    pub index: u32,
-    /// Swept path -> value, in the sweep's order.
-    pub values: Value,
-    pub job_id: Option<String>,
-    pub status: JobStatus,
-    pub iterations: Option<u32>,
-    pub mass_kg: Option<f64>,
-    pub max_q_pa: Option<f64>,
-    pub design: Option<DesignRow>,
-    pub wall_s: Option<f64>,
-    /// Threshold studies: how the point started (`guess` or `warm`). A
-    /// retried chained point: which of its two attempts the row reports.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub start: Option<Start>,
-    /// A chained point that did not converge from its predecessor's answer:
-    /// the job of its retry from the guess (the service's runs only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub retry_job_id: Option<String>,
-    /// Every job the point ran, in order (a retried chained point: its warm
-    /// attempt, then its retry); `wall_s` is the sum of their wall times.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub attempt_job_ids: Vec<String>,
-}
-
-/// The design values of a row.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct DesignRow {
-    pub cone_half_angle_deg: Option<f64>,
-    pub parachute_diameter_m: Option<f64>,
-    pub switch_time_s: Option<f64>,
-}
-
-fn finite(v: f64) -> Option<f64> {
-    v.is_finite().then_some(v)
-}
-
-impl PointRow {
-    /// A row from a finished solve.
-    pub fn from_result(
-        index: u32,
-        values: &[(String, f64)],
-        r: &SolveResult,
-        wall_s: f64,
-        job_id: Option<String>,
-    ) -> PointRow {
-        PointRow {
-            index,
-            values: values_json(values),
-            job_id,
-            status: r.status.into(),
-            iterations: Some(r.iterations),
-            mass_kg: finite(r.mass_kg.total),
-            max_q_pa: finite(r.max_q_pa),
-            design: Some(DesignRow {
-                cone_half_angle_deg: finite(r.design.cone_half_angle_deg),
-                parachute_diameter_m: r.design.parachute_diameter_m.and_then(finite),
-                switch_time_s: r.design.switch_time_s.and_then(finite),
-            }),
-            wall_s: Some(wall_s),
-            start: None,
-            retry_job_id: None,
-            attempt_job_ids: Vec::new(),
-        }
-    }
-
-    /// The row of a point that could not be run.
-    pub fn failed(index: u32, values: &[(String, f64)]) -> PointRow {
-        PointRow {
-            index,
-            values: values_json(values),
-            job_id: None,
-            status: JobStatus::Failed,
-            iterations: None,
-            mass_kg: None,
-            max_q_pa: None,
-            design: None,
-            wall_s: None,
-            start: None,
-            retry_job_id: None,
-            attempt_job_ids: Vec::new(),
-        }
-    }
-
-    /// The value of a swept path in this row.
-    pub fn value(&self, path: &str) -> Option<f64> {
-        self.values.get(path).and_then(Value::as_f64)
-    }
-}
-
-/// The CSV header of a results table with these swept paths.
-pub fn csv_header(paths: &[String]) -> String {
-    let mut cols = vec!["index".to_string()];
-    cols.extend(paths.iter().cloned());
-    cols.extend(
-        [
-            "status",
-            "mass_kg",
-            "cone_half_angle_deg",
-            "parachute_diameter_m",
-            "switch_time_s",
-            "max_q_pa",
-            "iterations",
-            "wall_s",
-            "job_id",
-            "start",
-            "retry_job_id",
-            "attempt_job_ids",
-        ]
-        .map(String::from),
-    );
-    cols.join(",")
-}
-
-/// The results table as CSV (header first): `index`, one column per swept
-/// path, `status`, `mass_kg`, the design, `max_q_pa`, `iterations`, `wall_s`,
-/// `job_id`, `start`, `retry_job_id` and `attempt_job_ids` (`;`-separated;
-/// empty where they do not apply).
-pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
-    use std::fmt::Write;
-    let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
-    let mut out = csv_header(paths);
-    out.push('\n');
-    for r in rows {
-        let _ = write!(out, "{}", r.index);
-        for p in paths {
-            let _ = write!(out, ",{}", opt(r.value(p)));
-        }
-        let d = r.design;
-        let _ = writeln!(
-            out,
-            ",{},{},{},{},{},{},{},{},{},{},{},{}",
-            r.status,
-            opt(r.mass_kg),
-            opt(d.and_then(|d| d.cone_half_angle_deg)),
-            opt(d.and_then(|d| d.parachute_diameter_m)),
-            opt(d.and_then(|d| d.switch_time_s)),
-            opt(r.max_q_pa),
-            r.iterations.map(|i| i.to_string()).unwrap_or_default(),
-            opt(r.wall_s),
-            r.job_id.as_deref().unwrap_or(""),
-            r.start.map_or("", Start::as_str),
-            r.retry_job_id.as_deref().unwrap_or(""),
-            r.attempt_job_ids.join(";")
-        );
-    }
-    out
-}
-
-/// The results as a fixed-width text table (the CLI's output).
-pub fn results_table(paths: &[String], rows: &[PointRow]) -> String {
-    use std::fmt::Write;
-    let opt = |v: Option<f64>, d: usize| v.map_or("—".to_string(), |x| format!("{x:.d$}"));
-    let mut out = String::new();
-    let _ = write!(out, "{:>5}", "index");
-    for p in paths {
-        let _ = write!(out, " {:>24}", p);
-    }
-    let _ = writeln!(
-        out,
-        " {:>12} {:>10} {:>8} {:>7} {:>8} {:>9} {:>6} {:>8} {:>6}",
-        "status", "mass_kg", "delta_c", "D0_m", "t_s1_s", "max_q_pa", "iters", "wall_s", "start"
-    );
-    for r in rows {
-        let _ = write!(out, "{:>5}", r.index);
-        for p in paths {
-            let _ = write!(out, " {:>24}", opt(r.value(p), 4));
-        }
-        let d = r.design;
-        let _ = writeln!(
-            out,
-            " {:>12} {:>10} {:>8} {:>7} {:>8} {:>9} {:>6} {:>8} {:>6}",
-            r.status,
-            opt(r.mass_kg, 2),
-            opt(d.and_then(|d| d.cone_half_angle_deg), 3),
-            opt(d.and_then(|d| d.parachute_diameter_m), 2),
-            opt(d.and_then(|d| d.switch_time_s), 2),
-            opt(r.max_q_pa, 1),
-            r.iterations.map_or("—".into(), |i| i.to_string()),
-            opt(r.wall_s, 1),
-            r.start.map_or("", Start::as_str)
-        );
-    }
-    out
-}
-
-/// Point counts by status.
-pub fn counts(rows: &[PointRow]) -> Value {
-    let mut m = Map::new();
-    for r in rows {
-        let key = r.status.as_str();
-        let n = m.get(key).and_then(Value::as_u64).unwrap_or(0);
-        m.insert(key.to_string(), Value::from(n + 1));
-    }
-    Value::Object(m)
 }
 
 #[cfg(test)]
@@ -929,39 +467,5 @@ mod tests {
         );
         assert!(needs_retry(Stalled) && needs_retry(Infeasible) && needs_retry(Failed));
         assert!(!needs_retry(Converged) && !needs_retry(Cancelled));
-    }
-
-    #[test]
-    fn results_csv_has_one_column_per_path() {
-        let rows = vec![PointRow {
-            index: 0,
-            values: json!({"constraints.q_max_pa": 1000, "wind.scale": 0.5}),
-            job_id: Some("j".into()),
-            status: JobStatus::Converged,
-            iterations: Some(41),
-            mass_kg: Some(3088.2),
-            max_q_pa: Some(999.0),
-            design: Some(DesignRow {
-                cone_half_angle_deg: Some(19.2),
-                parachute_diameter_m: Some(13.8),
-                switch_time_s: Some(-33.3),
-            }),
-            wall_s: Some(1.5),
-            start: Some(Start::Guess),
-            retry_job_id: Some("j".into()),
-            attempt_job_ids: vec!["w".into(), "j".into()],
-        }];
-        let paths = vec!["constraints.q_max_pa".to_string(), "wind.scale".to_string()];
-        let csv = results_csv(&paths, &rows);
-        let lines: Vec<&str> = csv.lines().collect();
-        assert_eq!(
-            lines[0],
-            "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id,start,retry_job_id,attempt_job_ids"
-        );
-        assert_eq!(
-            lines[1],
-            "0,1000,0.5,converged,3088.2,19.2,13.8,-33.3,999,41,1.5,j,guess,j,w;j"
-        );
-        assert_eq!(counts(&rows), json!({"converged": 1}));
     }
 }

@@ -21,10 +21,7 @@
 //! resumes a search after a restart).
 
 use serde::{Deserialize, Serialize};
-use serde_json::{Map, Value};
 
-use super::{StudyError, check_path, num_field, patch, unknown_keys};
-use crate::case::{Case, CaseError};
 use crate::status::JobStatus;
 
 /// Most attempts one search makes.
@@ -320,54 +317,6 @@ impl ThresholdSearch {
             }
         }
     }
-}
-
-/// Parse and validate the `sweep` of a threshold study.
-pub(super) fn parse(base: &Case, sweep: &Map<String, Value>) -> Result<ThresholdSpec, StudyError> {
-    unknown_keys(
-        sweep,
-        "sweep",
-        &["kind", "path", "start", "step", "min_step", "max"],
-    )?;
-    let path = match sweep.get("path") {
-        Some(Value::String(s)) => s.trim().to_string(),
-        Some(_) => return Err(CaseError::new("sweep.path", "must be a string")),
-        None => return Err(CaseError::new("sweep.path", "missing")),
-    };
-    let start = num_field(sweep.get("start"), "sweep.start")?;
-    check_path(base, &path, start).map_err(|e| CaseError::new("sweep.path", e))?;
-    let step = num_field(sweep.get("step"), "sweep.step")?;
-    if step <= 0.0 {
-        return Err(CaseError::new("sweep.step", "must be > 0"));
-    }
-    let min_step = match sweep.get("min_step") {
-        None | Some(Value::Null) => step,
-        v => num_field(v, "sweep.min_step")?,
-    };
-    if !(min_step > 0.0 && min_step <= step) {
-        return Err(CaseError::new("sweep.min_step", "must lie in (0, step]"));
-    }
-    let max = num_field(sweep.get("max"), "sweep.max")?;
-    if max <= start {
-        return Err(CaseError::new("sweep.max", "must exceed start"));
-    }
-    if (max - start) / min_step > MAX_ATTEMPTS as f64 {
-        return Err(CaseError::new(
-            "sweep.min_step",
-            format!("(max - start) / min_step must be at most {MAX_ATTEMPTS}"),
-        ));
-    }
-    for (field, v) in [("sweep.start", start), ("sweep.max", max)] {
-        patch(base, &[(path.clone(), v)])
-            .map_err(|e| CaseError::new(field, format!("{}: {}", e.field, e.rule)))?;
-    }
-    Ok(ThresholdSpec {
-        path,
-        start,
-        step,
-        min_step,
-        max,
-    })
 }
 
 #[cfg(test)]

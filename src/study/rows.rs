@@ -1,0 +1,249 @@
+//! The results table of a study: one row per point, as JSON (serde) and as CSV.
+
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+
+use super::values_json;
+use crate::result::SolveResult;
+use crate::status::JobStatus;
+use crate::study::Start;
+
+/// One row of a study's results table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PointRow {
+    pub index: u32,
+    /// Swept path -> value, in the sweep's order.
+    pub values: Value,
+    pub job_id: Option<String>,
+    pub status: JobStatus,
+    pub iterations: Option<u32>,
+    pub mass_kg: Option<f64>,
+    pub max_q_pa: Option<f64>,
+    pub design: Option<DesignRow>,
+    pub wall_s: Option<f64>,
+    /// Threshold studies: how the point started (`guess` or `warm`). A
+    /// retried chained point: which of its two attempts the row reports.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start: Option<Start>,
+    /// A chained point that did not converge from its predecessor's answer:
+    /// the job of its retry from the guess (the service's runs only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub retry_job_id: Option<String>,
+    /// Every job the point ran, in order (a retried chained point: its warm
+    /// attempt, then its retry); `wall_s` is the sum of their wall times.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub attempt_job_ids: Vec<String>,
+}
+
+/// The design values of a row.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DesignRow {
+    pub cone_half_angle_deg: Option<f64>,
+    pub parachute_diameter_m: Option<f64>,
+    pub switch_time_s: Option<f64>,
+}
+
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+impl PointRow {
+    /// A row from a finished solve.
+    pub fn from_result(
+        index: u32,
+        values: &[(String, f64)],
+        r: &SolveResult,
+        wall_s: f64,
+        job_id: Option<String>,
+    ) -> PointRow {
+        PointRow {
+            index,
+            values: values_json(values),
+            job_id,
+            status: r.status.into(),
+            iterations: Some(r.iterations),
+            mass_kg: finite(r.mass_kg.total),
+            max_q_pa: finite(r.max_q_pa),
+            design: Some(DesignRow {
+                cone_half_angle_deg: finite(r.design.cone_half_angle_deg),
+                parachute_diameter_m: r.design.parachute_diameter_m.and_then(finite),
+                switch_time_s: r.design.switch_time_s.and_then(finite),
+            }),
+            wall_s: Some(wall_s),
+            start: None,
+            retry_job_id: None,
+            attempt_job_ids: Vec::new(),
+        }
+    }
+
+    /// The row of a point that could not be run.
+    pub fn failed(index: u32, values: &[(String, f64)]) -> PointRow {
+        PointRow {
+            index,
+            values: values_json(values),
+            job_id: None,
+            status: JobStatus::Failed,
+            iterations: None,
+            mass_kg: None,
+            max_q_pa: None,
+            design: None,
+            wall_s: None,
+            start: None,
+            retry_job_id: None,
+            attempt_job_ids: Vec::new(),
+        }
+    }
+
+    /// The value of a swept path in this row.
+    pub fn value(&self, path: &str) -> Option<f64> {
+        self.values.get(path).and_then(Value::as_f64)
+    }
+}
+
+/// The CSV header of a results table with these swept paths.
+pub fn csv_header(paths: &[String]) -> String {
+    let mut cols = vec!["index".to_string()];
+    cols.extend(paths.iter().cloned());
+    cols.extend(
+        [
+            "status",
+            "mass_kg",
+            "cone_half_angle_deg",
+            "parachute_diameter_m",
+            "switch_time_s",
+            "max_q_pa",
+            "iterations",
+            "wall_s",
+            "job_id",
+            "start",
+            "retry_job_id",
+            "attempt_job_ids",
+        ]
+        .map(String::from),
+    );
+    cols.join(",")
+}
+
+/// The results table as CSV (header first): `index`, one column per swept
+/// path, `status`, `mass_kg`, the design, `max_q_pa`, `iterations`, `wall_s`,
+/// `job_id`, `start`, `retry_job_id` and `attempt_job_ids` (`;`-separated;
+/// empty where they do not apply).
+pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
+    use std::fmt::Write;
+    let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
+    let mut out = csv_header(paths);
+    out.push('\n');
+    for r in rows {
+        let _ = write!(out, "{}", r.index);
+        for p in paths {
+            let _ = write!(out, ",{}", opt(r.value(p)));
+        }
+        let d = r.design;
+        let _ = writeln!(
+            out,
+            ",{},{},{},{},{},{},{},{},{},{},{},{}",
+            r.status,
+            opt(r.mass_kg),
+            opt(d.and_then(|d| d.cone_half_angle_deg)),
+            opt(d.and_then(|d| d.parachute_diameter_m)),
+            opt(d.and_then(|d| d.switch_time_s)),
+            opt(r.max_q_pa),
+            r.iterations.map(|i| i.to_string()).unwrap_or_default(),
+            opt(r.wall_s),
+            r.job_id.as_deref().unwrap_or(""),
+            r.start.map_or("", Start::as_str),
+            r.retry_job_id.as_deref().unwrap_or(""),
+            r.attempt_job_ids.join(";")
+        );
+    }
+    out
+}
+
+/// The results as a fixed-width text table (the CLI's output).
+pub fn results_table(paths: &[String], rows: &[PointRow]) -> String {
+    use std::fmt::Write;
+    let opt = |v: Option<f64>, d: usize| v.map_or("—".to_string(), |x| format!("{x:.d$}"));
+    let mut out = String::new();
+    let _ = write!(out, "{:>5}", "index");
+    for p in paths {
+        let _ = write!(out, " {:>24}", p);
+    }
+    let _ = writeln!(
+        out,
+        " {:>12} {:>10} {:>8} {:>7} {:>8} {:>9} {:>6} {:>8} {:>6}",
+        "status", "mass_kg", "delta_c", "D0_m", "t_s1_s", "max_q_pa", "iters", "wall_s", "start"
+    );
+    for r in rows {
+        let _ = write!(out, "{:>5}", r.index);
+        for p in paths {
+            let _ = write!(out, " {:>24}", opt(r.value(p), 4));
+        }
+        let d = r.design;
+        let _ = writeln!(
+            out,
+            " {:>12} {:>10} {:>8} {:>7} {:>8} {:>9} {:>6} {:>8} {:>6}",
+            r.status,
+            opt(r.mass_kg, 2),
+            opt(d.and_then(|d| d.cone_half_angle_deg), 3),
+            opt(d.and_then(|d| d.parachute_diameter_m), 2),
+            opt(d.and_then(|d| d.switch_time_s), 2),
+            opt(r.max_q_pa, 1),
+            r.iterations.map_or("—".into(), |i| i.to_string()),
+            opt(r.wall_s, 1),
+            r.start.map_or("", Start::as_str)
+        );
+    }
+    out
+}
+
+/// Point counts by status.
+pub fn counts(rows: &[PointRow]) -> Value {
+    let mut m = Map::new();
+    for r in rows {
+        let key = r.status.as_str();
+        let n = m.get(key).and_then(Value::as_u64).unwrap_or(0);
+        m.insert(key.to_string(), Value::from(n + 1));
+    }
+    Value::Object(m)
+}
+
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn results_csv_has_one_column_per_path() {
+        let rows = vec![PointRow {
+            index: 0,
+            values: json!({"constraints.q_max_pa": 1000, "wind.scale": 0.5}),
+            job_id: Some("j".into()),
+            status: JobStatus::Converged,
+            iterations: Some(41),
+            mass_kg: Some(3088.2),
+            max_q_pa: Some(999.0),
+            design: Some(DesignRow {
+                cone_half_angle_deg: Some(19.2),
+                parachute_diameter_m: Some(13.8),
+                switch_time_s: Some(-33.3),
+            }),
+            wall_s: Some(1.5),
+            start: Some(Start::Guess),
+            retry_job_id: Some("j".into()),
+            attempt_job_ids: vec!["w".into(), "j".into()],
+        }];
+        let paths = vec!["constraints.q_max_pa".to_string(), "wind.scale".to_string()];
+        let csv = results_csv(&paths, &rows);
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(
+            lines[0],
+            "index,constraints.q_max_pa,wind.scale,status,mass_kg,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,iterations,wall_s,job_id,start,retry_job_id,attempt_job_ids"
+        );
+        assert_eq!(
+            lines[1],
+            "0,1000,0.5,converged,3088.2,19.2,13.8,-33.3,999,41,1.5,j,guess,j,w;j"
+        );
+        assert_eq!(counts(&rows), json!({"converged": 1}));
+    }
+}
