@@ -100,63 +100,92 @@ impl PointRow {
     }
 }
 
-/// The CSV header of a results table with these swept paths.
-pub fn csv_header(paths: &[String]) -> String {
-    let mut cols = vec!["index".to_string()];
-    cols.extend(paths.iter().cloned());
-    cols.extend(
-        [
-            "status",
-            "mass_kg",
-            "cone_half_angle_deg",
-            "parachute_diameter_m",
-            "switch_time_s",
-            "max_q_pa",
-            "iterations",
-            "wall_s",
-            "job_id",
-            "start",
-            "retry_job_id",
-            "attempt_job_ids",
-        ]
-        .map(String::from),
-    );
-    cols.join(",")
+/// A column of the CSV table after the swept values: its name and its cell
+/// of a row (empty where it does not apply). The header and the rows both
+/// come from [`COLUMNS`], so they cannot drift apart.
+struct Column {
+    name: &'static str,
+    cell: fn(&PointRow) -> String,
 }
 
+fn cell(v: Option<f64>) -> String {
+    v.map(|x| x.to_string()).unwrap_or_default()
+}
+
+fn design_cell(r: &PointRow, field: fn(&DesignRow) -> Option<f64>) -> String {
+    cell(r.design.as_ref().and_then(field))
+}
+
+/// The CSV columns after `index` and the swept paths, in order; the names
+/// are those of the JSON row's fields (`design` flattened).
+const COLUMNS: [Column; 12] = [
+    Column {
+        name: "status",
+        cell: |r| r.status.to_string(),
+    },
+    Column {
+        name: "mass_kg",
+        cell: |r| cell(r.mass_kg),
+    },
+    Column {
+        name: "cone_half_angle_deg",
+        cell: |r| design_cell(r, |d| d.cone_half_angle_deg),
+    },
+    Column {
+        name: "parachute_diameter_m",
+        cell: |r| design_cell(r, |d| d.parachute_diameter_m),
+    },
+    Column {
+        name: "switch_time_s",
+        cell: |r| design_cell(r, |d| d.switch_time_s),
+    },
+    Column {
+        name: "max_q_pa",
+        cell: |r| cell(r.max_q_pa),
+    },
+    Column {
+        name: "iterations",
+        cell: |r| r.iterations.map(|i| i.to_string()).unwrap_or_default(),
+    },
+    Column {
+        name: "wall_s",
+        cell: |r| cell(r.wall_s),
+    },
+    Column {
+        name: "job_id",
+        cell: |r| r.job_id.clone().unwrap_or_default(),
+    },
+    Column {
+        name: "start",
+        cell: |r| r.start.map_or("", Start::as_str).to_string(),
+    },
+    Column {
+        name: "retry_job_id",
+        cell: |r| r.retry_job_id.clone().unwrap_or_default(),
+    },
+    Column {
+        name: "attempt_job_ids",
+        cell: |r| r.attempt_job_ids.join(";"),
+    },
+];
+
 /// The results table as CSV (header first): `index`, one column per swept
-/// path, `status`, `mass_kg`, the design, `max_q_pa`, `iterations`, `wall_s`,
-/// `job_id`, `start`, `retry_job_id` and `attempt_job_ids` (`;`-separated;
-/// empty where they do not apply).
+/// path, then [`COLUMNS`]: `status`, `mass_kg`, the design, `max_q_pa`,
+/// `iterations`, `wall_s`, `job_id`, `start`, `retry_job_id` and
+/// `attempt_job_ids` (`;`-separated).
 pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
-    use std::fmt::Write;
-    let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
-    let mut out = csv_header(paths);
-    out.push('\n');
+    let header = std::iter::once("index".to_string())
+        .chain(paths.iter().cloned())
+        .chain(COLUMNS.iter().map(|c| c.name.to_string()));
+    let mut lines = vec![header.collect::<Vec<_>>().join(",")];
     for r in rows {
-        let _ = write!(out, "{}", r.index);
-        for p in paths {
-            let _ = write!(out, ",{}", opt(r.value(p)));
-        }
-        let d = r.design;
-        let _ = writeln!(
-            out,
-            ",{},{},{},{},{},{},{},{},{},{},{},{}",
-            r.status,
-            opt(r.mass_kg),
-            opt(d.and_then(|d| d.cone_half_angle_deg)),
-            opt(d.and_then(|d| d.parachute_diameter_m)),
-            opt(d.and_then(|d| d.switch_time_s)),
-            opt(r.max_q_pa),
-            r.iterations.map(|i| i.to_string()).unwrap_or_default(),
-            opt(r.wall_s),
-            r.job_id.as_deref().unwrap_or(""),
-            r.start.map_or("", Start::as_str),
-            r.retry_job_id.as_deref().unwrap_or(""),
-            r.attempt_job_ids.join(";")
-        );
+        let line = std::iter::once(r.index.to_string())
+            .chain(paths.iter().map(|p| cell(r.value(p))))
+            .chain(COLUMNS.iter().map(|c| (c.cell)(r)));
+        lines.push(line.collect::<Vec<_>>().join(","));
     }
-    out
+    lines.push(String::new());
+    lines.join("\n")
 }
 
 /// The results as a fixed-width text table (the CLI's output).
@@ -245,5 +274,43 @@ mod tests {
             "0,1000,0.5,converged,3088.2,19.2,13.8,-33.3,999,41,1.5,j,guess,j,w;j"
         );
         assert_eq!(counts(&rows), json!({"converged": 1}));
+    }
+
+    #[test]
+    fn the_csv_columns_are_the_json_fields() {
+        let row = PointRow {
+            index: 3,
+            values: json!({"wind.scale": 0.5}),
+            job_id: Some("j".into()),
+            status: JobStatus::Stalled,
+            iterations: Some(7),
+            mass_kg: Some(1.0),
+            max_q_pa: Some(2.0),
+            design: Some(DesignRow {
+                cone_half_angle_deg: Some(3.0),
+                parachute_diameter_m: Some(4.0),
+                switch_time_s: Some(5.0),
+            }),
+            wall_s: Some(6.0),
+            start: Some(Start::Warm),
+            retry_job_id: Some("r".into()),
+            attempt_job_ids: vec!["w".into(), "r".into()],
+        };
+        let json = serde_json::to_value(&row).unwrap();
+        let mut fields: Vec<String> = Vec::new();
+        for (k, v) in json.as_object().unwrap() {
+            match k.as_str() {
+                "index" | "values" => {}
+                "design" => fields.extend(v.as_object().unwrap().keys().cloned()),
+                _ => fields.push(k.clone()),
+            }
+        }
+        let mut columns: Vec<String> = COLUMNS.iter().map(|c| c.name.to_string()).collect();
+        fields.sort();
+        columns.sort();
+        assert_eq!(columns, fields);
+        // An empty row leaves every optional cell empty.
+        let csv = results_csv(&["wind.scale".into()], &[PointRow::failed(0, &[])]);
+        assert_eq!(csv.lines().nth(1), Some("0,,failed,,,,,,,,,,,"));
     }
 }
