@@ -1,10 +1,11 @@
 //! The job list (`GET /v1/jobs`): its filters, search terms and sort order,
-//! and their SQL on each backend. Only fixed fragments are spliced into the
+//! and their SQL on each backend, built with sqlx's `QueryBuilder` (`?` on
+//! SQLite, `$n` on PostgreSQL). Only fixed fragments are spliced into the
 //! statement; every user value is bound.
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
-use sqlx::AssertSqlSafe;
+use sqlx::{Database, Encode, QueryBuilder, Type};
 
 use super::db::{Dialect, on_pool};
 use super::rows::{JOB_COLUMNS, JobRow};
@@ -124,18 +125,6 @@ fn search_json(terms: &[String]) -> String {
     Value::Array(terms).to_string()
 }
 
-/// The bound terms as rows `term(word, pa)`: SQLite's `json_each`;
-/// PostgreSQL's `jsonb_array_elements` over the text cast to `jsonb` (`->>`
-/// gives SQL NULL for a JSON null, and `pa` is a number we wrote).
-fn search_terms_table(d: Dialect) -> &'static str {
-    d.pick(
-        "(SELECT json_extract(value, '$.text') AS word, json_extract(value, '$.pa') AS pa
-           FROM json_each($9))",
-        "(SELECT t ->> 'text' AS word, (t ->> 'pa')::float8 AS pa
-           FROM jsonb_array_elements($9::jsonb) AS t)",
-    )
-}
-
 /// What one search term matches, case-insensitively: a substring of the
 /// name, a prefix of the id, a substring of the problem or of the wind
 /// profile or direction, or, as a number, a Q bound (Pa) of either phase.
@@ -162,70 +151,120 @@ fn term_matches(d: Dialect) -> &'static str {
     )
 }
 
-/// `WHERE` of a job listing; `$1`…`$10` as bound by [`Store::list`].
-fn list_where(d: Dialect) -> String {
-    let name = d.pick(
-        "instr(lower(name), lower($3)) > 0",
-        "strpos(lower(name), lower($3)) > 0",
-    );
-    let tags = d.pick(
-        "SELECT value FROM json_each($6)",
-        "SELECT jsonb_array_elements_text($6::jsonb)",
-    );
-    // A job is out if any term matches nothing; a comparison with a NULL
-    // (no Q bound, a term that is no number) is "unknown", which counts as
-    // no match, hence the COALESCE.
-    let terms = search_terms_table(d);
-    let matches = term_matches(d);
-    format!(
-        "WHERE ($1 IS NULL OR status = $1) AND ($2 IS NULL OR problem = $2)
-           AND ($3 IS NULL OR {name})
-           AND deleted_at IS NULL AND ($4 IS NULL OR owner = $4)
-           AND ($5 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = $7 AND t.resource_id = jobs.id
-                            AND t.tag IN ({tags})) = $5)
-           AND ($8 IS NULL OR study_id = $8)
-           AND ($10 = 0 OR study_id IS NULL)
-           AND NOT EXISTS (SELECT 1 FROM {terms} term WHERE NOT COALESCE({matches}, FALSE))"
-    )
+/// `WHERE` of a job listing, every user value bound. A condition is
+/// pushed only when its filter is set.
+fn push_list_where<DB: Database>(
+    qb: &mut QueryBuilder<DB>,
+    d: Dialect,
+    f: &ListFilter,
+    tags: &[String],
+) where
+    JobStatus: for<'t> Encode<'t, DB> + Type<DB>,
+    ResourceKind: for<'t> Encode<'t, DB> + Type<DB>,
+    String: for<'t> Encode<'t, DB> + Type<DB>,
+    i64: for<'t> Encode<'t, DB> + Type<DB>,
+{
+    qb.push(" WHERE deleted_at IS NULL");
+    if let Some(status) = f.status {
+        qb.push(" AND status = ").push_bind(status);
+    }
+    if let Some(problem) = &f.problem {
+        qb.push(" AND problem = ").push_bind(problem.clone());
+    }
+    if let Some(name) = &f.name {
+        qb.push(d.pick(
+            " AND instr(lower(name), lower(",
+            " AND strpos(lower(name), lower(",
+        ))
+        .push_bind(name.clone())
+        .push(")) > 0");
+    }
+    if let Some(owner) = &f.owner {
+        qb.push(" AND owner = ").push_bind(owner.clone());
+    }
+    push_tags_filter(qb, ResourceKind::Job, "jobs.id", tags);
+    if let Some(study_id) = &f.study_id {
+        qb.push(" AND study_id = ").push_bind(study_id.clone());
+    }
+    if f.hide_study_points {
+        qb.push(" AND study_id IS NULL");
+    }
+    if !f.search.is_empty() {
+        // A job is out if any term matches nothing; a comparison with a NULL
+        // (no Q bound, a term that is no number) is "unknown", which counts
+        // as no match, hence the COALESCE. The terms are rows `term(word,
+        // pa)`: SQLite's `json_each`; PostgreSQL's `jsonb_array_elements`
+        // over the text cast to `jsonb` (`->>` gives SQL NULL for a JSON
+        // null, and `pa` is a number we wrote).
+        qb.push(d.pick(
+            " AND NOT EXISTS (SELECT 1 FROM (SELECT json_extract(value, '$.text') AS word,
+                json_extract(value, '$.pa') AS pa FROM json_each(",
+            " AND NOT EXISTS (SELECT 1 FROM (SELECT t ->> 'text' AS word,
+                (t ->> 'pa')::float8 AS pa FROM jsonb_array_elements(",
+        ))
+        .push_bind(search_json(&f.search))
+        .push(d.pick("))", "::jsonb) AS t)"))
+        .push(format!(
+            " term WHERE NOT COALESCE({}, FALSE))",
+            term_matches(d)
+        ));
+    }
+}
+
+/// `AND` the resource carries every one of `tags` (sorted, no duplicates),
+/// `id_column` naming the listed resource's id; nothing when there are none.
+pub(super) fn push_tags_filter<DB: Database>(
+    qb: &mut QueryBuilder<DB>,
+    kind: ResourceKind,
+    id_column: &str,
+    tags: &[String],
+) where
+    ResourceKind: for<'t> Encode<'t, DB> + Type<DB>,
+    String: for<'t> Encode<'t, DB> + Type<DB>,
+    i64: for<'t> Encode<'t, DB> + Type<DB>,
+{
+    if tags.is_empty() {
+        return;
+    }
+    qb.push(" AND (SELECT COUNT(*) FROM tags t WHERE t.kind = ")
+        .push_bind(kind)
+        .push(format!(" AND t.resource_id = {id_column} AND t.tag IN ("));
+    let mut list = qb.separated(", ");
+    for tag in tags {
+        list.push_bind(tag.clone());
+    }
+    qb.push(")) = ")
+        .push_bind(i64::try_from(tags.len()).unwrap_or(i64::MAX));
+}
+
+/// Sorted, without duplicates: each tag is counted once.
+pub(super) fn distinct_tags(tags: &[String]) -> Vec<String> {
+    let mut tags = tags.to_vec();
+    tags.sort();
+    tags.dedup();
+    tags
 }
 
 impl Store {
     /// A page of jobs in `f.sort`'s order, and the number matching the filter.
     pub async fn list(&self, f: &ListFilter) -> Result<(Vec<JobRecord>, u64), StoreError> {
-        let mut tags = f.tags.clone();
-        tags.sort();
-        tags.dedup();
-        let tags_json = serde_json::to_string(&tags).unwrap_or_else(|_| "[]".into());
-        let search_json = search_json(&f.search);
+        let tags = distinct_tags(&f.tags);
         let dialect = self.pool.dialect();
-        let filter = list_where(dialect);
-        let rows_sql = format!(
-            "SELECT {JOB_COLUMNS} FROM jobs {filter} ORDER BY {} LIMIT $11 OFFSET $12",
-            f.sort.order_by(dialect)
-        );
-        let count_sql = format!("SELECT COUNT(*) FROM jobs {filter}");
-        macro_rules! bind_filter {
-            ($q:expr) => {
-                $q.bind(f.status)
-                    .bind(f.problem.as_deref())
-                    .bind(f.name.as_deref())
-                    .bind(f.owner.as_deref())
-                    .bind(tags.len() as i64)
-                    .bind(&tags_json)
-                    .bind(ResourceKind::Job)
-                    .bind(f.study_id.as_deref())
-                    .bind(&search_json)
-                    .bind(i64::from(f.hide_study_points))
-            };
-        }
-        let rows: Vec<JobRow> = on_pool!(&self.pool, p => bind_filter!(sqlx::query_as(AssertSqlSafe(rows_sql)))
-            .bind(i64::from(f.limit))
-            .bind(i64::from(f.offset))
-            .fetch_all(p)
-            .await)?;
-        let total: i64 = on_pool!(&self.pool, p => bind_filter!(sqlx::query_scalar(AssertSqlSafe(count_sql)))
-            .fetch_one(p)
-            .await)?;
+        let order = f.sort.order_by(dialect);
+        let rows: Vec<JobRow> = on_pool!(&self.pool, p => {
+            let mut qb = QueryBuilder::new(format!("SELECT {JOB_COLUMNS} FROM jobs"));
+            push_list_where(&mut qb, dialect, f, &tags);
+            qb.push(format!(" ORDER BY {order} LIMIT "))
+                .push_bind(i64::from(f.limit))
+                .push(" OFFSET ")
+                .push_bind(i64::from(f.offset));
+            qb.build_query_as().fetch_all(p).await
+        })?;
+        let total: i64 = on_pool!(&self.pool, p => {
+            let mut qb = QueryBuilder::new("SELECT COUNT(*) FROM jobs");
+            push_list_where(&mut qb, dialect, f, &tags);
+            qb.build_query_scalar().fetch_one(p).await
+        })?;
         let mut jobs = rows
             .into_iter()
             .map(JobRecord::try_from)

@@ -28,6 +28,7 @@ mod rows;
 pub mod shared_lock;
 pub mod studies;
 mod study_cancel;
+mod study_points;
 pub mod team;
 pub mod time;
 pub mod url;
@@ -444,11 +445,18 @@ impl Store {
     }
 }
 
+/// A result stored as plain JSON, to compress.
+#[derive(sqlx::FromRow)]
+struct LegacyResultRow {
+    job_id: String,
+    data: Vec<u8>,
+}
+
 /// Compress the results a server before migration 0002 stored as plain JSON
 /// (their summaries were filled by the migration). Once, at start-up.
 async fn compress_legacy_results(pool: &SqlitePool) -> Result<(), StoreError> {
     loop {
-        let rows: Vec<(String, Vec<u8>)> =
+        let rows: Vec<LegacyResultRow> =
             sqlx::query_as("SELECT job_id, data FROM result_data WHERE encoding = 'json' LIMIT 32")
                 .fetch_all(pool)
                 .await?;
@@ -456,7 +464,7 @@ async fn compress_legacy_results(pool: &SqlitePool) -> Result<(), StoreError> {
             return Ok(());
         }
         let mut tx = pool.begin().await?;
-        for (job_id, data) in rows {
+        for LegacyResultRow { job_id, data } in rows {
             let packed = blob::compress_json(&data)?;
             sqlx::query("UPDATE result_data SET encoding = 'deflate', data = ? WHERE job_id = ?")
                 .bind(packed)

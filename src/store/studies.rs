@@ -6,15 +6,18 @@
 //! transactions, by the studies coordinator (one task) and the
 //! submit/cancel handlers (under the coordinator's lock).
 
-use sqlx::AssertSqlSafe;
+use sqlx::{AssertSqlSafe, Database, Encode, QueryBuilder, Type};
 
 use super::admission::{Admitter, QueueLimits};
-use super::db::{Dialect, Tx, on_pool, on_tx};
+use super::db::{Tx, on_pool, on_tx};
 use super::jobs::{NewJob, insert_queued_tx};
+use super::study_points::insert_point_tx;
+pub use super::study_points::{NewPoint, PointRecord};
+use super::list::{distinct_tags, push_tags_filter};
 use super::writer::status_event;
 use super::{Store, StoreError, now_rfc3339};
 use crate::status::{JobStatus, SseEvent, StudyStatus};
-use crate::study::{DesignRow, PointRow, Start, StudySpec};
+use crate::study::StudySpec;
 use crate::team::{Action, ResourceKind};
 use serde_json::Value;
 
@@ -33,85 +36,6 @@ pub struct StudyRecord {
     pub note: String,
     pub annotation_version: u32,
     pub tags: Vec<String>,
-}
-
-/// A point as stored, with its job's current state.
-#[derive(Debug, Clone)]
-pub struct PointRecord {
-    pub index: u32,
-    pub values: Vec<(String, f64)>,
-    pub job_id: Option<String>,
-    pub warm_start_job_id: Option<String>,
-    pub start: Option<Start>,
-    /// The point's final status, once the study has taken it in.
-    pub recorded: Option<JobStatus>,
-    pub iterations: Option<u32>,
-    pub mass_kg: Option<f64>,
-    pub max_q_pa: Option<f64>,
-    pub design: Option<DesignRow>,
-    pub wall_s: Option<f64>,
-    /// The job's status (None: no job yet).
-    pub job_status: Option<JobStatus>,
-    pub job_mass_kg: Option<f64>,
-    pub job_max_q_pa: Option<f64>,
-    /// A chained point's retry from the guess, once scheduled, and its job's status.
-    pub retry_job_id: Option<String>,
-    pub retry_status: Option<JobStatus>,
-}
-
-impl PointRecord {
-    /// The point's status: recorded, else its job's, else `queued` (not yet due).
-    pub fn status(&self) -> JobStatus {
-        self.recorded
-            .or(self.job_status)
-            .unwrap_or(JobStatus::Queued)
-    }
-
-    pub fn is_final(&self) -> bool {
-        self.recorded.is_some()
-    }
-
-    /// The row of the results table.
-    pub fn row(&self) -> PointRow {
-        PointRow {
-            index: self.index,
-            values: crate::study::values_json(&self.values),
-            job_id: self.kept_job_id().map(str::to_string),
-            status: self.status(),
-            iterations: self.iterations,
-            mass_kg: self.mass_kg.or(self.job_mass_kg),
-            max_q_pa: self.max_q_pa.or(self.job_max_q_pa),
-            design: self.design,
-            wall_s: self.wall_s,
-            start: self.start,
-            retry_job_id: self.retry_job_id.clone(),
-            attempt_job_ids: self
-                .job_id
-                .iter()
-                .chain(&self.retry_job_id)
-                .cloned()
-                .collect(),
-        }
-    }
-
-    /// The job whose result the point reports: its retry's once that was
-    /// kept (`start` = `guess` on a retried point), else its own.
-    pub fn kept_job_id(&self) -> Option<&str> {
-        match (&self.retry_job_id, self.start) {
-            (Some(retry), Some(Start::Guess)) => Some(retry),
-            _ => self.job_id.as_deref(),
-        }
-    }
-}
-
-/// A new point.
-#[derive(Debug, Clone)]
-pub struct NewPoint {
-    pub index: u32,
-    pub values: Vec<(String, f64)>,
-    pub job_id: Option<String>,
-    pub warm_start_job_id: Option<String>,
-    pub start: Option<Start>,
 }
 
 /// One stored study event.
@@ -137,20 +61,23 @@ const STUDY_COLUMNS: &str =
     "id, name, owner, status, spec_json, created_at, finished_at, threshold_json,
      note, annotation_version";
 
-/// `WHERE` of a study listing: $1 status, $2 owner, $3 number of tags, $4
-/// the tags (JSON), $5 the kind. Deleted studies are invisible to
-/// every read until `edlopt gc` purges them, as deleted jobs are.
-fn study_where(d: Dialect) -> String {
-    let tags = d.pick(
-        "SELECT value FROM json_each($4)",
-        "SELECT jsonb_array_elements_text($4::jsonb)",
-    );
-    format!(
-        "WHERE deleted_at IS NULL AND ($1 IS NULL OR status = $1)
-           AND ($2 IS NULL OR owner = $2)
-           AND ($3 = 0 OR (SELECT COUNT(*) FROM tags t WHERE t.kind = $5 AND t.resource_id = studies.id
-                            AND t.tag IN ({tags})) = $3)"
-    )
+/// `WHERE` of a study listing, every user value bound. Deleted studies are
+/// invisible to every read until `edlopt gc` purges them, as deleted jobs are.
+fn push_study_where<DB: Database>(qb: &mut QueryBuilder<DB>, f: &StudyFilter, tags: &[String])
+where
+    StudyStatus: for<'t> Encode<'t, DB> + Type<DB>,
+    ResourceKind: for<'t> Encode<'t, DB> + Type<DB>,
+    String: for<'t> Encode<'t, DB> + Type<DB>,
+    i64: for<'t> Encode<'t, DB> + Type<DB>,
+{
+    qb.push(" WHERE deleted_at IS NULL");
+    if let Some(status) = f.status {
+        qb.push(" AND status = ").push_bind(status);
+    }
+    if let Some(owner) = &f.owner {
+        qb.push(" AND owner = ").push_bind(owner.clone());
+    }
+    push_tags_filter(qb, ResourceKind::Study, "studies.id", tags);
 }
 
 #[derive(sqlx::FromRow)]
@@ -191,67 +118,13 @@ impl TryFrom<StudyRow> for StudyRecord {
 
 /// A point joined with its job (`job_*` columns).
 #[derive(sqlx::FromRow)]
-struct PointRowDb {
-    idx: i64,
-    values_json: String,
-    job_id: Option<String>,
-    warm_start_job_id: Option<String>,
-    start: Option<String>,
-    status: Option<JobStatus>,
-    iterations: Option<i64>,
-    mass_kg: Option<f64>,
-    max_q_pa: Option<f64>,
-    cone_half_angle_deg: Option<f64>,
-    parachute_diameter_m: Option<f64>,
-    switch_time_s: Option<f64>,
-    wall_s: Option<f64>,
-    job_status: Option<JobStatus>,
-    job_mass_kg: Option<f64>,
-    job_max_q_pa: Option<f64>,
-    retry_job_id: Option<String>,
-    retry_status: Option<JobStatus>,
-}
-
-impl TryFrom<PointRowDb> for PointRecord {
-    type Error = StoreError;
-
-    fn try_from(r: PointRowDb) -> Result<PointRecord, StoreError> {
-        let values: Vec<(String, f64)> = serde_json::from_str(&r.values_json)
-            .map_err(|e| StoreError::Decode(format!("point values: {e}")))?;
-        let design = r.status.map(|_| DesignRow {
-            cone_half_angle_deg: r.cone_half_angle_deg,
-            parachute_diameter_m: r.parachute_diameter_m,
-            switch_time_s: r.switch_time_s,
-        });
-        Ok(PointRecord {
-            index: u32::try_from(r.idx).unwrap_or(0),
-            values,
-            job_id: r.job_id,
-            warm_start_job_id: r.warm_start_job_id,
-            start: r.start.as_deref().and_then(Start::parse),
-            recorded: r.status,
-            iterations: r.iterations.and_then(|i| u32::try_from(i).ok()),
-            mass_kg: r.mass_kg,
-            max_q_pa: r.max_q_pa,
-            design,
-            wall_s: r.wall_s,
-            job_status: r.job_status,
-            job_mass_kg: r.job_mass_kg,
-            job_max_q_pa: r.job_max_q_pa,
-            retry_job_id: r.retry_job_id,
-            retry_status: r.retry_status,
-        })
-    }
-}
-
-#[derive(sqlx::FromRow)]
 struct StudyEventRow {
     event_id: i64,
     event: String,
     data: String,
 }
 
-async fn append_event_tx(
+pub(super) async fn append_event_tx(
     tx: &mut Tx,
     study_id: &str,
     event: SseEvent,
@@ -359,87 +232,6 @@ impl Store {
         Ok(())
     }
 
-    /// Add a point to a study (a threshold attempt).
-    pub async fn insert_point(&self, study_id: &str, p: &NewPoint) -> Result<(), StoreError> {
-        let mut tx = self.pool.begin_write().await?;
-        insert_point_tx(&mut tx, study_id, p).await?;
-        tx.commit().await?;
-        Ok(())
-    }
-
-    /// Schedule a chained point: give it its job id (before the job exists).
-    pub async fn assign_point(
-        &self,
-        study_id: &str,
-        index: u32,
-        job_id: &str,
-        warm_start_job_id: Option<&str>,
-    ) -> Result<(), StoreError> {
-        on_pool!(&self.pool, p => sqlx::query(
-            "UPDATE study_points SET job_id = $1, warm_start_job_id = $2 WHERE study_id = $3 AND idx = $4 AND job_id IS NULL",
-        )
-        .bind(job_id)
-        .bind(warm_start_job_id)
-        .bind(study_id)
-        .bind(i64::from(index))
-        .execute(p)
-        .await.map(|r| r.rows_affected()))?;
-        Ok(())
-    }
-
-    /// Schedule a chained point's retry from the guess: give it its job id
-    /// (before the job exists).
-    pub async fn assign_retry(
-        &self,
-        study_id: &str,
-        index: u32,
-        job_id: &str,
-    ) -> Result<(), StoreError> {
-        on_pool!(&self.pool, p => sqlx::query(
-            "UPDATE study_points SET retry_job_id = $1
-             WHERE study_id = $2 AND idx = $3 AND retry_job_id IS NULL AND status IS NULL",
-        )
-        .bind(job_id)
-        .bind(study_id)
-        .bind(i64::from(index))
-        .execute(p)
-        .await.map(|r| r.rows_affected()))?;
-        Ok(())
-    }
-
-    /// Take a finished point in: its row, and a `point` event. Returns the event id.
-    pub async fn record_point(&self, study_id: &str, row: &PointRow) -> Result<u64, StoreError> {
-        let mut tx = self.pool.begin_write().await?;
-        let d = row.design;
-        let changed = on_tx!(&mut tx, c => sqlx::query(
-            "UPDATE study_points SET status = $1, iterations = $2, mass_kg = $3, max_q_pa = $4,
-               cone_half_angle_deg = $5, parachute_diameter_m = $6, switch_time_s = $7, wall_s = $8,
-               start = COALESCE($11, start)
-             WHERE study_id = $9 AND idx = $10 AND status IS NULL",
-        )
-        .bind(row.status)
-        .bind(row.iterations.map(i64::from))
-        .bind(row.mass_kg)
-        .bind(row.max_q_pa)
-        .bind(d.and_then(|d| d.cone_half_angle_deg))
-        .bind(d.and_then(|d| d.parachute_diameter_m))
-        .bind(d.and_then(|d| d.switch_time_s))
-        .bind(row.wall_s)
-        .bind(study_id)
-        .bind(i64::from(row.index))
-        .bind(row.start.map(Start::as_str))
-        .execute(&mut *c)
-        .await.map(|r| r.rows_affected()))?;
-        let id = if changed > 0 {
-            let data = serde_json::to_value(row).map_err(|e| StoreError::Decode(e.to_string()))?;
-            append_event_tx(&mut tx, study_id, SseEvent::Point, &data).await?
-        } else {
-            0
-        };
-        tx.commit().await?;
-        Ok(id)
-    }
-
     /// Change a study's status (with its `status` event, and `done` when final).
     pub async fn set_study_status(
         &self,
@@ -540,56 +332,27 @@ impl Store {
 
     /// A page of studies, newest first, and the number matching.
     pub async fn studies(&self, f: &StudyFilter) -> Result<(Vec<StudyRecord>, u64), StoreError> {
-        let mut tags = f.tags.clone();
-        tags.sort();
-        tags.dedup();
-        let tags_json = serde_json::to_string(&tags).unwrap_or_else(|_| "[]".into());
-        let filter = study_where(self.pool.dialect());
-        let list_sql = format!(
-            "SELECT {STUDY_COLUMNS} FROM studies {filter} ORDER BY seq DESC LIMIT $6 OFFSET $7"
-        );
-        let count_sql = format!("SELECT COUNT(*) FROM studies {filter}");
-        macro_rules! bind_filter {
-            ($q:expr) => {
-                $q.bind(f.status)
-                    .bind(f.owner.as_deref())
-                    .bind(tags.len() as i64)
-                    .bind(&tags_json)
-                    .bind(ResourceKind::Study)
-            };
-        }
-        let rows: Vec<StudyRow> = on_pool!(&self.pool, p => bind_filter!(sqlx::query_as(AssertSqlSafe(list_sql)))
-            .bind(i64::from(f.limit))
-            .bind(i64::try_from(f.offset).unwrap_or(i64::MAX))
-            .fetch_all(p)
-            .await)?;
-        let total: i64 = on_pool!(&self.pool, p => bind_filter!(sqlx::query_scalar(AssertSqlSafe(count_sql)))
-            .fetch_one(p)
-            .await)?;
+        let tags = distinct_tags(&f.tags);
+        let rows: Vec<StudyRow> = on_pool!(&self.pool, p => {
+            let mut qb = QueryBuilder::new(format!("SELECT {STUDY_COLUMNS} FROM studies"));
+            push_study_where(&mut qb, f, &tags);
+            qb.push(" ORDER BY seq DESC LIMIT ")
+                .push_bind(i64::from(f.limit))
+                .push(" OFFSET ")
+                .push_bind(i64::try_from(f.offset).unwrap_or(i64::MAX));
+            qb.build_query_as().fetch_all(p).await
+        })?;
+        let total: i64 = on_pool!(&self.pool, p => {
+            let mut qb = QueryBuilder::new("SELECT COUNT(*) FROM studies");
+            push_study_where(&mut qb, f, &tags);
+            qb.build_query_scalar().fetch_one(p).await
+        })?;
         let mut list = rows
             .into_iter()
             .map(StudyRecord::try_from)
             .collect::<Result<Vec<_>, _>>()?;
         self.fill_study_tags(&mut list).await?;
         Ok((list, total.max(0) as u64))
-    }
-
-    /// A study's points in index order, with their jobs' state.
-    pub async fn study_points(&self, study_id: &str) -> Result<Vec<PointRecord>, StoreError> {
-        let rows: Vec<PointRowDb> = on_pool!(&self.pool, p => sqlx::query_as(
-            "SELECT p.idx, p.values_json, p.job_id, p.warm_start_job_id, p.start, p.status,
-                    p.iterations, p.mass_kg, p.max_q_pa, p.cone_half_angle_deg,
-                    p.parachute_diameter_m, p.switch_time_s, p.wall_s,
-                    j.status AS job_status, j.mass_kg AS job_mass_kg, j.max_q_pa AS job_max_q_pa,
-                    p.retry_job_id, r.status AS retry_status
-             FROM study_points p LEFT JOIN jobs j ON j.id = p.job_id
-               LEFT JOIN jobs r ON r.id = p.retry_job_id
-             WHERE p.study_id = $1 ORDER BY p.idx",
-        )
-        .bind(study_id)
-        .fetch_all(p)
-        .await)?;
-        rows.into_iter().map(PointRecord::try_from).collect()
     }
 
     /// Studies the coordinator must look at: not finished, or with points
@@ -631,36 +394,6 @@ impl Store {
             .collect())
     }
 
-    /// Wall time of a finished job (from its start to its end), if known.
-    pub async fn job_wall_s(&self, job_id: &str) -> Result<Option<f64>, StoreError> {
-        let sql = self.pool.dialect().pick(
-            "SELECT (julianday(finished_at) - julianday(started_at)) * 86400.0 FROM jobs WHERE id = $1",
-            "SELECT EXTRACT(EPOCH FROM finished_at::timestamptz - started_at::timestamptz)::float8
-             FROM jobs WHERE id = $1",
-        );
-        let row: Option<(Option<f64>,)> = on_pool!(&self.pool, p => sqlx::query_as(sql)
-        .bind(job_id)
-        .fetch_optional(p)
-        .await)?;
-        Ok(row.and_then(|r| r.0))
-    }
-}
-
-async fn insert_point_tx(tx: &mut Tx, study_id: &str, p: &NewPoint) -> Result<(), StoreError> {
-    let values = serde_json::to_string(&p.values).map_err(|e| StoreError::Decode(e.to_string()))?;
-    on_tx!(&mut *tx, c => sqlx::query(
-        "INSERT INTO study_points (study_id, idx, values_json, job_id, warm_start_job_id, start)
-         VALUES ($1, $2, $3, $4, $5, $6)",
-    )
-    .bind(study_id)
-    .bind(i64::from(p.index))
-    .bind(values)
-    .bind(p.job_id.as_deref())
-    .bind(p.warm_start_job_id.as_deref())
-    .bind(p.start.map(Start::as_str))
-    .execute(&mut *c)
-    .await.map(|r| r.rows_affected()))?;
-    Ok(())
 }
 
 #[cfg(test)]
