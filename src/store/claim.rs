@@ -113,6 +113,14 @@ pub(crate) async fn fence_holds(tx: &mut Tx, lease: &Lease) -> Result<bool, sqlx
     Ok(row.is_some())
 }
 
+/// The job a claim took (`RETURNING id, attempts, started_at`).
+#[derive(sqlx::FromRow)]
+struct ClaimedRow {
+    id: String,
+    attempts: i64,
+    started_at: String,
+}
+
 impl Store {
     /// Claim the oldest queued job for node `owner` with a lease of `ttl`;
     /// `None` if nothing waits. Deleted jobs are never claimed.
@@ -134,7 +142,7 @@ impl Store {
         );
         let at = now_rfc3339();
         let mut tx = self.pool.begin_write().await?;
-        let row: Option<(String, i64, String)> = on_tx!(&mut tx, c => sqlx::query_as(sql)
+        let row: Option<ClaimedRow> = on_tx!(&mut tx, c => sqlx::query_as(sql)
             .bind(JobStatus::Running)
             .bind(&at)
             .bind(owner)
@@ -144,7 +152,12 @@ impl Store {
             .await)?;
         // `started_at` is never before `created_at`: the claim may read a
         // job committed after `at` was taken.
-        let Some((job_id, attempts, at)) = row else {
+        let Some(ClaimedRow {
+            id: job_id,
+            attempts,
+            started_at: at,
+        }) = row
+        else {
             // Nothing written: the (empty) transaction just ends.
             tx.commit().await?;
             return Ok(None);

@@ -248,6 +248,13 @@ pub(crate) async fn update_progress_tx(
     Ok(())
 }
 
+/// A stored result's bytes and how they are encoded ([`blob::decode`]).
+#[derive(sqlx::FromRow)]
+struct ResultDataRow {
+    encoding: String,
+    data: Vec<u8>,
+}
+
 impl Store {
     /// Start-up recovery: jobs left `running` by a dead process go back to
     /// `queued` (a `queued` transition); returns their ids. SQLite (one
@@ -333,13 +340,13 @@ impl Store {
 
     /// The full result of a job as JSON text (decompressed off the runtime).
     pub async fn result_json(&self, id: &str) -> Result<Option<String>, StoreError> {
-        let row: Option<(String, Vec<u8>)> = on_pool!(&self.pool, p => sqlx::query_as(
+        let row: Option<ResultDataRow> = on_pool!(&self.pool, p => sqlx::query_as(
             "SELECT encoding, data FROM result_data WHERE job_id = $1",
         )
         .bind(id)
         .fetch_optional(p)
         .await)?;
-        let Some((encoding, data)) = row else {
+        let Some(ResultDataRow { encoding, data }) = row else {
             return Ok(None);
         };
         let id = id.to_string();

@@ -112,14 +112,20 @@ async fn cancel_queued_jobs_tx(
     .await)
 }
 
+#[derive(sqlx::FromRow)]
+struct NextIterationRow {
+    job_id: String,
+    next_iteration: i64,
+}
+
 /// One past the last stored iteration of each cancelled job of the study
 /// that has any (a job that never ran has none: 0).
 async fn next_iterations_tx(
     tx: &mut Tx,
     study_id: &str,
 ) -> Result<HashMap<String, u32>, sqlx::Error> {
-    let rows: Vec<(String, i64)> = on_tx!(&mut *tx, c => sqlx::query_as(
-        "SELECT i.job_id, MAX(i.iteration) + 1 FROM iterations i
+    let rows: Vec<NextIterationRow> = on_tx!(&mut *tx, c => sqlx::query_as(
+        "SELECT i.job_id, MAX(i.iteration) + 1 AS next_iteration FROM iterations i
          WHERE i.job_id IN (SELECT id FROM jobs WHERE study_id = $1 AND status = $2)
          GROUP BY i.job_id",
     )
@@ -129,7 +135,7 @@ async fn next_iterations_tx(
     .await)?;
     Ok(rows
         .into_iter()
-        .map(|(id, n)| (id, u32::try_from(n).unwrap_or(u32::MAX)))
+        .map(|r| (r.job_id, u32::try_from(r.next_iteration).unwrap_or(u32::MAX)))
         .collect())
 }
 
