@@ -629,7 +629,7 @@ pub fn terminal_constraints<S: Scalar>(x: &State<S>, entry: &[f64; 4]) -> [S; 3]
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::case::{AeroshellJettison, VehicleSpec};
+    use crate::model::vehicle::{AeroshellJettison, VehicleSpec};
 
     /// docs/model.md §12 model checks: a hovering lander (thrust m g0 up,
     /// still air, at rest but for 1e-9 m/s) does not accelerate, burns
@@ -639,7 +639,7 @@ mod tests {
         let cone = 19.4f64.to_radians();
         let spec = VehicleSpec::default();
         let v = Vehicle::glide_parachute_powered(&spec, cone, 13.7, 15_000.0, 300.0);
-        let wind = Wind::from_spec(&crate::case::WindSpec::default());
+        let wind = Wind::from_spec(&crate::model::wind::WindSpec::default());
         let bounds = Bounds {
             path: PathBounds::default(),
             alpha_max_rad: 1.0,
@@ -685,7 +685,7 @@ mod tests {
         };
         let early = Vehicle::glide_parachute(&early_spec, cone, 13.7);
         let late = Vehicle::glide_parachute(&late_spec, cone, 13.7);
-        let wind = Wind::from_spec(&crate::case::WindSpec::default());
+        let wind = Wind::from_spec(&crate::model::wind::WindSpec::default());
         let bounds = Bounds {
             path: PathBounds::default(),
             alpha_max_rad: 1.0,

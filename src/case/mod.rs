@@ -7,6 +7,10 @@
 use crate::dynamics::{PathQuantity, Phase};
 use serde::{Deserialize, Serialize};
 
+// The physics owns its parameters; the case carries them as submitted.
+pub use crate::model::vehicle::{AeroshellJettison, VehicleSpec};
+pub use crate::model::wind::{WindDirection, WindProfile, WindSpec};
+
 mod validate;
 
 pub use validate::did_you_mean;
@@ -127,54 +131,6 @@ impl StateSpec {
     }
 }
 
-/// docs/model.md §5 constants.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct VehicleSpec {
-    pub volume_m3: f64,
-    pub lander_mass_kg: f64,
-    pub payload_mass_kg: f64,
-    pub aeroshell_areal_mass_kg_m2: f64,
-    /// Nose radius of the Sutton–Graves heat rate (docs/model.md §10).
-    pub nose_radius_m: f64,
-    /// When the aeroshell is dropped (not in a glide case; docs/model.md §11).
-    pub aeroshell_jettison: AeroshellJettison,
-    /// Specific impulse of the terminal engines (s; docs/model.md §12).
-    pub engine_isp_s: f64,
-    /// Engine thrust over its own Earth weight, `T_max / (m_e g0)` (docs/model.md §12).
-    pub engine_thrust_to_weight: f64,
-    /// Tank mass per kg of loaded propellant (docs/model.md §12).
-    pub tank_mass_fraction: f64,
-}
-
-/// When the coupled vehicle drops its aeroshell (docs/model.md §11).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum AeroshellJettison {
-    /// At parachute deployment `t_s1` (the thesis).
-    #[default]
-    AtDeployment,
-    /// After the landing state: the parachute phase carries the aeroshell's
-    /// mass and its zero-alpha drag (the thesis' §7.2.2).
-    AtLandingState,
-}
-
-impl Default for VehicleSpec {
-    fn default() -> Self {
-        VehicleSpec {
-            volume_m3: 200.0,
-            lander_mass_kg: 950.0,
-            payload_mass_kg: 1000.0,
-            aeroshell_areal_mass_kg_m2: 10.0,
-            nose_radius_m: crate::model::loads::DEFAULT_NOSE_RADIUS_M,
-            aeroshell_jettison: AeroshellJettison::AtDeployment,
-            engine_isp_s: crate::model::propulsion::DEFAULT_ENGINE_ISP_S,
-            engine_thrust_to_weight: crate::model::propulsion::DEFAULT_ENGINE_THRUST_TO_WEIGHT,
-            tank_mass_fraction: crate::model::propulsion::DEFAULT_TANK_MASS_FRACTION,
-        }
-    }
-}
-
 /// Names of the design parameters, as they appear in JSON.
 pub const CONE_HALF_ANGLE_DEG: &str = "cone_half_angle_deg";
 pub const PARACHUTE_DIAMETER_M: &str = "parachute_diameter_m";
@@ -255,42 +211,6 @@ pub struct ControlSpec {
     pub throttle: Vec<[f64; 2]>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub thrust_direction_deg: Vec<[f64; 2]>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum WindProfile {
-    #[default]
-    None,
-    LeastExtreme,
-    MedianOscillatory,
-    MostExtreme,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum WindDirection {
-    #[default]
-    Head,
-    Tail,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct WindSpec {
-    pub profile: WindProfile,
-    pub scale: f64,
-    pub direction: WindDirection,
-}
-
-impl Default for WindSpec {
-    fn default() -> Self {
-        WindSpec {
-            profile: WindProfile::None,
-            scale: 1.0,
-            direction: WindDirection::Head,
-        }
-    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -1,6 +1,7 @@
 //! Vehicle geometry and masses (docs/model.md §5, Eq. 3.1–3.13).
 
-use crate::case::{AeroshellJettison, VehicleSpec};
+use serde::{Deserialize, Serialize};
+
 use crate::dual::Scalar;
 use crate::model::propulsion::{engine_mass_kg, exhaust_speed_mps, tank_mass_kg};
 
@@ -17,6 +18,54 @@ pub const LANDER_DIAMETER_RATIO: f64 = 0.8;
 pub const TRAILING_DISTANCE_RATIO: f64 = 8.5;
 /// Inflated over nominal parachute diameter (3.8–3.9).
 pub const INFLATED_DIAMETER_RATIO: f64 = 0.72;
+
+/// The vehicle's constants (docs/model.md §5), as a case gives them (`vehicle`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VehicleSpec {
+    pub volume_m3: f64,
+    pub lander_mass_kg: f64,
+    pub payload_mass_kg: f64,
+    pub aeroshell_areal_mass_kg_m2: f64,
+    /// Nose radius of the Sutton–Graves heat rate (docs/model.md §10).
+    pub nose_radius_m: f64,
+    /// When the aeroshell is dropped (not in a glide case; docs/model.md §11).
+    pub aeroshell_jettison: AeroshellJettison,
+    /// Specific impulse of the terminal engines (s; docs/model.md §12).
+    pub engine_isp_s: f64,
+    /// Engine thrust over its own Earth weight, `T_max / (m_e g0)` (docs/model.md §12).
+    pub engine_thrust_to_weight: f64,
+    /// Tank mass per kg of loaded propellant (docs/model.md §12).
+    pub tank_mass_fraction: f64,
+}
+
+/// When the coupled vehicle drops its aeroshell (docs/model.md §11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum AeroshellJettison {
+    /// At parachute deployment `t_s1` (the thesis).
+    #[default]
+    AtDeployment,
+    /// After the landing state: the parachute phase carries the aeroshell's
+    /// mass and its zero-alpha drag (the thesis' §7.2.2).
+    AtLandingState,
+}
+
+impl Default for VehicleSpec {
+    fn default() -> Self {
+        VehicleSpec {
+            volume_m3: 200.0,
+            lander_mass_kg: 950.0,
+            payload_mass_kg: 1000.0,
+            aeroshell_areal_mass_kg_m2: 10.0,
+            nose_radius_m: super::loads::DEFAULT_NOSE_RADIUS_M,
+            aeroshell_jettison: AeroshellJettison::AtDeployment,
+            engine_isp_s: super::propulsion::DEFAULT_ENGINE_ISP_S,
+            engine_thrust_to_weight: super::propulsion::DEFAULT_ENGINE_THRUST_TO_WEIGHT,
+            tank_mass_fraction: super::propulsion::DEFAULT_TANK_MASS_FRACTION,
+        }
+    }
+}
 
 /// The masses and areas that a design `(delta_c, D0)` implies.
 ///

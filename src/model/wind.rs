@@ -1,10 +1,50 @@
 //! Horizontal wind profiles (docs/model.md §4, Eq. 3.26).
 
-use crate::case::{WindDirection, WindProfile, WindSpec};
+use serde::{Deserialize, Serialize};
+
 use crate::dual::Scalar;
 
 /// The profiles are defined up to this altitude; above it the value is held.
 pub const PROFILE_TOP_M: f64 = 35_000.0;
+
+/// The wind profiles of docs/model.md §4.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum WindProfile {
+    #[default]
+    None,
+    LeastExtreme,
+    MedianOscillatory,
+    MostExtreme,
+}
+
+/// Whether the wind blows against the flight (`head`) or with it (`tail`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum WindDirection {
+    #[default]
+    Head,
+    Tail,
+}
+
+/// The wind of a case (`wind`): a profile, a factor on it and its direction.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WindSpec {
+    pub profile: WindProfile,
+    pub scale: f64,
+    pub direction: WindDirection,
+}
+
+impl Default for WindSpec {
+    fn default() -> Self {
+        WindSpec {
+            profile: WindProfile::None,
+            scale: 1.0,
+            direction: WindDirection::Head,
+        }
+    }
+}
 
 /// A wind profile with its scale and direction folded into one signed factor:
 /// `W(y) = factor * profile(y)`, positive `+x` (a tail wind).

@@ -183,3 +183,13 @@ fn the_http_layer_is_imported_by_no_lower_module() {
         }
     }
 }
+
+#[test]
+fn the_physics_does_not_import_the_input_format() {
+    let g = graph();
+    let model = g.get("model").expect("no module model");
+    assert!(
+        !model.contains("case"),
+        "model imports case: the physics owns its parameter types, the case converts into them ({model:?})"
+    );
+}
