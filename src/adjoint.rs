@@ -326,9 +326,8 @@ pub const MAX_SWEEP_THREADS: usize = 4;
 
 /// Threads each backward sweep may use from now on (0: every core, at most
 /// [`MAX_SWEEP_THREADS`]). For a process that runs several solves at once:
-/// the split costs ~25 % more CPU in all (coupled Qmax 1000: 12.0 s of CPU
-/// for 8.9 s of wall time, against ~9.6 s of both on one thread; two at once
-/// took 12.2 s each), which only a lone solve gets back in wall time.
+/// the split costs about a quarter more CPU in all, which only a lone solve
+/// gets back in wall time.
 pub fn set_sweep_threads(threads: usize) {
     SWEEP_THREADS.store(threads, Ordering::Relaxed);
 }

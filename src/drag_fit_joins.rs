@@ -7,7 +7,7 @@
 //! the design moves, the stages cross the join one by one and each
 //! crossing is a kink of the simulated trajectory, the gradient jumping.
 //! Amplified by the backward parachute phase of the powered problem these
-//! jumps held its Gamma at 1e-4..1e-3 (measured), far above the tolerance.
+//! jumps hold its Gamma at 1e-4..1e-3, far above the tolerance.
 //! So every parachute step flies one piece of the fit, and the step that
 //! crosses a join is split where the Mach number reaches it: one sub-step
 //! on the piece before, one on the piece after. The split point is a state

@@ -59,8 +59,8 @@ pub const MAX_DURATION_S: f64 = 2_000.0;
 /// conditioned backward from landing (docs/algorithm.md §6): at 0.025 s, with the
 /// optimiser's alpha-rate regulariser, the coupled baseline's theta history
 /// re-flown at half and a quarter of the step meets the entry state within a
-/// few metres (`tests/integration/solver.rs`). Without the regulariser it missed by 160 m
-/// when optimised at 0.05 s and by 80 m at 0.025 s.
+/// few metres (`tests/integration/solver.rs`); without the regulariser it
+/// misses by tens of metres.
 pub const DEFAULT_STEP_GLIDE_S: f64 = 0.1;
 pub const DEFAULT_STEP_GLIDE_PARACHUTE_S: f64 = 0.025;
 

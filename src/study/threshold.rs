@@ -1,6 +1,6 @@
 //! The feasibility threshold: the largest value of one case parameter at
 //! which the solve still succeeds, by continuation with warm starts (the
-//! thesis' Tables 6-7 to 6-9; formerly the loop of `examples/validate.rs`).
+//! thesis' Tables 6-7 to 6-9).
 //!
 //! Start at `start` (from the built-in guess). After a success, step up by
 //! the current step, warm-starting from the last success, and let the step
