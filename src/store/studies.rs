@@ -11,9 +11,9 @@ use sqlx::{AssertSqlSafe, Database, Encode, QueryBuilder, Type};
 use super::admission::{Admitter, QueueLimits};
 use super::db::{Tx, on_pool, on_tx};
 use super::jobs::{NewJob, insert_queued_tx};
+use super::list::{distinct_tags, push_tags_filter};
 use super::study_points::insert_point_tx;
 pub use super::study_points::{NewPoint, PointRecord};
-use super::list::{distinct_tags, push_tags_filter};
 use super::writer::status_event;
 use super::{Store, StoreError, now_rfc3339};
 use crate::status::{JobStatus, SseEvent, StudyStatus};
@@ -393,7 +393,6 @@ impl Store {
             })
             .collect())
     }
-
 }
 
 #[cfg(test)]

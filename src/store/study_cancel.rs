@@ -135,7 +135,12 @@ async fn next_iterations_tx(
     .await)?;
     Ok(rows
         .into_iter()
-        .map(|r| (r.job_id, u32::try_from(r.next_iteration).unwrap_or(u32::MAX)))
+        .map(|r| {
+            (
+                r.job_id,
+                u32::try_from(r.next_iteration).unwrap_or(u32::MAX),
+            )
+        })
         .collect())
 }
 

@@ -256,7 +256,11 @@ impl Store {
     }
 }
 
-pub(super) async fn insert_point_tx(tx: &mut Tx, study_id: &str, p: &NewPoint) -> Result<(), StoreError> {
+pub(super) async fn insert_point_tx(
+    tx: &mut Tx,
+    study_id: &str,
+    p: &NewPoint,
+) -> Result<(), StoreError> {
     let values = serde_json::to_string(&p.values).map_err(|e| StoreError::Decode(e.to_string()))?;
     on_tx!(&mut *tx, c => sqlx::query(
         "INSERT INTO study_points (study_id, idx, values_json, job_id, warm_start_job_id, start)

@@ -236,7 +236,6 @@ pub fn counts(rows: &[PointRow]) -> Value {
     Value::Object(m)
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;

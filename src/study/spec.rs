@@ -403,7 +403,10 @@ mod tests {
         let e = refused(study(json!({"kind": "threshold", "path": "wind.scale",
             "start": 0, "step": 0.1})));
         assert_eq!(e.field, "sweep.max");
-        assert_eq!(refused(study(json!({"parameters": []}))).field, "sweep.kind");
+        assert_eq!(
+            refused(study(json!({"parameters": []}))).field,
+            "sweep.kind"
+        );
     }
 
     #[test]

@@ -8,9 +8,9 @@ use serde_json::Value;
 // table name per enum variant (audited: no user input reaches it).
 use sqlx::AssertSqlSafe;
 
-use super::super::db::{Dialect, Tx, on_pool, on_tx};
-use super::super::{JobRecord, Store, StoreError, now_rfc3339};
 use super::history::record_tx;
+use crate::store::db::{Dialect, Tx, on_pool, on_tx};
+use crate::store::{JobRecord, Store, StoreError, now_rfc3339};
 use crate::team::{Action, ResourceKind};
 
 /// The annotations of one resource.
@@ -42,7 +42,10 @@ pub struct AnnotationPatch {
 
 impl Store {
     /// Fill `tags` of each record.
-    pub(in crate::store) async fn fill_tags(&self, jobs: &mut [JobRecord]) -> Result<(), StoreError> {
+    pub(in crate::store) async fn fill_tags(
+        &self,
+        jobs: &mut [JobRecord],
+    ) -> Result<(), StoreError> {
         if jobs.is_empty() {
             return Ok(());
         }

@@ -3,8 +3,8 @@
 use serde::Serialize;
 use serde_json::Value;
 
-use super::super::db::{Tx, on_pool, on_tx};
-use super::super::{Store, StoreError, now_rfc3339};
+use crate::store::db::{Tx, on_pool, on_tx};
+use crate::store::{Store, StoreError, now_rfc3339};
 use crate::team::{Action, ResourceKind};
 
 /// One history entry (actions; status changes come from `transitions`).

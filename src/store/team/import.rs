@@ -2,14 +2,16 @@
 
 use serde_json::Value;
 
-use super::super::db::on_tx;
-use super::super::jobs::{insert_iteration_tx, insert_result_tx, insert_transition, update_progress_tx};
-use super::super::writer::finite;
-use super::super::{Store, StoreError, now_rfc3339};
 use super::annotations::insert_tags_tx;
 use super::history::record_tx;
 use crate::result::{ProgressEvent, SolveResult};
 use crate::status::JobStatus;
+use crate::store::db::on_tx;
+use crate::store::jobs::{
+    insert_iteration_tx, insert_result_tx, insert_transition, update_progress_tx,
+};
+use crate::store::writer::finite;
+use crate::store::{Store, StoreError, now_rfc3339};
 use crate::team::{Action, ResourceKind};
 
 /// A job to import: finished, with its result and iteration history.
@@ -30,7 +32,7 @@ impl Store {
     pub async fn import_job(&self, job: &ImportedJob<'_>) -> Result<(), StoreError> {
         let case_json =
             serde_json::to_string(job.case).map_err(|e| StoreError::Decode(e.to_string()))?;
-        let encoded = super::super::blob::encode(job.result)?;
+        let encoded = crate::store::blob::encode(job.result)?;
         let status = JobStatus::from(job.result.status);
         let at = now_rfc3339();
         let mut tx = self.pool.begin_write().await?;

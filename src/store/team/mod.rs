@@ -22,8 +22,8 @@ mod sessions;
 mod tokens;
 
 pub use annotations::{AnnotateOutcome, AnnotationPatch, Annotations};
-pub(in crate::store) use history::record_tx;
 pub use history::HistoryEntry;
+pub(in crate::store) use history::record_tx;
 pub use import::ImportedJob;
 pub use purge::GcReport;
 pub use tokens::TokenInfo;

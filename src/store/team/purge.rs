@@ -8,11 +8,11 @@ use serde::Serialize;
 // table name per enum variant (audited: no user input reaches it).
 use sqlx::AssertSqlSafe;
 
-use super::super::db::{Tx, on_tx};
-use super::super::time::rfc3339_ago;
-use super::super::{Store, StoreError, now_rfc3339};
 use super::history::record_tx;
 use crate::status::JobStatus;
+use crate::store::db::{Tx, on_tx};
+use crate::store::time::rfc3339_ago;
+use crate::store::{Store, StoreError, now_rfc3339};
 use crate::team::{Action, ResourceKind};
 
 /// What `edlopt gc` removed.

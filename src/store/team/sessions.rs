@@ -2,10 +2,10 @@
 
 use std::time::Duration;
 
-use super::super::db::on_pool;
-use super::super::time::rfc3339_in;
-use super::super::{Store, StoreError, now_rfc3339};
 use super::tokens::IdentityRow;
+use crate::store::db::on_pool;
+use crate::store::time::rfc3339_in;
+use crate::store::{Store, StoreError, now_rfc3339};
 use crate::team::{self, Identity};
 
 impl Store {

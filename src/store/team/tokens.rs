@@ -2,8 +2,8 @@
 
 use serde::Serialize;
 
-use super::super::db::on_pool;
-use super::super::{Store, StoreError, now_rfc3339};
+use crate::store::db::on_pool;
+use crate::store::{Store, StoreError, now_rfc3339};
 use crate::team::{self, Identity, Role};
 
 /// A token as listed (never the token itself).
