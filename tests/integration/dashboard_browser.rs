@@ -302,7 +302,7 @@ return Array.from(document.querySelectorAll('.chart[data-figure]')).map(b => {
     });
   }
   const marker = b.querySelector('.u-legend .u-series:nth-child(2) .u-marker');
-  return { figure: b.dataset.figure, points: +b.dataset.points || 0, series: +b.dataset.series || 0, hits,
+  return { figure: b.dataset.figure, state: b.dataset.state, points: +b.dataset.points || 0, series: +b.dataset.series || 0, hits,
            marks: JSON.parse(b.dataset.marks || '{}'),
            legend: b.querySelectorAll('.u-legend .u-series').length,
            note: (b.closest('.fig').querySelector('.fig-note') || {}).textContent || '',
@@ -1040,7 +1040,8 @@ async fn submit_and_list_flow(s: &Session) {
         .unwrap();
     assert_ne!(mass_a, "–", "job A's mass not shown");
     screenshot(c, shots, "jobs").await;
-    // The list's sort checks read at least three finished masses.
+    // The list's sort checks read at least three finished masses (A, B, C:
+    // this session's three jobs).
     let job_c = submit(http, base, &example_case("glide_qmax400")).await;
     wait_terminal(http, base, &job_c).await;
     check_jobs_list(c, &job_a, &job_b).await;
@@ -1882,21 +1883,19 @@ async fn team_story(
     screenshot(c, shots, "permalink-after-signin").await;
 }
 
-/// Study figures on the page: figure, state, number of data lines (polylines
-/// with at least 2 points), and whether a threshold is marked.
+/// Study figures on the page (the interactive figures, [`CHARTS_JS`]):
+/// figure, state, x values, the number of series drawn in their colour
+/// (one line per value of the second parameter), and whether a threshold is
+/// marked (a vertical line).
 const STUDY_PLOTS_JS: &str = r#"
-return Array.from(document.querySelectorAll('#study-figures .plot[data-figure]')).map(b => {
-  const meta = document.querySelector('meta[name="edlopt-palette"]');
-  const palette = (meta ? JSON.parse(meta.content) : []).map(c => c.toUpperCase());
-  const lines = Array.from(b.querySelectorAll('svg polyline')).filter(p =>
-    (p.getAttribute('points') || '').trim().split(/\s+/).length >= 2
-    && palette.includes((p.getAttribute('stroke') || '').toUpperCase()));
-  const strokes = new Set(lines.map(p => p.getAttribute('stroke').toUpperCase()));
-  const text = Array.from(b.querySelectorAll('svg text')).map(t => t.textContent).join(' | ');
-  return { figure: b.dataset.figure, state: b.dataset.state, lines: strokes.size,
-           threshold: text.includes('threshold') };
-});
+const figs = (function() { CHARTS_JS })();
+return figs.map(f => ({ figure: f.figure, state: f.state, points: f.points,
+  lines: f.hits.filter(n => n > 0).length, threshold: (f.marks.vlines || 0) > 0 }));
 "#;
+
+fn study_plots_js() -> String {
+    STUDY_PLOTS_JS.replace("CHARTS_JS", CHARTS_JS)
+}
 
 /// Issue 14: a grid study's page fills in live (table and figures, one line
 /// per value of the second parameter); a threshold study's figures mark the
@@ -1955,7 +1954,9 @@ async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Clien
     let plots = wait_for(
         c,
         "study figures: one line per wind scale",
-        &format!("const p = (function() {{ {STUDY_PLOTS_JS} }})();                   return p.length === 3 && p.every(f => f.state === 'ok' && f.lines >= 2) ? p : null;"),
+        &format!("const p = (function() {{ {} }})(); \
+                  return p.length === 3 && p.every(f => f.state === 'ok' && f.points >= 4 && f.lines >= 2) ? p : null;",
+            study_plots_js()),
     )
     .await;
     println!("  figures: {plots}");
@@ -1992,7 +1993,13 @@ async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Clien
     wait_for(
         c,
         "threshold marked on the figures and named in the summary",
-        &format!("const p = (function() {{ {STUDY_PLOTS_JS} }})();                   const t = document.getElementById('study-threshold');                   return p.length === 3 && p.every(f => f.state === 'ok' && f.threshold)                     && t && /largest succeeded 0\\.[0-9]/.test(t.textContent);"),
+        &format!(
+            "const p = (function() {{ {} }})(); \
+                  const t = document.getElementById('study-threshold'); \
+                  return p.length === 3 && p.every(f => f.state === 'ok' && f.threshold) \
+                    && t && /largest succeeded 0\\.[0-9]/.test(t.textContent);",
+            study_plots_js()
+        ),
     )
     .await;
     screenshot(c, shots, "study-threshold").await;
@@ -2010,15 +2017,19 @@ async fn study_pages(c: &Client, base: &str, shots: &Path, http: &reqwest::Clien
     wait_for(
         c,
         "study page again",
-        "return document.querySelectorAll('#study-results tbody tr a').length === 8;",
+        "return Array.from(document.querySelectorAll('#study-results tbody tr')) \
+           .filter(tr => tr.querySelector('td:not(.attempts) > a')).length === 8;",
     )
     .await;
-    c.find(Locator::Css("#study-results tbody tr a"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    // The point's job link (its attempts' links follow in their own cell).
+    c.find(Locator::Css(
+        "#study-results tbody tr td:not(.attempts) > a",
+    ))
+    .await
+    .unwrap()
+    .click()
+    .await
+    .unwrap();
     let href = wait_for(
         c,
         "job page links to its study",
@@ -2444,8 +2455,13 @@ async fn check_jobs_list(c: &Client, job_a: &str, job_b: &str) {
     c.execute(&search(""), vec![]).await.unwrap();
     wait_for(
         c,
-        "search cleared",
-        &format!("const r = (function() {{ {rows} }})(); return r.length >= 4;"),
+        "search cleared: every job back",
+        &format!(
+            "const r = (function() {{ {rows} }})(); \
+             return r.length === 3 && r.includes({a}) && r.includes({b});",
+            a = json!(job_a),
+            b = json!(job_b)
+        ),
     )
     .await;
     let when = c

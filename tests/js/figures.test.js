@@ -82,3 +82,15 @@ test('a "no bound" point a decade above the others is drawn apart', async () => 
   const glide = study({ ...st, base_case: { problem: 'glide' } }, { colors: ['#000'], svg: () => '', base: 'b' });
   assert.equal(glide.length, 3);
 });
+
+test('a study without a finished point has no figures yet, whatever its parameters', async () => {
+  const { study } = await import('../../src/dashboard/assets/figures.js');
+  const q = 'constraints.q_max_pa';
+  const w = 'wind.scale';
+  const waiting = (i, status) => ({ index: i, values: { [q]: 550, [w]: i * 0.5 }, status, mass_kg: null });
+  const opts = { colors: ['#000'], svg: () => '', base: 'b' };
+  // Two swept parameters (one line per value of the second): the page's
+  // first render of a fresh grid study, which must not throw.
+  assert.deepEqual(study({ paths: [q, w], base_case: { problem: 'glide' }, points: [waiting(0, 'running'), waiting(1, 'queued')] }, opts), []);
+  assert.deepEqual(study({ paths: [q], base_case: { problem: 'glide' }, points: [waiting(0, 'queued')] }, opts), []);
+});

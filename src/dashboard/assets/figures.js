@@ -270,6 +270,8 @@ export function study(st, { colors, svg, base }) {
   const [xPath, linePath] = paths;
   const chute = !!(st.base_case && st.base_case.problem && st.base_case.problem !== 'glide');
   const points = (st.points || []).filter((p) => p.values && isNum(p.values[xPath]) && isNum(p.mass_kg));
+  // No point has finished yet: nothing to draw (and no line to join).
+  if (!points.length) return [];
   const axis = sweepAxis(points.map((p) => p.values[xPath]));
   const isApart = (p) => axis.apart.includes(p.values[xPath]);
   const lineValues = linePath ? [...new Set(points.map((p) => p.values[linePath]))].sort((a, b) => a - b) : [null];

@@ -365,6 +365,7 @@ export async function jobView(id) {
     done = true;
     try { await renderFinal(await api(`/v1/jobs/${enc}`)); } catch (e) { msgs.replaceChildren(notice(`Could not load the result: ${e.message}`, 'bad')); }
   };
+  // While the stream is down; returns its stop (the stream back, or the job done).
   const poll = () => {
     const stop = every(2000, async () => {
       try {
@@ -377,6 +378,7 @@ export async function jobView(id) {
         if (isTerminal(j.status)) { stop(); finish(); }
       } catch (_) { /* keep polling */ }
     });
+    return stop;
   };
   const stream = follow(`/v1/jobs/${enc}/events`, {
     onPoll: poll,

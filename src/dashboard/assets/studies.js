@@ -6,6 +6,7 @@ import { figure } from './charts.js';
 import { $, PALETTE, badge, copyLink, h, kvTable, notice, setLive, tagChips } from './dom.js';
 import * as F from './figures.js';
 import { when } from './format.js';
+import { every, follow } from './live.js';
 import { annotationsPanel, canSubmit, mayEdit, me as whoami } from './team.js';
 
 const num = (v, d) => (typeof v === 'number' && Number.isFinite(v) ? v.toFixed(d) : '–');
@@ -190,23 +191,41 @@ async function studyView(id) {
     }));
     drawFigures(s);
   }
-  let busy = false;
+  // One read at a time; a refresh asked for during a read runs after it
+  // (the read may predate the event that asked).
+  let busy = null;
+  let again = false;
   async function refresh() {
-    if (busy) return;
-    busy = true;
-    try { render(await api(`/v1/studies/${enc}`)); } catch (e) { msgs.replaceChildren(notice(`Refresh failed: ${e.message}`, 'bad')); } finally { busy = false; }
+    if (busy) { again = true; return busy; }
+    busy = (async () => {
+      do {
+        again = false;
+        try { render(await api(`/v1/studies/${enc}`)); } catch (e) { msgs.replaceChildren(notice(`Refresh failed: ${e.message}`, 'bad')); }
+      } while (again);
+    })();
+    try { await busy; } finally { busy = null; }
   }
-  render(st);
-  if (st.status === 'finished' || st.status === 'cancelled') return;
-  const es = new EventSource(`/v1/studies/${enc}/events`);
-  es.onopen = () => setLive('on', 'live');
+  try { render(st); } catch (e) { msgs.replaceChildren(notice(`Could not show the study: ${e.message}`, 'bad')); }
+  const over = () => st.status === 'finished' || st.status === 'cancelled';
+  if (over()) return;
+  // Live: a point's or the study's event re-reads the study (a burst of
+  // events, once); while the stream is down the page polls instead, and a
+  // (re)connection catches up on what the gap missed.
   let pending = null;
   const soon = () => { if (!pending) pending = setTimeout(() => { pending = null; refresh(); }, 300); };
-  es.addEventListener('point', soon);
-  es.addEventListener('status', soon);
-  es.addEventListener('done', () => { es.close(); setLive('on', 'live'); refresh(); });
-  es.onerror = () => { setLive('poll', 'polling'); };
-  window.addEventListener('pagehide', () => es.close(), { once: true });
+  const stream = follow(`/v1/studies/${enc}/events`, {
+    onOpen: soon,
+    onPoll: () => {
+      const stop = every(2000, async () => { await refresh(); if (over()) { stop(); setLive('on', 'finished'); } });
+      return stop;
+    },
+    done: over,
+    on: {
+      point: soon,
+      status: soon,
+      done: () => { stream.close(); setLive('on', 'finished'); refresh(); },
+    },
+  });
 }
 
 /** `/studies` and `/studies/{id}`. */
