@@ -382,8 +382,12 @@ paths:
       operationId: getJobIterations
       summary: Stored iteration history, paged by iteration number.
       description: |
-        Iteration numbers are the order key. A job re-run after a restart
-        continues numbering after its last stored iteration.
+        Iteration numbers are the order key: one row sequence over the job,
+        its pre-solve stages first (each row's `stage`, with its own count
+        `stage_iteration`), then the case's own iterations (`stage: main`).
+        A job re-run after a restart continues numbering after its last
+        stored iteration. The CSV adds the columns `stage` and
+        `stage_iteration` after `phase`.
       parameters:
         - name: after
           in: query
@@ -442,7 +446,7 @@ paths:
       description: |
         Events (each with a monotone `id`):
         - `status`, data `{"status": ...}`: on connect (the current status) and on each transition;
-        - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins;
+        - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins; its `stage` says whether a pre-solve or the case itself is iterating;
         - `done`, data `{"status", "result_summary"}`: the job is over; the stream ends.
         A client connecting after the end gets `done` at once. Reconnecting with
         `Last-Event-ID` replays every stored event after that id (every stored
@@ -1767,7 +1771,7 @@ components:
           $ref: '#/components/schemas/JobStatus'
         stop_reason: {type: string}
         iterations: {type: integer}
-        presolve_iterations: {type: integer, description: 'iterations of the quiet pre-solves before `iterations` began (a tight alpha box relaxed to the thesis box of its problem; a fine-stepped case first without its Q bounds at the coarse step, then, with Q bounds, bounded at the coarse step, else unbounded at its own step); 0 from a warm start. docs/algorithm.md §8.'}
+        presolve_iterations: {type: integer, description: 'iterations of the pre-solves before `iterations` began (stored and streamed too, each with its `stage`) (a tight alpha box relaxed to the thesis box of its problem; a fine-stepped case first without its Q bounds at the coarse step, then, with Q bounds, bounded at the coarse step, else unbounded at its own step); 0 from a warm start. docs/algorithm.md §8.'}
         design:
           $ref: '#/components/schemas/Design'
         mass_kg:
@@ -1900,9 +1904,21 @@ components:
       items: {type: [number, 'null']}
     ProgressEvent:
       type: object
-      required: [iteration, cost, mass_kg, penalty, psi_norm, gamma, step_scale, design, max_q_pa, phase]
+      required: [iteration, stage, stage_iteration, stage_step_s, cost, mass_kg, penalty, psi_norm, gamma, step_scale, design, max_q_pa, phase]
       properties:
-        iteration: {type: integer}
+        iteration:
+          type: integer
+          description: The job's row number, monotone over its pre-solve stages and the case's own iterations (a warm-started job has no pre-solve rows).
+        stage:
+          type: string
+          enum: [presolve, presolve_bounded, main]
+          description: 'The solve the iteration belongs to: `presolve` (the case relaxed: no path bounds, a tight alpha box widened), `presolve_bounded` (the case under its bounds at a coarser step), `main` (the case itself; its iterations are `result_summary.iterations`). Rows stored before stages were recorded read `main`. docs/algorithm.md §8.'
+        stage_iteration:
+          type: integer
+          description: The iteration's number within its stage, from 0 (a restarted pre-solve stage counts from 0 again); for older rows the row number.
+        stage_step_s:
+          type: [number, 'null']
+          description: The stage's integration step (s); null for rows stored before stages were recorded.
         cost: {type: [number, 'null']}
         mass_kg: {type: [number, 'null']}
         penalty: {type: [number, 'null']}

@@ -111,8 +111,8 @@ fn main() -> Result<()> {
             let mut observe = |e: &ProgressEvent| {
                 if let Some(b) = &bar {
                     b.set_message(format!(
-                        "iter {:>4} [{}] cost {:.4} kg  |psi| {:.3e}  Gamma {:.3e}  delta_c {:.3} deg",
-                        e.iteration, e.phase, e.cost, e.psi_norm, e.gamma, e.design.cone_half_angle_deg
+                        "iter {:>4} {} [{}] cost {:.4} kg  |psi| {:.3e}  Gamma {:.3e}  delta_c {:.3} deg",
+                        e.iteration, e.stage, e.phase, e.cost, e.psi_norm, e.gamma, e.design.cone_half_angle_deg
                     ));
                     b.tick();
                 }

@@ -423,10 +423,54 @@ impl std::fmt::Display for SolvePhase {
     }
 }
 
+/// Which solve of a case an iteration belongs to (docs/algorithm.md §8):
+/// one of its pre-solves, or the case itself. Stored as text (its
+/// snake_case name), as [`SolvePhase`].
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, sqlx::Type)]
+#[serde(rename_all = "snake_case")]
+#[sqlx(type_name = "TEXT", rename_all = "snake_case")]
+pub enum SolveStage {
+    /// The relaxed case: without its path bounds, a tight alpha box widened.
+    Presolve,
+    /// The case under its own bounds, at a coarser step.
+    PresolveBounded,
+    /// The case itself (its iterations are the result's `iterations`).
+    #[default]
+    Main,
+}
+
+impl SolveStage {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SolveStage::Presolve => "presolve",
+            SolveStage::PresolveBounded => "presolve_bounded",
+            SolveStage::Main => "main",
+        }
+    }
+}
+
+impl std::fmt::Display for SolveStage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 /// One iteration's progress, sent to an observer (and stored by the service).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ProgressEvent {
+    /// The solve's row number: monotone over its pre-solves and the case
+    /// itself (a warm-started solve has no pre-solve: its iterations).
     pub iteration: u32,
+    /// The stage the iteration belongs to (`main` where not recorded).
+    #[serde(default)]
+    pub stage: SolveStage,
+    /// The iteration's number within its stage, from 0 (a restarted stage
+    /// counts again from 0).
+    #[serde(default)]
+    pub stage_iteration: u32,
+    /// The stage's integration step (s); null where not recorded.
+    #[serde(default)]
+    pub stage_step_s: Option<f64>,
     #[serde(deserialize_with = "nan_if_null")]
     pub cost: f64,
     #[serde(deserialize_with = "nan_if_null")]
@@ -454,6 +498,9 @@ impl ProgressEvent {
     pub(crate) fn sample(i: u32) -> ProgressEvent {
         ProgressEvent {
             iteration: i,
+            stage: SolveStage::Main,
+            stage_iteration: i,
+            stage_step_s: Some(0.1),
             cost: 1.0,
             mass_kg: 1.0,
             penalty: 0.0,
@@ -474,7 +521,7 @@ impl ProgressEvent {
 
 impl ProgressEvent {
     /// Column order of the iteration-history CSV (the service's `?format=csv`, `edlopt solve --history`).
-    pub const CSV_HEADER: &'static str = "iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase";
+    pub const CSV_HEADER: &'static str = "iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase,stage,stage_iteration";
 
     /// Iteration history as CSV, header first.
     pub fn csv(rows: &[ProgressEvent]) -> String {
@@ -486,7 +533,7 @@ impl ProgressEvent {
         for e in rows {
             let _ = writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 e.iteration,
                 e.cost,
                 e.mass_kg,
@@ -498,7 +545,9 @@ impl ProgressEvent {
                 opt(e.design.parachute_diameter_m),
                 opt(e.design.switch_time_s),
                 e.max_q_pa,
-                e.phase
+                e.phase,
+                e.stage,
+                e.stage_iteration
             );
         }
         out

@@ -17,6 +17,7 @@ mod report;
 mod settings;
 pub mod smoothing;
 pub mod space;
+mod stages;
 mod steps;
 mod stop;
 

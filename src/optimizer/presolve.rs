@@ -1,5 +1,5 @@
 //! The pre-solves of a case without a warm start (docs/algorithm.md §8):
-//! looser or cheaper versions of the case, solved quietly, each starting
+//! looser or cheaper versions of the case, each starting
 //! from the one before and the case from the last: a tight alpha box
 //! relaxed to the problem's thesis box and, for a fine-stepped case, the
 //! relaxed case solved at coarser steps first; a bounded fine-stepped case
@@ -7,9 +7,10 @@
 
 use super::driver::run;
 use super::settings::Settings;
-use super::{GridMultipliers, Interrupt, NoObserver, StartPoint};
+use super::stages::Stages;
+use super::{GridMultipliers, Interrupt, StartPoint};
 use crate::case::{Case, Problem};
-use crate::result::SolveStatus;
+use crate::result::{SolveStage, SolveStatus};
 use crate::simulator::SimConfig;
 
 /// Step of the coarse pre-solve of a fine-stepped case.
@@ -69,10 +70,12 @@ fn relaxed_box_deg(problem: Problem) -> f64 {
 /// case itself follows the coarsest relaxed stage, at the coarsest and then
 /// the coarse step (docs/algorithm.md §8). The case then starts from the
 /// last answer. A coarse case is pre-solved only for a box tighter than
-/// [`TIGHT_BOX_DEG`].
+/// [`TIGHT_BOX_DEG`]. Each stage's iterations go to `observer`, named by
+/// their stage.
 pub fn start_for(
     case: &Case,
     settings: &Settings,
+    observer: &mut Stages,
     interrupt: Interrupt,
 ) -> (Option<StartPoint>, u32) {
     let step_s = SimConfig::from_case(case).step_s;
@@ -90,7 +93,7 @@ pub fn start_for(
     };
     let mut stages = Vec::new();
     if fine {
-        stages.push(at_step(&relaxed, COARSEST_STEP_S));
+        stages.push((SolveStage::Presolve, at_step(&relaxed, COARSEST_STEP_S)));
     }
     if bounded_fine {
         // The bounded case at the coarsest step from the unbounded answer,
@@ -98,14 +101,14 @@ pub fn start_for(
         // 0.05 s stage then takes ~3 iterations and the fine solve only
         // polishes (2-4). The augmented-Lagrangian rounds that find the
         // multipliers run on half the nodes (docs/algorithm.md §8).
-        stages.push(at_step(case, COARSEST_STEP_S));
-        stages.push(at_step(case, COARSE_STEP_S));
+        stages.push((SolveStage::PresolveBounded, at_step(case, COARSEST_STEP_S)));
+        stages.push((SolveStage::PresolveBounded, at_step(case, COARSE_STEP_S)));
     } else {
         if fine {
-            stages.push(at_step(&relaxed, COARSE_STEP_S));
+            stages.push((SolveStage::Presolve, at_step(&relaxed, COARSE_STEP_S)));
         }
         if relaxed != *case {
-            stages.push(relaxed);
+            stages.push((SolveStage::Presolve, relaxed));
         }
     }
     let stage_settings = Settings {
@@ -114,11 +117,18 @@ pub fn start_for(
     };
     let mut start = None;
     let mut iterations = 0;
-    for stage in &stages {
+    for (kind, stage) in &stages {
         let began = std::time::Instant::now();
-        let mut end = quiet_solve(stage, &stage_settings, start.as_ref(), interrupt);
+        observer.stage = *kind;
+        let mut end = stage_solve(stage, &stage_settings, start.as_ref(), observer, interrupt);
         if let Some(from) = end.start.as_ref().filter(|_| restarts(stage, &end)) {
-            let again = quiet_solve(&restarted(stage, from), &stage_settings, None, interrupt);
+            let again = stage_solve(
+                &restarted(stage, from),
+                &stage_settings,
+                None,
+                observer,
+                interrupt,
+            );
             tracing::debug!(
                 iterations = again.iterations,
                 converged = again.converged,
@@ -214,17 +224,18 @@ struct StageEnd {
     converged: bool,
 }
 
-/// Solve `case` with no progress reported; its answer (and Q multipliers)
-/// as a start point when it meets the constraints.
+/// Solve a pre-solve stage `case`, its iterations to `observer`; its answer
+/// (and Q multipliers) as a start point when it meets the constraints.
 ///
 /// The coarse step: from the thesis' guess the constraint phase found the
 /// entry state at 0.05 s but not at 0.025 s (Qmax 600 coupled: infeasible
 /// after 500 iterations); re-flown at the fine step the coarse answer misses
 /// by ~160 m, which the fine constraint phase removes in a few iterations.
-fn quiet_solve(
+fn stage_solve(
     case: &Case,
     settings: &Settings,
     start: Option<&StartPoint>,
+    observer: &mut Stages,
     interrupt: Interrupt,
 ) -> StageEnd {
     let settings = Settings {
@@ -236,7 +247,7 @@ fn quiet_solve(
         case,
         &settings,
         start,
-        &mut NoObserver,
+        observer,
         interrupt,
         &mut multipliers,
     );

@@ -9,7 +9,8 @@ use crate::case::{Case, Direction, Problem as Kind, QFormulation};
 use crate::dynamics::{PathQuantity, Phase};
 use crate::result::{
     ActiveBounds, ConstraintViolation, ControlGrid, DesignOut, MassBreakdown, PathBoundReport,
-    ProgressEvent, QBoundReport, SolvePhase, SolveResult, SolveStatus, SolverEcho, TrajectoryOut,
+    ProgressEvent, QBoundReport, SolvePhase, SolveResult, SolveStage, SolveStatus, SolverEcho,
+    TrajectoryOut,
 };
 use crate::simulator::{Design, SimConfig, SimError, Trajectory};
 
@@ -51,6 +52,10 @@ pub fn progress(
 ) -> ProgressEvent {
     ProgressEvent {
         iteration,
+        // A pre-solve stage's observer (stages.rs) renames and renumbers.
+        stage: SolveStage::Main,
+        stage_iteration: iteration,
+        stage_step_s: Some(prob.cfg.step_s),
         cost: cur.cost,
         mass_kg: cur.traj.entry_mass_kg,
         penalty: cur.traj.penalty(),

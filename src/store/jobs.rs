@@ -187,8 +187,10 @@ pub(crate) async fn insert_iteration_tx(
     on_tx!(tx, c => sqlx::query(
         "INSERT INTO iterations (job_id, iteration, cost, mass_kg, penalty, psi_norm,
            gamma, step_scale, cone_half_angle_deg, parachute_diameter_m, switch_time_s,
-           max_q_pa, phase, ignition_time_s, max_thrust_n, propellant_mass_kg)
-         VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15, $16)
+           max_q_pa, phase, ignition_time_s, max_thrust_n, propellant_mass_kg,
+           stage, stage_iteration, stage_step_s)
+         VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15, $16,
+           $17, $18, $19)
          ON CONFLICT (job_id, iteration) DO UPDATE SET cost = excluded.cost,
            mass_kg = excluded.mass_kg, penalty = excluded.penalty,
            psi_norm = excluded.psi_norm, gamma = excluded.gamma,
@@ -198,7 +200,9 @@ pub(crate) async fn insert_iteration_tx(
            switch_time_s = excluded.switch_time_s, max_q_pa = excluded.max_q_pa,
            phase = excluded.phase, ignition_time_s = excluded.ignition_time_s,
            max_thrust_n = excluded.max_thrust_n,
-           propellant_mass_kg = excluded.propellant_mass_kg",
+           propellant_mass_kg = excluded.propellant_mass_kg,
+           stage = excluded.stage, stage_iteration = excluded.stage_iteration,
+           stage_step_s = excluded.stage_step_s",
     )
     .bind(job_id)
     .bind(i64::from(e.iteration))
@@ -216,6 +220,9 @@ pub(crate) async fn insert_iteration_tx(
     .bind(e.design.ignition_time_s.and_then(finite))
     .bind(e.design.max_thrust_n.and_then(finite))
     .bind(e.design.propellant_mass_kg.and_then(finite))
+    .bind(e.stage)
+    .bind(i64::from(e.stage_iteration))
+    .bind(e.stage_step_s.and_then(finite))
     .execute(&mut *c)
     .await
     .map(|_| ()))?;

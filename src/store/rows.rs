@@ -7,7 +7,7 @@ use serde_json::Value;
 
 use super::{JobRecord, Progress, StoreError, Transition};
 use crate::case::Case;
-use crate::result::{DesignOut, ProgressEvent, SolvePhase};
+use crate::result::{DesignOut, ProgressEvent, SolvePhase, SolveStage};
 use crate::status::JobStatus;
 
 fn to_u32(v: i64) -> u32 {
@@ -95,7 +95,7 @@ impl TryFrom<JobRow> for JobRecord {
 pub(crate) const ITERATION_COLUMNS: &str =
     "iteration, cost, mass_kg, penalty, psi_norm, gamma, step_scale,
      cone_half_angle_deg, parachute_diameter_m, switch_time_s, max_q_pa, phase,
-     ignition_time_s, max_thrust_n, propellant_mass_kg";
+     ignition_time_s, max_thrust_n, propellant_mass_kg, stage, stage_iteration, stage_step_s";
 
 #[derive(sqlx::FromRow)]
 pub(crate) struct IterationRow {
@@ -114,6 +114,9 @@ pub(crate) struct IterationRow {
     ignition_time_s: Option<f64>,
     max_thrust_n: Option<f64>,
     propellant_mass_kg: Option<f64>,
+    stage: Option<SolveStage>,
+    stage_iteration: Option<i64>,
+    stage_step_s: Option<f64>,
 }
 
 fn nan_if_null(v: Option<f64>) -> f64 {
@@ -124,6 +127,10 @@ impl From<IterationRow> for ProgressEvent {
     fn from(r: IterationRow) -> ProgressEvent {
         ProgressEvent {
             iteration: to_u32(r.iteration),
+            // A row from before stages were stored: a main iteration.
+            stage: r.stage.unwrap_or_default(),
+            stage_iteration: to_u32(r.stage_iteration.unwrap_or(r.iteration)),
+            stage_step_s: r.stage_step_s,
             cost: nan_if_null(r.cost),
             mass_kg: nan_if_null(r.mass_kg),
             penalty: nan_if_null(r.penalty),

@@ -546,6 +546,53 @@ browser_test!(studies_pages, true, study_pages_flow);
 browser_test!(team_pages, true, team_flow);
 browser_test!(sign_in_link_in_a_tab_on_signin, false, sign_in_link_flow);
 browser_test!(table_6_3_study_jobs_list_and_compare, true, table_6_3_flow);
+browser_test!(presolved_job_convergence, true, presolved_job_flow);
+
+/// A pre-solved job (the coupled baseline at its own 0.025 s): its
+/// convergence figures show the pre-solve iterations, not one dot, with
+/// each pre-solve stage a labelled band.
+async fn presolved_job_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
+    let mut case: Value = example_case("glide_parachute_baseline");
+    case["name"] = json!("coupled baseline, pre-solved");
+    let id = submit(http, base, &case).await;
+    wait_terminal(http, base, &id).await;
+    let job = fetch_json(http, &format!("{base}/v1/jobs/{id}")).await;
+    let presolve = job["result_summary"]["presolve_iterations"]
+        .as_u64()
+        .unwrap_or(0);
+    assert!(presolve > 50, "a pre-solved job: {job}");
+    c.goto(&format!("{base}/jobs/{id}")).await.unwrap();
+    let charts = wait_for(
+        c,
+        "convergence figures with the pre-solve iterations",
+        &format!(
+            "if (document.getElementById('app').dataset.final !== '1') return null; \
+             const p = (function() {{ {CHARTS_JS} }})(); \
+             const cost = p.find(x => x.figure === 'cost'); \
+             return cost && cost.points > 1 && cost.hits.every(n => n > 15) ? p : null;"
+        ),
+    )
+    .await;
+    let cost = charts
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["figure"] == "cost")
+        .unwrap();
+    let points = cost["points"].as_u64().unwrap();
+    assert!(points > presolve, "every pre-solve iteration drawn: {cost}");
+    assert!(
+        cost["marks"]["bands"].as_u64().unwrap_or(0) >= 2,
+        "the pre-solve stages banded (0.1 s and 0.05 s): {cost}"
+    );
+    let note = cost["note"].as_str().unwrap_or("");
+    assert!(
+        note.contains("pre-solve stages (pre-solve 0.1 s, pre-solve 0.05 s)"),
+        "the bands named: {note}"
+    );
+    screenshot(c, shots, "job-presolved").await;
+}
 
 /// The sign-in link opened in a tab already on `/signin`: only the fragment
 /// changes (no page load), and it still signs in and leaves the address.

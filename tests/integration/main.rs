@@ -24,6 +24,7 @@ mod service_import;
 mod service_nodes;
 mod service_openapi;
 mod service_paging;
+mod service_presolve_stages;
 mod service_recovery;
 mod service_storage;
 mod service_studies;

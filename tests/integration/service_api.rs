@@ -169,7 +169,7 @@ async fn submit_follow_sse_to_done_then_result_and_iterations(backend: Backend) 
     let rows: Vec<&str> = csv.lines().collect();
     assert_eq!(
         rows[0],
-        "iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase"
+        "iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase,stage,stage_iteration"
     );
     assert_eq!(rows.len(), all.len() + 1);
     let first: Vec<&str> = rows[1].split(',').collect();

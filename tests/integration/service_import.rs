@@ -491,6 +491,13 @@ async fn large_imports_leave_the_server_responsive(backend: Backend) {
             .map(|i| {
                 let mut e = event.clone();
                 e["iteration"] = json!(i);
+                // Rows as older bundles write them (no stage: the case's
+                // own iterations), so the sizes measured here stay comparable.
+                if let Some(o) = e.as_object_mut() {
+                    for k in ["stage", "stage_iteration", "stage_step_s"] {
+                        o.remove(k);
+                    }
+                }
                 e
             })
             .collect();

@@ -94,3 +94,20 @@ test('a study without a finished point has no figures yet, whatever its paramete
   assert.deepEqual(study({ paths: [q, w], base_case: { problem: 'glide' }, points: [waiting(0, 'running'), waiting(1, 'queued')] }, opts), []);
   assert.deepEqual(study({ paths: [q], base_case: { problem: 'glide' }, points: [waiting(0, 'queued')] }, opts), []);
 });
+
+test('pre-solve stages become bands, one per stage and step, labelled; main rows get none', async () => {
+  const { convergence, stageBands } = await import('../../src/dashboard/assets/figures.js');
+  const row = (i, stage, k, step, phase = 'cost') => ({ iteration: i, stage, stage_iteration: k, stage_step_s: step, phase, cost: 3000 - i, psi_norm: 1, gamma: 1, step_scale: 1, design: { cone_half_angle_deg: 19 } });
+  const iters = [row(0, 'presolve', 0, 0.1), row(1, 'presolve', 1, 0.1), row(2, 'presolve', 0, 0.05),
+    row(3, 'presolve_bounded', 0, 0.05), row(4, 'presolve_bounded', 1, 0.05), row(5, 'presolve_bounded', 0, 0.05), row(6, 'main', 0, 0.025)];
+  const bands = stageBands(iters);
+  assert.deepEqual(bands.map((b) => [b.x0, b.x1, b.label]), [
+    [-0.5, 1.5, 'pre-solve 0.1 s'], [1.5, 2.5, 'pre-solve 0.05 s'],
+    [2.5, 4.5, 'bounded pre-solve 0.05 s'], [4.5, 5.5, 'bounded pre-solve 0.05 s'],
+  ]);
+  // Rows stored before stages were: main, no band.
+  assert.deepEqual(stageBands([{ iteration: 0, phase: 'cost' }, { iteration: 1, phase: 'cost' }]), []);
+  const [cost] = convergence([{ label: 'a', color: '#000', colors: ['#000'], iterations: iters }], { svg: () => '', base: 'b' });
+  assert.equal(cost.bands.filter((b) => b.stage).length, 4);
+  assert.match(cost.note, /pre-solve stages \(pre-solve 0\.1 s, pre-solve 0\.05 s, bounded pre-solve 0\.05 s\)/);
+});

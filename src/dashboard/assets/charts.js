@@ -12,8 +12,9 @@ import { isNum } from './format.js';
 const HEIGHT = 250;
 // Background shades: the flight phases after the glide, and the
 // constraint-only iterations. Band labels take `labelColor` (else LABEL.parachute).
-export const SHADE = { parachute: 'rgba(255,127,14,0.08)', powered: 'rgba(44,160,44,0.12)', constraint: 'rgba(148,103,189,0.10)' };
-export const LABEL = { parachute: '#8a5300', powered: '#1e6b1e' };
+export const SHADE = { parachute: 'rgba(255,127,14,0.08)', powered: 'rgba(44,160,44,0.12)', constraint: 'rgba(148,103,189,0.10)',
+  presolve: 'rgba(31,119,180,0.10)', presolveAlt: 'rgba(23,190,207,0.12)' };
+export const LABEL = { parachute: '#8a5300', powered: '#1e6b1e', presolve: '#1f4e79' };
 const AXIS_FONT = '11px system-ui, "DejaVu Sans", sans-serif';
 
 function el(tag, attrs, ...kids) {

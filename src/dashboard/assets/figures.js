@@ -25,6 +25,36 @@ export function phaseBands(iters) {
   return bands;
 }
 
+/** What a stage's band says: its kind and its step. */
+export function stageText(stage, stepS) {
+  const kind = stage === 'presolve_bounded' ? 'bounded pre-solve' : 'pre-solve';
+  return isNum(stepS) ? `${kind} ${stepS} s` : kind;
+}
+
+/**
+ * The pre-solve stages of an iteration history as bands: one per run of
+ * rows with the same stage and step (a restarted stage, its count going
+ * back to 0, starts a band of its own). Main iterations get none; rows
+ * from before stages were stored read as main.
+ */
+export function stageBands(iters) {
+  const bands = [];
+  let open = null;
+  iters.forEach((e, i) => {
+    const stage = e.stage || 'main';
+    if (stage !== 'main' && !open) open = { x0: e.iteration - 0.5, stage, step: e.stage_step_s };
+    const next = iters[i + 1];
+    const ends = !next || (next.stage || 'main') !== stage || next.stage_step_s !== e.stage_step_s
+      || (next.stage_iteration !== undefined && next.stage_iteration < e.stage_iteration);
+    if (open && ends) {
+      bands.push({ x0: open.x0, x1: e.iteration + 0.5, fill: bands.length % 2 ? C.SHADE.presolveAlt : C.SHADE.presolve,
+        label: stageText(open.stage, open.step), labelRow: 1, labelColor: C.LABEL.presolve, stage: open.stage });
+      open = null;
+    }
+  });
+  return bands;
+}
+
 /** The entry target with its tolerance box (km), and the entry reached. */
 export function entryMarks(run, tr, color) {
   const c = run.case || {};
@@ -179,7 +209,9 @@ export function convergence(runs, { svg, base }) {
   const chute = runs.some((r) => r.iterations.some((e) => e.design && isNum(e.design.parachute_diameter_m)));
   const it = (r) => r.iterations.map((e) => e.iteration);
   const get = (f) => (r) => r.iterations.map((e) => { const v = f(e); return isNum(v) ? v : null; });
-  const bands = single ? phaseBands(runs[0].iterations) : [];
+  const stages = single ? stageBands(runs[0].iterations) : [];
+  const bands = single ? [...stages, ...phaseBands(runs[0].iterations)] : [];
+  const stageNote = stages.length ? ` Banded: the pre-solve stages (${[...new Set(stages.map((b) => b.label))].join(', ')}), then the case itself.` : '';
   const fig = (id, title, yLabel, picks, extra = {}) => {
     let data;
     let series;
@@ -196,7 +228,7 @@ export function convergence(runs, { svg, base }) {
   };
   const figs = [
     fig('cost', 'Cost J per iteration', 'cost J (kg)', [{ label: 'cost J (kg)', pick: get((e) => e.cost) }],
-      { slug: 'convergence', note: single ? 'Shaded: constraint-only steps; then cost descent along the constraints.' : '' }),
+      { slug: 'convergence', note: single ? `Shaded: constraint-only steps; then cost descent along the constraints.${stageNote}` : '' }),
   ];
   if (single) {
     figs.push(fig('psi', '|ψ| and Γ per iteration (log)', '|ψ| (scaled), Γ', [

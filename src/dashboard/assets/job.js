@@ -230,7 +230,11 @@ export async function jobView(id) {
   const set = (k, v) => { const el = $(`[data-stat=${k}]`); if (el) el.textContent = v; };
   function setStats(p) {
     if (!p) return;
-    if (isNum(p.iteration)) set('iteration', String(p.iteration));
+    // A pre-solve's iteration says its stage; a main one its number within
+    // the case's solve (the result's `iterations` count those).
+    if (p.stage && p.stage !== 'main' && isNum(p.stage_iteration)) set('iteration', `${p.stage_iteration} (${F.stageText(p.stage, p.stage_step_s)})`);
+    else if (isNum(p.stage_iteration)) set('iteration', String(p.stage_iteration));
+    else if (isNum(p.iteration)) set('iteration', String(p.iteration));
     if ('cost' in p) set('cost', fmt(p.cost, 1));
     if ('psi_norm' in p) set('psi_norm', sci(p.psi_norm));
     if ('gamma' in p) set('gamma', sci(p.gamma));

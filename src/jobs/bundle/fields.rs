@@ -9,7 +9,7 @@ use super::BundleError;
 use crate::case::{Case, DesignSpec};
 use crate::dynamics::Phase;
 use crate::optimizer::Settings;
-use crate::result::{ControlGrid, ProgressEvent, SolveResult};
+use crate::result::{ControlGrid, ProgressEvent, SolveResult, SolveStage};
 use crate::simulator::SimConfig;
 use crate::store::time::{canonical_rfc3339, now_rfc3339};
 
@@ -339,20 +339,26 @@ fn check_design(case: &Case, r: &SolveResult) -> Result<(), BundleError> {
         .map_err(|e| BundleError::new(format!("result.{}", e.field), e.rule))
 }
 
-/// The iteration history: numbered strictly increasing (as stored, one
-/// event per iteration) and within the case's `solver.max_iterations`, so
-/// at most one more event than that.
+/// The iteration history: rows numbered strictly increasing (as stored, one
+/// event per iteration), each stage within the case's
+/// `solver.max_iterations`: a pre-solve stage's iterations by their number
+/// in the stage (a pre-solve runs at most that many), the case's own by
+/// their row number from its first (rows without a stage are the case's).
 pub fn check_iterations(case: &Case, iterations: &[ProgressEvent]) -> Result<(), BundleError> {
     let limit = Settings::from_case(case).max_iterations;
     let mut last: Option<u32> = None;
+    let mut first_main: Option<u32> = None;
     for (k, e) in iterations.iter().enumerate() {
-        if e.iteration > limit {
+        let (within, field) = if e.stage == SolveStage::Main {
+            let first = *first_main.get_or_insert(e.iteration);
+            (e.iteration.saturating_sub(first), "iteration")
+        } else {
+            (e.stage_iteration, "stage_iteration")
+        };
+        if within > limit {
             return Err(BundleError::new(
-                format!("iterations[{k}].iteration"),
-                format!(
-                    "{} is past the case's solver.max_iterations ({limit})",
-                    e.iteration
-                ),
+                format!("iterations[{k}].{field}"),
+                format!("{within} is past the case's solver.max_iterations ({limit})"),
             ));
         }
         if last.is_some_and(|l| e.iteration <= l) {

@@ -73,6 +73,7 @@ from .path_bound_report_unit import PathBoundReportUnit
 from .progress import Progress
 from .progress_event import ProgressEvent
 from .progress_event_phase import ProgressEventPhase
+from .progress_event_stage import ProgressEventStage
 from .q_bound_report import QBoundReport
 from .q_bound_report_formulation import QBoundReportFormulation
 from .result_summary import ResultSummary
@@ -190,6 +191,7 @@ __all__ = (
     "Progress",
     "ProgressEvent",
     "ProgressEventPhase",
+    "ProgressEventStage",
     "QBoundReport",
     "QBoundReportFormulation",
     "ResultSummary",

@@ -9,6 +9,7 @@ from attrs import field as _attrs_field
 from ..types import UNSET, Unset
 
 from ..models.progress_event_phase import ProgressEventPhase
+from ..models.progress_event_stage import ProgressEventStage
 from typing import cast
 
 if TYPE_CHECKING:
@@ -26,7 +27,15 @@ T = TypeVar("T", bound="ProgressEvent")
 class ProgressEvent:
     """ 
         Attributes:
-            iteration (int):
+            iteration (int): The job's row number, monotone over its pre-solve stages and the case's own iterations (a warm-
+                started job has no pre-solve rows).
+            stage (ProgressEventStage): The solve the iteration belongs to: `presolve` (the case relaxed: no path bounds, a
+                tight alpha box widened), `presolve_bounded` (the case under its bounds at a coarser step), `main` (the case
+                itself; its iterations are `result_summary.iterations`). Rows stored before stages were recorded read `main`.
+                docs/algorithm.md §8.
+            stage_iteration (int): The iteration's number within its stage, from 0 (a restarted pre-solve stage counts from
+                0 again); for older rows the row number.
+            stage_step_s (float | None): The stage's integration step (s); null for rows stored before stages were recorded.
             cost (float | None):
             mass_kg (float | None):
             penalty (float | None):
@@ -39,6 +48,9 @@ class ProgressEvent:
      """
 
     iteration: int
+    stage: ProgressEventStage
+    stage_iteration: int
+    stage_step_s: float | None
     cost: float | None
     mass_kg: float | None
     penalty: float | None
@@ -57,6 +69,13 @@ class ProgressEvent:
     def to_dict(self) -> dict[str, Any]:
         from ..models.design import Design # noqa: PLC0415
         iteration = self.iteration
+
+        stage = self.stage.value
+
+        stage_iteration = self.stage_iteration
+
+        stage_step_s: float | None
+        stage_step_s = self.stage_step_s
 
         cost: float | None
         cost = self.cost
@@ -88,6 +107,9 @@ class ProgressEvent:
         field_dict.update(self.additional_properties)
         field_dict.update({
             "iteration": iteration,
+            "stage": stage,
+            "stage_iteration": stage_iteration,
+            "stage_step_s": stage_step_s,
             "cost": cost,
             "mass_kg": mass_kg,
             "penalty": penalty,
@@ -108,6 +130,21 @@ class ProgressEvent:
         from ..models.design import Design # noqa: PLC0415
         d = dict(src_dict)
         iteration = d.pop("iteration")
+
+        stage = ProgressEventStage(d.pop("stage"))
+
+
+
+
+        stage_iteration = d.pop("stage_iteration")
+
+        def _parse_stage_step_s(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        stage_step_s = _parse_stage_step_s(d.pop("stage_step_s"))
+
 
         def _parse_cost(data: object) -> float | None:
             if data is None:
@@ -177,6 +214,9 @@ class ProgressEvent:
 
         progress_event = cls(
             iteration=iteration,
+            stage=stage,
+            stage_iteration=stage_iteration,
+            stage_step_s=stage_step_s,
             cost=cost,
             mass_kg=mass_kg,
             penalty=penalty,

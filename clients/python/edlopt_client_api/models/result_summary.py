@@ -44,10 +44,10 @@ class ResultSummary:
             max_q_pa (float | None):
             flight_time_s (float | None):
             solver (ResultSummarySolver):
-            presolve_iterations (int | Unset): iterations of the quiet pre-solves before `iterations` began (a tight alpha
-                box relaxed to the thesis box of its problem; a fine-stepped case first without its Q bounds at the coarse step,
-                then, with Q bounds, bounded at the coarse step, else unbounded at its own step); 0 from a warm start.
-                docs/algorithm.md §8.
+            presolve_iterations (int | Unset): iterations of the pre-solves before `iterations` began (stored and streamed
+                too, each with its `stage`) (a tight alpha box relaxed to the thesis box of its problem; a fine-stepped case
+                first without its Q bounds at the coarse step, then, with Q bounds, bounded at the coarse step, else unbounded
+                at its own step); 0 from a warm start. docs/algorithm.md §8.
             max_heat_rate_w_m2 (float | None | Unset): peak Sutton–Graves stagnation-point heat rate (W/m^2); null in
                 results stored before it existed
             heat_load_j_m2 (float | None | Unset): its integral over the flight (J/m^2)

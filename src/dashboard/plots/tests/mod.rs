@@ -95,6 +95,9 @@ fn events(n: u32) -> Vec<ProgressEvent> {
     (0..n)
         .map(|i| ProgressEvent {
             iteration: i,
+            stage: SolveStage::Main,
+            stage_iteration: i,
+            stage_step_s: Some(0.1),
             cost: 3500.0 - 4.0 * i as f64,
             mass_kg: 3400.0 - 4.0 * i as f64,
             penalty: 100.0,
@@ -485,6 +488,9 @@ mod dump {
         let ev: Vec<ProgressEvent> = (0..80)
             .map(|i| ProgressEvent {
                 iteration: i,
+                stage: SolveStage::Main,
+                stage_iteration: i,
+                stage_step_s: Some(0.1),
                 cost: 3500.0 - 300.0 * (1.0 - (-(i as f64) / 15.0).exp()),
                 mass_kg: 3400.0 - 250.0 * (1.0 - (-(i as f64) / 15.0).exp()),
                 penalty: 0.0,

@@ -126,8 +126,12 @@ def sync_detailed(
 ) -> Response[Error | GetJobIterationsResponse503 | IterationPage]:
     """ Stored iteration history, paged by iteration number.
 
-     Iteration numbers are the order key. A job re-run after a restart
-    continues numbering after its last stored iteration.
+     Iteration numbers are the order key: one row sequence over the job,
+    its pre-solve stages first (each row's `stage`, with its own count
+    `stage_iteration`), then the case's own iterations (`stage: main`).
+    A job re-run after a restart continues numbering after its last
+    stored iteration. The CSV adds the columns `stage` and
+    `stage_iteration` after `phase`.
 
     Args:
         id (UUID):
@@ -169,8 +173,12 @@ def sync(
 ) -> Error | GetJobIterationsResponse503 | IterationPage | None:
     """ Stored iteration history, paged by iteration number.
 
-     Iteration numbers are the order key. A job re-run after a restart
-    continues numbering after its last stored iteration.
+     Iteration numbers are the order key: one row sequence over the job,
+    its pre-solve stages first (each row's `stage`, with its own count
+    `stage_iteration`), then the case's own iterations (`stage: main`).
+    A job re-run after a restart continues numbering after its last
+    stored iteration. The CSV adds the columns `stage` and
+    `stage_iteration` after `phase`.
 
     Args:
         id (UUID):
@@ -207,8 +215,12 @@ async def asyncio_detailed(
 ) -> Response[Error | GetJobIterationsResponse503 | IterationPage]:
     """ Stored iteration history, paged by iteration number.
 
-     Iteration numbers are the order key. A job re-run after a restart
-    continues numbering after its last stored iteration.
+     Iteration numbers are the order key: one row sequence over the job,
+    its pre-solve stages first (each row's `stage`, with its own count
+    `stage_iteration`), then the case's own iterations (`stage: main`).
+    A job re-run after a restart continues numbering after its last
+    stored iteration. The CSV adds the columns `stage` and
+    `stage_iteration` after `phase`.
 
     Args:
         id (UUID):
@@ -250,8 +262,12 @@ async def asyncio(
 ) -> Error | GetJobIterationsResponse503 | IterationPage | None:
     """ Stored iteration history, paged by iteration number.
 
-     Iteration numbers are the order key. A job re-run after a restart
-    continues numbering after its last stored iteration.
+     Iteration numbers are the order key: one row sequence over the job,
+    its pre-solve stages first (each row's `stage`, with its own count
+    `stage_iteration`), then the case's own iterations (`stage: main`).
+    A job re-run after a restart continues numbering after its last
+    stored iteration. The CSV adds the columns `stage` and
+    `stage_iteration` after `phase`.
 
     Args:
         id (UUID):

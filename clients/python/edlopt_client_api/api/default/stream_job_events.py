@@ -103,7 +103,8 @@ def sync_detailed(
 
      Events (each with a monotone `id`):
     - `status`, data `{"status": ...}`: on connect (the current status) and on each transition;
-    - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins;
+    - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins; its
+    `stage` says whether a pre-solve or the case itself is iterating;
     - `done`, data `{"status", "result_summary"}`: the job is over; the stream ends.
     A client connecting after the end gets `done` at once. Reconnecting with
     `Last-Event-ID` replays every stored event after that id (every stored
@@ -145,7 +146,8 @@ def sync(
 
      Events (each with a monotone `id`):
     - `status`, data `{"status": ...}`: on connect (the current status) and on each transition;
-    - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins;
+    - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins; its
+    `stage` says whether a pre-solve or the case itself is iterating;
     - `done`, data `{"status", "result_summary"}`: the job is over; the stream ends.
     A client connecting after the end gets `done` at once. Reconnecting with
     `Last-Event-ID` replays every stored event after that id (every stored
@@ -182,7 +184,8 @@ async def asyncio_detailed(
 
      Events (each with a monotone `id`):
     - `status`, data `{"status": ...}`: on connect (the current status) and on each transition;
-    - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins;
+    - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins; its
+    `stage` says whether a pre-solve or the case itself is iterating;
     - `done`, data `{"status", "result_summary"}`: the job is over; the stream ends.
     A client connecting after the end gets `done` at once. Reconnecting with
     `Last-Event-ID` replays every stored event after that id (every stored
@@ -224,7 +227,8 @@ async def asyncio(
 
      Events (each with a monotone `id`):
     - `status`, data `{"status": ...}`: on connect (the current status) and on each transition;
-    - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins;
+    - `progress`, data a `ProgressEvent`: coalesced to at most ~10 per second, the latest wins; its
+    `stage` says whether a pre-solve or the case itself is iterating;
     - `done`, data `{"status", "result_summary"}`: the job is over; the stream ends.
     A client connecting after the end gets `done` at once. Reconnecting with
     `Last-Event-ID` replays every stored event after that id (every stored
