@@ -206,7 +206,7 @@ export function jobsView() {
     if (loading) { loading.again = true; return; }
     loading = { again: false };
     try {
-      const q = filterQuery();
+      const q = apiQuery();
       q.set('limit', String(PAGE_SIZE));
       q.set('offset', String(filter.offset));
       const data = await api(`/v1/jobs?${q}`);
