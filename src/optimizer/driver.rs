@@ -9,44 +9,13 @@ use super::problem::{Iterate, Problem, Refusal};
 use super::report::{finish, model_failure, progress};
 use super::settings::Settings;
 use super::space::{Linearisation, dot};
-use super::stages::Stages;
 use super::steps::{ConstraintStep, CostStep, for_direction};
 use super::stop::Stop;
 use super::{External, Interrupt, Observer, StartPoint};
 use crate::adjoint::Workspace;
 use crate::case::{Case, QFormulation};
-use crate::result::{SolveResult, SolveStage};
+use crate::result::SolveResult;
 use crate::simulator::PathMultipliers;
-
-/// Solve with explicit settings (see [`super::solve`]): from `start`, or
-/// from what the pre-solves reach (`presolve`), else the first guess.
-pub fn solve_with(
-    case: &Case,
-    settings: &Settings,
-    start: Option<&StartPoint>,
-    observer: &mut dyn Observer,
-    interrupt: Interrupt,
-) -> SolveResult {
-    if start.is_some() {
-        return run(case, settings, start, observer, interrupt, &mut None);
-    }
-    // The pre-solves' iterations are reported too, each with its stage.
-    let mut stages = Stages::new(observer);
-    let (presolved, presolve_iterations) =
-        super::presolve::start_for(case, settings, &mut stages, interrupt);
-    stages.stage = SolveStage::Main;
-    SolveResult {
-        presolve_iterations,
-        ..run(
-            case,
-            settings,
-            presolved.as_ref(),
-            &mut stages,
-            interrupt,
-            &mut None,
-        )
-    }
-}
 
 /// The solver's state between iterations (argmin's `IterState`).
 struct State {

@@ -16,6 +16,7 @@ mod reflight;
 mod report;
 mod settings;
 pub mod smoothing;
+mod solve;
 pub mod space;
 mod stages;
 mod steps;
@@ -29,7 +30,7 @@ use crate::dynamics::Phase;
 use crate::result::{ConstraintViolation, ProgressEvent, SolveResult};
 use crate::simulator::PathMultipliers;
 
-pub use driver::solve_with;
+pub use solve::solve_with;
 
 /// Share the machine's cores among `solves` running at once (a worker pool,
 /// a study's parallel points): each solve's backward sweep gets

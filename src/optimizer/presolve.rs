@@ -15,22 +15,17 @@ use crate::simulator::SimConfig;
 
 /// Step of the coarse pre-solve of a fine-stepped case.
 const COARSE_STEP_S: f64 = 0.05;
-/// A coarser step first: the coupled baseline in 118 + 1 + 0 iterations at
-/// 0.1 / 0.05 / 0.025 s, 2.8 s, against 151 + 1 at 0.05 / 0.025 s, 6.1 s.
-/// A bounded case is solved under its bounds at this step too, from the
-/// unbounded answer, before the 0.05 s stage: the augmented-Lagrangian
-/// rounds that find the multipliers then run on half the nodes, and the
-/// 0.05 s stage takes 3-4 iterations instead of 80-100. Coupled Qmax 1000 /
-/// 800 / 600 / 400 in 2.5-3.2 / 2.8-3.0 / 4.2-5.3 / 4.8-5.4 s against
-/// 3.4-3.5 / 4.0-4.4 / 5.6-6.5 / 8.0-8.5 s, the same masses within 1e-6 kg
-/// (interleaved, 2026-12-22; docs/validation.md).
+/// A coarser step first: fewer iterations on the fine grid (the coupled
+/// baseline in about half the time). A bounded case is solved under its
+/// bounds at this step too, from the unbounded answer, before the 0.05 s
+/// stage: the augmented-Lagrangian rounds that find the multipliers then
+/// run on half the nodes, and the 0.05 s stage takes a few iterations
+/// instead of 80-100 (docs/algorithm.md §8).
 const COARSEST_STEP_S: f64 = 0.1;
 /// Gamma tolerance of a bounded fine-stepped case's pre-solves (the
 /// default tolerance is 1e-6): the fine solve re-polishes under the same
-/// bounds anyway. Measured from the unbounded 0.05 s answer (2026-12-17):
-/// coupled Qmax 1000 / 800 / 600 / 400 in 3.9 / 4.3 / 5.8 / 8.7 s against
-/// 6.1 / 6.1 / 10.5 / 13.7 s at the full tolerance. With the 0.1 s bounded
-/// stage 1e-3 measured no better (Qmax 400 4.9 s against 4.4 s).
+/// bounds anyway, and the looser stages are about 1.6 times faster on the
+/// coupled Qmax cases (docs/algorithm.md §8).
 const COARSE_GAMMA: f64 = 1e-5;
 /// Iteration budget of each pre-solve.
 const PRESOLVE_ITERATIONS: u32 = 200;
