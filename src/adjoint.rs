@@ -13,12 +13,12 @@
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::case::Problem;
-use crate::drag_fit_joins::{DragFit, crossing_step, join_distance};
 use crate::dual::{Dual, Scalar};
 use crate::dynamics::{
     Attitude, Environment, Phase, State, energy_cutoff, rates, terminal_constraints,
 };
 use crate::model::vehicle::Vehicle;
+use crate::simulator::drag_fit_joins::{DragFit, crossing_step, join_distance};
 use crate::simulator::{
     Design, Segment, SimConfig, Switch, Trajectory, VehicleDesign, linear_control, linear_thrust,
     rk4_powered_step, rk4_step,
@@ -680,8 +680,7 @@ mod tests {
     use super::*;
     use crate::case::Case;
     use crate::dynamics::PathQuantity;
-    use crate::optimizer::path_bounds::zero_multipliers;
-    use crate::simulator::{AlphaSchedule, ControlLaw, simulate};
+    use crate::simulator::{AlphaSchedule, ControlLaw, PathMultipliers, simulate};
 
     /// The Jacobians shared between threads are the ones one thread computes,
     /// bit for bit, on a trajectory long enough to be split: the coupled
@@ -692,7 +691,13 @@ mod tests {
         let text = include_str!("../examples/glide_parachute_qmax600.json");
         let case = Case::from_json(text).expect("valid example");
         let mut cfg = SimConfig::from_case(&case);
-        let mut m = zero_multipliers(&cfg);
+        // A Q multiplier at every interval of the glide, with the optimiser's
+        // first rho (2e-3) and hinge rounding (0.25 Pa) for Q.
+        let mut m = PathMultipliers {
+            rho: [2e-3, 0.0, 0.0],
+            rounding: [0.25, 0.0, 0.0],
+            lambda: Default::default(),
+        };
         m.lambda[PathQuantity::DynamicPressure.index()][0] = vec![1e-3; 10_000];
         cfg.path_multipliers = Some(m);
         let design = Design {

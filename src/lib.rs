@@ -1,7 +1,7 @@
 //! edlopt: integrated design, control and trajectory optimisation of a Mars
 //! entry vehicle (hypersonic glide, then parachute descent).
 //!
-//! Numerical core: [`model`], [`dual`], [`dynamics`], [`simulator`], [`trajectory`], [`optimizer`];
+//! Numerical core: [`model`], [`dual`], [`dynamics`], [`simulator`] (with its trajectory and the drag fit's joins), [`optimizer`];
 //! [`entry_3dof`] holds the 3-DOF equations over a round, rotating planet.
 //! Service: `web` (shared state and route table), `api`, `dashboard`, `service` (the
 //! application and its commands), `jobs` (with `jobs::bundle`, export and checked import), `store`, `team`. They meet at [`case::Case`] in,
@@ -18,7 +18,6 @@ pub mod result;
 pub mod adjoint;
 pub mod api;
 pub mod dashboard;
-pub mod drag_fit_joins;
 pub mod dual;
 pub mod dynamics;
 pub mod entry_3dof;
@@ -29,6 +28,5 @@ pub mod status;
 pub mod store;
 pub mod study;
 pub mod team;
-pub mod trajectory;
 pub mod user_text;
 pub mod web;

@@ -1,6 +1,8 @@
 //! The result of a solve (docs/cases.md "Result"): the public contract a job returns.
 
 use crate::case::AlphaBox;
+use crate::dynamics::{PathQuantity, Phase, air_data};
+use crate::simulator::{SimConfig, Trajectory};
 use std::marker::PhantomData;
 
 use serde::de::{Error as _, SeqAccess, Visitor};
@@ -184,6 +186,46 @@ pub struct TrajectoryOut {
     pub thrust_direction_deg: Vec<f64>,
     #[serde(deserialize_with = "bounded_labels")]
     pub phase: Vec<String>,
+}
+
+impl TrajectoryOut {
+    /// The docs/cases.md trajectory columns of `traj`, landing (t = 0) first.
+    pub fn of(traj: &Trajectory, cfg: &SimConfig) -> TrajectoryOut {
+        let wind = &cfg.wind;
+        let n = traj.s.len();
+        let mut out = TrajectoryOut {
+            heat_rate_w_m2: traj.path_values(cfg, PathQuantity::HeatRate),
+            load_g: traj.path_values(cfg, PathQuantity::Load),
+            mass_kg: traj.mass_kg.clone(),
+            ..Default::default()
+        };
+        for k in 0..n {
+            let x = &traj.x[k];
+            let air = air_data(x, wind);
+            let theta = traj.theta_at_node(k, wind);
+            out.t_s.push(0.0 - traj.s[k]);
+            out.x_m.push(x[0]);
+            out.y_m.push(x[1]);
+            out.vx_mps.push(x[2]);
+            out.vy_mps.push(x[3]);
+            out.theta_deg.push(theta.to_degrees());
+            out.alpha_deg
+                .push((theta - air.flight_path_angle_rad).to_degrees());
+            out.gamma_deg.push(air.flight_path_angle_rad.to_degrees());
+            out.q_pa.push(air.dynamic_pressure_pa);
+            out.mach.push(air.mach);
+            out.wind_mps.push(air.wind_mps);
+            let thrust = match (&traj.powered_grid, traj.phase[k]) {
+                (Some(g), Phase::Powered) => Some(g.at(traj.s[k])),
+                _ => None,
+            };
+            out.throttle.push(thrust.map_or(0.0, |t| t.throttle));
+            out.thrust_direction_deg
+                .push(thrust.map_or(f64::NAN, |t| t.direction_rad.to_degrees()));
+            out.phase.push(traj.phase[k].as_str().to_string());
+        }
+        out
+    }
 }
 
 impl TrajectoryOut {

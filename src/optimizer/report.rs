@@ -213,7 +213,7 @@ pub fn finish(
         heat_rate_bound: path_bound_report(prob, cur, stop, PathQuantity::HeatRate),
         load_bound: path_bound_report(prob, cur, stop, PathQuantity::Load),
         control_grid: control_grid(t),
-        trajectory: t.to_output(cfg),
+        trajectory: TrajectoryOut::of(t, cfg),
     }
 }
 

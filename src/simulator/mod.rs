@@ -11,7 +11,6 @@ use std::ops::{Add, Mul, Neg, Sub};
 
 use crate::case::ConstraintSpec;
 use crate::case::{Case, Problem, VehicleSpec};
-use crate::drag_fit_joins::parachute_step;
 use crate::dual::Scalar;
 use crate::dynamics::{
     Attitude, AttitudeTrig, Bounds, Environment, PathBound, PathBounds, PathQuantity, PathTerm,
@@ -21,11 +20,14 @@ use crate::model::aero::{DragFitPiece, parachute_mach_in_range};
 use crate::model::atmosphere;
 use crate::model::vehicle::Vehicle;
 use crate::model::wind::Wind;
-pub use crate::trajectory::{Segment, Switch, Trajectory};
+use drag_fit_joins::parachute_step;
+pub use trajectory::{Segment, Switch, Trajectory};
 
 mod controls;
+pub mod drag_fit_joins;
 mod powered;
 pub mod root;
+pub mod trajectory;
 pub use controls::{
     AlphaGrid, AlphaSchedule, ControlLaw, PitchHistory, interpolate, linear_control,
 };

@@ -3,9 +3,9 @@
 //! its gradients stay smooth as the crossing moves through the RK4 stages.
 
 use edlopt::case::Case;
-use edlopt::drag_fit_joins::{DragFit, crossing_step, join_distance};
 use edlopt::dynamics::{Environment, Phase, air_data};
 use edlopt::model::aero::DragFitPiece;
+use edlopt::simulator::drag_fit_joins::{DragFit, crossing_step, join_distance};
 use edlopt::simulator::{AlphaSchedule, ControlLaw, Design, SimConfig, Trajectory, simulate};
 
 fn case(name: &str) -> Case {

@@ -1,12 +1,12 @@
 //! The import graph of the crate's top-level modules (`src/X.rs`, `src/X/`),
-//! from every `crate::X` path in the code (comments left out): the
-//! service-side modules form no circle, with each other or with anything
-//! else. The circles left elsewhere are printed (`--nocapture`), not hidden.
+//! from every `crate::X` path in the code (comments left out): no two
+//! top-level modules import each other, directly or around a circle.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-/// The service side: none of these may sit on a circle.
+/// The service side, which must exist as named (a renamed module would
+/// make the HTTP-layer check below vacuous).
 const SERVICE: [&str; 8] = [
     "api",
     "dashboard",
@@ -144,7 +144,7 @@ fn circles(g: &BTreeMap<String, BTreeSet<String>>) -> Vec<BTreeSet<String>> {
 }
 
 #[test]
-fn the_service_side_modules_sit_on_no_import_circle() {
+fn the_top_level_modules_form_no_import_circle() {
     let g = graph();
     for m in SERVICE {
         assert!(g.contains_key(m), "no module {m}: update SERVICE");
@@ -161,11 +161,7 @@ fn the_service_side_modules_sit_on_no_import_circle() {
             .collect();
         println!("import circle: {c:?}: {}", edges.join(", "));
     }
-    let bad: Vec<_> = found
-        .iter()
-        .filter(|c| SERVICE.iter().any(|m| c.contains(*m)))
-        .collect();
-    assert!(bad.is_empty(), "service-side modules on a circle: {bad:?}");
+    assert!(found.is_empty(), "import circles: {found:?} (edges above, --nocapture)");
 }
 
 #[test]

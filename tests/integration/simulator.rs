@@ -87,7 +87,7 @@ fn stops_exactly_on_the_energy_cutoff_and_the_switch() {
     assert_eq!(t.phase[k + 1], edlopt::dynamics::Phase::Glide);
     // The parachute phase flies the lighter vehicle: aeroshell jettisoned at the switch.
     assert!(t.entry_mass_kg > t.parachute_mass_kg + t.lander_or_payload_kg + 1000.0);
-    let out = t.to_output(&cfg);
+    let out = edlopt::result::TrajectoryOut::of(&t, &cfg);
     assert_eq!(out.t_s[0], 0.0);
     assert_eq!(out.t_s.len(), t.s.len());
     assert!(

@@ -1,12 +1,12 @@
 //! A simulated trajectory and what can be read off it: boundary states,
 //! the path quantities at its nodes, the output columns (docs/cases.md).
 
-use crate::drag_fit_joins::DragFit;
 use crate::dynamics::{
     AirData, Attitude, AttitudeTrig, Environment, PathQuantity, Phase, State, air_data,
     flight_path_angle_rad, forces, terminal_constraints,
 };
 use crate::model::wind::Wind;
+use crate::simulator::drag_fit_joins::DragFit;
 use crate::simulator::{AlphaGrid, Design, PitchHistory, PoweredGrid, SimConfig};
 
 /// One RK4 step of the trajectory, from node `k` to node `k + 1`.
@@ -197,44 +197,6 @@ impl Trajectory {
         let vehicle = cfg.vehicle_of(d);
         let env = Environment::new(&vehicle, d.cone_half_angle_rad, &cfg.wind, &cfg.bounds);
         f(&NodeProbe { traj: self, env })
-    }
-
-    /// The docs/cases.md trajectory columns, landing (t = 0) first.
-    pub fn to_output(&self, cfg: &SimConfig) -> crate::result::TrajectoryOut {
-        let wind = &cfg.wind;
-        let n = self.s.len();
-        let mut out = crate::result::TrajectoryOut {
-            heat_rate_w_m2: self.path_values(cfg, PathQuantity::HeatRate),
-            load_g: self.path_values(cfg, PathQuantity::Load),
-            mass_kg: self.mass_kg.clone(),
-            ..Default::default()
-        };
-        for k in 0..n {
-            let x = &self.x[k];
-            let air = air_data(x, wind);
-            let theta = self.theta_at_node(k, wind);
-            out.t_s.push(0.0 - self.s[k]);
-            out.x_m.push(x[0]);
-            out.y_m.push(x[1]);
-            out.vx_mps.push(x[2]);
-            out.vy_mps.push(x[3]);
-            out.theta_deg.push(theta.to_degrees());
-            out.alpha_deg
-                .push((theta - air.flight_path_angle_rad).to_degrees());
-            out.gamma_deg.push(air.flight_path_angle_rad.to_degrees());
-            out.q_pa.push(air.dynamic_pressure_pa);
-            out.mach.push(air.mach);
-            out.wind_mps.push(air.wind_mps);
-            let thrust = match (&self.powered_grid, self.phase[k]) {
-                (Some(g), Phase::Powered) => Some(g.at(self.s[k])),
-                _ => None,
-            };
-            out.throttle.push(thrust.map_or(0.0, |t| t.throttle));
-            out.thrust_direction_deg
-                .push(thrust.map_or(f64::NAN, |t| t.direction_rad.to_degrees()));
-            out.phase.push(self.phase[k].as_str().to_string());
-        }
-        out
     }
 }
 
