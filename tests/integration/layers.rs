@@ -161,7 +161,10 @@ fn the_top_level_modules_form_no_import_circle() {
             .collect();
         println!("import circle: {c:?}: {}", edges.join(", "));
     }
-    assert!(found.is_empty(), "import circles: {found:?} (edges above, --nocapture)");
+    assert!(
+        found.is_empty(),
+        "import circles: {found:?} (edges above, --nocapture)"
+    );
 }
 
 #[test]

@@ -639,7 +639,7 @@ async fn a_cancel_through_another_node_keeps_the_partial_result() {
     let a = node(&db, "node-a", 1);
     db.execute(WRITE_LOG).await;
     let live = submit_id(&c, &a, &long_case("cancelled through B", 5000)).await;
-    wait_iterations(&c, &a, &live, 3, T).await;
+    wait_main_iterations(&c, &a, &live, 3, T).await;
     let b = node(&db, "node-b", 1);
     cancel_through(&c, &b, &live).await;
     let j = wait_finished(&c, &b, &live, T).await;

@@ -271,6 +271,24 @@ pub async fn wait_iterations(
     .await
 }
 
+/// Wait until the job has stored `n` iterations of its main solve (its
+/// pre-solve stages' rows come first and do not count).
+pub async fn wait_main_iterations(
+    c: &reqwest::Client,
+    s: &Server,
+    id: &str,
+    n: usize,
+    timeout: Duration,
+) -> Vec<Value> {
+    poll(timeout, "main iterations to be stored", || async {
+        let (_, v) = get_json(c, &s.url(&format!("/v1/jobs/{id}/iterations?limit=10000"))).await;
+        let it = v["iterations"].as_array().cloned().unwrap_or_default();
+        let main = it.iter().filter(|r| r["stage"] == "main").count();
+        (main >= n).then_some(it)
+    })
+    .await
+}
+
 /// Open the job's SSE stream.
 pub async fn events(
     s: &Server,
