@@ -7,6 +7,7 @@ use thiserror::Error;
 use super::equations::{Singularity, check_state};
 use super::model::{Controls, EntryModel};
 use super::state::EntryState;
+use crate::dual::Scalar;
 use crate::simulator::root::{RootTolerance, illinois};
 
 /// A state field a terminal condition or the stopping condition names.
@@ -73,15 +74,28 @@ pub fn rk4_step(
     x: &EntryState<f64>,
     h: f64,
 ) -> EntryState<f64> {
-    let add = |a: &EntryState<f64>, k: &EntryState<f64>, s: f64| {
+    let (start, mid, end) = (control(t), control(t + 0.5 * h), control(t + h));
+    rk4(model, x, [start, mid, end], h)
+}
+
+/// The RK4 step of length `h` from `x` flown at `controls` at its start,
+/// middle and end, generic so that duals give its Jacobian.
+#[inline]
+pub(super) fn rk4<S: Scalar>(
+    model: &EntryModel,
+    x: &EntryState<S>,
+    [start, mid, end]: [Controls<S>; 3],
+    h: S,
+) -> EntryState<S> {
+    let add = |a: &EntryState<S>, k: &EntryState<S>, s: S| {
         let (a, k) = (a.to_array(), k.to_array());
         EntryState::from_array(std::array::from_fn(|i| a[i] + s * k[i]))
     };
-    let mid = control(t + 0.5 * h);
-    let k1 = model.rates(x, control(t));
-    let k2 = model.rates(&add(x, &k1, 0.5 * h), mid);
-    let k3 = model.rates(&add(x, &k2, 0.5 * h), mid);
-    let k4 = model.rates(&add(x, &k3, h), control(t + h));
+    let half = h * 0.5;
+    let k1 = model.rates(x, start);
+    let k2 = model.rates(&add(x, &k1, half), mid);
+    let k3 = model.rates(&add(x, &k2, half), mid);
+    let k4 = model.rates(&add(x, &k3, h), end);
     let (x0, k1, k2, k3, k4) = (
         x.to_array(),
         k1.to_array(),
@@ -90,7 +104,7 @@ pub fn rk4_step(
         k4.to_array(),
     );
     EntryState::from_array(std::array::from_fn(|i| {
-        x0[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        x0[i] + h * (1.0 / 6.0) * (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i])
     }))
 }
 

@@ -4,7 +4,7 @@
 //! condition, as the planar cutoff is (docs/algorithm.md §2).
 
 use super::equations::check_state;
-use super::flight::{FlightError, StopCondition, TerminalField};
+use super::flight::{FlightError, StopCondition, TerminalField, rk4};
 use super::model::{Controls, EntryModel};
 use super::state::EntryState;
 use crate::dual::{Dual, Scalar};
@@ -62,27 +62,8 @@ fn grid_step<S: Scalar>(
         alpha_rad: lo.alpha_rad + (hi.alpha_rad - lo.alpha_rad) * fraction,
         bank_rad: lo.bank_rad + (hi.bank_rad - lo.bank_rad) * fraction,
     };
-    let add = |a: &EntryState<S>, k: &EntryState<S>, s: S| {
-        let (a, k) = (a.to_array(), k.to_array());
-        EntryState::from_array(std::array::from_fn(|i| a[i] + s * k[i]))
-    };
     let full = h * (1.0 / step_s);
-    let half = h * 0.5;
-    let mid = at(full * 0.5);
-    let k1 = model.rates(x, lo);
-    let k2 = model.rates(&add(x, &k1, half), mid);
-    let k3 = model.rates(&add(x, &k2, half), mid);
-    let k4 = model.rates(&add(x, &k3, h), at(full));
-    let (x0, k1, k2, k3, k4) = (
-        x.to_array(),
-        k1.to_array(),
-        k2.to_array(),
-        k3.to_array(),
-        k4.to_array(),
-    );
-    EntryState::from_array(std::array::from_fn(|i| {
-        x0[i] + h * (1.0 / 6.0) * (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i])
-    }))
+    rk4(model, x, [lo, at(full * 0.5), at(full)], h)
 }
 
 /// Fly `grid` from `x0` until `stop`, at most over the grid's span.
