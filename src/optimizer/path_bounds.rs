@@ -53,13 +53,11 @@ const STALL_UPDATES: u32 = 3;
 const STALL_FRACTION: f64 = 0.02;
 
 /// The budget rule (a round its budget ended raises rho and keeps the
-/// multipliers) fires only beyond this excess, in tolerances. Coupled Qmax
-/// 400's first round ends 567 tolerances over; the Table 6-3 chain's 600 Pa
-/// point, warm from the 800 Pa answer, ends its first round 1.15 over, where
-/// the multiplier update was right: with the rule firing there it took 72
-/// iterations instead of 47. At 3: 47, and coupled Qmax 500 from the guess
-/// in 3 (+206) instead of 7 (+217), the other cold cases unchanged (at 5 and
-/// 10 glide Qmax 450 at 60 deg took 46 instead of 43; docs/validation.md).
+/// multipliers) fires only beyond this excess, in tolerances. A cold start
+/// ends its first round hundreds of tolerances over, where raising rho is
+/// right; a warm start ends it barely over, where the multiplier update is
+/// right and raising rho would only stiffen the next round
+/// (docs/validation.md).
 const BUDGET_RULE_MIN_EXCESS: f64 = 3.0;
 
 /// A round resolves its minimum to this share of the AL term it carries.
@@ -67,11 +65,11 @@ const PENALTY_RESOLUTION: f64 = 1e-6;
 
 /// How near its minimum (kg) a round's Newton step must see before the round
 /// ends: the solver's `stall_cost_kg`, a millionth of the AL term, or a
-/// hundredth of what the coming update moves, whichever is largest. Under a bound far from met the term is thousands of kg
-/// and the next update moves the objective by far more than 1e-5 kg: chasing
-/// that cost the unreachable glide Qmax 300 six CG solves at the 60-product
-/// cap, each predicting gains of 1e-5 kg or less. Near a met bound the term
-/// is small and `stall_cost_kg` rules.
+/// hundredth of what the coming update moves, whichever is largest. Under a
+/// bound far from met the term is thousands of kg and the next update moves
+/// the objective by far more than `stall_cost_kg`: resolving the round finer
+/// than that only spends CG products on gains the update will swamp. Near a
+/// met bound the term is small and `stall_cost_kg` rules.
 pub fn round_resolution_kg(stall_cost_kg: f64, penalty_kg: f64, update_change_kg: f64) -> f64 {
     stall_cost_kg
         .max(PENALTY_RESOLUTION * penalty_kg)
@@ -79,8 +77,8 @@ pub fn round_resolution_kg(stall_cost_kg: f64, penalty_kg: f64, update_change_kg
 }
 
 /// A round resolves its minimum to this share of what the coming update
-/// moves (docs/algorithm.md §9): coupled Qmax 400 in 110 iterations, 21 s,
-/// instead of 147, 47 s (release build), the same mass; 1e-1 stalled it.
+/// moves (docs/algorithm.md §9): finer wastes iterations on a minimum the
+/// update moves anyway, ten times coarser stalled the bounded cases.
 const UPDATE_RESOLUTION: f64 = 1e-2;
 
 /// The tightest bound of `quantity` over the phases, if it has one.

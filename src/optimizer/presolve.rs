@@ -155,11 +155,9 @@ pub fn start_for(
 /// constraints but did not converge.
 ///
 /// Why: the powered problem's controls can settle into a narrow valley
-/// along which the design crawls (measured on the coupled baseline switched
-/// to the powered problem, at 0.1 s: 500 iterations, stalled 1.07 kg above
-/// the optimum, ~4e-4 kg an iteration). Restarted from where it stopped,
-/// the design kept and the built-in guess flown anew for its controls, the
-/// same stage converged in 105 iterations to within 1e-7 kg of the optimum.
+/// along which the design crawls. Restarted from where it stopped, the
+/// design kept and the built-in guess flown anew for its controls, the
+/// stage leaves the valley (docs/algorithm.md §12).
 fn restarts(stage: &Case, end: &StageEnd) -> bool {
     stage.problem.is_powered() && !end.converged
 }
@@ -184,11 +182,9 @@ fn restarted(case: &Case, from: &StartPoint) -> Case {
 ///
 /// Why without the Q bounds (fine-stepped cases only): from the thesis'
 /// guess the bounded coupled solves crawl, the active block at the entry end
-/// moving a node per iteration (Qmax 1000: 234-500 iterations, stalled); from
-/// the unbounded answer they converge (Qmax 1000: 26 iterations, 3088.179
-/// kg; Qmax 600: 87, 3089.662). On the glide problem the same start measured
-/// no better (Qmax 400: 47 iterations against 27 from the guess; the
-/// unreachable Qmax 350 / 300 twice as long), so its cases keep their bounds.
+/// moving a node per iteration; from the unbounded answer they converge. On
+/// the glide problem the same start is no better than the guess, so its
+/// cases keep their bounds (docs/algorithm.md §8).
 fn relaxed(case: &Case, without_path_bounds: bool) -> Case {
     let mut relaxed = case.clone();
     let c = &mut relaxed.constraints;

@@ -27,19 +27,12 @@ pub struct Settings {
 
 /// Default weight of the alpha-rate regulariser (kg s / rad^2; see
 /// `smoothing`): a 10 deg/s rate held for 10 s costs 0.03 kg, a 73 deg ramp
-/// over 0.4 s 0.4 kg. Without a rate price the coupled theta history re-flown
-/// at half the step missed the entry state by 80 m (1e-3 brought that to a few
-/// metres). At 1e-3 the coupled baseline's 0.05 s pre-solve still ended with
-/// its entry end ramping from -13 to +60 deg over the last 0.4 s (the fine
-/// solve smoothed it in 14 more iterations), the leftover of a block of nodes
-/// thrown onto the bound early in the solve and released one node per
-/// iteration (150 of its 218 iterations). At 0.1 the pre-solve's entry end is
-/// flat (-16 deg, as IPOPT's), it takes 161 iterations and the fine solve
-/// none, and the optima stay where they were (measured, same
-/// start, 1e-3 against 0.1: coupled baseline +7e-5 kg, glide Qmax 400 -8e-5,
-/// glide alpha_max 45 +1e-4; coupled Qmax 600 / 1000 0.02 / 0.03 kg lighter,
-/// in 39 / 234 instead of 91 / 500 iterations). 1 over-smooths where the box
-/// binds (coupled alpha_max 45: 0.33 kg heavy).
+/// over 0.4 s 0.4 kg. Without a rate price the coupled history does not
+/// re-fly at half the step; a much smaller weight leaves blocks of nodes
+/// thrown onto the alpha bound early in a solve, released one node per
+/// iteration; at 0.1 the entry end is flat, as IPOPT's, and the optima stay
+/// where they were to 1e-4 kg; at 1 the history is over-smoothed where the
+/// box binds (docs/validation.md).
 pub const DEFAULT_ALPHA_RATE_WEIGHT: f64 = 0.1;
 
 /// Default iteration limit.

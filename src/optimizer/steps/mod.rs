@@ -110,9 +110,9 @@ impl ConstraintStep {
 
 /// Most second-order corrections after a trial step that leaves the
 /// constraint tolerance. Each costs one simulation (a Hessian product costs
-/// a simulation and a sweep). With two, glide `alpha_max` 45 refused most
-/// steps longer than 0.05 as infeasible (miss up to 100 m) and glide Qmax
-/// 400 / 500 took 37 / 46 iterations; with six, 25 / 34.
+/// a simulation and a sweep). Too few, and long steps near a tight alpha
+/// box or a Q bound are refused as infeasible, so the solve takes many more
+/// short ones.
 const CORRECTIONS: usize = 6;
 
 /// A trial step followed by second-order corrections while they help: when the
