@@ -87,7 +87,13 @@ fn main() -> Result<()> {
         } => {
             // Quiet by default; `RUST_LOG=edlopt::optimizer=debug` logs each step.
             edlopt::service::runtime::init_tracing("warn");
-            let case = read_case(&case)?;
+            let text = std::fs::read_to_string(&case)
+                .with_context(|| format!("reading {}", case.display()))?;
+            if edlopt::case::is_entry_3dof(&text) {
+                return cli::entry_3dof::solve(&case, &text, output.as_deref());
+            }
+            let case = Case::from_json(&text)
+                .map_err(|e| anyhow::anyhow!("invalid case {}: {e}", case.display()))?;
             let start = match warm_start {
                 Some(p) => {
                     let text = std::fs::read_to_string(&p)

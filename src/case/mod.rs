@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 pub use crate::model::vehicle::{AeroshellJettison, VehicleSpec};
 pub use crate::model::wind::{WindDirection, WindProfile, WindSpec};
 
+pub mod entry_3dof;
 mod validate;
 
 pub use validate::did_you_mean;
@@ -435,6 +436,20 @@ pub struct Case {
     pub solver: SolverSpec,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub warm_start: Option<WarmStartSpec>,
+}
+
+/// Does this case text pose the 3-DOF problem? (Its format is its own:
+/// [`entry_3dof::Entry3dofCase`].) Text that is not a JSON object is not.
+pub fn is_entry_3dof(text: &str) -> bool {
+    #[derive(Deserialize)]
+    struct Problem<'a> {
+        #[serde(borrow)]
+        problem: Option<std::borrow::Cow<'a, str>>,
+    }
+    serde_json::from_str::<Problem>(text)
+        .ok()
+        .and_then(|p| p.problem)
+        .is_some_and(|p| p == entry_3dof::PROBLEM)
 }
 
 /// A case that was refused: the field (a dotted path) and the rule it broke.

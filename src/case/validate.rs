@@ -49,39 +49,46 @@ fn edits(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
+/// Parse a case's JSON text: an object with known fields only, nothing after
+/// it; a refusal names the field (a dotted path) and the rule.
+pub(super) fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, CaseError> {
+    if !text.trim_start().starts_with('{') {
+        return Err(CaseError::new("(case)", "a case is a JSON object"));
+    }
+    let de = &mut serde_json::Deserializer::from_str(text);
+    let case: T = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        // Text that is not JSON names no field (serde_path_to_error would
+        // say `landing.?` for a case cut off inside `landing`): the case
+        // is refused as a whole, with where the parser stopped.
+        if inner.is_syntax() || inner.is_eof() {
+            let inside = path.trim_end_matches('?').trim_end_matches('.');
+            let context = if inside.is_empty() || inside == "." {
+                String::new()
+            } else {
+                format!(" (inside {inside})")
+            };
+            return CaseError::new("(case)", format!("not valid JSON{context}: {inner}"));
+        }
+        // serde_path_to_error says "." for the root.
+        let field = if path == "." || path == "?" || path.is_empty() {
+            "(case)".to_string()
+        } else {
+            path
+        };
+        CaseError::new(field, did_you_mean(&inner.to_string()))
+    })?;
+    // Only whitespace may follow the case: `{..} garbage` is not a case.
+    de.end()
+        .map_err(|e| CaseError::new("(case)", format!("data after the case: {e}")))?;
+    Ok(case)
+}
+
 impl Case {
     /// Parse JSON text and validate it; the error names the field and the rule.
     pub fn from_json(text: &str) -> Result<Case, CaseError> {
-        if !text.trim_start().starts_with('{') {
-            return Err(CaseError::new("(case)", "a case is a JSON object"));
-        }
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let case: Case = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
-            let path = e.path().to_string();
-            let inner = e.into_inner();
-            // Text that is not JSON names no field (serde_path_to_error would
-            // say `landing.?` for a case cut off inside `landing`): the case
-            // is refused as a whole, with where the parser stopped.
-            if inner.is_syntax() || inner.is_eof() {
-                let inside = path.trim_end_matches('?').trim_end_matches('.');
-                let context = if inside.is_empty() || inside == "." {
-                    String::new()
-                } else {
-                    format!(" (inside {inside})")
-                };
-                return CaseError::new("(case)", format!("not valid JSON{context}: {inner}"));
-            }
-            // serde_path_to_error says "." for the root.
-            let field = if path == "." || path == "?" || path.is_empty() {
-                "(case)".to_string()
-            } else {
-                path
-            };
-            CaseError::new(field, did_you_mean(&inner.to_string()))
-        })?;
-        // Only whitespace may follow the case: `{..} garbage` is not a case.
-        de.end()
-            .map_err(|e| CaseError::new("(case)", format!("data after the case: {e}")))?;
+        let case: Case = parse_json(text)?;
         check_objects(text)?;
         case.validate()?;
         Ok(case)

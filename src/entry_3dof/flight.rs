@@ -84,28 +84,31 @@ pub fn rk4_step(
 pub(super) fn rk4<S: Scalar>(
     model: &EntryModel,
     x: &EntryState<S>,
-    [start, mid, end]: [Controls<S>; 3],
+    controls: [Controls<S>; 3],
     h: S,
 ) -> EntryState<S> {
-    let add = |a: &EntryState<S>, k: &EntryState<S>, s: S| {
-        let (a, k) = (a.to_array(), k.to_array());
-        EntryState::from_array(std::array::from_fn(|i| a[i] + s * k[i]))
-    };
-    let half = h * 0.5;
-    let k1 = model.rates(x, start);
-    let k2 = model.rates(&add(x, &k1, half), mid);
-    let k3 = model.rates(&add(x, &k2, half), mid);
-    let k4 = model.rates(&add(x, &k3, h), end);
-    let (x0, k1, k2, k3, k4) = (
-        x.to_array(),
-        k1.to_array(),
-        k2.to_array(),
-        k3.to_array(),
-        k4.to_array(),
-    );
-    EntryState::from_array(std::array::from_fn(|i| {
-        x0[i] + h * (1.0 / 6.0) * (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i])
+    EntryState::from_array(rk4_array(&x.to_array(), h, |y, stage| {
+        model
+            .rates(&EntryState::from_array(*y), controls[stage])
+            .to_array()
     }))
+}
+
+/// One classical RK4 step of length `h` of `dy/dt = rates(y, stage)`, the
+/// stage 0 at the step's start, 1 at its middle, 2 at its end.
+#[inline]
+pub(super) fn rk4_array<S: Scalar, const N: usize>(
+    y: &[S; N],
+    h: S,
+    mut rates: impl FnMut(&[S; N], usize) -> [S; N],
+) -> [S; N] {
+    let add = |a: &[S; N], k: &[S; N], s: S| std::array::from_fn(|i| a[i] + s * k[i]);
+    let half = h * 0.5;
+    let k1 = rates(y, 0);
+    let k2 = rates(&add(y, &k1, half), 1);
+    let k3 = rates(&add(y, &k2, half), 1);
+    let k4 = rates(&add(y, &k3, h), 2);
+    std::array::from_fn(|i| y[i] + h * (1.0 / 6.0) * (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]))
 }
 
 /// Fly from `x0` at `step_s` under the controls `control(t)` until `stop`.

@@ -4,17 +4,26 @@
 //! forward flight to a stopping condition, and the gradients of its final
 //! state with respect to the control nodes.
 //!
-//! The optimiser does not fly these yet (`problem: "entry_3dof"` is not
-//! accepted by cases).
+//! The optimal-control problem on it (`problem`), solved by a
+//! quasi-Newton SQP (`sqp`) in rounds that hold the path bounds (`solve`).
 
 pub mod equations;
 pub mod flight;
 pub mod model;
+pub mod path;
+pub mod problem;
+pub mod report;
+pub mod shuttle;
+pub mod solve;
+pub mod sqp;
 pub mod state;
 pub mod sweep;
 
 pub use equations::{Accelerations, Singularity, check_state, vinh_rates};
 pub use flight::{Flight, FlightError, StopCondition, TerminalField, fly};
 pub use model::{Atmosphere, Controls, EntryModel, LiftDrag};
+pub use path::{HeatRate, PathBound, PathTerms};
+pub use problem::{ControlBounds, EntryProblem, Objective, TerminalTarget};
+pub use solve::{EntrySettings, EntrySolution, EntryStop, solve_entry};
 pub use state::EntryState;
-pub use sweep::{ControlGrid, FinalStateGradients, GridFlight, final_state_gradients, fly_grid};
+pub use sweep::{ControlGrid, FlightGradients, Functional, GridFlight, flight_gradients, fly_grid};

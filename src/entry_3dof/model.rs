@@ -6,7 +6,7 @@ use super::state::EntryState;
 use crate::dual::Scalar;
 use crate::model::atmosphere;
 use crate::model::exponential_atmosphere::ExponentialAtmosphere;
-use crate::model::lift_drag::{PolynomialAero, TrimAero};
+use crate::model::lift_drag::{NewtonianCone, PolynomialAero, TrimAero};
 use crate::model::planet::Planet;
 
 /// The density model, as a function of altitude `h = r - R`.
@@ -44,6 +44,8 @@ pub enum LiftDrag {
         reference_area_m2: f64,
         mass_kg: f64,
     },
+    /// The thesis' cone at a fixed half-angle.
+    NewtonianCone(NewtonianCone),
     /// A capsule at its trim angle, steered by bank alone.
     Trim(TrimAero),
 }
@@ -89,6 +91,14 @@ impl EntryModel {
             } => {
                 let (cl, cd) = coefficients.coefficients(alpha_rad);
                 let per_mass = q * (reference_area_m2 / mass_kg);
+                Accelerations {
+                    drag_mps2: per_mass * cd,
+                    lift_mps2: per_mass * cl,
+                }
+            }
+            LiftDrag::NewtonianCone(cone) => {
+                let (cl, cd) = cone.coefficients(alpha_rad);
+                let per_mass = q * (cone.reference_area_m2 / cone.mass_kg);
                 Accelerations {
                     drag_mps2: per_mass * cd,
                     lift_mps2: per_mass * cl,

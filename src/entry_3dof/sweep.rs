@@ -1,39 +1,88 @@
-//! Gradients of the final state of a 3-DOF flight with respect to its
-//! control nodes (docs/entry_3dof.md §4): the discrete adjoint of the RK4
-//! flight, the final step's free length eliminated through the stopping
-//! condition, as the planar cutoff is (docs/algorithm.md §2).
+//! Gradients of a 3-DOF flight with respect to its control nodes
+//! (docs/entry_3dof.md §5): the discrete adjoint of the RK4 flight, the final
+//! step's free length eliminated through the stopping condition, as the
+//! planar cutoff is (docs/algorithm.md §2). The flight integrates the heat
+//! load and the path bounds' term beside the state, so that every functional
+//! the optimiser needs is a final value.
 
 use super::equations::check_state;
-use super::flight::{FlightError, StopCondition, TerminalField, rk4};
+use super::flight::{FlightError, StopCondition, TerminalField, rk4_array};
 use super::model::{Controls, EntryModel};
+use super::path::PathTerms;
 use super::state::EntryState;
 use crate::dual::{Dual, Scalar};
 use crate::simulator::root::{RootTolerance, illinois};
 
 /// Angle of attack and bank at nodes `step_s` apart from t = 0, linear
-/// between nodes. The integration steps are the node intervals.
+/// between nodes. Each node interval is integrated in `substeps` equal RK4
+/// steps.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ControlGrid {
     pub step_s: f64,
+    pub substeps: usize,
     pub alpha_rad: Vec<f64>,
     pub bank_rad: Vec<f64>,
 }
 
 impl ControlGrid {
-    fn node(&self, n: usize) -> Controls<f64> {
+    pub fn node(&self, n: usize) -> Controls<f64> {
         let last = self.alpha_rad.len() - 1;
         Controls {
             alpha_rad: self.alpha_rad[n.min(last)],
             bank_rad: self.bank_rad[n.min(last)],
         }
     }
+
+    pub fn nodes(&self) -> usize {
+        self.alpha_rad.len()
+    }
+
+    /// The controls at time `t_s`, linear between nodes.
+    pub fn at(&self, t_s: f64) -> Controls<f64> {
+        let k = ((t_s / self.step_s).floor().max(0.0) as usize).min(self.nodes() - 1);
+        let (lo, hi) = (self.node(k), self.node(k + 1));
+        let f = (t_s / self.step_s - k as f64).clamp(0.0, 1.0);
+        Controls {
+            alpha_rad: lo.alpha_rad + (hi.alpha_rad - lo.alpha_rad) * f,
+            bank_rad: lo.bank_rad + (hi.bank_rad - lo.bank_rad) * f,
+        }
+    }
+
+    /// The same controls on a grid of half the spacing (the midpoints of a
+    /// linear history are exact) and as many steps per interval: the
+    /// re-flight at half the integration step.
+    pub fn halved(&self) -> ControlGrid {
+        let halve = |v: &[f64]| -> Vec<f64> {
+            let mut out = Vec::with_capacity(2 * v.len());
+            for (k, &a) in v.iter().enumerate() {
+                out.push(a);
+                if let Some(&b) = v.get(k + 1) {
+                    out.push(0.5 * (a + b));
+                }
+            }
+            out
+        };
+        ControlGrid {
+            step_s: 0.5 * self.step_s,
+            substeps: self.substeps,
+            alpha_rad: halve(&self.alpha_rad),
+            bank_rad: halve(&self.bank_rad),
+        }
+    }
 }
 
-/// A flight on a control grid: the nodes' states, and the final step's
-/// length (the stopping condition is met inside the last interval).
+/// A flight on a control grid: the nodes' states, the final values of what
+/// it integrates beside them, and the final step's length (the stopping
+/// condition is met inside the last interval).
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridFlight {
     pub x: Vec<EntryState<f64>>,
+    /// Every integration point, the nodes among them, in time order.
+    pub points: Vec<FlightPoint>,
+    /// The integral of the heat rate (J/m^2; 0 without a heat-rate model).
+    pub heat_load_j_m2: f64,
+    /// The integral of the path bounds' augmented-Lagrangian term.
+    pub path_term: f64,
     pub last_step_s: f64,
 }
 
@@ -45,52 +94,122 @@ impl GridFlight {
     pub fn final_state(&self) -> EntryState<f64> {
         self.x[self.x.len() - 1]
     }
+
+    /// The time of node `n` (the last node is the stop).
+    pub fn t_s(&self, n: usize, step_s: f64) -> f64 {
+        if n + 1 == self.x.len() {
+            self.final_time_s(step_s)
+        } else {
+            n as f64 * step_s
+        }
+    }
 }
 
-/// One RK4 step of length `h` of the interval whose nodes are `lo` and
-/// `hi`, `step_s` apart, generic so that duals give its Jacobian.
+/// One integration point of a flight: its time, the node interval it ends a
+/// step of (0 for the initial state), and its state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlightPoint {
+    pub t_s: f64,
+    pub interval: usize,
+    pub x: EntryState<f64>,
+}
+
+/// The state, then the heat load and the path term.
+const AUGMENTED: usize = 8;
+const HEAT_LOAD: usize = 6;
+const PATH_TERM: usize = 7;
+
+fn augmented<S: Copy>(x: &EntryState<S>, quadratures: [S; 2]) -> [S; AUGMENTED] {
+    let a = x.to_array();
+    std::array::from_fn(|i| if i < 6 { a[i] } else { quadratures[i - 6] })
+}
+
+fn state_of<S: Copy>(y: &[S; AUGMENTED]) -> EntryState<S> {
+    EntryState::from_array(std::array::from_fn(|i| y[i]))
+}
+
+/// The flight over the first `h` seconds of interval `interval`, whose
+/// nodes are `lo` and `hi`, `step_s` apart: `substeps` equal RK4 steps,
+/// each state passed to `visit`. Generic so that duals give its Jacobian.
 #[inline]
+#[allow(clippy::too_many_arguments)]
 fn grid_step<S: Scalar>(
     model: &EntryModel,
-    x: &EntryState<S>,
-    lo: Controls<S>,
-    hi: Controls<S>,
+    terms: &PathTerms,
+    y: &[S; AUGMENTED],
+    (lo, hi): (Controls<S>, Controls<S>),
     h: S,
-    step_s: f64,
-) -> EntryState<S> {
+    (step_s, substeps): (f64, usize),
+    interval: usize,
+    mut visit: impl FnMut(&[S; AUGMENTED]),
+) -> [S; AUGMENTED] {
     let at = |fraction: S| Controls {
         alpha_rad: lo.alpha_rad + (hi.alpha_rad - lo.alpha_rad) * fraction,
         bank_rad: lo.bank_rad + (hi.bank_rad - lo.bank_rad) * fraction,
     };
-    let full = h * (1.0 / step_s);
-    rk4(model, x, [lo, at(full * 0.5), at(full)], h)
+    let sub = h * (1.0 / substeps as f64);
+    let sub_fraction = sub * (1.0 / step_s);
+    let mut y = *y;
+    for j in 0..substeps {
+        let start = sub_fraction * j as f64;
+        let controls = [
+            at(start),
+            at(start + sub_fraction * 0.5),
+            at(start + sub_fraction),
+        ];
+        y = rk4_array(&y, sub, |y, stage| {
+            let x = state_of(y);
+            let c = controls[stage];
+            augmented(
+                &model.rates(&x, c),
+                terms.integrands(model, &x, c, interval),
+            )
+        });
+        visit(&y);
+    }
+    y
 }
 
 /// Fly `grid` from `x0` until `stop`, at most over the grid's span.
 pub fn fly_grid(
     model: &EntryModel,
+    terms: &PathTerms,
     x0: EntryState<f64>,
     grid: &ControlGrid,
     stop: StopCondition,
 ) -> Result<GridFlight, FlightError> {
     let h = grid.step_s;
+    let spacing = (h, grid.substeps);
     let check = |t_s: f64, x: &EntryState<f64>| {
         check_state(x).map_err(|singularity| FlightError::Singular { t_s, singularity })
     };
     check(0.0, &x0)?;
-    let miss = |x: &EntryState<f64>| stop.field.value(model, x) - stop.value;
-    let side = miss(&x0).signum();
-    let mut xs = vec![x0];
-    for n in 0..grid.alpha_rad.len().saturating_sub(1) {
-        let x = xs[n];
-        let (lo, hi) = (grid.node(n), grid.node(n + 1));
-        let next = grid_step(model, &x, lo, hi, h, h);
-        check((n + 1) as f64 * h, &next)?;
+    let miss = |y: &[f64; AUGMENTED]| stop.field.value(model, &state_of(y)) - stop.value;
+    let mut y = augmented(&x0, [0.0, 0.0]);
+    let side = miss(&y).signum();
+    let mut xs = Vec::with_capacity(grid.nodes());
+    xs.push(x0);
+    let mut points = Vec::with_capacity(grid.nodes() * grid.substeps);
+    points.push(FlightPoint {
+        t_s: 0.0,
+        interval: 0,
+        x: x0,
+    });
+    for n in 0..grid.nodes().saturating_sub(1) {
+        let nodes = (grid.node(n), grid.node(n + 1));
+        let t0 = n as f64 * h;
+        let mut inner = Vec::with_capacity(grid.substeps);
+        let next = grid_step(model, terms, &y, nodes, h, spacing, n, |p| {
+            inner.push(state_of(p))
+        });
+        for (j, x) in inner.iter().enumerate() {
+            check(t0 + h * (j + 1) as f64 / grid.substeps as f64, x)?;
+        }
         let g = miss(&next);
         if g == 0.0 || g.signum() != side {
             let last = illinois(
-                |s| miss(&grid_step(model, &x, lo, hi, s, h)),
-                (0.0, miss(&x)),
+                |s| miss(&grid_step(model, terms, &y, nodes, s, spacing, n, |_| {})),
+                (0.0, miss(&y)),
                 (h, g),
                 RootTolerance {
                     g_tolerance: 1e-10,
@@ -98,49 +217,131 @@ pub fn fly_grid(
                     iterations: 60,
                 },
             );
-            xs.push(grid_step(model, &x, lo, hi, last, h));
+            let mut inner = Vec::with_capacity(grid.substeps);
+            let end = grid_step(model, terms, &y, nodes, last, spacing, n, |p| {
+                inner.push(state_of(p))
+            });
+            for (j, x) in inner.into_iter().enumerate() {
+                let t_s = t0 + last * (j + 1) as f64 / grid.substeps as f64;
+                points.push(FlightPoint {
+                    t_s,
+                    interval: n,
+                    x,
+                });
+            }
+            xs.push(state_of(&end));
             return Ok(GridFlight {
                 x: xs,
+                points,
+                heat_load_j_m2: end[HEAT_LOAD],
+                path_term: end[PATH_TERM],
                 last_step_s: last,
             });
         }
-        xs.push(next);
+        for (j, x) in inner.into_iter().enumerate() {
+            let t_s = t0 + h * (j + 1) as f64 / grid.substeps as f64;
+            points.push(FlightPoint {
+                t_s,
+                interval: n,
+                x,
+            });
+        }
+        y = next;
+        xs.push(state_of(&y));
     }
     Err(FlightError::NotStopped {
-        max_time_s: (grid.alpha_rad.len() - 1) as f64 * h,
+        max_time_s: (grid.nodes() - 1) as f64 * h,
     })
 }
 
-/// d x_f / d (alpha_n, bank_n): for each of the six final-state components,
-/// its derivatives with respect to every node, and the final time's.
+/// The derivatives of one functional with respect to every node's angle of
+/// attack and bank.
 #[derive(Debug, Clone, PartialEq)]
-pub struct FinalStateGradients {
-    pub alpha: [Vec<f64>; 6],
-    pub bank: [Vec<f64>; 6],
-    pub final_time_alpha: Vec<f64>,
-    pub final_time_bank: Vec<f64>,
+pub struct NodeGradients {
+    pub alpha: Vec<f64>,
+    pub bank: Vec<f64>,
 }
 
-/// Dual slots of a step: the six states, then alpha and bank at the
-/// interval's two nodes, then the step length.
-const SLOTS: usize = 11;
-const SLOT_ALPHA_LO: usize = 6;
-const SLOT_BANK_LO: usize = 7;
-const SLOT_ALPHA_HI: usize = 8;
-const SLOT_BANK_HI: usize = 9;
-const SLOT_STEP: usize = 10;
+/// The functionals the backward sweep differentiates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Functional {
+    /// A component of the final state, in [`EntryState`]'s field order.
+    FinalState(usize),
+    FinalTime,
+    HeatLoad,
+    PathTerm,
+}
 
-/// The Jacobian `[row][slot]` of step `n` of `flight`.
+impl Functional {
+    const COUNT: usize = 9;
+
+    fn index(self) -> usize {
+        match self {
+            Functional::FinalState(i) => i,
+            Functional::FinalTime => 6,
+            Functional::HeatLoad => 7,
+            Functional::PathTerm => 8,
+        }
+    }
+}
+
+/// The gradients of every [`Functional`] of a flight.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlightGradients {
+    of: [NodeGradients; Functional::COUNT],
+}
+
+impl FlightGradients {
+    pub fn of(&self, functional: Functional) -> &NodeGradients {
+        &self.of[functional.index()]
+    }
+
+    /// The gradient of a terminal field: its row over the final state
+    /// applied to the state components' gradients.
+    pub fn of_field(
+        &self,
+        field: TerminalField,
+        model: &EntryModel,
+        x_f: &EntryState<f64>,
+    ) -> NodeGradients {
+        let row = field_row(field, model, x_f);
+        let nodes = self.of[0].alpha.len();
+        let mut g = NodeGradients {
+            alpha: vec![0.0; nodes],
+            bank: vec![0.0; nodes],
+        };
+        for (i, &w) in row.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+            for n in 0..nodes {
+                g.alpha[n] += w * self.of[i].alpha[n];
+                g.bank[n] += w * self.of[i].bank[n];
+            }
+        }
+        g
+    }
+}
+
+/// Dual slots of a step: the augmented state, then alpha and bank at the
+/// interval's two nodes, then the step length.
+const SLOTS: usize = AUGMENTED + 5;
+const SLOT_ALPHA_LO: usize = AUGMENTED;
+const SLOT_BANK_LO: usize = AUGMENTED + 1;
+const SLOT_ALPHA_HI: usize = AUGMENTED + 2;
+const SLOT_BANK_HI: usize = AUGMENTED + 3;
+const SLOT_STEP: usize = AUGMENTED + 4;
+
+/// The Jacobian `[row][slot]` of step `n` of `flight`, of length `h`.
 fn step_jacobian(
     model: &EntryModel,
+    terms: &PathTerms,
     flight: &GridFlight,
     grid: &ControlGrid,
     n: usize,
     h: f64,
-) -> [[f64; SLOTS]; 6] {
+) -> [[f64; SLOTS]; AUGMENTED] {
     type D = Dual<SLOTS>;
     let x = flight.x[n].to_array();
-    let xd = EntryState::from_array(std::array::from_fn(|i| D::var(x[i], i)));
+    // The quadratures' values do not enter any rate: zero is as good as any.
+    let y: [D; AUGMENTED] = std::array::from_fn(|i| D::var(if i < 6 { x[i] } else { 0.0 }, i));
     let (lo, hi) = (grid.node(n), grid.node(n + 1));
     let lo = Controls {
         alpha_rad: D::var(lo.alpha_rad, SLOT_ALPHA_LO),
@@ -150,12 +351,21 @@ fn step_jacobian(
         alpha_rad: D::var(hi.alpha_rad, SLOT_ALPHA_HI),
         bank_rad: D::var(hi.bank_rad, SLOT_BANK_HI),
     };
-    let out = grid_step(model, &xd, lo, hi, D::var(h, SLOT_STEP), grid.step_s).to_array();
+    let out = grid_step(
+        model,
+        terms,
+        &y,
+        (lo, hi),
+        D::var(h, SLOT_STEP),
+        (grid.step_s, grid.substeps),
+        n,
+        |_| {},
+    );
     out.map(|d| d.eps)
 }
 
 /// The sensitivity of a field to the state, as a row over the six states.
-fn field_row(field: TerminalField, model: &EntryModel, x: &EntryState<f64>) -> [f64; 6] {
+pub fn field_row(field: TerminalField, model: &EntryModel, x: &EntryState<f64>) -> [f64; 6] {
     let xa = x.to_array();
     let xd = EntryState::from_array(std::array::from_fn(|i| Dual::<6>::var(xa[i], i)));
     let value = match field {
@@ -169,80 +379,88 @@ fn field_row(field: TerminalField, model: &EntryModel, x: &EntryState<f64>) -> [
     value.eps
 }
 
-/// The backward sweep along `flight`.
-pub fn final_state_gradients(
+/// The backward sweep along `flight`: the gradients of every functional.
+pub fn flight_gradients(
     model: &EntryModel,
+    terms: &PathTerms,
     flight: &GridFlight,
     grid: &ControlGrid,
     stop: StopCondition,
-) -> FinalStateGradients {
-    let nodes = grid.alpha_rad.len();
+) -> FlightGradients {
+    const F: usize = Functional::COUNT;
+    let nodes = grid.nodes();
     let steps = flight.x.len() - 1;
-    let mut g = FinalStateGradients {
-        alpha: std::array::from_fn(|_| vec![0.0; nodes]),
-        bank: std::array::from_fn(|_| vec![0.0; nodes]),
-        final_time_alpha: vec![0.0; nodes],
-        final_time_bank: vec![0.0; nodes],
+    let mut g = FlightGradients {
+        of: std::array::from_fn(|_| NodeGradients {
+            alpha: vec![0.0; nodes],
+            bank: vec![0.0; nodes],
+        }),
     };
-    // Functionals: the six final-state components, then the final time.
-    // lam[f] = d f / d x at the current node.
-    let mut lam = [[0.0f64; 6]; 7];
     // The last step: its length h moves with everything before it so that
     // the stopping field stays at its value, dh = -(g_x dPhi) / (g_x Phi_h).
     let last = steps - 1;
-    let jac = step_jacobian(model, flight, grid, last, flight.last_step_s);
+    let jac = step_jacobian(model, terms, flight, grid, last, flight.last_step_s);
     let gx = field_row(stop.field, model, &flight.final_state());
     let g_phi: [f64; SLOTS] =
         std::array::from_fn(|s| (0..6).map(|r| gx[r] * jac[r][s]).sum::<f64>());
     let dh: [f64; SLOTS] = std::array::from_fn(|s| -g_phi[s] / g_phi[SLOT_STEP]);
-    // Total derivative of the final state through the last step.
-    let mut total = [[0.0f64; SLOTS]; 7];
+    // Total derivative of each functional through the last step: the final
+    // states and quadratures (rows of the augmented state), then the time.
+    let mut total = [[0.0f64; SLOTS]; F];
     for s in 0..SLOTS {
-        for r in 0..6 {
-            total[r][s] = jac[r][s] + jac[r][SLOT_STEP] * dh[s];
+        for r in 0..AUGMENTED {
+            let f = match r {
+                HEAT_LOAD => Functional::HeatLoad,
+                PATH_TERM => Functional::PathTerm,
+                i => Functional::FinalState(i),
+            };
+            total[f.index()][s] = jac[r][s] + jac[r][SLOT_STEP] * dh[s];
         }
-        total[6][s] = dh[s];
+        total[Functional::FinalTime.index()][s] = dh[s];
     }
     accumulate(&mut g, &total, last);
+    // lam[f] = d f / d y at the current node (the quadratures' own rows are
+    // 1 for their functional at every node: they only add up).
+    let mut lam = [[0.0f64; AUGMENTED]; F];
     for (f, l) in lam.iter_mut().enumerate() {
-        l.copy_from_slice(&total[f][..6]);
+        l.copy_from_slice(&total[f][..AUGMENTED]);
     }
     for n in (0..last).rev() {
-        let jac = step_jacobian(model, flight, grid, n, grid.step_s);
-        let mut through = [[0.0f64; SLOTS]; 7];
+        let jac = step_jacobian(model, terms, flight, grid, n, grid.step_s);
+        let mut through = [[0.0f64; SLOTS]; F];
         for (f, l) in lam.iter().enumerate() {
             for s in 0..SLOTS - 1 {
-                through[f][s] = (0..6).map(|r| l[r] * jac[r][s]).sum();
+                through[f][s] = (0..AUGMENTED).map(|r| l[r] * jac[r][s]).sum();
             }
         }
         accumulate(&mut g, &through, n);
         for (f, l) in lam.iter_mut().enumerate() {
-            l.copy_from_slice(&through[f][..6]);
+            l.copy_from_slice(&through[f][..AUGMENTED]);
         }
     }
     g
 }
 
 /// Add one step's control columns to the node gradients.
-fn accumulate(g: &mut FinalStateGradients, cols: &[[f64; SLOTS]; 7], n: usize) {
-    for f in 0..6 {
-        g.alpha[f][n] += cols[f][SLOT_ALPHA_LO];
-        g.alpha[f][n + 1] += cols[f][SLOT_ALPHA_HI];
-        g.bank[f][n] += cols[f][SLOT_BANK_LO];
-        g.bank[f][n + 1] += cols[f][SLOT_BANK_HI];
+fn accumulate(g: &mut FlightGradients, cols: &[[f64; SLOTS]; Functional::COUNT], n: usize) {
+    for (f, col) in cols.iter().enumerate() {
+        let out = &mut g.of[f];
+        out.alpha[n] += col[SLOT_ALPHA_LO];
+        out.alpha[n + 1] += col[SLOT_ALPHA_HI];
+        out.bank[n] += col[SLOT_BANK_LO];
+        out.bank[n + 1] += col[SLOT_BANK_HI];
     }
-    g.final_time_alpha[n] += cols[6][SLOT_ALPHA_LO];
-    g.final_time_alpha[n + 1] += cols[6][SLOT_ALPHA_HI];
-    g.final_time_bank[n] += cols[6][SLOT_BANK_LO];
-    g.final_time_bank[n + 1] += cols[6][SLOT_BANK_HI];
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::PathQuantity;
     use crate::entry_3dof::model::{Atmosphere, LiftDrag};
+    use crate::entry_3dof::path::{HeatRate, PathBound};
     use crate::model::exponential_atmosphere::ExponentialAtmosphere;
     use crate::model::lift_drag::PolynomialAero;
+    use crate::model::loads::BTU_FT2_S_W_M2;
     use crate::model::planet::Planet;
 
     /// Betts' Shuttle in SI (docs/entry_3dof.md §4), on a turning Earth so
@@ -285,6 +503,7 @@ mod tests {
         let t = |k: usize| k as f64 / (n - 1) as f64;
         ControlGrid {
             step_s: 10.0,
+            substeps: 2,
             alpha_rad: (0..n)
                 .map(|k| (17.0 + 6.0 * (3.0 * t(k)).sin()).to_radians())
                 .collect(),
@@ -298,28 +517,67 @@ mod tests {
         value: 80_000.0 * 0.3048,
     };
 
+    /// Betts' heating, bounded below its peak with multipliers on some
+    /// intervals, so that the path term has every branch.
+    fn terms() -> PathTerms {
+        let mut bound = PathBound::new(60.0 * BTU_FT2_S_W_M2, 3.0);
+        bound.lambda = (0..221)
+            .map(|k| if k % 3 == 0 { 0.2 } else { 0.0 })
+            .collect();
+        let mut bounds: [Option<PathBound>; 3] = Default::default();
+        bounds[PathQuantity::HeatRate.index()] = Some(bound);
+        bounds[PathQuantity::Load.index()] = Some(PathBound::new(1.5, 1.0));
+        PathTerms {
+            heat_rate: Some(HeatRate::BettsShuttle),
+            bounds,
+        }
+    }
+
     #[test]
     fn the_flight_stops_at_the_terminal_altitude() {
-        let f = fly_grid(&shuttle(), entry(), &grid(), STOP).unwrap();
+        let f = fly_grid(&shuttle(), &terms(), entry(), &grid(), STOP).unwrap();
         let alt = shuttle().altitude_m(&f.final_state());
         assert!((alt - STOP.value).abs() < 1e-8, "{alt}");
         assert!(f.last_step_s > 0.0 && f.last_step_s <= 10.0);
         let tf = f.final_time_s(10.0);
         assert!((300.0..2200.0).contains(&tf), "{tf}");
+        assert!(f.heat_load_j_m2 > 1e7 && f.path_term > 0.0, "{f:?}");
     }
 
     #[test]
-    fn final_state_gradients_match_central_differences() {
+    fn the_halved_grid_flies_the_same_history() {
+        let g = grid();
+        let half = g.halved();
+        assert_eq!(half.nodes(), 2 * g.nodes() - 1);
+        let (a, b) = (
+            fly_grid(&shuttle(), &terms(), entry(), &g, STOP).unwrap(),
+            fly_grid(&shuttle(), &terms(), entry(), &half, STOP).unwrap(),
+        );
+        let (ta, tb) = (a.final_time_s(g.step_s), b.final_time_s(half.step_s));
+        assert!((ta - tb).abs() < 1e-3 * ta, "{ta} vs {tb}");
+        let (la, lb) = (a.final_state().latitude_rad, b.final_state().latitude_rad);
+        assert!((la - lb).abs() < 1e-4 * la.abs().max(1e-3), "{la} vs {lb}");
+    }
+
+    #[test]
+    fn flight_gradients_match_central_differences() {
         let model = shuttle();
+        let terms = terms();
         let g0 = grid();
-        let f = fly_grid(&model, entry(), &g0, STOP).unwrap();
-        let grads = final_state_gradients(&model, &f, &g0, STOP);
+        let f = fly_grid(&model, &terms, entry(), &g0, STOP).unwrap();
+        let grads = flight_gradients(&model, &terms, &f, &g0, STOP);
         let last_node = f.x.len() - 1;
         let end = |g: &ControlGrid| {
-            let f = fly_grid(&model, entry(), g, STOP).unwrap();
+            let f = fly_grid(&model, &terms, entry(), g, STOP).unwrap();
             let mut v = f.final_state().to_array().to_vec();
-            v.push(f.final_time_s(g.step_s));
+            v.extend([f.final_time_s(g.step_s), f.heat_load_j_m2, f.path_term]);
             v
+        };
+        let functional = |k: usize| match k {
+            6 => Functional::FinalTime,
+            7 => Functional::HeatLoad,
+            8 => Functional::PathTerm,
+            i => Functional::FinalState(i),
         };
         // Nodes early, in the middle and at the last interval's two ends.
         for n in [0, 7, last_node / 2, last_node - 1, last_node] {
@@ -335,24 +593,26 @@ mod tests {
                 *u += h;
                 *d -= h;
                 let (eu, ed) = (end(&up), end(&down));
-                for k in 0..7 {
+                for k in 0..9 {
                     let fd = (eu[k] - ed[k]) / (2.0 * h);
-                    let exact = match (k, bank) {
-                        (6, false) => grads.final_time_alpha[n],
-                        (6, true) => grads.final_time_bank[n],
-                        (_, false) => grads.alpha[k][n],
-                        (_, true) => grads.bank[k][n],
-                    };
+                    let of = grads.of(functional(k));
+                    let exact = if bank { of.bank[n] } else { of.alpha[n] };
                     let roundoff = 1e-14 * eu[k].abs().max(1.0) / h;
                     assert!(
                         (exact - fd).abs() <= 1e-5 * fd.abs().max(exact.abs()) + 10.0 * roundoff,
-                        "node {n}, bank {bank}, component {k}: {exact} vs {fd}"
+                        "node {n}, bank {bank}, functional {k}: {exact} vs {fd}"
                     );
                 }
             }
         }
         // Nodes beyond the stop do not move it.
-        assert_eq!(grads.alpha[2][last_node + 1], 0.0);
-        assert_eq!(grads.final_time_bank[last_node + 3], 0.0);
+        assert_eq!(
+            grads.of(Functional::FinalState(2)).alpha[last_node + 1],
+            0.0
+        );
+        assert_eq!(grads.of(Functional::FinalTime).bank[last_node + 3], 0.0);
+        // A field's gradient is its row applied to the state's.
+        let alt = grads.of_field(TerminalField::Altitude, &model, &f.final_state());
+        assert_eq!(alt.bank[5], grads.of(Functional::FinalState(0)).bank[5]);
     }
 }

@@ -1,8 +1,28 @@
-//! Lift and drag models of the 3-DOF entry that are not the thesis' cone
-//! (docs/entry_3dof.md §2): polynomials in the angle of attack, and a
-//! trimmed capsule steered by bank alone.
+//! Lift and drag models of the 3-DOF entry (docs/entry_3dof.md §2):
+//! polynomials in the angle of attack, the thesis' Newtonian cone at a fixed
+//! half-angle, and a trimmed capsule steered by bank alone.
 
 use crate::dual::Scalar;
+use crate::model::aero::{cone_coefficients, cone_zero_alpha_drag};
+
+/// The thesis' Newtonian cone (docs/model.md §6.1) of a fixed half-angle,
+/// on a reference area and a mass.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NewtonianCone {
+    pub cone_half_angle_rad: f64,
+    pub reference_area_m2: f64,
+    pub mass_kg: f64,
+}
+
+impl NewtonianCone {
+    /// `(C_L, C_D)` at angle of attack `alpha_rad`.
+    #[inline]
+    pub fn coefficients<S: Scalar>(&self, alpha_rad: S) -> (S, S) {
+        let cdo = cone_zero_alpha_drag(S::cst(self.cone_half_angle_rad));
+        let (cd, cl) = cone_coefficients(cdo, alpha_rad);
+        (cl, cd)
+    }
+}
 
 /// `C_L` and `C_D` as polynomials in `alpha` in degrees, lowest order first.
 #[derive(Debug, Clone, PartialEq)]

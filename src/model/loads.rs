@@ -6,6 +6,8 @@ use crate::dual::Scalar;
 /// Sutton–Graves constant for a CO2 atmosphere (kg^0.5 / m): a common
 /// preliminary-design value for Mars, not a truth (docs/model.md §10).
 pub const SUTTON_GRAVES_K_CO2: f64 = 1.9027e-4;
+/// Sutton–Graves constant for air (kg^0.5 / m), the Earth value.
+pub const SUTTON_GRAVES_K_AIR: f64 = 1.7415e-4;
 /// Default nose radius (m) of `vehicle.nose_radius_m`.
 pub const DEFAULT_NOSE_RADIUS_M: f64 = 0.5;
 /// Standard Earth gravity (m/s^2): the sensed load is reported in Earth g.
