@@ -604,6 +604,14 @@ impl Entry3dofCase {
         let model = self.model()?;
         let heat_rate = self.heat_rate()?;
         let initial = self.initial_state(&model.planet)?;
+        if let Some((low_m, high_m)) = model.atmosphere.altitude_range_m()
+            && !(low_m..=high_m).contains(&self.initial.altitude_m)
+        {
+            return Err(err(
+                "initial.altitude_m",
+                format!("must be inside the atmosphere model's {low_m}–{high_m} m"),
+            ));
+        }
         let stop_target = self.terminal.get(self.stop).ok_or_else(|| {
             err(
                 "stop",

@@ -60,6 +60,15 @@ pub enum FlightError {
     },
     #[error("the stopping condition is not met within {max_time_s} s")]
     NotStopped { max_time_s: f64 },
+    #[error(
+        "at t = {t_s:.2} s the altitude {altitude_m:.0} m leaves the atmosphere model's {low_m:.0}–{high_m:.0} m"
+    )]
+    OutOfAtmosphere {
+        t_s: f64,
+        altitude_m: f64,
+        low_m: f64,
+        high_m: f64,
+    },
 }
 
 /// How exactly the final step meets the stopping condition, in the field's

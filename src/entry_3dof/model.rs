@@ -26,6 +26,15 @@ impl Atmosphere {
         }
     }
 
+    /// The altitudes (m) the model covers, where it has limits: the
+    /// thesis' fits hold from 0 to 100 km (docs/model.md §3).
+    pub fn altitude_range_m(&self) -> Option<(f64, f64)> {
+        match self {
+            Atmosphere::Exponential(_) => None,
+            Atmosphere::MarsThesis => Some((atmosphere::Y_MIN_M, atmosphere::Y_MAX_M)),
+        }
+    }
+
     /// The speed of sound, where the atmosphere has a temperature.
     pub fn speed_of_sound_mps<S: Scalar>(&self, altitude_m: S) -> Option<S> {
         match self {

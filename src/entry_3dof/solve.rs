@@ -73,6 +73,10 @@ pub struct EntrySolution {
 
 /// The longest step (rad) of any node's control in one iteration.
 const MAX_STEP_RAD: f64 = 0.25;
+/// A round's step tolerance while a bound is exceeded by more than
+/// `LOOSE_ROUNDS_EXCESS` (a share of it).
+const LOOSE_STEP_RAD: f64 = 1e-4;
+const LOOSE_ROUNDS_EXCESS: f64 = 1e-2;
 /// Rounds of multiplier updates at most.
 const MAX_ROUNDS: u32 = 30;
 /// The first penalty parameter of the bounds, its growth when a round did
@@ -105,10 +109,18 @@ pub fn solve_entry(
     let mut round = 0u32;
     loop {
         let remaining = settings.max_iterations.saturating_sub(iterations);
+        // While a bound is still far from held, a round's minimum moves with
+        // the next update: it is resolved only as finely as that needs.
+        let tight = !bounded || excess <= LOOSE_ROUNDS_EXCESS;
+        let step_tolerance = if tight {
+            settings.step_tolerance_rad
+        } else {
+            settings.step_tolerance_rad.max(LOOSE_STEP_RAD)
+        };
         let sqp_settings = SqpSettings {
             max_iterations: remaining,
             feasibility: SCALED_TOLERANCE,
-            step_tolerance: settings.step_tolerance_rad,
+            step_tolerance,
             max_step: MAX_STEP_RAD,
         };
         let mut cancelled = false;
@@ -178,7 +190,7 @@ pub fn solve_entry(
                     excess,
                 );
             }
-            SqpStop::Converged | SqpStop::NoProgress if within || !bounded => {
+            SqpStop::Converged | SqpStop::NoProgress if tight && (within || !bounded) => {
                 let (stop, reason) = if out.stop == SqpStop::Converged {
                     (EntryStop::Converged, "stationary and feasible".to_string())
                 } else {

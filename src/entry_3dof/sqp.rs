@@ -6,7 +6,7 @@
 //!
 //! It knows nothing of entry: the [`Nlp`] it is given flies the variables.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
 /// The objective, the equality constraints and their gradients at a point.
 #[derive(Debug, Clone, PartialEq)]
@@ -81,7 +81,17 @@ pub struct Sqp {
     hessian: Option<DMatrix<f64>>,
     /// Whether the first update has scaled the identity B started from.
     hessian_scaled: bool,
+    /// The Cholesky factor of B on a free set, kept by rank-one updates
+    /// while the free set stays the same (a fresh factor is O(n^3), an
+    /// update O(n^2)).
+    factor: Option<Factor>,
     merit_weight: f64,
+}
+
+#[derive(Debug, Clone)]
+struct Factor {
+    free: Vec<usize>,
+    chol: Cholesky<f64, Dyn>,
 }
 
 /// What a run of the SQP ended with.
@@ -106,6 +116,7 @@ impl Sqp {
             multipliers: Vec::new(),
             hessian: None,
             hessian_scaled: false,
+            factor: None,
             merit_weight: 0.0,
         }
     }
@@ -135,6 +146,16 @@ impl Sqp {
         };
         let n = self.u.len();
         let m = eval.c.len();
+        if n == 0 {
+            // Nothing to move: the point is the answer if it is feasible.
+            let feasible = eval.c.iter().all(|c| c.abs() <= settings.feasibility);
+            let stop = if feasible {
+                SqpStop::Converged
+            } else {
+                SqpStop::LineSearchFailed
+            };
+            return self.outcome(stop, 0, eval, 0.0);
+        }
         if self.multipliers.len() != m {
             self.multipliers = vec![0.0; m];
         }
@@ -144,15 +165,20 @@ impl Sqp {
             let max_violation = eval.c.iter().fold(0.0f64, |a, c| a.max(c.abs()));
             let free = free_set(&self.u, &lower, &upper, &eval, &self.multipliers);
             let b = self.hessian.get_or_insert_with(|| DMatrix::identity(n, n));
-            let mut step = qp_step(b, &eval, &free);
-            if step.is_none() {
+            if self.factor.as_ref().is_none_or(|f| f.free != free) {
+                self.factor = factorise(b, &free);
+            }
+            if self.factor.is_none() {
                 // Round-off has spoilt B's definiteness: start it afresh at
                 // its mean curvature.
                 let mean = b.diagonal().iter().map(|v| v.abs()).sum::<f64>() / n as f64;
                 *b = DMatrix::identity(n, n) * mean.max(1e-12);
-                step = qp_step(b, &eval, &free);
+                self.factor = factorise(b, &free);
             }
-            let Some((mut d, lambda)) = step else {
+            let Some(factor) = &self.factor else {
+                return self.outcome(SqpStop::LineSearchFailed, iteration, eval, step_norm);
+            };
+            let Some((mut d, lambda)) = qp_step(&factor.chol, n, &eval, &free) else {
                 // A singular constraint Jacobian on the free set.
                 return self.outcome(SqpStop::LineSearchFailed, iteration, eval, step_norm);
             };
@@ -189,7 +215,7 @@ impl Sqp {
                     if attempt == 0 {
                         // The Maratos effect: a full step the constraints'
                         // curvature spoils is mended by one correction.
-                        if let Some(corr) = correction(b, &eval, &free, &e.c) {
+                        if let Some(corr) = correction(&factor.chol, n, &eval, &free, &e.c) {
                             let mut soc: Vec<f64> = (0..n).map(|i| trial[i] + corr[i]).collect();
                             project(&mut soc, &lower, &upper);
                             if let Ok(es) = nlp.evaluate(&soc)
@@ -218,7 +244,7 @@ impl Sqp {
                 0
             };
             let first = !self.hessian_scaled;
-            self.hessian_scaled |= bfgs_update(
+            let update = bfgs_update(
                 b,
                 first,
                 &self.u,
@@ -227,6 +253,16 @@ impl Sqp {
                 &lambda,
                 &free,
             );
+            self.hessian_scaled |= update.is_some();
+            // The first update rescales all of B: its factor is redone.
+            let kept = match (&update, self.factor.as_mut()) {
+                (Some(u), Some(f)) if !first => f.apply(u),
+                (None, Some(_)) => true,
+                _ => false,
+            };
+            if !kept {
+                self.factor = None;
+            }
             nlp.tidy(&mut next, &next_eval);
             self.u = next;
             self.multipliers = lambda;
@@ -310,10 +346,14 @@ fn free_set(
 
 /// The step of the QP `min g d + d B d / 2` s.t. `J d = -c` over the free
 /// variables (zero on the others), and its multipliers.
-fn qp_step(b: &DMatrix<f64>, eval: &Evaluation, free: &[usize]) -> Option<(Vec<f64>, Vec<f64>)> {
+fn qp_step(
+    chol: &Cholesky<f64, Dyn>,
+    n: usize,
+    eval: &Evaluation,
+    free: &[usize],
+) -> Option<(Vec<f64>, Vec<f64>)> {
     let k = free.len();
     let m = eval.c.len();
-    let chol = reduced(b, free).cholesky()?;
     let g = DVector::from_iterator(k, free.iter().map(|&i| eval.grad_f[i]));
     let jt = DMatrix::from_fn(k, m, |r, j| eval.jac[j][free[r]]);
     let bg = chol.solve(&g);
@@ -326,7 +366,7 @@ fn qp_step(b: &DMatrix<f64>, eval: &Evaluation, free: &[usize]) -> Option<(Vec<f
         let lambda = s.lu().solve(&rhs)?;
         (-(bg + bjt * &lambda), lambda)
     };
-    let mut d = vec![0.0; b.nrows()];
+    let mut d = vec![0.0; n];
     for (r, &i) in free.iter().enumerate() {
         d[i] = step[r];
     }
@@ -336,7 +376,8 @@ fn qp_step(b: &DMatrix<f64>, eval: &Evaluation, free: &[usize]) -> Option<(Vec<f
 /// The least-change correction (in B's metric) that removes the
 /// constraints' residual `c_trial` to first order.
 fn correction(
-    b: &DMatrix<f64>,
+    chol: &Cholesky<f64, Dyn>,
+    n: usize,
     eval: &Evaluation,
     free: &[usize],
     c_trial: &[f64],
@@ -346,13 +387,12 @@ fn correction(
         return None;
     }
     let k = free.len();
-    let chol = reduced(b, free).cholesky()?;
     let jt = DMatrix::from_fn(k, m, |r, j| eval.jac[j][free[r]]);
     let bjt = chol.solve(&jt);
     let s = jt.transpose() * &bjt;
     let mu = s.lu().solve(&DVector::from_column_slice(c_trial))?;
     let step = -(bjt * mu);
-    let mut d = vec![0.0; b.nrows()];
+    let mut d = vec![0.0; n];
     for (r, &i) in free.iter().enumerate() {
         d[i] = step[r];
     }
@@ -363,11 +403,40 @@ fn reduced(b: &DMatrix<f64>, free: &[usize]) -> DMatrix<f64> {
     DMatrix::from_fn(free.len(), free.len(), |r, c| b[(free[r], free[c])])
 }
 
+fn factorise(b: &DMatrix<f64>, free: &[usize]) -> Option<Factor> {
+    Some(Factor {
+        free: free.to_vec(),
+        chol: reduced(b, free).cholesky()?,
+    })
+}
+
+/// A BFGS update `B + r r^T / sr - bs bs^T / sbs` (full-space vectors).
+struct Update {
+    r: DVector<f64>,
+    sr: f64,
+    bs: DVector<f64>,
+    sbs: f64,
+}
+
+impl Factor {
+    /// The same update on the factor of B's free block; false if round-off
+    /// broke it (the caller factorises afresh).
+    fn apply(&mut self, u: &Update) -> bool {
+        let pick = |v: &DVector<f64>| {
+            DVector::from_iterator(self.free.len(), self.free.iter().map(|&i| v[i]))
+        };
+        self.chol.rank_one_update(&pick(&u.r), 1.0 / u.sr);
+        self.chol.rank_one_update(&pick(&u.bs), -1.0 / u.sbs);
+        let l = self.chol.l_dirty();
+        (0..l.nrows()).all(|i| l[(i, i)].is_finite() && l[(i, i)] > 0.0)
+    }
+}
+
 /// Powell's damped BFGS update of B with the step on the free variables
 /// and the Lagrangian's gradients at the new multipliers, in the whole
 /// space, so that B stays positive definite. The first update scales the
-/// identity it started from to the observed curvature. Returns whether the
-/// update was made.
+/// identity it started from to the observed curvature. Returns the update
+/// made, if one was.
 fn bfgs_update(
     b: &mut DMatrix<f64>,
     first: bool,
@@ -376,7 +445,7 @@ fn bfgs_update(
     [eval, next_eval]: [&Evaluation; 2],
     lambda: &[f64],
     free: &[usize],
-) -> bool {
+) -> Option<Update> {
     let n = u.len();
     let grad_l = |e: &Evaluation, i: usize| {
         e.grad_f[i] + e.jac.iter().zip(lambda).map(|(j, l)| j[i] * l).sum::<f64>()
@@ -396,7 +465,7 @@ fn bfgs_update(
         }),
     );
     if s.dot(&s) == 0.0 || !y.iter().all(|v| v.is_finite()) {
-        return false;
+        return None;
     }
     if first {
         let ys = y.dot(&s);
@@ -407,7 +476,7 @@ fn bfgs_update(
     let bs = &*b * &s;
     let sbs = s.dot(&bs);
     if sbs <= 0.0 {
-        return false;
+        return None;
     }
     let sy = s.dot(&y);
     // Powell's damping keeps B positive definite.
@@ -419,11 +488,11 @@ fn bfgs_update(
     let r = &y * theta + &bs * (1.0 - theta);
     let sr = s.dot(&r);
     if sr <= 0.0 {
-        return false;
+        return None;
     }
     b.ger(1.0 / sr, &r, &r, 1.0);
     b.ger(-1.0 / sbs, &bs, &bs, 1.0);
-    true
+    Some(Update { r, sr, bs, sbs })
 }
 
 #[cfg(test)]

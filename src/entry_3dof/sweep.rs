@@ -180,8 +180,25 @@ pub fn fly_grid(
 ) -> Result<GridFlight, FlightError> {
     let h = grid.step_s;
     let spacing = (h, grid.substeps);
+    let range = model.atmosphere.altitude_range_m();
     let check = |t_s: f64, x: &EntryState<f64>| {
-        check_state(x).map_err(|singularity| FlightError::Singular { t_s, singularity })
+        check_state(x).map_err(|singularity| FlightError::Singular { t_s, singularity })?;
+        match range {
+            Some((low_m, high_m)) => {
+                let altitude_m = model.altitude_m(x);
+                if (low_m..=high_m).contains(&altitude_m) {
+                    Ok(())
+                } else {
+                    Err(FlightError::OutOfAtmosphere {
+                        t_s,
+                        altitude_m,
+                        low_m,
+                        high_m,
+                    })
+                }
+            }
+            None => Ok(()),
+        }
     };
     check(0.0, &x0)?;
     let miss = |y: &[f64; AUGMENTED]| stop.field.value(model, &state_of(y)) - stop.value;
