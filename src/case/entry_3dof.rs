@@ -831,4 +831,73 @@ mod tests {
             );
         }
     }
+
+    const CAPSULE: &str = include_str!("../../examples/mars_capsule_downrange.json");
+    const CAPSULE_HEATING: &str =
+        include_str!("../../examples/mars_capsule_downrange_heating.json");
+
+    fn solved(text: &str) -> EntryResult {
+        Entry3dofCase::from_json(text)
+            .unwrap()
+            .solve(|_| true)
+            .unwrap()
+    }
+
+    /// The Mars capsule must modulate its bank to stop short of its
+    /// full-lift-up range: it converges at the target, deploys higher than
+    /// flying lift up does, and bounding the heat rate below the free
+    /// answer's peak costs deploy altitude while the bound holds at every
+    /// integration point, also re-flown at half the step.
+    #[test]
+    fn the_mars_capsule_modulates_its_bank_to_its_target() {
+        let mut lift_up = Entry3dofCase::from_json(CAPSULE).unwrap();
+        lift_up.terminal.latitude_deg = None;
+        lift_up.controls.bank = EntryControlSpec {
+            fixed_deg: Some(0.0),
+            ..Default::default()
+        };
+        let up = lift_up.solve(|_| true).unwrap();
+        let up_lat = up.final_state.unwrap().latitude_deg;
+        assert!(up_lat > 8.5, "the full-lift-up range {up_lat} deg");
+
+        let free = solved(CAPSULE);
+        assert_eq!(free.status, SolveStatus::Converged, "{}", free.stop_reason);
+        assert!((free.final_state.unwrap().latitude_deg - 8.0).abs() <= 1e-3);
+        assert!(free.reflight.meets_constraints, "{:?}", free.reflight);
+        let free_alt = free.objective_value.unwrap();
+        let up_alt = up.objective_value.unwrap();
+        assert!(
+            free_alt > up_alt + 1000.0,
+            "{free_alt} m against {up_alt} m"
+        );
+        let free_peak = free.max_heat_rate_w_m2.unwrap();
+
+        let bounded = solved(CAPSULE_HEATING);
+        assert_eq!(
+            bounded.status,
+            SolveStatus::Converged,
+            "{}",
+            bounded.stop_reason
+        );
+        let max = bounded.path_bounds[0].max;
+        assert!(free_peak > max, "the bound must bind: {free_peak} W/m^2");
+        assert!(
+            bounded.path_bounds[0].excess <= 1e-3,
+            "{:?}",
+            bounded.path_bounds
+        );
+        // Held at the reported points, which resolve the heat pulse.
+        let peak = bounded
+            .trajectory
+            .heat_rate_w_m2
+            .iter()
+            .fold(0.0f64, |a, &v| a.max(v));
+        assert!(peak <= max * (1.0 + 1e-3) && peak >= max * 0.99, "{peak}");
+        assert!(bounded.reflight.meets_constraints, "{:?}", bounded.reflight);
+        let bounded_alt = bounded.objective_value.unwrap();
+        assert!(
+            bounded_alt < free_alt,
+            "{bounded_alt} m against {free_alt} m"
+        );
+    }
 }

@@ -86,8 +86,8 @@ pub struct EntryControlGridOut {
     pub bank_deg: Vec<f64>,
 }
 
-/// Time histories at the grid nodes from t = 0 at the initial state; the
-/// last row is the stop.
+/// Time histories at every integration point from t = 0 at the initial
+/// state; the last row is the stop.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct EntryTrajectoryOut {
     pub t_s: Vec<f64>,
@@ -182,7 +182,9 @@ fn terminal_misses(problem: &EntryProblem, x_f: &EntryState<f64>) -> Vec<Termina
         .collect()
 }
 
-/// The trajectory columns of a flight on `grid`.
+/// The trajectory columns of a flight on `grid`, at every integration
+/// point (the nodes and the RK4 steps between them, then the stop): the
+/// points the path bounds are held at.
 pub fn trajectory(
     problem: &EntryProblem,
     terms: &PathTerms,
@@ -191,22 +193,11 @@ pub fn trajectory(
 ) -> EntryTrajectoryOut {
     let model = &problem.model;
     let mut out = EntryTrajectoryOut::default();
-    for (k, x) in flight.x.iter().enumerate() {
-        let c = grid.node(k);
-        // The last node is flown at the controls interpolated to the stop.
-        let c = if k + 1 == flight.x.len() && k > 0 {
-            let (lo, hi) = (grid.node(k - 1), grid.node(k));
-            let f = flight.last_step_s / grid.step_s;
-            crate::entry_3dof::model::Controls {
-                alpha_rad: lo.alpha_rad + (hi.alpha_rad - lo.alpha_rad) * f,
-                bank_rad: lo.bank_rad + (hi.bank_rad - lo.bank_rad) * f,
-            }
-        } else {
-            c
-        };
+    for point in &flight.points {
+        let (x, c) = (&point.x, grid.at(point.t_s));
         let s = StateOut::of(model, x);
         let v = terms.values(model, x, c);
-        out.t_s.push(flight.t_s(k, grid.step_s));
+        out.t_s.push(point.t_s);
         out.altitude_m.push(s.altitude_m);
         out.longitude_deg.push(s.longitude_deg);
         out.latitude_deg.push(s.latitude_deg);

@@ -105,13 +105,16 @@ pub fn solve_entry(
     let mut sqp = Sqp::new(shooting.variables(&problem.first_grid()));
     let mut iterations = 0u32;
     let mut excess = f64::INFINITY;
-    let mut previous_excess = f64::INFINITY;
+    // The augmented Lagrangian's stationarity measure: the excess, and on
+    // intervals with a multiplier, how far the bound is from held.
+    let mut measure = f64::INFINITY;
+    let mut previous_measure = f64::INFINITY;
     let mut round = 0u32;
     loop {
         let remaining = settings.max_iterations.saturating_sub(iterations);
         // While a bound is still far from held, a round's minimum moves with
         // the next update: it is resolved only as finely as that needs.
-        let tight = !bounded || excess <= LOOSE_ROUNDS_EXCESS;
+        let tight = !bounded || measure <= LOOSE_ROUNDS_EXCESS;
         let step_tolerance = if tight {
             settings.step_tolerance_rad
         } else {
@@ -165,12 +168,15 @@ pub fn solve_entry(
             Ok(f) => f,
             Err(e) => return finish(EntryStop::OutOfModel, model_reason(e), excess),
         };
-        excess = if bounded {
-            bound_excess(&shooting, &grid, flight_ok)
+        (excess, measure) = if bounded {
+            (
+                bound_excess(&shooting, &grid, flight_ok),
+                multiplier_measure(&shooting, &grid, flight_ok),
+            )
         } else {
-            0.0
+            (0.0, 0.0)
         };
-        let within = excess <= settings.bound_tolerance;
+        let within = measure <= settings.bound_tolerance;
         match out.stop {
             SqpStop::Failed(e) => return finish(EntryStop::OutOfModel, model_reason(&e), excess),
             SqpStop::Interrupted => {
@@ -204,6 +210,16 @@ pub fn solve_entry(
             _ => {}
         }
         if round + 1 >= MAX_ROUNDS || rho >= RHO_MAX {
+            if excess <= settings.bound_tolerance {
+                return finish(
+                    EntryStop::NoProgress,
+                    format!(
+                        "feasible; the bounds' multipliers had not settled after {} rounds",
+                        round + 1
+                    ),
+                    excess,
+                );
+            }
             return finish(
                 EntryStop::Infeasible,
                 format!(
@@ -215,12 +231,12 @@ pub fn solve_entry(
             );
         }
         update_multipliers(&mut shooting, &grid, flight_ok);
-        if excess > GROWTH_TEST * previous_excess {
+        if measure > GROWTH_TEST * previous_measure {
             rho = (rho * RHO_GROWTH).min(RHO_MAX);
             rate_rho = (rate_rho * RHO_GROWTH).min(RHO_MAX * RATE_RHO_INITIAL);
             set_rho(&mut shooting, rho, rate_rho);
         }
-        previous_excess = excess;
+        previous_measure = measure;
         round += 1;
     }
 }
@@ -299,6 +315,40 @@ fn bound_excess(shooting: &Shooting, grid: &ControlGrid, flight: &GridFlight) ->
     }
     for (_, g) in rate_excesses(shooting, grid, flight) {
         worst = g.into_iter().fold(worst, f64::max);
+    }
+    worst
+}
+
+/// The augmented Lagrangian's measure of a round's answer (Conn, Gould and
+/// Toint): per interval `|max(g, -lambda / rho)|`, the excess where the
+/// bound is exceeded and, where a multiplier still acts, the smaller of
+/// the slack and the multiplier's reach. Small only when the bounds hold
+/// and no multiplier holds a trajectory away from a bound it does not
+/// touch.
+fn multiplier_measure(shooting: &Shooting, grid: &ControlGrid, flight: &GridFlight) -> f64 {
+    let mut worst = 0.0f64;
+    for (q, g) in path_excesses(shooting, grid, flight) {
+        let b = shooting.terms.bound(q).expect("a bounded quantity");
+        for (k, gk) in g.iter().enumerate() {
+            let lambda = b.lambda.get(k).copied().unwrap_or(0.0);
+            worst = worst.max(gk.max(-lambda / b.rho).abs());
+        }
+    }
+    let p = shooting.problem;
+    let rho = shooting.rate_rho;
+    for (c, _) in rate_excesses(shooting, grid, flight) {
+        let v = [&grid.alpha_rad, &grid.bank_rad][c];
+        let max = [&p.alpha, &p.bank][c].rate_max_rad_s.expect("rate limited");
+        // The gaps are in rad per interval: as a share of the limit.
+        let unit = max * p.step_s;
+        for (side, sign) in [(0, 1.0), (1, -1.0)] {
+            let lambda = &shooting.rate_lambda[c][side];
+            for k in 0..flight.x.len() - 1 {
+                let gap = sign * (v[k + 1] - v[k]) - unit;
+                let l = lambda.get(k).copied().unwrap_or(0.0);
+                worst = worst.max((gap.max(-l / rho) / unit).abs());
+            }
+        }
     }
     worst
 }

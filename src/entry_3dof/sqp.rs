@@ -108,6 +108,9 @@ const BACKTRACKS: usize = 40;
 /// Iterations in a row with a relative merit change below `STALL_CHANGE`.
 const STALL_ITERATIONS: u32 = 4;
 const STALL_CHANGE: f64 = 1e-13;
+/// A constraint violation below this share of the feasibility tolerance is
+/// negligible: the line search then looks at the objective alone.
+const NEGLIGIBLE_SHARE: f64 = 0.1;
 
 impl Sqp {
     pub fn new(u: Vec<f64>) -> Sqp {
@@ -164,24 +167,16 @@ impl Sqp {
         for iteration in 0..settings.max_iterations {
             let max_violation = eval.c.iter().fold(0.0f64, |a, c| a.max(c.abs()));
             let free = free_set(&self.u, &lower, &upper, &eval, &self.multipliers);
-            let b = self.hessian.get_or_insert_with(|| DMatrix::identity(n, n));
-            if self.factor.as_ref().is_none_or(|f| f.free != free) {
-                self.factor = factorise(b, &free);
-            }
-            if self.factor.is_none() {
-                // Round-off has spoilt B's definiteness: start it afresh at
-                // its mean curvature.
-                let mean = b.diagonal().iter().map(|v| v.abs()).sum::<f64>() / n as f64;
-                *b = DMatrix::identity(n, n) * mean.max(1e-12);
-                self.factor = factorise(b, &free);
-            }
+            let Some((free, mut d, lambda)) = self.qp_on_free_set(free, &eval, &lower, &upper)
+            else {
+                // B could not be factorised, or the constraint Jacobian is
+                // singular on the free set.
+                return self.outcome(SqpStop::LineSearchFailed, iteration, eval, step_norm);
+            };
             let Some(factor) = &self.factor else {
                 return self.outcome(SqpStop::LineSearchFailed, iteration, eval, step_norm);
             };
-            let Some((mut d, lambda)) = qp_step(&factor.chol, n, &eval, &free) else {
-                // A singular constraint Jacobian on the free set.
-                return self.outcome(SqpStop::LineSearchFailed, iteration, eval, step_norm);
-            };
+            let b = self.hessian.get_or_insert_with(|| DMatrix::identity(n, n));
             step_norm = d.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             if max_violation <= settings.feasibility && step_norm <= settings.step_tolerance {
                 self.multipliers = lambda;
@@ -201,6 +196,14 @@ impl Sqp {
             let phi0 = merit(&eval);
             let slope = dot(&eval.grad_f, &d)
                 - shortened * nu * eval.c.iter().map(|c| c.abs()).sum::<f64>();
+            // Well inside the feasibility tolerance, the constraints' own
+            // curvature along a long step would make the merit refuse it for
+            // violations nobody would see: there a step is judged by the
+            // objective alone while it stays that far inside (the switching
+            // rule of filter methods).
+            let negligible = NEGLIGIBLE_SHARE * settings.feasibility;
+            let f_slope = dot(&eval.grad_f, &d);
+            let objective_only = max_violation <= negligible && f_slope < 0.0;
             let mut alpha = 1.0;
             let mut accepted = None;
             for attempt in 0..BACKTRACKS {
@@ -208,7 +211,10 @@ impl Sqp {
                 project(&mut trial, &lower, &upper);
                 if let Ok(e) = nlp.evaluate(&trial) {
                     let decrease = ARMIJO * alpha * slope.min(0.0);
-                    if merit(&e) <= phi0 + decrease {
+                    let objective_ok = objective_only
+                        && e.c.iter().all(|c| c.abs() <= negligible)
+                        && e.f <= eval.f + ARMIJO * alpha * f_slope;
+                    if objective_ok || merit(&e) <= phi0 + decrease {
                         accepted = Some((trial, e));
                         break;
                     }
@@ -289,6 +295,42 @@ impl Sqp {
         )
     }
 
+    /// The QP step on `free`, less the variables at a bound the step would
+    /// push through it: the gradient's sign at a bound does not say where
+    /// B's coupling sends a variable, and a projected step is no longer the
+    /// direction the line search tests. Returns the free set it settled on.
+    fn qp_on_free_set(
+        &mut self,
+        mut free: Vec<usize>,
+        eval: &Evaluation,
+        lower: &[f64],
+        upper: &[f64],
+    ) -> Option<(Vec<usize>, Vec<f64>, Vec<f64>)> {
+        let n = self.u.len();
+        loop {
+            let b = self.hessian.get_or_insert_with(|| DMatrix::identity(n, n));
+            if self.factor.as_ref().is_none_or(|f| f.free != free) {
+                self.factor = factorise(b, &free);
+            }
+            if self.factor.is_none() {
+                // Round-off has spoilt B's definiteness: start it afresh at
+                // its mean curvature.
+                let mean = b.diagonal().iter().map(|v| v.abs()).sum::<f64>() / n as f64;
+                *b = DMatrix::identity(n, n) * mean.max(1e-12);
+                self.factor = factorise(b, &free);
+            }
+            let (d, lambda) = qp_step(&self.factor.as_ref()?.chol, n, eval, &free)?;
+            let before = free.len();
+            free.retain(|&i| {
+                let (at_lower, at_upper) = at_bounds(self.u[i], lower[i], upper[i]);
+                !(at_lower && d[i] < 0.0 || at_upper && d[i] > 0.0)
+            });
+            if free.len() == before {
+                return Some((free, d, lambda));
+            }
+        }
+    }
+
     fn outcome<E>(
         &self,
         stop: SqpStop<E>,
@@ -336,12 +378,16 @@ fn free_set(
                     .zip(lambda)
                     .map(|(j, l)| j[i] * l)
                     .sum::<f64>();
-            let span = (upper[i] - lower[i]).max(1.0);
-            let at_lower = u[i] <= lower[i] + 1e-12 * span;
-            let at_upper = u[i] >= upper[i] - 1e-12 * span;
+            let (at_lower, at_upper) = at_bounds(u[i], lower[i], upper[i]);
             !(at_lower && g > 0.0 || at_upper && g < 0.0)
         })
         .collect()
+}
+
+/// Whether `u` is at its lower and at its upper bound.
+fn at_bounds(u: f64, lower: f64, upper: f64) -> (bool, bool) {
+    let span = (upper - lower).max(1.0);
+    (u <= lower + 1e-12 * span, u >= upper - 1e-12 * span)
 }
 
 /// The step of the QP `min g d + d B d / 2` s.t. `J d = -c` over the free

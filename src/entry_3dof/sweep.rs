@@ -94,15 +94,6 @@ impl GridFlight {
     pub fn final_state(&self) -> EntryState<f64> {
         self.x[self.x.len() - 1]
     }
-
-    /// The time of node `n` (the last node is the stop).
-    pub fn t_s(&self, n: usize, step_s: f64) -> f64 {
-        if n + 1 == self.x.len() {
-            self.final_time_s(step_s)
-        } else {
-            n as f64 * step_s
-        }
-    }
 }
 
 /// One integration point of a flight: its time, the node interval it ends a
