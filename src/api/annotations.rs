@@ -234,6 +234,7 @@ pub async fn import(
             id: &id,
             case: &checked.case,
             result: &checked.result,
+            status: checked.status,
             iterations: &checked.iterations,
             owner: &who.name,
             tags: &checked.tags,
@@ -252,13 +253,9 @@ pub async fn import(
         StatusCode::CREATED,
         h,
         Json(json!({
-            "id": id, "status": checked.result.status.as_str(), "owner": who.name,
+            "id": id, "status": checked.status, "owner": who.name,
             "source": checked.source, "links": links,
-            "check": {
-                "stated": checked.result.constraint_violation,
-                "reflown": checked.reflown.constraint_violation,
-                "tolerances": bundle::tolerances(),
-            },
+            "check": checked.check,
         })),
     )
         .into_response())

@@ -18,7 +18,7 @@ use super::extract::{
     Links, body_or, filter_param, int_param, links, load, load_modifiable, param, tag_params,
 };
 use super::{AppState, annotations, sse};
-use crate::case::{Case, CaseError, Problem};
+use crate::case::{CaseError, JobCase, ProblemKind};
 use crate::jobs::{CancelRoute, cancel_anywhere};
 use crate::result::{ProgressEvent, SolvePhase, TrajectoryOut};
 use crate::store::{
@@ -54,7 +54,7 @@ pub fn routes() -> Vec<Route> {
 pub struct JobSummary<'a> {
     pub id: &'a str,
     pub name: &'a str,
-    pub problem: &'a str,
+    pub problem: ProblemKind,
     pub status: JobStatus,
     pub created_at: &'a str,
     pub started_at: Option<&'a str>,
@@ -65,6 +65,9 @@ pub struct JobSummary<'a> {
     pub phase: Option<SolvePhase>,
     pub mass_kg: Option<f64>,
     pub max_q_pa: Option<f64>,
+    /// A finished `entry_3dof` job's objective value (in the result's
+    /// `objective_unit`); null for planar jobs, whose objective is `mass_kg`.
+    pub objective_value: Option<f64>,
     pub owner: &'a str,
     pub tags: &'a [String],
     pub annotation_version: u32,
@@ -78,7 +81,7 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
         JobSummary {
             id: &r.id,
             name: &r.name,
-            problem: &r.problem,
+            problem: r.problem,
             status: r.status,
             created_at: &r.created_at,
             started_at: r.started_at.as_deref(),
@@ -87,6 +90,7 @@ impl<'a> From<&'a JobRecord> for JobSummary<'a> {
             phase: running_phase(r),
             mass_kg: r.mass_kg,
             max_q_pa: r.max_q_pa,
+            objective_value: r.objective_value,
             owner: &r.owner,
             tags: &r.tags,
             annotation_version: r.annotation_version,
@@ -113,7 +117,7 @@ fn running_phase(r: &JobRecord) -> Option<SolvePhase> {
 pub struct JobDetail<'a> {
     #[serde(flatten)]
     pub summary: JobSummary<'a>,
-    pub case: &'a Case,
+    pub case: &'a JobCase,
     pub result_summary: Option<Value>,
     pub error: Option<&'a str>,
     pub attempts: u32,
@@ -160,7 +164,7 @@ fn created_response(code: StatusCode, id: &str, status: JobStatus, owner: &str) 
 
 /// The answer to a repeated idempotency key: the job it created (200), or
 /// 422 if the key came with another case.
-fn replay(rec: &JobRecord, case: &Case) -> Result<Response, ApiError> {
+fn replay(rec: &JobRecord, case: &JobCase) -> Result<Response, ApiError> {
     if rec.case != *case {
         return Err(ApiError::IdempotencyKeyReused {
             job_id: rec.id.clone(),
@@ -188,7 +192,7 @@ pub async fn submit(
     let key = idempotency_key(&headers)?;
     let text = std::str::from_utf8(&body)
         .map_err(|_| CaseError::new("(case)", "the body must be UTF-8 JSON"))?;
-    let case = Case::from_json(text).map_err(|mut e| {
+    let case = JobCase::from_json(text).map_err(|mut e| {
         // serde_path_to_error names a syntax error outside any field "?".
         if e.field == "?" {
             e.field = "(case)".into();
@@ -203,7 +207,7 @@ pub async fn submit(
     {
         return replay(&rec, &case);
     }
-    if let Some(ws) = &case.warm_start {
+    if let Some(ws) = case.planar().and_then(|c| c.warm_start.as_ref()) {
         let Some(src) = state.store.job(&ws.job_id).await? else {
             return Err(CaseError::new("warm_start.job_id", "no job with this id").into());
         };
@@ -260,7 +264,7 @@ pub async fn submit(
     }
     state.queue.wake();
     // Debug formatting escapes control characters: a name cannot forge log lines.
-    info!(job_id = %id, problem = case.problem.as_str(), name = ?case.name, "job queued");
+    info!(job_id = %id, problem = case.problem().as_str(), name = ?case.name(), "job queued");
     Ok(created_response(
         StatusCode::CREATED,
         &id,
@@ -313,24 +317,24 @@ pub async fn list(
         })
         .transpose()?;
     let problem = param(&q, "problem");
-    if let Some(p) = problem
-        && Problem::parse(p).is_none()
-    {
-        return Err(ApiError::BadQuery {
-            field: "problem".into(),
-            message: format!(
-                "unknown problem {p:?}; expected one of {:?}",
-                Problem::ALL.map(Problem::as_str)
-            ),
-        });
-    }
+    let problem = problem
+        .map(|p| {
+            ProblemKind::parse(p).ok_or_else(|| ApiError::BadQuery {
+                field: "problem".into(),
+                message: format!(
+                    "unknown problem {p:?}; expected one of {:?}",
+                    ProblemKind::ALL.map(ProblemKind::as_str)
+                ),
+            })
+        })
+        .transpose()?;
     let limit = int_param::<u32>(&q, "limit")?.unwrap_or(50).min(500);
     let offset = int_param::<u32>(&q, "offset")?.unwrap_or(0);
     let sort = sort_param(&q)?;
     let search = search_terms(filter_param(&q, "q")?.unwrap_or(""))?;
     let filter = ListFilter {
         status,
-        problem: problem.map(str::to_string),
+        problem,
         name: filter_param(&q, "name")?.map(str::to_string),
         owner: filter_param(&q, "owner")?.map(str::to_string),
         tags,
@@ -582,15 +586,16 @@ mod tests {
         JobRecord {
             id: "j".into(),
             name: String::new(),
-            problem: "glide".into(),
+            problem: ProblemKind::Glide,
             status,
             created_at: String::new(),
             started_at: None,
             finished_at: None,
-            case: Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap(),
+            case: JobCase::from_json(include_str!("../../examples/glide_baseline.json")).unwrap(),
             progress,
             mass_kg: None,
             max_q_pa: None,
+            objective_value: None,
             error: None,
             attempts: 1,
             owner: "local".into(),

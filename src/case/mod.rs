@@ -12,7 +12,10 @@ pub use crate::model::vehicle::{AeroshellJettison, VehicleSpec};
 pub use crate::model::wind::{WindDirection, WindProfile, WindSpec};
 
 pub mod entry_3dof;
+mod job;
 mod validate;
+
+pub use job::{JobCase, ProblemKind};
 
 pub use validate::did_you_mean;
 

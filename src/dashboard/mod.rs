@@ -321,6 +321,15 @@ async fn job_plot(
     let Some(figure) = Figure::from_slug(name) else {
         return svg_message(StatusCode::NOT_FOUND, "no such figure", plots::HEIGHT);
     };
+    if job.case.planar().is_none() {
+        // The planar figures read a planar result; the job page draws the
+        // others in the browser.
+        return svg_message(
+            StatusCode::NOT_FOUND,
+            &format!("no such figure for an {} job", job.problem),
+            plots::HEIGHT,
+        );
+    }
     let result = match state.store.result(&id).await {
         Ok(Some(r)) => r,
         Ok(None) => {
@@ -340,16 +349,21 @@ async fn job_plot(
 }
 
 fn trace_of<'a>(job: &JobRecord, result: &'a SolveResult, color: usize) -> Trace<'a> {
+    let constraints = job
+        .case
+        .planar()
+        .map(|c| c.constraints)
+        .unwrap_or_default();
     Trace {
         label: label_of(job),
         color,
         result,
-        q_max_pa: job.case.constraints.q_max_pa,
-        q_max_parachute_pa: job.case.constraints.q_max_parachute_pa,
-        heat_rate_max_w_m2: job.case.constraints.heat_rate_max_w_m2,
-        heat_rate_max_parachute_w_m2: job.case.constraints.heat_rate_max_parachute_w_m2,
-        load_max_g: job.case.constraints.load_max_g,
-        load_max_parachute_g: job.case.constraints.load_max_parachute_g,
+        q_max_pa: constraints.q_max_pa,
+        q_max_parachute_pa: constraints.q_max_parachute_pa,
+        heat_rate_max_w_m2: constraints.heat_rate_max_w_m2,
+        heat_rate_max_parachute_w_m2: constraints.heat_rate_max_parachute_w_m2,
+        load_max_g: constraints.load_max_g,
+        load_max_parachute_g: constraints.load_max_parachute_g,
     }
 }
 
@@ -416,6 +430,11 @@ async fn compare_plot(
             }
             Err(e) => return svg_error(e),
         };
+        if job.case.planar().is_none() {
+            // No planar trajectory to overlay.
+            missing.push(label_of(&job));
+            continue;
+        }
         match state.store.result(id).await {
             Ok(Some(r)) => loaded.push((i, job, r)),
             Ok(None) => missing.push(label_of(&job)),

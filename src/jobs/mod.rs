@@ -15,6 +15,7 @@ pub mod bundle;
 pub mod lease;
 pub mod node;
 mod run;
+mod run_entry;
 pub mod studies;
 
 use std::collections::HashMap;

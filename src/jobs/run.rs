@@ -9,7 +9,8 @@ use std::time::{Duration, Instant};
 
 use tracing::{error, info, warn};
 
-use super::{RunFlags, Worker};
+use super::{RunFlags, Worker, run_entry};
+use crate::case::{Case, JobCase};
 use crate::optimizer::{Interrupt, StartPoint};
 use crate::result::ProgressEvent;
 use crate::store::{Claimed, EncodedResult, JobStatus, StoreError};
@@ -29,7 +30,7 @@ pub(super) enum Ran {
 /// meanwhile, and stored as soon as the storage returns, unless the lease
 /// was lost meanwhile (another node re-runs the job). Gives up on shutdown
 /// (the job is then re-run) or on a failure that is not the storage's.
-fn finish_retrying(
+pub(super) fn finish_retrying(
     w: &Worker,
     flags: &RunFlags,
     status: JobStatus,
@@ -80,7 +81,7 @@ fn finish_retrying(
     }
 }
 
-fn finish_plain(w: &Worker, flags: &RunFlags, status: JobStatus, error: Option<String>) {
+pub(super) fn finish_plain(w: &Worker, flags: &RunFlags, status: JobStatus, error: Option<String>) {
     finish_retrying(w, flags, status, None, error);
 }
 
@@ -88,7 +89,7 @@ fn storage_failed(e: &StoreError) -> bool {
     e.unavailable_cause().is_some()
 }
 
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+pub(super) fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = p.downcast_ref::<String>() {
@@ -101,7 +102,7 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
 /// The solve was interrupted by this node's shutdown: give the job back
 /// at once on a shared database (any node takes it); on SQLite leave it
 /// `running` for the next start's recovery, as before leases.
-fn give_back(w: &Worker, flags: &RunFlags, iterations: u32) {
+pub(super) fn give_back(w: &Worker, flags: &RunFlags, iterations: u32) {
     if !w.store.is_shared() {
         info!(
             iterations,
@@ -120,7 +121,7 @@ fn give_back(w: &Worker, flags: &RunFlags, iterations: u32) {
 }
 
 pub(super) fn run_job(claimed: &Claimed, flags: &RunFlags, w: &Worker) -> Ran {
-    let (store, rt, solve) = (&w.store, &w.rt, &w.solve);
+    let (store, rt) = (&w.store, &w.rt);
     let id = claimed.job_id.as_str();
     let record = match rt.block_on(store.job(id)) {
         Ok(Some(r)) => r,
@@ -148,7 +149,24 @@ pub(super) fn run_job(claimed: &Claimed, flags: &RunFlags, w: &Worker) -> Ran {
         finish_plain(w, flags, JobStatus::Cancelled, None);
         return Ran::Done;
     }
-    let start = match &record.case.warm_start {
+    match &record.case {
+        JobCase::Planar(case) => run_planar(case, claimed, flags, w),
+        JobCase::Entry3dof(case) => {
+            run_entry::run(case, claimed.next_iteration, flags, w);
+            Ran::Done
+        }
+    }
+}
+
+/// Whether a stopped solve was stopped by this node's shutdown (rather
+/// than by a user's cancel).
+pub(super) fn shutting_down(flags: &RunFlags) -> bool {
+    flags.cancel.load(Ordering::SeqCst) && !flags.user_cancel.load(Ordering::SeqCst)
+}
+
+fn run_planar(case: &Case, claimed: &Claimed, flags: &RunFlags, w: &Worker) -> Ran {
+    let (store, rt, solve) = (&w.store, &w.rt, &w.solve);
+    let start = match &case.warm_start {
         None => None,
         Some(ws) => match rt.block_on(store.result(&ws.job_id)) {
             Ok(Some(r)) => Some(StartPoint::from_result(&r)),
@@ -195,7 +213,7 @@ pub(super) fn run_job(claimed: &Claimed, flags: &RunFlags, w: &Worker) -> Ran {
     // produced nothing durable but its iterations, and re-runs start over.
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         solve(
-            &record.case,
+            case,
             start.as_ref(),
             &mut observer,
             Interrupt::new(&flags.cancel).with_time_limit(w.max_job),
@@ -209,11 +227,9 @@ pub(super) fn run_job(claimed: &Claimed, flags: &RunFlags, w: &Worker) -> Ran {
         );
         return Ran::Done;
     }
-    let shutting_down =
-        flags.cancel.load(Ordering::SeqCst) && !flags.user_cancel.load(Ordering::SeqCst);
     match outcome {
         Ok(result) => {
-            if shutting_down && result.status == crate::result::SolveStatus::Cancelled {
+            if shutting_down(flags) && result.status == crate::result::SolveStatus::Cancelled {
                 give_back(w, flags, iterations);
                 return Ran::Done;
             }

@@ -23,7 +23,7 @@ use tokio_util::sync::CancellationToken;
 use tracing::{debug, error, info, warn};
 
 use super::{JobQueue, cancel_anywhere};
-use crate::case::{Case, WarmStartSpec};
+use crate::case::{JobCase, WarmStartSpec};
 use crate::status::StudyStatus;
 use crate::store::shared_lock::{STUDIES_KEY, SharedLock};
 use crate::store::studies::{NewPoint, PointRecord, StudyRecord};
@@ -182,12 +182,12 @@ impl Studies {
                 start: Some(Start::Guess),
             }],
         };
-        let cases: Vec<(&str, u32, Case)> = points
+        let cases: Vec<(&str, u32, JobCase)> = points
             .iter()
             .filter_map(|p| {
                 // A case that no longer passes is recorded failed by the reconcile.
                 let case = point_case(spec, &p.values).ok()?;
-                Some((p.job_id.as_deref()?, p.index, case))
+                Some((p.job_id.as_deref()?, p.index, JobCase::Planar(case)))
             })
             .collect();
         let jobs: Vec<NewJob<'_>> = cases
@@ -380,6 +380,7 @@ impl Studies {
         case.warm_start = warm.map(|w| WarmStartSpec {
             job_id: w.to_string(),
         });
+        let case = JobCase::Planar(case);
         let job = NewJob {
             id: job_id,
             case: &case,

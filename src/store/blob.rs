@@ -11,7 +11,10 @@ use flate2::read::DeflateDecoder;
 use flate2::write::DeflateEncoder;
 use serde_json::Value;
 
+use serde::Serialize;
+
 use super::StoreError;
+use crate::entry_3dof::report::EntryResult;
 use crate::result::SolveResult;
 
 /// `results.encoding` of a compressed result.
@@ -32,6 +35,9 @@ pub struct EncodedResult {
     pub summary: Arc<Value>,
     pub mass_kg: Option<f64>,
     pub max_q_pa: Option<f64>,
+    /// The objective's value of a result whose objective is not the mass
+    /// (an `entry_3dof` result).
+    pub objective_value: Option<f64>,
     /// Size of the JSON before compression (for logs and benchmarks).
     pub json_bytes: usize,
 }
@@ -40,8 +46,27 @@ fn finite(v: f64) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
-/// Serialise and compress a result, and take its summary.
+/// Serialise and compress a planar result, and take its summary.
 pub fn encode(r: &SolveResult) -> Result<EncodedResult, StoreError> {
+    encode_with(r, finite(r.mass_kg.total), finite(r.max_q_pa), None)
+}
+
+/// Serialise and compress an `entry_3dof` result, and take its summary.
+pub fn encode_entry(r: &EntryResult) -> Result<EncodedResult, StoreError> {
+    encode_with(
+        r,
+        None,
+        r.max_q_pa.and_then(finite),
+        r.objective_value.and_then(finite),
+    )
+}
+
+fn encode_with<R: Serialize>(
+    r: &R,
+    mass_kg: Option<f64>,
+    max_q_pa: Option<f64>,
+    objective_value: Option<f64>,
+) -> Result<EncodedResult, StoreError> {
     let json = serde_json::to_vec(r).map_err(|e| StoreError::Encode(e.to_string()))?;
     let mut enc = DeflateEncoder::new(Vec::with_capacity(json.len() / 4), Compression::new(5));
     enc.write_all(&json)
@@ -60,8 +85,9 @@ pub fn encode(r: &SolveResult) -> Result<EncodedResult, StoreError> {
         data,
         summary_json: summary.to_string(),
         summary: Arc::new(summary),
-        mass_kg: finite(r.mass_kg.total),
-        max_q_pa: finite(r.max_q_pa),
+        mass_kg,
+        max_q_pa,
+        objective_value,
         json_bytes: json.len(),
     })
 }

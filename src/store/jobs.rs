@@ -13,7 +13,7 @@ use super::rows::{ITERATION_COLUMNS, IterationRow, JOB_COLUMNS, JobRow, Transiti
 use super::time::rfc3339_ago;
 use super::writer::finite;
 use super::{EncodedResult, JobRecord, Store, StoreError, Transition, blob, team};
-use crate::case::Case;
+use crate::case::JobCase;
 use crate::result::{ProgressEvent, SolveResult};
 use crate::status::JobStatus;
 use crate::team::{Action, ResourceKind};
@@ -22,7 +22,7 @@ use crate::team::{Action, ResourceKind};
 #[derive(Debug, Clone, Copy)]
 pub struct NewJob<'a> {
     pub id: &'a str,
-    pub case: &'a Case,
+    pub case: &'a JobCase,
     /// The token name that submits it (a study's point: the study's owner).
     pub owner: &'a str,
     /// The client's `Idempotency-Key`, unique when given.
@@ -47,11 +47,11 @@ pub(crate) async fn insert_queued_tx(
          VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11)",
     )
     .bind(job.id)
-    .bind(&case.name)
-    .bind(case.problem.as_str())
+    .bind(case.name())
+    .bind(case.problem())
     .bind(JobStatus::Queued)
     .bind(case_json)
-    .bind(case.warm_start.as_ref().map(|w| w.job_id.as_str()))
+    .bind(case.warm_start_job_id())
     .bind(at)
     .bind(job.idempotency_key)
     .bind(job.owner)

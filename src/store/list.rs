@@ -10,6 +10,7 @@ use sqlx::{Database, Encode, QueryBuilder, Type};
 use super::db::{Dialect, on_pool};
 use super::rows::{JOB_COLUMNS, JobRow};
 use super::{JobRecord, Store, StoreError};
+use crate::case::ProblemKind;
 use crate::status::JobStatus;
 use crate::team::ResourceKind;
 
@@ -17,7 +18,7 @@ use crate::team::ResourceKind;
 #[derive(Debug, Clone, Default)]
 pub struct ListFilter {
     pub status: Option<JobStatus>,
-    pub problem: Option<String>,
+    pub problem: Option<ProblemKind>,
     /// Case-insensitive substring of the name.
     pub name: Option<String>,
     /// Jobs of this owner only.
@@ -160,6 +161,7 @@ fn push_list_where<DB: Database>(
     tags: &[String],
 ) where
     JobStatus: for<'t> Encode<'t, DB> + Type<DB>,
+    ProblemKind: for<'t> Encode<'t, DB> + Type<DB>,
     ResourceKind: for<'t> Encode<'t, DB> + Type<DB>,
     String: for<'t> Encode<'t, DB> + Type<DB>,
     i64: for<'t> Encode<'t, DB> + Type<DB>,
@@ -168,8 +170,8 @@ fn push_list_where<DB: Database>(
     if let Some(status) = f.status {
         qb.push(" AND status = ").push_bind(status);
     }
-    if let Some(problem) = &f.problem {
-        qb.push(" AND problem = ").push_bind(problem.clone());
+    if let Some(problem) = f.problem {
+        qb.push(" AND problem = ").push_bind(problem);
     }
     if let Some(name) = &f.name {
         qb.push(d.pick(

@@ -47,7 +47,7 @@ use sqlx::sqlite::{
 use tokio::sync::{broadcast, mpsc, oneshot};
 use tokio::task::JoinHandle;
 
-use crate::case::Case;
+use crate::case::{Case, JobCase, ProblemKind};
 use crate::result::{ProgressEvent, SolvePhase, SolveResult};
 pub use crate::status::JobStatus;
 pub use admission::{Bound, QueueLimits, Refusal};
@@ -84,19 +84,22 @@ pub struct Progress {
 pub struct JobRecord {
     pub id: String,
     pub name: String,
-    pub problem: String,
+    pub problem: ProblemKind,
     pub status: JobStatus,
     pub created_at: String,
     pub started_at: Option<String>,
     pub finished_at: Option<String>,
     /// The case as submitted, normalised with defaults.
-    pub case: Case,
+    pub case: JobCase,
     /// Latest stored iteration, if any.
     pub progress: Option<Progress>,
     /// Final total mass, once there is a result.
     pub mass_kg: Option<f64>,
     /// Final max dynamic pressure, once there is a result.
     pub max_q_pa: Option<f64>,
+    /// The objective's value of a finished `entry_3dof` job (planar jobs'
+    /// objective is `mass_kg`).
+    pub objective_value: Option<f64>,
     /// Why a `failed` job failed without a result (e.g. a solver panic).
     pub error: Option<String>,
     /// How many times a worker started this job (> 1 after a restart).
@@ -304,9 +307,10 @@ impl Store {
     /// Store a new `queued` job owned by `local`, without queue bounds
     /// (tests, tools); returns once it is committed.
     pub async fn insert_job(&self, id: &str, case: &Case) -> Result<(), StoreError> {
+        let case = JobCase::Planar(case.clone());
         let job = NewJob {
             id,
-            case,
+            case: &case,
             owner: crate::team::LOCAL_OWNER,
             idempotency_key: None,
             study: None,

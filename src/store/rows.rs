@@ -6,7 +6,7 @@
 use serde_json::Value;
 
 use super::{JobRecord, Progress, StoreError, Transition};
-use crate::case::Case;
+use crate::case::{JobCase, ProblemKind};
 use crate::result::{DesignOut, ProgressEvent, SolvePhase, SolveStage};
 use crate::status::JobStatus;
 
@@ -18,13 +18,13 @@ fn to_u32(v: i64) -> u32 {
 pub(crate) const JOB_COLUMNS: &str = "id, name, problem, status, created_at, started_at, finished_at, case_json,
      progress_iteration, progress_cost, progress_psi_norm, progress_gamma, mass_kg, max_q_pa, error, attempts,
      owner, note, annotation_version, source_json, study_id, study_index,
-     progress_phase, progress_mass_kg, progress_max_q_pa";
+     progress_phase, progress_mass_kg, progress_max_q_pa, objective_value";
 
 #[derive(sqlx::FromRow)]
 pub(crate) struct JobRow {
     id: String,
     name: String,
-    problem: String,
+    problem: ProblemKind,
     status: JobStatus,
     created_at: String,
     started_at: Option<String>,
@@ -47,13 +47,14 @@ pub(crate) struct JobRow {
     progress_phase: Option<SolvePhase>,
     progress_mass_kg: Option<f64>,
     progress_max_q_pa: Option<f64>,
+    objective_value: Option<f64>,
 }
 
 impl TryFrom<JobRow> for JobRecord {
     type Error = StoreError;
 
     fn try_from(r: JobRow) -> Result<JobRecord, StoreError> {
-        let case: Case = serde_json::from_str(&r.case_json)
+        let case = JobCase::from_stored(&r.case_json)
             .map_err(|e| StoreError::Decode(format!("case of job {}: {e}", r.id)))?;
         let progress = r.progress_iteration.map(|it| Progress {
             iteration: to_u32(it),
@@ -76,6 +77,7 @@ impl TryFrom<JobRow> for JobRecord {
             progress,
             mass_kg: r.mass_kg,
             max_q_pa: r.max_q_pa,
+            objective_value: r.objective_value,
             error: r.error,
             attempts: to_u32(r.attempts),
             owner: r.owner,

@@ -21,7 +21,7 @@ use super::jobs::{
     insert_transition, lock_job_tx, next_iteration_tx, notify_tx, update_progress_tx,
 };
 use super::{EncodedResult, StoreError};
-use crate::case::Case;
+use crate::case::JobCase;
 use crate::result::ProgressEvent;
 use crate::status::JobStatus;
 
@@ -30,7 +30,7 @@ pub(crate) type Ack = oneshot::Sender<Result<(), WriteFailure>>;
 pub(crate) enum WriteOp {
     Insert {
         id: String,
-        case: Box<Case>,
+        case: Box<JobCase>,
         case_json: String,
         idempotency_key: Option<String>,
         owner: String,
@@ -371,19 +371,21 @@ async fn try_apply(pool: &Pool, ops: &[WriteOp]) -> Result<Applied, sqlx::Error>
                 }
                 holds.remove(job_id.as_str());
                 let next = next_iteration_tx(&mut tx, job_id).await?;
-                let (mass, max_q) = match &result {
-                    Some(r) => (r.mass_kg, r.max_q_pa),
-                    None => (None, None),
+                let (mass, max_q, objective) = match &result {
+                    Some(r) => (r.mass_kg, r.max_q_pa, r.objective_value),
+                    None => (None, None, None),
                 };
                 on_tx!(&mut tx, c => sqlx::query(
-                    "UPDATE jobs SET status = $1, finished_at = $2, mass_kg = $3, max_q_pa = $4, error = $5,
+                    "UPDATE jobs SET status = $1, finished_at = $2, mass_kg = $3, max_q_pa = $4,
+                       objective_value = $5, error = $6,
                        lease_owner = NULL, lease_expires_at = NULL, cancel_requested_at = NULL
-                     WHERE id = $6",
+                     WHERE id = $7",
                 )
                 .bind(status)
                 .bind(at)
                 .bind(mass)
                 .bind(max_q)
+                .bind(objective)
                 .bind(error)
                 .bind(job_id)
                 .execute(&mut *c)

@@ -6,6 +6,7 @@
 //! off the async runtime.
 
 mod check;
+mod entry;
 mod fields;
 
 use std::sync::atomic::AtomicBool;
@@ -15,9 +16,11 @@ use serde::de::IgnoredAny;
 use serde_json::value::RawValue;
 use serde_json::{Value, json};
 
-use crate::case::{Case, MAX_ITERATIONS};
+use crate::case::{Case, JobCase, MAX_ITERATIONS, is_entry_3dof};
 use crate::optimizer::{self, Interrupt, NoObserver, StartPoint};
 use crate::result::{ProgressEvent, SolveResult, bounded_vec};
+use crate::status::JobStatus;
+use crate::store::{EncodedResult, blob};
 use crate::team;
 
 pub use check::{Tolerance, compare, tolerances};
@@ -53,7 +56,8 @@ struct Bundle {
     format: String,
     /// Kept as text: the case parser reads it (and names its fields) itself.
     case: Box<RawValue>,
-    result: SolveResult,
+    /// Kept as text: read as the case's problem's result.
+    result: Box<RawValue>,
     #[serde(default, deserialize_with = "bounded_iterations")]
     iterations: Vec<ProgressEvent>,
     #[serde(default, deserialize_with = "bounded_tags")]
@@ -88,10 +92,15 @@ struct BundleSource {
 /// An import that passed every check: what to store.
 #[derive(Debug)]
 pub struct CheckedImport {
-    pub case: Case,
-    /// The stated result, as given (every re-derivable value of it agreed
-    /// with the re-flight).
-    pub result: SolveResult,
+    pub case: JobCase,
+    /// The stated result, as given and encoded for the store (a planar
+    /// result: every re-derivable value of it agreed with the re-flight).
+    pub result: EncodedResult,
+    pub status: JobStatus,
+    /// What was compared, for the answer's `check`: the stated and re-flown
+    /// entry miss and the tolerances (planar); the stated terminal misses
+    /// and `reflown` null (`entry_3dof`, not re-flown).
+    pub check: Value,
     pub iterations: Vec<ProgressEvent>,
     pub tags: Vec<String>,
     pub note: String,
@@ -99,8 +108,66 @@ pub struct CheckedImport {
     pub source: Value,
     /// In the stored form (UTC, milliseconds); `None` if the bundle had none.
     pub created_at: Option<String>,
-    /// The re-flight's result (what the stated one was compared with).
-    pub reflown: SolveResult,
+}
+
+/// A bundle's case and result, checked, ready to store.
+struct Checked {
+    case: JobCase,
+    result: EncodedResult,
+    status: JobStatus,
+    check: Value,
+}
+
+fn encoded(r: Result<EncodedResult, crate::store::StoreError>) -> Result<EncodedResult, BundleError> {
+    r.map_err(|e| BundleError::new("result", e.to_string()))
+}
+
+/// The planar case and result: the case validated, the result's fields
+/// held to it, then compared with its re-flight.
+fn check_planar(bundle: &Bundle) -> Result<Checked, BundleError> {
+    let case = Case::from_json(bundle.case.get())
+        .map_err(|e| BundleError::new(format!("case.{}", e.field), e.rule))?;
+    let result: SolveResult = parse_result(&bundle.result)?;
+    fields::check_result(&case, &result)?;
+    fields::check_iterations(&case, &bundle.iterations)?;
+    let reflown = reflight(&case, &result);
+    compare(&case, &result, &reflown)?;
+    Ok(Checked {
+        check: json!({
+            "stated": result.constraint_violation,
+            "reflown": reflown.constraint_violation,
+            "tolerances": tolerances(),
+        }),
+        status: JobStatus::from(result.status),
+        result: encoded(blob::encode(&result))?,
+        case: JobCase::Planar(case),
+    })
+}
+
+fn check_entry(bundle: &Bundle) -> Result<Checked, BundleError> {
+    let (case, result) = entry::check(&bundle.case, &bundle.result, &bundle.iterations)?;
+    Ok(Checked {
+        check: json!({"stated": result.terminal, "reflown": Value::Null}),
+        status: JobStatus::from(result.status),
+        result: encoded(blob::encode_entry(&result))?,
+        case: JobCase::Entry3dof(case),
+    })
+}
+
+/// A bundle's result as `T`, the failing field named under `result`.
+pub(super) fn parse_result<T: serde::de::DeserializeOwned>(
+    raw: &RawValue,
+) -> Result<T, BundleError> {
+    let mut de = serde_json::Deserializer::from_str(raw.get());
+    serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = if path == "." || path.is_empty() {
+            "result".to_string()
+        } else {
+            format!("result.{path}")
+        };
+        BundleError::new(field, e.inner().to_string())
+    })
 }
 
 /// Check a bundle's bytes: its types and sizes, every field's form, then
@@ -119,9 +186,6 @@ pub fn check_import(bytes: Vec<u8>, server: &str) -> Result<CheckedImport, Bundl
             ),
         ));
     }
-    let case = Case::from_json(bundle.case.get())
-        .map_err(|e| BundleError::new(format!("case.{}", e.field), e.rule))?;
-    drop(bundle.case);
     let tags = team::normalise_tags(&bundle.tags).map_err(|(f, m)| BundleError::new(f, m))?;
     fields::check_note(&bundle.note)?;
     let source = match &bundle.source {
@@ -136,19 +200,21 @@ pub fn check_import(bytes: Vec<u8>, server: &str) -> Result<CheckedImport, Bundl
     if let Some(t) = &bundle.finished_at {
         fields::time("finished_at", t)?;
     }
-    fields::check_result(&case, &bundle.result)?;
-    fields::check_iterations(&case, &bundle.iterations)?;
-    let reflown = reflight(&case, &bundle.result);
-    compare(&case, &bundle.result, &reflown)?;
+    let checked = if is_entry_3dof(bundle.case.get()) {
+        check_entry(&bundle)?
+    } else {
+        check_planar(&bundle)?
+    };
     Ok(CheckedImport {
-        case,
-        result: bundle.result,
+        case: checked.case,
+        result: checked.result,
+        status: checked.status,
+        check: checked.check,
         iterations: bundle.iterations,
         tags,
         note: bundle.note,
         source,
         created_at,
-        reflown,
     })
 }
 
