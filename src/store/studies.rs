@@ -422,7 +422,7 @@ mod tests {
             warm_start_job_id: None,
             start: None,
         };
-        let case = Case::from_json(base).unwrap();
+        let case = crate::case::JobCase::from(Case::from_json(base).unwrap());
         let job = NewJob {
             id: "j0",
             case: &case,
