@@ -10,7 +10,8 @@ use serde::Deserialize;
 use serde::de::{self, Deserializer, Visitor};
 use serde_json::{Value, json};
 
-use crate::case::{Direction, Problem, QFormulation, WindDirection, WindProfile};
+use crate::case::entry_3dof::{FieldName, ObjectiveName};
+use crate::case::{Direction, Problem, ProblemKind, QFormulation, WindDirection, WindProfile};
 use crate::result::SolvePhase;
 use crate::status::JobStatus;
 use crate::status::StudyStatus;
@@ -93,8 +94,12 @@ pub fn enums() -> Value {
         "terminal_statuses": statuses(JobStatus::is_terminal),
         // A result of these carries no flown trajectory to draw.
         "no_trajectory_statuses": statuses(|s| matches!(s, JobStatus::OutOfModel | JobStatus::Failed)),
-        "problems": variants::<Problem>(),
+        // Every problem a job can pose, the 3-DOF entry's included.
+        "problems": variants::<ProblemKind>(),
         "parachute_problems": parachute,
+        // An entry_3dof case's objectives and its state fields (terminal targets, the stop).
+        "entry_3dof_objectives": variants::<ObjectiveName>(),
+        "entry_3dof_fields": variants::<FieldName>(),
         "solve_phases": variants::<SolvePhase>(),
         "roles": variants::<Role>(),
         "study_statuses": variants::<StudyStatus>(),
@@ -125,6 +130,15 @@ mod tests {
             variants::<Problem>(),
             Problem::ALL.map(Problem::as_str).as_slice()
         );
+        assert_eq!(
+            variants::<ProblemKind>(),
+            ProblemKind::ALL.map(ProblemKind::as_str).as_slice()
+        );
+        assert_eq!(
+            variants::<FieldName>(),
+            FieldName::ALL.map(FieldName::as_str).as_slice()
+        );
+        assert!(variants::<ObjectiveName>().contains(&"max_final_latitude"));
         assert_eq!(variants::<Role>(), Role::ALL.map(Role::as_str).as_slice());
         assert_eq!(
             variants::<StudyStatus>(),
@@ -163,6 +177,9 @@ mod tests {
         check::<WindDirection>();
         check::<Direction>();
         check::<QFormulation>();
+        check::<ProblemKind>();
+        check::<ObjectiveName>();
+        check::<FieldName>();
         let e = enums();
         assert_eq!(e["terminal_statuses"].as_array().unwrap().len(), 7);
         assert_eq!(

@@ -8,8 +8,11 @@
 //!
 //! - `GET /dashboard/plots/{id}/convergence.svg`: cost, |psi|, Gamma per iteration;
 //! - `GET /dashboard/plots/{id}/{figure}.svg`: one trajectory figure of a finished job
-//!   ([`plots::Figure`]) or one iteration-history figure ([`plots::History`]);
-//! - `GET /dashboard/compare/{figure}.svg?jobs=a,b,...`: that figure overlaid;
+//!   ([`plots::Figure`]; of an `entry_3dof` job, [`plots::EntryFigure`]) or one
+//!   iteration-history figure ([`plots::History`]);
+//! - `GET /dashboard/compare/{figure}.svg?jobs=a,b,...[&kind=entry_3dof]`: that
+//!   figure overlaid (`kind` picks the 3-DOF figure where a planar one shares
+//!   its name, [`entry_plots::FigureKind`]);
 //! - `GET /dashboard/events`: one SSE stream for the whole job list
 //!   (`job` on every status change, `progress` coalesced per job, `resync`
 //!   when the client must reload the list);
@@ -24,6 +27,7 @@
 //!
 //! Everything is embedded in the binary: no CDN, works offline.
 
+mod entry_plots;
 mod enums;
 mod iteration_plots;
 pub mod plots;
@@ -46,11 +50,13 @@ use tokio::sync::broadcast::error::RecvError;
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 
+use crate::case::JobCase;
 use crate::result::{ProgressEvent, SolveResult};
 use crate::status::SseEvent;
 use crate::store::{EventKind, JobRecord};
 use crate::web::{AppState, Route};
-use plots::{Figure, History, Trace};
+use entry_plots::FigureKind;
+use plots::{EntryFigure, Figure, History, Trace};
 
 const INDEX_HTML: &str = include_str!("assets/index.html");
 
@@ -61,7 +67,7 @@ const CSS: &str = "text/css; charset=utf-8";
 /// page's script is ES modules served as they are (`main.js` imports the
 /// rest by relative URL); uPlot is vendored unchanged from its npm package
 /// (assets/vendor/uplot/VERSION) and sets a global.
-const ASSETS: [(&str, &str, &str); 23] = [
+const ASSETS: [(&str, &str, &str); 24] = [
     ("main.js", include_str!("assets/main.js"), JS),
     ("api.js", include_str!("assets/api.js"), JS),
     ("live.js", include_str!("assets/live.js"), JS),
@@ -71,6 +77,7 @@ const ASSETS: [(&str, &str, &str); 23] = [
     ("markdown.js", include_str!("assets/markdown.js"), JS),
     ("charts.js", include_str!("assets/charts.js"), JS),
     ("figures.js", include_str!("assets/figures.js"), JS),
+    ("entry3dof.js", include_str!("assets/entry3dof.js"), JS),
     ("jobs.js", include_str!("assets/jobs.js"), JS),
     ("job.js", include_str!("assets/job.js"), JS),
     ("compare.js", include_str!("assets/compare.js"), JS),
@@ -109,7 +116,7 @@ const ASSETS: [(&str, &str, &str); 23] = [
 ];
 
 /// Example cases offered by the submit form.
-const EXAMPLES: [(&str, &str); 8] = [
+const EXAMPLES: [(&str, &str); 10] = [
     (
         "glide_baseline",
         include_str!("../../examples/glide_baseline.json"),
@@ -141,6 +148,14 @@ const EXAMPLES: [(&str, &str); 8] = [
     (
         "glide_parachute_powered",
         include_str!("../../examples/glide_parachute_powered.json"),
+    ),
+    (
+        "shuttle_max_crossrange",
+        include_str!("../../examples/shuttle_max_crossrange.json"),
+    ),
+    (
+        "shuttle_max_crossrange_heating",
+        include_str!("../../examples/shuttle_max_crossrange_heating.json"),
     ),
 ];
 
@@ -318,18 +333,12 @@ async fn job_plot(
     if let Some(resp) = iteration_plots::job_plot(&state, &job, name).await {
         return resp;
     }
+    if let JobCase::Entry3dof(case) = &job.case {
+        return entry_plots::job_plot(&state, &job, case, name).await;
+    }
     let Some(figure) = Figure::from_slug(name) else {
         return svg_message(StatusCode::NOT_FOUND, "no such figure", plots::HEIGHT);
     };
-    if job.case.planar().is_none() {
-        // The planar figures read a planar result; the job page draws the
-        // others in the browser.
-        return svg_message(
-            StatusCode::NOT_FOUND,
-            &format!("no such figure for an {} job", job.problem),
-            plots::HEIGHT,
-        );
-    }
     let result = match state.store.result(&id).await {
         Ok(Some(r)) => r,
         Ok(None) => {
@@ -349,11 +358,7 @@ async fn job_plot(
 }
 
 fn trace_of<'a>(job: &JobRecord, result: &'a SolveResult, color: usize) -> Trace<'a> {
-    let constraints = job
-        .case
-        .planar()
-        .map(|c| c.constraints)
-        .unwrap_or_default();
+    let constraints = job.case.planar().map(|c| c.constraints).unwrap_or_default();
     Trace {
         label: label_of(job),
         color,
@@ -371,6 +376,9 @@ fn trace_of<'a>(job: &JobRecord, result: &'a SolveResult, color: usize) -> Trace
 struct CompareQuery {
     #[serde(default)]
     jobs: String,
+    /// `planar` (the default) or `entry_3dof`: which figure a shared name means.
+    #[serde(default)]
+    kind: Option<String>,
 }
 
 /// The ids of a `jobs=a,b,c` parameter, in order, without repeats.
@@ -384,10 +392,27 @@ pub fn parse_job_ids(s: &str) -> Vec<String> {
     out
 }
 
-/// What a compare figure overlays: the jobs' results or their iteration histories.
+/// What a compare figure overlays: the jobs' planar or 3-DOF results, or
+/// their iteration histories.
 enum Overlay {
     Trajectory(Figure),
+    Entry(EntryFigure),
     History(History),
+}
+
+impl Overlay {
+    /// The figure `name` means for jobs of `kind`.
+    fn of(name: &str, kind: FigureKind) -> Option<Overlay> {
+        let entry = EntryFigure::from_slug(name);
+        let planar = Figure::from_slug(name);
+        match (kind, entry, planar) {
+            (FigureKind::Entry3dof, Some(f), _) | (FigureKind::Planar, Some(f), None) => {
+                Some(Overlay::Entry(f))
+            }
+            (_, _, Some(f)) => Some(Overlay::Trajectory(f)),
+            _ => History::from_slug(name).map(Overlay::History),
+        }
+    }
 }
 
 async fn compare_plot(
@@ -396,11 +421,18 @@ async fn compare_plot(
     Query(q): Query<CompareQuery>,
 ) -> Response {
     let name = figure_name(&file);
-    let overlay = if let Some(f) = Figure::from_slug(name) {
-        Overlay::Trajectory(f)
-    } else if let Some(h) = History::from_slug(name) {
-        Overlay::History(h)
-    } else {
+    let kind = match q.kind.as_deref().map(|k| (k, FigureKind::parse(k))) {
+        None => FigureKind::Planar,
+        Some((_, Some(k))) => k,
+        Some((k, None)) => {
+            return svg_message(
+                StatusCode::BAD_REQUEST,
+                &format!("unknown kind {k:?}: planar or entry_3dof"),
+                plots::HEIGHT,
+            );
+        }
+    };
+    let Some(overlay) = Overlay::of(name, kind) else {
         return svg_message(StatusCode::NOT_FOUND, "no such figure", plots::HEIGHT);
     };
     let ids = parse_job_ids(&q.jobs);
@@ -416,6 +448,7 @@ async fn compare_plot(
     }
     let figure = match overlay {
         Overlay::Trajectory(f) => f,
+        Overlay::Entry(f) => return entry_plots::compare_plot(&state, &ids, f).await,
         Overlay::History(h) => return iteration_plots::compare_plot(&state, &ids, h).await,
     };
     // Colour = position in the selection, so every figure agrees.
@@ -591,6 +624,25 @@ mod tests {
         ] {
             assert!(!is_local_path(bad), "{bad:?}");
         }
+    }
+
+    #[test]
+    fn a_shared_figure_name_means_the_kind_asked_for() {
+        let is_entry = |name, kind| matches!(Overlay::of(name, kind), Some(Overlay::Entry(_)));
+        let is_planar =
+            |name, kind| matches!(Overlay::of(name, kind), Some(Overlay::Trajectory(_)));
+        // Shared: the planar figure unless the 3-DOF one is asked for.
+        assert!(is_planar("alpha", FigureKind::Planar));
+        assert!(is_entry("alpha", FigureKind::Entry3dof));
+        // 3-DOF only: whatever the kind.
+        assert!(is_entry("ground_track", FigureKind::Planar));
+        // Planar only: planar even when 3-DOF is asked for.
+        assert!(is_planar("velocity", FigureKind::Entry3dof));
+        assert!(matches!(
+            Overlay::of("cone", FigureKind::Entry3dof),
+            Some(Overlay::History(_))
+        ));
+        assert!(Overlay::of("nope", FigureKind::Planar).is_none());
     }
 
     #[test]

@@ -145,6 +145,7 @@ async fn pages_and_assets_are_embedded_and_offline() {
         ("favicon.svg", "image/svg+xml"),
         ("charts.js", "text/javascript"),
         ("figures.js", "text/javascript"),
+        ("entry3dof.js", "text/javascript"),
         ("uPlot.iife.min.js", "text/javascript"),
         ("uPlot.min.css", "text/css"),
         ("uPlot.LICENSE.txt", "text/plain"),
@@ -200,8 +201,20 @@ async fn pages_and_assets_are_embedded_and_offline() {
     assert_eq!(st, 200);
     assert_eq!(
         enums["problems"],
-        serde_json::json!(["glide", "glide_parachute", "glide_parachute_powered"])
+        serde_json::json!([
+            "glide",
+            "glide_parachute",
+            "glide_parachute_powered",
+            "entry_3dof"
+        ])
     );
+    assert!(
+        enums["entry_3dof_objectives"]
+            .as_array()
+            .is_some_and(|o| o.contains(&json!("max_final_latitude"))),
+        "{enums}"
+    );
+    assert_eq!(enums["entry_3dof_fields"].as_array().map(Vec::len), Some(6));
     assert_eq!(enums["job_statuses"].as_array().map(Vec::len), Some(9));
     let (st, _, _) = get(&c, &s.url("/docs/cases")).await;
     assert_eq!(st, 200);
@@ -213,9 +226,15 @@ async fn pages_and_assets_are_embedded_and_offline() {
     assert!(ex.len() >= 2);
     for e in ex {
         let text = e["case"].as_str().unwrap();
-        edlopt::case::Case::from_json(text)
+        edlopt::case::JobCase::from_json(text)
             .unwrap_or_else(|err| panic!("example {} is not a valid case: {err}", e["name"]));
     }
+    // The 3-DOF examples are offered too.
+    assert!(
+        ex.iter()
+            .any(|e| e["name"] == "shuttle_max_crossrange_heating"),
+        "no 3-DOF example: {ex:?}"
+    );
 }
 
 #[tokio::test]
@@ -998,3 +1017,220 @@ async fn the_job_list_sorts_searches_and_reports_live_values(backend: Backend) {
 }
 
 both_backends!(the_job_list_sorts_searches_and_reports_live_values);
+
+/// The figures of a 3-DOF job (the server's `EntryFigure` set).
+const ENTRY_FIGURES: [&str; 10] = [
+    "ground_track",
+    "altitude_speed",
+    "bank",
+    "alpha",
+    "heat_rate",
+    "heat_load",
+    "q",
+    "load",
+    "mach",
+    "gamma",
+];
+
+fn example(name: &str) -> Value {
+    let path = format!("{}/examples/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// The `(x, y)` points of every polyline stroked in `colour` with more than
+/// 10 points (the data lines).
+fn coloured_lines(svg: &str, colour: &str) -> Vec<Vec<(f64, f64)>> {
+    let stroke = format!("stroke=\"{colour}\"");
+    svg.split("<polyline")
+        .skip(1)
+        .filter_map(|p| {
+            let tag = &p[..p.find("/>").unwrap_or(p.len())];
+            if !tag.contains(&stroke) {
+                return None;
+            }
+            let pts = tag.split("points=\"").nth(1)?;
+            let v: Vec<(f64, f64)> = pts[..pts.find('"')?]
+                .split_whitespace()
+                .filter_map(|xy| {
+                    let (x, y) = xy.split_once(',')?;
+                    Some((x.parse().ok()?, y.parse().ok()?))
+                })
+                .collect();
+            (v.len() > 10).then_some(v)
+        })
+        .collect()
+}
+
+#[tokio::test]
+async fn figures_of_3dof_jobs_single_and_compared() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = server(&dir, 2);
+    let c = client();
+    let mut plain = example("shuttle_max_crossrange");
+    plain["name"] = json!("shuttle");
+    let mut hot = example("shuttle_max_crossrange_heating");
+    hot["name"] = json!("shuttle, heating");
+    let glide = common::case("a glide", 20);
+    let id_p = submit(&c, &s, &plain).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let id_h = submit(&c, &s, &hot).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let id_g = submit(&c, &s, &glide).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    for id in [&id_p, &id_h, &id_g] {
+        let j = wait_finished(&c, &s, id, Duration::from_secs(600)).await;
+        assert!(
+            !j["result_summary"].is_null(),
+            "job {id} ended {} without a result",
+            j["status"]
+        );
+    }
+    let (_, result) = get_json(&c, &s.url(&format!("/v1/jobs/{id_p}/result"))).await;
+    let n = result["trajectory"]["t_s"].as_array().unwrap().len();
+    assert!(n > 20, "a short flight: {n} nodes");
+
+    // One job: every 3-DOF figure, a well-formed SVG with the job's line.
+    for f in ENTRY_FIGURES {
+        let url = s.url(&format!("/dashboard/plots/{id_p}/{f}.svg"));
+        let (st, svg) = figure(&c, &url).await;
+        assert_eq!(st, 200, "{f}: {svg}");
+        if f == "mach" {
+            // The exponential atmosphere has no temperature.
+            assert!(svg.contains("no Mach number"), "{f}: {svg}");
+            continue;
+        }
+        assert!(svg.contains("shuttle"), "{f}: no legend");
+        let lines = coloured_lines(&svg, PALETTE[0]);
+        assert_eq!(lines.len(), 1, "{f}: one data line");
+        // Every node of the stored trajectory is drawn.
+        assert_eq!(
+            lines[0].len(),
+            n,
+            "{f}: {} of {n} nodes drawn",
+            lines[0].len()
+        );
+    }
+    // The ground track runs east and north (SVG y grows downwards), one
+    // degree the same length on both axes: the drawn track's slope is the
+    // final latitude over the final longitude.
+    let (_, track) = figure(
+        &c,
+        &s.url(&format!("/dashboard/plots/{id_p}/ground_track.svg")),
+    )
+    .await;
+    let pts = &coloured_lines(&track, PALETTE[0])[0];
+    assert!(
+        pts.windows(2).all(|w| w[1].0 >= w[0].0),
+        "longitude must grow"
+    );
+    let lat = result["final_state"]["latitude_deg"].as_f64().unwrap();
+    let lon = result["final_state"]["longitude_deg"].as_f64().unwrap();
+    assert!(lat > 30.0, "the maximum crossrange: {lat}°");
+    let (dx, dy) = (pts[n - 1].0 - pts[0].0, pts[0].1 - pts[n - 1].1);
+    assert!(
+        (dy / dx - lat / lon).abs() < 0.03 * lat / lon,
+        "the map is not to scale: {dy} / {dx} against {lat}° / {lon}°"
+    );
+    // The heating case's bounds and targets are drawn and named.
+    let (_, bank) = figure(&c, &s.url(&format!("/dashboard/plots/{id_h}/bank.svg"))).await;
+    assert!(
+        bank.contains("bank min -89°") && bank.contains("bank max 1°"),
+        "{bank}"
+    );
+    let (_, heat) = figure(
+        &c,
+        &s.url(&format!("/dashboard/plots/{id_h}/heat_rate.svg")),
+    )
+    .await;
+    assert!(heat.contains("heat-rate bound 794957 W/m²"), "{heat}");
+    let (_, heat) = figure(
+        &c,
+        &s.url(&format!("/dashboard/plots/{id_p}/heat_rate.svg")),
+    )
+    .await;
+    assert!(
+        !heat.contains("heat-rate bound"),
+        "the plain case has no bound"
+    );
+    let (_, load) = figure(
+        &c,
+        &s.url(&format!("/dashboard/plots/{id_h}/heat_load.svg")),
+    )
+    .await;
+    let total = result_heat_load_mj(&c, &s, &id_h).await;
+    assert!(
+        load.contains(&format!("total {total:.1} MJ/m² (flight integral)")),
+        "{load}"
+    );
+    // The convergence of the SQP is drawn from its iteration rows.
+    let (st, conv) = figure(
+        &c,
+        &s.url(&format!("/dashboard/plots/{id_p}/convergence.svg")),
+    )
+    .await;
+    assert_eq!(st, 200);
+    assert!(data_lines(&conv) >= 1, "{conv}");
+    // A planar figure of a 3-DOF job, and a 3-DOF one of a planar job, are not.
+    for (id, f) in [
+        (&id_p, "velocity"),
+        (&id_p, "airspeed"),
+        (&id_g, "ground_track"),
+    ] {
+        let (st, _) = figure(&c, &s.url(&format!("/dashboard/plots/{id}/{f}.svg"))).await;
+        assert_eq!(st, 404, "{f} of {id}");
+    }
+
+    // Compare: both 3-DOF jobs in their colours, the glide named as not overlaid.
+    for f in ["ground_track", "altitude_speed"] {
+        let url = s.url(&format!(
+            "/dashboard/compare/{f}.svg?jobs={id_p},{id_h},{id_g}"
+        ));
+        let (st, svg) = figure(&c, &url).await;
+        assert_eq!(st, 200, "{f}");
+        for colour in PALETTE {
+            assert_eq!(coloured_lines(&svg, colour).len(), 1, "{f}: {colour}");
+        }
+        assert!(
+            svg.contains("not overlaid: a glide (not a 3-DOF job)"),
+            "{f}: {svg}"
+        );
+    }
+    // A name both kinds have means the planar figure unless told otherwise.
+    let url = s.url(&format!(
+        "/dashboard/compare/alpha.svg?jobs={id_p},{id_h}&kind=entry_3dof"
+    ));
+    let (st, svg) = figure(&c, &url).await;
+    assert_eq!(st, 200);
+    assert!(
+        svg.contains("shuttle, heating") && svg.contains("α max 90°"),
+        "{svg}"
+    );
+    let url = s.url(&format!("/dashboard/compare/alpha.svg?jobs={id_p},{id_h}"));
+    assert_eq!(figure(&c, &url).await.0, 409, "no planar job among them");
+    let url = s.url(&format!("/dashboard/compare/alpha.svg?jobs={id_g},{id_p}"));
+    let (st, svg) = figure(&c, &url).await;
+    assert_eq!(st, 200);
+    assert_eq!(
+        coloured_lines(&svg, PALETTE[0]).len(),
+        1,
+        "the glide is drawn"
+    );
+    let url = s.url(&format!(
+        "/dashboard/compare/alpha.svg?jobs={id_p}&kind=sideways"
+    ));
+    assert_eq!(figure(&c, &url).await.0, 400);
+    let url = s.url(&format!("/dashboard/compare/ground_track.svg?jobs={id_g}"));
+    assert_eq!(figure(&c, &url).await.0, 409, "no 3-DOF job among them");
+}
+
+/// The heat load a job's result states, in MJ/m².
+async fn result_heat_load_mj(c: &reqwest::Client, s: &Server, id: &str) -> f64 {
+    let (_, r) = get_json(c, &s.url(&format!("/v1/jobs/{id}/result"))).await;
+    r["heat_load_j_m2"].as_f64().expect("a heat load") / 1e6
+}

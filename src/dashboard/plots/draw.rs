@@ -140,6 +140,8 @@ pub(super) enum Sample {
     Ring,
     /// A filled swatch: a shaded phase (`color` at [`SHADE_ALPHA`]).
     Band,
+    /// No sample: a remark (a job a figure leaves out).
+    Blank,
 }
 
 pub(super) struct LegendItem {
@@ -248,6 +250,7 @@ pub(super) fn legend_strip<'a>(area: &Area<'a>, items: &[LegendItem]) -> Result<
                     it.color.mix(2.0 * SHADE_ALPHA).filled(),
                 ))
                 .map_err(err)?,
+            Sample::Blank => {}
         }
         strip
             .draw_text(

@@ -15,6 +15,9 @@
 //!   over the whole flight (a result stored before the mass existed, or
 //!   without a powered phase, gets a message), and the powered phase's shade
 //!   on every other figure;
+//! - [`entry`]: the figures of an `entry_3dof` result (ground track,
+//!   altitude against speed, bank and angle of attack with their bounds,
+//!   heat rate and heat load, dynamic pressure, load, Mach, flight path);
 //! - [`convergence`]: cost, |ψ| and Γ per iteration of one job;
 //! - [`history`]: the design variables (δc, D0, t_s1) and the step scale per iteration.
 //!
@@ -25,6 +28,7 @@
 mod air;
 mod convergence;
 mod draw;
+mod entry;
 mod history;
 mod powered;
 mod trajectory;
@@ -35,5 +39,9 @@ mod tests;
 pub use air::{airspeed_mps, ground_speed_mps};
 pub use convergence::convergence_svg;
 pub use draw::{CONV_SIZE, HEIGHT, PALETTE, WIDTH, color, message_svg, message_svg_sized};
+pub use entry::{
+    EntryFigure, EntryGap, EntryTrace, Level, altitude_speed_target, entry_figure_size,
+    entry_figure_svg, equal_aspect, heat_load_j_m2, levels,
+};
 pub use history::{History, Run, history_svg};
 pub use trajectory::{Figure, Trace, deployment_indices, deployment_time, figure_size, figure_svg};

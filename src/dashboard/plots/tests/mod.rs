@@ -5,6 +5,7 @@ use super::*;
 use crate::result::*;
 
 mod bounds;
+mod entry;
 mod history;
 mod powered;
 
