@@ -547,6 +547,262 @@ browser_test!(team_pages, true, team_flow);
 browser_test!(sign_in_link_in_a_tab_on_signin, false, sign_in_link_flow);
 browser_test!(table_6_3_study_jobs_list_and_compare, true, table_6_3_flow);
 browser_test!(presolved_job_convergence, true, presolved_job_flow);
+browser_test!(entry_3dof_pages, true, entry_3dof_flow);
+
+/// The trajectory figures of a 3-DOF job page (the Shuttle's exponential
+/// atmosphere has no temperature: no Mach).
+const ENTRY_TRAJECTORY: [&str; 9] = [
+    "ground_track",
+    "altitude_speed",
+    "bank",
+    "alpha",
+    "heat_rate",
+    "heat_load",
+    "q",
+    "load",
+    "gamma",
+];
+/// The convergence figures of a 3-DOF job page.
+const ENTRY_CONVERGENCE: [&str; 3] = ["cost", "psi", "step"];
+
+/// [`CHARTS_JS`] over the figures inside `#{container}` only.
+fn charts_in(container: &str) -> String {
+    CHARTS_JS.replace(
+        "document.querySelectorAll('.chart[data-figure]')",
+        &format!("document.querySelectorAll('#{container} .chart[data-figure]')"),
+    )
+}
+
+/// 3-DOF jobs: one submitted through the form (the Shuttle example loaded
+/// into it), its job page (the figures drawn with data and bounds, the
+/// final state against its targets, the re-flight's verdict), the jobs
+/// list's problem kind, and a comparison of two 3-DOF jobs with a planar
+/// one (overlaid by kind, the others named as not overlaid).
+async fn entry_3dof_flow(s: &Session) {
+    let (c, base, shots, http) = (&s.c, s.base.as_str(), s.shots.as_path(), &s.http);
+    let mut hot = example_case("shuttle_max_crossrange_heating");
+    hot["name"] = json!("shuttle, heating-limited");
+    let id_hot = submit(http, base, &hot).await;
+    let mut glide = example_case("glide_baseline");
+    glide["name"] = json!("a glide");
+    glide["solver"] = json!({"max_iterations": 20});
+    let id_glide = submit(http, base, &glide).await;
+
+    // The submit form takes a 3-DOF case: the example loaded, its own
+    // fields shown (objective, stop), submitted, its job page opened.
+    c.goto(&format!("{base}/submit")).await.unwrap();
+    wait_for(
+        c,
+        "the 3-DOF example in the form",
+        "const sel = document.getElementById('example');          if (!sel || !Array.from(sel.options).some(o => o.value === 'shuttle_max_crossrange')) return null;          sel.value = 'shuttle_max_crossrange'; sel.dispatchEvent(new Event('change'));          const p = document.getElementById('case-fields'); return p && p.dataset.kind === 'entry_3dof';",
+    )
+    .await;
+    let fields = c
+        .execute(
+            "const v = (f) => { const e = document.querySelector(`#case-fields [data-field=\"${f}\"]:not(:disabled)`);                return e && !e.closest('label').classList.contains('hidden') ? e.value : null; };              return { objective: v('objective'), stop: v('stop'), node: v('controls.node_interval_s'), wind: v('wind.profile') };",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(fields["objective"], "max_final_latitude", "{fields}");
+    assert_eq!(fields["stop"], "speed_mps", "{fields}");
+    assert_eq!(fields["node"], "10", "{fields}");
+    assert!(
+        fields["wind"].is_null(),
+        "a planar field shown for a 3-DOF case: {fields}"
+    );
+    c.find(Locator::Css("#submit-case"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let at = wait_for(
+        c,
+        "the submitted 3-DOF job's page",
+        "return location.pathname.startsWith('/jobs/') ? location.pathname.slice(6) : null;",
+    )
+    .await;
+    let id_plain = at.as_str().unwrap().to_string();
+    assert_eq!(wait_terminal(http, base, &id_plain).await, "converged");
+    assert_eq!(wait_terminal(http, base, &id_hot).await, "converged");
+    wait_terminal(http, base, &id_glide).await;
+
+    // The jobs list names the problem (and marks 3-DOF jobs by their name).
+    c.goto(&format!("{base}/")).await.unwrap();
+    let row = wait_for(
+        c,
+        "3-DOF job listed with its kind",
+        &format!(
+            "const r = document.querySelector(\"#jobs-body tr[data-id='{id_hot}']\");              return r ? {{ problem: r.cells[2].textContent, mark: !!r.querySelector('.kind-3dof') }} : null;"
+        ),
+    )
+    .await;
+    assert_eq!(row, json!({"problem": "entry_3dof", "mark": true}));
+
+    // The job page of the heating-limited case.
+    c.goto(&format!("{base}/jobs/{id_hot}")).await.unwrap();
+    let mut expect: Vec<&str> = ENTRY_CONVERGENCE.to_vec();
+    expect.extend(ENTRY_TRAJECTORY);
+    let charts = wait_for(
+        c,
+        "every 3-DOF figure drawn",
+        &format!(
+            "if (document.getElementById('app').dataset.final !== '1') return null;              const p = (function() {{ {CHARTS_JS} }})();              return p.length === {} && p.every(x => x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
+            expect.len()
+        ),
+    )
+    .await;
+    check_charts(&charts, &expect, 1);
+    let by_id = |id: &str| {
+        charts
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["figure"] == id)
+            .cloned()
+            .unwrap()
+    };
+    let result = fetch_json(http, &format!("{base}/v1/jobs/{id_hot}/result")).await;
+    let n = result["trajectory"]["t_s"].as_array().unwrap().len() as u64;
+    for f in ["bank", "alpha", "heat_rate", "q"] {
+        assert_eq!(by_id(f)["points"], n, "{f}: every node of the trajectory");
+    }
+    assert_eq!(by_id("bank")["marks"]["hlines"], 2, "bank bounds");
+    assert_eq!(by_id("heat_rate")["marks"]["hlines"], 1, "heat-rate bound");
+    assert_eq!(
+        by_id("altitude_speed")["marks"]["boxes"],
+        1,
+        "terminal target"
+    );
+    check_svg_links(http, &charts, &format!("/dashboard/plots/{id_hot}/"), &[]).await;
+    let panel = c
+        .execute(
+            "const t = document.getElementById('final-state'); const r = document.getElementById('reflight');              return { rows: t.querySelectorAll('tbody tr').length,                met: Array.from(t.querySelectorAll('tbody tr')).map(tr => [tr.dataset.field, tr.dataset.met]),                meets: r.dataset.meets, reflight: r.textContent, objective: document.getElementById('objective-value').textContent,                reason: document.getElementById('stop-reason').textContent,                warm: document.getElementById('warm-start').classList.contains('hidden'),                csv: Array.from(document.querySelectorAll('#downloads a:not(.hidden)')).map(a => a.getAttribute('href')) };",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(panel["rows"], 6, "{panel}");
+    let met = |f: &str| {
+        panel["met"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m[0] == f)
+            .map(|m| m[1].clone())
+    };
+    assert_eq!(met("altitude_m"), Some(json!("true")), "{panel}");
+    assert_eq!(met("flight_path_deg"), Some(json!("true")), "{panel}");
+    assert_eq!(
+        panel["meets"],
+        json!(
+            result["reflight"]["meets_constraints"]
+                .as_bool()
+                .unwrap()
+                .to_string()
+        ),
+        "{panel}"
+    );
+    assert!(
+        panel["reflight"]
+            .as_str()
+            .unwrap()
+            .contains("Re-flown at 2.5 s"),
+        "{panel}"
+    );
+    let lat = result["objective_value"].as_f64().unwrap();
+    assert_eq!(panel["objective"], json!(format!("{lat:.4}")), "{panel}");
+    assert!(
+        lat > 30.0 && lat < 31.0,
+        "heating-limited crossrange {lat}°"
+    );
+    assert_eq!(panel["reason"], result["stop_reason"], "{panel}");
+    assert_eq!(panel["warm"], true, "no warm start from a 3-DOF job");
+    assert!(
+        !panel["csv"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|h| h.as_str().unwrap_or("").ends_with("/trajectory")),
+        "the planar trajectory CSV offered: {panel}"
+    );
+    screenshot(c, shots, "job-3dof").await;
+
+    // Compare the two 3-DOF jobs with the glide: each kind on its own figures.
+    c.goto(&format!(
+        "{base}/compare?jobs={id_hot},{id_plain},{id_glide}"
+    ))
+    .await
+    .unwrap();
+    let entry = wait_for(
+        c,
+        "3-DOF compare figures drawn",
+        &format!(
+            "if (document.getElementById('app').dataset.final !== '1') return null;              const p = (function() {{ {} }})();              return p.length >= {} && p.every(x => x.points > 0 && x.hits.length && x.hits.every(n => n > 15)) ? p : null;",
+            charts_in("figures-3dof"),
+            ENTRY_TRAJECTORY.len()
+        ),
+    )
+    .await;
+    check_charts(&entry, &ENTRY_TRAJECTORY, 2);
+    for p in entry.as_array().unwrap() {
+        assert_eq!(p["series"], 2, "the glide is on a 3-DOF figure: {p}");
+        assert!(
+            p["svg"].as_str().unwrap_or("").contains("kind=entry_3dof"),
+            "{p}"
+        );
+    }
+    check_svg_links(http, &entry, "/dashboard/compare/", &[]).await;
+    let planar = c
+        .execute(
+            &format!("return (function() {{ {} }})();", charts_in("figures")),
+            vec![],
+        )
+        .await
+        .unwrap();
+    check_charts(&planar, &["altitude", "q"], 1);
+    for p in planar.as_array().unwrap() {
+        assert_eq!(p["series"], 1, "a 3-DOF job is on a planar figure: {p}");
+    }
+    let notice = c
+        .execute(
+            "const n = document.getElementById('kinds-notice'); return n ? n.textContent : null;",
+            vec![],
+        )
+        .await
+        .unwrap();
+    let notice = notice.as_str().unwrap_or("");
+    assert!(
+        notice.contains("not overlaid there: a glide")
+            && notice.contains("not overlaid there: shuttle, heating-limited"),
+        "{notice}"
+    );
+    let rows = c
+        .execute(
+            "const t = document.getElementById('compare-table');              const row = (l) => Array.from(t.querySelectorAll(`tr[data-row=\"${l}\"] td`)).map(td => td.textContent);              return { reflight: row('re-flight at half step'), latitude: row('final latitude (deg)'), mass: row('total mass (kg)') };",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert!(
+        rows["reflight"][0]
+            .as_str()
+            .unwrap()
+            .contains("meets constraints")
+            || rows["reflight"][0]
+                .as_str()
+                .unwrap()
+                .contains("does not meet"),
+        "{rows}"
+    );
+    assert!(
+        rows["latitude"][0].as_str().unwrap().starts_with("30."),
+        "{rows}"
+    );
+    assert_eq!(rows["mass"].as_array().unwrap().len(), 3, "{rows}");
+    screenshot(c, shots, "compare-3dof").await;
+}
 
 /// A pre-solved job (the coupled baseline at its own 0.025 s): its
 /// convergence figures show the pre-solve iterations, not one dot, with

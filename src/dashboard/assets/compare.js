@@ -4,6 +4,7 @@ import { api, iterationsAfter, studyOf } from './api.js';
 import { figure } from './charts.js';
 import { $, PALETTE, badge, copyLink, h, notice, swatch } from './dom.js';
 import { ENUMS, isTerminal } from './enums.js';
+import * as E from './entry3dof.js';
 import * as F from './figures.js';
 import { comparable as comparableJob, debounce, displayName, fmt, isNum, jobLabel, kilo, legendNames, plottable, sci, shortId, when, windText } from './format.js';
 
@@ -59,8 +60,10 @@ export async function compareView() {
     if (pickerFilter.value.trim()) q.set('q', pickerFilter.value.trim());
     try {
       const data = await api(`/v1/jobs?${q}`);
-      // Only jobs with a flown trajectory: not out of model, not failed.
-      const list = data.jobs.filter((j) => isTerminal(j.status) && isNum(j.mass_kg) && !ENUMS.no_trajectory_statuses.includes(j.status));
+      // Only jobs with a flown trajectory: not out of model, not failed
+      // (a planar one has a mass, a 3-DOF one an objective value).
+      const list = data.jobs.filter((j) => isTerminal(j.status) && (isNum(j.mass_kg) || isNum(j.objective_value))
+        && !ENUMS.no_trajectory_statuses.includes(j.status));
       pickerBody.replaceChildren(...(list.length ? list.map((j) => {
         const cb = h('input', { type: 'checkbox', class: 'pick', 'data-id': j.id });
         cb.checked = picked.has(j.id);
@@ -84,40 +87,61 @@ export async function compareView() {
   const refId = (usable.find((u) => u.id === params.get('ref')) || usable[0] || {}).id;
   const ref = jobs[ids.indexOf(refId)];
   // ★ lightest only among converged jobs: a mass that met no constraint is no answer.
-  const converged = usable.filter(({ j }) => j.status === 'converged').map(({ j }) => j.result_summary.mass_kg.total).filter(isNum);
+  const converged = usable.filter(({ j }) => j.status === 'converged' && j.result_summary.mass_kg).map(({ j }) => j.result_summary.mass_kg.total).filter(isNum);
   const best = converged.length > 1 ? Math.min(...converged) : null;
   const R = (f) => (j) => (j.result_summary ? f(j.result_summary) : null);
   const K = (f) => (j) => f(j.case || {});
-  // [label, value(job) -> number|string|Node|null, digits for numbers and the difference]
+  // [label, value(job) -> number|string|Node|null, digits for numbers and
+  // the difference, 'mass' for the ★ row]; the planar-only and the
+  // 3-DOF-only rows are shown when a job of that kind is selected.
+  const kinds = new Set(jobs.filter(Boolean).map((j) => (F.isEntry3dof(j) ? 'entry' : 'planar')));
+  const only = (kind, rows) => (kinds.has(kind) ? rows : []);
+  const finalRow = (key) => R((r) => r.final_state && r.final_state[key]);
   const rowsDef = [
     ['status', (j) => badge(j.status)],
     ['problem', (j) => j.problem],
-    ['wind', K((c) => windText(c.wind))],
-    ['Q bound glide (Pa)', K((c) => (c.constraints && isNum(c.constraints.q_max_pa) ? c.constraints.q_max_pa : 'none')), 0],
-    ['Q bound parachute (Pa)', K((c) => (c.constraints && isNum(c.constraints.q_max_parachute_pa) ? c.constraints.q_max_parachute_pa : '–')), 0],
-    ['cone half-angle δc (deg)', R((r) => r.design.cone_half_angle_deg), 3],
-    ['parachute diameter D0 (m)', R((r) => r.design.parachute_diameter_m), 3],
-    ['deployment ts (s)', R((r) => r.design.switch_time_s), 2],
-    ['total mass (kg)', R((r) => r.mass_kg.total), 2, 'mass'],
-    ['aeroshell (kg)', R((r) => r.mass_kg.aeroshell), 2],
-    ['parachute (kg)', R((r) => r.mass_kg.parachute), 2],
-    ['lander / payload (kg)', R((r) => r.mass_kg.lander_or_payload), 2],
+    ...only('planar', [
+      ['wind', K((c) => (F.isEntry3dof({ case: c }) ? '–' : windText(c.wind)))],
+      ['Q bound glide (Pa)', K((c) => (c.constraints && isNum(c.constraints.q_max_pa) ? c.constraints.q_max_pa : 'none')), 0],
+      ['Q bound parachute (Pa)', K((c) => (c.constraints && isNum(c.constraints.q_max_parachute_pa) ? c.constraints.q_max_parachute_pa : '–')), 0],
+      ['cone half-angle δc (deg)', R((r) => r.design.cone_half_angle_deg), 3],
+      ['parachute diameter D0 (m)', R((r) => r.design.parachute_diameter_m), 3],
+      ['deployment ts (s)', R((r) => r.design.switch_time_s), 2],
+      ['total mass (kg)', R((r) => r.mass_kg.total), 2, 'mass'],
+      ['aeroshell (kg)', R((r) => r.mass_kg.aeroshell), 2],
+      ['parachute (kg)', R((r) => r.mass_kg.parachute), 2],
+      ['lander / payload (kg)', R((r) => r.mass_kg.lander_or_payload), 2],
+    ]),
+    ...only('entry', [
+      ['objective', R((r) => (r.objective ? E.objectiveText(r.objective) : null))],
+      ['objective value', R((r) => r.objective_value), 4],
+      ['final latitude (deg)', finalRow('latitude_deg'), 4],
+      ['final longitude (deg)', finalRow('longitude_deg'), 4],
+      ['final altitude (m)', finalRow('altitude_m'), 1],
+      ['final speed (m/s)', finalRow('speed_mps'), 2],
+      ['heat-rate bound (W/m²)', K((c) => (F.isEntry3dof({ case: c }) ? (c.constraints && isNum(c.constraints.heat_rate_max_w_m2) ? c.constraints.heat_rate_max_w_m2 : 'none') : '–')), 0],
+      ['re-flight at half step', R((r) => (r.reflight ? (r.reflight.meets_constraints ? '✓ meets constraints' : '✗ does not meet') : null))],
+    ]),
     ['max Q (Pa)', R((r) => r.max_q_pa), 1],
     ['max heat rate (W/m²)', R((r) => r.max_heat_rate_w_m2), 0],
     ['heat load (kJ/m²)', R((r) => kilo(r.heat_load_j_m2)), 1],
     ['max load (g)', R((r) => r.max_load_g), 2],
-    ['flight time (s)', R((r) => r.flight_time_s), 2],
-    ['entry error ψx (m)', R((r) => r.constraint_violation && r.constraint_violation.x_m), 3],
-    ['entry error ψy (m)', R((r) => r.constraint_violation && r.constraint_violation.y_m), 3],
-    ['entry error ψvx (m/s)', R((r) => r.constraint_violation && r.constraint_violation.vx_mps), 4],
+    ['flight time (s)', R((r) => (isNum(r.flight_time_s) ? r.flight_time_s : r.final_time_s)), 2],
+    ...only('planar', [
+      ['entry error ψx (m)', R((r) => r.constraint_violation && r.constraint_violation.x_m), 3],
+      ['entry error ψy (m)', R((r) => r.constraint_violation && r.constraint_violation.y_m), 3],
+      ['entry error ψvx (m/s)', R((r) => r.constraint_violation && r.constraint_violation.vx_mps), 4],
+    ]),
     ['iterations', R((r) => r.iterations), 0],
-    ['Γ', R((r) => r.gamma), 'sci'],
+    ...only('planar', [['Γ', R((r) => r.gamma), 'sci']]),
     // The settings the result was computed with (its echo), else the case's.
-    ['solver direction', (j) => ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).direction || 'newton_cg (default)'],
+    ...only('planar', [['solver direction', (j) => (F.isEntry3dof(j) ? '–' : ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).direction || 'newton_cg (default)')]]),
     ['integration step (s)', (j) => ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).step_s, 3],
     ['max iterations', (j) => ((j.result_summary && j.result_summary.solver) || (j.case && j.case.solver) || {}).max_iterations, 0],
-    ['Q formulation', K((c) => ((c.constraints && c.constraints.q_formulation) || 'augmented_lagrangian').replace(/_/g, ' '))],
-    ['warm start', K((c) => (c.warm_start && c.warm_start.job_id ? shortId(c.warm_start.job_id) : 'none'))],
+    ...only('planar', [
+      ['Q formulation', (j) => (F.isEntry3dof(j) ? '–' : (((j.case.constraints && j.case.constraints.q_formulation) || 'augmented_lagrangian').replace(/_/g, ' ')))],
+      ['warm start', (j) => (F.isEntry3dof(j) ? '–' : (j.case.warm_start && j.case.warm_start.job_id ? shortId(j.case.warm_start.job_id) : 'none'))],
+    ]),
   ];
   const show = (v, digits) => {
     if (v instanceof Node) return v;
@@ -164,24 +188,42 @@ export async function compareView() {
     app.append(notice(`Left out of the figures (no trajectory to plot): ${left.map((id) => { const j = jobs[ids.indexOf(id)]; return j ? `${nameOf(j)} (${j.status.replace(/_/g, ' ')})` : shortId(id); }).join(', ')}.`));
   }
   if (usable.length < 1) return;
-  const figs = h('div', { class: 'figs', id: 'figures' });
-  const convBox = h('div', { class: 'figs', id: 'convergence' });
-  app.append(h('h2', { class: 'section-title' }, 'Trajectories'),
-    h('p', { class: 'sub fig-help' }, 'Hover to read every job’s value · drag to zoom · wheel zooms · Alt+drag pans · double-click or Reset restores · click a legend entry to hide a job.'),
-    figs, h('h2', { class: 'section-title' }, 'Convergence'), convBox);
-  const jobsParam = usable.map(({ id }) => encodeURIComponent(id)).join(',');
-  const opts = { svg: (slug) => `/dashboard/compare/${slug}.svg?jobs=${jobsParam}`, base: 'edlopt-compare' };
-  const results = await Promise.all(usable.map(({ id }) => api(`/v1/jobs/${encodeURIComponent(id)}/result`).catch(() => null)));
-  const runs = usable.map(({ j, i }, k) => ({ label: nameOf(j), color: PALETTE[i % PALETTE.length], result: results[k], case: j.case }))
-    .filter((r) => plottable(r.result));
-  if (runs.length) figs.append(...F.trajectory(runs, opts).map((sp) => figure(sp).card));
-  const histories = await Promise.all(usable.map(({ id }) => iterationsAfter(id, null).catch(() => [])));
-  const convRuns = usable.map(({ j, i }, k) => ({ label: nameOf(j), color: PALETTE[i % PALETTE.length], iterations: histories[k], case: j.case }))
-    .filter((r) => r.iterations.length);
-  if (convRuns.length) {
-    // The server overlays the design and step histories; its convergence figure is one job's.
-    const convSvg = (slug) => (slug === 'convergence' ? null : opts.svg(slug));
-    convBox.append(...F.convergence(convRuns, { svg: convSvg, base: 'edlopt-compare' }).map((sp) => figure(sp).card));
+  // Planar and 3-DOF jobs are drawn on figures of their own kind: a mixed
+  // selection gets both sets, each saying which jobs it leaves out.
+  const planarJobs = usable.filter(({ j }) => !F.isEntry3dof(j));
+  const entryJobs = usable.filter(({ j }) => F.isEntry3dof(j));
+  const mixed = planarJobs.length && entryJobs.length;
+  const namesOf = (list) => list.map(({ j }) => nameOf(j)).join(', ');
+  if (mixed) {
+    app.append(h('div', { class: 'notice', id: 'kinds-notice' },
+      `Planar and 3-DOF jobs are not overlaid on one another. Planar figures: ${namesOf(planarJobs)} (not overlaid there: ${namesOf(entryJobs)}). `
+      + `3-DOF figures: ${namesOf(entryJobs)} (not overlaid there: ${namesOf(planarJobs)}).`));
   }
+  const jobsParam = usable.map(({ id }) => encodeURIComponent(id)).join(',');
+  const svgOf = (kind) => (slug) => `/dashboard/compare/${slug}.svg?jobs=${jobsParam}${kind ? `&kind=${kind}` : ''}`;
+  const help = h('p', { class: 'sub fig-help' }, 'Hover to read every job’s value · drag to zoom · wheel zooms · Alt+drag pans · double-click or Reset restores · click a legend entry to hide a job.');
+  const results = await Promise.all(usable.map(({ id }) => api(`/v1/jobs/${encodeURIComponent(id)}/result`).catch(() => null)));
+  const histories = await Promise.all(usable.map(({ id }) => iterationsAfter(id, null).catch(() => [])));
+  const runOf = (k) => ({ label: nameOf(usable[k].j), color: PALETTE[usable[k].i % PALETTE.length], result: results[k], iterations: histories[k], case: usable[k].j.case });
+  const indices = (list) => list.map((u) => usable.indexOf(u));
+  // One kind's trajectory and convergence figures; `suffix` keeps the two kinds' boxes apart.
+  const section = (list, { title, suffix, kind, draw, converge }) => {
+    if (!list.length) return;
+    const figs = h('div', { class: 'figs', id: `figures${suffix}` });
+    const convBox = h('div', { class: 'figs', id: `convergence${suffix}` });
+    app.append(h('h2', { class: 'section-title' }, title), help.cloneNode(true), figs,
+      h('h2', { class: 'section-title' }, mixed ? `Convergence (${kind ? '3-DOF' : 'planar'} jobs)` : 'Convergence'), convBox);
+    const opts = { svg: svgOf(kind), base: 'edlopt-compare' };
+    const runs = indices(list).map(runOf).filter((r) => plottable(r.result));
+    if (runs.length) figs.append(...draw(runs, opts).map((sp) => figure(sp).card));
+    const convRuns = indices(list).map(runOf).filter((r) => r.iterations.length);
+    if (convRuns.length) {
+      // The server overlays the design and step histories; its convergence figure is one job's.
+      const convSvg = (slug) => (slug === 'convergence' ? null : opts.svg(slug));
+      convBox.append(...converge(convRuns, { svg: convSvg, base: 'edlopt-compare' }).map((sp) => figure(sp).card));
+    }
+  };
+  section(planarJobs, { title: mixed ? 'Trajectories (planar jobs)' : 'Trajectories', suffix: '', kind: null, draw: F.trajectory, converge: F.convergence });
+  section(entryJobs, { title: mixed ? 'Trajectories (3-DOF jobs)' : 'Trajectories', suffix: mixed ? '-3dof' : '', kind: 'entry_3dof', draw: F.entry3dof, converge: F.entryConvergence });
   app.dataset.final = '1';
 }

@@ -333,3 +333,188 @@ export function study(st, { colors, svg, base }) {
     };
   }).filter((spec) => spec.data[0].length || spec.hlines.length);
 }
+
+// ---------- entry_3dof (3-DOF entry over a round, rotating planet) ----------
+
+/** Whether a job (or its case) poses the 3-DOF entry problem. */
+export const isEntry3dof = (j) => !!j && (j.problem === 'entry_3dof' || (j.case && j.case.problem === 'entry_3dof'));
+
+/**
+ * The heat load (J/m²) from the start at every node: the trapezoid rule
+ * over the heat-rate column (the server's figure integrates the same way;
+ * the result's `heat_load_j_m2` is the flight's own integral). A node
+ * without a value adds nothing.
+ */
+export function heatLoad(t, q) {
+  const out = [];
+  let sum = 0;
+  const n = Math.min(t.length, q.length);
+  for (let k = 0; k < n; k += 1) {
+    if (k > 0 && [q[k], q[k - 1], t[k], t[k - 1]].every(isNum)) sum += 0.5 * (q[k] + q[k - 1]) * (t[k] - t[k - 1]);
+    out.push(sum);
+  }
+  return out;
+}
+
+/** A 3-DOF trajectory's columns in stored order (t from 0 at the initial state), in the figures' units. */
+export function entryColumns(tr) {
+  const col = (k) => (tr && Array.isArray(tr[k]) ? tr[k].map((v) => (isNum(v) ? v : null)) : []);
+  const t = col('t_s');
+  const heat = col('heat_rate_w_m2');
+  return {
+    t,
+    lon: col('longitude_deg'),
+    lat: col('latitude_deg'),
+    hkm: col('altitude_m').map((v) => (isNum(v) ? v / 1000 : null)),
+    vkms: col('speed_mps').map((v) => (isNum(v) ? v / 1000 : null)),
+    bank: col('bank_deg'),
+    alpha: col('alpha_deg'),
+    gamma: col('flight_path_deg'),
+    q: col('q_pa'),
+    heat,
+    heatLoadMJ: heatLoad(t, heat).map((v) => v / 1e6),
+    load: col('load_g'),
+    mach: col('mach'),
+  };
+}
+
+/**
+ * The lines a 3-DOF figure draws for one case: the control bounds the case
+ * sets (not the solver's defaults), the path bounds, the flight-path
+ * angle's terminal target. Mirrors `levels` in plots/entry.rs.
+ */
+export function entryLevels(id, c) {
+  const k = (c && c.constraints) || {};
+  const ctl = (c && c.controls) || {};
+  const control = (name, s) => [
+    s && isNum(s.min_deg) && { y: s.min_deg, label: `${name} min ${s.min_deg}°` },
+    s && isNum(s.max_deg) && { y: s.max_deg, label: `${name} max ${s.max_deg}°` },
+    s && isNum(s.fixed_deg) && { y: s.fixed_deg, label: `${name} fixed ${s.fixed_deg}°` },
+  ].filter(Boolean);
+  const one = (v, label) => (isNum(v) ? [{ y: v, label: label(v) }] : []);
+  const target = (f) => (c && c.terminal && c.terminal[f] && isNum(c.terminal[f].value) ? c.terminal[f].value : null);
+  switch (id) {
+    case 'bank': return control('bank', ctl.bank);
+    case 'alpha': return control('α', ctl.alpha);
+    case 'heat_rate': return one(k.heat_rate_max_w_m2, (v) => `heat-rate bound ${Math.round(v)} W/m²`);
+    case 'q': return one(k.q_max_pa, (v) => `Q bound ${Math.round(v)} Pa`);
+    case 'load': return one(k.load_max_g, (v) => `load bound ${v} g`);
+    case 'gamma': return one(target('flight_path_deg'), (v) => `terminal target ${v}°`);
+    default: return [];
+  }
+}
+
+/** An (x, y) curve with x ascending at its ends (uPlot reads the x range off the first and last x). */
+export function oriented(xs, ys) {
+  const first = xs.find(isNum);
+  const last = [...xs].reverse().find(isNum);
+  return isNum(first) && isNum(last) && first > last ? [[...xs].reverse(), [...ys].reverse()] : [xs, ys];
+}
+
+/** Why a run cannot be drawn on a 3-DOF figure, or null. */
+function entryGap(id, r, cols) {
+  if (cols.t.filter(isNum).length < 2) return 'no trajectory';
+  if ((id === 'heat_rate' || id === 'heat_load') && !isNum(r.result.max_heat_rate_w_m2)) return 'no heat-rate model';
+  if (id === 'mach' && !cols.mach.some(isNum)) return 'no Mach';
+  return null;
+}
+
+/**
+ * The figures of one or more 3-DOF results: the ground track, altitude
+ * against speed (the terminal target marked), bank and angle of attack
+ * with the bounds the case sets, heat rate with its bound and heat load
+ * (where the case has a heat-rate model), dynamic pressure, sensed load,
+ * Mach (an atmosphere with a temperature) and flight-path angle.
+ * `svg(slug)` gives the server-drawn twin's address; `base` names the
+ * downloaded files. A figure no run can draw is not shown; one some runs
+ * cannot draw names them in its legend.
+ */
+export function entry3dof(runs, { svg, base }) {
+  const single = runs.length === 1;
+  const cols = runs.map((r) => entryColumns(r.result.trajectory));
+  const boundColor = (i) => (single ? BOUND : runs[i].color);
+  const dedup = (lines) => lines.filter((l, i) => lines.findIndex((m) => m.label === l.label) === i);
+  const xyFig = (id, title, xLabel, yLabel, pick, extra = {}) => {
+    const curves = cols.map((c) => oriented(...pick(c)));
+    const data = single ? curves[0] : C.joined(curves);
+    const series = single ? [{ label: yLabel, color: runs[0].color }] : runs.map((r) => ({ label: r.label, color: r.color }));
+    const starts = cols.map((c, i) => {
+      const [xs, ys] = pick(c);
+      return isNum(xs[0]) && isNum(ys[0]) ? { x: xs[0], y: ys[0], color: runs[i].color } : null;
+    }).filter(Boolean);
+    return { id, title, xLabel, yLabel, data, series, points: starts, svgUrl: svg(id), fileBase: `${base}-${id}`, ...extra };
+  };
+  const timeFig = (id, title, yLabel, pick, extra = {}) => {
+    const gaps = runs.map((r, i) => entryGap(id, r, cols[i]));
+    if (gaps.every(Boolean)) return null;
+    const data = single ? [cols[0].t, pick(cols[0])] : C.joined(cols.map((c, i) => [c.t, gaps[i] ? c.t.map(() => null) : pick(c)]));
+    const series = single ? [{ label: yLabel, color: runs[0].color }]
+      : runs.map((r, i) => ({ label: gaps[i] ? `${r.label} (${gaps[i]})` : r.label, color: r.color }));
+    const hlines = dedup(runs.flatMap((r, i) => (gaps[i] ? [] : entryLevels(id, r.case).map((l) => ({ ...l, color: boundColor(i) })))));
+    return { id, title, xLabel: 'time t (s) from the initial state', yLabel, data, series, hlines, svgUrl: svg(id), fileBase: `${base}-${id}`, ...extra };
+  };
+  // The terminal altitude and speed targets (km, km/s) with their tolerances.
+  const targetBoxes = runs.map((r, i) => {
+    const t = (r.case && r.case.terminal) || {};
+    const v = t.speed_mps;
+    const hgt = t.altitude_m;
+    if (!(v && isNum(v.value) && hgt && isNum(hgt.value))) return null;
+    const tv = isNum(v.tolerance) ? v.tolerance : 0;
+    const th = isNum(hgt.tolerance) ? hgt.tolerance : 0;
+    return { x0: (v.value - tv) / 1000, x1: (v.value + tv) / 1000, y0: (hgt.value - th) / 1000, y1: (hgt.value + th) / 1000,
+      color: boundColor(i), label: i === 0 ? `terminal target ${v.value} m/s, ${hgt.value / 1000} km` : '' };
+  }).filter(Boolean);
+  const figs = [
+    xyFig('ground_track', 'Ground track', 'longitude (deg)', 'latitude (deg)', (c) => [c.lon, c.lat],
+      { note: 'Latitude against longitude (equirectangular); the dot is the initial state.', wide: false }),
+    xyFig('altitude_speed', 'Altitude vs speed', 'planet-relative speed V (km/s)', 'altitude h (km)', (c) => [c.vkms, c.hkm],
+      { boxes: targetBoxes, note: targetBoxes.length ? 'The square marks the terminal altitude and speed; the dot the initial state.' : 'The dot is the initial state.' }),
+    timeFig('bank', 'Bank angle vs time', 'bank σ (deg)', (c) => c.bank),
+    timeFig('alpha', 'Angle of attack vs time', 'α (deg)', (c) => c.alpha),
+    timeFig('heat_rate', 'Heat rate vs time', 'heat rate (W/m²)', (c) => c.heat),
+    timeFig('heat_load', 'Heat load vs time', 'heat load (MJ/m²)', (c) => c.heatLoadMJ,
+      { note: single && isNum(runs[0].result.heat_load_j_m2) ? `Total ${C.num(runs[0].result.heat_load_j_m2 / 1e6, 3)} MJ/m² (the flight's integral).` : '' }),
+    timeFig('q', 'Dynamic pressure vs time', 'Q (Pa)', (c) => c.q),
+    timeFig('load', 'Sensed load vs time', 'load (Earth g)', (c) => c.load),
+    timeFig('mach', 'Mach number vs time', 'Mach', (c) => c.mach),
+    timeFig('gamma', 'Flight-path angle vs time', 'γ (deg)', (c) => c.gamma),
+  ];
+  return figs.filter(Boolean);
+}
+
+/**
+ * Convergence figures of 3-DOF jobs. Their iteration rows carry the SQP's
+ * objective f as `cost`, the largest terminal miss (in tolerances) as
+ * `psi_norm`, the step's norm (rad) as `gamma` and the line search's step
+ * as `step_scale`; they have no design parameters.
+ */
+export function entryConvergence(runs, { svg, base }) {
+  const single = runs.length === 1;
+  const it = (r) => r.iterations.map((e) => e.iteration);
+  const get = (k) => (r) => r.iterations.map((e) => (isNum(e[k]) ? e[k] : null));
+  const fig = (id, title, yLabel, picks, extra = {}) => {
+    let data;
+    let series;
+    if (single) {
+      const r = runs[0];
+      data = [it(r), ...picks.map((p) => (p.positive ? C.positive(p.pick(r)) : p.pick(r)))];
+      series = picks.map((p, i) => ({ label: p.label, color: colorsOf(r)[i], dash: p.dash }));
+    } else {
+      const p = picks[0];
+      data = C.joined(runs.map((r) => [it(r), p.positive ? C.positive(p.pick(r)) : p.pick(r)]));
+      series = runs.map((r) => ({ label: r.label, color: r.color }));
+    }
+    return { id, title, xLabel: 'iteration', yLabel, data, series, intX: true, fileBase: `${base}-${id}`, svgUrl: svg(extra.slug || id), ...extra };
+  };
+  const miss = { label: 'largest terminal miss (tolerances)', pick: get('psi_norm'), positive: true };
+  const step = { label: 'step norm (rad)', pick: get('gamma'), positive: true, dash: [5, 4] };
+  const figs = [fig('cost', 'SQP objective f per iteration', 'f (scaled objective)', [{ label: 'f', pick: get('cost') }], { slug: 'convergence' })];
+  if (single) {
+    figs.push(fig('psi', 'Terminal miss and step norm per iteration (log)', 'miss (tolerances), step (rad)', [miss, step], { slug: 'convergence', logY: true }));
+  } else {
+    figs.push(fig('psi', 'Terminal miss per iteration (log)', 'miss (tolerances)', [miss], { slug: 'convergence', logY: true }));
+    figs.push(fig('gamma-conv', 'Step norm per iteration (log)', 'step norm (rad)', [step], { slug: 'convergence', logY: true }));
+  }
+  figs.push(fig('step', 'Step scale per iteration (log)', 'step scale', [{ label: 'step scale', pick: get('step_scale'), positive: true }], { logY: true }));
+  return figs;
+}

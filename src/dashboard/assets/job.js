@@ -4,6 +4,7 @@ import { api, iterationsAfter } from './api.js';
 import { figure } from './charts.js';
 import { $, $$, PALETTE, badge, copyLink, h, kvTable, notice, setLive } from './dom.js';
 import { ENUMS, isTerminal, phaseText } from './enums.js';
+import * as E from './entry3dof.js';
 import * as F from './figures.js';
 import { duration, fmt, isInitialGuess, isNum, jobLabel, kilo, plottable, sci, seconds, shortId, throttle, when } from './format.js';
 import { every, follow } from './live.js';
@@ -134,6 +135,99 @@ function resultPanel(job, rs) {
         ]))));
 }
 
+/** A 3-DOF case at a glance: planet and models, initial state and terminal targets, controls, bounds, solver. */
+function entryCaseGlance(c) {
+  const init = c.initial || {};
+  const term = c.terminal || {};
+  const states = h('table', { class: 'grid small', id: 'entry-states' },
+    h('thead', null, h('tr', null, h('th', null, ''), h('th', { class: 'num' }, 'initial'), h('th', { class: 'num' }, 'terminal target'))),
+    h('tbody', null, E.STATE_FIELDS.map((f) => {
+      const t = term[f.key];
+      const target = t && isNum(t.value) ? `${fmt(t.value, f.digits)}${isNum(t.tolerance) ? ` ± ${t.tolerance}` : ''}${c.stop === f.key ? ' (stop)' : ''}` : '–';
+      return h('tr', null, h('th', null, `${f.name} (${f.unit})`), h('td', { class: 'num' }, fmt(init[f.key], f.digits)), h('td', { class: 'num' }, target));
+    })));
+  const ctl = c.controls || {};
+  const k = c.constraints || {};
+  const solverRows = Object.entries(c.solver || {}).filter(([, v]) => v !== null && v !== undefined).map(([key, v]) => [key, String(v)]);
+  return h('div', null,
+    kvTable([['problem', '3-DOF entry (entry_3dof)'],
+      ['objective', E.objectiveText(c.objective)],
+      ['planet', E.planetText(c.planet)],
+      ['atmosphere', E.modelText(c.atmosphere)],
+      ['aerodynamics', E.modelText(c.aerodynamics)],
+      ['heat rate', E.modelText(c.heat_rate)]]),
+    h('h3', null, 'Initial state and terminal targets'), states,
+    h('h3', null, 'Controls'), kvTable([
+      ['angle of attack α', E.controlText(ctl.alpha)],
+      ['bank σ', E.controlText(ctl.bank)],
+      ['node interval (s)', fmt(ctl.node_interval_s, 1)],
+      ['max time (s)', fmt(ctl.max_time_s, 0)],
+      isNum(ctl.rate_weight) && ['rate weight', String(ctl.rate_weight)],
+    ]),
+    h('h3', null, 'Path bounds'), kvTable([
+      ['Q bound (Pa)', isNum(k.q_max_pa) ? fmt(k.q_max_pa, 0) : 'none'],
+      ['heat-rate bound (W/m²)', isNum(k.heat_rate_max_w_m2) ? fmt(k.heat_rate_max_w_m2, 0) : 'none'],
+      ['load bound (g)', isNum(k.load_max_g) ? String(k.load_max_g) : 'none'],
+    ]),
+    solverRows.length ? [h('h3', null, 'Solver'), kvTable(solverRows)] : null,
+    h('details', { style: { marginTop: '10px' } }, h('summary', { class: 'small muted' }, 'case JSON'),
+      h('pre', { class: 'mono small', style: { overflow: 'auto', maxHeight: '320px' } }, JSON.stringify(c, null, 2))));
+}
+
+/** A 3-DOF result: status and reason, objective, the final state against its targets, the path peaks, the re-flight. */
+function entryResultPanel(job, rs) {
+  const yes = (ok) => (ok === null ? '–' : h('span', { class: ok ? 'met' : 'missed' }, ok ? '✓ met' : '✗ missed'));
+  const rows = E.finalStateRows(rs, job.case);
+  const finalTable = h('table', { class: 'grid small', id: 'final-state' },
+    h('thead', null, h('tr', null, ['', 'final', 'target', 'miss', 'tolerance', 'miss / tol.', ''].map((t, i) => h('th', { class: i ? 'num' : '' }, t)))),
+    h('tbody', null, rows.map((r) => h('tr', { 'data-field': r.key, 'data-met': r.met === null ? '' : String(r.met) },
+      h('th', null, `${r.name} (${r.unit})`),
+      h('td', { class: 'num' }, fmt(r.value, r.digits)),
+      h('td', { class: 'num' }, isNum(r.target) ? `${fmt(r.target, r.digits)}${r.stop ? ' (stop)' : ''}` : '–'),
+      h('td', { class: 'num' }, isNum(r.miss) ? sci(r.miss) : '–'),
+      h('td', { class: 'num' }, isNum(r.tolerance) ? String(r.tolerance) : '–'),
+      h('td', { class: 'num' }, isNum(r.inTolerances) ? sci(r.inTolerances) : '–'),
+      h('td', { class: 'num' }, yes(r.met))))));
+  const bounds = rs.path_bounds || [];
+  const boundTable = bounds.length ? h('table', { class: 'grid small', id: 'path-bounds' },
+    h('thead', null, h('tr', null, ['', 'bound', 'peak', 'excess'].map((t, i) => h('th', { class: i ? 'num' : '' }, t)))),
+    h('tbody', null, bounds.map((b) => {
+      const f = E.BOUND_FIELDS[b.field] || { name: b.field, unit: '', digits: 2 };
+      return h('tr', { 'data-field': b.field }, h('th', null, `${f.name} (${f.unit})`), h('td', { class: 'num' }, fmt(b.max, f.digits)),
+        h('td', { class: 'num' }, fmt(b.peak, f.digits)), h('td', { class: 'num' }, isNum(b.excess) ? `${(100 * b.excess).toFixed(3)} %` : '–'));
+    }))) : h('p', { class: 'small muted' }, 'The case sets no path bound.');
+  const rf = E.reflightSummary(rs);
+  const reflight = h('div', { class: `notice reflight ${rf.verdict === 'meets' ? 'ok' : 'bad'}`, id: 'reflight', 'data-meets': String(rf.verdict === 'meets') },
+    h('b', null, rf.verdict === 'meets' ? '✓ ' : '✗ ', rf.text),
+    isNum(rf.finalTimeShift) ? h('div', { class: 'small' }, `Final time ${fmt(rs.reflight.final_time_s, 2)} s (${rf.finalTimeShift >= 0 ? '+' : '−'}${fmt(Math.abs(rf.finalTimeShift), 3)} s from the solve)${isNum(rf.worstMiss) ? `; largest terminal miss ${sci(rf.worstMiss)} tolerances` : ''}.`) : null,
+    rf.bounds && rf.bounds.length ? h('div', { class: 'small' }, rf.bounds.map((b) => `${(E.BOUND_FIELDS[b.field] || { name: b.field }).name}: peak ${sci(b.peak)}, excess ${(100 * b.excess).toFixed(3)} %`).join('; ')) : null);
+  return h('div', { class: 'panel', id: 'result-panel' },
+    h('div', { class: 'page-head', style: { marginBottom: '6px' } }, h('h2', { style: { margin: 0 } }, 'Result'), badge(rs.status),
+      h('span', { class: 'sub', id: 'stop-reason' }, rs.stop_reason || '')),
+    reflight,
+    h('div', { class: 'result-grid' },
+      h('div', null,
+        h('h3', null, 'Objective'),
+        kvTable([
+          ['objective', E.objectiveText(rs.objective)],
+          [`value (${rs.objective_unit || ''})`, h('b', { id: 'objective-value' }, fmt(rs.objective_value, 4)), 'num'],
+          ['final time (s)', fmt(rs.final_time_s, 2), 'num'],
+          ['iterations', String(rs.iterations), 'num'],
+          ['SQP rounds', String(rs.rounds), 'num'],
+          isNum(rs.regulariser) && ['rate regulariser', sci(rs.regulariser), 'num'],
+        ])),
+      h('div', null,
+        h('h3', null, 'Path peaks'),
+        kvTable([
+          ['max Q (Pa)', fmt(rs.max_q_pa, 0), 'num'],
+          ['max heat rate (W/m²)', fmt(rs.max_heat_rate_w_m2, 0), 'num'],
+          ['heat load (MJ/m²)', fmt(isNum(rs.heat_load_j_m2) ? rs.heat_load_j_m2 / 1e6 : null, 2), 'num'],
+          ['max load (g)', fmt(rs.max_load_g, 2), 'num'],
+        ]),
+        h('div', { class: 'table-scroll' }, boundTable))),
+    h('h3', null, 'Final state against the terminal targets'), h('div', { class: 'table-scroll' }, finalTable));
+}
+
 /** The notice that says why a job ended without a usable answer. */
 function endNotice(j, rs) {
   const reason = j.error || (rs && rs.stop_reason) || '';
@@ -164,6 +258,8 @@ export async function jobView(id) {
     return;
   }
   document.title = `${jobLabel(job)} · edlopt`;
+  // A 3-DOF entry job: its own case, result, figures and convergence labels.
+  const entry = F.isEntry3dof(job);
   const statusBox = h('span', { id: 'job-status' }, badge(job.status));
   const editable = mayEdit(job);
   const msgs = h('div', { id: 'job-messages' });
@@ -209,8 +305,10 @@ export async function jobView(id) {
     h('div', { class: 'v' }, h('span', { 'data-stat': key }, '–'), unit ? h('span', { class: 'u' }, unit) : null));
   const stats = h('div', { class: 'stats' },
     stat('phase', 'phase'), stat('elapsed', 'elapsed'),
-    stat('iteration', 'iteration'), stat('cost', 'cost J', 'kg'), stat('psi_norm', '|ψ| (scaled)'),
-    stat('gamma', 'Γ'), stat('max_q_pa', 'max Q', 'Pa'));
+    stat('iteration', 'iteration'),
+    entry ? stat('cost', 'objective f') : stat('cost', 'cost J', 'kg'),
+    stat('psi_norm', entry ? 'terminal miss (tol.)' : '|ψ| (scaled)'),
+    stat('gamma', entry ? 'step norm' : 'Γ'), stat('max_q_pa', 'max Q', 'Pa'));
   const convBox = h('div', { class: 'figs', id: 'convergence' });
   const convPanel = h('section', { class: 'panel conv-panel', id: 'convergence-panel' },
     h('div', { class: 'fig-head' }, h('h2', null, 'Convergence'),
@@ -222,7 +320,7 @@ export async function jobView(id) {
   const notes = annotationsPanel(job, editable, (j) => { job.tags = j.tags; job.note = j.note; job.annotation_version = j.annotation_version; });
   const side = h('aside', { class: 'job-side' },
     notes,
-    h('div', { class: 'panel' }, h('h2', null, 'Case at a glance'), caseGlance(job.case)),
+    h('div', { class: 'panel' }, h('h2', null, 'Case at a glance'), entry ? entryCaseGlance(job.case) : caseGlance(job.case)),
     h('div', { class: 'panel' }, h('h2', null, 'Run'), times, h('h3', null, 'Downloads'), downloads));
   const mainCol = h('div', { class: 'job-main' }, msgs, stats, resultBox);
   app.append(h('div', { class: 'job-layout' }, side, mainCol), convPanel, figs);
@@ -235,7 +333,7 @@ export async function jobView(id) {
     if (p.stage && p.stage !== 'main' && isNum(p.stage_iteration)) set('iteration', `${p.stage_iteration} (${F.stageText(p.stage, p.stage_step_s)})`);
     else if (isNum(p.stage_iteration)) set('iteration', String(p.stage_iteration));
     else if (isNum(p.iteration)) set('iteration', String(p.iteration));
-    if ('cost' in p) set('cost', fmt(p.cost, 1));
+    if ('cost' in p) set('cost', entry ? sci(p.cost) : fmt(p.cost, 1));
     if ('psi_norm' in p) set('psi_norm', sci(p.psi_norm));
     if ('gamma' in p) set('gamma', sci(p.gamma));
     if (isNum(p.max_q_pa)) set('max_q_pa', fmt(p.max_q_pa, 1));
@@ -273,10 +371,12 @@ export async function jobView(id) {
   const hasResult = () => !!job.result_summary;
   function setDownloads() {
     $$('a', downloads).forEach((a, i) => {
-      const off = (i < 2 || i === 3) && !hasResult();
+      // The trajectory CSV has the planar columns: a 3-DOF job's figures export theirs (CSV).
+      const off = ((i < 2 || i === 3) && !hasResult()) || (entry && i === 1);
       a.classList.toggle('hidden', off);
     });
-    warmBtn.classList.toggle('hidden', !(hasResult() && isTerminal(job.status) && !ENUMS.no_trajectory_statuses.includes(job.status)));
+    // A warm start continues a planar job's design and controls.
+    warmBtn.classList.toggle('hidden', entry || !(hasResult() && isTerminal(job.status) && !ENUMS.no_trajectory_statuses.includes(job.status)));
   }
 
   // Convergence: the iteration history, fetched incrementally while running.
@@ -303,7 +403,7 @@ export async function jobView(id) {
       return;
     }
     convPanel.classList.remove('hidden');
-    const specs = F.convergence([runOf()], convOpts);
+    const specs = (entry ? F.entryConvergence : F.convergence)([runOf()], convOpts);
     if (convFigs && convFigs.length === specs.length) {
       specs.forEach((sp, i) => convFigs[i].update(sp.data, { bands: sp.bands }));
     } else {
@@ -330,15 +430,16 @@ export async function jobView(id) {
       app.dataset.final = '1';
       return;
     }
-    setStats({ max_q_pa: rs.max_q_pa, cost: rs.cost, gamma: rs.gamma, iteration: rs.iterations });
-    resultBox.replaceChildren(resultPanel(j, rs));
+    if (entry) setStats({ max_q_pa: rs.max_q_pa, iteration: rs.iterations });
+    else setStats({ max_q_pa: rs.max_q_pa, cost: rs.cost, gamma: rs.gamma, iteration: rs.iterations });
+    resultBox.replaceChildren(entry ? entryResultPanel(j, rs) : resultPanel(j, rs));
     let full = null;
     if (!ENUMS.no_trajectory_statuses.includes(j.status)) {
       try { full = await api(`/v1/jobs/${enc}/result`); } catch (e) { msgs.append(notice(`Could not load the trajectory: ${e.message}`, 'bad')); }
     }
     if (plottable(full)) {
       const run = { label: jobLabel(j), color: PALETTE[0], colors: PALETTE, result: full, case: j.case };
-      const specs = F.trajectory([run], { svg: (slug) => `/dashboard/plots/${enc}/${slug}.svg`, base: `edlopt-${shortId(id)}` });
+      const specs = (entry ? F.entry3dof : F.trajectory)([run], { svg: (slug) => `/dashboard/plots/${enc}/${slug}.svg`, base: `edlopt-${shortId(id)}` });
       figs.replaceChildren(h('h2', { class: 'section-title' }, 'Trajectory'),
         h('p', { class: 'sub fig-help' }, 'Hover to read values · drag to zoom (Shift+drag: both axes) · wheel zooms · Alt+drag pans · double-click or Reset restores · PNG / CSV / SVG export each figure.'),
         ...specs.map((sp) => figure(sp).card));

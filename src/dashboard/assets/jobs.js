@@ -173,6 +173,8 @@ export function jobsView() {
     const tr = h('tr', { 'data-id': job.id },
       h('td', null, cb),
       h('td', { class: 'name' }, h('a', { href: `/jobs/${encodeURIComponent(job.id)}` }, jobLabel(job)),
+        // The problem column is hidden on narrow screens: a 3-DOF job says so by its name.
+        job.problem === 'entry_3dof' ? h('span', { class: 'kind-3dof', title: 'entry_3dof: 3-DOF entry over a round, rotating planet' }, '3-DOF') : null,
         h('span', { class: 'id' }, shortId(job.id))),
       h('td', { class: 'col-opt' }, job.problem),
       h('td', { class: 'status-cell' }),

@@ -202,22 +202,39 @@ export async function submitView() {
   });
 }
 
-/** The common case parameters as form fields, kept in step with the JSON. */
+/**
+ * The common case parameters as form fields, kept in step with the JSON.
+ * Each field is for the planar cases, the 3-DOF (`entry_3dof`) ones, or
+ * both; the case's `problem` picks which are shown.
+ */
 function caseFields(ta, changed) {
+  const PLANAR = 'planar';
+  const ENTRY = 'entry_3dof';
+  const BOTH = [PLANAR, ENTRY];
   const F = [
-    ['name', 'name', 'text'],
-    ['problem', 'problem', ENUMS.problems],
-    ['wind.profile', 'wind profile', ENUMS.wind_profiles],
-    ['wind.scale', 'wind scale (× profile)', 'number'],
-    ['wind.direction', 'wind direction', ENUMS.wind_directions],
-    ['constraints.q_max_pa', 'Q bound, glide (Pa; empty: none)', 'number'],
-    ['constraints.q_max_parachute_pa', 'Q bound, parachute (Pa)', 'number'],
-    ['constraints.alpha_max_deg', '|α| bound (deg)', 'number'],
-    ['solver.step_s', 'integration step (s)', 'number'],
-    ['solver.max_iterations', 'max iterations', 'number'],
-    ['solver.direction', 'cost-step direction', ['', ...ENUMS.solver_directions]],
-    ['warm_start.job_id', 'warm start from job id', 'text'],
+    ['name', 'name', 'text', BOTH],
+    ['problem', 'problem', ENUMS.problems, BOTH],
+    ['wind.profile', 'wind profile', ENUMS.wind_profiles, [PLANAR]],
+    ['wind.scale', 'wind scale (× profile)', 'number', [PLANAR]],
+    ['wind.direction', 'wind direction', ENUMS.wind_directions, [PLANAR]],
+    ['constraints.q_max_pa', 'Q bound, glide (Pa; empty: none)', 'number', [PLANAR]],
+    ['constraints.q_max_parachute_pa', 'Q bound, parachute (Pa)', 'number', [PLANAR]],
+    ['constraints.alpha_max_deg', '|α| bound (deg)', 'number', [PLANAR]],
+    ['objective', 'objective', ENUMS.entry_3dof_objectives || [], [ENTRY]],
+    ['stop', 'stop when this terminal field is reached', ENUMS.entry_3dof_fields || [], [ENTRY]],
+    ['controls.node_interval_s', 'control node interval (s)', 'number', [ENTRY]],
+    ['controls.max_time_s', 'longest flight (s)', 'number', [ENTRY]],
+    ['controls.bank.min_deg', 'bank min (deg)', 'number', [ENTRY]],
+    ['controls.bank.max_deg', 'bank max (deg)', 'number', [ENTRY]],
+    ['constraints.heat_rate_max_w_m2', 'heat-rate bound (W/m²; empty: none)', 'number', [ENTRY]],
+    ['constraints.q_max_pa', 'Q bound (Pa; empty: none)', 'number', [ENTRY]],
+    ['constraints.load_max_g', 'load bound (g; empty: none)', 'number', [ENTRY]],
+    ['solver.step_s', 'integration step (s)', 'number', BOTH],
+    ['solver.max_iterations', 'max iterations', 'number', BOTH],
+    ['solver.direction', 'cost-step direction', ['', ...ENUMS.solver_directions], [PLANAR]],
+    ['warm_start.job_id', 'warm start from job id', 'text', [PLANAR]],
   ];
+  const kindOf = (o) => (o && o.problem === ENTRY ? ENTRY : PLANAR);
   const get = (o, path) => path.split('.').reduce((a, k) => (a && typeof a === 'object' ? a[k] : undefined), o);
   const put = (o, path, v) => {
     const keys = path.split('.');
@@ -228,7 +245,7 @@ function caseFields(ta, changed) {
     // An emptied optional section goes away (warm_start: {} is not a case).
     if (keys.length > 1 && !Object.keys(cur).length && keys[0] !== 'constraints') delete o[keys[0]];
   };
-  const inputs = F.map(([path, label, kind]) => {
+  const inputs = F.map(([path, label, kind, kinds]) => {
     const input = Array.isArray(kind)
       ? h('select', { 'data-field': path }, kind.map((o) => h('option', { value: o }, o ? o.replace(/_/g, ' ') : '(default)')))
       : h('input', { type: kind === 'number' ? 'number' : 'text', step: 'any', 'data-field': path });
@@ -239,8 +256,9 @@ function caseFields(ta, changed) {
       const raw = input.value.trim();
       let v;
       if (kind === 'number') {
-        // An empty bound is `null` (no bound); another empty number takes the default.
-        v = raw === '' ? (path.startsWith('constraints.q_max') ? null : undefined) : Number(raw);
+        // An empty planar Q bound is `null` (no bound); another empty number
+        // takes the default (a 3-DOF bound left out is none).
+        v = raw === '' ? (path.startsWith('constraints.q_max') && kindOf(o) === PLANAR ? null : undefined) : Number(raw);
       } else {
         v = raw === '' ? undefined : raw;
       }
@@ -248,7 +266,7 @@ function caseFields(ta, changed) {
       ta.value = JSON.stringify(o, null, 2);
       changed();
     });
-    return { path, input, row: h('label', { class: 'field' }, h('span', null, label), input) };
+    return { path, input, kinds, row: h('label', { class: 'field', 'data-kinds': kinds.join(' ') }, h('span', null, label), input) };
   });
   const msg = h('div', { class: 'small muted', id: 'fields-msg' });
   const panel = h('div', { class: 'panel', id: 'case-fields' }, h('h2', null, 'Common parameters'), msg, inputs.map((x) => x.row),
@@ -256,8 +274,11 @@ function caseFields(ta, changed) {
   function sync(o) {
     const off = !o;
     msg.textContent = off ? 'Fix the JSON (or load a case) to use these fields.' : '';
-    for (const { path, input } of inputs) {
-      input.disabled = off;
+    const kind = kindOf(o);
+    panel.dataset.kind = kind;
+    for (const { path, input, kinds, row } of inputs) {
+      row.classList.toggle('hidden', !kinds.includes(kind));
+      input.disabled = off || !kinds.includes(kind);
       if (off || document.activeElement === input) continue;
       const v = get(o, path);
       input.value = v === null || v === undefined ? '' : String(v);
