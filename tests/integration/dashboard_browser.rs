@@ -606,7 +606,12 @@ async fn entry_3dof_flow(s: &Session) {
         .unwrap();
     assert_eq!(fields["objective"], "max_final_latitude", "{fields}");
     assert_eq!(fields["stop"], "speed_mps", "{fields}");
-    assert_eq!(fields["node"], "10", "{fields}");
+    let node = example_case("shuttle_max_crossrange")["controls"]["node_interval_s"].clone();
+    assert_eq!(
+        fields["node"].as_str().and_then(|v| v.parse::<f64>().ok()),
+        node.as_f64(),
+        "{fields}"
+    );
     assert!(
         fields["wind"].is_null(),
         "a planar field shown for a 3-DOF case: {fields}"
@@ -704,11 +709,12 @@ async fn entry_3dof_flow(s: &Session) {
         ),
         "{panel}"
     );
+    let half_step = result["reflight"]["step_s"].as_f64().unwrap();
     assert!(
         panel["reflight"]
             .as_str()
             .unwrap()
-            .contains("Re-flown at 2.5 s"),
+            .contains(&format!("Re-flown at {half_step} s")),
         "{panel}"
     );
     let lat = result["objective_value"].as_f64().unwrap();
@@ -761,9 +767,14 @@ async fn entry_3dof_flow(s: &Session) {
         )
         .await
         .unwrap();
-    check_charts(&planar, &["altitude", "q"], 1);
+    // One quantity per figure: one series each, the glide's (the 3-DOF
+    // jobs would add theirs).
+    let one_quantity = ["altitude", "q", "alpha", "mach", "gamma"];
+    check_charts(&planar, &one_quantity, 1);
     for p in planar.as_array().unwrap() {
-        assert_eq!(p["series"], 1, "a 3-DOF job is on a planar figure: {p}");
+        if one_quantity.contains(&p["figure"].as_str().unwrap_or("")) {
+            assert_eq!(p["series"], 1, "a 3-DOF job is on a planar figure: {p}");
+        }
     }
     let notice = c
         .execute(

@@ -140,7 +140,7 @@ function entryCaseGlance(c) {
   const init = c.initial || {};
   const term = c.terminal || {};
   const states = h('table', { class: 'grid small', id: 'entry-states' },
-    h('thead', null, h('tr', null, h('th', null, ''), h('th', { class: 'num' }, 'initial'), h('th', { class: 'num' }, 'terminal target'))),
+    h('thead', null, h('tr', null, h('th', null, ''), h('th', { class: 'num' }, 'initial'), h('th', { class: 'num' }, 'target'))),
     h('tbody', null, E.STATE_FIELDS.map((f) => {
       const t = term[f.key];
       const target = t && isNum(t.value) ? `${fmt(t.value, f.digits)}${isNum(t.tolerance) ? ` ± ${t.tolerance}` : ''}${c.stop === f.key ? ' (stop)' : ''}` : '–';
@@ -156,7 +156,7 @@ function entryCaseGlance(c) {
       ['atmosphere', E.modelText(c.atmosphere)],
       ['aerodynamics', E.modelText(c.aerodynamics)],
       ['heat rate', E.modelText(c.heat_rate)]]),
-    h('h3', null, 'Initial state and terminal targets'), states,
+    h('h3', null, 'Initial state and terminal targets'), h('div', { class: 'table-scroll' }, states),
     h('h3', null, 'Controls'), kvTable([
       ['angle of attack α', E.controlText(ctl.alpha)],
       ['bank σ', E.controlText(ctl.bank)],
@@ -312,7 +312,8 @@ export async function jobView(id) {
   const convBox = h('div', { class: 'figs', id: 'convergence' });
   const convPanel = h('section', { class: 'panel conv-panel', id: 'convergence-panel' },
     h('div', { class: 'fig-head' }, h('h2', null, 'Convergence'),
-      h('span', { class: 'sub' }, 'cost, |ψ|, Γ, design variables and step scale per iteration')),
+      h('span', { class: 'sub' }, entry ? 'the SQP objective f, the largest terminal miss, the step norm and step scale per iteration'
+        : 'cost, |ψ|, Γ, design variables and step scale per iteration')),
     convBox);
   const resultBox = h('div', { id: 'result' });
   const figs = h('div', { class: 'figs', id: 'figures' });
