@@ -304,6 +304,36 @@ coupled problem mass (kg), D0 (m), t_s1 (s) — docs/model.md §9. The side by
 side with the independent IPOPT transcription is `tools/ipopt/results/compare.md`.
 ";
 
+/// The 3-DOF Shuttle side by side with dymos: the current run of
+/// `tools/dymos/run.sh --edlopt target/release/edlopt`, which times both on
+/// the same machine in one run (dymos is not in CI: it needs a Python venv
+/// with IPOPT).
+fn entry_3dof_against_dymos() {
+    println!("\n## 3-DOF: Betts' Shuttle against dymos\n");
+    println!(
+        "Both Shuttle variants (docs/entry_3dof.md §6) solved by edlopt and by dymos' own \
+         example (Radau 50 segments x order 3, IPOPT), timed in one run of \
+         `tools/dymos/run.sh --edlopt target/release/edlopt` on the same machine; edlopt's \
+         time is its whole `edlopt solve` process, dymos' its IPOPT solve, run_driver and \
+         process times. The table is `tools/dymos/results/shuttle.md` as that run wrote it.\n"
+    );
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tools/dymos/results/shuttle.md"
+    );
+    match std::fs::read_to_string(path) {
+        Ok(text) => {
+            for line in text.lines() {
+                match line.strip_prefix("# ") {
+                    Some(stamp) => println!("Measured {stamp}."),
+                    None => println!("{line}"),
+                }
+            }
+        }
+        Err(e) => println!("(no run recorded: {e})"),
+    }
+}
+
 fn main() {
     if cfg!(debug_assertions) {
         eprintln!("note: the dev profile; docs/validation.md's wall times are the release build's");
@@ -313,6 +343,7 @@ fn main() {
     coupled();
     tail_winds();
     directions();
+    entry_3dof_against_dymos();
     println!("\n## Reading the tables\n");
     println!("{}", include_str!("validation_notes.md").trim_end());
     println!();

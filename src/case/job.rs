@@ -130,7 +130,8 @@ mod tests {
 
     #[test]
     fn both_formats_parse_and_name_their_problem() {
-        let planar = JobCase::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+        let planar =
+            JobCase::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
         assert_eq!(planar.problem(), ProblemKind::Glide);
         let entry =
             JobCase::from_json(include_str!("../../examples/shuttle_max_crossrange.json")).unwrap();

@@ -78,7 +78,11 @@ fn stopped_by_time_limit(result: &mut EntryResult, limit: Duration) {
 pub(super) fn run(case: &Entry3dofCase, offset: u32, flags: &RunFlags, w: &Worker) {
     let store = &w.store;
     let limit = time_limit(case, w.max_job);
-    info!(offset, limit_s = limit.as_secs_f64(), "entry_3dof solve started");
+    info!(
+        offset,
+        limit_s = limit.as_secs_f64(),
+        "entry_3dof solve started"
+    );
     let t0 = Instant::now();
     let mut iterations = 0u32;
     let mut timed_out = false;
@@ -107,7 +111,12 @@ pub(super) fn run(case: &Entry3dofCase, offset: u32, flags: &RunFlags, w: &Worke
         Ok(Err(e)) => {
             // Validated at submission: a stored case that no longer passes.
             error!(error = %e, "the stored case does not pass");
-            finish_plain(w, flags, JobStatus::Failed, Some(format!("invalid case: {e}")));
+            finish_plain(
+                w,
+                flags,
+                JobStatus::Failed,
+                Some(format!("invalid case: {e}")),
+            );
             return;
         }
         Err(p) => {
@@ -178,10 +187,9 @@ mod tests {
 
     #[test]
     fn the_case_limit_applies_within_the_servers() {
-        let mut case = Entry3dofCase::from_json(include_str!(
-            "../../examples/shuttle_max_crossrange.json"
-        ))
-        .unwrap();
+        let mut case =
+            Entry3dofCase::from_json(include_str!("../../examples/shuttle_max_crossrange.json"))
+                .unwrap();
         let server = Duration::from_secs(60);
         assert_eq!(time_limit(&case, server), server);
         case.solver.time_limit_s = Some(2.5);

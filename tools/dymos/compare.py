@@ -29,7 +29,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 VARIANTS = ['unconstrained', 'heating']
-# The edlopt cases of the same two problems (ENTRY3D.md §4).
+# The edlopt cases of the same two problems (docs/entry_3dof.md §6).
 EDLOPT_CASES = {
     'unconstrained': os.path.join(REPO, 'examples', 'shuttle_max_crossrange.json'),
     'heating': os.path.join(REPO, 'examples', 'shuttle_max_crossrange_heating.json'),
@@ -68,7 +68,7 @@ def last(column):
 
 
 def edlopt_answer(r):
-    """The Shuttle answer from `edlopt solve`'s JSON, read as ENTRY3D.md §3 names it:
+    """The Shuttle answer from `edlopt solve`'s JSON, read by the result's names (docs/cases.md "3-DOF results"):
     `final_time_s`, the final state's `latitude_deg`, the `heat_rate_w_m2` column."""
     traj = r.get('trajectory') or {}
     final = r.get('final_state') or {}
