@@ -17,6 +17,7 @@ mod powered_solver;
 mod service_admission;
 mod service_api;
 mod service_edge;
+mod service_entry3d;
 mod service_fuzz;
 mod service_gaps;
 mod service_hardening;
