@@ -80,11 +80,11 @@ paths:
             pattern: '^[!-~]([ -~]*[!-~])?$'
       requestBody:
         required: true
-        description: A case (docs/cases.md); at most 1 MiB, sent as `application/json` (415 otherwise), nothing after it but whitespace.
+        description: A case (docs/cases.md), planar or `entry_3dof` by its `problem`; at most 1 MiB, sent as `application/json` (415 otherwise), nothing after it but whitespace.
         content:
           application/json:
             schema:
-              $ref: '#/components/schemas/Case'
+              $ref: '#/components/schemas/AnyCase'
             example:
               name: glide baseline, two iterations
               problem: glide
@@ -343,11 +343,11 @@ paths:
         '401':
           $ref: '#/components/responses/Unauthorized'
         '200':
-          description: The result.
+          description: The result (its format is the case's problem's).
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/SolveResult'
+                $ref: '#/components/schemas/AnyResult'
         '404':
           $ref: '#/components/responses/NotFound'
         '409':
@@ -364,7 +364,7 @@ paths:
         '401':
           $ref: '#/components/responses/Unauthorized'
         '200':
-          description: 'Columns: t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,mass_kg,throttle,thrust_direction_deg,phase'
+          description: 'Columns: t_s,x_m,y_m,vx_mps,vy_mps,theta_deg,alpha_deg,gamma_deg,q_pa,mach,wind_mps,heat_rate_w_m2,load_g,mass_kg,throttle,thrust_direction_deg,phase; for an `entry_3dof` job, one row per grid node from the entry state: t_s,altitude_m,longitude_deg,latitude_deg,speed_mps,flight_path_deg,heading_deg,alpha_deg,bank_deg,q_pa,heat_rate_w_m2,load_g,mach'
           content:
             text/csv:
               schema:
@@ -430,7 +430,7 @@ paths:
             text/csv:
               schema:
                 type: string
-                description: 'Columns: iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase'
+                description: 'Columns: iteration,cost,mass_kg,penalty,psi_norm,gamma,step_scale,cone_half_angle_deg,parachute_diameter_m,switch_time_s,max_q_pa,phase,stage,stage_iteration; for an `entry_3dof` job only the fields that apply to it: iteration,round,objective_value,max_violation_in_tolerances,step_norm_rad,step_scale,bound_excess,cost,phase,stage,stage_iteration'
         '400':
           $ref: '#/components/responses/InvalidQuery'
         '404':
@@ -1426,9 +1426,9 @@ components:
         format:
           const: edlopt-bundle/1
         case:
-          $ref: '#/components/schemas/Case'
+          $ref: '#/components/schemas/AnyCase'
         result:
-          $ref: '#/components/schemas/SolveResult'
+          $ref: '#/components/schemas/AnyResult'
         iterations:
           type: array
           items:
@@ -1461,7 +1461,7 @@ components:
           $ref: '#/components/schemas/Links'
         check:
           type: object
-          description: 'The stated and re-flown entry miss (`stated`, `reflown`) and the comparison''s tolerances (`tolerances`: `design` and `flown`, each `{rel, abs}`).'
+          description: 'The stated and re-flown entry miss (`stated`, `reflown`) and the comparison''s tolerances (`tolerances`: `design` and `flown`, each `{rel, abs}`). An `entry_3dof` bundle is not re-flown: `stated` is its terminal misses, `reflown` null.'
     JobCreated:
       type: object
       required: [id, status, owner, links]
@@ -1506,7 +1506,7 @@ components:
         descent along the constraints).
     JobSummary:
       type: object
-      required: [id, name, problem, status, created_at, started_at, finished_at, progress, phase, mass_kg, max_q_pa, owner, tags, annotation_version]
+      required: [id, name, problem, status, created_at, started_at, finished_at, progress, phase, mass_kg, max_q_pa, objective_value, owner, tags, annotation_version]
       properties:
         owner:
           type: string
@@ -1525,7 +1525,7 @@ components:
           type: string
         problem:
           type: string
-          enum: [glide, glide_parachute, glide_parachute_powered]
+          enum: [glide, glide_parachute, glide_parachute_powered, entry_3dof]
         status:
           $ref: '#/components/schemas/JobStatus'
         created_at:
@@ -1553,6 +1553,9 @@ components:
         max_q_pa:
           type: [number, 'null']
           description: Final maximum dynamic pressure (Pa).
+        objective_value:
+          type: [number, 'null']
+          description: A finished `entry_3dof` job's objective value, in its result's `objective_unit`; null for planar jobs, whose objective is `mass_kg`.
         study_id:
           type: [string, 'null']
           description: The study this job is a point of (issue 14), else null.
@@ -1587,11 +1590,12 @@ components:
                 - $ref: '#/components/schemas/Source'
                 - type: 'null'
             case:
-              $ref: '#/components/schemas/Case'
+              $ref: '#/components/schemas/AnyCase'
             result_summary:
-              description: The result without its trajectory, or null.
+              description: The result without its series, or null.
               oneOf:
                 - $ref: '#/components/schemas/ResultSummary'
+                - $ref: '#/components/schemas/EntryResultSummary'
                 - type: 'null'
             error:
               type: [string, 'null']
@@ -1743,6 +1747,293 @@ components:
           description: Start from that finished job's design and angle-of-attack history (wind-independent; the built-in guess with that design if it leaves the model). 422 on `warm_start.job_id` if the job does not exist, has no result, is still queued or running, ended `out_of_model` or `failed`, or ended before its first iteration without a pre-solve (its result is the initial guess).
           properties:
             job_id: {type: string, pattern: '\S'}
+    AnyCase:
+      description: A case of either format, told apart by its `problem`.
+      oneOf:
+        - $ref: '#/components/schemas/Case'
+        - $ref: '#/components/schemas/Entry3dofCase'
+      discriminator:
+        propertyName: problem
+        mapping:
+          glide: '#/components/schemas/Case'
+          glide_parachute: '#/components/schemas/Case'
+          glide_parachute_powered: '#/components/schemas/Case'
+          entry_3dof: '#/components/schemas/Entry3dofCase'
+    Entry3dofCase:
+      type: object
+      description: A 3-DOF entry over a round rotating planet (docs/cases.md "3-DOF entry", docs/entry_3dof.md). Unknown fields are refused; the rules between fields (and each number's range) are checked by the server, which names the field in its 422.
+      required: [problem, planet, atmosphere, aerodynamics, initial, terminal, stop, objective, controls]
+      additionalProperties: false
+      properties:
+        name:
+          $ref: '#/components/schemas/Name'
+        problem:
+          type: string
+          enum: [entry_3dof]
+        planet:
+          type: object
+          additionalProperties: false
+          description: A named planet, a custom one (all three numbers), or a named one with fields overridden.
+          properties:
+            name: {type: [string, 'null'], enum: [mars, earth, null]}
+            mu_m3_s2: {type: [number, 'null']}
+            radius_m: {type: [number, 'null']}
+            rotation_rad_s: {type: [number, 'null']}
+        atmosphere:
+          oneOf:
+            - type: object
+              additionalProperties: false
+              required: [model, rho0_kg_m3, scale_height_m]
+              properties:
+                model: {type: string, enum: [exponential]}
+                rho0_kg_m3: {type: number}
+                scale_height_m: {type: number}
+            - type: object
+              additionalProperties: false
+              required: [model]
+              properties:
+                model: {type: string, enum: [mars_thesis]}
+        aerodynamics:
+          oneOf:
+            - type: object
+              additionalProperties: false
+              required: [model, lift_coefficients, drag_coefficients, reference_area_m2, mass_kg]
+              description: C_L and C_D polynomials in alpha (deg), lowest order first.
+              properties:
+                model: {type: string, enum: [polynomial]}
+                lift_coefficients: {type: array, items: {type: number}}
+                drag_coefficients: {type: array, items: {type: number}}
+                reference_area_m2: {type: number}
+                mass_kg: {type: number}
+            - type: object
+              additionalProperties: false
+              required: [model, cone_half_angle_deg, reference_area_m2, mass_kg]
+              properties:
+                model: {type: string, enum: [newtonian_cone]}
+                cone_half_angle_deg: {type: number}
+                reference_area_m2: {type: number}
+                mass_kg: {type: number}
+            - type: object
+              additionalProperties: false
+              required: [model, lift_to_drag, ballistic_coefficient_kg_m2]
+              description: A capsule at trim, steered by bank alone.
+              properties:
+                model: {type: string, enum: [trim]}
+                lift_to_drag: {type: number}
+                ballistic_coefficient_kg_m2: {type: number}
+        heat_rate:
+          oneOf:
+            - type: object
+              additionalProperties: false
+              required: [model, nose_radius_m]
+              properties:
+                model: {type: string, enum: [sutton_graves]}
+                k: {type: [number, 'null']}
+                nose_radius_m: {type: number}
+            - type: object
+              additionalProperties: false
+              required: [model]
+              properties:
+                model: {type: string, enum: [betts_shuttle]}
+        initial:
+          type: object
+          additionalProperties: false
+          required: [altitude_m, longitude_deg, latitude_deg, speed_mps, flight_path_deg, heading_deg]
+          properties:
+            altitude_m: {type: number}
+            longitude_deg: {type: number}
+            latitude_deg: {type: number}
+            speed_mps: {type: number}
+            flight_path_deg: {type: number}
+            heading_deg: {type: number}
+        terminal:
+          type: object
+          additionalProperties: false
+          description: Targets for any subset of the state; the `stop` field's is the stopping condition.
+          properties:
+            altitude_m: {$ref: '#/components/schemas/EntryTarget'}
+            longitude_deg: {$ref: '#/components/schemas/EntryTarget'}
+            latitude_deg: {$ref: '#/components/schemas/EntryTarget'}
+            speed_mps: {$ref: '#/components/schemas/EntryTarget'}
+            flight_path_deg: {$ref: '#/components/schemas/EntryTarget'}
+            heading_deg: {$ref: '#/components/schemas/EntryTarget'}
+        stop:
+          $ref: '#/components/schemas/EntryStateField'
+        objective:
+          type: string
+          enum: [max_final_latitude, max_final_altitude, min_final_time, min_heat_load]
+        controls:
+          type: object
+          additionalProperties: false
+          required: [node_interval_s, max_time_s]
+          properties:
+            alpha: {$ref: '#/components/schemas/EntryControl'}
+            bank: {$ref: '#/components/schemas/EntryControl'}
+            node_interval_s: {type: number, description: 'the control grid''s node spacing (s)'}
+            max_time_s: {type: number, description: 'the grid''s span (s)'}
+            rate_weight: {type: [number, 'null'], description: 'weight of the control-rate regulariser (s/rad^2; 0 or absent: off)'}
+        constraints:
+          type: object
+          additionalProperties: false
+          properties:
+            q_max_pa: {type: [number, 'null']}
+            heat_rate_max_w_m2: {type: [number, 'null']}
+            load_max_g: {type: [number, 'null']}
+        solver:
+          type: object
+          additionalProperties: false
+          properties:
+            max_iterations: {type: [integer, 'null'], minimum: 1, maximum: 20000}
+            step_s: {type: [number, 'null'], description: 'the RK4 step (s), a whole fraction of node_interval_s'}
+            time_limit_s: {type: [number, 'null'], description: 'wall seconds before the job stops (within the server''s --max-job-seconds)'}
+    EntryStateField:
+      type: string
+      enum: [altitude_m, longitude_deg, latitude_deg, speed_mps, flight_path_deg, heading_deg]
+    EntryTarget:
+      type: object
+      additionalProperties: false
+      required: [value]
+      properties:
+        value: {type: number}
+        tolerance: {type: [number, 'null'], description: 'met within this (the field''s unit); a default per field'}
+    EntryControl:
+      type: object
+      additionalProperties: false
+      description: A control's box or fixed value (deg), its rate limit (deg/s) and its first guess.
+      properties:
+        min_deg: {type: [number, 'null']}
+        max_deg: {type: [number, 'null']}
+        fixed_deg: {type: [number, 'null']}
+        rate_max_deg_s: {type: [number, 'null']}
+        guess_deg:
+          description: One value, or `[t_s, deg]` pairs, linear between them (a chained study point gets its predecessor's control grid here).
+          oneOf:
+            - type: number
+            - type: array
+              items:
+                type: array
+                prefixItems:
+                  - {type: number}
+                  - {type: number}
+                minItems: 2
+                maxItems: 2
+            - type: 'null'
+    AnyResult:
+      description: A job's result, in its problem's format.
+      oneOf:
+        - $ref: '#/components/schemas/SolveResult'
+        - $ref: '#/components/schemas/EntryResult'
+    EntryResultSummary:
+      type: object
+      description: An `entry_3dof` result without its series (`trajectory`, `control_grid`). Values of a flight are null when none was flown.
+      required: [problem, status, stop_reason, iterations, rounds, objective, objective_value, objective_unit, final_time_s, final_state, terminal, max_q_pa, max_heat_rate_w_m2, heat_load_j_m2, max_load_g, path_bounds, reflight]
+      properties:
+        problem: {type: string, enum: [entry_3dof]}
+        status:
+          $ref: '#/components/schemas/JobStatus'
+        stop_reason: {type: string}
+        iterations: {type: integer}
+        rounds: {type: integer, description: 'augmented-Lagrangian rounds'}
+        objective: {type: string, enum: [max_final_latitude, max_final_altitude, min_final_time, min_heat_load]}
+        objective_value: {type: [number, 'null']}
+        objective_unit: {type: string}
+        regulariser: {type: [number, 'null']}
+        final_time_s: {type: [number, 'null']}
+        final_state:
+          oneOf:
+            - $ref: '#/components/schemas/EntryStateOut'
+            - type: 'null'
+        terminal:
+          type: array
+          items:
+            $ref: '#/components/schemas/EntryTerminalMiss'
+        max_q_pa: {type: [number, 'null']}
+        max_heat_rate_w_m2: {type: [number, 'null']}
+        heat_load_j_m2: {type: [number, 'null']}
+        max_load_g: {type: [number, 'null']}
+        path_bounds:
+          type: array
+          items:
+            $ref: '#/components/schemas/EntryPathBound'
+        reflight:
+          type: object
+          description: The solution flown again at half the step.
+          required: [step_s, final_time_s, final_state, terminal, path_bounds, meets_constraints]
+          properties:
+            step_s: {type: number}
+            final_time_s: {type: [number, 'null']}
+            final_state:
+              oneOf:
+                - $ref: '#/components/schemas/EntryStateOut'
+                - type: 'null'
+            terminal:
+              type: array
+              items:
+                $ref: '#/components/schemas/EntryTerminalMiss'
+            path_bounds:
+              type: array
+              items:
+                $ref: '#/components/schemas/EntryPathBound'
+            meets_constraints: {type: boolean}
+            error: {type: string}
+    EntryResult:
+      allOf:
+        - $ref: '#/components/schemas/EntryResultSummary'
+        - type: object
+          required: [control_grid, trajectory]
+          properties:
+            control_grid:
+              type: object
+              required: [node_interval_s, alpha_deg, bank_deg]
+              properties:
+                node_interval_s: {type: number}
+                alpha_deg: {$ref: '#/components/schemas/Series'}
+                bank_deg: {$ref: '#/components/schemas/Series'}
+            trajectory:
+              type: object
+              description: Time histories at the grid nodes from the entry state; the last row is the stop.
+              required: [t_s, altitude_m, longitude_deg, latitude_deg, speed_mps, flight_path_deg, heading_deg, alpha_deg, bank_deg, q_pa, heat_rate_w_m2, load_g]
+              properties:
+                t_s: {$ref: '#/components/schemas/Series'}
+                altitude_m: {$ref: '#/components/schemas/Series'}
+                longitude_deg: {$ref: '#/components/schemas/Series'}
+                latitude_deg: {$ref: '#/components/schemas/Series'}
+                speed_mps: {$ref: '#/components/schemas/Series'}
+                flight_path_deg: {$ref: '#/components/schemas/Series'}
+                heading_deg: {$ref: '#/components/schemas/Series'}
+                alpha_deg: {$ref: '#/components/schemas/Series'}
+                bank_deg: {$ref: '#/components/schemas/Series'}
+                q_pa: {$ref: '#/components/schemas/Series'}
+                heat_rate_w_m2: {$ref: '#/components/schemas/Series'}
+                load_g: {$ref: '#/components/schemas/Series'}
+                mach: {$ref: '#/components/schemas/Series'}
+    EntryStateOut:
+      type: object
+      required: [altitude_m, longitude_deg, latitude_deg, speed_mps, flight_path_deg, heading_deg]
+      properties:
+        altitude_m: {type: number}
+        longitude_deg: {type: number}
+        latitude_deg: {type: number}
+        speed_mps: {type: number}
+        flight_path_deg: {type: number}
+        heading_deg: {type: number}
+    EntryTerminalMiss:
+      type: object
+      required: [field, target, value, tolerance, miss_in_tolerances]
+      properties:
+        field: {$ref: '#/components/schemas/EntryStateField'}
+        target: {type: number}
+        value: {type: number}
+        tolerance: {type: number}
+        miss_in_tolerances: {type: number, description: '(value - target) / tolerance: at most 1 in size when met'}
+    EntryPathBound:
+      type: object
+      required: [field, max, peak, excess]
+      properties:
+        field: {type: string, enum: [q_max_pa, heat_rate_max_w_m2, load_max_g]}
+        max: {type: number}
+        peak: {type: number}
+        excess: {type: number, description: 'the peak''s excess as a share of the bound (<= 0: inside it)'}
     State:
       type: object
       additionalProperties: false
@@ -1928,11 +2219,26 @@ components:
         gamma: {type: [number, 'null']}
         step_scale: {type: [number, 'null']}
         design:
-          $ref: '#/components/schemas/Design'
+          description: The iterate's design; null for an `entry_3dof` job (so are `mass_kg`, `penalty`, `gamma` and `max_q_pa`).
+          oneOf:
+            - $ref: '#/components/schemas/Design'
+            - type: 'null'
         max_q_pa: {type: [number, 'null']}
         phase:
           type: string
           enum: [constraint, cost]
+        entry:
+          $ref: '#/components/schemas/EntryIteration'
+    EntryIteration:
+      type: object
+      description: 'An `entry_3dof` iteration''s own fields (absent for planar jobs). Its shared fields: `cost` the SQP''s minimised value (the scaled objective with the regulariser and the augmented-Lagrangian terms), `psi_norm` the largest terminal miss in tolerances, `step_scale` the line search''s step.'
+      required: [round, objective_value, max_violation_in_tolerances, step_norm_rad, bound_excess]
+      properties:
+        round: {type: integer, description: 'the augmented-Lagrangian round, from 0: one per update of the path bounds'' and rate limits'' multipliers'}
+        objective_value: {type: [number, 'null'], description: 'the objective at the iterate, in the result''s `objective_unit`, without penalty or regulariser'}
+        max_violation_in_tolerances: {type: [number, 'null'], description: 'the largest terminal miss in tolerances (at most 1: every target met)'}
+        step_norm_rad: {type: [number, 'null'], description: 'the QP step''s largest component (rad); stationary below the step tolerance'}
+        bound_excess: {type: [number, 'null'], description: 'the largest excess of a path bound or rate limit as a share of it, measured at the end of the previous round; null in the first round and without path bounds or rate limits'}
     IterationPage:
       type: object
       required: [iterations, next_after]
@@ -1967,7 +2273,7 @@ components:
         name:
           $ref: '#/components/schemas/Name'
         base_case:
-          $ref: '#/components/schemas/Case'
+          $ref: '#/components/schemas/AnyCase'
         sweep:
           oneOf:
             - $ref: '#/components/schemas/GridSweep'
@@ -1988,7 +2294,7 @@ components:
             properties:
               path:
                 type: string
-                description: Dotted path to a numeric field of the case, e.g. `constraints.q_max_pa`, `wind.scale`.
+                description: Dotted path to a numeric field of the case, e.g. `constraints.q_max_pa`, `wind.scale`; of an `entry_3dof` case e.g. `terminal.latitude_deg.value`, `constraints.heat_rate_max_w_m2`, `initial.flight_path_deg`, `aerodynamics.mass_kg`.
               values:
                 type: array
                 minItems: 1
@@ -1998,11 +2304,11 @@ components:
           type: string
           enum: [none, chain]
           default: none
-          description: '`none`: independent points, in parallel on the workers. `chain`: each point starts from the previous result (from the built-in guess if that did not end converged or stalled).'
+          description: '`none`: independent points, in parallel on the workers. `chain`: each point starts from the previous result (from the built-in guess if that did not end converged or stalled); an `entry_3dof` point from its predecessor''s control grid, given as its controls'' `guess_deg`.'
     ThresholdSweep:
       type: object
       required: [kind, path, start, step, max]
-      description: The largest value of `path` at which the solve succeeds (converged or stalled), by continuation with warm starts and step halving down to `min_step`.
+      description: The largest value of `path` at which the solve succeeds (converged or stalled), by continuation with warm starts and step halving down to `min_step`. Planar base cases only (422 on `sweep.kind` for an `entry_3dof` one).
       properties:
         kind:
           const: threshold
@@ -2035,6 +2341,9 @@ components:
           $ref: '#/components/schemas/JobStatus'
         iterations: {type: [integer, 'null']}
         mass_kg: {type: [number, 'null']}
+        objective_value:
+          type: number
+          description: An `entry_3dof` point's objective value (in its result's `objective_unit`); absent for planar points and for points without a result.
         max_q_pa: {type: [number, 'null']}
         design:
           type: [object, 'null']
@@ -2069,7 +2378,8 @@ components:
             predecessor's answer is solved once more from the case's own
             guess; this is that job (same `study_index`). The row reports
             the better attempt: `converged` over any other status, a success
-            over a failure, then the lighter.
+            over a failure, then the lighter (`entry_3dof`: the better
+            objective value).
     Threshold:
       type: [object, 'null']
       description: Threshold studies only; the outcome so far, final once `finished` is true.

@@ -64,10 +64,32 @@ assert abs(df["t_s"].iloc[0]) < 1e-9, df["t_s"].iloc[0]
 print(f"submit_and_wait: {len(seen)} progress events, {len(df)} trajectory rows, mass {result['mass_kg']['total']:.2f} kg")
 PY
 
+# An entry_3dof case (Betts' Shuttle) through the same calls, its result
+# read by the generated model too.
+"$work/venv/bin/python" - "$root/examples/shuttle_max_crossrange.json" <<'PY'
+import json, sys
+from edlopt_client import from_env
+from edlopt_client_api.models import EntryResult
+case = json.load(open(sys.argv[1]))
+seen = []
+ed = from_env()
+result = ed.submit_and_wait(case, on_progress=seen.append)
+assert result["problem"] == "entry_3dof" and result["status"] == "converged", result["status"]
+lat = result["final_state"]["latitude_deg"]
+assert abs(lat - 34.1412) / 34.1412 < 1e-4, lat
+assert seen and all(p["entry"]["round"] == 0 and p["mass_kg"] is None for p in seen), seen[:2]
+typed = EntryResult.from_dict(result)
+assert typed.objective_value == result["objective_value"], typed.objective_value
+df = ed.trajectory_frame(result)
+assert {"t_s", "altitude_m", "latitude_deg", "bank_deg"} <= set(df.columns) and len(df) > 50, df.columns
+assert df["latitude_deg"].iloc[-1] == lat
+print(f"entry_3dof submit_and_wait: {len(seen)} progress events, crossrange {lat:.4f} deg, {len(df)} trajectory rows")
+PY
+
 cd "$work"
 SECONDS=0
 "$work/venv/bin/python" "$root/clients/python/examples/table_6_3.py" --reduced
 test "$(head -c 8 table_6_3.png | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" \
   || { echo "table_6_3.png is not a PNG"; exit 1; }
 echo "table_6_3.py --reduced: ${SECONDS} s, $(stat -c %s table_6_3.png) bytes of PNG"
-echo "python client: 3 passed, 0 failed"
+echo "python client: 4 passed, 0 failed"

@@ -526,11 +526,78 @@ pub struct ProgressEvent {
     pub gamma: f64,
     #[serde(deserialize_with = "nan_if_null")]
     pub step_scale: f64,
+    /// The iterate's design; null where the problem has none (`entry_3dof`).
+    #[serde(serialize_with = "design_or_null", deserialize_with = "design_if_null")]
     pub design: DesignOut,
     #[serde(deserialize_with = "nan_if_null")]
     pub max_q_pa: f64,
     /// `constraint` (constraint-only steps) or `cost` (cost descent along the constraints).
     pub phase: SolvePhase,
+    /// An `entry_3dof` solve's own account of the iteration; absent for
+    /// the planar problems.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub entry: Option<EntryIterationOut>,
+}
+
+/// What an `entry_3dof` iteration reports beyond the shared fields
+/// (docs/service.md "3-DOF entry jobs").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EntryIterationOut {
+    /// The augmented-Lagrangian round, from 0: one per update of the path
+    /// bounds' and rate limits' multipliers.
+    pub round: u32,
+    /// The objective at the iterate, in the result's `objective_unit`,
+    /// without the penalty and regulariser terms of `cost`.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub objective_value: f64,
+    /// The largest terminal miss, in tolerances (at most 1: every target met).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub max_violation_in_tolerances: f64,
+    /// The QP step's largest component (rad): the solve is stationary when
+    /// it falls below the step tolerance.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub step_norm_rad: f64,
+    /// The largest excess of a path bound or rate limit as a share of it,
+    /// measured at the end of the previous round; null in the first round
+    /// and for a case without path bounds or rate limits.
+    pub bound_excess: Option<f64>,
+}
+
+impl DesignOut {
+    /// The design of an iteration whose problem has none.
+    pub const NONE: DesignOut = DesignOut {
+        cone_half_angle_deg: f64::NAN,
+        parachute_diameter_m: None,
+        switch_time_s: None,
+        ignition_time_s: None,
+        max_thrust_n: None,
+        propellant_mass_kg: None,
+    };
+
+    fn is_none(&self) -> bool {
+        self.cone_half_angle_deg.is_nan()
+            && [
+                self.parachute_diameter_m,
+                self.switch_time_s,
+                self.ignition_time_s,
+                self.max_thrust_n,
+                self.propellant_mass_kg,
+            ]
+            .iter()
+            .all(Option::is_none)
+    }
+}
+
+fn design_or_null<S: serde::Serializer>(d: &DesignOut, s: S) -> Result<S::Ok, S::Error> {
+    if d.is_none() {
+        s.serialize_none()
+    } else {
+        s.serialize_some(d)
+    }
+}
+
+fn design_if_null<'de, D: Deserializer<'de>>(d: D) -> Result<DesignOut, D::Error> {
+    Ok(Option::<DesignOut>::deserialize(d)?.unwrap_or(DesignOut::NONE))
 }
 
 #[cfg(test)]
@@ -557,6 +624,7 @@ impl ProgressEvent {
             },
             max_q_pa: 500.0,
             phase: SolvePhase::Cost,
+            entry: None,
         }
     }
 }
@@ -587,6 +655,49 @@ impl ProgressEvent {
                 opt(e.design.parachute_diameter_m),
                 opt(e.design.switch_time_s),
                 e.max_q_pa,
+                e.phase,
+                e.stage,
+                e.stage_iteration
+            );
+        }
+        out
+    }
+}
+
+impl ProgressEvent {
+    /// Column order of an `entry_3dof` job's iteration CSV: only the fields
+    /// that apply to it (docs/service.md "3-DOF entry jobs").
+    pub const ENTRY_CSV_HEADER: &'static str = "iteration,round,objective_value,max_violation_in_tolerances,step_norm_rad,step_scale,bound_excess,cost,phase,stage,stage_iteration";
+
+    /// An `entry_3dof` iteration history as CSV, header first; a value
+    /// that does not apply (a bound excess not measured) is empty.
+    pub fn entry_csv(rows: &[ProgressEvent]) -> String {
+        use std::fmt::Write;
+        let num = |v: f64| {
+            if v.is_finite() {
+                v.to_string()
+            } else {
+                String::new()
+            }
+        };
+        let mut out = String::with_capacity(64 + rows.len() * 120);
+        out.push_str(Self::ENTRY_CSV_HEADER);
+        out.push('\n');
+        for e in rows {
+            let entry = e.entry.as_ref();
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{},{},{},{},{},{},{}",
+                e.iteration,
+                entry.map(|x| x.round.to_string()).unwrap_or_default(),
+                entry.map_or(String::new(), |x| num(x.objective_value)),
+                entry.map_or(String::new(), |x| num(x.max_violation_in_tolerances)),
+                entry.map_or(String::new(), |x| num(x.step_norm_rad)),
+                num(e.step_scale),
+                entry
+                    .and_then(|x| x.bound_excess)
+                    .map_or(String::new(), num),
+                num(e.cost),
                 e.phase,
                 e.stage,
                 e.stage_iteration

@@ -211,6 +211,13 @@ pub async fn submit(
         let Some(src) = state.store.job(&ws.job_id).await? else {
             return Err(CaseError::new("warm_start.job_id", "no job with this id").into());
         };
+        if src.problem == ProblemKind::Entry3dof {
+            return Err(CaseError::new(
+                "warm_start.job_id",
+                "the job is an entry_3dof job: a planar case starts from a planar job",
+            )
+            .into());
+        }
         // The summary, not the result: this check must not cost a full decode.
         let Some(summary) = state.store.result_summary(&ws.job_id).await? else {
             return Err(CaseError::new(
@@ -450,6 +457,14 @@ pub async fn trajectory(
     let Some(text) = state.store.result_json(&id).await? else {
         return Err(ApiError::NoResult { status: rec.status });
     };
+    if rec.problem == ProblemKind::Entry3dof {
+        let r: crate::entry_3dof::report::EntryResult = serde_json::from_str(&text)
+            .map_err(|e| StoreError::Decode(format!("result of job {id}: {e}")))?;
+        return Ok(csv_response(
+            r.trajectory.to_csv(),
+            &format!("{id}-trajectory.csv"),
+        ));
+    }
     let csv = match serde_json::from_str::<crate::result::SolveResult>(&text) {
         Ok(r) => r.trajectory.to_csv(),
         // Non-finite values are stored as JSON null: write them as NaN.
@@ -517,7 +532,7 @@ pub async fn iterations(
             });
         }
     };
-    load(&state, &id).await?;
+    let rec = load(&state, &id).await?;
     let rows = state.store.iterations(&id, after, limit).await?;
     let next_after = if rows.len() as u32 == limit {
         rows.last().map(|e| e.iteration)
@@ -525,7 +540,11 @@ pub async fn iterations(
         None
     };
     if csv {
-        let mut resp = csv_response(ProgressEvent::csv(&rows), &format!("{id}-iterations.csv"));
+        let table = match rec.problem {
+            ProblemKind::Entry3dof => ProgressEvent::entry_csv(&rows),
+            _ => ProgressEvent::csv(&rows),
+        };
+        let mut resp = csv_response(table, &format!("{id}-iterations.csv"));
         if let Some(n) = next_after
             && let Ok(v) = HeaderValue::from_str(&n.to_string())
         {

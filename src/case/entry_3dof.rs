@@ -22,7 +22,7 @@ use crate::model::loads::{SUTTON_GRAVES_K_AIR, SUTTON_GRAVES_K_CO2};
 use crate::model::planet::Planet;
 
 /// The problem's name in a case.
-pub const PROBLEM: &str = "entry_3dof";
+pub use crate::entry_3dof::PROBLEM;
 
 /// Limits of the edge: wide enough for any planet a user flies, narrow
 /// enough that no finite input overflows the model or holds a worker long.
@@ -36,6 +36,11 @@ const MAX_TIME_S: f64 = 2.0e4;
 /// At most this many grid nodes (max_time_s / node_interval_s).
 const MAX_NODES: f64 = 4000.0;
 const MAX_ITERATIONS: u32 = 20_000;
+/// Most `[t_s, deg]` pairs a control's `guess_deg` history may have.
+pub const MAX_GUESS_PAIRS: usize = MAX_NODES as usize;
+/// A control's box (deg) where the case gives none.
+pub const ALPHA_BOX_DEG: (f64, f64) = (-90.0, 90.0);
+pub const BANK_BOX_DEG: (f64, f64) = (-180.0, 180.0);
 /// RK4 steps per node interval without `solver.step_s`.
 const DEFAULT_SUBSTEPS: usize = 4;
 
@@ -565,7 +570,7 @@ impl Entry3dofCase {
                 vec![(0.0, *v)]
             }
             Some(GuessSpec::History(h)) => {
-                if h.is_empty() || h.len() > MAX_NODES as usize {
+                if h.is_empty() || h.len() > MAX_GUESS_PAIRS {
                     return Err(err(f("guess_deg"), "must have 1 to 4000 [t_s, deg] pairs"));
                 }
                 for (k, [t, v]) in h.iter().enumerate() {
@@ -688,11 +693,11 @@ impl Entry3dofCase {
                 "a trim vehicle flies its trim angle: give no alpha control",
             ));
         }
-        let (mut alpha, alpha_guess) = self.control("alpha", &c.alpha, (-90.0, 90.0), 0.0)?;
+        let (mut alpha, alpha_guess) = self.control("alpha", &c.alpha, ALPHA_BOX_DEG, 0.0)?;
         if trim {
             alpha.fixed_rad = Some(0.0);
         }
-        let (bank, bank_guess) = self.control("bank", &c.bank, (-180.0, 180.0), 0.0)?;
+        let (bank, bank_guess) = self.control("bank", &c.bank, BANK_BOX_DEG, 0.0)?;
         let mut path_max = [None; 3];
         for (q, v) in [
             (PathQuantity::DynamicPressure, self.constraints.q_max_pa),

@@ -2,7 +2,8 @@
 //! by its `problem` ([`super::is_entry_3dof`]). The service stores, lists
 //! and runs either; each keeps its own format and result.
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
+use serde_json::Value;
 
 use super::entry_3dof::{self, Entry3dofCase};
 use super::{Case, CaseError, Problem};
@@ -118,6 +119,59 @@ impl JobCase {
     }
 }
 
+impl<'de> Deserialize<'de> for JobCase {
+    /// A stored case (a study's base case): the format its `problem` names.
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<JobCase, D::Error> {
+        let v = Value::deserialize(d)?;
+        JobCase::from_value_unchecked(ProblemKind::of_value(&v), v)
+            .map_err(serde::de::Error::custom)
+    }
+}
+
+impl ProblemKind {
+    /// The kind of a case as JSON: `entry_3dof` by its `problem`, else planar.
+    pub fn of_value(v: &Value) -> ProblemKind {
+        match v.get("problem").and_then(Value::as_str) {
+            Some(entry_3dof::PROBLEM) => ProblemKind::Entry3dof,
+            Some(p) => ProblemKind::parse(p).unwrap_or(ProblemKind::Glide),
+            None => ProblemKind::Glide,
+        }
+    }
+}
+
+impl JobCase {
+    /// Read a case of `kind` from JSON without the rules beyond its types.
+    pub fn from_value_unchecked(kind: ProblemKind, v: Value) -> Result<JobCase, serde_json::Error> {
+        match kind {
+            ProblemKind::Entry3dof => serde_json::from_value(v).map(JobCase::Entry3dof),
+            _ => serde_json::from_value(v).map(JobCase::Planar),
+        }
+    }
+
+    /// Apply every rule of the case's format; the error names the field.
+    pub fn validate(&self) -> Result<(), CaseError> {
+        match self {
+            JobCase::Planar(c) => c.validate(),
+            JobCase::Entry3dof(c) => c.problem().map(|_| ()),
+        }
+    }
+
+    pub fn set_name(&mut self, name: String) {
+        match self {
+            JobCase::Planar(c) => c.name = name,
+            JobCase::Entry3dof(c) => c.name = name,
+        }
+    }
+
+    /// The 3-DOF case, if it is one.
+    pub fn entry_3dof(&self) -> Option<&Entry3dofCase> {
+        match self {
+            JobCase::Entry3dof(c) => Some(c),
+            JobCase::Planar(_) => None,
+        }
+    }
+}
+
 impl From<Case> for JobCase {
     fn from(c: Case) -> JobCase {
         JobCase::Planar(c)
@@ -130,7 +184,8 @@ mod tests {
 
     #[test]
     fn both_formats_parse_and_name_their_problem() {
-        let planar = JobCase::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+        let planar =
+            JobCase::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
         assert_eq!(planar.problem(), ProblemKind::Glide);
         let entry =
             JobCase::from_json(include_str!("../../examples/shuttle_max_crossrange.json")).unwrap();

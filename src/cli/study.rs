@@ -11,9 +11,28 @@ use anyhow::{Context, Result};
 use clap::ValueEnum;
 
 use edlopt::case::Case;
+use edlopt::case::entry_3dof::Entry3dofCase;
+use edlopt::entry_3dof::report::EntryResult;
 use edlopt::optimizer::{Interrupt, NoObserver, StartPoint, solve};
 use edlopt::result::SolveResult;
-use edlopt::study::{self, PointRow, StudySpec, local};
+use edlopt::study::{self, PointRow, StudySpec, local, local_entry};
+
+/// A point's whole result of either problem, as the JSON `--results-dir` writes.
+trait ErasedResult: Sync {
+    fn to_json(&self) -> serde_json::Result<String>;
+}
+
+impl ErasedResult for SolveResult {
+    fn to_json(&self) -> serde_json::Result<String> {
+        serde_json::to_string(self)
+    }
+}
+
+impl ErasedResult for EntryResult {
+    fn to_json(&self) -> serde_json::Result<String> {
+        serde_json::to_string(self)
+    }
+}
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum StudyFormat {
@@ -88,23 +107,30 @@ pub fn run(args: StudyArgs) -> Result<()> {
     if let Some(d) = &args.results_dir {
         std::fs::create_dir_all(d).with_context(|| format!("creating {}", d.display()))?;
     }
-    let on_point = |row: &PointRow, result: Option<&SolveResult>| {
+    let on_point = |row: &PointRow, result: Option<&dyn ErasedResult>| {
         if let (Some(d), Some(r)) = (&args.results_dir, result) {
             let path = d.join(format!("point-{}.json", row.index));
-            let written = serde_json::to_string(r)
+            let written = r
+                .to_json()
                 .map_err(anyhow::Error::from)
                 .and_then(|text| std::fs::write(&path, text).map_err(anyhow::Error::from));
             if let Err(e) = written {
                 eprintln!("writing {}: {e}", path.display());
             }
         }
-        let line = format!(
-            "point {} {}: {} mass {}",
-            row.index,
-            row.values,
-            row.status,
-            row.mass_kg.map_or("—".into(), |m| format!("{m:.2} kg"))
-        );
+        let line = match row.objective_value {
+            Some(v) => format!(
+                "point {} {}: {} objective {v:.4}",
+                row.index, row.values, row.status
+            ),
+            None => format!(
+                "point {} {}: {} mass {}",
+                row.index,
+                row.values,
+                row.status,
+                row.mass_kg.map_or("—".into(), |m| format!("{m:.2} kg"))
+            ),
+        };
         match &bar {
             Some(b) => {
                 b.inc(1);
@@ -113,7 +139,16 @@ pub fn run(args: StudyArgs) -> Result<()> {
             None => eprintln!("{line}"),
         }
     };
-    let report = local::run(&spec, threads, &solve_point, &on_point);
+    let report = if spec.base_case.entry_3dof().is_some() {
+        let solve = |c: &Entry3dofCase| c.solve(|_| true);
+        local_entry::run(&spec, threads, &solve, &|row, r| {
+            on_point(row, r.map(|r| r as &dyn ErasedResult))
+        })
+    } else {
+        local::run(&spec, threads, &solve_point, &|row, r| {
+            on_point(row, r.map(|r| r as &dyn ErasedResult))
+        })
+    };
     if let Some(b) = bar {
         b.finish_and_clear();
     }

@@ -349,11 +349,7 @@ async fn job_plot(
 }
 
 fn trace_of<'a>(job: &JobRecord, result: &'a SolveResult, color: usize) -> Trace<'a> {
-    let constraints = job
-        .case
-        .planar()
-        .map(|c| c.constraints)
-        .unwrap_or_default();
+    let constraints = job.case.planar().map(|c| c.constraints).unwrap_or_default();
     Trace {
         label: label_of(job),
         color,

@@ -14,7 +14,7 @@ use axum::routing::get;
 use plotters::prelude::*;
 
 use super::plots::{self, color};
-use crate::case::Problem;
+use crate::case::ProblemKind;
 use crate::store::studies::PointRecord;
 use crate::study::{PointRow, number};
 use crate::web::{AppState, Route};
@@ -234,7 +234,7 @@ async fn study_plot(
         }
         Err(e) => return super::svg_error(e),
     };
-    if st.spec.base_case.problem == Problem::Glide
+    if st.spec.base_case.problem() == ProblemKind::Glide
         && matches!(name, "parachute_diameter_m" | "switch_time_s")
     {
         return super::svg_message(
@@ -279,6 +279,7 @@ mod tests {
             status,
             iterations: Some(1),
             mass_kg: Some(mass),
+            objective_value: None,
             max_q_pa: Some(q),
             design: None,
             wall_s: None,

@@ -7,6 +7,9 @@
 //! The optimal-control problem on it (`problem`), solved by a
 //! quasi-Newton SQP (`sqp`) in rounds that hold the path bounds (`solve`).
 
+/// The problem's name in a case and a result.
+pub const PROBLEM: &str = "entry_3dof";
+
 pub mod equations;
 pub mod flight;
 pub mod model;

@@ -21,6 +21,15 @@ pub enum Objective {
 }
 
 impl Objective {
+    /// A value of the objective in its own unit (rad, m, s, J/m^2) in the
+    /// unit results report it in (deg, m, s, J/m^2).
+    pub fn reported(self, v: f64) -> f64 {
+        match self {
+            Objective::MaxFinalLatitude => v.to_degrees(),
+            _ => v,
+        }
+    }
+
     /// The objective's own unit in the SQP's minimised value: degrees of
     /// latitude, km of altitude, 100 s, MJ/m^2, each about one at the
     /// scale of a change that matters.
@@ -369,6 +378,7 @@ impl Nlp for Shooting<'_> {
             .collect();
         Ok(Evaluation {
             f: self.minimised(&parts),
+            reported: parts.objective,
             grad_f,
             c: self.constraints(&flight),
             jac,

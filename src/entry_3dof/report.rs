@@ -108,6 +108,46 @@ pub struct EntryTrajectoryOut {
     pub mach: Vec<f64>,
 }
 
+impl EntryTrajectoryOut {
+    /// Column order of [`EntryTrajectoryOut::to_csv`].
+    pub const CSV_HEADER: &'static str = "t_s,altitude_m,longitude_deg,latitude_deg,speed_mps,flight_path_deg,heading_deg,alpha_deg,bank_deg,q_pa,heat_rate_w_m2,load_g,mach";
+
+    /// The columns as CSV, one row per node, header first; `mach` is empty
+    /// where the atmosphere has no temperature, a non-finite value empty.
+    pub fn to_csv(&self) -> String {
+        use std::fmt::Write;
+        let cell = |col: &[f64], k: usize| {
+            col.get(k)
+                .filter(|v| v.is_finite())
+                .map(f64::to_string)
+                .unwrap_or_default()
+        };
+        let mut out = String::with_capacity(64 + self.t_s.len() * 160);
+        out.push_str(Self::CSV_HEADER);
+        out.push('\n');
+        let columns = [
+            &self.t_s,
+            &self.altitude_m,
+            &self.longitude_deg,
+            &self.latitude_deg,
+            &self.speed_mps,
+            &self.flight_path_deg,
+            &self.heading_deg,
+            &self.alpha_deg,
+            &self.bank_deg,
+            &self.q_pa,
+            &self.heat_rate_w_m2,
+            &self.load_g,
+            &self.mach,
+        ];
+        for k in 0..self.t_s.len() {
+            let row: Vec<String> = columns.iter().map(|c| cell(c, k)).collect();
+            let _ = writeln!(out, "{}", row.join(","));
+        }
+        out
+    }
+}
+
 /// The result of an `entry_3dof` solve.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EntryResult {
@@ -326,7 +366,7 @@ pub fn result(
     };
     let Some(flight) = &solution.flight else {
         return EntryResult {
-            problem: crate::case::entry_3dof::PROBLEM.to_string(),
+            problem: super::PROBLEM.to_string(),
             status: status_of(solution.stop),
             stop_reason: solution.reason.clone(),
             iterations: solution.iterations,
@@ -353,16 +393,13 @@ pub fn result(
     let t = trajectory(problem, &solution.terms, &solution.grid, flight);
     let x_f = flight.final_state();
     EntryResult {
-        problem: crate::case::entry_3dof::PROBLEM.to_string(),
+        problem: super::PROBLEM.to_string(),
         status: status_of(solution.stop),
         stop_reason: solution.reason.clone(),
         iterations: solution.iterations,
         rounds: solution.rounds,
         objective: objective.to_string(),
-        objective_value: Some(match problem.objective {
-            Objective::MaxFinalLatitude => parts.objective.to_degrees(),
-            _ => parts.objective,
-        }),
+        objective_value: Some(problem.objective.reported(parts.objective)),
         objective_unit: unit.to_string(),
         regulariser: Some(parts.regulariser),
         final_time_s: Some(flight.final_time_s(problem.step_s)),

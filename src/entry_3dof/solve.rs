@@ -51,7 +51,13 @@ pub struct EntryProgress {
     pub iteration: u32,
     pub round: u32,
     pub sqp: SqpProgress,
-    /// The largest excess of a path bound or rate limit, as a share of it.
+    /// The objective at the iterate in the result's unit (deg, m, s,
+    /// J/m^2), without the penalty and regulariser terms `sqp.f` adds.
+    pub objective_value: f64,
+    /// Whether the problem has a path bound or rate limit at all.
+    pub bounded: bool,
+    /// The largest excess of a path bound or rate limit, as a share of it,
+    /// at the end of the previous round (infinite in the first round).
     pub bound_excess: f64,
 }
 
@@ -129,6 +135,8 @@ pub fn solve_entry(
                 iteration: iterations + p.iteration,
                 round,
                 sqp: *p,
+                objective_value: problem.objective.reported(p.reported),
+                bounded,
                 bound_excess: excess,
             };
             cancelled = !progress(&report);

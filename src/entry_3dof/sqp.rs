@@ -12,6 +12,9 @@ use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 #[derive(Debug, Clone, PartialEq)]
 pub struct Evaluation {
     pub f: f64,
+    /// What the problem reports as its objective at the point (for an
+    /// observer only; the SQP minimises `f`, which may add penalty terms).
+    pub reported: f64,
     pub grad_f: Vec<f64>,
     pub c: Vec<f64>,
     /// One gradient per constraint.
@@ -67,6 +70,8 @@ pub enum SqpStop<E> {
 pub struct SqpProgress {
     pub iteration: u32,
     pub f: f64,
+    /// The accepted point's [`Evaluation::reported`].
+    pub reported: f64,
     pub max_violation: f64,
     pub step_norm: f64,
     pub step_scale: f64,
@@ -270,6 +275,7 @@ impl Sqp {
             let progress = SqpProgress {
                 iteration: iteration + 1,
                 f: eval.f,
+                reported: eval.reported,
                 max_violation: eval.c.iter().fold(0.0f64, |a, c| a.max(c.abs())),
                 step_norm,
                 step_scale: alpha,
@@ -520,6 +526,7 @@ mod tests {
             let c = u.iter().map(|v| v * v).sum::<f64>() - 2.0;
             Ok(Evaluation {
                 f,
+                reported: f,
                 grad_f: g,
                 c: vec![c],
                 jac: vec![u.iter().map(|v| 2.0 * v).collect()],

@@ -16,17 +16,22 @@ use crate::case::entry_3dof::Entry3dofCase;
 use crate::entry_3dof::problem::SCALED_TOLERANCE;
 use crate::entry_3dof::report::EntryResult;
 use crate::entry_3dof::solve::EntryProgress;
-use crate::result::{DesignOut, ProgressEvent, SolvePhase, SolveStage, SolveStatus};
+use crate::result::{
+    DesignOut, EntryIterationOut, ProgressEvent, SolvePhase, SolveStage, SolveStatus,
+};
 use crate::store::JobStatus;
 
-/// An `entry_3dof` iteration as a planar iteration row: `cost` is the
-/// SQP's minimised value `f`, `psi_norm` the largest terminal miss in
-/// tolerances, `gamma` the step's norm (rad), `step_scale` the line
-/// search's step; phase `cost`, stage `main`. The planar-only columns
-/// (mass, penalty, design, max q) are null. `iteration` is the row number
-/// from `offset` (the SQP counts from 1, rows from 0).
+/// An `entry_3dof` iteration as an iteration row (docs/service.md "3-DOF
+/// entry jobs"): `cost` is the SQP's minimised value `f` (the scaled
+/// objective with the regulariser and the augmented-Lagrangian terms),
+/// `psi_norm` the largest terminal miss in tolerances, `step_scale` the
+/// line search's step; phase `cost`, stage `main`; [`EntryIterationOut`]
+/// the rest. The planar-only fields (mass, penalty, gamma, design, max q)
+/// are null. `iteration` is the row number from `offset` (the SQP counts
+/// from 1, rows from 0).
 pub(super) fn progress_event(p: &EntryProgress, offset: u32) -> ProgressEvent {
     let within = p.iteration.saturating_sub(1);
+    let miss = p.sqp.max_violation / SCALED_TOLERANCE;
     ProgressEvent {
         iteration: offset.saturating_add(within),
         stage: SolveStage::Main,
@@ -35,19 +40,19 @@ pub(super) fn progress_event(p: &EntryProgress, offset: u32) -> ProgressEvent {
         cost: p.sqp.f,
         mass_kg: f64::NAN,
         penalty: f64::NAN,
-        psi_norm: p.sqp.max_violation / SCALED_TOLERANCE,
-        gamma: p.sqp.step_norm,
+        psi_norm: miss,
+        gamma: f64::NAN,
         step_scale: p.sqp.step_scale,
-        design: DesignOut {
-            cone_half_angle_deg: f64::NAN,
-            parachute_diameter_m: None,
-            switch_time_s: None,
-            ignition_time_s: None,
-            max_thrust_n: None,
-            propellant_mass_kg: None,
-        },
+        design: DesignOut::NONE,
         max_q_pa: f64::NAN,
         phase: SolvePhase::Cost,
+        entry: Some(EntryIterationOut {
+            round: p.round,
+            objective_value: p.objective_value,
+            max_violation_in_tolerances: miss,
+            step_norm_rad: p.sqp.step_norm,
+            bound_excess: (p.bounded && p.bound_excess.is_finite()).then_some(p.bound_excess),
+        }),
     }
 }
 
@@ -78,7 +83,11 @@ fn stopped_by_time_limit(result: &mut EntryResult, limit: Duration) {
 pub(super) fn run(case: &Entry3dofCase, offset: u32, flags: &RunFlags, w: &Worker) {
     let store = &w.store;
     let limit = time_limit(case, w.max_job);
-    info!(offset, limit_s = limit.as_secs_f64(), "entry_3dof solve started");
+    info!(
+        offset,
+        limit_s = limit.as_secs_f64(),
+        "entry_3dof solve started"
+    );
     let t0 = Instant::now();
     let mut iterations = 0u32;
     let mut timed_out = false;
@@ -107,7 +116,12 @@ pub(super) fn run(case: &Entry3dofCase, offset: u32, flags: &RunFlags, w: &Worke
         Ok(Err(e)) => {
             // Validated at submission: a stored case that no longer passes.
             error!(error = %e, "the stored case does not pass");
-            finish_plain(w, flags, JobStatus::Failed, Some(format!("invalid case: {e}")));
+            finish_plain(
+                w,
+                flags,
+                JobStatus::Failed,
+                Some(format!("invalid case: {e}")),
+            );
             return;
         }
         Err(p) => {
@@ -154,34 +168,55 @@ mod tests {
     use crate::entry_3dof::sqp::SqpProgress;
 
     #[test]
-    fn an_iteration_maps_onto_the_planar_row() {
-        let p = EntryProgress {
+    fn an_iteration_maps_onto_its_row_with_the_planar_fields_null() {
+        let mut p = EntryProgress {
             iteration: 1,
-            round: 0,
+            round: 2,
             sqp: SqpProgress {
                 iteration: 1,
                 f: -0.5,
+                reported: 0.6,
                 max_violation: 2e-3,
                 step_norm: 0.1,
                 step_scale: 0.5,
             },
-            bound_excess: 0.0,
+            objective_value: 34.0,
+            bounded: true,
+            bound_excess: 0.25,
         };
         let e = progress_event(&p, 7);
         assert_eq!((e.iteration, e.stage_iteration), (7, 0));
-        assert_eq!(e.cost, -0.5);
+        assert_eq!((e.cost, e.step_scale), (-0.5, 0.5));
         assert!((e.psi_norm - 2.0).abs() < 1e-12);
-        assert_eq!((e.gamma, e.step_scale), (0.1, 0.5));
-        assert!(e.mass_kg.is_nan() && e.design.cone_half_angle_deg.is_nan());
+        assert!(e.mass_kg.is_nan() && e.penalty.is_nan() && e.gamma.is_nan());
+        assert!(e.max_q_pa.is_nan());
         assert_eq!((e.phase, e.stage), (SolvePhase::Cost, SolveStage::Main));
+        let entry = e.entry.unwrap();
+        assert_eq!((entry.round, entry.objective_value), (2, 34.0));
+        assert!((entry.max_violation_in_tolerances - 2.0).abs() < 1e-12);
+        assert_eq!((entry.step_norm_rad, entry.bound_excess), (0.1, Some(0.25)));
+        let json = serde_json::to_value(&e).unwrap();
+        assert!(
+            json["design"].is_null() && json["mass_kg"].is_null(),
+            "{json}"
+        );
+        assert_eq!(
+            serde_json::from_value::<ProgressEvent>(json).unwrap().entry,
+            e.entry
+        );
+        // Not yet measured (the first round), or nothing to measure.
+        p.bound_excess = f64::INFINITY;
+        assert_eq!(progress_event(&p, 0).entry.unwrap().bound_excess, None);
+        p.bound_excess = 0.0;
+        p.bounded = false;
+        assert_eq!(progress_event(&p, 0).entry.unwrap().bound_excess, None);
     }
 
     #[test]
     fn the_case_limit_applies_within_the_servers() {
-        let mut case = Entry3dofCase::from_json(include_str!(
-            "../../examples/shuttle_max_crossrange.json"
-        ))
-        .unwrap();
+        let mut case =
+            Entry3dofCase::from_json(include_str!("../../examples/shuttle_max_crossrange.json"))
+                .unwrap();
         let server = Duration::from_secs(60);
         assert_eq!(time_limit(&case, server), server);
         case.solver.time_limit_s = Some(2.5);

@@ -23,7 +23,9 @@ use tokio_util::sync::CancellationToken;
 use tracing::{debug, error, info, warn};
 
 use super::{JobQueue, cancel_anywhere};
+use crate::case::entry_3dof::Entry3dofCase;
 use crate::case::{JobCase, WarmStartSpec};
+use crate::entry_3dof::report::EntryResult;
 use crate::status::StudyStatus;
 use crate::store::shared_lock::{STUDIES_KEY, SharedLock};
 use crate::store::studies::{NewPoint, PointRecord, StudyRecord};
@@ -31,7 +33,8 @@ use crate::store::{EventKind, JobStatus, NewJob, QueueLimits, Store, StoreError}
 use crate::study::local::threshold_json;
 use crate::study::threshold::{Attempt, Next, ThresholdSearch};
 use crate::study::{
-    DesignRow, PointRow, Start, StudySpec, Sweep, kept_attempt, needs_retry, point_case,
+    DesignRow, PointRow, Start, StudySpec, Sweep, entry, kept_attempt, needs_retry, point_case,
+    score,
 };
 use crate::team::{Action, ResourceKind};
 
@@ -187,7 +190,7 @@ impl Studies {
             .filter_map(|p| {
                 // A case that no longer passes is recorded failed by the reconcile.
                 let case = point_case(spec, &p.values).ok()?;
-                Some((p.job_id.as_deref()?, p.index, JobCase::Planar(case)))
+                Some((p.job_id.as_deref()?, p.index, case))
             })
             .collect();
         let jobs: Vec<NewJob<'_>> = cases
@@ -298,14 +301,16 @@ impl Studies {
                 // Its job is still to be created (a crash in between), or
                 // still running; a closed study reports the warm attempt.
                 (Some(_), None) if schedule_retries => continue,
-                (Some(_), None) => self.finished_row(&p, job_id, status).await?,
+                (Some(_), None) => self.finished_row(st, &p, job_id, status).await?,
                 (Some(_), Some(s)) if !s.is_terminal() => continue,
                 (Some(retry_id), Some(retry_status)) => {
-                    let warm = self.finished_row(&p, job_id, status).await?;
-                    let retry = self.finished_row(&p, retry_id, retry_status).await?;
+                    let warm = self.finished_row(st, &p, job_id, status).await?;
+                    let retry = self.finished_row(st, &p, retry_id, retry_status).await?;
                     let (warm_wall_s, retry_wall_s) = (warm.wall_s, retry.wall_s);
-                    let kept =
-                        kept_attempt((warm.status, warm.mass_kg), (retry.status, retry.mass_kg));
+                    let kept = kept_attempt(
+                        (warm.status, score(&st.spec, &warm)),
+                        (retry.status, score(&st.spec, &retry)),
+                    );
                     let mut row = match kept {
                         Start::Guess => PointRow {
                             job_id: Some(retry_id.clone()),
@@ -319,7 +324,7 @@ impl Studies {
                     row.wall_s = total_wall_s(warm_wall_s, retry_wall_s);
                     row
                 }
-                _ => self.finished_row(&p, job_id, status).await?,
+                _ => self.finished_row(st, &p, job_id, status).await?,
             };
             store.record_point(&st.id, &row).await?;
             any = true;
@@ -329,10 +334,12 @@ impl Studies {
 
     async fn finished_row(
         &self,
+        st: &StudyRecord,
         p: &PointRecord,
         job_id: &str,
         status: JobStatus,
     ) -> Result<PointRow, StoreError> {
+        let st_is_entry = st.spec.base_case.entry_3dof().is_some();
         let store = &self.inner.store;
         let summary = store.result_summary(job_id).await?;
         let wall_s = store.job_wall_s(job_id).await?;
@@ -344,13 +351,20 @@ impl Studies {
         };
         if let Some(s) = summary {
             row.iterations = s["iterations"].as_u64().and_then(|i| u32::try_from(i).ok());
-            row.mass_kg = f(&s["mass_kg"]["total"]);
             row.max_q_pa = f(&s["max_q_pa"]);
-            row.design = Some(DesignRow {
-                cone_half_angle_deg: f(&s["design"]["cone_half_angle_deg"]),
-                parachute_diameter_m: f(&s["design"]["parachute_diameter_m"]),
-                switch_time_s: f(&s["design"]["switch_time_s"]),
-            });
+            if st_is_entry {
+                // An entry_3dof result: an objective, no mass or design.
+                row.objective_value = f(&s["objective_value"]);
+                row.mass_kg = None;
+                row.design = None;
+            } else {
+                row.mass_kg = f(&s["mass_kg"]["total"]);
+                row.design = Some(DesignRow {
+                    cone_half_angle_deg: f(&s["design"]["cone_half_angle_deg"]),
+                    parachute_diameter_m: f(&s["design"]["parachute_diameter_m"]),
+                    switch_time_s: f(&s["design"]["switch_time_s"]),
+                });
+            }
         }
         Ok(row)
     }
@@ -367,7 +381,7 @@ impl Studies {
         job_id: &str,
         warm: Option<&str>,
     ) -> Result<bool, StoreError> {
-        let mut case = match point_case(&st.spec, values) {
+        let case = match point_case(&st.spec, values) {
             Ok(c) => c,
             Err(e) => {
                 // Validated at submission; a stored spec that no longer passes is a bug.
@@ -377,10 +391,18 @@ impl Studies {
                 return Ok(true);
             }
         };
-        case.warm_start = warm.map(|w| WarmStartSpec {
-            job_id: w.to_string(),
-        });
-        let case = JobCase::Planar(case);
+        let case = match (case, warm) {
+            (JobCase::Planar(mut c), _) => {
+                c.warm_start = warm.map(|w| WarmStartSpec {
+                    job_id: w.to_string(),
+                });
+                JobCase::Planar(c)
+            }
+            (JobCase::Entry3dof(c), Some(w)) => {
+                JobCase::Entry3dof(self.chained_entry_case(st, index, &c, w).await.unwrap_or(c))
+            }
+            (c, None) => c,
+        };
         let job = NewJob {
             id: job_id,
             case: &case,
@@ -404,6 +426,34 @@ impl Studies {
         self.inner.queue.wake();
         info!(study_id = %st.id, index, job_id, warm = warm.is_some(), "study point queued");
         Ok(true)
+    }
+
+    /// An `entry_3dof` point's case starting from the controls of the job
+    /// `warm` (its predecessor); `None` (the point starts from its own
+    /// guess) if that job has no result to start from.
+    async fn chained_entry_case(
+        &self,
+        st: &StudyRecord,
+        index: u32,
+        case: &Entry3dofCase,
+        warm: &str,
+    ) -> Option<Entry3dofCase> {
+        let text = match self.inner.store.result_json(warm).await {
+            Ok(Some(t)) => t,
+            Ok(None) => return None,
+            Err(e) => {
+                warn!(study_id = %st.id, index, warm, error = %e, "predecessor's result unreadable");
+                return None;
+            }
+        };
+        let previous: EntryResult = match serde_json::from_str(&text) {
+            Ok(r) => r,
+            Err(e) => {
+                warn!(study_id = %st.id, index, warm, error = %e, "predecessor's result is no entry_3dof result");
+                return None;
+            }
+        };
+        entry::chained_case(case, &previous)
     }
 
     /// Advance one study from what is stored (idempotent). Call under the lock.

@@ -69,6 +69,7 @@ pub fn progress(
         } else {
             SolvePhase::Cost
         },
+        entry: None,
     }
 }
 

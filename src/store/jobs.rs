@@ -188,9 +188,10 @@ pub(crate) async fn insert_iteration_tx(
         "INSERT INTO iterations (job_id, iteration, cost, mass_kg, penalty, psi_norm,
            gamma, step_scale, cone_half_angle_deg, parachute_diameter_m, switch_time_s,
            max_q_pa, phase, ignition_time_s, max_thrust_n, propellant_mass_kg,
-           stage, stage_iteration, stage_step_s)
+           stage, stage_iteration, stage_step_s, entry_round, entry_objective_value,
+           entry_max_violation_in_tolerances, entry_step_norm_rad, entry_bound_excess)
          VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15, $16,
-           $17, $18, $19)
+           $17, $18, $19, $20, $21, $22, $23, $24)
          ON CONFLICT (job_id, iteration) DO UPDATE SET cost = excluded.cost,
            mass_kg = excluded.mass_kg, penalty = excluded.penalty,
            psi_norm = excluded.psi_norm, gamma = excluded.gamma,
@@ -202,7 +203,11 @@ pub(crate) async fn insert_iteration_tx(
            max_thrust_n = excluded.max_thrust_n,
            propellant_mass_kg = excluded.propellant_mass_kg,
            stage = excluded.stage, stage_iteration = excluded.stage_iteration,
-           stage_step_s = excluded.stage_step_s",
+           stage_step_s = excluded.stage_step_s, entry_round = excluded.entry_round,
+           entry_objective_value = excluded.entry_objective_value,
+           entry_max_violation_in_tolerances = excluded.entry_max_violation_in_tolerances,
+           entry_step_norm_rad = excluded.entry_step_norm_rad,
+           entry_bound_excess = excluded.entry_bound_excess",
     )
     .bind(job_id)
     .bind(i64::from(e.iteration))
@@ -223,6 +228,11 @@ pub(crate) async fn insert_iteration_tx(
     .bind(e.stage)
     .bind(i64::from(e.stage_iteration))
     .bind(e.stage_step_s.and_then(finite))
+    .bind(e.entry.map(|x| i64::from(x.round)))
+    .bind(e.entry.and_then(|x| finite(x.objective_value)))
+    .bind(e.entry.and_then(|x| finite(x.max_violation_in_tolerances)))
+    .bind(e.entry.and_then(|x| finite(x.step_norm_rad)))
+    .bind(e.entry.and_then(|x| x.bound_excess).and_then(finite))
     .execute(&mut *c)
     .await
     .map(|_| ()))?;

@@ -7,7 +7,7 @@ use serde_json::Value;
 
 use super::{JobRecord, Progress, StoreError, Transition};
 use crate::case::{JobCase, ProblemKind};
-use crate::result::{DesignOut, ProgressEvent, SolvePhase, SolveStage};
+use crate::result::{DesignOut, EntryIterationOut, ProgressEvent, SolvePhase, SolveStage};
 use crate::status::JobStatus;
 
 fn to_u32(v: i64) -> u32 {
@@ -97,7 +97,9 @@ impl TryFrom<JobRow> for JobRecord {
 pub(crate) const ITERATION_COLUMNS: &str =
     "iteration, cost, mass_kg, penalty, psi_norm, gamma, step_scale,
      cone_half_angle_deg, parachute_diameter_m, switch_time_s, max_q_pa, phase,
-     ignition_time_s, max_thrust_n, propellant_mass_kg, stage, stage_iteration, stage_step_s";
+     ignition_time_s, max_thrust_n, propellant_mass_kg, stage, stage_iteration, stage_step_s,
+     entry_round, entry_objective_value, entry_max_violation_in_tolerances, entry_step_norm_rad,
+     entry_bound_excess";
 
 #[derive(sqlx::FromRow)]
 pub(crate) struct IterationRow {
@@ -119,6 +121,11 @@ pub(crate) struct IterationRow {
     stage: Option<SolveStage>,
     stage_iteration: Option<i64>,
     stage_step_s: Option<f64>,
+    entry_round: Option<i64>,
+    entry_objective_value: Option<f64>,
+    entry_max_violation_in_tolerances: Option<f64>,
+    entry_step_norm_rad: Option<f64>,
+    entry_bound_excess: Option<f64>,
 }
 
 fn nan_if_null(v: Option<f64>) -> f64 {
@@ -149,6 +156,13 @@ impl From<IterationRow> for ProgressEvent {
             },
             max_q_pa: nan_if_null(r.max_q_pa),
             phase: r.phase,
+            entry: r.entry_round.map(|round| EntryIterationOut {
+                round: to_u32(round),
+                objective_value: nan_if_null(r.entry_objective_value),
+                max_violation_in_tolerances: nan_if_null(r.entry_max_violation_in_tolerances),
+                step_norm_rad: nan_if_null(r.entry_step_norm_rad),
+                bound_excess: r.entry_bound_excess,
+            }),
         }
     }
 }

@@ -400,7 +400,7 @@ mod tests {
     use std::time::Duration;
 
     use super::*;
-    use crate::case::Case;
+    use crate::case::JobCase;
 
     /// A deleted study whose running point has not stopped yet stays for the
     /// next `gc`: its worker still writes that job's end.
@@ -422,7 +422,7 @@ mod tests {
             warm_start_job_id: None,
             start: None,
         };
-        let case = Case::from_json(base).unwrap();
+        let case = JobCase::from_json(base).unwrap();
         let job = NewJob {
             id: "j0",
             case: &case,

@@ -20,12 +20,15 @@ pub struct PointRecord {
     pub recorded: Option<JobStatus>,
     pub iterations: Option<u32>,
     pub mass_kg: Option<f64>,
+    /// An `entry_3dof` point's objective value (planar points: none).
+    pub objective_value: Option<f64>,
     pub max_q_pa: Option<f64>,
     pub design: Option<DesignRow>,
     pub wall_s: Option<f64>,
     /// The job's status (None: no job yet).
     pub job_status: Option<JobStatus>,
     pub job_mass_kg: Option<f64>,
+    pub job_objective_value: Option<f64>,
     pub job_max_q_pa: Option<f64>,
     /// A chained point's retry from the guess, once scheduled, and its job's status.
     pub retry_job_id: Option<String>,
@@ -53,6 +56,7 @@ impl PointRecord {
             status: self.status(),
             iterations: self.iterations,
             mass_kg: self.mass_kg.or(self.job_mass_kg),
+            objective_value: self.objective_value.or(self.job_objective_value),
             max_q_pa: self.max_q_pa.or(self.job_max_q_pa),
             design: self.design,
             wall_s: self.wall_s,
@@ -97,6 +101,7 @@ struct PointRowDb {
     status: Option<JobStatus>,
     iterations: Option<i64>,
     mass_kg: Option<f64>,
+    objective_value: Option<f64>,
     max_q_pa: Option<f64>,
     cone_half_angle_deg: Option<f64>,
     parachute_diameter_m: Option<f64>,
@@ -104,6 +109,7 @@ struct PointRowDb {
     wall_s: Option<f64>,
     job_status: Option<JobStatus>,
     job_mass_kg: Option<f64>,
+    job_objective_value: Option<f64>,
     job_max_q_pa: Option<f64>,
     retry_job_id: Option<String>,
     retry_status: Option<JobStatus>,
@@ -115,7 +121,9 @@ impl TryFrom<PointRowDb> for PointRecord {
     fn try_from(r: PointRowDb) -> Result<PointRecord, StoreError> {
         let values: Vec<(String, f64)> = serde_json::from_str(&r.values_json)
             .map_err(|e| StoreError::Decode(format!("point values: {e}")))?;
-        let design = r.status.map(|_| DesignRow {
+        // An entry_3dof point (one with an objective value) has no design.
+        let planar = r.objective_value.is_none() && r.job_objective_value.is_none();
+        let design = r.status.filter(|_| planar).map(|_| DesignRow {
             cone_half_angle_deg: r.cone_half_angle_deg,
             parachute_diameter_m: r.parachute_diameter_m,
             switch_time_s: r.switch_time_s,
@@ -129,11 +137,13 @@ impl TryFrom<PointRowDb> for PointRecord {
             recorded: r.status,
             iterations: r.iterations.and_then(|i| u32::try_from(i).ok()),
             mass_kg: r.mass_kg,
+            objective_value: r.objective_value,
             max_q_pa: r.max_q_pa,
             design,
             wall_s: r.wall_s,
             job_status: r.job_status,
             job_mass_kg: r.job_mass_kg,
+            job_objective_value: r.job_objective_value,
             job_max_q_pa: r.job_max_q_pa,
             retry_job_id: r.retry_job_id,
             retry_status: r.retry_status,
@@ -197,7 +207,7 @@ impl Store {
         let changed = on_tx!(&mut tx, c => sqlx::query(
             "UPDATE study_points SET status = $1, iterations = $2, mass_kg = $3, max_q_pa = $4,
                cone_half_angle_deg = $5, parachute_diameter_m = $6, switch_time_s = $7, wall_s = $8,
-               start = COALESCE($11, start)
+               start = COALESCE($11, start), objective_value = $12
              WHERE study_id = $9 AND idx = $10 AND status IS NULL",
         )
         .bind(row.status)
@@ -211,6 +221,7 @@ impl Store {
         .bind(study_id)
         .bind(i64::from(row.index))
         .bind(row.start.map(Start::as_str))
+        .bind(row.objective_value)
         .execute(&mut *c)
         .await.map(|r| r.rows_affected()))?;
         let id = if changed > 0 {
@@ -227,9 +238,10 @@ impl Store {
     pub async fn study_points(&self, study_id: &str) -> Result<Vec<PointRecord>, StoreError> {
         let rows: Vec<PointRowDb> = on_pool!(&self.pool, p => sqlx::query_as(
             "SELECT p.idx, p.values_json, p.job_id, p.warm_start_job_id, p.start, p.status,
-                    p.iterations, p.mass_kg, p.max_q_pa, p.cone_half_angle_deg,
+                    p.iterations, p.mass_kg, p.objective_value, p.max_q_pa, p.cone_half_angle_deg,
                     p.parachute_diameter_m, p.switch_time_s, p.wall_s,
-                    j.status AS job_status, j.mass_kg AS job_mass_kg, j.max_q_pa AS job_max_q_pa,
+                    j.status AS job_status, j.mass_kg AS job_mass_kg,
+                    j.objective_value AS job_objective_value, j.max_q_pa AS job_max_q_pa,
                     p.retry_job_id, r.status AS retry_status
              FROM study_points p LEFT JOIN jobs j ON j.id = p.job_id
                LEFT JOIN jobs r ON r.id = p.retry_job_id

@@ -10,7 +10,7 @@ use serde_json::{Value, json};
 
 use super::threshold::{Attempt, Start, ThresholdOutcome, ThresholdSearch};
 use super::{PointRow, StudySpec, Sweep, counts, kept_attempt, needs_retry, point_case, succeeded};
-use crate::case::Case;
+use crate::case::{Case, CaseError, JobCase};
 use crate::optimizer::StartPoint;
 use crate::result::{SolveResult, SolveStatus};
 use crate::status::StudyStatus;
@@ -95,6 +95,17 @@ pub fn run(
     }
 }
 
+/// A point's planar case (an `entry_3dof` study runs in [`super::local_entry`]).
+fn planar_case(spec: &StudySpec, values: &[(String, f64)]) -> Result<Case, CaseError> {
+    match point_case(spec, values)? {
+        JobCase::Planar(c) => Ok(c),
+        JobCase::Entry3dof(_) => Err(CaseError::new(
+            "base_case.problem",
+            "an entry_3dof study runs in study::local_entry",
+        )),
+    }
+}
+
 fn failed_row(index: usize, values: &[(String, f64)], msg: &str) -> PointRow {
     let row = PointRow::failed(index as u32, values);
     tracing::error!(index, "point not run: {msg}");
@@ -116,7 +127,7 @@ fn run_parallel(
                 loop {
                     let i = next.fetch_add(1, Ordering::SeqCst);
                     let Some(p) = pts.get(i) else { break };
-                    let (row, r) = match point_case(spec, &p.values) {
+                    let (row, r) = match planar_case(spec, &p.values) {
                         Ok(c) => {
                             let (r, wall) = timed(solver, &c, None);
                             let row = PointRow::from_result(i as u32, &p.values, &r, wall, None);
@@ -149,7 +160,7 @@ fn run_chain(
     let mut converged: Option<SolveResult> = None;
     let mut rows = Vec::new();
     for p in spec.grid_points() {
-        let (row, result) = match point_case(spec, &p.values) {
+        let (row, result) = match planar_case(spec, &p.values) {
             Ok(c) => {
                 let index = p.index as u32;
                 let attempt = |start: Option<&SolveResult>| {
@@ -214,7 +225,7 @@ fn run_threshold(
         let values = vec![(t.path.clone(), a.value)];
         let index = rows.len();
         let from = a.from.and_then(|i| results.get(i)).and_then(Option::as_ref);
-        let (row, result) = match point_case(spec, &values) {
+        let (row, result) = match planar_case(spec, &values) {
             Ok(c) => {
                 let start = if a.start == Start::Warm { from } else { None };
                 let (r, wall) = timed(solver, &c, start);

@@ -10,14 +10,16 @@
 //! service (`jobs::studies`, `api::studies`, `store::studies`) and the
 //! command line (`edlopt study`, [`local`]) both drive it.
 
+pub mod entry;
 pub mod local;
+pub mod local_entry;
 mod rows;
 mod spec;
 pub mod threshold;
 
 use serde_json::{Map, Number, Value};
 
-use crate::case::{Case, CaseError};
+use crate::case::{CaseError, JobCase, ProblemKind};
 use crate::result::SolveStatus;
 use crate::status::JobStatus;
 use crate::user_text::MAX_NAME_CHARS;
@@ -82,16 +84,24 @@ fn set_path(root: &mut Value, path: &str, value: Value) -> Result<(), String> {
     Err("empty path".into())
 }
 
-/// Paths a study may not vary (they are not numbers of the physics).
-const FORBIDDEN_PREFIXES: [&str; 2] = ["warm_start", "control"];
+/// Paths a study may not vary: where a point starts from, which a chain
+/// sets itself (planar: the warm start and the control schedules; 3-DOF:
+/// the controls' first guesses).
+fn forbidden_prefixes(kind: ProblemKind) -> &'static [&'static str] {
+    match kind {
+        ProblemKind::Entry3dof => &["controls.alpha.guess_deg", "controls.bank.guess_deg"],
+        _ => &["warm_start", "control"],
+    }
+}
 
 /// Check that `path` names a numeric field of a case; `probe` is a value the
 /// field would take.
-pub fn check_path(base: &Case, path: &str, probe: f64) -> Result<(), String> {
+pub fn check_path(base: &JobCase, path: &str, probe: f64) -> Result<(), String> {
     if path.trim().is_empty() {
         return Err("must be a dotted path to a numeric field of the case".into());
     }
-    if FORBIDDEN_PREFIXES
+    let kind = base.problem();
+    if forbidden_prefixes(kind)
         .iter()
         .any(|p| path == *p || path.starts_with(&format!("{p}.")))
     {
@@ -119,7 +129,7 @@ pub fn check_path(base: &Case, path: &str, probe: f64) -> Result<(), String> {
     }
     set_path(&mut v, path, number(probe)).map_err(|e| format!("unknown path {path:?}: {e}"))?;
     // The probe value is a number: a type error means the field is not numeric.
-    if let Err(e) = serde_json::from_value::<Case>(v) {
+    if let Err(e) = JobCase::from_value_unchecked(kind, v) {
         let msg = e.to_string();
         return Err(if msg.contains("unknown field") {
             format!("unknown path {path:?}: {msg}")
@@ -132,7 +142,7 @@ pub fn check_path(base: &Case, path: &str, probe: f64) -> Result<(), String> {
 
 /// The base case with every `(path, value)` applied, parsed and validated.
 /// The error's field is the case field that broke a rule.
-pub fn patch(base: &Case, values: &[(String, f64)]) -> Result<Case, CaseError> {
+pub fn patch(base: &JobCase, values: &[(String, f64)]) -> Result<JobCase, CaseError> {
     let mut v = serde_json::to_value(base).map_err(|e| CaseError::new("(case)", e.to_string()))?;
     for (path, x) in values {
         if !x.is_finite() {
@@ -140,21 +150,21 @@ pub fn patch(base: &Case, values: &[(String, f64)]) -> Result<Case, CaseError> {
         }
         set_path(&mut v, path, number(*x)).map_err(|e| CaseError::new(path.clone(), e))?;
     }
-    let case: Case =
-        serde_json::from_value(v).map_err(|e| CaseError::new("(case)", e.to_string()))?;
+    let case = JobCase::from_value_unchecked(base.problem(), v)
+        .map_err(|e| CaseError::new("(case)", e.to_string()))?;
     case.validate()?;
     Ok(case)
 }
 
 /// The case of a point, named after the study and the point's values.
-pub fn point_case(spec: &StudySpec, values: &[(String, f64)]) -> Result<Case, CaseError> {
+pub fn point_case(spec: &StudySpec, values: &[(String, f64)]) -> Result<JobCase, CaseError> {
     let mut c = patch(&spec.base_case, values)?;
     let label: Vec<String> = values
         .iter()
         .map(|(p, v)| format!("{p}={}", number(*v)))
         .collect();
     let base = if spec.name.is_empty() {
-        spec.base_case.name.as_str()
+        spec.base_case.name()
     } else {
         spec.name.as_str()
     };
@@ -163,10 +173,12 @@ pub fn point_case(spec: &StudySpec, values: &[(String, f64)]) -> Result<Case, Ca
     let label = format!(" [{}]", label.join(", "));
     let room = MAX_NAME_CHARS.saturating_sub(label.chars().count());
     let base: String = base.chars().take(room).collect();
-    c.name = format!("{base}{label}")
-        .chars()
-        .take(MAX_NAME_CHARS)
-        .collect();
+    c.set_name(
+        format!("{base}{label}")
+            .chars()
+            .take(MAX_NAME_CHARS)
+            .collect(),
+    );
     Ok(c)
 }
 
@@ -238,9 +250,20 @@ pub fn needs_retry(status: JobStatus) -> bool {
     !matches!(status, JobStatus::Converged | JobStatus::Cancelled)
 }
 
+/// A row's score for [`kept_attempt`], lower is better: its mass (planar),
+/// or its objective value, negated where the objective is maximised
+/// (`entry_3dof`).
+pub fn score(spec: &StudySpec, row: &PointRow) -> Option<f64> {
+    match spec.base_case.entry_3dof() {
+        Some(c) => entry::score(c.objective, row.objective_value),
+        None => row.mass_kg,
+    }
+}
+
 /// Which of a retried point's attempts its row reports: a `converged` one
-/// over any other, a success (the entry constraints met) over a failure,
-/// then the lighter; the warm one on a tie.
+/// over any other, a success (the terminal or entry constraints met) over
+/// a failure, then the lower [`score`] (the lighter, or the better
+/// objective); the warm one on a tie.
 pub fn kept_attempt(warm: (JobStatus, Option<f64>), retry: (JobStatus, Option<f64>)) -> Start {
     let rank = |s: JobStatus| match s {
         JobStatus::Converged => 2,
@@ -300,9 +323,14 @@ mod tests {
         );
         assert!(!s.chained());
         let c = point_case(&s, &pts[4].values).unwrap();
+        assert!(
+            c.name().contains("constraints.q_max_pa=400"),
+            "{}",
+            c.name()
+        );
+        let c = c.planar().unwrap();
         assert_eq!(c.constraints.q_max_pa, Some(400.0));
         assert_eq!(c.wind.scale, 0.5);
-        assert!(c.name.contains("constraints.q_max_pa=400"), "{}", c.name);
     }
 
     #[test]
@@ -320,17 +348,17 @@ mod tests {
         v["name"] = json!("n".repeat(MAX_NAME_CHARS));
         let s = StudySpec::from_value(&v).unwrap();
         let c = point_case(&s, &s.grid_points()[0].values).unwrap();
-        assert_eq!(c.name.chars().count(), MAX_NAME_CHARS);
+        assert_eq!(c.name().chars().count(), MAX_NAME_CHARS);
         assert!(
-            c.name.ends_with(" [constraints.q_max_pa=500]"),
+            c.name().ends_with(" [constraints.q_max_pa=500]"),
             "{}",
-            c.name
+            c.name()
         );
     }
 
     #[test]
     fn paths_reach_nested_optional_and_integer_fields() {
-        let base = Case::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
+        let base = JobCase::from_json(include_str!("../../examples/glide_baseline.json")).unwrap();
         for p in [
             "constraints.q_max_pa",
             "wind.scale",
@@ -343,7 +371,7 @@ mod tests {
             check_path(&base, p, 3.0).unwrap_or_else(|e| panic!("{p}: {e}"));
         }
         let c = patch(&base, &[("solver.max_iterations".into(), 7.0)]).unwrap();
-        assert_eq!(c.solver.max_iterations, Some(7));
+        assert_eq!(c.planar().unwrap().solver.max_iterations, Some(7));
         assert!(check_path(&base, "solver.max_iterations", 7.5).is_err());
         for p in [
             "problem",

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use super::values_json;
+use crate::entry_3dof::report::EntryResult;
 use crate::result::SolveResult;
 use crate::status::JobStatus;
 use crate::study::Start;
@@ -18,6 +19,11 @@ pub struct PointRow {
     pub status: JobStatus,
     pub iterations: Option<u32>,
     pub mass_kg: Option<f64>,
+    /// An `entry_3dof` point's objective value (in its result's
+    /// `objective_unit`); absent for planar points, whose objective is
+    /// `mass_kg`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub objective_value: Option<f64>,
     pub max_q_pa: Option<f64>,
     pub design: Option<DesignRow>,
     pub wall_s: Option<f64>,
@@ -63,12 +69,39 @@ impl PointRow {
             status: r.status.into(),
             iterations: Some(r.iterations),
             mass_kg: finite(r.mass_kg.total),
+            objective_value: None,
             max_q_pa: finite(r.max_q_pa),
             design: Some(DesignRow {
                 cone_half_angle_deg: finite(r.design.cone_half_angle_deg),
                 parachute_diameter_m: r.design.parachute_diameter_m.and_then(finite),
                 switch_time_s: r.design.switch_time_s.and_then(finite),
             }),
+            wall_s: Some(wall_s),
+            start: None,
+            retry_job_id: None,
+            attempt_job_ids: Vec::new(),
+        }
+    }
+
+    /// A row from a finished `entry_3dof` solve: its objective value,
+    /// no mass or design.
+    pub fn from_entry_result(
+        index: u32,
+        values: &[(String, f64)],
+        r: &EntryResult,
+        wall_s: f64,
+        job_id: Option<String>,
+    ) -> PointRow {
+        PointRow {
+            index,
+            values: values_json(values),
+            job_id,
+            status: r.status.into(),
+            iterations: Some(r.iterations),
+            mass_kg: None,
+            objective_value: r.objective_value.and_then(finite),
+            max_q_pa: r.max_q_pa.and_then(finite),
+            design: None,
             wall_s: Some(wall_s),
             start: None,
             retry_job_id: None,
@@ -85,6 +118,7 @@ impl PointRow {
             status: JobStatus::Failed,
             iterations: None,
             mass_kg: None,
+            objective_value: None,
             max_q_pa: None,
             design: None,
             wall_s: None,
@@ -118,7 +152,7 @@ fn design_cell(r: &PointRow, field: fn(&DesignRow) -> Option<f64>) -> String {
 
 /// The CSV columns after `index` and the swept paths, in order; the names
 /// are those of the JSON row's fields (`design` flattened).
-const COLUMNS: [Column; 12] = [
+static COLUMNS: [Column; 12] = [
     Column {
         name: "status",
         cell: |r| r.status.to_string(),
@@ -173,26 +207,72 @@ const COLUMNS: [Column; 12] = [
 /// path, then [`COLUMNS`]: `status`, `mass_kg`, the design, `max_q_pa`,
 /// `iterations`, `wall_s`, `job_id`, `start`, `retry_job_id` and
 /// `attempt_job_ids` (`;`-separated).
+///
+/// The rows of an `entry_3dof` study (any row with an `objective_value`)
+/// have no mass or design: their columns are `status`, `objective_value`,
+/// then those from `max_q_pa` on.
 pub fn results_csv(paths: &[String], rows: &[PointRow]) -> String {
+    let columns: Vec<&Column> = if rows.iter().any(|r| r.objective_value.is_some()) {
+        std::iter::once(&COLUMNS[0])
+            .chain(std::iter::once(&OBJECTIVE_COLUMN))
+            .chain(COLUMNS.iter().skip_while(|c| c.name != "max_q_pa"))
+            .collect()
+    } else {
+        COLUMNS.iter().collect()
+    };
     let header = std::iter::once("index".to_string())
         .chain(paths.iter().cloned())
-        .chain(COLUMNS.iter().map(|c| c.name.to_string()));
+        .chain(columns.iter().map(|c| c.name.to_string()));
     let mut lines = vec![header.collect::<Vec<_>>().join(",")];
     for r in rows {
         let line = std::iter::once(r.index.to_string())
             .chain(paths.iter().map(|p| cell(r.value(p))))
-            .chain(COLUMNS.iter().map(|c| (c.cell)(r)));
+            .chain(columns.iter().map(|c| (c.cell)(r)));
         lines.push(line.collect::<Vec<_>>().join(","));
     }
     lines.push(String::new());
     lines.join("\n")
 }
 
+/// The column of an `entry_3dof` row's objective value.
+static OBJECTIVE_COLUMN: Column = Column {
+    name: "objective_value",
+    cell: |r| cell(r.objective_value),
+};
+
 /// The results as a fixed-width text table (the CLI's output).
 pub fn results_table(paths: &[String], rows: &[PointRow]) -> String {
     use std::fmt::Write;
     let opt = |v: Option<f64>, d: usize| v.map_or("—".to_string(), |x| format!("{x:.d$}"));
     let mut out = String::new();
+    if rows.iter().any(|r| r.objective_value.is_some()) {
+        let _ = write!(out, "{:>5}", "index");
+        for p in paths {
+            let _ = write!(out, " {:>32}", p);
+        }
+        let _ = writeln!(
+            out,
+            " {:>12} {:>16} {:>10} {:>6} {:>8} {:>6}",
+            "status", "objective_value", "max_q_pa", "iters", "wall_s", "start"
+        );
+        for r in rows {
+            let _ = write!(out, "{:>5}", r.index);
+            for p in paths {
+                let _ = write!(out, " {:>32}", opt(r.value(p), 4));
+            }
+            let _ = writeln!(
+                out,
+                " {:>12} {:>16} {:>10} {:>6} {:>8} {:>6}",
+                r.status,
+                opt(r.objective_value, 4),
+                opt(r.max_q_pa, 1),
+                r.iterations.map_or("—".into(), |i| i.to_string()),
+                opt(r.wall_s, 1),
+                r.start.map_or("", Start::as_str)
+            );
+        }
+        return out;
+    }
     let _ = write!(out, "{:>5}", "index");
     for p in paths {
         let _ = write!(out, " {:>24}", p);
@@ -250,6 +330,7 @@ mod tests {
             status: JobStatus::Converged,
             iterations: Some(41),
             mass_kg: Some(3088.2),
+            objective_value: None,
             max_q_pa: Some(999.0),
             design: Some(DesignRow {
                 cone_half_angle_deg: Some(19.2),
@@ -284,6 +365,7 @@ mod tests {
             status: JobStatus::Stalled,
             iterations: Some(7),
             mass_kg: Some(1.0),
+            objective_value: None,
             max_q_pa: Some(2.0),
             design: Some(DesignRow {
                 cone_half_angle_deg: Some(3.0),
@@ -311,5 +393,33 @@ mod tests {
         // An empty row leaves every optional cell empty.
         let csv = results_csv(&["wind.scale".into()], &[PointRow::failed(0, &[])]);
         assert_eq!(csv.lines().nth(1), Some("0,,failed,,,,,,,,,,,"));
+    }
+
+    #[test]
+    fn an_entry_3dof_table_has_the_objective_and_no_mass_or_design() {
+        let row = PointRow {
+            objective_value: Some(34.1),
+            mass_kg: None,
+            design: None,
+            ..PointRow::failed(1, &[("terminal.latitude_deg.value".into(), 20.0)])
+        };
+        let row = PointRow {
+            status: JobStatus::Converged,
+            ..row
+        };
+        let paths = ["terminal.latitude_deg.value".to_string()];
+        let csv = results_csv(&paths, std::slice::from_ref(&row));
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(
+            lines[0],
+            "index,terminal.latitude_deg.value,status,objective_value,max_q_pa,iterations,wall_s,job_id,start,retry_job_id,attempt_job_ids"
+        );
+        assert_eq!(lines[1], "1,20,converged,34.1,,,,,,,");
+        let table = results_table(&paths, &[row]);
+        assert!(
+            table.contains("objective_value") && table.contains("34.1000"),
+            "{table}"
+        );
+        assert!(!table.contains("mass_kg"), "{table}");
     }
 }

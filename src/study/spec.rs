@@ -9,7 +9,7 @@ use serde_json::Value;
 
 use super::threshold::{MAX_ATTEMPTS, ThresholdSpec};
 use super::{GridPoint, MAX_POINTS, StudyError, check_path, grid, patch, values_json};
-use crate::case::{Case, CaseError, did_you_mean};
+use crate::case::{CaseError, JobCase, ProblemKind, did_you_mean};
 
 /// How the points of a grid start.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -64,11 +64,12 @@ impl StudyKind {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StudySpec {
     pub name: String,
-    pub base_case: Case,
+    /// A planar case or an `entry_3dof` one.
+    pub base_case: JobCase,
     pub sweep: Sweep,
 }
 
-/// A study as submitted. The base case stays JSON until [`Case::from_json`]
+/// A study as submitted. The base case stays JSON until [`JobCase::from_json`]
 /// parses it, so that its refusals keep the case's own wording.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -170,7 +171,7 @@ impl StudySpec {
         let request: StudyRequest = at("", raw)?;
         let name = request.name.unwrap_or_default();
         crate::user_text::check_name(&name).map_err(|rule| CaseError::new("name", rule))?;
-        let base_case = Case::from_json(&request.base_case.to_string()).map_err(|e| {
+        let base_case = JobCase::from_json(&request.base_case.to_string()).map_err(|e| {
             let field = if e.field == "(case)" {
                 "base_case".to_string()
             } else {
@@ -178,7 +179,7 @@ impl StudySpec {
             };
             CaseError::new(field, e.rule)
         })?;
-        if base_case.warm_start.is_some() {
+        if base_case.warm_start_job_id().is_some() {
             return Err(CaseError::new(
                 "base_case.warm_start",
                 "a study's points start from the built-in guess or from each other; remove warm_start",
@@ -186,6 +187,12 @@ impl StudySpec {
         }
         let sweep = match SweepRequest::parse(&request.sweep)? {
             SweepRequest::Grid(g) => g.validate(&base_case)?,
+            SweepRequest::Threshold(_) if base_case.problem() == ProblemKind::Entry3dof => {
+                return Err(CaseError::new(
+                    "sweep.kind",
+                    "a threshold study takes a planar case: an entry_3dof case is swept with \"kind\": \"grid\" (docs/studies.md)",
+                ));
+            }
             SweepRequest::Threshold(t) => Sweep::Threshold(t.validate(&base_case)?),
         };
         Ok(StudySpec {
@@ -197,7 +204,7 @@ impl StudySpec {
 }
 
 impl GridRequest {
-    fn validate(self, base: &Case) -> Result<Sweep, StudyError> {
+    fn validate(self, base: &JobCase) -> Result<Sweep, StudyError> {
         if self.parameters.is_empty() {
             return Err(CaseError::new(
                 "sweep.parameters",
@@ -231,7 +238,7 @@ impl GridRequest {
 /// The `i`th parameter of a grid, after the `earlier` ones: a numeric path
 /// swept once, each value valid on the base case alone.
 fn validate_parameter(
-    base: &Case,
+    base: &JobCase,
     i: usize,
     p: Parameter,
     earlier: &[Parameter],
@@ -265,7 +272,7 @@ fn validate_parameter(
     })
 }
 
-fn check_point(base: &Case, pt: &GridPoint) -> Result<(), StudyError> {
+fn check_point(base: &JobCase, pt: &GridPoint) -> Result<(), StudyError> {
     patch(base, &pt.values).map(|_| ()).map_err(|e| {
         CaseError::new(
             "sweep.parameters",
@@ -281,7 +288,7 @@ fn check_point(base: &Case, pt: &GridPoint) -> Result<(), StudyError> {
 }
 
 impl ThresholdRequest {
-    fn validate(self, base: &Case) -> Result<ThresholdSpec, StudyError> {
+    fn validate(self, base: &JobCase) -> Result<ThresholdSpec, StudyError> {
         let ThresholdRequest {
             path,
             start,

@@ -18,6 +18,7 @@ mod service_admission;
 mod service_api;
 mod service_edge;
 mod service_entry3d;
+mod service_entry3d_studies;
 mod service_fuzz;
 mod service_gaps;
 mod service_hardening;

@@ -90,13 +90,78 @@ async fn an_entry_3dof_case_solves_as_a_job(backend: Backend) {
             "{row}"
         );
         assert!(
-            row["mass_kg"].is_null() && row["max_q_pa"].is_null(),
+            row["step_scale"]
+                .as_f64()
+                .is_some_and(|s| s > 0.0 && s <= 1.0),
             "{row}"
         );
+        // The planar fields that do not apply are null, not zeros.
+        for planar in ["mass_kg", "penalty", "gamma", "max_q_pa", "design"] {
+            assert!(row[planar].is_null(), "{planar}: {row}");
+        }
+        let e = &row["entry"];
+        assert_eq!(e["round"], 0, "the unbounded Shuttle has one round: {row}");
+        assert!(e["objective_value"].is_number(), "{row}");
+        assert_eq!(e["max_violation_in_tolerances"], row["psi_norm"], "{row}");
+        assert!(
+            e["step_norm_rad"].as_f64().is_some_and(|s| s >= 0.0),
+            "{row}"
+        );
+        assert!(e["bound_excess"].is_null(), "no path bound: {row}");
     }
-    // Converged: the last row's terminal miss is inside the tolerances.
-    let last_psi = rows.last().unwrap()["psi_norm"].as_f64().unwrap();
-    assert!(last_psi <= 1.0, "last psi_norm {last_psi}");
+    // Converged: the last row's terminal miss is inside the tolerances, and
+    // its objective is the result's.
+    let last = rows.last().unwrap();
+    let last_miss = last["entry"]["max_violation_in_tolerances"]
+        .as_f64()
+        .unwrap();
+    assert!(last_miss <= 1.0, "last miss {last_miss}");
+    let last_objective = last["entry"]["objective_value"].as_f64().unwrap();
+    let objective = r["objective_value"].as_f64().unwrap();
+    assert!(
+        (last_objective - objective).abs() <= 1e-9 * objective.abs(),
+        "last iteration's objective {last_objective}, the result's {objective}"
+    );
+    let first_objective = rows[0]["entry"]["objective_value"].as_f64().unwrap();
+    assert!(
+        first_objective < objective,
+        "the crossrange grew: {first_objective} -> {objective}"
+    );
+
+    // The CSV has the 3-DOF columns only, a row per iteration.
+    let csv = c
+        .get(s.url(&format!("/v1/jobs/{id}/iterations?format=csv&limit=10000")))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some(
+            "iteration,round,objective_value,max_violation_in_tolerances,step_norm_rad,step_scale,bound_excess,cost,phase,stage,stage_iteration"
+        )
+    );
+    assert_eq!(lines.count() as u64, n, "{csv}");
+    // The trajectory CSV has the 3-DOF columns, ending at the result's final state.
+    let traj = c
+        .get(s.url(&format!("/v1/jobs/{id}/trajectory")))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    let header: Vec<&str> = traj.lines().next().unwrap().split(',').collect();
+    assert_eq!(
+        &header[..4],
+        ["t_s", "altitude_m", "longitude_deg", "latitude_deg"]
+    );
+    let last_row: Vec<&str> = traj.lines().last().unwrap().split(',').collect();
+    let csv_lat: f64 = last_row[3].parse().unwrap();
+    assert_eq!(csv_lat, lat, "the CSV ends at the final state");
 
     // The stream: progress while running, then the end.
     let kinds: Vec<&str> = evs.iter().map(|e| e.event.as_str()).collect();
@@ -107,6 +172,14 @@ async fn an_entry_3dof_case_solves_as_a_job(backend: Backend) {
     let progress: Value = serde_json::from_str(&evs[first_progress.unwrap()].data).unwrap();
     assert!(
         progress["cost"].is_number() && progress["phase"] == "cost",
+        "{progress}"
+    );
+    assert!(
+        progress["entry"]["objective_value"].is_number(),
+        "{progress}"
+    );
+    assert!(
+        progress["mass_kg"].is_null() && progress["design"].is_null(),
         "{progress}"
     );
     assert_strictly_increasing(&ids(&evs));
@@ -121,6 +194,13 @@ async fn an_entry_3dof_case_solves_as_a_job(backend: Backend) {
     assert_eq!(listed, r["objective_value"].as_f64().unwrap());
     assert!(row["mass_kg"].is_null(), "{row}");
     assert_eq!(get_ok(&c, &s, "/v1/jobs?problem=glide").await["total"], 0);
+    // A planar case cannot start from a 3-DOF job.
+    let mut planar = case("warm from 3-DOF", 3);
+    planar["warm_start"] = json!({"job_id": id});
+    let (st, v) = status_of(c.post(s.url("/v1/jobs")).json(&planar)).await;
+    assert_eq!(st, 422, "{v}");
+    assert_eq!(v["field"], "warm_start.job_id", "{v}");
+    assert!(v["rule"].as_str().unwrap().contains("entry_3dof"), "{v}");
     println!(
         "entry_3dof job: {n} iterations, {} SSE events, {:.2} s submit-to-done",
         evs.len(),
@@ -216,6 +296,9 @@ async fn an_entry_3dof_job_stops_at_its_time_limit(backend: Backend) {
     );
 }
 
+/// A change made to an exported bundle.
+type Forgery = fn(&mut Value);
+
 async fn a_finished_entry_3dof_job_exports_and_imports(backend: Backend) {
     let dir = tempfile::tempdir().unwrap();
     let a = Server::start(backend.db(dir.path(), "a.db").await, 1);
@@ -243,7 +326,7 @@ async fn a_finished_entry_3dof_job_exports_and_imports(backend: Backend) {
     );
 
     // The importer re-validates the case and holds the result to it.
-    let forgeries: [(&str, fn(&mut Value)); 3] = [
+    let forgeries: [(&str, Forgery); 3] = [
         ("case.controls.node_interval_s", |b| {
             b["case"]["controls"]["node_interval_s"] = json!(-1)
         }),

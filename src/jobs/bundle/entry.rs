@@ -29,7 +29,10 @@ fn check_result(case: &Entry3dofCase, r: &EntryResult) -> Result<(), BundleError
     if r.problem != entry_3dof::PROBLEM {
         return Err(BundleError::new(
             "result.problem",
-            format!("{:?} is not the case's problem", super::fields::excerpt(&r.problem)),
+            format!(
+                "{:?} is not the case's problem",
+                super::fields::excerpt(&r.problem)
+            ),
         ));
     }
     let objective = serde_json::to_value(case.objective)
@@ -100,10 +103,7 @@ fn check_iterations(
     if iterations.len() > limit {
         return Err(BundleError::new(
             "iterations",
-            format!(
-                "{} rows for at most {limit} iterations",
-                iterations.len()
-            ),
+            format!("{} rows for at most {limit} iterations", iterations.len()),
         ));
     }
     for (k, pair) in iterations.windows(2).enumerate() {

@@ -118,7 +118,9 @@ struct Checked {
     check: Value,
 }
 
-fn encoded(r: Result<EncodedResult, crate::store::StoreError>) -> Result<EncodedResult, BundleError> {
+fn encoded(
+    r: Result<EncodedResult, crate::store::StoreError>,
+) -> Result<EncodedResult, BundleError> {
     r.map_err(|e| BundleError::new("result", e.to_string()))
 }
 

@@ -31,6 +31,47 @@ from .control_grid import ControlGrid
 from .create_token_body import CreateTokenBody
 from .create_token_response_201 import CreateTokenResponse201
 from .design import Design
+from .entry_3_dof_case import Entry3DofCase
+from .entry_3_dof_case_aerodynamics_type_0 import Entry3DofCaseAerodynamicsType0
+from .entry_3_dof_case_aerodynamics_type_0_model import Entry3DofCaseAerodynamicsType0Model
+from .entry_3_dof_case_aerodynamics_type_1 import Entry3DofCaseAerodynamicsType1
+from .entry_3_dof_case_aerodynamics_type_1_model import Entry3DofCaseAerodynamicsType1Model
+from .entry_3_dof_case_aerodynamics_type_2 import Entry3DofCaseAerodynamicsType2
+from .entry_3_dof_case_aerodynamics_type_2_model import Entry3DofCaseAerodynamicsType2Model
+from .entry_3_dof_case_atmosphere_type_0 import Entry3DofCaseAtmosphereType0
+from .entry_3_dof_case_atmosphere_type_0_model import Entry3DofCaseAtmosphereType0Model
+from .entry_3_dof_case_atmosphere_type_1 import Entry3DofCaseAtmosphereType1
+from .entry_3_dof_case_atmosphere_type_1_model import Entry3DofCaseAtmosphereType1Model
+from .entry_3_dof_case_constraints import Entry3DofCaseConstraints
+from .entry_3_dof_case_controls import Entry3DofCaseControls
+from .entry_3_dof_case_heat_rate_type_0 import Entry3DofCaseHeatRateType0
+from .entry_3_dof_case_heat_rate_type_0_model import Entry3DofCaseHeatRateType0Model
+from .entry_3_dof_case_heat_rate_type_1 import Entry3DofCaseHeatRateType1
+from .entry_3_dof_case_heat_rate_type_1_model import Entry3DofCaseHeatRateType1Model
+from .entry_3_dof_case_initial import Entry3DofCaseInitial
+from .entry_3_dof_case_objective import Entry3DofCaseObjective
+from .entry_3_dof_case_planet import Entry3DofCasePlanet
+from .entry_3_dof_case_planet_name_type_1 import Entry3DofCasePlanetNameType1
+from .entry_3_dof_case_planet_name_type_2_type_1 import Entry3DofCasePlanetNameType2Type1
+from .entry_3_dof_case_planet_name_type_3_type_1 import Entry3DofCasePlanetNameType3Type1
+from .entry_3_dof_case_problem import Entry3DofCaseProblem
+from .entry_3_dof_case_solver import Entry3DofCaseSolver
+from .entry_3_dof_case_terminal import Entry3DofCaseTerminal
+from .entry_control import EntryControl
+from .entry_iteration import EntryIteration
+from .entry_path_bound import EntryPathBound
+from .entry_path_bound_field import EntryPathBoundField
+from .entry_result import EntryResult
+from .entry_result_control_grid import EntryResultControlGrid
+from .entry_result_summary import EntryResultSummary
+from .entry_result_summary_objective import EntryResultSummaryObjective
+from .entry_result_summary_problem import EntryResultSummaryProblem
+from .entry_result_summary_reflight import EntryResultSummaryReflight
+from .entry_result_trajectory import EntryResultTrajectory
+from .entry_state_field import EntryStateField
+from .entry_state_out import EntryStateOut
+from .entry_target import EntryTarget
+from .entry_terminal_miss import EntryTerminalMiss
 from .error import Error
 from .get_job_iterations_format import GetJobIterationsFormat
 from .get_job_iterations_response_503 import GetJobIterationsResponse503
@@ -149,6 +190,47 @@ __all__ = (
     "CreateTokenBody",
     "CreateTokenResponse201",
     "Design",
+    "Entry3DofCase",
+    "Entry3DofCaseAerodynamicsType0",
+    "Entry3DofCaseAerodynamicsType0Model",
+    "Entry3DofCaseAerodynamicsType1",
+    "Entry3DofCaseAerodynamicsType1Model",
+    "Entry3DofCaseAerodynamicsType2",
+    "Entry3DofCaseAerodynamicsType2Model",
+    "Entry3DofCaseAtmosphereType0",
+    "Entry3DofCaseAtmosphereType0Model",
+    "Entry3DofCaseAtmosphereType1",
+    "Entry3DofCaseAtmosphereType1Model",
+    "Entry3DofCaseConstraints",
+    "Entry3DofCaseControls",
+    "Entry3DofCaseHeatRateType0",
+    "Entry3DofCaseHeatRateType0Model",
+    "Entry3DofCaseHeatRateType1",
+    "Entry3DofCaseHeatRateType1Model",
+    "Entry3DofCaseInitial",
+    "Entry3DofCaseObjective",
+    "Entry3DofCasePlanet",
+    "Entry3DofCasePlanetNameType1",
+    "Entry3DofCasePlanetNameType2Type1",
+    "Entry3DofCasePlanetNameType3Type1",
+    "Entry3DofCaseProblem",
+    "Entry3DofCaseSolver",
+    "Entry3DofCaseTerminal",
+    "EntryControl",
+    "EntryIteration",
+    "EntryPathBound",
+    "EntryPathBoundField",
+    "EntryResult",
+    "EntryResultControlGrid",
+    "EntryResultSummary",
+    "EntryResultSummaryObjective",
+    "EntryResultSummaryProblem",
+    "EntryResultSummaryReflight",
+    "EntryResultTrajectory",
+    "EntryStateField",
+    "EntryStateOut",
+    "EntryTarget",
+    "EntryTerminalMiss",
     "Error",
     "GetJobIterationsFormat",
     "GetJobIterationsResponse503",

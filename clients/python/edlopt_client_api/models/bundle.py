@@ -15,6 +15,8 @@ import datetime
 
 if TYPE_CHECKING:
   from ..models.case import Case
+  from ..models.entry_3_dof_case import Entry3DofCase
+  from ..models.entry_result import EntryResult
   from ..models.progress_event import ProgressEvent
   from ..models.solve_result import SolveResult
   from ..models.source import Source
@@ -32,8 +34,8 @@ class Bundle:
     """ 
         Attributes:
             format_ (Literal['edlopt-bundle/1']):
-            case (Case): A case (docs/cases.md). Unknown fields are refused.
-            result (SolveResult):
+            case (Case | Entry3DofCase): A case of either format, told apart by its `problem`.
+            result (EntryResult | SolveResult): A job's result, in its problem's format.
             iterations (list[ProgressEvent] | Unset):
             owner (str | Unset):
             tags (list[str] | Unset):
@@ -44,8 +46,8 @@ class Bundle:
      """
 
     format_: Literal['edlopt-bundle/1']
-    case: Case
-    result: SolveResult
+    case: Case | Entry3DofCase
+    result: EntryResult | SolveResult
     iterations: list[ProgressEvent] | Unset = UNSET
     owner: str | Unset = UNSET
     tags: list[str] | Unset = UNSET
@@ -61,14 +63,26 @@ class Bundle:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.case import Case # noqa: PLC0415
+        from ..models.entry_3_dof_case import Entry3DofCase # noqa: PLC0415
+        from ..models.entry_result import EntryResult # noqa: PLC0415
         from ..models.progress_event import ProgressEvent # noqa: PLC0415
         from ..models.solve_result import SolveResult # noqa: PLC0415
         from ..models.source import Source # noqa: PLC0415
         format_ = self.format_
 
-        case = self.case.to_dict()
+        case: dict[str, Any]
+        if isinstance(self.case, Case):
+            case = self.case.to_dict()
+        else:
+            case = self.case.to_dict()
 
-        result = self.result.to_dict()
+
+        result: dict[str, Any]
+        if isinstance(self.result, SolveResult):
+            result = self.result.to_dict()
+        else:
+            result = self.result.to_dict()
+
 
         iterations: list[dict[str, Any]] | Unset = UNSET
         if not isinstance(self.iterations, Unset):
@@ -135,6 +149,8 @@ class Bundle:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.case import Case # noqa: PLC0415
+        from ..models.entry_3_dof_case import Entry3DofCase # noqa: PLC0415
+        from ..models.entry_result import EntryResult # noqa: PLC0415
         from ..models.progress_event import ProgressEvent # noqa: PLC0415
         from ..models.solve_result import SolveResult # noqa: PLC0415
         from ..models.source import Source # noqa: PLC0415
@@ -143,14 +159,48 @@ class Bundle:
         if format_ != 'edlopt-bundle/1':
             raise ValueError(f"format must match const 'edlopt-bundle/1', got '{format_}'")
 
-        case = Case.from_dict(d.pop("case"))
+        def _parse_case(data: object) -> Case | Entry3DofCase:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_any_case_type_0 = Case.from_dict(data)
 
 
 
+                return componentsschemas_any_case_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_any_case_type_1 = Entry3DofCase.from_dict(data)
 
-        result = SolveResult.from_dict(d.pop("result"))
 
 
+            return componentsschemas_any_case_type_1
+
+        case = _parse_case(d.pop("case"))
+
+
+        def _parse_result(data: object) -> EntryResult | SolveResult:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_any_result_type_0 = SolveResult.from_dict(data)
+
+
+
+                return componentsschemas_any_result_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_any_result_type_1 = EntryResult.from_dict(data)
+
+
+
+            return componentsschemas_any_result_type_1
+
+        result = _parse_result(d.pop("result"))
 
 
         _iterations = d.pop("iterations", UNSET)

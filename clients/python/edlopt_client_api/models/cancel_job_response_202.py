@@ -46,6 +46,8 @@ class CancelJobResponse202:
             phase (None | SolvePhase): Where a running job's solve is; null unless the job is running.
             mass_kg (float | None): Final total mass (kg).
             max_q_pa (float | None): Final maximum dynamic pressure (Pa).
+            objective_value (float | None): A finished `entry_3dof` job's objective value, in its result's `objective_unit`;
+                null for planar jobs, whose objective is `mass_kg`.
             links (Links):
             study_id (None | str | Unset): The study this job is a point of (issue 14), else null.
             study_index (int | None | Unset): Its point index in that study.
@@ -65,6 +67,7 @@ class CancelJobResponse202:
     phase: None | SolvePhase
     mass_kg: float | None
     max_q_pa: float | None
+    objective_value: float | None
     links: Links
     study_id: None | str | Unset = UNSET
     study_index: int | None | Unset = UNSET
@@ -125,6 +128,9 @@ class CancelJobResponse202:
         max_q_pa: float | None
         max_q_pa = self.max_q_pa
 
+        objective_value: float | None
+        objective_value = self.objective_value
+
         links = self.links.to_dict()
 
         study_id: None | str | Unset
@@ -157,6 +163,7 @@ class CancelJobResponse202:
             "phase": phase,
             "mass_kg": mass_kg,
             "max_q_pa": max_q_pa,
+            "objective_value": objective_value,
             "links": links,
         })
         if study_id is not UNSET:
@@ -290,6 +297,14 @@ class CancelJobResponse202:
         max_q_pa = _parse_max_q_pa(d.pop("max_q_pa"))
 
 
+        def _parse_objective_value(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        objective_value = _parse_objective_value(d.pop("objective_value"))
+
+
         links = Links.from_dict(d.pop("links"))
 
 
@@ -330,6 +345,7 @@ class CancelJobResponse202:
             phase=phase,
             mass_kg=mass_kg,
             max_q_pa=max_q_pa,
+            objective_value=objective_value,
             links=links,
             study_id=study_id,
             study_index=study_index,

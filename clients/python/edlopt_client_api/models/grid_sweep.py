@@ -32,8 +32,9 @@ class GridSweep:
             parameters (list[GridSweepParametersItem]): The points are the cartesian product of the values, first parameter
                 outermost (at most 1000).
             warm_start (GridSweepWarmStart | Unset): `none`: independent points, in parallel on the workers. `chain`: each
-                point starts from the previous result (from the built-in guess if that did not end converged or stalled).
-                Default: GridSweepWarmStart.NONE.
+                point starts from the previous result (from the built-in guess if that did not end converged or stalled); an
+                `entry_3dof` point from its predecessor's control grid, given as its controls' `guess_deg`. Default:
+                GridSweepWarmStart.NONE.
      """
 
     kind: Literal['grid']

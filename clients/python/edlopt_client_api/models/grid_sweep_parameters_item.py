@@ -23,7 +23,9 @@ T = TypeVar("T", bound="GridSweepParametersItem")
 class GridSweepParametersItem:
     """ 
         Attributes:
-            path (str): Dotted path to a numeric field of the case, e.g. `constraints.q_max_pa`, `wind.scale`.
+            path (str): Dotted path to a numeric field of the case, e.g. `constraints.q_max_pa`, `wind.scale`; of an
+                `entry_3dof` case e.g. `terminal.latitude_deg.value`, `constraints.heat_rate_max_w_m2`,
+                `initial.flight_path_deg`, `aerodynamics.mass_kg`.
             values (list[float]):
      """
 

@@ -34,7 +34,8 @@ class Imported:
             source (Source):
             links (Links):
             check (ImportedCheck): The stated and re-flown entry miss (`stated`, `reflown`) and the comparison's tolerances
-                (`tolerances`: `design` and `flown`, each `{rel, abs}`).
+                (`tolerances`: `design` and `flown`, each `{rel, abs}`). An `entry_3dof` bundle is not re-flown: `stated` is its
+                terminal misses, `reflown` null.
      """
 
     id: str

@@ -21,7 +21,8 @@ T = TypeVar("T", bound="ImportedCheck")
 @_attrs_define
 class ImportedCheck:
     """ The stated and re-flown entry miss (`stated`, `reflown`) and the comparison's tolerances (`tolerances`: `design` and
-    `flown`, each `{rel, abs}`).
+    `flown`, each `{rel, abs}`). An `entry_3dof` bundle is not re-flown: `stated` is its terminal misses, `reflown`
+    null.
 
      """
 

@@ -18,6 +18,8 @@ import datetime
 
 if TYPE_CHECKING:
   from ..models.case import Case
+  from ..models.entry_3_dof_case import Entry3DofCase
+  from ..models.entry_result_summary import EntryResultSummary
   from ..models.links import Links
   from ..models.progress import Progress
   from ..models.result_summary import ResultSummary
@@ -49,10 +51,12 @@ class JobDetail:
             phase (None | SolvePhase): Where a running job's solve is; null unless the job is running.
             mass_kg (float | None): Final total mass (kg).
             max_q_pa (float | None): Final maximum dynamic pressure (Pa).
+            objective_value (float | None): A finished `entry_3dof` job's objective value, in its result's `objective_unit`;
+                null for planar jobs, whose objective is `mass_kg`.
             note (str): Markdown note.
             source (None | Source): For an imported job, where it came from.
-            case (Case): A case (docs/cases.md). Unknown fields are refused.
-            result_summary (None | ResultSummary): The result without its trajectory, or null.
+            case (Case | Entry3DofCase): A case of either format, told apart by its `problem`.
+            result_summary (EntryResultSummary | None | ResultSummary): The result without its series, or null.
             error (None | str): Why a `failed` job has no result (e.g. a solver panic).
             attempts (int): Times a worker started this job (more than 1 after a restart).
             links (Links):
@@ -74,10 +78,11 @@ class JobDetail:
     phase: None | SolvePhase
     mass_kg: float | None
     max_q_pa: float | None
+    objective_value: float | None
     note: str
     source: None | Source
-    case: Case
-    result_summary: None | ResultSummary
+    case: Case | Entry3DofCase
+    result_summary: EntryResultSummary | None | ResultSummary
     error: None | str
     attempts: int
     links: Links
@@ -91,6 +96,8 @@ class JobDetail:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.case import Case # noqa: PLC0415
+        from ..models.entry_3_dof_case import Entry3DofCase # noqa: PLC0415
+        from ..models.entry_result_summary import EntryResultSummary # noqa: PLC0415
         from ..models.links import Links # noqa: PLC0415
         from ..models.progress import Progress # noqa: PLC0415
         from ..models.result_summary import ResultSummary # noqa: PLC0415
@@ -143,6 +150,9 @@ class JobDetail:
         max_q_pa: float | None
         max_q_pa = self.max_q_pa
 
+        objective_value: float | None
+        objective_value = self.objective_value
+
         note = self.note
 
         source: dict[str, Any] | None
@@ -151,10 +161,17 @@ class JobDetail:
         else:
             source = self.source
 
-        case = self.case.to_dict()
+        case: dict[str, Any]
+        if isinstance(self.case, Case):
+            case = self.case.to_dict()
+        else:
+            case = self.case.to_dict()
+
 
         result_summary: dict[str, Any] | None
         if isinstance(self.result_summary, ResultSummary):
+            result_summary = self.result_summary.to_dict()
+        elif isinstance(self.result_summary, EntryResultSummary):
             result_summary = self.result_summary.to_dict()
         else:
             result_summary = self.result_summary
@@ -196,6 +213,7 @@ class JobDetail:
             "phase": phase,
             "mass_kg": mass_kg,
             "max_q_pa": max_q_pa,
+            "objective_value": objective_value,
             "note": note,
             "source": source,
             "case": case,
@@ -216,6 +234,8 @@ class JobDetail:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.case import Case # noqa: PLC0415
+        from ..models.entry_3_dof_case import Entry3DofCase # noqa: PLC0415
+        from ..models.entry_result_summary import EntryResultSummary # noqa: PLC0415
         from ..models.links import Links # noqa: PLC0415
         from ..models.progress import Progress # noqa: PLC0415
         from ..models.result_summary import ResultSummary # noqa: PLC0415
@@ -338,6 +358,14 @@ class JobDetail:
         max_q_pa = _parse_max_q_pa(d.pop("max_q_pa"))
 
 
+        def _parse_objective_value(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        objective_value = _parse_objective_value(d.pop("objective_value"))
+
+
         note = d.pop("note")
 
         def _parse_source(data: object) -> None | Source:
@@ -358,12 +386,29 @@ class JobDetail:
         source = _parse_source(d.pop("source"))
 
 
-        case = Case.from_dict(d.pop("case"))
+        def _parse_case(data: object) -> Case | Entry3DofCase:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_any_case_type_0 = Case.from_dict(data)
 
 
 
+                return componentsschemas_any_case_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_any_case_type_1 = Entry3DofCase.from_dict(data)
 
-        def _parse_result_summary(data: object) -> None | ResultSummary:
+
+
+            return componentsschemas_any_case_type_1
+
+        case = _parse_case(d.pop("case"))
+
+
+        def _parse_result_summary(data: object) -> EntryResultSummary | None | ResultSummary:
             if data is None:
                 return data
             try:
@@ -376,7 +421,17 @@ class JobDetail:
                 return result_summary_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | ResultSummary, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                result_summary_type_1 = EntryResultSummary.from_dict(data)
+
+
+
+                return result_summary_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(EntryResultSummary | None | ResultSummary, data)
 
         result_summary = _parse_result_summary(d.pop("result_summary"))
 
@@ -431,6 +486,7 @@ class JobDetail:
             phase=phase,
             mass_kg=mass_kg,
             max_q_pa=max_q_pa,
+            objective_value=objective_value,
             note=note,
             source=source,
             case=case,

@@ -45,6 +45,8 @@ class JobSummary:
             phase (None | SolvePhase): Where a running job's solve is; null unless the job is running.
             mass_kg (float | None): Final total mass (kg).
             max_q_pa (float | None): Final maximum dynamic pressure (Pa).
+            objective_value (float | None): A finished `entry_3dof` job's objective value, in its result's `objective_unit`;
+                null for planar jobs, whose objective is `mass_kg`.
             study_id (None | str | Unset): The study this job is a point of (issue 14), else null.
             study_index (int | None | Unset): Its point index in that study.
      """
@@ -63,6 +65,7 @@ class JobSummary:
     phase: None | SolvePhase
     mass_kg: float | None
     max_q_pa: float | None
+    objective_value: float | None
     study_id: None | str | Unset = UNSET
     study_index: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -121,6 +124,9 @@ class JobSummary:
         max_q_pa: float | None
         max_q_pa = self.max_q_pa
 
+        objective_value: float | None
+        objective_value = self.objective_value
+
         study_id: None | str | Unset
         if isinstance(self.study_id, Unset):
             study_id = UNSET
@@ -151,6 +157,7 @@ class JobSummary:
             "phase": phase,
             "mass_kg": mass_kg,
             "max_q_pa": max_q_pa,
+            "objective_value": objective_value,
         })
         if study_id is not UNSET:
             field_dict["study_id"] = study_id
@@ -282,6 +289,14 @@ class JobSummary:
         max_q_pa = _parse_max_q_pa(d.pop("max_q_pa"))
 
 
+        def _parse_objective_value(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        objective_value = _parse_objective_value(d.pop("objective_value"))
+
+
         def _parse_study_id(data: object) -> None | str | Unset:
             if data is None:
                 return data
@@ -317,6 +332,7 @@ class JobSummary:
             phase=phase,
             mass_kg=mass_kg,
             max_q_pa=max_q_pa,
+            objective_value=objective_value,
             study_id=study_id,
             study_index=study_index,
         )

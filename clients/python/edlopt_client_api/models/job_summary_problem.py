@@ -1,6 +1,7 @@
 from enum import StrEnum
 
 class JobSummaryProblem(StrEnum):
+    ENTRY_3DOF = "entry_3dof"
     GLIDE = "glide"
     GLIDE_PARACHUTE = "glide_parachute"
     GLIDE_PARACHUTE_POWERED = "glide_parachute_powered"

@@ -10,10 +10,12 @@ from ..types import UNSET, Unset
 
 from ..models.progress_event_phase import ProgressEventPhase
 from ..models.progress_event_stage import ProgressEventStage
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
   from ..models.design import Design
+  from ..models.entry_iteration import EntryIteration
 
 
 
@@ -42,9 +44,13 @@ class ProgressEvent:
             psi_norm (float | None): Weighted root-sum-square of psi (each component over its tolerance).
             gamma (float | None):
             step_scale (float | None):
-            design (Design):
+            design (Design | None): The iterate's design; null for an `entry_3dof` job (so are `mass_kg`, `penalty`, `gamma`
+                and `max_q_pa`).
             max_q_pa (float | None):
             phase (ProgressEventPhase):
+            entry (EntryIteration | Unset): An `entry_3dof` iteration's own fields (absent for planar jobs). Its shared
+                fields: `cost` the SQP's minimised value (the scaled objective with the regulariser and the augmented-Lagrangian
+                terms), `psi_norm` the largest terminal miss in tolerances, `step_scale` the line search's step.
      """
 
     iteration: int
@@ -57,9 +63,10 @@ class ProgressEvent:
     psi_norm: float | None
     gamma: float | None
     step_scale: float | None
-    design: Design
+    design: Design | None
     max_q_pa: float | None
     phase: ProgressEventPhase
+    entry: EntryIteration | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -68,6 +75,7 @@ class ProgressEvent:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.design import Design # noqa: PLC0415
+        from ..models.entry_iteration import EntryIteration # noqa: PLC0415
         iteration = self.iteration
 
         stage = self.stage.value
@@ -95,12 +103,20 @@ class ProgressEvent:
         step_scale: float | None
         step_scale = self.step_scale
 
-        design = self.design.to_dict()
+        design: dict[str, Any] | None
+        if isinstance(self.design, Design):
+            design = self.design.to_dict()
+        else:
+            design = self.design
 
         max_q_pa: float | None
         max_q_pa = self.max_q_pa
 
         phase = self.phase.value
+
+        entry: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.entry, Unset):
+            entry = self.entry.to_dict()
 
 
         field_dict: dict[str, Any] = {}
@@ -120,6 +136,8 @@ class ProgressEvent:
             "max_q_pa": max_q_pa,
             "phase": phase,
         })
+        if entry is not UNSET:
+            field_dict["entry"] = entry
 
         return field_dict
 
@@ -128,6 +146,7 @@ class ProgressEvent:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.design import Design # noqa: PLC0415
+        from ..models.entry_iteration import EntryIteration # noqa: PLC0415
         d = dict(src_dict)
         iteration = d.pop("iteration")
 
@@ -194,9 +213,22 @@ class ProgressEvent:
         step_scale = _parse_step_scale(d.pop("step_scale"))
 
 
-        design = Design.from_dict(d.pop("design"))
+        def _parse_design(data: object) -> Design | None:
+            if data is None:
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0 = Design.from_dict(data)
 
 
+
+                return design_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(Design | None, data)
+
+        design = _parse_design(d.pop("design"))
 
 
         def _parse_max_q_pa(data: object) -> float | None:
@@ -208,6 +240,16 @@ class ProgressEvent:
 
 
         phase = ProgressEventPhase(d.pop("phase"))
+
+
+
+
+        _entry = d.pop("entry", UNSET)
+        entry: EntryIteration | Unset
+        if isinstance(_entry,  Unset):
+            entry = UNSET
+        else:
+            entry = EntryIteration.from_dict(_entry)
 
 
 
@@ -226,6 +268,7 @@ class ProgressEvent:
             design=design,
             max_q_pa=max_q_pa,
             phase=phase,
+            entry=entry,
         )
 
 

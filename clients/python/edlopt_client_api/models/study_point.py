@@ -39,13 +39,16 @@ class StudyPoint:
             design (None | StudyPointDesignType0):
             wall_s (float | None): Wall time of the point, start to end, in seconds: the sum over all its attempts (a
                 retried chained point: both), whichever one the row reports.
+            objective_value (float | Unset): An `entry_3dof` point's objective value (in its result's `objective_unit`);
+                absent for planar points and for points without a result.
             attempt_job_ids (list[str] | Unset): Every job the point ran, in order: its own, then its retry from the guess
                 where it had one. The CSV's `attempt_job_ids` column holds them `;`-separated.
             start (StudyPointStart | Unset): Threshold studies: how the point started. A chained grid point retried from the
                 guess: which of its two attempts the row reports (`job_id` is that attempt's job).
             retry_job_id (str | Unset): A chained grid point that did not end `converged` from its predecessor's answer is
                 solved once more from the case's own guess; this is that job (same `study_index`). The row reports the better
-                attempt: `converged` over any other status, a success over a failure, then the lighter.
+                attempt: `converged` over any other status, a success over a failure, then the lighter (`entry_3dof`: the better
+                objective value).
      """
 
     index: int
@@ -57,6 +60,7 @@ class StudyPoint:
     max_q_pa: float | None
     design: None | StudyPointDesignType0
     wall_s: float | None
+    objective_value: float | Unset = UNSET
     attempt_job_ids: list[str] | Unset = UNSET
     start: StudyPointStart | Unset = UNSET
     retry_job_id: str | Unset = UNSET
@@ -96,6 +100,8 @@ class StudyPoint:
         wall_s: float | None
         wall_s = self.wall_s
 
+        objective_value = self.objective_value
+
         attempt_job_ids: list[str] | Unset = UNSET
         if not isinstance(self.attempt_job_ids, Unset):
             attempt_job_ids = self.attempt_job_ids
@@ -123,6 +129,8 @@ class StudyPoint:
             "design": design,
             "wall_s": wall_s,
         })
+        if objective_value is not UNSET:
+            field_dict["objective_value"] = objective_value
         if attempt_job_ids is not UNSET:
             field_dict["attempt_job_ids"] = attempt_job_ids
         if start is not UNSET:
@@ -209,6 +217,8 @@ class StudyPoint:
         wall_s = _parse_wall_s(d.pop("wall_s"))
 
 
+        objective_value = d.pop("objective_value", UNSET)
+
         attempt_job_ids = cast(list[str], d.pop("attempt_job_ids", UNSET))
 
 
@@ -234,6 +244,7 @@ class StudyPoint:
             max_q_pa=max_q_pa,
             design=design,
             wall_s=wall_s,
+            objective_value=objective_value,
             attempt_job_ids=attempt_job_ids,
             start=start,
             retry_job_id=retry_job_id,

@@ -13,6 +13,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.case import Case
+  from ..models.entry_3_dof_case import Entry3DofCase
   from ..models.grid_sweep import GridSweep
   from ..models.threshold_sweep import ThresholdSweep
 
@@ -28,12 +29,12 @@ T = TypeVar("T", bound="StudyRequest")
 class StudyRequest:
     """ 
         Attributes:
-            base_case (Case): A case (docs/cases.md). Unknown fields are refused.
+            base_case (Case | Entry3DofCase): A case of either format, told apart by its `problem`.
             sweep (GridSweep | ThresholdSweep):
             name (str | Unset): A job's or a study's name; at most 200 characters, no NUL (422 naming `name`).
      """
 
-    base_case: Case
+    base_case: Case | Entry3DofCase
     sweep: GridSweep | ThresholdSweep
     name: str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -44,9 +45,15 @@ class StudyRequest:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.case import Case # noqa: PLC0415
+        from ..models.entry_3_dof_case import Entry3DofCase # noqa: PLC0415
         from ..models.grid_sweep import GridSweep # noqa: PLC0415
         from ..models.threshold_sweep import ThresholdSweep # noqa: PLC0415
-        base_case = self.base_case.to_dict()
+        base_case: dict[str, Any]
+        if isinstance(self.base_case, Case):
+            base_case = self.base_case.to_dict()
+        else:
+            base_case = self.base_case.to_dict()
+
 
         sweep: dict[str, Any]
         if isinstance(self.sweep, GridSweep):
@@ -74,12 +81,30 @@ class StudyRequest:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.case import Case # noqa: PLC0415
+        from ..models.entry_3_dof_case import Entry3DofCase # noqa: PLC0415
         from ..models.grid_sweep import GridSweep # noqa: PLC0415
         from ..models.threshold_sweep import ThresholdSweep # noqa: PLC0415
         d = dict(src_dict)
-        base_case = Case.from_dict(d.pop("base_case"))
+        def _parse_base_case(data: object) -> Case | Entry3DofCase:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_any_case_type_0 = Case.from_dict(data)
 
 
+
+                return componentsschemas_any_case_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_any_case_type_1 = Entry3DofCase.from_dict(data)
+
+
+
+            return componentsschemas_any_case_type_1
+
+        base_case = _parse_base_case(d.pop("base_case"))
 
 
         def _parse_sweep(data: object) -> GridSweep | ThresholdSweep:

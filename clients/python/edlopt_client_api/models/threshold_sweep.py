@@ -23,7 +23,7 @@ T = TypeVar("T", bound="ThresholdSweep")
 @_attrs_define
 class ThresholdSweep:
     """ The largest value of `path` at which the solve succeeds (converged or stalled), by continuation with warm starts and
-    step halving down to `min_step`.
+    step halving down to `min_step`. Planar base cases only (422 on `sweep.kind` for an `entry_3dof` one).
 
         Attributes:
             kind (Literal['threshold']):

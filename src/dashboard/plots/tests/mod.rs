@@ -116,6 +116,7 @@ fn events(n: u32) -> Vec<ProgressEvent> {
             },
             max_q_pa: 500.0,
             phase: crate::result::SolvePhase::Cost,
+            entry: None,
         })
         .collect()
 }
@@ -500,6 +501,7 @@ mod dump {
                 design: a.design,
                 max_q_pa: 500.0,
                 phase: crate::result::SolvePhase::Cost,
+                entry: None,
             })
             .collect();
         std::fs::write(

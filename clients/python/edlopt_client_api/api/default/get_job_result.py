@@ -8,6 +8,7 @@ from ...client import AuthenticatedClient, Client
 from ...types import Response, UNSET
 from ... import errors
 
+from ...models.entry_result import EntryResult
 from ...models.error import Error
 from ...models.get_job_result_response_503 import GetJobResultResponse503
 from ...models.solve_result import SolveResult
@@ -37,11 +38,28 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Error | GetJobResultResponse503 | SolveResult | StatusError | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError | None:
     if response.status_code == 200:
-        response_200 = SolveResult.from_dict(response.json())
+        def _parse_response_200(data: object) -> EntryResult | SolveResult:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_any_result_type_0 = SolveResult.from_dict(data)
 
 
+
+                return componentsschemas_any_result_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_any_result_type_1 = EntryResult.from_dict(data)
+
+
+
+            return componentsschemas_any_result_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -79,7 +97,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Error | GetJobResultResponse503 | SolveResult | StatusError]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -93,7 +111,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Response[Error | GetJobResultResponse503 | SolveResult | StatusError]:
+) -> Response[EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError]:
     """ The full result (docs/cases.md), trajectory included.
 
     Args:
@@ -104,7 +122,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Error | GetJobResultResponse503 | SolveResult | StatusError]
+        Response[EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError]
      """
 
 
@@ -124,7 +142,7 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Error | GetJobResultResponse503 | SolveResult | StatusError | None:
+) -> EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError | None:
     """ The full result (docs/cases.md), trajectory included.
 
     Args:
@@ -135,7 +153,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Error | GetJobResultResponse503 | SolveResult | StatusError
+        EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError
      """
 
 
@@ -150,7 +168,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Response[Error | GetJobResultResponse503 | SolveResult | StatusError]:
+) -> Response[EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError]:
     """ The full result (docs/cases.md), trajectory included.
 
     Args:
@@ -161,7 +179,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Error | GetJobResultResponse503 | SolveResult | StatusError]
+        Response[EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError]
      """
 
 
@@ -181,7 +199,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Error | GetJobResultResponse503 | SolveResult | StatusError | None:
+) -> EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError | None:
     """ The full result (docs/cases.md), trajectory included.
 
     Args:
@@ -192,7 +210,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Error | GetJobResultResponse503 | SolveResult | StatusError
+        EntryResult | SolveResult | Error | GetJobResultResponse503 | StatusError
      """
 
 

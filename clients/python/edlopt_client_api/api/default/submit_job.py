@@ -9,6 +9,7 @@ from ...types import Response, UNSET
 from ... import errors
 
 from ...models.case import Case
+from ...models.entry_3_dof_case import Entry3DofCase
 from ...models.error import Error
 from ...models.invalid_case_error import InvalidCaseError
 from ...models.job_created import JobCreated
@@ -21,7 +22,7 @@ from typing import cast
 
 def _get_kwargs(
     *,
-    body: Case,
+    body: Case | Entry3DofCase,
     idempotency_key: str | Unset = UNSET,
 
 ) -> dict[str, Any]:
@@ -40,7 +41,12 @@ def _get_kwargs(
         "url": "/v1/jobs",
     }
 
-    _kwargs["json"] = body.to_dict()
+    
+    if isinstance(body, Case):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
+
 
     headers["Content-Type"] = "application/json"
 
@@ -145,7 +151,7 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: Case,
+    body: Case | Entry3DofCase,
     idempotency_key: str | Unset = UNSET,
 
 ) -> Response[Error | InvalidCaseError | JobCreated | SubmitJobResponse429 | SubmitJobResponse503]:
@@ -153,7 +159,7 @@ def sync_detailed(
 
     Args:
         idempotency_key (str | Unset):
-        body (Case): A case (docs/cases.md). Unknown fields are refused.
+        body (Case | Entry3DofCase): A case of either format, told apart by its `problem`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -179,7 +185,7 @@ idempotency_key=idempotency_key,
 def sync(
     *,
     client: AuthenticatedClient | Client,
-    body: Case,
+    body: Case | Entry3DofCase,
     idempotency_key: str | Unset = UNSET,
 
 ) -> Error | InvalidCaseError | JobCreated | SubmitJobResponse429 | SubmitJobResponse503 | None:
@@ -187,7 +193,7 @@ def sync(
 
     Args:
         idempotency_key (str | Unset):
-        body (Case): A case (docs/cases.md). Unknown fields are refused.
+        body (Case | Entry3DofCase): A case of either format, told apart by its `problem`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -208,7 +214,7 @@ idempotency_key=idempotency_key,
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: Case,
+    body: Case | Entry3DofCase,
     idempotency_key: str | Unset = UNSET,
 
 ) -> Response[Error | InvalidCaseError | JobCreated | SubmitJobResponse429 | SubmitJobResponse503]:
@@ -216,7 +222,7 @@ async def asyncio_detailed(
 
     Args:
         idempotency_key (str | Unset):
-        body (Case): A case (docs/cases.md). Unknown fields are refused.
+        body (Case | Entry3DofCase): A case of either format, told apart by its `problem`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -242,7 +248,7 @@ idempotency_key=idempotency_key,
 async def asyncio(
     *,
     client: AuthenticatedClient | Client,
-    body: Case,
+    body: Case | Entry3DofCase,
     idempotency_key: str | Unset = UNSET,
 
 ) -> Error | InvalidCaseError | JobCreated | SubmitJobResponse429 | SubmitJobResponse503 | None:
@@ -250,7 +256,7 @@ async def asyncio(
 
     Args:
         idempotency_key (str | Unset):
-        body (Case): A case (docs/cases.md). Unknown fields are refused.
+        body (Case | Entry3DofCase): A case of either format, told apart by its `problem`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

@@ -1,0 +1,7 @@
+from enum import StrEnum
+
+class EntryResultSummaryProblem(StrEnum):
+    ENTRY_3DOF = "entry_3dof"
+
+    def __str__(self) -> str:
+        return str(self.value)
