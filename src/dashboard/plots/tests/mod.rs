@@ -117,6 +117,7 @@ fn events(n: u32) -> Vec<ProgressEvent> {
             },
             max_q_pa: 500.0,
             phase: crate::result::SolvePhase::Cost,
+            entry: None,
         })
         .collect()
 }
@@ -501,6 +502,7 @@ mod dump {
                 design: a.design,
                 max_q_pa: 500.0,
                 phase: crate::result::SolvePhase::Cost,
+                entry: None,
             })
             .collect();
         std::fs::write(
