@@ -3,6 +3,7 @@
 use crate::case::AlphaBox;
 use crate::dynamics::{PathQuantity, Phase, air_data};
 use crate::simulator::{SimConfig, Trajectory};
+pub use crate::solve_status::SolveStatus;
 use std::marker::PhantomData;
 
 use serde::de::{Error as _, SeqAccess, Visitor};
@@ -65,33 +66,6 @@ fn nan_if_null_vec<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error
 
 fn bounded_labels<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<String>, D::Error> {
     bounded_vec::<D, String, MAX_SERIES_LEN>(d)
-}
-
-/// How a solve ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SolveStatus {
-    Converged,
-    Stalled,
-    Infeasible,
-    Diverged,
-    OutOfModel,
-    Cancelled,
-    Failed,
-}
-
-impl SolveStatus {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            SolveStatus::Converged => "converged",
-            SolveStatus::Stalled => "stalled",
-            SolveStatus::Infeasible => "infeasible",
-            SolveStatus::Diverged => "diverged",
-            SolveStatus::OutOfModel => "out_of_model",
-            SolveStatus::Cancelled => "cancelled",
-            SolveStatus::Failed => "failed",
-        }
-    }
 }
 
 /// Design values; `None` where the problem has no such parameter.

@@ -785,7 +785,7 @@ fn bound_field(q: PathQuantity) -> &'static str {
 mod tests {
     use super::*;
     use crate::entry_3dof::shuttle;
-    use crate::result::SolveStatus;
+    use crate::solve_status::SolveStatus;
 
     const SHUTTLE: &str = include_str!("../../examples/shuttle_max_crossrange.json");
     const SHUTTLE_HEATING: &str =

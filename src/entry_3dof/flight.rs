@@ -8,7 +8,7 @@ use super::equations::{Singularity, check_state};
 use super::model::{Controls, EntryModel};
 use super::state::EntryState;
 use crate::dual::Scalar;
-use crate::simulator::root::{RootTolerance, illinois};
+use crate::root::{RootTolerance, illinois};
 
 /// A state field a terminal condition or the stopping condition names.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

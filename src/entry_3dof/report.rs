@@ -13,7 +13,7 @@ use super::solve::{EntrySolution, EntryStop};
 use super::state::EntryState;
 use super::sweep::{ControlGrid, GridFlight, fly_grid};
 use crate::dynamics::PathQuantity;
-use crate::result::SolveStatus;
+use crate::solve_status::SolveStatus;
 
 /// The final (or any) state in the case's units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -11,7 +11,7 @@ use super::model::{Controls, EntryModel};
 use super::path::PathTerms;
 use super::state::EntryState;
 use crate::dual::{Dual, Scalar};
-use crate::simulator::root::{RootTolerance, illinois};
+use crate::root::{RootTolerance, illinois};
 
 /// Angle of attack and bank at nodes `step_s` apart from t = 0, linear
 /// between nodes. Each node interval is integrated in `substeps` equal RK4

@@ -26,8 +26,8 @@ pub use trajectory::{Segment, Switch, Trajectory};
 mod controls;
 pub mod drag_fit_joins;
 mod powered;
-pub mod root;
 pub mod trajectory;
+pub use crate::root::{self, RootTolerance, illinois};
 pub use controls::{
     AlphaGrid, AlphaSchedule, ControlLaw, PitchHistory, interpolate, linear_control,
 };
@@ -36,7 +36,6 @@ pub use powered::{
     FIRST_GUESS_THROTTLE, FIRST_GUESS_TILT_DEG, PoweredGrid, PoweredLaw, PoweredSchedule,
     fly_descent, linear_thrust, rk4_powered_step,
 };
-pub use root::{RootTolerance, illinois};
 
 /// Default weight KQ of a dynamic-pressure bound (SI: kg / (Pa^2 s)); docs/cases.md:
 /// 4.0 holds a glide bound to ~0.1 Pa.

@@ -10,6 +10,7 @@ mod dashboard_browser;
 mod dashboard_http;
 mod docs_present;
 mod drag_fit_joins;
+mod entry_3dof_planar;
 mod gradients;
 mod layers;
 mod powered_gradients;

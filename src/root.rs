@@ -1,5 +1,6 @@
-//! The one event finder of the simulator: where a quantity that changes sign
-//! over a step reaches zero (the energy cutoff, the drag fit's joins).
+//! The one event finder: where a quantity that changes sign over a step
+//! reaches zero (the planar energy cutoff and drag-fit joins, the 3-DOF
+//! stopping condition).
 
 /// When [`illinois`] stops: at `|g| <= g_tolerance`, a bracket no wider
 /// than `width`, or after `iterations` evaluations.
