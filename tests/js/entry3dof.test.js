@@ -120,10 +120,12 @@ test('the control bounds drawn are the ones the case sets', () => {
 });
 
 test('a 3-DOF convergence shows the SQP objective, the terminal miss and the step', () => {
-  const iters = [1, 2, 3].map((i) => ({ iteration: i, cost: -0.5 - i, psi_norm: 10 ** -i, gamma: 0.1 / i, step_scale: 1 }));
+  const iters = [1, 2, 3].map((i) => ({ iteration: i, cost: -0.5 - i, psi_norm: 10 ** -i, gamma: null, step_scale: 1, entry: { step_norm_rad: 0.1 / i } }));
   const figs = entryConvergence([{ label: 'a', color: '#1F77B4', iterations: iters }], opts);
   assert.deepEqual(figs.map((f) => f.id), ['cost', 'psi', 'step']);
   assert.deepEqual(figs[1].series.map((s) => s.label), ['largest terminal miss (tolerances)', 'step norm (rad)']);
+  // The step norm is the iteration's `entry.step_norm_rad` (the planar Γ is null).
+  assert.deepEqual(figs[1].data[2], [0.1, 0.05, 0.1 / 3]);
   assert.equal(figs[0].svgUrl, '/svg/convergence');
   const two = entryConvergence([{ label: 'a', color: '#1F77B4', iterations: iters }, { label: 'b', color: '#FF7F0E', iterations: iters }], opts);
   assert.deepEqual(two.map((f) => f.id), ['cost', 'psi', 'gamma-conv', 'step']);

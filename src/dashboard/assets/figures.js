@@ -507,7 +507,9 @@ export function entryConvergence(runs, { svg, base }) {
     return { id, title, xLabel: 'iteration', yLabel, data, series, intX: true, fileBase: `${base}-${id}`, svgUrl: svg(extra.slug || id), ...extra };
   };
   const miss = { label: 'largest terminal miss (tolerances)', pick: get('psi_norm'), positive: true };
-  const step = { label: 'step norm (rad)', pick: get('gamma'), positive: true, dash: [5, 4] };
+  // The 3-DOF fields of an iteration sit under its `entry`.
+  const getEntry = (k) => (r) => r.iterations.map((e) => (e.entry && isNum(e.entry[k]) ? e.entry[k] : null));
+  const step = { label: 'step norm (rad)', pick: getEntry('step_norm_rad'), positive: true, dash: [5, 4] };
   const figs = [fig('cost', 'SQP objective f per iteration', 'f (scaled objective)', [{ label: 'f', pick: get('cost') }], { slug: 'convergence' })];
   if (single) {
     figs.push(fig('psi', 'Terminal miss and step norm per iteration (log)', 'miss (tolerances), step (rad)', [miss, step], { slug: 'convergence', logY: true }));

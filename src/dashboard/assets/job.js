@@ -336,7 +336,8 @@ export async function jobView(id) {
     else if (isNum(p.iteration)) set('iteration', String(p.iteration));
     if ('cost' in p) set('cost', entry ? sci(p.cost) : fmt(p.cost, 1));
     if ('psi_norm' in p) set('psi_norm', sci(p.psi_norm));
-    if ('gamma' in p) set('gamma', sci(p.gamma));
+    if (entry && p.entry) set('gamma', sci(p.entry.step_norm_rad));
+    else if ('gamma' in p) set('gamma', sci(p.gamma));
     if (isNum(p.max_q_pa)) set('max_q_pa', fmt(p.max_q_pa, 1));
     if (p.phase && job.status === 'running') setPhase(p.phase);
   }
