@@ -2,8 +2,12 @@
 //! studies") on the real server (SQLite file or PostgreSQL, real HTTP), and
 //! in-process by the real `edlopt study`: refusals naming the field with
 //! nothing stored, a grid whose rows report each point's objective, a chain
-//! whose points start from their predecessor's control grid, and a chained
-//! point short of converged retried from the case's own guess.
+//! whose points start from their predecessor's control grid, a chained
+//! point short of converged retried from the case's own guess, and the
+//! shipped Mars lifting-capsule downrange study
+//! (`examples/study_mars_capsule_downrange.json`: the highest parachute
+//! deploy against target latitude) through the service, its deploy
+//! altitudes rising then falling, each point equal to the in-process run's.
 
 use crate::common;
 
@@ -308,11 +312,124 @@ async fn a_chained_entry_3dof_point_short_of_converged_is_retried_from_its_guess
     );
 }
 
+/// The shipped Mars lifting capsule (L/D 0.24, 115 kg/m^2) from 100 km at
+/// 5800 m/s, -15 deg: the highest altitude at which it slows to 450 m/s,
+/// against the target latitude downrange of the entry point.
+const CAPSULE_STUDY: &str = "examples/study_mars_capsule_downrange.json";
+
+/// Its targets (deg) and deploy altitudes (km), measured in release: the
+/// highest deploy is at an interior target.
+const CAPSULE_DEPLOY_KM: [(f64, f64); 8] = [
+    (7.0, 11.149),
+    (7.5, 14.282),
+    (8.0, 14.993),
+    (8.5, 14.589),
+    (9.0, 13.725),
+    (9.5, 12.491),
+    (10.0, 11.183),
+    (10.25, 10.556),
+];
+
+async fn the_mars_capsule_downrange_study_runs_through_the_service(backend: Backend) {
+    let started = std::time::Instant::now();
+    let path = format!("{}/{CAPSULE_STUDY}", env!("CARGO_MANIFEST_DIR"));
+    let body: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let s = Server::start(backend.db(dir.path(), "s.db").await, 2);
+    let c = client();
+    let id = create(&c, &s, &body).await;
+    let v = wait_study(&c, &s, &id).await;
+    let served_s = started.elapsed().as_secs_f64();
+    assert_eq!(v["status"], "finished", "{v}");
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), CAPSULE_DEPLOY_KM.len(), "{v}");
+    let mut deploy_km = Vec::new();
+    for (p, (target, km)) in points.iter().zip(CAPSULE_DEPLOY_KM) {
+        assert_eq!(p["status"], "converged", "{p}");
+        assert_eq!(
+            p["values"]["terminal.latitude_deg.value"].as_f64(),
+            Some(target),
+            "{p}"
+        );
+        let job_id = p["job_id"].as_str().unwrap();
+        let r = get_ok(&c, &s, &format!("/v1/jobs/{job_id}/result")).await;
+        assert_eq!(p["objective_value"], r["objective_value"], "{p}");
+        let reached = r["final_state"]["latitude_deg"].as_f64().unwrap();
+        assert!(
+            (reached - target).abs() <= 1e-3,
+            "{target} deg: reached {reached}"
+        );
+        // The controls flown again at half the step meet the terminal targets.
+        let reflight = &r["reflight"];
+        assert!(reflight["error"].is_null(), "{target} deg: {reflight}");
+        assert_eq!(
+            reflight["meets_constraints"], true,
+            "{target} deg: {reflight}"
+        );
+        let altitude_km = p["objective_value"].as_f64().unwrap() / 1e3;
+        deploy_km.push(altitude_km);
+        assert!(
+            (altitude_km - km).abs() <= 0.05,
+            "{target} deg: deploy at {altitude_km:.3} km, measured {km} km"
+        );
+    }
+    println!(
+        "Mars capsule on {backend:?}: {} points in {served_s:.1} s, deploy km {:?}",
+        points.len(),
+        CAPSULE_DEPLOY_KM
+            .iter()
+            .zip(&deploy_km)
+            .map(|((t, _), km)| format!("{t}: {km:.3}"))
+            .collect::<Vec<_>>()
+    );
+    // Rising, then falling, the highest at an interior target.
+    let top = deploy_km
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .unwrap()
+        .0;
+    assert!(0 < top && top < deploy_km.len() - 1, "{deploy_km:?}");
+    assert!(
+        deploy_km[..=top].windows(2).all(|w| w[0] < w[1])
+            && deploy_km[top..].windows(2).all(|w| w[0] > w[1]),
+        "{deploy_km:?}"
+    );
+
+    // The same study in-process: the same arithmetic, the same numbers.
+    let o = Command::new(env!("CARGO_BIN_EXE_edlopt"))
+        .args(["study", &path, "--format", "json", "--threads", "2"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let local: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let local_points = local["points"].as_array().unwrap();
+    assert_eq!(local_points.len(), points.len(), "{local}");
+    for (served, local) in points.iter().zip(local_points) {
+        assert_eq!(served["values"], local["values"], "{local}");
+        assert_eq!(served["status"], local["status"], "{local}");
+        let (a, b) = (
+            served["objective_value"].as_f64().unwrap(),
+            local["objective_value"].as_f64().unwrap(),
+        );
+        assert!(
+            (a - b).abs() <= 1e-9 * a.abs().max(b.abs()),
+            "{}: served {a}, in-process {b}",
+            served["values"]
+        );
+    }
+    println!(
+        "Mars capsule on {backend:?}: served and in-process in {:.1} s",
+        started.elapsed().as_secs_f64()
+    );
+}
+
 both_backends!(
     entry_3dof_studies_are_refused_naming_the_field,
     an_entry_3dof_grid_reports_each_points_objective,
     a_chained_entry_3dof_point_starts_from_its_predecessors_controls,
     a_chained_entry_3dof_point_short_of_converged_is_retried_from_its_guess,
+    the_mars_capsule_downrange_study_runs_through_the_service,
 );
 
 #[test]
