@@ -199,14 +199,7 @@ impl FieldName {
     ];
 
     pub fn as_str(self) -> &'static str {
-        match self {
-            FieldName::AltitudeM => "altitude_m",
-            FieldName::LongitudeDeg => "longitude_deg",
-            FieldName::LatitudeDeg => "latitude_deg",
-            FieldName::SpeedMps => "speed_mps",
-            FieldName::FlightPathDeg => "flight_path_deg",
-            FieldName::HeadingDeg => "heading_deg",
-        }
+        self.field().name()
     }
 
     pub fn field(self) -> TerminalField {
@@ -790,6 +783,17 @@ mod tests {
     const SHUTTLE: &str = include_str!("../../examples/shuttle_max_crossrange.json");
     const SHUTTLE_HEATING: &str =
         include_str!("../../examples/shuttle_max_crossrange_heating.json");
+
+    /// A field's name in messages and results is its JSON key, and its unit
+    /// the one that name says.
+    #[test]
+    fn a_field_is_named_as_its_json_key() {
+        for f in FieldName::ALL {
+            let key = serde_json::to_value(f).unwrap();
+            assert_eq!(key.as_str(), Some(f.as_str()));
+            assert_eq!(f.field().in_named_unit(1.0), 1.0 / f.to_si());
+        }
+    }
 
     #[test]
     fn the_shipped_shuttle_cases_are_betts_problem() {

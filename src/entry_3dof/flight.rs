@@ -22,6 +22,27 @@ pub enum TerminalField {
 }
 
 impl TerminalField {
+    /// Its name in cases and results, unit included.
+    pub fn name(self) -> &'static str {
+        match self {
+            TerminalField::Altitude => "altitude_m",
+            TerminalField::Longitude => "longitude_deg",
+            TerminalField::Latitude => "latitude_deg",
+            TerminalField::Speed => "speed_mps",
+            TerminalField::FlightPath => "flight_path_deg",
+            TerminalField::Heading => "heading_deg",
+        }
+    }
+
+    /// A value in the code's unit (m, rad, m/s) in the one its
+    /// [`name`](Self::name) says (m, deg, m/s).
+    pub fn in_named_unit(self, v: f64) -> f64 {
+        match self {
+            TerminalField::Altitude | TerminalField::Speed => v,
+            _ => v.to_degrees(),
+        }
+    }
+
     /// The field's value at `x` (m, rad or m/s).
     pub fn value(self, model: &EntryModel, x: &EntryState<f64>) -> f64 {
         match self {

@@ -5,7 +5,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::flight::TerminalField;
 use super::model::EntryModel;
 use super::path::PathTerms;
 use super::problem::{EntryProblem, Objective, Shooting};
@@ -178,25 +177,6 @@ pub struct EntryResult {
     pub trajectory: EntryTrajectoryOut,
 }
 
-fn field_name(field: TerminalField) -> &'static str {
-    match field {
-        TerminalField::Altitude => "altitude_m",
-        TerminalField::Longitude => "longitude_deg",
-        TerminalField::Latitude => "latitude_deg",
-        TerminalField::Speed => "speed_mps",
-        TerminalField::FlightPath => "flight_path_deg",
-        TerminalField::Heading => "heading_deg",
-    }
-}
-
-/// A field's value in its JSON unit.
-fn in_json_unit(field: TerminalField, v: f64) -> f64 {
-    match field {
-        TerminalField::Altitude | TerminalField::Speed => v,
-        _ => v.to_degrees(),
-    }
-}
-
 fn bound_field(q: PathQuantity) -> &'static str {
     match q {
         PathQuantity::DynamicPressure => "q_max_pa",
@@ -212,10 +192,10 @@ fn terminal_misses(problem: &EntryProblem, x_f: &EntryState<f64>) -> Vec<Termina
         .map(|t| {
             let value = t.field.value(&problem.model, x_f);
             TerminalMissOut {
-                field: field_name(t.field).to_string(),
-                target: in_json_unit(t.field, t.value),
-                value: in_json_unit(t.field, value),
-                tolerance: in_json_unit(t.field, t.tolerance),
+                field: t.field.name().to_string(),
+                target: t.field.in_named_unit(t.value),
+                value: t.field.in_named_unit(value),
+                tolerance: t.field.in_named_unit(t.tolerance),
                 miss_in_tolerances: (value - t.value) / t.tolerance,
             }
         })

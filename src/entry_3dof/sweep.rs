@@ -11,6 +11,7 @@ use super::model::{Controls, EntryModel};
 use super::path::PathTerms;
 use super::state::EntryState;
 use crate::dual::{Dual, Scalar};
+use crate::dynamics::layout::{End, Layout, Var};
 use crate::root::{RootTolerance, illinois};
 
 /// Angle of attack and bank at nodes `step_s` apart from t = 0, linear
@@ -328,14 +329,33 @@ impl FlightGradients {
     }
 }
 
-/// Dual slots of a step: the augmented state, then alpha and bank at the
-/// interval's two nodes, then the step length.
+/// Dual slots of a step (a [`Layout`]): the augmented state, then alpha and
+/// bank at the interval's two nodes, then the step length.
 const SLOTS: usize = AUGMENTED + 5;
-const SLOT_ALPHA_LO: usize = AUGMENTED;
-const SLOT_BANK_LO: usize = AUGMENTED + 1;
-const SLOT_ALPHA_HI: usize = AUGMENTED + 2;
-const SLOT_BANK_HI: usize = AUGMENTED + 3;
-const SLOT_STEP: usize = AUGMENTED + 4;
+/// The model's controls, by their [`Var::Control`] index.
+const ALPHA: usize = 0;
+const BANK: usize = 1;
+const LAYOUT: Layout<SLOTS> = Layout::new([
+    Var::State(0),
+    Var::State(1),
+    Var::State(2),
+    Var::State(3),
+    Var::State(4),
+    Var::State(5),
+    Var::State(HEAT_LOAD),
+    Var::State(PATH_TERM),
+    Var::Control(ALPHA, End::Lo),
+    Var::Control(BANK, End::Lo),
+    Var::Control(ALPHA, End::Hi),
+    Var::Control(BANK, End::Hi),
+    Var::StepLength,
+]);
+const SLOT_STATE: [usize; AUGMENTED] = LAYOUT.states::<AUGMENTED>();
+const SLOT_ALPHA_LO: usize = LAYOUT.required(Var::Control(ALPHA, End::Lo));
+const SLOT_BANK_LO: usize = LAYOUT.required(Var::Control(BANK, End::Lo));
+const SLOT_ALPHA_HI: usize = LAYOUT.required(Var::Control(ALPHA, End::Hi));
+const SLOT_BANK_HI: usize = LAYOUT.required(Var::Control(BANK, End::Hi));
+const SLOT_STEP: usize = LAYOUT.required(Var::StepLength);
 
 /// The Jacobian `[row][slot]` of step `n` of `flight`, of length `h`.
 fn step_jacobian(
@@ -349,7 +369,8 @@ fn step_jacobian(
     type D = Dual<SLOTS>;
     let x = flight.x[n].to_array();
     // The quadratures' values do not enter any rate: zero is as good as any.
-    let y: [D; AUGMENTED] = std::array::from_fn(|i| D::var(if i < 6 { x[i] } else { 0.0 }, i));
+    let y: [D; AUGMENTED] =
+        std::array::from_fn(|i| D::var(if i < 6 { x[i] } else { 0.0 }, SLOT_STATE[i]));
     let (lo, hi) = (grid.node(n), grid.node(n + 1));
     let lo = Controls {
         alpha_rad: D::var(lo.alpha_rad, SLOT_ALPHA_LO),
@@ -430,20 +451,20 @@ pub fn flight_gradients(
     // lam[f] = d f / d y at the current node (the quadratures' own rows are
     // 1 for their functional at every node: they only add up).
     let mut lam = [[0.0f64; AUGMENTED]; F];
-    for (f, l) in lam.iter_mut().enumerate() {
-        l.copy_from_slice(&total[f][..AUGMENTED]);
+    for (l, t) in lam.iter_mut().zip(&total) {
+        *l = SLOT_STATE.map(|s| t[s]);
     }
     for n in (0..last).rev() {
         let jac = step_jacobian(model, terms, flight, grid, n, grid.step_s);
         let mut through = [[0.0f64; SLOTS]; F];
         for (f, l) in lam.iter().enumerate() {
-            for s in 0..SLOTS - 1 {
+            for s in (0..SLOTS).filter(|&s| s != SLOT_STEP) {
                 through[f][s] = (0..AUGMENTED).map(|r| l[r] * jac[r][s]).sum();
             }
         }
         accumulate(&mut g, &through, n);
-        for (f, l) in lam.iter_mut().enumerate() {
-            l.copy_from_slice(&through[f][..AUGMENTED]);
+        for (l, t) in lam.iter_mut().zip(&through) {
+            *l = SLOT_STATE.map(|s| t[s]);
         }
     }
     g

@@ -14,10 +14,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use crate::adjoint::{Gradients, NP};
-
-/// Where the ignition time and the full thrust sit in `design_array`.
-const P_IGNITION: usize = 3;
-const P_THRUST: usize = 4;
+use crate::dynamics::layout::DesignParam;
 use crate::simulator::{Design, PoweredGrid, Trajectory};
 
 /// Which design parameters are free: indices into `design_array`'s
@@ -265,7 +262,7 @@ impl Linearisation {
     pub fn with_powered_held(&self, held: &[bool], free: &FreeDesign) -> Vec<bool> {
         let mut out = held.to_vec();
         for (k, &j) in free.index.iter().enumerate() {
-            if j == P_IGNITION || j == P_THRUST {
+            if j == DesignParam::IgnitionTime.index() || j == DesignParam::MaxThrust.index() {
                 out[k] = true;
             }
         }
@@ -499,27 +496,18 @@ pub struct OwnedVariables {
     pub design: Design,
 }
 
-/// `[cone (rad), diameter (m), t_s1 (s), t_s2 (s), T_max (N), P (kg)]`.
+/// `[cone (rad), diameter (m), t_s1 (s), t_s2 (s), T_max (N), P (kg)]`
+/// ([`DesignParam`] order).
 pub fn design_array(d: &Design) -> [f64; NP] {
-    [
-        d.cone_half_angle_rad,
-        d.parachute_diameter_m,
-        -d.switch_s,
-        -d.ignition_s,
-        d.max_thrust_n,
-        d.propellant_mass_kg,
-    ]
+    DesignParam::ALL.map(|p| d.get(p))
 }
 
 pub fn design_from_array(p: &[f64; NP]) -> Design {
-    Design {
-        cone_half_angle_rad: p[0],
-        parachute_diameter_m: p[1],
-        switch_s: -p[2],
-        ignition_s: -p[3],
-        max_thrust_n: p[4],
-        propellant_mass_kg: p[5],
+    let mut d = Design::default();
+    for (param, &v) in DesignParam::ALL.iter().zip(p) {
+        d.set(*param, v);
     }
+    d
 }
 
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {

@@ -12,19 +12,23 @@ use std::ops::{Add, Mul, Neg, Sub};
 use crate::case::ConstraintSpec;
 use crate::case::{Case, Problem, VehicleSpec};
 use crate::dual::Scalar;
+pub use crate::dynamics::Switch;
+use crate::dynamics::layout::DesignParam;
+pub use crate::dynamics::planar::VehicleDesign;
+use crate::dynamics::planar::{Glide, GlideParachute, GlideParachutePowered, Model};
 use crate::dynamics::{
     Attitude, AttitudeTrig, Bounds, Environment, PathBound, PathBounds, PathQuantity, PathTerm,
     Phase, State, air_data, energy_cutoff, rates_trig,
 };
-use crate::model::aero::{DragFitPiece, parachute_mach_in_range};
+use crate::model::aero::parachute_mach_in_range;
 use crate::model::atmosphere;
 use crate::model::vehicle::Vehicle;
 use crate::model::wind::Wind;
-use drag_fit_joins::parachute_step;
-pub use trajectory::{Segment, Switch, Trajectory};
+pub use trajectory::{Segment, Trajectory};
 
 mod controls;
 pub mod drag_fit_joins;
+mod integration;
 mod powered;
 pub mod trajectory;
 pub use crate::root::{self, RootTolerance, illinois};
@@ -32,6 +36,7 @@ pub use controls::{
     AlphaGrid, AlphaSchedule, ControlLaw, PitchHistory, interpolate, linear_control,
 };
 use controls::{grid_at, grid_interval, implied_pitch, lerp, pitch_at};
+use integration::{Integration, Stepped};
 pub use powered::{
     FIRST_GUESS_THROTTLE, FIRST_GUESS_TILT_DEG, PoweredGrid, PoweredLaw, PoweredSchedule,
     fly_descent, linear_thrust, rk4_powered_step,
@@ -180,19 +185,9 @@ impl SimConfig {
     /// propellant only count in the powered problem).
     pub fn vehicle<S: Scalar>(&self, p: VehicleDesign<S>) -> Vehicle<S> {
         match self.problem {
-            Problem::Glide => Vehicle::glide(&self.vehicle, p.cone_half_angle_rad),
-            Problem::GlideParachute => Vehicle::glide_parachute(
-                &self.vehicle,
-                p.cone_half_angle_rad,
-                p.parachute_diameter_m,
-            ),
-            Problem::GlideParachutePowered => Vehicle::glide_parachute_powered(
-                &self.vehicle,
-                p.cone_half_angle_rad,
-                p.parachute_diameter_m,
-                p.max_thrust_n,
-                p.propellant_mass_kg,
-            ),
+            Problem::Glide => Glide::vehicle(&self.vehicle, p),
+            Problem::GlideParachute => GlideParachute::vehicle(&self.vehicle, p),
+            Problem::GlideParachutePowered => GlideParachutePowered::vehicle(&self.vehicle, p),
         }
     }
 
@@ -200,16 +195,6 @@ impl SimConfig {
     pub fn vehicle_of(&self, d: &Design) -> Vehicle<f64> {
         self.vehicle(VehicleDesign::of(d))
     }
-}
-
-/// The design parameters a vehicle depends on (not the switch times), in
-/// any scalar: a dual carries their derivatives.
-#[derive(Debug, Clone, Copy)]
-pub struct VehicleDesign<S> {
-    pub cone_half_angle_rad: S,
-    pub parachute_diameter_m: S,
-    pub max_thrust_n: S,
-    pub propellant_mass_kg: S,
 }
 
 impl VehicleDesign<f64> {
@@ -237,6 +222,33 @@ pub struct Design {
     pub ignition_s: f64,
     pub max_thrust_n: f64,
     pub propellant_mass_kg: f64,
+}
+
+impl Design {
+    /// A parameter in the design vector's units: the switch times as times
+    /// (`t_s = -s`, negative before landing).
+    pub fn get(&self, p: DesignParam) -> f64 {
+        match p {
+            DesignParam::ConeHalfAngle => self.cone_half_angle_rad,
+            DesignParam::ParachuteDiameter => self.parachute_diameter_m,
+            DesignParam::SwitchTime => -self.switch_s,
+            DesignParam::IgnitionTime => -self.ignition_s,
+            DesignParam::MaxThrust => self.max_thrust_n,
+            DesignParam::PropellantMass => self.propellant_mass_kg,
+        }
+    }
+
+    /// Set a parameter given as [`Design::get`] reads it.
+    pub fn set(&mut self, p: DesignParam, value: f64) {
+        match p {
+            DesignParam::ConeHalfAngle => self.cone_half_angle_rad = value,
+            DesignParam::ParachuteDiameter => self.parachute_diameter_m = value,
+            DesignParam::SwitchTime => self.switch_s = -value,
+            DesignParam::IgnitionTime => self.ignition_s = -value,
+            DesignParam::MaxThrust => self.max_thrust_n = value,
+            DesignParam::PropellantMass => self.propellant_mass_kg = value,
+        }
+    }
 }
 
 /// Leaving the model's validity, or never reaching the cutoff.
@@ -339,18 +351,11 @@ pub fn simulate(cfg: &SimConfig, design: &Design, law: ControlLaw) -> Result<Tra
 
 /// The phases a problem flies, in backward order from the landing state,
 /// each with the switch that ends it (the last ends at the energy cutoff).
-fn phase_plan(problem: Problem) -> &'static [(Phase, Option<Switch>)] {
+pub fn phase_plan(problem: Problem) -> &'static [(Phase, Option<Switch>)] {
     match problem {
-        Problem::Glide => &[(Phase::Glide, None)],
-        Problem::GlideParachute => &[
-            (Phase::Parachute, Some(Switch::Deployment)),
-            (Phase::Glide, None),
-        ],
-        Problem::GlideParachutePowered => &[
-            (Phase::Powered, Some(Switch::Ignition)),
-            (Phase::Parachute, Some(Switch::Deployment)),
-            (Phase::Glide, None),
-        ],
+        Problem::Glide => Glide::PHASES,
+        Problem::GlideParachute => GlideParachute::PHASES,
+        Problem::GlideParachutePowered => GlideParachutePowered::PHASES,
     }
 }
 
@@ -361,10 +366,7 @@ pub fn simulate_with(
     law: ControlLaw,
     powered: PoweredLaw,
 ) -> Result<Trajectory, SimError> {
-    let h = cfg.step_s;
     let vehicle = cfg.vehicle_of(design);
-    let mut env = Environment::new(&vehicle, design.cone_half_angle_rad, &cfg.wind, &cfg.bounds);
-    let plan = phase_plan(cfg.problem);
     if cfg.problem.is_powered() && !(design.ignition_s < design.switch_s && design.ignition_s > 0.0)
     {
         return Err(SimError::IgnitionOrder {
@@ -372,158 +374,26 @@ pub fn simulate_with(
             switch_time_s: -design.switch_s,
         });
     }
-    let switch_s = |switch: Switch| match switch {
-        Switch::Deployment => design.switch_s,
-        Switch::Ignition => design.ignition_s,
-    };
+    let mut traj = Trajectory::start(design, &vehicle, cfg.step_s);
+    let mut run = Integration::new(cfg, design, &vehicle);
+    run.record(cfg, &mut traj)?;
+    while run.step(cfg, law, powered, &mut traj)? == Stepped::On {}
+    let n = run.grid_interval();
+    finish_controls(cfg, law, powered, n, &mut traj);
+    Ok(traj)
+}
 
-    let x0 = cfg.landing;
-    let est_nodes = 2_048;
-    let mut traj = Trajectory {
-        s: Vec::with_capacity(est_nodes),
-        x: Vec::with_capacity(est_nodes),
-        mass_kg: Vec::with_capacity(est_nodes),
-        cost_integral: Vec::with_capacity(est_nodes),
-        phase: Vec::with_capacity(est_nodes),
-        segments: Vec::with_capacity(est_nodes),
-        switch_node: None,
-        ignition_node: None,
-        pitch: PitchHistory {
-            step_s: h,
-            theta_rad: Vec::new(),
-        },
-        alpha_grid: None,
-        powered_grid: None,
-        design: *design,
-        entry_mass_kg: vehicle.entry_mass_kg,
-        aeroshell_mass_kg: vehicle.aeroshell_mass_kg,
-        parachute_mass_kg: vehicle.parachute_mass_kg,
-        lander_or_payload_kg: vehicle.lander_or_payload_kg,
-    };
-    let mut stage = 0;
-    let (mut phase, mut ends_with) = plan[0];
-    let phase_mass = |phase: Phase| match phase {
-        Phase::Glide => vehicle.entry_mass_kg,
-        Phase::Parachute => vehicle.descent_mass_kg,
-        Phase::Powered => vehicle.powered.touchdown_mass_kg,
-    };
-    let mut x = x0;
-    let mut m = phase_mass(phase);
-    let mut z = 0.0;
-    let mut s = 0.0;
-    let mut n = 0usize;
-    push_node(&mut traj, s, x, m, z, phase);
-    check_node(cfg, &x, s, phase)?;
-
-    // Snap a switch within a hair of a grid point onto it: no zero-length steps.
-    let snap = 1e-9 * h;
-    let mut starts_at = None;
-    // The drag-fit piece the parachute phase has reached (from its first state).
-    let mut drag_piece: Option<DragFitPiece> = None;
-    loop {
-        let grid_lo = n as f64 * h;
-        let grid_hi = grid_lo + h;
-        let (s_b, ends_at) = match ends_with {
-            Some(switch) if switch_s(switch) <= grid_hi + snap => {
-                let at = switch_s(switch);
-                let at = if (at - grid_hi).abs() <= snap {
-                    grid_hi
-                } else {
-                    at
-                };
-                (at, Some(switch))
-            }
-            _ => (grid_hi, None),
-        };
-        let h_seg = s_b - s;
-        cfg.set_path_terms(&mut env, n);
-        let theta_fn = |s_q: f64| pitch_at(law, s_q, n, grid_lo, h);
-        let mut drag_fit = None;
-        let (x_new, m_new, z_new) = match phase {
-            Phase::Powered => {
-                let thrust = |s_q: f64| powered.at(s_q, n, grid_lo, h);
-                rk4_powered_step(&x, m, z, s, h_seg, thrust, &env)
-            }
-            Phase::Parachute => {
-                let piece = drag_piece
-                    .get_or_insert_with(|| DragFitPiece::of_mach(air_data(&x, &cfg.wind).mach));
-                let (x_new, z_new, fit) = parachute_step(&x, z, s, h_seg, piece, &mut env);
-                env.drag_fit_piece = None;
-                drag_fit = Some(fit);
-                (x_new, m, z_new)
-            }
-            Phase::Glide => {
-                let (x_new, z_new) = rk4_step(phase, &x, z, s, h_seg, theta_fn, &env);
-                (x_new, m, z_new)
-            }
-        };
-
-        let omega_new = energy_cutoff(&x_new, &cfg.entry);
-        if !omega_new.is_finite() {
-            return Err(SimError::NonFinite { t_s: -s_b });
-        }
-        if omega_new >= 0.0 {
-            if let Some(switch) = ends_with {
-                return Err(SimError::SwitchBeyondEntry {
-                    switch_time_s: -switch_s(switch),
-                    entry_time_s: -s_b,
-                });
-            }
-            let h_f = cutoff_step(cfg, &x, z, s, h_seg, &env, &theta_fn);
-            let (x_f, z_f) = rk4_step(phase, &x, z, s, h_f, theta_fn, &env);
-            traj.segments.push(Segment {
-                phase,
-                s_start: s,
-                h: h_f,
-                grid_index: n,
-                starts_at,
-                ends_at: None,
-                is_final: true,
-                drag_fit: None,
-            });
-            push_node(&mut traj, s + h_f, x_f, m, z_f, phase);
-            check_node(cfg, &x_f, s + h_f, phase)?;
-            break;
-        }
-        traj.segments.push(Segment {
-            phase,
-            s_start: s,
-            h: h_seg,
-            grid_index: n,
-            starts_at,
-            ends_at,
-            is_final: false,
-            drag_fit,
-        });
-        x = x_new;
-        m = m_new;
-        z = z_new;
-        s = s_b;
-        push_node(&mut traj, s, x, m, z, phase);
-        check_node(cfg, &x, s, phase)?;
-        starts_at = None;
-        if let Some(switch) = ends_at {
-            let node = Some(traj.s.len() - 1);
-            match switch {
-                Switch::Deployment => traj.switch_node = node,
-                Switch::Ignition => traj.ignition_node = node,
-            }
-            stage += 1;
-            (phase, ends_with) = plan[stage];
-            m = phase_mass(phase);
-            starts_at = Some(switch);
-        }
-        if (s - grid_hi).abs() <= snap {
-            n += 1;
-            s = n as f64 * h;
-        }
-        if s > cfg.max_duration_s {
-            return Err(SimError::NoCutoff {
-                duration_s: cfg.max_duration_s,
-            });
-        }
-    }
-
+/// The control histories a trajectory flew, once it has: the pitch (for an
+/// alpha law, the one it implies), the alpha grid and the powered grid, out
+/// to the node after the final interval `n`.
+fn finish_controls(
+    cfg: &SimConfig,
+    law: ControlLaw,
+    powered: PoweredLaw,
+    n: usize,
+    traj: &mut Trajectory,
+) {
+    let h = cfg.step_s;
     traj.pitch = match law {
         ControlLaw::Pitch(p) => {
             let needed = n + 2;
@@ -535,7 +405,7 @@ pub fn simulate_with(
                 theta_rad: theta,
             }
         }
-        ControlLaw::Alpha(a) => implied_pitch(&traj, |s| a.at_time(-s), n + 2, h, &cfg.wind),
+        ControlLaw::Alpha(a) => implied_pitch(traj, |s| a.at_time(-s), n + 2, h, &cfg.wind),
         ControlLaw::AlphaGrid(a) => {
             let mut alpha = a.alpha_rad.clone();
             let last = *alpha.last().unwrap_or(&0.0);
@@ -544,7 +414,7 @@ pub fn simulate_with(
                 step_s: h,
                 alpha_rad: alpha,
             };
-            let pitch = implied_pitch(&traj, |s| grid.at(s), grid.alpha_rad.len(), h, &cfg.wind);
+            let pitch = implied_pitch(traj, |s| grid.at(s), grid.alpha_rad.len(), h, &cfg.wind);
             traj.alpha_grid = Some(grid);
             pitch
         }
@@ -554,11 +424,10 @@ pub fn simulate_with(
         let nodes = traj.segments[k - 1].grid_index + 2;
         traj.powered_grid = Some(powered.grid(nodes, h));
     }
-    Ok(traj)
 }
 
 /// Step length in `(0, h_seg]` that lands on Omega = 0 (to 1e-9 relative).
-fn cutoff_step(
+pub(crate) fn cutoff_step(
     cfg: &SimConfig,
     x: &State<f64>,
     z: f64,
@@ -582,15 +451,12 @@ fn cutoff_step(
     illinois(omega, start, end, tol)
 }
 
-fn push_node(traj: &mut Trajectory, s: f64, x: State<f64>, m: f64, z: f64, phase: Phase) {
-    traj.s.push(s);
-    traj.x.push(x);
-    traj.mass_kg.push(m);
-    traj.cost_integral.push(z);
-    traj.phase.push(phase);
-}
-
-fn check_node(cfg: &SimConfig, x: &State<f64>, s: f64, phase: Phase) -> Result<(), SimError> {
+pub(crate) fn check_node(
+    cfg: &SimConfig,
+    x: &State<f64>,
+    s: f64,
+    phase: Phase,
+) -> Result<(), SimError> {
     if !x.iter().all(|v| v.is_finite()) {
         return Err(SimError::NonFinite { t_s: -s });
     }

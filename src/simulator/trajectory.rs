@@ -2,9 +2,10 @@
 //! the path quantities at its nodes, the output columns (docs/cases.md).
 
 use crate::dynamics::{
-    AirData, Attitude, AttitudeTrig, Environment, PathQuantity, Phase, State, air_data,
+    AirData, Attitude, AttitudeTrig, Environment, PathQuantity, Phase, State, Switch, air_data,
     flight_path_angle_rad, forces, terminal_constraints,
 };
+use crate::model::vehicle::Vehicle;
 use crate::model::wind::Wind;
 use crate::simulator::drag_fit_joins::DragFit;
 use crate::simulator::{AlphaGrid, Design, PitchHistory, PoweredGrid, SimConfig};
@@ -37,16 +38,6 @@ impl Segment {
             || self.ends_at.is_some()
             || matches!(self.drag_fit, Some(DragFit::Crossing { .. }))
     }
-}
-
-/// A switch between phases (docs/model.md §7, §12).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Switch {
-    /// Parachute deployment at `t_s1`: glide before, parachute after.
-    Deployment,
-    /// Parachute cut and engine ignition at `t_s2`: parachute before,
-    /// powered after.
-    Ignition,
 }
 
 /// A simulated trajectory: nodes from landing (s = 0) to the cutoff (s = S).
@@ -83,6 +74,43 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
+    /// A trajectory of `design` with no nodes yet, its buffers sized for a
+    /// typical flight.
+    pub(super) fn start(design: &Design, vehicle: &Vehicle<f64>, step_s: f64) -> Trajectory {
+        let nodes = 2_048;
+        Trajectory {
+            s: Vec::with_capacity(nodes),
+            x: Vec::with_capacity(nodes),
+            mass_kg: Vec::with_capacity(nodes),
+            cost_integral: Vec::with_capacity(nodes),
+            phase: Vec::with_capacity(nodes),
+            segments: Vec::with_capacity(nodes),
+            switch_node: None,
+            ignition_node: None,
+            pitch: PitchHistory {
+                step_s,
+                theta_rad: Vec::new(),
+            },
+            alpha_grid: None,
+            powered_grid: None,
+            design: *design,
+            entry_mass_kg: vehicle.entry_mass_kg,
+            aeroshell_mass_kg: vehicle.aeroshell_mass_kg,
+            parachute_mass_kg: vehicle.parachute_mass_kg,
+            lander_or_payload_kg: vehicle.lander_or_payload_kg,
+        }
+    }
+
+    /// Append a node.
+    #[inline]
+    pub(super) fn push_node(&mut self, s: f64, x: State<f64>, m: f64, z: f64, phase: Phase) {
+        self.s.push(s);
+        self.x.push(x);
+        self.mass_kg.push(m);
+        self.cost_integral.push(z);
+        self.phase.push(phase);
+    }
+
     pub fn duration_s(&self) -> f64 {
         *self.s.last().expect("a trajectory has nodes")
     }
