@@ -142,6 +142,23 @@ const BASE: [Var; 7] = [
     Var::Design(DesignParam::ConeHalfAngle),
 ];
 
+/// A planar layout: [`BASE`], then `tail` (a length that is not `W` fails
+/// to compile where the layout is a `const`).
+const fn base_then<const W: usize>(tail: &[Var]) -> Layout<W> {
+    assert!(BASE.len() + tail.len() == W, "the layout is not W long");
+    let mut vars = [Var::StepLength; W];
+    let mut i = 0;
+    while i < W {
+        vars[i] = if i < BASE.len() {
+            BASE[i]
+        } else {
+            tail[i - BASE.len()]
+        };
+        i += 1;
+    }
+    Layout::new(vars)
+}
+
 /// `glide`: the hypersonic glide alone (docs/model.md §2–6).
 #[derive(Debug, Clone, Copy)]
 pub struct Glide;
@@ -155,16 +172,7 @@ impl Model for Glide {
 }
 
 impl Duals<7, 8> for Glide {
-    const LAYOUT: Layout<8> = Layout::new([
-        BASE[0],
-        BASE[1],
-        BASE[2],
-        BASE[3],
-        BASE[4],
-        BASE[5],
-        BASE[6],
-        Var::StepLength,
-    ]);
+    const LAYOUT: Layout<8> = base_then(&[Var::StepLength]);
 }
 
 /// `glide_parachute`: glide, then parachute descent from the deployment
@@ -184,14 +192,7 @@ impl Model for GlideParachute {
 }
 
 impl Duals<8, 10> for GlideParachute {
-    const LAYOUT: Layout<10> = Layout::new([
-        BASE[0],
-        BASE[1],
-        BASE[2],
-        BASE[3],
-        BASE[4],
-        BASE[5],
-        BASE[6],
+    const LAYOUT: Layout<10> = base_then(&[
         Var::Design(DesignParam::ParachuteDiameter),
         Var::Switch(Switch::Deployment),
         Var::StepLength,
@@ -222,14 +223,7 @@ impl Model for GlideParachutePowered {
 }
 
 impl Duals<13, 16> for GlideParachutePowered {
-    const LAYOUT: Layout<16> = Layout::new([
-        BASE[0],
-        BASE[1],
-        BASE[2],
-        BASE[3],
-        BASE[4],
-        BASE[5],
-        BASE[6],
+    const LAYOUT: Layout<16> = base_then(&[
         Var::Design(DesignParam::ParachuteDiameter),
         Var::State(MASS),
         Var::Control(THROTTLE, End::Lo),
