@@ -55,6 +55,16 @@ impl PathQuantity {
         }
     }
 
+    /// The name of a 3-DOF case's bound on it (`constraints.<name>`,
+    /// docs/cases.md "3-DOF cases").
+    pub fn max_field(self) -> &'static str {
+        match self {
+            PathQuantity::DynamicPressure => "q_max_pa",
+            PathQuantity::HeatRate => "heat_rate_max_w_m2",
+            PathQuantity::Load => "load_max_g",
+        }
+    }
+
     /// Its name in a sentence ("the heat-rate bound").
     pub fn describe(self) -> &'static str {
         match self {

@@ -177,14 +177,6 @@ pub struct EntryResult {
     pub trajectory: EntryTrajectoryOut,
 }
 
-fn bound_field(q: PathQuantity) -> &'static str {
-    match q {
-        PathQuantity::DynamicPressure => "q_max_pa",
-        PathQuantity::HeatRate => "heat_rate_max_w_m2",
-        PathQuantity::Load => "load_max_g",
-    }
-}
-
 fn terminal_misses(problem: &EntryProblem, x_f: &EntryState<f64>) -> Vec<TerminalMissOut> {
     problem
         .terminal
@@ -252,7 +244,7 @@ fn path_bounds(problem: &EntryProblem, t: &EntryTrajectoryOut) -> Vec<PathBoundO
             };
             let p = peak(column);
             Some(PathBoundOut {
-                field: bound_field(q).to_string(),
+                field: q.max_field().to_string(),
                 max,
                 peak: p,
                 excess: p / max - 1.0,
